@@ -1,0 +1,54 @@
+#include "fields.hpp"
+#include "neurocore/two_link_arm.hpp"
+
+namespace neurocore::bind {
+
+void bind_arm(py::module_& m) {
+  py::enum_<FrictionModel>(m, "FrictionModel", "Coulomb friction model of F(q').")
+      .value("sign", FrictionModel::sign, "κ sign(q'), the paper's exact model")
+      .value("smooth", FrictionModel::smooth, "κ tanh(q'/ε), for variable-step integrators");
+  py::enum_<Integrator>(m, "Integrator", "Fixed-step integrator, torque held over the step.")
+      .value("rk4", Integrator::rk4)
+      .value("semi_implicit_euler", Integrator::semi_implicit_euler);
+
+  value_type<ArmParams>(
+      m, "ArmParams",
+      "Two-link arm parameters (SPEC section 1), paper defaults. Masses [kg], lengths and radii "
+      "[m], g [m/s^2], nu (2,) viscous [N m s/rad], kappa (2,) Coulomb [N m].",
+      field("m1", &ArmParams::m1), field("m2", &ArmParams::m2), field("l1", &ArmParams::l1),
+      field("l2", &ArmParams::l2), field("r1", &ArmParams::r1), field("r2", &ArmParams::r2),
+      field("m_load", &ArmParams::m_load), field("g", &ArmParams::g),
+      field("nu", &ArmParams::nu), field("kappa", &ArmParams::kappa),
+      field("friction_model", &ArmParams::friction_model),
+      field("friction_epsilon", &ArmParams::friction_epsilon));
+
+  value_type<ArmState>(m, "ArmState", "Arm state x = (q, q'): q (2,) [rad], qd (2,) [rad/s].",
+                       field("q", &ArmState::q), field("qd", &ArmState::qd));
+
+  py::class_<TwoLinkArm>(m, "TwoLinkArm",
+                         "Planar two-link arm M(q) q'' + V(q, q') q' + G(q) + F(q') = tau.")
+      .def(py::init<const ArmParams&>(), py::arg("params") = ArmParams{})
+      .def_property_readonly("params", &TwoLinkArm::params)
+      .def("mass_matrix", &TwoLinkArm::mass_matrix, py::arg("q"), "M(q), (2, 2).")
+      .def("coriolis_matrix", &TwoLinkArm::coriolis_matrix, py::arg("q"), py::arg("qd"),
+           "V(q, q'), (2, 2), the paper's centripetal-Coriolis matrix.")
+      .def("gravity", &TwoLinkArm::gravity, py::arg("q"), "G(q), (2,) [N m].")
+      .def("friction", &TwoLinkArm::friction, py::arg("qd"), "F(q'), (2,) [N m].")
+      .def("forward_dynamics", &TwoLinkArm::forward_dynamics, py::arg("q"), py::arg("qd"),
+           py::arg("tau"), "q'' (2,) [rad/s^2] for torque tau (2,) [N m].")
+      .def("inverse_dynamics", &TwoLinkArm::inverse_dynamics, py::arg("q"), py::arg("qd"),
+           py::arg("qdd"), "tau (2,) [N m] that produces q''.")
+      .def("kinetic_energy", &TwoLinkArm::kinetic_energy, py::arg("q"), py::arg("qd"))
+      .def("potential_energy", &TwoLinkArm::potential_energy, py::arg("q"))
+      .def("energy", &TwoLinkArm::energy, py::arg("q"), py::arg("qd"),
+           "Kinetic plus potential energy [J].")
+      .def("step", &TwoLinkArm::step, py::arg("state"), py::arg("tau"), py::arg("dt"),
+           py::arg("method") = Integrator::rk4,
+           "Advances state (ArmState, in place) by dt [s] with tau (2,) held; returns Status. "
+           "On a non-finite result the state is kept and Status.plant_fault returned.")
+      .def("__repr__", [](const py::object& self) {
+        return "TwoLinkArm(" + py::repr(self.attr("params")).cast<std::string>() + ")";
+      });
+}
+
+}  // namespace neurocore::bind

@@ -1,0 +1,55 @@
+#include "fields.hpp"
+#include "neurocore/controllers.hpp"
+
+namespace neurocore::bind {
+
+void bind_controllers(py::module_& m) {
+  py::enum_<FaultTorque>(m, "FaultTorque", "Torque output on a fault tick.")
+      .value("hold_last", FaultTorque::hold_last, "repeat the last valid torque")
+      .value("zero", FaultTorque::zero, "command zero torque");
+  py::enum_<SwitchingLaw>(m, "SwitchingLaw", "Sliding-mode switching function of u2.")
+      .value("boundary_layer", SwitchingLaw::boundary_layer, "sat(Delta*/delta), eq. (35)")
+      .value("sign", SwitchingLaw::sign, "sign(Delta*), eq. (34)");
+
+  value_type<SafetyConfig>(
+      m, "SafetyConfig",
+      "Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (|q|, |q'| above it "
+      "count as faults) and the fault torque policy.",
+      field("torque_limit", &SafetyConfig::torque_limit),
+      field("measurement_bound", &SafetyConfig::measurement_bound),
+      field("fault_torque", &SafetyConfig::fault_torque));
+  value_type<ControlOutput>(
+      m, "ControlOutput", "One tick's output: tau, u1, u2, delta_star (2,) and status.",
+      field("tau", &ControlOutput::tau), field("u1", &ControlOutput::u1),
+      field("u2", &ControlOutput::u2), field("delta_star", &ControlOutput::delta_star),
+      field("status", &ControlOutput::status));
+  value_type<PDConfig>(m, "PDConfig", "PD baseline of eq. (36): kp, kd, safety.",
+                       field("kp", &PDConfig::kp), field("kd", &PDConfig::kd),
+                       field("safety", &PDConfig::safety));
+  value_type<HybridConfig>(
+      m, "HybridConfig",
+      "Hybrid neuro / sliding-mode controller (SPEC section 3): identifier, k, delta, Qc (2, 2), "
+      "switching, learning (False: K_bar = 0), neural_term (False: sliding mode alone), safety.",
+      field("identifier", &HybridConfig::identifier), field("k", &HybridConfig::k),
+      field("delta", &HybridConfig::delta), field("Qc", &HybridConfig::Qc),
+      field("switching", &HybridConfig::switching), field("learning", &HybridConfig::learning),
+      field("neural_term", &HybridConfig::neural_term), field("safety", &HybridConfig::safety));
+
+  py::class_<Controller>(m, "Controller", "A per-tick controller.")
+      .def("step", &Controller::step, py::arg("q"), py::arg("qd"), py::arg("ref"), py::arg("dt"),
+           "One tick: measured q, qd (2,), ReferenceSample ref, period dt [s] -> ControlOutput.")
+      .def("reset", &Controller::reset);
+  py::class_<PDController, Controller>(m, "PDController", "tau = -kp (q - q*) - kd (q' - q*').")
+      .def(py::init<const PDConfig&>(), py::arg("config") = PDConfig{})
+      .def_property_readonly("config", &PDController::config);
+  py::class_<HybridController, Controller>(m, "HybridController",
+                                           "u = u1 + u2: direct linearization on the DNN "
+                                           "identifier plus a sliding-mode compensator.")
+      .def(py::init<const HybridConfig&>(), py::arg("config") = HybridConfig{})
+      .def_property_readonly("config", &HybridController::config)
+      .def_property_readonly("identifier", &HybridController::identifier,
+                             py::return_value_policy::reference_internal)
+      .def_property_readonly("Pc", &HybridController::Pc, "Pc (2, 2) of A^T Pc + Pc A = -Qc");
+}
+
+}  // namespace neurocore::bind

@@ -1,0 +1,81 @@
+#include <pybind11/numpy.h>
+
+#include "fields.hpp"
+#include "neurocore/simulator.hpp"
+
+namespace neurocore::bind {
+
+namespace {
+// A NumPy view of one SimLog buffer, kept alive by the SimLog object.
+template <class T>
+py::array view(const py::object& owner, const std::vector<T>& v, std::int64_t rows,
+               std::vector<py::ssize_t> inner) {
+  std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(rows)};
+  shape.insert(shape.end(), inner.begin(), inner.end());
+  return py::array_t<T>(shape, v.data(), owner);
+}
+}  // namespace
+
+void bind_simulator(py::module_& m) {
+  value_type<Disturbance>(
+      m, "Disturbance",
+      "External joint torque, the sum of: constant (2,), sine_amplitude (2,) at sine_frequency "
+      "(2,) [rad/s], step (2,) from step_time [s], band-limited Gaussian random_std (2,) with "
+      "corner random_bandwidth [Hz]. All [N m]; zero is off.",
+      field("constant", &Disturbance::constant),
+      field("sine_amplitude", &Disturbance::sine_amplitude),
+      field("sine_frequency", &Disturbance::sine_frequency), field("step", &Disturbance::step),
+      field("step_time", &Disturbance::step_time), field("random_std", &Disturbance::random_std),
+      field("random_bandwidth", &Disturbance::random_bandwidth));
+  value_type<SimConfig>(
+      m, "SimConfig",
+      "Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (2,), measurement "
+      "noise_std_q / noise_std_qd (2,), disturbance, seed.",
+      field("dt", &SimConfig::dt), field("duration", &SimConfig::duration),
+      field("log_every", &SimConfig::log_every), field("integrator", &SimConfig::integrator),
+      field("q0", &SimConfig::q0), field("qd0", &SimConfig::qd0),
+      field("noise_std_q", &SimConfig::noise_std_q),
+      field("noise_std_qd", &SimConfig::noise_std_qd),
+      field("disturbance", &SimConfig::disturbance), field("seed", &SimConfig::seed))
+      .def_property_readonly("steps", &SimConfig::steps)
+      .def_property_readonly("log_samples", &SimConfig::log_samples);
+
+  py::class_<SimLog>(m, "SimLog",
+                     "Recorded samples of one run; arrays are read-only views, time-major.")
+      .def_readonly("samples", &SimLog::samples)
+      .def_readonly("ticks", &SimLog::ticks)
+      .def_readonly("diverged", &SimLog::diverged)
+      .def_readonly("wall_seconds", &SimLog::wall_seconds)
+      .def_property_readonly("flag_ticks",
+                             [](const SimLog& l) {
+                               py::dict d;
+                               for (int b = 0; b < kStatusFlagCount; ++b)
+                                 d[status_name(static_cast<Status>(1u << b))] = l.flag_ticks[b];
+                               return d;
+                             })
+#define NC_VIEW(name, ...)                                                           \
+  .def_property_readonly(#name, [](const py::object& self) {                         \
+    const SimLog& l = self.cast<const SimLog&>();                                    \
+    return view(self, l.name, l.samples, {__VA_ARGS__});                             \
+  })
+      NC_VIEW(t) NC_VIEW(s) NC_VIEW(status) NC_VIEW(q, 2) NC_VIEW(qd, 2) NC_VIEW(q_ref, 2)
+      NC_VIEW(qd_ref, 2) NC_VIEW(tau, 2) NC_VIEW(u1, 2) NC_VIEW(u2, 2) NC_VIEW(xhat, 2)
+      NC_VIEW(qbar, 2) NC_VIEW(W, 2, 2)
+#undef NC_VIEW
+      ;
+
+  m.def(
+      "simulate",
+      [](const SimConfig& config, const TwoLinkArm& arm, Controller& controller,
+         const Reference& reference, DnnIdentifier* observer) {
+        config.validate();  // raise before the GIL is released
+        py::gil_scoped_release release;
+        return simulate(config, arm, controller, reference, observer);
+      },
+      py::arg("config"), py::arg("arm"), py::arg("controller"), py::arg("reference"),
+      py::arg("observer") = nullptr,
+      "Run the closed loop in C++ with the GIL released; returns SimLog. observer: a "
+      "DnnIdentifier run beside the controller on the applied torque (identification under PD).");
+}
+
+}  // namespace neurocore::bind

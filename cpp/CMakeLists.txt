@@ -1,0 +1,42 @@
+configure_file(version.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/include/neurocore/version.hpp" @ONLY)
+
+add_library(neurocore STATIC
+  src/check.cpp
+  src/controllers.cpp
+  src/dnn_identifier.cpp
+  src/reference.cpp
+  src/riccati.cpp
+  src/simulator.cpp
+  src/status.cpp
+  src/two_link_arm.cpp
+)
+add_library(neurocore::neurocore ALIAS neurocore)
+target_compile_features(neurocore PUBLIC cxx_std_17)
+target_include_directories(neurocore PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(neurocore PUBLIC Eigen3::Eigen)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(neurocore PRIVATE -Wall -Wextra -Wpedantic)
+endif()
+
+# Installed CMake package: find_package(neurocore CONFIG) + neurocore::neurocore.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS neurocore EXPORT neurocoreTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT devel
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/neurocore DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT devel)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/include/neurocore/version.hpp"
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/neurocore COMPONENT devel)
+set(_nc_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/neurocore)
+install(EXPORT neurocoreTargets NAMESPACE neurocore:: DESTINATION ${_nc_cmake_dir}
+  COMPONENT devel)
+configure_package_config_file(neurocoreConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/neurocoreConfig.cmake" INSTALL_DESTINATION ${_nc_cmake_dir})
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/neurocoreConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/neurocoreConfig.cmake"
+  "${CMAKE_CURRENT_BINARY_DIR}/neurocoreConfigVersion.cmake"
+  DESTINATION ${_nc_cmake_dir} COMPONENT devel)

@@ -1,0 +1,108 @@
+// The PD baseline (paper eq. 36) and the hybrid neuro / sliding-mode controller (eqs. 26-35),
+// SPEC section 3. step() is the per-tick call: noexcept, no allocation, status not exceptions.
+#pragma once
+
+#include <limits>
+
+#include "neurocore/dnn_identifier.hpp"
+#include "neurocore/reference.hpp"
+
+namespace neurocore {
+
+enum class FaultTorque : std::uint8_t {
+  hold_last,  // on a fault tick, repeat the last torque computed from valid data
+  zero,       // on a fault tick, command zero torque
+};
+
+// What every controller does with bad measurements and torque limits.
+struct SafetyConfig {
+  // per-joint |τ_i| ≤ torque_limit_i; infinity turns the limit off
+  Vector2 torque_limit = Vector2::Constant(std::numeric_limits<double>::infinity());
+  // measurements with |q_i| or |q'_i| above this are treated like NaN
+  double measurement_bound = 1e3;
+  FaultTorque fault_torque = FaultTorque::hold_last;
+
+  void validate(const char* owner) const;
+};
+
+// What one tick produced, for the actuator and for logging.
+struct ControlOutput {
+  Vector2 tau = Vector2::Zero();         // torque to apply (after limits), always finite
+  Vector2 u1 = Vector2::Zero();          // direct linearization term (hybrid)
+  Vector2 u2 = Vector2::Zero();          // sliding-mode term (hybrid)
+  Vector2 delta_star = Vector2::Zero();  // Δ* = q̄ - x* (hybrid)
+  Status status = Status::ok;
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  // One control tick of length dt: measurement (q, q'), reference sample at the same time.
+  virtual ControlOutput step(const Vector2& q, const Vector2& qd, const ReferenceSample& ref,
+                             double dt) noexcept = 0;
+  virtual void reset() noexcept = 0;
+  // The identifier the controller owns, if any (for logging).
+  virtual const DnnIdentifier* identifier() const noexcept { return nullptr; }
+};
+
+struct PDConfig {
+  double kp = 10.0;  // position gain of eq. (36)
+  double kd = 5.0;   // velocity gain of eq. (36)
+  SafetyConfig safety;
+
+  void validate() const;
+};
+
+// τ = -kp (q - q*) - kd (q' - q*').
+class PDController final : public Controller {
+ public:
+  explicit PDController(const PDConfig& config = PDConfig{});
+  ControlOutput step(const Vector2& q, const Vector2& qd, const ReferenceSample& ref,
+                     double dt) noexcept override;
+  void reset() noexcept override;
+  const PDConfig& config() const noexcept { return config_; }
+
+ private:
+  PDConfig config_;
+  Vector2 last_tau_ = Vector2::Zero();
+};
+
+enum class SwitchingLaw : std::uint8_t {
+  boundary_layer,  // sat(Δ*/δ), eq. (35): continuous inside |Δ*_i| < δ
+  sign,            // sign(Δ*), eq. (34): pure sliding mode, chatters
+};
+
+struct HybridConfig {
+  IdentifierConfig identifier;  // the DNN of eq. (5); its Λ and A are the controller's too
+  double k = 10.0;              // k in eqs. (34)/(35); Theorem 2 needs k > λmax(Pc) sup‖d‖
+  double delta = 0.1;           // δ, boundary-layer width in eq. (35)
+  Matrix2 Qc = Matrix2::Identity();  // Qc in Aᵀ Pc + Pc A = -Qc
+  SwitchingLaw switching = SwitchingLaw::boundary_layer;
+  bool learning = true;     // false: K̄ = 0, W stays at W(0)
+  bool neural_term = true;  // false: u1 = φ - A x*, the sliding-mode compensator alone
+  SafetyConfig safety;
+
+  void validate() const;
+};
+
+// u = u1 + u2 with u1 = φ - A x* - W σ, u2 = -k Pc⁻¹ sat(Δ*/δ) (or sign), x* = q*' + Λ q*,
+// φ = q*'' + Λ q*'. Owns its identifier, which it feeds the torque actually applied.
+class HybridController final : public Controller {
+ public:
+  explicit HybridController(const HybridConfig& config = HybridConfig{});
+  ControlOutput step(const Vector2& q, const Vector2& qd, const ReferenceSample& ref,
+                     double dt) noexcept override;
+  void reset() noexcept override;
+  const DnnIdentifier* identifier() const noexcept override { return &identifier_; }
+  const HybridConfig& config() const noexcept { return config_; }
+  const Matrix2& Pc() const noexcept { return Pc_; }
+
+ private:
+  HybridConfig config_;
+  DnnIdentifier identifier_;
+  Matrix2 Pc_;
+  Matrix2 k_Pc_inv_;  // k Pc⁻¹
+  Vector2 last_tau_ = Vector2::Zero();
+};
+
+}  // namespace neurocore

@@ -1,0 +1,35 @@
+// Status values returned by every per-tick call. Flags combine: one tick can both clip the
+// torque and reject a measurement.
+#pragma once
+
+#include <cstdint>
+
+namespace neurocore {
+
+enum class Status : std::uint8_t {
+  ok = 0,
+  torque_limited = 1u << 0,     // the torque was clipped to the configured per-joint limits
+  measurement_fault = 1u << 1,  // non-finite or out-of-bound input: safe torque, learning frozen
+  identifier_fault = 1u << 2,   // identifier state would leave its bounds: update rejected
+  plant_fault = 1u << 3,        // plant integration gave a non-finite state: state kept
+};
+
+constexpr Status operator|(Status a, Status b) noexcept {
+  return static_cast<Status>(static_cast<std::uint8_t>(a) | static_cast<std::uint8_t>(b));
+}
+constexpr Status& operator|=(Status& a, Status b) noexcept { return a = a | b; }
+constexpr bool has(Status s, Status flag) noexcept {
+  return (static_cast<std::uint8_t>(s) & static_cast<std::uint8_t>(flag)) != 0;
+}
+// Faults are the flags that mean "the output is a fallback"; torque_limited is not one.
+constexpr bool is_fault(Status s) noexcept {
+  return has(s, Status::measurement_fault) || has(s, Status::identifier_fault) ||
+         has(s, Status::plant_fault);
+}
+
+constexpr int kStatusFlagCount = 4;
+
+// Name of one flag ("ok" for Status::ok), for logs and reports.
+const char* status_name(Status flag) noexcept;
+
+}  // namespace neurocore

@@ -1,0 +1,77 @@
+// Planar two-link arm of SPEC section 1 (paper eq. 1): M(q) q'' + V(q, q') q' + G(q) + F(q') = τ,
+// q1 measured from the horizontal, links as solid cylinders, optional point payload at the tip.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include "neurocore/status.hpp"
+
+namespace neurocore {
+
+using Vector2 = Eigen::Vector2d;
+using Matrix2 = Eigen::Matrix2d;
+
+enum class FrictionModel : std::uint8_t {
+  sign,    // κ sign(q'), the paper's exact model (sign(0) = 0)
+  smooth,  // κ tanh(q'/ε), for variable-step integrators that stall on the discontinuity
+};
+
+enum class Integrator : std::uint8_t {
+  rk4,                  // classic 4th-order Runge-Kutta, torque held over the step (default)
+  semi_implicit_euler,  // q' first, then q with the new q': symplectic, 1st order
+};
+
+struct ArmParams {
+  double m1 = 0.8;       // link 1 mass m1 [kg]
+  double m2 = 2.3;       // link 2 mass m2 [kg]
+  double l1 = 1.0;       // link 1 length l1 [m]
+  double l2 = 1.0;       // link 2 length l2 [m]
+  double r1 = 0.5;       // link 1 radius r1 [m]
+  double r2 = 0.5;       // link 2 radius r2 [m]
+  double m_load = 0.0;   // tip payload m_L [kg]
+  double g = 9.81;       // gravity g [m/s²]
+  Vector2 nu{0.4, 0.4};  // viscous friction ν_i [N m s/rad]
+  Vector2 kappa{0.8, 0.8};  // Coulomb friction κ_i [N m]
+  FrictionModel friction_model = FrictionModel::sign;
+  double friction_epsilon = 1e-3;  // ε of the smooth model [rad/s]
+
+  // Throws ConfigError naming the first bad field and its value.
+  void validate() const;
+};
+
+// Position and velocity, the state x = (q, q') of paper eq. (2).
+struct ArmState {
+  Vector2 q = Vector2::Zero();
+  Vector2 qd = Vector2::Zero();
+};
+
+class TwoLinkArm {
+ public:
+  explicit TwoLinkArm(const ArmParams& params = ArmParams{});
+
+  const ArmParams& params() const noexcept { return p_; }
+
+  Matrix2 mass_matrix(const Vector2& q) const noexcept;                        // M(q)
+  Matrix2 coriolis_matrix(const Vector2& q, const Vector2& qd) const noexcept;  // V(q, q')
+  Vector2 gravity(const Vector2& q) const noexcept;                            // G(q)
+  Vector2 friction(const Vector2& qd) const noexcept;                          // F(q')
+  // q'' = M⁻¹ (τ - V q' - G - F)
+  Vector2 forward_dynamics(const Vector2& q, const Vector2& qd, const Vector2& tau) const noexcept;
+  // τ = M q'' + V q' + G + F
+  Vector2 inverse_dynamics(const Vector2& q, const Vector2& qd, const Vector2& qdd) const noexcept;
+  double kinetic_energy(const Vector2& q, const Vector2& qd) const noexcept;
+  double potential_energy(const Vector2& q) const noexcept;  // zero with both links horizontal
+  double energy(const Vector2& q, const Vector2& qd) const noexcept;
+
+  // Advances x by dt with τ held. On a non-finite result x is left as it was and plant_fault
+  // is returned, so a caller never integrates from NaN.
+  Status step(ArmState& x, const Vector2& tau, double dt,
+              Integrator method = Integrator::rk4) const noexcept;
+
+ private:
+  ArmParams p_;
+  // Configuration-time constants of M, V and G.
+  double m11_const_, m11_cos_, m12_const_, m12_cos_, m22_, vm_, g1_, g12_;
+};
+
+}  // namespace neurocore

@@ -1,0 +1,118 @@
+#include "check.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <sstream>
+
+namespace neurocore::check {
+
+std::string format(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+std::string format(const Eigen::MatrixXd& m) {
+  std::ostringstream os;
+  os.precision(6);
+  os << "[";
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    os << (i ? ", [" : "[");
+    for (Eigen::Index j = 0; j < m.cols(); ++j) os << (j ? ", " : "") << m(i, j);
+    os << "]";
+  }
+  os << "]";
+  return os.str();
+}
+
+void fail(const std::string& field, const std::string& requirement, const std::string& value) {
+  throw ConfigError(field + " must be " + requirement + ", got " + value);
+}
+
+void finite(const std::string& field, double v) {
+  if (!std::isfinite(v)) fail(field, "finite", format(v));
+}
+void positive(const std::string& field, double v) {
+  if (!(std::isfinite(v) && v > 0)) fail(field, "positive and finite", format(v));
+}
+void nonnegative(const std::string& field, double v) {
+  if (!(std::isfinite(v) && v >= 0)) fail(field, "non-negative and finite", format(v));
+}
+void positive_or_inf(const std::string& field, double v) {
+  if (!(v > 0)) fail(field, "positive (infinity turns it off)", format(v));
+}
+
+namespace {
+template <class Check>
+void each(const std::string& field, const Eigen::MatrixXd& m, const char* requirement,
+          Check ok) {
+  for (Eigen::Index i = 0; i < m.size(); ++i) {
+    if (!ok(m.data()[i])) fail(field, requirement, format(m));
+  }
+}
+}  // namespace
+
+void finite(const std::string& field, const Eigen::MatrixXd& m) {
+  each(field, m, "finite", [](double v) { return std::isfinite(v); });
+}
+void positive(const std::string& field, const Eigen::MatrixXd& m) {
+  each(field, m, "positive and finite", [](double v) { return std::isfinite(v) && v > 0; });
+}
+void nonnegative(const std::string& field, const Eigen::MatrixXd& m) {
+  each(field, m, "non-negative and finite", [](double v) { return std::isfinite(v) && v >= 0; });
+}
+void positive_or_inf(const std::string& field, const Eigen::MatrixXd& m) {
+  each(field, m, "positive (infinity turns it off)", [](double v) { return v > 0; });
+}
+
+void square(const std::string& field, const Eigen::MatrixXd& m, Eigen::Index n) {
+  if (m.rows() != m.cols() || (n > 0 && m.rows() != n)) {
+    std::string want = n > 0 ? std::to_string(n) + "x" + std::to_string(n) : "square";
+    fail(field, want + (n > 0 ? "" : " and non-empty"),
+         "shape " + std::to_string(m.rows()) + "x" + std::to_string(m.cols()));
+  }
+  if (m.rows() == 0) fail(field, "non-empty", "shape 0x0");
+}
+
+void symmetric(const std::string& field, const Eigen::MatrixXd& m) {
+  finite(field, m);
+  double scale = std::max(1.0, m.cwiseAbs().maxCoeff());
+  if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale)
+    fail(field, "symmetric", format(m));
+}
+
+namespace {
+double min_eigenvalue(const Eigen::MatrixXd& m) {
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (m + m.transpose()),
+                                                    Eigen::EigenvaluesOnly);
+  return es.eigenvalues().minCoeff();
+}
+}  // namespace
+
+void positive_definite(const std::string& field, const Eigen::MatrixXd& m) {
+  symmetric(field, m);
+  if (!(min_eigenvalue(m) > 0))
+    fail(field, "positive definite (smallest eigenvalue " + format(min_eigenvalue(m)) + ")",
+         format(m));
+}
+
+void positive_semidefinite(const std::string& field, const Eigen::MatrixXd& m) {
+  symmetric(field, m);
+  double scale = std::max(1.0, m.cwiseAbs().maxCoeff());
+  if (min_eigenvalue(m) < -1e-12 * scale)
+    fail(field, "positive semidefinite (smallest eigenvalue " + format(min_eigenvalue(m)) + ")",
+         format(m));
+}
+
+void hurwitz(const std::string& field, const Eigen::MatrixXd& m) {
+  finite(field, m);
+  Eigen::EigenSolver<Eigen::MatrixXd> es(m, false);
+  double max_re = es.eigenvalues().real().maxCoeff();
+  if (!(max_re < 0))
+    fail(field, "Hurwitz (every eigenvalue with negative real part; largest real part " +
+                    format(max_re) + ")",
+         format(m));
+}
+
+}  // namespace neurocore::check

@@ -1,0 +1,112 @@
+#include "neurocore/dnn_identifier.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "check.hpp"
+#include "neurocore/riccati.hpp"
+
+namespace neurocore {
+
+void IdentifierConfig::validate() const {
+  check::hurwitz("IdentifierConfig.A", A);
+  check::positive("IdentifierConfig.sigma_a", sigma_a);
+  check::positive("IdentifierConfig.sigma_b", sigma_b);
+  check::finite("IdentifierConfig.sigma_c", sigma_c);
+  check::positive("IdentifierConfig.lambda", lambda);
+  if (gain_source == GainSource::direct) {
+    check::finite("IdentifierConfig.K_bar", K_bar);
+    // a gain with an eigenvalue in the left half plane would make learning anti-stable
+    Eigen::EigenSolver<Eigen::MatrixXd> es(Eigen::MatrixXd(K_bar), false);
+    if (es.eigenvalues().real().minCoeff() < 0)
+      check::fail("IdentifierConfig.K_bar", "non-negative (eigenvalues with real part >= 0)",
+                  check::format(K_bar));
+  } else {
+    check::positive_definite("IdentifierConfig.K", K);
+    check::positive_semidefinite("IdentifierConfig.W_bar", W_bar);
+    check::positive_definite("IdentifierConfig.Lambda_f", Lambda_f);
+    check::positive_semidefinite("IdentifierConfig.D_sigma", D_sigma);
+  }
+  check::positive_definite("IdentifierConfig.Q0", Q0);
+  check::nonnegative("IdentifierConfig.eta_bar", eta_bar);
+  check::finite("IdentifierConfig.xhat0", xhat0);
+  check::finite("IdentifierConfig.W0", W0);
+  check::nonnegative("IdentifierConfig.leakage", leakage);
+  check::positive_or_inf("IdentifierConfig.w_max", w_max);
+  check::positive_or_inf("IdentifierConfig.xhat_bound", xhat_bound);
+  check::positive_or_inf("IdentifierConfig.w_bound", w_bound);
+  if (W0.norm() > w_max)
+    check::fail("IdentifierConfig.W0", "within w_max = " + check::format(w_max) + " (Frobenius)",
+                check::format(W0));
+  if (W0.norm() > w_bound)
+    check::fail("IdentifierConfig.W0", "within w_bound = " + check::format(w_bound),
+                check::format(W0));
+  if (xhat0.cwiseAbs().maxCoeff() > xhat_bound)
+    check::fail("IdentifierConfig.xhat0", "within xhat_bound = " + check::format(xhat_bound),
+                check::format(xhat0));
+}
+
+DnnIdentifier::DnnIdentifier(const IdentifierConfig& config) : config_(config) {
+  config_.validate();
+  if (config_.gain_source == GainSource::direct) {
+    K_bar_ = config_.K_bar;
+  } else {
+    const Eigen::MatrixXd Q = config_.Q0 + config_.D_sigma;  // Q of A3
+    if (config_.structure == Structure::parallel) {
+      const Eigen::MatrixXd R = config_.W_bar + config_.Lambda_f.inverse();  // R of A3
+      P_ = solve_riccati(config_.A, R, Q);
+    } else {
+      P_ = solve_lyapunov(config_.A, Q);  // Remark 2
+    }
+    K_bar_ = config_.K * P_;
+  }
+  Eigen::SelfAdjointEigenSolver<Matrix2> q0(config_.Q0, Eigen::EigenvaluesOnly);
+  threshold_ = std::sqrt(config_.eta_bar / q0.eigenvalues().minCoeff());  // Erratum 3
+  reset();
+}
+
+void DnnIdentifier::reset() noexcept {
+  xhat_ = config_.xhat0;
+  W_ = config_.W0;
+  delta_.setZero();
+  s_ = false;
+}
+
+Vector2 DnnIdentifier::sigma(const Vector2& z) const noexcept {
+  Vector2 out;
+  for (int i = 0; i < 2; ++i)
+    out[i] = config_.sigma_a[i] / (1.0 + std::exp(-config_.sigma_b[i] * z[i])) - config_.sigma_c[i];
+  return out;
+}
+
+Vector2 DnnIdentifier::neural_term(const Vector2& qbar) const noexcept {
+  return W_ * sigma(config_.structure == Structure::parallel ? xhat_ : qbar);
+}
+
+Status DnnIdentifier::step(const Vector2& qbar, const Vector2& u, double dt, bool learn) noexcept {
+  if (!(qbar.allFinite() && u.allFinite() && std::isfinite(dt) && dt > 0))
+    return Status::measurement_fault;
+  const Vector2 sig = sigma(config_.structure == Structure::parallel ? xhat_ : qbar);
+  const Vector2 delta = xhat_ - qbar;
+  const bool s = learn && delta.norm() > threshold_;
+
+  const Vector2 xhat_next = xhat_ + dt * (config_.A * xhat_ + W_ * sig + u);
+  Matrix2 W_next = W_;
+  if (s) W_next.noalias() -= dt * K_bar_ * delta * sig.transpose();  // Erratum 2: Δ σᵀ
+  if (learn && config_.leakage > 0) W_next.noalias() -= (dt * config_.leakage) * K_bar_ * W_;
+  if (std::isfinite(config_.w_max)) {
+    const double norm = W_next.norm();
+    if (norm > config_.w_max) W_next *= config_.w_max / norm;
+  }
+
+  delta_ = delta;
+  s_ = s;
+  if (!(xhat_next.allFinite() && W_next.allFinite()) ||
+      xhat_next.cwiseAbs().maxCoeff() > config_.xhat_bound || W_next.norm() > config_.w_bound)
+    return Status::identifier_fault;
+  xhat_ = xhat_next;
+  W_ = W_next;
+  return Status::ok;
+}
+
+}  // namespace neurocore

@@ -1,0 +1,101 @@
+#include "neurocore/reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "check.hpp"
+
+namespace neurocore {
+
+SinusoidReference::SinusoidReference(const Vector2& amplitude, const Vector2& frequency,
+                                     const Vector2& phase, const Vector2& offset)
+    : amplitude_(amplitude), frequency_(frequency), phase_(phase), offset_(offset) {
+  check::finite("SinusoidReference.amplitude", amplitude);
+  check::finite("SinusoidReference.frequency", frequency);
+  check::finite("SinusoidReference.phase", phase);
+  check::finite("SinusoidReference.offset", offset);
+}
+
+SinusoidReference SinusoidReference::paper() {
+  // cos t = sin(t + π/2)
+  return SinusoidReference(Vector2::Ones(), Vector2::Ones(), Vector2(0.0, M_PI / 2),
+                           Vector2::Zero());
+}
+
+ReferenceSample SinusoidReference::sample(double t) const noexcept {
+  ReferenceSample r;
+  for (int i = 0; i < 2; ++i) {
+    const double w = frequency_[i];
+    const double s = std::sin(w * t + phase_[i]), c = std::cos(w * t + phase_[i]);
+    r.q[i] = offset_[i] + amplitude_[i] * s;
+    r.qd[i] = amplitude_[i] * w * c;
+    r.qdd[i] = -amplitude_[i] * w * w * s;
+  }
+  return r;
+}
+
+ConstantReference::ConstantReference(const Vector2& q) : q_(q) {
+  check::finite("ConstantReference.q", q);
+}
+
+ReferenceSample ConstantReference::sample(double) const noexcept {
+  ReferenceSample r;
+  r.q = q_;
+  return r;
+}
+
+SampledReference::SampledReference(std::vector<double> t, std::vector<Vector2> q)
+    : t_(std::move(t)), q_(std::move(q)) {
+  const std::size_t n = t_.size();
+  if (n < 2) check::fail("SampledReference.t", "at least 2 samples", std::to_string(n) + " samples");
+  if (q_.size() != n)
+    check::fail("SampledReference.q", "one row per time (" + std::to_string(n) + ")",
+                std::to_string(q_.size()) + " rows");
+  for (std::size_t k = 0; k < n; ++k) {
+    check::finite("SampledReference.t[" + std::to_string(k) + "]", t_[k]);
+    check::finite("SampledReference.q[" + std::to_string(k) + "]", q_[k]);
+    if (k > 0 && !(t_[k] > t_[k - 1]))
+      check::fail("SampledReference.t", "strictly increasing",
+                  "t[" + std::to_string(k - 1) + "] = " + check::format(t_[k - 1]) + ", t[" +
+                      std::to_string(k) + "] = " + check::format(t_[k]));
+  }
+  // Natural cubic spline: tridiagonal system for the knot second derivatives m (same matrix
+  // for both joints), m_0 = m_{n-1} = 0, solved by the Thomas algorithm.
+  m_.assign(n, Vector2::Zero());
+  std::vector<double> c(n, 0.0);
+  std::vector<Vector2> d(n, Vector2::Zero());
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double h0 = t_[i] - t_[i - 1], h1 = t_[i + 1] - t_[i];
+    const Vector2 rhs = 6.0 * ((q_[i + 1] - q_[i]) / h1 - (q_[i] - q_[i - 1]) / h0);
+    const double diag = 2.0 * (h0 + h1) - h0 * c[i - 1];
+    c[i] = h1 / diag;
+    d[i] = (rhs - h0 * d[i - 1]) / diag;
+  }
+  for (std::size_t i = n - 2; i >= 1; --i) {
+    m_[i] = d[i] - c[i] * m_[i + 1];
+    if (i == 1) break;
+  }
+}
+
+ReferenceSample SampledReference::sample(double t) const noexcept {
+  ReferenceSample r;
+  if (!(t > t_.front())) {  // also catches NaN: hold the first value
+    r.q = q_.front();
+    return r;
+  }
+  if (t >= t_.back()) {
+    r.q = q_.back();
+    return r;
+  }
+  const std::size_t i =
+      static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;
+  const double h = t_[i + 1] - t_[i];
+  const double a = (t_[i + 1] - t) / h, b = (t - t_[i]) / h;
+  r.q = a * q_[i] + b * q_[i + 1] + ((a * a * a - a) * m_[i] + (b * b * b - b) * m_[i + 1]) * (h * h / 6);
+  r.qd = (q_[i + 1] - q_[i]) / h - (3 * a * a - 1) / 6 * h * m_[i] + (3 * b * b - 1) / 6 * h * m_[i + 1];
+  r.qdd = a * m_[i] + b * m_[i + 1];
+  return r;
+}
+
+}  // namespace neurocore

@@ -1,0 +1,169 @@
+#include "neurocore/simulator.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "check.hpp"
+
+namespace neurocore {
+
+void Disturbance::validate() const {
+  check::finite("Disturbance.constant", constant);
+  check::finite("Disturbance.sine_amplitude", sine_amplitude);
+  check::finite("Disturbance.sine_frequency", sine_frequency);
+  check::finite("Disturbance.step", step);
+  check::finite("Disturbance.step_time", step_time);
+  check::nonnegative("Disturbance.random_std", random_std);
+  check::positive("Disturbance.random_bandwidth", random_bandwidth);
+}
+
+void SimConfig::validate() const {
+  check::positive("SimConfig.dt", dt);
+  if (dt > kMaxDt)
+    check::fail("SimConfig.dt", "at most " + check::format(kMaxDt) + " s for the integrator",
+                check::format(dt));
+  check::positive("SimConfig.duration", duration);
+  if (log_every < 1) check::fail("SimConfig.log_every", "at least 1", std::to_string(log_every));
+  if (duration / dt > 1e11)
+    check::fail("SimConfig.duration", "at most 1e11 steps of dt", check::format(duration));
+  if (static_cast<double>(steps()) / log_every > 2e8)
+    check::fail("SimConfig.log_every", "large enough to log at most 2e8 samples",
+                std::to_string(log_every));
+  if (steps() < 1) check::fail("SimConfig.duration", "at least one step dt", check::format(duration));
+  check::finite("SimConfig.q0", q0);
+  check::finite("SimConfig.qd0", qd0);
+  check::nonnegative("SimConfig.noise_std_q", noise_std_q);
+  check::nonnegative("SimConfig.noise_std_qd", noise_std_qd);
+  disturbance.validate();
+}
+
+std::int64_t SimConfig::steps() const noexcept {
+  return static_cast<std::int64_t>(std::llround(duration / dt));
+}
+
+std::int64_t SimConfig::log_samples() const noexcept {
+  return (steps() + log_every - 1) / log_every;
+}
+
+namespace {
+
+// Per-tick random sources, owned by one run so that a seed reproduces it.
+class Noise {
+ public:
+  Noise(const SimConfig& c) : c_(c), rng_(c.seed) {
+    decay_ = std::exp(-2 * M_PI * c.disturbance.random_bandwidth * c.dt);
+    drive_ = std::sqrt(1 - decay_ * decay_);
+  }
+  Vector2 gauss(const Vector2& std) {
+    return {std[0] > 0 ? std[0] * normal_(rng_) : 0.0, std[1] > 0 ? std[1] * normal_(rng_) : 0.0};
+  }
+  // d(t_k); advances the band-limited part (a first-order Gauss-Markov process, exact
+  // discretization, stationary standard deviation random_std).
+  Vector2 disturbance(double t) {
+    const Disturbance& d = c_.disturbance;
+    Vector2 out = d.constant;
+    out += d.sine_amplitude.cwiseProduct((d.sine_frequency * t).array().sin().matrix());
+    if (t >= d.step_time) out += d.step;
+    if (d.random_std.maxCoeff() > 0) {
+      random_ = decay_ * random_ + drive_ * gauss(d.random_std);
+      out += random_;
+    }
+    return out;
+  }
+
+ private:
+  const SimConfig& c_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_;
+  double decay_, drive_;
+  Vector2 random_ = Vector2::Zero();
+};
+
+void put(std::vector<double>& v, std::int64_t row, const Vector2& x) {
+  v[2 * row] = x[0];
+  v[2 * row + 1] = x[1];
+}
+
+}  // namespace
+
+SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& controller,
+                const Reference& reference, DnnIdentifier* observer) {
+  config.validate();
+  const std::int64_t steps = config.steps(), rows = config.log_samples();
+  SimLog log;
+  for (auto* v : {&log.t, &log.s}) v->assign(rows, 0.0);
+  for (auto* v : {&log.q, &log.qd, &log.q_ref, &log.qd_ref, &log.tau, &log.u1, &log.u2,
+                  &log.xhat, &log.qbar})
+    v->assign(2 * rows, 0.0);
+  log.W.assign(4 * rows, 0.0);
+  log.status.assign(rows, 0);
+
+  const DnnIdentifier* logged = controller.identifier() ? controller.identifier() : observer;
+  const Vector2 lambda = observer ? observer->config().lambda
+                         : logged ? logged->config().lambda
+                                  : Vector2::Ones();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+
+  Noise noise(config);
+  ArmState x{config.q0, config.qd0};
+  std::int64_t row = 0;
+  const auto start = std::chrono::steady_clock::now();
+  std::int64_t k = 0;
+  for (; k < steps; ++k) {
+    const double t = static_cast<double>(k) * config.dt;
+    const bool record = k % config.log_every == 0;
+    const Vector2 q_meas = x.q + noise.gauss(config.noise_std_q);
+    const Vector2 qd_meas = x.qd + noise.gauss(config.noise_std_qd);
+    const ReferenceSample ref = reference.sample(t);
+    if (record) {  // true state and identifier state at t_k, before this tick advances them
+      put(log.q, row, x.q);
+      put(log.qd, row, x.qd);
+      put(log.xhat, row, logged ? logged->xhat() : Vector2(nan, nan));
+      const Matrix2 W = logged ? logged->W() : Matrix2::Constant(nan);
+      for (int i = 0; i < 4; ++i) log.W[4 * row + i] = W(i / 2, i % 2);
+    }
+
+    ControlOutput out = controller.step(q_meas, qd_meas, ref, config.dt);
+    if (observer)
+      out.status |= observer->step(qd_meas + observer->config().lambda.cwiseProduct(q_meas),
+                                   out.tau, config.dt);
+    const Status plant = arm.step(x, out.tau + noise.disturbance(t), config.dt, config.integrator);
+    out.status |= plant;
+
+    for (int b = 0; b < kStatusFlagCount; ++b)
+      log.flag_ticks[b] += has(out.status, static_cast<Status>(1u << b));
+    if (record) {
+      log.t[row] = t;
+      put(log.q_ref, row, ref.q);
+      put(log.qd_ref, row, ref.qd);
+      put(log.tau, row, out.tau);
+      put(log.u1, row, out.u1);
+      put(log.u2, row, out.u2);
+      put(log.qbar, row, qd_meas + lambda.cwiseProduct(q_meas));
+      log.s[row] = logged && logged->learning_active() ? 1.0 : 0.0;
+      log.status[row] = static_cast<std::uint8_t>(out.status);
+      ++row;
+    }
+    if (has(plant, Status::plant_fault)) {
+      log.diverged = true;
+      ++k;
+      break;
+    }
+  }
+  log.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  log.ticks = k;
+  log.samples = row;
+  if (row < rows) {  // the run stopped early: drop the rows never written
+    for (auto* v : {&log.t, &log.s}) v->resize(row);
+    for (auto* v : {&log.q, &log.qd, &log.q_ref, &log.qd_ref, &log.tau, &log.u1, &log.u2,
+                    &log.xhat, &log.qbar})
+      v->resize(2 * row);
+    log.W.resize(4 * row);
+    log.status.resize(row);
+  }
+  return log;
+}
+
+}  // namespace neurocore
