@@ -109,6 +109,7 @@ SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& cont
   Noise noise(config);
   ArmState x{config.q0, config.qd0};
   std::int64_t row = 0;
+  Vector2 last_tau = Vector2::Zero();
   const auto start = std::chrono::steady_clock::now();
   std::int64_t k = 0;
   for (; k < steps; ++k) {
@@ -132,6 +133,8 @@ SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& cont
     const Status plant = arm.step(x, out.tau + noise.disturbance(t), config.dt, config.integrator);
     out.status |= plant;
 
+    if (k > 0) log.torque_variation += (out.tau - last_tau).cwiseAbs().sum();
+    last_tau = out.tau;
     for (int b = 0; b < kStatusFlagCount; ++b)
       log.flag_ticks[b] += has(out.status, static_cast<Status>(1u << b));
     if (record) {

@@ -53,6 +53,8 @@ struct SimLog {
   std::array<std::int64_t, kStatusFlagCount> flag_ticks{};
   std::int64_t ticks = 0;   // ticks run (fewer than steps() when the plant diverged)
   bool diverged = false;    // the plant state became non-finite; the run stopped there
+  // Σ_k Σ_i |τ_i(t_k) - τ_i(t_k-1)| over every tick, logged or not: the chattering measure
+  double torque_variation = 0;
   double wall_seconds = 0;  // time spent in the loop
 };
 
