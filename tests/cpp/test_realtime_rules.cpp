@@ -1,0 +1,231 @@
+// The real-time rules of the developer guide: every per-tick call is noexcept (checked at
+// compile time) and allocates nothing (checked at run time with counting allocators).
+//
+// This file holds the one definition of the counting allocators for the neurocore_tests
+// binary; they are active only inside the counted regions below.
+#define NEUROCORE_ALLOC_COUNTER_DEFINE
+#include "alloc_counter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "neurocore/neurocore.hpp"
+
+namespace {
+
+using namespace neurocore;
+using nc_test::AllocCounts;
+using nc_test::CountAllocations;
+
+constexpr int kTicks = 1000000;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// --- static: every per-tick entry point is noexcept ------------------------------------------
+
+// Arguments come from ref<T>() (never defined, noexcept, unevaluated) rather than temporaries
+// like v(): Eigen's constructors are not declared noexcept and would spoil the check.
+template <class T>
+T& ref() noexcept;
+const Vector2& v() noexcept;
+
+static_assert(noexcept(ref<const TwoLinkArm>().step(ref<ArmState>(), v(), 0.0)));
+static_assert(noexcept(ref<const TwoLinkArm>().step(ref<ArmState>(), v(), 0.0,
+                                                    Integrator::semi_implicit_euler)));
+static_assert(noexcept(ref<const TwoLinkArm>().mass_matrix(v())));
+static_assert(noexcept(ref<const TwoLinkArm>().coriolis_matrix(v(), v())));
+static_assert(noexcept(ref<const TwoLinkArm>().gravity(v())));
+static_assert(noexcept(ref<const TwoLinkArm>().friction(v())));
+static_assert(noexcept(ref<const TwoLinkArm>().forward_dynamics(v(), v(), v())));
+static_assert(noexcept(ref<const TwoLinkArm>().inverse_dynamics(v(), v(), v())));
+static_assert(noexcept(ref<const TwoLinkArm>().kinetic_energy(v(), v())));
+static_assert(noexcept(ref<const TwoLinkArm>().potential_energy(v())));
+static_assert(noexcept(ref<const TwoLinkArm>().energy(v(), v())));
+static_assert(noexcept(ref<DnnIdentifier>().step(v(), v(), 0.0)));
+static_assert(noexcept(ref<DnnIdentifier>().step(v(), v(), 0.0, false)));
+static_assert(noexcept(ref<DnnIdentifier>().reset()));
+static_assert(noexcept(ref<const DnnIdentifier>().sigma(v())));
+static_assert(noexcept(ref<const DnnIdentifier>().neural_term(v())));
+static_assert(noexcept(ref<PDController>().step(v(), v(), ref<const ReferenceSample>(), 0.0)));
+static_assert(
+    noexcept(ref<HybridController>().step(v(), v(), ref<const ReferenceSample>(), 0.0)));
+static_assert(noexcept(ref<Controller>().step(v(), v(), ref<const ReferenceSample>(), 0.0)));
+static_assert(noexcept(ref<Controller>().reset()));
+static_assert(noexcept(ref<const Reference>().sample(0.0)));
+static_assert(noexcept(ref<const SinusoidReference>().sample(0.0)));
+static_assert(noexcept(ref<const ConstantReference>().sample(0.0)));
+static_assert(noexcept(ref<const SampledReference>().sample(0.0)));
+
+// --- the counter itself works -----------------------------------------------------------------
+
+struct alignas(64) Overaligned {
+  double v[8];
+};
+
+TEST(AllocCounter, CountsEveryKindOfAllocation) {
+  {
+    CountAllocations c;
+    std::vector<int> v(10);
+    v[3] = 1;
+    const AllocCounts n = c.stop();
+    EXPECT_GE(n.operator_new, 1) << "std::vector's allocation must be counted";
+  }
+  {
+    CountAllocations c;
+    auto p = std::make_unique<Overaligned>();  // aligned operator new
+    p->v[0] = 1;
+    EXPECT_GE(c.stop().operator_new, 1);
+  }
+  {
+    CountAllocations c;
+    int* p = new (std::nothrow) int[4];
+    delete[] p;
+    EXPECT_GE(c.stop().operator_new, 1);
+  }
+  if (nc_test::c_allocators_counted()) {
+    CountAllocations c;
+    Eigen::VectorXd v = Eigen::VectorXd::Ones(100);  // Eigen allocates with std::malloc
+    const double sum = v.sum();
+    EXPECT_GE(c.stop().c_alloc, 1);
+    EXPECT_EQ(sum, 100.0);
+  }
+  // and nothing is counted when nothing allocates
+  CountAllocations c;
+  volatile double x = 1.0;
+  x = x + 1.0;
+  EXPECT_EQ(c.stop().total(), 0);
+}
+
+// --- run time: 10^6 ticks of every per-tick call allocate nothing ----------------------------
+
+// Each loop folds its results into a checksum that is checked afterwards, so the optimizer
+// cannot drop the calls, and so that "zero allocations" is not a vacuous pass.
+
+TEST(RealTimeRules, PlantStepAllocatesNothing) {
+  TwoLinkArm arm;
+  ArmState x{Vector2(0.1, -0.2), Vector2(3.14, 0.6)};
+  ArmState y = x;
+  int faults = 0;
+  CountAllocations c;
+  for (int k = 0; k < kTicks; ++k) {
+    const Vector2 tau(std::sin(1e-4 * k), 0.5);
+    faults += is_fault(arm.step(x, tau, 1e-4));
+    faults += is_fault(arm.step(y, tau, 1e-4, Integrator::semi_implicit_euler));
+    if (k % 1000 == 0) faults += is_fault(arm.step(y, Vector2(kNaN, 0.0), 1e-4));  // fault path
+  }
+  const AllocCounts n = c.stop();
+  EXPECT_EQ(n.total(), 0) << n.operator_new << " operator new, " << n.c_alloc << " C allocs";
+  EXPECT_EQ(faults, kTicks / 1000);  // only the injected NaN torques fail
+  EXPECT_TRUE(x.q.allFinite() && y.q.allFinite());
+}
+
+TEST(RealTimeRules, IdentifierStepAllocatesNothing) {
+  for (Structure structure : {Structure::parallel, Structure::series_parallel}) {
+    IdentifierConfig cfg;
+    cfg.structure = structure;
+    cfg.gain_source = GainSource::solved;
+    cfg.leakage = 0.01;
+    cfg.w_max = 50.0;  // exercise the projection branch too
+    DnnIdentifier id(cfg);
+    int faults = 0;
+    CountAllocations c;
+    for (int k = 0; k < kTicks; ++k) {
+      const double t = 1e-4 * k;
+      Vector2 qbar(std::sin(t) + 3.0 * std::cos(7 * t), std::cos(2 * t));
+      if (k % 97 == 0) qbar[k % 2] = kNaN;  // measurement fault path
+      faults += has(id.step(qbar, Vector2(std::sin(3 * t), 1.0), 1e-4), Status::measurement_fault);
+    }
+    const AllocCounts n = c.stop();
+    EXPECT_EQ(n.total(), 0) << n.operator_new << " operator new, " << n.c_alloc << " C allocs";
+    EXPECT_EQ(faults, (kTicks + 96) / 97);
+    EXPECT_TRUE(id.W().allFinite());
+  }
+}
+
+// Drives a controller against a moving measurement, with a NaN in some input every 13 ticks.
+// The reference is built by the caller: its constructor validates and allocates.
+template <class C>
+void run_controller(C& controller, const Reference& reference, int& faults,
+                    double& checksum) noexcept {
+  for (int k = 0; k < kTicks; ++k) {
+    const double t = 1e-4 * k;
+    ReferenceSample ref = reference.sample(t);
+    Vector2 q(std::sin(t) + 0.1, std::cos(t) - 0.1), qd(std::cos(t), -std::sin(t));
+    if (k % 13 == 0) {
+      switch ((k / 13) % 4) {
+        case 0: q[0] = kNaN; break;
+        case 1: qd[1] = std::numeric_limits<double>::infinity(); break;
+        case 2: ref.qdd[0] = kNaN; break;
+        default: q[1] = 1e300; break;
+      }
+    }
+    const ControlOutput out = controller.step(q, qd, ref, 1e-4);
+    faults += has(out.status, Status::measurement_fault);
+    checksum += out.tau.sum();
+  }
+}
+
+TEST(RealTimeRules, PDStepAllocatesNothing) {
+  PDConfig cfg;
+  cfg.safety.torque_limit = Vector2(5.0, 5.0);
+  PDController pd(cfg);
+  int faults = 0;
+  double checksum = 0;
+  const SinusoidReference reference = SinusoidReference::paper();
+  CountAllocations c;
+  run_controller(pd, reference, faults, checksum);
+  const AllocCounts n = c.stop();
+  EXPECT_EQ(n.total(), 0) << n.operator_new << " operator new, " << n.c_alloc << " C allocs";
+  EXPECT_EQ(faults, (kTicks + 12) / 13);
+  EXPECT_TRUE(std::isfinite(checksum));
+}
+
+TEST(RealTimeRules, HybridStepAllocatesNothing) {
+  for (SwitchingLaw law : {SwitchingLaw::boundary_layer, SwitchingLaw::sign}) {
+    HybridConfig cfg;
+    cfg.switching = law;
+    cfg.safety.torque_limit = Vector2(30.0, 30.0);
+    cfg.identifier.gain_source = GainSource::solved;
+    HybridController hybrid(cfg);
+    int faults = 0;
+    double checksum = 0;
+    const SinusoidReference reference = SinusoidReference::paper();
+    CountAllocations c;
+    run_controller(hybrid, reference, faults, checksum);
+    const AllocCounts n = c.stop();
+    EXPECT_EQ(n.total(), 0) << n.operator_new << " operator new, " << n.c_alloc << " C allocs";
+    EXPECT_EQ(faults, (kTicks + 12) / 13);
+    EXPECT_TRUE(std::isfinite(checksum));
+  }
+}
+
+TEST(RealTimeRules, ReferenceSampleAllocatesNothing) {
+  std::vector<double> t;
+  std::vector<Vector2> q;
+  for (int i = 0; i <= 200; ++i) {
+    t.push_back(0.1 * i);
+    q.emplace_back(std::sin(0.1 * i), std::cos(0.3 * i));
+  }
+  const SampledReference sampled(t, q);
+  const SinusoidReference sinusoid = SinusoidReference::paper();
+  const ConstantReference constant(Vector2(0.5, -0.5));
+  const Reference* refs[] = {&sampled, &sinusoid, &constant};
+  double checksum = 0;
+  CountAllocations c;
+  for (int k = 0; k < kTicks; ++k) {
+    // sweeps past both ends of the sampled range (t in [-1, 21]); the sampled reference also
+    // gets a NaN time once in a while (it holds its first value; a sinusoid would give NaN)
+    const double time = -1.0 + 22.0 * k / kTicks;
+    for (const Reference* r : refs) checksum += r->sample(time).qdd.sum();
+    if (k % 1009 == 0) checksum += sampled.sample(kNaN).q.sum();
+  }
+  const AllocCounts n = c.stop();
+  EXPECT_EQ(n.total(), 0) << n.operator_new << " operator new, " << n.c_alloc << " C allocs";
+  EXPECT_TRUE(std::isfinite(checksum));
+}
+
+}  // namespace
