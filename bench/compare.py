@@ -1,0 +1,159 @@
+"""What the C++ core buys: the paper's hybrid scenario (boundary layer, 10 kHz) run four ways.
+
+    python bench/compare.py [--duration 10] [--slow-duration 1] [--json bench/results/compare.json]
+
+1. cpp        neurocore._core.simulate: the whole loop in C++
+2. api        neurocore's per-step Python API in a Python loop (SinusoidReference.sample,
+              HybridController.step, TwoLinkArm.step), logging into preallocated NumPy arrays
+3. numpy      bench/loops.py numpy_loop: NumPy arrays, a Python loop over ticks
+4. python     bench/loops.py python_loop: Python floats and `math`
+
+cpp and api run --duration; numpy and python run only --slow-duration (they are 100x to 1000x
+slower), and their full-horizon time in the table is that measurement scaled by the step count
+(marked "scaled"). Every run is checked against the C++ trajectory over the part it ran
+(max |difference| of q, qd, tau, xhat, W below 1e-8), so all four compute the same thing.
+Speed-ups are per step, against cpp, measured in the same process.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import pathlib
+import platform
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import loops  # noqa: E402
+
+import neurocore  # noqa: E402
+from neurocore import _core  # noqa: E402
+
+DT = 1e-4
+TOL = 1e-8
+FIELDS = ("q", "qd", "tau", "xhat", "W")
+
+
+def run_cpp(duration: float, repeats: int = 3):
+    """Best of a few runs (the call is short enough for scheduling noise to matter)."""
+    best, log = float("inf"), None
+    for _ in range(repeats):
+        config = _core.SimConfig(dt=DT, duration=duration)
+        controller = _core.HybridController()
+        start = time.perf_counter()
+        log = _core.simulate(config, _core.TwoLinkArm(), controller,
+                             _core.SinusoidReference.paper())
+        best = min(best, time.perf_counter() - start)
+    data = {name: np.array(getattr(log, name)) for name in FIELDS}
+    return best, data, log.wall_seconds
+
+
+def run_api(duration: float):
+    """The per-step API as a Python user would drive it; rows hold the state before the tick."""
+    steps = round(duration / DT)
+    arm, controller = _core.TwoLinkArm(), _core.HybridController()
+    reference = _core.SinusoidReference.paper()
+    config = _core.SimConfig()  # the paper's initial state
+    state = _core.ArmState(q=config.q0, qd=config.qd0)
+    identifier = controller.identifier
+    data = {"q": np.empty((steps, 2)), "qd": np.empty((steps, 2)), "tau": np.empty((steps, 2)),
+            "xhat": np.empty((steps, 2)), "W": np.empty((steps, 2, 2))}
+    q, qd, tau, xhat, W = (data[n] for n in FIELDS)
+    start = time.perf_counter()
+    for k in range(steps):
+        q[k], qd[k], xhat[k], W[k] = state.q, state.qd, identifier.xhat, identifier.W
+        out = controller.step(state.q, state.qd, reference.sample(k * DT), DT)
+        tau[k] = out.tau
+        arm.step(state, out.tau, DT)
+    return time.perf_counter() - start, data
+
+
+def run_loop(loop, duration: float):
+    start = time.perf_counter()
+    data = loop(controller="hybrid", switching="boundary_layer", duration=duration, dt=DT)
+    return time.perf_counter() - start, data
+
+
+def deviation(data: dict, reference: dict) -> float:
+    """max |data - reference| over the samples data holds, every compared field."""
+    n = len(data["q"])
+    return max(float(np.max(np.abs(data[f] - reference[f][:n]))) for f in FIELDS)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--duration", type=float, default=10.0,
+                        help="simulated seconds for cpp and api (default 10)")
+    parser.add_argument("--slow-duration", type=float, default=1.0,
+                        help="simulated seconds for the numpy and python loops (default 1)")
+    parser.add_argument("--json", type=pathlib.Path,
+                        default=pathlib.Path(__file__).resolve().parent / "results"
+                        / "compare.json",
+                        help="where to write the results (default bench/results/compare.json)")
+    args = parser.parse_args(argv)
+    if not (args.duration > 0 and 0 < args.slow_duration <= args.duration):
+        parser.error("need 0 < --slow-duration <= --duration")
+    full_steps = round(args.duration / DT)
+    slow_steps = round(args.slow_duration / DT)
+
+    cpp_wall, cpp, cpp_loop_wall = run_cpp(args.duration)
+    runs = [("cpp", "neurocore._core.simulate (C++ loop)", args.duration, full_steps, cpp_wall,
+             0.0)]
+    api_wall, api = run_api(args.duration)
+    runs.append(("api", "per-step Python API in a Python loop", args.duration, full_steps,
+                 api_wall, deviation(api, cpp)))
+    for name, label, loop in (("numpy", "bench/loops.py numpy_loop", loops.numpy_loop),
+                              ("python", "bench/loops.py python_loop", loops.python_loop)):
+        wall, data = run_loop(loop, args.slow_duration)
+        runs.append((name, label, args.slow_duration, slow_steps, wall, deviation(data, cpp)))
+
+    cpp_us = cpp_wall / full_steps * 1e6
+    rows = []
+    for name, label, horizon, steps, wall, dev in runs:
+        us = wall / steps * 1e6
+        rows.append({
+            "name": name, "implementation": label, "simulated_s": horizon, "steps": steps,
+            "wall_s": wall, "us_per_step": us, "slowdown_vs_cpp": us / cpp_us,
+            "full_horizon_wall_s": us * full_steps * 1e-6, "scaled": steps != full_steps,
+            "max_abs_deviation_from_cpp": dev,
+        })
+
+    print(f"Paper hybrid scenario (boundary layer), dt = {DT:g} s, horizon {args.duration:g} s "
+          f"({full_steps} steps); deviation = max |x - x_cpp| over q, qd, tau, xhat, W")
+    header = (f"{'run':<7} {'simulated':>9} {'wall [s]':>9} {'us/step':>9} {'speed-up':>8} "
+              f"{'full horizon [s]':>17} {'deviation':>10}")
+    print(header)
+    print("-" * len(header))
+    for r in rows:
+        full = f"{r['full_horizon_wall_s']:.3f}" + (" scaled" if r["scaled"] else "")
+        print(f"{r['name']:<7} {r['simulated_s']:>8g}s {r['wall_s']:>9.3f} "
+              f"{r['us_per_step']:>9.2f} {r['slowdown_vs_cpp']:>8.1f} {full:>17} "
+              f"{r['max_abs_deviation_from_cpp']:>10.1e}")
+    print(f"(cpp: best of 3 calls, {cpp_loop_wall:.3f} s of it inside the C++ loop; speed-up: "
+          "how many times faster per step cpp is than the row)")
+
+    bad = [r["name"] for r in rows if not r["max_abs_deviation_from_cpp"] < TOL]
+    result = {
+        "scenario": "paper hybrid, boundary layer", "dt": DT, "duration": args.duration,
+        "slow_duration": args.slow_duration, "tolerance": TOL, "runs": rows,
+        "cpp_loop_wall_s": cpp_loop_wall, "agree": not bad,
+        "environment": {"neurocore": neurocore.__version__, "python": platform.python_version(),
+                        "numpy": np.__version__, "machine": platform.machine(),
+                        "cpus": os.cpu_count()},
+    }
+    args.json.parent.mkdir(parents=True, exist_ok=True)
+    args.json.write_text(json.dumps(result, indent=2) + "\n")
+    print(f"wrote {args.json}")
+    if bad:
+        print(f"ERROR: {', '.join(bad)} disagree with the C++ trajectory beyond {TOL:g}",
+              file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
