@@ -12,7 +12,9 @@ py::array view(const py::object& owner, const std::vector<T>& v, std::int64_t ro
                std::vector<py::ssize_t> inner) {
   std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(rows)};
   shape.insert(shape.end(), inner.begin(), inner.end());
-  return py::array_t<T>(shape, v.data(), owner);
+  py::array a = py::array_t<T>(shape, v.data(), owner);
+  a.attr("setflags")(py::arg("write") = false);  // the log is a record, not a workspace
+  return a;
 }
 }  // namespace
 

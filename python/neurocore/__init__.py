@@ -42,4 +42,7 @@ from neurocore._core import (
     solve_riccati,
 )
 
+from neurocore.results import SimResult, simulate
+from neurocore.scenario import Scenario
+
 __all__ = [name for name in dir() if not name.startswith("_")] + ["__version__"]

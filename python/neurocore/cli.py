@@ -1,0 +1,89 @@
+"""Command line: ``neurocore reproduce --out DIR`` and ``neurocore simulate ...``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import List, Optional
+
+from neurocore import _core
+
+
+def _reproduce(args) -> int:
+    from neurocore.reproduce import reproduce
+
+    summary = reproduce(Path(args.out), verbose=not args.quiet)
+    return 0 if summary["all_claims_hold"] or not args.strict else 1
+
+
+def _simulate(args) -> int:
+    from neurocore.results import simulate
+    from neurocore.scenario import Scenario
+
+    overrides = {}
+    if args.k is not None:
+        overrides["k"] = args.k
+    if args.delta is not None:
+        overrides["delta"] = args.delta
+    scenario = Scenario.paper(
+        args.controller,
+        duration=args.duration,
+        log_every=args.log_every,
+        learning=not args.no_learning,
+        structure=args.structure,
+        settle_time=args.settle_time,
+        **overrides,
+    )
+    result = simulate(scenario)
+    metrics = result.metrics()
+    print(json.dumps(metrics, indent=2))
+    if args.out:
+        out = Path(args.out)
+        out.mkdir(parents=True, exist_ok=True)
+        result.plot().savefig(out / f"{scenario.name}.png", dpi=110)
+        (out / f"{scenario.name}.json").write_text(json.dumps(metrics, indent=2) + "\n")
+        print(f"wrote {out / (scenario.name + '.png')} and {scenario.name}.json", file=sys.stderr)
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="neurocore", description="Neural adaptive control of a two-link manipulator."
+    )
+    parser.add_argument("--version", action="version", version=f"neurocore {_core.__version__}")
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("reproduce", help="run the paper's experiments: figures, metrics, report")
+    p.add_argument("--out", default="out", help="output folder (default: out)")
+    p.add_argument("--quiet", action="store_true", help="print only errors")
+    p.add_argument("--strict", action="store_true", help="exit 1 if a paper claim fails")
+    p.set_defaults(run=_reproduce)
+
+    p = sub.add_parser("simulate", help="run one paper scenario and print its metrics")
+    p.add_argument("--controller", default="hybrid", choices=("pd", "hybrid", "sliding", "sign"))
+    p.add_argument("--duration", type=float, default=20.0, help="simulated seconds (default 20)")
+    p.add_argument("--log-every", type=int, default=10)
+    p.add_argument("--k", type=float, help="sliding-mode gain k (hybrid kinds)")
+    p.add_argument("--delta", type=float, help="boundary-layer width delta (hybrid kinds)")
+    p.add_argument("--no-learning", action="store_true", help="freeze W at W(0)")
+    p.add_argument("--structure", default="parallel", choices=("parallel", "series_parallel"))
+    p.add_argument("--settle-time", type=float, default=5.0,
+                   help="tracking metrics are taken after this time [s] (default 5)")
+    p.add_argument("--out", help="folder for a plot and the metrics as JSON")
+    p.set_defaults(run=_simulate)
+    return parser
+
+
+def main(argv: Optional[List[str]] = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.run(args)
+    except (ValueError, TypeError) as err:
+        print(f"neurocore: error: {err}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,169 @@
+"""Scenarios: everything one closed-loop run needs, as a replaceable, picklable dataclass."""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from typing import Optional, Tuple, Union
+
+import numpy as np
+
+from neurocore import _core
+
+ControllerConfig = Union[_core.PDConfig, _core.HybridConfig]
+Pair = Tuple[float, float]
+
+#: The controller kinds of :meth:`Scenario.paper`.
+PAPER_CONTROLLERS = ("pd", "hybrid", "sliding", "sign")
+
+
+def _pair(name: str, value) -> Pair:
+    arr = np.asarray(value, dtype=float)
+    if arr.shape != (2,):
+        raise ValueError(f"Scenario.{name} must have shape (2,), got {arr.shape}")
+    return (float(arr[0]), float(arr[1]))
+
+
+@dataclass
+class Scenario:
+    """One closed-loop experiment (SPEC section 4). Defaults are the paper's hybrid run.
+
+    Every field can be swapped with :func:`dataclasses.replace`; the C++ objects are built
+    fresh for each :func:`neurocore.simulate` call, so a scenario can be run many times.
+    """
+
+    name: str = "hybrid"
+    controller: ControllerConfig = field(default_factory=_core.HybridConfig)
+    arm: _core.ArmParams = field(default_factory=_core.ArmParams)
+    reference: _core.Reference = field(default_factory=_core.SinusoidReference.paper)
+    #: identifier run beside the controller on the applied torque (the paper's identification
+    #: experiment under PD); a hybrid controller logs its own identifier instead
+    observer: Optional[_core.IdentifierConfig] = None
+    duration: float = 20.0  # [s]
+    dt: float = 1e-4  # [s], 10 kHz
+    log_every: int = 10
+    q0: Pair = (0.0, 0.0)  # [rad]
+    qd0: Pair = (3.14, 0.6)  # [rad/s]
+    integrator: _core.Integrator = _core.Integrator.rk4
+    noise_std_q: Pair = (0.0, 0.0)  # [rad]
+    noise_std_qd: Pair = (0.0, 0.0)  # [rad/s]
+    disturbance: _core.Disturbance = field(default_factory=_core.Disturbance)
+    seed: int = 0
+    settle_time: float = 5.0  # [s], metrics of tracking are taken after it
+
+    def __post_init__(self) -> None:
+        for name in ("q0", "qd0", "noise_std_q", "noise_std_qd"):
+            setattr(self, name, _pair(name, getattr(self, name)))
+        if not isinstance(self.controller, (_core.PDConfig, _core.HybridConfig)):
+            raise TypeError(
+                "Scenario.controller must be a PDConfig or HybridConfig, got "
+                f"{type(self.controller).__name__}"
+            )
+        if not isinstance(self.arm, _core.ArmParams):
+            raise TypeError(f"Scenario.arm must be an ArmParams, got {type(self.arm).__name__}")
+        if not isinstance(self.reference, _core.Reference):
+            raise TypeError(
+                f"Scenario.reference must be a Reference, got {type(self.reference).__name__}"
+            )
+        if self.observer is not None and not isinstance(self.observer, _core.IdentifierConfig):
+            raise TypeError("Scenario.observer must be an IdentifierConfig or None")
+        if not (np.isfinite(self.settle_time) and self.settle_time >= 0):
+            raise ValueError(f"Scenario.settle_time must be finite and >= 0, got {self.settle_time}")
+        # fail now, not when the run starts
+        self.sim_config().validate()
+        self.arm.validate()
+        self.controller.validate()
+        if self.observer is not None:
+            self.observer.validate()
+
+    @classmethod
+    def paper(
+        cls,
+        controller: str = "hybrid",
+        *,
+        duration: float = 20.0,
+        log_every: int = 10,
+        q0: Pair = (0.0, 0.0),
+        qd0: Pair = (3.14, 0.6),
+        k: Optional[float] = None,
+        delta: Optional[float] = None,
+        learning: bool = True,
+        structure: str = "parallel",
+        **overrides,
+    ) -> "Scenario":
+        """The paper's setup (SPEC section 4) for one controller kind.
+
+        ``"pd"``: the PD baseline of eq. (36) with the identifier observing on the side (the
+        identification experiment, Figs. 2-5); ``"hybrid"``: u1 + u2 with the boundary layer
+        (Figs. 6-8); ``"sliding"``: hybrid without the neural term; ``"sign"``: hybrid with the
+        pure sign law of eq. (34). ``k``/``delta`` set the sliding-mode gain and boundary
+        layer, ``learning=False`` freezes W at W(0), ``structure`` is ``"parallel"`` or
+        ``"series_parallel"``. Other keywords replace Scenario fields.
+        """
+        if controller not in PAPER_CONTROLLERS:
+            raise ValueError(
+                f"controller must be one of {', '.join(PAPER_CONTROLLERS)}, got {controller!r}"
+            )
+        try:
+            structure_value = _core.Structure.__members__[structure]
+        except KeyError:
+            raise ValueError(
+                f"structure must be 'parallel' or 'series_parallel', got {structure!r}"
+            ) from None
+        identifier = _core.IdentifierConfig(structure=structure_value)
+        observer = None
+        if controller == "pd":
+            if k is not None or delta is not None:
+                raise ValueError("k and delta apply to the hybrid controllers, not to 'pd'")
+            config: ControllerConfig = _core.PDConfig()
+            if not learning:
+                identifier.K_bar = np.zeros((2, 2))
+            observer = identifier
+        else:
+            config = _core.HybridConfig(identifier=identifier, learning=learning)
+            if k is not None:
+                config.k = k
+            if delta is not None:
+                config.delta = delta
+            config.neural_term = controller != "sliding"
+            if controller == "sign":
+                config.switching = _core.SwitchingLaw.sign
+            config.validate()
+        fields = dict(
+            name=controller,
+            controller=config,
+            observer=observer,
+            duration=duration,
+            log_every=log_every,
+            q0=q0,
+            qd0=qd0,
+        )
+        unknown = set(overrides) - {f.name for f in dataclasses.fields(cls)}
+        if unknown:
+            raise TypeError(f"Scenario.paper() got unexpected keyword(s): {', '.join(sorted(unknown))}")
+        fields.update(overrides)
+        return cls(**fields)
+
+    def sim_config(self) -> _core.SimConfig:
+        """The C++ SimConfig of this scenario (not yet validated)."""
+        config = _core.SimConfig()
+        config.dt = self.dt
+        config.duration = self.duration
+        config.log_every = self.log_every
+        config.integrator = self.integrator
+        config.q0 = self.q0
+        config.qd0 = self.qd0
+        config.noise_std_q = self.noise_std_q
+        config.noise_std_qd = self.noise_std_qd
+        config.disturbance = self.disturbance
+        config.seed = self.seed
+        return config
+
+    def build(self):
+        """Fresh C++ objects: (SimConfig, TwoLinkArm, controller, reference, observer or None)."""
+        if isinstance(self.controller, _core.PDConfig):
+            controller = _core.PDController(self.controller)
+        else:
+            controller = _core.HybridController(self.controller)
+        observer = _core.DnnIdentifier(self.observer) if self.observer is not None else None
+        return self.sim_config(), _core.TwoLinkArm(self.arm), controller, self.reference, observer

@@ -1,0 +1,178 @@
+"""Scenario, simulate() and SimResult: the Python layer over the C++ loop."""
+
+import dataclasses
+import pickle
+import threading
+
+import numpy as np
+import pytest
+
+import neurocore as nc
+from neurocore import plotting
+
+
+def short(kind="hybrid", **kw):
+    kw.setdefault("settle_time", 0.1)
+    return nc.Scenario.paper(kind, duration=kw.pop("duration", 0.5), **kw)
+
+
+def test_paper_kinds_configure_the_controller():
+    pd = nc.Scenario.paper("pd")
+    assert isinstance(pd.controller, nc.PDConfig) and pd.observer is not None
+    hybrid = nc.Scenario.paper("hybrid")
+    assert isinstance(hybrid.controller, nc.HybridConfig) and hybrid.observer is None
+    assert hybrid.controller.neural_term and hybrid.controller.switching == nc.SwitchingLaw.boundary_layer
+    assert not nc.Scenario.paper("sliding").controller.neural_term
+    assert nc.Scenario.paper("sign").controller.switching == nc.SwitchingLaw.sign
+    # the paper's setup, SPEC section 4
+    assert hybrid.duration == 20.0 and hybrid.dt == 1e-4
+    assert hybrid.q0 == (0.0, 0.0) and hybrid.qd0 == (3.14, 0.6)
+
+
+def test_paper_overrides():
+    s = nc.Scenario.paper("hybrid", duration=2.0, log_every=5, q0=(0.1, 0.2), qd0=(0, 0), k=7.0,
+                          delta=0.05, learning=False, structure="series_parallel", seed=3)
+    assert (s.duration, s.log_every, s.q0, s.qd0, s.seed) == (2.0, 5, (0.1, 0.2), (0.0, 0.0), 3)
+    c = s.controller
+    assert (c.k, c.delta, c.learning) == (7.0, 0.05, False)
+    assert c.identifier.structure == nc.Structure.series_parallel
+    pd = nc.Scenario.paper("pd", learning=False, structure="series_parallel")
+    assert np.all(pd.observer.K_bar == 0) and pd.observer.structure == nc.Structure.series_parallel
+
+
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        (dict(controller="lqr"), "controller must be one of"),
+        (dict(structure="serial"), "structure"),
+        (dict(duration=0.0), "duration"),
+        (dict(dt=0.0), "dt"),
+        (dict(dt=1.0), "dt"),
+        (dict(log_every=0), "log_every"),
+        (dict(q0=(0.0, float("nan"))), "q0"),
+        (dict(q0=(0.0, 1.0, 2.0)), "q0"),
+        (dict(k=-1.0), "k"),
+        (dict(delta=0.0), "delta"),
+        (dict(controller="pd", k=3.0), "k and delta"),
+    ],
+)
+def test_bad_scenarios_raise_value_error_naming_the_field(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        nc.Scenario.paper(**kwargs)
+
+
+def test_bad_types_raise_type_error():
+    with pytest.raises(TypeError, match="unexpected"):
+        nc.Scenario.paper(durations=1.0)
+    with pytest.raises(TypeError, match="controller"):
+        nc.Scenario(controller="hybrid")
+    with pytest.raises(TypeError, match="Scenario"):
+        nc.simulate(nc.HybridConfig())
+
+
+def test_replace_and_shapes():
+    s = dataclasses.replace(short(), duration=0.25, log_every=7)
+    r = nc.simulate(s)
+    steps = round(0.25 / 1e-4)
+    n = -(-steps // 7)
+    assert r.t.shape == (n,) and r.s.shape == (n,) and r.status.shape == (n,)
+    for name in ("q", "qd", "q_ref", "qd_ref", "tau", "u1", "u2", "xhat", "qbar"):
+        assert getattr(r, name).shape == (n, 2), name
+    assert r.W.shape == (n, 2, 2)
+    np.testing.assert_allclose(np.diff(r.t), 7e-4, rtol=1e-9)
+    assert r.ticks == steps and not r.diverged
+    # the scenario's initial state and reference come out in the first row
+    np.testing.assert_array_equal(r.q[0], s.q0)
+    np.testing.assert_array_equal(r.qd[0], s.qd0)
+    np.testing.assert_allclose(r.q_ref[0], [0.0, 1.0], atol=1e-15)  # (sin 0, cos 0)
+    np.testing.assert_array_equal(r.W[0], np.ones((2, 2)))  # W(0)
+
+
+def test_pd_without_observer_has_no_identifier_columns():
+    s = dataclasses.replace(short("pd"), observer=None)
+    r = nc.simulate(s)
+    assert np.all(np.isnan(r.xhat)) and np.all(np.isnan(r.W))
+    m = r.metrics()
+    assert m["rms_identification_error"] is None and m["max_weight_norm"] is None
+    assert m["rms_tracking_error"] > 0
+
+
+def test_metrics_match_an_independent_computation():
+    r = nc.simulate(short(log_every=1, duration=0.4, settle_time=0.1))
+    m = r.metrics()
+    after = r.t >= 0.1
+    e = r.q[after] - r.q_ref[after]
+    assert m["rms_tracking_error"] == pytest.approx(np.sqrt(np.mean(e[:, 0] ** 2 + e[:, 1] ** 2)))
+    assert m["max_tracking_error"] == pytest.approx(np.abs(e).max())
+    d = r.xhat[after] - r.qbar[after]
+    assert m["rms_identification_error"] == pytest.approx(np.sqrt(np.mean(np.sum(d**2, axis=1))))
+    assert m["peak_torque"] == pytest.approx(np.abs(r.tau).max())
+    assert m["max_weight_norm"] == pytest.approx(np.sqrt((r.W**2).sum(axis=(1, 2))).max())
+    # with every tick logged, the C++ per-tick variation equals the logged one
+    assert m["torque_variation"] == pytest.approx(np.abs(np.diff(r.tau, axis=0)).sum(), rel=1e-12)
+    assert m["fault_ticks"] == {f: 0 for f in nc.results.STATUS_FLAGS}
+
+
+def test_scenario_and_result_pickle_round_trip():
+    s = short(duration=0.2, k=8.0)
+    s2 = pickle.loads(pickle.dumps(s))
+    assert s2.controller.k == 8.0 and s2.name == s.name
+    a, b = nc.simulate(s), nc.simulate(s2)
+    np.testing.assert_array_equal(a.q, b.q)
+    np.testing.assert_array_equal(a.W, b.W)
+    r = pickle.loads(pickle.dumps(a))
+    np.testing.assert_array_equal(r.tau, a.tau)
+
+
+def test_arrays_are_read_only_views_that_outlive_the_log():
+    r = nc.simulate(short(duration=0.1))
+    assert not r.q.flags.writeable
+    with pytest.raises(ValueError):
+        r.q[0, 0] = 1.0
+    q = r.q
+    del r
+    assert np.isfinite(q).all()  # the SimLog is kept alive as the arrays' base
+
+
+def test_simulations_run_concurrently_with_identical_results():
+    s = short(duration=0.5)
+    expected = nc.simulate(s).q
+    got = [None] * 4
+
+    def run(i):
+        got[i] = nc.simulate(s).q
+
+    threads = [threading.Thread(target=run, args=(i,)) for i in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for g in got:
+        np.testing.assert_array_equal(g, expected)
+
+
+def test_noise_is_reproducible_from_the_seed():
+    s = dataclasses.replace(short(duration=0.3), noise_std_q=(1e-3, 1e-3), noise_std_qd=(1e-2, 1e-2))
+    a, b = nc.simulate(s), nc.simulate(s)
+    np.testing.assert_array_equal(a.q, b.q)
+    c = nc.simulate(dataclasses.replace(s, seed=1))
+    assert not np.array_equal(a.q, c.q)
+    # the controller sees noisy q̄; the logged true state is noise-free
+    clean = nc.simulate(dataclasses.replace(s, noise_std_q=(0, 0), noise_std_qd=(0, 0)))
+    np.testing.assert_array_equal(clean.q[0], a.q[0])
+    assert not np.array_equal(clean.qbar[0], a.qbar[0])
+
+
+@pytest.mark.parametrize("kind", plotting.KINDS)
+def test_plot_kinds(kind):
+    r = nc.simulate(short(duration=0.2))
+    fig = r.plot(kind)
+    expected_axes = {"overview": 6, "tracking": 2, "identification": 2}.get(kind, 1)
+    assert len(fig.axes) == expected_axes
+    assert all(len(ax.lines) > 0 for ax in fig.axes)
+
+
+def test_plot_rejects_unknown_kind():
+    r = nc.simulate(short(duration=0.1))
+    with pytest.raises(ValueError, match="kind"):
+        r.plot("bode")
