@@ -1,0 +1,21 @@
+"""The README's Python quick start runs as written and prints what it says."""
+
+import re
+from pathlib import Path
+
+README = Path(__file__).resolve().parents[2] / "README.md"
+
+
+def test_quick_start_runs(capsys):
+    blocks = re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
+    assert blocks, "README has no python block"
+    namespace = {}
+    exec(compile(blocks[0], "README.md", "exec"), namespace)  # noqa: S102
+    out = capsys.readouterr().out
+    assert "ArmParams.m1 must be positive and finite, got -1" in out
+    rms = float(out.splitlines()[0])
+    assert rms < 0.01  # the README says 0.0054 rad
+    r = namespace["r"]
+    assert r.q.shape[1:] == (2,) and r.W.shape[1:] == (2, 2)
+    assert r.scenario.controller.safety.torque_limit.tolist() == [50.0, 30.0]
+    assert r.scenario.controller.identifier.leakage == 0.01
