@@ -6,7 +6,8 @@ from pathlib import Path
 README = Path(__file__).resolve().parents[2] / "README.md"
 
 
-def test_quick_start_runs(capsys):
+def test_quick_start_runs(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # it saves a figure
     blocks = re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
     assert blocks, "README has no python block"
     namespace = {}
@@ -19,3 +20,4 @@ def test_quick_start_runs(capsys):
     assert r.q.shape[1:] == (2,) and r.W.shape[1:] == (2, 2)
     assert r.scenario.controller.safety.torque_limit.tolist() == [50.0, 30.0]
     assert r.scenario.controller.identifier.leakage == 0.01
+    assert (tmp_path / "hybrid.png").exists()
