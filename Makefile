@@ -12,12 +12,12 @@ SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 SOURCES := $(shell find cpp bindings python -type f -not -name '*.pyc') CMakeLists.txt pyproject.toml
 OUT    ?= out
 
-.PHONY: demo test test-cpp test-python bench system-deps clean
+.PHONY: demo test test-cpp test-python test-fuzz test-sanitize bench system-deps clean
 
 demo: $(VENV)/.installed
 	$(VENV)/bin/neurocore reproduce --out $(OUT)
 
-test: test-cpp test-python
+test: test-cpp test-python test-fuzz test-sanitize
 
 test-cpp: build/cpp/.configured
 	cmake --build build/cpp -j $(JOBS)
@@ -25,6 +25,37 @@ test-cpp: build/cpp/.configured
 
 test-python: $(VENV)/.installed
 	$(VPY) -m pytest
+
+# atheris fuzzes the configuration entry points through the bindings for a bounded time.
+FUZZ_SECONDS ?= 60
+test-fuzz: $(VENV)/.installed $(VENV)/.fuzz-deps
+	mkdir -p build/fuzz/corpus
+	$(VPY) tests/fuzz/fuzz_config.py -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	  -artifact_prefix=build/fuzz/ build/fuzz/corpus
+
+$(VENV)/.fuzz-deps: $(VENV)/.deps
+	$(VPY) -m pip install -q atheris
+	touch $@
+
+# The C++ tests and the Python tests again, on a core built with AddressSanitizer and
+# UndefinedBehaviorSanitizer (any finding aborts). Python loads the sanitized extension from
+# build/asan/pkg with the ASan runtime preloaded.
+ASAN_RT := $(shell $(CXX) -print-file-name=libasan.so 2>/dev/null)
+SAN_ENV := ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+test-sanitize: build/asan/.configured
+	cmake --build build/asan -j $(JOBS)
+	$(SAN_ENV) ctest --test-dir build/asan --output-on-failure
+	rm -rf build/asan/pkg && mkdir -p build/asan/pkg
+	cp -r python/neurocore build/asan/pkg/ && cp build/asan/bindings/_core*.so build/asan/pkg/neurocore/
+	cd build/asan && $(SAN_ENV) LD_PRELOAD=$(ASAN_RT) PYTHONPATH=pkg \
+	  ../../$(VPY) -m pytest -p no:cacheprovider -q -x ../../tests/python \
+	  -k "not reproduce and not studies and not sweep"
+
+build/asan/.configured: CMakeLists.txt $(VENV)/.deps | system-deps
+	cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DNEUROCORE_SANITIZE=ON \
+	  -DNEUROCORE_BUILD_TESTS=ON -DNEUROCORE_BUILD_PYTHON=ON -DPython_EXECUTABLE=$(abspath $(VPY)) \
+	  -Dpybind11_DIR=$$($(VPY) -m pybind11 --cmakedir)
+	touch $@
 
 bench: $(VENV)/.installed build/bench/.configured
 	cmake --build build/bench -j $(JOBS)

@@ -15,6 +15,11 @@ SinusoidReference::SinusoidReference(const Vector2& amplitude, const Vector2& fr
   check::finite("SinusoidReference.frequency", frequency);
   check::finite("SinusoidReference.phase", phase);
   check::finite("SinusoidReference.offset", offset);
+  // q*'' = -A w^2 sin(...) and q* = offset + A sin(...) must not overflow
+  const Eigen::Array2d acc = amplitude.array().abs() * frequency.array().square();
+  if (!(acc.allFinite() && (offset.cwiseAbs() + amplitude.cwiseAbs()).allFinite()))
+    check::fail("SinusoidReference.amplitude", "small enough that q*, q*'' stay finite",
+                check::format(amplitude) + " at frequency " + check::format(frequency));
 }
 
 SinusoidReference SinusoidReference::paper() {
@@ -55,8 +60,12 @@ SampledReference::SampledReference(std::vector<double> t, std::vector<Vector2> q
   for (std::size_t k = 0; k < n; ++k) {
     check::finite("SampledReference.t[" + std::to_string(k) + "]", t_[k]);
     check::finite("SampledReference.q[" + std::to_string(k) + "]", q_[k]);
-    if (k > 0 && !(t_[k] > t_[k - 1]))
-      check::fail("SampledReference.t", "strictly increasing",
+    if (q_[k].cwiseAbs().maxCoeff() > 1e100)  // keeps every spline term far from overflow
+      check::fail("SampledReference.q[" + std::to_string(k) + "]", "at most 1e100 in magnitude",
+                  check::format(q_[k]));
+    // t[k] - t[k-1] must itself be finite: a span like [-1e300, 1e300] overflows the spline
+    if (k > 0 && !(t_[k] > t_[k - 1] && std::isfinite(t_[k] - t_[k - 1])))
+      check::fail("SampledReference.t", "strictly increasing with finite steps",
                   "t[" + std::to_string(k - 1) + "] = " + check::format(t_[k - 1]) + ", t[" +
                       std::to_string(k) + "] = " + check::format(t_[k]));
   }
@@ -75,6 +84,15 @@ SampledReference::SampledReference(std::vector<double> t, std::vector<Vector2> q
   for (std::size_t i = n - 2; i >= 1; --i) {
     m_[i] = d[i] - c[i] * m_[i + 1];
     if (i == 1) break;
+  }
+  // extreme values over tiny steps can overflow the curvature; sample() must stay finite
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const double h = t_[k + 1] - t_[k];
+    const Vector2 slope = (q_[k + 1] - q_[k]) / h;
+    if (!(m_[k].allFinite() && slope.allFinite() && (m_[k] * h).allFinite() &&
+          (m_[k] * h * h).allFinite()))
+      check::fail("SampledReference.q", "smooth enough for a cubic spline without overflow",
+                  "samples " + std::to_string(k) + " and " + std::to_string(k + 1));
   }
 }
 
