@@ -38,6 +38,16 @@ void bind_controllers(py::module_& m) {
   py::class_<Controller>(m, "Controller", "A per-tick controller.")
       .def("step", &Controller::step, py::arg("q"), py::arg("qd"), py::arg("ref"), py::arg("dt"),
            "One tick: measured q, qd (2,), ReferenceSample ref, period dt [s] -> ControlOutput.")
+      .def(
+          "step_into",
+          [](Controller& c, const Vector2& q, const Vector2& qd, const ReferenceSample& ref,
+             double dt, ControlOutput& out) {
+            out = c.step(q, qd, ref, dt);
+            return out.status;
+          },
+          py::arg("q"), py::arg("qd"), py::arg("ref"), py::arg("dt"), py::arg("out"),
+          "Like step(), but writes into out (a ControlOutput you keep) and returns its status: "
+          "out.tau and the other fields are views, so a Python loop creates no array per tick.")
       .def("reset", &Controller::reset);
   py::class_<PDController, Controller>(m, "PDController", "tau = -kp (q - q*) - kd (q' - q*').")
       .def(py::init<const PDConfig&>(), py::arg("config") = PDConfig{})

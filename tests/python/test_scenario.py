@@ -176,3 +176,19 @@ def test_plot_rejects_unknown_kind():
     r = nc.simulate(short(duration=0.1))
     with pytest.raises(ValueError, match="kind"):
         r.plot("bode")
+
+
+def test_step_into_writes_into_views_the_caller_keeps():
+    ctrl = nc.HybridController()
+    other = nc.HybridController()
+    out = nc.ControlOutput()
+    tau = out.tau  # a view: updated in place by every step_into
+    ref = nc.SinusoidReference.paper().sample(0.3)
+    q, qd = np.array([0.1, 0.2]), np.array([0.3, -0.4])
+    for _ in range(3):
+        status = ctrl.step_into(q, qd, ref, 1e-4, out)
+        expected = other.step(q, qd, ref, 1e-4)
+        assert status == expected.status == nc.Status.ok
+        np.testing.assert_array_equal(tau, expected.tau)
+        np.testing.assert_array_equal(out.u2, expected.u2)
+    assert np.shares_memory(tau, out.tau)
