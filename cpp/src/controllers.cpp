@@ -11,10 +11,13 @@ namespace {
 bool inputs_valid(const SafetyConfig& safety, const Vector2& q, const Vector2& qd,
                   const ReferenceSample& ref, double dt) noexcept {
   const double bound = safety.measurement_bound;
-  // written so that NaN fails every comparison
+  // written so that NaN fails every comparison; the reference is bounded too, since a finite
+  // but absurd sample (1e300) would otherwise become the torque and, under hold_last, stick
   return q.allFinite() && qd.allFinite() && ref.q.allFinite() && ref.qd.allFinite() &&
          ref.qdd.allFinite() && q.cwiseAbs().maxCoeff() <= bound &&
-         qd.cwiseAbs().maxCoeff() <= bound && std::isfinite(dt) && dt > 0;
+         qd.cwiseAbs().maxCoeff() <= bound && ref.q.cwiseAbs().maxCoeff() <= bound &&
+         ref.qd.cwiseAbs().maxCoeff() <= bound && ref.qdd.cwiseAbs().maxCoeff() <= bound &&
+         std::isfinite(dt) && dt > 0;
 }
 
 Vector2 fallback_torque(const SafetyConfig& safety, const Vector2& last) noexcept {

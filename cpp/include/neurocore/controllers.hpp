@@ -18,7 +18,8 @@ enum class FaultTorque : std::uint8_t {
 struct SafetyConfig {
   // per-joint |τ_i| ≤ torque_limit_i; infinity turns the limit off
   Vector2 torque_limit = Vector2::Constant(std::numeric_limits<double>::infinity());
-  // measurements with |q_i| or |q'_i| above this are treated like NaN
+  // measurements with |q_i| or |q'_i|, and reference samples with |q*_i|, |q*'_i| or |q*''_i|,
+  // above this are treated like NaN
   double measurement_bound = 1e3;
   FaultTorque fault_torque = FaultTorque::hold_last;
 
