@@ -1,0 +1,306 @@
+// The PD baseline (eq. 36) and the hybrid controller (eqs. 26-35) of SPEC section 3, each
+// term checked against a hand computation, plus torque limits and the measurement-fault path.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "neurocore/neurocore.hpp"
+
+namespace {
+
+using namespace neurocore;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Vector2 sigma_ref(const IdentifierConfig& c, const Vector2& z) {
+  Vector2 s;
+  for (int i = 0; i < 2; ++i)
+    s[i] = c.sigma_a[i] / (1.0 + std::exp(-c.sigma_b[i] * z[i])) - c.sigma_c[i];
+  return s;
+}
+
+ReferenceSample make_ref(const Vector2& q, const Vector2& qd, const Vector2& qdd) {
+  ReferenceSample r;
+  r.q = q;
+  r.qd = qd;
+  r.qdd = qdd;
+  return r;
+}
+
+// --- PD --------------------------------------------------------------------------------------
+
+TEST(PDController, TorqueIsMinusKpEMinusKdEdot) {
+  PDConfig cfg;
+  cfg.kp = 7.0;
+  cfg.kd = 3.0;
+  PDController pd(cfg);
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u(-5.0, 5.0);
+  for (int k = 0; k < 100; ++k) {
+    const Vector2 q(u(rng), u(rng)), qd(u(rng), u(rng));
+    const ReferenceSample ref = make_ref({u(rng), u(rng)}, {u(rng), u(rng)}, {u(rng), u(rng)});
+    const ControlOutput out = pd.step(q, qd, ref, 1e-4);
+    EXPECT_EQ(out.status, Status::ok);
+    const Vector2 expected = -7.0 * (q - ref.q) - 3.0 * (qd - ref.qd);
+    EXPECT_LT((out.tau - expected).norm(), 1e-13 * (1 + expected.norm()));
+  }
+  // the paper's gains by default: τ = -10 e - 5 e'
+  PDController paper;
+  const ControlOutput out = paper.step(Vector2(1.0, 0.0), Vector2(0.0, 2.0), ReferenceSample{}, 1e-4);
+  EXPECT_EQ(out.tau, Vector2(-10.0, -10.0));
+}
+
+TEST(PDController, RejectsBadGains) {
+  PDConfig cfg;
+  cfg.kp = -1.0;
+  EXPECT_THROW(PDController{cfg}, ConfigError);
+  cfg = PDConfig{};
+  cfg.kd = kNaN;
+  EXPECT_THROW(PDController{cfg}, ConfigError);
+  cfg = PDConfig{};
+  cfg.safety.torque_limit[1] = 0.0;
+  try {
+    PDController pd(cfg);
+    ADD_FAILURE() << "zero torque limit accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("PDConfig.safety.torque_limit"), std::string::npos);
+  }
+}
+
+// --- hybrid ----------------------------------------------------------------------------------
+
+// A state and reference for which Δ*_1 sits inside the boundary layer and Δ*_2 outside it.
+struct Scenario {
+  Vector2 q{0.3, -0.4}, qd{1.1, 0.25};
+  ReferenceSample ref = make_ref({0.35, -0.2}, {1.0, 0.6}, {-0.5, 2.0});
+};
+
+TEST(HybridController, TermsMatchAHandComputation) {
+  for (SwitchingLaw law : {SwitchingLaw::boundary_layer, SwitchingLaw::sign}) {
+    for (Structure structure : {Structure::parallel, Structure::series_parallel}) {
+      HybridConfig cfg;
+      cfg.switching = law;
+      cfg.identifier.structure = structure;
+      cfg.identifier.lambda = Vector2(1.5, 0.8);
+      cfg.identifier.A << -3.0, 0.5, 0.0, -2.0;
+      cfg.identifier.xhat0 = Vector2(0.2, -0.1);
+      cfg.Qc << 2.0, 0.5, 0.5, 1.0;
+      cfg.k = 7.0;
+      cfg.delta = 0.1;
+      HybridController hybrid(cfg);
+      const Scenario s;
+      const ControlOutput out = hybrid.step(s.q, s.qd, s.ref, 1e-4);
+
+      const Matrix2 L = cfg.identifier.lambda.asDiagonal();
+      const Matrix2& A = cfg.identifier.A;
+      const Vector2 qbar = s.qd + L * s.q;
+      const Vector2 x_star = s.ref.qd + L * s.ref.q;  // (1.525, 0.44)
+      const Vector2 phi = s.ref.qdd + L * s.ref.qd;
+      const Vector2 sig = sigma_ref(cfg.identifier,
+                                    structure == Structure::parallel ? cfg.identifier.xhat0 : qbar);
+      const Vector2 u1 = phi - A * x_star - cfg.identifier.W0 * sig;
+      const Vector2 delta_star = qbar - x_star;  // (0.025, -0.27): inside, outside δ = 0.1
+      ASSERT_LT(std::abs(delta_star[0]), cfg.delta);
+      ASSERT_GT(std::abs(delta_star[1]), cfg.delta);
+      const Vector2 sw = law == SwitchingLaw::boundary_layer
+                             ? Vector2(delta_star[0] / cfg.delta, -1.0)  // sat
+                             : Vector2(1.0, -1.0);                       // sign
+      const Matrix2 Pc = hybrid.Pc();
+      const Vector2 u2 = -cfg.k * Pc.inverse() * sw;
+
+      EXPECT_LT((out.delta_star - delta_star).norm(), 1e-15);
+      EXPECT_LT((out.u1 - u1).norm(), 1e-13);
+      EXPECT_LT((out.u2 - u2).norm(), 1e-12);
+      EXPECT_LT((out.tau - (u1 + u2)).norm(), 1e-12);
+      EXPECT_EQ(out.status, Status::ok);
+      // Pc solves Aᵀ Pc + Pc A = -Qc
+      EXPECT_LT((A.transpose() * Pc + Pc * A + cfg.Qc).norm(), 1e-14);
+      EXPECT_LT((Pc - Pc.transpose()).norm(), 1e-15);
+    }
+  }
+}
+
+TEST(HybridController, DefaultPcIsQuarterIdentity) {
+  // Aᵀ Pc + Pc A = -4 Pc = -I
+  HybridController hybrid;
+  EXPECT_LT((hybrid.Pc() - 0.25 * Matrix2::Identity()).norm(), 1e-15);
+  // so u2 = -k Pc⁻¹ sat(Δ*/δ) = -40 sat(Δ*/0.1); Δ* = q̄ - x* = (0.05, -3)
+  const ControlOutput out =
+      hybrid.step(Vector2::Zero(), Vector2(0.05, -3.0), ReferenceSample{}, 1e-4);
+  EXPECT_NEAR(out.u2[0], -40.0 * 0.5, 1e-12);
+  EXPECT_NEAR(out.u2[1], 40.0, 1e-12);
+}
+
+TEST(HybridController, NeuralTermOffLeavesPhiMinusAXStar) {
+  HybridConfig cfg;
+  cfg.neural_term = false;
+  HybridController hybrid(cfg);
+  const Scenario s;
+  for (int k = 0; k < 3; ++k) {  // also after W has changed
+    const ControlOutput out = hybrid.step(s.q, s.qd, s.ref, 1e-3);
+    const Vector2 x_star = s.ref.qd + s.ref.q, phi = s.ref.qdd + s.ref.qd;  // Λ = I
+    EXPECT_LT((out.u1 - (phi - cfg.identifier.A * x_star)).norm(), 1e-15);
+  }
+}
+
+TEST(HybridController, LearningOffKeepsW0) {
+  HybridConfig cfg;
+  cfg.learning = false;
+  HybridController hybrid(cfg);
+  for (int k = 0; k < 1000; ++k) {
+    // far from the reference, so learning would otherwise be on (‖Δ‖ > 1)
+    const ControlOutput out = hybrid.step(Vector2(2.0, -2.0), Vector2(3.0, 1.0),
+                                          ReferenceSample{}, 1e-3);
+    ASSERT_EQ(out.status, Status::ok);
+  }
+  EXPECT_EQ(hybrid.identifier()->W(), cfg.identifier.W0);
+  EXPECT_NE(hybrid.identifier()->xhat(), cfg.identifier.xhat0);  // x̂ still runs
+  // control: the same with learning on moves W
+  HybridController learning{HybridConfig{}};
+  for (int k = 0; k < 10; ++k)
+    learning.step(Vector2(2.0, -2.0), Vector2(3.0, 1.0), ReferenceSample{}, 1e-3);
+  EXPECT_GT((learning.identifier()->W() - cfg.identifier.W0).norm(), 1e-3);
+}
+
+TEST(HybridController, TorqueLimitsClipAndTheIdentifierSeesTheClippedTorque) {
+  HybridConfig cfg;
+  cfg.safety.torque_limit = Vector2(1.0, 2.0);
+  HybridController hybrid(cfg);
+  HybridConfig unlimited_cfg;
+  HybridController unlimited(unlimited_cfg);
+  const Scenario s;
+  const double dt = 1e-3;
+  const ControlOutput raw = unlimited.step(s.q, s.qd, s.ref, dt);
+  ASSERT_GT(std::abs(raw.tau[0]), 1.0);  // the scenario really needs clipping on both joints
+  ASSERT_GT(std::abs(raw.tau[1]), 2.0);
+  const ControlOutput out = hybrid.step(s.q, s.qd, s.ref, dt);
+  EXPECT_TRUE(has(out.status, Status::torque_limited));
+  EXPECT_FALSE(is_fault(out.status));
+  const Vector2 clipped(std::copysign(1.0, raw.tau[0]), std::copysign(2.0, raw.tau[1]));
+  EXPECT_EQ(out.tau, clipped);
+  // x̂ after one step: x̂0 + dt (A x̂0 + W0 σ(x̂0) + τ_clipped)
+  const IdentifierConfig& ic = cfg.identifier;
+  const Vector2 expected = ic.xhat0 + dt * (ic.A * ic.xhat0 + ic.W0 * sigma_ref(ic, ic.xhat0) + clipped);
+  EXPECT_LT((hybrid.identifier()->xhat() - expected).norm(), 1e-15);
+  EXPECT_GT((unlimited.identifier()->xhat() - expected).norm(), 1e-3);  // the raw τ differs
+
+  // PD clips the same way
+  PDConfig pcfg;
+  pcfg.safety.torque_limit = Vector2(0.5, kInf);  // joint 2 unlimited
+  PDController pd(pcfg);
+  const ControlOutput pout = pd.step(Vector2(1.0, 1.0), Vector2::Zero(), ReferenceSample{}, dt);
+  EXPECT_EQ(pout.tau, Vector2(-0.5, -10.0));
+  EXPECT_EQ(pout.status, Status::torque_limited);
+}
+
+// --- measurement faults ----------------------------------------------------------------------
+
+// Every way a measurement or reference sample can be bad, one channel and one joint at a time.
+struct Injection {
+  int channel;  // 0 q, 1 qd, 2 ref.q, 3 ref.qd, 4 ref.qdd
+  int joint;
+  double value;
+};
+
+void inject(const Injection& inj, Vector2& q, Vector2& qd, ReferenceSample& ref) {
+  Vector2* targets[] = {&q, &qd, &ref.q, &ref.qd, &ref.qdd};
+  (*targets[inj.channel])[inj.joint] = inj.value;
+}
+
+template <class C, class Config>
+void check_fault_path(const Config& base) {
+  for (FaultTorque mode : {FaultTorque::hold_last, FaultTorque::zero}) {
+    for (int channel = 0; channel < 5; ++channel) {
+      for (int joint = 0; joint < 2; ++joint) {
+        for (double value : {kNaN, kInf, -kInf, 1e300}) {
+          Config cfg = base;
+          cfg.safety.fault_torque = mode;
+          C controller(cfg), twin(cfg);  // twin never sees the fault
+          const Scenario s;
+          const ControlOutput first = controller.step(s.q, s.qd, s.ref, 1e-3);
+          twin.step(s.q, s.qd, s.ref, 1e-3);
+          Vector2 q = s.q, qd = s.qd;
+          ReferenceSample ref = s.ref;
+          inject({channel, joint, value}, q, qd, ref);
+          const DnnIdentifier* id = controller.identifier();
+          const Vector2 xhat = id ? id->xhat() : Vector2::Zero();
+          const Matrix2 W = id ? id->W() : Matrix2::Zero();
+
+          const ControlOutput bad = controller.step(q, qd, ref, 1e-3);
+          std::ostringstream where_os;
+          where_os << "channel " << channel << " joint " << joint << " value " << value;
+          const std::string where = where_os.str();
+          EXPECT_TRUE(has(bad.status, Status::measurement_fault)) << where;
+          EXPECT_TRUE(bad.tau.allFinite()) << where;
+          EXPECT_EQ(bad.tau, mode == FaultTorque::hold_last ? first.tau : Vector2::Zero())
+              << where;
+          if (id) {
+            EXPECT_EQ(id->xhat(), xhat) << where;
+            EXPECT_EQ(id->W(), W) << where;
+          }
+          // recovery: the next valid tick is exactly what an undisturbed twin computes
+          const ControlOutput next = controller.step(s.q, s.qd, s.ref, 1e-3);
+          const ControlOutput twin_next = twin.step(s.q, s.qd, s.ref, 1e-3);
+          EXPECT_FALSE(is_fault(next.status)) << where;
+          EXPECT_EQ(next.tau, twin_next.tau) << where;
+        }
+      }
+    }
+    // a bad control period is a fault as well
+    for (double dt : {0.0, -1e-3, kNaN, kInf}) {
+      Config cfg = base;
+      cfg.safety.fault_torque = mode;
+      C controller(cfg);
+      const Scenario s;
+      const ControlOutput first = controller.step(s.q, s.qd, s.ref, 1e-3);
+      const ControlOutput bad = controller.step(s.q, s.qd, s.ref, dt);
+      EXPECT_TRUE(has(bad.status, Status::measurement_fault)) << "dt " << dt;
+      EXPECT_EQ(bad.tau, mode == FaultTorque::hold_last ? first.tau : Vector2::Zero());
+    }
+  }
+}
+
+TEST(PDController, MeasurementFaultsGiveTheSafeTorqueAndRecover) {
+  check_fault_path<PDController>(PDConfig{});
+}
+
+TEST(HybridController, MeasurementFaultsGiveTheSafeTorqueAndRecover) {
+  check_fault_path<HybridController>(HybridConfig{});
+  HybridConfig sign;
+  sign.switching = SwitchingLaw::sign;
+  sign.identifier.structure = Structure::series_parallel;
+  check_fault_path<HybridController>(sign);
+}
+
+TEST(HybridController, RejectsBadConfig) {
+  auto expect_field = [](HybridConfig cfg, const char* field) {
+    try {
+      HybridController h(cfg);
+      ADD_FAILURE() << field << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  HybridConfig c;
+  c.k = -1.0;
+  expect_field(c, "HybridConfig.k");
+  c = HybridConfig{};
+  c.delta = 0.0;
+  expect_field(c, "HybridConfig.delta");
+  c = HybridConfig{};
+  c.Qc(0, 1) = 1.0;
+  expect_field(c, "HybridConfig.Qc");
+  c = HybridConfig{};
+  c.safety.measurement_bound = kNaN;
+  expect_field(c, "HybridConfig.safety.measurement_bound");
+  c = HybridConfig{};
+  c.identifier.A(0, 0) = 1.0;
+  expect_field(c, "IdentifierConfig.A");
+}
+
+}  // namespace
