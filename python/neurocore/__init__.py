@@ -44,5 +44,9 @@ from neurocore._core import (
 
 from neurocore.results import SimResult, simulate
 from neurocore.scenario import Scenario
+# the function shadows its module's name on the package: `neurocore.sweep(...)` runs a sweep,
+# `from neurocore.sweep import SweepResult` still reaches the module
+from neurocore.sweep import SweepItem, SweepResult, sweep
+from neurocore.uncertainty import perturbed_arm
 
 __all__ = [name for name in dir() if not name.startswith("_")] + ["__version__"]

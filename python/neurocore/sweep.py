@@ -1,0 +1,235 @@
+"""Many scenarios at once: a thread pool by default, or any concurrent.futures.Executor
+(a ProcessPoolExecutor, a Dask ``distributed.Client(...).get_executor()``, ...).
+
+Threads are enough on one machine: the C++ loop releases the GIL, so the simulations of a
+thread pool run on every core at the same time. Scenarios go to the workers by pickle, and the
+metrics (or whole results) come back the same way.
+"""
+
+from __future__ import annotations
+
+import enum
+import os
+import sys
+import time
+from concurrent.futures import Executor, ThreadPoolExecutor, as_completed
+from dataclasses import dataclass, field, fields
+from typing import Dict, Iterable, Iterator, List, Optional, Sequence, Union, overload
+
+import numpy as np
+
+from neurocore.results import SimResult, simulate
+from neurocore.scenario import Scenario
+
+KEEP = ("metrics", "results")
+
+#: sweeps longer than this show a progress bar by default (when stderr is a terminal)
+PROGRESS_THRESHOLD = 20
+
+
+@dataclass
+class SweepItem:
+    """One scenario of a sweep: what ran, with which seed, and what came out."""
+
+    index: int  # position in the input
+    scenario: Scenario
+    seed: int
+    metrics: Dict[str, object]
+    result: Optional[SimResult] = None  # None when the sweep kept metrics only
+
+
+@dataclass
+class SweepResult(Sequence):
+    """The items of a sweep in input order; indexable and iterable like a list."""
+
+    items: List[SweepItem]
+    wall_seconds: float = 0.0
+    executor: str = ""
+
+    @overload
+    def __getitem__(self, i: int) -> SweepItem: ...
+    @overload
+    def __getitem__(self, i: slice) -> List[SweepItem]: ...
+    def __getitem__(self, i):
+        return self.items[i]
+
+    def __len__(self) -> int:
+        return len(self.items)
+
+    def __iter__(self) -> Iterator[SweepItem]:
+        return iter(self.items)
+
+    def metric(self, name: str) -> np.ndarray:
+        """One scalar metric over the sweep as an array (None becomes NaN)."""
+        return np.array([np.nan if it.metrics[name] is None else it.metrics[name]
+                         for it in self.items], dtype=float)
+
+    @property
+    def results(self) -> List[Optional[SimResult]]:
+        return [it.result for it in self.items]
+
+    def to_dataframe(self):
+        """A pandas DataFrame, one row per scenario: the flattened metrics, then the scenario's
+        parameters (``arm.m_load``, ``controller.k``, ``noise_std_q_1``, ...)."""
+        try:
+            import pandas as pd
+        except ImportError:
+            raise ImportError(
+                "SweepResult.to_dataframe() needs pandas: pip install pandas "
+                "(or pip install 'neurocore[studies]')"
+            ) from None
+        rows = []
+        for it in self.items:
+            row = {"index": it.index, "seed": it.seed}
+            row.update(flatten(it.metrics))
+            row.update(scenario_parameters(it.scenario))
+            rows.append(row)
+        return pd.DataFrame(rows)
+
+
+def flatten(values: Dict[str, object], prefix: str = "") -> Dict[str, object]:
+    """Nested dicts, sequences and arrays to one flat dict of scalars: vectors become
+    ``name_1, name_2`` (joint numbering), matrices ``name_11 ... name_22``, dicts
+    ``name.key``, enums their name."""
+    out: Dict[str, object] = {}
+    for key, value in values.items():
+        name = f"{prefix}{key.rstrip('_')}"  # lambda_ -> lambda
+        if isinstance(value, dict):
+            out.update(flatten(value, prefix=f"{name}."))
+        elif isinstance(value, (list, tuple, np.ndarray)):
+            arr = np.asarray(value)
+            for index in np.ndindex(arr.shape):
+                out[name + "_" + "".join(str(i + 1) for i in index)] = arr[index].item()
+        elif _is_enum(value):
+            out[name] = value.name
+        else:
+            out[name] = value
+    return out
+
+
+def _is_enum(value) -> bool:
+    # pybind11 enums are not enum.Enum, but they too have __members__ and a name
+    return isinstance(value, enum.Enum) or (
+        hasattr(type(value), "__members__") and hasattr(value, "name"))
+
+
+def _config_fields(obj) -> Dict[str, object]:
+    """The fields of a bound value type (their pickle state), nested value types as dicts."""
+    state = dict(obj.__getstate__())
+    return {k: _config_fields(v) if _is_value_type(v) else v for k, v in state.items()}
+
+
+def _is_value_type(v) -> bool:
+    return type(v).__module__ == "neurocore._core" and isinstance(
+        getattr(v, "__getstate__", lambda: None)(), dict)
+
+
+def scenario_parameters(scenario: Scenario) -> Dict[str, object]:
+    """Every parameter of a scenario as a flat dict of scalars (for tables)."""
+    values: Dict[str, object] = {}
+    for f in fields(scenario):
+        v = getattr(scenario, f.name)
+        if f.name == "controller":
+            values["controller"] = {"type": type(v).__name__, **_config_fields(v)}
+        elif f.name in ("arm", "disturbance", "observer"):
+            values[f.name] = _config_fields(v) if v is not None else None
+        elif f.name == "reference":
+            values["reference"] = repr(v)
+        else:
+            values[f.name] = v
+    return flatten(values)
+
+
+def _run_batch(scenarios: List[Scenario], keep: str) -> List[tuple]:
+    """Worker side (module level, so that process pools and Dask can pickle it)."""
+    out = []
+    for scenario in scenarios:
+        result = simulate(scenario)
+        out.append((result.metrics(), result if keep == "results" else None))
+    return out
+
+
+class _Progress:
+    """tqdm when installed, else a line on stderr every tenth of the way."""
+
+    def __init__(self, total: int):
+        self.total, self.done, self._bar, self._next = total, 0, None, 0.1
+        try:
+            from tqdm.auto import tqdm
+
+            self._bar = tqdm(total=total, desc="neurocore sweep", unit="run", file=sys.stderr)
+        except ImportError:
+            pass
+
+    def update(self, n: int) -> None:
+        self.done += n
+        if self._bar is not None:
+            self._bar.update(n)
+        elif self.done >= self._next * self.total:
+            print(f"neurocore sweep: {self.done}/{self.total} runs", file=sys.stderr, flush=True)
+            self._next = (int(10 * self.done / self.total) + 1) / 10
+
+    def close(self) -> None:
+        if self._bar is not None:
+            self._bar.close()
+
+
+def sweep(
+    scenarios: Iterable[Scenario],
+    executor: Optional[Executor] = None,
+    keep: str = "metrics",
+    progress: Optional[bool] = None,
+    *,
+    batch_size: Optional[int] = None,
+) -> SweepResult:
+    """Run every scenario; results in input order, each with its scenario, seed and metrics.
+
+    ``executor``: any :class:`concurrent.futures.Executor`; default a thread pool over every
+    core, shut down afterwards (an executor passed in is left running). ``keep="results"``
+    also returns each :class:`SimResult` (all its arrays: mind the memory on big sweeps).
+    ``progress``: True/False forces the bar on/off; None shows it for sweeps of more than
+    20 scenarios when stderr is a terminal. ``batch_size``: scenarios per task (default 1 on
+    the thread pool; raise it to cut the per-task overhead of processes or a cluster).
+    """
+    if keep not in KEEP:
+        raise ValueError(f"keep must be 'metrics' or 'results', got {keep!r}")
+    if executor is not None and not isinstance(executor, Executor):
+        raise TypeError(
+            f"executor must be a concurrent.futures.Executor, got {type(executor).__name__}"
+        )
+    if progress is not None and not isinstance(progress, bool):
+        raise TypeError(f"progress must be True, False or None, got {progress!r}")
+    scenarios = list(scenarios)
+    for i, s in enumerate(scenarios):
+        if not isinstance(s, Scenario):
+            raise TypeError(f"scenarios[{i}] must be a Scenario, got {type(s).__name__}")
+    if batch_size is None:
+        batch_size = 1
+    if isinstance(batch_size, bool) or not isinstance(batch_size, int) or batch_size < 1:
+        raise ValueError(f"batch_size must be a positive int, got {batch_size!r}")
+    if progress is None:
+        progress = len(scenarios) > PROGRESS_THRESHOLD and sys.stderr.isatty()
+
+    start = time.perf_counter()
+    own = executor is None
+    pool = ThreadPoolExecutor(max_workers=os.cpu_count() or 1) if own else executor
+    bar = _Progress(len(scenarios)) if progress and scenarios else None
+    outputs: List[Optional[tuple]] = [None] * len(scenarios)
+    try:
+        futures = {}
+        for first in range(0, len(scenarios), batch_size):
+            batch = scenarios[first:first + batch_size]
+            futures[pool.submit(_run_batch, batch, keep)] = first
+        for future in as_completed(futures):
+            first = futures[future]
+            batch_out = future.result()  # re-raises a worker's exception here
+            outputs[first:first + len(batch_out)] = batch_out
+            if bar is not None:
+                bar.update(len(batch_out))
+    finally:
+        if bar is not None:
+            bar.close()
+        if own:
+            pool.shutdown(wait=True, cancel_futures=True)
+    items = [SweepItem(i, s, s.seed, m, r) for i, (s, (m, r)) in enumerate(zip(scenarios, outputs))]
+    return SweepResult(items, time.perf_counter() - start, type(pool).__name__)
