@@ -98,16 +98,19 @@ SampledReference::SampledReference(std::vector<double> t, std::vector<Vector2> q
 
 ReferenceSample SampledReference::sample(double t) const noexcept {
   ReferenceSample r;
-  if (!(t > t_.front())) {  // also catches NaN: hold the first value
+  if (!(t >= t_.front())) {  // also catches NaN: hold the first value
     r.q = q_.front();
     return r;
   }
-  if (t >= t_.back()) {
+  if (t > t_.back()) {
     r.q = q_.back();
     return r;
   }
-  const std::size_t i =
-      static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;
+  // the end points belong to the spline (t_0 is usually the first tick): t = t_N-1 uses the
+  // last interval
+  const std::size_t i = std::min(
+      static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1,
+      t_.size() - 2);
   const double h = t_[i + 1] - t_[i];
   const double a = (t_[i + 1] - t) / h, b = (t - t_[i]) / h;
   r.q = a * q_[i] + b * q_[i + 1] + ((a * a * a - a) * m_[i] + (b * b * b - b) * m_[i + 1]) * (h * h / 6);
