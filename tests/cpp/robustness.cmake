@@ -1,0 +1,7 @@
+# Randomized closed-loop robustness test, its own program (it owns the counting allocators,
+# like the GoogleTest binary does). The default case count runs for about 30-60 s in Release;
+# `ctest -LE robustness` skips it, `neurocore_robustness --cases N` sizes it by hand.
+add_executable(neurocore_robustness "${CMAKE_CURRENT_LIST_DIR}/robustness_main.cpp")
+target_link_libraries(neurocore_robustness PRIVATE neurocore::neurocore)
+add_test(NAME neurocore_robustness COMMAND neurocore_robustness)
+set_tests_properties(neurocore_robustness PROPERTIES TIMEOUT 600 LABELS robustness)
