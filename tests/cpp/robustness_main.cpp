@@ -39,7 +39,9 @@ double uniform(Rng& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
 }
 bool chance(Rng& rng, double p) { return uniform(rng, 0.0, 1.0) < p; }
-Vector2 uniform2(Rng& rng, double lo, double hi) { return {uniform(rng, lo, hi), uniform(rng, lo, hi)}; }
+Vector2 uniform2(Rng& rng, double lo, double hi) {
+  return {uniform(rng, lo, hi), uniform(rng, lo, hi)};
+}
 
 ArmParams random_arm(Rng& rng) {
   ArmParams p;

@@ -51,7 +51,8 @@ TEST(PDController, TorqueIsMinusKpEMinusKdEdot) {
   }
   // the paper's gains by default: τ = -10 e - 5 e'
   PDController paper;
-  const ControlOutput out = paper.step(Vector2(1.0, 0.0), Vector2(0.0, 2.0), ReferenceSample{}, 1e-4);
+  const ControlOutput out =
+      paper.step(Vector2(1.0, 0.0), Vector2(0.0, 2.0), ReferenceSample{}, 1e-4);
   EXPECT_EQ(out.tau, Vector2(-10.0, -10.0));
 }
 
@@ -185,7 +186,8 @@ TEST(HybridController, TorqueLimitsClipAndTheIdentifierSeesTheClippedTorque) {
   EXPECT_EQ(out.tau, clipped);
   // x̂ after one step: x̂0 + dt (A x̂0 + W0 σ(x̂0) + τ_clipped)
   const IdentifierConfig& ic = cfg.identifier;
-  const Vector2 expected = ic.xhat0 + dt * (ic.A * ic.xhat0 + ic.W0 * sigma_ref(ic, ic.xhat0) + clipped);
+  const Vector2 expected =
+      ic.xhat0 + dt * (ic.A * ic.xhat0 + ic.W0 * sigma_ref(ic, ic.xhat0) + clipped);
   EXPECT_LT((hybrid.identifier()->xhat() - expected).norm(), 1e-15);
   EXPECT_GT((unlimited.identifier()->xhat() - expected).norm(), 1e-3);  // the raw τ differs
 

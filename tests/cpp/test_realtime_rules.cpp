@@ -16,9 +16,19 @@
 
 #include "neurocore/neurocore.hpp"
 
+// Arguments for the noexcept checks come from ref<T>() (declared, never defined, noexcept,
+// only used unevaluated) rather than temporaries like Vector2(): Eigen's constructors are not
+// declared noexcept and would spoil the check.
+namespace unevaluated {
+template <class T>
+T& ref() noexcept;
+const neurocore::Vector2& v() noexcept;
+}  // namespace unevaluated
+
 namespace {
 
 using namespace neurocore;
+using namespace unevaluated;
 using nc_test::AllocCounts;
 using nc_test::CountAllocations;
 
@@ -27,11 +37,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // --- static: every per-tick entry point is noexcept ------------------------------------------
 
-// Arguments come from ref<T>() (never defined, noexcept, unevaluated) rather than temporaries
-// like v(): Eigen's constructors are not declared noexcept and would spoil the check.
-template <class T>
-T& ref() noexcept;
-const Vector2& v() noexcept;
 
 static_assert(noexcept(ref<const TwoLinkArm>().step(ref<ArmState>(), v(), 0.0)));
 static_assert(noexcept(ref<const TwoLinkArm>().step(ref<ArmState>(), v(), 0.0,

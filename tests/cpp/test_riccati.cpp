@@ -86,7 +86,8 @@ MatrixXd lyapunov_reference(const MatrixXd& A, const MatrixXd& Q) {
         L(i * n + j, i * n + k) += A(k, j);  // (Aᵀ X)_{ji}: column i of X
         L(i * n + j, k * n + j) += A(k, i);  // (X A)_{ji}
       }
-  const Eigen::VectorXd x = L.partialPivLu().solve(-Eigen::Map<const Eigen::VectorXd>(Q.data(), n * n));
+  const Eigen::VectorXd rhs = -Eigen::Map<const Eigen::VectorXd>(Q.data(), n * n);
+  const Eigen::VectorXd x = L.partialPivLu().solve(rhs);
   return Eigen::Map<const MatrixXd>(x.data(), n, n);
 }
 

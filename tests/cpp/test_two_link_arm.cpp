@@ -165,7 +165,9 @@ TEST(TwoLinkArm, MdotMinusTwoVIsSkewSymmetric) {
       EXPECT_LT((N + N.transpose()).norm(), 1e-8 * scale) << "q = " << q.transpose()
                                                           << ", qd = " << qd.transpose();
       // and the skew part is not trivially zero: the property is about V, not about nothing
-      if (std::abs(std::sin(q[1])) > 0.1 && qd.norm() > 1.0) EXPECT_GT(N.norm(), 1e-3);
+      if (std::abs(std::sin(q[1])) > 0.1 && qd.norm() > 1.0) {
+        EXPECT_GT(N.norm(), 1e-3);
+      }
     }
   }
 }
