@@ -16,6 +16,12 @@ std::string format(double v) {
 std::string format(const Eigen::MatrixXd& m) {
   std::ostringstream os;
   os.precision(6);
+  if (m.cols() == 1) {  // a vector reads as [a, b], not as a column matrix
+    os << "[";
+    for (Eigen::Index i = 0; i < m.rows(); ++i) os << (i ? ", " : "") << m(i, 0);
+    os << "]";
+    return os.str();
+  }
   os << "[";
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
     os << (i ? ", [" : "[");

@@ -39,9 +39,9 @@ Vector2 limit_torque(const SafetyConfig& safety, const Vector2& tau, const Vecto
 }  // namespace
 
 void SafetyConfig::validate(const char* owner) const {
-  const std::string o(owner);
-  check::positive_or_inf(o + ".safety.torque_limit", torque_limit);
-  check::positive_or_inf(o + ".safety.measurement_bound", measurement_bound);
+  const std::string o = owner ? std::string(owner) + ".safety" : "SafetyConfig";
+  check::positive_or_inf(o + ".torque_limit", torque_limit);
+  check::positive_or_inf(o + ".measurement_bound", measurement_bound);
 }
 
 void PDConfig::validate() const {

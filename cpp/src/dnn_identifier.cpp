@@ -13,20 +13,18 @@ void IdentifierConfig::validate() const {
   check::positive("IdentifierConfig.sigma_a", sigma_a);
   check::positive("IdentifierConfig.sigma_b", sigma_b);
   check::finite("IdentifierConfig.sigma_c", sigma_c);
-  check::positive("IdentifierConfig.lambda", lambda);
-  if (gain_source == GainSource::direct) {
-    check::finite("IdentifierConfig.K_bar", K_bar);
-    // a gain with an eigenvalue in the left half plane would make learning anti-stable
-    Eigen::EigenSolver<Eigen::MatrixXd> es(Eigen::MatrixXd(K_bar), false);
-    if (es.eigenvalues().real().minCoeff() < 0)
-      check::fail("IdentifierConfig.K_bar", "non-negative (eigenvalues with real part >= 0)",
-                  check::format(K_bar));
-  } else {
-    check::positive_definite("IdentifierConfig.K", K);
-    check::positive_semidefinite("IdentifierConfig.W_bar", W_bar);
-    check::positive_definite("IdentifierConfig.Lambda_f", Lambda_f);
-    check::positive_semidefinite("IdentifierConfig.D_sigma", D_sigma);
-  }
+  check::positive("IdentifierConfig.lambda (Python: lambda_)", lambda);
+  // every gain field is checked, used by gain_source or not: a stored NaN is a bug either way
+  check::finite("IdentifierConfig.K_bar", K_bar);
+  // a gain with an eigenvalue in the left half plane would make learning anti-stable
+  Eigen::EigenSolver<Eigen::MatrixXd> es(Eigen::MatrixXd(K_bar), false);
+  if (es.eigenvalues().real().minCoeff() < 0)
+    check::fail("IdentifierConfig.K_bar", "non-negative (eigenvalues with real part >= 0)",
+                check::format(K_bar));
+  check::positive_definite("IdentifierConfig.K", K);
+  check::positive_semidefinite("IdentifierConfig.W_bar", W_bar);
+  check::positive_definite("IdentifierConfig.Lambda_f", Lambda_f);
+  check::positive_semidefinite("IdentifierConfig.D_sigma", D_sigma);
   check::positive_definite("IdentifierConfig.Q0", Q0);
   check::nonnegative("IdentifierConfig.eta_bar", eta_bar);
   check::finite("IdentifierConfig.xhat0", xhat0);

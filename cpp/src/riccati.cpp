@@ -92,7 +92,7 @@ MatrixXd solve_riccati(const MatrixXd& A, const MatrixXd& R, const MatrixXd& Q) 
   lhs << Z.topRightCorner(n, n), Z.bottomRightCorner(n, n) + I;
   rhs << -(Z.topLeftCorner(n, n) + I), -Z.bottomLeftCorner(n, n);
   MatrixXd P = lhs.colPivHouseholderQr().solve(rhs);
-  P = 0.5 * (P + P.transpose());
+  P = (0.5 * (P + P.transpose())).eval();  // eval: P.transpose() aliases P
 
   // Newton (Kleinman) refinement: (A + R P)ᵀ E + E (A + R P) = -F(P).
   double residual = riccati_residual(A, R, Q, P);
@@ -111,8 +111,9 @@ MatrixXd solve_riccati(const MatrixXd& A, const MatrixXd& R, const MatrixXd& Q) 
   Eigen::EigenSolver<MatrixXd> closed(A + R * P, false);
   if (!(closed.eigenvalues().real().maxCoeff() < 0))
     throw ConfigError("solve_riccati: no stabilizing solution (A + R P is not Hurwitz)");
+  // a zero eigenvalue comes out as +-1e-16: judge definiteness relative to P's scale
   Eigen::SelfAdjointEigenSolver<MatrixXd> eig(P, Eigen::EigenvaluesOnly);
-  if (!(eig.eigenvalues().minCoeff() > 0))
+  if (!(eig.eigenvalues().minCoeff() > 1e-12 * eig.eigenvalues().cwiseAbs().maxCoeff()))
     throw ConfigError(
         "solve_riccati: the stabilizing solution is not positive definite (smallest "
         "eigenvalue " + check::format(eig.eigenvalues().minCoeff()) + "); make Q positive definite");

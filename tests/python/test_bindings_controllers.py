@@ -141,15 +141,15 @@ def test_bad_measurements_give_measurement_fault_and_a_finite_torque(make, fault
     (lambda: _core.HybridConfig(k=-1.0), "HybridConfig.k"),
     (lambda: _core.HybridConfig(k=math.nan), "HybridConfig.k"),
     (lambda: _core.HybridConfig(Qc=[[1.0, 0.0], [0.0, -1.0]]), "HybridConfig.Qc"),
-    (lambda: _core.HybridConfig(safety=_core.SafetyConfig(torque_limit=[0.0, 1.0])),
+    (lambda: _core.HybridConfig(safety=_unvalidated_safety(torque_limit=[0.0, 1.0])),
      "HybridConfig.safety.torque_limit"),
-    (lambda: _core.HybridConfig(safety=_core.SafetyConfig(torque_limit=[5.0, -1.0])),
+    (lambda: _core.HybridConfig(safety=_unvalidated_safety(torque_limit=[5.0, -1.0])),
      "HybridConfig.safety.torque_limit"),
-    (lambda: _core.HybridConfig(safety=_core.SafetyConfig(measurement_bound=0.0)),
+    (lambda: _core.HybridConfig(safety=_unvalidated_safety(measurement_bound=0.0)),
      "HybridConfig.safety.measurement_bound"),
     (lambda: _core.PDConfig(kp=-1.0), "PDConfig.kp"),
     (lambda: _core.PDConfig(kd=math.inf), "PDConfig.kd"),
-    (lambda: _core.PDConfig(safety=_core.SafetyConfig(torque_limit=[0.0, 0.0])),
+    (lambda: _core.PDConfig(safety=_unvalidated_safety(torque_limit=[0.0, 0.0])),
      "PDConfig.safety.torque_limit"),
     (lambda: _core.SimConfig(dt=0), "SimConfig.dt"),
     (lambda: _core.SimConfig(dt=-1e-4), "SimConfig.dt"),
@@ -190,9 +190,15 @@ def test_controllers_recheck_configs_changed_after_construction():
                        _core.SinusoidReference.paper())
 
 
-@pytest.mark.xfail(reason="SafetyConfig is not validated on its own: its validate(owner) takes an "
-                          "argument, so fields.hpp's generic binding never calls it; a bad "
-                          "torque_limit surfaces only when a controller config is built")
+def _unvalidated_safety(**fields):
+    """A bad SafetyConfig built field by field (writes are not checked), so that the owner's
+    validation is what catches it and names itself."""
+    safety = _core.SafetyConfig()
+    for name, value in fields.items():
+        setattr(safety, name, value)
+    return safety
+
+
 def test_safety_config_validates_on_construction():
     with pytest.raises(ValueError, match="torque_limit"):
         _core.SafetyConfig(torque_limit=[0.0, 1.0])

@@ -70,12 +70,10 @@ def test_riccati_matches_scipy_schur_solution(A, R, Q):
     assert np.linalg.eigvals(A + R @ P).real.max() < 0  # the stabilizing one
 
 
-@pytest.mark.xfail(reason="riccati.cpp symmetrizes with P = 0.5 * (P + P.transpose()), an "
-                   "Eigen aliasing bug (in-place transpose) that leaves P asymmetric by ~1e-18; "
-                   "fix: (0.5 * (P + P.transpose())).eval()")
 def test_riccati_solution_is_exactly_symmetric():
     rng = np.random.default_rng(3)
-    A, R, Q = random_hurwitz(rng, 4), random_psd(rng, 4, 0.2), random_psd(rng, 4, 1.0) + np.eye(4)
+    # R small enough for a stabilizing solution (at 0.2 this draw has none)
+    A, R, Q = random_hurwitz(rng, 4), random_psd(rng, 4, 0.05), random_psd(rng, 4, 1.0) + np.eye(4)
     P = _core.solve_riccati(A, R, Q)
     np.testing.assert_array_equal(P, P.T)
 

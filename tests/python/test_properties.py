@@ -80,23 +80,12 @@ def valid_config(cls):
     return config_or_none(cls).map(lambda obj: cls() if obj is None else obj)
 
 
-def unchecked_gain_fields(obj):
-    """IdentifierConfig checks only the gain fields its gain_source uses: the others may hold
-    NaN (a known gap, see test_unused_gain_fields_are_validated_too below)."""
-    if not isinstance(obj, _core.IdentifierConfig):
-        return set()
-    if obj.gain_source == _core.GainSource.direct:
-        return {"K", "W_bar", "Lambda_f", "D_sigma"}
-    return {"K_bar"}
-
-
 def assert_valid_value(obj):
     """A constructed config passes its own validation, has no NaN and pickles to itself."""
     if hasattr(obj, "validate"):
         obj.validate()
-    skip = unchecked_gain_fields(obj)
     for name, value in obj.__getstate__().items():
-        if isinstance(value, (float, np.ndarray)) and name not in skip:
+        if isinstance(value, (float, np.ndarray)):
             assert not np.any(np.isnan(value)), name
     assert repr(pickle.loads(pickle.dumps(obj))) == repr(obj)
 
@@ -115,9 +104,6 @@ def test_config_construction_raises_or_is_valid(cls, data):
         assert_valid_value(obj)
 
 
-@pytest.mark.xfail(reason="IdentifierConfig.validate() checks K, W_bar, Lambda_f, D_sigma only "
-                          "for gain_source solved and K_bar only for direct, so NaN is accepted in "
-                          "the fields the gain source does not use")
 @pytest.mark.parametrize("kwargs", [
     dict(D_sigma=[[0.0, 0.0], [0.0, math.nan]]), dict(K=[[math.inf, 0.0], [0.0, 1.0]]),
     dict(gain_source=_core.GainSource.solved, K_bar=[[math.nan, 0.0], [0.0, 1.0]]),
@@ -281,14 +267,11 @@ def test_solve_riccati_raises_or_returns_the_stabilizing_solution(args):
     assert P.shape == A.shape and np.all(np.isfinite(P))
     assert _core.riccati_residual(A, R, Q, P) < 1e-10
     assert np.abs(P - P.T).max() <= 1e-14 * np.abs(P).max()
-    # positive semidefinite to rounding; strict definiteness: see the xfail test below
-    assert np.linalg.eigvalsh(P).min() > -1e-14 * np.abs(P).max()
+    # positive definite relative to its scale (a singular P is rejected, see below)
+    assert np.linalg.eigvalsh(P).min() > 0
     assert np.linalg.eigvals(A + R @ P).real.max() < 0
 
 
-@pytest.mark.xfail(reason="solve_riccati tests P > 0 as min eigenvalue > 0 with no tolerance: a "
-                          "singular P (rank-1 Q, R = 0, P = Q/2) slips through when rounding makes "
-                          "its zero eigenvalue 1e-16, and is rejected otherwise")
 def test_solve_riccati_rejects_a_singular_solution_consistently():
     rng = np.random.default_rng(0)
     for v in rng.uniform(0.1, 3, 300):

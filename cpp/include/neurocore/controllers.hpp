@@ -23,7 +23,8 @@ struct SafetyConfig {
   double measurement_bound = 1e3;
   FaultTorque fault_torque = FaultTorque::hold_last;
 
-  void validate(const char* owner) const;
+  // owner prefixes the field names in errors ("HybridConfig" gives HybridConfig.safety.*)
+  void validate(const char* owner = nullptr) const;
 };
 
 // What one tick produced, for the actuator and for logging.
