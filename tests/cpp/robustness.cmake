@@ -3,5 +3,10 @@
 # `ctest -LE robustness` skips it, `neurocore_robustness --cases N` sizes it by hand.
 add_executable(neurocore_robustness "${CMAKE_CURRENT_LIST_DIR}/robustness_main.cpp")
 target_link_libraries(neurocore_robustness PRIVATE neurocore::neurocore)
-add_test(NAME neurocore_robustness COMMAND neurocore_robustness)
+# Under the sanitizers every tick is several times slower: a tenth of the cases keeps the run short.
+if(NEUROCORE_SANITIZE)
+  add_test(NAME neurocore_robustness COMMAND neurocore_robustness --cases 2500)
+else()
+  add_test(NAME neurocore_robustness COMMAND neurocore_robustness)
+endif()
 set_tests_properties(neurocore_robustness PROPERTIES TIMEOUT 600 LABELS robustness)
