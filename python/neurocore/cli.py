@@ -48,6 +48,41 @@ def _simulate(args) -> int:
     return 0
 
 
+def _study(args) -> int:
+    from concurrent.futures import ThreadPoolExecutor
+
+    from neurocore.studies import STUDIES, run_study
+
+    if args.workers is not None and args.workers < 1:
+        raise ValueError(f"--workers must be >= 1, got {args.workers}")
+    client = None
+    if args.dask:
+        try:
+            import distributed
+        except ImportError:
+            raise ValueError("--dask needs dask.distributed: pip install 'neurocore[studies]'")
+        client = (distributed.Client(distributed.LocalCluster(dashboard_address=None))
+                  if args.dask == "local" else distributed.Client(args.dask))
+        executor = client.get_executor()
+    else:  # None: sweep() makes a thread pool over every core
+        executor = ThreadPoolExecutor(max_workers=args.workers) if args.workers else None
+    try:
+        for name in list(STUDIES) if args.name == "all" else [args.name]:
+            result = run_study(name, Path(args.out), large=args.large, executor=executor,
+                               progress=False if args.quiet else None)
+            if not args.quiet:
+                for note in result.notes:
+                    print(f"  {note}")
+                print(f"{name}: {result.seconds:.1f} s, wrote "
+                      + ", ".join(str(p) for p in result.files))
+    finally:
+        if client is not None:
+            client.close()
+        elif executor is not None:
+            executor.shutdown()
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="neurocore", description="Neural adaptive control of a two-link manipulator."
@@ -73,6 +108,17 @@ def build_parser() -> argparse.ArgumentParser:
                    help="tracking metrics are taken after this time [s] (default 5)")
     p.add_argument("--out", help="folder for a plot and the metrics as JSON")
     p.set_defaults(run=_simulate)
+
+    p = sub.add_parser("study", help="noise, payload, gains or animate study: figures and tables")
+    p.add_argument("name", choices=("noise", "payload", "gains", "animate", "all"))
+    p.add_argument("--out", default="out/studies", help="output folder (default: out/studies)")
+    p.add_argument("--large", action="store_true", help="the bigger configuration (minutes)")
+    p.add_argument("--workers", type=int, help="threads (default: one per core; 1 = serial)")
+    p.add_argument("--dask", metavar="ADDRESS",
+                   help="run on a Dask cluster: a scheduler address, or 'local' for a "
+                        "LocalCluster on this machine")
+    p.add_argument("--quiet", action="store_true", help="print only errors")
+    p.set_defaults(run=_study)
     return parser
 
 

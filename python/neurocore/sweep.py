@@ -13,8 +13,8 @@ import os
 import sys
 import time
 from concurrent.futures import Executor, ThreadPoolExecutor, as_completed
-from dataclasses import dataclass, field, fields
-from typing import Dict, Iterable, Iterator, List, Optional, Sequence, Union, overload
+from dataclasses import dataclass, fields
+from typing import Callable, Dict, Iterable, Iterator, List, Optional, Sequence, overload
 
 import numpy as np
 
@@ -22,6 +22,9 @@ from neurocore.results import SimResult, simulate
 from neurocore.scenario import Scenario
 
 KEEP = ("metrics", "results")
+
+#: a study's own metrics of one run, computed on the worker beside SimResult.metrics()
+Measure = Callable[[SimResult], Dict[str, object]]
 
 #: sweeps longer than this show a progress bar by default (when stderr is a terminal)
 PROGRESS_THRESHOLD = 20
@@ -140,12 +143,15 @@ def scenario_parameters(scenario: Scenario) -> Dict[str, object]:
     return flatten(values)
 
 
-def _run_batch(scenarios: List[Scenario], keep: str) -> List[tuple]:
+def _run_batch(scenarios: List[Scenario], keep: str, measure: Optional[Measure]) -> List[tuple]:
     """Worker side (module level, so that process pools and Dask can pickle it)."""
     out = []
     for scenario in scenarios:
         result = simulate(scenario)
-        out.append((result.metrics(), result if keep == "results" else None))
+        metrics = result.metrics()
+        if measure is not None:
+            metrics.update(measure(result))
+        out.append((metrics, result if keep == "results" else None))
     return out
 
 
@@ -181,6 +187,7 @@ def sweep(
     progress: Optional[bool] = None,
     *,
     batch_size: Optional[int] = None,
+    measure: Optional[Measure] = None,
 ) -> SweepResult:
     """Run every scenario; results in input order, each with its scenario, seed and metrics.
 
@@ -190,6 +197,9 @@ def sweep(
     ``progress``: True/False forces the bar on/off; None shows it for sweeps of more than
     20 scenarios when stderr is a terminal. ``batch_size``: scenarios per task (default 1 on
     the thread pool; raise it to cut the per-task overhead of processes or a cluster).
+    ``measure(result) -> dict``: extra metrics computed where the run ran, merged into each
+    item's metrics, so that a big sweep need not ship its arrays back (with a process pool or
+    Dask it must be picklable: a module-level function).
     """
     if keep not in KEEP:
         raise ValueError(f"keep must be 'metrics' or 'results', got {keep!r}")
@@ -197,6 +207,8 @@ def sweep(
         raise TypeError(
             f"executor must be a concurrent.futures.Executor, got {type(executor).__name__}"
         )
+    if measure is not None and not callable(measure):
+        raise TypeError(f"measure must be callable, got {type(measure).__name__}")
     if progress is not None and not isinstance(progress, bool):
         raise TypeError(f"progress must be True, False or None, got {progress!r}")
     scenarios = list(scenarios)
@@ -219,7 +231,7 @@ def sweep(
         futures = {}
         for first in range(0, len(scenarios), batch_size):
             batch = scenarios[first:first + batch_size]
-            futures[pool.submit(_run_batch, batch, keep)] = first
+            futures[pool.submit(_run_batch, batch, keep, measure)] = first
         for future in as_completed(futures):
             first = futures[future]
             batch_out = future.result()  # re-raises a worker's exception here

@@ -1,0 +1,158 @@
+"""Each study in a tiny configuration: the files it writes, and that its numbers make sense."""
+
+import csv
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+import pytest
+
+from neurocore import cli, studies
+
+
+def _csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def _written(result, names):
+    assert sorted(p.name for p in result.files) == sorted(names)
+    for p in result.files:
+        assert p.exists() and p.stat().st_size > 0
+
+
+@pytest.fixture(scope="module")
+def noise(tmp_path_factory):
+    out = tmp_path_factory.mktemp("noise")
+    return studies.noise_study(out, levels=(0.01, 0.0, 0.1), seeds=1, duration=8.0,
+                               progress=False)
+
+
+def test_noise_study_writes_its_files_and_rows(noise):
+    _written(noise, ["noise.png", "noise.csv", "noise.md"])
+    rows = _csv(noise.files[1])
+    assert len(rows) == len(noise.rows) == 2 * 2 * 3  # loops x structures x levels x seeds
+    assert {r["structure"] for r in rows} == {"parallel", "series_parallel"}
+    np.testing.assert_array_equal(noise.summary["levels"], [0.0, 0.01, 0.1])  # sorted
+    for name in ("pd/parallel", "pd/series_parallel", "hybrid/parallel", "hybrid/series_parallel"):
+        for key in ("bias_norm", "bias_shift", "id_rms_true", "tracking"):
+            assert noise.summary[name][key].shape == (3,)
+            assert np.all(np.isfinite(noise.summary[name][key]))
+        assert noise.summary[name]["bias_shift"][0] == 0.0  # σ = 0 is the reference
+    assert "noise-free q̄" in noise.files[2].read_text()
+
+
+def test_noise_study_numbers_are_sane(noise):
+    s = noise.summary
+    # the tracking error of the hybrid loop grows with the noise level
+    assert np.all(np.diff(s["hybrid/parallel"]["tracking"]) > 0)
+    # the identifier observing the PD loop does not act on it: same tracking either way
+    np.testing.assert_array_equal(s["pd/parallel"]["tracking"], s["pd/series_parallel"]["tracking"])
+    # noise-free, the measured Δ is the true error; with noise the measured one is larger
+    for name in ("pd/parallel", "hybrid/parallel"):
+        assert s[name]["id_rms_measured"][0] == pytest.approx(s[name]["id_rms_true"][0], rel=1e-12)
+        assert s[name]["id_rms_measured"][-1] > s[name]["id_rms_true"][-1]
+    # σ(q̄) of the series-parallel identifier takes the noise in: its bias moves more
+    for loop in ("pd", "hybrid"):
+        shift = {st: s[f"{loop}/{st}"]["bias_shift"][-1] for st in ("parallel", "series_parallel")}
+        assert shift["series_parallel"] > shift["parallel"]
+
+
+def test_payload_study(tmp_path):
+    r = studies.payload_study(tmp_path, n_plants=30, duration=3.0, settle_time=1.5,
+                              payload=(0.5, 1.5), progress=False)
+    _written(r, ["payload.png", "payload.csv", "payload.md"])
+    rows = _csv(tmp_path / "payload.csv")
+    assert len(rows) == 30 * 3
+    assert all(0.5 <= float(row["m_load"]) <= 1.5 for row in rows)
+    err = r.summary["errors"]
+    assert err.shape == (30, 3) and np.all(np.isfinite(err)) and np.all(err > 0)
+    median = {c: r.summary[c]["median"] for c in studies.CONTROLLERS}
+    assert median["hybrid"] < median["sliding"] < median["pd"]
+    assert r.summary["hybrid_beats_pd"] > 0.9
+    text = (tmp_path / "payload.md").read_text()
+    assert "Shortened runs" in text and "3 s" in text  # says how short the runs were
+
+
+def test_gains_study(tmp_path):
+    ks, ds = [0.3, 10.0, 1000.0], [1e-4, 0.1, 1.0]
+    r = studies.gains_study(tmp_path, k_values=ks, delta_values=ds, duration=6.0, progress=False)
+    _written(r, ["gains.png", "gains.csv", "gains.md"])
+    assert len(_csv(tmp_path / "gains.csv")) == 9
+    err, chatter, lost = (r.summary[k] for k in ("rms_tracking_error", "chattering", "lost"))
+    assert err.shape == chatter.shape == lost.shape == (3, 3)
+    assert lost[0].all()  # k = 0.3 cannot hold the arm on the reference
+    assert not lost[1, 1]  # the default k = 10, δ = 0.1 tracks
+    assert r.summary["best"][:2] == (10.0, 0.1)
+    # the discrete-time limit separates chattering from smooth cells: on the k = 10 row,
+    # δ = 1e-4 is below it and δ = 0.1 above
+    limit = r.summary["delta_discrete_limit"][1]
+    assert ds[0] < limit < ds[1]
+    assert chatter[1, 0] > 100 * chatter[1, 1]
+
+
+def test_animate_study_writes_a_gif(tmp_path):
+    Image = pytest.importorskip("PIL.Image")
+    r = studies.animate_study(tmp_path, duration=1.0, fps=5, progress=False)
+    _written(r, ["animate.gif"])
+    with Image.open(tmp_path / "animate.gif") as gif:
+        assert gif.n_frames == r.summary["frames"] == 5
+    assert set(r.summary["final_error"]) == {"pd", "hybrid"}
+
+
+def test_animate_without_a_writer_says_what_to_install(tmp_path, monkeypatch):
+    from matplotlib import animation
+
+    monkeypatch.setitem(sys.modules, "PIL", None)
+    monkeypatch.setattr(animation.writers, "is_available", lambda name: False)
+    with pytest.raises(RuntimeError, match="pillow.*ffmpeg"):
+        studies.animate_study(tmp_path, duration=0.5)
+    with pytest.raises(RuntimeError, match="pip install pillow"):
+        studies.animate_study(tmp_path, duration=0.5, fmt="gif")
+    with pytest.raises(ValueError, match="fmt"):
+        studies.animate_study(tmp_path, fmt="avi")
+
+
+@pytest.mark.parametrize("name, kwargs, match", [
+    ("noise", dict(levels=(-0.1,)), "levels"),
+    ("noise", dict(seeds=0), "seeds"),
+    ("payload", dict(n_plants=0), "n_plants"),
+    ("payload", dict(duration=2.0, settle_time=3.0), "settle_time"),
+    ("payload", dict(n_plants=2, payload=(1.0, 0.0)), "payload"),
+    ("gains", dict(k_values=[-1.0]), "k_values"),
+    ("animate", dict(fps=0), "fps"),
+])
+def test_bad_study_arguments_are_named(tmp_path, name, kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        studies.run_study(name, tmp_path, **kwargs)
+
+
+def test_run_study_names_and_large_presets(tmp_path, monkeypatch):
+    with pytest.raises(ValueError, match="study must be one of"):
+        studies.run_study("everything", tmp_path)
+    seen = {}
+    monkeypatch.setitem(studies.STUDIES, "gains",
+                        (lambda out, **kw: seen.update(kw), dict(n=32)))
+    studies.run_study("gains", tmp_path, large=True, duration=1.0)
+    assert seen["n"] == 32 and seen["duration"] == 1.0
+
+
+def test_cli_study_wires_name_out_large_and_workers(tmp_path, monkeypatch, capsys):
+    calls = []
+
+    def fake(name, out, large, executor, progress):
+        calls.append((name, out, large, executor, progress))
+        return studies.StudyResult(name, [out / f"{name}.png"], [], {}, 0.1, ["a note"])
+
+    monkeypatch.setattr(studies, "run_study", fake)
+    assert cli.main(["study", "payload", "--out", str(tmp_path), "--large", "--workers", "1"]) == 0
+    (name, out, large, executor, progress), = calls
+    assert (name, out, large, progress) == ("payload", tmp_path, True, None)
+    assert isinstance(executor, ThreadPoolExecutor) and executor._max_workers == 1
+    assert "payload: 0.1 s" in capsys.readouterr().out
+    calls.clear()
+    assert cli.main(["study", "all", "--out", str(tmp_path), "--quiet"]) == 0
+    assert [c[0] for c in calls] == list(studies.STUDIES) and calls[0][3] is None
+    assert capsys.readouterr().out == ""
+    assert cli.main(["study", "gains", "--workers", "0"]) == 2
+    assert "--workers" in capsys.readouterr().err
