@@ -19,6 +19,9 @@ target_include_directories(neurocore PUBLIC
 target_link_libraries(neurocore PUBLIC Eigen3::Eigen)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(neurocore PRIVATE -Wall -Wextra -Wpedantic)
+  # Lets sqrt and friends compile to single instructions instead of libm calls that may set
+  # errno. Safe: no neurocore code reads errno, and NaN/Inf results are checked explicitly.
+  target_compile_options(neurocore PRIVATE -fno-math-errno)
 endif()
 
 # Installed CMake package: find_package(neurocore CONFIG) + neurocore::neurocore.

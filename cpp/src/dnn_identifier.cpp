@@ -65,6 +65,7 @@ DnnIdentifier::DnnIdentifier(const IdentifierConfig& config) : config_(config) {
 
 void DnnIdentifier::reset() noexcept {
   xhat_ = config_.xhat0;
+  sigma_xhat_ = sigma(xhat_);
   W_ = config_.W0;
   delta_.setZero();
   s_ = false;
@@ -78,13 +79,13 @@ Vector2 DnnIdentifier::sigma(const Vector2& z) const noexcept {
 }
 
 Vector2 DnnIdentifier::neural_term(const Vector2& qbar) const noexcept {
-  return W_ * sigma(config_.structure == Structure::parallel ? xhat_ : qbar);
+  return W_ * (config_.structure == Structure::parallel ? sigma_xhat_ : sigma(qbar));
 }
 
 Status DnnIdentifier::step(const Vector2& qbar, const Vector2& u, double dt, bool learn) noexcept {
   if (!(qbar.allFinite() && u.allFinite() && std::isfinite(dt) && dt > 0))
     return Status::measurement_fault;
-  const Vector2 sig = sigma(config_.structure == Structure::parallel ? xhat_ : qbar);
+  const Vector2 sig = config_.structure == Structure::parallel ? sigma_xhat_ : sigma(qbar);
   const Vector2 delta = xhat_ - qbar;
   const bool s = learn && delta.norm() > threshold_;
 
@@ -103,6 +104,7 @@ Status DnnIdentifier::step(const Vector2& qbar, const Vector2& u, double dt, boo
       xhat_next.cwiseAbs().maxCoeff() > config_.xhat_bound || W_next.norm() > config_.w_bound)
     return Status::identifier_fault;
   xhat_ = xhat_next;
+  sigma_xhat_ = sigma(xhat_);
   W_ = W_next;
   return Status::ok;
 }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "check.hpp"
+#include "fast_sincos.hpp"
 
 namespace neurocore {
 
@@ -20,6 +21,9 @@ SinusoidReference::SinusoidReference(const Vector2& amplitude, const Vector2& fr
   if (!(acc.allFinite() && (offset.cwiseAbs() + amplitude.cwiseAbs()).allFinite()))
     check::fail("SinusoidReference.amplitude", "small enough that q*, q*'' stay finite",
                 check::format(amplitude) + " at frequency " + check::format(frequency));
+  cos_phase_ = phase_.array().cos();
+  sin_phase_ = phase_.array().sin();
+  same_frequency_ = frequency_[0] == frequency_[1];
 }
 
 SinusoidReference SinusoidReference::paper() {
@@ -29,13 +33,18 @@ SinusoidReference SinusoidReference::paper() {
 }
 
 ReferenceSample SinusoidReference::sample(double t) const noexcept {
+  // sin(ω t + φ) by angle addition, as exact as rounding ω t + φ first: the trigonometry is
+  // most of the cost of a sample, and joints of equal frequency share it
+  const detail::SinCos wt0 = detail::sin_cos(frequency_[0] * t);
+  const detail::SinCos wt[2] = {wt0, same_frequency_ ? wt0 : detail::sin_cos(frequency_[1] * t)};
   ReferenceSample r;
   for (int i = 0; i < 2; ++i) {
     const double w = frequency_[i];
-    const double s = std::sin(w * t + phase_[i]), c = std::cos(w * t + phase_[i]);
-    r.q[i] = offset_[i] + amplitude_[i] * s;
-    r.qd[i] = amplitude_[i] * w * c;
-    r.qdd[i] = -amplitude_[i] * w * w * s;
+    const double sp = wt[i].s * cos_phase_[i] + wt[i].c * sin_phase_[i];  // sin(ω t + φ)
+    const double cp = wt[i].c * cos_phase_[i] - wt[i].s * sin_phase_[i];  // cos(ω t + φ)
+    r.q[i] = offset_[i] + amplitude_[i] * sp;
+    r.qd[i] = amplitude_[i] * w * cp;
+    r.qdd[i] = -amplitude_[i] * w * w * sp;
   }
   return r;
 }

@@ -55,6 +55,9 @@ class Noise {
   Noise(const SimConfig& c) : c_(c), rng_(c.seed) {
     decay_ = std::exp(-2 * M_PI * c.disturbance.random_bandwidth * c.dt);
     drive_ = std::sqrt(1 - decay_ * decay_);
+    // parts that are off cost nothing per tick (the sine alone would be two libm calls)
+    has_sine_ = c.disturbance.sine_amplitude.cwiseAbs().maxCoeff() > 0;
+    has_random_ = c.disturbance.random_std.maxCoeff() > 0;
   }
   Vector2 gauss(const Vector2& std) {
     return {std[0] > 0 ? std[0] * normal_(rng_) : 0.0, std[1] > 0 ? std[1] * normal_(rng_) : 0.0};
@@ -64,9 +67,10 @@ class Noise {
   Vector2 disturbance(double t) {
     const Disturbance& d = c_.disturbance;
     Vector2 out = d.constant;
-    out += d.sine_amplitude.cwiseProduct((d.sine_frequency * t).array().sin().matrix());
+    if (has_sine_)
+      out += d.sine_amplitude.cwiseProduct((d.sine_frequency * t).array().sin().matrix());
     if (t >= d.step_time) out += d.step;
-    if (d.random_std.maxCoeff() > 0) {
+    if (has_random_) {
       random_ = decay_ * random_ + drive_ * gauss(d.random_std);
       out += random_;
     }
@@ -78,6 +82,7 @@ class Noise {
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_;
   double decay_, drive_;
+  bool has_sine_, has_random_;
   Vector2 random_ = Vector2::Zero();
 };
 

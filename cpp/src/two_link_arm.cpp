@@ -3,8 +3,50 @@
 #include <cmath>
 
 #include "check.hpp"
+#include "fast_sincos.hpp"
 
 namespace neurocore {
+namespace {
+
+using detail::SinCos;
+using detail::sin_cos;
+
+// sin and cos of both joint angles.
+struct JointTrig {
+  Eigen::Array2d s, c;
+};
+
+JointTrig joint_trig(const Vector2& q) noexcept {
+  const SinCos a = sin_cos(q[0]), b = sin_cos(q[1]);
+  return {{a.s, b.s}, {a.c, b.c}};
+}
+
+// sin and cos of q + h from those of q, both joints in one SIMD register. For |h| ≤ 1e-2 (an RK4
+// stage offset dt q', up to 100 rad/s at 10 kHz) the Taylor series of sin h and cos h to h⁷
+// leave a truncation error below 1e-20, so angle addition is exact to rounding; a larger (or
+// non-finite) h recomputes from q + h.
+JointTrig rotate(const JointTrig& base, const Vector2& q, const Vector2& h) noexcept {
+  const Eigen::Array2d a = h.array();
+  if (!(a.abs() <= 1e-2).all()) return joint_trig(q + h);
+  const Eigen::Array2d a2 = a * a;
+  // Horner form with constant coefficients: multiplications only, no divisions
+  const Eigen::Array2d sh = a + a * a2 * (-1.0 / 6 + a2 * (1.0 / 120 + a2 * (-1.0 / 5040)));
+  const Eigen::Array2d ch = 1 + a2 * (-1.0 / 2 + a2 * (1.0 / 24 + a2 * (-1.0 / 720)));
+  return {base.s * ch + base.c * sh, base.c * ch - base.s * sh};
+}
+
+// F(q'); accel() needs it inline, four times per RK4 step.
+[[gnu::always_inline]] inline Vector2 friction_of(const ArmParams& p, const Vector2& qd) noexcept {
+  if (p.friction_model == FrictionModel::sign) {
+    // sign(0) = 0; bool arithmetic instead of branches, which mispredict at reversals
+    const auto sign = [](double v) { return static_cast<double>((v > 0) - (v < 0)); };
+    return {p.nu[0] * qd[0] + p.kappa[0] * sign(qd[0]), p.nu[1] * qd[1] + p.kappa[1] * sign(qd[1])};
+  }
+  return {p.nu[0] * qd[0] + p.kappa[0] * std::tanh(qd[0] / p.friction_epsilon),
+          p.nu[1] * qd[1] + p.kappa[1] * std::tanh(qd[1] / p.friction_epsilon)};
+}
+
+}  // namespace
 
 void ArmParams::validate() const {
   check::positive("ArmParams.m1", m1);
@@ -55,22 +97,28 @@ Vector2 TwoLinkArm::gravity(const Vector2& q) const noexcept {
   return {g1_ * std::cos(q[0]) + g12_ * c12, g12_ * c12};
 }
 
-Vector2 TwoLinkArm::friction(const Vector2& qd) const noexcept {
-  Vector2 f;
-  for (int i = 0; i < 2; ++i) {
-    const double coulomb = p_.friction_model == FrictionModel::sign
-                               ? (qd[i] > 0 ? 1.0 : (qd[i] < 0 ? -1.0 : 0.0))
-                               : std::tanh(qd[i] / p_.friction_epsilon);
-    f[i] = p_.nu[i] * qd[i] + p_.kappa[i] * coulomb;
-  }
-  return f;
+Vector2 TwoLinkArm::friction(const Vector2& qd) const noexcept { return friction_of(p_, qd); }
+
+// Inline in step(): as four calls, the stages could not overlap.
+[[gnu::always_inline]] inline Vector2 TwoLinkArm::accel(const Angles& a, const Vector2& qd,
+                                                        const Vector2& tau) const noexcept {
+  const double m11 = m11_const_ + m11_cos_ * a.c2, m12 = m12_const_ + m12_cos_ * a.c2;
+  const double h = vm_ * a.s2;
+  const double c12 = a.c1 * a.c2 - a.s1 * a.s2;  // cos(q1 + q2)
+  const Vector2 f = friction_of(p_, qd);
+  // rhs = τ - V q' - G - F, written out from SPEC section 1
+  const double r1 = tau[0] + h * qd[1] * qd[0] + h * (qd[0] + qd[1]) * qd[1] -
+                    (g1_ * a.c1 + g12_ * c12) - f[0];
+  const double r2 = tau[1] - h * qd[0] * qd[0] - g12_ * c12 - f[1];
+  // M is SPD with det ≥ m11_min m22 - m12² > 0, so Cramer's rule is safe.
+  const double inv_det = 1.0 / (m11 * m22_ - m12 * m12);
+  return {(m22_ * r1 - m12 * r2) * inv_det, (m11 * r2 - m12 * r1) * inv_det};
 }
 
 Vector2 TwoLinkArm::forward_dynamics(const Vector2& q, const Vector2& qd,
                                      const Vector2& tau) const noexcept {
-  const Vector2 rhs = tau - coriolis_matrix(q, qd) * qd - gravity(q) - friction(qd);
-  // M is SPD with det ≥ m11_min m22 - m12² > 0, so the closed-form 2x2 inverse is safe.
-  return mass_matrix(q).inverse() * rhs;
+  const SinCos a1 = sin_cos(q[0]), a2 = sin_cos(q[1]);
+  return accel({a1.c, a1.s, a2.c, a2.s}, qd, tau);
 }
 
 Vector2 TwoLinkArm::inverse_dynamics(const Vector2& q, const Vector2& qd,
@@ -98,14 +146,18 @@ Status TwoLinkArm::step(ArmState& x, const Vector2& tau, double dt,
     next.qd = x.qd + dt * forward_dynamics(x.q, x.qd, tau);
     next.q = x.q + dt * next.qd;
   } else {
+    // The trigonometry is most of the cost: sin and cos of q once, then each stage rotates
+    // them by its small offset h (exact to rounding, see rotate()).
+    const JointTrig base = joint_trig(x.q);
+    const auto at = [&](const JointTrig& t) -> Angles { return {t.c[0], t.s[0], t.c[1], t.s[1]}; };
     const Vector2 k1q = x.qd;
-    const Vector2 k1v = forward_dynamics(x.q, x.qd, tau);
+    const Vector2 k1v = accel(at(base), x.qd, tau);
     const Vector2 k2q = x.qd + 0.5 * dt * k1v;
-    const Vector2 k2v = forward_dynamics(x.q + 0.5 * dt * k1q, k2q, tau);
+    const Vector2 k2v = accel(at(rotate(base, x.q, 0.5 * dt * k1q)), k2q, tau);
     const Vector2 k3q = x.qd + 0.5 * dt * k2v;
-    const Vector2 k3v = forward_dynamics(x.q + 0.5 * dt * k2q, k3q, tau);
+    const Vector2 k3v = accel(at(rotate(base, x.q, 0.5 * dt * k2q)), k3q, tau);
     const Vector2 k4q = x.qd + dt * k3v;
-    const Vector2 k4v = forward_dynamics(x.q + dt * k3q, k4q, tau);
+    const Vector2 k4v = accel(at(rotate(base, x.q, dt * k3q)), k4q, tau);
     next.q = x.q + (dt / 6) * (k1q + 2 * k2q + 2 * k3q + k4q);
     next.qd = x.qd + (dt / 6) * (k1v + 2 * k2v + 2 * k3v + k4v);
   }

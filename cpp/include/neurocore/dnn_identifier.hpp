@@ -84,6 +84,7 @@ class DnnIdentifier {
   Matrix2 P_ = Matrix2::Zero();
   double threshold_;
   Vector2 xhat_;
+  Vector2 sigma_xhat_;  // σ(x̂), kept with x̂: the controller's W σ and step() share it
   Matrix2 W_;
   Vector2 delta_ = Vector2::Zero();
   bool s_ = false;

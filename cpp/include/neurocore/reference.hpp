@@ -35,6 +35,10 @@ class SinusoidReference final : public Reference {
 
  private:
   Vector2 amplitude_, frequency_, phase_, offset_;
+  // sin and cos of the phases: sample() rotates sin/cos(ω t) by them, so joints of equal
+  // frequency share one sincos call
+  Vector2 cos_phase_, sin_phase_;
+  bool same_frequency_;
 };
 
 // A set point: q* constant, q*' = q*'' = 0.

@@ -69,6 +69,13 @@ class TwoLinkArm {
               Integrator method = Integrator::rk4) const noexcept;
 
  private:
+  // Sines and cosines of q1 and q2: every trigonometric value M, V and G need.
+  struct Angles {
+    double c1, s1, c2, s2;
+  };
+  // q'' = M⁻¹ (τ - V q' - G - F) from precomputed angles, so RK4 need not redo the trigonometry.
+  Vector2 accel(const Angles& a, const Vector2& qd, const Vector2& tau) const noexcept;
+
   ArmParams p_;
   // Configuration-time constants of M, V and G.
   double m11_const_, m11_cos_, m12_const_, m12_cos_, m22_, vm_, g1_, g12_;
