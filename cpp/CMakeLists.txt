@@ -6,6 +6,7 @@ add_library(neurocore STATIC
   src/dnn_identifier.cpp
   src/reference.cpp
   src/riccati.cpp
+  src/rt_loop.cpp
   src/simulator.cpp
   src/status.cpp
   src/two_link_arm.cpp
@@ -16,7 +17,9 @@ target_include_directories(neurocore PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(neurocore PUBLIC Eigen3::Eigen)
+# RtLoop uses pthread scheduling calls
+find_package(Threads REQUIRED)
+target_link_libraries(neurocore PUBLIC Eigen3::Eigen Threads::Threads)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(neurocore PRIVATE -Wall -Wextra -Wpedantic)
   # Lets sqrt and friends compile to single instructions instead of libm calls that may set

@@ -6,6 +6,9 @@
 #include "neurocore/dnn_identifier.hpp"
 #include "neurocore/reference.hpp"
 #include "neurocore/riccati.hpp"
+#if defined(__linux__)
+#include "neurocore/rt_loop.hpp"  // Linux only: clock_nanosleep, SCHED_FIFO, mlockall
+#endif
 #include "neurocore/simulator.hpp"
 #include "neurocore/status.hpp"
 #include "neurocore/two_link_arm.hpp"
