@@ -196,7 +196,8 @@ def sweep(
     also returns each :class:`SimResult` (all its arrays: mind the memory on big sweeps).
     ``progress``: True/False forces the bar on/off; None shows it for sweeps of more than
     20 scenarios when stderr is a terminal. ``batch_size``: scenarios per task (default 1 on
-    the thread pool; raise it to cut the per-task overhead of processes or a cluster).
+    a thread pool, else enough for about 256 tasks, to cut the per-task overhead of processes
+    or a cluster).
     ``measure(result) -> dict``: extra metrics computed where the run ran, merged into each
     item's metrics, so that a big sweep need not ship its arrays back (with a process pool or
     Dask it must be picklable: a module-level function).
@@ -216,7 +217,10 @@ def sweep(
         if not isinstance(s, Scenario):
             raise TypeError(f"scenarios[{i}] must be a Scenario, got {type(s).__name__}")
     if batch_size is None:
-        batch_size = 1
+        # threads share memory: one scenario per task balances best. Elsewhere each task costs
+        # a round trip (pickling, scheduling); ~256 tasks keep that small and still spread
+        batch_size = 1 if executor is None or isinstance(executor, ThreadPoolExecutor) \
+            else max(1, -(-len(scenarios) // 256))
     if isinstance(batch_size, bool) or not isinstance(batch_size, int) or batch_size < 1:
         raise ValueError(f"batch_size must be a positive int, got {batch_size!r}")
     if progress is None:
