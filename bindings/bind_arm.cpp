@@ -27,7 +27,7 @@ void bind_arm(py::module_& m) {
 
   py::class_<TwoLinkArm>(m, "TwoLinkArm",
                          "Planar two-link arm M(q) q'' + V(q, q') q' + G(q) + F(q') = tau.")
-      .def(py::init<const ArmParams&>(), py::arg("params") = ArmParams{})
+      .def(py::init<const ArmParams&>(), py::arg_v("params", ArmParams{}, "ArmParams()"))
       .def_property_readonly("params", &TwoLinkArm::params)
       .def("mass_matrix", &TwoLinkArm::mass_matrix, py::arg("q"), "M(q), (2, 2).")
       .def("coriolis_matrix", &TwoLinkArm::coriolis_matrix, py::arg("q"), py::arg("qd"),
@@ -43,7 +43,7 @@ void bind_arm(py::module_& m) {
       .def("energy", &TwoLinkArm::energy, py::arg("q"), py::arg("qd"),
            "Kinetic plus potential energy [J].")
       .def("step", &TwoLinkArm::step, py::arg("state"), py::arg("tau"), py::arg("dt"),
-           py::arg("method") = Integrator::rk4,
+           py::arg_v("method", Integrator::rk4, "Integrator.rk4"),
            "Advances state (ArmState, in place) by dt [s] with tau (2,) held; returns Status. "
            "On a non-finite result the state is kept and Status.plant_fault returned.")
       .def("__repr__", [](const py::object& self) {

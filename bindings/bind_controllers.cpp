@@ -50,12 +50,12 @@ void bind_controllers(py::module_& m) {
           "out.tau and the other fields are views, so a Python loop creates no array per tick.")
       .def("reset", &Controller::reset);
   py::class_<PDController, Controller>(m, "PDController", "tau = -kp (q - q*) - kd (q' - q*').")
-      .def(py::init<const PDConfig&>(), py::arg("config") = PDConfig{})
+      .def(py::init<const PDConfig&>(), py::arg_v("config", PDConfig{}, "PDConfig()"))
       .def_property_readonly("config", &PDController::config);
   py::class_<HybridController, Controller>(m, "HybridController",
                                            "u = u1 + u2: direct linearization on the DNN "
                                            "identifier plus a sliding-mode compensator.")
-      .def(py::init<const HybridConfig&>(), py::arg("config") = HybridConfig{})
+      .def(py::init<const HybridConfig&>(), py::arg_v("config", HybridConfig{}, "HybridConfig()"))
       .def_property_readonly("config", &HybridController::config)
       .def_property_readonly("identifier", &HybridController::identifier,
                              py::return_value_policy::reference_internal)

@@ -27,7 +27,8 @@ void bind_identifier(py::module_& m) {
 
   py::class_<DnnIdentifier>(m, "DnnIdentifier",
                             "Parallel / series-parallel DNN identifier with dead-zone learning.")
-      .def(py::init<const IdentifierConfig&>(), py::arg("config") = IdentifierConfig{})
+      .def(py::init<const IdentifierConfig&>(),
+           py::arg_v("config", IdentifierConfig{}, "IdentifierConfig()"))
       .def("step", &DnnIdentifier::step, py::arg("qbar"), py::arg("u"), py::arg("dt"),
            py::arg("learn") = true,
            "Advance xhat and W by dt [s] from measured qbar (2,) and applied u (2,); "

@@ -76,7 +76,7 @@ void bind_reference(py::module_& m) {
                              })
       .def(py::pickle(
           [](const py::object& self) {
-            return py::make_tuple(self.attr("times"), self.attr("values"));
+            return py::make_tuple(py::object(self.attr("times")), py::object(self.attr("values")));
           },
           [make_sampled](const py::tuple& s) {
             return make_sampled(s[0].cast<Eigen::VectorXd>(), s[1].cast<RowMat>());
