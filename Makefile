@@ -71,10 +71,10 @@ system-deps:
 	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$missing; \
 	fi
 
-$(VENV)/.deps: pyproject.toml | system-deps
+$(VENV)/.deps: pyproject.toml Makefile | system-deps
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install -q "scikit-build-core>=0.10" "pybind11>=2.12" numpy matplotlib \
-	  pytest scipy hypothesis
+	  pytest scipy hypothesis tqdm pandas "dask[distributed]"
 	touch $@
 
 # Rebuilt only when a source file changed; the CMake build tree in build/ makes it incremental.
