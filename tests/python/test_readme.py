@@ -21,3 +21,10 @@ def test_quick_start_runs(capsys, tmp_path, monkeypatch):
     assert r.scenario.controller.safety.torque_limit.tolist() == [50.0, 30.0]
     assert r.scenario.controller.identifier.leakage == 0.01
     assert (tmp_path / "hybrid.png").exists()
+
+
+def test_sweep_example_runs(capsys):
+    blocks = re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
+    sweep_block = next(b for b in blocks if "nc.sweep" in b)
+    exec(compile(sweep_block, "README.md", "exec"), {})  # noqa: S102
+    assert 0 < float(capsys.readouterr().out) < 0.01  # the README says 0.0056 rad
