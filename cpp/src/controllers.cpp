@@ -1,6 +1,8 @@
 #include "neurocore/controllers.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "check.hpp"
 #include "neurocore/riccati.hpp"
@@ -10,14 +12,14 @@ namespace {
 
 bool inputs_valid(const SafetyConfig& safety, const Vector2& q, const Vector2& qd,
                   const ReferenceSample& ref, double dt) noexcept {
-  const double bound = safety.measurement_bound;
-  // written so that NaN fails every comparison; the reference is bounded too, since a finite
-  // but absurd sample (1e300) would otherwise become the torque and, under hold_last, stick
-  return q.allFinite() && qd.allFinite() && ref.q.allFinite() && ref.qd.allFinite() &&
-         ref.qdd.allFinite() && q.cwiseAbs().maxCoeff() <= bound &&
-         qd.cwiseAbs().maxCoeff() <= bound && ref.q.cwiseAbs().maxCoeff() <= bound &&
-         ref.qd.cwiseAbs().maxCoeff() <= bound && ref.qdd.cwiseAbs().maxCoeff() <= bound &&
-         std::isfinite(dt) && dt > 0;
+  // |v| ≤ min(bound, DBL_MAX) is false for NaN and ±inf, so one comparison per value checks
+  // "finite and within the bound". The reference is bounded too, since a finite but absurd
+  // sample (1e300) would otherwise become the torque and, under hold_last, stick.
+  const double bound = std::min(safety.measurement_bound, std::numeric_limits<double>::max());
+  bool ok = std::isfinite(dt) && dt > 0;
+  for (const Vector2* v : {&q, &qd, &ref.q, &ref.qd, &ref.qdd})
+    ok &= (std::abs((*v)[0]) <= bound) & (std::abs((*v)[1]) <= bound);
+  return ok;
 }
 
 Vector2 fallback_torque(const SafetyConfig& safety, const Vector2& last) noexcept {

@@ -116,12 +116,18 @@ SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& cont
   std::int64_t row = 0;
   Vector2 last_tau = Vector2::Zero();
   const auto start = std::chrono::steady_clock::now();
-  std::int64_t k = 0;
+  // noise and disturbance that are off cost nothing per tick (and draw nothing either way)
+  const bool noisy = config.noise_std_q.maxCoeff() > 0 || config.noise_std_qd.maxCoeff() > 0;
+  const Disturbance& d = config.disturbance;
+  const bool disturbed = d.constant != Vector2::Zero() || d.sine_amplitude != Vector2::Zero() ||
+                         d.step != Vector2::Zero() || d.random_std.maxCoeff() > 0;
+  std::int64_t k = 0, until_record = 0;  // a countdown, not k % log_every: no division per tick
   for (; k < steps; ++k) {
     const double t = static_cast<double>(k) * config.dt;
-    const bool record = k % config.log_every == 0;
-    const Vector2 q_meas = x.q + noise.gauss(config.noise_std_q);
-    const Vector2 qd_meas = x.qd + noise.gauss(config.noise_std_qd);
+    const bool record = until_record == 0;
+    until_record = record ? config.log_every - 1 : until_record - 1;
+    const Vector2 q_meas = noisy ? Vector2(x.q + noise.gauss(config.noise_std_q)) : x.q;
+    const Vector2 qd_meas = noisy ? Vector2(x.qd + noise.gauss(config.noise_std_qd)) : x.qd;
     const ReferenceSample ref = reference.sample(t);
     if (record) {  // true state and identifier state at t_k, before this tick advances them
       put(log.q, row, x.q);
@@ -135,7 +141,8 @@ SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& cont
     if (observer)
       out.status |= observer->step(qd_meas + observer->config().lambda.cwiseProduct(q_meas),
                                    out.tau, config.dt);
-    const Status plant = arm.step(x, out.tau + noise.disturbance(t), config.dt, config.integrator);
+    const Status plant = arm.step(x, disturbed ? Vector2(out.tau + noise.disturbance(t)) : out.tau,
+                                  config.dt, config.integrator);
     out.status |= plant;
 
     if (k > 0) log.torque_variation += (out.tau - last_tau).cwiseAbs().sum();
