@@ -40,14 +40,16 @@ $(VENV)/.fuzz-deps: $(VENV)/.deps
 # The C++ tests and the Python tests again, on a core built with AddressSanitizer and
 # UndefinedBehaviorSanitizer (any finding aborts). Python loads the sanitized extension from
 # build/asan/pkg with the ASan runtime preloaded.
-ASAN_RT := $(shell $(CXX) -print-file-name=libasan.so 2>/dev/null)
+# libstdc++ is preloaded too: ASan must find __cxa_throw when it starts, before Python loads it
+ASAN_RT := $(shell $(CXX) -print-file-name=libasan.so 2>/dev/null) \
+           $(shell $(CXX) -print-file-name=libstdc++.so 2>/dev/null)
 SAN_ENV := ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 test-sanitize: build/asan/.configured
 	cmake --build build/asan -j $(JOBS)
 	$(SAN_ENV) ctest --test-dir build/asan --output-on-failure
 	rm -rf build/asan/pkg && mkdir -p build/asan/pkg
 	cp -r python/neurocore build/asan/pkg/ && cp build/asan/bindings/_core*.so build/asan/pkg/neurocore/
-	cd build/asan && $(SAN_ENV) LD_PRELOAD=$(ASAN_RT) PYTHONPATH=pkg \
+	cd build/asan && $(SAN_ENV) LD_PRELOAD="$(ASAN_RT)" PYTHONPATH=pkg \
 	  ../../$(VPY) -m pytest -p no:cacheprovider -q -x ../../tests/python \
 	  -k "not reproduce and not studies and not sweep"
 

@@ -3,12 +3,13 @@
     python bench/compare.py [--duration 10] [--slow-duration 1] [--json bench/results/compare.json]
 
 1. cpp        neurocore._core.simulate: the whole loop in C++
-2. api        neurocore's per-step Python API in a Python loop (SinusoidReference.sample,
+2. simulate   neurocore.simulate(Scenario): the Python layer around the same C++ loop
+3. api        neurocore's per-step Python API in a Python loop (SinusoidReference.sample,
               HybridController.step, TwoLinkArm.step), logging into preallocated NumPy arrays
-3. numpy      bench/loops.py numpy_loop: NumPy arrays, a Python loop over ticks
-4. python     bench/loops.py python_loop: Python floats and `math`
+4. numpy      bench/loops.py numpy_loop: NumPy arrays, a Python loop over ticks
+5. python     bench/loops.py python_loop: Python floats and `math`
 
-cpp and api run --duration; numpy and python run only --slow-duration (they are 100x to 1000x
+cpp, simulate and api run --duration; numpy and python run only --slow-duration (they are 100x to 1000x
 slower), and their full-horizon time in the table is that measurement scaled by the step count
 (marked "scaled"). Every run is checked against the C++ trajectory over the part it ran
 (max |difference| of q, qd, tau, xhat, W below 1e-8), so all four compute the same thing.
@@ -50,6 +51,34 @@ def run_cpp(duration: float, repeats: int = 3):
         best = min(best, time.perf_counter() - start)
     data = {name: np.array(getattr(log, name)) for name in FIELDS}
     return best, data, log.wall_seconds
+
+
+def run_simulate(duration: float, repeats: int = 3):
+    """neurocore.simulate(Scenario): the Python layer's cost on top of the same C++ loop."""
+    best, result = float("inf"), None
+    scenario = neurocore.Scenario.paper("hybrid", duration=duration, log_every=1)
+    for _ in range(repeats):
+        start = time.perf_counter()
+        result = neurocore.simulate(scenario)
+        best = min(best, time.perf_counter() - start)
+    return best, {name: np.array(getattr(result, name)) for name in FIELDS}, result.wall_seconds
+
+
+def per_call_ns(number: int = 200_000) -> dict:
+    """One controller tick from Python, by each per-step entry point (best of 5)."""
+    import timeit
+
+    controller, out, tau = _core.HybridController(), _core.ControlOutput(), np.empty(2)
+    ref = _core.SinusoidReference.paper().sample(0.3)
+    q, qd = np.array([0.1, 0.2]), np.array([0.3, -0.4])
+    inputs = np.concatenate([q, qd, ref.q, ref.qd, ref.qdd, [DT]])
+    calls = {
+        "step_buffer(inputs, tau)": lambda: controller.step_buffer(inputs, tau),
+        "step_into(q, qd, ref, dt, out)": lambda: controller.step_into(q, qd, ref, DT, out),
+        "step(q, qd, ref, dt)": lambda: controller.step(q, qd, ref, DT),
+    }
+    return {name: min(timeit.repeat(call, number=number, repeat=5)) / number * 1e9
+            for name, call in calls.items()}
 
 
 def run_api(duration: float):
@@ -103,6 +132,9 @@ def main(argv=None) -> int:
     cpp_wall, cpp, cpp_loop_wall = run_cpp(args.duration)
     runs = [("cpp", "neurocore._core.simulate (C++ loop)", args.duration, full_steps, cpp_wall,
              0.0)]
+    sim_wall, sim, sim_loop_wall = run_simulate(args.duration)
+    runs.append(("simulate", "neurocore.simulate(Scenario) (Python layer + C++ loop)",
+                 args.duration, full_steps, sim_wall, deviation(sim, cpp)))
     api_wall, api = run_api(args.duration)
     runs.append(("api", "per-step Python API in a Python loop", args.duration, full_steps,
                  api_wall, deviation(api, cpp)))
@@ -135,12 +167,21 @@ def main(argv=None) -> int:
               f"{r['max_abs_deviation_from_cpp']:>10.1e}")
     print(f"(cpp: best of 3 calls, {cpp_loop_wall:.3f} s of it inside the C++ loop; speed-up: "
           "how many times faster per step cpp is than the row)")
+    overhead = sim_wall / sim_loop_wall - 1
+    print(f"neurocore.simulate: {sim_wall:.4f} s, {100 * (sim_wall / cpp_wall - 1):+.1f} % against "
+          f"the bare _core.simulate call and {100 * overhead:+.1f} % against the {sim_loop_wall:.4f} "
+          "s spent inside its C++ loop (the rest: sizing the log buffers, building the objects)")
+    calls = per_call_ns()
+    print("one controller tick called from Python (best of 5 x 200000 calls):")
+    for name, ns in calls.items():
+        print(f"  {name:<32} {ns:7.0f} ns")
 
     bad = [r["name"] for r in rows if not r["max_abs_deviation_from_cpp"] < TOL]
     result = {
         "scenario": "paper hybrid, boundary layer", "dt": DT, "duration": args.duration,
         "slow_duration": args.slow_duration, "tolerance": TOL, "runs": rows,
         "cpp_loop_wall_s": cpp_loop_wall, "agree": not bad,
+        "simulate_overhead_vs_cpp_loop": overhead, "per_call_ns": calls,
         "environment": {"neurocore": neurocore.__version__, "python": platform.python_version(),
                         "numpy": np.__version__, "machine": platform.machine(),
                         "cpus": os.cpu_count()},

@@ -1,7 +1,21 @@
+#include <pybind11/numpy.h>
+
 #include "fields.hpp"
 #include "neurocore/controllers.hpp"
 
 namespace neurocore::bind {
+
+namespace {
+// step_into reads its vectors straight from the NumPy buffer: the Eigen type caster costs
+// about a microsecond per argument, the whole budget of a per-tick call.
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+Vector2 vector2(const Array& a, const char* name) {
+  if (a.ndim() != 1 || a.shape(0) != 2)
+    throw py::type_error(std::string(name) + " must have shape (2,)");
+  const double* p = a.data();
+  return {p[0], p[1]};
+}
+}  // namespace
 
 void bind_controllers(py::module_& m) {
   py::enum_<FaultTorque>(m, "FaultTorque", "Torque output on a fault tick.")
@@ -40,14 +54,38 @@ void bind_controllers(py::module_& m) {
            "One tick: measured q, qd (2,), ReferenceSample ref, period dt [s] -> ControlOutput.")
       .def(
           "step_into",
-          [](Controller& c, const Vector2& q, const Vector2& qd, const ReferenceSample& ref,
+          [](Controller& c, const Array& q, const Array& qd, const ReferenceSample& ref,
              double dt, ControlOutput& out) {
-            out = c.step(q, qd, ref, dt);
+            out = c.step(vector2(q, "q"), vector2(qd, "qd"), ref, dt);
             return out.status;
           },
           py::arg("q"), py::arg("qd"), py::arg("ref"), py::arg("dt"), py::arg("out"),
           "Like step(), but writes into out (a ControlOutput you keep) and returns its status: "
           "out.tau and the other fields are views, so a Python loop creates no array per tick.")
+      .def(
+          "step_buffer",
+          [](Controller& c, const Array& inputs, py::array& tau) {
+            // one tick from one flat buffer: the cheapest call pybind11 can make per tick
+            if (inputs.ndim() != 1 || inputs.shape(0) != 11)
+              throw py::type_error("inputs must have shape (11,)");
+            // the caller's own array, never a converted copy, or the torque would be lost
+            if (!tau.dtype().is(py::dtype::of<double>()) || tau.ndim() != 1 ||
+                tau.shape(0) != 2 || !tau.writeable() || !(tau.flags() & py::array::c_style))
+              throw py::type_error("tau must be a writeable contiguous float64 array, shape (2,)");
+            const double* x = inputs.data();
+            ReferenceSample ref;
+            ref.q = {x[4], x[5]};
+            ref.qd = {x[6], x[7]};
+            ref.qdd = {x[8], x[9]};
+            const ControlOutput out = c.step({x[0], x[1]}, {x[2], x[3]}, ref, x[10]);
+            double* t = static_cast<double*>(tau.mutable_data());
+            t[0] = out.tau[0];
+            t[1] = out.tau[1];
+            return static_cast<int>(out.status);
+          },
+          py::arg("inputs"), py::arg("tau"),
+          "Fastest per-tick call: inputs (11,) = [q1, q2, qd1, qd2, q*1, q*2, q*'1, q*'2, "
+          "q*''1, q*''2, dt]; writes the torque into tau (2,) and returns the Status bits as int.")
       .def("reset", &Controller::reset);
   py::class_<PDController, Controller>(m, "PDController", "tau = -kp (q - q*) - kd (q' - q*').")
       .def(py::init<const PDConfig&>(), py::arg_v("config", PDConfig{}, "PDConfig()"))

@@ -9,20 +9,15 @@
 #include <string>
 
 #include "neurocore/neurocore.hpp"
+#include "test_util.hpp"
 
 namespace {
 
 using namespace neurocore;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-Vector2 sigma_ref(const IdentifierConfig& c, const Vector2& z) {
-  Vector2 s;
-  for (int i = 0; i < 2; ++i)
-    s[i] = c.sigma_a[i] / (1.0 + std::exp(-c.sigma_b[i] * z[i])) - c.sigma_c[i];
-  return s;
-}
+using nc_test::kInf;
+using nc_test::kNaN;
+using nc_test::sigma_ref;
 
 ReferenceSample make_ref(const Vector2& q, const Vector2& qd, const Vector2& qdd) {
   ReferenceSample r;

@@ -11,21 +11,15 @@
 #include <vector>
 
 #include "neurocore/neurocore.hpp"
+#include "test_util.hpp"
 
 namespace {
 
 using namespace neurocore;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// σ_i(z) = a_i / (1 + exp(-b_i z_i)) - c_i, eq. (6), written out again
-Vector2 sigma_ref(const IdentifierConfig& c, const Vector2& z) {
-  Vector2 s;
-  for (int i = 0; i < 2; ++i)
-    s[i] = c.sigma_a[i] / (1.0 + std::exp(-c.sigma_b[i] * z[i])) - c.sigma_c[i];
-  return s;
-}
+using nc_test::kInf;
+using nc_test::kNaN;
+using nc_test::sigma_ref;
 
 void expect_config_error(const std::function<void(IdentifierConfig&)>& mutate,
                          std::initializer_list<const char*> words) {

@@ -192,3 +192,36 @@ def test_step_into_writes_into_views_the_caller_keeps():
         np.testing.assert_array_equal(tau, expected.tau)
         np.testing.assert_array_equal(out.u2, expected.u2)
     assert np.shares_memory(tau, out.tau)
+
+
+def test_step_into_checks_its_arrays():
+    ctrl, out = nc.HybridController(), nc.ControlOutput()
+    ref = nc.ReferenceSample()
+    with pytest.raises(TypeError, match="q must have shape"):
+        ctrl.step_into(np.zeros(3), np.zeros(2), ref, 1e-4, out)
+    with pytest.raises(TypeError, match="qd must have shape"):
+        ctrl.step_into(np.zeros(2), np.zeros((2, 1)), ref, 1e-4, out)
+    # lists and integer arrays are converted, like everywhere else in the API
+    assert ctrl.step_into([0, 0], np.array([0, 0]), ref, 1e-4, out) == nc.Status.ok
+
+
+def test_step_buffer_matches_step():
+    a, b = nc.HybridController(), nc.HybridController()
+    ref = nc.SinusoidReference.paper().sample(0.7)
+    q, qd = np.array([0.1, 0.2]), np.array([0.3, -0.4])
+    inputs = np.concatenate([q, qd, ref.q, ref.qd, ref.qdd, [1e-4]])
+    tau = np.empty(2)
+    for _ in range(3):
+        status = a.step_buffer(inputs, tau)
+        expected = b.step(q, qd, ref, 1e-4)
+        assert status == int(expected.status)
+        np.testing.assert_array_equal(tau, expected.tau)
+    with pytest.raises(TypeError, match="inputs"):
+        a.step_buffer(inputs[:10], tau)
+    with pytest.raises(TypeError, match="tau"):
+        a.step_buffer(inputs, np.empty(3))
+    with pytest.raises(TypeError, match="tau"):  # a converted copy would swallow the torque
+        a.step_buffer(inputs, np.empty(2, dtype=np.float32))
+    inputs[0] = np.nan  # a fault still yields a finite torque (the last valid one)
+    assert a.step_buffer(inputs, tau) & int(nc.Status.measurement_fault)
+    np.testing.assert_array_equal(tau, expected.tau)
