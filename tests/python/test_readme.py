@@ -28,3 +28,10 @@ def test_sweep_example_runs(capsys):
     sweep_block = next(b for b in blocks if "nc.sweep" in b)
     exec(compile(sweep_block, "README.md", "exec"), {})  # noqa: S102
     assert 0 < float(capsys.readouterr().out) < 0.01  # the README says 0.0056 rad
+
+
+def test_real_time_example_is_the_compiled_one():
+    # the README quotes examples/minimal_loop.cpp, which the C++ build compiles
+    block = re.search(r"```cpp\n// examples/minimal_loop.cpp\n(.*?)```", README.read_text(), re.S)
+    source = (README.parent / "examples" / "minimal_loop.cpp").read_text()
+    assert block and block.group(1) == source.split("\n", 1)[1]
