@@ -12,12 +12,15 @@ SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 SOURCES := $(shell find cpp bindings python -type f -not -name '*.pyc') CMakeLists.txt pyproject.toml
 OUT    ?= out
 
-.PHONY: demo test test-cpp test-python test-fuzz test-sanitize bench system-deps clean
+.PHONY: demo test lint test-cpp test-python test-fuzz test-sanitize bench stubs system-deps clean
 
 demo: $(VENV)/.installed
 	$(VENV)/bin/neurocore reproduce --out $(OUT)
 
-test: test-cpp test-python test-fuzz test-sanitize
+test: lint test-cpp test-python test-fuzz test-sanitize
+
+lint: $(VENV)/.deps
+	$(VPY) -m ruff check python tests bench
 
 test-cpp: build/cpp/.configured
 	cmake --build build/cpp -j $(JOBS)
@@ -76,7 +79,7 @@ system-deps:
 $(VENV)/.deps: pyproject.toml Makefile | system-deps
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install -q "scikit-build-core>=0.10" "pybind11>=2.12" numpy matplotlib \
-	  pytest scipy hypothesis tqdm pandas "dask[distributed]"
+	  pytest scipy hypothesis tqdm pandas "dask[distributed]" ruff
 	touch $@
 
 # Rebuilt only when a source file changed; the CMake build tree in build/ makes it incremental.
@@ -93,6 +96,12 @@ build/bench/.configured: CMakeLists.txt | system-deps
 	cmake -S . -B build/bench -G Ninja -DCMAKE_BUILD_TYPE=Release \
 	  -DNEUROCORE_BUILD_TESTS=OFF -DNEUROCORE_BUILD_BENCH=ON -DNEUROCORE_BUILD_EXAMPLES=ON
 	touch $@
+
+# Regenerates the extension's type stubs after a binding change (commit the result).
+stubs: $(VENV)/.installed
+	$(VPY) -m pip install -q pybind11-stubgen
+	$(VENV)/bin/pybind11-stubgen neurocore._core -o build/stubs
+	cp build/stubs/neurocore/_core.pyi python/neurocore/_core.pyi
 
 clean:
 	rm -rf build $(VENV) $(OUT)

@@ -9,10 +9,11 @@
 4. numpy      bench/loops.py numpy_loop: NumPy arrays, a Python loop over ticks
 5. python     bench/loops.py python_loop: Python floats and `math`
 
-cpp, simulate and api run --duration; numpy and python run only --slow-duration (they are 100x to 1000x
-slower), and their full-horizon time in the table is that measurement scaled by the step count
-(marked "scaled"). Every run is checked against the C++ trajectory over the part it ran
-(max |difference| of q, qd, tau, xhat, W below 1e-8), so all four compute the same thing.
+cpp, simulate and api run --duration; numpy and python run only --slow-duration (they are
+100x to 1000x slower), and their full-horizon time in the table is that measurement scaled by
+the step count (marked "scaled"). Every run is checked against the C++ trajectory over the part
+it ran (max |difference| of q, qd, tau, xhat, W below 1e-8), so all of them compute the same
+thing.
 Speed-ups are per step, against cpp, measured in the same process.
 """
 
@@ -169,7 +170,8 @@ def main(argv=None) -> int:
           "how many times faster per step cpp is than the row)")
     overhead = sim_wall / sim_loop_wall - 1
     print(f"neurocore.simulate: {sim_wall:.4f} s, {100 * (sim_wall / cpp_wall - 1):+.1f} % against "
-          f"the bare _core.simulate call and {100 * overhead:+.1f} % against the {sim_loop_wall:.4f} "
+          f"the bare _core.simulate call and {100 * overhead:+.1f} % against the "
+          f"{sim_loop_wall:.4f} "
           "s spent inside its C++ loop (the rest: sizing the log buffers, building the objects)")
     calls = per_call_ns()
     print("one controller tick called from Python (best of 5 x 200000 calls):")

@@ -60,7 +60,9 @@ def _study(args) -> int:
         try:
             import distributed
         except ImportError:
-            raise ValueError("--dask needs dask.distributed: pip install 'neurocore[studies]'")
+            raise ValueError(
+                "--dask needs dask.distributed: pip install 'neurocore[studies]'"
+            ) from None
         client = (distributed.Client(distributed.LocalCluster(dashboard_address=None))
                   if args.dask == "local" else distributed.Client(args.dask))
         executor = client.get_executor()

@@ -24,7 +24,9 @@ def _with_leakage(scenario: Scenario, leakage: float) -> Scenario:
 SCENARIOS: Dict[str, Callable[[], Scenario]] = {
     "pd": lambda: Scenario.paper("pd"),
     "hybrid": lambda: Scenario.paper("hybrid"),
-    "hybrid_no_learning": lambda: Scenario.paper("hybrid", learning=False, name="hybrid_no_learning"),
+    "hybrid_no_learning": lambda: Scenario.paper(
+        "hybrid", learning=False, name="hybrid_no_learning"
+    ),
     "sliding": lambda: Scenario.paper("sliding"),
     "sign": lambda: Scenario.paper("sign"),
     "hybrid_series_parallel": lambda: Scenario.paper(
@@ -157,7 +159,8 @@ def figures(results: Dict[str, SimResult], out: Path) -> List[Path]:
 
     # torque over a short window: the sign law switches at the control rate, the layer does not
     fig, ax = plotting.new_figure(2, 1, size=(8, 6))
-    for a, r, label in ((ax[0], hybrid, "boundary layer, eq. (35)"), (ax[1], sign, "sign law, eq. (34)")):
+    panels = ((ax[0], hybrid, "boundary layer, eq. (35)"), (ax[1], sign, "sign law, eq. (34)"))
+    for a, r, label in panels:
         w = (r.t >= 10.0) & (r.t < 10.2)
         a.plot(r.t[w], r.tau[w, 0], lw=0.8, label="τ1")
         a.plot(r.t[w], r.tau[w, 1], lw=0.8, label="τ2")
@@ -180,7 +183,9 @@ def _fmt(v) -> str:
     return str(v)
 
 
-def report(metrics: Dict[str, dict], claims: List[Claim], written: List[Path], seconds: float) -> str:
+def report(
+    metrics: Dict[str, dict], claims: List[Claim], written: List[Path], seconds: float
+) -> str:
     cols = ("rms_tracking_error", "max_tracking_error", "rms_identification_error",
             "peak_torque", "torque_variation", "max_weight_norm", "diverged")
     lines = [
@@ -203,7 +208,8 @@ def report(metrics: Dict[str, dict], claims: List[Claim], written: List[Path], s
               "", "| scenario | duration [s] | " + " | ".join(cols) + " |",
               "|---|---|" + "---|" * len(cols)]
     for name, m in metrics.items():
-        lines.append(f"| {name} | {m['duration']:g} | " + " | ".join(_fmt(m[c]) for c in cols) + " |")
+        cells = " | ".join(_fmt(m[c]) for c in cols)
+        lines.append(f"| {name} | {m['duration']:g} | {cells} |")
     lines += ["", "## Figures", ""] + [f"- [{p.name}]({p.name})" for p in written]
     return "\n".join(lines) + "\n"
 
@@ -235,6 +241,7 @@ def reproduce(out: Path, verbose: bool = True) -> Dict[str, object]:
     (out / "report.md").write_text(report(metrics, claims, written, seconds))
     if verbose:
         for c in claims:
-            print(f"  [{'ok' if c.holds else 'FAILS'}] {c.text}: {c.value:.3g} (needs {c.threshold})")
+            verdict = "ok" if c.holds else "FAILS"
+            print(f"  [{verdict}] {c.text}: {c.value:.3g} (needs {c.threshold})")
         print(f"wrote {len(written)} figures, metrics.json and report.md to {out.resolve()}")
     return summary

@@ -68,7 +68,9 @@ class Scenario:
         if self.observer is not None and not isinstance(self.observer, _core.IdentifierConfig):
             raise TypeError("Scenario.observer must be an IdentifierConfig or None")
         if not (np.isfinite(self.settle_time) and self.settle_time >= 0):
-            raise ValueError(f"Scenario.settle_time must be finite and >= 0, got {self.settle_time}")
+            raise ValueError(
+                f"Scenario.settle_time must be finite and >= 0, got {self.settle_time}"
+            )
         # fail now, not when the run starts
         self.sim_config().validate()
         self.arm.validate()
@@ -140,7 +142,9 @@ class Scenario:
         )
         unknown = set(overrides) - {f.name for f in dataclasses.fields(cls)}
         if unknown:
-            raise TypeError(f"Scenario.paper() got unexpected keyword(s): {', '.join(sorted(unknown))}")
+            raise TypeError(
+                f"Scenario.paper() got unexpected keyword(s): {', '.join(sorted(unknown))}"
+            )
         fields.update(overrides)
         return cls(**fields)
 

@@ -21,7 +21,8 @@ def test_paper_kinds_configure_the_controller():
     assert isinstance(pd.controller, nc.PDConfig) and pd.observer is not None
     hybrid = nc.Scenario.paper("hybrid")
     assert isinstance(hybrid.controller, nc.HybridConfig) and hybrid.observer is None
-    assert hybrid.controller.neural_term and hybrid.controller.switching == nc.SwitchingLaw.boundary_layer
+    assert hybrid.controller.neural_term
+    assert hybrid.controller.switching == nc.SwitchingLaw.boundary_layer
     assert not nc.Scenario.paper("sliding").controller.neural_term
     assert nc.Scenario.paper("sign").controller.switching == nc.SwitchingLaw.sign
     # the paper's setup, SPEC section 4
@@ -152,7 +153,8 @@ def test_simulations_run_concurrently_with_identical_results():
 
 
 def test_noise_is_reproducible_from_the_seed():
-    s = dataclasses.replace(short(duration=0.3), noise_std_q=(1e-3, 1e-3), noise_std_qd=(1e-2, 1e-2))
+    s = dataclasses.replace(short(duration=0.3), noise_std_q=(1e-3, 1e-3),
+                            noise_std_qd=(1e-2, 1e-2))
     a, b = nc.simulate(s), nc.simulate(s)
     np.testing.assert_array_equal(a.q, b.q)
     c = nc.simulate(dataclasses.replace(s, seed=1))

@@ -1,0 +1,1278 @@
+"""
+neurocore C++ core: two-link arm, DNN identifier, hybrid controller, simulator.
+"""
+from __future__ import annotations
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['ArmParams', 'ArmState', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'Integrator', 'PDConfig', 'PDController', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'Status', 'Structure', 'SwitchingLaw', 'TwoLinkArm', 'frequency_condition', 'is_fault', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
+class ConfigError(ValueError):
+    pass
+class Status:
+    """
+    Per-tick status flags: they combine with |; test one with `status & Status.flag`.
+    
+    Members:
+    
+      ok
+    
+      torque_limited
+    
+      measurement_fault
+    
+      identifier_fault
+    
+      plant_fault
+    """
+    __members__: typing.ClassVar[dict[str, Status]]
+    identifier_fault: typing.ClassVar[Status]
+    measurement_fault: typing.ClassVar[Status]
+    ok: typing.ClassVar[Status]
+    plant_fault: typing.ClassVar[Status]
+    torque_limited: typing.ClassVar[Status]
+    @typing.overload
+    def __eq__(self, other: Status) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    @typing.overload
+    def __ge__(self, other: Status) -> bool:
+        ...
+    @typing.overload
+    def __ge__(self, other: typing.Any) -> None:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    @typing.overload
+    def __gt__(self, other: Status) -> bool:
+        ...
+    @typing.overload
+    def __gt__(self, other: typing.Any) -> None:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __le__(self, other: Status) -> bool:
+        ...
+    @typing.overload
+    def __le__(self, other: typing.Any) -> None:
+        ...
+    @typing.overload
+    def __lt__(self, other: Status) -> bool:
+        ...
+    @typing.overload
+    def __lt__(self, other: typing.Any) -> None:
+        ...
+    @typing.overload
+    def __ne__(self, other: Status) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class FrictionModel:
+    """
+    Coulomb friction model of F(q').
+    
+    Members:
+    
+      sign : κ sign(q'), the paper's exact model
+    
+      smooth : κ tanh(q'/ε), for variable-step integrators
+    """
+    __members__: typing.ClassVar[dict[str, FrictionModel]]
+    sign: typing.ClassVar[FrictionModel]
+    smooth: typing.ClassVar[FrictionModel]
+    @typing.overload
+    def __eq__(self, other: FrictionModel) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: FrictionModel) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Integrator:
+    """
+    Fixed-step integrator, torque held over the step.
+    
+    Members:
+    
+      rk4
+    
+      semi_implicit_euler
+    """
+    __members__: typing.ClassVar[dict[str, Integrator]]
+    rk4: typing.ClassVar[Integrator]
+    semi_implicit_euler: typing.ClassVar[Integrator]
+    @typing.overload
+    def __eq__(self, other: Integrator) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Integrator) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class ArmParams:
+    """
+    Two-link arm parameters (SPEC section 1), paper defaults. Masses [kg], lengths and radii [m], g [m/s^2], nu (2,) viscous [N m s/rad], kappa (2,) Coulomb [N m].
+    """
+    friction_model: FrictionModel
+    def __copy__(self) -> ArmParams:
+        ...
+    def __deepcopy__(self, memo: dict) -> ArmParams:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword construction from field values; the others keep the paper's defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def validate(self) -> None:
+        """
+        Raises ValueError naming the first bad field.
+        """
+    @property
+    def friction_epsilon(self) -> float:
+        ...
+    @friction_epsilon.setter
+    def friction_epsilon(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def g(self) -> float:
+        ...
+    @g.setter
+    def g(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def kappa(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @kappa.setter
+    def kappa(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def l1(self) -> float:
+        ...
+    @l1.setter
+    def l1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def l2(self) -> float:
+        ...
+    @l2.setter
+    def l2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def m1(self) -> float:
+        ...
+    @m1.setter
+    def m1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def m2(self) -> float:
+        ...
+    @m2.setter
+    def m2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def m_load(self) -> float:
+        ...
+    @m_load.setter
+    def m_load(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def nu(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @nu.setter
+    def nu(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def r1(self) -> float:
+        ...
+    @r1.setter
+    def r1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def r2(self) -> float:
+        ...
+    @r2.setter
+    def r2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class ArmState:
+    """
+    Arm state x = (q, q'): q (2,) [rad], qd (2,) [rad/s].
+    """
+    def __copy__(self) -> ArmState:
+        ...
+    def __deepcopy__(self, memo: dict) -> ArmState:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword construction from field values; the others keep the paper's defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @q.setter
+    def q(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @qd.setter
+    def qd(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+class TwoLinkArm:
+    """
+    Planar two-link arm M(q) q'' + V(q, q') q' + G(q) + F(q') = tau.
+    """
+    def __init__(self, params: ArmParams = ...) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def coriolis_matrix(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        """
+        V(q, q'), (2, 2), the paper's centripetal-Coriolis matrix.
+        """
+    def energy(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
+        """
+        Kinetic plus potential energy [J].
+        """
+    def forward_dynamics(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        q'' (2,) [rad/s^2] for torque tau (2,) [N m].
+        """
+    def friction(self, qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        F(q'), (2,) [N m].
+        """
+    def gravity(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        G(q), (2,) [N m].
+        """
+    def inverse_dynamics(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qdd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        tau (2,) [N m] that produces q''.
+        """
+    def kinetic_energy(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
+        ...
+    def mass_matrix(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        """
+        M(q), (2, 2).
+        """
+    def potential_energy(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
+        ...
+    def step(self, state: ArmState, tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> Status:
+        """
+        Advances state (ArmState, in place) by dt [s] with tau (2,) held; returns Status. On a non-finite result the state is kept and Status.plant_fault returned.
+        """
+    @property
+    def params(self) -> ArmParams:
+        ...
+class FrequencyCondition:
+    """
+    Result of the frequency condition (paper eq. 10).
+    """
+    def __bool__(self) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def min_eigenvalue(self) -> float:
+        ...
+    @property
+    def satisfied(self) -> bool:
+        ...
+class Structure:
+    """
+    Identifier structure.
+    
+    Members:
+    
+      parallel : sigma(xhat): the paper's choice
+    
+      series_parallel : sigma(qbar): Remark 2
+    """
+    __members__: typing.ClassVar[dict[str, Structure]]
+    parallel: typing.ClassVar[Structure]
+    series_parallel: typing.ClassVar[Structure]
+    @typing.overload
+    def __eq__(self, other: Structure) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Structure) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class GainSource:
+    """
+    Where the learning gain K_bar comes from.
+    
+    Members:
+    
+      direct : K_bar as given (Remark 3)
+    
+      solved : K_bar = K P, P from Riccati / Lyapunov
+    """
+    __members__: typing.ClassVar[dict[str, GainSource]]
+    direct: typing.ClassVar[GainSource]
+    solved: typing.ClassVar[GainSource]
+    @typing.overload
+    def __eq__(self, other: GainSource) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: GainSource) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class IdentifierConfig:
+    """
+    Dynamic neural network identifier configuration (SPEC section 2), paper defaults. Vectors (2,), matrices (2, 2). lambda_ is the diagonal of Lambda in eq. (3).
+    """
+    gain_source: GainSource
+    structure: Structure
+    def __copy__(self) -> IdentifierConfig:
+        ...
+    def __deepcopy__(self, memo: dict) -> IdentifierConfig:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword construction from field values; the others keep the paper's defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def validate(self) -> None:
+        """
+        Raises ValueError naming the first bad field.
+        """
+    @property
+    def A(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        ...
+    @A.setter
+    def A(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+        ...
+    @property
+    def D_sigma(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        ...
+    @D_sigma.setter
+    def D_sigma(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+        ...
+    @property
+    def K(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        ...
+    @K.setter
+    def K(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+        ...
+    @property
+    def K_bar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        ...
+    @K_bar.setter
+    def K_bar(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+        ...
+    @property
+    def Lambda_f(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        ...
+    @Lambda_f.setter
+    def Lambda_f(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+        ...
+    @property
+    def Q0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        ...
+    @Q0.setter
+    def Q0(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+        ...
+    @property
+    def W0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        ...
+    @W0.setter
+    def W0(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+        ...
+    @property
+    def W_bar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        ...
+    @W_bar.setter
+    def W_bar(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+        ...
+    @property
+    def eta_bar(self) -> float:
+        ...
+    @eta_bar.setter
+    def eta_bar(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lambda_(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @lambda_.setter
+    def lambda_(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def leakage(self) -> float:
+        ...
+    @leakage.setter
+    def leakage(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sigma_a(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @sigma_a.setter
+    def sigma_a(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def sigma_b(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @sigma_b.setter
+    def sigma_b(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def sigma_c(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @sigma_c.setter
+    def sigma_c(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def w_bound(self) -> float:
+        ...
+    @w_bound.setter
+    def w_bound(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def w_max(self) -> float:
+        ...
+    @w_max.setter
+    def w_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def xhat0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @xhat0.setter
+    def xhat0(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def xhat_bound(self) -> float:
+        ...
+    @xhat_bound.setter
+    def xhat_bound(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class DnnIdentifier:
+    """
+    Parallel / series-parallel DNN identifier with dead-zone learning.
+    """
+    def __init__(self, config: IdentifierConfig = ...) -> None:
+        ...
+    def neural_term(self, qbar: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        W sigma at the current state, (2,).
+        """
+    def reset(self) -> None:
+        ...
+    def sigma(self, z: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        sigma(z) of eq. (6), (2,).
+        """
+    def step(self, qbar: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, learn: bool = True) -> Status:
+        """
+        Advance xhat and W by dt [s] from measured qbar (2,) and applied u (2,); returns Status.
+        """
+    @property
+    def P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        """
+        Riccati / Lyapunov solution (2, 2)
+        """
+    @property
+    def W(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        """
+        W (2, 2)
+        """
+    @property
+    def config(self) -> IdentifierConfig:
+        ...
+    @property
+    def dead_zone_threshold(self) -> float:
+        ...
+    @property
+    def error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        Delta = xhat - qbar of the last step
+        """
+    @property
+    def gain(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        """
+        K_bar in use (2, 2)
+        """
+    @property
+    def learning_active(self) -> bool:
+        """
+        dead-zone flag s of the last step
+        """
+    @property
+    def xhat(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        xhat (2,)
+        """
+class ReferenceSample:
+    """
+    q*, q*', q*'' at one time: q, qd, qdd, each (2,).
+    """
+    def __copy__(self) -> ReferenceSample:
+        ...
+    def __deepcopy__(self, memo: dict) -> ReferenceSample:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword construction from field values; the others keep the paper's defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @q.setter
+    def q(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @qd.setter
+    def qd(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def qdd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @qdd.setter
+    def qdd(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+class Reference:
+    """
+    A reference trajectory.
+    """
+    def sample(self, t: typing.SupportsFloat | typing.SupportsIndex) -> ReferenceSample:
+        """
+        q*, q*', q*'' at time t [s].
+        """
+class SinusoidReference(Reference):
+    """
+    q*_i = offset_i + amplitude_i sin(frequency_i t + phase_i).
+    """
+    @staticmethod
+    def paper() -> SinusoidReference:
+        """
+        The paper's q* = (sin t, cos t).
+        """
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]]:
+        ...
+    def __init__(self, amplitude: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], frequency: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phase: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], offset: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def amplitude(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @property
+    def frequency(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @property
+    def offset(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @property
+    def phase(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+class ConstantReference(Reference):
+    """
+    A set point q* (2,).
+    """
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]]:
+        ...
+    def __init__(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def value(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+class SampledReference(Reference):
+    """
+    Trajectory from samples t (N,) strictly increasing and q (N, 2), interpolated by a natural cubic spline; holds the end values outside [t[0], t[-1]].
+    """
+    def __getstate__(self) -> tuple[typing.Any, typing.Any]:
+        ...
+    def __init__(self, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 2]"]) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def times(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @property
+    def values(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        ...
+class FaultTorque:
+    """
+    Torque output on a fault tick.
+    
+    Members:
+    
+      hold_last : repeat the last valid torque
+    
+      zero : command zero torque
+    """
+    __members__: typing.ClassVar[dict[str, FaultTorque]]
+    hold_last: typing.ClassVar[FaultTorque]
+    zero: typing.ClassVar[FaultTorque]
+    @typing.overload
+    def __eq__(self, other: FaultTorque) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: FaultTorque) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class SwitchingLaw:
+    """
+    Sliding-mode switching function of u2.
+    
+    Members:
+    
+      boundary_layer : sat(Delta*/delta), eq. (35)
+    
+      sign : sign(Delta*), eq. (34)
+    """
+    __members__: typing.ClassVar[dict[str, SwitchingLaw]]
+    boundary_layer: typing.ClassVar[SwitchingLaw]
+    sign: typing.ClassVar[SwitchingLaw]
+    @typing.overload
+    def __eq__(self, other: SwitchingLaw) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: SwitchingLaw) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class SafetyConfig:
+    """
+    Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (|q|, |q'| above it count as faults) and the fault torque policy.
+    """
+    fault_torque: FaultTorque
+    def __copy__(self) -> SafetyConfig:
+        ...
+    def __deepcopy__(self, memo: dict) -> SafetyConfig:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword construction from field values; the others keep the paper's defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def validate(self, arg0: str) -> None:
+        """
+        Raises ValueError naming the first bad field.
+        """
+    @property
+    def measurement_bound(self) -> float:
+        ...
+    @measurement_bound.setter
+    def measurement_bound(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def torque_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @torque_limit.setter
+    def torque_limit(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+class ControlOutput:
+    """
+    One tick's output: tau, u1, u2, delta_star (2,) and status.
+    """
+    status: Status
+    def __copy__(self) -> ControlOutput:
+        ...
+    def __deepcopy__(self, memo: dict) -> ControlOutput:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword construction from field values; the others keep the paper's defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def delta_star(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @delta_star.setter
+    def delta_star(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def tau(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @tau.setter
+    def tau(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def u1(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @u1.setter
+    def u1(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def u2(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @u2.setter
+    def u2(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+class PDConfig:
+    """
+    PD baseline of eq. (36): kp, kd, safety.
+    """
+    safety: SafetyConfig
+    def __copy__(self) -> PDConfig:
+        ...
+    def __deepcopy__(self, memo: dict) -> PDConfig:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword construction from field values; the others keep the paper's defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def validate(self) -> None:
+        """
+        Raises ValueError naming the first bad field.
+        """
+    @property
+    def kd(self) -> float:
+        ...
+    @kd.setter
+    def kd(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def kp(self) -> float:
+        ...
+    @kp.setter
+    def kp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class HybridConfig:
+    """
+    Hybrid neuro / sliding-mode controller (SPEC section 3): identifier, k, delta, Qc (2, 2), switching, learning (False: K_bar = 0), neural_term (False: sliding mode alone), safety.
+    """
+    identifier: IdentifierConfig
+    learning: bool
+    neural_term: bool
+    safety: SafetyConfig
+    switching: SwitchingLaw
+    def __copy__(self) -> HybridConfig:
+        ...
+    def __deepcopy__(self, memo: dict) -> HybridConfig:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword construction from field values; the others keep the paper's defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def validate(self) -> None:
+        """
+        Raises ValueError naming the first bad field.
+        """
+    @property
+    def Qc(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        ...
+    @Qc.setter
+    def Qc(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+        ...
+    @property
+    def delta(self) -> float:
+        ...
+    @delta.setter
+    def delta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def k(self) -> float:
+        ...
+    @k.setter
+    def k(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Controller:
+    """
+    A per-tick controller.
+    """
+    def reset(self) -> None:
+        ...
+    def step(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], ref: ReferenceSample, dt: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
+        """
+        One tick: measured q, qd (2,), ReferenceSample ref, period dt [s] -> ControlOutput.
+        """
+    def step_buffer(self, inputs: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], tau: numpy.ndarray) -> int:
+        """
+        Fastest per-tick call: inputs (11,) = [q1, q2, qd1, qd2, q*1, q*2, q*'1, q*'2, q*''1, q*''2, dt]; writes the torque into tau (2,) and returns the Status bits as int.
+        """
+    def step_into(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], ref: ReferenceSample, dt: typing.SupportsFloat | typing.SupportsIndex, out: ControlOutput) -> Status:
+        """
+        Like step(), but writes into out (a ControlOutput you keep) and returns its status: out.tau and the other fields are views, so a Python loop creates no array per tick.
+        """
+class PDController(Controller):
+    """
+    tau = -kp (q - q*) - kd (q' - q*').
+    """
+    def __init__(self, config: PDConfig = ...) -> None:
+        ...
+    @property
+    def config(self) -> PDConfig:
+        ...
+class HybridController(Controller):
+    """
+    u = u1 + u2: direct linearization on the DNN identifier plus a sliding-mode compensator.
+    """
+    def __init__(self, config: HybridConfig = ...) -> None:
+        ...
+    @property
+    def Pc(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        """
+        Pc (2, 2) of A^T Pc + Pc A = -Qc
+        """
+    @property
+    def config(self) -> HybridConfig:
+        ...
+    @property
+    def identifier(self) -> DnnIdentifier:
+        ...
+class Disturbance:
+    """
+    External joint torque, the sum of: constant (2,), sine_amplitude (2,) at sine_frequency (2,) [rad/s], step (2,) from step_time [s], band-limited Gaussian random_std (2,) with corner random_bandwidth [Hz]. All [N m]; zero is off.
+    """
+    def __copy__(self) -> Disturbance:
+        ...
+    def __deepcopy__(self, memo: dict) -> Disturbance:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword construction from field values; the others keep the paper's defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def validate(self) -> None:
+        """
+        Raises ValueError naming the first bad field.
+        """
+    @property
+    def constant(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @constant.setter
+    def constant(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def random_bandwidth(self) -> float:
+        ...
+    @random_bandwidth.setter
+    def random_bandwidth(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def random_std(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @random_std.setter
+    def random_std(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def sine_amplitude(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @sine_amplitude.setter
+    def sine_amplitude(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def sine_frequency(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @sine_frequency.setter
+    def sine_frequency(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def step(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @step.setter
+    def step(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def step_time(self) -> float:
+        ...
+    @step_time.setter
+    def step_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SimConfig:
+    """
+    Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (2,), measurement noise_std_q / noise_std_qd (2,), disturbance, seed.
+    """
+    disturbance: Disturbance
+    integrator: Integrator
+    def __copy__(self) -> SimConfig:
+        ...
+    def __deepcopy__(self, memo: dict) -> SimConfig:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword construction from field values; the others keep the paper's defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def validate(self) -> None:
+        """
+        Raises ValueError naming the first bad field.
+        """
+    @property
+    def dt(self) -> float:
+        ...
+    @dt.setter
+    def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def duration(self) -> float:
+        ...
+    @duration.setter
+    def duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def log_every(self) -> int:
+        ...
+    @log_every.setter
+    def log_every(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def log_samples(self) -> int:
+        ...
+    @property
+    def noise_std_q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @noise_std_q.setter
+    def noise_std_q(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def noise_std_qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @noise_std_qd.setter
+    def noise_std_qd(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def q0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @q0.setter
+    def q0(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def qd0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @qd0.setter
+    def qd0(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        ...
+    @seed.setter
+    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def steps(self) -> int:
+        ...
+class SimLog:
+    """
+    Recorded samples of one run; arrays are read-only views, time-major.
+    """
+    @property
+    def W(self) -> numpy.ndarray:
+        ...
+    @property
+    def diverged(self) -> bool:
+        ...
+    @property
+    def flag_ticks(self) -> dict:
+        ...
+    @property
+    def q(self) -> numpy.ndarray:
+        ...
+    @property
+    def q_ref(self) -> numpy.ndarray:
+        ...
+    @property
+    def qbar(self) -> numpy.ndarray:
+        ...
+    @property
+    def qd(self) -> numpy.ndarray:
+        ...
+    @property
+    def qd_ref(self) -> numpy.ndarray:
+        ...
+    @property
+    def s(self) -> numpy.ndarray:
+        ...
+    @property
+    def samples(self) -> int:
+        ...
+    @property
+    def status(self) -> numpy.ndarray:
+        ...
+    @property
+    def t(self) -> numpy.ndarray:
+        ...
+    @property
+    def tau(self) -> numpy.ndarray:
+        ...
+    @property
+    def ticks(self) -> int:
+        ...
+    @property
+    def torque_variation(self) -> float:
+        """
+        sum over every tick and joint of |tau_k - tau_k-1| [N m]
+        """
+    @property
+    def u1(self) -> numpy.ndarray:
+        ...
+    @property
+    def u2(self) -> numpy.ndarray:
+        ...
+    @property
+    def wall_seconds(self) -> float:
+        ...
+    @property
+    def xhat(self) -> numpy.ndarray:
+        ...
+def frequency_condition(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> FrequencyCondition:
+    """
+    Check A^T R^-1 A - Q >= 1/4 (A^T R^-1 - R^-1 A) R (A^T R^-1 - R^-1 A)^T, sufficient for a positive Riccati solution. R must be positive definite.
+    """
+def is_fault(status: Status) -> bool:
+    ...
+def riccati_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], P: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> float:
+    """
+    Relative Frobenius residual of the Riccati equation at P.
+    """
+def simulate(config: SimConfig, arm: TwoLinkArm, controller: Controller, reference: Reference, observer: DnnIdentifier = None) -> SimLog:
+    """
+    Run the closed loop in C++ with the GIL released; returns SimLog. observer: a DnnIdentifier run beside the controller on the applied torque (identification under PD).
+    """
+def solve_lyapunov(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    """
+    Solve A^T P + P A = -Q for P; A (n, n) Hurwitz, Q (n, n) symmetric.
+    """
+def solve_riccati(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    """
+    Solve A^T P + P A + P R P + Q = 0 (paper eq. 11) for the symmetric P > 0 with
+    A + R P Hurwitz. A, R, Q: (n, n). A Hurwitz, R and Q symmetric positive semidefinite.
+    Raises ValueError saying why when no stabilizing solution exists.
+    """
+__version__: str = '0.1.0'
