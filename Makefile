@@ -33,7 +33,7 @@ test-python: $(VENV)/.installed
 FUZZ_SECONDS ?= 60
 test-fuzz: $(VENV)/.installed $(VENV)/.fuzz-deps
 	mkdir -p build/fuzz/corpus
-	$(VPY) tests/fuzz/fuzz_config.py -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	$(VPY) tests/fuzz/fuzz_config.py -max_total_time=$(FUZZ_SECONDS) -seed=1 -print_final_stats=1 \
 	  -artifact_prefix=build/fuzz/ build/fuzz/corpus
 
 $(VENV)/.fuzz-deps: $(VENV)/.deps

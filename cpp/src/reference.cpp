@@ -72,8 +72,9 @@ SampledReference::SampledReference(std::vector<double> t, std::vector<Vector2> q
     if (q_[k].cwiseAbs().maxCoeff() > 1e100)  // keeps every spline term far from overflow
       check::fail("SampledReference.q[" + std::to_string(k) + "]", "at most 1e100 in magnitude",
                   check::format(q_[k]));
-    // t[k] - t[k-1] must itself be finite: a span like [-1e300, 1e300] overflows the spline
-    if (k > 0 && !(t_[k] > t_[k - 1] && std::isfinite(t_[k] - t_[k - 1])))
+    // the step and its square enter the spline: [-1e300, 1e300] or [-1e300, 0] would overflow
+    const double step = k > 0 ? t_[k] - t_[k - 1] : 1.0;
+    if (k > 0 && !(t_[k] > t_[k - 1] && std::isfinite(step * step)))
       check::fail("SampledReference.t", "strictly increasing with finite steps",
                   "t[" + std::to_string(k - 1) + "] = " + check::format(t_[k - 1]) + ", t[" +
                       std::to_string(k) + "] = " + check::format(t_[k]));
@@ -122,8 +123,10 @@ ReferenceSample SampledReference::sample(double t) const noexcept {
       t_.size() - 2);
   const double h = t_[i + 1] - t_[i];
   const double a = (t_[i + 1] - t) / h, b = (t - t_[i]) / h;
-  r.q = a * q_[i] + b * q_[i + 1] + ((a * a * a - a) * m_[i] + (b * b * b - b) * m_[i + 1]) * (h * h / 6);
-  r.qd = (q_[i + 1] - q_[i]) / h - (3 * a * a - 1) / 6 * h * m_[i] + (3 * b * b - 1) / 6 * h * m_[i + 1];
+  const Vector2 curvature = (a * a * a - a) * m_[i] + (b * b * b - b) * m_[i + 1];
+  r.q = a * q_[i] + b * q_[i + 1] + curvature * h * (h / 6);
+  r.qd = (q_[i + 1] - q_[i]) / h - (3 * a * a - 1) / 6 * h * m_[i] +
+         (3 * b * b - 1) / 6 * h * m_[i + 1];
   r.qdd = a * m_[i] + b * m_[i + 1];
   return r;
 }

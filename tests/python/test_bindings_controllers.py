@@ -238,3 +238,10 @@ def test_sampled_reference_interpolates_the_knots_and_holds_outside():
     for tm in (0.3, 1.0, 1.7):
         fd = (ref.sample(tm + h).q - ref.sample(tm - h).q) / (2 * h)
         np.testing.assert_allclose(ref.sample(tm).qd, fd, rtol=1e-7, atol=1e-8)
+
+
+@pytest.mark.parametrize("t", [[-1e300, 0.0], [-1e300, 1e300], [0.0, 1e160]])
+def test_sampled_reference_rejects_time_steps_that_overflow_the_spline(t):
+    # found by tests/fuzz/fuzz_config.py: such steps passed validation and sampled NaN
+    with pytest.raises(ValueError, match="finite steps"):
+        _core.SampledReference(t, [[0.0, 0.0], [1.0, 1.0]])
