@@ -1,5 +1,8 @@
 # ctest: `cmake --install` this build into a scratch prefix and build, then run, the consumer
-# project in consumer/ against it with find_package(neurocore CONFIG) alone.
+# project in consumer/ against it with find_package(neurocore CONFIG) alone. Not in the
+# sanitizer build: its library carries ASan/UBSan calls that a plain consumer cannot link, and
+# packaging is what this test checks, which the regular build already covers.
+if(NOT NEUROCORE_SANITIZE)
 add_test(NAME neurocore_install_consumer
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${CMAKE_BINARY_DIR}
@@ -10,3 +13,4 @@ add_test(NAME neurocore_install_consumer
     -DBUILD_TYPE=$<IF:$<BOOL:${CMAKE_BUILD_TYPE}>,${CMAKE_BUILD_TYPE},Release>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(neurocore_install_consumer PROPERTIES LABELS install TIMEOUT 900)
+endif()
