@@ -174,19 +174,24 @@ void run_controller(C& controller, const Reference& reference, int& faults,
   }
 }
 
-TEST(RealTimeRules, PDStepAllocatesNothing) {
-  PDConfig cfg;
-  cfg.safety.torque_limit = Vector2(5.0, 5.0);
-  PDController pd(cfg);
+// kTicks controller ticks with a NaN measurement every 13th: no allocation, every fault seen.
+void expect_no_allocation_over_the_run(Controller& controller) {
   int faults = 0;
   double checksum = 0;
   const SinusoidReference reference = SinusoidReference::paper();
   CountAllocations c;
-  run_controller(pd, reference, faults, checksum);
+  run_controller(controller, reference, faults, checksum);
   const AllocCounts n = c.stop();
   EXPECT_EQ(n.total(), 0) << n.operator_new << " operator new, " << n.c_alloc << " C allocs";
   EXPECT_EQ(faults, (kTicks + 12) / 13);
   EXPECT_TRUE(std::isfinite(checksum));
+}
+
+TEST(RealTimeRules, PDStepAllocatesNothing) {
+  PDConfig cfg;
+  cfg.safety.torque_limit = Vector2(5.0, 5.0);
+  PDController pd(cfg);
+  expect_no_allocation_over_the_run(pd);
 }
 
 TEST(RealTimeRules, HybridStepAllocatesNothing) {
@@ -196,15 +201,7 @@ TEST(RealTimeRules, HybridStepAllocatesNothing) {
     cfg.safety.torque_limit = Vector2(30.0, 30.0);
     cfg.identifier.gain_source = GainSource::solved;
     HybridController hybrid(cfg);
-    int faults = 0;
-    double checksum = 0;
-    const SinusoidReference reference = SinusoidReference::paper();
-    CountAllocations c;
-    run_controller(hybrid, reference, faults, checksum);
-    const AllocCounts n = c.stop();
-    EXPECT_EQ(n.total(), 0) << n.operator_new << " operator new, " << n.c_alloc << " C allocs";
-    EXPECT_EQ(faults, (kTicks + 12) / 13);
-    EXPECT_TRUE(std::isfinite(checksum));
+    expect_no_allocation_over_the_run(hybrid);
   }
 }
 
