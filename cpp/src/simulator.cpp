@@ -106,9 +106,8 @@ SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& cont
   log.status.assign(rows, 0);
 
   const DnnIdentifier* logged = controller.identifier() ? controller.identifier() : observer;
-  const Vector2 lambda = observer ? observer->config().lambda
-                         : logged ? logged->config().lambda
-                                  : Vector2::Ones();
+  // q̄ is logged with the Λ of the identifier whose x̂ is logged, so that Δ = x̂ - q̄ holds
+  const Vector2 lambda = logged ? logged->config().lambda : Vector2::Ones();
   const double nan = std::numeric_limits<double>::quiet_NaN();
 
   Noise noise(config);

@@ -227,3 +227,13 @@ def test_step_buffer_matches_step():
     inputs[0] = np.nan  # a fault still yields a finite torque (the last valid one)
     assert a.step_buffer(inputs, tau) & int(nc.Status.measurement_fault)
     np.testing.assert_array_equal(tau, expected.tau)
+
+
+def test_logged_qbar_uses_the_lambda_of_the_logged_identifier():
+    # a hybrid controller logs its own identifier; an observer with another Λ must not change
+    # the logged q̄, or Δ = x̂ - q̄ would mix two definitions of q̄
+    s = short(duration=0.05, log_every=1)
+    observer = nc.IdentifierConfig(lambda_=[3.0, 3.0])
+    r = nc.simulate(dataclasses.replace(s, observer=observer))
+    lam = np.asarray(s.controller.identifier.lambda_)
+    np.testing.assert_allclose(r.qbar, r.qd + lam * r.q, rtol=0, atol=1e-12)
