@@ -56,11 +56,9 @@ BENCHMARK(BM_PlantRk4Step);
 void BM_IdentifierStep(benchmark::State& state) {
   const Recorded& r = recorded();
   nc::DnnIdentifier id;
-  const nc::Vector2 lambda = id.config().lambda;
   std::size_t i = 0;
   for (auto _ : state) {
-    const nc::Vector2 qbar = r.qd[i] + lambda.cwiseProduct(r.q[i]);
-    benchmark::DoNotOptimize(id.step(qbar, r.tau[i], kDt));
+    benchmark::DoNotOptimize(id.step(r.q[i], r.qd[i], r.tau[i], kDt));
     if (++i == r.t.size()) {
       i = 0;
       id.reset();

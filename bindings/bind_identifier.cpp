@@ -4,9 +4,10 @@
 namespace neurocore::bind {
 
 void bind_identifier(py::module_& m) {
-  py::enum_<Structure>(m, "Structure", "Identifier structure.")
-      .value("parallel", Structure::parallel, "sigma(xhat): the paper's choice")
-      .value("series_parallel", Structure::series_parallel, "sigma(qbar): Remark 2");
+  py::enum_<IdentifierStructure>(m, "IdentifierStructure",
+                                 "Which signal the identifier's sigma is evaluated on.")
+      .value("parallel", IdentifierStructure::parallel, "sigma(xhat): the paper's choice")
+      .value("series_parallel", IdentifierStructure::series_parallel, "sigma(qbar): Remark 2");
   py::enum_<GainSource>(m, "GainSource", "Where the learning gain K_bar comes from.")
       .value("direct", GainSource::direct, "K_bar as given (Remark 3)")
       .value("solved", GainSource::solved, "K_bar = K P, P from Riccati / Lyapunov");
@@ -15,10 +16,10 @@ void bind_identifier(py::module_& m) {
   value_type<C>(
       m, "IdentifierConfig",
       "Dynamic neural network identifier configuration (SPEC section 2), paper defaults. "
-      "Vectors (2,), matrices (2, 2). lambda_ is the diagonal of Lambda in eq. (3).",
+      "Vectors (2,), matrices (2, 2). Lambda is the diagonal of Lambda in eq. (3).",
       field("structure", &C::structure), field("A", &C::A), field("sigma_a", &C::sigma_a),
       field("sigma_b", &C::sigma_b), field("sigma_c", &C::sigma_c),
-      field("lambda_", &C::lambda), field("gain_source", &C::gain_source),
+      field("Lambda", &C::Lambda), field("gain_source", &C::gain_source),
       field("K_bar", &C::K_bar), field("K", &C::K), field("W_bar", &C::W_bar),
       field("Lambda_f", &C::Lambda_f), field("D_sigma", &C::D_sigma), field("Q0", &C::Q0),
       field("eta_bar", &C::eta_bar), field("xhat0", &C::xhat0), field("W0", &C::W0),
@@ -29,17 +30,27 @@ void bind_identifier(py::module_& m) {
                             "Parallel / series-parallel DNN identifier with dead-zone learning.")
       .def(py::init<const IdentifierConfig&>(),
            py::arg_v("config", IdentifierConfig{}, "IdentifierConfig()"))
-      .def("step", &DnnIdentifier::step, py::arg("qbar"), py::arg("u"), py::arg("dt"),
+      .def("step", &DnnIdentifier::step, py::arg("q"), py::arg("qd"), py::arg("u"),
+           py::arg("dt"), py::arg("learn") = true,
+           "One tick: measure(q, qd) then update(u, dt, learn). q [rad], qd [rad/s], applied "
+           "input u [N m] (2,), dt [s]; returns Status.")
+      .def("measure", &DnnIdentifier::measure, py::arg("q"), py::arg("qd"),
+           "Form qbar = qd + Lambda q (eq. 3) from the measurement (2,); returns Status.")
+      .def("update", &DnnIdentifier::update, py::arg("u"), py::arg("dt"),
            py::arg("learn") = true,
-           "Advance xhat and W by dt [s] from measured qbar (2,) and applied u (2,); "
-           "returns Status.")
+           "Advance xhat and W by dt [s] from the last measured qbar and applied u (2,) "
+           "[N m]; learn=False freezes W; returns Status.")
       .def("reset", &DnnIdentifier::reset)
+      .def("qbar_of", &DnnIdentifier::qbar_of, py::arg("q"), py::arg("qd"),
+           "qbar = qd + Lambda q (eq. 3) with this identifier's Lambda, without measuring.")
       .def("sigma", &DnnIdentifier::sigma, py::arg("z"), "sigma(z) of eq. (6), (2,).")
-      .def("neural_term", &DnnIdentifier::neural_term, py::arg("qbar"),
-           "W sigma at the current state, (2,).")
+      .def("neural_term", &DnnIdentifier::neural_term,
+           "W sigma at the current state (sigma of qbar for series-parallel), (2,).")
+      .def_property_readonly("qbar", &DnnIdentifier::qbar,
+                             "qbar = qd + Lambda q of the last measurement (2,) [rad/s]")
       .def_property_readonly("xhat", &DnnIdentifier::xhat, "xhat (2,)")
       .def_property_readonly("W", &DnnIdentifier::W, "W (2, 2)")
-      .def_property_readonly("error", &DnnIdentifier::error, "Delta = xhat - qbar of the last step")
+      .def_property_readonly("error", &DnnIdentifier::error, "Delta = xhat - qbar of the last update")
       .def_property_readonly("learning_active", &DnnIdentifier::learning_active,
                              "dead-zone flag s of the last step")
       .def_property_readonly("dead_zone_threshold", &DnnIdentifier::dead_zone_threshold)

@@ -78,8 +78,17 @@ void HybridConfig::validate() const {
   safety.validate("HybridConfig");
 }
 
+namespace {
+// The whole config is checked before any member is built from it, so that Pc is never solved
+// for an invalid A and the first error reported is the first bad field.
+const HybridConfig& validated(const HybridConfig& config) {
+  config.validate();
+  return config;
+}
+}  // namespace
+
 HybridController::HybridController(const HybridConfig& config)
-    : config_(config), identifier_((config.validate(), config.identifier)) {
+    : config_(validated(config)), identifier_(config_.identifier) {
   Pc_ = solve_lyapunov(config_.identifier.A, config_.Qc);
   k_Pc_inv_ = config_.k * Pc_.inverse();
 }
@@ -92,19 +101,20 @@ void HybridController::reset() noexcept {
 ControlOutput HybridController::step(const Vector2& q, const Vector2& qd,
                                      const ReferenceSample& ref, double dt) noexcept {
   ControlOutput out;
+  // q̄ is recorded even on a fault tick, so that what is logged is what was measured
+  identifier_.measure(q, qd);
   if (!inputs_valid(config_.safety, q, qd, ref, dt)) {
     // learning is frozen and x̂ held: nothing trustworthy to learn from this tick
     out.status = Status::measurement_fault;
     out.tau = fallback_torque(config_.safety, last_tau_);
     return out;
   }
-  const Vector2& lambda = config_.identifier.lambda;
-  const Vector2 qbar = qd + lambda.cwiseProduct(q);                // eq. (3)
+  const Vector2& lambda = config_.identifier.Lambda;
   const Vector2 x_star = ref.qd + lambda.cwiseProduct(ref.q);      // x* = q̄*
   const Vector2 phi = ref.qdd + lambda.cwiseProduct(ref.qd);       // φ = x*'
   out.u1 = phi - config_.identifier.A * x_star;                    // eq. (28)
-  if (config_.neural_term) out.u1 -= identifier_.neural_term(qbar);
-  out.delta_star = qbar - x_star;                                  // Erratum 5
+  if (config_.neural_term) out.u1 -= identifier_.neural_term();
+  out.delta_star = identifier_.qbar() - x_star;                    // Erratum 5
   Vector2 switching;
   for (int i = 0; i < 2; ++i) {
     const double z = out.delta_star[i];
@@ -118,7 +128,7 @@ ControlOutput HybridController::step(const Vector2& q, const Vector2& qd,
   out.u2 = -k_Pc_inv_ * switching;
   out.tau = limit_torque(config_.safety, out.u1 + out.u2, last_tau_, out.status);
   // the identifier sees the torque actually applied, u = τ
-  out.status |= identifier_.step(qbar, out.tau, dt, config_.learning);
+  out.status |= identifier_.update(out.tau, dt, config_.learning);
   last_tau_ = out.tau;
   return out;
 }

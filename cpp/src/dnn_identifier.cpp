@@ -13,7 +13,7 @@ void IdentifierConfig::validate() const {
   check::positive("IdentifierConfig.sigma_a", sigma_a);
   check::positive("IdentifierConfig.sigma_b", sigma_b);
   check::finite("IdentifierConfig.sigma_c", sigma_c);
-  check::positive("IdentifierConfig.lambda (Python: lambda_)", lambda);
+  check::positive("IdentifierConfig.Lambda", Lambda);
   // every gain field is checked, used by gain_source or not: a stored NaN is a bug either way
   check::finite("IdentifierConfig.K_bar", K_bar);
   // a gain with an eigenvalue in the left half plane would make learning anti-stable
@@ -50,7 +50,7 @@ DnnIdentifier::DnnIdentifier(const IdentifierConfig& config) : config_(config) {
     K_bar_ = config_.K_bar;
   } else {
     const Eigen::MatrixXd Q = config_.Q0 + config_.D_sigma;  // Q of A3
-    if (config_.structure == Structure::parallel) {
+    if (config_.structure == IdentifierStructure::parallel) {
       const Eigen::MatrixXd R = config_.W_bar + config_.Lambda_f.inverse();  // R of A3
       P_ = solve_riccati(config_.A, R, Q);
     } else {
@@ -67,6 +67,7 @@ void DnnIdentifier::reset() noexcept {
   xhat_ = config_.xhat0;
   sigma_xhat_ = sigma(xhat_);
   W_ = config_.W0;
+  qbar_.setZero();
   delta_.setZero();
   s_ = false;
 }
@@ -78,15 +79,27 @@ Vector2 DnnIdentifier::sigma(const Vector2& z) const noexcept {
   return out;
 }
 
-Vector2 DnnIdentifier::neural_term(const Vector2& qbar) const noexcept {
-  return W_ * (config_.structure == Structure::parallel ? sigma_xhat_ : sigma(qbar));
+Vector2 DnnIdentifier::neural_term() const noexcept {
+  return W_ * (config_.structure == IdentifierStructure::parallel ? sigma_xhat_ : sigma(qbar_));
 }
 
-Status DnnIdentifier::step(const Vector2& qbar, const Vector2& u, double dt, bool learn) noexcept {
-  if (!(qbar.allFinite() && u.allFinite() && std::isfinite(dt) && dt > 0))
+Status DnnIdentifier::step(const Vector2& q, const Vector2& qd, const Vector2& u, double dt,
+                           bool learn) noexcept {
+  const Status measured = measure(q, qd);
+  return has(measured, Status::measurement_fault) ? measured : update(u, dt, learn);
+}
+
+Status DnnIdentifier::measure(const Vector2& q, const Vector2& qd) noexcept {
+  qbar_ = qbar_of(q, qd);
+  return qbar_.allFinite() ? Status::ok : Status::measurement_fault;
+}
+
+Status DnnIdentifier::update(const Vector2& u, double dt, bool learn) noexcept {
+  if (!(qbar_.allFinite() && u.allFinite() && std::isfinite(dt) && dt > 0))
     return Status::measurement_fault;
-  const Vector2 sig = config_.structure == Structure::parallel ? sigma_xhat_ : sigma(qbar);
-  const Vector2 delta = xhat_ - qbar;
+  const Vector2 sig =
+      config_.structure == IdentifierStructure::parallel ? sigma_xhat_ : sigma(qbar_);
+  const Vector2 delta = xhat_ - qbar_;
   const bool s = learn && delta.norm() > threshold_;
 
   const Vector2 xhat_next = xhat_ + dt * (config_.A * xhat_ + W_ * sig + u);

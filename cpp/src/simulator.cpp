@@ -105,9 +105,9 @@ SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& cont
   log.W.assign(4 * rows, 0.0);
   log.status.assign(rows, 0);
 
-  const DnnIdentifier* logged = controller.identifier() ? controller.identifier() : observer;
-  // q̄ is logged with the Λ of the identifier whose x̂ is logged, so that Δ = x̂ - q̄ holds
-  const Vector2 lambda = logged ? logged->config().lambda : Vector2::Ones();
+  // x̂, W and q̄ all come from one identifier, so that Δ = x̂ - q̄ holds in the log
+  const auto* owner = dynamic_cast<const HasIdentifier*>(&controller);
+  const DnnIdentifier* logged = owner ? &owner->identifier() : observer;
   const double nan = std::numeric_limits<double>::quiet_NaN();
 
   Noise noise(config);
@@ -137,9 +137,7 @@ SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& cont
     }
 
     ControlOutput out = controller.step(q_meas, qd_meas, ref, config.dt);
-    if (observer)
-      out.status |= observer->step(qd_meas + observer->config().lambda.cwiseProduct(q_meas),
-                                   out.tau, config.dt);
+    if (observer) out.status |= observer->step(q_meas, qd_meas, out.tau, config.dt);
     const Status plant = arm.step(x, disturbed ? Vector2(out.tau + noise.disturbance(t)) : out.tau,
                                   config.dt, config.integrator);
     out.status |= plant;
@@ -155,7 +153,7 @@ SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& cont
       put(log.tau, row, out.tau);
       put(log.u1, row, out.u1);
       put(log.u2, row, out.u2);
-      put(log.qbar, row, qd_meas + lambda.cwiseProduct(q_meas));
+      put(log.qbar, row, logged ? logged->qbar() : Vector2(nan, nan));
       log.s[row] = logged && logged->learning_active() ? 1.0 : 0.0;
       log.status[row] = static_cast<std::uint8_t>(out.status);
       ++row;

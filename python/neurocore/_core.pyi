@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'ArmState', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'Integrator', 'PDConfig', 'PDController', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'Status', 'Structure', 'SwitchingLaw', 'TwoLinkArm', 'frequency_condition', 'is_fault', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
+__all__: list[str] = ['ArmParams', 'ArmState', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'IdentifierStructure', 'Integrator', 'PDConfig', 'PDController', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'Status', 'SwitchingLaw', 'TwoLinkArm', 'frequency_condition', 'is_fault', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
 class ConfigError(ValueError):
     pass
 class Status:
@@ -362,9 +362,9 @@ class FrequencyCondition:
     @property
     def satisfied(self) -> bool:
         ...
-class Structure:
+class IdentifierStructure:
     """
-    Identifier structure.
+    Which signal the identifier's sigma is evaluated on.
     
     Members:
     
@@ -372,11 +372,11 @@ class Structure:
     
       series_parallel : sigma(qbar): Remark 2
     """
-    __members__: typing.ClassVar[dict[str, Structure]]
-    parallel: typing.ClassVar[Structure]
-    series_parallel: typing.ClassVar[Structure]
+    __members__: typing.ClassVar[dict[str, IdentifierStructure]]
+    parallel: typing.ClassVar[IdentifierStructure]
+    series_parallel: typing.ClassVar[IdentifierStructure]
     @typing.overload
-    def __eq__(self, other: Structure) -> bool:
+    def __eq__(self, other: IdentifierStructure) -> bool:
         ...
     @typing.overload
     def __eq__(self, other: typing.Any) -> bool:
@@ -392,7 +392,7 @@ class Structure:
     def __int__(self) -> int:
         ...
     @typing.overload
-    def __ne__(self, other: Structure) -> bool:
+    def __ne__(self, other: IdentifierStructure) -> bool:
         ...
     @typing.overload
     def __ne__(self, other: typing.Any) -> bool:
@@ -458,10 +458,10 @@ class GainSource:
         ...
 class IdentifierConfig:
     """
-    Dynamic neural network identifier configuration (SPEC section 2), paper defaults. Vectors (2,), matrices (2, 2). lambda_ is the diagonal of Lambda in eq. (3).
+    Dynamic neural network identifier configuration (SPEC section 2), paper defaults. Vectors (2,), matrices (2, 2). Lambda is the diagonal of Lambda in eq. (3).
     """
     gain_source: GainSource
-    structure: Structure
+    structure: IdentifierStructure
     def __copy__(self) -> IdentifierConfig:
         ...
     def __deepcopy__(self, memo: dict) -> IdentifierConfig:
@@ -505,6 +505,12 @@ class IdentifierConfig:
     def K_bar(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
+    def Lambda(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @Lambda.setter
+    def Lambda(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
     def Lambda_f(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
     @Lambda_f.setter
@@ -533,12 +539,6 @@ class IdentifierConfig:
         ...
     @eta_bar.setter
     def eta_bar(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def lambda_(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @lambda_.setter
-    def lambda_(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def leakage(self) -> float:
@@ -594,9 +594,17 @@ class DnnIdentifier:
     """
     def __init__(self, config: IdentifierConfig = ...) -> None:
         ...
-    def neural_term(self, qbar: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def measure(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> Status:
         """
-        W sigma at the current state, (2,).
+        Form qbar = qd + Lambda q (eq. 3) from the measurement (2,); returns Status.
+        """
+    def neural_term(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        W sigma at the current state (sigma of qbar for series-parallel), (2,).
+        """
+    def qbar_of(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        qbar = qd + Lambda q (eq. 3) with this identifier's Lambda, without measuring.
         """
     def reset(self) -> None:
         ...
@@ -604,9 +612,13 @@ class DnnIdentifier:
         """
         sigma(z) of eq. (6), (2,).
         """
-    def step(self, qbar: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, learn: bool = True) -> Status:
+    def step(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, learn: bool = True) -> Status:
         """
-        Advance xhat and W by dt [s] from measured qbar (2,) and applied u (2,); returns Status.
+        One tick: measure(q, qd) then update(u, dt, learn). q [rad], qd [rad/s], applied input u [N m] (2,), dt [s]; returns Status.
+        """
+    def update(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, learn: bool = True) -> Status:
+        """
+        Advance xhat and W by dt [s] from the last measured qbar and applied u (2,) [N m]; learn=False freezes W; returns Status.
         """
     @property
     def P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
@@ -627,7 +639,7 @@ class DnnIdentifier:
     @property
     def error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
-        Delta = xhat - qbar of the last step
+        Delta = xhat - qbar of the last update
         """
     @property
     def gain(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
@@ -638,6 +650,11 @@ class DnnIdentifier:
     def learning_active(self) -> bool:
         """
         dead-zone flag s of the last step
+        """
+    @property
+    def qbar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        qbar = qd + Lambda q of the last measurement (2,) [rad/s]
         """
     @property
     def xhat(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:

@@ -107,7 +107,7 @@ class Scenario:
                 f"controller must be one of {', '.join(PAPER_CONTROLLERS)}, got {controller!r}"
             )
         try:
-            structure_value = _core.Structure.__members__[structure]
+            structure_value = _core.IdentifierStructure.__members__[structure]
         except KeyError:
             raise ValueError(
                 f"structure must be 'parallel' or 'series_parallel', got {structure!r}"

@@ -96,7 +96,8 @@ def identification_truth(result: SimResult) -> Dict[str, object]:
     s = result.scenario
     identifier = s.observer if s.observer is not None else s.controller.identifier
     after = result.t >= s.settle_time
-    truth = result.qd + np.asarray(identifier.lambda_) * result.q
+    ident = _core.DnnIdentifier(identifier)
+    truth = np.array([ident.qbar_of(q, qd) for q, qd in zip(result.q, result.qd)])
     err = (result.xhat - truth)[after]
     bias = err.mean(axis=0)
     return {"id_bias_1": float(bias[0]), "id_bias_2": float(bias[1]),

@@ -80,10 +80,10 @@ std::unique_ptr<Controller> random_controller(Rng& rng, const SafetyConfig& safe
   }
   HybridConfig c;
   IdentifierConfig& id = c.identifier;
-  id.structure = chance(rng, 0.5) ? Structure::parallel : Structure::series_parallel;
+  id.structure = chance(rng, 0.5) ? IdentifierStructure::parallel : IdentifierStructure::series_parallel;
   // |a| >= 1.5 keeps A3 solvable for the default R = I, Q = 1.5 I when the gain is solved
   id.A = (-uniform2(rng, 1.5, 5.0)).asDiagonal();
-  id.lambda = uniform2(rng, 0.5, 2.0);
+  id.Lambda = uniform2(rng, 0.5, 2.0);
   id.gain_source = chance(rng, 0.3) ? GainSource::solved : GainSource::direct;
   id.K_bar = uniform2(rng, 0.0, 20.0).asDiagonal();
   id.eta_bar = chance(rng, 0.2) ? 0.0 : uniform(rng, 0.01, 2.0);

@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 #include "neurocore/neurocore.hpp"
 #include "test_util.hpp"
@@ -78,11 +79,11 @@ struct Scenario {
 
 TEST(HybridController, TermsMatchAHandComputation) {
   for (SwitchingLaw law : {SwitchingLaw::boundary_layer, SwitchingLaw::sign}) {
-    for (Structure structure : {Structure::parallel, Structure::series_parallel}) {
+    for (IdentifierStructure structure : {IdentifierStructure::parallel, IdentifierStructure::series_parallel}) {
       HybridConfig cfg;
       cfg.switching = law;
       cfg.identifier.structure = structure;
-      cfg.identifier.lambda = Vector2(1.5, 0.8);
+      cfg.identifier.Lambda = Vector2(1.5, 0.8);
       cfg.identifier.A << -3.0, 0.5, 0.0, -2.0;
       cfg.identifier.xhat0 = Vector2(0.2, -0.1);
       cfg.Qc << 2.0, 0.5, 0.5, 1.0;
@@ -92,13 +93,13 @@ TEST(HybridController, TermsMatchAHandComputation) {
       const Scenario s;
       const ControlOutput out = hybrid.step(s.q, s.qd, s.ref, 1e-4);
 
-      const Matrix2 L = cfg.identifier.lambda.asDiagonal();
+      const Matrix2 L = cfg.identifier.Lambda.asDiagonal();
       const Matrix2& A = cfg.identifier.A;
       const Vector2 qbar = s.qd + L * s.q;
       const Vector2 x_star = s.ref.qd + L * s.ref.q;  // (1.525, 0.44)
       const Vector2 phi = s.ref.qdd + L * s.ref.qd;
       const Vector2 sig = sigma_ref(cfg.identifier,
-                                    structure == Structure::parallel ? cfg.identifier.xhat0 : qbar);
+                                    structure == IdentifierStructure::parallel ? cfg.identifier.xhat0 : qbar);
       const Vector2 u1 = phi - A * x_star - cfg.identifier.W0 * sig;
       const Vector2 delta_star = qbar - x_star;  // (0.025, -0.27): inside, outside δ = 0.1
       ASSERT_LT(std::abs(delta_star[0]), cfg.delta);
@@ -154,13 +155,13 @@ TEST(HybridController, LearningOffKeepsW0) {
                                           ReferenceSample{}, 1e-3);
     ASSERT_EQ(out.status, Status::ok);
   }
-  EXPECT_EQ(hybrid.identifier()->W(), cfg.identifier.W0);
-  EXPECT_NE(hybrid.identifier()->xhat(), cfg.identifier.xhat0);  // x̂ still runs
+  EXPECT_EQ(hybrid.identifier().W(), cfg.identifier.W0);
+  EXPECT_NE(hybrid.identifier().xhat(), cfg.identifier.xhat0);  // x̂ still runs
   // control: the same with learning on moves W
   HybridController learning{HybridConfig{}};
   for (int k = 0; k < 10; ++k)
     learning.step(Vector2(2.0, -2.0), Vector2(3.0, 1.0), ReferenceSample{}, 1e-3);
-  EXPECT_GT((learning.identifier()->W() - cfg.identifier.W0).norm(), 1e-3);
+  EXPECT_GT((learning.identifier().W() - cfg.identifier.W0).norm(), 1e-3);
 }
 
 TEST(HybridController, TorqueLimitsClipAndTheIdentifierSeesTheClippedTorque) {
@@ -183,8 +184,8 @@ TEST(HybridController, TorqueLimitsClipAndTheIdentifierSeesTheClippedTorque) {
   const IdentifierConfig& ic = cfg.identifier;
   const Vector2 expected =
       ic.xhat0 + dt * (ic.A * ic.xhat0 + ic.W0 * sigma_ref(ic, ic.xhat0) + clipped);
-  EXPECT_LT((hybrid.identifier()->xhat() - expected).norm(), 1e-15);
-  EXPECT_GT((unlimited.identifier()->xhat() - expected).norm(), 1e-3);  // the raw τ differs
+  EXPECT_LT((hybrid.identifier().xhat() - expected).norm(), 1e-15);
+  EXPECT_GT((unlimited.identifier().xhat() - expected).norm(), 1e-3);  // the raw τ differs
 
   // PD clips the same way
   PDConfig pcfg;
@@ -224,7 +225,8 @@ void check_fault_path(const Config& base) {
           Vector2 q = s.q, qd = s.qd;
           ReferenceSample ref = s.ref;
           inject({channel, joint, value}, q, qd, ref);
-          const DnnIdentifier* id = controller.identifier();
+          const DnnIdentifier* id = nullptr;
+          if constexpr (std::is_base_of_v<HasIdentifier, C>) id = &controller.identifier();
           const Vector2 xhat = id ? id->xhat() : Vector2::Zero();
           const Matrix2 W = id ? id->W() : Matrix2::Zero();
 
@@ -270,7 +272,7 @@ TEST(HybridController, MeasurementFaultsGiveTheSafeTorqueAndRecover) {
   check_fault_path<HybridController>(HybridConfig{});
   HybridConfig sign;
   sign.switching = SwitchingLaw::sign;
-  sign.identifier.structure = Structure::series_parallel;
+  sign.identifier.structure = IdentifierStructure::series_parallel;
   check_fault_path<HybridController>(sign);
 }
 

@@ -43,7 +43,7 @@ TEST(IdentifierConfig, RejectsEachBadFieldByName) {
   expect_config_error([](C& c) { c.sigma_a[0] = 0.0; }, {"IdentifierConfig.sigma_a"});
   expect_config_error([](C& c) { c.sigma_b[1] = -1.0; }, {"IdentifierConfig.sigma_b"});
   expect_config_error([](C& c) { c.sigma_c[0] = kInf; }, {"IdentifierConfig.sigma_c"});
-  expect_config_error([](C& c) { c.lambda[1] = 0.0; }, {"IdentifierConfig.lambda"});
+  expect_config_error([](C& c) { c.Lambda[1] = 0.0; }, {"IdentifierConfig.Lambda"});
   expect_config_error([](C& c) { c.K_bar = -Matrix2::Identity(); }, {"IdentifierConfig.K_bar"});
   expect_config_error([](C& c) { c.K_bar(0, 1) = kNaN; }, {"IdentifierConfig.K_bar"});
   expect_config_error([](C& c) { c.Q0(0, 1) = 0.5; }, {"IdentifierConfig.Q0", "symmetric"});
@@ -103,7 +103,7 @@ TEST(DnnIdentifier, DeadZoneThresholdIsSqrtEtaOverLambdaMin) {
 
 // --- one step --------------------------------------------------------------------------------
 
-IdentifierConfig unusual_config(Structure structure) {
+IdentifierConfig unusual_config(IdentifierStructure structure) {
   IdentifierConfig cfg;
   cfg.structure = structure;
   cfg.A << -3.0, 1.0, 0.5, -2.0;
@@ -111,6 +111,7 @@ IdentifierConfig unusual_config(Structure structure) {
   cfg.sigma_b = Vector2(1.0, 3.0);
   cfg.sigma_c = Vector2(0.2, 0.7);
   cfg.K_bar << 3.0, 1.0, 0.5, 2.0;
+  cfg.Lambda = Vector2(1.5, 0.7);
   cfg.eta_bar = 0.01;  // threshold 0.1
   cfg.xhat0 = Vector2(0.3, -0.2);
   cfg.W0 << 0.5, -1.0, 2.0, 0.1;
@@ -118,22 +119,26 @@ IdentifierConfig unusual_config(Structure structure) {
 }
 
 TEST(DnnIdentifier, StepIsTheExplicitEulerUpdate) {
-  for (Structure structure : {Structure::parallel, Structure::series_parallel}) {
+  for (IdentifierStructure structure : {IdentifierStructure::parallel, IdentifierStructure::series_parallel}) {
     const IdentifierConfig cfg = unusual_config(structure);
     DnnIdentifier id(cfg);
     Vector2 xhat = cfg.xhat0;
     Matrix2 W = cfg.W0;
     const double dt = 1e-3;
     for (int k = 0; k < 3; ++k) {  // a few steps, so the updated W and x̂ are used as well
-      const Vector2 qbar(1.2 - 0.1 * k, -0.7 + 0.2 * k), u(0.4, -2.0 + k);
-      // by hand: Δ = x̂ - q̄, σ of x̂ (parallel) or q̄ (series-parallel)
+      const Vector2 q(0.3 - 0.1 * k, 0.5), qd(1.2 - 0.1 * k, -0.7 + 0.2 * k), u(0.4, -2.0 + k);
+      // by hand: q̄ = q' + Λ q with the identifier's own Λ, Δ = x̂ - q̄, σ of x̂ (parallel) or
+      // q̄ (series-parallel)
+      const Vector2 qbar(qd[0] + 1.5 * q[0], qd[1] + 0.7 * q[1]);
       const Vector2 delta = xhat - qbar;
-      const Vector2 s = sigma_ref(cfg, structure == Structure::parallel ? xhat : qbar);
-      EXPECT_LT((id.neural_term(qbar) - W * s).norm(), 1e-15);
+      const Vector2 s = sigma_ref(cfg, structure == IdentifierStructure::parallel ? xhat : qbar);
+      ASSERT_EQ(id.measure(q, qd), Status::ok);
+      EXPECT_EQ(id.qbar(), qbar);
+      EXPECT_LT((id.neural_term() - W * s).norm(), 1e-15);
       const Vector2 xhat_next = xhat + dt * (cfg.A * xhat + W * s + u);
       const Matrix2 W_next = W - dt * cfg.K_bar * delta * s.transpose();  // ‖Δ‖ > 0.1 here
 
-      ASSERT_EQ(id.step(qbar, u, dt), Status::ok);
+      ASSERT_EQ(id.update(u, dt), Status::ok);
       EXPECT_TRUE(id.learning_active());
       EXPECT_LT((id.error() - delta).norm(), 1e-15);
       // same operations up to association: a few ulps of terms of size ~ 1
@@ -156,19 +161,19 @@ TEST(DnnIdentifier, DeadZoneAndFrozenLearningLeaveWUnchanged) {
   const Vector2 qbar(0.1, -0.2);  // ‖Δ‖ = ‖(0.2, 0.7)‖ < 1
   const Vector2 expected_xhat =
       cfg.xhat0 + 1e-3 * (cfg.A * cfg.xhat0 + cfg.W0 * sigma_ref(cfg, cfg.xhat0) + Vector2(1, 2));
-  ASSERT_EQ(id.step(qbar, Vector2(1.0, 2.0), 1e-3), Status::ok);
+  ASSERT_EQ(id.step(Vector2::Zero(), qbar, Vector2(1.0, 2.0), 1e-3), Status::ok);
   EXPECT_FALSE(id.learning_active());
   EXPECT_EQ(id.W(), cfg.W0);  // exactly: s = 0
   EXPECT_LT((id.xhat() - expected_xhat).norm(), 1e-15);  // x̂ still integrates
 
   // outside the dead zone learn = false freezes W as well
   DnnIdentifier frozen(cfg);
-  ASSERT_EQ(frozen.step(Vector2(5.0, -5.0), Vector2::Zero(), 1e-3, false), Status::ok);
+  ASSERT_EQ(frozen.step(Vector2::Zero(), Vector2(5.0, -5.0), Vector2::Zero(), 1e-3, false), Status::ok);
   EXPECT_FALSE(frozen.learning_active());
   EXPECT_EQ(frozen.W(), cfg.W0);
   // while with learning on the same step does change W
   DnnIdentifier learning(cfg);
-  ASSERT_EQ(learning.step(Vector2(5.0, -5.0), Vector2::Zero(), 1e-3), Status::ok);
+  ASSERT_EQ(learning.step(Vector2::Zero(), Vector2(5.0, -5.0), Vector2::Zero(), 1e-3), Status::ok);
   EXPECT_TRUE(learning.learning_active());
   EXPECT_GT((learning.W() - cfg.W0).norm(), 1e-3);
 }
@@ -184,13 +189,13 @@ TEST(DnnIdentifier, SolvedGainIsKTimesRiccatiOrLyapunovSolution) {
   EXPECT_LT((parallel.P() - P_riccati).norm(), 1e-13);
   EXPECT_LT((parallel.gain() - cfg.K * P_riccati).norm(), 1e-13);
   // series-parallel: Aᵀ P + P A = -Q gives P = 1.5 / 4 I
-  cfg.structure = Structure::series_parallel;
+  cfg.structure = IdentifierStructure::series_parallel;
   const DnnIdentifier series(cfg);
   EXPECT_LT((series.P() - 0.375 * Matrix2::Identity()).norm(), 1e-14);
   EXPECT_LT((series.gain() - cfg.K * 0.375).norm(), 1e-14);
 
   // a non-diagonal case: check the equation P solves, not a closed form
-  cfg.structure = Structure::parallel;
+  cfg.structure = IdentifierStructure::parallel;
   cfg.A << -3.0, 1.0, -0.5, -2.5;
   cfg.W_bar << 0.6, 0.2, 0.2, 0.3;
   cfg.D_sigma << 0.4, 0.1, 0.1, 0.2;
@@ -211,7 +216,7 @@ TEST(DnnIdentifier, LeakageShrinksWInsideTheDeadZone) {
   cfg.xhat0 = Vector2(0.1, 0.1);
   DnnIdentifier id(cfg);
   const double dt = 1e-3;
-  ASSERT_EQ(id.step(Vector2::Zero(), Vector2::Zero(), dt), Status::ok);  // ‖Δ‖ = 0.14 < 1
+  ASSERT_EQ(id.step(Vector2::Zero(), Vector2::Zero(), Vector2::Zero(), dt), Status::ok);  // ‖Δ‖ = 0.14 < 1
   EXPECT_FALSE(id.learning_active());
   // σ-modification only: W' = -σ_w K̄ W
   const Matrix2 expected = cfg.W0 - dt * cfg.leakage * cfg.K_bar * cfg.W0;
@@ -220,7 +225,7 @@ TEST(DnnIdentifier, LeakageShrinksWInsideTheDeadZone) {
   // over many ticks W decays towards zero, monotonically in norm (K̄ = 10 I > 0)
   double last = id.W().norm();
   for (int k = 0; k < 2000; ++k) {
-    ASSERT_EQ(id.step(id.xhat(), Vector2::Zero(), dt), Status::ok);  // Δ = 0
+    ASSERT_EQ(id.step(Vector2::Zero(), id.xhat(), Vector2::Zero(), dt), Status::ok);  // Δ = 0
     EXPECT_LT(id.W().norm(), last);
     last = id.W().norm();
   }
@@ -235,7 +240,7 @@ TEST(DnnIdentifier, ProjectionKeepsWithinWMax) {
     double worst = 0;
     for (int k = 0; k < 2000; ++k) {
       // a large, persistent error drives W far from W0
-      EXPECT_EQ(id.step(Vector2(20.0, -15.0), Vector2::Zero(), 1e-3), Status::ok);
+      EXPECT_EQ(id.step(Vector2::Zero(), Vector2(20.0, -15.0), Vector2::Zero(), 1e-3), Status::ok);
       worst = std::max(worst, id.W().norm());
     }
     return worst;
@@ -247,9 +252,9 @@ TEST(DnnIdentifier, ProjectionKeepsWithinWMax) {
 // --- faults ----------------------------------------------------------------------------------
 
 TEST(DnnIdentifier, NonFiniteInputIsAMeasurementFaultAndChangesNothing) {
-  const IdentifierConfig cfg = unusual_config(Structure::parallel);
+  const IdentifierConfig cfg = unusual_config(IdentifierStructure::parallel);
   DnnIdentifier id(cfg);
-  ASSERT_EQ(id.step(Vector2(1.0, 1.0), Vector2(0.5, 0.5), 1e-3), Status::ok);  // some history
+  ASSERT_EQ(id.step(Vector2::Zero(), Vector2(1.0, 1.0), Vector2(0.5, 0.5), 1e-3), Status::ok);  // some history
   const Vector2 xhat = id.xhat(), error = id.error();
   const Matrix2 W = id.W();
   const Vector2 good(0.2, 0.1);
@@ -257,17 +262,18 @@ TEST(DnnIdentifier, NonFiniteInputIsAMeasurementFaultAndChangesNothing) {
     for (int i = 0; i < 2; ++i) {
       Vector2 v = good;
       v[i] = bad;
-      EXPECT_EQ(id.step(v, good, 1e-3), Status::measurement_fault);
-      EXPECT_EQ(id.step(good, v, 1e-3), Status::measurement_fault);
+      EXPECT_EQ(id.step(v, good, good, 1e-3), Status::measurement_fault);
+      EXPECT_EQ(id.step(Vector2::Zero(), v, good, 1e-3), Status::measurement_fault);
+      EXPECT_EQ(id.step(Vector2::Zero(), good, v, 1e-3), Status::measurement_fault);
     }
-    EXPECT_EQ(id.step(good, good, bad), Status::measurement_fault);
+    EXPECT_EQ(id.step(Vector2::Zero(), good, good, bad), Status::measurement_fault);
   }
-  EXPECT_EQ(id.step(good, good, 0.0), Status::measurement_fault);
-  EXPECT_EQ(id.step(good, good, -1e-3), Status::measurement_fault);
+  EXPECT_EQ(id.step(Vector2::Zero(), good, good, 0.0), Status::measurement_fault);
+  EXPECT_EQ(id.step(Vector2::Zero(), good, good, -1e-3), Status::measurement_fault);
   EXPECT_EQ(id.xhat(), xhat);
   EXPECT_EQ(id.W(), W);
   EXPECT_EQ(id.error(), error);
-  EXPECT_EQ(id.step(good, good, 1e-3), Status::ok);  // and carries on
+  EXPECT_EQ(id.step(Vector2::Zero(), good, good, 1e-3), Status::ok);  // and carries on
 }
 
 TEST(DnnIdentifier, UpdateBeyondBoundsIsRejected) {
@@ -275,16 +281,16 @@ TEST(DnnIdentifier, UpdateBeyondBoundsIsRejected) {
   cfg.xhat_bound = 1.0;
   DnnIdentifier id(cfg);
   // x̂ + dt u = 1e-3 * 5e3 = 5 > 1
-  EXPECT_EQ(id.step(Vector2::Zero(), Vector2(5e3, 0.0), 1e-3), Status::identifier_fault);
+  EXPECT_EQ(id.step(Vector2::Zero(), Vector2::Zero(), Vector2(5e3, 0.0), 1e-3), Status::identifier_fault);
   EXPECT_EQ(id.xhat(), cfg.xhat0);
   EXPECT_EQ(id.W(), cfg.W0);
-  EXPECT_EQ(id.step(Vector2::Zero(), Vector2(1.0, 0.0), 1e-3), Status::ok);  // a sane one passes
+  EXPECT_EQ(id.step(Vector2::Zero(), Vector2::Zero(), Vector2(1.0, 0.0), 1e-3), Status::ok);  // a sane one passes
 
   IdentifierConfig wcfg;
   wcfg.w_bound = 2.1;  // ‖W0‖_F = 2
   DnnIdentifier wid(wcfg);
   // Δ = (0, 0) - (100, 100), σ(0) = 0.5: ΔW = dt K̄ Δ σᵀ has norm 1e-2 * 10 * 141 * 0.7 ~ 10
-  EXPECT_EQ(wid.step(Vector2(100.0, 100.0), Vector2::Zero(), 1e-2), Status::identifier_fault);
+  EXPECT_EQ(wid.step(Vector2::Zero(), Vector2(100.0, 100.0), Vector2::Zero(), 1e-2), Status::identifier_fault);
   EXPECT_EQ(wid.W(), wcfg.W0);
   EXPECT_EQ(wid.xhat(), wcfg.xhat0);
 }
@@ -301,7 +307,7 @@ struct Remark4 {
   double initial, final_rms, weight_error;
 };
 
-Remark4 run_exact_dnn(Structure structure) {
+Remark4 run_exact_dnn(IdentifierStructure structure) {
   IdentifierConfig cfg;
   cfg.structure = structure;
   cfg.eta_bar = 0.0;
@@ -318,7 +324,7 @@ Remark4 run_exact_dnn(Structure structure) {
     // persistently exciting: incommensurate frequencies on both channels
     const Vector2 u(2 * std::sin(1.3 * t) + std::sin(3.1 * t),
                     1.5 * std::cos(0.7 * t) + std::sin(2.3 * t));
-    EXPECT_EQ(id.step(qbar, u, dt), Status::ok);
+    EXPECT_EQ(id.step(Vector2::Zero(), qbar, u, dt), Status::ok);
     if (k >= steps - 10000) {
       r.final_rms += id.error().squaredNorm();
       ++counted;
@@ -331,7 +337,7 @@ Remark4 run_exact_dnn(Structure structure) {
 }
 
 TEST(DnnIdentifier, Remark4ErrorVanishesForAnExactDnnPlant) {
-  for (Structure structure : {Structure::series_parallel, Structure::parallel}) {
+  for (IdentifierStructure structure : {IdentifierStructure::series_parallel, IdentifierStructure::parallel}) {
     const Remark4 r = run_exact_dnn(structure);
     // Measured: RMS ‖Δ‖ over the last 10 s ~ 1e-8 from ‖Δ(0)‖ = 0.71, and ‖W - W*‖ ~ 1e-8.
     // Any modelling error of size η would leave Δ ~ η / 2 (|A| = 2); 1e-6 relative admits

@@ -50,11 +50,13 @@ static_assert(noexcept(ref<const TwoLinkArm>().inverse_dynamics(v(), v(), v())))
 static_assert(noexcept(ref<const TwoLinkArm>().kinetic_energy(v(), v())));
 static_assert(noexcept(ref<const TwoLinkArm>().potential_energy(v())));
 static_assert(noexcept(ref<const TwoLinkArm>().energy(v(), v())));
-static_assert(noexcept(ref<DnnIdentifier>().step(v(), v(), 0.0)));
-static_assert(noexcept(ref<DnnIdentifier>().step(v(), v(), 0.0, false)));
+static_assert(noexcept(ref<DnnIdentifier>().step(v(), v(), v(), 0.0)));
+static_assert(noexcept(ref<DnnIdentifier>().step(v(), v(), v(), 0.0, false)));
+static_assert(noexcept(ref<DnnIdentifier>().measure(v(), v())));
+static_assert(noexcept(ref<DnnIdentifier>().update(v(), 0.0, false)));
+static_assert(noexcept(ref<const DnnIdentifier>().neural_term()));
 static_assert(noexcept(ref<DnnIdentifier>().reset()));
 static_assert(noexcept(ref<const DnnIdentifier>().sigma(v())));
-static_assert(noexcept(ref<const DnnIdentifier>().neural_term(v())));
 static_assert(noexcept(ref<PDController>().step(v(), v(), ref<const ReferenceSample>(), 0.0)));
 static_assert(
     noexcept(ref<HybridController>().step(v(), v(), ref<const ReferenceSample>(), 0.0)));
@@ -129,7 +131,7 @@ TEST(RealTimeRules, PlantStepAllocatesNothing) {
 }
 
 TEST(RealTimeRules, IdentifierStepAllocatesNothing) {
-  for (Structure structure : {Structure::parallel, Structure::series_parallel}) {
+  for (IdentifierStructure structure : {IdentifierStructure::parallel, IdentifierStructure::series_parallel}) {
     IdentifierConfig cfg;
     cfg.structure = structure;
     cfg.gain_source = GainSource::solved;
@@ -142,7 +144,8 @@ TEST(RealTimeRules, IdentifierStepAllocatesNothing) {
       const double t = 1e-4 * k;
       Vector2 qbar(std::sin(t) + 3.0 * std::cos(7 * t), std::cos(2 * t));
       if (k % 97 == 0) qbar[k % 2] = kNaN;  // measurement fault path
-      faults += has(id.step(qbar, Vector2(std::sin(3 * t), 1.0), 1e-4), Status::measurement_fault);
+      faults += has(id.step(Vector2::Zero(), qbar, Vector2(std::sin(3 * t), 1.0), 1e-4),
+                    Status::measurement_fault);
     }
     const AllocCounts n = c.stop();
     EXPECT_EQ(n.total(), 0) << n.operator_new << " operator new, " << n.c_alloc << " C allocs";

@@ -48,9 +48,9 @@ def one_input(data: bytes) -> None:
         elif target == 1:
             v = floats(fdp, 10)
             c = nc.IdentifierConfig(A=np.reshape(v[0:4], (2, 2)), eta_bar=v[4], leakage=v[5],
-                                    sigma_b=v[6:8], lambda_=v[8:10])
+                                    sigma_b=v[6:8], Lambda=v[8:10])
             ident = nc.DnnIdentifier(c)
-            ident.step(floats(fdp, 2), floats(fdp, 2), 1e-4)
+            ident.step(floats(fdp, 2), floats(fdp, 2), floats(fdp, 2), 1e-4)
         elif target == 2:
             v = floats(fdp, 8)
             cfg = nc.HybridConfig(k=v[0], delta=v[1], Qc=np.reshape(v[2:6], (2, 2)))

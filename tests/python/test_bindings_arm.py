@@ -200,8 +200,8 @@ def test_arm_exposes_its_params():
 
 def non_default_values():
     """One instance of every config type with fields away from their defaults."""
-    ident = _core.IdentifierConfig(structure=_core.Structure.series_parallel,
-                                   A=[[-3.0, 0.5], [0.0, -1.5]], lambda_=[2.0, 0.5],
+    ident = _core.IdentifierConfig(structure=_core.IdentifierStructure.series_parallel,
+                                   A=[[-3.0, 0.5], [0.0, -1.5]], Lambda=[2.0, 0.5],
                                    K_bar=[[4.0, 0.0], [0.0, 5.0]], eta_bar=0.3,
                                    xhat0=[0.1, -0.2], W0=[[0.5, 0.0], [0.25, 1.0]], leakage=0.01)
     safety = _core.SafetyConfig(torque_limit=[50.0, math.inf], measurement_bound=10.0,

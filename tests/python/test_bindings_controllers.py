@@ -19,7 +19,7 @@ def sat(z):
 
 def expected_hybrid(cfg, ident_cfg, xhat, W, q, qd, ref):
     """u1 = φ - A x* - W σ(x̂), u2 = -k Pc⁻¹ sat(Δ*/δ) or sign(Δ*), SPEC section 3."""
-    lam = np.asarray(ident_cfg.lambda_)
+    lam = np.asarray(ident_cfg.Lambda)
     A = ident_cfg.A
     qbar = qd + lam * q
     x_star = ref.qd + lam * ref.q
@@ -47,7 +47,7 @@ def test_pd_step_is_eq_36():
 @pytest.mark.parametrize("kwargs", [
     {}, dict(switching=_core.SwitchingLaw.sign), dict(neural_term=False), dict(learning=False),
     dict(k=3.0, delta=0.5, Qc=[[2.0, 0.3], [0.3, 1.0]],
-         identifier=_core.IdentifierConfig(A=[[-3.0, 0.5], [0.0, -1.0]], lambda_=[2.0, 0.5])),
+         identifier=_core.IdentifierConfig(A=[[-3.0, 0.5], [0.0, -1.0]], Lambda=[2.0, 0.5])),
 ], ids=["paper", "sign", "no_neural_term", "no_learning", "general"])
 def test_hybrid_steps_match_hand_computed_law(kwargs):
     cfg = _core.HybridConfig(**kwargs)
@@ -56,7 +56,7 @@ def test_hybrid_steps_match_hand_computed_law(kwargs):
     np.testing.assert_allclose(ctl.Pc, _core.solve_lyapunov(ic.A, cfg.Qc), rtol=1e-15)
     xhat, W = np.array(ic.xhat0), np.array(ic.W0)
     rng = np.random.default_rng(2)
-    lam = np.asarray(ic.lambda_)
+    lam = np.asarray(ic.Lambda)
     for i in range(10):
         # Δ* = q̄ - x* alternately inside and outside the boundary layer
         q = Q + 0.1 * rng.normal(size=2)

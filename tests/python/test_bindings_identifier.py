@@ -18,7 +18,7 @@ def sigma(cfg, z):
 def expected_step(cfg, xhat, W, qbar, u, dt, learn=True, K_bar=None):
     """x̂ += dt (A x̂ + W σ + u); W -= dt s K̄ Δ σᵀ (Erratum 2), s = [‖Δ‖ > sqrt(η̄/λmin(Q0))]."""
     K_bar = cfg.K_bar if K_bar is None else K_bar
-    sig = sigma(cfg, xhat if cfg.structure == _core.Structure.parallel else qbar)
+    sig = sigma(cfg, xhat if cfg.structure == _core.IdentifierStructure.parallel else qbar)
     delta = xhat - qbar
     s = learn and np.linalg.norm(delta) > math.sqrt(cfg.eta_bar / np.linalg.eigvalsh(cfg.Q0).min())
     xhat_next = xhat + dt * (cfg.A @ xhat + W @ sig + u)
@@ -30,7 +30,7 @@ def expected_step(cfg, xhat, W, qbar, u, dt, learn=True, K_bar=None):
 
 CONFIGS = {
     "paper": {},
-    "series_parallel": dict(structure=_core.Structure.series_parallel),
+    "series_parallel": dict(structure=_core.IdentifierStructure.series_parallel),
     "general": dict(A=[[-3.0, 1.0], [-0.5, -1.0]], sigma_a=[1.5, 3.0], sigma_b=[0.5, 4.0],
                     sigma_c=[0.2, 1.0], K_bar=[[5.0, 1.0], [1.0, 2.0]], Q0=[[2.0, 0.5], [0.5, 1.0]],
                     eta_bar=0.4, xhat0=[0.3, -0.7], W0=[[0.5, -1.0], [2.0, 0.1]], leakage=0.05),
@@ -46,12 +46,18 @@ def test_steps_match_hand_computed_update(name, learn):
     xhat, W = np.array(cfg.xhat0), np.array(cfg.W0)
     s_seen = set()
     for _ in range(20):  # far from and near to the measurement: both sides of the dead zone
+        q = rng.normal(size=2)
         qbar = xhat + rng.normal(scale=1.5, size=2)
+        qd = qbar - np.asarray(cfg.Lambda) * q  # the identifier forms q̄ = q' + Λ q itself
         u = rng.normal(scale=3.0, size=2)
-        np.testing.assert_allclose(ident.neural_term(qbar),
+        assert ident.measure(q, qd) == _core.Status.ok
+        np.testing.assert_allclose(ident.qbar, qbar, rtol=1e-15, atol=1e-15)
+        np.testing.assert_allclose(ident.qbar_of(q, qd), ident.qbar, rtol=0, atol=0)
+        qbar = ident.qbar
+        np.testing.assert_allclose(ident.neural_term(),
                                    W @ sigma(cfg, xhat if name != "series_parallel" else qbar),
                                    rtol=1e-14, atol=1e-14)
-        assert ident.step(qbar, u, DT, learn) == _core.Status.ok
+        assert ident.update(u, DT, learn) == _core.Status.ok
         xhat, W, delta, s = expected_step(cfg, xhat, W, qbar, u, DT, learn)
         np.testing.assert_allclose(ident.xhat, xhat, rtol=1e-13, atol=1e-14)
         np.testing.assert_allclose(ident.W, W, rtol=1e-13, atol=1e-14)
@@ -83,12 +89,12 @@ def test_w_max_projects_onto_the_frobenius_ball():
     xhat_next, W_next, _, s = expected_step(cfg, np.zeros(2), np.eye(2), np.array([5.0, -4.0]),
                                             np.zeros(2), DT, K_bar=1e3 * np.eye(2))
     assert s and np.linalg.norm(W_next) > 2.5
-    ident.step([5.0, -4.0], [0.0, 0.0], DT)
+    ident.step([0.0, 0.0], [5.0, -4.0], [0.0, 0.0], DT)
     np.testing.assert_allclose(ident.W, W_next * 2.5 / np.linalg.norm(W_next), rtol=1e-13)
     np.testing.assert_allclose(ident.xhat, xhat_next, rtol=1e-13)
 
 
-@pytest.mark.parametrize("structure", [_core.Structure.parallel, _core.Structure.series_parallel])
+@pytest.mark.parametrize("structure", [_core.IdentifierStructure.parallel, _core.IdentifierStructure.series_parallel])
 def test_solved_gain_is_K_times_the_matrix_equation_solution(structure):
     K = np.array([[2.0, 0.5], [0.5, 1.0]])
     cfg = _core.IdentifierConfig(structure=structure, gain_source=_core.GainSource.solved, K=K,
@@ -96,7 +102,7 @@ def test_solved_gain_is_K_times_the_matrix_equation_solution(structure):
                                  D_sigma=0.2 * np.eye(2), Q0=np.diag([1.0, 0.5]))
     ident = _core.DnnIdentifier(cfg)
     Q = cfg.Q0 + cfg.D_sigma
-    if structure == _core.Structure.parallel:  # Riccati, R = W̄ + Λf⁻¹ (A3)
+    if structure == _core.IdentifierStructure.parallel:  # Riccati, R = W̄ + Λf⁻¹ (A3)
         P = _core.solve_riccati(cfg.A, cfg.W_bar + np.linalg.inv(cfg.Lambda_f), Q)
         # diagonal case: 2 a p + r p² + q = 0, smaller root, per joint
         r = np.diag(cfg.W_bar + np.linalg.inv(cfg.Lambda_f))
@@ -114,7 +120,7 @@ def test_solved_gain_is_K_times_the_matrix_equation_solution(structure):
     (dict(sigma_a=[0.0, 1.0]), "IdentifierConfig.sigma_a"),
     (dict(sigma_b=[1.0, -1.0]), "IdentifierConfig.sigma_b"),
     (dict(sigma_c=[math.nan, 0.0]), "IdentifierConfig.sigma_c"),
-    (dict(lambda_=[0.0, 1.0]), "IdentifierConfig.lambda"),
+    (dict(Lambda=[0.0, 1.0]), "IdentifierConfig.Lambda"),
     (dict(K_bar=[[-1.0, 0.0], [0.0, 1.0]]), "IdentifierConfig.K_bar"),
     (dict(K_bar=[[math.inf, 0.0], [0.0, 1.0]]), "IdentifierConfig.K_bar"),
     (dict(gain_source=_core.GainSource.solved, K=[[1.0, 0.0], [0.0, 0.0]]), "IdentifierConfig.K"),
@@ -151,25 +157,26 @@ def test_wrong_shapes_and_types_raise_type_error():
     with pytest.raises(TypeError):
         _core.IdentifierConfig(structure="parallel")
     with pytest.raises(TypeError):
-        _core.DnnIdentifier().step([1.0, 2.0, 3.0], [0.0, 0.0], DT)
+        _core.DnnIdentifier().step([1.0, 2.0, 3.0], [0.0, 0.0], [0.0, 0.0], DT)
 
 
-@pytest.mark.parametrize("qbar,u,dt", [
-    ([math.nan, 0.0], [0.0, 0.0], DT), ([0.0, 0.0], [math.inf, 0.0], DT),
-    ([0.0, 0.0], [0.0, 0.0], math.nan), ([0.0, 0.0], [0.0, 0.0], 0.0),
+@pytest.mark.parametrize("q,qd,u,dt", [
+    ([math.nan, 0.0], [0.0, 0.0], [0.0, 0.0], DT), ([0.0, 0.0], [0.0, -math.inf], [0.0, 0.0], DT),
+    ([0.0, 0.0], [0.0, 0.0], [math.inf, 0.0], DT),
+    ([0.0, 0.0], [0.0, 0.0], [0.0, 0.0], math.nan), ([0.0, 0.0], [0.0, 0.0], [0.0, 0.0], 0.0),
 ])
-def test_non_finite_input_is_a_measurement_fault_and_keeps_the_state(qbar, u, dt):
+def test_non_finite_input_is_a_measurement_fault_and_keeps_the_state(q, qd, u, dt):
     ident = _core.DnnIdentifier()
-    ident.step([3.0, 0.5], [1.0, -1.0], DT)
+    ident.step([0.0, 0.0], [3.0, 0.5], [1.0, -1.0], DT)
     xhat, W = ident.xhat.copy(), ident.W.copy()
-    assert ident.step(qbar, u, dt) == _core.Status.measurement_fault
+    assert ident.step(q, qd, u, dt) == _core.Status.measurement_fault
     np.testing.assert_array_equal(ident.xhat, xhat)
     np.testing.assert_array_equal(ident.W, W)
 
 
 def test_update_past_the_bounds_is_rejected_as_identifier_fault():
     ident = _core.DnnIdentifier(_core.IdentifierConfig(xhat_bound=1.0))
-    assert ident.step([0.0, 0.0], [1e6, 0.0], DT) == _core.Status.identifier_fault
+    assert ident.step([0.0, 0.0], [0.0, 0.0], [1e6, 0.0], DT) == _core.Status.identifier_fault
     np.testing.assert_array_equal(ident.xhat, [0.0, 0.0])
     np.testing.assert_array_equal(ident.W, np.ones((2, 2)))
     assert _core.is_fault(_core.Status.identifier_fault)

@@ -36,9 +36,9 @@ def test_paper_overrides():
     assert (s.duration, s.log_every, s.q0, s.qd0, s.seed) == (2.0, 5, (0.1, 0.2), (0.0, 0.0), 3)
     c = s.controller
     assert (c.k, c.delta, c.learning) == (7.0, 0.05, False)
-    assert c.identifier.structure == nc.Structure.series_parallel
+    assert c.identifier.structure == nc.IdentifierStructure.series_parallel
     pd = nc.Scenario.paper("pd", learning=False, structure="series_parallel")
-    assert np.all(pd.observer.K_bar == 0) and pd.observer.structure == nc.Structure.series_parallel
+    assert np.all(pd.observer.K_bar == 0) and pd.observer.structure == nc.IdentifierStructure.series_parallel
 
 
 @pytest.mark.parametrize(
@@ -233,7 +233,7 @@ def test_logged_qbar_uses_the_lambda_of_the_logged_identifier():
     # a hybrid controller logs its own identifier; an observer with another Λ must not change
     # the logged q̄, or Δ = x̂ - q̄ would mix two definitions of q̄
     s = short(duration=0.05, log_every=1)
-    observer = nc.IdentifierConfig(lambda_=[3.0, 3.0])
+    observer = nc.IdentifierConfig(Lambda=[3.0, 3.0])
     r = nc.simulate(dataclasses.replace(s, observer=observer))
-    lam = np.asarray(s.controller.identifier.lambda_)
+    lam = np.asarray(s.controller.identifier.Lambda)
     np.testing.assert_allclose(r.qbar, r.qd + lam * r.q, rtol=0, atol=1e-12)

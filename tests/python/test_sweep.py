@@ -170,7 +170,7 @@ def test_flatten_and_scenario_parameters():
     params = scenario_parameters(nc.Scenario.paper("hybrid", k=7.0, structure="series_parallel"))
     assert params["controller.k"] == 7.0
     assert params["controller.identifier.structure"] == "series_parallel"
-    assert params["controller.identifier.lambda_1"] == 1.0
+    assert params["controller.identifier.Lambda_1"] == 1.0
     assert all(np.isscalar(v) or v is None for v in params.values())
 
 

@@ -43,8 +43,14 @@ class Controller {
   virtual ControlOutput step(const Vector2& q, const Vector2& qd, const ReferenceSample& ref,
                              double dt) noexcept = 0;
   virtual void reset() noexcept = 0;
-  // The identifier the controller owns, if any (for logging).
-  virtual const DnnIdentifier* identifier() const noexcept { return nullptr; }
+};
+
+// Implemented by controllers that own a DNN identifier, so that a simulator or a user's loop
+// can log x̂, W and q̄ without the Controller interface knowing about identifiers.
+class HasIdentifier {
+ public:
+  virtual ~HasIdentifier() = default;
+  virtual const DnnIdentifier& identifier() const noexcept = 0;
 };
 
 struct PDConfig {
@@ -89,13 +95,13 @@ struct HybridConfig {
 
 // u = u1 + u2 with u1 = φ - A x* - W σ, u2 = -k Pc⁻¹ sat(Δ*/δ) (or sign), x* = q*' + Λ q*,
 // φ = q*'' + Λ q*'. Owns its identifier, which it feeds the torque actually applied.
-class HybridController final : public Controller {
+class HybridController final : public Controller, public HasIdentifier {
  public:
   explicit HybridController(const HybridConfig& config = HybridConfig{});
   ControlOutput step(const Vector2& q, const Vector2& qd, const ReferenceSample& ref,
                      double dt) noexcept override;
   void reset() noexcept override;
-  const DnnIdentifier* identifier() const noexcept override { return &identifier_; }
+  const DnnIdentifier& identifier() const noexcept override { return identifier_; }
   const HybridConfig& config() const noexcept { return config_; }
   const Matrix2& Pc() const noexcept { return Pc_; }
 

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "neurocore/two_link_arm.hpp"
+#include "neurocore/types.hpp"
 
 namespace neurocore {
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "neurocore/controllers.hpp"
+#include "neurocore/two_link_arm.hpp"
 
 namespace neurocore {
 
@@ -60,8 +61,8 @@ struct SimLog {
 
 // Runs the loop. The controller is used as given (not reset). observer, when given, is an
 // identifier run beside the controller on q̄ and the applied torque (the paper's
-// identification experiment under PD); x̂ and W are logged from the controller's own identifier
-// if it has one, else from observer, else NaN.
+// identification experiment under PD); x̂, W and q̄ are logged from the controller's own
+// identifier if it has one (HasIdentifier), else from observer, else NaN.
 SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& controller,
                 const Reference& reference, DnnIdentifier* observer = nullptr);
 

@@ -5,11 +5,9 @@
 #include <Eigen/Dense>
 
 #include "neurocore/status.hpp"
+#include "neurocore/types.hpp"
 
 namespace neurocore {
-
-using Vector2 = Eigen::Vector2d;
-using Matrix2 = Eigen::Matrix2d;
 
 enum class FrictionModel : std::uint8_t {
   sign,    // κ sign(q'), the paper's exact model (sign(0) = 0)

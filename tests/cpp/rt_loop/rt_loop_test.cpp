@@ -185,7 +185,7 @@ TEST(RtLoop, ClosedLoopInTheRtLoopMatchesSimulateBitForBit) {
   EXPECT_EQ(x.q[1], log.q[2 * 2000 + 1]);
   EXPECT_EQ(x.qd[0], log.qd[2 * 2000]);
   EXPECT_EQ(x.qd[1], log.qd[2 * 2000 + 1]);
-  const nc::Matrix2& W = rt_ctrl.identifier()->W();
+  const nc::Matrix2& W = rt_ctrl.identifier().W();
   for (int i = 0; i < 4; ++i) EXPECT_EQ(W(i / 2, i % 2), log.W[4 * 2000 + i]) << i;
 }
 
