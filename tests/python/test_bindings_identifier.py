@@ -94,7 +94,7 @@ def test_w_max_projects_onto_the_frobenius_ball():
     np.testing.assert_allclose(ident.xhat, xhat_next, rtol=1e-13)
 
 
-@pytest.mark.parametrize("structure", [_core.IdentifierStructure.parallel, _core.IdentifierStructure.series_parallel])
+@pytest.mark.parametrize("structure", list(_core.IdentifierStructure.__members__.values()))
 def test_solved_gain_is_K_times_the_matrix_equation_solution(structure):
     K = np.array([[2.0, 0.5], [0.5, 1.0]])
     cfg = _core.IdentifierConfig(structure=structure, gain_source=_core.GainSource.solved, K=K,

@@ -38,7 +38,8 @@ def test_paper_overrides():
     assert (c.k, c.delta, c.learning) == (7.0, 0.05, False)
     assert c.identifier.structure == nc.IdentifierStructure.series_parallel
     pd = nc.Scenario.paper("pd", learning=False, structure="series_parallel")
-    assert np.all(pd.observer.K_bar == 0) and pd.observer.structure == nc.IdentifierStructure.series_parallel
+    assert np.all(pd.observer.K_bar == 0)
+    assert pd.observer.structure == nc.IdentifierStructure.series_parallel
 
 
 @pytest.mark.parametrize(
