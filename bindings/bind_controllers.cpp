@@ -28,10 +28,15 @@ void bind_controllers(py::module_& m) {
   value_type<SafetyConfig>(
       m, "SafetyConfig",
       "Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (|q|, |q'| above it "
-      "count as faults) and the fault torque policy.",
+      "count as faults), the fault torque policy, and the fault timeout: after max_hold_ticks "
+      "consecutive fault ticks the controller commands safe_torque (2,) [N m] and latches "
+      "Status.fault_timeout until recovery_ticks consecutive valid ticks or reset().",
       field("torque_limit", &SafetyConfig::torque_limit),
       field("measurement_bound", &SafetyConfig::measurement_bound),
-      field("fault_torque", &SafetyConfig::fault_torque));
+      field("fault_torque", &SafetyConfig::fault_torque),
+      field("max_hold_ticks", &SafetyConfig::max_hold_ticks),
+      field("safe_torque", &SafetyConfig::safe_torque),
+      field("recovery_ticks", &SafetyConfig::recovery_ticks));
   value_type<ControlOutput>(
       m, "ControlOutput", "One tick's output: tau, u1, u2, delta_star (2,) and status.",
       field("tau", &ControlOutput::tau), field("u1", &ControlOutput::u1),

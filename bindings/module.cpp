@@ -26,7 +26,8 @@ PYBIND11_MODULE(_core, m) {
       .value("torque_limited", Status::torque_limited)
       .value("measurement_fault", Status::measurement_fault)
       .value("identifier_fault", Status::identifier_fault)
-      .value("plant_fault", Status::plant_fault);
+      .value("plant_fault", Status::plant_fault)
+      .value("fault_timeout", Status::fault_timeout);
   m.def("is_fault", &is_fault, py::arg("status"));
 
   bind::bind_arm(m);

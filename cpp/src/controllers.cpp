@@ -22,20 +22,12 @@ bool inputs_valid(const SafetyConfig& safety, const Vector2& q, const Vector2& q
   return ok;
 }
 
-Vector2 fallback_torque(const SafetyConfig& safety, const Vector2& last) noexcept {
-  return safety.fault_torque == FaultTorque::hold_last ? last : Vector2::Zero();
-}
-
-// Clips to the limits; a non-finite torque is replaced by the fallback and flagged.
-Vector2 limit_torque(const SafetyConfig& safety, const Vector2& tau, const Vector2& last,
-                     Status& status) noexcept {
-  if (!tau.allFinite()) {
-    status |= Status::identifier_fault;
-    return fallback_torque(safety, last);
-  }
-  const Vector2 clipped = tau.cwiseMax(-safety.torque_limit).cwiseMin(safety.torque_limit);
-  if (clipped != tau) status |= Status::torque_limited;
-  return clipped;
+// The whole config is checked before any member is built from it, so that Pc is never solved
+// for an invalid A and the first error reported is the first bad field.
+template <class Config>
+const Config& validated(const Config& config) {
+  config.validate();
+  return config;
 }
 
 }  // namespace
@@ -44,6 +36,48 @@ void SafetyConfig::validate(const char* owner) const {
   const std::string o = owner ? std::string(owner) + ".safety" : "SafetyConfig";
   check::positive_or_inf(o + ".torque_limit", torque_limit);
   check::positive_or_inf(o + ".measurement_bound", measurement_bound);
+  if (max_hold_ticks < 0)
+    check::fail(o + ".max_hold_ticks", "at least 0", std::to_string(max_hold_ticks));
+  if (recovery_ticks < 1)
+    check::fail(o + ".recovery_ticks", "at least 1", std::to_string(recovery_ticks));
+  check::finite(o + ".safe_torque", safe_torque);
+  if ((safe_torque.cwiseAbs().array() > torque_limit.array()).any())
+    check::fail(o + ".safe_torque", "within torque_limit = " + check::format(torque_limit),
+                check::format(safe_torque));
+}
+
+Vector2 SafetyGuard::on_fault(Status& status) noexcept {
+  valid_run_ = 0;  // a fault during recovery restarts it
+  if (!latched_ && fault_run_ < c_.max_hold_ticks) {
+    ++fault_run_;
+    return commit(c_.fault_torque == FaultTorque::hold_last ? last_tau_ : Vector2::Zero());
+  }
+  latched_ = true;
+  status |= Status::fault_timeout;
+  return commit(c_.safe_torque);
+}
+
+Vector2 SafetyGuard::on_valid(const Vector2& tau, Status& status) noexcept {
+  if (!tau.allFinite()) {
+    status |= Status::identifier_fault;
+    return on_fault(status);
+  }
+  fault_run_ = 0;
+  if (latched_ && ++valid_run_ < c_.recovery_ticks) {
+    status |= Status::fault_timeout;
+    return commit(c_.safe_torque);
+  }
+  latched_ = false;
+  valid_run_ = 0;
+  const Vector2 clipped = tau.cwiseMax(-c_.torque_limit).cwiseMin(c_.torque_limit);
+  if (clipped != tau) status |= Status::torque_limited;
+  return commit(clipped);
+}
+
+void SafetyGuard::reset() noexcept {
+  last_tau_.setZero();
+  fault_run_ = valid_run_ = 0;
+  latched_ = false;
 }
 
 void PDConfig::validate() const {
@@ -52,21 +86,21 @@ void PDConfig::validate() const {
   safety.validate("PDConfig");
 }
 
-PDController::PDController(const PDConfig& config) : config_(config) { config_.validate(); }
+PDController::PDController(const PDConfig& config)
+    : config_(validated(config)), safety_(config_.safety) {}
 
-void PDController::reset() noexcept { last_tau_.setZero(); }
+void PDController::reset() noexcept { safety_.reset(); }
 
 ControlOutput PDController::step(const Vector2& q, const Vector2& qd, const ReferenceSample& ref,
                                  double dt) noexcept {
   ControlOutput out;
   if (!inputs_valid(config_.safety, q, qd, ref, dt)) {
     out.status = Status::measurement_fault;
-    out.tau = fallback_torque(config_.safety, last_tau_);
+    out.tau = safety_.on_fault(out.status);
     return out;
   }
   const Vector2 tau = -config_.kp * (q - ref.q) - config_.kd * (qd - ref.qd);
-  out.tau = limit_torque(config_.safety, tau, last_tau_, out.status);
-  last_tau_ = out.tau;
+  out.tau = safety_.on_valid(tau, out.status);
   return out;
 }
 
@@ -78,24 +112,15 @@ void HybridConfig::validate() const {
   safety.validate("HybridConfig");
 }
 
-namespace {
-// The whole config is checked before any member is built from it, so that Pc is never solved
-// for an invalid A and the first error reported is the first bad field.
-const HybridConfig& validated(const HybridConfig& config) {
-  config.validate();
-  return config;
-}
-}  // namespace
-
 HybridController::HybridController(const HybridConfig& config)
-    : config_(validated(config)), identifier_(config_.identifier) {
+    : config_(validated(config)), identifier_(config_.identifier), safety_(config_.safety) {
   Pc_ = solve_lyapunov(config_.identifier.A, config_.Qc);
   k_Pc_inv_ = config_.k * Pc_.inverse();
 }
 
 void HybridController::reset() noexcept {
   identifier_.reset();
-  last_tau_.setZero();
+  safety_.reset();
 }
 
 ControlOutput HybridController::step(const Vector2& q, const Vector2& qd,
@@ -106,7 +131,7 @@ ControlOutput HybridController::step(const Vector2& q, const Vector2& qd,
   if (!inputs_valid(config_.safety, q, qd, ref, dt)) {
     // learning is frozen and x̂ held: nothing trustworthy to learn from this tick
     out.status = Status::measurement_fault;
-    out.tau = fallback_torque(config_.safety, last_tau_);
+    out.tau = safety_.on_fault(out.status);
     return out;
   }
   const Vector2& lambda = config_.identifier.Lambda;
@@ -126,10 +151,9 @@ ControlOutput HybridController::step(const Vector2& q, const Vector2& qd,
     }
   }
   out.u2 = -k_Pc_inv_ * switching;
-  out.tau = limit_torque(config_.safety, out.u1 + out.u2, last_tau_, out.status);
+  out.tau = safety_.on_valid(out.u1 + out.u2, out.status);
   // the identifier sees the torque actually applied, u = τ
   out.status |= identifier_.update(out.tau, dt, config_.learning);
-  last_tau_ = out.tau;
   return out;
 }
 

@@ -9,6 +9,7 @@ const char* status_name(Status flag) noexcept {
     case Status::measurement_fault: return "measurement_fault";
     case Status::identifier_fault: return "identifier_fault";
     case Status::plant_fault: return "plant_fault";
+    case Status::fault_timeout: return "fault_timeout";
   }
   return "combined";
 }

@@ -1,14 +1,20 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Every test_*.cpp here is one GoogleTest file of the one test binary.
-file(GLOB NEUROCORE_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
-add_executable(neurocore_tests ${NEUROCORE_TEST_SOURCES})
+# One GoogleTest binary from one file per concept.
+add_executable(neurocore_tests
+  test_controllers.cpp
+  test_identifier.cpp
+  test_realtime_rules.cpp
+  test_reference_simulator.cpp
+  test_riccati.cpp
+  test_safety.cpp
+  test_two_link_arm.cpp)
 target_link_libraries(neurocore_tests PRIVATE neurocore::neurocore GTest::gtest GTest::gtest_main)
 gtest_discover_tests(neurocore_tests DISCOVERY_TIMEOUT 60)
 
-# Further test programs (consumer project, randomized robustness) add themselves here.
-file(GLOB NEUROCORE_TEST_MODULES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cmake")
-foreach(module ${NEUROCORE_TEST_MODULES})
-  include(${module})
-endforeach()
+# Further test programs: the installed package's consumer, the randomized robustness program,
+# the real-time loop.
+include(${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/robustness.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/rt_loop.cmake)

@@ -2,6 +2,7 @@
 // SPEC section 3. step() is the per-tick call: noexcept, no allocation, status not exceptions.
 #pragma once
 
+#include <cstdint>
 #include <limits>
 
 #include "neurocore/dnn_identifier.hpp"
@@ -22,9 +23,40 @@ struct SafetyConfig {
   // above this are treated like NaN
   double measurement_bound = 1e3;
   FaultTorque fault_torque = FaultTorque::hold_last;
+  // A fault must not hold a torque forever: after this many consecutive fault ticks (10 ms at
+  // the paper's 10 kHz) the controller commands safe_torque and latches Status::fault_timeout.
+  std::int64_t max_hold_ticks = 100;
+  Vector2 safe_torque = Vector2::Zero();  // [N m], finite, within torque_limit
+  // consecutive valid ticks that clear the latch; the last of them commands the normal torque
+  std::int64_t recovery_ticks = 100;
 
   // owner prefixes the field names in errors ("HybridConfig" gives HybridConfig.safety.*)
   void validate(const char* owner = nullptr) const;
+};
+
+// The per-tick state behind SafetyConfig, shared by every controller: the fallback torque of
+// a fault tick, the fault timeout and its latch, and the torque limits.
+class SafetyGuard {
+ public:
+  explicit SafetyGuard(const SafetyConfig& config) noexcept : c_(config) {}
+  // A fault tick: the fallback torque (hold_last / zero), or safe_torque once the faults have
+  // lasted more than max_hold_ticks. Adds the status flags.
+  Vector2 on_fault(Status& status) noexcept;
+  // A tick with valid inputs and the torque the law computed: clipped to the limits, or
+  // safe_torque while the timeout is latched. A non-finite torque is a fault tick
+  // (identifier_fault).
+  Vector2 on_valid(const Vector2& tau, Status& status) noexcept;
+  void reset() noexcept;
+  bool timed_out() const noexcept { return latched_; }
+
+ private:
+  Vector2 commit(const Vector2& tau) noexcept { return last_tau_ = tau; }
+
+  SafetyConfig c_;
+  Vector2 last_tau_ = Vector2::Zero();  // the last torque commanded
+  std::int64_t fault_run_ = 0;          // consecutive fault ticks
+  std::int64_t valid_run_ = 0;          // consecutive valid ticks while latched
+  bool latched_ = false;
 };
 
 // What one tick produced, for the actuator and for logging.
@@ -72,7 +104,7 @@ class PDController final : public Controller {
 
  private:
   PDConfig config_;
-  Vector2 last_tau_ = Vector2::Zero();
+  SafetyGuard safety_;
 };
 
 enum class SwitchingLaw : std::uint8_t {
@@ -110,7 +142,7 @@ class HybridController final : public Controller, public HasIdentifier {
   DnnIdentifier identifier_;
   Matrix2 Pc_;
   Matrix2 k_Pc_inv_;  // k Pc⁻¹
-  Vector2 last_tau_ = Vector2::Zero();
+  SafetyGuard safety_;
 };
 
 }  // namespace neurocore
