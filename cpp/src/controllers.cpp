@@ -110,6 +110,14 @@ void HybridConfig::validate() const {
   check::positive("HybridConfig.delta", delta);
   check::positive_definite("HybridConfig.Qc", Qc);
   safety.validate("HybridConfig");
+  // Qc = 1e-300 I is positive definite, but k Pc⁻¹ overflows and every torque would be replaced
+  // by the fallback: a controller that never acts
+  const Matrix2 k_Pc_inv = k * Matrix2(solve_lyapunov(identifier.A, Qc)).inverse();
+  if (!k_Pc_inv.allFinite())
+    check::fail("HybridConfig.Qc",
+                "a scale for which k Pc^-1 (A^T Pc + Pc A = -Qc) is finite, with k = " +
+                    check::format(k),
+                check::format(Qc));
 }
 
 HybridController::HybridController(const HybridConfig& config)

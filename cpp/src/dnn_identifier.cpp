@@ -27,6 +27,15 @@ void IdentifierConfig::validate() const {
   check::positive_semidefinite("IdentifierConfig.D_sigma", D_sigma);
   check::positive_definite("IdentifierConfig.Q0", Q0);
   check::nonnegative("IdentifierConfig.eta_bar", eta_bar);
+  // A Hurwitz but absurdly scaled A (-1e300 I) passes the checks above, yet its Lyapunov
+  // solution's inverse overflows: the solved gain and the controller's k Pc⁻¹ would be 0 or
+  // inf, and the Euler step of x̂' = A x̂ would diverge at any usable control period.
+  const Matrix2 P_lyap = solve_lyapunov(A, Q0 + D_sigma);
+  if (!(P_lyap.allFinite() && P_lyap.inverse().allFinite()))
+    check::fail("IdentifierConfig.A",
+                "a scale whose Lyapunov solution P (A^T P + P A = -(Q0 + D_sigma)) and P^-1 "
+                "are finite",
+                check::format(A));
   check::finite("IdentifierConfig.xhat0", xhat0);
   check::finite("IdentifierConfig.W0", W0);
   check::nonnegative("IdentifierConfig.leakage", leakage);

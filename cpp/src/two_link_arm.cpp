@@ -1,6 +1,7 @@
 #include "neurocore/two_link_arm.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "check.hpp"
 #include "fast_sincos.hpp"
@@ -60,10 +61,30 @@ void ArmParams::validate() const {
   check::nonnegative("ArmParams.nu", nu);
   check::nonnegative("ArmParams.kappa", kappa);
   check::positive("ArmParams.friction_epsilon", friction_epsilon);
+  // Fields valid one by one can still give an arm whose dynamics overflows (l2 = 1e300 makes
+  // M22 = inf, so q'' = NaN): M must be finite and invertible for every q2 and gravity finite.
+  // det M is concave in cos q2, so the ends cos q2 = ±1 decide.
+  const TwoLinkArm arm(*this, TwoLinkArm::Unchecked{});
+  const char* culprit = "ArmParams.m1, m2, m_load, l1, l2, r1, r2, g";
+  for (const auto& [name, v] : {std::pair{"ArmParams.l1", l1}, {"ArmParams.l2", l2},
+                                {"ArmParams.r1", r1}, {"ArmParams.r2", r2}})
+    if (!std::isfinite(v * v * (m1 + m2 + m_load))) culprit = name;
+  for (double q2 : {0.0, M_PI}) {
+    const Matrix2 M = arm.mass_matrix(Vector2(0.0, q2));
+    const double det = M.determinant();
+    if (!(M.allFinite() && det > 1e-12 * M(0, 0) * M(1, 1) && std::isfinite(1.0 / det)))
+      check::fail(culprit, "values whose mass matrix is finite and invertible for every q2",
+                  "M(q2 = " + check::format(q2) + ") = " + check::format(M));
+  }
+  if (!arm.gravity(Vector2::Zero()).allFinite())
+    check::fail(culprit, "values whose gravity torque is finite", "g = " + check::format(g));
 }
 
-TwoLinkArm::TwoLinkArm(const ArmParams& params) : p_(params) {
+TwoLinkArm::TwoLinkArm(const ArmParams& params) : TwoLinkArm(params, Unchecked{}) {
   p_.validate();
+}
+
+TwoLinkArm::TwoLinkArm(const ArmParams& params, Unchecked) : p_(params) {
   const double l1 = p_.l1, l2 = p_.l2, m1 = p_.m1, m2 = p_.m2, mL = p_.m_load;
   // SPEC section 1, split into the parts that do and do not depend on cos q2.
   m22_ = m2 * (p_.r2 * p_.r2 / 4 + l2 * l2 / 3) + mL * l2 * l2;
@@ -141,6 +162,7 @@ double TwoLinkArm::energy(const Vector2& q, const Vector2& qd) const noexcept {
 
 Status TwoLinkArm::step(ArmState& x, const Vector2& tau, double dt,
                         Integrator method) const noexcept {
+  if (!(std::isfinite(dt) && dt > 0)) return Status::plant_fault;  // state kept, like a NaN
   ArmState next;
   if (method == Integrator::semi_implicit_euler) {
     next.qd = x.qd + dt * forward_dynamics(x.q, x.qd, tau);

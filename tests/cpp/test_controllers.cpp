@@ -302,4 +302,18 @@ TEST(HybridController, RejectsBadConfig) {
   expect_field(c, "IdentifierConfig.A");
 }
 
+TEST(HybridController, RejectsAQcWhoseSwitchingGainOverflows) {
+  HybridConfig c;
+  c.Qc = 1e-300 * Matrix2::Identity();  // positive definite, but k Pc⁻¹ = inf
+  try {
+    HybridController h(c);
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("HybridConfig.Qc"), std::string::npos) << e.what();
+  }
+  c.Qc = 1e-6 * Matrix2::Identity();  // small but usable: k Pc⁻¹ = 4e7 I
+  const HybridController ok(c);
+  EXPECT_NEAR(ok.Pc()(0, 0), 2.5e-7, 1e-20);
+}
+
 }  // namespace

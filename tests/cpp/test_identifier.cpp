@@ -393,4 +393,14 @@ TEST(DnnIdentifier, PaperIdentificationUnderPDStaysBounded) {
   EXPECT_EQ(log.flag_ticks[2], 0);  // no identifier faults
 }
 
+TEST(IdentifierConfig, RejectsAnAWhoseLyapunovSolutionCannotBeInverted) {
+  using C = IdentifierConfig;
+  // Hurwitz and finite, but P = (Q0 + Dσ) / 2e300 and P⁻¹ overflows
+  expect_config_error([](C& c) { c.A = -1e300 * Matrix2::Identity(); },
+                      {"IdentifierConfig.A", "Lyapunov"});
+  IdentifierConfig fast;
+  fast.A = -1e4 * Matrix2::Identity();  // fast but sane
+  EXPECT_NO_THROW(DnnIdentifier{fast});
+}
+
 }  // namespace

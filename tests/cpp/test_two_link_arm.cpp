@@ -393,4 +393,40 @@ TEST(TwoLinkArm, RejectsBadParametersNamingTheField) {
   }
 }
 
+// Each field valid on its own, but the arm they build would have a NaN forward dynamics.
+TEST(TwoLinkArm, RejectsParametersWhoseDynamicsOverflow) {
+  ArmParams p;
+  p.l2 = 1e300;  // M22 = m2 l2² / 3 = inf
+  expect_rejected(p, "ArmParams.l2", "invertible");
+  p = ArmParams{};
+  p.r1 = 1e200;
+  expect_rejected(p, "ArmParams.r1", "invertible");
+  p = ArmParams{};
+  p.m1 = p.m2 = 1e200;  // M finite, but det M = inf: no usable inverse
+  expect_rejected(p, "ArmParams.m1", "invertible");
+  p = ArmParams{};
+  p.g = 1e308;  // (m1/2 + m2) g l1 = inf
+  expect_rejected(p, "ArmParams", "gravity");
+  // large but physical arms pass, and their dynamics is finite
+  p = ArmParams{};
+  p.m1 = p.m2 = 1e4;
+  p.l1 = p.l2 = 50.0;
+  const TwoLinkArm big(p);
+  EXPECT_TRUE(big.forward_dynamics(Vector2(0.3, 1.0), Vector2(1.0, -1.0), Vector2(5.0, 1.0))
+                  .allFinite());
+}
+
+TEST(TwoLinkArm, StepRefusesABadTimeStepAndKeepsTheState) {
+  const TwoLinkArm arm;
+  for (Integrator method : {Integrator::rk4, Integrator::semi_implicit_euler}) {
+    for (double dt : {0.0, -1e-3, -1.0, kNaN, kInf, -kInf}) {
+      ArmState x{Vector2(0.3, -0.2), Vector2(1.0, 0.5)};
+      const ArmState before = x;
+      EXPECT_EQ(arm.step(x, Vector2(1.0, 2.0), dt, method), Status::plant_fault) << dt;
+      EXPECT_EQ(x.q, before.q) << dt;
+      EXPECT_EQ(x.qd, before.qd) << dt;
+    }
+  }
+}
+
 }  // namespace

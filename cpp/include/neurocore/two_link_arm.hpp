@@ -75,6 +75,11 @@ class TwoLinkArm {
   Vector2 accel(const Angles& a, const Vector2& qd, const Vector2& tau) const noexcept;
 
   ArmParams p_;
+  // ArmParams::validate() checks the dynamics of the arm the fields would build, unvalidated.
+  friend struct ArmParams;
+  struct Unchecked {};
+  TwoLinkArm(const ArmParams& params, Unchecked);
+
   // Configuration-time constants of M, V and G.
   double m11_const_, m11_cos_, m12_const_, m12_cos_, m22_, vm_, g1_, g12_;
 };
