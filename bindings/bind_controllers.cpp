@@ -1,6 +1,7 @@
 #include <pybind11/numpy.h>
 
 #include "fields.hpp"
+#include "in_use.hpp"
 #include "neurocore/controllers.hpp"
 
 namespace neurocore::bind {
@@ -55,12 +56,20 @@ void bind_controllers(py::module_& m) {
       field("neural_term", &HybridConfig::neural_term), field("safety", &HybridConfig::safety));
 
   py::class_<Controller>(m, "Controller", "A per-tick controller.")
-      .def("step", &Controller::step, py::arg("q"), py::arg("qd"), py::arg("ref"), py::arg("dt"),
+      .def(
+          "step",
+          [](Controller& c, const Vector2& q, const Vector2& qd, const ReferenceSample& ref,
+             double dt) {
+            ensure_not_in_use(&c, "this controller");
+            return c.step(q, qd, ref, dt);
+          },
+          py::arg("q"), py::arg("qd"), py::arg("ref"), py::arg("dt"),
            "One tick: measured q, qd (2,), ReferenceSample ref, period dt [s] -> ControlOutput.")
       .def(
           "step_into",
           [](Controller& c, const Array& q, const Array& qd, const ReferenceSample& ref,
              double dt, ControlOutput& out) {
+            ensure_not_in_use(&c, "this controller");
             out = c.step(vector2(q, "q"), vector2(qd, "qd"), ref, dt);
             return out.status;
           },
@@ -70,6 +79,7 @@ void bind_controllers(py::module_& m) {
       .def(
           "step_buffer",
           [](Controller& c, const Array& inputs, py::array& tau) {
+            ensure_not_in_use(&c, "this controller");
             // one tick from one flat buffer: the cheapest call pybind11 can make per tick
             if (inputs.ndim() != 1 || inputs.shape(0) != 11)
               throw py::type_error("inputs must have shape (11,)");
@@ -91,7 +101,13 @@ void bind_controllers(py::module_& m) {
           py::arg("inputs"), py::arg("tau"),
           "Fastest per-tick call: inputs (11,) = [q1, q2, qd1, qd2, q*1, q*2, q*'1, q*'2, "
           "q*''1, q*''2, dt]; writes the torque into tau (2,) and returns the Status bits as int.")
-      .def("reset", &Controller::reset);
+      .def(
+          "reset",
+          [](Controller& c) {
+            ensure_not_in_use(&c, "this controller");
+            c.reset();
+          },
+          "Back to the initial state (identifier included); not while a simulate() runs it.");
   py::class_<PDController, Controller>(m, "PDController", "tau = -kp (q - q*) - kd (q' - q*').")
       .def(py::init<const PDConfig&>(), py::arg_v("config", PDConfig{}, "PDConfig()"))
       .def_property_readonly("config", &PDController::config);

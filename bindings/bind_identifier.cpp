@@ -1,4 +1,5 @@
 #include "fields.hpp"
+#include "in_use.hpp"
 #include "neurocore/dnn_identifier.hpp"
 
 namespace neurocore::bind {
@@ -30,17 +31,40 @@ void bind_identifier(py::module_& m) {
                             "Parallel / series-parallel DNN identifier with dead-zone learning.")
       .def(py::init<const IdentifierConfig&>(),
            py::arg_v("config", IdentifierConfig{}, "IdentifierConfig()"))
-      .def("step", &DnnIdentifier::step, py::arg("q"), py::arg("qd"), py::arg("u"),
+      .def(
+          "step",
+          [](DnnIdentifier& d, const Vector2& q, const Vector2& qd, const Vector2& u, double dt,
+             bool learn) {
+            ensure_not_in_use(&d, "this identifier");
+            return d.step(q, qd, u, dt, learn);
+          },
+          py::arg("q"), py::arg("qd"), py::arg("u"),
            py::arg("dt"), py::arg("learn") = true,
            "One tick: measure(q, qd) then update(u, dt, learn). q [rad], qd [rad/s], applied "
            "input u [N m] (2,), dt [s]; returns Status.")
-      .def("measure", &DnnIdentifier::measure, py::arg("q"), py::arg("qd"),
+      .def(
+          "measure",
+          [](DnnIdentifier& d, const Vector2& q, const Vector2& qd) {
+            ensure_not_in_use(&d, "this identifier");
+            return d.measure(q, qd);
+          },
+          py::arg("q"), py::arg("qd"),
            "Form qbar = qd + Lambda q (eq. 3) from the measurement (2,); returns Status.")
-      .def("update", &DnnIdentifier::update, py::arg("u"), py::arg("dt"),
+      .def(
+          "update",
+          [](DnnIdentifier& d, const Vector2& u, double dt, bool learn) {
+            ensure_not_in_use(&d, "this identifier");
+            return d.update(u, dt, learn);
+          },
+          py::arg("u"), py::arg("dt"),
            py::arg("learn") = true,
            "Advance xhat and W by dt [s] from the last measured qbar and applied u (2,) "
            "[N m]; learn=False freezes W; returns Status.")
-      .def("reset", &DnnIdentifier::reset)
+      .def("reset",
+           [](DnnIdentifier& d) {
+             ensure_not_in_use(&d, "this identifier");
+             d.reset();
+           })
       .def("qbar_of", &DnnIdentifier::qbar_of, py::arg("q"), py::arg("qd"),
            "qbar = qd + Lambda q (eq. 3) with this identifier's Lambda, without measuring.")
       .def("sigma", &DnnIdentifier::sigma, py::arg("z"), "sigma(z) of eq. (6), (2,).")

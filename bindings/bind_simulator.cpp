@@ -1,6 +1,14 @@
 #include <pybind11/numpy.h>
 
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+
 #include "fields.hpp"
+#include "in_use.hpp"
 #include "neurocore/simulator.hpp"
 
 namespace neurocore::bind {
@@ -32,14 +40,18 @@ void bind_simulator(py::module_& m) {
   value_type<SimConfig>(
       m, "SimConfig",
       "Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (2,), measurement "
-      "noise_std_q / noise_std_qd (2,), disturbance, seed.",
+      "noise_std_q / noise_std_qd (2,), disturbance, seed, max_log_bytes (the log is allocated up "
+      "front; a run whose log needs more is refused, see log_bytes).",
       field("dt", &SimConfig::dt), field("duration", &SimConfig::duration),
       field("log_every", &SimConfig::log_every), field("integrator", &SimConfig::integrator),
       field("q0", &SimConfig::q0), field("qd0", &SimConfig::qd0),
       field("noise_std_q", &SimConfig::noise_std_q),
       field("noise_std_qd", &SimConfig::noise_std_qd),
-      field("disturbance", &SimConfig::disturbance), field("seed", &SimConfig::seed))
+      field("disturbance", &SimConfig::disturbance), field("seed", &SimConfig::seed),
+      field("max_log_bytes", &SimConfig::max_log_bytes))
       .def_property_readonly("steps", &SimConfig::steps)
+      .def_property_readonly("log_bytes", &SimConfig::log_bytes,
+                             "bytes the run's log needs (refused above max_log_bytes)")
       .def_property_readonly("log_samples", &SimConfig::log_samples);
 
   py::class_<SimLog>(m, "SimLog",
@@ -47,6 +59,7 @@ void bind_simulator(py::module_& m) {
       .def_readonly("samples", &SimLog::samples)
       .def_readonly("ticks", &SimLog::ticks)
       .def_readonly("diverged", &SimLog::diverged)
+      .def_readonly("stopped", &SimLog::stopped, "the run was stopped (Ctrl-C) before its end")
       .def_readonly("wall_seconds", &SimLog::wall_seconds)
       .def_readonly("torque_variation", &SimLog::torque_variation,
                     "sum over every tick and joint of |tau_k - tau_k-1| [N m]")
@@ -73,13 +86,58 @@ void bind_simulator(py::module_& m) {
       [](const SimConfig& config, const TwoLinkArm& arm, Controller& controller,
          const Reference& reference, DnnIdentifier* observer) {
         config.validate();  // raise before the GIL is released
-        py::gil_scoped_release release;
-        return simulate(config, arm, controller, reference, observer);
+        const auto* owner = dynamic_cast<const HasIdentifier*>(&controller);
+        const InUse in_use{{&controller, "the controller"},
+                           {owner ? &owner->identifier() : nullptr, "the controller's identifier"},
+                           {observer, "the observer"}};
+        // The loop runs on a worker thread while this one, which Python's signal handlers
+        // run on, polls for Ctrl-C: KeyboardInterrupt raises the loop's stop flag and the run
+        // ends within a few thousand ticks instead of at its end.
+        std::atomic<bool> stop{false};
+        std::mutex mutex;
+        std::condition_variable finished;
+        bool done = false, interrupted = false;
+        SimLog log;
+        std::exception_ptr error;
+        {
+          py::gil_scoped_release release;
+          std::thread worker([&] {
+            try {
+              log = simulate(config, arm, controller, reference, observer, &stop);
+            } catch (...) {
+              error = std::current_exception();
+            }
+            const std::lock_guard<std::mutex> lock(mutex);
+            done = true;
+            finished.notify_one();
+          });
+          std::unique_lock<std::mutex> lock(mutex);
+          // a short run returns as soon as it ends; a long one is polled every 10 ms
+          while (!finished.wait_for(lock, std::chrono::milliseconds(10), [&] { return done; })) {
+            if (interrupted) continue;
+            lock.unlock();
+            {
+              py::gil_scoped_acquire acquire;
+              if (PyErr_CheckSignals() != 0) {  // a handler raised: keep its exception
+                interrupted = true;
+                stop.store(true);
+              }
+            }
+            lock.lock();
+          }
+          lock.unlock();
+          worker.join();
+        }
+        if (interrupted) throw py::error_already_set();
+        if (error) std::rethrow_exception(error);
+        return log;
       },
       py::arg("config"), py::arg("arm"), py::arg("controller"), py::arg("reference"),
       py::arg("observer") = nullptr,
       "Run the closed loop in C++ with the GIL released; returns SimLog. observer: a "
-      "DnnIdentifier run beside the controller on the applied torque (identification under PD).");
+      "DnnIdentifier run beside the controller on the applied torque (identification under "
+      "PD). Ctrl-C (KeyboardInterrupt) stops the run within milliseconds. The controller and "
+      "observer may not be used from another thread while the run lasts (RuntimeError).");
 }
 
 }  // namespace neurocore::bind

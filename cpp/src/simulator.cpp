@@ -28,10 +28,20 @@ void SimConfig::validate() const {
   if (log_every < 1) check::fail("SimConfig.log_every", "at least 1", std::to_string(log_every));
   if (duration / dt > 1e11)
     check::fail("SimConfig.duration", "at most 1e11 steps of dt", check::format(duration));
-  if (static_cast<double>(steps()) / log_every > 2e8)
-    check::fail("SimConfig.log_every", "large enough to log at most 2e8 samples",
-                std::to_string(log_every));
   if (steps() < 1) check::fail("SimConfig.duration", "at least one step dt", check::format(duration));
+  if (max_log_bytes < kLogBytesPerSample)
+    check::fail("SimConfig.max_log_bytes", "at least one sample (" +
+                    std::to_string(kLogBytesPerSample) + " bytes)",
+                std::to_string(max_log_bytes));
+  if (log_bytes() > max_log_bytes) {
+    const std::int64_t fits = max_log_bytes / kLogBytesPerSample;  // samples that fit
+    check::fail("SimConfig.log_every",
+                "large enough for the log to fit max_log_bytes = " +
+                    std::to_string(max_log_bytes) + " (this run needs " +
+                    std::to_string(log_bytes()) + " bytes; log_every >= " +
+                    std::to_string((steps() + fits - 1) / fits) + " fits)",
+                std::to_string(log_every));
+  }
   check::finite("SimConfig.q0", q0);
   check::finite("SimConfig.qd0", qd0);
   check::nonnegative("SimConfig.noise_std_q", noise_std_q);
@@ -46,6 +56,8 @@ std::int64_t SimConfig::steps() const noexcept {
 std::int64_t SimConfig::log_samples() const noexcept {
   return (steps() + log_every - 1) / log_every;
 }
+
+std::int64_t SimConfig::log_bytes() const noexcept { return log_samples() * kLogBytesPerSample; }
 
 namespace {
 
@@ -94,7 +106,8 @@ void put(std::vector<double>& v, std::int64_t row, const Vector2& x) {
 }  // namespace
 
 SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& controller,
-                const Reference& reference, DnnIdentifier* observer) {
+                const Reference& reference, DnnIdentifier* observer,
+                const std::atomic<bool>* stop) {
   config.validate();
   const std::int64_t steps = config.steps(), rows = config.log_samples();
   SimLog log;
@@ -121,7 +134,15 @@ SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& cont
   const bool disturbed = d.constant != Vector2::Zero() || d.sine_amplitude != Vector2::Zero() ||
                          d.step != Vector2::Zero() || d.random_std.maxCoeff() > 0;
   std::int64_t k = 0, until_record = 0;  // a countdown, not k % log_every: no division per tick
+  std::int64_t until_stop_check = 0;
   for (; k < steps; ++k) {
+    if (stop && until_stop_check-- == 0) {
+      if (stop->load(std::memory_order_relaxed)) {
+        log.stopped = true;
+        break;
+      }
+      until_stop_check = kStopCheckTicks - 1;
+    }
     const double t = static_cast<double>(k) * config.dt;
     const bool record = until_record == 0;
     until_record = record ? config.log_every - 1 : until_record - 1;

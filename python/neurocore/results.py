@@ -10,7 +10,8 @@ import numpy as np
 from neurocore import _core
 from neurocore.scenario import Scenario
 
-STATUS_FLAGS = ("torque_limited", "measurement_fault", "identifier_fault", "plant_fault")
+#: the Status flags in bit order, from the binding
+STATUS_FLAGS = tuple(n for n in _core.Status.__members__ if n != "ok")
 
 
 @dataclass

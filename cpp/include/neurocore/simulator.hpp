@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -37,11 +38,17 @@ struct SimConfig {
   Vector2 noise_std_qd = Vector2::Zero();  // Gaussian measurement noise on q' [rad/s]
   Disturbance disturbance;
   std::uint64_t seed = 0;  // seeds the noise and the random disturbance
+  // The log is allocated before the loop: a run whose log would need more is refused, with the
+  // bytes it needs and the log_every that would fit. 4 GiB by default.
+  std::int64_t max_log_bytes = std::int64_t{4} << 30;
 
   static constexpr double kMaxDt = 1e-2;  // beyond this RK4 is unreliable on the stiff loop
+  // t, s, q, qd, q_ref, qd_ref, tau, u1, u2, xhat, qbar (2 each), W (4) doubles and a status byte
+  static constexpr std::int64_t kLogBytesPerSample = 8 * (2 + 9 * 2 + 4) + 1;
   void validate() const;
   std::int64_t steps() const noexcept;        // round(duration / dt)
   std::int64_t log_samples() const noexcept;  // ceil(steps / log_every)
+  std::int64_t log_bytes() const noexcept;    // log_samples() · kLogBytesPerSample
 };
 
 // Every recorded tick k: the true state at t_k, the reference, and what the controller did over
@@ -52,8 +59,9 @@ struct SimLog {
   std::vector<std::uint8_t> status;
   // how many ticks (not samples) carried each status flag, in bit order of Status
   std::array<std::int64_t, kStatusFlagCount> flag_ticks{};
-  std::int64_t ticks = 0;   // ticks run (fewer than steps() when the plant diverged)
+  std::int64_t ticks = 0;   // ticks run (fewer than steps() when diverged or stopped)
   bool diverged = false;    // the plant state became non-finite; the run stopped there
+  bool stopped = false;     // the stop flag was raised; the run stopped there
   // Σ_k Σ_i |τ_i(t_k) - τ_i(t_k-1)| over every tick, logged or not: the chattering measure
   double torque_variation = 0;
   double wall_seconds = 0;  // time spent in the loop
@@ -62,8 +70,12 @@ struct SimLog {
 // Runs the loop. The controller is used as given (not reset). observer, when given, is an
 // identifier run beside the controller on q̄ and the applied torque (the paper's
 // identification experiment under PD); x̂, W and q̄ are logged from the controller's own
-// identifier if it has one (HasIdentifier), else from observer, else NaN.
+// identifier if it has one (HasIdentifier), else from observer, else NaN. stop, when given, is
+// read every kStopCheckTicks ticks (a relaxed atomic load, no allocation): raising it from any
+// thread ends the run there with SimLog::stopped set and the ticks so far kept.
+constexpr std::int64_t kStopCheckTicks = 4096;
 SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& controller,
-                const Reference& reference, DnnIdentifier* observer = nullptr);
+                const Reference& reference, DnnIdentifier* observer = nullptr,
+                const std::atomic<bool>* stop = nullptr);
 
 }  // namespace neurocore
