@@ -29,18 +29,43 @@ if(NEUROCORE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Eigen 3.4 from Debian's libeigen3-dev. A version range would fail against Debian's 3.4.0
-# config file, so ask for 3.4 and fall back to an unversioned lookup plus our own check.
+# Eigen 3.4: first the system's (Debian's libeigen3-dev, or anything on CMAKE_PREFIX_PATH);
+# else the headers of the Python package cmeel-eigen, a build requirement in pyproject.toml,
+# which installs a CMake prefix at site-packages/cmeel.prefix, so `pip install .` works where
+# the system has no Eigen 3.4. A version range would fail against Debian's 3.4.0 config file,
+# so ask for 3.4 and fall back to an unversioned lookup plus our own check.
 find_package(Eigen3 3.4 QUIET NO_MODULE)
+if(NOT Eigen3_FOUND)
+  # The Python that builds the package (scikit-build-core passes Python_EXECUTABLE) sees its
+  # build requirements, in an isolated build environment too.
+  set(_nc_python "${Python_EXECUTABLE}")
+  if(NOT _nc_python)
+    find_package(Python3 QUIET COMPONENTS Interpreter)
+    set(_nc_python "${Python3_EXECUTABLE}")
+  endif()
+  if(_nc_python)
+    execute_process(
+      COMMAND "${_nc_python}" -c
+        "import importlib.metadata as m; print(m.distribution('cmeel-eigen').locate_file('cmeel.prefix'))"
+      OUTPUT_VARIABLE _nc_cmeel_prefix OUTPUT_STRIP_TRAILING_WHITESPACE
+      RESULT_VARIABLE _nc_cmeel_result ERROR_QUIET)
+    if(_nc_cmeel_result EQUAL 0 AND IS_DIRECTORY "${_nc_cmeel_prefix}")
+      find_package(Eigen3 3.4 QUIET NO_MODULE PATHS "${_nc_cmeel_prefix}" NO_DEFAULT_PATH)
+    endif()
+  endif()
+endif()
 if(NOT Eigen3_FOUND)
   find_package(Eigen3 QUIET NO_MODULE)
 endif()
 if(NOT Eigen3_FOUND)
-  message(FATAL_ERROR "neurocore needs Eigen 3.4: install it with 'apt-get install libeigen3-dev'")
+  message(FATAL_ERROR "neurocore needs Eigen 3.4: install it with 'apt-get install libeigen3-dev' "
+    "(or your system's package), or 'pip install cmeel-eigen' into the Python environment")
 endif()
 if(Eigen3_VERSION VERSION_LESS 3.4)
-  message(FATAL_ERROR "neurocore needs Eigen >= 3.4, found ${Eigen3_VERSION} (apt-get install libeigen3-dev)")
+  message(FATAL_ERROR "neurocore needs Eigen >= 3.4, found ${Eigen3_VERSION} in ${Eigen3_DIR} "
+    "(apt-get install libeigen3-dev, or pip install cmeel-eigen)")
 endif()
+message(STATUS "neurocore: Eigen ${Eigen3_VERSION} from ${Eigen3_DIR}")
 
 add_subdirectory(cpp)
 

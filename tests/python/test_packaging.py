@@ -1,0 +1,91 @@
+"""Building from source: the CMake project takes Eigen from the cmeel-eigen build requirement
+when the system has none (how `pip install .` works off Debian). It configures the project in
+a temporary folder with every system prefix hidden and compiles one translation unit."""
+
+import importlib.metadata
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+CMAKE = shutil.which("cmake")
+
+pytestmark = [
+    pytest.mark.skipif(
+        not CMAKE or not shutil.which("ninja"), reason="needs cmake and ninja on PATH"
+    ),
+    # the sanitizer run re-runs this suite against the sanitized extension; these tests run
+    # CMake and the compiler, no extension code, and ASan preloaded into them only slows them
+    pytest.mark.skipif("ASAN_OPTIONS" in os.environ, reason="not a sanitizer test"),
+]
+
+# Every system prefix: /usr (Debian's /usr/share/eigen3/cmake), /usr/local, and / (with
+# merged /usr, /lib/x86_64-linux-gnu/cmake is /usr/lib/... under another prefix).
+HIDE_SYSTEM = "-DCMAKE_IGNORE_PREFIX_PATH=/usr;/usr/local;/"
+
+
+def _env():
+    env = dict(os.environ)
+    for var in ("CMAKE_PREFIX_PATH", "Eigen3_DIR", "Eigen3_ROOT", "EIGEN3_ROOT", "GTest_DIR"):
+        env.pop(var, None)
+    env.pop("LD_PRELOAD", None)
+    return env
+
+
+def _run(*args, cwd=ROOT):
+    proc = subprocess.run(
+        args, cwd=cwd, env=_env(), capture_output=True, text=True, check=False, timeout=600
+    )
+    assert proc.returncode == 0, f"{' '.join(map(str, args))}\n{proc.stdout}\n{proc.stderr}"
+    return proc.stdout
+
+
+def _cache(build: Path) -> dict:
+    entries = {}
+    for line in (build / "CMakeCache.txt").read_text().splitlines():
+        m = re.match(r"([^#/][^:=]*):[A-Z]+=(.*)", line)
+        if m:
+            entries[m.group(1)] = m.group(2)
+    return entries
+
+
+def _cmake_supports_ignore_prefix_path():
+    out = subprocess.run([CMAKE, "--version"], capture_output=True, text=True).stdout
+    major, minor = map(int, re.search(r"(\d+)\.(\d+)", out).groups())
+    return (major, minor) >= (3, 23)
+
+
+def test_eigen_from_cmeel_when_the_system_has_none(tmp_path):
+    try:
+        prefix = Path(importlib.metadata.distribution("cmeel-eigen").locate_file("cmeel.prefix"))
+    except importlib.metadata.PackageNotFoundError:
+        pytest.skip("cmeel-eigen is not installed (a build requirement; `make` installs it)")
+    if not _cmake_supports_ignore_prefix_path():
+        pytest.skip("CMAKE_IGNORE_PREFIX_PATH needs CMake >= 3.23")
+    build = tmp_path / "build"
+    out = _run(
+        CMAKE, "-S", ROOT, "-B", build, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
+        "-DNEUROCORE_BUILD_TESTS=OFF", "-DNEUROCORE_BUILD_PYTHON=OFF",
+        "-DCMAKE_EXPORT_COMPILE_COMMANDS=ON", f"-DPython_EXECUTABLE={sys.executable}",
+        HIDE_SYSTEM,
+    )
+    eigen_dir = Path(_cache(build)["Eigen3_DIR"])
+    assert eigen_dir == prefix / "share" / "eigen3" / "cmake", out
+    assert "neurocore: Eigen 3.4" in out
+
+    # compile one translation unit that uses Eigen (the arm model, ~2 s) with cmeel's headers
+    commands = json.loads((build / "compile_commands.json").read_text())
+    arm = next(c for c in commands if c["file"].endswith("cpp/src/two_link_arm.cpp"))
+    assert str(prefix / "include" / "eigen3") in arm["command"]
+    assert "/usr/include/eigen3" not in arm["command"]
+    # ninja names objects relative to the build folder; the output field may be absolute
+    target = os.path.relpath(build / arm["output"], build)
+    _run(CMAKE, "--build", build, "--target", target)
+    assert (build / target).is_file()
+
