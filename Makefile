@@ -78,7 +78,7 @@ system-deps:
 
 $(VENV)/.deps: pyproject.toml Makefile | system-deps
 	$(PYTHON) -m venv $(VENV)
-	$(VPY) -m pip install -q "scikit-build-core>=0.10" "pybind11>=2.12" "cmeel-eigen>=3.4,<3.5" \
+	$(VPY) -m pip install -q "scikit-build-core>=0.11" "pybind11>=2.12" "cmeel-eigen>=3.4,<3.5" \
 	  numpy matplotlib pytest scipy hypothesis tqdm pandas "dask[distributed]" ruff
 	touch $@
 
