@@ -1,6 +1,7 @@
 """Building from source: the CMake project takes Eigen from the cmeel-eigen build requirement
-when the system has none (how `pip install .` works off Debian). It configures the project in
-a temporary folder with every system prefix hidden and compiles one translation unit."""
+when the system has none (how `pip install .` works off Debian), and the README's C++ install
+line needs no GoogleTest. Each configures the project in a temporary folder; the first also
+compiles one translation unit."""
 
 import importlib.metadata
 import json
@@ -89,3 +90,17 @@ def test_eigen_from_cmeel_when_the_system_has_none(tmp_path):
     _run(CMAKE, "--build", build, "--target", target)
     assert (build / target).is_file()
 
+
+def test_readme_install_line_needs_no_googletest(tmp_path):
+    readme = (ROOT / "README.md").read_text()
+    block = next(
+        b for b in re.findall(r"```sh\n(.*?)```", readme, flags=re.S) if "cmake --install" in b
+    )
+    configure = block.splitlines()[0].split()
+    assert configure[:5] == ["cmake", "-S", ".", "-B", "build/release"], block
+    build = tmp_path / "build"
+    _run(
+        CMAKE, *configure[1:4], build, *configure[5:],
+        "-DCMAKE_DISABLE_FIND_PACKAGE_GTest=ON", "-DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON",
+    )
+    assert _cache(build)["NEUROCORE_BUILD_TESTS"] == "OFF"
