@@ -1,6 +1,7 @@
 # neurocore: every set-up step a fresh Debian machine needs, each safe to run twice.
 #   make demo   the paper's reproduction: figures, metrics.json and report.md in out/
-#   make test   every test: C++ (GoogleTest via ctest) and Python (pytest)
+#   make test   every test: C++ (GoogleTest via ctest), Python (pytest), the docs build
+#   make docs   the documentation (API reference, theory) as HTML in build/docs
 #   make bench  the benchmarks (never part of the tests' pass/fail)
 
 PYTHON ?= python3
@@ -12,12 +13,12 @@ SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 SOURCES := $(shell find cpp bindings python -type f -not -name '*.pyc') CMakeLists.txt pyproject.toml
 OUT    ?= out
 
-.PHONY: demo test lint test-cpp test-python test-fuzz test-sanitize bench stubs system-deps clean
+.PHONY: demo test lint test-cpp test-python test-fuzz test-sanitize docs bench stubs system-deps clean
 
 demo: $(VENV)/.installed
 	$(VENV)/bin/neurocore reproduce --out $(OUT)
 
-test: lint test-cpp test-python test-fuzz test-sanitize
+test: lint test-cpp test-python docs test-fuzz test-sanitize
 
 lint: $(VENV)/.deps
 	$(VPY) -m ruff check python tests bench
@@ -28,6 +29,18 @@ test-cpp: build/cpp/.configured
 
 test-python: $(VENV)/.installed
 	$(VPY) -m pytest
+
+# The documentation as HTML in build/docs: the API reference (autodoc imports the installed
+# package and its compiled module) and the theory; any Sphinx warning fails the build.
+docs: $(VENV)/.installed $(VENV)/.docs-deps
+	$(VPY) -m sphinx -b html -W --keep-going -E -q docs build/docs
+
+# Sphinx and its extensions: the `docs` extra of pyproject.toml, read from there.
+$(VENV)/.docs-deps: $(VENV)/.deps pyproject.toml
+	$(VPY) -c 'import tomllib; print("\n".join(tomllib.load(open("pyproject.toml", "rb"))["project"]["optional-dependencies"]["docs"]))' \
+	  > $(VENV)/docs-requirements.txt
+	$(VPY) -m pip install -q -r $(VENV)/docs-requirements.txt
+	touch $@
 
 # atheris fuzzes the configuration entry points through the bindings for a bounded time.
 FUZZ_SECONDS ?= 60

@@ -27,7 +27,7 @@ void bind_controllers(py::module_& m) {
 
   value_type<SafetyConfig>(
       m, "SafetyConfig",
-      "Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (|q|, |q'| above it "
+      "Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (abs(q), abs(q') above it "
       "count as faults) and the fault torque policy.",
       field("torque_limit", &SafetyConfig::torque_limit),
       field("measurement_bound", &SafetyConfig::measurement_bound),

@@ -15,7 +15,7 @@ void bind_identifier(py::module_& m) {
   value_type<C>(
       m, "IdentifierConfig",
       "Dynamic neural network identifier configuration (SPEC section 2), paper defaults. "
-      "Vectors (2,), matrices (2, 2). lambda_ is the diagonal of Lambda in eq. (3).",
+      "Vectors (2,), matrices (2, 2). ``lambda_`` is the diagonal of Lambda in eq. (3).",
       field("structure", &C::structure), field("A", &C::A), field("sigma_a", &C::sigma_a),
       field("sigma_b", &C::sigma_b), field("sigma_c", &C::sigma_c),
       field("lambda_", &C::lambda), field("gain_source", &C::gain_source),

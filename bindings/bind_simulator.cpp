@@ -49,7 +49,7 @@ void bind_simulator(py::module_& m) {
       .def_readonly("diverged", &SimLog::diverged)
       .def_readonly("wall_seconds", &SimLog::wall_seconds)
       .def_readonly("torque_variation", &SimLog::torque_variation,
-                    "sum over every tick and joint of |tau_k - tau_k-1| [N m]")
+                    "sum over every tick and joint of abs(tau_k - tau_k-1) [N m]")
       .def_property_readonly("flag_ticks",
                              [](const SimLog& l) {
                                py::dict d;

@@ -21,7 +21,7 @@ PYBIND11_MODULE(_core, m) {
   py::register_exception<ConfigError>(m, "ConfigError", PyExc_ValueError);
 
   py::enum_<Status>(m, "Status", py::arithmetic(),
-                    "Per-tick status flags: they combine with |; test one with `status & Status.flag`.")
+                    "Per-tick status flags: they combine with ``|``; test one with `status & Status.flag`.")
       .value("ok", Status::ok)
       .value("torque_limited", Status::torque_limited)
       .value("measurement_fault", Status::measurement_fault)

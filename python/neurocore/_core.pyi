@@ -10,7 +10,7 @@ class ConfigError(ValueError):
     pass
 class Status:
     """
-    Per-tick status flags: they combine with |; test one with `status & Status.flag`.
+    Per-tick status flags: they combine with ``|``; test one with `status & Status.flag`.
     
     Members:
     
@@ -458,7 +458,7 @@ class GainSource:
         ...
 class IdentifierConfig:
     """
-    Dynamic neural network identifier configuration (SPEC section 2), paper defaults. Vectors (2,), matrices (2, 2). lambda_ is the diagonal of Lambda in eq. (3).
+    Dynamic neural network identifier configuration (SPEC section 2), paper defaults. Vectors (2,), matrices (2, 2). ``lambda_`` is the diagonal of Lambda in eq. (3).
     """
     gain_source: GainSource
     structure: Structure
@@ -846,7 +846,7 @@ class SwitchingLaw:
         ...
 class SafetyConfig:
     """
-    Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (|q|, |q'| above it count as faults) and the fault torque policy.
+    Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (abs(q), abs(q') above it count as faults) and the fault torque policy.
     """
     fault_torque: FaultTorque
     def __copy__(self) -> SafetyConfig:
@@ -1237,7 +1237,7 @@ class SimLog:
     @property
     def torque_variation(self) -> float:
         """
-        sum over every tick and joint of |tau_k - tau_k-1| [N m]
+        sum over every tick and joint of abs(tau_k - tau_k-1) [N m]
         """
     @property
     def u1(self) -> numpy.ndarray:

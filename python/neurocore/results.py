@@ -41,7 +41,7 @@ class SimResult:
     flag_ticks: Dict[str, int] = field(default_factory=dict)
     ticks: int = 0
     diverged: bool = False
-    #: Σ over every tick and joint of |τ_k - τ_(k-1)| [N m], the chattering measure
+    #: Σ over every tick and joint of abs(τ_k - τ_(k-1)) [N m], the chattering measure
     torque_variation: float = 0.0
     wall_seconds: float = 0.0
 
