@@ -28,8 +28,8 @@ void bind_controllers(py::module_& m) {
 
   value_type<SafetyConfig>(
       m, "SafetyConfig",
-      "Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (|q|, |q'| above it "
-      "count as faults), the fault torque policy, and the fault timeout: after max_hold_ticks "
+      "Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (abs(q), abs(q') "
+      "above it count as faults), the fault torque policy, and the fault timeout: after max_hold_ticks "
       "consecutive fault ticks the controller commands safe_torque (2,) [N m] and latches "
       "Status.fault_timeout until recovery_ticks consecutive valid ticks or reset().",
       field("torque_limit", &SafetyConfig::torque_limit),

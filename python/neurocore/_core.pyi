@@ -10,7 +10,7 @@ class ConfigError(ValueError):
     pass
 class Status:
     """
-    Per-tick status flags: they combine with |; test one with `status & Status.flag`.
+    Per-tick status flags: they combine with ``|``; test one with `status & Status.flag`.
     
     Members:
     
@@ -863,7 +863,7 @@ class SwitchingLaw:
         ...
 class SafetyConfig:
     """
-    Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (|q|, |q'| above it count as faults) and the fault torque policy.
+    Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (abs(q), abs(q') above it count as faults) and the fault torque policy.
     """
     fault_torque: FaultTorque
     def __copy__(self) -> SafetyConfig:
@@ -1254,7 +1254,7 @@ class SimLog:
     @property
     def torque_variation(self) -> float:
         """
-        sum over every tick and joint of |tau_k - tau_k-1| [N m]
+        sum over every tick and joint of abs(tau_k - tau_k-1) [N m]
         """
     @property
     def u1(self) -> numpy.ndarray:
