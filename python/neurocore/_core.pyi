@@ -23,8 +23,11 @@ class Status:
       identifier_fault
     
       plant_fault
+    
+      fault_timeout
     """
     __members__: typing.ClassVar[dict[str, Status]]
+    fault_timeout: typing.ClassVar[Status]
     identifier_fault: typing.ClassVar[Status]
     measurement_fault: typing.ClassVar[Status]
     ok: typing.ClassVar[Status]
@@ -458,7 +461,7 @@ class GainSource:
         ...
 class IdentifierConfig:
     """
-    Dynamic neural network identifier configuration (SPEC section 2), paper defaults. Vectors (2,), matrices (2, 2). Lambda is the diagonal of Lambda in eq. (3).
+    Dynamic neural network identifier configuration (SPEC section 2), paper defaults. Vectors (2,), matrices (2, 2). ``Lambda`` is the diagonal of Lambda in eq. (3).
     """
     gain_source: GainSource
     structure: IdentifierStructure
@@ -863,7 +866,7 @@ class SwitchingLaw:
         ...
 class SafetyConfig:
     """
-    Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (abs(q), abs(q') above it count as faults) and the fault torque policy.
+    Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (abs(q), abs(q') above it count as faults), the fault torque policy, and the fault timeout: after max_hold_ticks consecutive fault ticks the controller commands safe_torque (2,) [N m] and latches Status.fault_timeout until recovery_ticks consecutive valid ticks or reset().
     """
     fault_torque: FaultTorque
     def __copy__(self) -> SafetyConfig:
@@ -885,10 +888,28 @@ class SafetyConfig:
         Raises ValueError naming the first bad field.
         """
     @property
+    def max_hold_ticks(self) -> int:
+        ...
+    @max_hold_ticks.setter
+    def max_hold_ticks(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def measurement_bound(self) -> float:
         ...
     @measurement_bound.setter
     def measurement_bound(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def recovery_ticks(self) -> int:
+        ...
+    @recovery_ticks.setter
+    def recovery_ticks(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def safe_torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @safe_torque.setter
+    def safe_torque(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def torque_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
@@ -1024,7 +1045,9 @@ class Controller:
     A per-tick controller.
     """
     def reset(self) -> None:
-        ...
+        """
+        Back to the initial state (identifier included); not while a simulate() runs it.
+        """
     def step(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], ref: ReferenceSample, dt: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
         """
         One tick: measured q, qd (2,), ReferenceSample ref, period dt [s] -> ControlOutput.
@@ -1129,7 +1152,7 @@ class Disturbance:
         ...
 class SimConfig:
     """
-    Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (2,), measurement noise_std_q / noise_std_qd (2,), disturbance, seed.
+    Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (2,), measurement noise_std_q / noise_std_qd (2,), disturbance, seed, max_log_bytes (the log is allocated up front; a run whose log needs more is refused, see log_bytes).
     """
     disturbance: Disturbance
     integrator: Integrator
@@ -1164,6 +1187,11 @@ class SimConfig:
     def duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def log_bytes(self) -> int:
+        """
+        bytes the run's log needs (refused above max_log_bytes)
+        """
+    @property
     def log_every(self) -> int:
         ...
     @log_every.setter
@@ -1171,6 +1199,12 @@ class SimConfig:
         ...
     @property
     def log_samples(self) -> int:
+        ...
+    @property
+    def max_log_bytes(self) -> int:
+        ...
+    @max_log_bytes.setter
+    def max_log_bytes(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def noise_std_q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
@@ -1243,6 +1277,11 @@ class SimLog:
     def status(self) -> numpy.ndarray:
         ...
     @property
+    def stopped(self) -> bool:
+        """
+        the run was stopped (Ctrl-C) before its end
+        """
+    @property
     def t(self) -> numpy.ndarray:
         ...
     @property
@@ -1280,7 +1319,7 @@ def riccati_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, 
     """
 def simulate(config: SimConfig, arm: TwoLinkArm, controller: Controller, reference: Reference, observer: DnnIdentifier = None) -> SimLog:
     """
-    Run the closed loop in C++ with the GIL released; returns SimLog. observer: a DnnIdentifier run beside the controller on the applied torque (identification under PD).
+    Run the closed loop in C++ with the GIL released; returns SimLog. observer: a DnnIdentifier run beside the controller on the applied torque (identification under PD). Ctrl-C (KeyboardInterrupt) stops the run within milliseconds. The controller and observer may not be used from another thread while the run lasts (RuntimeError).
     """
 def solve_lyapunov(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
     """
