@@ -13,7 +13,8 @@ SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 SOURCES := $(shell find cpp bindings python -type f -not -name '*.pyc') CMakeLists.txt pyproject.toml
 OUT    ?= out
 
-.PHONY: demo test lint test-cpp test-python test-fuzz test-sanitize docs bench stubs system-deps clean
+.PHONY: demo test lint test-cpp test-python test-fuzz test-sanitize docs bench soak mutants stubs \
+  system-deps clean
 
 demo: $(VENV)/.installed
 	$(VENV)/bin/neurocore reproduce --out $(OUT)
@@ -74,6 +75,18 @@ build/asan/.configured: CMakeLists.txt $(VENV)/.deps | system-deps
 	  -DNEUROCORE_BUILD_TESTS=ON -DNEUROCORE_BUILD_PYTHON=ON -DPython_EXECUTABLE=$(abspath $(VPY)) \
 	  -Dpybind11_DIR=$$($(VPY) -m pybind11 --cmakedir)
 	touch $@
+
+# Not part of `make test`: the randomized robustness program at a million cases and a random
+# seed (about 25 min on 2 cores); a failure prints the --case-seed that reruns it.
+SOAK_CASES ?= 1000000
+soak: build/cpp/.configured
+	cmake --build build/cpp -j $(JOBS) --target neurocore_robustness
+	build/cpp/tests/cpp/neurocore_robustness --cases $(SOAK_CASES) --seed $$(od -An -N4 -tu4 /dev/urandom | tr -d ' ')
+
+# Not part of `make test`: applies each mutant of tests/mutants.py to a copy of the tree,
+# rebuilds, runs the suites and reports which mutants survived (every one must be killed).
+mutants: $(VENV)/.installed
+	$(VPY) tests/mutants.py --python $(abspath $(VPY))
 
 bench: $(VENV)/.installed build/bench/.configured
 	cmake --build build/bench -j $(JOBS)

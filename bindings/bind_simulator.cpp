@@ -63,6 +63,10 @@ void bind_simulator(py::module_& m) {
       .def_readonly("wall_seconds", &SimLog::wall_seconds)
       .def_readonly("torque_variation", &SimLog::torque_variation,
                     "sum over every tick and joint of abs(tau_k - tau_k-1) [N m]")
+      .def_property_readonly(
+          "sign_changes",
+          [](const SimLog& l) { return py::make_tuple(l.sign_changes[0], l.sign_changes[1]); },
+          "per joint, sign changes of tau between consecutive ticks (zeros skipped), every tick")
       .def_property_readonly("flag_ticks",
                              [](const SimLog& l) {
                                py::dict d;

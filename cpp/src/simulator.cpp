@@ -127,6 +127,7 @@ SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& cont
   ArmState x{config.q0, config.qd0};
   std::int64_t row = 0;
   Vector2 last_tau = Vector2::Zero();
+  int last_sign[2] = {0, 0};  // of the last non-zero τ_i
   const auto start = std::chrono::steady_clock::now();
   // noise and disturbance that are off cost nothing per tick (and draw nothing either way)
   const bool noisy = config.noise_std_q.maxCoeff() > 0 || config.noise_std_qd.maxCoeff() > 0;
@@ -165,6 +166,11 @@ SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& cont
 
     if (k > 0) log.torque_variation += (out.tau - last_tau).cwiseAbs().sum();
     last_tau = out.tau;
+    for (int i = 0; i < 2; ++i) {
+      const int sign = (out.tau[i] > 0) - (out.tau[i] < 0);
+      log.sign_changes[i] += sign != 0 && sign == -last_sign[i];
+      if (sign != 0) last_sign[i] = sign;
+    }
     for (int b = 0; b < kStatusFlagCount; ++b)
       log.flag_ticks[b] += has(out.status, static_cast<Status>(1u << b));
     if (record) {

@@ -1,5 +1,6 @@
 # Randomized closed-loop robustness test, its own program (it owns the counting allocators,
-# like the GoogleTest binary does). The default case count runs for about 30-60 s in Release;
+# like the GoogleTest binary does). The default case count, with a fixed seed, runs for about
+# 30-60 s in Release (`make soak` runs a million cases with a random seed);
 # `ctest -LE robustness` skips it, `neurocore_robustness --cases N` sizes it by hand.
 add_executable(neurocore_robustness "${CMAKE_CURRENT_LIST_DIR}/robustness_main.cpp")
 target_link_libraries(neurocore_robustness PRIVATE neurocore::neurocore)

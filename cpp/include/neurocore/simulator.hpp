@@ -64,6 +64,9 @@ struct SimLog {
   bool stopped = false;     // the stop flag was raised; the run stopped there
   // Σ_k Σ_i |τ_i(t_k) - τ_i(t_k-1)| over every tick, logged or not: the chattering measure
   double torque_variation = 0;
+  // per joint, how often τ_i changed sign between ticks (zeros skipped), over every tick: the
+  // switching frequency is sign_changes / duration
+  std::array<std::int64_t, 2> sign_changes{};
   double wall_seconds = 0;  // time spent in the loop
 };
 
