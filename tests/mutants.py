@@ -1,0 +1,191 @@
+"""Mutation check: does the test suite notice when a safety guard, an error check or an erratum
+is removed? Each mutant below is one small edit of the core. For each, this script applies it to
+a scratch copy of the tree, rebuilds incrementally, runs the C++ suite (ctest: GoogleTest, the
+randomized robustness program, the real-time loop tests) and then the Python suite against the
+mutated extension, and records which suite killed it. Every mutant must be killed.
+
+    python tests/mutants.py [--python PATH] [--only NAME ...] [--keep DIR]
+
+`make mutants` runs it with the project's virtual environment (not part of `make test`: a full
+run takes a while). Prints a table and exits 1 if any mutant survived.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@dataclass(frozen=True)
+class Mutant:
+    name: str
+    path: str
+    old: str
+    new: str
+
+
+MUTANTS = [
+    Mutant("non-finite torque guard removed", "cpp/src/controllers.cpp",
+           "  if (!tau.allFinite()) {", "  if (false) {"),
+    Mutant("every tick flagged as a fault", "cpp/src/controllers.cpp",
+           "    ok &= (std::abs((*v)[0]) <= bound) & (std::abs((*v)[1]) <= bound);\n  return ok;",
+           "    ok &= (std::abs((*v)[0]) <= bound) & (std::abs((*v)[1]) <= bound);\n"
+           "  return false;"),
+    Mutant("measurement bound ignored", "cpp/src/controllers.cpp",
+           "std::min(safety.measurement_bound, std::numeric_limits<double>::max())",
+           "std::numeric_limits<double>::max()"),
+    Mutant("no torque clipping", "cpp/src/controllers.cpp",
+           "tau.cwiseMax(-c_.torque_limit).cwiseMin(c_.torque_limit)", "tau"),
+    Mutant("zero-torque policy ignored", "cpp/src/controllers.cpp",
+           "c_.fault_torque == FaultTorque::hold_last ? last_tau_ : Vector2::Zero()",
+           "last_tau_"),
+    Mutant("hold forever (no fault timeout)", "cpp/src/controllers.cpp",
+           "if (!latched_ && fault_run_ < c_.max_hold_ticks) {", "if (true) {"),
+    Mutant("timeout clears on the first valid tick", "cpp/src/controllers.cpp",
+           "if (latched_ && ++valid_run_ < c_.recovery_ticks) {", "if (false) {"),
+    Mutant("Qc overflow check removed", "cpp/src/controllers.cpp",
+           "  if (!k_Pc_inv.allFinite())\n", "  if (false)\n"),
+    Mutant("dead zone off", "cpp/src/dnn_identifier.cpp",
+           "const bool s = learn && delta.norm() > threshold_;", "const bool s = learn;"),
+    Mutant("learning law transposed (Erratum 2)", "cpp/src/dnn_identifier.cpp",
+           "dt * K_bar_ * delta * sig.transpose()", "dt * K_bar_ * sig * delta.transpose()"),
+    Mutant("dead-zone threshold sqrt(eta * lambda) (Erratum 3)", "cpp/src/dnn_identifier.cpp",
+           "std::sqrt(config_.eta_bar / q0.eigenvalues().minCoeff())",
+           "std::sqrt(config_.eta_bar * q0.eigenvalues().minCoeff())"),
+    Mutant("identifier ignores its Lambda", "cpp/include/neurocore/dnn_identifier.hpp",
+           "return qd + config_.Lambda.cwiseProduct(q);", "return qd + q;"),
+    Mutant("identifier divergence guard removed", "cpp/src/dnn_identifier.cpp",
+           "xhat_next.cwiseAbs().maxCoeff() > config_.xhat_bound || W_next.norm() > "
+           "config_.w_bound)", "false)"),
+    Mutant("sliding variable on q instead of qbar (Erratum 5)", "cpp/src/controllers.cpp",
+           "out.delta_star = identifier_.qbar() - x_star;", "out.delta_star = q - ref.q;"),
+    Mutant("plant keeps a non-finite state", "cpp/src/two_link_arm.cpp",
+           "if (!(next.q.allFinite() && next.qd.allFinite())) return Status::plant_fault;", ""),
+    Mutant("plant integrates a bad dt", "cpp/src/two_link_arm.cpp",
+           "if (!(std::isfinite(dt) && dt > 0)) return Status::plant_fault;", ""),
+    Mutant("duplicated M11 term (Erratum 1)", "cpp/src/two_link_arm.cpp",
+           "m11_const_ = m1 * (p_.r1 * p_.r1 / 4 + l1 * l1 / 3) + m2 * l1 * l1 + mL * l1 * l1 "
+           "+ m22_;",
+           "m11_const_ = m1 * (p_.r1 * p_.r1 / 4 + l1 * l1 / 3) + m2 * l1 * l1 + mL * l1 * l1 "
+           "+ m22_ + m2 * (l1 * l1 + 0.75 * l2 * l2);"),
+    Mutant("arm overflow check removed", "cpp/src/two_link_arm.cpp",
+           "    if (!(M.allFinite() && det > 1e-12 * M(0, 0) * M(1, 1) && "
+           "std::isfinite(1.0 / det)))",
+           "    if (false)"),
+    Mutant("log byte cap removed", "cpp/src/simulator.cpp",
+           "  if (log_bytes() > max_log_bytes) {", "  if (false) {"),
+    Mutant("stop flag ignored", "cpp/src/simulator.cpp",
+           "      if (stop->load(std::memory_order_relaxed)) {", "      if (false) {"),
+]
+
+
+def run(cmd, cwd, log, env=None, timeout=1800) -> bool:
+    with open(log, "a") as out:
+        out.write(f"\n$ {' '.join(map(str, cmd))}\n")
+        out.flush()
+        try:
+            return subprocess.run(cmd, cwd=cwd, stdout=out, stderr=subprocess.STDOUT, env=env,
+                                  timeout=timeout).returncode == 0
+        except subprocess.TimeoutExpired:
+            out.write("timed out\n")
+            return False
+
+
+def copy_tree(dest: Path) -> None:
+    """The tracked files as they are in the working tree (uncommitted edits included)."""
+    files = subprocess.run(["git", "ls-files", "-z"], cwd=ROOT, check=True,
+                           capture_output=True).stdout.decode().split("\0")
+    for name in filter(None, files):
+        src = ROOT / name
+        if src.is_file():
+            (dest / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(src, dest / name)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--python", default=sys.executable,
+                        help="interpreter with the test dependencies and pybind11")
+    parser.add_argument("--only", nargs="*", help="run only mutants whose name contains these")
+    parser.add_argument("--keep", help="scratch folder to use and keep (default: a temporary one)")
+    args = parser.parse_args(argv)
+
+    mutants = [m for m in MUTANTS if not args.only or any(o in m.name for o in args.only)]
+    scratch = Path(args.keep or tempfile.mkdtemp(prefix="neurocore-mutants-"))
+    tree, build, log = scratch / "tree", scratch / "build", scratch / "log.txt"
+    if tree.exists():
+        shutil.rmtree(tree)
+    tree.mkdir(parents=True)
+    copy_tree(tree)
+    pybind11_dir = subprocess.run([args.python, "-m", "pybind11", "--cmakedir"], check=True,
+                                  capture_output=True, text=True).stdout.strip()
+    jobs = str(os.cpu_count() or 2)
+    configure = ["cmake", "-S", tree, "-B", build, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
+                 "-DNEUROCORE_BUILD_TESTS=ON", "-DNEUROCORE_BUILD_PYTHON=ON",
+                 f"-DPython_EXECUTABLE={args.python}", f"-Dpybind11_DIR={pybind11_dir}"]
+    if not (run(configure, tree, log) and run(["cmake", "--build", build, "-j", jobs], tree, log)):
+        print(f"the unmutated tree does not build; see {log}")
+        return 2
+    pkg = scratch / "pkg"
+
+    def python_suite() -> bool:
+        if pkg.exists():
+            shutil.rmtree(pkg)
+        shutil.copytree(tree / "python" / "neurocore", pkg / "neurocore")
+        for so in (build / "bindings").glob("_core*.so"):
+            shutil.copy2(so, pkg / "neurocore")
+        env = dict(os.environ, PYTHONPATH=str(pkg))
+        return run([args.python, "-m", "pytest", "-q", "-x", "-p", "no:cacheprovider",
+                    str(tree / "tests" / "python"), "-k", "not studies and not sweep"],
+                   scratch, log, env=env)
+
+    def suites() -> str:
+        """The first suite that fails, or '' if all pass."""
+        if not run(["cmake", "--build", build, "-j", jobs], tree, log):
+            return "build"
+        if not run(["ctest", "--test-dir", build, "--stop-on-failure", "-j", jobs], tree, log):
+            return "ctest"
+        return "" if python_suite() else "pytest"
+
+    print(f"baseline: unmutated suites on {tree} ...", flush=True)
+    if suites():
+        print(f"the unmutated tree fails its own suites; see {log}")
+        return 2
+
+    rows = []
+    for m in mutants:
+        target = tree / m.path
+        original = target.read_text()
+        if original.count(m.old) != 1:
+            rows.append((m.name, "NOT APPLIED (pattern not found once)", 0.0))
+            continue
+        target.write_text(original.replace(m.old, m.new))
+        start = time.monotonic()
+        killed_by = suites()
+        rows.append((m.name, f"killed by {killed_by}" if killed_by else "SURVIVED",
+                     time.monotonic() - start))
+        target.write_text(original)
+        print(f"  {rows[-1][0]:55s} {rows[-1][1]}", flush=True)
+    run(["cmake", "--build", build, "-j", jobs], tree, log)  # leave the scratch build clean
+
+    print("\n| mutant | result | seconds |\n| --- | --- | --- |")
+    for name, result, seconds in rows:
+        print(f"| {name} | {result} | {seconds:.0f} |")
+    survivors = [r for r in rows if not r[1].startswith("killed")]
+    print(f"\n{len(rows) - len(survivors)} of {len(rows)} mutants killed; log: {log}")
+    if not args.keep:
+        shutil.rmtree(scratch / "build", ignore_errors=True)
+    return 1 if survivors else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
