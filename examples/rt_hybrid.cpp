@@ -6,6 +6,8 @@
 //
 // Simulated time advances one control period per executed cycle, so the trajectory does not
 // depend on timing: skipped periods (after overruns) only make the run take longer.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -59,7 +61,7 @@ int main(int argc, char** argv) try {
   const double window = std::min(1.0, 0.5 * seconds);  // tracking error over the final window
   double max_error = 0, sum_sq = 0;
   std::int64_t window_ticks = 0;
-  nc::Status flags = nc::Status::ok;
+  std::array<std::int64_t, nc::kStatusFlagCount> flag_ticks{};  // ticks that carried each flag
 
   const nc::RtStats stats = loop.run(cycles, [&](const nc::RtCycle& c) {
     const double t = static_cast<double>(c.index) * dt;
@@ -71,9 +73,10 @@ int main(int argc, char** argv) try {
       ++window_ticks;
     }
     const nc::ControlOutput u = controller.step(x.q, x.qd, r, dt);
-    flags |= u.status;
     // the robot: here a real system writes u.tau to the drives and reads q, q' back
-    flags |= arm.step(x, u.tau, dt);
+    const nc::Status status = u.status | arm.step(x, u.tau, dt);
+    for (int b = 0; b < nc::kStatusFlagCount; ++b)
+      flag_ticks[b] += nc::has(status, static_cast<nc::Status>(1u << b));
   });
 
   std::printf("neurocore %s: hybrid controller + simulated arm, %g s at %.0f Hz (%lld cycles)\n",
@@ -83,10 +86,13 @@ int main(int argc, char** argv) try {
   std::printf("tracking error over the last %g s: max |q - q*| %.3e rad, rms %.3e rad\n", window,
               max_error, std::sqrt(sum_sq / static_cast<double>(std::max<std::int64_t>(1, window_ticks)) / 2));
   std::printf("final tracking error |q(T) - q*(T)|: %.3e rad\n", e.norm());
-  for (int b = 0; b < nc::kStatusFlagCount; ++b) {
-    const auto flag = static_cast<nc::Status>(1u << b);
-    if (nc::has(flags, flag)) std::printf("status flag seen: %s\n", nc::status_name(flag));
-  }
+  // every flag, fault_timeout included: a fault that outlasts SafetyConfig::max_hold_ticks
+  // switches the drives to the safe torque
+  std::printf("status flags (ticks):");
+  for (int b = 0; b < nc::kStatusFlagCount; ++b)
+    std::printf(" %s %lld", nc::status_name(static_cast<nc::Status>(1u << b)),
+                static_cast<long long>(flag_ticks[b]));
+  std::printf("\n");
   if (!stats.setup.sched_fifo && rt.priority > 0)
     std::printf("note: without SCHED_FIFO (needs root or CAP_SYS_NICE) latency is best effort\n");
   return 0;
