@@ -17,13 +17,20 @@ def new_figure(rows: int = 1, cols: int = 1, size=(8.0, 4.5)):
     return fig, axes.ravel()
 
 
+def legend(ax, ncol: int = 1):
+    """Outside the axes, to their right: a legend never covers data (constrained layout makes
+    room for it)."""
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, ncol=ncol,
+              frameon=False)
+
+
 def joint_pair(ax, t, actual, target, joint: int, actual_label: str, target_label: str):
     """One joint: a signal against the one it should follow."""
     ax.plot(t, target[:, joint], "--", color="0.35", lw=1.2, label=target_label)
     ax.plot(t, actual[:, joint], lw=1.2, label=actual_label)
     ax.set_xlabel("t [s]")
     ax.grid(alpha=0.3)
-    ax.legend(loc="upper right", fontsize=8)
+    legend(ax)
 
 
 def tracking(ax, r, joint: int):
@@ -42,7 +49,7 @@ def torque(ax, r, joints: Sequence[int] = (0, 1)):
     ax.set_xlabel("t [s]")
     ax.set_ylabel("τ [N m]")
     ax.grid(alpha=0.3)
-    ax.legend(loc="upper right", fontsize=8)
+    legend(ax)
 
 
 def weights(ax, r):
@@ -50,9 +57,9 @@ def weights(ax, r):
         for j in range(2):
             ax.plot(r.t, r.W[:, i, j], lw=1.0, label=f"W{i + 1}{j + 1}")
     ax.set_xlabel("t [s]")
-    ax.set_ylabel("W")
+    ax.set_ylabel("W (dimensionless)")
     ax.grid(alpha=0.3)
-    ax.legend(loc="upper right", fontsize=8, ncol=2)
+    legend(ax)
 
 
 def tracking_error(ax, r, label: Optional[str] = None):
@@ -61,7 +68,7 @@ def tracking_error(ax, r, label: Optional[str] = None):
     ax.set_xlabel("t [s]")
     ax.set_ylabel("‖q - q*‖ [rad]")
     ax.grid(alpha=0.3, which="both")
-    ax.legend(loc="upper right", fontsize=8)
+    legend(ax)
 
 
 def plot_result(r, kind: str = "overview", fig=None):

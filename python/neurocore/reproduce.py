@@ -1,176 +1,134 @@
-"""The paper's experiments, run for real: one PNG per paper figure, metrics.json, report.md."""
+"""The paper's experiments, run for real: one PNG per paper figure plus the long-horizon and
+ablation figures, metrics.json, and report.md with the claims' verdicts (neurocore.claims)."""
 
 from __future__ import annotations
 
 import json
 import platform
 import time
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Dict, List
+from typing import Callable, Dict, List, Tuple
 
 import numpy as np
 
-from neurocore import _core, plotting
+from neurocore import _core, claims, reproduce_figures
+from neurocore.claims import Verdict
 from neurocore.results import SimResult, simulate
 from neurocore.scenario import Scenario
+
+#: the long horizon that boundedness needs [s] (a few seconds of compute at log_every = 1000)
+LONG = 600.0
+#: the sliding-mode gains over which the two identifier structures are compared
+GAINS = (5.0, 10.0, 20.0, 40.0, 80.0)
+
 
 def _with_leakage(scenario: Scenario, leakage: float) -> Scenario:
     scenario.controller.identifier.leakage = leakage  # σ_w of the σ-modification
     return scenario
 
 
-#: Every scenario of the reproduction, by name (SPEC section 4 plus the ablations).
+def _long(kind: str, name: str) -> Scenario:
+    return Scenario.paper(kind, duration=LONG, log_every=1000, name=name)
+
+
+#: Every scenario of the reproduction, by name (the paper's Section IV plus the ablations).
+#: hybrid and sign log every tick: their torque is plotted tick by tick.
 SCENARIOS: Dict[str, Callable[[], Scenario]] = {
     "pd": lambda: Scenario.paper("pd"),
-    "hybrid": lambda: Scenario.paper("hybrid"),
+    "hybrid": lambda: Scenario.paper("hybrid", log_every=1),
     "hybrid_no_learning": lambda: Scenario.paper(
         "hybrid", learning=False, name="hybrid_no_learning"
     ),
     "sliding": lambda: Scenario.paper("sliding"),
-    "sign": lambda: Scenario.paper("sign"),
+    "sign": lambda: Scenario.paper("sign", log_every=1),
     "hybrid_series_parallel": lambda: Scenario.paper(
         "hybrid", structure="series_parallel", name="hybrid_series_parallel"
     ),
-    "pd_60s": lambda: Scenario.paper("pd", duration=60.0, log_every=100, name="pd_60s"),
-    "hybrid_60s": lambda: Scenario.paper("hybrid", duration=60.0, log_every=100, name="hybrid_60s"),
-    "hybrid_leakage_60s": lambda: _with_leakage(
-        Scenario.paper("hybrid", duration=60.0, log_every=100, name="hybrid_leakage_60s"), 0.01
-    ),
+    "pd_600s": lambda: _long("pd", "pd_600s"),
+    "hybrid_600s": lambda: _long("hybrid", "hybrid_600s"),
+    "hybrid_leakage_600s": lambda: _with_leakage(_long("hybrid", "hybrid_leakage_600s"), 0.01),
 }
+for _k in GAINS:
+    for _structure in ("parallel", "series_parallel"):
+        _name = f"hybrid_{_structure}_k{_k:g}"
+        SCENARIOS[_name] = (lambda k=_k, st=_structure, n=_name:
+                            Scenario.paper("hybrid", k=k, structure=st, name=n))
 
 
-@dataclass
-class Claim:
-    text: str  # what the paper says
-    measure: str  # how neurocore checks it
-    value: float
-    threshold: str
-    holds: bool
+def verdicts(results: Dict[str, SimResult]) -> List[Verdict]:
+    r = results
+    out = [
+        claims.hybrid_beats_pd(r["pd"], r["hybrid"]),
+        claims.learning_improves_tracking(r["hybrid"], r["hybrid_no_learning"]),
+        claims.no_training_phase(r["hybrid"], r["hybrid_no_learning"], r["pd"]),
+        claims.boundary_layer_removes_chattering(r["hybrid"], r["sign"]),
+        claims.layer_tracks_like_sign(r["hybrid"], r["sign"]),
+    ]
+    for name, label in (("pd_600s", "PD loop"), ("hybrid_600s", "hybrid loop")):
+        run = r[name]
+        out.append(claims.identification_error_bounded(
+            run.t, run.identification_error, f"{label}, {LONG:g} s"))
+    for name, label in (("pd_600s", "PD loop"), ("hybrid_600s", "hybrid loop")):
+        run = r[name]
+        out.append(claims.weights_bounded(run.t, run.W, f"{label}, {LONG:g} s, printed law"))
+    run = r["hybrid_leakage_600s"]
+    leak = claims.weights_bounded(run.t, run.W,
+                                  f"hybrid loop, {LONG:g} s, σ-modification σ_w = 0.01")
+    out.append(Verdict("beyond the paper: " + leak.claim, leak.measured, leak.value, leak.needs,
+                       leak.holds, leak.note))
+    return out
 
 
-def _second_half(r: SimResult) -> np.ndarray:
-    return r.t >= r.t[-1] / 2
+def saturation(r: SimResult) -> float:
+    """Fraction of samples (t >= settle time) on which u2 sits at its bound k Pc⁻¹ on some
+    joint, i.e. Δ* is outside the boundary layer."""
+    c = r.scenario.controller
+    bound = np.abs(np.diag(_core.HybridController(c).Pc)) ** -1 * c.k
+    after = r.t >= r.scenario.settle_time
+    return float(np.mean(np.any(np.abs(r.u2[after]) >= bound * (1 - 1e-12), axis=1)))
 
 
-def error_growth(r: SimResult) -> float:
-    """max ‖Δ‖ over the second half / over the first: <= 1 when the identification error
-    stays bounded (the first half holds the start-up transient)."""
-    delta = np.linalg.norm(r.identification_error, axis=1)
-    half = _second_half(r)
-    return float(delta[half].max() / delta[~half].max())
+def structures_over_k(results: Dict[str, SimResult]) -> List[Tuple[float, float, float, float,
+                                                                    float]]:
+    """(k, parallel RMS, series-parallel RMS, parallel saturation, series-parallel saturation)."""
+    rows = []
+    for k in GAINS:
+        p, s = results[f"hybrid_parallel_k{k:g}"], results[f"hybrid_series_parallel_k{k:g}"]
+        rows.append((k, p.metrics()["rms_tracking_error"], s.metrics()["rms_tracking_error"],
+                     saturation(p), saturation(s)))
+    return rows
 
 
-def weight_growth(r: SimResult) -> float:
-    """How much max ‖W‖_F rose over the second half, relative to how much it rose over the
-    first: 0 when W has stopped, near 1 when it grows steadily, > 1 when it accelerates."""
-    w = np.linalg.norm(r.W.reshape(len(r.t), 4), axis=1)
-    half = _second_half(r)
-    first = w[~half].max() - w[0]
-    second = max(w[half].max() - w[~half].max(), 0.0)
-    return float(second / first) if first > 0 else 0.0
+def identification_bias(r: SimResult) -> np.ndarray:
+    """Mean of Δ = x̂ - q̄ per joint over t >= settle time [rad/s]: a systematic offset."""
+    after = r.t >= r.scenario.settle_time
+    return r.identification_error[after].mean(axis=0)
 
 
-def settling_time(r: SimResult, level: float) -> float:
-    """First time after which ‖q - q*‖ stays below level."""
-    above = np.nonzero(np.linalg.norm(r.tracking_error, axis=1) >= level)[0]
-    return float(r.t[above[-1] + 1]) if len(above) else 0.0
-
-
-def check_claims(results: Dict[str, SimResult], metrics: Dict[str, dict]) -> List[Claim]:
-    m = metrics
-    rms = {name: v["rms_tracking_error"] for name, v in m.items()}
-    claims = []
-
-    def claim(text, measure, value, threshold, holds):
-        claims.append(Claim(text, measure, float(value), threshold, bool(holds)))
-
-    ratio = rms["pd"] / rms["hybrid"]
-    claim("the hybrid controller tracks far better than PD",
-          "PD RMS tracking error / hybrid RMS tracking error (t >= 5 s)", ratio, ">= 100",
-          ratio >= 100)
-    ratio = rms["hybrid_no_learning"] / rms["hybrid"]
-    claim("the neural network (on-line learning) improves tracking",
-          "RMS tracking error with learning off / with learning on", ratio, "> 1", ratio > 1)
-    ratio = m["sign"]["torque_variation"] / m["hybrid"]["torque_variation"]
-    claim("the boundary layer removes the chattering of the sign law",
-          "torque total variation over every tick, sign law / boundary layer", ratio, ">= 100",
-          ratio >= 100)
-    ratio = rms["hybrid"] / rms["sign"]
-    claim("... while tracking stays close to the sign law's",
-          "RMS tracking error, boundary layer / sign law", ratio, "<= 5", ratio <= 5)
-    for name, label in (("pd_60s", "PD loop"), ("hybrid_60s", "hybrid loop")):
-        g = error_growth(results[name])
-        claim(f"the identification error stays bounded ({label}, 60 s)",
-              "max ‖Δ‖ over 30-60 s / over 0-30 s", g, "<= 1", g <= 1)
-    for name, label in (("pd_60s", "PD loop"), ("hybrid_60s", "hybrid loop")):
-        g = weight_growth(results[name])
-        claim(f"the weights stay bounded ({label}, 60 s, printed law): they drift, slowing",
-              "rise of max ‖W‖_F over 30-60 s / rise over 0-30 s", g, "<= 0.25", g <= 0.25)
-    g = weight_growth(results["hybrid_leakage_60s"])
-    claim("beyond the paper: with σ-modification (σ_w = 0.01) the weights stop drifting",
-          "rise of max ‖W‖_F over 30-60 s / rise over 0-30 s", g, "<= 0.01", g <= 0.01)
-    ts = settling_time(results["hybrid"], 0.1 * rms["pd"])
-    claim("no training phase is needed",
-          "time until the hybrid error, from W(0) = ones, stays below 10% of PD's RMS error [s]",
-          ts, "<= 5", ts <= 5)
-    return claims
-
-
-def figures(results: Dict[str, SimResult], out: Path) -> List[Path]:
-    written = []
-
-    def save(fig, name):
-        path = out / name
-        fig.savefig(path, dpi=110)
-        written.append(path)
-
-    pd, hybrid, sign = results["pd"], results["hybrid"], results["sign"]
-    for j, fig_no in ((0, 2), (1, 3)):
-        fig, ax = plotting.new_figure()
-        plotting.identification(ax[0], pd, j)
-        ax[0].set_title(f"Fig. {fig_no}: identification of q{j + 1} (parallel DNN, PD loop)")
-        save(fig, f"fig{fig_no}_identification_q{j + 1}.png")
-    for j, fig_no in ((0, 4), (1, 5)):
-        fig, ax = plotting.new_figure()
-        plotting.tracking(ax[0], pd, j)
-        ax[0].set_title(f"Fig. {fig_no}: PD control, q{j + 1}")
-        save(fig, f"fig{fig_no}_pd_tracking_q{j + 1}.png")
-    fig, ax = plotting.new_figure(2, 1, size=(8, 6))
-    for j in range(2):
-        plotting.tracking(ax[j], hybrid, j)
-    fig.suptitle("Fig. 6: response of the hybrid neurocontrol")
-    save(fig, "fig6_hybrid_response.png")
-    fig, ax = plotting.new_figure()
-    plotting.torque(ax[0], hybrid)
-    ax[0].set_title("Fig. 7: control input of the hybrid neurocontrol")
-    save(fig, "fig7_control_input.png")
-    fig, ax = plotting.new_figure()
-    plotting.weights(ax[0], hybrid)
-    ax[0].set_title("Fig. 8: weights W of the parallel DNN (hybrid loop)")
-    save(fig, "fig8_weights.png")
-
-    fig, ax = plotting.new_figure()
-    plotting.tracking_error(ax[0], pd, "PD")
-    plotting.tracking_error(ax[0], hybrid, "hybrid (boundary layer)")
-    plotting.tracking_error(ax[0], results["hybrid_no_learning"], "hybrid, learning off")
-    ax[0].set_title("Tracking error: PD against the hybrid controller")
-    save(fig, "compare_pd_vs_hybrid.png")
-
-    # torque over a short window: the sign law switches at the control rate, the layer does not
-    fig, ax = plotting.new_figure(2, 1, size=(8, 6))
-    panels = ((ax[0], hybrid, "boundary layer, eq. (35)"), (ax[1], sign, "sign law, eq. (34)"))
-    for a, r, label in panels:
-        w = (r.t >= 10.0) & (r.t < 10.2)
-        a.plot(r.t[w], r.tau[w, 0], lw=0.8, label="τ1")
-        a.plot(r.t[w], r.tau[w, 1], lw=0.8, label="τ2")
-        a.set_title(f"{label}: torque variation {r.torque_variation:.3g} N m over 20 s")
-        a.set_xlabel("t [s]")
-        a.set_ylabel("τ [N m]")
-        a.grid(alpha=0.3)
-        a.legend(loc="upper right", fontsize=8)
-    save(fig, "compare_boundary_vs_sign.png")
-    return written
+def unit_gain_bias(duration: float = 20.0, settle: float = 5.0, nu: float = 0.4) -> np.ndarray:
+    """The identification experiment (paper PD loop, the parallel DNN observing with u = τ) on
+    a plant whose torque enters with unit gain, q'' = τ - ν q', instead of the arm's M(q)⁻¹.
+    The plant is two lines of Python on purpose: it is the check, not the product. Returns the
+    mean Δ per joint over t >= settle [rad/s]."""
+    dt = 1e-4
+    pd, ident = _core.PDController(), _core.DnnIdentifier()
+    reference = _core.SinusoidReference.paper()
+    q, qd = [0.0, 0.0], [3.14, 0.6]
+    inputs, tau = np.zeros(11), np.zeros(2)
+    inputs[10] = dt
+    total, count = np.zeros(2), 0
+    for k in range(int(round(duration / dt))):
+        s = reference.sample(k * dt)
+        inputs[:4] = q + qd
+        inputs[4:6], inputs[6:8], inputs[8:10] = s.q, s.qd, s.qdd
+        pd.step_buffer(inputs, tau)
+        ident.step(q, qd, tau, dt)
+        if k * dt >= settle:
+            total += ident.error
+            count += 1
+        qd = [qd[i] + dt * (tau[i] - nu * qd[i]) for i in range(2)]  # semi-implicit Euler
+        q = [q[i] + dt * qd[i] for i in range(2)]
+    return total / count
 
 
 def _fmt(v) -> str:
@@ -180,14 +138,33 @@ def _fmt(v) -> str:
         return "yes" if v else "no"
     if isinstance(v, float):
         return f"{v:.3g}"
+    if isinstance(v, (list, tuple)):
+        return "(" + ", ".join(_fmt(x) for x in v) + ")"
     return str(v)
 
 
-def report(
-    metrics: Dict[str, dict], claims: List[Claim], written: List[Path], seconds: float
-) -> str:
-    cols = ("rms_tracking_error", "max_tracking_error", "rms_identification_error",
-            "peak_torque", "torque_variation", "max_weight_norm", "diverged")
+METRIC_COLUMNS = ("rms_tracking_error", "rms_tracking_error_per_joint", "max_tracking_error",
+                  "rms_identification_error", "rms_identification_error_per_joint",
+                  "peak_torque", "torque_variation", "switching_frequency", "max_weight_norm",
+                  "max_weight_element", "diverged")
+
+DEFINITIONS = """\
+Over the logged samples t_k >= t_s (settle time, 5 s), with e = q - q* and Δ = x̂ - q̄
+(full definitions: docs/theory.md, section 8):
+
+- `rms_tracking_error` = sqrt(mean_k ‖e_k‖²), the Euclidean norm over both joints [rad];
+  `rms_tracking_error_per_joint` = (sqrt(mean_k e_k1²), sqrt(mean_k e_k2²)). The norm is
+  sqrt(rms_1² + rms_2²), √2 times the pooled per-joint RMS most papers quote.
+- `max_tracking_error` = max_k ‖e_k‖ [rad]; identification errors likewise with Δ [rad/s].
+- `peak_torque` = max |τ_i| over the logged samples [N m]; `torque_variation` =
+  Σ_k Σ_i |τ_i(t_k) - τ_i(t_k-1)| over every tick [N m]; `switching_frequency` = sign changes
+  of τ_i per second over every tick, per joint [Hz].
+- `max_weight_norm` = max_k ‖W_k‖_F (Frobenius), `max_weight_element` = max_k max_ij |W_ij|
+  (dimensionless)."""
+
+
+def report(metrics: Dict[str, dict], verdicts_: List[Verdict], findings: Dict[str, object],
+           written: List[Path], seconds: float) -> str:
     lines = [
         "# neurocore: the paper reproduced",
         "",
@@ -196,19 +173,39 @@ def report(
         "",
         "## Claims",
         "",
-        "| paper's claim | measured as | value | needs | holds |",
-        "|---|---|---|---|---|",
+        "Each verdict can fail: \"no\" means the measurement does not show the claim.",
+        "",
+        "| claim | measured as | value | needs | holds | note |",
+        "|---|---|---|---|---|---|",
     ]
-    for c in claims:
-        lines.append(f"| {c.text} | {c.measure} | {c.value:.3g} | {c.threshold} | "
-                     f"{'yes' if c.holds else '**no**'} |")
-    lines += ["", "## Metrics", "",
-              "Tracking and identification errors over t >= 5 s (Euclidean over the joints, rad "
-              "and rad/s); peak torque [N m]; torque variation Σ|τ_k - τ_(k-1)| over every tick.",
-              "", "| scenario | duration [s] | " + " | ".join(cols) + " |",
-              "|---|---|" + "---|" * len(cols)]
+    for v in verdicts_:
+        lines.append(f"| {v.claim} | {v.measured} | {v.value:.3g} | {v.needs} | "
+                     f"{'yes' if v.holds else '**no**'} | {v.note} |")
+    failed = [v for v in verdicts_ if not v.holds]
+    if failed:
+        lines += ["", "Not supported by the measurement: " +
+                  "; ".join(v.claim for v in failed) + "."]
+    b, u = findings["bias_arm"], findings["bias_unit_gain"]
+    lines += [
+        "", "## Findings", "",
+        "### Identification bias under PD (Figs. 2-3)", "",
+        f"Mean Δ = x̂ - q̄ over t >= 5 s: ({b[0]:.3g}, {b[1]:.3g}) rad/s on the arm. The "
+        "network's input u = τ enters x̂' with unit gain while the arm's torque enters q̄' "
+        "through M(q)⁻¹. Check: the same loop on a plant whose torque enters with unit gain "
+        f"(q'' = τ - ν q') gives ({u[0]:.3g}, {u[1]:.3g}) rad/s.", "",
+        "### Parallel against series-parallel structure over the sliding gain k", "",
+        "RMS tracking error [rad] and the fraction of samples where u2 sits at its bound "
+        "k Pc⁻¹ (Δ* outside the boundary layer):", "",
+        "| k | parallel RMS | series-parallel RMS | ratio | parallel saturated | "
+        "series-parallel saturated |", "|---|---|---|---|---|---|",
+    ]
+    for k, p, s, sp, ss in findings["structures"]:
+        lines.append(f"| {k:g} | {p:.3g} | {s:.3g} | {s / p:.3g} | {sp:.2f} | {ss:.2f} |")
+    lines += ["", "## Metrics", "", DEFINITIONS, "",
+              "| scenario | duration [s] | " + " | ".join(METRIC_COLUMNS) + " |",
+              "|---|---|" + "---|" * len(METRIC_COLUMNS)]
     for name, m in metrics.items():
-        cells = " | ".join(_fmt(m[c]) for c in cols)
+        cells = " | ".join(_fmt(m[c]) for c in METRIC_COLUMNS)
         lines.append(f"| {name} | {m['duration']:g} | {cells} |")
     lines += ["", "## Figures", ""] + [f"- [{p.name}]({p.name})" for p in written]
     return "\n".join(lines) + "\n"
@@ -223,25 +220,30 @@ def reproduce(out: Path, verbose: bool = True) -> Dict[str, object]:
     for name, make in SCENARIOS.items():
         results[name] = simulate(make())
         if verbose:
-            print(f"  ran {name:<24} {results[name].wall_seconds * 1e3:7.1f} ms in C++")
+            print(f"  ran {name:<32} {results[name].wall_seconds * 1e3:7.1f} ms in C++")
     metrics = {}
     for name, r in results.items():
         metrics[name] = r.metrics()
         metrics[name]["duration"] = r.scenario.duration
-    claims = check_claims(results, metrics)
-    written = figures(results, out)
+    found = verdicts(results)
+    findings = {
+        "bias_arm": [float(v) for v in identification_bias(results["pd"])],
+        "bias_unit_gain": [float(v) for v in unit_gain_bias()],
+        "structures": structures_over_k(results),
+    }
+    written = reproduce_figures.figures(results, out, GAINS)
     seconds = time.perf_counter() - start
     summary = {
         "version": _core.__version__,
         "scenarios": metrics,
-        "claims": [c.__dict__ for c in claims],
-        "all_claims_hold": all(c.holds for c in claims),
+        "claims": [v.as_dict() for v in found],
+        "all_claims_hold": all(v.holds for v in found),
+        "findings": findings,
     }
     (out / "metrics.json").write_text(json.dumps(summary, indent=2) + "\n")
-    (out / "report.md").write_text(report(metrics, claims, written, seconds))
+    (out / "report.md").write_text(report(metrics, found, findings, written, seconds))
     if verbose:
-        for c in claims:
-            verdict = "ok" if c.holds else "FAILS"
-            print(f"  [{verdict}] {c.text}: {c.value:.3g} (needs {c.threshold})")
+        for v in found:
+            print(f"  [{'yes' if v.holds else 'NO '}] {v.claim}: {v.value:.3g} (needs {v.needs})")
         print(f"wrote {len(written)} figures, metrics.json and report.md to {out.resolve()}")
     return summary

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Dict, Optional
+from typing import Dict, Optional, Tuple
 
 import numpy as np
 
@@ -44,6 +44,8 @@ class SimResult:
     diverged: bool = False
     #: Σ over every tick and joint of abs(τ_k - τ_(k-1)) [N m], the chattering measure
     torque_variation: float = 0.0
+    #: per joint, sign changes of τ_i between consecutive ticks (zeros skipped), every tick
+    sign_changes: Tuple[int, int] = (0, 0)
     wall_seconds: float = 0.0
 
     @classmethod
@@ -58,6 +60,7 @@ class SimResult:
             ticks=log.ticks,
             diverged=log.diverged,
             torque_variation=log.torque_variation,
+            sign_changes=tuple(log.sign_changes),
             wall_seconds=log.wall_seconds,
         )
 
@@ -72,42 +75,65 @@ class SimResult:
         return self.xhat - self.qbar
 
     def metrics(self, settle_time: Optional[float] = None) -> Dict[str, object]:
-        """Scalar summaries. Tracking and identification errors are taken over t >= settle_time
-        (default: the scenario's); peaks and variation over the whole run. Norms are Euclidean
-        over the two joints; unavailable values are None."""
+        """Scalar summaries, defined in docs/theory.md section 8. With e = q - q* and
+        Δ = x̂ - q̄ over the N logged samples with t >= settle_time (default: the scenario's):
+
+        - ``rms_tracking_error`` = sqrt(mean_k ‖e_k‖²) (Euclidean norm over the joints) and
+          ``rms_tracking_error_per_joint`` [j] = sqrt(mean_k e_kj²); the norm equals
+          sqrt(Σ_j rms_j²), i.e. √2 times the pooled per-joint RMS most papers quote [rad];
+        - ``max_tracking_error`` = max_k ‖e_k‖ and ``max_tracking_error_per_joint`` [j] =
+          max_k abs(e_kj) [rad];
+        - the same four for Δ (``*_identification_error*``) [rad/s], None without an identifier;
+        - ``max_weight_norm`` and ``final_weight_norm``: ‖W‖_F (Frobenius), and
+          ``max_weight_element`` = max abs(W_ij), over every logged sample (dimensionless);
+        - ``peak_torque`` = max abs(τ_i) over the logged samples [N m];
+        - ``torque_variation`` = Σ over every tick and joint of abs(τ_k - τ_(k-1)) [N m];
+        - ``switching_frequency`` [i]: sign changes of τ_i between ticks, every tick, per second
+          of the run [Hz].
+
+        Raises ValueError when no sample lies at or after settle_time: the error metrics would be
+        empty, and a silent None or NaN would pass unnoticed through sweeps and reports."""
         settle = self.scenario.settle_time if settle_time is None else settle_time
         after = self.t >= settle
+        if not after.any():
+            end = float(self.t[-1]) if len(self.t) else 0.0
+            raise ValueError(
+                f"settle_time = {settle:g} s leaves no sample to measure (the run's last sample "
+                f"is at {end:g} s): lower settle_time or lengthen the run"
+            )
 
-        def rms(x: np.ndarray) -> Optional[float]:
+        def summary(x: np.ndarray, name: str) -> Dict[str, object]:
             x = x[after]
-            return float(np.sqrt(np.mean(np.sum(x**2, axis=1)))) if len(x) else None
+            norm = np.linalg.norm(x, axis=1)
+            return {
+                f"rms_{name}": float(np.sqrt(np.mean(norm**2))),
+                f"rms_{name}_per_joint": [float(v) for v in np.sqrt(np.mean(x**2, axis=0))],
+                f"max_{name}": float(np.max(norm)),
+                f"max_{name}_per_joint": [float(v) for v in np.max(np.abs(x), axis=0)],
+            }
 
-        def peak(x: np.ndarray) -> Optional[float]:
-            return float(np.max(np.abs(x))) if len(x) else None
-
-        e = self.tracking_error
         has_identifier = bool(np.all(np.isfinite(self.xhat))) and len(self.t) > 0
-        delta = self.identification_error
-        w_norm = np.linalg.norm(self.W.reshape(len(self.t), 4), axis=1)
-        return {
-            "rms_tracking_error": rms(e),
-            "max_tracking_error": peak(e[after]),
-            "rms_tracking_error_per_joint": (
-                [float(v) for v in np.sqrt(np.mean(e[after] ** 2, axis=0))] if after.any() else None
-            ),
-            "rms_identification_error": rms(delta) if has_identifier else None,
-            "max_identification_error": (
-                float(np.max(np.linalg.norm(delta, axis=1))) if has_identifier else None
-            ),
-            "peak_torque": peak(self.tau),
+        out: Dict[str, object] = summary(self.tracking_error, "tracking_error")
+        if has_identifier:
+            out.update(summary(self.identification_error, "identification_error"))
+        else:
+            out.update({f"{k}_identification_error{j}": None
+                        for k in ("rms", "max") for j in ("", "_per_joint")})
+        w_norm = np.linalg.norm(self.W.reshape(len(self.t), -1), axis=1)
+        duration = self.ticks * self.scenario.dt
+        out.update({
+            "peak_torque": float(np.max(np.abs(self.tau))),
             "torque_variation": float(self.torque_variation),
+            "switching_frequency": [c / duration for c in self.sign_changes],
             "max_weight_norm": float(np.max(w_norm)) if has_identifier else None,
+            "max_weight_element": float(np.max(np.abs(self.W))) if has_identifier else None,
             "final_weight_norm": float(w_norm[-1]) if has_identifier else None,
             "diverged": bool(self.diverged),
             "ticks": int(self.ticks),
             "fault_ticks": {k: int(v) for k, v in self.flag_ticks.items()},
             "settle_time": float(settle),
-        }
+        })
+        return out
 
     def plot(self, kind: str = "overview", fig=None):
         """A matplotlib Figure: ``"overview"`` (tracking, torque, weights, identification),

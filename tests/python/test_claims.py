@@ -1,79 +1,114 @@
-"""The paper's claims (SPEC section 4), asserted on the simulated numbers of the paper's setup."""
+"""The paper's claims (neurocore.claims), each on the paper's setup and on its ablation: a
+verdict that cannot come out "no" proves nothing, so every claim is shown to flip when the
+ingredient it is about is taken away. Thresholds live in neurocore.claims only."""
 
 import numpy as np
 import pytest
 
 import neurocore as nc
+from neurocore import claims
+
+
+def run(kind="hybrid", **kw):
+    return nc.simulate(nc.Scenario.paper(kind, **kw))
 
 
 @pytest.fixture(scope="module")
 def runs():
-    kinds = {
-        "pd": nc.Scenario.paper("pd"),
-        "hybrid": nc.Scenario.paper("hybrid"),
-        "no_learning": nc.Scenario.paper("hybrid", learning=False),
-        "sign": nc.Scenario.paper("sign"),
+    return {
+        "pd": run("pd"),
+        "hybrid": run(log_every=1),
+        "no_learning": run(learning=False),
+        "sliding": run("sliding"),
+        "sign": run("sign", log_every=1),
     }
-    return {name: nc.simulate(s) for name, s in kinds.items()}
 
 
-def rms(r):
-    return r.metrics()["rms_tracking_error"]
+def test_hybrid_beats_pd_and_not_without_its_neural_and_sliding_terms(runs):
+    assert claims.hybrid_beats_pd(runs["pd"], runs["hybrid"]).holds
+    # ablation: no neural term, no learning, no sliding gain: u = φ - A x*, feedforward only
+    s = nc.Scenario.paper("sliding", learning=False, k=0.0)
+    v = claims.hybrid_beats_pd(runs["pd"], nc.simulate(s))
+    assert not v.holds, v
 
 
-def test_hybrid_tracks_at_least_100_times_better_than_pd(runs):
-    assert rms(runs["pd"]) >= 100 * rms(runs["hybrid"])
-
-
-def test_learning_on_beats_learning_off(runs):
-    assert rms(runs["hybrid"]) < rms(runs["no_learning"])
+def test_learning_improves_tracking_and_not_when_learning_is_off(runs):
+    assert claims.learning_improves_tracking(runs["hybrid"], runs["no_learning"]).holds
+    v = claims.learning_improves_tracking(runs["no_learning"], runs["no_learning"])
+    assert not v.holds and v.value == pytest.approx(1.0)
     # learning really changed W; without it W stays at W(0)
     np.testing.assert_array_equal(runs["no_learning"].W[-1], np.ones((2, 2)))
     assert np.abs(runs["hybrid"].W[-1] - 1).max() > 1
 
 
-def test_boundary_layer_cuts_chattering_100_fold_at_similar_tracking(runs):
-    hybrid, sign = runs["hybrid"], runs["sign"]
-    assert sign.torque_variation >= 100 * hybrid.torque_variation
-    assert rms(hybrid) <= 5 * rms(sign)
+def test_no_training_phase_only_with_learning(runs):
+    v = claims.no_training_phase(runs["hybrid"], runs["no_learning"], runs["pd"])
+    assert v.holds and v.value <= claims.TRAINING_DEADLINE, v
+    # ablations: learning disabled, and the sliding term alone, never reach the accuracy
+    for name in ("no_learning", "sliding"):
+        ablated = claims.no_training_phase(runs[name], runs["no_learning"], runs["pd"])
+        assert not ablated.holds and np.isinf(ablated.value), (name, ablated)
 
 
-def test_no_training_phase_is_needed(runs):
-    # from W(0) = ones and no pretraining, the hybrid error drops below a tenth of PD's RMS
-    # error within 5 s and stays there
-    r = runs["hybrid"]
-    e = np.linalg.norm(r.tracking_error, axis=1)
-    assert e[r.t >= 5.0].max() <= 0.1 * rms(runs["pd"])
+def test_boundary_layer_removes_chattering_and_the_sign_law_does_not(runs):
+    v = claims.boundary_layer_removes_chattering(runs["hybrid"], runs["sign"])
+    assert v.holds, v
+    assert not claims.boundary_layer_removes_chattering(runs["sign"], runs["sign"]).holds
 
 
-def weight_rises(r):
-    """Rise of max ‖W‖_F over the first and over the second half of the run."""
-    w = np.linalg.norm(r.W.reshape(len(r.t), 4), axis=1)
-    half = r.t >= r.t[-1] / 2
-    return w[~half].max() - w[0], w[half].max() - w[~half].max()
+def test_switching_frequency_counts_every_tick(runs):
+    # both runs log every tick: count the sign changes of τ independently
+    for name in ("hybrid", "sign"):
+        r = runs[name]
+        expected = []
+        for j in range(2):
+            signs = np.sign(r.tau[:, j])
+            signs = signs[signs != 0]
+            expected.append(np.count_nonzero(signs[1:] != signs[:-1]) / 20.0)
+        np.testing.assert_allclose(r.metrics()["switching_frequency"], expected, rtol=1e-12)
+    assert min(runs["sign"].metrics()["switching_frequency"]) > 1000  # kHz chattering
+    assert max(runs["hybrid"].metrics()["switching_frequency"]) < 10
 
 
-@pytest.mark.parametrize("kind", ["pd", "hybrid"])
-def test_identification_error_and_weights_stay_bounded_over_60_s(kind):
-    r = nc.simulate(nc.Scenario.paper(kind, duration=60.0, log_every=100))
-    assert not r.diverged and np.isfinite(r.W).all() and np.isfinite(r.xhat).all()
-    half = r.t >= 30.0
-    delta = np.linalg.norm(r.identification_error, axis=1)
-    # Δ: the second half stays below the first (which holds the start-up transient)
-    assert delta[half].max() <= delta[~half].max()
-    # W under the printed dead-zone law drifts while ‖Δ‖ stays above the threshold (Theorem 1
-    # assumes η̄ bounds the modelling error; η̄ = 1 does not), but the drift slows down: the
-    # second 30 s add less than a quarter of what the first 30 s added
-    first, second = weight_rises(r)
-    assert first > 0 and second <= 0.25 * first
+def test_layer_tracks_like_sign_and_not_with_a_wide_layer(runs):
+    assert claims.layer_tracks_like_sign(runs["hybrid"], runs["sign"]).holds
+    wide = run(delta=10.0)  # a layer 100 times the paper's: u2 too soft to track
+    v = claims.layer_tracks_like_sign(wide, runs["sign"])
+    assert not v.holds, v
 
 
-def test_sigma_modification_stops_the_weight_drift():
-    s = nc.Scenario.paper("hybrid", duration=60.0, log_every=100)
-    s.controller.identifier.leakage = 0.01
-    r = nc.simulate(s)
-    first, second = weight_rises(r)
-    assert second <= 0.01 * first
-    # and costs nothing in tracking against the paper's law
-    plain = nc.simulate(nc.Scenario.paper("hybrid", duration=60.0, log_every=100))
-    assert r.metrics()["rms_tracking_error"] <= 1.1 * plain.metrics()["rms_tracking_error"]
+@pytest.fixture(scope="module")
+def long_runs():
+    def long(kind, leakage=0.0):
+        s = nc.Scenario.paper(kind, duration=600.0, log_every=1000)
+        if leakage:
+            s.controller.identifier.leakage = leakage
+        return nc.simulate(s)
+
+    return {"pd": long("pd"), "hybrid": long("hybrid"), "leakage": long("hybrid", 0.01)}
+
+
+def test_weights_bounded_only_with_the_sigma_modification(long_runs):
+    for name in ("pd", "hybrid"):  # the printed law: W still rising after 600 s
+        r = long_runs[name]
+        v = claims.weights_bounded(r.t, r.W, name)
+        assert not v.holds and v.value > 1 + claims.GROWTH_TOLERANCE, v
+        assert "not shown" in v.note
+    r = long_runs["leakage"]
+    assert claims.weights_bounded(r.t, r.W, "σ-modification").holds
+
+
+def test_identification_error_bounded_and_the_verdict_flips_on_a_growing_error(long_runs):
+    r = long_runs["pd"]
+    v = claims.identification_error_bounded(r.t, r.identification_error, "PD")
+    assert v.holds, v
+    # the same run with an error that keeps growing after the transient must come out "no"
+    ramp = r.identification_error * (1 + r.t / r.t[-1])[:, None]
+    assert not claims.identification_error_bounded(r.t, ramp, "ramp").holds
+    with pytest.raises(ValueError, match="longer than"):
+        claims.identification_error_bounded(r.t[:100], ramp[:100], "short")
+
+
+def test_sigma_modification_costs_nothing_in_tracking(long_runs):
+    plain = long_runs["hybrid"].metrics()["rms_tracking_error"]
+    assert long_runs["leakage"].metrics()["rms_tracking_error"] <= 1.1 * plain

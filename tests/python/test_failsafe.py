@@ -80,13 +80,19 @@ def test_a_log_too_large_is_refused_before_allocating_with_what_would_fit():
 def test_ctrl_c_stops_a_long_run_promptly():
     # a run of about a minute of compute; SIGINT after 0.2 s must end it long before that
     controller = _core.HybridController()
+    # a shell that starts a job in the background makes it ignore SIGINT: restore Python's
+    # own handler for this test, as an interactive session has it
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(0.2, lambda: os.kill(os.getpid(), signal.SIGINT))
     start = time.monotonic()
     timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        run(controller, duration=3e4, log_every=100_000)
-    elapsed = time.monotonic() - start
-    timer.join()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            run(controller, duration=3e4, log_every=100_000)
+    finally:
+        elapsed = time.monotonic() - start
+        timer.join()
+        signal.signal(signal.SIGINT, previous)
     assert elapsed < 10.0, elapsed
     controller.reset()  # no longer in use: usable again
     assert run(controller, duration=0.01).ticks == 100

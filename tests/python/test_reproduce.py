@@ -12,14 +12,15 @@ EXPECTED_FIGURES = {
     "fig2_identification_q1.png", "fig3_identification_q2.png",
     "fig4_pd_tracking_q1.png", "fig5_pd_tracking_q2.png",
     "fig6_hybrid_response.png", "fig7_control_input.png", "fig8_weights.png",
-    "compare_pd_vs_hybrid.png", "compare_boundary_vs_sign.png",
+    "compare_pd_vs_hybrid.png", "compare_boundary_vs_sign.png", "long_horizon_weights.png",
+    "series_parallel_over_k.png",
 }
 
 
 @pytest.fixture(scope="module")
 def out(tmp_path_factory):
     out = tmp_path_factory.mktemp("reproduce")
-    assert cli.main(["reproduce", "--out", str(out), "--quiet", "--strict"]) == 0
+    assert cli.main(["reproduce", "--out", str(out), "--quiet"]) == 0
     return out
 
 
@@ -33,20 +34,40 @@ def test_writes_every_figure_as_png(out):
 def test_metrics_json_holds_every_scenario_and_the_claims(out):
     summary = json.loads((out / "metrics.json").read_text())
     assert set(summary["scenarios"]) == set(reproduce.SCENARIOS)
-    assert summary["all_claims_hold"] is True
-    assert all(c["holds"] for c in summary["claims"]) and len(summary["claims"]) >= 6
+    verdicts = summary["claims"]
+    assert len(verdicts) >= 10 and all(isinstance(v["holds"], bool) for v in verdicts)
+    assert summary["all_claims_hold"] == all(v["holds"] for v in verdicts)
+    for key in ("claim", "measured", "value", "needs", "note"):
+        assert all(key in v for v in verdicts)
     hybrid = summary["scenarios"]["hybrid"]
     assert hybrid["rms_tracking_error"] < summary["scenarios"]["pd"]["rms_tracking_error"] / 100
+    # both forms of the error: the norm is the root sum of squares of the per-joint RMS
+    per_joint = hybrid["rms_tracking_error_per_joint"]
+    assert hybrid["rms_tracking_error"] == pytest.approx(sum(v * v for v in per_joint) ** 0.5)
+    assert len(summary["findings"]["structures"]) == len(reproduce.GAINS)
 
 
-def test_report_lists_claims_metrics_and_figures(out):
+def test_report_lists_claims_metrics_definitions_and_figures(out):
     report = (out / "report.md").read_text()
-    assert "## Claims" in report and "## Metrics" in report
+    summary = json.loads((out / "metrics.json").read_text())
+    assert "## Claims" in report and "## Metrics" in report and "## Findings" in report
+    assert "sqrt(mean_k ‖e_k‖²)" in report and "docs/theory.md" in report  # definitions
     for name in reproduce.SCENARIOS:
         assert f"| {name} |" in report
     for fig in EXPECTED_FIGURES:
         assert f"({fig})" in report
-    assert "**no**" not in report
+    # a verdict that fails is shown as such, and said plainly
+    failed = [v["claim"] for v in summary["claims"] if not v["holds"]]
+    assert ("**no**" in report) == bool(failed)
+    assert ("Not supported by the measurement" in report) == bool(failed)
+    for claim in failed:
+        assert claim in report.split("Not supported by the measurement")[1]
+
+
+def test_strict_fails_exactly_when_a_claim_does_not_hold(out, tmp_path):
+    summary = json.loads((out / "metrics.json").read_text())
+    code = cli.main(["reproduce", "--out", str(tmp_path), "--quiet", "--strict"])
+    assert code == (0 if summary["all_claims_hold"] else 1)
 
 
 def test_running_twice_overwrites_cleanly(out):

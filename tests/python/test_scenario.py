@@ -105,9 +105,17 @@ def test_metrics_match_an_independent_computation():
     after = r.t >= 0.1
     e = r.q[after] - r.q_ref[after]
     assert m["rms_tracking_error"] == pytest.approx(np.sqrt(np.mean(e[:, 0] ** 2 + e[:, 1] ** 2)))
-    assert m["max_tracking_error"] == pytest.approx(np.abs(e).max())
+    assert m["max_tracking_error"] == pytest.approx(np.hypot(e[:, 0], e[:, 1]).max())
+    np.testing.assert_allclose(m["rms_tracking_error_per_joint"], np.sqrt((e**2).mean(axis=0)))
+    np.testing.assert_allclose(m["max_tracking_error_per_joint"], np.abs(e).max(axis=0))
+    # the norm is √2 times the pooled per-joint RMS
+    assert m["rms_tracking_error"] == pytest.approx(np.sqrt(2) * np.sqrt(np.mean(e**2)))
     d = r.xhat[after] - r.qbar[after]
     assert m["rms_identification_error"] == pytest.approx(np.sqrt(np.mean(np.sum(d**2, axis=1))))
+    assert m["max_identification_error"] == pytest.approx(np.hypot(d[:, 0], d[:, 1]).max())
+    np.testing.assert_allclose(m["rms_identification_error_per_joint"],
+                               np.sqrt((d**2).mean(axis=0)))
+    assert m["max_weight_element"] == pytest.approx(np.abs(r.W).max())
     assert m["peak_torque"] == pytest.approx(np.abs(r.tau).max())
     assert m["max_weight_norm"] == pytest.approx(np.sqrt((r.W**2).sum(axis=(1, 2))).max())
     # with every tick logged, the C++ per-tick variation equals the logged one
@@ -238,3 +246,10 @@ def test_logged_qbar_uses_the_lambda_of_the_logged_identifier():
     r = nc.simulate(dataclasses.replace(s, observer=observer))
     lam = np.asarray(s.controller.identifier.Lambda)
     np.testing.assert_allclose(r.qbar, r.qd + lam * r.q, rtol=0, atol=1e-12)
+
+
+def test_metrics_refuse_a_settle_time_that_leaves_no_sample():
+    r = nc.simulate(short(duration=0.4, settle_time=0.1))
+    with pytest.raises(ValueError, match="settle_time = 0.5 s leaves no sample"):
+        r.metrics(settle_time=0.5)
+    assert r.metrics(settle_time=0.0)["rms_tracking_error"] > 0

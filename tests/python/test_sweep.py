@@ -124,7 +124,7 @@ def test_empty_sweep():
 
 
 def test_progress_bar_shows_when_asked_and_not_otherwise(capsys):
-    scenarios = [nc.Scenario.paper("pd", duration=0.05, seed=i) for i in range(25)]
+    scenarios = [nc.Scenario.paper("pd", duration=0.05, seed=i, settle_time=0.0) for i in range(25)]
     nc.sweep(scenarios, progress=False)
     assert capsys.readouterr().err == ""
     nc.sweep(scenarios)  # 25 > 20, but stderr is captured, not a terminal: no bar
@@ -135,7 +135,7 @@ def test_progress_bar_shows_when_asked_and_not_otherwise(capsys):
 
 def test_progress_without_tqdm_prints_plain_lines(capsys, monkeypatch):
     monkeypatch.setitem(sys.modules, "tqdm.auto", None)  # import tqdm.auto now fails
-    scenarios = [nc.Scenario.paper("pd", duration=0.05) for _ in range(10)]
+    scenarios = [nc.Scenario.paper("pd", duration=0.05, settle_time=0.0) for _ in range(10)]
     nc.sweep(scenarios, progress=True)
     err = capsys.readouterr().err
     assert "neurocore sweep: 10/10 runs" in err and len(err.splitlines()) <= 10
@@ -157,7 +157,7 @@ def test_to_dataframe_has_flat_metrics_and_parameters(scenarios, serial):
 
 
 def test_to_dataframe_without_pandas_says_how_to_get_it(monkeypatch):
-    result = nc.sweep([nc.Scenario.paper("pd", duration=0.05)])
+    result = nc.sweep([nc.Scenario.paper("pd", duration=0.05, settle_time=0.0)])
     monkeypatch.setitem(sys.modules, "pandas", None)
     with pytest.raises(ImportError, match="pip install pandas"):
         result.to_dataframe()
