@@ -3,6 +3,7 @@
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -95,3 +96,17 @@ def test_cli_simulate_prints_metrics(capsys, tmp_path):
     metrics = json.loads(capsys.readouterr().out)
     assert metrics["rms_tracking_error"] > 0
     assert (tmp_path / "pd.png").exists() and (tmp_path / "pd.json").exists()
+
+
+def test_readme_claims_table_is_what_reproduce_measures(out):
+    # every verdict of the report stands in the README with the same value and verdict
+    readme = (Path(__file__).resolve().parents[2] / "README.md").read_text()
+    rows = {cells[0]: cells for cells in (
+        [c.strip() for c in line.strip("|").split("|")]
+        for line in readme.splitlines() if line.startswith("| "))}
+    summary = json.loads((out / "metrics.json").read_text())
+    for v in summary["claims"]:
+        assert v["claim"] in rows, v["claim"]
+        cells = rows[v["claim"]]
+        assert cells[2] == f"{v['value']:.3g}", (v["claim"], cells[2])
+        assert cells[4] == ("yes" if v["holds"] else "**no**"), v["claim"]
