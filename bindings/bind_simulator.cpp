@@ -1,10 +1,12 @@
 #include <pybind11/numpy.h>
 
 #include <atomic>
+#include <cstdint>
 #include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include "fields.hpp"
@@ -14,6 +16,10 @@
 namespace neurocore::bind {
 
 namespace {
+// Bumped by cancel_runs(): every simulate() under way, on any thread, sees it within 10 ms and
+// stops its loop (a sweep on a thread pool cannot get Ctrl-C into its worker threads itself).
+std::atomic<std::uint64_t> cancel_epoch{0};
+
 // A NumPy view of one SimLog buffer, kept alive by the SimLog object.
 template <class T>
 py::array view(const py::object& owner, const std::vector<T>& v, std::int64_t rows,
@@ -100,7 +106,8 @@ void bind_simulator(py::module_& m) {
         std::atomic<bool> stop{false};
         std::mutex mutex;
         std::condition_variable finished;
-        bool done = false, interrupted = false;
+        bool done = false, interrupted = false, cancelled = false;
+        const std::uint64_t epoch = cancel_epoch.load();
         SimLog log;
         std::exception_ptr error;
         {
@@ -118,7 +125,12 @@ void bind_simulator(py::module_& m) {
           std::unique_lock<std::mutex> lock(mutex);
           // a short run returns as soon as it ends; a long one is polled every 10 ms
           while (!finished.wait_for(lock, std::chrono::milliseconds(10), [&] { return done; })) {
-            if (interrupted) continue;
+            if (interrupted || cancelled) continue;
+            if (cancel_epoch.load() != epoch) {
+              cancelled = true;
+              stop.store(true);
+              continue;
+            }
             lock.unlock();
             {
               py::gil_scoped_acquire acquire;
@@ -133,6 +145,7 @@ void bind_simulator(py::module_& m) {
           worker.join();
         }
         if (interrupted) throw py::error_already_set();
+        if (cancelled) throw std::runtime_error("simulate() was cancelled by cancel_runs()");
         if (error) std::rethrow_exception(error);
         return log;
       },
@@ -142,6 +155,10 @@ void bind_simulator(py::module_& m) {
       "DnnIdentifier run beside the controller on the applied torque (identification under "
       "PD). Ctrl-C (KeyboardInterrupt) stops the run within milliseconds. The controller and "
       "observer may not be used from another thread while the run lasts (RuntimeError).");
+  m.def(
+      "cancel_runs", [] { cancel_epoch.fetch_add(1); },
+      "Stop every simulate() under way in this process, on any thread, within about 10 ms "
+      "(each raises RuntimeError). What sweep() calls on Ctrl-C.");
 }
 
 }  // namespace neurocore::bind

@@ -141,3 +141,27 @@ def _core_in_use(controller) -> bool:
         return False
     except RuntimeError:
         return True
+
+
+def test_cancel_runs_stops_simulations_on_other_threads():
+    errors, started = [], threading.Event()
+
+    def long_run():
+        started.set()
+        try:
+            run(_core.HybridController(), duration=3e4, log_every=100_000)
+        except RuntimeError as e:
+            errors.append(str(e))
+
+    workers = [threading.Thread(target=long_run) for _ in range(2)]
+    start = time.monotonic()
+    for w in workers:
+        w.start()
+    started.wait()
+    time.sleep(0.2)
+    _core.cancel_runs()
+    for w in workers:
+        w.join()
+    assert time.monotonic() - start < 10.0  # the runs would take a minute each
+    assert len(errors) == 2 and all("cancel" in e for e in errors)
+    assert run(_core.HybridController(), duration=0.01).ticks == 100  # later runs unaffected
