@@ -186,10 +186,13 @@ class ArmParams:
     """
     Two-link arm parameters (SPEC section 1), paper defaults. Masses [kg], lengths and radii [m], g [m/s^2], nu (2,) viscous [N m s/rad], kappa (2,) Coulomb [N m].
     """
+    __hash__: typing.ClassVar[None] = None
     friction_model: FrictionModel
     def __copy__(self) -> ArmParams:
         ...
     def __deepcopy__(self, memo: dict) -> ArmParams:
+        ...
+    def __eq__(self, arg0: ArmParams) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -197,6 +200,8 @@ class ArmParams:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: ArmParams) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -275,9 +280,12 @@ class ArmState:
     """
     Arm state x = (q, q'): q (2,) [rad], qd (2,) [rad/s].
     """
+    __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> ArmState:
         ...
     def __deepcopy__(self, memo: dict) -> ArmState:
+        ...
+    def __eq__(self, arg0: ArmState) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -285,6 +293,8 @@ class ArmState:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: ArmState) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -460,11 +470,14 @@ class IdentifierConfig:
     """
     Dynamic neural network identifier configuration (SPEC section 2), paper defaults. Vectors (2,), matrices (2, 2). Lambda is the diagonal of Lambda in eq. (3).
     """
+    __hash__: typing.ClassVar[None] = None
     gain_source: GainSource
     structure: IdentifierStructure
     def __copy__(self) -> IdentifierConfig:
         ...
     def __deepcopy__(self, memo: dict) -> IdentifierConfig:
+        ...
+    def __eq__(self, arg0: IdentifierConfig) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -472,6 +485,8 @@ class IdentifierConfig:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: IdentifierConfig) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -665,9 +680,12 @@ class ReferenceSample:
     """
     q*, q*', q*'' at one time: q, qd, qdd, each (2,).
     """
+    __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> ReferenceSample:
         ...
     def __deepcopy__(self, memo: dict) -> ReferenceSample:
+        ...
+    def __eq__(self, arg0: ReferenceSample) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -675,6 +693,8 @@ class ReferenceSample:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: ReferenceSample) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -714,9 +734,15 @@ class SinusoidReference(Reference):
         """
         The paper's q* = (sin t, cos t).
         """
+    def __eq__(self, arg0: SinusoidReference) -> bool:
+        ...
     def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]]:
         ...
+    def __hash__(self) -> int:
+        ...
     def __init__(self, amplitude: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], frequency: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phase: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], offset: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    def __ne__(self, arg0: SinusoidReference) -> bool:
         ...
     def __repr__(self) -> str:
         ...
@@ -738,9 +764,15 @@ class ConstantReference(Reference):
     """
     A set point q* (2,).
     """
+    def __eq__(self, arg0: ConstantReference) -> bool:
+        ...
     def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]]:
         ...
+    def __hash__(self) -> int:
+        ...
     def __init__(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    def __ne__(self, arg0: ConstantReference) -> bool:
         ...
     def __repr__(self) -> str:
         ...
@@ -753,9 +785,15 @@ class SampledReference(Reference):
     """
     Trajectory from samples t (N,) strictly increasing and q (N, 2), interpolated by a natural cubic spline; holds the end values outside [t[0], t[-1]].
     """
+    def __eq__(self, arg0: SampledReference) -> bool:
+        ...
     def __getstate__(self) -> tuple[typing.Any, typing.Any]:
         ...
+    def __hash__(self) -> int:
+        ...
     def __init__(self, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 2]"]) -> None:
+        ...
+    def __ne__(self, arg0: SampledReference) -> bool:
         ...
     def __repr__(self) -> str:
         ...
@@ -865,10 +903,13 @@ class SafetyConfig:
     """
     Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (|q|, |q'| above it count as faults) and the fault torque policy.
     """
+    __hash__: typing.ClassVar[None] = None
     fault_torque: FaultTorque
     def __copy__(self) -> SafetyConfig:
         ...
     def __deepcopy__(self, memo: dict) -> SafetyConfig:
+        ...
+    def __eq__(self, arg0: SafetyConfig) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -876,6 +917,8 @@ class SafetyConfig:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: SafetyConfig) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -900,10 +943,13 @@ class ControlOutput:
     """
     One tick's output: tau, u1, u2, delta_star (2,) and status.
     """
+    __hash__: typing.ClassVar[None] = None
     status: Status
     def __copy__(self) -> ControlOutput:
         ...
     def __deepcopy__(self, memo: dict) -> ControlOutput:
+        ...
+    def __eq__(self, arg0: ControlOutput) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -911,6 +957,8 @@ class ControlOutput:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: ControlOutput) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -943,10 +991,13 @@ class PDConfig:
     """
     PD baseline of eq. (36): kp, kd, safety.
     """
+    __hash__: typing.ClassVar[None] = None
     safety: SafetyConfig
     def __copy__(self) -> PDConfig:
         ...
     def __deepcopy__(self, memo: dict) -> PDConfig:
+        ...
+    def __eq__(self, arg0: PDConfig) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -954,6 +1005,8 @@ class PDConfig:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: PDConfig) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -978,6 +1031,7 @@ class HybridConfig:
     """
     Hybrid neuro / sliding-mode controller (SPEC section 3): identifier, k, delta, Qc (2, 2), switching, learning (False: K_bar = 0), neural_term (False: sliding mode alone), safety.
     """
+    __hash__: typing.ClassVar[None] = None
     identifier: IdentifierConfig
     learning: bool
     neural_term: bool
@@ -987,12 +1041,16 @@ class HybridConfig:
         ...
     def __deepcopy__(self, memo: dict) -> HybridConfig:
         ...
+    def __eq__(self, arg0: HybridConfig) -> bool:
+        ...
     def __getstate__(self) -> dict:
         ...
     def __init__(self, **kwargs) -> None:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: HybridConfig) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -1067,9 +1125,12 @@ class Disturbance:
     """
     External joint torque, the sum of: constant (2,), sine_amplitude (2,) at sine_frequency (2,) [rad/s], step (2,) from step_time [s], band-limited Gaussian random_std (2,) with corner random_bandwidth [Hz]. All [N m]; zero is off.
     """
+    __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> Disturbance:
         ...
     def __deepcopy__(self, memo: dict) -> Disturbance:
+        ...
+    def __eq__(self, arg0: Disturbance) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -1077,6 +1138,8 @@ class Disturbance:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: Disturbance) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -1131,11 +1194,14 @@ class SimConfig:
     """
     Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (2,), measurement noise_std_q / noise_std_qd (2,), disturbance, seed.
     """
+    __hash__: typing.ClassVar[None] = None
     disturbance: Disturbance
     integrator: Integrator
     def __copy__(self) -> SimConfig:
         ...
     def __deepcopy__(self, memo: dict) -> SimConfig:
+        ...
+    def __eq__(self, arg0: SimConfig) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -1143,6 +1209,8 @@ class SimConfig:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: SimConfig) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:

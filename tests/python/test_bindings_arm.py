@@ -1,9 +1,8 @@
-"""The arm bindings mirror the C++ API (SPEC section 1), and every config type behaves as a value:
-validated keyword construction, TypeError on unknown names and wrong shapes, pickle round trips."""
+"""The arm bindings mirror the C++ API (SPEC section 1): dynamics against first principles,
+validated keyword construction of ArmParams (test_values.py covers every config type as a value).
+"""
 
-import copy
 import math
-import pickle
 
 import numpy as np
 import pytest
@@ -193,85 +192,6 @@ def test_arm_exposes_its_params():
     assert arm.params.m2 == 1.5
     np.testing.assert_array_equal(arm.params.nu, [0.1, 0.2])
     assert "m2=1.5" in repr(arm)
-
-
-# --- value semantics of every config type ----------------------------------------------------
-
-
-def non_default_values():
-    """One instance of every config type with fields away from their defaults."""
-    ident = _core.IdentifierConfig(structure=_core.IdentifierStructure.series_parallel,
-                                   A=[[-3.0, 0.5], [0.0, -1.5]], Lambda=[2.0, 0.5],
-                                   K_bar=[[4.0, 0.0], [0.0, 5.0]], eta_bar=0.3,
-                                   xhat0=[0.1, -0.2], W0=[[0.5, 0.0], [0.25, 1.0]], leakage=0.01)
-    safety = _core.SafetyConfig(torque_limit=[50.0, math.inf], measurement_bound=10.0,
-                                fault_torque=_core.FaultTorque.zero)
-    return [
-        _core.ArmParams(m1=1.1, m_load=0.2, nu=[0.1, 0.3],
-                        friction_model=_core.FrictionModel.smooth),
-        ident,
-        _core.PDConfig(kp=20.0, kd=1.0 / 3.0, safety=safety),
-        _core.HybridConfig(identifier=ident, k=7.5, delta=0.05, Qc=[[2.0, 0.1], [0.1, 1.0]],
-                           switching=_core.SwitchingLaw.sign, learning=False, neural_term=False,
-                           safety=safety),
-        safety,
-        _core.SimConfig(dt=2e-4, duration=3.0, log_every=5,
-                        integrator=_core.Integrator.semi_implicit_euler, q0=[0.1, 0.2],
-                        qd0=[0.0, -1.0], noise_std_q=[1e-3, 0.0], seed=42,
-                        disturbance=_core.Disturbance(constant=[1.0, -1.0], step_time=2.0)),
-        _core.Disturbance(constant=[0.5, 0.0], sine_amplitude=[1.0, 2.0], sine_frequency=[3.0, 4.0],
-                          step=[0.0, 1.0], step_time=1.5, random_std=[0.1, 0.2],
-                          random_bandwidth=5.0),
-        _core.ArmState(q=[1.0, 2.0], qd=[3.0, 4.0]),
-        _core.ReferenceSample(q=[1.0, 2.0], qd=[3.0, 4.0], qdd=[5.0, 6.0]),
-    ]
-
-
-def state_of(obj):
-    """Every field, recursively, as plain Python values (repr of floats is exact)."""
-    out = {}
-    for name, value in obj.__getstate__().items():
-        if type(value).__module__ == "neurocore._core" and isinstance(value.__getstate__(), dict):
-            value = state_of(value)  # a nested config
-        elif isinstance(value, np.ndarray):
-            value = value.tolist()
-        out[name] = value
-    return out
-
-
-@pytest.mark.parametrize("obj", non_default_values(), ids=lambda o: type(o).__name__)
-def test_config_pickle_and_copy_round_trip(obj):
-    for clone in (pickle.loads(pickle.dumps(obj)), copy.copy(obj), copy.deepcopy(obj)):
-        assert type(clone) is type(obj) and clone is not obj
-        assert state_of(clone) == state_of(obj)
-        assert repr(clone) == repr(obj)
-    assert state_of(type(obj)()) != state_of(obj)  # the values were not the defaults
-
-
-def test_copies_are_independent():
-    config = _core.HybridConfig()
-    clone = copy.deepcopy(config)
-    clone.k = 3.0
-    clone.identifier.eta_bar = 2.0  # a nested field is writable in place
-    assert (config.k, config.identifier.eta_bar) == (10.0, 1.0)
-    assert (clone.k, clone.identifier.eta_bar) == (3.0, 2.0)
-
-
-def sampled():
-    return _core.SampledReference([0.0, 0.5, 2.0], [[0.0, 1.0], [0.3, -1.0], [1.0, 0.0]])
-
-
-@pytest.mark.parametrize("ref", [
-    _core.SinusoidReference([1.0, 0.5], [2.0, 3.0], [0.1, 0.2], [0.0, -1.0]),
-    _core.SinusoidReference.paper(), _core.ConstantReference([0.25, -1.0 / 3.0]), sampled(),
-], ids=["sinusoid", "paper", "constant", "sampled"])
-def test_reference_pickle_round_trip_samples_identically(ref):
-    clone = pickle.loads(pickle.dumps(ref))
-    assert type(clone) is type(ref)
-    for t in (-1.0, 0.0, 0.3, 0.77, 1.9, 5.0):
-        a, b = ref.sample(t), clone.sample(t)
-        for part in ("q", "qd", "qdd"):
-            np.testing.assert_array_equal(getattr(a, part), getattr(b, part))
 
 
 def test_paper_reference_is_sin_cos():
