@@ -3,12 +3,20 @@
 // value equality over every field, __repr__, copies and pickling, so that every value type
 // behaves the same in Python. Unpickling builds the value as the keyword constructor does,
 // so a pickled state with a bad field raises ValueError on load.
+//
+// Every field converts what it is given itself, so that errors name the field: numbers refuse
+// strings, complex values and arrays; vectors and matrices refuse strings, complex and object
+// arrays (TypeError) and wrong shapes (ValueError, with the expected size); bools take only
+// True or False. The enum types of the fields refuse values that are none of their members.
 #pragma once
 
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "neurocore/status.hpp"
+
+#include <limits>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -39,16 +47,224 @@ bool field_equal(const V& a, const V& b) {
   }
 }
 
+inline std::string describe(const py::handle& v) {
+  std::string r = py::repr(v).cast<std::string>();
+  return r.size() > 60 ? r.substr(0, 57) + "..." : r;
+}
+
+// The dtype kind ('f', 'i', 'c', 'U', 'O', ...) and ndim of a NumPy array or scalar; kind 0
+// for other objects.
+inline std::pair<char, py::ssize_t> numpy_kind(const py::handle& v) {
+  const py::module_ np = py::module_::import("numpy");
+  if (py::isinstance(v, np.attr("ndarray"))) {
+    const py::array a = py::reinterpret_borrow<py::array>(v);
+    return {a.dtype().kind(), a.ndim()};
+  }
+  if (py::isinstance(v, np.attr("generic")))
+    return {v.attr("dtype").attr("kind").cast<std::string>()[0], 0};
+  return {0, 0};
+}
+
+inline bool real_kind(char kind) {
+  return kind == 'b' || kind == 'i' || kind == 'u' || kind == 'f';
+}
+
+inline double to_float(const py::handle& v, const std::string& field) {
+  const auto [kind, ndim] = numpy_kind(v);
+  if (PyUnicode_Check(v.ptr()) || PyBytes_Check(v.ptr()) || PyComplex_Check(v.ptr()) ||
+      (kind && (!real_kind(kind) || ndim > 0)))
+    throw py::type_error(field + ": expected a real number, got " + describe(v));
+  const double d = PyFloat_AsDouble(v.ptr());
+  if (d == -1.0 && PyErr_Occurred()) {
+    const bool overflow = PyErr_ExceptionMatches(PyExc_OverflowError);
+    PyErr_Clear();
+    if (overflow) throw py::value_error(field + ": " + describe(v) + " is too large for a float");
+    throw py::type_error(field + ": expected a real number, got " + describe(v));
+  }
+  return d;
+}
+
+template <class I>
+I to_integer(const py::handle& v, const std::string& field) {
+  PyObject* index = PyNumber_Index(v.ptr());  // ints and NumPy ints; not floats or strings
+  if (!index) {
+    PyErr_Clear();
+    throw py::type_error(field + ": expected an integer, got " + describe(v));
+  }
+  const auto i = py::reinterpret_steal<py::int_>(index);
+  try {
+    return i.cast<I>();
+  } catch (const py::cast_error&) {
+    throw py::value_error(field + ": expected an integer in [" +
+                          std::to_string(std::numeric_limits<I>::min()) + ", " +
+                          std::to_string(std::numeric_limits<I>::max()) + "], got " +
+                          describe(v));
+  }
+}
+
+inline bool to_bool(const py::handle& v, const std::string& field) {
+  const auto [kind, ndim] = numpy_kind(v);
+  if (!PyBool_Check(v.ptr()) && !(kind == 'b' && ndim == 0))
+    throw py::type_error(field + ": expected True or False, got " + describe(v));
+  return PyObject_IsTrue(v.ptr()) == 1;
+}
+
+// A fixed-size vector (R x 1) or matrix from anything NumPy reads as real numbers of that shape.
+template <class M>
+M to_matrix(const py::handle& v, const std::string& field) {
+  constexpr int R = M::RowsAtCompileTime, C = M::ColsAtCompileTime;
+  static_assert(R > 0 && C > 0, "config fields are fixed-size");
+  const std::string expected = C == 1 ? std::to_string(R) + " values"
+                                      : "a " + std::to_string(R) + "x" + std::to_string(C) +
+                                            " matrix";
+  if (PyUnicode_Check(v.ptr()) || PyBytes_Check(v.ptr()))
+    throw py::type_error(field + ": expected " + expected + ", got " + describe(v));
+  py::array a;
+  try {
+    a = py::module_::import("numpy").attr("asarray")(v);
+  } catch (const py::error_already_set&) {  // ragged nesting
+    throw py::value_error(field + ": expected " + expected + ", got " + describe(v));
+  }
+  if (!real_kind(a.dtype().kind()))
+    throw py::type_error(field + ": expected " + expected + " (real numbers), got " +
+                         py::str(a.dtype()).cast<std::string>() + " values " + describe(v));
+  const bool fits = C == 1 ? a.ndim() == 1 && a.shape(0) == R
+                           : a.ndim() == 2 && a.shape(0) == R && a.shape(1) == C;
+  if (!fits) {
+    const std::string got = C == 1 && a.ndim() == 1
+                                ? std::to_string(a.shape(0))
+                                : "shape " + py::repr(a.attr("shape")).cast<std::string>();
+    throw py::value_error(field + ": expected " + expected + ", got " + got);
+  }
+  const auto d = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
+  M out;
+  for (int r = 0; r < R; ++r)
+    for (int c = 0; c < C; ++c) out(r, c) = d.data()[r * C + c];
+  return out;
+}
+
+// The Python type bound to M (py::type::of does not take enums).
+template <class M>
+py::handle bound_type() {
+  return py::type::handle_of(py::cast(M{}));
+}
+
+template <class M>
+M convert(const py::handle& v, const std::string& field) {
+  if constexpr (std::is_base_of_v<Eigen::MatrixBase<M>, M>) {
+    return to_matrix<M>(v, field);
+  } else if constexpr (std::is_same_v<M, bool>) {
+    return to_bool(v, field);
+  } else if constexpr (std::is_floating_point_v<M>) {
+    return static_cast<M>(to_float(v, field));
+  } else if constexpr (std::is_integral_v<M>) {
+    return to_integer<M>(v, field);
+  } else {  // an enum or a nested config
+    try {
+      return v.cast<M>();
+    } catch (const py::cast_error&) {  // not an M
+    } catch (const py::reference_cast_error&) {  // None (which pybind11 would take for
+    }                                                 // "try the next overload")
+    const auto type = py::str(bound_type<M>().attr("__name__")).cast<std::string>();
+    throw py::type_error(field + ": expected " + type + ", got " + describe(v));
+  }
+}
+
+template <class E>
+struct is_flag_enum : std::false_type {};
+template <>
+struct is_flag_enum<Status> : std::true_type {};
+
 }  // namespace detail
+
+// py::enum_ constructs any integer (Integrator(7) would run as RK4): this makes the enum type
+// E refuse, with ValueError, an integer that is none of its members, or for a flag enum holds
+// bits none of its flags has, in construction and in unpickling. Idempotent.
+template <class E>
+void refuse_unknown_values() {
+  static bool done = false;  // one per enum type (template statics are shared by every file)
+  if (done) return;
+  done = true;
+  const py::handle cls = detail::bound_type<E>();
+  auto check = [cls](long long v) {
+    long long mask = 0;
+    bool member = false;
+    std::string known;
+    for (auto item : py::dict(cls.attr("__members__"))) {
+      const auto m = py::reinterpret_borrow<py::object>(item.second).cast<long long>();
+      mask |= m;
+      member = member || m == v;
+      known += (known.empty() ? "" : ", ") + py::str(item.first).cast<std::string>() + " = " +
+               std::to_string(m);
+    }
+    const std::string name = cls.attr("__name__").cast<std::string>();
+    if (detail::is_flag_enum<E>::value) {
+      if (v < 0 || (v & ~mask) != 0)
+        throw py::value_error(name + "(" + std::to_string(v) + "): bits that are no flag of " +
+                              name + " (" + known + ")");
+    } else if (!member) {
+      throw py::value_error(name + "(" + std::to_string(v) + "): not a value of " + name + " (" +
+                            known + ")");
+    }
+  };
+  for (const char* method : {"__init__", "__setstate__"}) {
+    py::object original = cls.attr(method);
+    cls.attr(method) = py::cpp_function(
+        [original, check](const py::handle& self, long long value) {
+          check(value);
+          original(self, value);
+        },
+        py::name(method), py::is_method(cls), py::arg(method[2] == 'i' ? "value" : "state"));
+  }
+}
+
+// What a field's setter receives: the Python object as given, converted by convert<M> so that
+// errors name the field; its caster only lends M's name to the signature (and the type stubs).
+template <class M>
+struct FieldValue {
+  py::object object;
+};
+
+}  // namespace neurocore::bind
+
+namespace pybind11::detail {
+template <class M>
+struct type_caster<neurocore::bind::FieldValue<M>> {
+  PYBIND11_TYPE_CASTER(neurocore::bind::FieldValue<M>, make_caster<M>::name);
+  bool load(handle src, bool) {
+    value.object = reinterpret_borrow<object>(src);
+    return true;
+  }
+  static handle cast(const neurocore::bind::FieldValue<M>& v, return_value_policy, handle) {
+    return v.object.inc_ref();
+  }
+};
+}  // namespace pybind11::detail
+
+namespace neurocore::bind {
+
+// A read-write attribute whose setter converts the value itself (see the top of the file).
+template <class T, class M>
+void def_field(py::class_<T>& cls, const std::string& type_name, const char* name,
+               M T::*member) {
+  if constexpr (std::is_enum_v<M>) refuse_unknown_values<M>();
+  const std::string field = type_name + "." + name;
+  cls.def_property(
+      name, [member](const T& self) -> const M& { return self.*member; },
+      [member, field](T& self, const FieldValue<M>& value) {
+        self.*member = detail::convert<M>(value.object, field);
+      },
+      py::return_value_policy::reference_internal);
+}
 
 template <class T, class... Members>
 py::class_<T> value_type(py::module_& m, const char* name, const char* doc,
                          std::pair<const char*, Members>... fields) {
   py::class_<T> cls(m, name, doc);
-  (cls.def_readwrite(fields.first, fields.second), ...);
+  std::string type_name = name;
+  (def_field(cls, type_name, fields.first, fields.second), ...);
   auto names = std::make_shared<std::vector<std::string>>(
       std::vector<std::string>{fields.first...});
-  std::string type_name = name;
 
   // A validated value from field values; what the keyword constructor and unpickling share.
   auto from_fields = [names, type_name](const py::dict& values, const char* context) {

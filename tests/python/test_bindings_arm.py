@@ -177,7 +177,7 @@ def test_unknown_keyword_and_positional_arguments_raise_type_error():
 @pytest.mark.parametrize("bad", [[1.0, 2.0, 3.0], [1.0], np.zeros((2, 2)), "ab", None])
 def test_wrong_shape_arrays_raise(bad):
     arm = _core.TwoLinkArm()
-    with pytest.raises((TypeError, ValueError)):
+    with pytest.raises((TypeError, ValueError), match=r"ArmParams\.nu: expected 2 values"):
         _core.ArmParams(nu=bad)
     with pytest.raises((TypeError, ValueError)):
         arm.mass_matrix(bad)

@@ -205,14 +205,15 @@ def test_safety_config_validates_on_construction():
 
 
 def test_wrong_types_and_shapes_raise_type_error():
+    # (config fields name themselves in their errors: test_field_types.py)
     ctl = _core.HybridController()
     with pytest.raises(TypeError):
         ctl.step([0.0, 0.0, 0.0], QD, REF, DT)
     with pytest.raises(TypeError):
         ctl.step(Q, QD, "ref", DT)
-    with pytest.raises(TypeError):
+    with pytest.raises(TypeError, match=r"HybridConfig\.switching: expected SwitchingLaw"):
         _core.HybridConfig(switching="sign")
-    with pytest.raises(TypeError):
+    with pytest.raises(ValueError, match=r"HybridConfig\.Qc: expected a 2x2 matrix"):
         _core.HybridConfig(Qc=np.eye(3))
     with pytest.raises(TypeError):
         _core.SampledReference([0.0, 1.0, 2.0], np.zeros((3, 3)))

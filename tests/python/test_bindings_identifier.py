@@ -151,10 +151,10 @@ def _unchecked(kwargs):
     return cfg
 
 
-def test_wrong_shapes_and_types_raise_type_error():
-    with pytest.raises(TypeError):
+def test_wrong_shapes_and_types_raise_naming_the_field():
+    with pytest.raises(ValueError, match=r"IdentifierConfig\.A: expected a 2x2 matrix, got shape"):
         _core.IdentifierConfig(A=[[1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
-    with pytest.raises(TypeError):
+    with pytest.raises(TypeError, match=r"IdentifierConfig\.structure: expected Identifier"):
         _core.IdentifierConfig(structure="parallel")
     with pytest.raises(TypeError):
         _core.DnnIdentifier().step([1.0, 2.0, 3.0], [0.0, 0.0], [0.0, 0.0], DT)
