@@ -227,7 +227,7 @@ def reproduce(out: Path, verbose: bool = True) -> Dict[str, object]:
     metrics = {}
     for name, r in results.items():
         metrics[name] = r.metrics()
-        metrics[name]["duration"] = r.scenario.duration
+        metrics[name]["duration"] = r.scenario.sim.duration
     claims = check_claims(results, metrics)
     written = figures(results, out)
     seconds = time.perf_counter() - start

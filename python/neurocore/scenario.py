@@ -2,34 +2,33 @@
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 from dataclasses import dataclass, field
-from typing import Optional, Tuple, Union
+from typing import Optional, Sequence, Union
 
 import numpy as np
 
 from neurocore import _core
 
 ControllerConfig = Union[_core.PDConfig, _core.HybridConfig]
-Pair = Tuple[float, float]
 
 #: The controller kinds of :meth:`Scenario.paper`.
 PAPER_CONTROLLERS = ("pd", "hybrid", "sliding", "sign")
 
-
-def _pair(name: str, value) -> Pair:
-    arr = np.asarray(value, dtype=float)
-    if arr.shape != (2,):
-        raise ValueError(f"Scenario.{name} must have shape (2,), got {arr.shape}")
-    return (float(arr[0]), float(arr[1]))
+#: The fields of the C++ SimConfig (dt, duration, log_every, integrator, q0, qd0, noise_std_q,
+#: noise_std_qd, disturbance, seed), read from the binding, not typed here again.
+SIM_FIELDS = tuple(_core.SimConfig().__getstate__())
 
 
 @dataclass
 class Scenario:
     """One closed-loop experiment (SPEC section 4). Defaults are the paper's hybrid run.
 
-    Every field can be swapped with :func:`dataclasses.replace`; the C++ objects are built
-    fresh for each :func:`neurocore.simulate` call, so a scenario can be run many times.
+    ``sim`` is the C++ :class:`SimConfig` of the run (``scenario.sim.duration``, ``.dt``,
+    ``.log_every``, ``.q0``, ...; its defaults are the C++ ones). Every field can be swapped
+    with :func:`dataclasses.replace`; the C++ objects are built fresh for each
+    :func:`neurocore.simulate` call, so a scenario can be run many times.
     """
 
     name: str = "hybrid"
@@ -39,21 +38,10 @@ class Scenario:
     #: identifier run beside the controller on the applied torque (the paper's identification
     #: experiment under PD); a hybrid controller logs its own identifier instead
     observer: Optional[_core.IdentifierConfig] = None
-    duration: float = 20.0  # [s]
-    dt: float = 1e-4  # [s], 10 kHz
-    log_every: int = 10
-    q0: Pair = (0.0, 0.0)  # [rad]
-    qd0: Pair = (3.14, 0.6)  # [rad/s]
-    integrator: _core.Integrator = _core.Integrator.rk4
-    noise_std_q: Pair = (0.0, 0.0)  # [rad]
-    noise_std_qd: Pair = (0.0, 0.0)  # [rad/s]
-    disturbance: _core.Disturbance = field(default_factory=_core.Disturbance)
-    seed: int = 0
+    sim: _core.SimConfig = field(default_factory=_core.SimConfig)
     settle_time: float = 5.0  # [s], metrics of tracking are taken after it
 
     def __post_init__(self) -> None:
-        for name in ("q0", "qd0", "noise_std_q", "noise_std_qd"):
-            setattr(self, name, _pair(name, getattr(self, name)))
         if not isinstance(self.controller, (_core.PDConfig, _core.HybridConfig)):
             raise TypeError(
                 "Scenario.controller must be a PDConfig or HybridConfig, got "
@@ -67,12 +55,14 @@ class Scenario:
             )
         if self.observer is not None and not isinstance(self.observer, _core.IdentifierConfig):
             raise TypeError("Scenario.observer must be an IdentifierConfig or None")
+        if not isinstance(self.sim, _core.SimConfig):
+            raise TypeError(f"Scenario.sim must be a SimConfig, got {type(self.sim).__name__}")
         if not (np.isfinite(self.settle_time) and self.settle_time >= 0):
             raise ValueError(
                 f"Scenario.settle_time must be finite and >= 0, got {self.settle_time}"
             )
         # fail now, not when the run starts
-        self.sim_config().validate()
+        self.sim.validate()
         self.arm.validate()
         self.controller.validate()
         if self.observer is not None:
@@ -83,10 +73,10 @@ class Scenario:
         cls,
         controller: str = "hybrid",
         *,
-        duration: float = 20.0,
+        duration: Optional[float] = None,
         log_every: int = 10,
-        q0: Pair = (0.0, 0.0),
-        qd0: Pair = (3.14, 0.6),
+        q0: Optional[Sequence[float]] = None,
+        qd0: Optional[Sequence[float]] = None,
         k: Optional[float] = None,
         delta: Optional[float] = None,
         learning: bool = True,
@@ -100,7 +90,14 @@ class Scenario:
         (Figs. 6-8); ``"sliding"``: hybrid without the neural term; ``"sign"``: hybrid with the
         pure sign law of eq. (34). ``k``/``delta`` set the sliding-mode gain and boundary
         layer, ``learning=False`` freezes W at W(0), ``structure`` is ``"parallel"`` or
-        ``"series_parallel"``. Other keywords replace Scenario fields.
+        ``"series_parallel"``.
+
+        ``duration``, ``q0``, ``qd0`` and every other :class:`SimConfig` field given as a
+        keyword (``seed=``, ``noise_std_q=``, ``dt=``, ...) set ``sim``; left out, they keep
+        SimConfig's defaults, which are the paper's (20 s from q = (0, 0), q' = (3.14, 0.6)).
+        ``log_every`` defaults to 10 here, not to SimConfig's 1: the paper's runs log every
+        tenth tick (1 ms), which its figures need no more than. Other keywords replace
+        Scenario fields.
         """
         if controller not in PAPER_CONTROLLERS:
             raise ValueError(
@@ -112,6 +109,14 @@ class Scenario:
             raise ValueError(
                 f"structure must be 'parallel' or 'series_parallel', got {structure!r}"
             ) from None
+        if "sim" in overrides:
+            raise TypeError("Scenario.paper() sets sim from its keywords (duration=, seed=, "
+                            "...); use dataclasses.replace(scenario, sim=...) to swap it whole")
+        unknown = set(overrides) - {f.name for f in dataclasses.fields(cls)} - set(SIM_FIELDS)
+        if unknown:
+            raise TypeError(
+                f"Scenario.paper() got unexpected keyword(s): {', '.join(sorted(unknown))}"
+            )
         identifier = _core.IdentifierConfig(structure=structure_value)
         observer = None
         if controller == "pd":
@@ -131,37 +136,14 @@ class Scenario:
             if controller == "sign":
                 config.switching = _core.SwitchingLaw.sign
             config.validate()
-        fields = dict(
-            name=controller,
-            controller=config,
-            observer=observer,
-            duration=duration,
-            log_every=log_every,
-            q0=q0,
-            qd0=qd0,
-        )
-        unknown = set(overrides) - {f.name for f in dataclasses.fields(cls)}
-        if unknown:
-            raise TypeError(
-                f"Scenario.paper() got unexpected keyword(s): {', '.join(sorted(unknown))}"
-            )
+        given = dict(duration=duration, q0=q0, qd0=qd0)
+        sim = {name: value for name, value in given.items() if value is not None}
+        sim["log_every"] = log_every
+        sim.update({name: overrides.pop(name) for name in SIM_FIELDS if name in overrides})
+        fields = dict(name=controller, controller=config, observer=observer,
+                      sim=_core.SimConfig(**sim))
         fields.update(overrides)
         return cls(**fields)
-
-    def sim_config(self) -> _core.SimConfig:
-        """The C++ SimConfig of this scenario (not yet validated)."""
-        config = _core.SimConfig()
-        config.dt = self.dt
-        config.duration = self.duration
-        config.log_every = self.log_every
-        config.integrator = self.integrator
-        config.q0 = self.q0
-        config.qd0 = self.qd0
-        config.noise_std_q = self.noise_std_q
-        config.noise_std_qd = self.noise_std_qd
-        config.disturbance = self.disturbance
-        config.seed = self.seed
-        return config
 
     def build(self):
         """Fresh C++ objects: (SimConfig, TwoLinkArm, controller, reference, observer or None)."""
@@ -170,4 +152,5 @@ class Scenario:
         else:
             controller = _core.HybridController(self.controller)
         observer = _core.DnnIdentifier(self.observer) if self.observer is not None else None
-        return self.sim_config(), _core.TwoLinkArm(self.arm), controller, self.reference, observer
+        return (copy.copy(self.sim), _core.TwoLinkArm(self.arm), controller, self.reference,
+                observer)

@@ -130,7 +130,8 @@ def noise_study(out, *, levels: Sequence[float] = NOISE_LEVELS, seeds: int = 3,
     ]
     runs = sweep(scenarios, executor, progress=progress, measure=identification_truth)
     rows = [{"loop": it.scenario.name.split("/")[0], "structure": it.scenario.name.split("/")[1],
-             "noise_std_q": it.scenario.noise_std_q[0], "noise_std_qd": it.scenario.noise_std_qd[0],
+             "noise_std_q": it.scenario.sim.noise_std_q[0],
+             "noise_std_qd": it.scenario.sim.noise_std_qd[0],
              "seed": it.seed, "id_bias_1": it.metrics["id_bias_1"],
              "id_bias_2": it.metrics["id_bias_2"], "id_rms_true": it.metrics["id_rms_true"],
              "id_rms_measured": it.metrics["rms_identification_error"],

@@ -73,7 +73,7 @@ class SweepResult(Sequence):
 
     def to_dataframe(self):
         """A pandas DataFrame, one row per scenario: the flattened metrics, then the scenario's
-        parameters (``arm.m_load``, ``controller.k``, ``noise_std_q_1``, ...)."""
+        parameters (``arm.m_load``, ``controller.k``, ``sim.noise_std_q_1``, ...)."""
         try:
             import pandas as pd
         except ImportError:
@@ -134,7 +134,7 @@ def scenario_parameters(scenario: Scenario) -> Dict[str, object]:
         v = getattr(scenario, f.name)
         if f.name == "controller":
             values["controller"] = {"type": type(v).__name__, **_config_fields(v)}
-        elif f.name in ("arm", "disturbance", "observer"):
+        elif f.name in ("arm", "observer", "sim"):
             values[f.name] = _config_fields(v) if v is not None else None
         elif f.name == "reference":
             values["reference"] = repr(v)
@@ -247,5 +247,6 @@ def sweep(
             bar.close()
         if own:
             pool.shutdown(wait=True, cancel_futures=True)
-    items = [SweepItem(i, s, s.seed, m, r) for i, (s, (m, r)) in enumerate(zip(scenarios, outputs))]
+    items = [SweepItem(i, s, s.sim.seed, m, r)
+             for i, (s, (m, r)) in enumerate(zip(scenarios, outputs))]
     return SweepResult(items, time.perf_counter() - start, type(pool).__name__)

@@ -1,5 +1,6 @@
 """Scenario, simulate() and SimResult: the Python layer over the C++ loop."""
 
+import copy
 import dataclasses
 import pickle
 import threading
@@ -16,6 +17,14 @@ def short(kind="hybrid", **kw):
     return nc.Scenario.paper(kind, duration=kw.pop("duration", 0.5), **kw)
 
 
+def with_sim(scenario, **changes):
+    """The scenario with some SimConfig fields changed (it stays as it was)."""
+    sim = copy.copy(scenario.sim)
+    for name, value in changes.items():
+        setattr(sim, name, value)
+    return dataclasses.replace(scenario, sim=sim)
+
+
 def test_paper_kinds_configure_the_controller():
     pd = nc.Scenario.paper("pd")
     assert isinstance(pd.controller, nc.PDConfig) and pd.observer is not None
@@ -26,14 +35,31 @@ def test_paper_kinds_configure_the_controller():
     assert not nc.Scenario.paper("sliding").controller.neural_term
     assert nc.Scenario.paper("sign").controller.switching == nc.SwitchingLaw.sign
     # the paper's setup, SPEC section 4
-    assert hybrid.duration == 20.0 and hybrid.dt == 1e-4
-    assert hybrid.q0 == (0.0, 0.0) and hybrid.qd0 == (3.14, 0.6)
+    assert hybrid.sim.duration == 20.0 and hybrid.sim.dt == 1e-4
+    assert hybrid.sim.q0.tolist() == [0.0, 0.0] and hybrid.sim.qd0.tolist() == [3.14, 0.6]
+
+
+def test_the_run_is_configured_once_with_the_defaults_of_the_cpp_simconfig():
+    assert nc.Scenario().sim == nc.SimConfig()  # log_every 1, as in C++
+    assert "duration" not in {f.name for f in dataclasses.fields(nc.Scenario)}
+    paper = nc.Scenario.paper("pd")
+    assert paper.sim.log_every == 10  # the paper runs' own documented default
+    paper.sim.log_every = nc.SimConfig().log_every
+    assert paper.sim == nc.SimConfig()  # every other field as SimConfig has it
+    # every SimConfig field is a keyword of paper(), read from the binding
+    assert nc.scenario.SIM_FIELDS == tuple(nc.SimConfig().__getstate__())
+    s = nc.Scenario.paper("hybrid", integrator=nc.Integrator.semi_implicit_euler, dt=2e-4,
+                          disturbance=nc.Disturbance(constant=[1.0, 0.0]))
+    assert s.sim.integrator == nc.Integrator.semi_implicit_euler and s.sim.dt == 2e-4
+    assert s.sim.disturbance == nc.Disturbance(constant=[1.0, 0.0])
 
 
 def test_paper_overrides():
     s = nc.Scenario.paper("hybrid", duration=2.0, log_every=5, q0=(0.1, 0.2), qd0=(0, 0), k=7.0,
                           delta=0.05, learning=False, structure="series_parallel", seed=3)
-    assert (s.duration, s.log_every, s.q0, s.qd0, s.seed) == (2.0, 5, (0.1, 0.2), (0.0, 0.0), 3)
+    sim = s.sim
+    assert (sim.duration, sim.log_every, sim.q0.tolist(), sim.qd0.tolist(), sim.seed) == \
+        (2.0, 5, [0.1, 0.2], [0.0, 0.0], 3)
     c = s.controller
     assert (c.k, c.delta, c.learning) == (7.0, 0.05, False)
     assert c.identifier.structure == nc.IdentifierStructure.series_parallel
@@ -68,12 +94,16 @@ def test_bad_types_raise_type_error():
         nc.Scenario.paper(durations=1.0)
     with pytest.raises(TypeError, match="controller"):
         nc.Scenario(controller="hybrid")
+    with pytest.raises(TypeError, match="Scenario.sim must be a SimConfig"):
+        nc.Scenario(sim=nc.ArmParams())
+    with pytest.raises(TypeError, match="sets sim from its keywords"):
+        nc.Scenario.paper(sim=nc.SimConfig())
     with pytest.raises(TypeError, match="Scenario"):
         nc.simulate(nc.HybridConfig())
 
 
 def test_replace_and_shapes():
-    s = dataclasses.replace(short(), duration=0.25, log_every=7)
+    s = dataclasses.replace(short(), sim=nc.SimConfig(duration=0.25, log_every=7))
     r = nc.simulate(s)
     steps = round(0.25 / 1e-4)
     n = -(-steps // 7)
@@ -84,8 +114,8 @@ def test_replace_and_shapes():
     np.testing.assert_allclose(np.diff(r.t), 7e-4, rtol=1e-9)
     assert r.ticks == steps and not r.diverged
     # the scenario's initial state and reference come out in the first row
-    np.testing.assert_array_equal(r.q[0], s.q0)
-    np.testing.assert_array_equal(r.qd[0], s.qd0)
+    np.testing.assert_array_equal(r.q[0], s.sim.q0)
+    np.testing.assert_array_equal(r.qd[0], s.sim.qd0)
     np.testing.assert_allclose(r.q_ref[0], [0.0, 1.0], atol=1e-15)  # (sin 0, cos 0)
     np.testing.assert_array_equal(r.W[0], np.ones((2, 2)))  # W(0)
 
@@ -154,14 +184,13 @@ def test_simulations_run_concurrently_with_identical_results():
 
 
 def test_noise_is_reproducible_from_the_seed():
-    s = dataclasses.replace(short(duration=0.3), noise_std_q=(1e-3, 1e-3),
-                            noise_std_qd=(1e-2, 1e-2))
+    s = short(duration=0.3, noise_std_q=(1e-3, 1e-3), noise_std_qd=(1e-2, 1e-2))
     a, b = nc.simulate(s), nc.simulate(s)
     np.testing.assert_array_equal(a.q, b.q)
-    c = nc.simulate(dataclasses.replace(s, seed=1))
+    c = nc.simulate(with_sim(s, seed=1))
     assert not np.array_equal(a.q, c.q)
     # the controller sees noisy q̄; the logged true state is noise-free
-    clean = nc.simulate(dataclasses.replace(s, noise_std_q=(0, 0), noise_std_qd=(0, 0)))
+    clean = nc.simulate(with_sim(s, noise_std_q=(0, 0), noise_std_qd=(0, 0)))
     np.testing.assert_array_equal(clean.q[0], a.q[0])
     assert not np.array_equal(clean.qbar[0], a.qbar[0])
 

@@ -38,7 +38,7 @@ def serial(scenarios):
 def _check(sweep_result, scenarios, serial):
     assert len(sweep_result) == len(scenarios)
     for i, (item, scenario, metrics) in enumerate(zip(sweep_result, scenarios, serial)):
-        assert item.index == i and item.scenario is scenario and item.seed == scenario.seed
+        assert item.index == i and item.scenario is scenario and item.seed == scenario.sim.seed
         assert item.metrics == metrics  # exactly: same C++ loop, same seed
 
 
@@ -113,7 +113,7 @@ def test_bad_arguments_are_named():
 
 def test_a_failing_scenario_raises_from_the_sweep():
     good, bad = nc.Scenario.paper("pd", duration=0.1), nc.Scenario.paper("pd", duration=0.1)
-    bad.dt = -1.0  # mutated after validation: only the worker finds out
+    bad.sim.dt = -1.0  # mutated after validation: only the worker finds out
     with pytest.raises(ValueError, match="dt"):
         nc.sweep([good, bad], progress=False)
 
@@ -148,10 +148,11 @@ def test_to_dataframe_has_flat_metrics_and_parameters(scenarios, serial):
     np.testing.assert_array_equal(df["rms_tracking_error"], [m["rms_tracking_error"]
                                                              for m in serial])
     np.testing.assert_array_equal(df["arm.m_load"], [s.arm.m_load for s in scenarios])
-    assert list(df["seed"]) == [s.seed for s in scenarios]
+    assert list(df["seed"]) == [s.sim.seed for s in scenarios]
     assert list(df["name"]) == [s.name for s in scenarios]
-    for column in ("rms_tracking_error_per_joint_2", "fault_ticks.plant_fault", "noise_std_q_1",
-                   "controller.type", "controller.kp", "controller.k", "disturbance.random_std_2"):
+    for column in ("rms_tracking_error_per_joint_2", "fault_ticks.plant_fault",
+                   "sim.noise_std_q_1", "sim.integrator", "controller.type", "controller.kp",
+                   "controller.k", "sim.disturbance.random_std_2"):
         assert column in df.columns
     assert set(df["controller.type"]) == {"PDConfig", "HybridConfig"}
 

@@ -76,11 +76,11 @@ STIFF_PD = nc.PDConfig(kp=100.0, kd=30.0)  # settles in about 2 s (slowest pole 
 SET_POINT = (0.3, -0.2)
 
 
-def _regulate(disturbance, duration=10.0, **fields):
-    return nc.simulate(nc.Scenario(
-        name="pd", controller=STIFF_PD, arm=fields.pop("arm", STATIC_ARM),
-        reference=nc.ConstantReference(list(SET_POINT)), q0=SET_POINT, qd0=(0.0, 0.0),
-        duration=duration, dt=1e-3, log_every=1, disturbance=disturbance, **fields))
+def _regulate(disturbance, duration=10.0, arm=STATIC_ARM, seed=0):
+    sim = nc.SimConfig(q0=SET_POINT, qd0=(0.0, 0.0), duration=duration, dt=1e-3, log_every=1,
+                       disturbance=disturbance, seed=seed)
+    return nc.simulate(nc.Scenario(name="pd", controller=STIFF_PD, arm=arm, sim=sim,
+                                   reference=nc.ConstantReference(list(SET_POINT))))
 
 
 def test_constant_disturbance_shifts_the_pd_steady_error_by_d_over_kp():
@@ -107,7 +107,7 @@ def test_band_limited_disturbance_has_the_configured_std_and_bandwidth():
     r = _regulate(nc.Disturbance(random_std=std, random_bandwidth=bandwidth), duration=20.0,
                   arm=arm, seed=3)
     plant = nc.TwoLinkArm(arm)
-    qdd = np.diff(r.qd, axis=0) / r.scenario.dt
+    qdd = np.diff(r.qd, axis=0) / r.scenario.sim.dt
     d = np.array([plant.inverse_dynamics(r.q[i], r.qd[i], qdd[i]) for i in range(len(qdd))])
     d -= r.tau[:-1]
     # 20 s of a process with correlation time 1/(2π 20 Hz) are ~1300 independent samples:
@@ -115,10 +115,10 @@ def test_band_limited_disturbance_has_the_configured_std_and_bandwidth():
     np.testing.assert_allclose(d.std(axis=0), std, rtol=0.1)
     assert np.all(np.abs(d.mean(axis=0)) < 0.1 * std)
     # first-order Gauss-Markov: correlation exp(-2π f τ) at lag τ = one correlation time
-    lag = int(round(1 / (2 * np.pi * bandwidth) / r.scenario.dt))
+    lag = int(round(1 / (2 * np.pi * bandwidth) / r.scenario.sim.dt))
     x = (d - d.mean(axis=0)) / d.std(axis=0)
     corr = np.mean(x[:-lag] * x[lag:], axis=0)
-    np.testing.assert_allclose(corr, np.exp(-2 * np.pi * bandwidth * lag * r.scenario.dt),
+    np.testing.assert_allclose(corr, np.exp(-2 * np.pi * bandwidth * lag * r.scenario.sim.dt),
                                atol=0.1)
 
 
