@@ -20,6 +20,9 @@ PAPER_CONTROLLERS = ("pd", "hybrid", "sliding", "sign")
 #: noise_std_qd, disturbance, seed), read from the binding, not typed here again.
 SIM_FIELDS = tuple(_core.SimConfig().__getstate__())
 
+# the fields holding a bound config (mutable): a Scenario keeps copies of its own
+_CONFIG_FIELDS = ("controller", "arm", "observer", "sim")
+
 
 @dataclass
 class Scenario:
@@ -27,8 +30,11 @@ class Scenario:
 
     ``sim`` is the C++ :class:`SimConfig` of the run (``scenario.sim.duration``, ``.dt``,
     ``.log_every``, ``.q0``, ...; its defaults are the C++ ones). Every field can be swapped
-    with :func:`dataclasses.replace`; the C++ objects are built fresh for each
-    :func:`neurocore.simulate` call, so a scenario can be run many times.
+    with :func:`dataclasses.replace`. A scenario holds its own copies of the configs it is
+    given, and copies of a scenario (``dataclasses.replace``, ``copy.copy``, ``copy.deepcopy``)
+    hold theirs: changing a copy's ``controller.k`` leaves the original as it was. The C++
+    objects are built fresh for each :func:`neurocore.simulate` call, so a scenario can be run
+    many times. Scenarios compare equal when every field does.
     """
 
     name: str = "hybrid"
@@ -42,6 +48,11 @@ class Scenario:
     settle_time: float = 5.0  # [s], metrics of tracking are taken after it
 
     def __post_init__(self) -> None:
+        self._check()
+        for name in _CONFIG_FIELDS:  # C++ copies: nested configs are never shared
+            setattr(self, name, copy.copy(getattr(self, name)))
+
+    def _check(self) -> None:
         if not isinstance(self.controller, (_core.PDConfig, _core.HybridConfig)):
             raise TypeError(
                 "Scenario.controller must be a PDConfig or HybridConfig, got "
@@ -67,6 +78,22 @@ class Scenario:
         self.controller.validate()
         if self.observer is not None:
             self.observer.validate()
+
+    # copies never share a config, and never judge: a scenario changed after construction
+    # copies as it is (simulate() and unpickling check it)
+    def __copy__(self) -> "Scenario":
+        clone = object.__new__(type(self))
+        clone.__dict__.update(self.__dict__)
+        for name in _CONFIG_FIELDS:
+            setattr(clone, name, copy.copy(getattr(self, name)))
+        return clone
+
+    def __deepcopy__(self, memo) -> "Scenario":
+        return self.__copy__()  # the configs are values, the reference immutable
+
+    def __setstate__(self, state) -> None:
+        self.__dict__.update(state)
+        self._check()  # unpickling validates like construction does
 
     @classmethod
     def paper(

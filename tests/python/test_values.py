@@ -1,14 +1,17 @@
 """Every config type of the bindings behaves as a value: copies are independent, equal values
 compare equal (and unequal ones differ in each field), pickling round trips and validates on
-load. References compare by their parameters."""
+load. References compare by their parameters; scenarios by their fields, and their copies hold
+their own configs."""
 
 import copy
+import dataclasses
 import math
 import pickle
 
 import numpy as np
 import pytest
 
+import neurocore as nc
 from neurocore import _core
 
 
@@ -209,3 +212,70 @@ def test_constant_and_sampled_references_compare_their_values():
     longer = _core.SampledReference([0.0, 0.5, 2.0, 3.0], np.zeros((4, 2)))
     assert longer != _core.SampledReference([0.0, 0.5, 2.0], np.zeros((3, 2)))
     assert len({sampled(), sampled(), _core.SinusoidReference.paper()}) == 2  # hashable values
+
+
+# --- scenarios ------------------------------------------------------------------------------
+
+COPIES = {
+    "replace": dataclasses.replace, "copy": copy.copy, "deepcopy": copy.deepcopy,
+    "pickle": lambda s: pickle.loads(pickle.dumps(s)),
+}
+
+
+@pytest.mark.parametrize("kind", ["pd", "hybrid"])
+@pytest.mark.parametrize("make_copy", COPIES.values(), ids=COPIES.keys())
+def test_a_copied_scenario_has_its_own_nested_configs(make_copy, kind):
+    original = nc.Scenario.paper(kind)
+    clone = make_copy(original)
+    assert clone == original
+    if kind == "hybrid":
+        clone.controller.k = 99.0
+        clone.controller.identifier.leakage = 0.5
+    else:
+        clone.controller.safety.measurement_bound = 3.0
+        clone.observer.eta_bar = 0.25
+    clone.arm.nu = [1.0, 1.0]
+    clone.sim.seed = 7
+    clone.sim.disturbance.step_time = 2.0
+    assert clone != original
+    assert original == nc.Scenario.paper(kind)  # untouched
+
+
+def test_a_scenario_keeps_its_own_copy_of_the_configs_it_is_given():
+    config, sim = nc.HybridConfig(), nc.SimConfig(duration=1.0)
+    scenario = nc.Scenario(controller=config, sim=sim)
+    config.k, sim.duration = 3.0, 2.0
+    assert scenario.controller.k == 10.0 and scenario.sim.duration == 1.0
+
+
+def test_scenarios_compare_by_value():
+    assert nc.Scenario.paper() == nc.Scenario.paper()
+    assert nc.Scenario.paper("pd") == nc.Scenario.paper("pd")
+    assert nc.Scenario() == nc.Scenario()
+    for other in (nc.Scenario.paper(k=11.0), nc.Scenario.paper(seed=1),
+                  nc.Scenario.paper(arm=nc.ArmParams(m_load=0.1)), nc.Scenario.paper("sliding"),
+                  nc.Scenario.paper(reference=nc.ConstantReference([0.0, 1.0])),
+                  nc.Scenario.paper(settle_time=1.0), nc.Scenario.paper(name="other")):
+        assert other != nc.Scenario.paper()
+    with pytest.raises(TypeError):
+        hash(nc.Scenario.paper())
+
+
+def test_unpickling_a_scenario_validates_it():
+    scenario = nc.Scenario.paper()
+    scenario.settle_time = -1.0  # changed after construction: not checked until used
+    data = pickle.dumps(scenario)
+    with pytest.raises(ValueError, match=r"Scenario\.settle_time"):
+        pickle.loads(data)
+    scenario = nc.Scenario.paper()
+    scenario.sim.log_every = 0
+    with pytest.raises(ValueError, match=r"SimConfig\.log_every"):
+        pickle.loads(pickle.dumps(scenario))
+
+
+def test_copies_never_judge():
+    scenario = nc.Scenario.paper()
+    scenario.settle_time = -1.0
+    assert copy.copy(scenario).settle_time == copy.deepcopy(scenario).settle_time == -1.0
+    with pytest.raises(ValueError, match="settle_time"):
+        dataclasses.replace(scenario)  # replace constructs, and construction checks
