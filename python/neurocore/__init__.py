@@ -44,9 +44,7 @@ from neurocore._core import (
 
 from neurocore.results import SimResult, simulate
 from neurocore.scenario import Scenario
-# the function shadows its module's name on the package: `neurocore.sweep(...)` runs a sweep,
-# `from neurocore.sweep import SweepResult` still reaches the module
-from neurocore.sweep import SweepItem, SweepResult, sweep
+from neurocore.sweeps import SweepItem, SweepResult, sweep
 from neurocore.uncertainty import perturbed_arm
 
 __all__ = [

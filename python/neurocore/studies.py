@@ -22,7 +22,7 @@ import numpy as np
 from neurocore import _core, plotting
 from neurocore.results import SimResult
 from neurocore.scenario import Scenario
-from neurocore.sweep import sweep
+from neurocore.sweeps import sweep
 from neurocore.uncertainty import perturbed_arm
 
 

@@ -1,4 +1,5 @@
-"""neurocore.sweep: the same metrics as serial runs on every executor, in input order."""
+"""neurocore.sweep (in the module neurocore.sweeps): the same metrics as serial runs on every
+executor, in input order."""
 
 import multiprocessing
 import sys
@@ -9,7 +10,7 @@ import numpy as np
 import pytest
 
 import neurocore as nc
-from neurocore.sweep import flatten, scenario_parameters
+from neurocore.sweeps import flatten, scenario_parameters
 
 
 def _scenarios(n, duration=0.5):
@@ -182,3 +183,13 @@ def test_sweep_items_and_results_pickle(scenarios):
     again = pickle.loads(pickle.dumps(result))
     assert [i.metrics for i in again] == [i.metrics for i in result]
     np.testing.assert_array_equal(again[1].result.q, result[1].result.q)
+
+
+def test_the_module_and_the_function_have_their_own_names():
+    import importlib
+
+    module = importlib.import_module("neurocore.sweeps")
+    assert callable(nc.sweep) and nc.sweep is module.sweep
+    import neurocore.sweeps as imported  # the module, not the function of the same name
+
+    assert imported is module and imported.SweepResult is nc.SweepResult
