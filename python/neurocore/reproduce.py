@@ -12,8 +12,10 @@ from typing import Callable, Dict, List
 import numpy as np
 
 from neurocore import _core, plotting
+from neurocore.report import markdown_table, save_figure
 from neurocore.results import SimResult, simulate
 from neurocore.scenario import Scenario
+
 
 def _with_leakage(scenario: Scenario, leakage: float) -> Scenario:
     scenario.controller.identifier.leakage = leakage  # σ_w of the σ-modification
@@ -121,9 +123,7 @@ def figures(results: Dict[str, SimResult], out: Path) -> List[Path]:
     written = []
 
     def save(fig, name):
-        path = out / name
-        fig.savefig(path, dpi=110)
-        written.append(path)
+        written.append(save_figure(fig, out / name))
 
     pd, hybrid, sign = results["pd"], results["hybrid"], results["sign"]
     for j, fig_no in ((0, 2), (1, 3)):
@@ -173,16 +173,6 @@ def figures(results: Dict[str, SimResult], out: Path) -> List[Path]:
     return written
 
 
-def _fmt(v) -> str:
-    if v is None:
-        return "n/a"
-    if isinstance(v, bool):
-        return "yes" if v else "no"
-    if isinstance(v, float):
-        return f"{v:.3g}"
-    return str(v)
-
-
 def report(
     metrics: Dict[str, dict], claims: List[Claim], written: List[Path], seconds: float
 ) -> str:
@@ -196,20 +186,18 @@ def report(
         "",
         "## Claims",
         "",
-        "| paper's claim | measured as | value | needs | holds |",
-        "|---|---|---|---|---|",
     ]
-    for c in claims:
-        lines.append(f"| {c.text} | {c.measure} | {c.value:.3g} | {c.threshold} | "
-                     f"{'yes' if c.holds else '**no**'} |")
+    lines += markdown_table(
+        ("paper's claim", "measured as", "value", "needs", "holds"),
+        [(c.text, c.measure, c.value, c.threshold, "yes" if c.holds else "**no**")
+         for c in claims])
     lines += ["", "## Metrics", "",
               "Tracking and identification errors over t >= 5 s (Euclidean over the joints, rad "
               "and rad/s); peak torque [N m]; torque variation Σ|τ_k - τ_(k-1)| over every tick.",
-              "", "| scenario | duration [s] | " + " | ".join(cols) + " |",
-              "|---|---|" + "---|" * len(cols)]
-    for name, m in metrics.items():
-        cells = " | ".join(_fmt(m[c]) for c in cols)
-        lines.append(f"| {name} | {m['duration']:g} | {cells} |")
+              ""]
+    lines += markdown_table(("scenario", "duration [s]") + cols,
+                                   [(name, m["duration"]) + tuple(m[c] for c in cols)
+                                    for name, m in metrics.items()])
     lines += ["", "## Figures", ""] + [f"- [{p.name}]({p.name})" for p in written]
     return "\n".join(lines) + "\n"
 

@@ -7,6 +7,7 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 import pytest
 
+import neurocore as nc
 from neurocore import cli, studies
 
 
@@ -156,3 +157,60 @@ def test_cli_study_wires_name_out_large_and_workers(tmp_path, monkeypatch, capsy
     assert capsys.readouterr().out == ""
     assert cli.main(["study", "gains", "--workers", "0"]) == 2
     assert "--workers" in capsys.readouterr().err
+
+
+def test_a_study_runs_without_writing_and_writes_from_its_data(tmp_path):
+    data = studies.run_gains(k_values=[10.0], delta_values=[0.1, 1.0], duration=2.0,
+                             progress=False)
+    assert list(tmp_path.iterdir()) == []  # running writes nothing
+    assert [r["delta"] for r in data.rows] == [0.1, 1.0] and data.summary["lost"].shape == (1, 2)
+    files, notes = studies.write_gains(data, tmp_path / "figures")
+    assert sorted(p.name for p in files) == ["gains.csv", "gains.md", "gains.png"]
+    rows = _csv(tmp_path / "figures" / "gains.csv")
+    assert [float(r["rms_tracking_error"]) for r in rows] == \
+        [r["rms_tracking_error"] for r in data.rows]  # written as run, to the last digit
+    assert "2 s runs" in notes[0]
+
+
+@pytest.mark.parametrize("study, kwargs", [
+    ("noise", dict(levels=(0.0, 0.01), seeds=1, duration=1.0)),
+    ("payload", dict(n_plants=2, duration=1.0, settle_time=0.5)),
+])
+def test_rows_say_what_ran_whatever_the_scenarios_are_named(monkeypatch, study, kwargs):
+    module = getattr(studies, study)
+    paper = module.Scenario.paper
+    ran = []
+
+    def renamed(kind, **kw):  # what each run was is no longer in its name
+        kw["name"] = "run"
+        scenario = paper(kind, **kw)
+        ran.append(scenario)
+        return scenario
+
+    monkeypatch.setattr(module.Scenario, "paper", renamed)
+    rows = getattr(studies, f"run_{study}")(progress=False, **kwargs).rows
+    assert len(rows) == len(ran)
+    for row, scenario in zip(rows, ran):
+        if study == "noise":
+            assert row["loop"] == ("pd" if isinstance(scenario.controller, nc.PDConfig)
+                                   else "hybrid")
+            identifier = scenario.observer or scenario.controller.identifier
+            assert row["structure"] == identifier.structure.name
+            assert row["noise_std_q"] == scenario.sim.noise_std_q[0]
+        else:
+            c = scenario.controller
+            kind = "pd" if isinstance(c, nc.PDConfig) else "hybrid" if c.neural_term else "sliding"
+            assert row["controller"] == kind
+            assert row["m_load"] == scenario.arm.m_load
+
+
+def test_the_report_format_is_shared_by_the_studies_and_the_reproduction():
+    from neurocore import report, reproduce
+    from neurocore.studies import noise
+
+    assert noise.report.fmt is report.fmt and reproduce.markdown_table is report.markdown_table
+    assert [report.fmt(v) for v in (None, float("nan"), np.float32(0.5), True, np.bool_(False),
+                                    1234.5678, 7, "text")] == \
+        ["n/a", "n/a", "0.5", "yes", "no", "1.23e+03", "7", "text"]
+    assert report.markdown_table(["a", "b"], [[1.0, "x"], [None, True]]) == \
+        ["| a | b |", "|---|---|", "| 1 | x |", "| n/a | yes |"]

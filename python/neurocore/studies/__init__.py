@@ -1,0 +1,66 @@
+"""Studies beyond the paper, each a sweep of C++ runs that writes PNG figures, a CSV of every
+run and a markdown summary: ``neurocore study NAME --out DIR [--large]``.
+
+- ``noise``: parallel against series-parallel identifier under rising measurement noise
+- ``payload``: PD, sliding-only and hybrid over a Monte-Carlo range of payloads and frictions
+- ``gains``: tracking error and chattering over a grid of the sliding gain k and layer δ
+- ``animate``: the arm following the reference, as a GIF (or MP4)
+
+Each study is a module with a ``run_NAME(...)`` that runs and returns the data
+(:class:`StudyData`), a ``write_NAME(data, out)`` that writes its figures and tables, and
+``NAME_study(out, ...)`` doing both (:class:`StudyResult`). The default sizes run in well under
+two minutes on two cores; ``large=True`` runs more.
+"""
+
+from __future__ import annotations
+
+from typing import Dict, Optional
+
+from neurocore.studies.animate import animate_study, arm_points, run_animate, write_animate
+from neurocore.studies.common import StudyData, StudyResult
+from neurocore.studies.gains import (
+    LOST_THRESHOLD,
+    discrete_gain_limit,
+    gains_study,
+    run_gains,
+    write_gains,
+)
+from neurocore.studies.noise import (
+    LOOPS,
+    NOISE_LEVELS,
+    STRUCTURES,
+    identification_truth,
+    noise_study,
+    run_noise,
+    write_noise,
+)
+from neurocore.studies.payload import CONTROLLERS, payload_study, run_payload, write_payload
+
+#: name -> (function, keyword arguments of the large run)
+STUDIES: Dict[str, tuple] = {
+    "noise": (noise_study, dict(levels=(0.0, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3), seeds=10)),
+    "payload": (payload_study, dict(n_plants=5000, duration=10.0, settle_time=5.0)),
+    "gains": (gains_study, dict(n=32)),
+    "animate": (animate_study, dict(duration=20.0, fps=25)),
+}
+
+
+def run_study(name: str, out, *, large: bool = False, executor=None,
+              progress: Optional[bool] = None, **kwargs) -> StudyResult:
+    """Run one study by name into ``out``; ``large`` picks the bigger configuration, keywords
+    override either."""
+    if name not in STUDIES:
+        raise ValueError(f"study must be one of {', '.join(STUDIES)}, got {name!r}")
+    function, large_kwargs = STUDIES[name]
+    options = dict(large_kwargs) if large else {}
+    options.update(kwargs)
+    return function(out, executor=executor, progress=progress, **options)
+
+
+__all__ = [
+    "CONTROLLERS", "LOOPS", "LOST_THRESHOLD", "NOISE_LEVELS", "STRUCTURES", "STUDIES",
+    "StudyData", "StudyResult", "animate_study", "arm_points", "discrete_gain_limit",
+    "gains_study", "identification_truth", "noise_study", "payload_study", "run_animate",
+    "run_gains", "run_noise", "run_payload", "run_study", "write_animate", "write_gains",
+    "write_noise", "write_payload",
+]
