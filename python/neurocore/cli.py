@@ -3,12 +3,15 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
+import inspect
 import json
 import sys
 from pathlib import Path
 from typing import List, Optional
 
 from neurocore import _core
+from neurocore import scenario as _scenario
 
 
 def _reproduce(args) -> int:
@@ -22,27 +25,23 @@ def _simulate(args) -> int:
     from neurocore.results import simulate
     from neurocore.scenario import Scenario
 
-    overrides = {}
-    if args.k is not None:
-        overrides["k"] = args.k
-    if args.delta is not None:
-        overrides["delta"] = args.delta
-    scenario = Scenario.paper(
-        args.controller,
-        duration=args.duration,
-        log_every=args.log_every,
-        learning=not args.no_learning,
-        structure=args.structure,
-        settle_time=args.settle_time,
-        **overrides,
-    )
+    # options left out keep Scenario.paper()'s defaults
+    given = {name: getattr(args, name) for name in ("duration", "k", "delta", "settle_time")
+             if getattr(args, name) is not None}
+    scenario = Scenario.paper(args.controller, log_every=args.log_every,
+                              learning=not args.no_learning, structure=args.structure, **given)
     result = simulate(scenario)
     metrics = result.metrics()
     print(json.dumps(metrics, indent=2))
     if args.out:
+        from matplotlib.figure import Figure
+
+        from neurocore.plotting import LAYOUTS
+
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
-        result.plot().savefig(out / f"{scenario.name}.png", dpi=110)
+        fig = Figure(figsize=LAYOUTS["overview"][2], layout="constrained")  # not kept by pyplot
+        result.plot(fig=fig).savefig(out / f"{scenario.name}.png", dpi=110)
         (out / f"{scenario.name}.json").write_text(json.dumps(metrics, indent=2) + "\n")
         print(f"wrote {out / (scenario.name + '.png')} and {scenario.name}.json", file=sys.stderr)
     return 0
@@ -86,6 +85,12 @@ def _study(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    # choices and defaults come from where they are defined, not typed here again
+    from neurocore.studies import STUDIES
+
+    paper = inspect.signature(_scenario.Scenario.paper).parameters
+    settle = {f.name: f.default for f in dataclasses.fields(_scenario.Scenario)}["settle_time"]
+
     parser = argparse.ArgumentParser(
         prog="neurocore", description="Neural adaptive control of a two-link manipulator."
     )
@@ -99,20 +104,24 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(run=_reproduce)
 
     p = sub.add_parser("simulate", help="run one paper scenario and print its metrics")
-    p.add_argument("--controller", default="hybrid", choices=("pd", "hybrid", "sliding", "sign"))
-    p.add_argument("--duration", type=float, default=20.0, help="simulated seconds (default 20)")
-    p.add_argument("--log-every", type=int, default=10)
+    p.add_argument("--controller", default=paper["controller"].default,
+                   choices=_scenario.PAPER_CONTROLLERS)
+    p.add_argument("--duration", type=float,
+                   help=f"simulated seconds (default {_core.SimConfig().duration:g})")
+    p.add_argument("--log-every", type=int, default=paper["log_every"].default,
+                   help="log every n-th tick (default %(default)s)")
     p.add_argument("--k", type=float, help="sliding-mode gain k (hybrid kinds)")
     p.add_argument("--delta", type=float, help="boundary-layer width delta (hybrid kinds)")
     p.add_argument("--no-learning", action="store_true", help="freeze W at W(0)")
-    p.add_argument("--structure", default="parallel", choices=("parallel", "series_parallel"))
-    p.add_argument("--settle-time", type=float, default=5.0,
-                   help="tracking metrics are taken after this time [s] (default 5)")
+    p.add_argument("--structure", default=paper["structure"].default,
+                   choices=tuple(_core.IdentifierStructure.__members__))
+    p.add_argument("--settle-time", type=float,
+                   help=f"tracking metrics are taken after this time [s] (default {settle:g})")
     p.add_argument("--out", help="folder for a plot and the metrics as JSON")
     p.set_defaults(run=_simulate)
 
     p = sub.add_parser("study", help="noise, payload, gains or animate study: figures and tables")
-    p.add_argument("name", choices=("noise", "payload", "gains", "animate", "all"))
+    p.add_argument("name", choices=(*STUDIES, "all"))
     p.add_argument("--out", default="out/studies", help="output folder (default: out/studies)")
     p.add_argument("--large", action="store_true", help="the bigger configuration (minutes)")
     p.add_argument("--workers", type=int, help="threads (default: one per core; 1 = serial)")

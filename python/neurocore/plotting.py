@@ -1,5 +1,10 @@
-"""matplotlib figures of SimResult. Figures are built without pyplot, so they work headless
-and from threads; call ``fig.savefig(path)`` or display them in a notebook."""
+"""matplotlib figures of SimResult.
+
+:func:`plot_result` (``SimResult.plot``) draws into the figure (``fig=``) or, for the
+single-panel kinds, the axes (``ax=``) it is given; given neither, it makes a pyplot figure, so
+that ``plt.show()`` shows it. :func:`new_figure` builds figures without pyplot, which work
+headless and from threads (the reproduction and the studies use it); to plot from a thread,
+pass ``fig=matplotlib.figure.Figure()``."""
 
 from __future__ import annotations
 
@@ -9,6 +14,12 @@ import numpy as np
 from matplotlib.figure import Figure
 
 KINDS = ("overview", "tracking", "tracking_error", "torque", "weights", "identification")
+#: kind -> (rows, columns, figure size in inches) of the figure plot_result makes
+LAYOUTS = {"overview": (3, 2, (11, 9)), "tracking": (2, 1, (8, 6)),
+           "identification": (2, 1, (8, 6)), "tracking_error": (1, 1, (8.0, 4.5)),
+           "torque": (1, 1, (8.0, 4.5)), "weights": (1, 1, (8.0, 4.5))}
+#: the kinds drawn on one pair of axes, which ``ax=`` can take
+SINGLE_PANEL = ("tracking_error", "torque", "weights")
 
 
 def new_figure(rows: int = 1, cols: int = 1, size=(8.0, 4.5)):
@@ -64,24 +75,43 @@ def tracking_error(ax, r, label: Optional[str] = None):
     ax.legend(loc="upper right", fontsize=8)
 
 
-def plot_result(r, kind: str = "overview", fig=None):
+def _draw(r, kind: str, axes) -> None:
+    if kind == "overview":
+        tracking(axes[0], r, 0)
+        tracking(axes[1], r, 1)
+        torque(axes[2], r)
+        weights(axes[3], r)
+        identification(axes[4], r, 0)
+        identification(axes[5], r, 1)
+        axes[0].figure.suptitle(f"neurocore: {r.scenario.name}")
+    elif kind in ("tracking", "identification"):
+        for j in range(2):
+            (tracking if kind == "tracking" else identification)(axes[j], r, j)
+    else:
+        {"torque": torque, "weights": weights, "tracking_error": tracking_error}[kind](axes[0], r)
+
+
+def plot_result(r, kind: str = "overview", fig=None, ax=None):
+    """Draws one kind of plot of a SimResult and returns its figure.
+
+    ``ax``: axes to draw a single-panel kind into (``"tracking_error"``, ``"torque"``,
+    ``"weights"``); ``fig``: a figure to add the kind's panels to (every kind); neither: a
+    new pyplot figure."""
     if kind not in KINDS:
         raise ValueError(f"kind must be one of {', '.join(KINDS)}, got {kind!r}")
-    if kind == "overview":
-        fig, ax = new_figure(3, 2, size=(11, 9))
-        tracking(ax[0], r, 0)
-        tracking(ax[1], r, 1)
-        torque(ax[2], r)
-        weights(ax[3], r)
-        identification(ax[4], r, 0)
-        identification(ax[5], r, 1)
-        fig.suptitle(f"neurocore: {r.scenario.name}")
-        return fig
-    if kind in ("tracking", "identification"):
-        fig, ax = new_figure(2, 1, size=(8, 6))
-        for j in range(2):
-            (tracking if kind == "tracking" else identification)(ax[j], r, j)
-        return fig
-    fig, ax = new_figure()
-    {"torque": torque, "weights": weights, "tracking_error": tracking_error}[kind](ax[0], r)
+    if ax is not None:
+        if fig is not None:
+            raise ValueError("give fig or ax, not both")
+        if kind not in SINGLE_PANEL:
+            raise ValueError(f"ax takes the single-panel kinds ({', '.join(SINGLE_PANEL)}); "
+                             f"{kind!r} has {LAYOUTS[kind][0] * LAYOUTS[kind][1]} panels: "
+                             "pass fig instead")
+        _draw(r, kind, [ax])
+        return ax.figure
+    rows, cols, size = LAYOUTS[kind]
+    if fig is None:
+        import matplotlib.pyplot as plt
+
+        fig = plt.figure(figsize=size, layout="constrained")
+    _draw(r, kind, fig.subplots(rows, cols, squeeze=False).ravel())
     return fig

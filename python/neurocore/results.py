@@ -10,7 +10,9 @@ import numpy as np
 from neurocore import _core
 from neurocore.scenario import Scenario
 
-STATUS_FLAGS = ("torque_limited", "measurement_fault", "identifier_fault", "plant_fault")
+#: the Status flags in bit order, as the binding has them
+STATUS_FLAGS = tuple(name for name, value in sorted(_core.Status.__members__.items(),
+                                                    key=lambda item: int(item[1])) if int(value))
 
 
 @dataclass
@@ -108,13 +110,15 @@ class SimResult:
             "settle_time": float(settle),
         }
 
-    def plot(self, kind: str = "overview", fig=None):
+    def plot(self, kind: str = "overview", fig=None, ax=None):
         """A matplotlib Figure: ``"overview"`` (tracking, torque, weights, identification),
         ``"tracking"``, ``"tracking_error"``, ``"torque"``, ``"weights"`` or
-        ``"identification"``."""
+        ``"identification"``; drawn into ``fig``, or for the single-panel kinds into ``ax``,
+        when given, else into a new pyplot figure (see :func:`neurocore.plotting.plot_result`).
+        """
         from neurocore import plotting
 
-        return plotting.plot_result(self, kind, fig=fig)
+        return plotting.plot_result(self, kind, fig=fig, ax=ax)
 
 
 def simulate(scenario: Scenario) -> SimResult:

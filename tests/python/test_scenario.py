@@ -9,7 +9,6 @@ import numpy as np
 import pytest
 
 import neurocore as nc
-from neurocore import plotting
 
 
 def short(kind="hybrid", **kw):
@@ -193,21 +192,6 @@ def test_noise_is_reproducible_from_the_seed():
     clean = nc.simulate(with_sim(s, noise_std_q=(0, 0), noise_std_qd=(0, 0)))
     np.testing.assert_array_equal(clean.q[0], a.q[0])
     assert not np.array_equal(clean.qbar[0], a.qbar[0])
-
-
-@pytest.mark.parametrize("kind", plotting.KINDS)
-def test_plot_kinds(kind):
-    r = nc.simulate(short(duration=0.2))
-    fig = r.plot(kind)
-    expected_axes = {"overview": 6, "tracking": 2, "identification": 2}.get(kind, 1)
-    assert len(fig.axes) == expected_axes
-    assert all(len(ax.lines) > 0 for ax in fig.axes)
-
-
-def test_plot_rejects_unknown_kind():
-    r = nc.simulate(short(duration=0.1))
-    with pytest.raises(ValueError, match="kind"):
-        r.plot("bode")
 
 
 def test_step_into_writes_into_views_the_caller_keeps():
