@@ -20,13 +20,50 @@ PYBIND11_MODULE(_core, m) {
   m.attr("__version__") = NEUROCORE_VERSION;
   py::register_exception<ConfigError>(m, "ConfigError", PyExc_ValueError);
 
-  py::enum_<Status>(m, "Status", py::arithmetic(),
-                    "Per-tick status flags: they combine with |; test one with `status & Status.flag`.")
-      .value("ok", Status::ok)
+  py::enum_<Status> status(
+      m, "Status", py::arithmetic(),
+      "Per-tick status flags, as the per-tick calls return them. neurocore.Status is the "
+      "enum.IntFlag of the same bits (combine with |, test with &, prints its flags). A Status "
+      "compares equal to the int of its bits (so to neurocore.Status), & and | with an int give "
+      "an int, and it is false when no flag is set; every call that takes a Status also takes "
+      "such an int.");
+  status.value("ok", Status::ok)
       .value("torque_limited", Status::torque_limited)
       .value("measurement_fault", Status::measurement_fault)
       .value("identifier_fault", Status::identifier_fault)
       .value("plant_fault", Status::plant_fault);
+  bind::refuse_unknown_values<Status>();  // Status(16) raises: no flag has that bit
+  py::implicitly_convertible<py::int_, Status>();  // through the checked constructor
+  // by value against ints: py::enum_ compares an enum class only with itself
+  using Bits = long long;
+  auto with_int = [&status](const char* name, Bits (*op)(Bits, Bits)) {
+    status.attr(name) = py::cpp_function(
+        [op](Status a, const py::object& b) -> py::object {
+          const Bits x = static_cast<Bits>(a);
+          if (py::isinstance<Status>(b))
+            return py::int_(op(x, static_cast<Bits>(b.cast<Status>())));
+          if (py::isinstance<py::int_>(b)) return py::int_(op(x, b.cast<Bits>()));
+          return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+        },
+        py::name(name), py::is_method(status), py::arg("other"));
+  };
+  with_int("__and__", [](Bits a, Bits b) { return a & b; });
+  with_int("__rand__", [](Bits a, Bits b) { return a & b; });
+  with_int("__or__", [](Bits a, Bits b) { return a | b; });
+  with_int("__ror__", [](Bits a, Bits b) { return a | b; });
+  auto compare = [&status](const char* name, bool equal) {
+    status.attr(name) = py::cpp_function(
+        [equal](Status a, const py::object& b) -> py::object {
+          if (!py::isinstance<Status>(b) && !py::isinstance<py::int_>(b))
+            return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+          const bool same = py::int_(static_cast<Bits>(a)).equal(py::int_(b));
+          return py::bool_(same == equal);
+        },
+        py::name(name), py::is_method(status), py::arg("other"));
+  };
+  compare("__eq__", true);
+  compare("__ne__", false);  // __hash__ stays the int's, as equality now demands
+  status.def("__bool__", [](Status s) { return s != Status::ok; });
   m.def("is_fault", &is_fault, py::arg("status"));
 
   bind::bind_arm(m);

@@ -30,7 +30,6 @@ from neurocore._core import (
     SimConfig,
     SimLog,
     SinusoidReference,
-    Status,
     IdentifierStructure,
     SwitchingLaw,
     TwoLinkArm,
@@ -44,6 +43,7 @@ from neurocore._core import (
 
 from neurocore.results import SimResult, simulate
 from neurocore.scenario import Scenario
+from neurocore.status import Status, status_counts, status_names
 from neurocore.sweeps import SweepItem, SweepResult, sweep
 from neurocore.uncertainty import perturbed_arm
 
@@ -83,6 +83,8 @@ __all__ = [
     "solve_lyapunov",
     "solve_riccati",
     "Status",
+    "status_counts",
+    "status_names",
     "IdentifierStructure",
     "sweep",
     "SweepItem",

@@ -10,7 +10,7 @@ class ConfigError(ValueError):
     pass
 class Status:
     """
-    Per-tick status flags: they combine with |; test one with `status & Status.flag`.
+    Per-tick status flags, as the per-tick calls return them. neurocore.Status is the enum.IntFlag of the same bits (combine with |, test with &, prints its flags). A Status compares equal to the int of its bits (so to neurocore.Status), & and | with an int give an int, and it is false when no flag is set; every call that takes a Status also takes such an int.
     
     Members:
     
@@ -30,11 +30,11 @@ class Status:
     ok: typing.ClassVar[Status]
     plant_fault: typing.ClassVar[Status]
     torque_limited: typing.ClassVar[Status]
-    @typing.overload
-    def __eq__(self, other: Status) -> bool:
+    def __and__(self, other: typing.Any) -> typing.Any:
         ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
+    def __bool__(self) -> bool:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
         ...
     @typing.overload
     def __ge__(self, other: Status) -> bool:
@@ -70,13 +70,15 @@ class Status:
     @typing.overload
     def __lt__(self, other: typing.Any) -> None:
         ...
-    @typing.overload
-    def __ne__(self, other: Status) -> bool:
+    def __ne__(self, other: typing.Any) -> typing.Any:
         ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
+    def __or__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __rand__(self, other: typing.Any) -> typing.Any:
         ...
     def __repr__(self) -> str:
+        ...
+    def __ror__(self, other: typing.Any) -> typing.Any:
         ...
     def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
@@ -214,67 +216,67 @@ class ArmParams:
     def friction_epsilon(self) -> float:
         ...
     @friction_epsilon.setter
-    def friction_epsilon(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def friction_epsilon(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def g(self) -> float:
         ...
     @g.setter
-    def g(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def g(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def kappa(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @kappa.setter
-    def kappa(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def kappa(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def l1(self) -> float:
         ...
     @l1.setter
-    def l1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def l1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def l2(self) -> float:
         ...
     @l2.setter
-    def l2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def l2(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def m1(self) -> float:
         ...
     @m1.setter
-    def m1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def m1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def m2(self) -> float:
         ...
     @m2.setter
-    def m2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def m2(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def m_load(self) -> float:
         ...
     @m_load.setter
-    def m_load(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def m_load(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def nu(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @nu.setter
-    def nu(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def nu(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def r1(self) -> float:
         ...
     @r1.setter
-    def r1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def r1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def r2(self) -> float:
         ...
     @r2.setter
-    def r2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def r2(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class ArmState:
     """
@@ -303,13 +305,13 @@ class ArmState:
     def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @q.setter
-    def q(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def q(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @qd.setter
-    def qd(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
 class TwoLinkArm:
     """
@@ -499,109 +501,109 @@ class IdentifierConfig:
     def A(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
     @A.setter
-    def A(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def A(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def D_sigma(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
     @D_sigma.setter
-    def D_sigma(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def D_sigma(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def K(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
     @K.setter
-    def K(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def K(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def K_bar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
     @K_bar.setter
-    def K_bar(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def K_bar(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def Lambda(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @Lambda.setter
-    def Lambda(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def Lambda(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def Lambda_f(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
     @Lambda_f.setter
-    def Lambda_f(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def Lambda_f(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def Q0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
     @Q0.setter
-    def Q0(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def Q0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def W0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
     @W0.setter
-    def W0(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def W0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def W_bar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
     @W_bar.setter
-    def W_bar(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def W_bar(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def eta_bar(self) -> float:
         ...
     @eta_bar.setter
-    def eta_bar(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def eta_bar(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def leakage(self) -> float:
         ...
     @leakage.setter
-    def leakage(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def leakage(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def sigma_a(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @sigma_a.setter
-    def sigma_a(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def sigma_a(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def sigma_b(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @sigma_b.setter
-    def sigma_b(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def sigma_b(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def sigma_c(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @sigma_c.setter
-    def sigma_c(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def sigma_c(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def w_bound(self) -> float:
         ...
     @w_bound.setter
-    def w_bound(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def w_bound(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def w_max(self) -> float:
         ...
     @w_max.setter
-    def w_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def w_max(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def xhat0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @xhat0.setter
-    def xhat0(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def xhat0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def xhat_bound(self) -> float:
         ...
     @xhat_bound.setter
-    def xhat_bound(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def xhat_bound(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class DnnIdentifier:
     """
@@ -703,19 +705,19 @@ class ReferenceSample:
     def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @q.setter
-    def q(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def q(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @qd.setter
-    def qd(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def qdd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @qdd.setter
-    def qdd(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def qdd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
 class Reference:
     """
@@ -931,13 +933,13 @@ class SafetyConfig:
     def measurement_bound(self) -> float:
         ...
     @measurement_bound.setter
-    def measurement_bound(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def measurement_bound(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def torque_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @torque_limit.setter
-    def torque_limit(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def torque_limit(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
 class ControlOutput:
     """
@@ -967,25 +969,25 @@ class ControlOutput:
     def delta_star(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @delta_star.setter
-    def delta_star(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def delta_star(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def tau(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @tau.setter
-    def tau(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def tau(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def u1(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @u1.setter
-    def u1(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def u1(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def u2(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @u2.setter
-    def u2(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def u2(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
 class PDConfig:
     """
@@ -1019,13 +1021,13 @@ class PDConfig:
     def kd(self) -> float:
         ...
     @kd.setter
-    def kd(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def kd(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def kp(self) -> float:
         ...
     @kp.setter
-    def kp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def kp(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class HybridConfig:
     """
@@ -1063,19 +1065,19 @@ class HybridConfig:
     def Qc(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
     @Qc.setter
-    def Qc(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def Qc(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def delta(self) -> float:
         ...
     @delta.setter
-    def delta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def delta(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def k(self) -> float:
         ...
     @k.setter
-    def k(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def k(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class Controller:
     """
@@ -1152,43 +1154,43 @@ class Disturbance:
     def constant(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @constant.setter
-    def constant(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def constant(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def random_bandwidth(self) -> float:
         ...
     @random_bandwidth.setter
-    def random_bandwidth(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def random_bandwidth(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def random_std(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @random_std.setter
-    def random_std(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def random_std(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def sine_amplitude(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @sine_amplitude.setter
-    def sine_amplitude(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def sine_amplitude(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def sine_frequency(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @sine_frequency.setter
-    def sine_frequency(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def sine_frequency(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def step(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @step.setter
-    def step(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def step(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def step_time(self) -> float:
         ...
     @step_time.setter
-    def step_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def step_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class SimConfig:
     """
@@ -1223,19 +1225,19 @@ class SimConfig:
     def dt(self) -> float:
         ...
     @dt.setter
-    def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def dt(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def duration(self) -> float:
         ...
     @duration.setter
-    def duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def duration(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def log_every(self) -> int:
         ...
     @log_every.setter
-    def log_every(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def log_every(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def log_samples(self) -> int:
@@ -1244,31 +1246,31 @@ class SimConfig:
     def noise_std_q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @noise_std_q.setter
-    def noise_std_q(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def noise_std_q(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def noise_std_qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @noise_std_qd.setter
-    def noise_std_qd(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def noise_std_qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def q0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @q0.setter
-    def q0(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def q0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def qd0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @qd0.setter
-    def qd0(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def qd0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def seed(self) -> int:
         ...
     @seed.setter
-    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def seed(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def steps(self) -> int:

@@ -9,16 +9,15 @@ import numpy as np
 
 from neurocore import _core
 from neurocore.scenario import Scenario
-
-#: the Status flags in bit order, as the binding has them
-STATUS_FLAGS = tuple(name for name, value in sorted(_core.Status.__members__.items(),
-                                                    key=lambda item: int(item[1])) if int(value))
+from neurocore.status import STATUS_FLAGS  # noqa: F401  (the flag names, in bit order)
 
 
 @dataclass
 class SimResult:
     """One run, time-major: ``t`` (N,), ``q, qd, q_ref, qd_ref, tau, u1, u2, xhat, qbar``
-    (N, 2), ``W`` (N, 2, 2), ``s`` (N,) dead-zone flag, ``status`` (N,) Status bits.
+    (N, 2), ``W`` (N, 2, 2), ``s`` (N,) dead-zone flag, ``status`` (N,) Status bits
+    (``status & Status.torque_limited``; :func:`neurocore.status_names` and
+    :func:`neurocore.status_counts` decode them).
 
     Row i is the true state at ``t[i]`` and what the controller applied over
     [t[i], t[i] + dt]; ``qbar`` is what the controller measured. ``xhat``/``W`` are NaN when
