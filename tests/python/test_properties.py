@@ -1,9 +1,13 @@
 """Property tests on the Python API: whatever is passed in (NaN, inf, huge floats, wrong shapes,
-wrong types), construction raises ValueError/TypeError or gives a valid object, and the per-tick
-calls give finite results (a controller's torque is always finite)."""
+wrong types), construction either raises ValueError/TypeError naming the bad field and what it
+got, or gives an object that works (the arm, identifier, controller or simulator it configures
+runs a step with finite results), and the per-tick calls give finite results (a controller's
+torque is always finite)."""
 
+import copy
 import math
 import pickle
+import re
 
 import numpy as np
 import pytest
@@ -14,7 +18,6 @@ from hypothesis.extra import numpy as hnp
 from neurocore import _core
 
 SETTINGS = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-FEW = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 REJECTED = (ValueError, TypeError)
 
 # --- value strategies ----------------------------------------------------------------------
@@ -76,32 +79,99 @@ def config_or_none(cls):
 
 
 def valid_config(cls):
-    """A random valid instance: the default stands in for a rejected draw (no filtering)."""
+    """A random valid instance, to use as a nested field or to build a controller from: a
+    rejected draw is replaced by the default (no filtering, so no health-check failures)."""
     return config_or_none(cls).map(lambda obj: cls() if obj is None else obj)
 
 
-def assert_valid_value(obj):
-    """A constructed config passes its own validation, has no NaN and pickles to itself."""
-    if hasattr(obj, "validate"):
-        obj.validate()
-    for name, value in obj.__getstate__().items():
-        if isinstance(value, (float, np.ndarray)):
-            assert not np.any(np.isnan(value)), name
-    assert repr(pickle.loads(pickle.dumps(obj))) == repr(obj)
-
-
 CONFIG_TYPES = [_core.ArmParams, _core.IdentifierConfig, _core.HybridConfig, _core.PDConfig,
-                _core.SimConfig, _core.Disturbance]
+                _core.SafetyConfig, _core.SimConfig, _core.Disturbance]
+FIELD = re.compile(r"\b(" + "|".join(c.__name__ for c in CONFIG_TYPES) + r")((?:\.\w+)+)")
+
+
+def named_field(message):
+    """The field an error message names ("HybridConfig.safety.torque_limit"), when it is one of
+    the config types' real fields, else None."""
+    match = FIELD.search(message)
+    if match is None:
+        return None
+    value = getattr(_core, match.group(1))()
+    for part in match.group(2).split(".")[1:]:
+        state = value.__getstate__() if hasattr(value, "validate") else {}
+        if part not in state:
+            return None
+        value = state[part]
+    return match.group(0)
+
+
+def assert_rejection_names_a_field(err):
+    message = str(err)
+    assert named_field(message), f"{type(err).__name__} names no field: {message}"
+    assert "got" in message, f"{type(err).__name__} does not say what it got: {message}"
+
+
+Q, QD = np.array([0.1, -0.2]), np.array([0.5, 0.3])
+REF = _core.ReferenceSample(q=[0.0, 1.0], qd=[1.0, 0.0], qdd=[0.0, -1.0])
+
+
+def assert_runs_a_step(obj):
+    """Builds what the config configures and runs one step: the outputs are finite."""
+    if isinstance(obj, _core.ArmParams):
+        x = _core.ArmState(q=Q, qd=QD)
+        status = _core.TwoLinkArm(obj).step(x, [1.0, -1.0], 1e-4)
+        assert status in (_core.Status.ok, _core.Status.plant_fault)
+        assert np.all(np.isfinite(x.q)) and np.all(np.isfinite(x.qd))
+        return
+    if isinstance(obj, (_core.SimConfig, _core.Disturbance)):
+        sim = obj if isinstance(obj, _core.SimConfig) else _core.SimConfig(disturbance=obj)
+        sim = copy.copy(sim)
+        sim.duration = 3 * sim.dt  # three ticks are enough to run every part of the loop
+        log = _core.simulate(sim, _core.TwoLinkArm(), _core.PDController(),
+                             _core.SinusoidReference.paper())
+        assert log.samples >= 1 and np.all(np.isfinite(log.tau))
+        assert log.diverged or np.all(np.isfinite(log.q))
+        return
+    if isinstance(obj, _core.IdentifierConfig):
+        try:
+            ident = _core.DnnIdentifier(obj)
+        except ValueError as err:  # a combination of fields the gain's equation cannot solve
+            assert re.match(r"solve_(riccati|lyapunov): ", str(err)), str(err)
+            return
+        ident.step(Q, QD, [1.0, -1.0], 1e-4)
+        assert np.all(np.isfinite(ident.xhat)) and np.all(np.isfinite(ident.W))
+        return
+    if isinstance(obj, _core.SafetyConfig):
+        obj = _core.PDConfig(safety=obj)
+    if isinstance(obj, _core.PDConfig):
+        controller = _core.PDController(obj)
+    else:
+        try:
+            controller = _core.HybridController(obj)
+        except ValueError as err:
+            assert re.match(r"solve_(riccati|lyapunov): ", str(err)), str(err)
+            return
+    out = controller.step(Q, QD, REF, 1e-4)
+    assert np.all(np.isfinite(out.tau))
+    assert np.all(np.abs(out.tau) <= obj.safety.torque_limit)
 
 
 @pytest.mark.parametrize("cls", CONFIG_TYPES, ids=lambda c: c.__name__)
 @SETTINGS
 @given(data=st.data())
-def test_config_construction_raises_or_is_valid(cls, data):
-    obj = build(cls, data.draw(kwargs_for(cls)))
-    event("rejected" if obj is None else "valid")
-    if obj is not None:
-        assert_valid_value(obj)
+def test_every_draw_is_refused_naming_a_field_or_builds_a_working_object(cls, data):
+    kwargs = data.draw(kwargs_for(cls))
+    try:
+        obj = cls(**kwargs)
+    except REJECTED as err:
+        event(f"rejected: {type(err).__name__}")
+        assert_rejection_names_a_field(err)
+        return
+    event("valid")
+    for name, value in obj.__getstate__().items():  # nothing invalid got past validation
+        if isinstance(value, (float, np.ndarray)):
+            assert not np.any(np.isnan(value)), name
+    assert pickle.loads(pickle.dumps(obj)) == obj
+    assert_runs_a_step(obj)
 
 
 @pytest.mark.parametrize("kwargs", [
@@ -117,12 +187,6 @@ def test_unused_gain_fields_are_validated_too(kwargs):
 
 
 vec2 = array_of((2,))
-
-
-@FEW
-@given(params=valid_config(_core.ArmParams))
-def test_any_valid_arm_params_build_an_arm(params):
-    _core.TwoLinkArm(params)  # validated params are never rejected later
 
 
 moderate = st.floats(1e-2, 1e2)
