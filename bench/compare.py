@@ -6,8 +6,9 @@
 2. simulate   neurocore.simulate(Scenario): the Python layer around the same C++ loop
 3. api        neurocore's per-step Python API in a Python loop (SinusoidReference.sample,
               HybridController.step, TwoLinkArm.step), logging into preallocated NumPy arrays
-4. numpy      bench/loops.py numpy_loop: NumPy arrays, a Python loop over ticks
-5. python     bench/loops.py python_loop: Python floats and `math`
+4. numpy      the test oracle's numpy_loop (tests/python/oracle.py): NumPy arrays, a Python
+              loop over ticks
+5. python     the test oracle's python_loop: Python floats and `math`
 
 cpp, simulate and api run --duration; numpy and python run only --slow-duration (they are
 100x to 1000x slower), and their full-horizon time in the table is that measurement scaled by
@@ -29,8 +30,9 @@ import time
 
 import numpy as np
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import loops  # noqa: E402
+# the independent loops are the tests' oracle: one copy, in the tests' folder
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "tests" / "python"))
+import oracle  # noqa: E402
 
 import neurocore  # noqa: E402
 from neurocore import _core  # noqa: E402
@@ -139,8 +141,8 @@ def main(argv=None) -> int:
     api_wall, api = run_api(args.duration)
     runs.append(("api", "per-step Python API in a Python loop", args.duration, full_steps,
                  api_wall, deviation(api, cpp)))
-    for name, label, loop in (("numpy", "bench/loops.py numpy_loop", loops.numpy_loop),
-                              ("python", "bench/loops.py python_loop", loops.python_loop)):
+    for name, label, loop in (("numpy", "oracle numpy_loop", oracle.numpy_loop),
+                              ("python", "oracle python_loop", oracle.python_loop)):
         wall, data = run_loop(loop, args.slow_duration)
         runs.append((name, label, args.slow_duration, slow_steps, wall, deviation(data, cpp)))
 

@@ -1,4 +1,5 @@
-"""The C++ closed loop against two independent re-implementations from SPEC.md (bench/loops.py):
+"""The C++ closed loop against two independent re-implementations from SPEC.md (the oracle,
+tests/python/oracle.py):
 same discretization (RK4 plant with torque held, explicit-Euler identifier, controller on the
 state at t_k), so the trajectories must agree to rounding, not to a discretization error.
 
@@ -8,7 +9,7 @@ q, qd, tau, xhat and W, below 1e-8 over 1 s at dt = 1e-4."""
 import numpy as np
 import pytest
 
-import loops
+import oracle
 from neurocore import _core
 
 DT, DURATION, TOL = 1e-4, 1.0, 1e-8
@@ -40,7 +41,7 @@ def case(request):
     return request.param, kwargs, run_cpp(**kwargs)
 
 
-@pytest.mark.parametrize("loop", [loops.numpy_loop, loops.python_loop], ids=["numpy", "python"])
+@pytest.mark.parametrize("loop", [oracle.numpy_loop, oracle.python_loop], ids=["numpy", "python"])
 def test_cpp_trajectory_matches_reference_loop(case, loop):
     name, kwargs, cpp = case
     ref = loop(duration=DURATION, dt=DT, **kwargs)
@@ -71,7 +72,7 @@ def test_the_runs_are_not_trivial(case):
 def test_log_every_subsamples_the_same_trajectory():
     full = run_cpp("hybrid")
     sub = run_cpp("hybrid", log_every=7)
-    ref = loops.python_loop(duration=DURATION, dt=DT, log_every=7)
+    ref = oracle.python_loop(duration=DURATION, dt=DT, log_every=7)
     assert sub.samples == len(ref["t"]) == -(-round(DURATION / DT) // 7)
     for field in COMPARED:
         np.testing.assert_array_equal(getattr(sub, field), getattr(full, field)[::7])

@@ -1,12 +1,14 @@
-"""Two independent re-implementations of neurocore's closed loop, written from SPEC.md.
+"""The test oracle: two independent re-implementations of neurocore's closed loop, written from
+SPEC.md.
 
-They exist to check the C++ simulator (tests/python/test_against_numpy.py) and to measure what the
-C++ core buys (bench/compare.py). Both use the discretization of SPEC section 4 as neurocore's
-simulator does: at tick k (t_k = k dt) the controller sees the state at t_k; the torque is held
-over [t_k, t_k + dt] while the plant advances by one classic RK4 step; the identifier advances by
-one explicit-Euler step on q̄(t_k) and the applied torque; the logged x̂, W are those at t_k, before
-the tick advances them. Coulomb friction is κ sign(q') with sign(0) = 0. Paper defaults only:
-SPEC sections 1-4 (no noise, no disturbance, no torque limits, no measurement-fault handling).
+They exist to check the C++ simulator (tests/python/test_against_numpy.py, which imports this module
+from its own folder) and to measure what the C++ core buys (bench/compare.py). Both use the
+discretization of SPEC section 4 as neurocore's simulator does: at tick k (t_k = k dt) the
+controller sees the state at t_k; the torque is held over [t_k, t_k + dt] while the plant advances
+by one classic RK4 step; the identifier advances by one explicit-Euler step on q̄(t_k) and the
+applied torque; the logged x̂, W are those at t_k, before the tick advances them. Coulomb friction
+is κ sign(q') with sign(0) = 0. Paper defaults only: SPEC sections 1-4 (no noise, no disturbance, no
+torque limits, no measurement-fault handling).
 
     numpy_loop(controller="hybrid", switching="boundary_layer", duration=1.0, dt=1e-4,
                log_every=1, k=10.0, delta=0.1) -> dict
