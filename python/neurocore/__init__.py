@@ -30,7 +30,6 @@ from neurocore._core import (
     SimConfig,
     SimLog,
     SinusoidReference,
-    Status,
     IdentifierStructure,
     SwitchingLaw,
     TwoLinkArm,
@@ -44,9 +43,8 @@ from neurocore._core import (
 
 from neurocore.results import SimResult, simulate
 from neurocore.scenario import Scenario
-# the function shadows its module's name on the package: `neurocore.sweep(...)` runs a sweep,
-# `from neurocore.sweep import SweepResult` still reaches the module
-from neurocore.sweep import SweepItem, SweepResult, sweep
+from neurocore.status import Status, status_counts, status_names
+from neurocore.sweeps import SweepItem, SweepResult, sweep
 from neurocore.uncertainty import perturbed_arm
 
 __all__ = [
@@ -85,6 +83,8 @@ __all__ = [
     "solve_lyapunov",
     "solve_riccati",
     "Status",
+    "status_counts",
+    "status_names",
     "IdentifierStructure",
     "sweep",
     "SweepItem",

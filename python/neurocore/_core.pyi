@@ -10,7 +10,7 @@ class ConfigError(ValueError):
     pass
 class Status:
     """
-    Per-tick status flags: they combine with ``|``; test one with `status & Status.flag`.
+    Per-tick status flags, as the per-tick calls return them. neurocore.Status is the enum.IntFlag of the same bits (combine with |, test with &, prints its flags). A Status compares equal to the int of its bits (so to neurocore.Status), & and | with an int give an int, and it is false when no flag is set; every call that takes a Status also takes such an int.
     
     Members:
     
@@ -23,21 +23,18 @@ class Status:
       identifier_fault
     
       plant_fault
-    
-      fault_timeout
     """
     __members__: typing.ClassVar[dict[str, Status]]
-    fault_timeout: typing.ClassVar[Status]
     identifier_fault: typing.ClassVar[Status]
     measurement_fault: typing.ClassVar[Status]
     ok: typing.ClassVar[Status]
     plant_fault: typing.ClassVar[Status]
     torque_limited: typing.ClassVar[Status]
-    @typing.overload
-    def __eq__(self, other: Status) -> bool:
+    def __and__(self, other: typing.Any) -> typing.Any:
         ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
+    def __bool__(self) -> bool:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
         ...
     @typing.overload
     def __ge__(self, other: Status) -> bool:
@@ -73,13 +70,15 @@ class Status:
     @typing.overload
     def __lt__(self, other: typing.Any) -> None:
         ...
-    @typing.overload
-    def __ne__(self, other: Status) -> bool:
+    def __ne__(self, other: typing.Any) -> typing.Any:
         ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
+    def __or__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __rand__(self, other: typing.Any) -> typing.Any:
         ...
     def __repr__(self) -> str:
+        ...
+    def __ror__(self, other: typing.Any) -> typing.Any:
         ...
     def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
@@ -189,10 +188,13 @@ class ArmParams:
     """
     Two-link arm parameters (SPEC section 1), paper defaults. Masses [kg], lengths and radii [m], g [m/s^2], nu (2,) viscous [N m s/rad], kappa (2,) Coulomb [N m].
     """
+    __hash__: typing.ClassVar[None] = None
     friction_model: FrictionModel
     def __copy__(self) -> ArmParams:
         ...
     def __deepcopy__(self, memo: dict) -> ArmParams:
+        ...
+    def __eq__(self, arg0: ArmParams) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -200,6 +202,8 @@ class ArmParams:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: ArmParams) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -212,75 +216,78 @@ class ArmParams:
     def friction_epsilon(self) -> float:
         ...
     @friction_epsilon.setter
-    def friction_epsilon(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def friction_epsilon(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def g(self) -> float:
         ...
     @g.setter
-    def g(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def g(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def kappa(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @kappa.setter
-    def kappa(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def kappa(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def l1(self) -> float:
         ...
     @l1.setter
-    def l1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def l1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def l2(self) -> float:
         ...
     @l2.setter
-    def l2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def l2(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def m1(self) -> float:
         ...
     @m1.setter
-    def m1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def m1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def m2(self) -> float:
         ...
     @m2.setter
-    def m2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def m2(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def m_load(self) -> float:
         ...
     @m_load.setter
-    def m_load(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def m_load(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def nu(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @nu.setter
-    def nu(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def nu(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def r1(self) -> float:
         ...
     @r1.setter
-    def r1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def r1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def r2(self) -> float:
         ...
     @r2.setter
-    def r2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def r2(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class ArmState:
     """
     Arm state x = (q, q'): q (2,) [rad], qd (2,) [rad/s].
     """
+    __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> ArmState:
         ...
     def __deepcopy__(self, memo: dict) -> ArmState:
+        ...
+    def __eq__(self, arg0: ArmState) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -288,6 +295,8 @@ class ArmState:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: ArmState) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -296,13 +305,13 @@ class ArmState:
     def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @q.setter
-    def q(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def q(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @qd.setter
-    def qd(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
 class TwoLinkArm:
     """
@@ -461,13 +470,16 @@ class GainSource:
         ...
 class IdentifierConfig:
     """
-    Dynamic neural network identifier configuration (SPEC section 2), paper defaults. Vectors (2,), matrices (2, 2). ``Lambda`` is the diagonal of Lambda in eq. (3).
+    Dynamic neural network identifier configuration (SPEC section 2), paper defaults. Vectors (2,), matrices (2, 2). Lambda is the diagonal of Lambda in eq. (3).
     """
+    __hash__: typing.ClassVar[None] = None
     gain_source: GainSource
     structure: IdentifierStructure
     def __copy__(self) -> IdentifierConfig:
         ...
     def __deepcopy__(self, memo: dict) -> IdentifierConfig:
+        ...
+    def __eq__(self, arg0: IdentifierConfig) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -475,6 +487,8 @@ class IdentifierConfig:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: IdentifierConfig) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -487,109 +501,109 @@ class IdentifierConfig:
     def A(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
     @A.setter
-    def A(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def A(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def D_sigma(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
     @D_sigma.setter
-    def D_sigma(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def D_sigma(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def K(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
     @K.setter
-    def K(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def K(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def K_bar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
     @K_bar.setter
-    def K_bar(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def K_bar(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def Lambda(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @Lambda.setter
-    def Lambda(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def Lambda(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def Lambda_f(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
     @Lambda_f.setter
-    def Lambda_f(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def Lambda_f(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def Q0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
     @Q0.setter
-    def Q0(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def Q0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def W0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
     @W0.setter
-    def W0(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def W0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def W_bar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
     @W_bar.setter
-    def W_bar(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def W_bar(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def eta_bar(self) -> float:
         ...
     @eta_bar.setter
-    def eta_bar(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def eta_bar(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def leakage(self) -> float:
         ...
     @leakage.setter
-    def leakage(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def leakage(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def sigma_a(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @sigma_a.setter
-    def sigma_a(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def sigma_a(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def sigma_b(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @sigma_b.setter
-    def sigma_b(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def sigma_b(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def sigma_c(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @sigma_c.setter
-    def sigma_c(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def sigma_c(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def w_bound(self) -> float:
         ...
     @w_bound.setter
-    def w_bound(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def w_bound(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def w_max(self) -> float:
         ...
     @w_max.setter
-    def w_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def w_max(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def xhat0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @xhat0.setter
-    def xhat0(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def xhat0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def xhat_bound(self) -> float:
         ...
     @xhat_bound.setter
-    def xhat_bound(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def xhat_bound(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class DnnIdentifier:
     """
@@ -668,9 +682,12 @@ class ReferenceSample:
     """
     q*, q*', q*'' at one time: q, qd, qdd, each (2,).
     """
+    __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> ReferenceSample:
         ...
     def __deepcopy__(self, memo: dict) -> ReferenceSample:
+        ...
+    def __eq__(self, arg0: ReferenceSample) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -678,6 +695,8 @@ class ReferenceSample:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: ReferenceSample) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -686,19 +705,19 @@ class ReferenceSample:
     def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @q.setter
-    def q(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def q(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @qd.setter
-    def qd(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def qdd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @qdd.setter
-    def qdd(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def qdd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
 class Reference:
     """
@@ -717,9 +736,15 @@ class SinusoidReference(Reference):
         """
         The paper's q* = (sin t, cos t).
         """
+    def __eq__(self, arg0: SinusoidReference) -> bool:
+        ...
     def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]]:
         ...
+    def __hash__(self) -> int:
+        ...
     def __init__(self, amplitude: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], frequency: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phase: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], offset: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    def __ne__(self, arg0: SinusoidReference) -> bool:
         ...
     def __repr__(self) -> str:
         ...
@@ -741,9 +766,15 @@ class ConstantReference(Reference):
     """
     A set point q* (2,).
     """
+    def __eq__(self, arg0: ConstantReference) -> bool:
+        ...
     def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]]:
         ...
+    def __hash__(self) -> int:
+        ...
     def __init__(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    def __ne__(self, arg0: ConstantReference) -> bool:
         ...
     def __repr__(self) -> str:
         ...
@@ -756,9 +787,15 @@ class SampledReference(Reference):
     """
     Trajectory from samples t (N,) strictly increasing and q (N, 2), interpolated by a natural cubic spline; holds the end values outside [t[0], t[-1]].
     """
+    def __eq__(self, arg0: SampledReference) -> bool:
+        ...
     def __getstate__(self) -> tuple[typing.Any, typing.Any]:
         ...
+    def __hash__(self) -> int:
+        ...
     def __init__(self, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 2]"]) -> None:
+        ...
+    def __ne__(self, arg0: SampledReference) -> bool:
         ...
     def __repr__(self) -> str:
         ...
@@ -866,12 +903,15 @@ class SwitchingLaw:
         ...
 class SafetyConfig:
     """
-    Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (abs(q), abs(q') above it count as faults), the fault torque policy, and the fault timeout: after max_hold_ticks consecutive fault ticks the controller commands safe_torque (2,) [N m] and latches Status.fault_timeout until recovery_ticks consecutive valid ticks or reset().
+    Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (|q|, |q'| above it count as faults) and the fault torque policy.
     """
+    __hash__: typing.ClassVar[None] = None
     fault_torque: FaultTorque
     def __copy__(self) -> SafetyConfig:
         ...
     def __deepcopy__(self, memo: dict) -> SafetyConfig:
+        ...
+    def __eq__(self, arg0: SafetyConfig) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -879,6 +919,8 @@ class SafetyConfig:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: SafetyConfig) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -888,43 +930,28 @@ class SafetyConfig:
         Raises ValueError naming the first bad field.
         """
     @property
-    def max_hold_ticks(self) -> int:
-        ...
-    @max_hold_ticks.setter
-    def max_hold_ticks(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
     def measurement_bound(self) -> float:
         ...
     @measurement_bound.setter
-    def measurement_bound(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def recovery_ticks(self) -> int:
-        ...
-    @recovery_ticks.setter
-    def recovery_ticks(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def safe_torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
-    @safe_torque.setter
-    def safe_torque(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def measurement_bound(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def torque_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @torque_limit.setter
-    def torque_limit(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def torque_limit(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
 class ControlOutput:
     """
     One tick's output: tau, u1, u2, delta_star (2,) and status.
     """
+    __hash__: typing.ClassVar[None] = None
     status: Status
     def __copy__(self) -> ControlOutput:
         ...
     def __deepcopy__(self, memo: dict) -> ControlOutput:
+        ...
+    def __eq__(self, arg0: ControlOutput) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -932,6 +959,8 @@ class ControlOutput:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: ControlOutput) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -940,34 +969,37 @@ class ControlOutput:
     def delta_star(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @delta_star.setter
-    def delta_star(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def delta_star(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def tau(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @tau.setter
-    def tau(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def tau(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def u1(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @u1.setter
-    def u1(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def u1(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def u2(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @u2.setter
-    def u2(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def u2(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
 class PDConfig:
     """
     PD baseline of eq. (36): kp, kd, safety.
     """
+    __hash__: typing.ClassVar[None] = None
     safety: SafetyConfig
     def __copy__(self) -> PDConfig:
         ...
     def __deepcopy__(self, memo: dict) -> PDConfig:
+        ...
+    def __eq__(self, arg0: PDConfig) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -975,6 +1007,8 @@ class PDConfig:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: PDConfig) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -987,18 +1021,19 @@ class PDConfig:
     def kd(self) -> float:
         ...
     @kd.setter
-    def kd(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def kd(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def kp(self) -> float:
         ...
     @kp.setter
-    def kp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def kp(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class HybridConfig:
     """
     Hybrid neuro / sliding-mode controller (SPEC section 3): identifier, k, delta, Qc (2, 2), switching, learning (False: K_bar = 0), neural_term (False: sliding mode alone), safety.
     """
+    __hash__: typing.ClassVar[None] = None
     identifier: IdentifierConfig
     learning: bool
     neural_term: bool
@@ -1008,12 +1043,16 @@ class HybridConfig:
         ...
     def __deepcopy__(self, memo: dict) -> HybridConfig:
         ...
+    def __eq__(self, arg0: HybridConfig) -> bool:
+        ...
     def __getstate__(self) -> dict:
         ...
     def __init__(self, **kwargs) -> None:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: HybridConfig) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -1026,28 +1065,26 @@ class HybridConfig:
     def Qc(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
         ...
     @Qc.setter
-    def Qc(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def Qc(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def delta(self) -> float:
         ...
     @delta.setter
-    def delta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def delta(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def k(self) -> float:
         ...
     @k.setter
-    def k(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def k(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class Controller:
     """
     A per-tick controller.
     """
     def reset(self) -> None:
-        """
-        Back to the initial state (identifier included); not while a simulate() runs it.
-        """
+        ...
     def step(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], ref: ReferenceSample, dt: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
         """
         One tick: measured q, qd (2,), ReferenceSample ref, period dt [s] -> ControlOutput.
@@ -1090,9 +1127,12 @@ class Disturbance:
     """
     External joint torque, the sum of: constant (2,), sine_amplitude (2,) at sine_frequency (2,) [rad/s], step (2,) from step_time [s], band-limited Gaussian random_std (2,) with corner random_bandwidth [Hz]. All [N m]; zero is off.
     """
+    __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> Disturbance:
         ...
     def __deepcopy__(self, memo: dict) -> Disturbance:
+        ...
+    def __eq__(self, arg0: Disturbance) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -1100,6 +1140,8 @@ class Disturbance:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: Disturbance) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -1112,53 +1154,56 @@ class Disturbance:
     def constant(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @constant.setter
-    def constant(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def constant(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def random_bandwidth(self) -> float:
         ...
     @random_bandwidth.setter
-    def random_bandwidth(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def random_bandwidth(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def random_std(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @random_std.setter
-    def random_std(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def random_std(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def sine_amplitude(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @sine_amplitude.setter
-    def sine_amplitude(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def sine_amplitude(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def sine_frequency(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @sine_frequency.setter
-    def sine_frequency(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def sine_frequency(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def step(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @step.setter
-    def step(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def step(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def step_time(self) -> float:
         ...
     @step_time.setter
-    def step_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def step_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class SimConfig:
     """
-    Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (2,), measurement noise_std_q / noise_std_qd (2,), disturbance, seed, max_log_bytes (the log is allocated up front; a run whose log needs more is refused, see log_bytes).
+    Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (2,), measurement noise_std_q / noise_std_qd (2,), disturbance, seed.
     """
+    __hash__: typing.ClassVar[None] = None
     disturbance: Disturbance
     integrator: Integrator
     def __copy__(self) -> SimConfig:
         ...
     def __deepcopy__(self, memo: dict) -> SimConfig:
+        ...
+    def __eq__(self, arg0: SimConfig) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -1166,6 +1211,8 @@ class SimConfig:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: SimConfig) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -1178,63 +1225,52 @@ class SimConfig:
     def dt(self) -> float:
         ...
     @dt.setter
-    def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def dt(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def duration(self) -> float:
         ...
     @duration.setter
-    def duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def duration(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-    @property
-    def log_bytes(self) -> int:
-        """
-        bytes the run's log needs (refused above max_log_bytes)
-        """
     @property
     def log_every(self) -> int:
         ...
     @log_every.setter
-    def log_every(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def log_every(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def log_samples(self) -> int:
         ...
     @property
-    def max_log_bytes(self) -> int:
-        ...
-    @max_log_bytes.setter
-    def max_log_bytes(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
     def noise_std_q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @noise_std_q.setter
-    def noise_std_q(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def noise_std_q(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def noise_std_qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @noise_std_qd.setter
-    def noise_std_qd(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def noise_std_qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def q0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @q0.setter
-    def q0(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def q0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def qd0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @qd0.setter
-    def qd0(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def qd0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def seed(self) -> int:
         ...
     @seed.setter
-    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+    def seed(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def steps(self) -> int:
@@ -1277,11 +1313,6 @@ class SimLog:
     def status(self) -> numpy.ndarray:
         ...
     @property
-    def stopped(self) -> bool:
-        """
-        the run was stopped (Ctrl-C) before its end
-        """
-    @property
     def t(self) -> numpy.ndarray:
         ...
     @property
@@ -1293,7 +1324,7 @@ class SimLog:
     @property
     def torque_variation(self) -> float:
         """
-        sum over every tick and joint of abs(tau_k - tau_k-1) [N m]
+        sum over every tick and joint of |tau_k - tau_k-1| [N m]
         """
     @property
     def u1(self) -> numpy.ndarray:
@@ -1319,7 +1350,7 @@ def riccati_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, 
     """
 def simulate(config: SimConfig, arm: TwoLinkArm, controller: Controller, reference: Reference, observer: DnnIdentifier = None) -> SimLog:
     """
-    Run the closed loop in C++ with the GIL released; returns SimLog. observer: a DnnIdentifier run beside the controller on the applied torque (identification under PD). Ctrl-C (KeyboardInterrupt) stops the run within milliseconds. The controller and observer may not be used from another thread while the run lasts (RuntimeError).
+    Run the closed loop in C++ with the GIL released; returns SimLog. observer: a DnnIdentifier run beside the controller on the applied torque (identification under PD).
     """
 def solve_lyapunov(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
     """

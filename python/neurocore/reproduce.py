@@ -13,6 +13,7 @@ import numpy as np
 
 from neurocore import _core, claims, reproduce_figures
 from neurocore.claims import Verdict
+from neurocore.report import fmt
 from neurocore.results import SimResult, simulate
 from neurocore.scenario import Scenario
 
@@ -131,18 +132,6 @@ def unit_gain_bias(duration: float = 20.0, settle: float = 5.0, nu: float = 0.4)
     return total / count
 
 
-def _fmt(v) -> str:
-    if v is None:
-        return "n/a"
-    if isinstance(v, bool):
-        return "yes" if v else "no"
-    if isinstance(v, float):
-        return f"{v:.3g}"
-    if isinstance(v, (list, tuple)):
-        return "(" + ", ".join(_fmt(x) for x in v) + ")"
-    return str(v)
-
-
 METRIC_COLUMNS = ("rms_tracking_error", "rms_tracking_error_per_joint", "max_tracking_error",
                   "rms_identification_error", "rms_identification_error_per_joint",
                   "peak_torque", "torque_variation", "switching_frequency", "max_weight_norm",
@@ -205,7 +194,7 @@ def report(metrics: Dict[str, dict], verdicts_: List[Verdict], findings: Dict[st
               "| scenario | duration [s] | " + " | ".join(METRIC_COLUMNS) + " |",
               "|---|---|" + "---|" * len(METRIC_COLUMNS)]
     for name, m in metrics.items():
-        cells = " | ".join(_fmt(m[c]) for c in METRIC_COLUMNS)
+        cells = " | ".join(fmt(m[c]) for c in METRIC_COLUMNS)
         lines.append(f"| {name} | {m['duration']:g} | {cells} |")
     lines += ["", "## Figures", ""] + [f"- [{p.name}]({p.name})" for p in written]
     return "\n".join(lines) + "\n"
@@ -224,7 +213,7 @@ def reproduce(out: Path, verbose: bool = True) -> Dict[str, object]:
     metrics = {}
     for name, r in results.items():
         metrics[name] = r.metrics()
-        metrics[name]["duration"] = r.scenario.duration
+        metrics[name]["duration"] = r.scenario.sim.duration
     found = verdicts(results)
     findings = {
         "bias_arm": [float(v) for v in identification_bias(results["pd"])],

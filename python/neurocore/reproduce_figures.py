@@ -10,6 +10,7 @@ from typing import Dict, List, Sequence
 import numpy as np
 
 from neurocore import plotting
+from neurocore.report import save_figure
 from neurocore.results import SimResult
 
 
@@ -17,9 +18,7 @@ def figures(results: Dict[str, SimResult], out: Path, gains: Sequence[float]) ->
     written = []
 
     def save(fig, name):
-        path = out / name
-        fig.savefig(path, dpi=110)
-        written.append(path)
+        written.append(save_figure(fig, out / name))
 
     pd, hybrid, sign = results["pd"], results["hybrid"], results["sign"]
     for j, fig_no in ((0, 2), (1, 3)):
@@ -65,7 +64,7 @@ def switching_laws(layer: SimResult, sign: SimResult, start: float = 10.0, width
     fig, ax = plotting.new_figure(2, 1, size=(8, 6))
     for a, r, label in ((ax[0], layer, "boundary layer, eq. (35)"),
                         (ax[1], sign, "sign law, eq. (34)")):
-        if r.scenario.log_every != 1:
+        if r.scenario.sim.log_every != 1:
             raise ValueError(f"{r.scenario.name} must log every tick for this figure")
         w = (r.t >= start) & (r.t < start + width)
         for j in range(2):

@@ -9,15 +9,15 @@ import numpy as np
 
 from neurocore import _core
 from neurocore.scenario import Scenario
-
-#: the Status flags in bit order, from the binding
-STATUS_FLAGS = tuple(n for n in _core.Status.__members__ if n != "ok")
+from neurocore.status import STATUS_FLAGS  # noqa: F401  (the flag names, in bit order)
 
 
 @dataclass
 class SimResult:
     """One run, time-major: ``t`` (N,), ``q, qd, q_ref, qd_ref, tau, u1, u2, xhat, qbar``
-    (N, 2), ``W`` (N, 2, 2), ``s`` (N,) dead-zone flag, ``status`` (N,) Status bits.
+    (N, 2), ``W`` (N, 2, 2), ``s`` (N,) dead-zone flag, ``status`` (N,) Status bits
+    (``status & Status.torque_limited``; :func:`neurocore.status_names` and
+    :func:`neurocore.status_counts` decode them).
 
     Row i is the true state at ``t[i]`` and what the controller applied over
     [t[i], t[i] + dt]; ``qbar`` is what the controller measured. ``xhat``/``W`` are NaN when
@@ -120,7 +120,7 @@ class SimResult:
             out.update({f"{k}_identification_error{j}": None
                         for k in ("rms", "max") for j in ("", "_per_joint")})
         w_norm = np.linalg.norm(self.W.reshape(len(self.t), -1), axis=1)
-        duration = self.ticks * self.scenario.dt
+        duration = self.ticks * self.scenario.sim.dt
         out.update({
             "peak_torque": float(np.max(np.abs(self.tau))),
             "torque_variation": float(self.torque_variation),
@@ -135,13 +135,15 @@ class SimResult:
         })
         return out
 
-    def plot(self, kind: str = "overview", fig=None):
+    def plot(self, kind: str = "overview", fig=None, ax=None):
         """A matplotlib Figure: ``"overview"`` (tracking, torque, weights, identification),
         ``"tracking"``, ``"tracking_error"``, ``"torque"``, ``"weights"`` or
-        ``"identification"``."""
+        ``"identification"``; drawn into ``fig``, or for the single-panel kinds into ``ax``,
+        when given, else into a new pyplot figure (see :func:`neurocore.plotting.plot_result`).
+        """
         from neurocore import plotting
 
-        return plotting.plot_result(self, kind, fig=fig)
+        return plotting.plot_result(self, kind, fig=fig, ax=ax)
 
 
 def simulate(scenario: Scenario) -> SimResult:

@@ -1,4 +1,5 @@
-"""neurocore.sweep: the same metrics as serial runs on every executor, in input order."""
+"""neurocore.sweep (in the module neurocore.sweeps): the same metrics as serial runs on every
+executor, in input order."""
 
 import multiprocessing
 import sys
@@ -9,7 +10,7 @@ import numpy as np
 import pytest
 
 import neurocore as nc
-from neurocore.sweep import flatten, scenario_parameters
+from neurocore.sweeps import flatten, scenario_parameters
 
 
 def _scenarios(n, duration=0.5):
@@ -38,7 +39,7 @@ def serial(scenarios):
 def _check(sweep_result, scenarios, serial):
     assert len(sweep_result) == len(scenarios)
     for i, (item, scenario, metrics) in enumerate(zip(sweep_result, scenarios, serial)):
-        assert item.index == i and item.scenario is scenario and item.seed == scenario.seed
+        assert item.index == i and item.scenario is scenario and item.seed == scenario.sim.seed
         assert item.metrics == metrics  # exactly: same C++ loop, same seed
 
 
@@ -113,7 +114,7 @@ def test_bad_arguments_are_named():
 
 def test_a_failing_scenario_raises_from_the_sweep():
     good, bad = nc.Scenario.paper("pd", duration=0.1), nc.Scenario.paper("pd", duration=0.1)
-    bad.dt = -1.0  # mutated after validation: only the worker finds out
+    bad.sim.dt = -1.0  # mutated after validation: only the worker finds out
     with pytest.raises(ValueError, match="dt"):
         nc.sweep([good, bad], progress=False)
 
@@ -148,10 +149,11 @@ def test_to_dataframe_has_flat_metrics_and_parameters(scenarios, serial):
     np.testing.assert_array_equal(df["rms_tracking_error"], [m["rms_tracking_error"]
                                                              for m in serial])
     np.testing.assert_array_equal(df["arm.m_load"], [s.arm.m_load for s in scenarios])
-    assert list(df["seed"]) == [s.seed for s in scenarios]
+    assert list(df["seed"]) == [s.sim.seed for s in scenarios]
     assert list(df["name"]) == [s.name for s in scenarios]
-    for column in ("rms_tracking_error_per_joint_2", "fault_ticks.plant_fault", "noise_std_q_1",
-                   "controller.type", "controller.kp", "controller.k", "disturbance.random_std_2"):
+    for column in ("rms_tracking_error_per_joint_2", "fault_ticks.plant_fault",
+                   "sim.noise_std_q_1", "sim.integrator", "controller.type", "controller.kp",
+                   "controller.k", "sim.disturbance.random_std_2"):
         assert column in df.columns
     assert set(df["controller.type"]) == {"PDConfig", "HybridConfig"}
 
@@ -181,3 +183,13 @@ def test_sweep_items_and_results_pickle(scenarios):
     again = pickle.loads(pickle.dumps(result))
     assert [i.metrics for i in again] == [i.metrics for i in result]
     np.testing.assert_array_equal(again[1].result.q, result[1].result.q)
+
+
+def test_the_module_and_the_function_have_their_own_names():
+    import importlib
+
+    module = importlib.import_module("neurocore.sweeps")
+    assert callable(nc.sweep) and nc.sweep is module.sweep
+    import neurocore.sweeps as imported  # the module, not the function of the same name
+
+    assert imported is module and imported.SweepResult is nc.SweepResult
