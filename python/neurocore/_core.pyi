@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'ArmState', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'IdentifierStructure', 'Integrator', 'PDConfig', 'PDController', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'Status', 'SwitchingLaw', 'TwoLinkArm', 'frequency_condition', 'is_fault', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
+__all__: list[str] = ['ArmParams', 'ArmState', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'IdentifierStructure', 'Integrator', 'PDConfig', 'PDController', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'Status', 'SwitchingLaw', 'TwoLinkArm', 'cancel_runs', 'frequency_condition', 'is_fault', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
 class ConfigError(ValueError):
     pass
 class Status:
@@ -23,8 +23,11 @@ class Status:
       identifier_fault
     
       plant_fault
+    
+      fault_timeout
     """
     __members__: typing.ClassVar[dict[str, Status]]
+    fault_timeout: typing.ClassVar[Status]
     identifier_fault: typing.ClassVar[Status]
     measurement_fault: typing.ClassVar[Status]
     ok: typing.ClassVar[Status]
@@ -470,7 +473,7 @@ class GainSource:
         ...
 class IdentifierConfig:
     """
-    Dynamic neural network identifier configuration (SPEC section 2), paper defaults. Vectors (2,), matrices (2, 2). Lambda is the diagonal of Lambda in eq. (3).
+    Dynamic neural network identifier configuration (SPEC section 2), paper defaults. Vectors (2,), matrices (2, 2). ``Lambda`` is the diagonal of Lambda in eq. (3).
     """
     __hash__: typing.ClassVar[None] = None
     gain_source: GainSource
@@ -903,7 +906,7 @@ class SwitchingLaw:
         ...
 class SafetyConfig:
     """
-    Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (|q|, |q'| above it count as faults) and the fault torque policy.
+    Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (abs(q), abs(q') above it count as faults), the fault torque policy, and the fault timeout: after max_hold_ticks consecutive fault ticks the controller commands safe_torque (2,) [N m] and latches Status.fault_timeout until recovery_ticks consecutive valid ticks or reset().
     """
     __hash__: typing.ClassVar[None] = None
     fault_torque: FaultTorque
@@ -930,10 +933,28 @@ class SafetyConfig:
         Raises ValueError naming the first bad field.
         """
     @property
+    def max_hold_ticks(self) -> int:
+        ...
+    @max_hold_ticks.setter
+    def max_hold_ticks(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def measurement_bound(self) -> float:
         ...
     @measurement_bound.setter
     def measurement_bound(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def recovery_ticks(self) -> int:
+        ...
+    @recovery_ticks.setter
+    def recovery_ticks(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def safe_torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        ...
+    @safe_torque.setter
+    def safe_torque(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def torque_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
@@ -1084,7 +1105,9 @@ class Controller:
     A per-tick controller.
     """
     def reset(self) -> None:
-        ...
+        """
+        Back to the initial state (identifier included); not while a simulate() runs it.
+        """
     def step(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], ref: ReferenceSample, dt: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
         """
         One tick: measured q, qd (2,), ReferenceSample ref, period dt [s] -> ControlOutput.
@@ -1194,7 +1217,7 @@ class Disturbance:
         ...
 class SimConfig:
     """
-    Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (2,), measurement noise_std_q / noise_std_qd (2,), disturbance, seed.
+    Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (2,), measurement noise_std_q / noise_std_qd (2,), disturbance, seed, max_log_bytes (the log is allocated up front; a run whose log needs more is refused, see log_bytes).
     """
     __hash__: typing.ClassVar[None] = None
     disturbance: Disturbance
@@ -1234,6 +1257,11 @@ class SimConfig:
     def duration(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def log_bytes(self) -> int:
+        """
+        bytes the run's log needs (refused above max_log_bytes)
+        """
+    @property
     def log_every(self) -> int:
         ...
     @log_every.setter
@@ -1241,6 +1269,12 @@ class SimConfig:
         ...
     @property
     def log_samples(self) -> int:
+        ...
+    @property
+    def max_log_bytes(self) -> int:
+        ...
+    @max_log_bytes.setter
+    def max_log_bytes(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def noise_std_q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
@@ -1310,8 +1344,18 @@ class SimLog:
     def samples(self) -> int:
         ...
     @property
+    def sign_changes(self) -> tuple[int, int]:
+        """
+        per joint, sign changes of tau between consecutive ticks (zeros skipped), every tick
+        """
+    @property
     def status(self) -> numpy.ndarray:
         ...
+    @property
+    def stopped(self) -> bool:
+        """
+        the run was stopped (Ctrl-C) before its end
+        """
     @property
     def t(self) -> numpy.ndarray:
         ...
@@ -1324,7 +1368,7 @@ class SimLog:
     @property
     def torque_variation(self) -> float:
         """
-        sum over every tick and joint of |tau_k - tau_k-1| [N m]
+        sum over every tick and joint of abs(tau_k - tau_k-1) [N m]
         """
     @property
     def u1(self) -> numpy.ndarray:
@@ -1338,6 +1382,10 @@ class SimLog:
     @property
     def xhat(self) -> numpy.ndarray:
         ...
+def cancel_runs() -> None:
+    """
+    Stop every simulate() under way in this process, on any thread, within about 10 ms (each raises RuntimeError). What sweep() calls on Ctrl-C.
+    """
 def frequency_condition(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> FrequencyCondition:
     """
     Check A^T R^-1 A - Q >= 1/4 (A^T R^-1 - R^-1 A) R (A^T R^-1 - R^-1 A)^T, sufficient for a positive Riccati solution. R must be positive definite.
@@ -1350,7 +1398,7 @@ def riccati_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, 
     """
 def simulate(config: SimConfig, arm: TwoLinkArm, controller: Controller, reference: Reference, observer: DnnIdentifier = None) -> SimLog:
     """
-    Run the closed loop in C++ with the GIL released; returns SimLog. observer: a DnnIdentifier run beside the controller on the applied torque (identification under PD).
+    Run the closed loop in C++ with the GIL released; returns SimLog. observer: a DnnIdentifier run beside the controller on the applied torque (identification under PD). Ctrl-C (KeyboardInterrupt) stops the run within milliseconds. The controller and observer may not be used from another thread while the run lasts (RuntimeError).
     """
 def solve_lyapunov(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
     """

@@ -29,7 +29,7 @@ BOOLS = fields_where(lambda v: isinstance(v, bool))
 
 
 def test_the_field_lists_cover_every_kind():
-    assert len(FLOATS) > 20 and len(ARRAYS) > 30 and len(INTS) == 2 and len(BOOLS) == 2
+    assert len(FLOATS) > 20 and len(ARRAYS) > 30 and len(INTS) == 5 and len(BOOLS) == 2
 
 
 # --- numbers -----------------------------------------------------------------------------------
@@ -68,7 +68,8 @@ def test_integer_fields_refuse_floats_and_out_of_range_values(cls, name, default
     for bad in (-2**63 - 1, 2**64):
         with pytest.raises(ValueError, match=rf"^{cls.__name__}\.{name}: expected an integer in"):
             cls(**{name: bad})
-    assert getattr(cls(**{name: np.int32(7)}), name) == 7
+    # a NumPy integer is an integer (default + 1 is valid for every one of them)
+    assert getattr(cls(**{name: np.int64(default + 1)}), name) == default + 1
 
 
 def test_a_negative_seed_is_a_value_error_naming_it():
@@ -148,9 +149,9 @@ def test_enums_refuse_values_that_are_no_member(enum):
 
 
 def test_the_status_flags_take_any_combination_of_their_bits_only():
-    for value in range(16):
+    for value in range(32):
         assert int(_core.Status(value)) == value
-    for bad in (16, 17, -1, 255):
+    for bad in (32, 33, -1, 255):
         with pytest.raises(ValueError, match=r"bits that are no flag of Status"):
             _core.Status(bad)
 

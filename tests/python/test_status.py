@@ -20,7 +20,7 @@ def test_the_intflag_mirrors_the_binding():
     assert {n: int(v) for n, v in S.__members__.items()} == \
         {n: int(v) for n, v in _core.Status.__members__.items()}
     assert STATUS_FLAGS == ("torque_limited", "measurement_fault", "identifier_fault",
-                            "plant_fault") == tuple(f.name for f in FLAGS)
+                            "plant_fault", "fault_timeout") == tuple(f.name for f in FLAGS)
     assert nc.results.STATUS_FLAGS == STATUS_FLAGS
 
 
@@ -31,7 +31,7 @@ def test_flags_combine_test_and_print():
     assert str(both) == "torque_limited|measurement_fault" and str(S.ok) == "ok"
     assert "torque_limited" in repr(S(3)) and "measurement_fault" in repr(S(3))
     assert pickle.loads(pickle.dumps(both)) == both
-    for bad in (16, -1, 255):
+    for bad in (32, -1, 255):
         with pytest.raises(ValueError, match="bits that are no flag of Status"):
             S(bad)
 
@@ -58,7 +58,7 @@ def test_the_bindings_that_take_a_status_take_the_intflag():
     out.status = S.ok
     assert out.status == _core.Status.ok
     with pytest.raises(TypeError):
-        nc.is_fault(16)  # no Status has that bit
+        nc.is_fault(32)  # no Status has that bit
     with pytest.raises(TypeError, match="ControlOutput.status"):
         nc.ControlOutput(status=2.0)
 

@@ -208,7 +208,7 @@ def test_the_report_format_is_shared_by_the_studies_and_the_reproduction():
     from neurocore import report, reproduce
     from neurocore.studies import noise
 
-    assert noise.report.fmt is report.fmt and reproduce.markdown_table is report.markdown_table
+    assert noise.report.fmt is report.fmt and reproduce.fmt is report.fmt
     assert [report.fmt(v) for v in (None, float("nan"), np.float32(0.5), True, np.bool_(False),
                                     1234.5678, 7, "text")] == \
         ["n/a", "n/a", "0.5", "yes", "no", "1.23e+03", "7", "text"]

@@ -113,7 +113,8 @@ def test_bad_arguments_are_named():
 
 
 def test_a_failing_scenario_raises_from_the_sweep():
-    good, bad = nc.Scenario.paper("pd", duration=0.1), nc.Scenario.paper("pd", duration=0.1)
+    good = nc.Scenario.paper("pd", duration=0.1, settle_time=0.0)
+    bad = nc.Scenario.paper("pd", duration=0.1, settle_time=0.0)
     bad.sim.dt = -1.0  # mutated after validation: only the worker finds out
     with pytest.raises(ValueError, match="dt"):
         nc.sweep([good, bad], progress=False)
