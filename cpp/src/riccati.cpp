@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <complex>
 
 #include "check.hpp"
 
@@ -10,21 +11,34 @@ namespace neurocore {
 namespace {
 
 using Eigen::Index;
+using Eigen::MatrixXcd;
 using Eigen::MatrixXd;
 
-// Aᵀ X + X A = -Q by the Kronecker form (I ⊗ Aᵀ + Aᵀ ⊗ I) vec X = -vec Q: exact up to rounding,
-// and n stays small (n² unknowns) for every use in neurocore.
-MatrixXd lyapunov_kronecker(const MatrixXd& A, const MatrixXd& Q) {
+// Aᵀ X + X A = -Q by Bartels-Stewart, O(n³) time and O(n²) memory. The complex Schur form
+// A = U T Uᴴ (T upper triangular) is used rather than the real one: Eigen has no ordered Schur
+// form anyway, and a triangular T needs no 2x2 diagonal blocks, so with Y = Uᴴ X U the equation
+// Tᴴ Y + Y T = -Uᴴ Q U is solved one column at a time: (Tᴴ + T(j,j) I) y_j =
+// -c_j - Σ_{k<j} y_k T(k,j), a lower triangular system whose diagonal conj(λ_i) + λ_j has real
+// part Re λ_i + Re λ_j, nonzero whenever no two eigenvalues of A are mirror images across the
+// imaginary axis (always for A Hurwitz). The cost is the Schur form plus n triangular solves.
+MatrixXd lyapunov_schur(const MatrixXd& A, const MatrixXd& Q) {
   const Index n = A.rows();
-  const MatrixXd I = MatrixXd::Identity(n, n);
-  MatrixXd L = MatrixXd::Zero(n * n, n * n);
-  for (Index i = 0; i < n; ++i) {
-    L.block(i * n, i * n, n, n) += A.transpose();  // I ⊗ Aᵀ
-    for (Index j = 0; j < n; ++j) L.block(i * n, j * n, n, n) += A(j, i) * I;  // Aᵀ ⊗ I
+  const Eigen::ComplexSchur<MatrixXd> schur(A);
+  // a Schur form that failed to converge leaves garbage here, which the residual checks of
+  // both callers reject
+  const MatrixXcd& T = schur.matrixT();
+  const MatrixXcd& U = schur.matrixU();
+  const MatrixXcd C = U.adjoint() * Q.cast<std::complex<double>>() * U;
+  MatrixXcd Y(n, n);
+  MatrixXcd L = T.adjoint();  // lower triangular; its diagonal is set per column below
+  Eigen::VectorXcd rhs(n);
+  for (Index j = 0; j < n; ++j) {
+    rhs = -C.col(j);
+    if (j > 0) rhs.noalias() -= Y.leftCols(j) * T.col(j).head(j);
+    L.diagonal() = T.diagonal().conjugate().array() + T(j, j);
+    Y.col(j) = L.triangularView<Eigen::Lower>().solve(rhs);
   }
-  Eigen::VectorXd rhs = -Eigen::Map<const Eigen::VectorXd>(Q.data(), n * n);
-  Eigen::VectorXd x = L.fullPivLu().solve(rhs);
-  MatrixXd X = Eigen::Map<MatrixXd>(x.data(), n, n);
+  const MatrixXd X = (U * Y * U.adjoint()).real();
   return 0.5 * (X + X.transpose());
 }
 
@@ -98,7 +112,7 @@ MatrixXd solve_riccati(const MatrixXd& A, const MatrixXd& R, const MatrixXd& Q) 
   double residual = riccati_residual(A, R, Q, P);
   for (int it = 0; it < 4 && P.allFinite() && residual > 1e-15; ++it) {
     const MatrixXd F = A.transpose() * P + P * A + P * R * P + Q;
-    const MatrixXd candidate = P + lyapunov_kronecker(A + R * P, F);
+    const MatrixXd candidate = P + lyapunov_schur(A + R * P, F);
     const double r = riccati_residual(A, R, Q, candidate);
     if (!(r < residual)) break;
     P = candidate;
@@ -125,7 +139,7 @@ MatrixXd solve_lyapunov(const MatrixXd& A, const MatrixXd& Q) {
   check::square("solve_lyapunov: Q", Q, A.rows());
   check::hurwitz("solve_lyapunov: A", A);
   check::symmetric("solve_lyapunov: Q", Q);
-  MatrixXd P = lyapunov_kronecker(A, Q);
+  MatrixXd P = lyapunov_schur(A, Q);
   const double residual = lyapunov_residual(A, Q, P);
   if (!P.allFinite() || !(residual < 1e-10))
     throw ConfigError("solve_lyapunov: ill-conditioned problem (relative residual " +

@@ -137,6 +137,20 @@ TEST(Riccati, RandomStableCasesUpToEight) {
   }
 }
 
+// The Newton refinement solves its Lyapunov equations by Bartels-Stewart, so larger n runs
+// too; residual, symmetry, definiteness and the stabilizing property are each checked here.
+TEST(Riccati, LargerRandomCases) {
+  std::mt19937_64 rng(15);
+  for (int n : {12, 25, 50, 100}) {
+    const Case c = random_case(rng, n);
+    const MatrixXd P = solve_riccati(c.A, c.R, c.Q);
+    EXPECT_LT(residual(c, P), 1e-14) << "n = " << n;
+    EXPECT_LE((P - P.transpose()).norm(), 1e-15 * P.norm());
+    EXPECT_GT(min_eigenvalue(P), 0.0);
+    EXPECT_LT(max_real_eigenvalue(c.A + c.R * P), 0.0) << "A + R P must be Hurwitz";
+  }
+}
+
 TEST(Riccati, ScalarClosedForm) {
   for (double a : {-0.3, -1.0, -2.0, -7.0}) {
     for (double r : {0.05, 1.0, 4.0}) {
@@ -228,6 +242,38 @@ TEST(Lyapunov, RandomCasesResidualAndPositiveDefinite) {
   // the controller's default: Aᵀ Pc + Pc A = -I with A = -2 I gives Pc = I / 4
   const MatrixXd Pc = solve_lyapunov(-2.0 * MatrixXd::Identity(2, 2), MatrixXd::Identity(2, 2));
   EXPECT_LT((Pc - 0.25 * MatrixXd::Identity(2, 2)).norm(), 1e-15);
+}
+
+// Bartels-Stewart (complex Schur form, O(n³)) on sizes the Kronecker form could not reach: the
+// residual bound is a small multiple of n ε, as for a backward stable method, and the n = 12
+// cases agree with the vectorized reference.
+TEST(Lyapunov, LargerCasesResidualAtRoundingLevel) {
+  std::mt19937_64 rng(14);
+  for (int n : {12, 25, 50, 100}) {
+    for (int trial = 0; trial < 2; ++trial) {
+      const MatrixXd A = random_hurwitz(rng, n, 0.2);
+      MatrixXd Q = random_spd(rng, n);
+      if (trial == 1) Q -= 0.5 * MatrixXd::Identity(n, n);  // indefinite: P need not be > 0
+      const MatrixXd P = solve_lyapunov(A, Q);
+      const MatrixXd F = A.transpose() * P + P * A + Q;
+      EXPECT_LT(F.norm() / (2 * A.norm() * P.norm() + Q.norm()), 1e-14) << "n = " << n;
+      EXPECT_LE((P - P.transpose()).norm(), 1e-15 * P.norm());
+      if (trial == 0) EXPECT_GT(min_eigenvalue(P), 0.0) << "n = " << n;
+      if (n == 12) {
+        const MatrixXd ref = lyapunov_reference(A, Q);
+        EXPECT_LT((P - ref).norm(), 1e-12 * ref.norm());
+      }
+    }
+  }
+  // a single Jordan block (A defective, no eigenvector basis): the Schur form does not care
+  const int n = 50;
+  MatrixXd A = -2.0 * MatrixXd::Identity(n, n);
+  for (int i = 0; i + 1 < n; ++i) A(i, i + 1) = 0.3;
+  const MatrixXd Q = MatrixXd::Identity(n, n);
+  const MatrixXd P = solve_lyapunov(A, Q);
+  const MatrixXd F = A.transpose() * P + P * A + Q;
+  EXPECT_LT(F.norm() / (2 * A.norm() * P.norm() + Q.norm()), 1e-14);
+  EXPECT_GT(min_eigenvalue(P), 0.0);
 }
 
 TEST(Lyapunov, RejectsBadInputs) {

@@ -14,7 +14,8 @@ namespace neurocore {
 Eigen::MatrixXd solve_riccati(const Eigen::MatrixXd& A, const Eigen::MatrixXd& R,
                               const Eigen::MatrixXd& Q);
 
-// Solves Aᵀ P + P A = -Q for P with A Hurwitz and Q symmetric (P > 0 when Q > 0).
+// Solves Aᵀ P + P A = -Q for P with A Hurwitz and Q symmetric (P > 0 when Q > 0), by
+// Bartels-Stewart on the complex Schur form of A: O(n³) time, O(n²) memory.
 Eigen::MatrixXd solve_lyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q);
 
 // Relative residual ‖Aᵀ P + P A + P R P + Q‖_F / (‖Aᵀ P‖_F + ‖P A‖_F + ‖P R P‖_F + ‖Q‖_F).
