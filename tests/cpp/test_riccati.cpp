@@ -9,6 +9,8 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "neurocore/config_error.hpp"
 #include "neurocore/riccati.hpp"
@@ -191,6 +193,89 @@ TEST(Riccati, NoStabilizingSolution) {
     solve_riccati(-2.0 * MatrixXd::Identity(2, 2), 3.0 * MatrixXd::Identity(2, 2),
                   2.0 * MatrixXd::Identity(2, 2));
   }, {"no stabilizing solution"});
+}
+
+MatrixXd scalar(double v) { return MatrixXd::Constant(1, 1, v); }
+
+// The smaller root of 2 a p + r p² + q = 0 without the cancellation in (-a - sqrt(a² - rq)) / r.
+double scalar_root(double a, double r, double q) { return q / (-a + std::sqrt(a * a - r * q)); }
+
+// (t A, t s R, t Q / s) has the solution P / s for every time scale t > 0 and unit scale s > 0
+// (the equation is multiplied by t, and P R P = (P / s)(s R)(P / s) s), with the same closed loop
+// A + R P up to the factor t. Whether a solution exists cannot depend on t or s, so neither may the
+// imaginary-axis test. The former threshold, 1e-9 max(1, ‖H‖), refused the slow problems (small
+// t) and those with R, Q in very different units (which inflate ‖H‖, not the spectrum).
+TEST(Riccati, ImaginaryAxisTestIsRelativeToTheProblemsScale) {
+  // the case: r = 0 is the Lyapunov equation, p = -q / (2a) = 5e9
+  EXPECT_NEAR(solve_riccati(scalar(-1e-10), scalar(0.0), scalar(1.0))(0, 0), 5e9, 1e-15 * 5e9);
+  // the same slow time scale with r > 0, and R, Q in units 1e23 apart (‖H‖ = 1e11, gap 0.95)
+  for (auto [a, r, q] : {std::tuple{-1e-10, 1e-30, 1.0}, {-1e-10, 5e-21, 1.0},
+                         {-1.0, 1e-12, 1e11}, {-1e-6, 1e-12, 0.5}, {-3e7, 1e9, 0.5}}) {
+    const double p = scalar_root(a, r, q);
+    EXPECT_NEAR(solve_riccati(scalar(a), scalar(r), scalar(q))(0, 0), p, 1e-13 * p)
+        << a << " " << r << " " << q;
+  }
+  // a gap just above the threshold (1e-6 of the scale) is solved, as accurately as its
+  // condition ~1 / gap allows
+  const double q = 1 - 4e-12;  // a = -1, r = 1: eigenvalues ±sqrt(a² - r q) = ±2e-6
+  EXPECT_NEAR(solve_riccati(scalar(-1.0), scalar(1.0), scalar(q))(0, 0), scalar_root(-1, 1, q),
+              1e-9);
+  std::mt19937_64 rng(16);
+  for (int n = 1; n <= 6; ++n) {
+    const Case c = random_case(rng, n);
+    const MatrixXd P = solve_riccati(c.A, c.R, c.Q);
+    for (double t : {1e-10, 1.0, 1e10}) {
+      for (double s : {1e-8, 1.0, 1e8}) {
+        const MatrixXd Ps = solve_riccati(t * c.A, t * s * c.R, t / s * c.Q);
+        EXPECT_LT((Ps - P / s).norm(), 1e-12 * P.norm() / s) << n << " " << t << " " << s;
+      }
+    }
+  }
+}
+
+// ... and problems without a stabilizing solution are refused at every scale, by the test on the
+// Hamiltonian's eigenvalues (its message names the imaginary axis).
+TEST(Riccati, ImaginaryAxisRefusalAtEveryScale) {
+  const MatrixXd I = MatrixXd::Identity(2, 2);
+  const std::vector<Case> cases = {
+      {scalar(-1.0), scalar(2.0), scalar(0.6)},  // a² < r q
+      {scalar(-2.0), scalar(1.0), scalar(4.0)},  // a² = r q
+      {scalar(-2.0), scalar(0.05), scalar(80.0)},
+      {-2.0 * I, 3.0 * I, 2.0 * I},
+      {(MatrixXd(2, 2) << -1, 0, 0, -3).finished(), (MatrixXd(2, 2) << 0.1, 0, 0, 2).finished(),
+       (MatrixXd(2, 2) << 1, 0, 0, 5).finished()},  // the second mode only
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const Case& c = cases[i];
+    for (double t : {1e-10, 1.0, 1e10}) {
+      for (double s : {1e-8, 1.0, 1e8}) {
+        SCOPED_TRACE(::testing::Message() << "case " << i << ", t " << t << ", s " << s);
+        expect_error([&] { solve_riccati(t * c.A, t * s * c.R, t / s * c.Q); },
+                     {"no stabilizing solution", "imaginary axis"});
+      }
+    }
+  }
+  // rotated diagonal problems with one mode exactly at a² = r q: rounding splits the Hamiltonian's
+  // double eigenvalue 0 by up to ~1e-8 of the problem's scale, which the threshold must cover
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> uniform(0.2, 2.0);
+  for (int n : {2, 3, 5, 8, 12}) {
+    for (int trial = 0; trial < 10; ++trial) {
+      const MatrixXd U = Eigen::HouseholderQR<MatrixXd>(random_matrix(rng, n)).householderQ();
+      Eigen::VectorXd a(n), r(n), q(n);
+      for (int i = 0; i < n; ++i) {
+        a(i) = -uniform(rng);
+        r(i) = uniform(rng);
+        q(i) = (i == 0 ? 1.0 : 0.5) * a(i) * a(i) / r(i);  // mode 0 at the boundary
+      }
+      const MatrixXd A = U * a.asDiagonal() * U.transpose();
+      MatrixXd R = U * r.asDiagonal() * U.transpose(), Q = U * q.asDiagonal() * U.transpose();
+      R = (0.5 * (R + R.transpose())).eval();
+      Q = (0.5 * (Q + Q.transpose())).eval();
+      SCOPED_TRACE(::testing::Message() << "n " << n << ", trial " << trial);
+      expect_error([&] { solve_riccati(A, R, Q); }, {"no stabilizing solution", "imaginary axis"});
+    }
+  }
 }
 
 TEST(Riccati, RejectsBadInputsSayingWhy) {

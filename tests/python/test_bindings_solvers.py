@@ -101,15 +101,52 @@ def test_paper_identifier_riccati():
     np.testing.assert_allclose(P, (2 - math.sqrt(2.5)) * np.eye(2), rtol=1e-13, atol=1e-15)
 
 
-@pytest.mark.parametrize("A,R,Q", [
+@pytest.mark.parametrize("a,r,q", [
+    (-1e-10, 0.0, 1.0),     # the issue's case: p = -q / (2a) = 5e9
+    (-1e-10, 1e-30, 1.0),   # the same slow time scale with r > 0
+    (-1e-10, 5e-21, 1.0),
+    (-1.0, 1e-12, 1e11),    # R and Q in units 1e23 apart: ‖H‖ = 1e11, eigenvalues ±0.95
+    (-3e7, 1e9, 0.5),
+])
+def test_riccati_imaginary_axis_test_is_relative_to_the_problem_scale(a, r, q):
+    p = q / (-a + math.sqrt(a * a - r * q))  # the smaller root, without cancellation
+    P = _core.solve_riccati([[a]], [[r]], [[q]])
+    assert P[0, 0] == pytest.approx(p, rel=1e-13)
+    assert 2 * a * P[0, 0] + r * P[0, 0] ** 2 + q == pytest.approx(0, abs=1e-13 * q)
+
+
+SCALES = [(t, s) for t in (1e-10, 1.0, 1e10) for s in (1e-8, 1.0, 1e8)]
+
+
+@pytest.mark.parametrize("t,s", SCALES)
+def test_riccati_solution_scales_with_time_and_units(t, s):
+    """(t A, t s R, t Q / s) has the solution P / s: time and unit scales change nothing else."""
+    for A, R, Q in (c.values for c in riccati_cases(seed=8, per_n=1)):
+        P = _core.solve_riccati(A, R, Q)
+        Ps = _core.solve_riccati(t * A, t * s * R, t / s * Q)
+        assert np.linalg.norm(Ps - P / s) <= 1e-12 * np.linalg.norm(P) / s
+
+
+NO_SOLUTION = [
     ([[-1.0]], [[1.0]], [[2.0]]),      # a² < r q: complex roots
     ([[-1.0]], [[1.0]], [[1.0]]),      # a² = r q: double root, A + R P = 0 is not Hurwitz
     (-np.eye(2), np.eye(2), 2 * np.eye(2)),
     ([[-1.0, 0.0], [0.0, -3.0]], np.diag([0.1, 2.0]), np.diag([1.0, 5.0])),  # second mode only
-])
+]
+
+
+@pytest.mark.parametrize("A,R,Q", NO_SOLUTION)
 def test_riccati_without_stabilizing_solution_raises(A, R, Q):
     with pytest.raises(ValueError, match="no stabilizing solution"):
         _core.solve_riccati(A, R, Q)
+
+
+@pytest.mark.parametrize("t,s", SCALES)
+def test_riccati_without_stabilizing_solution_raises_at_every_scale(t, s):
+    for A, R, Q in NO_SOLUTION:
+        A, R, Q = (np.asarray(x, dtype=float) for x in (A, R, Q))
+        with pytest.raises(ValueError, match="no stabilizing solution.*imaginary axis"):
+            _core.solve_riccati(t * A, t * s * R, t / s * Q)
 
 
 @pytest.mark.parametrize("A,R,Q,match", [

@@ -8,9 +8,12 @@ namespace neurocore {
 
 // Solves Aᵀ P + P A + P R P + Q = 0 (paper eq. 11; note + P R P, which no LQR routine solves as
 // it stands) for the symmetric P > 0 with A + R P Hurwitz, from the stable invariant subspace of
-// the Hamiltonian [[A, R], [-Q, -Aᵀ]] (matrix sign function, then Newton refinement).
-// Requires A Hurwitz, R and Q symmetric, R ≥ 0, Q ≥ 0, all finite and of matching square shape;
-// throws ConfigError saying which requirement failed, or that no stabilizing solution exists.
+// the Hamiltonian [[A, R], [-Q, -Aᵀ]] (matrix sign function, then Newton refinement whose
+// Lyapunov equations are solved by Bartels-Stewart); R = 0 is solved as the Lyapunov equation.
+// Every step is O(n³) time, O(n²) memory. Requires A Hurwitz, R and Q symmetric, R ≥ 0, Q ≥ 0,
+// all finite and of matching square shape; throws ConfigError saying which requirement failed,
+// or that no stabilizing solution exists: the Hamiltonian has an eigenvalue within 1e-7 of the
+// problem's scale ‖A‖ + sqrt(‖R‖ ‖Q‖) of the imaginary axis (for scalars a² ≤ r q).
 Eigen::MatrixXd solve_riccati(const Eigen::MatrixXd& A, const Eigen::MatrixXd& R,
                               const Eigen::MatrixXd& Q);
 
