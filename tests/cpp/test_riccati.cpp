@@ -150,6 +150,12 @@ TEST(Riccati, LargerRandomCases) {
     EXPECT_LE((P - P.transpose()).norm(), 1e-15 * P.norm());
     EXPECT_GT(min_eigenvalue(P), 0.0);
     EXPECT_LT(max_real_eigenvalue(c.A + c.R * P), 0.0) << "A + R P must be Hurwitz";
+    // time-scaled by t the solution stays P, while det H scales by t^2n: 1e±600 at n = 100,
+    // beyond double range, so the sign iteration's determinant scaling must not form det H
+    for (double t : {1e-3, 1e3}) {
+      const MatrixXd Pt = solve_riccati(t * c.A, t * c.R, t * c.Q);
+      EXPECT_LT((Pt - P).norm(), 1e-12 * P.norm()) << "n = " << n << ", t = " << t;
+    }
   }
 }
 
