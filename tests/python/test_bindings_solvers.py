@@ -70,6 +70,59 @@ def test_riccati_matches_scipy_schur_solution(A, R, Q):
     assert np.linalg.eigvals(A + R @ P).real.max() < 0  # the stabilizing one
 
 
+def scaled_hurwitz(rng, n, margin):
+    """Entries of variance 1/n, so the spectrum stays O(1) as n grows (well-conditioned at 50)."""
+    A = rng.normal(size=(n, n)) / math.sqrt(n)
+    return A - (np.linalg.eigvals(A).real.max() + margin) * np.eye(n)
+
+
+def relative_riccati_residual(A, R, Q, P):
+    F = A.T @ P + P @ A + P @ R @ P + Q
+    scale = 2 * np.linalg.norm(A.T @ P) + np.linalg.norm(P @ R @ P) + np.linalg.norm(Q)
+    return np.linalg.norm(F) / scale
+
+
+@pytest.mark.parametrize("n", range(1, 51))
+def test_riccati_matches_scipy_schur_solution_up_to_n50(n):
+    """O(n³) solver against the ordered-Schur solution on random well-conditioned problems (R of
+    random rank, Hamiltonian eigenvalues at least 0.1 from the imaginary axis). Measured: the two
+    agree to 1.4e-14 and neurocore's relative residual is at most 5e-16 (that of SciPy's Schur
+    solution up to 7e-15); the bounds leave room for other platforms' rounding."""
+    rng = np.random.default_rng([2024, n])
+    A = scaled_hurwitz(rng, n, rng.uniform(0.5, 2.0))
+    R = random_psd(rng, n, rng.uniform(0.05, 0.5), rank=rng.integers(1, n + 1))
+    Q = random_psd(rng, n, rng.uniform(0.1, 1.0)) + 0.1 * np.eye(n)
+    while hamiltonian_gap(A, R, Q) < 0.1:
+        R *= 0.5
+    P = _core.solve_riccati(A, R, Q)
+    P_ref = scipy_riccati(A, R, Q)
+    assert np.linalg.norm(P - P_ref) <= 1e-11 * np.linalg.norm(P_ref)
+    assert relative_riccati_residual(A, R, Q, P) < 1e-14
+    assert np.array_equal(P, P.T)
+    assert np.linalg.eigvalsh(P).min() > 0
+    assert np.linalg.eigvals(A + R @ P).real.max() < 0
+
+
+@pytest.mark.parametrize("n", range(1, 51))
+def test_lyapunov_matches_scipy_up_to_n50(n):
+    """Bartels-Stewart against SciPy, Q positive definite for odd n and indefinite for even n.
+    Measured: agreement to 7e-15 relative, residual at most 4e-16 relative."""
+    rng = np.random.default_rng([2025, n])
+    A = scaled_hurwitz(rng, n, rng.uniform(0.2, 1.0))
+    S = rng.normal(size=(n, n))
+    Q = S @ S.T / n + 0.1 * np.eye(n) if n % 2 else (S + S.T) / 2
+    P = _core.solve_lyapunov(A, Q)
+    # SciPy solves a X + X aᴴ = q: with a = Aᵀ and q = -Q that is Aᵀ P + P A = -Q
+    P_ref = sla.solve_continuous_lyapunov(A.T, -Q)
+    assert np.linalg.norm(P - P_ref) <= 1e-11 * np.linalg.norm(P_ref)
+    residual = np.linalg.norm(A.T @ P + P @ A + Q) / (2 * np.linalg.norm(A) * np.linalg.norm(P)
+                                                      + np.linalg.norm(Q))
+    assert residual < 1e-14
+    assert np.array_equal(P, P.T)
+    if n % 2:
+        assert np.linalg.eigvalsh(P).min() > 0
+
+
 def test_riccati_solution_is_exactly_symmetric():
     rng = np.random.default_rng(3)
     # R small enough for a stabilizing solution (at 0.2 this draw has none)
