@@ -1,6 +1,7 @@
 """Riccati (paper eq. 11: Aᵀ P + P A + P R P + Q = 0), Lyapunov and the frequency condition
 (eq. 10) against independent SciPy / NumPy computations (SPEC section 2)."""
 
+import doctest
 import math
 
 import numpy as np
@@ -301,3 +302,14 @@ def test_frequency_condition_on_scalars():
     assert not _core.frequency_condition([[-1.0]], [[1.0]], [[2.0]])
     with pytest.raises(ValueError, match="R must be positive definite"):
         _core.frequency_condition(-np.eye(2), np.zeros((2, 2)), np.eye(2))
+
+
+@pytest.mark.parametrize("fn", [_core.solve_riccati, _core.solve_lyapunov],
+                         ids=["solve_riccati", "solve_lyapunov"])
+def test_docstring_examples_hold(fn):
+    """The SciPy correspondences the docstrings state are run here, so they cannot rot."""
+    test = doctest.DocTestParser().get_doctest(fn.__doc__, {}, fn.__name__, None, 0)
+    assert any("scipy.linalg.solve_continuous_" in e.source for e in test.examples)
+    assert sum(e.want == "True\n" for e in test.examples) >= 1
+    result = doctest.DocTestRunner().run(test)  # prints any failing example
+    assert result.attempted == len(test.examples) and result.failed == 0
