@@ -1,4 +1,5 @@
-// Google Benchmark programs for every per-tick call and the configuration-time Riccati solve.
+// Google Benchmark programs for every per-tick call and the configuration-time Riccati and
+// Lyapunov solves.
 // Per-call benchmarks feed recorded closed-loop inputs, so the branches (dead zone, boundary
 // layer, friction sign) take the paths they take in the paper's run.
 #include <benchmark/benchmark.h>
@@ -140,16 +141,30 @@ void BM_ClosedLoop(benchmark::State& state) {
 }
 BENCHMARK(BM_ClosedLoop)->Unit(benchmark::kMillisecond);
 
-void BM_Riccati(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  // A stable, coupled; R, Q the identifier's defaults (W̄ + Λf⁻¹ = I, Q0 + Dσ = 1.5 I)
+// A stable, coupled (one Jordan block); the identifier's defaults R = W̄ + Λf⁻¹ = I, Q = Q0 + Dσ =
+// 1.5 I. n = 50 and 100 show the solvers' O(n³) cost beyond the arm's own sizes.
+Eigen::MatrixXd bench_a(int n) {
   Eigen::MatrixXd A = -2.0 * Eigen::MatrixXd::Identity(n, n);
   for (int i = 0; i + 1 < n; ++i) A(i, i + 1) = 0.3;
+  return A;
+}
+
+void BM_Riccati(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Eigen::MatrixXd A = bench_a(n);
   const Eigen::MatrixXd R = Eigen::MatrixXd::Identity(n, n);
   const Eigen::MatrixXd Q = 1.5 * Eigen::MatrixXd::Identity(n, n);
   for (auto _ : state) benchmark::DoNotOptimize(nc::solve_riccati(A, R, Q).data());
 }
-BENCHMARK(BM_Riccati)->Arg(2)->Arg(6)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Riccati)->Arg(2)->Arg(6)->Arg(50)->Arg(100)->Unit(benchmark::kMicrosecond);
+
+void BM_Lyapunov(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Eigen::MatrixXd A = bench_a(n);
+  const Eigen::MatrixXd Q = 1.5 * Eigen::MatrixXd::Identity(n, n);
+  for (auto _ : state) benchmark::DoNotOptimize(nc::solve_lyapunov(A, Q).data());
+}
+BENCHMARK(BM_Lyapunov)->Arg(2)->Arg(6)->Arg(50)->Arg(100)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

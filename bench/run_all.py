@@ -33,6 +33,12 @@ CORE = {
     "BM_ControlTick": ("control tick: reference + hybrid (virtual calls)", 100.0),
     "BM_Riccati/2": ("Riccati solve n = 2", None),
     "BM_Riccati/6": ("Riccati solve n = 6", None),
+    "BM_Riccati/50": ("Riccati solve n = 50", None),
+    "BM_Riccati/100": ("Riccati solve n = 100", None),
+    "BM_Lyapunov/2": ("Lyapunov solve n = 2", None),
+    "BM_Lyapunov/6": ("Lyapunov solve n = 6", None),
+    "BM_Lyapunov/50": ("Lyapunov solve n = 50", None),
+    "BM_Lyapunov/100": ("Lyapunov solve n = 100", None),
 }
 
 
