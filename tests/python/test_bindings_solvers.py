@@ -1,6 +1,7 @@
 """Riccati (paper eq. 11: Aᵀ P + P A + P R P + Q = 0), Lyapunov and the frequency condition
 (eq. 10) against independent SciPy / NumPy computations (SPEC section 2)."""
 
+import doctest
 import math
 
 import numpy as np
@@ -70,6 +71,59 @@ def test_riccati_matches_scipy_schur_solution(A, R, Q):
     assert np.linalg.eigvals(A + R @ P).real.max() < 0  # the stabilizing one
 
 
+def scaled_hurwitz(rng, n, margin):
+    """Entries of variance 1/n, so the spectrum stays O(1) as n grows (well-conditioned at 50)."""
+    A = rng.normal(size=(n, n)) / math.sqrt(n)
+    return A - (np.linalg.eigvals(A).real.max() + margin) * np.eye(n)
+
+
+def relative_riccati_residual(A, R, Q, P):
+    F = A.T @ P + P @ A + P @ R @ P + Q
+    scale = 2 * np.linalg.norm(A.T @ P) + np.linalg.norm(P @ R @ P) + np.linalg.norm(Q)
+    return np.linalg.norm(F) / scale
+
+
+@pytest.mark.parametrize("n", range(1, 51))
+def test_riccati_matches_scipy_schur_solution_up_to_n50(n):
+    """O(n³) solver against the ordered-Schur solution on random well-conditioned problems (R of
+    random rank, Hamiltonian eigenvalues at least 0.1 from the imaginary axis). Measured: the two
+    agree to 1.4e-14 and neurocore's relative residual is at most 5e-16 (that of SciPy's Schur
+    solution up to 7e-15); the bounds leave room for other platforms' rounding."""
+    rng = np.random.default_rng([2024, n])
+    A = scaled_hurwitz(rng, n, rng.uniform(0.5, 2.0))
+    R = random_psd(rng, n, rng.uniform(0.05, 0.5), rank=rng.integers(1, n + 1))
+    Q = random_psd(rng, n, rng.uniform(0.1, 1.0)) + 0.1 * np.eye(n)
+    while hamiltonian_gap(A, R, Q) < 0.1:
+        R *= 0.5
+    P = _core.solve_riccati(A, R, Q)
+    P_ref = scipy_riccati(A, R, Q)
+    assert np.linalg.norm(P - P_ref) <= 1e-11 * np.linalg.norm(P_ref)
+    assert relative_riccati_residual(A, R, Q, P) < 1e-14
+    assert np.array_equal(P, P.T)
+    assert np.linalg.eigvalsh(P).min() > 0
+    assert np.linalg.eigvals(A + R @ P).real.max() < 0
+
+
+@pytest.mark.parametrize("n", range(1, 51))
+def test_lyapunov_matches_scipy_up_to_n50(n):
+    """Bartels-Stewart against SciPy, Q positive definite for odd n and indefinite for even n.
+    Measured: agreement to 7e-15 relative, residual at most 4e-16 relative."""
+    rng = np.random.default_rng([2025, n])
+    A = scaled_hurwitz(rng, n, rng.uniform(0.2, 1.0))
+    S = rng.normal(size=(n, n))
+    Q = S @ S.T / n + 0.1 * np.eye(n) if n % 2 else (S + S.T) / 2
+    P = _core.solve_lyapunov(A, Q)
+    # SciPy solves a X + X aᴴ = q: with a = Aᵀ and q = -Q that is Aᵀ P + P A = -Q
+    P_ref = sla.solve_continuous_lyapunov(A.T, -Q)
+    assert np.linalg.norm(P - P_ref) <= 1e-11 * np.linalg.norm(P_ref)
+    residual = np.linalg.norm(A.T @ P + P @ A + Q) / (2 * np.linalg.norm(A) * np.linalg.norm(P)
+                                                      + np.linalg.norm(Q))
+    assert residual < 1e-14
+    assert np.array_equal(P, P.T)
+    if n % 2:
+        assert np.linalg.eigvalsh(P).min() > 0
+
+
 def test_riccati_solution_is_exactly_symmetric():
     rng = np.random.default_rng(3)
     # R small enough for a stabilizing solution (at 0.2 this draw has none)
@@ -101,15 +155,52 @@ def test_paper_identifier_riccati():
     np.testing.assert_allclose(P, (2 - math.sqrt(2.5)) * np.eye(2), rtol=1e-13, atol=1e-15)
 
 
-@pytest.mark.parametrize("A,R,Q", [
+@pytest.mark.parametrize("a,r,q", [
+    (-1e-10, 0.0, 1.0),     # the issue's case: p = -q / (2a) = 5e9
+    (-1e-10, 1e-30, 1.0),   # the same slow time scale with r > 0
+    (-1e-10, 5e-21, 1.0),
+    (-1.0, 1e-12, 1e11),    # R and Q in units 1e23 apart: ‖H‖ = 1e11, eigenvalues ±0.95
+    (-3e7, 1e9, 0.5),
+])
+def test_riccati_imaginary_axis_test_is_relative_to_the_problem_scale(a, r, q):
+    p = q / (-a + math.sqrt(a * a - r * q))  # the smaller root, without cancellation
+    P = _core.solve_riccati([[a]], [[r]], [[q]])
+    assert P[0, 0] == pytest.approx(p, rel=1e-13)
+    assert 2 * a * P[0, 0] + r * P[0, 0] ** 2 + q == pytest.approx(0, abs=1e-13 * q)
+
+
+SCALES = [(t, s) for t in (1e-10, 1.0, 1e10) for s in (1e-8, 1.0, 1e8)]
+
+
+@pytest.mark.parametrize("t,s", SCALES)
+def test_riccati_solution_scales_with_time_and_units(t, s):
+    """(t A, t s R, t Q / s) has the solution P / s: time and unit scales change nothing else."""
+    for A, R, Q in (c.values for c in riccati_cases(seed=8, per_n=1)):
+        P = _core.solve_riccati(A, R, Q)
+        Ps = _core.solve_riccati(t * A, t * s * R, t / s * Q)
+        assert np.linalg.norm(Ps - P / s) <= 1e-12 * np.linalg.norm(P) / s
+
+
+NO_SOLUTION = [
     ([[-1.0]], [[1.0]], [[2.0]]),      # a² < r q: complex roots
     ([[-1.0]], [[1.0]], [[1.0]]),      # a² = r q: double root, A + R P = 0 is not Hurwitz
     (-np.eye(2), np.eye(2), 2 * np.eye(2)),
     ([[-1.0, 0.0], [0.0, -3.0]], np.diag([0.1, 2.0]), np.diag([1.0, 5.0])),  # second mode only
-])
+]
+
+
+@pytest.mark.parametrize("A,R,Q", NO_SOLUTION)
 def test_riccati_without_stabilizing_solution_raises(A, R, Q):
     with pytest.raises(ValueError, match="no stabilizing solution"):
         _core.solve_riccati(A, R, Q)
+
+
+@pytest.mark.parametrize("t,s", SCALES)
+def test_riccati_without_stabilizing_solution_raises_at_every_scale(t, s):
+    for A, R, Q in NO_SOLUTION:
+        A, R, Q = (np.asarray(x, dtype=float) for x in (A, R, Q))
+        with pytest.raises(ValueError, match="no stabilizing solution.*imaginary axis"):
+            _core.solve_riccati(t * A, t * s * R, t / s * Q)
 
 
 @pytest.mark.parametrize("A,R,Q,match", [
@@ -211,3 +302,14 @@ def test_frequency_condition_on_scalars():
     assert not _core.frequency_condition([[-1.0]], [[1.0]], [[2.0]])
     with pytest.raises(ValueError, match="R must be positive definite"):
         _core.frequency_condition(-np.eye(2), np.zeros((2, 2)), np.eye(2))
+
+
+@pytest.mark.parametrize("fn", [_core.solve_riccati, _core.solve_lyapunov],
+                         ids=["solve_riccati", "solve_lyapunov"])
+def test_docstring_examples_hold(fn):
+    """The SciPy correspondences the docstrings state are run here, so they cannot rot."""
+    test = doctest.DocTestParser().get_doctest(fn.__doc__, {}, fn.__name__, None, 0)
+    assert any("scipy.linalg.solve_continuous_" in e.source for e in test.examples)
+    assert sum(e.want == "True\n" for e in test.examples) >= 1
+    result = doctest.DocTestRunner().run(test)  # prints any failing example
+    assert result.attempted == len(test.examples) and result.failed == 0
