@@ -44,7 +44,7 @@ from neurocore._core import (
 from neurocore.results import SimResult, simulate
 from neurocore.scenario import Scenario
 from neurocore.status import Status, status_counts, status_names
-from neurocore.sweeps import SweepItem, SweepResult, sweep
+from neurocore.sweeps import SweepError, SweepItem, SweepResult, sweep
 from neurocore.uncertainty import perturbed_arm
 
 __all__ = [
@@ -87,6 +87,7 @@ __all__ = [
     "status_names",
     "IdentifierStructure",
     "sweep",
+    "SweepError",
     "SweepItem",
     "SweepResult",
     "SwitchingLaw",

@@ -18,10 +18,12 @@ from typing import Callable, Dict, Iterable, Iterator, List, Optional, Sequence,
 
 import numpy as np
 
+from neurocore import _core
 from neurocore.results import SimResult, simulate
 from neurocore.scenario import Scenario
 
 KEEP = ("metrics", "results")
+ON_ERROR = ("raise", "keep")
 
 #: a study's own metrics of one run, computed on the worker beside SimResult.metrics()
 Measure = Callable[[SimResult], Dict[str, object]]
@@ -39,6 +41,21 @@ class SweepItem:
     seed: int
     metrics: Dict[str, object]
     result: Optional[SimResult] = None  # None when the sweep kept metrics only
+    #: what the run raised (``on_error="keep"``): its type and message; metrics are then empty
+    error: Optional[str] = None
+
+    @property
+    def failed(self) -> bool:
+        return self.error is not None
+
+
+class SweepError(RuntimeError):
+    """A scenario of a sweep failed (``on_error="raise"``). ``index`` and ``scenario`` say which;
+    ``completed`` holds the items that finished before it, so nothing already run is lost."""
+
+    def __init__(self, index: int, scenario: Scenario, error: str, completed: "SweepResult"):
+        super().__init__(f"scenario {index} ({scenario.name!r}) failed: {error}")
+        self.index, self.scenario, self.error, self.completed = index, scenario, error, completed
 
 
 @dataclass
@@ -63,9 +80,13 @@ class SweepResult(Sequence):
         return iter(self.items)
 
     def metric(self, name: str) -> np.ndarray:
-        """One scalar metric over the sweep as an array (None becomes NaN)."""
-        return np.array([np.nan if it.metrics[name] is None else it.metrics[name]
+        """One scalar metric over the sweep as an array (None, and failed items, give NaN)."""
+        return np.array([np.nan if it.metrics.get(name) is None else it.metrics[name]
                          for it in self.items], dtype=float)
+
+    @property
+    def failures(self) -> List[SweepItem]:
+        return [it for it in self.items if it.failed]
 
     @property
     def results(self) -> List[Optional[SimResult]]:
@@ -83,7 +104,7 @@ class SweepResult(Sequence):
             ) from None
         rows = []
         for it in self.items:
-            row = {"index": it.index, "seed": it.seed}
+            row = {"index": it.index, "seed": it.seed, "error": it.error}
             row.update(flatten(it.metrics))
             row.update(scenario_parameters(it.scenario))
             rows.append(row)
@@ -144,14 +165,19 @@ def scenario_parameters(scenario: Scenario) -> Dict[str, object]:
 
 
 def _run_batch(scenarios: List[Scenario], keep: str, measure: Optional[Measure]) -> List[tuple]:
-    """Worker side (module level, so that process pools and Dask can pickle it)."""
+    """Worker side (module level, so that process pools and Dask can pickle it). A scenario
+    that raises gives (None, None, error text): one bad run must not take its batch along."""
     out = []
     for scenario in scenarios:
-        result = simulate(scenario)
-        metrics = result.metrics()
-        if measure is not None:
-            metrics.update(measure(result))
-        out.append((metrics, result if keep == "results" else None))
+        try:
+            result = simulate(scenario)
+            metrics = result.metrics()
+            if measure is not None:
+                metrics.update(measure(result))
+        except Exception as e:
+            out.append((None, None, f"{type(e).__name__}: {e}"))
+            continue
+        out.append((metrics, result if keep == "results" else None, None))
     return out
 
 
@@ -188,6 +214,7 @@ def sweep(
     *,
     batch_size: Optional[int] = None,
     measure: Optional[Measure] = None,
+    on_error: str = "raise",
 ) -> SweepResult:
     """Run every scenario; results in input order, each with its scenario, seed and metrics.
 
@@ -201,9 +228,17 @@ def sweep(
     ``measure(result) -> dict``: extra metrics computed where the run ran, merged into each
     item's metrics, so that a big sweep need not ship its arrays back (with a process pool or
     Dask it must be picklable: a module-level function).
+    ``on_error``: ``"raise"`` (default) stops at the first scenario that raises and raises
+    :class:`SweepError` naming it (index and name), with the items completed so far on
+    ``.completed``; ``"keep"`` runs everything and returns every item, failures marked
+    (``item.error``, empty metrics, NaN in :meth:`SweepResult.metric`).
+    Ctrl-C cancels the scenarios not started, stops the running ones of a thread pool within
+    milliseconds, and raises KeyboardInterrupt.
     """
     if keep not in KEEP:
         raise ValueError(f"keep must be 'metrics' or 'results', got {keep!r}")
+    if on_error not in ON_ERROR:
+        raise ValueError(f"on_error must be 'raise' or 'keep', got {on_error!r}")
     if executor is not None and not isinstance(executor, Executor):
         raise TypeError(
             f"executor must be a concurrent.futures.Executor, got {type(executor).__name__}"
@@ -231,22 +266,41 @@ def sweep(
     pool = ThreadPoolExecutor(max_workers=os.cpu_count() or 1) if own else executor
     bar = _Progress(len(scenarios)) if progress and scenarios else None
     outputs: List[Optional[tuple]] = [None] * len(scenarios)
+
+    def items() -> List[SweepItem]:  # what has finished, in input order
+        return [SweepItem(i, s, s.sim.seed, out[0] or {}, out[1], out[2])
+                for i, (s, out) in enumerate(zip(scenarios, outputs)) if out is not None]
+
+    futures = {}
     try:
-        futures = {}
         for first in range(0, len(scenarios), batch_size):
             batch = scenarios[first:first + batch_size]
             futures[pool.submit(_run_batch, batch, keep, measure)] = first
         for future in as_completed(futures):
             first = futures[future]
-            batch_out = future.result()  # re-raises a worker's exception here
+            batch_out = future.result()  # an executor's own failure (a dead worker) raises here
             outputs[first:first + len(batch_out)] = batch_out
             if bar is not None:
                 bar.update(len(batch_out))
+            failed = [first + j for j, out in enumerate(batch_out) if out[2] is not None]
+            if failed and on_error == "raise":
+                i = failed[0]
+                _cancel(futures)
+                raise SweepError(i, scenarios[i], outputs[i][2],
+                                 SweepResult([it for it in items() if not it.failed],
+                                             time.perf_counter() - start, type(pool).__name__))
+    except KeyboardInterrupt:
+        _cancel(futures)
+        _core.cancel_runs()  # the runs under way in this process stop within milliseconds
+        raise
     finally:
         if bar is not None:
             bar.close()
         if own:
             pool.shutdown(wait=True, cancel_futures=True)
-    items = [SweepItem(i, s, s.sim.seed, m, r)
-             for i, (s, (m, r)) in enumerate(zip(scenarios, outputs))]
-    return SweepResult(items, time.perf_counter() - start, type(pool).__name__)
+    return SweepResult(items(), time.perf_counter() - start, type(pool).__name__)
+
+
+def _cancel(futures) -> None:
+    for f in futures:
+        f.cancel()  # those not started; a running one finishes (or stops on cancel_runs)
