@@ -116,7 +116,7 @@ def test_a_failing_scenario_raises_from_the_sweep():
     good = nc.Scenario.paper("pd", duration=0.1, settle_time=0.0)
     bad = nc.Scenario.paper("pd", duration=0.1, settle_time=0.0)
     bad.sim.dt = -1.0  # mutated after validation: only the worker finds out
-    with pytest.raises(ValueError, match="dt"):
+    with pytest.raises(nc.SweepError, match=r"scenario 1 \('pd'\) failed: .*SimConfig\.dt"):
         nc.sweep([good, bad], progress=False)
 
 
