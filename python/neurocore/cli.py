@@ -12,12 +12,16 @@ from typing import List, Optional
 
 from neurocore import _core
 from neurocore import scenario as _scenario
+from neurocore.report import atomic_output, check_output_folder
 
 
 def _reproduce(args) -> int:
     from neurocore.reproduce import reproduce
 
-    summary = reproduce(Path(args.out), verbose=not args.quiet)
+    with atomic_output(args.out) as out:
+        summary = reproduce(out, verbose=not args.quiet)
+    if not args.quiet:
+        print(f"moved into {Path(args.out).resolve()}")
     return 0 if summary["all_claims_hold"] or not args.strict else 1
 
 
@@ -30,6 +34,8 @@ def _simulate(args) -> int:
              if getattr(args, name) is not None}
     scenario = Scenario.paper(args.controller, log_every=args.log_every,
                               learning=not args.no_learning, structure=args.structure, **given)
+    if args.out is not None:
+        check_output_folder(args.out)  # before the run, not after it
     result = simulate(scenario)
     metrics = result.metrics()
     print(json.dumps(metrics, indent=2))
@@ -38,11 +44,11 @@ def _simulate(args) -> int:
 
         from neurocore.plotting import LAYOUTS
 
+        with atomic_output(args.out) as out:
+            fig = Figure(figsize=LAYOUTS["overview"][2], layout="constrained")  # not pyplot's
+            result.plot(fig=fig).savefig(out / f"{scenario.name}.png", dpi=110)
+            (out / f"{scenario.name}.json").write_text(json.dumps(metrics, indent=2) + "\n")
         out = Path(args.out)
-        out.mkdir(parents=True, exist_ok=True)
-        fig = Figure(figsize=LAYOUTS["overview"][2], layout="constrained")  # not kept by pyplot
-        result.plot(fig=fig).savefig(out / f"{scenario.name}.png", dpi=110)
-        (out / f"{scenario.name}.json").write_text(json.dumps(metrics, indent=2) + "\n")
         print(f"wrote {out / (scenario.name + '.png')} and {scenario.name}.json", file=sys.stderr)
     return 0
 
@@ -68,14 +74,17 @@ def _study(args) -> int:
     else:  # None: sweep() makes a thread pool over every core
         executor = ThreadPoolExecutor(max_workers=args.workers) if args.workers else None
     try:
-        for name in list(STUDIES) if args.name == "all" else [args.name]:
-            result = run_study(name, Path(args.out), large=args.large, executor=executor,
-                               progress=False if args.quiet else None)
-            if not args.quiet:
-                for note in result.notes:
-                    print(f"  {note}")
-                print(f"{name}: {result.seconds:.1f} s, wrote "
-                      + ", ".join(str(p) for p in result.files))
+        with atomic_output(args.out) as out:  # every study of the command, or none
+            for name in list(STUDIES) if args.name == "all" else [args.name]:
+                result = run_study(name, out, large=args.large, executor=executor,
+                                   progress=False if args.quiet else None)
+                if not args.quiet:
+                    for note in result.notes:
+                        print(f"  {note}")
+                    print(f"{name}: {result.seconds:.1f} s, wrote "
+                          + ", ".join(p.name for p in result.files))
+        if not args.quiet:
+            print(f"into {Path(args.out).resolve()}")
     finally:
         if client is not None:
             client.close()
@@ -137,7 +146,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.run(args)
-    except (ValueError, TypeError) as err:
+    except (ValueError, TypeError, OSError) as err:  # one line, no traceback
         print(f"neurocore: error: {err}", file=sys.stderr)
         return 2
 

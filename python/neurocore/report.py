@@ -5,8 +5,12 @@ by the paper's reproduction (:mod:`neurocore.reproduce`) and the studies
 from __future__ import annotations
 
 import csv
+import os
+import shutil
+import tempfile
+from contextlib import contextmanager
 from pathlib import Path
-from typing import Dict, List, Sequence
+from typing import Dict, Iterator, List, Sequence
 
 import numpy as np
 
@@ -61,3 +65,51 @@ def write_markdown(path: Path, title: str, notes: Sequence[str], header: Sequenc
     lines += ["", "Figures: " + ", ".join(f"[{p.name}]({p.name})" for p in figures), ""]
     path.write_text("\n".join(lines))
     return path
+
+
+#: the file that marks a folder as neurocore's output, so that a later run may replace it
+OUTPUT_MARKER = ".neurocore-output"
+
+
+def check_output_folder(out) -> Path:
+    """Raises ValueError unless ``out`` can take a run's output: a new folder, an empty one,
+    or one a previous run wrote (it is replaced whole, so a folder of other files is refused
+    rather than emptied)."""
+    if str(out) == "":
+        raise ValueError("the output folder must not be empty ('')")
+    out = Path(out)
+    if out.exists():
+        if not out.is_dir():
+            raise ValueError(f"output folder {out} exists and is not a folder")
+        if any(out.iterdir()) and not (out / OUTPUT_MARKER).exists():
+            raise ValueError(f"output folder {out} holds files neurocore did not write; give a "
+                             "new or empty folder (each run replaces its output folder)")
+    for parent in out.absolute().parents:  # the first one that exists must be a folder
+        if parent.exists():
+            if not parent.is_dir():
+                raise ValueError(f"output folder {out}: {parent} is not a folder")
+            break
+    return out
+
+
+@contextmanager
+def atomic_output(out) -> Iterator[Path]:
+    """Yields a temporary folder beside ``out`` to write a run's files into. When the block
+    ends normally the folder replaces ``out``, which then holds this run's files only; when it
+    raises, the temporary folder is removed and ``out`` keeps the previous results untouched."""
+    out = check_output_folder(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    staging = Path(tempfile.mkdtemp(prefix=f".{out.name}.new-", dir=out.parent))
+    try:
+        (staging / OUTPUT_MARKER).write_text("written by neurocore; replaced by the next run\n")
+        yield staging
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    previous = None
+    if out.exists():
+        previous = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=out.parent))
+        os.replace(out, previous / out.name)
+    os.replace(staging, out)
+    if previous is not None:
+        shutil.rmtree(previous, ignore_errors=True)

@@ -30,7 +30,9 @@ def test_a_study_added_to_the_registry_is_a_cli_choice(tmp_path, monkeypatch):
 
     monkeypatch.setitem(studies.STUDIES, "extra", (extra, {}))
     assert cli.main(["study", "extra", "--out", str(tmp_path), "--quiet"]) == 0
-    assert seen == [tmp_path]
+    # the study wrote into a staging folder beside --out, which then replaced it
+    assert len(seen) == 1 and seen[0].parent == tmp_path.parent and not seen[0].exists()
+    assert (tmp_path / ".neurocore-output").exists()
 
 
 class Stop(Exception):
