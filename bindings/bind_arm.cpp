@@ -13,7 +13,7 @@ void bind_arm(py::module_& m) {
 
   value_type<ArmParams>(
       m, "ArmParams",
-      "Two-link arm parameters (SPEC section 1), paper defaults. Masses [kg], lengths and radii "
+      "Two-link arm parameters (theory §2), paper defaults. Masses [kg], lengths and radii "
       "[m], g [m/s^2], nu (2,) viscous [N m s/rad], kappa (2,) Coulomb [N m].",
       field("m1", &ArmParams::m1), field("m2", &ArmParams::m2), field("l1", &ArmParams::l1),
       field("l2", &ArmParams::l2), field("r1", &ArmParams::r1), field("r2", &ArmParams::r2),

@@ -48,7 +48,7 @@ void bind_controllers(py::module_& m) {
                        field("safety", &PDConfig::safety));
   value_type<HybridConfig>(
       m, "HybridConfig",
-      "Hybrid neuro / sliding-mode controller (SPEC section 3): identifier, k, delta, Qc (2, 2), "
+      "Hybrid neuro / sliding-mode controller (theory §4): identifier, k, delta, Qc (2, 2), "
       "switching, learning (False: K_bar = 0), neural_term (False: sliding mode alone), safety.",
       field("identifier", &HybridConfig::identifier), field("k", &HybridConfig::k),
       field("delta", &HybridConfig::delta), field("Qc", &HybridConfig::Qc),

@@ -16,7 +16,7 @@ void bind_identifier(py::module_& m) {
   using C = IdentifierConfig;
   value_type<C>(
       m, "IdentifierConfig",
-      "Dynamic neural network identifier configuration (SPEC section 2), paper defaults. "
+      "Dynamic neural network identifier configuration (theory §3), paper defaults. "
       "Vectors (2,), matrices (2, 2). ``Lambda`` is the diagonal of Lambda in eq. (3).",
       field("structure", &C::structure), field("A", &C::A), field("sigma_a", &C::sigma_a),
       field("sigma_b", &C::sigma_b), field("sigma_c", &C::sigma_c),

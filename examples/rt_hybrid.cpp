@@ -1,4 +1,4 @@
-// The paper's hybrid closed loop (DNN identifier + sliding-mode compensation, SPEC section 3)
+// The paper's hybrid closed loop (DNN identifier + sliding-mode compensation, docs/theory.md section 4)
 // in a 10 kHz real-time loop, with the plant simulated in the same cycle standing in for the
 // robot. Prints cyclictest-style statistics and the tracking error.
 //

@@ -189,7 +189,7 @@ class Integrator:
         ...
 class ArmParams:
     """
-    Two-link arm parameters (SPEC section 1), paper defaults. Masses [kg], lengths and radii [m], g [m/s^2], nu (2,) viscous [N m s/rad], kappa (2,) Coulomb [N m].
+    Two-link arm parameters (docs/theory.md section 2), paper defaults. Masses [kg], lengths and radii [m], g [m/s^2], nu (2,) viscous [N m s/rad], kappa (2,) Coulomb [N m].
     """
     __hash__: typing.ClassVar[None] = None
     friction_model: FrictionModel
@@ -473,7 +473,7 @@ class GainSource:
         ...
 class IdentifierConfig:
     """
-    Dynamic neural network identifier configuration (SPEC section 2), paper defaults. Vectors (2,), matrices (2, 2). ``Lambda`` is the diagonal of Lambda in eq. (3).
+    Dynamic neural network identifier configuration (docs/theory.md section 3), paper defaults. Vectors (2,), matrices (2, 2). ``Lambda`` is the diagonal of Lambda in eq. (3).
     """
     __hash__: typing.ClassVar[None] = None
     gain_source: GainSource
@@ -1052,7 +1052,7 @@ class PDConfig:
         ...
 class HybridConfig:
     """
-    Hybrid neuro / sliding-mode controller (SPEC section 3): identifier, k, delta, Qc (2, 2), switching, learning (False: K_bar = 0), neural_term (False: sliding mode alone), safety.
+    Hybrid neuro / sliding-mode controller (docs/theory.md section 4): identifier, k, delta, Qc (2, 2), switching, learning (False: K_bar = 0), neural_term (False: sliding mode alone), safety.
     """
     __hash__: typing.ClassVar[None] = None
     identifier: IdentifierConfig

@@ -26,7 +26,7 @@ _CONFIG_FIELDS = ("controller", "arm", "observer", "sim")
 
 @dataclass
 class Scenario:
-    """One closed-loop experiment (SPEC section 4). Defaults are the paper's hybrid run.
+    """One closed-loop experiment (docs/theory.md section 5). Defaults are the paper's hybrid run.
 
     ``sim`` is the C++ :class:`SimConfig` of the run (``scenario.sim.duration``, ``.dt``,
     ``.log_every``, ``.q0``, ...; its defaults are the C++ ones). Every field can be swapped
@@ -110,7 +110,7 @@ class Scenario:
         structure: str = "parallel",
         **overrides,
     ) -> "Scenario":
-        """The paper's setup (SPEC section 4) for one controller kind.
+        """The paper's setup (docs/theory.md section 5) for one controller kind.
 
         ``"pd"``: the PD baseline of eq. (36) with the identifier observing on the side (the
         identification experiment, Figs. 2-5); ``"hybrid"``: u1 + u2 with the boundary layer

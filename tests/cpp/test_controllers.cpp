@@ -1,4 +1,4 @@
-// The PD baseline (eq. 36) and the hybrid controller (eqs. 26-35) of SPEC section 3, each
+// The PD baseline (eq. 36) and the hybrid controller (eqs. 26-35) of docs/theory.md section 4, each
 // term checked against a hand computation, plus torque limits and the measurement-fault path.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The dynamic neural network identifier of SPEC section 2: configuration, one explicit-Euler
+// The dynamic neural network identifier of docs/theory.md section 3: configuration, one explicit-Euler
 // step against a hand computation, the dead zone, the solved gains, the robust modifications,
 // the fault paths, and its behaviour over long runs (Remark 4; the paper's Figs. 2, 3).
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-// References (SPEC section 3) and the closed-loop simulator, ending with the paper's claims
-// (SPEC section 4) on its default 20 s scenario.
+// References (docs/theory.md section 4) and the closed-loop simulator, ending with the paper's claims
+// (docs/theory.md section 5) on its default 20 s scenario.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>

@@ -1,4 +1,4 @@
-// The configuration-time matrix equations of SPEC section 2: the Riccati equation
+// The configuration-time matrix equations of docs/theory.md section 3: the Riccati equation
 // Aᵀ P + P A + P R P + Q = 0 (note + P R P), the Lyapunov equation and the frequency condition.
 #include <gtest/gtest.h>
 

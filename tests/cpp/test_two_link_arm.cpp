@@ -1,4 +1,4 @@
-// The plant of SPEC section 1, checked against an independent derivation from the link
+// The plant of docs/theory.md section 2, checked against an independent derivation from the link
 // geometry (solid cylinders plus a point payload), against its structural properties, and
 // against the behaviour of its integrators.
 #include <gtest/gtest.h>
@@ -124,7 +124,7 @@ TEST(TwoLinkArm, MassMatrixMatchesSpecFormulaAndIsSymmetricPositiveDefinite) {
     for (int k = 0; k < 200; ++k) {
       const Vector2 q = random_vector(rng, 10.0);
       const Matrix2 M = arm.mass_matrix(q);
-      // SPEC section 1, typed in from the text
+      // docs/theory.md section 2, typed in from the text
       const double c2 = std::cos(q[1]), l1 = p.l1, l2 = p.l2, mL = p.m_load;
       const double m11 = p.m1 * (p.r1 * p.r1 / 4 + l1 * l1 / 3) +
                          p.m2 * (l1 * l1 + p.r2 * p.r2 / 4 + l2 * l2 / 3 + l1 * l2 * c2) +

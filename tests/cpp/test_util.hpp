@@ -1,4 +1,4 @@
-// Helpers shared by the GoogleTest files: independent re-statements of SPEC formulas.
+// Helpers shared by the GoogleTest files: independent re-statements of formulas of docs/theory.md.
 #pragma once
 
 #include <cmath>

@@ -1,4 +1,4 @@
-"""The arm bindings mirror the C++ API (SPEC section 1): dynamics against first principles,
+"""The arm bindings mirror the C++ API (theory §2): dynamics against first principles,
 validated keyword construction of ArmParams (test_values.py covers every config type as a value).
 """
 
@@ -25,7 +25,7 @@ def random_states(n, seed=RNG_SEED):
 def energy_first_principles(p, q, qd):
     """Kinetic energy from the velocities of the centres of mass plus each cylinder's spin about its
     centre (I = m (r²/4 + l²/12)), and potential m g y summed; zero with both links horizontal.
-    Built from geometry, not from SPEC's M, so it checks M, G and energy at once."""
+    Built from geometry, not from the M of docs/theory.md, so it checks M, G and energy at once."""
     q1, q2 = q
     w1, w12 = qd[0], qd[0] + qd[1]
     # positions and velocities of the link-1 centre, link-2 centre and the tip
@@ -91,7 +91,7 @@ def test_inverse_then_forward_dynamics_round_trip():
     for q, qd, qdd in random_states(50):
         tau = arm.inverse_dynamics(q, qd, qdd)
         np.testing.assert_allclose(arm.forward_dynamics(q, qd, tau), qdd, rtol=0, atol=1e-12)
-        # and the terms are the ones SPEC section 1 names
+        # and the terms are the ones docs/theory.md section 2 names
         expected = (arm.mass_matrix(q) @ qdd + arm.coriolis_matrix(q, qd) @ qd + arm.gravity(q)
                     + spec_friction(arm.params, qd))
         np.testing.assert_allclose(tau, expected, rtol=1e-14, atol=1e-12)

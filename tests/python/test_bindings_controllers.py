@@ -1,4 +1,4 @@
-"""Controller, reference and simulator-config bindings (SPEC section 3): one step against a
+"""Controller, reference and simulator-config bindings (theory §4): one step against a
 hand-computed NumPy control law, validation naming the field, measurement faults."""
 
 import math
@@ -18,7 +18,7 @@ def sat(z):
 
 
 def expected_hybrid(cfg, ident_cfg, xhat, W, q, qd, ref):
-    """u1 = φ - A x* - W σ(x̂), u2 = -k Pc⁻¹ sat(Δ*/δ) or sign(Δ*), SPEC section 3."""
+    """u1 = φ - A x* - W σ(x̂), u2 = -k Pc⁻¹ sat(Δ*/δ) or sign(Δ*), docs/theory.md section 4."""
     lam = np.asarray(ident_cfg.Lambda)
     A = ident_cfg.A
     qbar = qd + lam * q

@@ -1,4 +1,4 @@
-"""DnnIdentifier bindings (SPEC section 2): one Euler step against a hand-computed NumPy update,
+"""DnnIdentifier bindings (theory §3): one Euler step against a hand-computed NumPy update,
 the solved gains against the matrix equations, validation and faults."""
 
 import math

@@ -1,5 +1,5 @@
 """Riccati (paper eq. 11: Aᵀ P + P A + P R P + Q = 0), Lyapunov and the frequency condition
-(eq. 10) against independent SciPy / NumPy computations (SPEC section 2)."""
+(eq. 10) against independent SciPy / NumPy computations (docs/theory.md section 3)."""
 
 import doctest
 import math
@@ -288,7 +288,7 @@ def test_frequency_condition_matches_numpy_and_is_sufficient():
         assert fc.min_eigenvalue == pytest.approx(lam, rel=1e-9, abs=1e-12)
         if abs(lam) > 1e-9:
             assert fc.satisfied == (lam > 0) == bool(fc)
-        if fc.satisfied:  # SPEC: sufficient for a positive solution of eq. (11)
+        if fc.satisfied:  # docs/theory.md: sufficient for a positive solution of eq. (11)
             satisfied += 1
             P = _core.solve_riccati(A, R, Q)
             assert np.linalg.eigvalsh(P).min() > 0

@@ -33,7 +33,7 @@ def test_paper_kinds_configure_the_controller():
     assert hybrid.controller.switching == nc.SwitchingLaw.boundary_layer
     assert not nc.Scenario.paper("sliding").controller.neural_term
     assert nc.Scenario.paper("sign").controller.switching == nc.SwitchingLaw.sign
-    # the paper's setup, SPEC section 4
+    # the paper's setup, docs/theory.md section 5
     assert hybrid.sim.duration == 20.0 and hybrid.sim.dt == 1e-4
     assert hybrid.sim.q0.tolist() == [0.0, 0.0] and hybrid.sim.qd0.tolist() == [3.14, 0.6]
 
