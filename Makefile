@@ -22,7 +22,7 @@ demo: $(VENV)/.installed
 test: lint test-cpp test-python docs test-fuzz test-sanitize
 
 lint: $(VENV)/.deps
-	$(VPY) -m ruff check python tests bench
+	$(VPY) -m ruff check python tests bench bindings
 
 test-cpp: build/cpp/.configured
 	cmake --build build/cpp -j $(JOBS)
@@ -105,7 +105,7 @@ system-deps:
 $(VENV)/.deps: pyproject.toml Makefile | system-deps
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install -q "scikit-build-core>=0.11" "pybind11>=2.12" "cmeel-eigen>=3.4,<3.5" \
-	  numpy matplotlib pytest scipy hypothesis tqdm pandas "dask[distributed]" ruff
+	  numpy matplotlib pytest scipy hypothesis tqdm pandas "dask[distributed]" ruff mypy
 	touch $@
 
 # Rebuilt only when a source file changed; the CMake build tree in build/ makes it incremental.
@@ -127,6 +127,7 @@ build/bench/.configured: CMakeLists.txt | system-deps
 stubs: $(VENV)/.installed
 	$(VPY) -m pip install -q pybind11-stubgen
 	$(VENV)/bin/pybind11-stubgen neurocore._core -o build/stubs
+	$(VPY) bindings/stub_signatures.py build/stubs/neurocore/_core.pyi
 	cp build/stubs/neurocore/_core.pyi python/neurocore/_core.pyi
 
 clean:

@@ -201,7 +201,7 @@ class ArmParams:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, m1: float = ..., m2: float = ..., l1: float = ..., l2: float = ..., r1: float = ..., r2: float = ..., m_load: float = ..., g: float = ..., nu: numpy.typing.ArrayLike = ..., kappa: numpy.typing.ArrayLike = ..., friction_model: FrictionModel = ..., friction_epsilon: float = ...) -> None:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
@@ -294,7 +294,7 @@ class ArmState:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, q: numpy.typing.ArrayLike = ..., qd: numpy.typing.ArrayLike = ...) -> None:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
@@ -486,7 +486,7 @@ class IdentifierConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, structure: IdentifierStructure = ..., A: numpy.typing.ArrayLike = ..., sigma_a: numpy.typing.ArrayLike = ..., sigma_b: numpy.typing.ArrayLike = ..., sigma_c: numpy.typing.ArrayLike = ..., Lambda: numpy.typing.ArrayLike = ..., gain_source: GainSource = ..., K_bar: numpy.typing.ArrayLike = ..., K: numpy.typing.ArrayLike = ..., W_bar: numpy.typing.ArrayLike = ..., Lambda_f: numpy.typing.ArrayLike = ..., D_sigma: numpy.typing.ArrayLike = ..., Q0: numpy.typing.ArrayLike = ..., eta_bar: float = ..., xhat0: numpy.typing.ArrayLike = ..., W0: numpy.typing.ArrayLike = ..., leakage: float = ..., w_max: float = ..., xhat_bound: float = ..., w_bound: float = ...) -> None:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
@@ -694,7 +694,7 @@ class ReferenceSample:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, q: numpy.typing.ArrayLike = ..., qd: numpy.typing.ArrayLike = ..., qdd: numpy.typing.ArrayLike = ...) -> None:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
@@ -918,7 +918,7 @@ class SafetyConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, torque_limit: numpy.typing.ArrayLike = ..., measurement_bound: float = ..., fault_torque: FaultTorque = ..., max_hold_ticks: int = ..., safe_torque: numpy.typing.ArrayLike = ..., recovery_ticks: int = ...) -> None:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
@@ -976,7 +976,7 @@ class ControlOutput:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, tau: numpy.typing.ArrayLike = ..., u1: numpy.typing.ArrayLike = ..., u2: numpy.typing.ArrayLike = ..., delta_star: numpy.typing.ArrayLike = ..., status: Status = ...) -> None:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
@@ -1024,7 +1024,7 @@ class PDConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, kp: float = ..., kd: float = ..., safety: SafetyConfig = ...) -> None:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
@@ -1068,7 +1068,7 @@ class HybridConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, identifier: IdentifierConfig = ..., k: float = ..., delta: float = ..., Qc: numpy.typing.ArrayLike = ..., switching: SwitchingLaw = ..., learning: bool = ..., neural_term: bool = ..., safety: SafetyConfig = ...) -> None:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
@@ -1159,7 +1159,7 @@ class Disturbance:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, constant: numpy.typing.ArrayLike = ..., sine_amplitude: numpy.typing.ArrayLike = ..., sine_frequency: numpy.typing.ArrayLike = ..., step: numpy.typing.ArrayLike = ..., step_time: float = ..., random_std: numpy.typing.ArrayLike = ..., random_bandwidth: float = ...) -> None:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
@@ -1230,7 +1230,7 @@ class SimConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, *, dt: float = ..., duration: float = ..., log_every: int = ..., integrator: Integrator = ..., q0: numpy.typing.ArrayLike = ..., qd0: numpy.typing.ArrayLike = ..., noise_std_q: numpy.typing.ArrayLike = ..., noise_std_qd: numpy.typing.ArrayLike = ..., disturbance: Disturbance = ..., seed: int = ..., max_log_bytes: int = ...) -> None:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """

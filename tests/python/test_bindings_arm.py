@@ -214,3 +214,37 @@ def test_type_stubs_cover_the_extension():
     declared = {n.name for n in tree.body if isinstance(n, (ast.ClassDef, ast.FunctionDef))}
     public = {n for n in dir(_core) if not n.startswith("_")}
     assert public <= declared, sorted(public - declared)
+
+
+def test_type_stubs_give_config_constructors_their_fields():
+    # `make stubs` writes one keyword-only parameter per field (bindings/stub_signatures.py)
+    import ast
+    from pathlib import Path
+
+    stub = Path(_core.__file__).with_name("_core.pyi")
+    if not stub.exists():
+        stub = Path(__file__).resolve().parents[2] / "python" / "neurocore" / "_core.pyi"
+    classes = {n.name: n for n in ast.parse(stub.read_text()).body if isinstance(n, ast.ClassDef)}
+    checked = 0
+    for name, node in classes.items():
+        cls = getattr(_core, name)
+        if "Keyword construction" not in (cls.__init__.__doc__ or ""):
+            continue  # not a config type
+        init = next(f for f in node.body if isinstance(f, ast.FunctionDef)
+                    and f.name == "__init__")
+        assert [a.arg for a in init.args.kwonlyargs] == list(cls().__getstate__()), name
+        checked += 1
+    assert checked >= 8
+
+
+def test_mypy_catches_a_misspelt_config_field(tmp_path):
+    pytest.importorskip("mypy")
+    import subprocess
+    import sys
+
+    script = tmp_path / "user.py"
+    script.write_text("import neurocore as nc\nnc.ArmParams(mload=1.0)\nnc.ArmParams(m_load=1.0)\n")
+    done = subprocess.run([sys.executable, "-m", "mypy", "--no-incremental", "--cache-dir",
+                           str(tmp_path / "cache"), str(script)], capture_output=True, text=True)
+    assert 'Unexpected keyword argument "mload" for "ArmParams"' in done.stdout, done.stdout
+    assert done.stdout.count("error:") == 1  # the correct spelling passes
