@@ -67,6 +67,9 @@ if(Eigen3_VERSION VERSION_LESS 3.4)
 endif()
 message(STATUS "neurocore: Eigen ${Eigen3_VERSION} from ${Eigen3_DIR}")
 
+# Optional: RobotArm (URDF robots simulated by Pinocchio); sets NEUROCORE_HAVE_PINOCCHIO
+include(cmake/NeurocorePinocchio.cmake)
+
 add_subdirectory(cpp)
 
 if(NEUROCORE_BUILD_PYTHON)

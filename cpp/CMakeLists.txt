@@ -46,3 +46,7 @@ write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/neurocoreConfigVer
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/neurocoreConfig.cmake"
   "${CMAKE_CURRENT_BINARY_DIR}/neurocoreConfigVersion.cmake"
   DESTINATION ${_nc_cmake_dir} COMPONENT devel)
+
+if(NEUROCORE_HAVE_PINOCCHIO)
+  include(robot.cmake)
+endif()

@@ -1,0 +1,62 @@
+# Optional component: RobotArm, robots from URDF simulated by Pinocchio.
+#
+# NEUROCORE_WITH_PINOCCHIO = AUTO (default: build it when Pinocchio is found), ON (fail when it
+# is not), OFF (never look). Pinocchio is looked for as a CMake package (a system install, or
+# anything on CMAKE_PREFIX_PATH), then in the Python environment: PyPI's libpinocchio installs
+# its C++ library and CMake files in the cmeel prefix site-packages/cmeel.prefix (what
+# `python -m cmeel cmake` prints), next to its dependencies (Boost, urdfdom, coal) and
+# cmeel-urdfdom-headers, whose headers Pinocchio's URDF parser needs.
+#
+# Sets NEUROCORE_HAVE_PINOCCHIO (ON/OFF) and says which in the configure log.
+set(NEUROCORE_WITH_PINOCCHIO AUTO CACHE STRING
+  "RobotArm (URDF robots through Pinocchio): AUTO (when found), ON (required), OFF")
+set_property(CACHE NEUROCORE_WITH_PINOCCHIO PROPERTY STRINGS AUTO ON OFF)
+string(TOUPPER "${NEUROCORE_WITH_PINOCCHIO}" _nc_pin_mode)
+if(_nc_pin_mode MATCHES "^(1|TRUE|YES|Y)$")
+  set(_nc_pin_mode ON)
+elseif(_nc_pin_mode MATCHES "^(0|FALSE|NO|N)$")
+  set(_nc_pin_mode OFF)
+endif()
+if(NOT _nc_pin_mode MATCHES "^(AUTO|ON|OFF)$")
+  message(FATAL_ERROR "NEUROCORE_WITH_PINOCCHIO must be AUTO, ON or OFF, got '${NEUROCORE_WITH_PINOCCHIO}'")
+endif()
+
+set(NEUROCORE_HAVE_PINOCCHIO OFF)
+if(NOT _nc_pin_mode STREQUAL "OFF")
+  # the cmeel prefix of the Python that builds the package (as for Eigen above) goes on
+  # CMAKE_PREFIX_PATH, so that Pinocchio's own dependencies are found there too
+  set(_nc_python "${Python_EXECUTABLE}")
+  if(NOT _nc_python)
+    find_package(Python3 QUIET COMPONENTS Interpreter)
+    set(_nc_python "${Python3_EXECUTABLE}")
+  endif()
+  if(_nc_python)
+    execute_process(
+      COMMAND "${_nc_python}" -c
+        "import importlib.metadata as m; print(m.distribution('libpinocchio').locate_file('cmeel.prefix'))"
+      OUTPUT_VARIABLE _nc_pin_prefix OUTPUT_STRIP_TRAILING_WHITESPACE
+      RESULT_VARIABLE _nc_pin_result ERROR_QUIET)
+    if(_nc_pin_result EQUAL 0 AND IS_DIRECTORY "${_nc_pin_prefix}")
+      list(APPEND CMAKE_PREFIX_PATH "${_nc_pin_prefix}")
+    endif()
+  endif()
+  # (Pinocchio's and coal's config files trip CMake 3.30+'s FindBoost policy warning CMP0167
+  # and a deprecation warning: theirs to fix, harmless here.)
+  find_package(pinocchio CONFIG QUIET)
+  if(pinocchio_FOUND)
+    set(NEUROCORE_HAVE_PINOCCHIO ON)
+    message(STATUS "neurocore: Pinocchio ${pinocchio_VERSION} from ${pinocchio_DIR}: "
+      "building RobotArm (URDF robots) and the Python module neurocore._robot")
+  elseif(_nc_pin_mode STREQUAL "ON")
+    message(FATAL_ERROR "NEUROCORE_WITH_PINOCCHIO=ON but Pinocchio was not found"
+      " (${pinocchio_NOT_FOUND_MESSAGE}). Install it with "
+      "'pip install libpinocchio cmeel-urdfdom-headers' into the Python environment that "
+      "builds (or pass -DPython_EXECUTABLE= one that has it), or put its CMake prefix on "
+      "CMAKE_PREFIX_PATH; or configure with -DNEUROCORE_WITH_PINOCCHIO=OFF")
+  else()
+    message(STATUS "neurocore: Pinocchio not found, building without RobotArm (URDF robots)"
+      " - 'pip install libpinocchio cmeel-urdfdom-headers' for it")
+  endif()
+else()
+  message(STATUS "neurocore: NEUROCORE_WITH_PINOCCHIO=OFF, building without RobotArm")
+endif()

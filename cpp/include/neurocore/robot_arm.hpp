@@ -1,0 +1,100 @@
+// A robot arm from a URDF file, simulated by Pinocchio: M(q) q'' + C(q, q') q' + G(q) + F(q') = τ
+// with the rigid-body terms from the URDF's links and neurocore's friction F (viscous ν and
+// Coulomb κ per joint, as in TwoLinkArm), not the URDF's <dynamics> damping and friction.
+//
+// Optional component: built only when CMake finds Pinocchio (NEUROCORE_WITH_PINOCCHIO), in the
+// library neurocore::robot (CMake package neurocore_robot). Pinocchio's headers stay out of this
+// one (pimpl), so code that uses RobotArm compiles without them.
+//
+// Joints: every unlocked joint must be 1-DoF revolute or prismatic (nq = nv), so q and q' have
+// n_joints() entries each; continuous and multi-DoF joints are refused at construction (lock
+// them). The base is fixed. Not thread-safe: step() and the dynamics queries share one
+// preallocated Pinocchio workspace, so give each thread its own copy.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "neurocore/config_error.hpp"
+#include "neurocore/status.hpp"
+#include "neurocore/two_link_arm.hpp"  // FrictionModel, Integrator
+
+namespace neurocore {
+
+struct RobotArmConfig {
+  // Per-joint viscous ν_i [N m s/rad] and Coulomb κ_i [N m] friction, one value per unlocked
+  // joint in joint_names() order; empty means zero for every joint.
+  Eigen::VectorXd nu;
+  Eigen::VectorXd kappa;
+  FrictionModel friction_model = FrictionModel::sign;
+  double friction_epsilon = 1e-3;  // ε of the smooth model [rad/s]
+  // Point payload of payload_mass [kg] at payload_offset [m], expressed in the frame
+  // payload_frame (a link or frame name of the URDF; empty: the child link of the last joint).
+  double payload_mass = 0.0;
+  std::string payload_frame;
+  Eigen::Vector3d payload_offset = Eigen::Vector3d::Zero();
+  // Joints held at their neutral position (0) and removed from q, e.g. a gripper's fingers.
+  std::vector<std::string> locked_joints;
+
+  // The checks that need no model (signs, finiteness); RobotArm also checks sizes and names.
+  // Throws ConfigError naming the field and its value.
+  void validate() const;
+};
+
+// Position and velocity of every joint.
+struct RobotState {
+  Eigen::VectorXd q;
+  Eigen::VectorXd qd;
+};
+
+class RobotArm {
+ public:
+  // Throw ConfigError on a bad config or a URDF that cannot be parsed or used.
+  static RobotArm from_urdf_file(const std::string& path, const RobotArmConfig& config = {});
+  static RobotArm from_urdf_string(const std::string& urdf_xml, const RobotArmConfig& config = {});
+
+  RobotArm(const RobotArm& other);
+  RobotArm(RobotArm&& other) noexcept;
+  RobotArm& operator=(const RobotArm& other);
+  RobotArm& operator=(RobotArm&& other) noexcept;
+  ~RobotArm();
+
+  int n_joints() const noexcept;
+  const std::vector<std::string>& joint_names() const noexcept;
+  const std::string& name() const noexcept;  // the URDF's robot name
+  const RobotArmConfig& config() const noexcept;  // nu and kappa filled to n_joints() values
+
+  // From the URDF's <limit> tags (Pinocchio's defaults where a joint has none).
+  const Eigen::VectorXd& position_lower_limit() const noexcept;  // [rad] or [m]
+  const Eigen::VectorXd& position_upper_limit() const noexcept;
+  const Eigen::VectorXd& velocity_limit() const noexcept;  // [rad/s] or [m/s]
+  const Eigen::VectorXd& effort_limit() const noexcept;    // [N m] or [N]
+
+  // Configuration-time dynamics (they allocate their results). A vector of the wrong size
+  // throws std::invalid_argument.
+  Eigen::VectorXd friction(const Eigen::VectorXd& qd) const;  // F(q')
+  // q'' = M⁻¹ (τ − C q' − G − F), by the articulated-body algorithm
+  Eigen::VectorXd forward_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                   const Eigen::VectorXd& tau);
+  // τ = M q'' + C q' + G + F, by the recursive Newton-Euler algorithm
+  Eigen::VectorXd inverse_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                   const Eigen::VectorXd& qdd);
+  Eigen::MatrixXd mass_matrix(const Eigen::VectorXd& q);  // M(q), by CRBA, symmetric
+  Eigen::VectorXd gravity(const Eigen::VectorXd& q);      // G(q)
+  Eigen::VectorXd coriolis_times_qd(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);  // C q'
+
+  // Advances x by dt with τ held, like TwoLinkArm::step, allocation-free. On a non-finite
+  // result, a bad dt, or q, q' or τ not of n_joints() values, x is left as it was and
+  // plant_fault is returned.
+  Status step(RobotState& x, const Eigen::VectorXd& tau, double dt,
+              Integrator method = Integrator::rk4) noexcept;
+
+ private:
+  struct Impl;
+  explicit RobotArm(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace neurocore

@@ -1,0 +1,352 @@
+// RobotArm (URDF robots through Pinocchio): the shipped two-link URDF reproduces TwoLinkArm,
+// step() is noexcept and allocation-free, and bad configs or inputs are refused cleanly.
+//
+// Its own program (built only with Pinocchio), so it holds its own definition of the counting
+// allocators.
+#define NEUROCORE_ALLOC_COUNTER_DEFINE
+#include "alloc_counter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "neurocore/robot_arm.hpp"
+#include "neurocore/two_link_arm.hpp"
+
+namespace unevaluated {
+template <class T>
+T& ref() noexcept;
+}  // namespace unevaluated
+
+namespace {
+
+using namespace neurocore;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+using nc_test::AllocCounts;
+using nc_test::CountAllocations;
+using unevaluated::ref;
+
+static_assert(noexcept(ref<RobotArm>().step(ref<RobotState>(), ref<const VectorXd>(), 0.0)));
+static_assert(noexcept(ref<RobotArm>().step(ref<RobotState>(), ref<const VectorXd>(), 0.0,
+                                            Integrator::semi_implicit_euler)));
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+const std::string kTwoLink = NEUROCORE_TWO_LINK_URDF;
+
+RobotArmConfig paper_friction() {
+  RobotArmConfig c;
+  c.nu = VectorXd::Constant(2, 0.4);
+  c.kappa = VectorXd::Constant(2, 0.8);
+  return c;
+}
+
+VectorXd dyn(const Vector2& v) { return VectorXd(v); }
+
+// An example-robot-data URDF, or "" when the package was not found at configure time.
+std::string robot_urdf(const std::string& relative) {
+  const std::string dir = NEUROCORE_EXAMPLE_ROBOT_DATA_DIR;
+  if (dir.empty()) return "";
+  const std::string path = dir + "/" + relative;
+  return std::ifstream(path) ? path : "";
+}
+
+const char* kUr5 = "ur_description/urdf/ur5_robot.urdf";
+const char* kPanda = "panda_description/urdf/panda.urdf";
+
+// M, V q', G, F, forward and inverse dynamics of the URDF arm against TwoLinkArm at random
+// states.
+void expect_matches_two_link_arm(RobotArm& robot, const TwoLinkArm& arm) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), speed(-5, 5), torque(-30, 30);
+  for (int k = 0; k < 200; ++k) {
+    const Vector2 q(angle(rng), angle(rng)), qd(speed(rng), speed(rng)),
+        tau(torque(rng), torque(rng)), qdd(speed(rng), speed(rng));
+    const VectorXd Q = dyn(q), QD = dyn(qd);
+    EXPECT_LE((robot.mass_matrix(Q) - MatrixXd(arm.mass_matrix(q))).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LE((robot.coriolis_times_qd(Q, QD) - dyn(arm.coriolis_matrix(q, qd) * qd))
+                  .cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LE((robot.gravity(Q) - dyn(arm.gravity(q))).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LE((robot.friction(QD) - dyn(arm.friction(qd))).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_LE((robot.forward_dynamics(Q, QD, dyn(tau)) - dyn(arm.forward_dynamics(q, qd, tau)))
+                  .cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LE((robot.inverse_dynamics(Q, QD, dyn(qdd)) - dyn(arm.inverse_dynamics(q, qd, qdd)))
+                  .cwiseAbs().maxCoeff(), 1e-9);
+  }
+}
+
+TEST(RobotArm, TwoLinkUrdfIsTwoLinkArm) {
+  RobotArm robot = RobotArm::from_urdf_file(kTwoLink, paper_friction());
+  EXPECT_EQ(robot.n_joints(), 2);
+  EXPECT_EQ(robot.joint_names(), (std::vector<std::string>{"joint1", "joint2"}));
+  EXPECT_EQ(robot.name(), "two_link_arm");
+  expect_matches_two_link_arm(robot, TwoLinkArm{});
+}
+
+TEST(RobotArm, TwoLinkUrdfWithPayloadIsTwoLinkArmWithLoad) {
+  ArmParams p;
+  p.m_load = 0.7;
+  const TwoLinkArm arm(p);
+  RobotArmConfig at_tip = paper_friction();  // the tip frame of the URDF
+  at_tip.payload_mass = 0.7;
+  at_tip.payload_frame = "tip";
+  RobotArm robot = RobotArm::from_urdf_file(kTwoLink, at_tip);
+  expect_matches_two_link_arm(robot, arm);
+
+  RobotArmConfig offset = paper_friction();  // the default frame, link2, at its far end
+  offset.payload_mass = 0.7;
+  offset.payload_offset = Eigen::Vector3d(1.0, 0.0, 0.0);
+  RobotArm robot2 = RobotArm::from_urdf_file(kTwoLink, offset);
+  expect_matches_two_link_arm(robot2, arm);
+}
+
+TEST(RobotArm, SmoothFrictionMatchesToo) {
+  ArmParams p;
+  p.friction_model = FrictionModel::smooth;
+  p.friction_epsilon = 0.05;
+  RobotArmConfig c = paper_friction();
+  c.friction_model = FrictionModel::smooth;
+  c.friction_epsilon = 0.05;
+  RobotArm robot = RobotArm::from_urdf_file(kTwoLink, c);
+  expect_matches_two_link_arm(robot, TwoLinkArm(p));
+}
+
+// The paper's PD loop for 20 s at 10 kHz, both plants side by side.
+void expect_same_pd_run(RobotArm& robot, const TwoLinkArm& arm, Integrator method) {
+  const double dt = 1e-4;
+  ArmState x{Vector2(0.0, 0.0), Vector2(3.14, 0.6)};
+  RobotState y{VectorXd(x.q), VectorXd(x.qd)};
+  VectorXd tau_dyn(2);
+  double worst = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const double t = k * dt;
+    const Vector2 q_ref(std::sin(t), std::cos(t)), qd_ref(std::cos(t), -std::sin(t));
+    const Vector2 tau = -10.0 * (x.q - q_ref) - 5.0 * (x.qd - qd_ref);
+    tau_dyn = -10.0 * (y.q - dyn(q_ref)) - 5.0 * (y.qd - dyn(qd_ref));
+    ASSERT_EQ(arm.step(x, tau, dt, method), Status::ok);
+    ASSERT_EQ(robot.step(y, tau_dyn, dt, method), Status::ok);
+    worst = std::max(worst, (y.q - dyn(x.q)).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LE(worst, 1e-8);
+  EXPECT_LE((y.qd - dyn(x.qd)).cwiseAbs().maxCoeff(), 1e-8);
+  std::cout << "max |q_robot - q_two_link| over 20 s: " << worst << "\n";
+}
+
+TEST(RobotArm, PDRunMatchesTwoLinkArm) {
+  RobotArm robot = RobotArm::from_urdf_file(kTwoLink, paper_friction());
+  expect_same_pd_run(robot, TwoLinkArm{}, Integrator::rk4);
+}
+
+TEST(RobotArm, PDRunMatchesTwoLinkArmSemiImplicitEuler) {
+  RobotArm robot = RobotArm::from_urdf_file(kTwoLink, paper_friction());
+  expect_same_pd_run(robot, TwoLinkArm{}, Integrator::semi_implicit_euler);
+}
+
+TEST(RobotArm, PDRunWithPayloadMatchesTwoLinkArmWithLoad) {
+  ArmParams p;
+  p.m_load = 0.5;
+  RobotArmConfig c = paper_friction();
+  c.payload_mass = 0.5;
+  c.payload_frame = "tip";
+  RobotArm robot = RobotArm::from_urdf_file(kTwoLink, c);
+  expect_same_pd_run(robot, TwoLinkArm(p), Integrator::rk4);
+}
+
+TEST(RobotArm, UrdfTextEqualsUrdfFile) {
+  std::ifstream in(kTwoLink);
+  std::stringstream text;
+  text << in.rdbuf();
+  RobotArm a = RobotArm::from_urdf_file(kTwoLink, paper_friction());
+  RobotArm b = RobotArm::from_urdf_string(text.str(), paper_friction());
+  const VectorXd q = dyn(Vector2(0.3, -1.1)), qd = dyn(Vector2(0.5, 2.0));
+  EXPECT_EQ(a.mass_matrix(q), b.mass_matrix(q));
+  EXPECT_EQ(a.forward_dynamics(q, qd, qd), b.forward_dynamics(q, qd, qd));
+}
+
+TEST(RobotArm, LimitsComeFromTheUrdf) {
+  RobotArm robot = RobotArm::from_urdf_file(kTwoLink);
+  EXPECT_EQ(robot.position_lower_limit(), VectorXd::Constant(2, -M_PI));
+  EXPECT_EQ(robot.position_upper_limit(), VectorXd::Constant(2, M_PI));
+  EXPECT_EQ(robot.velocity_limit(), VectorXd::Constant(2, 20.0));
+  EXPECT_EQ(robot.effort_limit(), VectorXd::Constant(2, 100.0));
+  // friction defaults to zero
+  EXPECT_EQ(robot.config().nu, VectorXd::Zero(2));
+  EXPECT_EQ(robot.config().kappa, VectorXd::Zero(2));
+}
+
+TEST(RobotArm, CopiesStepIndependently) {
+  RobotArm a = RobotArm::from_urdf_file(kTwoLink, paper_friction());
+  RobotArm b = a;
+  RobotState x{dyn(Vector2(0.1, 0.2)), dyn(Vector2(1.0, -1.0))}, y = x;
+  const VectorXd tau = dyn(Vector2(1.0, 2.0));
+  for (int k = 0; k < 100; ++k) {
+    ASSERT_EQ(a.step(x, tau, 1e-3), Status::ok);
+    ASSERT_EQ(b.step(y, tau, 1e-3), Status::ok);
+  }
+  EXPECT_EQ(x.q, y.q);
+  RobotArm c = std::move(b);
+  EXPECT_EQ(c.n_joints(), 2);
+}
+
+TEST(RobotArm, StepRefusesBadInputAndKeepsTheState) {
+  RobotArm robot = RobotArm::from_urdf_file(kTwoLink, paper_friction());
+  const RobotState start{dyn(Vector2(0.1, 0.2)), dyn(Vector2(1.0, -1.0))};
+  const VectorXd tau = dyn(Vector2(1.0, 2.0));
+  RobotState x = start;
+  EXPECT_EQ(robot.step(x, VectorXd::Zero(3), 1e-3), Status::plant_fault);
+  EXPECT_EQ(robot.step(x, VectorXd(), 1e-3), Status::plant_fault);
+  EXPECT_EQ(robot.step(x, dyn(Vector2(kNaN, 0.0)), 1e-3), Status::plant_fault);
+  EXPECT_EQ(robot.step(x, tau, 0.0), Status::plant_fault);
+  EXPECT_EQ(robot.step(x, tau, -1e-3), Status::plant_fault);
+  EXPECT_EQ(robot.step(x, tau, kNaN), Status::plant_fault);
+  EXPECT_EQ(robot.step(x, tau, 1e-3, Integrator::semi_implicit_euler), Status::ok);
+  x = start;
+  RobotState wrong{VectorXd::Zero(3), VectorXd::Zero(2)};
+  EXPECT_EQ(robot.step(wrong, tau, 1e-3), Status::plant_fault);
+  EXPECT_EQ(wrong.q.size(), 3);
+  wrong = RobotState{VectorXd::Zero(2), VectorXd::Zero(1)};
+  EXPECT_EQ(robot.step(wrong, tau, 1e-3), Status::plant_fault);
+  EXPECT_EQ(x.q, start.q);
+  EXPECT_EQ(x.qd, start.qd);
+  // the configuration-time calls throw instead
+  EXPECT_THROW(robot.mass_matrix(VectorXd::Zero(3)), std::invalid_argument);
+  EXPECT_THROW(robot.forward_dynamics(start.q, start.qd, VectorXd::Zero(1)), std::invalid_argument);
+  EXPECT_THROW(robot.gravity(VectorXd()), std::invalid_argument);
+}
+
+// ConfigError's message, or "" when nothing was thrown.
+std::string config_error(const std::string& urdf, const RobotArmConfig& c) {
+  try {
+    RobotArm::from_urdf_file(urdf, c);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RobotArm, BadConfigsNameTheFieldAndValue) {
+  RobotArmConfig c;
+  c.nu = VectorXd::Constant(3, 0.1);
+  EXPECT_EQ(config_error(kTwoLink, c).rfind("RobotArmConfig.nu: expected 2 values", 0), 0u)
+      << config_error(kTwoLink, c);
+  EXPECT_NE(config_error(kTwoLink, c).find("got 3"), std::string::npos);
+  c = {};
+  c.kappa = VectorXd::Constant(2, -0.1);
+  EXPECT_NE(config_error(kTwoLink, c).find("RobotArmConfig.kappa must be non-negative"),
+            std::string::npos);
+  c = {};
+  c.friction_epsilon = 0;
+  EXPECT_NE(config_error(kTwoLink, c).find("RobotArmConfig.friction_epsilon"), std::string::npos);
+  c = {};
+  c.payload_mass = -1;
+  EXPECT_NE(config_error(kTwoLink, c).find("RobotArmConfig.payload_mass"), std::string::npos);
+  c = {};
+  c.payload_offset = Eigen::Vector3d(kNaN, 0, 0);
+  EXPECT_NE(config_error(kTwoLink, c).find("RobotArmConfig.payload_offset"), std::string::npos);
+  c = {};
+  c.payload_mass = 1;
+  c.payload_frame = "no_such_link";
+  const std::string frame = config_error(kTwoLink, c);
+  EXPECT_NE(frame.find("RobotArmConfig.payload_frame"), std::string::npos) << frame;
+  EXPECT_NE(frame.find("'no_such_link'"), std::string::npos) << frame;
+  EXPECT_NE(frame.find("tip"), std::string::npos) << frame;  // lists the frames there are
+  c.payload_frame = "base_link";
+  EXPECT_NE(config_error(kTwoLink, c).find("fixed to the base"), std::string::npos);
+  c = {};
+  c.locked_joints = {"joint3"};
+  const std::string locked = config_error(kTwoLink, c);
+  EXPECT_NE(locked.find("RobotArmConfig.locked_joints"), std::string::npos) << locked;
+  EXPECT_NE(locked.find("'joint3'"), std::string::npos) << locked;
+  c.locked_joints = {"joint1", "joint1"};
+  EXPECT_NE(config_error(kTwoLink, c).find("twice"), std::string::npos);
+  c.locked_joints = {"joint1", "joint2"};
+  EXPECT_NE(config_error(kTwoLink, c).find("no movable joint"), std::string::npos);
+  // locking one joint leaves a one-joint arm
+  c.locked_joints = {"joint1"};
+  EXPECT_EQ(RobotArm::from_urdf_file(kTwoLink, c).joint_names(), std::vector<std::string>{"joint2"});
+
+  EXPECT_NE(config_error("/no/such/file.urdf", {}).find("cannot open"), std::string::npos);
+  EXPECT_THROW(RobotArm::from_urdf_string("<robot name='x'><link name='a'/>", {}), ConfigError);
+  const char* continuous =
+      "<robot name='c'><link name='a'/><link name='b'><inertial><mass value='1'/>"
+      "<inertia ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'/></inertial></link>"
+      "<joint name='wheel' type='continuous'><parent link='a'/><child link='b'/>"
+      "<axis xyz='0 0 1'/></joint></robot>";
+  try {
+    RobotArm::from_urdf_string(continuous, {});
+    ADD_FAILURE() << "a continuous joint was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("'wheel'"), std::string::npos) << e.what();
+  }
+}
+
+// 10^4 steps of each integrator, with a fault injected now and then, allocate nothing.
+void expect_steps_allocate_nothing(RobotArm& robot) {
+  const int n = robot.n_joints();
+  RobotState x{VectorXd::Constant(n, 0.1), VectorXd::Constant(n, 0.5)}, y = x;
+  VectorXd tau = VectorXd::Zero(n);
+  const VectorXd nan_tau = VectorXd::Constant(n, kNaN), short_tau = VectorXd::Zero(n - 1);
+  int faults = 0;
+  CountAllocations c;
+  for (int k = 0; k < 10000; ++k) {
+    tau.setConstant(std::sin(1e-3 * k));
+    faults += is_fault(robot.step(x, tau, 1e-4));
+    faults += is_fault(robot.step(y, tau, 1e-4, Integrator::semi_implicit_euler));
+    if (k % 1000 == 0) {
+      faults += is_fault(robot.step(x, nan_tau, 1e-4));
+      faults += is_fault(robot.step(x, short_tau, 1e-4));
+      faults += is_fault(robot.step(x, tau, kNaN));
+    }
+  }
+  const AllocCounts counts = c.stop();
+  EXPECT_EQ(counts.total(), 0) << counts.operator_new << " operator new, " << counts.c_alloc
+                               << " C allocs";
+  EXPECT_EQ(faults, 3 * 10);  // only the injected faults
+  EXPECT_TRUE(x.q.allFinite() && y.q.allFinite());
+}
+
+TEST(RobotArmRealTime, TwoLinkStepAllocatesNothing) {
+  RobotArm robot = RobotArm::from_urdf_file(kTwoLink, paper_friction());
+  expect_steps_allocate_nothing(robot);
+}
+
+TEST(RobotArmRealTime, UR5StepAllocatesNothing) {
+  const std::string urdf = robot_urdf(kUr5);
+  if (urdf.empty()) GTEST_SKIP() << "example-robot-data not found at configure time";
+  RobotArmConfig c;
+  c.nu = VectorXd::Constant(6, 0.5);
+  c.kappa = VectorXd::Constant(6, 0.2);
+  c.payload_mass = 1.0;
+  RobotArm robot = RobotArm::from_urdf_file(urdf, c);
+  EXPECT_EQ(robot.n_joints(), 6);
+  expect_steps_allocate_nothing(robot);
+}
+
+TEST(RobotArm, PandaWithLockedFingersHasSevenJoints) {
+  const std::string urdf = robot_urdf(kPanda);
+  if (urdf.empty()) GTEST_SKIP() << "example-robot-data not found at configure time";
+  RobotArmConfig c;
+  c.locked_joints = {"panda_finger_joint1", "panda_finger_joint2"};
+  RobotArm robot = RobotArm::from_urdf_file(urdf, c);
+  ASSERT_EQ(robot.n_joints(), 7);
+  for (int i = 0; i < 7; ++i) EXPECT_EQ(robot.joint_names()[i], "panda_joint" + std::to_string(i + 1));
+  EXPECT_DOUBLE_EQ(robot.position_lower_limit()[3], -3.0718);
+  EXPECT_DOUBLE_EQ(robot.effort_limit()[0], 87.0);
+  // without locking, the fingers are two more (prismatic) joints
+  EXPECT_EQ(RobotArm::from_urdf_file(urdf).n_joints(), 9);
+  expect_steps_allocate_nothing(robot);
+  // inverse of forward dynamics at a random state
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  VectorXd q(7), qd(7), tau(7);
+  for (int i = 0; i < 7; ++i) q[i] = u(rng), qd[i] = u(rng), tau[i] = 10 * u(rng);
+  const VectorXd qdd = robot.forward_dynamics(q, qd, tau);
+  EXPECT_LE((robot.inverse_dynamics(q, qd, qdd) - tau).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+}  // namespace
