@@ -12,6 +12,9 @@ APT_PACKAGES := libeigen3-dev libgtest-dev libbenchmark-dev
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 SOURCES := $(shell find cpp bindings python -type f -not -name '*.pyc') CMakeLists.txt pyproject.toml
 OUT    ?= out
+# RobotArm (URDF robots through Pinocchio), optional: the build enables it when it finds these.
+# pin (Pinocchio's Python bindings) only cross-checks RobotArm in the tests.
+ROBOT_PACKAGES ?= "libpinocchio>=4.1,<5" cmeel-urdfdom-headers "example-robot-data>=4" pin
 
 .PHONY: demo test lint test-cpp test-python test-fuzz test-sanitize docs bench stubs system-deps clean
 
@@ -92,7 +95,8 @@ system-deps:
 $(VENV)/.deps: pyproject.toml Makefile | system-deps
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install -q "scikit-build-core>=0.11" "pybind11>=2.12" "cmeel-eigen>=3.4,<3.5" \
-	  numpy matplotlib pytest scipy hypothesis tqdm pandas "dask[distributed]" ruff
+	  numpy matplotlib pytest scipy hypothesis tqdm pandas "dask[distributed]" ruff \
+	  $(ROBOT_PACKAGES)
 	touch $@
 
 # Rebuilt only when a source file changed; the CMake build tree in build/ makes it incremental.
@@ -100,9 +104,10 @@ $(VENV)/.installed: $(VENV)/.deps $(SOURCES)
 	$(VPY) -m pip install -q --no-build-isolation --no-deps .
 	touch $@
 
-build/cpp/.configured: CMakeLists.txt | system-deps
+# Python_EXECUTABLE: the venv, where CMake finds libpinocchio for RobotArm's tests
+build/cpp/.configured: CMakeLists.txt $(VENV)/.deps | system-deps
 	cmake -S . -B build/cpp -G Ninja -DCMAKE_BUILD_TYPE=Release \
-	  -DNEUROCORE_BUILD_TESTS=ON -DNEUROCORE_BUILD_EXAMPLES=ON
+	  -DNEUROCORE_BUILD_TESTS=ON -DNEUROCORE_BUILD_EXAMPLES=ON -DPython_EXECUTABLE=$(abspath $(VPY))
 	touch $@
 
 build/bench/.configured: CMakeLists.txt | system-deps
@@ -115,6 +120,8 @@ stubs: $(VENV)/.installed
 	$(VPY) -m pip install -q pybind11-stubgen
 	$(VENV)/bin/pybind11-stubgen neurocore._core -o build/stubs
 	cp build/stubs/neurocore/_core.pyi python/neurocore/_core.pyi
+	if $(VPY) -c 'import neurocore._robot'; then $(VENV)/bin/pybind11-stubgen neurocore._robot -o build/stubs \
+	  && cp build/stubs/neurocore/_robot.pyi python/neurocore/_robot.pyi; fi
 
 clean:
 	rm -rf build $(VENV) $(OUT)

@@ -6,3 +6,7 @@ pybind11_add_module(_core
   bind_controllers.cpp bind_simulator.cpp)
 target_link_libraries(_core PRIVATE neurocore::neurocore)
 install(TARGETS _core LIBRARY DESTINATION neurocore COMPONENT python)
+
+if(NEUROCORE_HAVE_PINOCCHIO)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/robot.cmake)
+endif()

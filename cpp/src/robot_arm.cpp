@@ -230,6 +230,8 @@ RobotArm RobotArm::from_urdf_string(const std::string& urdf_xml, const RobotArmC
   return RobotArm(std::make_unique<Impl>(std::move(model), std::move(c)));
 }
 
+const char* RobotArm::pinocchio_version() noexcept { return PINOCCHIO_VERSION; }
+
 int RobotArm::n_joints() const noexcept { return impl_->n; }
 const std::vector<std::string>& RobotArm::joint_names() const noexcept {
   return impl_->joint_names;

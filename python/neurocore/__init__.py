@@ -49,6 +49,19 @@ from neurocore.scenario import Scenario
 from neurocore.sweep import SweepItem, SweepResult, sweep
 from neurocore.uncertainty import perturbed_arm
 
+_ROBOT_NAMES = ("RobotArm", "RobotArmConfig", "RobotState")
+
+
+def __getattr__(name):
+    # URDF robots (Pinocchio) are optional and load on first use: neurocore/robots.py
+    if name in _ROBOT_NAMES or name == "robots":
+        import importlib
+
+        robots = importlib.import_module("neurocore.robots")
+        return robots if name == "robots" else getattr(robots, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
 __all__ = [
     "ArmParams",
     "ArmState",

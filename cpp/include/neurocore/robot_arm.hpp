@@ -61,6 +61,10 @@ class RobotArm {
   RobotArm& operator=(RobotArm&& other) noexcept;
   ~RobotArm();
 
+  // The Pinocchio version this library was compiled against ("4.1.0"): libpinocchio's shared
+  // libraries carry no version in their names, so a different one at run time may not fit.
+  static const char* pinocchio_version() noexcept;
+
   int n_joints() const noexcept;
   const std::vector<std::string>& joint_names() const noexcept;
   const std::string& name() const noexcept;  // the URDF's robot name

@@ -1,0 +1,67 @@
+// RobotArm::step (URDF robots through Pinocchio): the UR5 and Panda of example-robot-data and
+// the paper's two-link URDF, against TwoLinkArm::step for scale. Built only with Pinocchio
+// (bench/robot.cmake); run by hand: build/bench/bench/neurocore_bench_robot.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <string>
+
+#include "neurocore/robot_arm.hpp"
+#include "neurocore/two_link_arm.hpp"
+
+namespace nc = neurocore;
+
+namespace {
+
+nc::RobotArm robot(const std::string& urdf, const std::vector<std::string>& locked = {}) {
+  nc::RobotArmConfig c;
+  c.locked_joints = locked;
+  nc::RobotArm probe = nc::RobotArm::from_urdf_file(urdf, c);
+  c.nu = Eigen::VectorXd::Constant(probe.n_joints(), 0.4);
+  c.kappa = Eigen::VectorXd::Constant(probe.n_joints(), 0.8);
+  return nc::RobotArm::from_urdf_file(urdf, c);
+}
+
+void run(benchmark::State& state, nc::RobotArm arm, nc::Integrator method) {
+  const int n = arm.n_joints();
+  nc::RobotState x{Eigen::VectorXd::Constant(n, 0.3), Eigen::VectorXd::Constant(n, 0.5)};
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(n);
+  for (auto _ : state) {
+    const nc::Status s = arm.step(x, tau, 1e-4, method);
+    benchmark::DoNotOptimize(s);
+    benchmark::DoNotOptimize(x.q.data());
+  }
+}
+
+const std::string kRobots = NEUROCORE_EXAMPLE_ROBOT_DATA_DIR;
+const std::string kUr5 = kRobots + "/ur_description/urdf/ur5_robot.urdf";
+const std::string kPanda = kRobots + "/panda_description/urdf/panda.urdf";
+
+void BM_RobotUR5Rk4(benchmark::State& s) { run(s, robot(kUr5), nc::Integrator::rk4); }
+void BM_RobotUR5Euler(benchmark::State& s) {
+  run(s, robot(kUr5), nc::Integrator::semi_implicit_euler);
+}
+void BM_RobotPandaRk4(benchmark::State& s) {
+  run(s, robot(kPanda, {"panda_finger_joint1", "panda_finger_joint2"}), nc::Integrator::rk4);
+}
+void BM_RobotTwoLinkUrdfRk4(benchmark::State& s) {
+  run(s, robot(NEUROCORE_TWO_LINK_URDF), nc::Integrator::rk4);
+}
+void BM_TwoLinkArmRk4(benchmark::State& state) {
+  const nc::TwoLinkArm arm;
+  nc::ArmState x{nc::Vector2(0.3, 0.3), nc::Vector2(0.5, 0.5)};
+  for (auto _ : state) {
+    const nc::Status s = arm.step(x, nc::Vector2::Zero(), 1e-4);
+    benchmark::DoNotOptimize(s);
+    benchmark::DoNotOptimize(x.q.data());
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_RobotUR5Rk4);
+BENCHMARK(BM_RobotUR5Euler);
+BENCHMARK(BM_RobotPandaRk4);
+BENCHMARK(BM_RobotTwoLinkUrdfRk4);
+BENCHMARK(BM_TwoLinkArmRk4);
+BENCHMARK_MAIN();

@@ -1,0 +1,162 @@
+// neurocore._robot: RobotArm, the URDF robots simulated by Pinocchio. Its own extension module,
+// built only with Pinocchio (NEUROCORE_HAVE_PINOCCHIO): neurocore._core never links
+// libpinocchio, so `import neurocore` neither needs it nor loads it, and neurocore.RobotArm
+// imports this module on first use (python/neurocore/robots.py says what to install when it is
+// missing). The enums, Status and ConfigError come from _core, which is imported first so
+// that pybind11 knows those types here.
+#include <pybind11/numpy.h>
+
+#include "fields.hpp"
+#include "neurocore/robot_arm.hpp"
+
+namespace neurocore::bind {
+namespace {
+
+using Eigen::VectorXd;
+
+std::string path_string(const py::object& path) {
+  return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
+}
+
+// The keyword arguments of from_urdf over a base config: friction=dict(nu=, kappa=, model=,
+// epsilon=), payload=mass or dict(mass=, frame=, offset=), locked_joints=[names].
+RobotArmConfig merged_config(const py::object& config, const py::object& friction,
+                             const py::object& payload, const py::object& locked_joints) {
+  RobotArmConfig c = config.is_none() ? RobotArmConfig{} : config.cast<RobotArmConfig>();
+  const auto take = [](const py::dict& d, const char* what,
+                       std::initializer_list<const char*> keys) {
+    for (auto item : d) {
+      const auto key = py::str(item.first).cast<std::string>();
+      bool known = false;
+      for (const char* k : keys) known = known || key == k;
+      if (!known) {
+        std::string list;
+        for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
+        throw py::type_error(std::string("RobotArm.from_urdf: unknown key '") + key + "' in " +
+                             what + " (expected " + list + ")");
+      }
+    }
+  };
+  if (!friction.is_none()) {
+    const py::dict f = friction.cast<py::dict>();
+    take(f, "friction", {"nu", "kappa", "model", "epsilon"});
+    if (f.contains("nu")) c.nu = f["nu"].cast<VectorXd>();
+    if (f.contains("kappa")) c.kappa = f["kappa"].cast<VectorXd>();
+    if (f.contains("model")) c.friction_model = f["model"].cast<FrictionModel>();
+    if (f.contains("epsilon")) c.friction_epsilon = f["epsilon"].cast<double>();
+  }
+  if (!payload.is_none()) {
+    if (py::isinstance<py::dict>(payload)) {
+      const py::dict p = payload.cast<py::dict>();
+      take(p, "payload", {"mass", "frame", "offset"});
+      if (p.contains("mass")) c.payload_mass = p["mass"].cast<double>();
+      if (p.contains("frame")) c.payload_frame = p["frame"].cast<std::string>();
+      if (p.contains("offset")) c.payload_offset = p["offset"].cast<Eigen::Vector3d>();
+    } else {
+      c.payload_mass = payload.cast<double>();
+    }
+  }
+  if (!locked_joints.is_none()) c.locked_joints = locked_joints.cast<std::vector<std::string>>();
+  return c;
+}
+
+const char* kFromUrdfDoc =
+    "Builds the robot of a URDF file (path: str or os.PathLike). Keywords: friction = "
+    "dict(nu=[...], kappa=[...], model=FrictionModel, epsilon=float), per-joint viscous "
+    "[N m s/rad] and Coulomb [N m] friction (default zero); payload = a mass [kg] at the child "
+    "link of the last joint, or dict(mass=, frame=link or frame name, offset=(3,) [m] in that "
+    "frame); locked_joints = joint names held at 0 and removed (a gripper's fingers); config = "
+    "a RobotArmConfig the other keywords override. Meshes are never loaded. Raises ConfigError "
+    "(a ValueError) naming the bad field.";
+
+}  // namespace
+}  // namespace neurocore::bind
+
+PYBIND11_MODULE(_robot, m) {
+  using namespace neurocore;
+  using namespace neurocore::bind;
+  m.doc() = "neurocore RobotArm: robots from URDF files simulated by Pinocchio (optional).";
+  py::module_::import("neurocore._core");
+  m.attr("pinocchio_version") = RobotArm::pinocchio_version();
+
+  value_type<RobotArmConfig>(
+      m, "RobotArmConfig",
+      "RobotArm options: nu, kappa (n,) per-joint viscous [N m s/rad] and Coulomb [N m] "
+      "friction (empty: zero), friction_model, friction_epsilon [rad/s], payload_mass [kg] at "
+      "payload_offset (3,) [m] in payload_frame (empty: the last joint's child link), "
+      "locked_joints (names). Sizes and names are checked when the robot is built.",
+      field("nu", &RobotArmConfig::nu), field("kappa", &RobotArmConfig::kappa),
+      field("friction_model", &RobotArmConfig::friction_model),
+      field("friction_epsilon", &RobotArmConfig::friction_epsilon),
+      field("payload_mass", &RobotArmConfig::payload_mass),
+      field("payload_frame", &RobotArmConfig::payload_frame),
+      field("payload_offset", &RobotArmConfig::payload_offset),
+      field("locked_joints", &RobotArmConfig::locked_joints));
+
+  value_type<RobotState>(m, "RobotState",
+                         "Robot state: q (n,) joint positions, qd (n,) joint velocities.",
+                         field("q", &RobotState::q), field("qd", &RobotState::qd));
+
+  const auto from_file = [](const py::object& path, const py::object& friction,
+                            const py::object& payload, const py::object& locked_joints,
+                            const py::object& config) {
+    return RobotArm::from_urdf_file(path_string(path),
+                                    merged_config(config, friction, payload, locked_joints));
+  };
+  const auto from_string = [](const std::string& xml, const py::object& friction,
+                              const py::object& payload, const py::object& locked_joints,
+                              const py::object& config) {
+    return RobotArm::from_urdf_string(xml, merged_config(config, friction, payload, locked_joints));
+  };
+
+  py::class_<RobotArm>(m, "RobotArm",
+                       "A fixed-base robot from a URDF, M(q) q'' + C(q, q') q' + G(q) + F(q') = "
+                       "tau, simulated by Pinocchio with neurocore's friction F. Not for use by "
+                       "two threads at once (it owns one workspace); copy.copy gives another.")
+      .def_static("from_urdf", from_file, py::arg("path"), py::kw_only(),
+                  py::arg("friction") = py::none(), py::arg("payload") = py::none(),
+                  py::arg("locked_joints") = py::none(), py::arg("config") = py::none(),
+                  kFromUrdfDoc)
+      .def_static("from_urdf_string", from_string, py::arg("urdf"), py::kw_only(),
+                  py::arg("friction") = py::none(), py::arg("payload") = py::none(),
+                  py::arg("locked_joints") = py::none(), py::arg("config") = py::none(),
+                  "Like from_urdf, from the URDF's XML text.")
+      .def_property_readonly("n_joints", &RobotArm::n_joints)
+      .def_property_readonly("joint_names", &RobotArm::joint_names)
+      .def_property_readonly("name", &RobotArm::name, "The URDF's robot name.")
+      .def_property_readonly("config", &RobotArm::config,
+                             "The RobotArmConfig in use (nu and kappa of n_joints values).")
+      .def_property_readonly(
+          "position_limits",
+          [](const RobotArm& a) {
+            Eigen::MatrixXd l(a.n_joints(), 2);
+            l.col(0) = a.position_lower_limit();
+            l.col(1) = a.position_upper_limit();
+            return l;
+          },
+          "(n, 2) array of [lower, upper] joint positions from the URDF [rad or m].")
+      .def_property_readonly("velocity_limits", &RobotArm::velocity_limit,
+                             "(n,) joint speed limits from the URDF [rad/s or m/s].")
+      .def_property_readonly("effort_limits", &RobotArm::effort_limit,
+                             "(n,) joint torque (force) limits from the URDF [N m or N].")
+      .def("friction", &RobotArm::friction, py::arg("qd"), "F(q'), (n,).")
+      .def("forward_dynamics", &RobotArm::forward_dynamics, py::arg("q"), py::arg("qd"),
+           py::arg("tau"), "q'' (n,) for torque tau (n,), by the articulated-body algorithm.")
+      .def("inverse_dynamics", &RobotArm::inverse_dynamics, py::arg("q"), py::arg("qd"),
+           py::arg("qdd"), "tau (n,) that produces q'' (recursive Newton-Euler plus friction).")
+      .def("mass_matrix", &RobotArm::mass_matrix, py::arg("q"), "M(q), (n, n), symmetric.")
+      .def("gravity", &RobotArm::gravity, py::arg("q"), "G(q), (n,).")
+      .def("coriolis_times_qd", &RobotArm::coriolis_times_qd, py::arg("q"), py::arg("qd"),
+           "C(q, q') q', (n,), the Coriolis and centripetal torques.")
+      .def("step", &RobotArm::step, py::arg("state"), py::arg("tau"), py::arg("dt"),
+           py::arg_v("method", Integrator::rk4, "Integrator.rk4"),
+           "Advances state (RobotState, in place) by dt [s] with tau (n,) held; returns Status. "
+           "On a non-finite result, a bad dt or wrong sizes the state is kept and "
+           "Status.plant_fault returned.")
+      .def("__copy__", [](const RobotArm& a) { return RobotArm(a); })
+      .def("__deepcopy__", [](const RobotArm& a, const py::dict&) { return RobotArm(a); },
+           py::arg("memo"))
+      .def("__repr__", [](const RobotArm& a) {
+        return "RobotArm('" + a.name() + "', n_joints=" + std::to_string(a.n_joints()) + ")";
+      });
+}

@@ -1,0 +1,180 @@
+"""
+neurocore RobotArm: robots from URDF files simulated by Pinocchio (optional).
+"""
+from __future__ import annotations
+import collections.abc
+import neurocore._core
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['RobotArm', 'RobotArmConfig', 'RobotState', 'pinocchio_version']
+class RobotArmConfig:
+    """
+    RobotArm options: nu, kappa (n,) per-joint viscous [N m s/rad] and Coulomb [N m] friction (empty: zero), friction_model, friction_epsilon [rad/s], payload_mass [kg] at payload_offset (3,) [m] in payload_frame (empty: the last joint's child link), locked_joints (names). Sizes and names are checked when the robot is built.
+    """
+    friction_model: neurocore._core.FrictionModel
+    payload_frame: str
+    def __copy__(self) -> RobotArmConfig:
+        ...
+    def __deepcopy__(self, memo: dict) -> RobotArmConfig:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword construction from field values; the others keep the paper's defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def validate(self) -> None:
+        """
+        Raises ValueError naming the first bad field.
+        """
+    @property
+    def friction_epsilon(self) -> float:
+        ...
+    @friction_epsilon.setter
+    def friction_epsilon(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def kappa(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @kappa.setter
+    def kappa(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def locked_joints(self) -> list[str]:
+        ...
+    @locked_joints.setter
+    def locked_joints(self, arg0: collections.abc.Sequence[str]) -> None:
+        ...
+    @property
+    def nu(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @nu.setter
+    def nu(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def payload_mass(self) -> float:
+        ...
+    @payload_mass.setter
+    def payload_mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def payload_offset(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @payload_offset.setter
+    def payload_offset(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+class RobotState:
+    """
+    Robot state: q (n,) joint positions, qd (n,) joint velocities.
+    """
+    def __copy__(self) -> RobotState:
+        ...
+    def __deepcopy__(self, memo: dict) -> RobotState:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword construction from field values; the others keep the paper's defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @q.setter
+    def q(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        ...
+    @qd.setter
+    def qd(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+class RobotArm:
+    """
+    A fixed-base robot from a URDF, M(q) q'' + C(q, q') q' + G(q) + F(q') = tau, simulated by Pinocchio with neurocore's friction F. Not for use by two threads at once (it owns one workspace); copy.copy gives another.
+    """
+    @staticmethod
+    def from_urdf(path: typing.Any, *, friction: typing.Any = None, payload: typing.Any = None, locked_joints: typing.Any = None, config: typing.Any = None) -> RobotArm:
+        """
+        Builds the robot of a URDF file (path: str or os.PathLike). Keywords: friction = dict(nu=[...], kappa=[...], model=FrictionModel, epsilon=float), per-joint viscous [N m s/rad] and Coulomb [N m] friction (default zero); payload = a mass [kg] at the child link of the last joint, or dict(mass=, frame=link or frame name, offset=(3,) [m] in that frame); locked_joints = joint names held at 0 and removed (a gripper's fingers); config = a RobotArmConfig the other keywords override. Meshes are never loaded. Raises ConfigError (a ValueError) naming the bad field.
+        """
+    @staticmethod
+    def from_urdf_string(urdf: str, *, friction: typing.Any = None, payload: typing.Any = None, locked_joints: typing.Any = None, config: typing.Any = None) -> RobotArm:
+        """
+        Like from_urdf, from the URDF's XML text.
+        """
+    def __copy__(self) -> RobotArm:
+        ...
+    def __deepcopy__(self, memo: dict) -> RobotArm:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def coriolis_times_qd(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        C(q, q') q', (n,), the Coriolis and centripetal torques.
+        """
+    def forward_dynamics(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        q'' (n,) for torque tau (n,), by the articulated-body algorithm.
+        """
+    def friction(self, qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        F(q'), (n,).
+        """
+    def gravity(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        G(q), (n,).
+        """
+    def inverse_dynamics(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qdd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        tau (n,) that produces q'' (recursive Newton-Euler plus friction).
+        """
+    def mass_matrix(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        M(q), (n, n), symmetric.
+        """
+    def step(self, state: RobotState, tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, method: neurocore._core.Integrator = ...) -> neurocore._core.Status:
+        """
+        Advances state (RobotState, in place) by dt [s] with tau (n,) held; returns Status. On a non-finite result, a bad dt or wrong sizes the state is kept and Status.plant_fault returned.
+        """
+    @property
+    def config(self) -> RobotArmConfig:
+        """
+        The RobotArmConfig in use (nu and kappa of n_joints values).
+        """
+    @property
+    def effort_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) joint torque (force) limits from the URDF [N m or N].
+        """
+    @property
+    def joint_names(self) -> list[str]:
+        ...
+    @property
+    def n_joints(self) -> int:
+        ...
+    @property
+    def name(self) -> str:
+        """
+        The URDF's robot name.
+        """
+    @property
+    def position_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        (n, 2) array of [lower, upper] joint positions from the URDF [rad or m].
+        """
+    @property
+    def velocity_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) joint speed limits from the URDF [rad/s or m/s].
+        """
+pinocchio_version: str = '4.1.0'

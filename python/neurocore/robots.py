@@ -1,0 +1,134 @@
+"""Robots from URDF files, simulated by Pinocchio: an optional part of neurocore.
+
+``neurocore.RobotArm`` (with ``RobotArmConfig`` and ``RobotState``) lives in the extension
+module ``neurocore._robot``, which is built only when the build finds Pinocchio and which links
+PyPI's ``libpinocchio``; nothing here imports it, or Pinocchio, before first use, so
+``import neurocore`` works without either. :func:`load` builds the named robots: ``"ur5"`` and
+``"panda"`` from the URDFs of PyPI's ``example-robot-data`` (the Panda's two finger joints
+locked, leaving its 7 arm joints), and ``"two_link"``, the paper's arm shipped with neurocore
+(``data/two_link_arm.urdf``, equal to ``TwoLinkArm()``). Meshes are never loaded: dynamics
+needs only the URDF's inertias.
+
+Install: ``pip install "neurocore[robots]"`` (libpinocchio and example-robot-data) for a
+neurocore built with Pinocchio; building it needs ``libpinocchio`` and ``cmeel-urdfdom-headers``
+in the environment that builds (``pip install --no-build-isolation .``).
+"""
+
+from __future__ import annotations
+
+import importlib
+import importlib.metadata
+from pathlib import Path
+
+__all__ = [
+    "ROBOTS",
+    "RobotDataUnavailable",
+    "RobotSupportUnavailable",
+    "load",
+    "urdf_path",
+]
+
+_INSTALL = 'pip install "neurocore[robots]"'
+
+
+class RobotSupportUnavailable(ImportError):
+    """neurocore's RobotArm cannot be used here: neurocore was built without Pinocchio, or
+    libpinocchio is missing or is another version than the one it was built against."""
+
+
+class RobotDataUnavailable(ImportError):
+    """The URDF of a named robot is not installed (it comes with example-robot-data)."""
+
+
+#: name -> (URDF path inside example-robot-data's robots folder, or None for neurocore's own,
+#: joints locked by default)
+ROBOTS = {
+    "two_link": (None, ()),
+    "ur5": ("ur_description/urdf/ur5_robot.urdf", ()),
+    "panda": ("panda_description/urdf/panda.urdf", ("panda_finger_joint1", "panda_finger_joint2")),
+}
+
+_EXPORTED = ("RobotArm", "RobotArmConfig", "RobotState")
+
+
+def _distribution(name: str):
+    return importlib.metadata.distribution(name)
+
+
+def _extension():
+    """neurocore._robot, or RobotSupportUnavailable saying what to install."""
+    try:
+        module = importlib.import_module("neurocore._robot")
+    except ModuleNotFoundError as err:
+        if err.name != "neurocore._robot":
+            raise
+        raise RobotSupportUnavailable(
+            "neurocore.RobotArm is not available: this neurocore was built without Pinocchio. "
+            "Install it (pip install libpinocchio cmeel-urdfdom-headers, or "
+            f'{_INSTALL}), then rebuild neurocore in that environment '
+            "(pip install --no-build-isolation .); its build log then says "
+            "'neurocore: Pinocchio ... building RobotArm'."
+        ) from err
+    except ImportError as err:  # the module is there, libpinocchio's shared libraries are not
+        raise RobotSupportUnavailable(
+            "neurocore.RobotArm needs libpinocchio's shared libraries, which did not load "
+            f"({err}): {_INSTALL} (or pip install libpinocchio) into this environment."
+        ) from err
+    try:
+        installed = _distribution("libpinocchio").version
+    except importlib.metadata.PackageNotFoundError:
+        installed = None  # Pinocchio from elsewhere (a system install): the loader found it
+    built = module.pinocchio_version
+    if installed is not None and installed.split(".")[:2] != built.split(".")[:2]:
+        raise RobotSupportUnavailable(
+            f"neurocore's RobotArm was built against Pinocchio {built} but libpinocchio "
+            f"{installed} is installed: pip install 'libpinocchio=={built}', or rebuild neurocore"
+        )
+    return module
+
+
+def __getattr__(name: str):
+    if name in _EXPORTED:
+        return getattr(_extension(), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def _robots_dir() -> Path:
+    try:
+        dist = _distribution("example-robot-data")
+    except importlib.metadata.PackageNotFoundError as err:
+        raise RobotDataUnavailable(
+            "the UR5 and Panda URDFs come from example-robot-data, which is not installed: "
+            f"pip install example-robot-data (or {_INSTALL})"
+        ) from err
+    return Path(dist.locate_file("cmeel.prefix/share/example-robot-data/robots"))
+
+
+def urdf_path(name: str) -> Path:
+    """The URDF file of a robot of :data:`ROBOTS`."""
+    if name not in ROBOTS:
+        raise ValueError(f"unknown robot {name!r}; known: {', '.join(sorted(ROBOTS))}")
+    relative = ROBOTS[name][0]
+    if relative is None:
+        return Path(__file__).resolve().with_name("data") / "two_link_arm.urdf"
+    path = _robots_dir() / relative
+    if not path.is_file():
+        raise RobotDataUnavailable(
+            f"{path} is missing from example-robot-data "
+            f"{_distribution('example-robot-data').version}: reinstall it "
+            "(pip install --force-reinstall example-robot-data)"
+        )
+    return path
+
+
+def load(name: str, *, friction=None, payload=None, locked_joints=None, config=None):
+    """A ``RobotArm`` of a robot of :data:`ROBOTS`: ``"two_link"``, ``"ur5"`` (6 joints),
+    ``"panda"`` (7 joints: fingers locked unless ``locked_joints`` or ``config`` lock others).
+    The keywords are those of ``RobotArm.from_urdf``: ``friction=dict(nu=[...], kappa=[...])``
+    per joint, ``payload=mass`` or ``dict(mass=, frame=, offset=)``."""
+    path = urdf_path(name)
+    if locked_joints is None and (config is None or not config.locked_joints):
+        locked_joints = list(ROBOTS[name][1])
+    return _extension().RobotArm.from_urdf(
+        path, friction=friction, payload=payload, locked_joints=locked_joints, config=config
+    )
