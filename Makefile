@@ -110,9 +110,10 @@ build/cpp/.configured: CMakeLists.txt $(VENV)/.deps | system-deps
 	  -DNEUROCORE_BUILD_TESTS=ON -DNEUROCORE_BUILD_EXAMPLES=ON -DPython_EXECUTABLE=$(abspath $(VPY))
 	touch $@
 
-build/bench/.configured: CMakeLists.txt | system-deps
+build/bench/.configured: CMakeLists.txt $(VENV)/.deps | system-deps
 	cmake -S . -B build/bench -G Ninja -DCMAKE_BUILD_TYPE=Release \
-	  -DNEUROCORE_BUILD_TESTS=OFF -DNEUROCORE_BUILD_BENCH=ON -DNEUROCORE_BUILD_EXAMPLES=ON
+	  -DNEUROCORE_BUILD_TESTS=OFF -DNEUROCORE_BUILD_BENCH=ON -DNEUROCORE_BUILD_EXAMPLES=ON \
+	  -DPython_EXECUTABLE=$(abspath $(VPY))
 	touch $@
 
 # Regenerates the extension's type stubs after a binding change (commit the result).
