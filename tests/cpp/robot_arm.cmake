@@ -20,3 +20,21 @@ target_compile_definitions(neurocore_robot_tests PRIVATE
   NEUROCORE_TWO_LINK_URDF="${PROJECT_SOURCE_DIR}/python/neurocore/data/two_link_arm.urdf"
   NEUROCORE_EXAMPLE_ROBOT_DATA_DIR="${_nc_erd_robots}")
 gtest_discover_tests(neurocore_robot_tests DISCOVERY_TIMEOUT 60)
+
+# The installed package neurocore_robot: install this build, then build and run a consumer
+# (robot_consumer/) with find_package alone, through consumer/run.cmake. Pinocchio's prefix
+# reaches it through the CMAKE_PREFIX_PATH environment variable, as a user would set it.
+if(NOT NEUROCORE_SANITIZE)
+  get_filename_component(_nc_pin_install_prefix "${pinocchio_DIR}/../../.." ABSOLUTE)
+  add_test(NAME neurocore_robot_install_consumer
+    COMMAND ${CMAKE_COMMAND}
+      -DBUILD_DIR=${CMAKE_BINARY_DIR}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test-robot
+      -DCONSUMER_SOURCE=${CMAKE_CURRENT_LIST_DIR}/robot_consumer
+      -DGENERATOR=${CMAKE_GENERATOR}
+      -DCXX=${CMAKE_CXX_COMPILER}
+      -DBUILD_TYPE=$<IF:$<BOOL:${CMAKE_BUILD_TYPE}>,${CMAKE_BUILD_TYPE},Release>
+      -P ${CMAKE_CURRENT_LIST_DIR}/consumer/run.cmake)
+  set_tests_properties(neurocore_robot_install_consumer PROPERTIES LABELS install TIMEOUT 900
+    ENVIRONMENT "CMAKE_PREFIX_PATH=${_nc_pin_install_prefix};NEUROCORE_TWO_LINK_URDF=${PROJECT_SOURCE_DIR}/python/neurocore/data/two_link_arm.urdf")
+endif()
