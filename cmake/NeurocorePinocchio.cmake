@@ -43,19 +43,23 @@ if(NOT _nc_pin_mode STREQUAL "OFF")
   # (Pinocchio's and coal's config files trip CMake 3.30+'s FindBoost policy warning CMP0167
   # and a deprecation warning: theirs to fix, harmless here.)
   find_package(pinocchio CONFIG QUIET)
+  set(_nc_why "")
+  if(pinocchio_NOT_FOUND_MESSAGE)  # e.g. libpinocchio without cmeel-urdfdom-headers
+    set(_nc_why " (${pinocchio_NOT_FOUND_MESSAGE})")
+  endif()
   if(pinocchio_FOUND)
     set(NEUROCORE_HAVE_PINOCCHIO ON)
     message(STATUS "neurocore: Pinocchio ${pinocchio_VERSION} from ${pinocchio_DIR}: "
-      "building RobotArm (URDF robots) and the Python module neurocore._robot")
+      "building RobotArm (URDF robots; with the Python bindings, neurocore._robot)")
   elseif(_nc_pin_mode STREQUAL "ON")
-    message(FATAL_ERROR "NEUROCORE_WITH_PINOCCHIO=ON but Pinocchio was not found"
-      " (${pinocchio_NOT_FOUND_MESSAGE}). Install it with "
+    message(FATAL_ERROR "NEUROCORE_WITH_PINOCCHIO=ON but Pinocchio was not found${_nc_why}. "
+      "Install it with "
       "'pip install libpinocchio cmeel-urdfdom-headers' into the Python environment that "
       "builds (or pass -DPython_EXECUTABLE= one that has it), or put its CMake prefix on "
       "CMAKE_PREFIX_PATH; or configure with -DNEUROCORE_WITH_PINOCCHIO=OFF")
   else()
-    message(STATUS "neurocore: Pinocchio not found, building without RobotArm (URDF robots)"
-      " - 'pip install libpinocchio cmeel-urdfdom-headers' for it")
+    message(STATUS "neurocore: Pinocchio not found${_nc_why}, building without RobotArm (URDF "
+      "robots) - 'pip install libpinocchio cmeel-urdfdom-headers' for it")
   endif()
 else()
   message(STATUS "neurocore: NEUROCORE_WITH_PINOCCHIO=OFF, building without RobotArm")
