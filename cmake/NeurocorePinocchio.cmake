@@ -21,6 +21,22 @@ if(NOT _nc_pin_mode MATCHES "^(AUTO|ON|OFF)$")
   message(FATAL_ERROR "NEUROCORE_WITH_PINOCCHIO must be AUTO, ON or OFF, got '${NEUROCORE_WITH_PINOCCHIO}'")
 endif()
 
+# Not with the sanitizers: Eigen allocates its dynamic storage differently when compiled with
+# AddressSanitizer (its own aligned malloc, not malloc's), so an Eigen vector allocated inside
+# the uninstrumented libpinocchio and freed in instrumented code is a heap-buffer-overflow
+# (seen in Eigen::internal::handmade_aligned_free). RobotArm is tested in the regular build.
+if(NEUROCORE_SANITIZE AND NOT _nc_pin_mode STREQUAL "OFF")
+  if(_nc_pin_mode STREQUAL "ON")
+    message(FATAL_ERROR "NEUROCORE_WITH_PINOCCHIO=ON cannot be combined with NEUROCORE_SANITIZE: "
+      "libpinocchio is not built with AddressSanitizer and Eigen's allocator differs between "
+      "the two")
+  endif()
+  message(STATUS "neurocore: no RobotArm in a sanitizer build (libpinocchio is not "
+    "instrumented, and Eigen allocates differently under AddressSanitizer)")
+  set(_nc_pin_mode OFF)
+  set(_nc_pin_quiet ON)
+endif()
+
 set(NEUROCORE_HAVE_PINOCCHIO OFF)
 if(NOT _nc_pin_mode STREQUAL "OFF")
   # the cmeel prefix of the Python that builds the package (as for Eigen above) goes on
@@ -61,6 +77,6 @@ if(NOT _nc_pin_mode STREQUAL "OFF")
     message(STATUS "neurocore: Pinocchio not found${_nc_why}, building without RobotArm (URDF "
       "robots) - 'pip install libpinocchio cmeel-urdfdom-headers' for it")
   endif()
-else()
+elseif(NOT _nc_pin_quiet)
   message(STATUS "neurocore: NEUROCORE_WITH_PINOCCHIO=OFF, building without RobotArm")
 endif()

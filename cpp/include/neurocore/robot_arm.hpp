@@ -10,6 +10,11 @@
 // n_joints() entries each; continuous and multi-DoF joints are refused at construction (lock
 // them). The base is fixed. Not thread-safe: step() and the dynamics queries share one
 // preallocated Pinocchio workspace, so give each thread its own copy.
+//
+// Eigen objects cross into libpinocchio, so code using RobotArm must allocate as libpinocchio's
+// Eigen does: no flags that raise Eigen's alignment (-mavx, -march=native make
+// EIGEN_MAX_ALIGN_BYTES 32 against PyPI's 16) and no AddressSanitizer, under which Eigen uses its
+// own aligned malloc (the sanitizer build leaves RobotArm out for that reason).
 #pragma once
 
 #include <Eigen/Core>
