@@ -105,7 +105,7 @@ system-deps:
 $(VENV)/.deps: pyproject.toml Makefile | system-deps
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install -q "scikit-build-core>=0.11" "pybind11>=2.12" "cmeel-eigen>=3.4,<3.5" \
-	  numpy matplotlib pytest scipy hypothesis tqdm pandas "dask[distributed]" ruff
+	  numpy matplotlib tomli-w pytest scipy hypothesis tqdm pandas xarray "dask[distributed]" ruff
 	touch $@
 
 # Rebuilt only when a source file changed; the CMake build tree in build/ makes it incremental.

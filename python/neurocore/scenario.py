@@ -5,6 +5,7 @@ from __future__ import annotations
 import copy
 import dataclasses
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Optional, Sequence, Union
 
 import numpy as np
@@ -24,7 +25,7 @@ SIM_FIELDS = tuple(_core.SimConfig().__getstate__())
 _CONFIG_FIELDS = ("controller", "arm", "observer", "sim")
 
 
-@dataclass
+@dataclass(repr=False)
 class Scenario:
     """One closed-loop experiment (SPEC section 4). Defaults are the paper's hybrid run.
 
@@ -79,6 +80,15 @@ class Scenario:
         if self.observer is not None:
             self.observer.validate()
 
+    def __repr__(self) -> str:
+        from neurocore.scenario_toml import compact_repr
+
+        observer = "None" if self.observer is None else compact_repr(self.observer)
+        return (f"Scenario(name={self.name!r}, controller={compact_repr(self.controller)}, "
+                f"arm={compact_repr(self.arm)}, reference={self.reference!r}, "
+                f"observer={observer}, sim={compact_repr(self.sim)}, "
+                f"settle_time={self.settle_time!r})")
+
     # copies never share a config, and never judge: a scenario changed after construction
     # copies as it is (simulate() and unpickling check it)
     def __copy__(self) -> "Scenario":
@@ -107,7 +117,7 @@ class Scenario:
         k: Optional[float] = None,
         delta: Optional[float] = None,
         learning: bool = True,
-        structure: str = "parallel",
+        structure: Union[str, _core.IdentifierStructure] = "parallel",
         **overrides,
     ) -> "Scenario":
         """The paper's setup (SPEC section 4) for one controller kind.
@@ -117,7 +127,7 @@ class Scenario:
         (Figs. 6-8); ``"sliding"``: hybrid without the neural term; ``"sign"``: hybrid with the
         pure sign law of eq. (34). ``k``/``delta`` set the sliding-mode gain and boundary
         layer, ``learning=False`` freezes W at W(0), ``structure`` is ``"parallel"`` or
-        ``"series_parallel"``.
+        ``"series_parallel"``, or the :class:`IdentifierStructure` member of that name.
 
         ``duration``, ``q0``, ``qd0`` and every other :class:`SimConfig` field given as a
         keyword (``seed=``, ``noise_std_q=``, ``dt=``, ...) set ``sim``; left out, they keep
@@ -130,12 +140,16 @@ class Scenario:
             raise ValueError(
                 f"controller must be one of {', '.join(PAPER_CONTROLLERS)}, got {controller!r}"
             )
-        try:
-            structure_value = _core.IdentifierStructure.__members__[structure]
-        except KeyError:
-            raise ValueError(
-                f"structure must be 'parallel' or 'series_parallel', got {structure!r}"
-            ) from None
+        if isinstance(structure, _core.IdentifierStructure):
+            structure_value = structure
+        else:
+            try:
+                structure_value = _core.IdentifierStructure.__members__[structure]
+            except (KeyError, TypeError):  # TypeError: unhashable
+                raise ValueError(
+                    "structure must be 'parallel', 'series_parallel' or an IdentifierStructure, "
+                    f"got {structure!r}"
+                ) from None
         if "sim" in overrides:
             raise TypeError("Scenario.paper() sets sim from its keywords (duration=, seed=, "
                             "...); use dataclasses.replace(scenario, sim=...) to swap it whole")
@@ -171,6 +185,34 @@ class Scenario:
                       sim=_core.SimConfig(**sim))
         fields.update(overrides)
         return cls(**fields)
+
+    @classmethod
+    def from_toml(cls, path) -> "Scenario":
+        """The scenario in a TOML file (format: :mod:`neurocore.scenario_toml`). Unknown keys are
+        refused with their place (``unknown key 'controller.kk'``), enums go by name."""
+        from neurocore import scenario_toml
+
+        if isinstance(path, str) and "\n" in path:
+            raise ValueError("Scenario.from_toml() takes a path; for TOML text use "
+                             "Scenario.from_toml_string()")
+        return scenario_toml.load(path)
+
+    @classmethod
+    def from_toml_string(cls, text: str) -> "Scenario":
+        """The scenario in TOML text (see :meth:`from_toml`)."""
+        from neurocore import scenario_toml
+
+        return scenario_toml.loads(text)
+
+    def to_toml(self, path=None) -> str:
+        """Every field as TOML text, also written to ``path`` when given;
+        ``Scenario.from_toml_string(s.to_toml()) == s``."""
+        from neurocore import scenario_toml
+
+        text = scenario_toml.dumps(self)
+        if path is not None:
+            Path(path).write_text(text, encoding="utf-8")
+        return text
 
     def build(self):
         """Fresh C++ objects: (SimConfig, TwoLinkArm, controller, reference, observer or None)."""
