@@ -41,6 +41,8 @@ from neurocore._core import (
     solve_riccati,
 )
 
+from neurocore.data import load_result
+from neurocore.replicates import replicate_seeds, replicates
 from neurocore.results import SimResult, simulate
 from neurocore.scenario import Scenario
 from neurocore.status import Status, status_counts, status_names
@@ -66,10 +68,13 @@ __all__ = [
     "IdentifierConfig",
     "Integrator",
     "is_fault",
+    "load_result",
     "PDConfig",
     "PDController",
     "perturbed_arm",
     "Reference",
+    "replicate_seeds",
+    "replicates",
     "ReferenceSample",
     "riccati_residual",
     "SafetyConfig",

@@ -12,7 +12,7 @@ from neurocore.scenario import Scenario
 from neurocore.status import STATUS_FLAGS  # noqa: F401  (the flag names, in bit order)
 
 
-@dataclass
+@dataclass(repr=False)
 class SimResult:
     """One run, time-major: ``t`` (N,), ``q, qd, q_ref, qd_ref, tau, u1, u2, xhat, qbar``
     (N, 2), ``W`` (N, 2, 2), ``s`` (N,) dead-zone flag, ``status`` (N,) Status bits
@@ -134,6 +134,39 @@ class SimResult:
             "settle_time": float(settle),
         })
         return out
+
+    def __repr__(self) -> str:
+        # the arrays hold thousands of samples: a summary, not their contents
+        n = len(self.t)
+        span = float(self.t[-1] - self.t[0]) if n else 0.0
+        try:
+            rms = f"{self.metrics()['rms_tracking_error']:.3g} rad"
+        except ValueError:  # no sample after settle_time
+            rms = "n/a"
+        return (f"SimResult({self.scenario.name!r}, {type(self.scenario.controller).__name__}, "
+                f"{n} samples over {span:g} s, {self.ticks} ticks, diverged={self.diverged}, "
+                f"rms_tracking_error={rms})")
+
+    def to_pandas(self):
+        """A time-indexed pandas DataFrame, columns ``q_1, q_2, qd_1, ..., tau_2, W_1_2, s,
+        status`` (see :func:`neurocore.data.to_pandas`)."""
+        from neurocore import data
+
+        return data.to_pandas(self)
+
+    def to_xarray(self):
+        """An xarray Dataset over time, joint and row/col (see :func:`neurocore.data.to_xarray`);
+        ImportError naming xarray when it is not installed."""
+        from neurocore import data
+
+        return data.to_xarray(self)
+
+    def save(self, path):
+        """Write the arrays, the scalars of the metrics and the scenario to a pickle-free
+        ``.npz`` file; :func:`neurocore.load_result` reads it back. Returns the path."""
+        from neurocore import data
+
+        return data.save(self, path)
 
     def plot(self, kind: str = "overview", fig=None, ax=None):
         """A matplotlib Figure: ``"overview"`` (tracking, torque, weights, identification),
