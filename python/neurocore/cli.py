@@ -118,7 +118,42 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--settle-time", type=float,
                    help=f"tracking metrics are taken after this time [s] (default {settle:g})")
     p.add_argument("--out", help="folder for a plot and the metrics as JSON")
-    p.set_defaults(run=_simulate)
+    p.add_argument("--config", metavar="SCENARIO.toml",
+                   help="run this scenario file instead (every field: controller, arm, "
+                        "reference, observer, sim with noise, disturbance and seed; format in "
+                        "neurocore.scenario_toml); the scenario options above are then refused")
+
+    def simulate_file(args, parser=p) -> int:  # --config: the file's scenario, not paper()
+        if args.config is None:
+            return _simulate(args)
+        from neurocore.results import simulate
+        from neurocore.scenario import Scenario
+
+        given = [f"--{a.dest.replace('_', '-')}" for a in parser._actions
+                 if a.dest not in ("help", "out", "config") and getattr(args, a.dest) != a.default]
+        if given:
+            raise ValueError(f"--config sets the whole scenario: drop {', '.join(given)}")
+        if not Path(args.config).is_file():
+            raise ValueError(f"--config: no such file: {args.config}")
+        scenario = Scenario.from_toml(args.config)
+        result = simulate(scenario)
+        metrics = result.metrics()
+        print(json.dumps(metrics, indent=2))
+        if args.out:
+            from matplotlib.figure import Figure
+
+            from neurocore.plotting import LAYOUTS
+
+            out = Path(args.out)
+            out.mkdir(parents=True, exist_ok=True)
+            fig = Figure(figsize=LAYOUTS["overview"][2], layout="constrained")
+            result.plot(fig=fig).savefig(out / f"{scenario.name}.png", dpi=110)
+            (out / f"{scenario.name}.json").write_text(json.dumps(metrics, indent=2) + "\n")
+            print(f"wrote {out / (scenario.name + '.png')} and {scenario.name}.json",
+                  file=sys.stderr)
+        return 0
+
+    p.set_defaults(run=simulate_file)
 
     p = sub.add_parser("study", help="noise, payload, gains or animate study: figures and tables")
     p.add_argument("name", choices=(*STUDIES, "all"))

@@ -201,7 +201,8 @@ def report(metrics: Dict[str, dict], verdicts_: List[Verdict], findings: Dict[st
 
 
 def reproduce(out: Path, verbose: bool = True) -> Dict[str, object]:
-    """Run every scenario, write figures, metrics.json and report.md into ``out``."""
+    """Run every scenario, write figures, metrics.json and report.md into ``out``, and each
+    scenario that ran as ``out/scenarios/NAME.toml`` (:meth:`Scenario.from_toml` reads it)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
@@ -230,6 +231,10 @@ def reproduce(out: Path, verbose: bool = True) -> Dict[str, object]:
         "findings": findings,
     }
     (out / "metrics.json").write_text(json.dumps(summary, indent=2) + "\n")
+    # what ran, rerunnable: neurocore simulate --config out/scenarios/NAME.toml
+    (out / "scenarios").mkdir(exist_ok=True)
+    for name, r in results.items():
+        r.scenario.to_toml(out / "scenarios" / f"{name}.toml")
     (out / "report.md").write_text(report(metrics, found, findings, written, seconds))
     if verbose:
         for v in found:

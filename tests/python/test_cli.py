@@ -1,6 +1,7 @@
 """The command line takes its choices and defaults from where they are defined."""
 
 import inspect
+import json
 
 import pytest
 
@@ -57,3 +58,53 @@ def test_simulate_runs_scenario_paper_with_its_own_defaults(monkeypatch):
     assert args.log_every == inspect.signature(scenario.Scenario.paper).parameters[
         "log_every"].default
     assert args.duration is None and args.settle_time is None  # left to Scenario.paper()
+
+
+def file_scenario():
+    return scenario.Scenario.paper(
+        "hybrid", duration=0.2, settle_time=0.05, seed=99, noise_std_q=[1e-3, 2e-3],
+        disturbance=_core.Disturbance(step=[0.5, 0.0], random_std=[0.2, 0.2]),
+        arm=_core.ArmParams(m_load=0.7), name="from_file")
+
+
+def test_simulate_config_runs_the_file_with_every_field(monkeypatch, tmp_path):
+    s = file_scenario()
+    s.to_toml(tmp_path / "s.toml")
+    ran = []
+
+    def capture(sc):
+        ran.append(sc)
+        raise Stop
+
+    monkeypatch.setattr(results, "simulate", capture)
+    with pytest.raises(Stop):
+        cli.main(["simulate", "--config", str(tmp_path / "s.toml")])
+    assert ran == [s]  # noise, disturbance, arm and seed included
+    assert ran[0].sim.seed == 99 and ran[0].arm.m_load == 0.7
+
+
+def test_simulate_config_prints_and_writes_the_files_metrics(capsys, tmp_path):
+    s = file_scenario()
+    s.to_toml(tmp_path / "s.toml")
+    assert cli.main(["simulate", "--config", str(tmp_path / "s.toml"),
+                     "--out", str(tmp_path / "out")]) == 0
+    printed = json.loads(capsys.readouterr().out)
+    assert printed == json.loads(json.dumps(results.simulate(s).metrics()))
+    assert json.loads((tmp_path / "out" / "from_file.json").read_text()) == printed
+    assert (tmp_path / "out" / "from_file.png").read_bytes()[:4] == b"\x89PNG"
+
+
+@pytest.mark.parametrize("extra", [["--duration", "3"], ["--controller", "pd"], ["--no-learning"],
+                                   ["--structure", "series_parallel"], ["--log-every", "3"]])
+def test_simulate_config_refuses_the_paper_options(extra, capsys, tmp_path):
+    file_scenario().to_toml(tmp_path / "s.toml")
+    assert cli.main(["simulate", "--config", str(tmp_path / "s.toml"), *extra]) == 2
+    assert f"--config sets the whole scenario: drop {extra[0]}" in capsys.readouterr().err
+
+
+def test_simulate_config_reports_a_bad_file_without_a_traceback(capsys, tmp_path):
+    assert cli.main(["simulate", "--config", str(tmp_path / "missing.toml")]) == 2
+    assert "no such file" in capsys.readouterr().err
+    (tmp_path / "bad.toml").write_text("[controller]\nkk = 1\n")
+    assert cli.main(["simulate", "--config", str(tmp_path / "bad.toml")]) == 2
+    assert "unknown key 'controller.kk'" in capsys.readouterr().err

@@ -110,3 +110,12 @@ def test_readme_claims_table_is_what_reproduce_measures(out):
         cells = rows[v["claim"]]
         assert cells[2] == f"{v['value']:.3g}", (v["claim"], cells[2])
         assert cells[4] == ("yes" if v["holds"] else "**no**"), v["claim"]
+
+
+def test_writes_every_scenario_it_ran_as_toml(out):
+    from neurocore import Scenario
+
+    files = {p.stem: p for p in (out / "scenarios").glob("*.toml")}
+    assert set(files) == set(reproduce.SCENARIOS)
+    for name, make in reproduce.SCENARIOS.items():
+        assert Scenario.from_toml(files[name]) == make()
