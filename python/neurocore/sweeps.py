@@ -17,6 +17,7 @@ from dataclasses import dataclass, fields
 from typing import Callable, Dict, Iterable, Iterator, List, Optional, Sequence, overload
 
 import numpy as np
+from tqdm.auto import tqdm
 
 from neurocore import _core
 from neurocore.results import SimResult, simulate
@@ -181,31 +182,6 @@ def _run_batch(scenarios: List[Scenario], keep: str, measure: Optional[Measure])
     return out
 
 
-class _Progress:
-    """tqdm when installed, else a line on stderr every tenth of the way."""
-
-    def __init__(self, total: int):
-        self.total, self.done, self._bar, self._next = total, 0, None, 0.1
-        try:
-            from tqdm.auto import tqdm
-
-            self._bar = tqdm(total=total, desc="neurocore sweep", unit="run", file=sys.stderr)
-        except ImportError:
-            pass
-
-    def update(self, n: int) -> None:
-        self.done += n
-        if self._bar is not None:
-            self._bar.update(n)
-        elif self.done >= self._next * self.total:
-            print(f"neurocore sweep: {self.done}/{self.total} runs", file=sys.stderr, flush=True)
-            self._next = (int(10 * self.done / self.total) + 1) / 10
-
-    def close(self) -> None:
-        if self._bar is not None:
-            self._bar.close()
-
-
 def sweep(
     scenarios: Iterable[Scenario],
     executor: Optional[Executor] = None,
@@ -221,8 +197,8 @@ def sweep(
     ``executor``: any :class:`concurrent.futures.Executor`; default a thread pool over every
     core, shut down afterwards (an executor passed in is left running). ``keep="results"``
     also returns each :class:`SimResult` (all its arrays: mind the memory on big sweeps).
-    ``progress``: True/False forces the bar on/off; None shows it for sweeps of more than
-    20 scenarios when stderr is a terminal. ``batch_size``: scenarios per task (default 1 on
+    ``progress``: True/False forces the tqdm bar on/off; None shows it for sweeps of more
+    than 20 scenarios when stderr is a terminal. ``batch_size``: scenarios per task (default 1 on
     a thread pool, else enough for about 256 tasks, to cut the per-task overhead of processes
     or a cluster).
     ``measure(result) -> dict``: extra metrics computed where the run ran, merged into each
@@ -264,7 +240,8 @@ def sweep(
     start = time.perf_counter()
     own = executor is None
     pool = ThreadPoolExecutor(max_workers=os.cpu_count() or 1) if own else executor
-    bar = _Progress(len(scenarios)) if progress and scenarios else None
+    bar = (tqdm(total=len(scenarios), desc="neurocore sweep", unit="run", file=sys.stderr)
+           if progress and scenarios else None)
     outputs: List[Optional[tuple]] = [None] * len(scenarios)
 
     def items() -> List[SweepItem]:  # what has finished, in input order

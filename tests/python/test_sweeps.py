@@ -132,15 +132,8 @@ def test_progress_bar_shows_when_asked_and_not_otherwise(capsys):
     nc.sweep(scenarios)  # 25 > 20, but stderr is captured, not a terminal: no bar
     assert capsys.readouterr().err == ""
     nc.sweep(scenarios, progress=True)
-    assert "25/25" in capsys.readouterr().err
-
-
-def test_progress_without_tqdm_prints_plain_lines(capsys, monkeypatch):
-    monkeypatch.setitem(sys.modules, "tqdm.auto", None)  # import tqdm.auto now fails
-    scenarios = [nc.Scenario.paper("pd", duration=0.05, settle_time=0.0) for _ in range(10)]
-    nc.sweep(scenarios, progress=True)
     err = capsys.readouterr().err
-    assert "neurocore sweep: 10/10 runs" in err and len(err.splitlines()) <= 10
+    assert "neurocore sweep: 100%" in err and "25/25" in err  # tqdm's bar, a regular dependency
 
 
 def test_to_dataframe_has_flat_metrics_and_parameters(scenarios, serial):
