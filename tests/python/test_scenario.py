@@ -67,6 +67,18 @@ def test_paper_overrides():
     assert pd.observer.structure == nc.IdentifierStructure.series_parallel
 
 
+def test_paper_takes_the_structure_enum_it_exposes_as_well_as_its_name():
+    for member in nc.IdentifierStructure.__members__.values():
+        by_enum = nc.Scenario.paper("hybrid", structure=member)
+        assert by_enum.controller.identifier.structure == member
+        assert by_enum == nc.Scenario.paper("hybrid", structure=member.name)
+        assert nc.Scenario.paper("pd", structure=member).observer.structure == member
+    with pytest.raises(ValueError, match="IdentifierStructure, got 1"):
+        nc.Scenario.paper(structure=1)  # neither a name nor a member
+    with pytest.raises(ValueError, match=r"got \[\]"):
+        nc.Scenario.paper(structure=[])
+
+
 @pytest.mark.parametrize(
     "kwargs, match",
     [
