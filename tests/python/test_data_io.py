@@ -89,3 +89,12 @@ def test_repr_is_a_short_summary(result):
     assert f"{len(result.t)} samples" in text and "PDConfig" in text
     assert "diverged=False" in text
     assert f"rms_tracking_error={result.metrics()['rms_tracking_error']:.3g} rad" in text
+
+
+def test_load_refuses_a_result_file_with_arrays_missing(result, tmp_path):
+    path = result.save(tmp_path / "run.npz")
+    with np.load(path, allow_pickle=False) as f:
+        kept = {name: f[name] for name in f.files if name != "W"}
+    np.savez(tmp_path / "cut.npz", **kept)
+    with pytest.raises(ValueError, match="missing W"):
+        nc.load_result(tmp_path / "cut.npz")
