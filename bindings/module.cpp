@@ -23,9 +23,9 @@ PYBIND11_MODULE(_core, m) {
   py::enum_<Status> status(
       m, "Status", py::arithmetic(),
       "Per-tick status flags, as the per-tick calls return them. neurocore.Status is the "
-      "enum.IntFlag of the same bits (combine with |, test with &, prints its flags). A Status "
-      "compares equal to the int of its bits (so to neurocore.Status), & and | with an int give "
-      "an int, and it is false when no flag is set; every call that takes a Status also takes "
+      "enum.IntFlag of the same bits (combine with ``|``, test with ``&``, prints its flags). A "
+      "Status compares equal to the int of its bits (so to neurocore.Status), ``&`` and ``|`` "
+      "with an int give an int, and it is false when no flag is set; every call that takes a Status also takes "
       "such an int.");
   status.value("ok", Status::ok)
       .value("torque_limited", Status::torque_limited)

@@ -25,15 +25,30 @@ def _reproduce(args) -> int:
     return 0 if summary["all_claims_hold"] or not args.strict else 1
 
 
-def _simulate(args) -> int:
-    from neurocore.results import simulate
+def _simulation_scenario(args):
+    """The scenario of `simulate`: the --config file's, or Scenario.paper() with the options."""
     from neurocore.scenario import Scenario
 
+    if args.config is not None:
+        given = [f"--{a.dest.replace('_', '-')}" for a in args.parser._actions
+                 if a.dest not in ("help", "out", "config", "run", "parser")
+                 and getattr(args, a.dest) != a.default]
+        if given:
+            raise ValueError(f"--config sets the whole scenario: drop {', '.join(given)}")
+        if not Path(args.config).is_file():
+            raise ValueError(f"--config: no such file: {args.config}")
+        return Scenario.from_toml(args.config)
     # options left out keep Scenario.paper()'s defaults
     given = {name: getattr(args, name) for name in ("duration", "k", "delta", "settle_time")
              if getattr(args, name) is not None}
-    scenario = Scenario.paper(args.controller, log_every=args.log_every,
-                              learning=not args.no_learning, structure=args.structure, **given)
+    return Scenario.paper(args.controller, log_every=args.log_every,
+                          learning=not args.no_learning, structure=args.structure, **given)
+
+
+def _simulate(args) -> int:
+    from neurocore.results import simulate
+
+    scenario = _simulation_scenario(args)
     if args.out is not None:
         check_output_folder(args.out)  # before the run, not after it
     result = simulate(scenario)
@@ -127,7 +142,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--settle-time", type=float,
                    help=f"tracking metrics are taken after this time [s] (default {settle:g})")
     p.add_argument("--out", help="folder for a plot and the metrics as JSON")
-    p.set_defaults(run=_simulate)
+    p.add_argument("--config", metavar="SCENARIO.toml",
+                   help="run this scenario file instead (every field: controller, arm, "
+                        "reference, observer, sim with noise, disturbance and seed; format in "
+                        "neurocore.scenario_toml); the scenario options above are then refused")
+
+    p.set_defaults(run=_simulate, parser=p)
 
     p = sub.add_parser("study", help="noise, payload, gains or animate study: figures and tables")
     p.add_argument("name", choices=(*STUDIES, "all"))
