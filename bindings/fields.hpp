@@ -109,12 +109,13 @@ inline bool to_bool(const py::handle& v, const std::string& field) {
   return PyObject_IsTrue(v.ptr()) == 1;
 }
 
-// A fixed-size vector (R x 1) or matrix from anything NumPy reads as real numbers of that shape.
+// A vector (R x 1) or matrix from anything NumPy reads as real numbers of that shape. A
+// dynamic dimension takes any size here; the config's validate() checks it against n.
 template <class M>
 M to_matrix(const py::handle& v, const std::string& field) {
   constexpr int R = M::RowsAtCompileTime, C = M::ColsAtCompileTime;
-  static_assert(R > 0 && C > 0, "config fields are fixed-size");
-  const std::string expected = C == 1 ? std::to_string(R) + " values"
+  static_assert(C == 1 || (R > 0 && C > 0), "config matrices are fixed-size");
+  const std::string expected = C == 1 ? (R > 0 ? std::to_string(R) + " values" : "a vector")
                                       : "a " + std::to_string(R) + "x" + std::to_string(C) +
                                             " matrix";
   if (PyUnicode_Check(v.ptr()) || PyBytes_Check(v.ptr()))
@@ -128,7 +129,7 @@ M to_matrix(const py::handle& v, const std::string& field) {
   if (!real_kind(a.dtype().kind()))
     throw py::type_error(field + ": expected " + expected + " (real numbers), got " +
                          py::str(a.dtype()).cast<std::string>() + " values " + describe(v));
-  const bool fits = C == 1 ? a.ndim() == 1 && a.shape(0) == R
+  const bool fits = C == 1 ? a.ndim() == 1 && (R < 0 || a.shape(0) == R)
                            : a.ndim() == 2 && a.shape(0) == R && a.shape(1) == C;
   if (!fits) {
     const std::string got = C == 1 && a.ndim() == 1
@@ -138,7 +139,9 @@ M to_matrix(const py::handle& v, const std::string& field) {
   }
   const auto d = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
   M out;
-  for (int r = 0; r < R; ++r)
+  const auto rows = static_cast<Eigen::Index>(a.shape(0));
+  out.resize(rows, C);  // a no-op for fixed sizes, which match by now
+  for (Eigen::Index r = 0; r < rows; ++r)
     for (int c = 0; c < C; ++c) out(r, c) = d.data()[r * C + c];
   return out;
 }

@@ -10,7 +10,7 @@ class ConfigError(ValueError):
     pass
 class Status:
     """
-    Per-tick status flags, as the per-tick calls return them. neurocore.Status is the enum.IntFlag of the same bits (combine with |, test with &, prints its flags). A Status compares equal to the int of its bits (so to neurocore.Status), & and | with an int give an int, and it is false when no flag is set; every call that takes a Status also takes such an int.
+    Per-tick status flags, as the per-tick calls return them. neurocore.Status is the enum.IntFlag of the same bits (combine with ``|``, test with ``&``, prints its flags). A Status compares equal to the int of its bits (so to neurocore.Status), ``&`` and ``|`` with an int give an int, and it is false when no flag is set; every call that takes a Status also takes such an int.
     
     Members:
     
@@ -189,7 +189,7 @@ class Integrator:
         ...
 class ArmParams:
     """
-    Two-link arm parameters (docs/theory.md section 2), paper defaults. Masses [kg], lengths and radii [m], g [m/s^2], nu (2,) viscous [N m s/rad], kappa (2,) Coulomb [N m].
+    Two-link arm parameters (theory §2), paper defaults. Masses [kg], lengths and radii [m], g [m/s^2], nu (2,) viscous [N m s/rad], kappa (2,) Coulomb [N m].
     """
     __hash__: typing.ClassVar[None] = None
     friction_model: FrictionModel
@@ -473,7 +473,7 @@ class GainSource:
         ...
 class IdentifierConfig:
     """
-    Dynamic neural network identifier configuration (docs/theory.md section 3), paper defaults. Vectors (2,), matrices (2, 2). ``Lambda`` is the diagonal of Lambda in eq. (3).
+    Dynamic neural network identifier configuration (theory §3), paper defaults. Vectors (2,), matrices (2, 2). ``Lambda`` is the diagonal of Lambda in eq. (3).
     """
     __hash__: typing.ClassVar[None] = None
     gain_source: GainSource
@@ -1052,7 +1052,7 @@ class PDConfig:
         ...
 class HybridConfig:
     """
-    Hybrid neuro / sliding-mode controller (docs/theory.md section 4): identifier, k, delta, Qc (2, 2), switching, learning (False: K_bar = 0), neural_term (False: sliding mode alone), safety.
+    Hybrid neuro / sliding-mode controller (theory §4): identifier, k, delta, Qc (2, 2), switching, learning (False: K_bar = 0), neural_term (False: sliding mode alone), safety.
     """
     __hash__: typing.ClassVar[None] = None
     identifier: IdentifierConfig

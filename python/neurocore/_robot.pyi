@@ -12,11 +12,14 @@ class RobotArmConfig:
     """
     RobotArm options: nu, kappa (n,) per-joint viscous [N m s/rad] and Coulomb [N m] friction (empty: zero), friction_model, friction_epsilon [rad/s], payload_mass [kg] at payload_offset (3,) [m] in payload_frame (empty: the last joint's child link), locked_joints (names). Sizes and names are checked when the robot is built.
     """
+    __hash__: typing.ClassVar[None] = None
     friction_model: neurocore._core.FrictionModel
     payload_frame: str
     def __copy__(self) -> RobotArmConfig:
         ...
     def __deepcopy__(self, memo: dict) -> RobotArmConfig:
+        ...
+    def __eq__(self, arg0: RobotArmConfig) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -24,6 +27,8 @@ class RobotArmConfig:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: RobotArmConfig) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -36,45 +41,48 @@ class RobotArmConfig:
     def friction_epsilon(self) -> float:
         ...
     @friction_epsilon.setter
-    def friction_epsilon(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def friction_epsilon(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def kappa(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         ...
     @kappa.setter
-    def kappa(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+    def kappa(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
     def locked_joints(self) -> list[str]:
         ...
     @locked_joints.setter
-    def locked_joints(self, arg0: collections.abc.Sequence[str]) -> None:
+    def locked_joints(self, arg1: collections.abc.Sequence[str]) -> None:
         ...
     @property
     def nu(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         ...
     @nu.setter
-    def nu(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+    def nu(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
     def payload_mass(self) -> float:
         ...
     @payload_mass.setter
-    def payload_mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def payload_mass(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def payload_offset(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         ...
     @payload_offset.setter
-    def payload_offset(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+    def payload_offset(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
         ...
 class RobotState:
     """
     Robot state: q (n,) joint positions, qd (n,) joint velocities.
     """
+    __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> RobotState:
         ...
     def __deepcopy__(self, memo: dict) -> RobotState:
+        ...
+    def __eq__(self, arg0: RobotState) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
@@ -82,6 +90,8 @@ class RobotState:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """
+    def __ne__(self, arg0: RobotState) -> bool:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -90,13 +100,13 @@ class RobotState:
     def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         ...
     @q.setter
-    def q(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+    def q(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
     def qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         ...
     @qd.setter
-    def qd(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+    def qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
 class RobotArm:
     """

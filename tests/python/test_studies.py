@@ -148,7 +148,8 @@ def test_cli_study_wires_name_out_large_and_workers(tmp_path, monkeypatch, capsy
     monkeypatch.setattr(studies, "run_study", fake)
     assert cli.main(["study", "payload", "--out", str(tmp_path), "--large", "--workers", "1"]) == 0
     (name, out, large, executor, progress), = calls
-    assert (name, out, large, progress) == ("payload", tmp_path, True, None)
+    assert (name, large, progress) == ("payload", True, None)
+    assert out.parent == tmp_path.parent and out.name.startswith(f".{tmp_path.name}.new-")
     assert isinstance(executor, ThreadPoolExecutor) and executor._max_workers == 1
     assert "payload: 0.1 s" in capsys.readouterr().out
     calls.clear()
