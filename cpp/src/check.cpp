@@ -121,4 +121,28 @@ void hurwitz(const std::string& field, const Eigen::MatrixXd& m) {
          format(m));
 }
 
+void joint_count(const std::string& owner, Eigen::Index n) {
+  if (n < 1)
+    throw ConfigError(owner + ": expected at least 1 joint, got " + std::to_string(n) +
+                      " (a Dynamic config is constructed with its joint count n)");
+}
+
+void vector_size(const std::string& field, Eigen::Index size, Eigen::Index n) {
+  if (size != n)
+    throw ConfigError(field + ": expected " + std::to_string(n) + ", got " + std::to_string(size));
+}
+
+void matrix_size(const std::string& field, Eigen::Index rows, Eigen::Index cols, Eigen::Index n) {
+  if (rows != n || cols != n)
+    throw ConfigError(field + ": expected " + std::to_string(n) + "x" + std::to_string(n) +
+                      ", got " + std::to_string(rows) + "x" + std::to_string(cols));
+}
+
+void same_joints(const std::string& field, Eigen::Index joints, Eigen::Index n,
+                 const std::string& whose) {
+  if (joints != n)
+    throw ConfigError(field + ": expected " + std::to_string(n) + " joints (" + whose +
+                      "), got " + std::to_string(joints));
+}
+
 }  // namespace neurocore::check

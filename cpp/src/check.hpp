@@ -29,4 +29,15 @@ void positive_definite(const std::string& field, const Eigen::MatrixXd& m);     
 void positive_semidefinite(const std::string& field, const Eigen::MatrixXd& m);  // sym. and >= 0
 void hurwitz(const std::string& field, const Eigen::MatrixXd& m);
 
+// Sizes against a config's joint count n, checked before any value so that every later check
+// compares like with like: "IdentifierConfig.A: expected 6x6, got 5x5",
+// "IdentifierConfig.Lambda: expected 6, got 5".
+void joint_count(const std::string& owner, Eigen::Index n);  // at least one joint
+void vector_size(const std::string& field, Eigen::Index size, Eigen::Index n);
+void matrix_size(const std::string& field, Eigen::Index rows, Eigen::Index cols, Eigen::Index n);
+// A sub-config built for another joint count:
+// "HybridConfig.safety: expected 6 joints (those of HybridConfig.identifier), got 5".
+void same_joints(const std::string& field, Eigen::Index joints, Eigen::Index n,
+                 const std::string& whose);
+
 }  // namespace neurocore::check

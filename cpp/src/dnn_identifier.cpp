@@ -2,13 +2,54 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <string>
 
 #include "check.hpp"
+#include "joint_math.hpp"
 #include "neurocore/riccati.hpp"
 
 namespace neurocore {
 
-void IdentifierConfig::validate() const {
+template <int N>
+IdentifierConfigT<N>::IdentifierConfigT(Eigen::Index n) : n_(n) {
+  if ((N != Dynamic && n != N) || n < 0)
+    throw ConfigError("IdentifierConfig: expected " +
+                      (N == Dynamic ? std::string("a joint count >= 0") : std::to_string(N)) +
+                      " joints, got " + std::to_string(n));
+  A = Vec::Constant(n, -2.0).asDiagonal();
+  sigma_a = Vec::Constant(n, 2.0);
+  sigma_b = Vec::Constant(n, 2.0);
+  sigma_c = Vec::Constant(n, 0.5);
+  Lambda = Vec::Ones(n);
+  K_bar = Vec::Constant(n, 10.0).asDiagonal();
+  K = Mat::Identity(n, n);
+  W_bar = 0.5 * Mat::Identity(n, n);
+  Lambda_f = 2.0 * Mat::Identity(n, n);
+  D_sigma = 0.5 * Mat::Identity(n, n);
+  Q0 = Mat::Identity(n, n);
+  xhat0 = Vec::Zero(n);
+  W0 = Mat::Ones(n, n);
+}
+
+template <int N>
+void IdentifierConfigT<N>::validate() const {
+  const Eigen::Index n = joints();
+  check::joint_count("IdentifierConfig", n);
+  // sizes first: every check below compares fields of one size
+  check::matrix_size("IdentifierConfig.A", A.rows(), A.cols(), n);
+  check::vector_size("IdentifierConfig.sigma_a", sigma_a.size(), n);
+  check::vector_size("IdentifierConfig.sigma_b", sigma_b.size(), n);
+  check::vector_size("IdentifierConfig.sigma_c", sigma_c.size(), n);
+  check::vector_size("IdentifierConfig.Lambda", Lambda.size(), n);
+  check::matrix_size("IdentifierConfig.K_bar", K_bar.rows(), K_bar.cols(), n);
+  check::matrix_size("IdentifierConfig.K", K.rows(), K.cols(), n);
+  check::matrix_size("IdentifierConfig.W_bar", W_bar.rows(), W_bar.cols(), n);
+  check::matrix_size("IdentifierConfig.Lambda_f", Lambda_f.rows(), Lambda_f.cols(), n);
+  check::matrix_size("IdentifierConfig.D_sigma", D_sigma.rows(), D_sigma.cols(), n);
+  check::matrix_size("IdentifierConfig.Q0", Q0.rows(), Q0.cols(), n);
+  check::vector_size("IdentifierConfig.xhat0", xhat0.size(), n);
+  check::matrix_size("IdentifierConfig.W0", W0.rows(), W0.cols(), n);
+
   check::hurwitz("IdentifierConfig.A", A);
   check::positive("IdentifierConfig.sigma_a", sigma_a);
   check::positive("IdentifierConfig.sigma_b", sigma_b);
@@ -30,8 +71,8 @@ void IdentifierConfig::validate() const {
   // A Hurwitz but absurdly scaled A (-1e300 I) passes the checks above, yet its Lyapunov
   // solution's inverse overflows: the solved gain and the controller's k Pc⁻¹ would be 0 or
   // inf, and the Euler step of x̂' = A x̂ would diverge at any usable control period.
-  const Matrix2 P_lyap = solve_lyapunov(A, Q0 + D_sigma);
-  if (!(P_lyap.allFinite() && P_lyap.inverse().allFinite()))
+  const Eigen::MatrixXd P_lyap = solve_lyapunov(A, Q0 + D_sigma);
+  if (!(P_lyap.allFinite() && detail::inverse(P_lyap).allFinite()))
     check::fail("IdentifierConfig.A",
                 "a scale whose Lyapunov solution P (A^T P + P A = -(Q0 + D_sigma)) and P^-1 "
                 "are finite",
@@ -53,82 +94,150 @@ void IdentifierConfig::validate() const {
                 check::format(xhat0));
 }
 
-DnnIdentifier::DnnIdentifier(const IdentifierConfig& config) : config_(config) {
+template <int N>
+DnnIdentifierT<N>::DnnIdentifierT(const Config& config) : config_(config) {
   config_.validate();
+  const Eigen::Index n = joints();
   if (config_.gain_source == GainSource::direct) {
     K_bar_ = config_.K_bar;
+    P_ = Mat::Zero(n, n);
   } else {
     const Eigen::MatrixXd Q = config_.Q0 + config_.D_sigma;  // Q of A3
     if (config_.structure == IdentifierStructure::parallel) {
-      const Eigen::MatrixXd R = config_.W_bar + config_.Lambda_f.inverse();  // R of A3
+      const Eigen::MatrixXd R = config_.W_bar + detail::inverse(config_.Lambda_f);  // R of A3
       P_ = solve_riccati(config_.A, R, Q);
     } else {
       P_ = solve_lyapunov(config_.A, Q);  // Remark 2
     }
-    K_bar_ = config_.K * P_;
+    K_bar_ = detail::product(config_.K, P_);
   }
-  Eigen::SelfAdjointEigenSolver<Matrix2> q0(config_.Q0, Eigen::EigenvaluesOnly);
-  threshold_ = std::sqrt(config_.eta_bar / q0.eigenvalues().minCoeff());  // Erratum 3
+  threshold_ = std::sqrt(config_.eta_bar / detail::min_symmetric_eigenvalue(config_.Q0));  // Erratum 3
+  // every per-tick buffer gets its size here, once
+  xhat_.resize(n);
+  sigma_xhat_.resize(n);
+  qbar_.resize(n);
+  W_.resize(n, n);
+  delta_.resize(n);
+  sigma_qbar_.resize(n);
+  xhat_next_.resize(n);
+  W_next_.resize(n, n);
   reset();
 }
 
-void DnnIdentifier::reset() noexcept {
+template <int N>
+void DnnIdentifierT<N>::reset() noexcept {
   xhat_ = config_.xhat0;
-  sigma_xhat_ = sigma(xhat_);
+  sigma_into(xhat_, sigma_xhat_);
   W_ = config_.W0;
   qbar_.setZero();
+  sigma_into(qbar_, sigma_qbar_);
   delta_.setZero();
   s_ = false;
 }
 
-Vector2 DnnIdentifier::sigma(const Vector2& z) const noexcept {
-  Vector2 out;
-  for (int i = 0; i < 2; ++i)
+template <int N>
+void DnnIdentifierT<N>::sigma_into(const Vec& z, Vec& out) const noexcept {
+  if (!(sized(z) && sized(out))) return;
+  const Eigen::Index n = joints();
+  for (Eigen::Index i = 0; i < n; ++i)
     out[i] = config_.sigma_a[i] / (1.0 + std::exp(-config_.sigma_b[i] * z[i])) - config_.sigma_c[i];
-  return out;
 }
 
-Vector2 DnnIdentifier::neural_term() const noexcept {
-  return W_ * (config_.structure == IdentifierStructure::parallel ? sigma_xhat_ : sigma(qbar_));
+template <int N>
+void DnnIdentifierT<N>::neural_term_into(Vec& out) const noexcept {
+  if (!sized(out)) return;
+  if (config_.structure == IdentifierStructure::parallel) {
+    detail::mat_vec(W_, sigma_xhat_, out);
+  } else {
+    detail::mat_vec(W_, sigma_qbar_, out);
+  }
 }
 
-Status DnnIdentifier::step(const Vector2& q, const Vector2& qd, const Vector2& u, double dt,
-                           bool learn) noexcept {
+template <int N>
+Status DnnIdentifierT<N>::step(const Vec& q, const Vec& qd, const Vec& u, double dt,
+                               bool learn) noexcept {
   const Status measured = measure(q, qd);
   return has(measured, Status::measurement_fault) ? measured : update(u, dt, learn);
 }
 
-Status DnnIdentifier::measure(const Vector2& q, const Vector2& qd) noexcept {
-  qbar_ = qbar_of(q, qd);
+template <int N>
+Status DnnIdentifierT<N>::measure(const Vec& q, const Vec& qd) noexcept {
+  if (!(sized(q) && sized(qd))) {
+    qbar_.setConstant(std::numeric_limits<double>::quiet_NaN());
+    sigma_qbar_.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return Status::measurement_fault;
+  }
+  qbar_ = qd + config_.Lambda.cwiseProduct(q);
+  // the series-parallel regressor σ(q̄), shared by neural_term_into() and update()
+  if (config_.structure == IdentifierStructure::series_parallel) sigma_into(qbar_, sigma_qbar_);
   return qbar_.allFinite() ? Status::ok : Status::measurement_fault;
 }
 
-Status DnnIdentifier::update(const Vector2& u, double dt, bool learn) noexcept {
-  if (!(qbar_.allFinite() && u.allFinite() && std::isfinite(dt) && dt > 0))
+template <int N>
+Status DnnIdentifierT<N>::update(const Vec& u, double dt, bool learn) noexcept {
+  if (!(sized(u) && qbar_.allFinite() && u.allFinite() && std::isfinite(dt) && dt > 0))
     return Status::measurement_fault;
-  const Vector2 sig =
-      config_.structure == IdentifierStructure::parallel ? sigma_xhat_ : sigma(qbar_);
-  const Vector2 delta = xhat_ - qbar_;
-  const bool s = learn && delta.norm() > threshold_;
+  const Eigen::Index n = joints();
+  const Vec& sig =
+      config_.structure == IdentifierStructure::parallel ? sigma_xhat_ : sigma_qbar_;
+  delta_ = xhat_ - qbar_;
+  const bool s = learn && std::sqrt(detail::squared_norm(delta_)) > threshold_;
 
-  const Vector2 xhat_next = xhat_ + dt * (config_.A * xhat_ + W_ * sig + u);
-  Matrix2 W_next = W_;
-  if (s) W_next.noalias() -= dt * K_bar_ * delta * sig.transpose();  // Erratum 2: Δ σᵀ
-  if (learn && config_.leakage > 0) W_next.noalias() -= (dt * config_.leakage) * K_bar_ * W_;
+  // x̂_next = x̂ + dt (A x̂ + W σ + u)
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double ax = config_.A(i, 0) * xhat_[0];
+    double ws = W_(i, 0) * sig[0];
+    for (Eigen::Index k = 1; k < n; ++k) {
+      ax += config_.A(i, k) * xhat_[k];
+      ws += W_(i, k) * sig[k];
+    }
+    xhat_next_[i] = xhat_[i] + dt * ((ax + ws) + u[i]);
+  }
+  W_next_ = W_;
+  if (s) {  // Erratum 2: Δ σᵀ; W_next -= (dt K̄ Δ) σᵀ
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double v = (dt * K_bar_(i, 0)) * delta_[0];
+      for (Eigen::Index k = 1; k < n; ++k) v += (dt * K_bar_(i, k)) * delta_[k];
+      for (Eigen::Index j = 0; j < n; ++j) W_next_(i, j) -= v * sig[j];
+    }
+  }
+  if (learn && config_.leakage > 0) {  // W_next -= (dt σ_w) K̄ W
+    const double c = dt * config_.leakage;
+    for (Eigen::Index j = 0; j < n; ++j)
+      for (Eigen::Index i = 0; i < n; ++i) {
+        double p = (c * K_bar_(i, 0)) * W_(0, j);
+        for (Eigen::Index k = 1; k < n; ++k) p += (c * K_bar_(i, k)) * W_(k, j);
+        W_next_(i, j) -= p;
+      }
+  }
   if (std::isfinite(config_.w_max)) {
-    const double norm = W_next.norm();
-    if (norm > config_.w_max) W_next *= config_.w_max / norm;
+    const double norm = std::sqrt(detail::squared_frobenius(W_next_));
+    if (norm > config_.w_max) W_next_ *= config_.w_max / norm;
   }
 
-  delta_ = delta;
   s_ = s;
-  if (!(xhat_next.allFinite() && W_next.allFinite()) ||
-      xhat_next.cwiseAbs().maxCoeff() > config_.xhat_bound || W_next.norm() > config_.w_bound)
+  if (!(xhat_next_.allFinite() && W_next_.allFinite()) ||
+      xhat_next_.cwiseAbs().maxCoeff() > config_.xhat_bound ||
+      std::sqrt(detail::squared_frobenius(W_next_)) > config_.w_bound)
     return Status::identifier_fault;
-  xhat_ = xhat_next;
-  sigma_xhat_ = sigma(xhat_);
-  W_ = W_next;
+  if constexpr (N == Dynamic) {  // same sizes: swapping exchanges the buffers, no copy
+    xhat_.swap(xhat_next_);
+    W_.swap(W_next_);
+  } else {
+    xhat_ = xhat_next_;
+    W_ = W_next_;
+  }
+  sigma_into(xhat_, sigma_xhat_);
   return Status::ok;
 }
+
+template struct IdentifierConfigT<2>;
+template struct IdentifierConfigT<6>;
+template struct IdentifierConfigT<7>;
+template struct IdentifierConfigT<Dynamic>;
+template class DnnIdentifierT<2>;
+template class DnnIdentifierT<6>;
+template class DnnIdentifierT<7>;
+template class DnnIdentifierT<Dynamic>;
 
 }  // namespace neurocore

@@ -4,6 +4,9 @@
 //   W' = -s K̄ Δ σᵀ,  Δ = x̂ - q̄,  s = [‖Δ‖ > sqrt(η̄ / λmin(Q0))],  q̄ = q' + Λ q (eq. 3)
 // discretized by explicit Euler at the control period. The identifier owns Λ: it turns each
 // measurement (q, q') into q̄ itself, and everyone else (controller, simulator log) reads q̄ here.
+//
+// Every type is a template on the joint count N (x̂, q̄ ∈ Rⁿ, W ∈ Rⁿˣⁿ); the names without T
+// are the paper's two joints (DnnIdentifier = DnnIdentifierT<2>).
 #pragma once
 
 #include <cstdint>
@@ -24,25 +27,37 @@ enum class GainSource : std::uint8_t {
   solved,  // K̄ = K P with P from the Riccati (parallel) or Lyapunov (series-parallel) equation
 };
 
-struct IdentifierConfig {
+// The defaults below are the paper's, scaled to n joints. For fixed N the default constructor
+// gives them; for N = Dynamic construct with the joint count, IdentifierConfigT<Dynamic>(n)
+// (the default-constructed Dynamic config has 0 joints and is refused). validate() refuses a
+// field whose size is not the config's joint count, naming the field and both sizes.
+template <int N>
+struct IdentifierConfigT : detail::JointCountCheck<N> {
+  using Vec = Vector<N>;
+  using Mat = Matrix<N>;
+
+  IdentifierConfigT() : IdentifierConfigT(N == Dynamic ? 0 : N) {}
+  // n joints; for fixed N, n must be N (ConfigError otherwise)
+  explicit IdentifierConfigT(Eigen::Index n);
+
   IdentifierStructure structure = IdentifierStructure::parallel;
-  Matrix2 A = Vector2(-2.0, -2.0).asDiagonal();  // A in eq. (5), Hurwitz
-  Vector2 sigma_a{2.0, 2.0};                     // a_i in eq. (6)
-  Vector2 sigma_b{2.0, 2.0};                     // b_i in eq. (6)
-  Vector2 sigma_c{0.5, 0.5};                     // c_i in eq. (6)
-  Vector2 Lambda{1.0, 1.0};                      // diagonal of Λ in eq. (3): q̄ = q' + Λ q
+  Mat A;        // A in eq. (5), Hurwitz; -2 I
+  Vec sigma_a;  // a_i in eq. (6); 2
+  Vec sigma_b;  // b_i in eq. (6); 2
+  Vec sigma_c;  // c_i in eq. (6); 0.5
+  Vec Lambda;   // diagonal of Λ in eq. (3): q̄ = q' + Λ q; 1
 
   GainSource gain_source = GainSource::direct;
-  Matrix2 K_bar = Vector2(10.0, 10.0).asDiagonal();  // K̄ = K P, Remark 3 (gain_source direct)
-  Matrix2 K = Matrix2::Identity();                   // K in eq. (12) (gain_source solved)
-  Matrix2 W_bar = 0.5 * Matrix2::Identity();         // W̄ in eq. (8): R = W̄ + Λf⁻¹
-  Matrix2 Lambda_f = 2.0 * Matrix2::Identity();      // Λf in A2
-  Matrix2 D_sigma = 0.5 * Matrix2::Identity();       // Dσ in A1: Q = Q0 + Dσ
-  Matrix2 Q0 = Matrix2::Identity();                  // Q0 in A3, also sets the dead zone
-  double eta_bar = 1.0;                              // η̄ in A2, modelling-error bound
+  Mat K_bar;     // K̄ = K P, Remark 3 (gain_source direct); 10 I
+  Mat K;         // K in eq. (12) (gain_source solved); I
+  Mat W_bar;     // W̄ in eq. (8): R = W̄ + Λf⁻¹; 0.5 I
+  Mat Lambda_f;  // Λf in A2; 2 I
+  Mat D_sigma;   // Dσ in A1: Q = Q0 + Dσ; 0.5 I
+  Mat Q0;        // Q0 in A3, also sets the dead zone; I
+  double eta_bar = 1.0;  // η̄ in A2, modelling-error bound
 
-  Vector2 xhat0 = Vector2::Zero();  // x̂(0)
-  Matrix2 W0 = Matrix2::Ones();     // W(0)
+  Vec xhat0;  // x̂(0); 0
+  Mat W0;     // W(0); all ones
 
   // Robust modifications beyond the paper, off by default so the paper's law stays exact.
   double leakage = 0.0;  // σ_w of the σ-modification W' = ... - σ_w K̄ W
@@ -52,61 +67,123 @@ struct IdentifierConfig {
   double xhat_bound = 1e6;
   double w_bound = 1e6;
 
+  Eigen::Index joints() const noexcept { return n_; }
   void validate() const;  // throws ConfigError naming the field
+
+ private:
+  Eigen::Index n_;
 };
 
-class DnnIdentifier {
+// The per-tick calls (step, measure, update, neural_term_into, sigma_into) are noexcept and
+// allocation-free for every N, Dynamic included: they work in storage sized at construction.
+// The value-returning helpers (qbar_of, sigma, neural_term) allocate their result when
+// N = Dynamic; the per-tick path of a Dynamic identifier uses the *_into forms. A Dynamic
+// argument of the wrong size is a measurement_fault (or, for an *_into output, leaves it
+// untouched), never a crash.
+template <int N>
+class DnnIdentifierT : detail::JointCountCheck<N> {
  public:
-  explicit DnnIdentifier(const IdentifierConfig& config = IdentifierConfig{});
+  using Vec = Vector<N>;
+  using Mat = Matrix<N>;
+  using Config = IdentifierConfigT<N>;
+
+  explicit DnnIdentifierT(const Config& config = Config{});
 
   // One tick: measure(q, q') then update(u, dt, learn). This is the whole per-tick call of an
   // identifier that runs beside a controller (the paper's identification experiment).
-  Status step(const Vector2& q, const Vector2& qd, const Vector2& u, double dt,
-              bool learn = true) noexcept;
+  Status step(const Vec& q, const Vec& qd, const Vec& u, double dt, bool learn = true) noexcept;
 
   // The two halves of step(), for a controller that needs q̄ and W σ between them (u1 and Δ*
   // are computed from the new measurement, and the torque they give is the identifier's u).
-  // measure() forms q̄ = q' + Λ q (eq. 3) and returns measurement_fault when it is not finite;
-  // update() advances x̂ and W by dt from the last measured q̄ and the applied input u.
+  // measure() forms q̄ = q' + Λ q (eq. 3) and returns measurement_fault when it is not finite
+  // (q̄ is then NaN when the sizes are wrong); update() advances x̂ and W by dt from the last
+  // measured q̄ and the applied input u.
   // learn = false freezes W for this tick (x̂ still integrates). A non-finite q̄, u or dt
   // gives measurement_fault and leaves the state untouched; an update that leaves the bounds
   // gives identifier_fault and is rejected.
-  Status measure(const Vector2& q, const Vector2& qd) noexcept;
-  Status update(const Vector2& u, double dt, bool learn = true) noexcept;
+  Status measure(const Vec& q, const Vec& qd) noexcept;
+  Status update(const Vec& u, double dt, bool learn = true) noexcept;
   void reset() noexcept;
 
   // q̄ = q' + Λ q (eq. 3) with this identifier's Λ, without measuring (for a noise-free q̄ of
-  // the true state, say). measure() forms q̄ through this and nowhere else does.
-  Vector2 qbar_of(const Vector2& q, const Vector2& qd) const noexcept {
-    return qd + config_.Lambda.cwiseProduct(q);
-  }
+  // the true state, say). measure() forms q̄ the same way.
+  Vec qbar_of(const Vec& q, const Vec& qd) const noexcept;
   // σ(z) of eq. (6).
-  Vector2 sigma(const Vector2& z) const noexcept;
+  Vec sigma(const Vec& z) const noexcept;
+  void sigma_into(const Vec& z, Vec& out) const noexcept;
   // W σ with σ the structure's regressor (σ(x̂), or σ(q̄) of the last measurement for the
   // series-parallel structure): the term that u1 cancels.
-  Vector2 neural_term() const noexcept;
+  Vec neural_term() const noexcept;
+  void neural_term_into(Vec& out) const noexcept;
 
-  const Vector2& qbar() const noexcept { return qbar_; }  // q̄ of the last measurement
-  const Vector2& xhat() const noexcept { return xhat_; }
-  const Matrix2& W() const noexcept { return W_; }
-  const Vector2& error() const noexcept { return delta_; }  // Δ = x̂ - q̄ of the last update
-  bool learning_active() const noexcept { return s_; }      // s of the last step
+  Eigen::Index joints() const noexcept { return config_.joints(); }
+  const Vec& qbar() const noexcept { return qbar_; }  // q̄ of the last measurement
+  const Vec& xhat() const noexcept { return xhat_; }
+  const Mat& W() const noexcept { return W_; }
+  const Vec& error() const noexcept { return delta_; }  // Δ = x̂ - q̄ of the last update
+  bool learning_active() const noexcept { return s_; }  // s of the last step
   double dead_zone_threshold() const noexcept { return threshold_; }  // sqrt(η̄ / λmin(Q0))
-  const Matrix2& gain() const noexcept { return K_bar_; }            // K̄ in use
-  const Matrix2& P() const noexcept { return P_; }  // Riccati/Lyapunov solution (solved gain)
-  const IdentifierConfig& config() const noexcept { return config_; }
+  const Mat& gain() const noexcept { return K_bar_; }                // K̄ in use
+  const Mat& P() const noexcept { return P_; }  // Riccati/Lyapunov solution (solved gain)
+  const Config& config() const noexcept { return config_; }
 
  private:
-  IdentifierConfig config_;
-  Matrix2 K_bar_;
-  Matrix2 P_ = Matrix2::Zero();
+  bool sized(const Vec& v) const noexcept { return v.size() == joints(); }
+
+  Config config_;
+  Mat K_bar_;
+  Mat P_;
   double threshold_;
-  Vector2 xhat_;
-  Vector2 sigma_xhat_;  // σ(x̂), kept with x̂: the controller's W σ and update() share it
-  Vector2 qbar_ = Vector2::Zero();
-  Matrix2 W_;
-  Vector2 delta_ = Vector2::Zero();
+  Vec xhat_;
+  Vec sigma_xhat_;  // σ(x̂), kept with x̂: the controller's W σ and update() share it
+  Vec qbar_;
+  Vec sigma_qbar_;  // σ(q̄) of the last measurement (series-parallel), shared the same way
+  Mat W_;
+  Vec delta_;
   bool s_ = false;
+  // update()'s workspace, sized at construction: the candidate state, accepted only if it
+  // stays within the bounds
+  Vec xhat_next_;
+  Mat W_next_;
 };
+
+using IdentifierConfig = IdentifierConfigT<2>;
+using DnnIdentifier = DnnIdentifierT<2>;
+
+// Value forms are thin wrappers over the *_into ones, so both give the same bits.
+template <int N>
+Vector<N> DnnIdentifierT<N>::qbar_of(const Vec& q, const Vec& qd) const noexcept {
+  Vec out(joints());
+  if (!(sized(q) && sized(qd))) {
+    out.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return out;
+  }
+  out = qd + config_.Lambda.cwiseProduct(q);
+  return out;
+}
+
+template <int N>
+Vector<N> DnnIdentifierT<N>::sigma(const Vec& z) const noexcept {
+  Vec out(joints());
+  out.setConstant(std::numeric_limits<double>::quiet_NaN());
+  sigma_into(z, out);
+  return out;
+}
+
+template <int N>
+Vector<N> DnnIdentifierT<N>::neural_term() const noexcept {
+  Vec out(joints());
+  neural_term_into(out);
+  return out;
+}
+
+extern template struct IdentifierConfigT<2>;
+extern template struct IdentifierConfigT<6>;
+extern template struct IdentifierConfigT<7>;
+extern template struct IdentifierConfigT<Dynamic>;
+extern template class DnnIdentifierT<2>;
+extern template class DnnIdentifierT<6>;
+extern template class DnnIdentifierT<7>;
+extern template class DnnIdentifierT<Dynamic>;
 
 }  // namespace neurocore
