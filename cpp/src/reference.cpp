@@ -9,64 +9,119 @@
 
 namespace neurocore {
 
-SinusoidReference::SinusoidReference(const Vector2& amplitude, const Vector2& frequency,
-                                     const Vector2& phase, const Vector2& offset)
+namespace {
+
+template <class Sample>
+bool sized(const Sample& s, Eigen::Index n) noexcept {
+  return s.q.size() == n && s.qd.size() == n && s.qdd.size() == n;
+}
+
+void at_least_one_joint(const char* field, Eigen::Index n) {
+  if (n < 1) throw ConfigError(std::string(field) + ": expected at least 1 joint, got 0");
+}
+
+}  // namespace
+
+template <int N>
+SinusoidReferenceT<N>::SinusoidReferenceT(const Vec& amplitude, const Vec& frequency,
+                                          const Vec& phase, const Vec& offset)
     : amplitude_(amplitude), frequency_(frequency), phase_(phase), offset_(offset) {
+  const Eigen::Index n = amplitude.size();
+  at_least_one_joint("SinusoidReference.amplitude", n);
+  check::vector_size("SinusoidReference.frequency", frequency.size(), n);
+  check::vector_size("SinusoidReference.phase", phase.size(), n);
+  check::vector_size("SinusoidReference.offset", offset.size(), n);
   check::finite("SinusoidReference.amplitude", amplitude);
   check::finite("SinusoidReference.frequency", frequency);
   check::finite("SinusoidReference.phase", phase);
   check::finite("SinusoidReference.offset", offset);
   // q*'' = -A w^2 sin(...) and q* = offset + A sin(...) must not overflow
-  const Eigen::Array2d acc = amplitude.array().abs() * frequency.array().square();
+  const Eigen::Array<double, N, 1> acc = amplitude.array().abs() * frequency.array().square();
   if (!(acc.allFinite() && (offset.cwiseAbs() + amplitude.cwiseAbs()).allFinite()))
     check::fail("SinusoidReference.amplitude", "small enough that q*, q*'' stay finite",
                 check::format(amplitude) + " at frequency " + check::format(frequency));
   cos_phase_ = phase_.array().cos();
   sin_phase_ = phase_.array().sin();
-  same_frequency_ = frequency_[0] == frequency_[1];
+  share_.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    share_[i] = i;
+    for (Eigen::Index j = 0; j < i; ++j) {
+      if (frequency_[j] == frequency_[i]) {
+        share_[i] = j;
+        break;
+      }
+    }
+  }
 }
 
-SinusoidReference SinusoidReference::paper() {
-  // cos t = sin(t + π/2)
-  return SinusoidReference(Vector2::Ones(), Vector2::Ones(), Vector2(0.0, M_PI / 2),
-                           Vector2::Zero());
+// cos t = sin(t + π/2)
+template <>
+SinusoidReferenceT<2> SinusoidReferenceT<2>::paper() {
+  return SinusoidReferenceT(Vector2::Ones(), Vector2::Ones(), Vector2(0.0, M_PI / 2),
+                            Vector2::Zero());
 }
 
-ReferenceSample SinusoidReference::sample(double t) const noexcept {
+template <>
+SinusoidReferenceT<Dynamic> SinusoidReferenceT<Dynamic>::paper() {
+  return SinusoidReferenceT(VectorX::Ones(2), VectorX::Ones(2), VectorX(Vector2(0.0, M_PI / 2)),
+                            VectorX::Zero(2));
+}
+
+template <int N>
+void SinusoidReferenceT<N>::sample_into(double t, Sample& r) const noexcept {
+  const Eigen::Index n = joints();
+  if (!sized(r, n)) return;
   // sin(ω t + φ) by angle addition, as exact as rounding ω t + φ first: the trigonometry is
-  // most of the cost of a sample, and joints of equal frequency share it
-  const detail::SinCos wt0 = detail::sin_cos(frequency_[0] * t);
-  const detail::SinCos wt[2] = {wt0, same_frequency_ ? wt0 : detail::sin_cos(frequency_[1] * t)};
-  ReferenceSample r;
-  for (int i = 0; i < 2; ++i) {
-    const double w = frequency_[i];
-    const double sp = wt[i].s * cos_phase_[i] + wt[i].c * sin_phase_[i];  // sin(ω t + φ)
-    const double cp = wt[i].c * cos_phase_[i] - wt[i].s * sin_phase_[i];  // cos(ω t + φ)
+  // most of the cost of a sample, and joints of equal frequency share it. First pass: sin and
+  // cos of ω_i t into qdd_i and qd_i (the sample is the only workspace, so Dynamic allocates
+  // nothing); second pass: the sample itself.
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Eigen::Index j = share_[i];
+    if (j == i) {
+      const detail::SinCos wt = detail::sin_cos(frequency_[i] * t);
+      r.qdd[i] = wt.s;
+      r.qd[i] = wt.c;
+    } else {
+      r.qdd[i] = r.qdd[j];
+      r.qd[i] = r.qd[j];
+    }
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double w = frequency_[i], s = r.qdd[i], c = r.qd[i];
+    const double sp = s * cos_phase_[i] + c * sin_phase_[i];  // sin(ω t + φ)
+    const double cp = c * cos_phase_[i] - s * sin_phase_[i];  // cos(ω t + φ)
     r.q[i] = offset_[i] + amplitude_[i] * sp;
     r.qd[i] = amplitude_[i] * w * cp;
     r.qdd[i] = -amplitude_[i] * w * w * sp;
   }
-  return r;
 }
 
-ConstantReference::ConstantReference(const Vector2& q) : q_(q) {
+template <int N>
+ConstantReferenceT<N>::ConstantReferenceT(const Vec& q) : q_(q) {
+  at_least_one_joint("ConstantReference.q", q.size());
   check::finite("ConstantReference.q", q);
 }
 
-ReferenceSample ConstantReference::sample(double) const noexcept {
-  ReferenceSample r;
+template <int N>
+void ConstantReferenceT<N>::sample_into(double, Sample& r) const noexcept {
+  if (!sized(r, joints())) return;
   r.q = q_;
-  return r;
+  r.qd.setZero();
+  r.qdd.setZero();
 }
 
-SampledReference::SampledReference(std::vector<double> t, std::vector<Vector2> q)
+template <int N>
+SampledReferenceT<N>::SampledReferenceT(std::vector<double> t, std::vector<Vec> q)
     : t_(std::move(t)), q_(std::move(q)) {
   const std::size_t n = t_.size();
   if (n < 2) check::fail("SampledReference.t", "at least 2 samples", std::to_string(n) + " samples");
   if (q_.size() != n)
     check::fail("SampledReference.q", "one row per time (" + std::to_string(n) + ")",
                 std::to_string(q_.size()) + " rows");
+  const Eigen::Index joints = q_.front().size();
+  at_least_one_joint("SampledReference.q[0]", joints);
   for (std::size_t k = 0; k < n; ++k) {
+    check::vector_size("SampledReference.q[" + std::to_string(k) + "]", q_[k].size(), joints);
     check::finite("SampledReference.t[" + std::to_string(k) + "]", t_[k]);
     check::finite("SampledReference.q[" + std::to_string(k) + "]", q_[k]);
     if (q_[k].cwiseAbs().maxCoeff() > 1e100)  // keeps every spline term far from overflow
@@ -80,13 +135,13 @@ SampledReference::SampledReference(std::vector<double> t, std::vector<Vector2> q
                       std::to_string(k) + "] = " + check::format(t_[k]));
   }
   // Natural cubic spline: tridiagonal system for the knot second derivatives m (same matrix
-  // for both joints), m_0 = m_{n-1} = 0, solved by the Thomas algorithm.
-  m_.assign(n, Vector2::Zero());
+  // for every joint), m_0 = m_{n-1} = 0, solved by the Thomas algorithm.
+  m_.assign(n, Vec::Zero(joints));
   std::vector<double> c(n, 0.0);
-  std::vector<Vector2> d(n, Vector2::Zero());
+  std::vector<Vec> d(n, Vec::Zero(joints));
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const double h0 = t_[i] - t_[i - 1], h1 = t_[i + 1] - t_[i];
-    const Vector2 rhs = 6.0 * ((q_[i + 1] - q_[i]) / h1 - (q_[i] - q_[i - 1]) / h0);
+    const Vec rhs = 6.0 * ((q_[i + 1] - q_[i]) / h1 - (q_[i] - q_[i - 1]) / h0);
     const double diag = 2.0 * (h0 + h1) - h0 * c[i - 1];
     c[i] = h1 / diag;
     d[i] = (rhs - h0 * d[i - 1]) / diag;
@@ -95,10 +150,10 @@ SampledReference::SampledReference(std::vector<double> t, std::vector<Vector2> q
     m_[i] = d[i] - c[i] * m_[i + 1];
     if (i == 1) break;
   }
-  // extreme values over tiny steps can overflow the curvature; sample() must stay finite
+  // extreme values over tiny steps can overflow the curvature; sample_into() must stay finite
   for (std::size_t k = 0; k + 1 < n; ++k) {
     const double h = t_[k + 1] - t_[k];
-    const Vector2 slope = (q_[k + 1] - q_[k]) / h;
+    const Vec slope = (q_[k + 1] - q_[k]) / h;
     if (!(m_[k].allFinite() && slope.allFinite() && (m_[k] * h).allFinite() &&
           (m_[k] * h * h).allFinite()))
       check::fail("SampledReference.q", "smooth enough for a cubic spline without overflow",
@@ -106,15 +161,21 @@ SampledReference::SampledReference(std::vector<double> t, std::vector<Vector2> q
   }
 }
 
-ReferenceSample SampledReference::sample(double t) const noexcept {
-  ReferenceSample r;
+template <int N>
+void SampledReferenceT<N>::sample_into(double t, Sample& r) const noexcept {
+  const Eigen::Index n = joints();
+  if (!sized(r, n)) return;
   if (!(t >= t_.front())) {  // also catches NaN: hold the first value
     r.q = q_.front();
-    return r;
+    r.qd.setZero();
+    r.qdd.setZero();
+    return;
   }
   if (t > t_.back()) {
     r.q = q_.back();
-    return r;
+    r.qd.setZero();
+    r.qdd.setZero();
+    return;
   }
   // the end points belong to the spline (t_0 is usually the first tick): t = t_N-1 uses the
   // last interval
@@ -123,12 +184,28 @@ ReferenceSample SampledReference::sample(double t) const noexcept {
       t_.size() - 2);
   const double h = t_[i + 1] - t_[i];
   const double a = (t_[i + 1] - t) / h, b = (t - t_[i]) / h;
-  const Vector2 curvature = (a * a * a - a) * m_[i] + (b * b * b - b) * m_[i + 1];
-  r.q = a * q_[i] + b * q_[i + 1] + curvature * h * (h / 6);
-  r.qd = (q_[i + 1] - q_[i]) / h - (3 * a * a - 1) / 6 * h * m_[i] +
-         (3 * b * b - 1) / 6 * h * m_[i + 1];
-  r.qdd = a * m_[i] + b * m_[i + 1];
-  return r;
+  const double ca = a * a * a - a, cb = b * b * b - b;  // curvature weights
+  const double da = (3 * a * a - 1) / 6 * h, db = (3 * b * b - 1) / 6 * h;
+  const Vec &q0 = q_[i], &q1 = q_[i + 1], &m0 = m_[i], &m1 = m_[i + 1];
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double curvature = ca * m0[j] + cb * m1[j];
+    r.q[j] = a * q0[j] + b * q1[j] + curvature * h * (h / 6);
+    r.qd[j] = (q1[j] - q0[j]) / h - da * m0[j] + db * m1[j];
+    r.qdd[j] = a * m0[j] + b * m1[j];
+  }
 }
+
+template class SinusoidReferenceT<2>;
+template class SinusoidReferenceT<6>;
+template class SinusoidReferenceT<7>;
+template class SinusoidReferenceT<Dynamic>;
+template class ConstantReferenceT<2>;
+template class ConstantReferenceT<6>;
+template class ConstantReferenceT<7>;
+template class ConstantReferenceT<Dynamic>;
+template class SampledReferenceT<2>;
+template class SampledReferenceT<6>;
+template class SampledReferenceT<7>;
+template class SampledReferenceT<Dynamic>;
 
 }  // namespace neurocore

@@ -1,4 +1,5 @@
-// Reference trajectories q*(t) with q*'(t) and q*''(t) (SPEC section 3).
+// Reference trajectories q*(t) with q*'(t) and q*''(t) (SPEC section 3), for N joints; the
+// names without T are the paper's two joints (SinusoidReference = SinusoidReferenceT<2>).
 #pragma once
 
 #include <vector>
@@ -7,66 +8,132 @@
 
 namespace neurocore {
 
-struct ReferenceSample {
-  Vector2 q = Vector2::Zero();    // q*
-  Vector2 qd = Vector2::Zero();   // q*'
-  Vector2 qdd = Vector2::Zero();  // q*''
+// For fixed N default-constructed to zeros; for Dynamic construct with the joint count n.
+template <int N>
+struct ReferenceSampleT : detail::JointCountCheck<N> {
+  ReferenceSampleT() : ReferenceSampleT(N == Dynamic ? 0 : N) {}
+  explicit ReferenceSampleT(Eigen::Index n)
+      : q(Vector<N>::Zero(N == Dynamic ? n : N)),
+        qd(Vector<N>::Zero(N == Dynamic ? n : N)),
+        qdd(Vector<N>::Zero(N == Dynamic ? n : N)) {}
+  Vector<N> q;    // q*
+  Vector<N> qd;   // q*'
+  Vector<N> qdd;  // q*''
 };
 
-class Reference {
+// sample_into() is the per-tick call: noexcept, no allocation for any N, Dynamic included (it
+// writes into a sample the caller sized once; a sample of the wrong size is left untouched).
+// sample() returns a new sample: the same values, allocated when N = Dynamic.
+template <int N>
+class ReferenceT : detail::JointCountCheck<N> {
  public:
-  virtual ~Reference() = default;
-  virtual ReferenceSample sample(double t) const noexcept = 0;
+  using Sample = ReferenceSampleT<N>;
+  virtual ~ReferenceT() = default;
+  virtual void sample_into(double t, Sample& out) const noexcept = 0;
+  virtual Eigen::Index joints() const noexcept = 0;
+  Sample sample(double t) const noexcept {
+    if constexpr (N == Dynamic) {
+      Sample r(joints());
+      sample_into(t, r);
+      return r;
+    } else {
+      Sample r;
+      sample_into(t, r);
+      return r;
+    }
+  }
 };
 
-// q*_i = offset_i + amplitude_i sin(frequency_i t + phase_i).
-class SinusoidReference final : public Reference {
+// q*_i = offset_i + amplitude_i sin(frequency_i t + phase_i), per joint.
+template <int N>
+class SinusoidReferenceT final : public ReferenceT<N> {
  public:
-  SinusoidReference(const Vector2& amplitude, const Vector2& frequency, const Vector2& phase,
-                    const Vector2& offset);
-  // The paper's q* = (sin t, cos t).
-  static SinusoidReference paper();
-  ReferenceSample sample(double t) const noexcept override;
+  using Vec = Vector<N>;
+  using Sample = ReferenceSampleT<N>;
+  // Dynamic: n = amplitude.size() >= 1, and the other three must have n entries
+  SinusoidReferenceT(const Vec& amplitude, const Vec& frequency, const Vec& phase,
+                     const Vec& offset);
+  // The paper's q* = (sin t, cos t): two joints, so N = 2 (or Dynamic, sized 2) only.
+  static SinusoidReferenceT paper();
+  void sample_into(double t, Sample& out) const noexcept override;
+  Eigen::Index joints() const noexcept override { return amplitude_.size(); }
 
-  const Vector2& amplitude() const noexcept { return amplitude_; }
-  const Vector2& frequency() const noexcept { return frequency_; }  // [rad/s]
-  const Vector2& phase() const noexcept { return phase_; }          // [rad]
-  const Vector2& offset() const noexcept { return offset_; }
+  const Vec& amplitude() const noexcept { return amplitude_; }
+  const Vec& frequency() const noexcept { return frequency_; }  // [rad/s]
+  const Vec& phase() const noexcept { return phase_; }          // [rad]
+  const Vec& offset() const noexcept { return offset_; }
 
  private:
-  Vector2 amplitude_, frequency_, phase_, offset_;
-  // sin and cos of the phases: sample() rotates sin/cos(ω t) by them, so joints of equal
+  Vec amplitude_, frequency_, phase_, offset_;
+  // sin and cos of the phases: sample_into() rotates sin/cos(ω t) by them, so joints of equal
   // frequency share one sincos call
-  Vector2 cos_phase_, sin_phase_;
-  bool same_frequency_;
+  Vec cos_phase_, sin_phase_;
+  // share_[i]: the first joint j <= i with the frequency of joint i (its sincos is reused)
+  Eigen::Matrix<Eigen::Index, N, 1> share_;
 };
 
 // A set point: q* constant, q*' = q*'' = 0.
-class ConstantReference final : public Reference {
+template <int N>
+class ConstantReferenceT final : public ReferenceT<N> {
  public:
-  explicit ConstantReference(const Vector2& q);
-  ReferenceSample sample(double t) const noexcept override;
-  const Vector2& value() const noexcept { return q_; }
+  using Vec = Vector<N>;
+  using Sample = ReferenceSampleT<N>;
+  explicit ConstantReferenceT(const Vec& q);  // Dynamic: n = q.size() >= 1
+  void sample_into(double t, Sample& out) const noexcept override;
+  Eigen::Index joints() const noexcept override { return q_.size(); }
+  const Vec& value() const noexcept { return q_; }
 
  private:
-  Vector2 q_;
+  Vec q_;
 };
 
 // A trajectory given as samples (t_k, q*_k), interpolated per joint by a natural cubic spline
 // (q*'' continuous and piecewise linear, q*'' = 0 at both ends). Outside [t_0, t_N-1] the
 // reference holds the end value with zero velocity and acceleration. Times must be finite and
-// strictly increasing, at least two samples.
-class SampledReference final : public Reference {
+// strictly increasing, at least two samples; for Dynamic every q_k has the size of q_0.
+template <int N>
+class SampledReferenceT final : public ReferenceT<N> {
  public:
-  SampledReference(std::vector<double> t, std::vector<Vector2> q);
-  ReferenceSample sample(double t) const noexcept override;
+  using Vec = Vector<N>;
+  using Sample = ReferenceSampleT<N>;
+  SampledReferenceT(std::vector<double> t, std::vector<Vec> q);
+  void sample_into(double t, Sample& out) const noexcept override;
+  Eigen::Index joints() const noexcept override { return q_.front().size(); }
   const std::vector<double>& times() const noexcept { return t_; }
-  const std::vector<Vector2>& values() const noexcept { return q_; }
+  const std::vector<Vec>& values() const noexcept { return q_; }
 
  private:
   std::vector<double> t_;
-  std::vector<Vector2> q_;
-  std::vector<Vector2> m_;  // second derivatives at the knots
+  std::vector<Vec> q_;
+  std::vector<Vec> m_;  // second derivatives at the knots
 };
+
+using ReferenceSample = ReferenceSampleT<2>;
+using Reference = ReferenceT<2>;
+using SinusoidReference = SinusoidReferenceT<2>;
+using ConstantReference = ConstantReferenceT<2>;
+using SampledReference = SampledReferenceT<2>;
+
+template <>
+SinusoidReferenceT<2> SinusoidReferenceT<2>::paper();
+template <>
+SinusoidReferenceT<Dynamic> SinusoidReferenceT<Dynamic>::paper();
+template <>
+SinusoidReferenceT<6> SinusoidReferenceT<6>::paper() = delete;
+template <>
+SinusoidReferenceT<7> SinusoidReferenceT<7>::paper() = delete;
+
+extern template class SinusoidReferenceT<2>;
+extern template class SinusoidReferenceT<6>;
+extern template class SinusoidReferenceT<7>;
+extern template class SinusoidReferenceT<Dynamic>;
+extern template class ConstantReferenceT<2>;
+extern template class ConstantReferenceT<6>;
+extern template class ConstantReferenceT<7>;
+extern template class ConstantReferenceT<Dynamic>;
+extern template class SampledReferenceT<2>;
+extern template class SampledReferenceT<6>;
+extern template class SampledReferenceT<7>;
+extern template class SampledReferenceT<Dynamic>;
 
 }  // namespace neurocore
