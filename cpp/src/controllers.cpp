@@ -3,23 +3,36 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "check.hpp"
+#include "joint_math.hpp"
 #include "neurocore/riccati.hpp"
 
 namespace neurocore {
 namespace {
 
-bool inputs_valid(const SafetyConfig& safety, const Vector2& q, const Vector2& qd,
-                  const ReferenceSample& ref, double dt) noexcept {
+template <int N>
+bool inputs_valid(const SafetyConfigT<N>& safety, const Vector<N>& q, const Vector<N>& qd,
+                  const ReferenceSampleT<N>& ref, double dt, Eigen::Index n) noexcept {
+  // a Dynamic input of the wrong size is a fault like a NaN (never read past its end)
+  if (!(q.size() == n && qd.size() == n && ref.q.size() == n && ref.qd.size() == n &&
+        ref.qdd.size() == n))
+    return false;
   // |v| ≤ min(bound, DBL_MAX) is false for NaN and ±inf, so one comparison per value checks
   // "finite and within the bound". The reference is bounded too, since a finite but absurd
   // sample (1e300) would otherwise become the torque and, under hold_last, stick.
   const double bound = std::min(safety.measurement_bound, std::numeric_limits<double>::max());
   bool ok = std::isfinite(dt) && dt > 0;
-  for (const Vector2* v : {&q, &qd, &ref.q, &ref.qd, &ref.qdd})
-    ok &= (std::abs((*v)[0]) <= bound) & (std::abs((*v)[1]) <= bound);
+  for (const Vector<N>* v : {&q, &qd, &ref.q, &ref.qd, &ref.qdd})
+    for (Eigen::Index i = 0; i < n; ++i) ok &= std::abs((*v)[i]) <= bound;
   return ok;
+}
+
+template <int N>
+bool output_sized(const ControlOutputT<N>& out, Eigen::Index n) noexcept {
+  return out.tau.size() == n && out.u1.size() == n && out.u2.size() == n &&
+         out.delta_star.size() == n;
 }
 
 // The whole config is checked before any member is built from it, so that Pc is never solved
@@ -30,10 +43,28 @@ const Config& validated(const Config& config) {
   return config;
 }
 
+std::string fixed_joints_message(const char* type, int expected, Eigen::Index n) {
+  return std::string(type) + ": expected " +
+         (expected == Dynamic ? std::string("a joint count >= 0") : std::to_string(expected)) +
+         " joints, got " + std::to_string(n);
+}
+
 }  // namespace
 
-void SafetyConfig::validate(const char* owner) const {
+template <int N>
+SafetyConfigT<N>::SafetyConfigT(Eigen::Index n) : n_(n) {
+  if ((N != Dynamic && n != N) || n < 0)
+    throw ConfigError(fixed_joints_message("SafetyConfig", N, n));
+  torque_limit = Vec::Constant(n, std::numeric_limits<double>::infinity());
+  safe_torque = Vec::Zero(n);
+}
+
+template <int N>
+void SafetyConfigT<N>::validate(const char* owner) const {
   const std::string o = owner ? std::string(owner) + ".safety" : "SafetyConfig";
+  check::joint_count(o, joints());
+  check::vector_size(o + ".torque_limit", torque_limit.size(), joints());
+  check::vector_size(o + ".safe_torque", safe_torque.size(), joints());
   check::positive_or_inf(o + ".torque_limit", torque_limit);
   check::positive_or_inf(o + ".measurement_bound", measurement_bound);
   if (max_hold_ticks < 0)
@@ -46,73 +77,106 @@ void SafetyConfig::validate(const char* owner) const {
                 check::format(safe_torque));
 }
 
-Vector2 SafetyGuard::on_fault(Status& status) noexcept {
+template <int N>
+void SafetyGuardT<N>::on_fault_into(Status& status, Vec& tau) noexcept {
   valid_run_ = 0;  // a fault during recovery restarts it
   if (!latched_ && fault_run_ < c_.max_hold_ticks) {
     ++fault_run_;
-    return commit(c_.fault_torque == FaultTorque::hold_last ? last_tau_ : Vector2::Zero());
+    if (c_.fault_torque == FaultTorque::hold_last) {
+      tau = last_tau_;
+    } else {
+      last_tau_.setZero();
+      tau.setZero();
+    }
+    return;
   }
   latched_ = true;
   status |= Status::fault_timeout;
-  return commit(c_.safe_torque);
+  commit(tau, c_.safe_torque);
 }
 
-Vector2 SafetyGuard::on_valid(const Vector2& tau, Status& status) noexcept {
+template <int N>
+void SafetyGuardT<N>::on_valid_into(Vec& tau, Status& status) noexcept {
   if (!tau.allFinite()) {
     status |= Status::identifier_fault;
-    return on_fault(status);
+    on_fault_into(status, tau);
+    return;
   }
   fault_run_ = 0;
   if (latched_ && ++valid_run_ < c_.recovery_ticks) {
     status |= Status::fault_timeout;
-    return commit(c_.safe_torque);
+    commit(tau, c_.safe_torque);
+    return;
   }
   latched_ = false;
   valid_run_ = 0;
-  const Vector2 clipped = tau.cwiseMax(-c_.torque_limit).cwiseMin(c_.torque_limit);
-  if (clipped != tau) status |= Status::torque_limited;
-  return commit(clipped);
+  bool limited = false;
+  for (Eigen::Index i = 0; i < tau.size(); ++i) {
+    const double clipped = std::min(std::max(tau[i], -c_.torque_limit[i]), c_.torque_limit[i]);
+    limited |= clipped != tau[i];
+    tau[i] = clipped;
+  }
+  if (limited) status |= Status::torque_limited;
+  last_tau_ = tau;
 }
 
-void SafetyGuard::reset() noexcept {
+template <int N>
+void SafetyGuardT<N>::reset() noexcept {
   last_tau_.setZero();
   fault_run_ = valid_run_ = 0;
   latched_ = false;
 }
 
-void PDConfig::validate() const {
+template <int N>
+void PDConfigT<N>::validate() const {
   check::nonnegative("PDConfig.kp", kp);
   check::nonnegative("PDConfig.kd", kd);
   safety.validate("PDConfig");
 }
 
-PDController::PDController(const PDConfig& config)
+template <int N>
+PDControllerT<N>::PDControllerT(const Config& config)
     : config_(validated(config)), safety_(config_.safety) {}
 
-void PDController::reset() noexcept { safety_.reset(); }
-
-ControlOutput PDController::step(const Vector2& q, const Vector2& qd, const ReferenceSample& ref,
-                                 double dt) noexcept {
-  ControlOutput out;
-  if (!inputs_valid(config_.safety, q, qd, ref, dt)) {
-    out.status = Status::measurement_fault;
-    out.tau = safety_.on_fault(out.status);
-    return out;
-  }
-  const Vector2 tau = -config_.kp * (q - ref.q) - config_.kd * (qd - ref.qd);
-  out.tau = safety_.on_valid(tau, out.status);
-  return out;
+template <int N>
+void PDControllerT<N>::reset() noexcept {
+  safety_.reset();
 }
 
-void HybridConfig::validate() const {
+template <int N>
+void PDControllerT<N>::step_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
+                                 Output& out) noexcept {
+  const Eigen::Index n = joints();
+  out.status = Status::ok;
+  if (!output_sized(out, n)) {
+    out.status = Status::measurement_fault;
+    return;
+  }
+  out.u1.setZero();
+  out.u2.setZero();
+  out.delta_star.setZero();
+  if (!inputs_valid(config_.safety, q, qd, ref, dt, n)) {
+    out.status = Status::measurement_fault;
+    safety_.on_fault_into(out.status, out.tau);
+    return;
+  }
+  out.tau = -config_.kp * (q - ref.q) - config_.kd * (qd - ref.qd);
+  safety_.on_valid_into(out.tau, out.status);
+}
+
+template <int N>
+void HybridConfigT<N>::validate() const {
   identifier.validate();
+  check::same_joints("HybridConfig.safety", safety.joints(), joints(),
+                     "those of HybridConfig.identifier");
+  check::matrix_size("HybridConfig.Qc", Qc.rows(), Qc.cols(), joints());
   check::nonnegative("HybridConfig.k", k);
   check::positive("HybridConfig.delta", delta);
   check::positive_definite("HybridConfig.Qc", Qc);
   safety.validate("HybridConfig");
   // Qc = 1e-300 I is positive definite, but k Pc⁻¹ overflows and every torque would be replaced
   // by the fallback: a controller that never acts
-  const Matrix2 k_Pc_inv = k * Matrix2(solve_lyapunov(identifier.A, Qc)).inverse();
+  const Eigen::MatrixXd k_Pc_inv = k * detail::inverse(solve_lyapunov(identifier.A, Qc));
   if (!k_Pc_inv.allFinite())
     check::fail("HybridConfig.Qc",
                 "a scale for which k Pc^-1 (A^T Pc + Pc A = -Qc) is finite, with k = " +
@@ -120,49 +184,94 @@ void HybridConfig::validate() const {
                 check::format(Qc));
 }
 
-HybridController::HybridController(const HybridConfig& config)
+template <int N>
+HybridControllerT<N>::HybridControllerT(const Config& config)
     : config_(validated(config)), identifier_(config_.identifier), safety_(config_.safety) {
-  Pc_ = solve_lyapunov(config_.identifier.A, config_.Qc);
-  k_Pc_inv_ = config_.k * Pc_.inverse();
+  const Eigen::MatrixXd Pc = solve_lyapunov(config_.identifier.A, config_.Qc);
+  Pc_ = Pc;
+  k_Pc_inv_ = config_.k * detail::inverse(Pc);
+  const Eigen::Index n = joints();
+  x_star_.resize(n);
+  phi_.resize(n);
+  switching_.resize(n);
+  neural_.resize(n);
 }
 
-void HybridController::reset() noexcept {
+template <int N>
+void HybridControllerT<N>::reset() noexcept {
   identifier_.reset();
   safety_.reset();
 }
 
-ControlOutput HybridController::step(const Vector2& q, const Vector2& qd,
-                                     const ReferenceSample& ref, double dt) noexcept {
-  ControlOutput out;
+template <int N>
+void HybridControllerT<N>::step_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
+                                     Output& out) noexcept {
+  const Eigen::Index n = joints();
+  out.status = Status::ok;
+  if (!output_sized(out, n)) {
+    out.status = Status::measurement_fault;
+    return;
+  }
   // q̄ is recorded even on a fault tick, so that what is logged is what was measured
   identifier_.measure(q, qd);
-  if (!inputs_valid(config_.safety, q, qd, ref, dt)) {
+  if (!inputs_valid(config_.safety, q, qd, ref, dt, n)) {
     // learning is frozen and x̂ held: nothing trustworthy to learn from this tick
     out.status = Status::measurement_fault;
-    out.tau = safety_.on_fault(out.status);
-    return out;
+    out.u1.setZero();
+    out.u2.setZero();
+    out.delta_star.setZero();
+    safety_.on_fault_into(out.status, out.tau);
+    return;
   }
-  const Vector2& lambda = config_.identifier.Lambda;
-  const Vector2 x_star = ref.qd + lambda.cwiseProduct(ref.q);      // x* = q̄*
-  const Vector2 phi = ref.qdd + lambda.cwiseProduct(ref.qd);       // φ = x*'
-  out.u1 = phi - config_.identifier.A * x_star;                    // eq. (28)
-  if (config_.neural_term) out.u1 -= identifier_.neural_term();
-  out.delta_star = identifier_.qbar() - x_star;                    // Erratum 5
-  Vector2 switching;
-  for (int i = 0; i < 2; ++i) {
+  const Vec& lambda = config_.identifier.Lambda;
+  x_star_ = ref.qd + lambda.cwiseProduct(ref.q);   // x* = q̄*
+  phi_ = ref.qdd + lambda.cwiseProduct(ref.qd);    // φ = x*'
+  detail::mat_vec(config_.identifier.A, x_star_, out.u1);
+  out.u1 = phi_ - out.u1;                          // eq. (28): φ - A x*
+  if (config_.neural_term) {
+    identifier_.neural_term_into(neural_);
+    out.u1 -= neural_;                             // - W σ
+  }
+  out.delta_star = identifier_.qbar() - x_star_;  // Erratum 5
+  for (Eigen::Index i = 0; i < n; ++i) {
     const double z = out.delta_star[i];
     if (config_.switching == SwitchingLaw::boundary_layer) {
       const double r = z / config_.delta;  // sat of eq. (35)
-      switching[i] = std::abs(r) < 1.0 ? r : (r > 0 ? 1.0 : -1.0);
+      switching_[i] = std::abs(r) < 1.0 ? r : (r > 0 ? 1.0 : -1.0);
     } else {
-      switching[i] = z > 0 ? 1.0 : (z < 0 ? -1.0 : 0.0);  // sign of eq. (34)
+      switching_[i] = z > 0 ? 1.0 : (z < 0 ? -1.0 : 0.0);  // sign of eq. (34)
     }
   }
-  out.u2 = -k_Pc_inv_ * switching;
-  out.tau = safety_.on_valid(out.u1 + out.u2, out.status);
+  detail::mat_vec(k_Pc_inv_, switching_, out.u2, -1.0);  // u2 = -k Pc⁻¹ sw
+  out.tau = out.u1 + out.u2;
+  safety_.on_valid_into(out.tau, out.status);
   // the identifier sees the torque actually applied, u = τ
   out.status |= identifier_.update(out.tau, dt, config_.learning);
-  return out;
 }
+
+template struct SafetyConfigT<2>;
+template struct SafetyConfigT<6>;
+template struct SafetyConfigT<7>;
+template struct SafetyConfigT<Dynamic>;
+template class SafetyGuardT<2>;
+template class SafetyGuardT<6>;
+template class SafetyGuardT<7>;
+template class SafetyGuardT<Dynamic>;
+template struct PDConfigT<2>;
+template struct PDConfigT<6>;
+template struct PDConfigT<7>;
+template struct PDConfigT<Dynamic>;
+template class PDControllerT<2>;
+template class PDControllerT<6>;
+template class PDControllerT<7>;
+template class PDControllerT<Dynamic>;
+template struct HybridConfigT<2>;
+template struct HybridConfigT<6>;
+template struct HybridConfigT<7>;
+template struct HybridConfigT<Dynamic>;
+template class HybridControllerT<2>;
+template class HybridControllerT<6>;
+template class HybridControllerT<7>;
+template class HybridControllerT<Dynamic>;
 
 }  // namespace neurocore

@@ -1,5 +1,10 @@
 // The PD baseline (paper eq. 36) and the hybrid neuro / sliding-mode controller (eqs. 26-35),
-// SPEC section 3. step() is the per-tick call: noexcept, no allocation, status not exceptions.
+// SPEC section 3, for N joints; the names without T are the paper's two joints
+// (HybridController = HybridControllerT<2>). step_into() is the per-tick call: noexcept, no
+// allocation for any N (Dynamic included), status not exceptions.
+//
+// A sliding-mode controller alone (no neural term, u1 = φ - A x*) is HybridConfig with
+// neural_term = false; its identifier still runs (and can be logged), it only leaves u1.
 #pragma once
 
 #include <cstdint>
@@ -15,10 +20,16 @@ enum class FaultTorque : std::uint8_t {
   zero,       // on a fault tick, command zero torque
 };
 
-// What every controller does with bad measurements and torque limits.
-struct SafetyConfig {
-  // per-joint |τ_i| ≤ torque_limit_i; infinity turns the limit off
-  Vector2 torque_limit = Vector2::Constant(std::numeric_limits<double>::infinity());
+// What every controller does with bad measurements and torque limits. For Dynamic construct
+// with the joint count, SafetyConfigT<Dynamic>(n).
+template <int N>
+struct SafetyConfigT : detail::JointCountCheck<N> {
+  using Vec = Vector<N>;
+  SafetyConfigT() : SafetyConfigT(N == Dynamic ? 0 : N) {}
+  explicit SafetyConfigT(Eigen::Index n);  // for fixed N, n must be N
+
+  // per-joint |τ_i| ≤ torque_limit_i; infinity turns the limit off (the default)
+  Vec torque_limit;
   // measurements with |q_i| or |q'_i|, and reference samples with |q*_i|, |q*'_i| or |q*''_i|,
   // above this are treated like NaN
   double measurement_bound = 1e3;
@@ -26,85 +37,145 @@ struct SafetyConfig {
   // A fault must not hold a torque forever: after this many consecutive fault ticks (10 ms at
   // the paper's 10 kHz) the controller commands safe_torque and latches Status::fault_timeout.
   std::int64_t max_hold_ticks = 100;
-  Vector2 safe_torque = Vector2::Zero();  // [N m], finite, within torque_limit
+  Vec safe_torque;  // [N m], finite, within torque_limit; 0
   // consecutive valid ticks that clear the latch; the last of them commands the normal torque
   std::int64_t recovery_ticks = 100;
 
+  Eigen::Index joints() const noexcept { return n_; }
   // owner prefixes the field names in errors ("HybridConfig" gives HybridConfig.safety.*)
   void validate(const char* owner = nullptr) const;
+
+ private:
+  Eigen::Index n_;
 };
 
 // The per-tick state behind SafetyConfig, shared by every controller: the fallback torque of
 // a fault tick, the fault timeout and its latch, and the torque limits.
-class SafetyGuard {
+template <int N>
+class SafetyGuardT : detail::JointCountCheck<N> {
  public:
-  explicit SafetyGuard(const SafetyConfig& config) noexcept : c_(config) {}
-  // A fault tick: the fallback torque (hold_last / zero), or safe_torque once the faults have
-  // lasted more than max_hold_ticks. Adds the status flags.
-  Vector2 on_fault(Status& status) noexcept;
-  // A tick with valid inputs and the torque the law computed: clipped to the limits, or
-  // safe_torque while the timeout is latched. A non-finite torque is a fault tick
-  // (identifier_fault).
-  Vector2 on_valid(const Vector2& tau, Status& status) noexcept;
+  using Vec = Vector<N>;
+  explicit SafetyGuardT(const SafetyConfigT<N>& config)
+      : c_(config), last_tau_(Vec::Zero(config.joints())) {}
+  // A fault tick: writes the fallback torque (hold_last / zero) into tau, or safe_torque once
+  // the faults have lasted more than max_hold_ticks. Adds the status flags.
+  void on_fault_into(Status& status, Vec& tau) noexcept;
+  // A tick with valid inputs; tau holds the torque the law computed and is overwritten with
+  // the torque to command: clipped to the limits, or safe_torque while the timeout is latched.
+  // A non-finite torque is a fault tick (identifier_fault). tau must have joints() entries.
+  void on_valid_into(Vec& tau, Status& status) noexcept;
+  // The same, returning the torque (allocates it when N = Dynamic).
+  Vec on_fault(Status& status) noexcept {
+    Vec tau(last_tau_.size());
+    on_fault_into(status, tau);
+    return tau;
+  }
+  Vec on_valid(const Vec& tau, Status& status) noexcept {
+    Vec out = tau;
+    on_valid_into(out, status);
+    return out;
+  }
   void reset() noexcept;
   bool timed_out() const noexcept { return latched_; }
 
  private:
-  Vector2 commit(const Vector2& tau) noexcept { return last_tau_ = tau; }
+  void commit(Vec& tau, const Vec& value) noexcept {
+    last_tau_ = value;
+    tau = value;
+  }
 
-  SafetyConfig c_;
-  Vector2 last_tau_ = Vector2::Zero();  // the last torque commanded
-  std::int64_t fault_run_ = 0;          // consecutive fault ticks
-  std::int64_t valid_run_ = 0;          // consecutive valid ticks while latched
+  SafetyConfigT<N> c_;
+  Vec last_tau_;               // the last torque commanded
+  std::int64_t fault_run_ = 0;  // consecutive fault ticks
+  std::int64_t valid_run_ = 0;  // consecutive valid ticks while latched
   bool latched_ = false;
 };
 
-// What one tick produced, for the actuator and for logging.
-struct ControlOutput {
-  Vector2 tau = Vector2::Zero();         // torque to apply (after limits), always finite
-  Vector2 u1 = Vector2::Zero();          // direct linearization term (hybrid)
-  Vector2 u2 = Vector2::Zero();          // sliding-mode term (hybrid)
-  Vector2 delta_star = Vector2::Zero();  // Δ* = q̄ - x* (hybrid)
+// What one tick produced, for the actuator and for logging. For Dynamic construct with the
+// joint count, ControlOutputT<Dynamic>(n), once, and let step_into() write into it.
+template <int N>
+struct ControlOutputT : detail::JointCountCheck<N> {
+  ControlOutputT() : ControlOutputT(N == Dynamic ? 0 : N) {}
+  explicit ControlOutputT(Eigen::Index n)
+      : tau(Vector<N>::Zero(N == Dynamic ? n : N)),
+        u1(Vector<N>::Zero(N == Dynamic ? n : N)),
+        u2(Vector<N>::Zero(N == Dynamic ? n : N)),
+        delta_star(Vector<N>::Zero(N == Dynamic ? n : N)) {}
+  Vector<N> tau;         // torque to apply (after limits), always finite
+  Vector<N> u1;          // direct linearization term (hybrid)
+  Vector<N> u2;          // sliding-mode term (hybrid)
+  Vector<N> delta_star;  // Δ* = q̄ - x* (hybrid)
   Status status = Status::ok;
 };
 
-class Controller {
+template <int N>
+class ControllerT : detail::JointCountCheck<N> {
  public:
-  virtual ~Controller() = default;
-  // One control tick of length dt: measurement (q, q'), reference sample at the same time.
-  virtual ControlOutput step(const Vector2& q, const Vector2& qd, const ReferenceSample& ref,
-                             double dt) noexcept = 0;
+  using Vec = Vector<N>;
+  using Sample = ReferenceSampleT<N>;
+  using Output = ControlOutputT<N>;
+  virtual ~ControllerT() = default;
+  // One control tick of length dt: measurement (q, q'), reference sample at the same time; the
+  // result is written into out. Allocation-free for every N. With Dynamic, inputs of the wrong
+  // size are a measurement fault; an out of the wrong size gets only out.status =
+  // measurement_fault (there is nowhere to write a torque) and the controller is not stepped.
+  virtual void step_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
+                         Output& out) noexcept = 0;
   virtual void reset() noexcept = 0;
+  virtual Eigen::Index joints() const noexcept = 0;
+  // The same tick, returning a new ControlOutput (allocated when N = Dynamic).
+  Output step(const Vec& q, const Vec& qd, const Sample& ref, double dt) noexcept {
+    if constexpr (N == Dynamic) {
+      Output out(joints());
+      step_into(q, qd, ref, dt, out);
+      return out;
+    } else {
+      Output out;
+      step_into(q, qd, ref, dt, out);
+      return out;
+    }
+  }
 };
 
 // Implemented by controllers that own a DNN identifier, so that a simulator or a user's loop
 // can log x̂, W and q̄ without the Controller interface knowing about identifiers.
-class HasIdentifier {
+template <int N>
+class HasIdentifierT {
  public:
-  virtual ~HasIdentifier() = default;
-  virtual const DnnIdentifier& identifier() const noexcept = 0;
+  virtual ~HasIdentifierT() = default;
+  virtual const DnnIdentifierT<N>& identifier() const noexcept = 0;
 };
 
-struct PDConfig {
+template <int N>
+struct PDConfigT : detail::JointCountCheck<N> {
+  PDConfigT() = default;
+  explicit PDConfigT(Eigen::Index n) : safety(n) {}  // Dynamic: n joints
   double kp = 10.0;  // position gain of eq. (36)
   double kd = 5.0;   // velocity gain of eq. (36)
-  SafetyConfig safety;
+  SafetyConfigT<N> safety;
 
+  Eigen::Index joints() const noexcept { return safety.joints(); }
   void validate() const;
 };
 
 // τ = -kp (q - q*) - kd (q' - q*').
-class PDController final : public Controller {
+template <int N>
+class PDControllerT final : public ControllerT<N> {
  public:
-  explicit PDController(const PDConfig& config = PDConfig{});
-  ControlOutput step(const Vector2& q, const Vector2& qd, const ReferenceSample& ref,
-                     double dt) noexcept override;
+  using typename ControllerT<N>::Vec;
+  using typename ControllerT<N>::Sample;
+  using typename ControllerT<N>::Output;
+  using Config = PDConfigT<N>;
+  explicit PDControllerT(const Config& config = Config{});
+  void step_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
+                 Output& out) noexcept override;
   void reset() noexcept override;
-  const PDConfig& config() const noexcept { return config_; }
+  Eigen::Index joints() const noexcept override { return config_.joints(); }
+  const Config& config() const noexcept { return config_; }
 
  private:
-  PDConfig config_;
-  SafetyGuard safety_;
+  Config config_;
+  SafetyGuardT<N> safety_;
 };
 
 enum class SwitchingLaw : std::uint8_t {
@@ -112,37 +183,89 @@ enum class SwitchingLaw : std::uint8_t {
   sign,            // sign(Δ*), eq. (34): pure sliding mode, chatters
 };
 
-struct HybridConfig {
-  IdentifierConfig identifier;  // the DNN of eq. (5); its Λ and A are the controller's too
+template <int N>
+struct HybridConfigT : detail::JointCountCheck<N> {
+  using Mat = Matrix<N>;
+  HybridConfigT() : HybridConfigT(N == Dynamic ? 0 : N) {}
+  // Dynamic: n joints (identifier, Qc and safety all sized n); fixed N: n must be N
+  explicit HybridConfigT(Eigen::Index n)
+      : identifier(n), Qc(Mat::Identity(n, n)), safety(n) {}
+
+  IdentifierConfigT<N> identifier;  // the DNN of eq. (5); its Λ and A are the controller's too
   double k = 10.0;              // k in eqs. (34)/(35); Theorem 2 needs k > λmax(Pc) sup‖d‖
   double delta = 0.1;           // δ, boundary-layer width in eq. (35)
-  Matrix2 Qc = Matrix2::Identity();  // Qc in Aᵀ Pc + Pc A = -Qc
+  Mat Qc;                       // Qc in Aᵀ Pc + Pc A = -Qc; I
   SwitchingLaw switching = SwitchingLaw::boundary_layer;
   bool learning = true;     // false: K̄ = 0, W stays at W(0)
   bool neural_term = true;  // false: u1 = φ - A x*, the sliding-mode compensator alone
-  SafetyConfig safety;
+  SafetyConfigT<N> safety;
 
+  Eigen::Index joints() const noexcept { return identifier.joints(); }
   void validate() const;
 };
 
 // u = u1 + u2 with u1 = φ - A x* - W σ, u2 = -k Pc⁻¹ sat(Δ*/δ) (or sign), x* = q*' + Λ q*,
 // φ = q*'' + Λ q*'. Owns its identifier, which it feeds the torque actually applied.
-class HybridController final : public Controller, public HasIdentifier {
+template <int N>
+class HybridControllerT final : public ControllerT<N>, public HasIdentifierT<N> {
  public:
-  explicit HybridController(const HybridConfig& config = HybridConfig{});
-  ControlOutput step(const Vector2& q, const Vector2& qd, const ReferenceSample& ref,
-                     double dt) noexcept override;
+  using typename ControllerT<N>::Vec;
+  using typename ControllerT<N>::Sample;
+  using typename ControllerT<N>::Output;
+  using Mat = Matrix<N>;
+  using Config = HybridConfigT<N>;
+  explicit HybridControllerT(const Config& config = Config{});
+  void step_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
+                 Output& out) noexcept override;
   void reset() noexcept override;
-  const DnnIdentifier& identifier() const noexcept override { return identifier_; }
-  const HybridConfig& config() const noexcept { return config_; }
-  const Matrix2& Pc() const noexcept { return Pc_; }
+  Eigen::Index joints() const noexcept override { return config_.joints(); }
+  const DnnIdentifierT<N>& identifier() const noexcept override { return identifier_; }
+  const Config& config() const noexcept { return config_; }
+  const Mat& Pc() const noexcept { return Pc_; }
 
  private:
-  HybridConfig config_;
-  DnnIdentifier identifier_;
-  Matrix2 Pc_;
-  Matrix2 k_Pc_inv_;  // k Pc⁻¹
-  SafetyGuard safety_;
+  Config config_;
+  DnnIdentifierT<N> identifier_;
+  Mat Pc_;
+  Mat k_Pc_inv_;  // k Pc⁻¹
+  SafetyGuardT<N> safety_;
+  // step_into()'s workspace, sized at construction
+  Vec x_star_, phi_, switching_, neural_;
 };
+
+using SafetyConfig = SafetyConfigT<2>;
+using SafetyGuard = SafetyGuardT<2>;
+using ControlOutput = ControlOutputT<2>;
+using Controller = ControllerT<2>;
+using HasIdentifier = HasIdentifierT<2>;
+using PDConfig = PDConfigT<2>;
+using PDController = PDControllerT<2>;
+using HybridConfig = HybridConfigT<2>;
+using HybridController = HybridControllerT<2>;
+
+extern template struct SafetyConfigT<2>;
+extern template struct SafetyConfigT<6>;
+extern template struct SafetyConfigT<7>;
+extern template struct SafetyConfigT<Dynamic>;
+extern template class SafetyGuardT<2>;
+extern template class SafetyGuardT<6>;
+extern template class SafetyGuardT<7>;
+extern template class SafetyGuardT<Dynamic>;
+extern template struct PDConfigT<2>;
+extern template struct PDConfigT<6>;
+extern template struct PDConfigT<7>;
+extern template struct PDConfigT<Dynamic>;
+extern template class PDControllerT<2>;
+extern template class PDControllerT<6>;
+extern template class PDControllerT<7>;
+extern template class PDControllerT<Dynamic>;
+extern template struct HybridConfigT<2>;
+extern template struct HybridConfigT<6>;
+extern template struct HybridConfigT<7>;
+extern template struct HybridConfigT<Dynamic>;
+extern template class HybridControllerT<2>;
+extern template class HybridControllerT<6>;
+extern template class HybridControllerT<7>;
+extern template class HybridControllerT<Dynamic>;
 
 }  // namespace neurocore
