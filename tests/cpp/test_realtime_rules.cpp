@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -23,6 +24,8 @@ namespace unevaluated {
 template <class T>
 T& ref() noexcept;
 const neurocore::Vector2& v() noexcept;
+template <int N>
+const neurocore::Vector<N>& vn() noexcept;
 }  // namespace unevaluated
 
 namespace {
@@ -66,6 +69,36 @@ static_assert(noexcept(ref<const Reference>().sample(0.0)));
 static_assert(noexcept(ref<const SinusoidReference>().sample(0.0)));
 static_assert(noexcept(ref<const ConstantReference>().sample(0.0)));
 static_assert(noexcept(ref<const SampledReference>().sample(0.0)));
+
+// ... and for n joints: the per-tick calls of every instantiated joint count
+template <int N>
+constexpr bool per_tick_calls_are_noexcept() {
+  using Sample = ReferenceSampleT<N>;
+  using Output = ControlOutputT<N>;
+  static_assert(noexcept(ref<DnnIdentifierT<N>>().step(vn<N>(), vn<N>(), vn<N>(), 0.0)));
+  static_assert(noexcept(ref<DnnIdentifierT<N>>().measure(vn<N>(), vn<N>())));
+  static_assert(noexcept(ref<DnnIdentifierT<N>>().update(vn<N>(), 0.0, false)));
+  static_assert(noexcept(ref<const DnnIdentifierT<N>>().neural_term_into(ref<Vector<N>>())));
+  static_assert(noexcept(ref<const DnnIdentifierT<N>>().sigma_into(vn<N>(), ref<Vector<N>>())));
+  static_assert(noexcept(ref<DnnIdentifierT<N>>().reset()));
+  static_assert(noexcept(ref<ControllerT<N>>().step_into(vn<N>(), vn<N>(), ref<const Sample>(),
+                                                         0.0, ref<Output>())));
+  static_assert(noexcept(ref<ControllerT<N>>().step(vn<N>(), vn<N>(), ref<const Sample>(), 0.0)));
+  static_assert(noexcept(ref<HybridControllerT<N>>().step_into(
+      vn<N>(), vn<N>(), ref<const Sample>(), 0.0, ref<Output>())));
+  static_assert(noexcept(ref<PDControllerT<N>>().step_into(vn<N>(), vn<N>(), ref<const Sample>(),
+                                                           0.0, ref<Output>())));
+  static_assert(noexcept(ref<ControllerT<N>>().reset()));
+  static_assert(noexcept(ref<const ReferenceT<N>>().sample_into(0.0, ref<Sample>())));
+  static_assert(noexcept(ref<const SinusoidReferenceT<N>>().sample_into(0.0, ref<Sample>())));
+  static_assert(noexcept(ref<const ConstantReferenceT<N>>().sample_into(0.0, ref<Sample>())));
+  static_assert(noexcept(ref<const SampledReferenceT<N>>().sample_into(0.0, ref<Sample>())));
+  static_assert(noexcept(ref<SafetyGuardT<N>>().on_fault_into(ref<Status>(), ref<Vector<N>>())));
+  static_assert(noexcept(ref<SafetyGuardT<N>>().on_valid_into(ref<Vector<N>>(), ref<Status>())));
+  return true;
+}
+static_assert(per_tick_calls_are_noexcept<2>() && per_tick_calls_are_noexcept<6>() &&
+              per_tick_calls_are_noexcept<7>() && per_tick_calls_are_noexcept<Dynamic>());
 
 // --- the counter itself works -----------------------------------------------------------------
 
@@ -231,6 +264,104 @@ TEST(RealTimeRules, ReferenceSampleAllocatesNothing) {
   const AllocCounts n = c.stop();
   EXPECT_EQ(n.total(), 0) << n.operator_new << " operator new, " << n.c_alloc << " C allocs";
   EXPECT_TRUE(std::isfinite(checksum));
+}
+
+// --- n joints: reference + hybrid + identifier + PD, for N = 2, 6, 7 and Dynamic(6) ----------
+
+// Everything that allocates (configs, controllers, references, the samples and outputs the
+// loop writes into, and for Dynamic the wrong-sized inputs) is built before the counted loop;
+// the loop is what a real-time tick of an n-joint arm does, with faults injected.
+template <int N>
+void expect_njoint_ticks_allocate_nothing(Eigen::Index n) {
+  SCOPED_TRACE("N = " + std::to_string(N) + ", n = " + std::to_string(n));
+  using Vec = Vector<N>;
+  HybridConfigT<N> hcfg(n);
+  hcfg.identifier.gain_source = GainSource::solved;
+  hcfg.safety.torque_limit = Vec::Constant(n, 30.0);
+  HybridControllerT<N> hybrid(hcfg);
+  HybridConfigT<N> scfg(n);  // the sign law, series-parallel, with the robust options
+  scfg.switching = SwitchingLaw::sign;
+  scfg.identifier.structure = IdentifierStructure::series_parallel;
+  scfg.identifier.leakage = 0.01;
+  scfg.identifier.w_max = 50.0;
+  HybridControllerT<N> sliding(scfg);
+  PDConfigT<N> pcfg(n);
+  pcfg.safety.torque_limit = Vec::Constant(n, 5.0);
+  PDControllerT<N> pd(pcfg);
+  IdentifierConfigT<N> icfg(n);
+  icfg.structure = IdentifierStructure::series_parallel;
+  icfg.leakage = 0.01;
+  icfg.w_max = 50.0;
+  DnnIdentifierT<N> observer(icfg);
+
+  Vec amp(n), freq(n), phase(n), zero = Vec::Zero(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    amp[i] = 1.0 + 0.1 * static_cast<double>(i);
+    freq[i] = i % 3 == 2 ? 1.0 : 0.5 + 0.2 * static_cast<double>(i);  // some share a frequency
+    phase[i] = 0.3 * static_cast<double>(i);
+  }
+  const SinusoidReferenceT<N> sinusoid(amp, freq, phase, zero);
+  std::vector<double> t;
+  std::vector<Vec> knots;
+  for (int i = 0; i <= 200; ++i) {
+    t.push_back(0.1 * i);
+    knots.push_back(amp * std::sin(0.1 * i) + freq * std::cos(0.3 * i));
+  }
+  const SampledReferenceT<N> sampled(t, knots);
+  const ConstantReferenceT<N> constant(amp);
+  const ReferenceT<N>* refs[] = {&sinusoid, &sampled, &constant};
+  ControllerT<N>* controllers[] = {&hybrid, &sliding, &pd};
+
+  ReferenceSampleT<N> ref(n);
+  ControlOutputT<N> out(n);
+  Vec q(n), qd(n);
+  const VectorX wrong = VectorX::Zero(n + 1);  // Dynamic only: an input of the wrong size
+  constexpr int kNTicks = 200000;
+  int faults = 0;
+  double checksum = 0;
+  CountAllocations c;
+  for (int k = 0; k < kNTicks; ++k) {
+    const double time = 1e-4 * k;
+    refs[k % 3]->sample_into(time, ref);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      q[i] = std::sin(time + 0.1 * static_cast<double>(i)) + 0.1;
+      qd[i] = std::cos(time + 0.2 * static_cast<double>(i));
+    }
+    if (k % 13 == 0) q[k % n] = kNaN;  // measurement fault path
+    for (ControllerT<N>* ctrl : controllers) {
+      if constexpr (N == Dynamic) {
+        if (k % 17 == 0) {  // a wrong-sized measurement: a fault, not a crash or allocation
+          ctrl->step_into(wrong, qd, ref, 1e-4, out);
+          faults += has(out.status, Status::measurement_fault);
+          continue;
+        }
+      }
+      ctrl->step_into(q, qd, ref, 1e-4, out);
+      faults += has(out.status, Status::measurement_fault);
+      checksum += out.tau.sum();
+    }
+    faults += has(observer.step(q, qd, out.tau, 1e-4), Status::measurement_fault);
+  }
+  const AllocCounts counts = c.stop();
+  EXPECT_EQ(counts.total(), 0) << counts.operator_new << " operator new, " << counts.c_alloc
+                               << " C allocs";
+  int expected = 4 * ((kNTicks + 12) / 13);
+  if constexpr (N == Dynamic) {
+    // ticks k % 17 == 0 but not k % 13 == 0 add three controller faults each
+    int extra = 0;
+    for (int k = 0; k < kNTicks; ++k) extra += k % 17 == 0 && k % 13 != 0;
+    expected += 3 * extra;
+  }
+  EXPECT_EQ(faults, expected);
+  EXPECT_TRUE(std::isfinite(checksum));
+  EXPECT_TRUE(observer.W().allFinite() && hybrid.identifier().W().allFinite());
+}
+
+TEST(RealTimeRules, NJointTicksAllocateNothing) {
+  expect_njoint_ticks_allocate_nothing<2>(2);
+  expect_njoint_ticks_allocate_nothing<6>(6);
+  expect_njoint_ticks_allocate_nothing<7>(7);
+  expect_njoint_ticks_allocate_nothing<Dynamic>(6);
 }
 
 }  // namespace
