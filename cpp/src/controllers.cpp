@@ -110,13 +110,11 @@ void SafetyGuardT<N>::on_valid_into(Vec& tau, Status& status) noexcept {
   }
   latched_ = false;
   valid_run_ = 0;
-  bool limited = false;
-  for (Eigen::Index i = 0; i < tau.size(); ++i) {
-    const double clipped = std::min(std::max(tau[i], -c_.torque_limit[i]), c_.torque_limit[i]);
-    limited |= clipped != tau[i];
-    tau[i] = clipped;
+  // clipping changes τ_i exactly when |τ_i| > limit_i (τ is finite here)
+  if ((tau.array().abs() > c_.torque_limit.array()).any()) {
+    tau = tau.cwiseMax(-c_.torque_limit).cwiseMin(c_.torque_limit);
+    status |= Status::torque_limited;
   }
-  if (limited) status |= Status::torque_limited;
   last_tau_ = tau;
 }
 
@@ -223,26 +221,33 @@ void HybridControllerT<N>::step_into(const Vec& q, const Vec& qd, const Sample& 
     safety_.on_fault_into(out.status, out.tau);
     return;
   }
+  // workspace: on the stack for fixed N (registers, as the two-joint code had), the members
+  // sized at construction for Dynamic (where the locals stay empty and allocate nothing)
+  Vec local_x_star, local_phi, local_switching, local_neural;
+  Vec& x_star = N == Dynamic ? x_star_ : local_x_star;
+  Vec& phi = N == Dynamic ? phi_ : local_phi;
+  Vec& switching = N == Dynamic ? switching_ : local_switching;
+  Vec& neural = N == Dynamic ? neural_ : local_neural;
   const Vec& lambda = config_.identifier.Lambda;
-  x_star_ = ref.qd + lambda.cwiseProduct(ref.q);   // x* = q̄*
-  phi_ = ref.qdd + lambda.cwiseProduct(ref.qd);    // φ = x*'
-  detail::mat_vec(config_.identifier.A, x_star_, out.u1);
-  out.u1 = phi_ - out.u1;                          // eq. (28): φ - A x*
+  x_star = ref.qd + lambda.cwiseProduct(ref.q);   // x* = q̄*
+  phi = ref.qdd + lambda.cwiseProduct(ref.qd);    // φ = x*'
+  detail::mat_vec(config_.identifier.A, x_star, out.u1);
+  out.u1 = phi - out.u1;                          // eq. (28): φ - A x*
   if (config_.neural_term) {
-    identifier_.neural_term_into(neural_);
-    out.u1 -= neural_;                             // - W σ
+    identifier_.neural_term_into(neural);
+    out.u1 -= neural;                             // - W σ
   }
-  out.delta_star = identifier_.qbar() - x_star_;  // Erratum 5
+  out.delta_star = identifier_.qbar() - x_star;   // Erratum 5
   for (Eigen::Index i = 0; i < n; ++i) {
     const double z = out.delta_star[i];
     if (config_.switching == SwitchingLaw::boundary_layer) {
       const double r = z / config_.delta;  // sat of eq. (35)
-      switching_[i] = std::abs(r) < 1.0 ? r : (r > 0 ? 1.0 : -1.0);
+      switching[i] = std::abs(r) < 1.0 ? r : (r > 0 ? 1.0 : -1.0);
     } else {
-      switching_[i] = z > 0 ? 1.0 : (z < 0 ? -1.0 : 0.0);  // sign of eq. (34)
+      switching[i] = z > 0 ? 1.0 : (z < 0 ? -1.0 : 0.0);  // sign of eq. (34)
     }
   }
-  detail::mat_vec(k_Pc_inv_, switching_, out.u2, -1.0);  // u2 = -k Pc⁻¹ sw
+  detail::scaled_mat_vec(-1.0, k_Pc_inv_, switching, out.u2);  // u2 = -k Pc⁻¹ sw
   out.tau = out.u1 + out.u2;
   safety_.on_valid_into(out.tau, out.status);
   // the identifier sees the torque actually applied, u = τ

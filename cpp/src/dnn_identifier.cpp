@@ -146,11 +146,8 @@ void DnnIdentifierT<N>::sigma_into(const Vec& z, Vec& out) const noexcept {
 template <int N>
 void DnnIdentifierT<N>::neural_term_into(Vec& out) const noexcept {
   if (!sized(out)) return;
-  if (config_.structure == IdentifierStructure::parallel) {
-    detail::mat_vec(W_, sigma_xhat_, out);
-  } else {
-    detail::mat_vec(W_, sigma_qbar_, out);
-  }
+  detail::mat_vec(W_, config_.structure == IdentifierStructure::parallel ? sigma_xhat_ : sigma_qbar_,
+                  out);
 }
 
 template <int N>
@@ -177,55 +174,38 @@ template <int N>
 Status DnnIdentifierT<N>::update(const Vec& u, double dt, bool learn) noexcept {
   if (!(sized(u) && qbar_.allFinite() && u.allFinite() && std::isfinite(dt) && dt > 0))
     return Status::measurement_fault;
-  const Eigen::Index n = joints();
   const Vec& sig =
       config_.structure == IdentifierStructure::parallel ? sigma_xhat_ : sigma_qbar_;
   delta_ = xhat_ - qbar_;
   const bool s = learn && std::sqrt(detail::squared_norm(delta_)) > threshold_;
+  // the candidate state: on the stack for fixed N, the members sized at construction for
+  // Dynamic (where the locals stay empty and allocate nothing)
+  Vec local_xhat;
+  Mat local_W;
+  Vec& xhat_next = N == Dynamic ? xhat_next_ : local_xhat;
+  Mat& W_next = N == Dynamic ? W_next_ : local_W;
 
-  // x̂_next = x̂ + dt (A x̂ + W σ + u)
-  for (Eigen::Index i = 0; i < n; ++i) {
-    double ax = config_.A(i, 0) * xhat_[0];
-    double ws = W_(i, 0) * sig[0];
-    for (Eigen::Index k = 1; k < n; ++k) {
-      ax += config_.A(i, k) * xhat_[k];
-      ws += W_(i, k) * sig[k];
-    }
-    xhat_next_[i] = xhat_[i] + dt * ((ax + ws) + u[i]);
-  }
-  W_next_ = W_;
-  if (s) {  // Erratum 2: Δ σᵀ; W_next -= (dt K̄ Δ) σᵀ
-    for (Eigen::Index i = 0; i < n; ++i) {
-      double v = (dt * K_bar_(i, 0)) * delta_[0];
-      for (Eigen::Index k = 1; k < n; ++k) v += (dt * K_bar_(i, k)) * delta_[k];
-      for (Eigen::Index j = 0; j < n; ++j) W_next_(i, j) -= v * sig[j];
-    }
-  }
-  if (learn && config_.leakage > 0) {  // W_next -= (dt σ_w) K̄ W
-    const double c = dt * config_.leakage;
-    for (Eigen::Index j = 0; j < n; ++j)
-      for (Eigen::Index i = 0; i < n; ++i) {
-        double p = (c * K_bar_(i, 0)) * W_(0, j);
-        for (Eigen::Index k = 1; k < n; ++k) p += (c * K_bar_(i, k)) * W_(k, j);
-        W_next_(i, j) -= p;
-      }
-  }
+  detail::euler_state(xhat_next, xhat_, dt, config_.A, W_, sig, u);  // x̂ + dt (A x̂ + W σ + u)
+  W_next = W_;
+  if (s) detail::subtract_outer(W_next, dt, K_bar_, delta_, sig);  // Erratum 2: Δ σᵀ
+  if (learn && config_.leakage > 0)
+    detail::subtract_product(W_next, dt * config_.leakage, K_bar_, W_);  // - dt σ_w K̄ W
   if (std::isfinite(config_.w_max)) {
-    const double norm = std::sqrt(detail::squared_frobenius(W_next_));
-    if (norm > config_.w_max) W_next_ *= config_.w_max / norm;
+    const double norm = std::sqrt(detail::squared_frobenius(W_next));
+    if (norm > config_.w_max) W_next *= config_.w_max / norm;
   }
 
   s_ = s;
-  if (!(xhat_next_.allFinite() && W_next_.allFinite()) ||
-      xhat_next_.cwiseAbs().maxCoeff() > config_.xhat_bound ||
-      std::sqrt(detail::squared_frobenius(W_next_)) > config_.w_bound)
+  if (!(xhat_next.allFinite() && W_next.allFinite()) ||
+      xhat_next.cwiseAbs().maxCoeff() > config_.xhat_bound ||
+      std::sqrt(detail::squared_frobenius(W_next)) > config_.w_bound)
     return Status::identifier_fault;
   if constexpr (N == Dynamic) {  // same sizes: swapping exchanges the buffers, no copy
     xhat_.swap(xhat_next_);
     W_.swap(W_next_);
   } else {
-    xhat_ = xhat_next_;
-    W_ = W_next_;
+    xhat_ = xhat_next;
+    W_ = W_next;
   }
   sigma_into(xhat_, sigma_xhat_);
   return Status::ok;

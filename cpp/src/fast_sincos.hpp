@@ -11,10 +11,19 @@ struct SinCos {
   double s, c;
 };
 
+// Always inlined: the references call it once per distinct joint frequency, and GCC's
+// heuristics left the template instantiations an out-of-line call (+40 % on the two-link
+// reference sample).
+#if defined(__GNUC__)
+#define NEUROCORE_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define NEUROCORE_ALWAYS_INLINE inline
+#endif
+
 // Cody-Waite reduction by π/2 (fdlibm's 33 + 53-bit split: for |x| ≤ 1e5 the reduced argument
 // is off by < 1e-21) and fdlibm's kernel polynomials on [-π/4, π/4]: within 2 ulp of glibc.
 // Larger or non-finite arguments go to libm.
-inline SinCos sin_cos(double x) noexcept {
+NEUROCORE_ALWAYS_INLINE SinCos sin_cos(double x) noexcept {
   if (!(std::abs(x) <= 1e5)) return {std::sin(x), std::cos(x)};
   constexpr double two_over_pi = 6.36619772367581382433e-01;
   constexpr double pio2_1 = 1.57079632673412561417e+00;   // first 33 bits of π/2

@@ -6,7 +6,9 @@
 // of fixed N = n. These loops sum in one fixed order whatever N is, and write into storage the
 // caller owns (no temporaries, so no allocation for Dynamic). For two joints every sum has two
 // terms and the scalar factors sit where Eigen's fixed-size 2x2 expressions put them, so the
-// two-link results are the bits of the former Matrix2 code (tests/cpp check both properties).
+// loops give the bits of Eigen's 2x2 code, which a compile-time 2x2 keeps using (speed; see
+// fixed_two below). Elementwise expressions need none of this: they are exact per entry in
+// any evaluation order, so the callers keep them as Eigen expressions.
 //
 // Configuration time: the small-matrix helpers route a 2x2 through Eigen's fixed-size
 // closed forms (what the two-link code always used) and anything else through MatrixXd, so that
@@ -18,36 +20,122 @@
 
 namespace neurocore::detail {
 
-// y_i = Σ_k (c M_ik) x_k, k = 0, 1, ... in order (c = 1: the plain product M x).
+// A compile-time 2x2 (or 2-vector) takes Eigen's own fixed-size expressions: the former
+// two-link code, vectorized, with results that land as whole packets (scalar stores read
+// back as a packet stall the store buffer, which cost the two-link tick 10-25 %). Every other
+// size, fixed or Dynamic, takes the loops, which give the same bits for n = 2 as well.
+template <class T>
+constexpr bool fixed_two = T::RowsAtCompileTime == 2 && (T::ColsAtCompileTime == 2 ||
+                                                        T::ColsAtCompileTime == 1);
+
+// y = M x: y_i = Σ_k M_ik x_k, k = 0, 1, ... in order.
 template <class M, class X, class Y>
-inline void mat_vec(const M& m, const X& x, Y& y, double c = 1.0) noexcept {
-  const Eigen::Index n = m.rows();
-  for (Eigen::Index i = 0; i < n; ++i) {
-    double s = (c * m(i, 0)) * x[0];
-    for (Eigen::Index k = 1; k < n; ++k) s += (c * m(i, k)) * x[k];
-    y[i] = s;
+inline void mat_vec(const M& m, const X& x, Y& y) noexcept {
+  if constexpr (fixed_two<M>) {
+    y.noalias() = m * x;
+  } else {
+    const Eigen::Index n = m.rows();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double s = m(i, 0) * x[0];
+      for (Eigen::Index k = 1; k < n; ++k) s += m(i, k) * x[k];
+      y[i] = s;
+    }
+  }
+}
+
+// y = (c M) x: y_i = Σ_k (c M_ik) x_k, the scalar on each entry as in Eigen's (c * M) * x.
+template <class M, class X, class Y>
+inline void scaled_mat_vec(double c, const M& m, const X& x, Y& y) noexcept {
+  if constexpr (fixed_two<M>) {
+    y.noalias() = c * m * x;
+  } else {
+    const Eigen::Index n = m.rows();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double s = (c * m(i, 0)) * x[0];
+      for (Eigen::Index k = 1; k < n; ++k) s += (c * m(i, k)) * x[k];
+      y[i] = s;
+    }
+  }
+}
+
+// x_next = x + dt ((A x + W σ) + u)
+template <class V, class M>
+inline void euler_state(V& x_next, const V& x, double dt, const M& A, const M& W, const V& sigma,
+                        const V& u) noexcept {
+  if constexpr (fixed_two<M>) {
+    x_next = x + dt * (A * x + W * sigma + u);
+  } else {
+    const Eigen::Index n = A.rows();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double ax = A(i, 0) * x[0];
+      double ws = W(i, 0) * sigma[0];
+      for (Eigen::Index k = 1; k < n; ++k) {
+        ax += A(i, k) * x[k];
+        ws += W(i, k) * sigma[k];
+      }
+      x_next[i] = x[i] + dt * ((ax + ws) + u[i]);
+    }
+  }
+}
+
+// W -= ((c K) δ) σᵀ
+template <class M, class V>
+inline void subtract_outer(M& W, double c, const M& K, const V& delta, const V& sigma) noexcept {
+  if constexpr (fixed_two<M>) {
+    W.noalias() -= c * K * delta * sigma.transpose();
+  } else {
+    const Eigen::Index n = K.rows();
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double v = (c * K(i, 0)) * delta[0];
+      for (Eigen::Index k = 1; k < n; ++k) v += (c * K(i, k)) * delta[k];
+      for (Eigen::Index j = 0; j < n; ++j) W(i, j) -= v * sigma[j];
+    }
+  }
+}
+
+// W_next -= (c K) W
+template <class M>
+inline void subtract_product(M& W_next, double c, const M& K, const M& W) noexcept {
+  if constexpr (fixed_two<M>) {
+    W_next.noalias() -= c * K * W;
+  } else {
+    const Eigen::Index n = K.rows();
+    for (Eigen::Index j = 0; j < n; ++j)
+      for (Eigen::Index i = 0; i < n; ++i) {
+        double p = (c * K(i, 0)) * W(0, j);
+        for (Eigen::Index k = 1; k < n; ++k) p += (c * K(i, k)) * W(k, j);
+        W_next(i, j) -= p;
+      }
   }
 }
 
 // ‖v‖² summed in index order.
 template <class V>
 inline double squared_norm(const V& v) noexcept {
-  double s = v[0] * v[0];
-  for (Eigen::Index i = 1; i < v.size(); ++i) s += v[i] * v[i];
-  return s;
+  if constexpr (fixed_two<V>) {
+    return v.squaredNorm();
+  } else {
+    double s = v[0] * v[0];
+    for (Eigen::Index i = 1; i < v.size(); ++i) s += v[i] * v[i];
+    return s;
+  }
 }
 
 // ‖M‖_F² as Σ_i (Σ_j M_ij²): the row sums first, which is the order of Eigen's vectorized 2x2.
 template <class M>
 inline double squared_frobenius(const M& m) noexcept {
-  const Eigen::Index n = m.rows();
-  double total = 0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    double row = m(i, 0) * m(i, 0);
-    for (Eigen::Index j = 1; j < m.cols(); ++j) row += m(i, j) * m(i, j);
-    total = i == 0 ? row : total + row;
+  if constexpr (fixed_two<M>) {
+    return m.squaredNorm();
+  } else {
+    const Eigen::Index n = m.rows();
+    double total = 0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double row = m(i, 0) * m(i, 0);
+      for (Eigen::Index j = 1; j < m.cols(); ++j) row += m(i, j) * m(i, j);
+      total = i == 0 ? row : total + row;
+    }
+    return total;
   }
-  return total;
 }
 
 // Configuration time (allocates).

@@ -72,28 +72,46 @@ void SinusoidReferenceT<N>::sample_into(double t, Sample& r) const noexcept {
   const Eigen::Index n = joints();
   if (!sized(r, n)) return;
   // sin(ω t + φ) by angle addition, as exact as rounding ω t + φ first: the trigonometry is
-  // most of the cost of a sample, and joints of equal frequency share it. First pass: sin and
-  // cos of ω_i t into qdd_i and qd_i (the sample is the only workspace, so Dynamic allocates
-  // nothing); second pass: the sample itself.
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Eigen::Index j = share_[i];
-    if (j == i) {
-      const detail::SinCos wt = detail::sin_cos(frequency_[i] * t);
-      r.qdd[i] = wt.s;
-      r.qd[i] = wt.c;
-    } else {
-      r.qdd[i] = r.qdd[j];
-      r.qd[i] = r.qd[j];
-    }
-  }
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double w = frequency_[i], s = r.qdd[i], c = r.qd[i];
+  // most of the cost of a sample, and joints of equal frequency share it
+  const auto fill = [&](Eigen::Index i, double s, double c) {
+    const double w = frequency_[i];
     const double sp = s * cos_phase_[i] + c * sin_phase_[i];  // sin(ω t + φ)
     const double cp = c * cos_phase_[i] - s * sin_phase_[i];  // cos(ω t + φ)
     r.q[i] = offset_[i] + amplitude_[i] * sp;
     r.qd[i] = amplitude_[i] * w * cp;
     r.qdd[i] = -amplitude_[i] * w * w * sp;
+  };
+  if constexpr (N != Dynamic) {
+    detail::SinCos wt[N];
+    wt[0] = detail::sin_cos(frequency_[0] * t);
+    for (Eigen::Index i = 1; i < N; ++i) {
+      const Eigen::Index j = share_[i];  // j <= i
+      wt[i] = j == i ? detail::sin_cos(frequency_[i] * t) : wt[j];
+    }
+    for (Eigen::Index i = 0; i < N; ++i) fill(i, wt[i].s, wt[i].c);
+  } else {
+    // no local array for n unknown at compile time: sin and cos of ω_i t go into qdd_i and
+    // qd_i first (a joint of an earlier joint's frequency copies them), then the sample
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Eigen::Index j = share_[i];
+      if (j == i) {
+        const detail::SinCos wt = detail::sin_cos(frequency_[i] * t);
+        r.qdd[i] = wt.s;
+        r.qd[i] = wt.c;
+      } else {
+        r.qdd[i] = r.qdd[j];
+        r.qd[i] = r.qd[j];
+      }
+    }
+    for (Eigen::Index i = 0; i < n; ++i) fill(i, r.qdd[i], r.qd[i]);
   }
+}
+
+template <int N>
+ReferenceSampleT<N> SinusoidReferenceT<N>::sample(double t) const noexcept {
+  Sample r(joints());
+  SinusoidReferenceT::sample_into(t, r);
+  return r;
 }
 
 template <int N>
@@ -108,6 +126,13 @@ void ConstantReferenceT<N>::sample_into(double, Sample& r) const noexcept {
   r.q = q_;
   r.qd.setZero();
   r.qdd.setZero();
+}
+
+template <int N>
+ReferenceSampleT<N> ConstantReferenceT<N>::sample(double t) const noexcept {
+  Sample r(joints());
+  ConstantReferenceT::sample_into(t, r);
+  return r;
 }
 
 template <int N>
@@ -193,6 +218,13 @@ void SampledReferenceT<N>::sample_into(double t, Sample& r) const noexcept {
     r.qd[j] = (q1[j] - q0[j]) / h - da * m0[j] + db * m1[j];
     r.qdd[j] = a * m0[j] + b * m1[j];
   }
+}
+
+template <int N>
+ReferenceSampleT<N> SampledReferenceT<N>::sample(double t) const noexcept {
+  Sample r(joints());
+  SampledReferenceT::sample_into(t, r);
+  return r;
 }
 
 template class SinusoidReferenceT<2>;

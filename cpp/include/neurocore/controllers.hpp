@@ -41,7 +41,7 @@ struct SafetyConfigT : detail::JointCountCheck<N> {
   // consecutive valid ticks that clear the latch; the last of them commands the normal torque
   std::int64_t recovery_ticks = 100;
 
-  Eigen::Index joints() const noexcept { return n_; }
+  Eigen::Index joints() const noexcept { return N == Dynamic ? n_ : N; }
   // owner prefixes the field names in errors ("HybridConfig" gives HybridConfig.safety.*)
   void validate(const char* owner = nullptr) const;
 

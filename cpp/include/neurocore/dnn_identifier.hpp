@@ -67,7 +67,8 @@ struct IdentifierConfigT : detail::JointCountCheck<N> {
   double xhat_bound = 1e6;
   double w_bound = 1e6;
 
-  Eigen::Index joints() const noexcept { return n_; }
+  // N for fixed N (a compile-time bound for every per-tick loop), the constructor's n otherwise
+  Eigen::Index joints() const noexcept { return N == Dynamic ? n_ : N; }
   void validate() const;  // throws ConfigError naming the field
 
  private:

@@ -31,16 +31,12 @@ class ReferenceT : detail::JointCountCheck<N> {
   virtual ~ReferenceT() = default;
   virtual void sample_into(double t, Sample& out) const noexcept = 0;
   virtual Eigen::Index joints() const noexcept = 0;
-  Sample sample(double t) const noexcept {
-    if constexpr (N == Dynamic) {
-      Sample r(joints());
-      sample_into(t, r);
-      return r;
-    } else {
-      Sample r;
-      sample_into(t, r);
-      return r;
-    }
+  // The library's references override this with a copy whose sample_into() inlines (the
+  // two-link tick pays no call more than before); this version serves any other subclass.
+  virtual Sample sample(double t) const noexcept {
+    Sample r(joints());
+    sample_into(t, r);
+    return r;
   }
 };
 
@@ -56,6 +52,7 @@ class SinusoidReferenceT final : public ReferenceT<N> {
   // The paper's q* = (sin t, cos t): two joints, so N = 2 (or Dynamic, sized 2) only.
   static SinusoidReferenceT paper();
   void sample_into(double t, Sample& out) const noexcept override;
+  Sample sample(double t) const noexcept override;
   Eigen::Index joints() const noexcept override { return amplitude_.size(); }
 
   const Vec& amplitude() const noexcept { return amplitude_; }
@@ -80,6 +77,7 @@ class ConstantReferenceT final : public ReferenceT<N> {
   using Sample = ReferenceSampleT<N>;
   explicit ConstantReferenceT(const Vec& q);  // Dynamic: n = q.size() >= 1
   void sample_into(double t, Sample& out) const noexcept override;
+  Sample sample(double t) const noexcept override;
   Eigen::Index joints() const noexcept override { return q_.size(); }
   const Vec& value() const noexcept { return q_; }
 
@@ -98,6 +96,7 @@ class SampledReferenceT final : public ReferenceT<N> {
   using Sample = ReferenceSampleT<N>;
   SampledReferenceT(std::vector<double> t, std::vector<Vec> q);
   void sample_into(double t, Sample& out) const noexcept override;
+  Sample sample(double t) const noexcept override;
   Eigen::Index joints() const noexcept override { return q_.front().size(); }
   const std::vector<double>& times() const noexcept { return t_; }
   const std::vector<Vec>& values() const noexcept { return q_; }
