@@ -104,6 +104,82 @@ void BM_ControlTick(benchmark::State& state) {
 }
 BENCHMARK(BM_ControlTick);
 
+// --- n joints ---------------------------------------------------------------------------------
+
+// Inputs for n-joint ticks: one second of a closed loop of the hybrid controller on n decoupled
+// unit-inertia joints with friction (q_i'' = τ_i - 0.4 q_i' - 0.8 sgn q_i'), tracking
+// sinusoids of different frequencies, so the branches take the paths of a real run.
+struct RecordedN {
+  std::vector<Eigen::VectorXd> q, qd;
+  std::vector<double> t;
+};
+
+nc::SinusoidReferenceT<nc::Dynamic> reference_n(int n) {
+  Eigen::VectorXd amp(n), freq(n), phase(n), offset = Eigen::VectorXd::Zero(n);
+  for (int i = 0; i < n; ++i) {
+    amp[i] = 0.5 + 0.1 * i;
+    freq[i] = 0.5 + 0.3 * i;
+    phase[i] = 0.7 * i;
+  }
+  return {amp, freq, phase, offset};
+}
+
+const RecordedN& recorded_n(int n) {
+  static std::vector<RecordedN> cache(8);
+  RecordedN& r = cache[static_cast<std::size_t>(n)];
+  if (!r.t.empty()) return r;
+  nc::HybridControllerT<nc::Dynamic> ctrl{nc::HybridConfigT<nc::Dynamic>(n)};
+  const nc::SinusoidReferenceT<nc::Dynamic> ref = reference_n(n);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(n), qd = Eigen::VectorXd::Ones(n);
+  nc::ReferenceSampleT<nc::Dynamic> sample(n);
+  nc::ControlOutputT<nc::Dynamic> out(n);
+  for (int k = 0; k < 10000; ++k) {
+    const double t = k * kDt;
+    r.q.push_back(q);
+    r.qd.push_back(qd);
+    r.t.push_back(t);
+    ref.sample_into(t, sample);
+    ctrl.step_into(q, qd, sample, kDt, out);
+    for (int i = 0; i < n; ++i) {
+      const double friction = 0.4 * qd[i] + 0.8 * (qd[i] > 0 ? 1.0 : (qd[i] < 0 ? -1.0 : 0.0));
+      qd[i] += kDt * (out.tau[i] - friction);
+      q[i] += kDt * qd[i];
+    }
+  }
+  return r;
+}
+
+// The control tick for n joints: reference sample and hybrid law with its identifier, through
+// the Reference and Controller interfaces, writing into preallocated outputs (step_into).
+template <int N, int n>
+void BM_ControlTickN(benchmark::State& state) {
+  const RecordedN& r = recorded_n(n);
+  std::vector<nc::Vector<N>> q(r.q.begin(), r.q.end()), qd(r.qd.begin(), r.qd.end());
+  nc::HybridControllerT<N> hybrid{nc::HybridConfigT<N>(n)};
+  const nc::SinusoidReferenceT<nc::Dynamic> dyn = reference_n(n);
+  const nc::SinusoidReferenceT<N> paper(dyn.amplitude(), dyn.frequency(), dyn.phase(),
+                                        dyn.offset());
+  nc::ControllerT<N>& ctrl = hybrid;
+  const nc::ReferenceT<N>& ref = paper;
+  nc::ReferenceSampleT<N> sample(n);
+  nc::ControlOutputT<N> out(n);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    ref.sample_into(r.t[i], sample);
+    ctrl.step_into(q[i], qd[i], sample, kDt, out);
+    benchmark::DoNotOptimize(out);
+    if (++i == r.t.size()) {
+      i = 0;
+      ctrl.reset();
+    }
+  }
+}
+BENCHMARK_TEMPLATE2(BM_ControlTickN, 2, 2)->Name("BM_ControlTickN/2");
+BENCHMARK_TEMPLATE2(BM_ControlTickN, 6, 6)->Name("BM_ControlTickN/6");
+BENCHMARK_TEMPLATE2(BM_ControlTickN, 7, 7)->Name("BM_ControlTickN/7");
+BENCHMARK_TEMPLATE2(BM_ControlTickN, nc::Dynamic, 6)->Name("BM_ControlTickN/Dynamic/6");
+BENCHMARK_TEMPLATE2(BM_ControlTickN, nc::Dynamic, 7)->Name("BM_ControlTickN/Dynamic/7");
+
 void BM_ReferenceSample(benchmark::State& state) {
   const nc::SinusoidReference paper = nc::SinusoidReference::paper();
   const nc::Reference& ref = paper;

@@ -31,6 +31,11 @@ CORE = {
     "BM_PDStep": ("PD controller step", None),
     "BM_ReferenceSample": ("reference sample (paper sinusoid)", None),
     "BM_ControlTick": ("control tick: reference + hybrid (virtual calls)", 100.0),
+    "BM_ControlTickN/2": ("control tick n = 2 (step_into, sample_into)", None),
+    "BM_ControlTickN/6": ("control tick n = 6 (fixed size)", 250.0),
+    "BM_ControlTickN/7": ("control tick n = 7 (fixed size)", 250.0),
+    "BM_ControlTickN/Dynamic/6": ("control tick n = 6 (Dynamic)", None),
+    "BM_ControlTickN/Dynamic/7": ("control tick n = 7 (Dynamic)", None),
     "BM_Riccati/2": ("Riccati solve n = 2", None),
     "BM_Riccati/6": ("Riccati solve n = 6", None),
 }
@@ -98,6 +103,14 @@ def core_benchmarks(build: Path, results: Path, reps: int) -> tuple[list, bool]:
         times = sorted(r["real_time"] * scale[r["time_unit"]] for r in runs)
         rows.append(dict(label=label, unit="ns", min=times[0], median=times[len(times) // 2],
                          max=times[-1], target=target, source=f"{name} x{len(times)}"))
+    # Dynamic against fixed size: the target is at most twice the fixed-size median
+    medians = {r["source"].split(" x")[0]: r["median"] for r in rows}
+    for n in (6, 7):
+        fixed, dyn = medians.get(f"BM_ControlTickN/{n}"), medians.get(f"BM_ControlTickN/Dynamic/{n}")
+        if fixed and dyn:
+            rows.append(dict(label=f"control tick n = {n}: Dynamic / fixed", unit="x",
+                             min=dyn / fixed, median=dyn / fixed, max=dyn / fixed, target=2.0,
+                             source="ratio of the medians"))
     loop = per_run.get("BM_ClosedLoop")
     if loop:
         ticks = sorted(r["ns_per_tick"] for r in loop)
