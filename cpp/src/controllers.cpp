@@ -78,7 +78,16 @@ void SafetyConfigT<N>::validate(const char* owner) const {
 }
 
 template <int N>
+SafetyGuardT<N>::SafetyGuardT(const SafetyConfigT<N>& config) : c_(validated(config)) {
+  last_tau_ = Vec::Zero(c_.joints());
+}
+
+template <int N>
 void SafetyGuardT<N>::on_fault_into(Status& status, Vec& tau) noexcept {
+  if (tau.size() != last_tau_.size()) {
+    status |= Status::measurement_fault;
+    return;
+  }
   valid_run_ = 0;  // a fault during recovery restarts it
   if (!latched_ && fault_run_ < c_.max_hold_ticks) {
     ++fault_run_;
@@ -97,6 +106,10 @@ void SafetyGuardT<N>::on_fault_into(Status& status, Vec& tau) noexcept {
 
 template <int N>
 void SafetyGuardT<N>::on_valid_into(Vec& tau, Status& status) noexcept {
+  if (tau.size() != last_tau_.size()) {
+    status |= Status::measurement_fault;
+    return;
+  }
   if (!tau.allFinite()) {
     status |= Status::identifier_fault;
     on_fault_into(status, tau);

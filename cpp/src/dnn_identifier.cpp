@@ -121,6 +121,7 @@ DnnIdentifierT<N>::DnnIdentifierT(const Config& config) : config_(config) {
   sigma_qbar_.resize(n);
   xhat_next_.resize(n);
   W_next_.resize(n, n);
+  scratch_.resize(n);
   reset();
 }
 
@@ -180,16 +181,18 @@ Status DnnIdentifierT<N>::update(const Vec& u, double dt, bool learn) noexcept {
   const bool s = learn && std::sqrt(detail::squared_norm(delta_)) > threshold_;
   // the candidate state: on the stack for fixed N, the members sized at construction for
   // Dynamic (where the locals stay empty and allocate nothing)
-  Vec local_xhat;
+  Vec local_xhat, local_scratch;
   Mat local_W;
   Vec& xhat_next = N == Dynamic ? xhat_next_ : local_xhat;
   Mat& W_next = N == Dynamic ? W_next_ : local_W;
+  Vec& scratch = N == Dynamic ? scratch_ : local_scratch;
 
-  detail::euler_state(xhat_next, xhat_, dt, config_.A, W_, sig, u);  // x̂ + dt (A x̂ + W σ + u)
+  // x̂ + dt (A x̂ + W σ + u)
+  detail::euler_state(xhat_next, xhat_, dt, config_.A, W_, sig, u, scratch);
   W_next = W_;
-  if (s) detail::subtract_outer(W_next, dt, K_bar_, delta_, sig);  // Erratum 2: Δ σᵀ
-  if (learn && config_.leakage > 0)
-    detail::subtract_product(W_next, dt * config_.leakage, K_bar_, W_);  // - dt σ_w K̄ W
+  if (s) detail::subtract_outer(W_next, dt, K_bar_, delta_, sig, scratch);  // Erratum 2: Δ σᵀ
+  if (learn && config_.leakage > 0)  // - dt σ_w K̄ W
+    detail::subtract_product(W_next, dt * config_.leakage, K_bar_, W_, scratch);
   if (std::isfinite(config_.w_max)) {
     const double norm = std::sqrt(detail::squared_frobenius(W_next));
     if (norm > config_.w_max) W_next *= config_.w_max / norm;

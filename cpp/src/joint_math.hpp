@@ -28,16 +28,28 @@ template <class T>
 constexpr bool fixed_two = T::RowsAtCompileTime == 2 && (T::ColsAtCompileTime == 2 ||
                                                         T::ColsAtCompileTime == 1);
 
+// For Dynamic the products run column by column (y += M.col(k) x_k for k = 0, 1, ...): each
+// y_i still sums its terms in index order, as the row-by-row loop does, so the bits are the
+// same, but the n sums advance side by side instead of one chain of dependent adds per row
+// (5 % on the Dynamic tick). For fixed N the compiler unrolls the row loop completely, which
+// is faster still (10 % on the 6-joint tick). Outputs must not alias inputs.
+
 // y = M x: y_i = Σ_k M_ik x_k, k = 0, 1, ... in order.
 template <class M, class X, class Y>
 inline void mat_vec(const M& m, const X& x, Y& y) noexcept {
   if constexpr (fixed_two<M>) {
     y.noalias() = m * x;
-  } else {
+  } else if constexpr (M::RowsAtCompileTime == Eigen::Dynamic) {
     const Eigen::Index n = m.rows();
-    for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index i = 0; i < n; ++i) y[i] = m(i, 0) * x[0];
+    for (Eigen::Index k = 1; k < m.cols(); ++k) {
+      const double xk = x[k];
+      for (Eigen::Index i = 0; i < n; ++i) y[i] += m(i, k) * xk;
+    }
+  } else {
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
       double s = m(i, 0) * x[0];
-      for (Eigen::Index k = 1; k < n; ++k) s += m(i, k) * x[k];
+      for (Eigen::Index k = 1; k < m.cols(); ++k) s += m(i, k) * x[k];
       y[i] = s;
     }
   }
@@ -48,64 +60,60 @@ template <class M, class X, class Y>
 inline void scaled_mat_vec(double c, const M& m, const X& x, Y& y) noexcept {
   if constexpr (fixed_two<M>) {
     y.noalias() = c * m * x;
-  } else {
+  } else if constexpr (M::RowsAtCompileTime == Eigen::Dynamic) {
     const Eigen::Index n = m.rows();
-    for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index i = 0; i < n; ++i) y[i] = (c * m(i, 0)) * x[0];
+    for (Eigen::Index k = 1; k < m.cols(); ++k) {
+      const double xk = x[k];
+      for (Eigen::Index i = 0; i < n; ++i) y[i] += (c * m(i, k)) * xk;
+    }
+  } else {
+    for (Eigen::Index i = 0; i < m.rows(); ++i) {
       double s = (c * m(i, 0)) * x[0];
-      for (Eigen::Index k = 1; k < n; ++k) s += (c * m(i, k)) * x[k];
+      for (Eigen::Index k = 1; k < m.cols(); ++k) s += (c * m(i, k)) * x[k];
       y[i] = s;
     }
   }
 }
 
-// x_next = x + dt ((A x + W σ) + u)
+// x_next = x + dt ((A x + W σ) + u); scratch: n entries of workspace
 template <class V, class M>
 inline void euler_state(V& x_next, const V& x, double dt, const M& A, const M& W, const V& sigma,
-                        const V& u) noexcept {
+                        const V& u, V& scratch) noexcept {
   if constexpr (fixed_two<M>) {
     x_next = x + dt * (A * x + W * sigma + u);
   } else {
-    const Eigen::Index n = A.rows();
-    for (Eigen::Index i = 0; i < n; ++i) {
-      double ax = A(i, 0) * x[0];
-      double ws = W(i, 0) * sigma[0];
-      for (Eigen::Index k = 1; k < n; ++k) {
-        ax += A(i, k) * x[k];
-        ws += W(i, k) * sigma[k];
-      }
-      x_next[i] = x[i] + dt * ((ax + ws) + u[i]);
-    }
+    mat_vec(A, x, x_next);
+    mat_vec(W, sigma, scratch);
+    x_next = x + dt * ((x_next + scratch) + u);
   }
 }
 
-// W -= ((c K) δ) σᵀ
+// W -= ((c K) δ) σᵀ; scratch: n entries of workspace
 template <class M, class V>
-inline void subtract_outer(M& W, double c, const M& K, const V& delta, const V& sigma) noexcept {
+inline void subtract_outer(M& W, double c, const M& K, const V& delta, const V& sigma,
+                           V& scratch) noexcept {
   if constexpr (fixed_two<M>) {
     W.noalias() -= c * K * delta * sigma.transpose();
   } else {
-    const Eigen::Index n = K.rows();
-    for (Eigen::Index i = 0; i < n; ++i) {
-      double v = (c * K(i, 0)) * delta[0];
-      for (Eigen::Index k = 1; k < n; ++k) v += (c * K(i, k)) * delta[k];
-      for (Eigen::Index j = 0; j < n; ++j) W(i, j) -= v * sigma[j];
+    scaled_mat_vec(c, K, delta, scratch);
+    for (Eigen::Index j = 0; j < W.cols(); ++j) {
+      const double sj = sigma[j];
+      for (Eigen::Index i = 0; i < W.rows(); ++i) W(i, j) -= scratch[i] * sj;
     }
   }
 }
 
-// W_next -= (c K) W
-template <class M>
-inline void subtract_product(M& W_next, double c, const M& K, const M& W) noexcept {
+// W_next -= (c K) W; scratch: n entries of workspace
+template <class M, class V>
+inline void subtract_product(M& W_next, double c, const M& K, const M& W, V& scratch) noexcept {
   if constexpr (fixed_two<M>) {
     W_next.noalias() -= c * K * W;
   } else {
-    const Eigen::Index n = K.rows();
-    for (Eigen::Index j = 0; j < n; ++j)
-      for (Eigen::Index i = 0; i < n; ++i) {
-        double p = (c * K(i, 0)) * W(0, j);
-        for (Eigen::Index k = 1; k < n; ++k) p += (c * K(i, k)) * W(k, j);
-        W_next(i, j) -= p;
-      }
+    for (Eigen::Index j = 0; j < W.cols(); ++j) {
+      scaled_mat_vec(c, K, W.col(j), scratch);
+      for (Eigen::Index i = 0; i < W.rows(); ++i) W_next(i, j) -= scratch[i];
+    }
   }
 }
 

@@ -556,6 +556,20 @@ TEST(NJointSizes, WrongSizedDynamicInputsAreFaults) {
   EXPECT_FALSE(id.qbar().allFinite());
   EXPECT_EQ(id.step(q, qd, VectorXd::Zero(5), 1e-4), Status::measurement_fault);
   EXPECT_EQ(id.xhat(), VectorXd(cfg.identifier.xhat0));
+  // the safety guard: a torque of the wrong size is flagged and left alone; an invalid config
+  // is refused when the guard is built
+  SafetyGuardT<Dynamic> guard(cfg.safety);
+  VectorXd tau5 = VectorXd::Constant(5, 3.0);
+  Status st = Status::ok;
+  guard.on_valid_into(tau5, st);
+  EXPECT_EQ(st, Status::measurement_fault);
+  st = Status::ok;
+  guard.on_fault_into(st, tau5);
+  EXPECT_EQ(st, Status::measurement_fault);
+  EXPECT_EQ(tau5, VectorXd::Constant(5, 3.0));
+  SafetyConfigT<Dynamic> bad_safety(6);
+  bad_safety.safe_torque = VectorXd::Zero(5);
+  EXPECT_THROW(SafetyGuardT<Dynamic>{bad_safety}, ConfigError);
   // references leave a sample of the wrong size untouched
   const SinusoidReferenceT<Dynamic> sinusoid(VectorXd::Ones(6), VectorXd::Ones(6),
                                              VectorXd::Zero(6), VectorXd::Zero(6));

@@ -55,14 +55,15 @@ template <int N>
 class SafetyGuardT : detail::JointCountCheck<N> {
  public:
   using Vec = Vector<N>;
-  explicit SafetyGuardT(const SafetyConfigT<N>& config)
-      : c_(config), last_tau_(Vec::Zero(config.joints())) {}
+  // validates the config (ConfigError), so that every size below is the joint count
+  explicit SafetyGuardT(const SafetyConfigT<N>& config);
   // A fault tick: writes the fallback torque (hold_last / zero) into tau, or safe_torque once
   // the faults have lasted more than max_hold_ticks. Adds the status flags.
   void on_fault_into(Status& status, Vec& tau) noexcept;
   // A tick with valid inputs; tau holds the torque the law computed and is overwritten with
   // the torque to command: clipped to the limits, or safe_torque while the timeout is latched.
-  // A non-finite torque is a fault tick (identifier_fault). tau must have joints() entries.
+  // A non-finite torque is a fault tick (identifier_fault). A Dynamic tau of the wrong size is
+  // left as it is and flagged measurement_fault (both calls).
   void on_valid_into(Vec& tau, Status& status) noexcept;
   // The same, returning the torque (allocates it when N = Dynamic).
   Vec on_fault(Status& status) noexcept {

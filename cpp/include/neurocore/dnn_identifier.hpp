@@ -146,6 +146,7 @@ class DnnIdentifierT : detail::JointCountCheck<N> {
   // stays within the bounds
   Vec xhat_next_;
   Mat W_next_;
+  Vec scratch_;
 };
 
 using IdentifierConfig = IdentifierConfigT<2>;
