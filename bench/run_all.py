@@ -106,7 +106,8 @@ def core_benchmarks(build: Path, results: Path, reps: int) -> tuple[list, bool]:
     # Dynamic against fixed size: the target is at most twice the fixed-size median
     medians = {r["source"].split(" x")[0]: r["median"] for r in rows}
     for n in (6, 7):
-        fixed, dyn = medians.get(f"BM_ControlTickN/{n}"), medians.get(f"BM_ControlTickN/Dynamic/{n}")
+        fixed = medians.get(f"BM_ControlTickN/{n}")
+        dyn = medians.get(f"BM_ControlTickN/Dynamic/{n}")
         if fixed and dyn:
             rows.append(dict(label=f"control tick n = {n}: Dynamic / fixed", unit="x",
                              min=dyn / fixed, median=dyn / fixed, max=dyn / fixed, target=2.0,
