@@ -86,7 +86,7 @@ TwoLinkArm::TwoLinkArm(const ArmParams& params) : TwoLinkArm(params, Unchecked{}
 
 TwoLinkArm::TwoLinkArm(const ArmParams& params, Unchecked) : p_(params) {
   const double l1 = p_.l1, l2 = p_.l2, m1 = p_.m1, m2 = p_.m2, mL = p_.m_load;
-  // SPEC section 1, split into the parts that do and do not depend on cos q2.
+  // docs/theory.md section 2, split into the parts that do and do not depend on cos q2.
   m22_ = m2 * (p_.r2 * p_.r2 / 4 + l2 * l2 / 3) + mL * l2 * l2;
   m11_const_ = m1 * (p_.r1 * p_.r1 / 4 + l1 * l1 / 3) + m2 * l1 * l1 + mL * l1 * l1 + m22_;
   m11_cos_ = (m2 + 2 * mL) * l1 * l2;
@@ -127,7 +127,7 @@ Vector2 TwoLinkArm::friction(const Vector2& qd) const noexcept { return friction
   const double h = vm_ * a.s2;
   const double c12 = a.c1 * a.c2 - a.s1 * a.s2;  // cos(q1 + q2)
   const Vector2 f = friction_of(p_, qd);
-  // rhs = τ - V q' - G - F, written out from SPEC section 1
+  // rhs = τ - V q' - G - F, written out from docs/theory.md section 2
   const double r1 = tau[0] + h * qd[1] * qd[0] + h * (qd[0] + qd[1]) * qd[1] -
                     (g1_ * a.c1 + g12_ * c12) - f[0];
   const double r2 = tau[1] - h * qd[0] * qd[0] - g12_ * c12 - f[1];

@@ -1,4 +1,4 @@
-// Matrix equations solved once at configuration time (SPEC section 2). They may allocate and
+// Matrix equations solved once at configuration time (docs/theory.md section 3). They may allocate and
 // throw ConfigError; they never run on the per-tick path.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Planar two-link arm of SPEC section 1 (paper eq. 1): M(q) q'' + V(q, q') q' + G(q) + F(q') = τ,
+// Planar two-link arm of docs/theory.md section 2 (paper eq. 1): M(q) q'' + V(q, q') q' + G(q) + F(q') = τ,
 // q1 measured from the horizontal, links as solid cylinders, optional point payload at the tip.
 #pragma once
 
