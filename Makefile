@@ -8,7 +8,7 @@ PYTHON ?= python3
 VENV   := .venv
 VPY    := $(VENV)/bin/python
 JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
-APT_PACKAGES := libeigen3-dev libgtest-dev libbenchmark-dev
+APT_PACKAGES := libeigen3-dev libgtest-dev libbenchmark-dev clang-format
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 SOURCES := $(shell find cpp bindings python -type f -not -name '*.pyc') CMakeLists.txt pyproject.toml
 OUT    ?= out
@@ -16,7 +16,7 @@ OUT    ?= out
 # pin (Pinocchio's Python bindings) only cross-checks RobotArm in the tests.
 ROBOT_PACKAGES ?= "libpinocchio>=4.1,<5" cmeel-urdfdom-headers "example-robot-data>=4" pin
 
-.PHONY: demo test lint test-cpp test-python test-fuzz test-sanitize docs bench soak mutants stubs \
+.PHONY: demo test lint format test-cpp test-python test-fuzz test-sanitize docs bench soak mutants stubs \
   system-deps clean
 
 demo: $(VENV)/.installed
@@ -24,8 +24,15 @@ demo: $(VENV)/.installed
 
 test: lint test-cpp test-python docs test-fuzz test-sanitize
 
-lint: $(VENV)/.deps
+# C++ formatting is checked, not applied: `make format` applies it
+CXX_SOURCES = $(shell git ls-files 'cpp/*.hpp' 'cpp/*.cpp' 'bindings/*.hpp' 'bindings/*.cpp' \
+  'tests/*.hpp' 'tests/*.cpp' 'examples/*.cpp' 'bench/*.cpp' 2>/dev/null)
+lint: $(VENV)/.deps | system-deps
 	$(VPY) -m ruff check python tests bench bindings
+	clang-format --dry-run --Werror $(CXX_SOURCES)
+
+format: | system-deps
+	clang-format -i $(CXX_SOURCES)
 
 test-cpp: build/cpp/.configured
 	cmake --build build/cpp -j $(JOBS)

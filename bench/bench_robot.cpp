@@ -37,7 +37,9 @@ const std::string kRobots = NEUROCORE_EXAMPLE_ROBOT_DATA_DIR;
 const std::string kUr5 = kRobots + "/ur_description/urdf/ur5_robot.urdf";
 const std::string kPanda = kRobots + "/panda_description/urdf/panda.urdf";
 
-void BM_RobotUR5Rk4(benchmark::State& s) { run(s, robot(kUr5), nc::Integrator::rk4); }
+void BM_RobotUR5Rk4(benchmark::State& s) {
+  run(s, robot(kUr5), nc::Integrator::rk4);
+}
 void BM_RobotUR5Euler(benchmark::State& s) {
   run(s, robot(kUr5), nc::Integrator::semi_implicit_euler);
 }

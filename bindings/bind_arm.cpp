@@ -17,9 +17,8 @@ void bind_arm(py::module_& m) {
       "[m], g [m/s^2], nu (2,) viscous [N m s/rad], kappa (2,) Coulomb [N m].",
       field("m1", &ArmParams::m1), field("m2", &ArmParams::m2), field("l1", &ArmParams::l1),
       field("l2", &ArmParams::l2), field("r1", &ArmParams::r1), field("r2", &ArmParams::r2),
-      field("m_load", &ArmParams::m_load), field("g", &ArmParams::g),
-      field("nu", &ArmParams::nu), field("kappa", &ArmParams::kappa),
-      field("friction_model", &ArmParams::friction_model),
+      field("m_load", &ArmParams::m_load), field("g", &ArmParams::g), field("nu", &ArmParams::nu),
+      field("kappa", &ArmParams::kappa), field("friction_model", &ArmParams::friction_model),
       field("friction_epsilon", &ArmParams::friction_epsilon));
 
   value_type<ArmState>(m, "ArmState", "Arm state x = (q, q'): q (2,) [rad], qd (2,) [rad/s].",

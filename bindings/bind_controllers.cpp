@@ -29,7 +29,8 @@ void bind_controllers(py::module_& m) {
   value_type<SafetyConfig>(
       m, "SafetyConfig",
       "Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (abs(q), abs(q') "
-      "above it count as faults), the fault torque policy, and the fault timeout: after max_hold_ticks "
+      "above it count as faults), the fault torque policy, and the fault timeout: after "
+      "max_hold_ticks "
       "consecutive fault ticks the controller commands safe_torque (2,) [N m] and latches "
       "Status.fault_timeout until recovery_ticks consecutive valid ticks or reset().",
       field("torque_limit", &SafetyConfig::torque_limit),
@@ -64,11 +65,11 @@ void bind_controllers(py::module_& m) {
             return c.step(q, qd, ref, dt);
           },
           py::arg("q"), py::arg("qd"), py::arg("ref"), py::arg("dt"),
-           "One tick: measured q, qd (2,), ReferenceSample ref, period dt [s] -> ControlOutput.")
+          "One tick: measured q, qd (2,), ReferenceSample ref, period dt [s] -> ControlOutput.")
       .def(
           "step_into",
-          [](Controller& c, const Array& q, const Array& qd, const ReferenceSample& ref,
-             double dt, ControlOutput& out) {
+          [](Controller& c, const Array& q, const Array& qd, const ReferenceSample& ref, double dt,
+             ControlOutput& out) {
             ensure_not_in_use(&c, "this controller");
             out = c.step(vector2(q, "q"), vector2(qd, "qd"), ref, dt);
             return out.status;
@@ -84,8 +85,8 @@ void bind_controllers(py::module_& m) {
             if (inputs.ndim() != 1 || inputs.shape(0) != 11)
               throw py::type_error("inputs must have shape (11,)");
             // the caller's own array, never a converted copy, or the torque would be lost
-            if (!tau.dtype().is(py::dtype::of<double>()) || tau.ndim() != 1 ||
-                tau.shape(0) != 2 || !tau.writeable() || !(tau.flags() & py::array::c_style))
+            if (!tau.dtype().is(py::dtype::of<double>()) || tau.ndim() != 1 || tau.shape(0) != 2 ||
+                !tau.writeable() || !(tau.flags() & py::array::c_style))
               throw py::type_error("tau must be a writeable contiguous float64 array, shape (2,)");
             const double* x = inputs.data();
             ReferenceSample ref;

@@ -7,13 +7,19 @@ namespace neurocore::bind {
 
 namespace {
 // References are immutable values: equal when their parameters are, hashable by them.
-bool same(const Vector2& a, const Vector2& b) { return (a.array() == b.array()).all(); }
-py::tuple floats(const Vector2& v) { return py::make_tuple(v[0], v[1]); }
+bool same(const Vector2& a, const Vector2& b) {
+  return (a.array() == b.array()).all();
+}
+py::tuple floats(const Vector2& v) {
+  return py::make_tuple(v[0], v[1]);
+}
 
 template <class R, class Equal, class Key>
 void value_semantics(py::class_<R, Reference, std::shared_ptr<R>>& cls, Equal equal, Key key) {
-  cls.def("__eq__", [equal](const R& a, const R& b) { return equal(a, b); }, py::is_operator());
-  cls.def("__ne__", [equal](const R& a, const R& b) { return !equal(a, b); }, py::is_operator());
+  cls.def(
+      "__eq__", [equal](const R& a, const R& b) { return equal(a, b); }, py::is_operator());
+  cls.def(
+      "__ne__", [equal](const R& a, const R& b) { return !equal(a, b); }, py::is_operator());
   cls.def("__hash__", [key](const R& r) { return py::hash(key(r)); });
 }
 }  // namespace
@@ -50,8 +56,9 @@ void bind_reference(py::module_& m) {
           return "[" + py::repr(py::float_(v[0])).cast<std::string>() + ", " +
                  py::repr(py::float_(v[1])).cast<std::string>() + "]";
         };
-        return "SinusoidReference(amplitude=" + f(r.amplitude()) + ", frequency=" +
-               f(r.frequency()) + ", phase=" + f(r.phase()) + ", offset=" + f(r.offset()) + ")";
+        return "SinusoidReference(amplitude=" + f(r.amplitude()) +
+               ", frequency=" + f(r.frequency()) + ", phase=" + f(r.phase()) +
+               ", offset=" + f(r.offset()) + ")";
       });
   value_semantics(
       sinusoid,
@@ -66,8 +73,7 @@ void bind_reference(py::module_& m) {
 
   py::class_<ConstantReference, Reference, std::shared_ptr<ConstantReference>> constant(
       m, "ConstantReference", "A set point q* (2,).");
-  constant
-      .def(py::init<const Vector2&>(), py::arg("q"))
+  constant.def(py::init<const Vector2&>(), py::arg("q"))
       .def_property_readonly("value", &ConstantReference::value)
       .def(py::pickle([](const ConstantReference& r) { return py::make_tuple(r.value()); },
                       [](const py::tuple& s) { return ConstantReference(s[0].cast<Vector2>()); }))
@@ -92,8 +98,7 @@ void bind_reference(py::module_& m) {
       m, "SampledReference",
       "Trajectory from samples t (N,) strictly increasing and q (N, 2), interpolated by a "
       "natural cubic spline; holds the end values outside [t[0], t[-1]].");
-  sampled
-      .def(py::init(make_sampled), py::arg("t"), py::arg("q"))
+  sampled.def(py::init(make_sampled), py::arg("t"), py::arg("q"))
       .def_property_readonly("times",
                              [](const SampledReference& r) {
                                return Eigen::Map<const Eigen::VectorXd>(

@@ -154,8 +154,9 @@ PYBIND11_MODULE(_robot, m) {
            "On a non-finite result, a bad dt or wrong sizes the state is kept and "
            "Status.plant_fault returned.")
       .def("__copy__", [](const RobotArm& a) { return RobotArm(a); })
-      .def("__deepcopy__", [](const RobotArm& a, const py::dict&) { return RobotArm(a); },
-           py::arg("memo"))
+      .def(
+          "__deepcopy__", [](const RobotArm& a, const py::dict&) { return RobotArm(a); },
+          py::arg("memo"))
       .def("__repr__", [](const RobotArm& a) {
         return "RobotArm('" + a.name() + "', n_joints=" + std::to_string(a.n_joints()) + ")";
       });

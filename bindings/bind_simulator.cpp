@@ -1,9 +1,9 @@
 #include <pybind11/numpy.h>
 
 #include <atomic>
-#include <cstdint>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <exception>
 #include <mutex>
 #include <stdexcept>
@@ -80,14 +80,14 @@ void bind_simulator(py::module_& m) {
                                  d[status_name(static_cast<Status>(1u << b))] = l.flag_ticks[b];
                                return d;
                              })
-#define NC_VIEW(name, ...)                                                           \
-  .def_property_readonly(#name, [](const py::object& self) {                         \
-    const SimLog& l = self.cast<const SimLog&>();                                    \
-    return view(self, l.name, l.samples, {__VA_ARGS__});                             \
+#define NC_VIEW(name, ...)                                   \
+  .def_property_readonly(#name, [](const py::object& self) { \
+    const SimLog& l = self.cast<const SimLog&>();            \
+    return view(self, l.name, l.samples, {__VA_ARGS__});     \
   })
-      NC_VIEW(t) NC_VIEW(s) NC_VIEW(status) NC_VIEW(q, 2) NC_VIEW(qd, 2) NC_VIEW(q_ref, 2)
-      NC_VIEW(qd_ref, 2) NC_VIEW(tau, 2) NC_VIEW(u1, 2) NC_VIEW(u2, 2) NC_VIEW(xhat, 2)
-      NC_VIEW(qbar, 2) NC_VIEW(W, 2, 2)
+          NC_VIEW(t) NC_VIEW(s) NC_VIEW(status) NC_VIEW(q, 2) NC_VIEW(qd, 2) NC_VIEW(q_ref, 2)
+              NC_VIEW(qd_ref, 2) NC_VIEW(tau, 2) NC_VIEW(u1, 2) NC_VIEW(u2, 2) NC_VIEW(xhat, 2)
+                  NC_VIEW(qbar, 2) NC_VIEW(W, 2, 2)
 #undef NC_VIEW
       ;
 

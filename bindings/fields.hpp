@@ -14,14 +14,14 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "neurocore/status.hpp"
-
 #include <limits>
 #include <memory>
 #include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
+
+#include "neurocore/status.hpp"
 
 namespace neurocore::bind {
 
@@ -97,8 +97,7 @@ I to_integer(const py::handle& v, const std::string& field) {
   } catch (const py::cast_error&) {
     throw py::value_error(field + ": expected an integer in [" +
                           std::to_string(std::numeric_limits<I>::min()) + ", " +
-                          std::to_string(std::numeric_limits<I>::max()) + "], got " +
-                          describe(v));
+                          std::to_string(std::numeric_limits<I>::max()) + "], got " + describe(v));
   }
 }
 
@@ -115,9 +114,9 @@ template <class M>
 M to_matrix(const py::handle& v, const std::string& field) {
   constexpr int R = M::RowsAtCompileTime, C = M::ColsAtCompileTime;
   static_assert(C == 1 || (R > 0 && C > 0), "config matrices are fixed-size");
-  const std::string expected = C == 1 ? (R > 0 ? std::to_string(R) + " values" : "a vector")
-                                      : "a " + std::to_string(R) + "x" + std::to_string(C) +
-                                            " matrix";
+  const std::string expected = C == 1
+                                   ? (R > 0 ? std::to_string(R) + " values" : "a vector")
+                                   : "a " + std::to_string(R) + "x" + std::to_string(C) + " matrix";
   if (PyUnicode_Check(v.ptr()) || PyBytes_Check(v.ptr()))
     throw py::type_error(field + ": expected " + expected + ", got " + describe(v));
   py::array a;
@@ -165,9 +164,9 @@ M convert(const py::handle& v, const std::string& field) {
   } else {  // an enum or a nested config
     try {
       return v.cast<M>();
-    } catch (const py::cast_error&) {  // not an M
+    } catch (const py::cast_error&) {            // not an M
     } catch (const py::reference_cast_error&) {  // None (which pybind11 would take for
-    }                                                 // "try the next overload")
+    }                                            // "try the next overload")
     const auto type = py::str(bound_type<M>().attr("__name__")).cast<std::string>();
     throw py::type_error(field + ": expected " + type + ", got " + describe(v));
   }
@@ -248,8 +247,7 @@ namespace neurocore::bind {
 
 // A read-write attribute whose setter converts the value itself (see the top of the file).
 template <class T, class M>
-void def_field(py::class_<T>& cls, const std::string& type_name, const char* name,
-               M T::*member) {
+void def_field(py::class_<T>& cls, const std::string& type_name, const char* name, M T::*member) {
   if constexpr (std::is_enum_v<M>) refuse_unknown_values<M>();
   const std::string field = type_name + "." + name;
   cls.def_property(
@@ -266,8 +264,8 @@ py::class_<T> value_type(py::module_& m, const char* name, const char* doc,
   py::class_<T> cls(m, name, doc);
   std::string type_name = name;
   (def_field(cls, type_name, fields.first, fields.second), ...);
-  auto names = std::make_shared<std::vector<std::string>>(
-      std::vector<std::string>{fields.first...});
+  auto names =
+      std::make_shared<std::vector<std::string>>(std::vector<std::string>{fields.first...});
 
   // A validated value from field values; what the keyword constructor and unpickling share.
   auto from_fields = [names, type_name](const py::dict& values, const char* context) {
@@ -292,8 +290,10 @@ py::class_<T> value_type(py::module_& m, const char* name, const char* doc,
     return (detail::field_equal(a.*(fields.second), b.*(fields.second)) && ...);
   };
   // is_operator: another type gives NotImplemented, so that Python falls back to False
-  cls.def("__eq__", [equal](const T& a, const T& b) { return equal(a, b); }, py::is_operator());
-  cls.def("__ne__", [equal](const T& a, const T& b) { return !equal(a, b); }, py::is_operator());
+  cls.def(
+      "__eq__", [equal](const T& a, const T& b) { return equal(a, b); }, py::is_operator());
+  cls.def(
+      "__ne__", [equal](const T& a, const T& b) { return !equal(a, b); }, py::is_operator());
   cls.attr("__hash__") = py::none();  // mutable: equal values may not stay equal
 
   cls.def("__repr__", [names, type_name](const py::object& self) {
@@ -307,7 +307,8 @@ py::class_<T> value_type(py::module_& m, const char* name, const char* doc,
   });
   // C++ copies: nested configs are members, so a copy never shares them
   cls.def("__copy__", [](const T& self) { return T(self); });
-  cls.def("__deepcopy__", [](const T& self, const py::dict&) { return T(self); }, py::arg("memo"));
+  cls.def(
+      "__deepcopy__", [](const T& self, const py::dict&) { return T(self); }, py::arg("memo"));
   cls.def(py::pickle(
       [names](const py::object& self) {
         py::dict state;

@@ -24,8 +24,8 @@ inline void ensure_not_in_use(const void* object, const char* what) {
   const auto& in_use = objects_in_use();
   if (!in_use.empty() && in_use.count(object))
     throw std::runtime_error(std::string(what) +
-                          " is inside a running simulate() call (another thread); use a "
-                          "separate object per run");
+                             " is inside a running simulate() call (another thread); use a "
+                             "separate object per run");
 }
 
 // Marks objects as in use for its lifetime; construct and destroy it with the GIL held.

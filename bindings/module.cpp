@@ -25,7 +25,8 @@ PYBIND11_MODULE(_core, m) {
       "Per-tick status flags, as the per-tick calls return them. neurocore.Status is the "
       "enum.IntFlag of the same bits (combine with ``|``, test with ``&``, prints its flags). A "
       "Status compares equal to the int of its bits (so to neurocore.Status), ``&`` and ``|`` "
-      "with an int give an int, and it is false when no flag is set; every call that takes a Status also takes "
+      "with an int give an int, and it is false when no flag is set; every call that takes a "
+      "Status also takes "
       "such an int.");
   status.value("ok", Status::ok)
       .value("torque_limited", Status::torque_limited)
@@ -33,7 +34,7 @@ PYBIND11_MODULE(_core, m) {
       .value("identifier_fault", Status::identifier_fault)
       .value("plant_fault", Status::plant_fault)
       .value("fault_timeout", Status::fault_timeout);
-  bind::refuse_unknown_values<Status>();  // Status(16) raises: no flag has that bit
+  bind::refuse_unknown_values<Status>();           // Status(16) raises: no flag has that bit
   py::implicitly_convertible<py::int_, Status>();  // through the checked constructor
   // by value against ints: py::enum_ compares an enum class only with itself
   using Bits = long long;

@@ -5,8 +5,8 @@
 
 int main() {
   using namespace neurocore;
-  const TwoLinkArm arm;                 // stands in for the robot
-  HybridController controller;          // built (and validated) before the loop
+  const TwoLinkArm arm;         // stands in for the robot
+  HybridController controller;  // built (and validated) before the loop
   const SinusoidReference reference = SinusoidReference::paper();
   ArmState x{{0.0, 0.0}, {3.14, 0.6}};  // q(0), q'(0)
   const double dt = 1e-4;

@@ -1,6 +1,6 @@
-// The paper's hybrid closed loop (DNN identifier + sliding-mode compensation, docs/theory.md section 4)
-// in a 10 kHz real-time loop, with the plant simulated in the same cycle standing in for the
-// robot. Prints cyclictest-style statistics and the tracking error.
+// The paper's hybrid closed loop (DNN identifier + sliding-mode compensation, docs/theory.md
+// section 4) in a 10 kHz real-time loop, with the plant simulated in the same cycle standing in for
+// the robot. Prints cyclictest-style statistics and the tracking error.
 //
 //   neurocore_rt_hybrid [seconds=10] [--priority N (0: no SCHED_FIFO)] [--cpu N] [--period-us N]
 //
@@ -84,7 +84,8 @@ int main(int argc, char** argv) try {
   std::printf("%s", stats.describe().c_str());
   const nc::Vector2 e = x.q - reference.sample(static_cast<double>(stats.cycles) * dt).q;
   std::printf("tracking error over the last %g s: max |q - q*| %.3e rad, rms %.3e rad\n", window,
-              max_error, std::sqrt(sum_sq / static_cast<double>(std::max<std::int64_t>(1, window_ticks)) / 2));
+              max_error,
+              std::sqrt(sum_sq / static_cast<double>(std::max<std::int64_t>(1, window_ticks)) / 2));
   std::printf("final tracking error |q(T) - q*(T)|: %.3e rad\n", e.norm());
   // every flag, fault_timeout included: a fault that outlasts SafetyConfig::max_hold_ticks
   // switches the drives to the safe torque

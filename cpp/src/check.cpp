@@ -51,8 +51,7 @@ void positive_or_inf(const std::string& field, double v) {
 
 namespace {
 template <class Check>
-void each(const std::string& field, const Eigen::MatrixXd& m, const char* requirement,
-          Check ok) {
+void each(const std::string& field, const Eigen::MatrixXd& m, const char* requirement, Check ok) {
   for (Eigen::Index i = 0; i < m.size(); ++i) {
     if (!ok(m.data()[i])) fail(field, requirement, format(m));
   }
@@ -116,8 +115,9 @@ void hurwitz(const std::string& field, const Eigen::MatrixXd& m) {
   Eigen::EigenSolver<Eigen::MatrixXd> es(m, false);
   double max_re = es.eigenvalues().real().maxCoeff();
   if (!(max_re < 0))
-    fail(field, "Hurwitz (every eigenvalue with negative real part; largest real part " +
-                    format(max_re) + ")",
+    fail(field,
+         "Hurwitz (every eigenvalue with negative real part; largest real part " + format(max_re) +
+             ")",
          format(m));
 }
 
@@ -141,8 +141,8 @@ void matrix_size(const std::string& field, Eigen::Index rows, Eigen::Index cols,
 void same_joints(const std::string& field, Eigen::Index joints, Eigen::Index n,
                  const std::string& whose) {
   if (joints != n)
-    throw ConfigError(field + ": expected " + std::to_string(n) + " joints (" + whose +
-                      "), got " + std::to_string(joints));
+    throw ConfigError(field + ": expected " + std::to_string(n) + " joints (" + whose + "), got " +
+                      std::to_string(joints));
 }
 
 }  // namespace neurocore::check

@@ -16,8 +16,8 @@ std::string format(const Eigen::MatrixXd& m);
                        const std::string& value);
 
 void finite(const std::string& field, double v);
-void positive(const std::string& field, double v);      // finite and > 0
-void nonnegative(const std::string& field, double v);   // finite and >= 0
+void positive(const std::string& field, double v);         // finite and > 0
+void nonnegative(const std::string& field, double v);      // finite and >= 0
 void positive_or_inf(const std::string& field, double v);  // > 0, +inf allowed (a bound "off")
 void finite(const std::string& field, const Eigen::MatrixXd& m);
 void positive(const std::string& field, const Eigen::MatrixXd& m);     // every entry

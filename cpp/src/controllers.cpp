@@ -189,10 +189,10 @@ void HybridConfigT<N>::validate() const {
   // by the fallback: a controller that never acts
   const Eigen::MatrixXd k_Pc_inv = k * detail::inverse(solve_lyapunov(identifier.A, Qc));
   if (!k_Pc_inv.allFinite())
-    check::fail("HybridConfig.Qc",
-                "a scale for which k Pc^-1 (A^T Pc + Pc A = -Qc) is finite, with k = " +
-                    check::format(k),
-                check::format(Qc));
+    check::fail(
+        "HybridConfig.Qc",
+        "a scale for which k Pc^-1 (A^T Pc + Pc A = -Qc) is finite, with k = " + check::format(k),
+        check::format(Qc));
 }
 
 template <int N>
@@ -242,15 +242,15 @@ void HybridControllerT<N>::step_into(const Vec& q, const Vec& qd, const Sample& 
   Vec& switching = N == Dynamic ? switching_ : local_switching;
   Vec& neural = N == Dynamic ? neural_ : local_neural;
   const Vec& lambda = config_.identifier.Lambda;
-  x_star = ref.qd + lambda.cwiseProduct(ref.q);   // x* = q̄*
-  phi = ref.qdd + lambda.cwiseProduct(ref.qd);    // φ = x*'
+  x_star = ref.qd + lambda.cwiseProduct(ref.q);  // x* = q̄*
+  phi = ref.qdd + lambda.cwiseProduct(ref.qd);   // φ = x*'
   detail::mat_vec(config_.identifier.A, x_star, out.u1);
-  out.u1 = phi - out.u1;                          // eq. (28): φ - A x*
+  out.u1 = phi - out.u1;  // eq. (28): φ - A x*
   if (config_.neural_term) {
     identifier_.neural_term_into(neural);
-    out.u1 -= neural;                             // - W σ
+    out.u1 -= neural;  // - W σ
   }
-  out.delta_star = identifier_.qbar() - x_star;   // Erratum 5
+  out.delta_star = identifier_.qbar() - x_star;  // Erratum 5
   for (Eigen::Index i = 0; i < n; ++i) {
     const double z = out.delta_star[i];
     if (config_.switching == SwitchingLaw::boundary_layer) {

@@ -111,7 +111,8 @@ DnnIdentifierT<N>::DnnIdentifierT(const Config& config) : config_(config) {
     }
     K_bar_ = detail::product(config_.K, P_);
   }
-  threshold_ = std::sqrt(config_.eta_bar / detail::min_symmetric_eigenvalue(config_.Q0));  // Erratum 3
+  threshold_ =
+      std::sqrt(config_.eta_bar / detail::min_symmetric_eigenvalue(config_.Q0));  // Erratum 3
   // every per-tick buffer gets its size here, once
   xhat_.resize(n);
   sigma_xhat_.resize(n);
@@ -147,8 +148,8 @@ void DnnIdentifierT<N>::sigma_into(const Vec& z, Vec& out) const noexcept {
 template <int N>
 void DnnIdentifierT<N>::neural_term_into(Vec& out) const noexcept {
   if (!sized(out)) return;
-  detail::mat_vec(W_, config_.structure == IdentifierStructure::parallel ? sigma_xhat_ : sigma_qbar_,
-                  out);
+  detail::mat_vec(
+      W_, config_.structure == IdentifierStructure::parallel ? sigma_xhat_ : sigma_qbar_, out);
 }
 
 template <int N>
@@ -175,8 +176,7 @@ template <int N>
 Status DnnIdentifierT<N>::update(const Vec& u, double dt, bool learn) noexcept {
   if (!(sized(u) && qbar_.allFinite() && u.allFinite() && std::isfinite(dt) && dt > 0))
     return Status::measurement_fault;
-  const Vec& sig =
-      config_.structure == IdentifierStructure::parallel ? sigma_xhat_ : sigma_qbar_;
+  const Vec& sig = config_.structure == IdentifierStructure::parallel ? sigma_xhat_ : sigma_qbar_;
   delta_ = xhat_ - qbar_;
   const bool s = learn && std::sqrt(detail::squared_norm(delta_)) > threshold_;
   // the candidate state: on the stack for fixed N, the members sized at construction for
@@ -191,7 +191,7 @@ Status DnnIdentifierT<N>::update(const Vec& u, double dt, bool learn) noexcept {
   detail::euler_state(xhat_next, xhat_, dt, config_.A, W_, sig, u, scratch);
   W_next = W_;
   if (s) detail::subtract_outer(W_next, dt, K_bar_, delta_, sig, scratch);  // Erratum 2: Δ σᵀ
-  if (learn && config_.leakage > 0)  // - dt σ_w K̄ W
+  if (learn && config_.leakage > 0)                                         // - dt σ_w K̄ W
     detail::subtract_product(W_next, dt * config_.leakage, K_bar_, W_, scratch);
   if (std::isfinite(config_.w_max)) {
     const double norm = std::sqrt(detail::squared_frobenius(W_next));

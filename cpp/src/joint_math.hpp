@@ -25,8 +25,8 @@ namespace neurocore::detail {
 // back as a packet stall the store buffer, which cost the two-link tick 10-25 %). Every other
 // size, fixed or Dynamic, takes the loops, which give the same bits for n = 2 as well.
 template <class T>
-constexpr bool fixed_two = T::RowsAtCompileTime == 2 && (T::ColsAtCompileTime == 2 ||
-                                                        T::ColsAtCompileTime == 1);
+constexpr bool fixed_two = T::RowsAtCompileTime == 2 &&
+                           (T::ColsAtCompileTime == 2 || T::ColsAtCompileTime == 1);
 
 // For Dynamic the products run column by column (y += M.col(k) x_k for k = 0, 1, ...): each
 // y_i still sums its terms in index order, as the row-by-row loop does, so the bits are the

@@ -139,7 +139,8 @@ template <int N>
 SampledReferenceT<N>::SampledReferenceT(std::vector<double> t, std::vector<Vec> q)
     : t_(std::move(t)), q_(std::move(q)) {
   const std::size_t n = t_.size();
-  if (n < 2) check::fail("SampledReference.t", "at least 2 samples", std::to_string(n) + " samples");
+  if (n < 2)
+    check::fail("SampledReference.t", "at least 2 samples", std::to_string(n) + " samples");
   if (q_.size() != n)
     check::fail("SampledReference.q", "one row per time (" + std::to_string(n) + ")",
                 std::to_string(q_.size()) + " rows");
@@ -204,9 +205,9 @@ void SampledReferenceT<N>::sample_into(double t, Sample& r) const noexcept {
   }
   // the end points belong to the spline (t_0 is usually the first tick): t = t_N-1 uses the
   // last interval
-  const std::size_t i = std::min(
-      static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1,
-      t_.size() - 2);
+  const std::size_t i =
+      std::min(static_cast<std::size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1,
+               t_.size() - 2);
   const double h = t_[i + 1] - t_[i];
   const double a = (t_[i + 1] - t) / h, b = (t - t_[i]) / h;
   const double ca = a * a * a - a, cb = b * b * b - b;  // curvature weights

@@ -90,8 +90,9 @@ MatrixXd hamiltonian_solution(const MatrixXd& A, const MatrixXd& R, const Matrix
     if (!(closest > kImaginaryAxisTolerance * scale))  // NaN from overflowing inputs refuses too
       throw ConfigError(
           "solve_riccati: no stabilizing solution: the Hamiltonian [[A, R], [-Q, -A^T]] has "
-          "eigenvalues on the imaginary axis (smallest |real part| " + check::format(closest) +
-          ", at most 1e-7 x the problem's scale |A| + sqrt(|R| |Q|) ~ " + check::format(scale) +
+          "eigenvalues on the imaginary axis (smallest |real part| " +
+          check::format(closest) + ", at most 1e-7 x the problem's scale |A| + sqrt(|R| |Q|) ~ " +
+          check::format(scale) +
           "); for scalars this is a^2 <= r q. Make A more stable or R, Q smaller");
   }
 
@@ -128,8 +129,7 @@ MatrixXd hamiltonian_solution(const MatrixXd& A, const MatrixXd& R, const Matrix
   return 0.5 * (P + P.transpose());
 }
 
-void check_square_inputs(const char* fn, const MatrixXd& A, const MatrixXd& R,
-                         const MatrixXd* Q) {
+void check_square_inputs(const char* fn, const MatrixXd& A, const MatrixXd& R, const MatrixXd* Q) {
   const std::string f(fn);
   check::square(f + ": A", A, 0);
   check::finite(f + ": A", A);
@@ -184,8 +184,8 @@ MatrixXd solve_riccati(const MatrixXd& A, const MatrixXd& R, const MatrixXd& Q) 
   if (!(eig.eigenvalues().minCoeff() > 1e-12 * eig.eigenvalues().cwiseAbs().maxCoeff()))
     throw ConfigError(
         "solve_riccati: the stabilizing solution is not positive definite (smallest "
-        "eigenvalue " + check::format(eig.eigenvalues().minCoeff()) +
-        "); make Q positive definite");
+        "eigenvalue " +
+        check::format(eig.eigenvalues().minCoeff()) + "); make Q positive definite");
   return P;
 }
 

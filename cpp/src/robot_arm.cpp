@@ -7,6 +7,8 @@
 // about 90 s and 3 GB of compiler memory instead of about 12 s and 1 GB.
 #include "neurocore/robot_arm.hpp"
 
+#include <cmath>
+#include <fstream>
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
@@ -15,9 +17,6 @@
 #include <pinocchio/multibody/data.hpp>
 #include <pinocchio/multibody/model.hpp>
 #include <pinocchio/parsers/urdf.hpp>
-
-#include <cmath>
-#include <fstream>
 #include <set>
 #include <stdexcept>
 #include <utility>
@@ -64,8 +63,7 @@ void RobotArmConfig::validate() const {
   for (const auto& name : locked_joints) {
     if (name.empty()) check::fail("RobotArmConfig.locked_joints", "joint names", "an empty name");
     if (!seen.insert(name).second)
-      check::fail("RobotArmConfig.locked_joints", "distinct joint names",
-                  "'" + name + "' twice");
+      check::fail("RobotArmConfig.locked_joints", "distinct joint names", "'" + name + "' twice");
   }
 }
 
@@ -87,8 +85,8 @@ struct RobotArm::Impl {
     upper = model.upperPositionLimit;
     velocity = model.upperVelocityLimit;
     effort = model.upperEffortLimit;
-    for (VectorXd* v : {&tau_net, &k1v, &k2v, &k3v, &k4v, &q2, &v2, &q3, &v3, &q4, &v4, &q_next,
-                        &v_next})
+    for (VectorXd* v :
+         {&tau_net, &k1v, &k2v, &k3v, &k4v, &q2, &v2, &q3, &v3, &q4, &v4, &q_next, &v_next})
       v->setZero(n);
   }
 
@@ -120,8 +118,8 @@ pinocchio::Model prepare(const pinocchio::Model& full, RobotArmConfig& config) {
   std::vector<std::string> all_names(full.names.begin() + 1, full.names.end());
   for (const auto& name : config.locked_joints) {
     if (!full.existJointName(name))
-      check::fail("RobotArmConfig.locked_joints", "names of the URDF's joints (" +
-                  join(all_names) + ")", "'" + name + "'");
+      check::fail("RobotArmConfig.locked_joints",
+                  "names of the URDF's joints (" + join(all_names) + ")", "'" + name + "'");
     locked.push_back(full.getJointId(name));
   }
   pinocchio::Model model;
@@ -175,8 +173,9 @@ pinocchio::Model prepare(const pinocchio::Model& full, RobotArmConfig& config) {
       std::vector<std::string> frames;
       for (const auto& f : model.frames)
         if (f.type == pinocchio::BODY || f.type == pinocchio::FIXED_JOINT) frames.push_back(f.name);
-      check::fail("RobotArmConfig.payload_frame", "a link or frame of the URDF (" +
-                  join(frames) + ")", "'" + config.payload_frame + "'");
+      check::fail("RobotArmConfig.payload_frame",
+                  "a link or frame of the URDF (" + join(frames) + ")",
+                  "'" + config.payload_frame + "'");
     }
     frame = model.getFrameId(config.payload_frame);
   }
@@ -231,18 +230,34 @@ RobotArm RobotArm::from_urdf_string(const std::string& urdf_xml, const RobotArmC
   return RobotArm(std::make_unique<Impl>(std::move(model), std::move(c)));
 }
 
-const char* RobotArm::pinocchio_version() noexcept { return PINOCCHIO_VERSION; }
+const char* RobotArm::pinocchio_version() noexcept {
+  return PINOCCHIO_VERSION;
+}
 
-int RobotArm::n_joints() const noexcept { return impl_->n; }
+int RobotArm::n_joints() const noexcept {
+  return impl_->n;
+}
 const std::vector<std::string>& RobotArm::joint_names() const noexcept {
   return impl_->joint_names;
 }
-const std::string& RobotArm::name() const noexcept { return impl_->model.name; }
-const RobotArmConfig& RobotArm::config() const noexcept { return impl_->config; }
-const VectorXd& RobotArm::position_lower_limit() const noexcept { return impl_->lower; }
-const VectorXd& RobotArm::position_upper_limit() const noexcept { return impl_->upper; }
-const VectorXd& RobotArm::velocity_limit() const noexcept { return impl_->velocity; }
-const VectorXd& RobotArm::effort_limit() const noexcept { return impl_->effort; }
+const std::string& RobotArm::name() const noexcept {
+  return impl_->model.name;
+}
+const RobotArmConfig& RobotArm::config() const noexcept {
+  return impl_->config;
+}
+const VectorXd& RobotArm::position_lower_limit() const noexcept {
+  return impl_->lower;
+}
+const VectorXd& RobotArm::position_upper_limit() const noexcept {
+  return impl_->upper;
+}
+const VectorXd& RobotArm::velocity_limit() const noexcept {
+  return impl_->velocity;
+}
+const VectorXd& RobotArm::effort_limit() const noexcept {
+  return impl_->effort;
+}
 
 VectorXd RobotArm::friction(const VectorXd& qd) const {
   impl_->expect_size("friction", "qd", qd);
@@ -295,8 +310,7 @@ VectorXd RobotArm::coriolis_times_qd(const VectorXd& q, const VectorXd& qd) {
   return nle - pinocchio::computeGeneralizedGravity(s.model, s.data, CRef(q));
 }
 
-Status RobotArm::step(RobotState& x, const VectorXd& tau, double dt,
-                      Integrator method) noexcept {
+Status RobotArm::step(RobotState& x, const VectorXd& tau, double dt, Integrator method) noexcept {
   Impl& s = *impl_;
   if (!(std::isfinite(dt) && dt > 0)) return Status::plant_fault;  // state kept, like a NaN
   if (x.q.size() != s.n || x.qd.size() != s.n || tau.size() != s.n) return Status::plant_fault;

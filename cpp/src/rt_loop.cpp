@@ -16,7 +16,9 @@ namespace neurocore {
 
 // ---- Histogram ----------------------------------------------------------------------------
 
-Histogram::Histogram() : counts_(kBins, 0) { clear(); }
+Histogram::Histogram() : counts_(kBins, 0) {
+  clear();
+}
 
 void Histogram::clear() noexcept {
   std::fill(counts_.begin(), counts_.end(), 0);
@@ -75,7 +77,9 @@ void RtConfig::validate() const {
                 std::to_string(cpu));
 }
 
-RtLoop::RtLoop(const RtConfig& config) : config_(config) { config_.validate(); }
+RtLoop::RtLoop(const RtConfig& config) : config_(config) {
+  config_.validate();
+}
 
 namespace {
 
@@ -87,12 +91,18 @@ namespace {
 
 const char* errno_name(int e) noexcept {
   switch (e) {
-    case EPERM: return "EPERM";
-    case EINVAL: return "EINVAL";
-    case ENOMEM: return "ENOMEM";
-    case EAGAIN: return "EAGAIN";
-    case ESRCH: return "ESRCH";
-    default: return "error";
+    case EPERM:
+      return "EPERM";
+    case EINVAL:
+      return "EINVAL";
+    case ENOMEM:
+      return "ENOMEM";
+    case EAGAIN:
+      return "EAGAIN";
+    case ESRCH:
+      return "ESRCH";
+    default:
+      return "error";
   }
 }
 

@@ -28,17 +28,17 @@ void SimConfig::validate() const {
   if (log_every < 1) check::fail("SimConfig.log_every", "at least 1", std::to_string(log_every));
   if (duration / dt > 1e11)
     check::fail("SimConfig.duration", "at most 1e11 steps of dt", check::format(duration));
-  if (steps() < 1) check::fail("SimConfig.duration", "at least one step dt", check::format(duration));
+  if (steps() < 1)
+    check::fail("SimConfig.duration", "at least one step dt", check::format(duration));
   if (max_log_bytes < kLogBytesPerSample)
-    check::fail("SimConfig.max_log_bytes", "at least one sample (" +
-                    std::to_string(kLogBytesPerSample) + " bytes)",
+    check::fail("SimConfig.max_log_bytes",
+                "at least one sample (" + std::to_string(kLogBytesPerSample) + " bytes)",
                 std::to_string(max_log_bytes));
   if (log_bytes() > max_log_bytes) {
     const std::int64_t fits = max_log_bytes / kLogBytesPerSample;  // samples that fit
     check::fail("SimConfig.log_every",
-                "large enough for the log to fit max_log_bytes = " +
-                    std::to_string(max_log_bytes) + " (this run needs " +
-                    std::to_string(log_bytes()) + " bytes; log_every >= " +
+                "large enough for the log to fit max_log_bytes = " + std::to_string(max_log_bytes) +
+                    " (this run needs " + std::to_string(log_bytes()) + " bytes; log_every >= " +
                     std::to_string((steps() + fits - 1) / fits) + " fits)",
                 std::to_string(log_every));
   }
@@ -57,7 +57,9 @@ std::int64_t SimConfig::log_samples() const noexcept {
   return (steps() + log_every - 1) / log_every;
 }
 
-std::int64_t SimConfig::log_bytes() const noexcept { return log_samples() * kLogBytesPerSample; }
+std::int64_t SimConfig::log_bytes() const noexcept {
+  return log_samples() * kLogBytesPerSample;
+}
 
 namespace {
 
@@ -112,8 +114,8 @@ SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& cont
   const std::int64_t steps = config.steps(), rows = config.log_samples();
   SimLog log;
   for (auto* v : {&log.t, &log.s}) v->assign(rows, 0.0);
-  for (auto* v : {&log.q, &log.qd, &log.q_ref, &log.qd_ref, &log.tau, &log.u1, &log.u2,
-                  &log.xhat, &log.qbar})
+  for (auto* v :
+       {&log.q, &log.qd, &log.q_ref, &log.qd_ref, &log.tau, &log.u1, &log.u2, &log.xhat, &log.qbar})
     v->assign(2 * rows, 0.0);
   log.W.assign(4 * rows, 0.0);
   log.status.assign(rows, 0);
@@ -191,13 +193,14 @@ SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& cont
       break;
     }
   }
-  log.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  log.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   log.ticks = k;
   log.samples = row;
   if (row < rows) {  // the run stopped early: drop the rows never written
     for (auto* v : {&log.t, &log.s}) v->resize(row);
-    for (auto* v : {&log.q, &log.qd, &log.q_ref, &log.qd_ref, &log.tau, &log.u1, &log.u2,
-                    &log.xhat, &log.qbar})
+    for (auto* v : {&log.q, &log.qd, &log.q_ref, &log.qd_ref, &log.tau, &log.u1, &log.u2, &log.xhat,
+                    &log.qbar})
       v->resize(2 * row);
     log.W.resize(4 * row);
     log.status.resize(row);

@@ -9,8 +9,8 @@
 namespace neurocore {
 namespace {
 
-using detail::SinCos;
 using detail::sin_cos;
+using detail::SinCos;
 
 // sin and cos of both joint angles.
 struct JointTrig {
@@ -66,8 +66,10 @@ void ArmParams::validate() const {
   // det M is concave in cos q2, so the ends cos q2 = ±1 decide.
   const TwoLinkArm arm(*this, TwoLinkArm::Unchecked{});
   const char* culprit = "ArmParams.m1, m2, m_load, l1, l2, r1, r2, g";
-  for (const auto& [name, v] : {std::pair{"ArmParams.l1", l1}, {"ArmParams.l2", l2},
-                                {"ArmParams.r1", r1}, {"ArmParams.r2", r2}})
+  for (const auto& [name, v] : {std::pair{"ArmParams.l1", l1},
+                                {"ArmParams.l2", l2},
+                                {"ArmParams.r1", r1},
+                                {"ArmParams.r2", r2}})
     if (!std::isfinite(v * v * (m1 + m2 + m_load))) culprit = name;
   for (double q2 : {0.0, M_PI}) {
     const Matrix2 M = arm.mass_matrix(Vector2(0.0, q2));
@@ -118,7 +120,9 @@ Vector2 TwoLinkArm::gravity(const Vector2& q) const noexcept {
   return {g1_ * std::cos(q[0]) + g12_ * c12, g12_ * c12};
 }
 
-Vector2 TwoLinkArm::friction(const Vector2& qd) const noexcept { return friction_of(p_, qd); }
+Vector2 TwoLinkArm::friction(const Vector2& qd) const noexcept {
+  return friction_of(p_, qd);
+}
 
 // Inline in step(): as four calls, the stages could not overlap.
 [[gnu::always_inline]] inline Vector2 TwoLinkArm::accel(const Angles& a, const Vector2& qd,
@@ -128,8 +132,8 @@ Vector2 TwoLinkArm::friction(const Vector2& qd) const noexcept { return friction
   const double c12 = a.c1 * a.c2 - a.s1 * a.s2;  // cos(q1 + q2)
   const Vector2 f = friction_of(p_, qd);
   // rhs = τ - V q' - G - F, written out from docs/theory.md section 2
-  const double r1 = tau[0] + h * qd[1] * qd[0] + h * (qd[0] + qd[1]) * qd[1] -
-                    (g1_ * a.c1 + g12_ * c12) - f[0];
+  const double r1 =
+      tau[0] + h * qd[1] * qd[0] + h * (qd[0] + qd[1]) * qd[1] - (g1_ * a.c1 + g12_ * c12) - f[0];
   const double r2 = tau[1] - h * qd[0] * qd[0] - g12_ * c12 - f[1];
   // M is SPD with det ≥ m11_min m22 - m12² > 0, so Cramer's rule is safe.
   const double inv_det = 1.0 / (m11 * m22_ - m12 * m12);

@@ -35,7 +35,9 @@ AllocCounts stop_counting() noexcept;  // turn counting off and return what was 
 class CountAllocations {
  public:
   CountAllocations() noexcept { start_counting(); }
-  ~CountAllocations() { if (running_) stop_counting(); }
+  ~CountAllocations() {
+    if (running_) stop_counting();
+  }
   CountAllocations(const CountAllocations&) = delete;
   CountAllocations& operator=(const CountAllocations&) = delete;
   AllocCounts stop() noexcept {
@@ -90,9 +92,13 @@ void* allocate_aligned(std::size_t n, std::size_t align) noexcept {
 }  // namespace
 
 #ifdef NC_TEST_ASAN
-bool c_allocators_counted() noexcept { return false; }
+bool c_allocators_counted() noexcept {
+  return false;
+}
 #else
-bool c_allocators_counted() noexcept { return true; }
+bool c_allocators_counted() noexcept {
+  return true;
+}
 #endif
 
 void start_counting() noexcept {
@@ -121,7 +127,9 @@ void* operator new[](std::size_t n) {
   if (void* p = nc_test::allocate(n)) return p;
   throw std::bad_alloc();
 }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return nc_test::allocate(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  return nc_test::allocate(n);
+}
 void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
   return nc_test::allocate(n);
 }
@@ -140,17 +148,39 @@ void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) n
   return nc_test::allocate_aligned(n, static_cast<std::size_t>(a));
 }
 
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept {
+  std::free(p);
+}
 void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept {
   std::free(p);
 }

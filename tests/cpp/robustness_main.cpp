@@ -13,8 +13,6 @@
 // derived from --seed and the case number, so a run reproduces; prints what it ran and how
 // often each flag fired; exits non-zero on any failure.
 #define NEUROCORE_ALLOC_COUNTER_DEFINE
-#include "alloc_counter.hpp"
-
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -28,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "alloc_counter.hpp"
 #include "neurocore/neurocore.hpp"
 
 namespace {
@@ -44,7 +43,9 @@ using Rng = std::mt19937_64;
 double uniform(Rng& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
 }
-bool chance(Rng& rng, double p) { return uniform(rng, 0.0, 1.0) < p; }
+bool chance(Rng& rng, double p) {
+  return uniform(rng, 0.0, 1.0) < p;
+}
 Vector2 uniform2(Rng& rng, double lo, double hi) {
   return {uniform(rng, lo, hi), uniform(rng, lo, hi)};
 }
@@ -119,7 +120,8 @@ std::unique_ptr<Controller> random_controller(Rng& rng, const SafetyConfig& safe
   }
   HybridConfig c;
   IdentifierConfig& id = c.identifier;
-  id.structure = chance(rng, 0.5) ? IdentifierStructure::parallel : IdentifierStructure::series_parallel;
+  id.structure =
+      chance(rng, 0.5) ? IdentifierStructure::parallel : IdentifierStructure::series_parallel;
   // |a| >= 1.5 keeps A3 solvable for the default R = I, Q = 1.5 I when the gain is solved
   id.A = (-uniform2(rng, 1.5, 5.0)).asDiagonal();
   id.Lambda = uniform2(rng, 0.5, 2.0);
@@ -165,14 +167,24 @@ struct Tally {
 
 // Failure kinds counted inside the loop (no strings there: formatting allocates).
 enum Failure {
-  kNonFiniteTorque, kOverLimit, kUnknownBits, kUnflaggedFault, kFalseAlarm, kTimeout,
-  kNotSafeTorque, kNonFiniteState, kN
+  kNonFiniteTorque,
+  kOverLimit,
+  kUnknownBits,
+  kUnflaggedFault,
+  kFalseAlarm,
+  kTimeout,
+  kNotSafeTorque,
+  kNonFiniteState,
+  kN
 };
-const char* const kFailureNames[kN] = {
-    "non-finite torque",         "torque beyond its limit",
-    "unknown status bits",       "bad input not flagged",
-    "fault flagged on good input", "fault_timeout not as the documented rule says",
-    "timed-out tick without the safe torque", "non-finite plant state"};
+const char* const kFailureNames[kN] = {"non-finite torque",
+                                       "torque beyond its limit",
+                                       "unknown status bits",
+                                       "bad input not flagged",
+                                       "fault flagged on good input",
+                                       "fault_timeout not as the documented rule says",
+                                       "timed-out tick without the safe torque",
+                                       "non-finite plant state"};
 
 // The stable class: the paper's arm (random payload) and hybrid controller with k = 40, a slow
 // sinusoid of at most 1 rad at 1 rad/s, no faults or limits, started on the reference.
@@ -197,9 +209,9 @@ void run_case(std::uint64_t case_seed, std::int64_t index, Tally& tally) {
     HybridConfig c;
     c.k = 40.0;
     controller = std::make_unique<HybridController>(c);
-    reference = std::make_unique<SinusoidReference>(
-        uniform2(rng, 0.0, 1.0), uniform2(rng, 0.0, 1.0), uniform2(rng, -3.2, 3.2),
-        uniform2(rng, -0.5, 0.5));
+    reference =
+        std::make_unique<SinusoidReference>(uniform2(rng, 0.0, 1.0), uniform2(rng, 0.0, 1.0),
+                                            uniform2(rng, -3.2, 3.2), uniform2(rng, -0.5, 0.5));
     const ReferenceSample r0 = reference->sample(0.0);
     x = ArmState{r0.q, r0.qd};
     dt = 1e-4;
@@ -236,14 +248,26 @@ void run_case(std::uint64_t case_seed, std::int64_t index, Tally& tally) {
       const double bad = kBadValues[tick_rng() % 4];
       const int joint = int(tick_rng() % 2);
       switch (tick_rng() % 6) {
-        case 0: q[joint] = bad; break;
-        case 1: qd[joint] = bad; break;
-        case 2: ref.q[joint] = bad; break;
-        case 3: ref.qd[joint] = bad; break;
-        case 4: ref.qdd[joint] = bad; break;
+        case 0:
+          q[joint] = bad;
+          break;
+        case 1:
+          qd[joint] = bad;
+          break;
+        case 2:
+          ref.q[joint] = bad;
+          break;
+        case 3:
+          ref.qd[joint] = bad;
+          break;
+        case 4:
+          ref.qdd[joint] = bad;
+          break;
         // a control period must be finite and positive; a huge finite one (1e300) is not a
         // measurement fault (the identifier rejects its update instead)
-        default: tick_dt = std::isfinite(bad) ? (tick_rng() % 2 ? 0.0 : -dt) : bad; break;
+        default:
+          tick_dt = std::isfinite(bad) ? (tick_rng() % 2 ? 0.0 : -dt) : bad;
+          break;
       }
     }
     const ControlOutput out = controller->step(q, qd, ref, tick_dt);
@@ -370,18 +394,19 @@ int main(int argc, char** argv) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  std::printf("neurocore_robustness: seed %llu, %lld cases (%lld PD, %lld hybrid; %lld with "
-              "torque limits), %lld ticks, %lld injected faults, %.1f s\n",
-              static_cast<unsigned long long>(seed), static_cast<long long>(tally.cases),
-              static_cast<long long>(tally.pd_cases),
-              static_cast<long long>(tally.cases - tally.pd_cases),
-              static_cast<long long>(tally.limited_cases), static_cast<long long>(tally.ticks),
-              static_cast<long long>(tally.injected), seconds);
-  std::printf("  %lld sustained fault episodes, %lld cases timed out, timeout rule checked on "
-              "%lld cases; %lld stable-class cases, worst tracking error %.3g rad (bound %g)\n",
-              static_cast<long long>(tally.episodes), static_cast<long long>(tally.timeout_cases),
-              static_cast<long long>(tally.modelled_cases),
-              static_cast<long long>(tally.stable_cases), tally.worst_stable_error, kStableBound);
+  std::printf(
+      "neurocore_robustness: seed %llu, %lld cases (%lld PD, %lld hybrid; %lld with "
+      "torque limits), %lld ticks, %lld injected faults, %.1f s\n",
+      static_cast<unsigned long long>(seed), static_cast<long long>(tally.cases),
+      static_cast<long long>(tally.pd_cases), static_cast<long long>(tally.cases - tally.pd_cases),
+      static_cast<long long>(tally.limited_cases), static_cast<long long>(tally.ticks),
+      static_cast<long long>(tally.injected), seconds);
+  std::printf(
+      "  %lld sustained fault episodes, %lld cases timed out, timeout rule checked on "
+      "%lld cases; %lld stable-class cases, worst tracking error %.3g rad (bound %g)\n",
+      static_cast<long long>(tally.episodes), static_cast<long long>(tally.timeout_cases),
+      static_cast<long long>(tally.modelled_cases), static_cast<long long>(tally.stable_cases),
+      tally.worst_stable_error, kStableBound);
   for (int b = 0; b < kStatusFlagCount; ++b)
     std::printf("  %-18s %8lld cases  %10lld ticks\n", status_name(static_cast<Status>(1u << b)),
                 static_cast<long long>(tally.flag_cases[b]),

@@ -79,7 +79,8 @@ struct Scenario {
 
 TEST(HybridController, TermsMatchAHandComputation) {
   for (SwitchingLaw law : {SwitchingLaw::boundary_layer, SwitchingLaw::sign}) {
-    for (IdentifierStructure structure : {IdentifierStructure::parallel, IdentifierStructure::series_parallel}) {
+    for (IdentifierStructure structure :
+         {IdentifierStructure::parallel, IdentifierStructure::series_parallel}) {
       HybridConfig cfg;
       cfg.switching = law;
       cfg.identifier.structure = structure;
@@ -98,8 +99,8 @@ TEST(HybridController, TermsMatchAHandComputation) {
       const Vector2 qbar = s.qd + L * s.q;
       const Vector2 x_star = s.ref.qd + L * s.ref.q;  // (1.525, 0.44)
       const Vector2 phi = s.ref.qdd + L * s.ref.qd;
-      const Vector2 sig = sigma_ref(cfg.identifier,
-                                    structure == IdentifierStructure::parallel ? cfg.identifier.xhat0 : qbar);
+      const Vector2 sig = sigma_ref(
+          cfg.identifier, structure == IdentifierStructure::parallel ? cfg.identifier.xhat0 : qbar);
       const Vector2 u1 = phi - A * x_star - cfg.identifier.W0 * sig;
       const Vector2 delta_star = qbar - x_star;  // (0.025, -0.27): inside, outside δ = 0.1
       ASSERT_LT(std::abs(delta_star[0]), cfg.delta);
@@ -151,8 +152,8 @@ TEST(HybridController, LearningOffKeepsW0) {
   HybridController hybrid(cfg);
   for (int k = 0; k < 1000; ++k) {
     // far from the reference, so learning would otherwise be on (‖Δ‖ > 1)
-    const ControlOutput out = hybrid.step(Vector2(2.0, -2.0), Vector2(3.0, 1.0),
-                                          ReferenceSample{}, 1e-3);
+    const ControlOutput out =
+        hybrid.step(Vector2(2.0, -2.0), Vector2(3.0, 1.0), ReferenceSample{}, 1e-3);
     ASSERT_EQ(out.status, Status::ok);
   }
   EXPECT_EQ(hybrid.identifier().W(), cfg.identifier.W0);
@@ -236,8 +237,7 @@ void check_fault_path(const Config& base) {
           const std::string where = where_os.str();
           EXPECT_TRUE(has(bad.status, Status::measurement_fault)) << where;
           EXPECT_TRUE(bad.tau.allFinite()) << where;
-          EXPECT_EQ(bad.tau, mode == FaultTorque::hold_last ? first.tau : Vector2::Zero())
-              << where;
+          EXPECT_EQ(bad.tau, mode == FaultTorque::hold_last ? first.tau : Vector2::Zero()) << where;
           if (id) {
             EXPECT_EQ(id->xhat(), xhat) << where;
             EXPECT_EQ(id->W(), W) << where;

@@ -1,6 +1,7 @@
-// The dynamic neural network identifier of docs/theory.md section 3: configuration, one explicit-Euler
-// step against a hand computation, the dead zone, the solved gains, the robust modifications,
-// the fault paths, and its behaviour over long runs (Remark 4; the paper's Figs. 2, 3).
+// The dynamic neural network identifier of docs/theory.md section 3: configuration, one
+// explicit-Euler step against a hand computation, the dead zone, the solved gains, the robust
+// modifications, the fault paths, and its behaviour over long runs (Remark 4; the paper's Figs. 2,
+// 3).
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -83,9 +84,9 @@ TEST(IdentifierConfig, RejectsEachBadFieldByName) {
   // and the defaults, and the limits of what is allowed, are accepted
   IdentifierConfig ok;
   EXPECT_NO_THROW(DnnIdentifier{ok});
-  ok.eta_bar = 0.0;      // no dead zone
-  ok.K_bar.setZero();    // no learning
-  ok.w_max = 2.0;        // exactly ‖W0‖_F
+  ok.eta_bar = 0.0;    // no dead zone
+  ok.K_bar.setZero();  // no learning
+  ok.w_max = 2.0;      // exactly ‖W0‖_F
   EXPECT_NO_THROW(DnnIdentifier{ok});
 }
 
@@ -119,7 +120,8 @@ IdentifierConfig unusual_config(IdentifierStructure structure) {
 }
 
 TEST(DnnIdentifier, StepIsTheExplicitEulerUpdate) {
-  for (IdentifierStructure structure : {IdentifierStructure::parallel, IdentifierStructure::series_parallel}) {
+  for (IdentifierStructure structure :
+       {IdentifierStructure::parallel, IdentifierStructure::series_parallel}) {
     const IdentifierConfig cfg = unusual_config(structure);
     DnnIdentifier id(cfg);
     Vector2 xhat = cfg.xhat0;
@@ -163,12 +165,13 @@ TEST(DnnIdentifier, DeadZoneAndFrozenLearningLeaveWUnchanged) {
       cfg.xhat0 + 1e-3 * (cfg.A * cfg.xhat0 + cfg.W0 * sigma_ref(cfg, cfg.xhat0) + Vector2(1, 2));
   ASSERT_EQ(id.step(Vector2::Zero(), qbar, Vector2(1.0, 2.0), 1e-3), Status::ok);
   EXPECT_FALSE(id.learning_active());
-  EXPECT_EQ(id.W(), cfg.W0);  // exactly: s = 0
+  EXPECT_EQ(id.W(), cfg.W0);                             // exactly: s = 0
   EXPECT_LT((id.xhat() - expected_xhat).norm(), 1e-15);  // x̂ still integrates
 
   // outside the dead zone learn = false freezes W as well
   DnnIdentifier frozen(cfg);
-  ASSERT_EQ(frozen.step(Vector2::Zero(), Vector2(5.0, -5.0), Vector2::Zero(), 1e-3, false), Status::ok);
+  ASSERT_EQ(frozen.step(Vector2::Zero(), Vector2(5.0, -5.0), Vector2::Zero(), 1e-3, false),
+            Status::ok);
   EXPECT_FALSE(frozen.learning_active());
   EXPECT_EQ(frozen.W(), cfg.W0);
   // while with learning on the same step does change W
@@ -216,7 +219,8 @@ TEST(DnnIdentifier, LeakageShrinksWInsideTheDeadZone) {
   cfg.xhat0 = Vector2(0.1, 0.1);
   DnnIdentifier id(cfg);
   const double dt = 1e-3;
-  ASSERT_EQ(id.step(Vector2::Zero(), Vector2::Zero(), Vector2::Zero(), dt), Status::ok);  // ‖Δ‖ = 0.14 < 1
+  ASSERT_EQ(id.step(Vector2::Zero(), Vector2::Zero(), Vector2::Zero(), dt),
+            Status::ok);  // ‖Δ‖ = 0.14 < 1
   EXPECT_FALSE(id.learning_active());
   // σ-modification only: W' = -σ_w K̄ W
   const Matrix2 expected = cfg.W0 - dt * cfg.leakage * cfg.K_bar * cfg.W0;
@@ -246,7 +250,7 @@ TEST(DnnIdentifier, ProjectionKeepsWithinWMax) {
     return worst;
   };
   EXPECT_LE(run(2.5), 2.5 * (1 + 1e-15));  // rescaling to w_max: one rounding
-  EXPECT_GT(run(kInf), 10.0);                // without projection the same input goes far
+  EXPECT_GT(run(kInf), 10.0);              // without projection the same input goes far
 }
 
 // --- faults ----------------------------------------------------------------------------------
@@ -254,7 +258,8 @@ TEST(DnnIdentifier, ProjectionKeepsWithinWMax) {
 TEST(DnnIdentifier, NonFiniteInputIsAMeasurementFaultAndChangesNothing) {
   const IdentifierConfig cfg = unusual_config(IdentifierStructure::parallel);
   DnnIdentifier id(cfg);
-  ASSERT_EQ(id.step(Vector2::Zero(), Vector2(1.0, 1.0), Vector2(0.5, 0.5), 1e-3), Status::ok);  // some history
+  ASSERT_EQ(id.step(Vector2::Zero(), Vector2(1.0, 1.0), Vector2(0.5, 0.5), 1e-3),
+            Status::ok);  // some history
   const Vector2 xhat = id.xhat(), error = id.error();
   const Matrix2 W = id.W();
   const Vector2 good(0.2, 0.1);
@@ -281,16 +286,19 @@ TEST(DnnIdentifier, UpdateBeyondBoundsIsRejected) {
   cfg.xhat_bound = 1.0;
   DnnIdentifier id(cfg);
   // x̂ + dt u = 1e-3 * 5e3 = 5 > 1
-  EXPECT_EQ(id.step(Vector2::Zero(), Vector2::Zero(), Vector2(5e3, 0.0), 1e-3), Status::identifier_fault);
+  EXPECT_EQ(id.step(Vector2::Zero(), Vector2::Zero(), Vector2(5e3, 0.0), 1e-3),
+            Status::identifier_fault);
   EXPECT_EQ(id.xhat(), cfg.xhat0);
   EXPECT_EQ(id.W(), cfg.W0);
-  EXPECT_EQ(id.step(Vector2::Zero(), Vector2::Zero(), Vector2(1.0, 0.0), 1e-3), Status::ok);  // a sane one passes
+  EXPECT_EQ(id.step(Vector2::Zero(), Vector2::Zero(), Vector2(1.0, 0.0), 1e-3),
+            Status::ok);  // a sane one passes
 
   IdentifierConfig wcfg;
   wcfg.w_bound = 2.1;  // ‖W0‖_F = 2
   DnnIdentifier wid(wcfg);
   // Δ = (0, 0) - (100, 100), σ(0) = 0.5: ΔW = dt K̄ Δ σᵀ has norm 1e-2 * 10 * 141 * 0.7 ~ 10
-  EXPECT_EQ(wid.step(Vector2::Zero(), Vector2(100.0, 100.0), Vector2::Zero(), 1e-2), Status::identifier_fault);
+  EXPECT_EQ(wid.step(Vector2::Zero(), Vector2(100.0, 100.0), Vector2::Zero(), 1e-2),
+            Status::identifier_fault);
   EXPECT_EQ(wid.W(), wcfg.W0);
   EXPECT_EQ(wid.xhat(), wcfg.xhat0);
 }
@@ -337,7 +345,8 @@ Remark4 run_exact_dnn(IdentifierStructure structure) {
 }
 
 TEST(DnnIdentifier, Remark4ErrorVanishesForAnExactDnnPlant) {
-  for (IdentifierStructure structure : {IdentifierStructure::series_parallel, IdentifierStructure::parallel}) {
+  for (IdentifierStructure structure :
+       {IdentifierStructure::series_parallel, IdentifierStructure::parallel}) {
     const Remark4 r = run_exact_dnn(structure);
     // Measured: RMS ‖Δ‖ over the last 10 s ~ 1e-8 from ‖Δ(0)‖ = 0.71, and ‖W - W*‖ ~ 1e-8.
     // Any modelling error of size η would leave Δ ~ η / 2 (|A| = 2); 1e-6 relative admits
@@ -357,8 +366,7 @@ TEST(DnnIdentifier, PaperIdentificationUnderPDStaysBounded) {
   sim.log_every = 100;
   PDController pd;
   DnnIdentifier observer;  // paper defaults: parallel, K̄ = 10 I, η̄ = 1, W0 = ones
-  const SimLog log =
-      simulate(sim, TwoLinkArm{}, pd, SinusoidReference::paper(), &observer);
+  const SimLog log = simulate(sim, TwoLinkArm{}, pd, SinusoidReference::paper(), &observer);
   ASSERT_FALSE(log.diverged);
   ASSERT_EQ(log.samples, 6000);
   double max_w = 0, max_delta = 0, late_sq = 0, qbar_sq = 0;

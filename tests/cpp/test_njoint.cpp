@@ -36,18 +36,24 @@ using JointCases = ::testing::Types<Joints<6, 6>, Joints<7, 7>, Joints<Dynamic, 
 
 template <int N>
 IdentifierConfigT<N> identifier_config(Index n) {
-  if constexpr (N == Dynamic) return IdentifierConfigT<N>(n);
-  else return IdentifierConfigT<N>();
+  if constexpr (N == Dynamic)
+    return IdentifierConfigT<N>(n);
+  else
+    return IdentifierConfigT<N>();
 }
 template <int N>
 HybridConfigT<N> hybrid_config(Index n) {
-  if constexpr (N == Dynamic) return HybridConfigT<N>(n);
-  else return HybridConfigT<N>();
+  if constexpr (N == Dynamic)
+    return HybridConfigT<N>(n);
+  else
+    return HybridConfigT<N>();
 }
 template <int N>
 PDConfigT<N> pd_config(Index n) {
-  if constexpr (N == Dynamic) return PDConfigT<N>(n);
-  else return PDConfigT<N>();
+  if constexpr (N == Dynamic)
+    return PDConfigT<N>(n);
+  else
+    return PDConfigT<N>();
 }
 template <int N>
 ReferenceSampleT<N> sample_of(Index n) {
@@ -231,10 +237,12 @@ TEST(NJointConfig, WrongSizesAreRefusedNamingTheFieldAndTheSizes) {
   expect_message(hybrid([&](H& c) { c.safety.safe_torque = VectorXd::Zero(7); }),
                  "HybridConfig.safety.safe_torque: expected 6, got 7");
   // sub-configs built for another joint count
-  expect_message(hybrid([&](H& c) { c.safety = SafetyConfigT<Dynamic>(5); }),
-                 "HybridConfig.safety: expected 6 joints (those of HybridConfig.identifier), got 5");
-  expect_message(hybrid([&](H& c) { c.identifier = IdentifierConfigT<Dynamic>(5); }),
-                 "HybridConfig.safety: expected 5 joints (those of HybridConfig.identifier), got 6");
+  expect_message(
+      hybrid([&](H& c) { c.safety = SafetyConfigT<Dynamic>(5); }),
+      "HybridConfig.safety: expected 6 joints (those of HybridConfig.identifier), got 5");
+  expect_message(
+      hybrid([&](H& c) { c.identifier = IdentifierConfigT<Dynamic>(5); }),
+      "HybridConfig.safety: expected 5 joints (those of HybridConfig.identifier), got 6");
   expect_message(
       [&] {
         PDConfigT<Dynamic> c(6);
@@ -255,8 +263,11 @@ TEST(NJointConfig, WrongSizesAreRefusedNamingTheFieldAndTheSizes) {
                  "SinusoidReference.amplitude: expected at least 1 joint, got 0");
   expect_message([&] { ConstantReferenceT<Dynamic>{VectorXd()}; },
                  "ConstantReference.q: expected at least 1 joint, got 0");
-  expect_message([&] { SampledReferenceT<Dynamic>({0.0, 1.0, 2.0}, {v6, v6, v5}); },
-                 "SampledReference.q[2]: expected 6, got 5");
+  expect_message(
+      [&] {
+        SampledReferenceT<Dynamic>({0.0, 1.0, 2.0}, {v6, v6, v5});
+      },
+      "SampledReference.q[2]: expected 6, got 5");
 }
 
 // --- one step against a hand computation ------------------------------------------------------
@@ -287,10 +298,10 @@ TYPED_TEST(NJoint, IdentifierStepIsTheExplicitEulerUpdate) {
       EXPECT_LT((VectorXd(id.neural_term()) - W * s).norm(), 1e-14);
       Vec sigma_out(n);
       id.sigma_into(q, sigma_out);
-      EXPECT_LT((VectorXd(sigma_out) -
-                 sigma_ref(cfg.sigma_a, cfg.sigma_b, cfg.sigma_c, VectorXd(q)))
-                    .norm(),
-                1e-15);
+      EXPECT_LT(
+          (VectorXd(sigma_out) - sigma_ref(cfg.sigma_a, cfg.sigma_b, cfg.sigma_c, VectorXd(q)))
+              .norm(),
+          1e-15);
       const VectorXd xhat_next = xhat + dt * (A * xhat + W * s + VectorXd(u));
       const MatrixXd W_next = W - dt * K_bar * delta * s.transpose();
       ASSERT_EQ(id.update(u, dt), Status::ok);
@@ -363,8 +374,8 @@ TYPED_TEST(NJoint, HybridStepTermsMatchAHandComputation) {
       // Pc solves Aᵀ Pc + Pc A = -Qc
       EXPECT_LT((A.transpose() * Pc + Pc * A + MatrixXd(cfg.Qc)).norm(), 1e-13);
       // the identifier stepped with the torque applied
-      const VectorXd xhat1 = VectorXd(ic.xhat0) +
-                             1e-4 * (A * VectorXd(ic.xhat0) + MatrixXd(ic.W0) * sig + u1 + u2);
+      const VectorXd xhat1 =
+          VectorXd(ic.xhat0) + 1e-4 * (A * VectorXd(ic.xhat0) + MatrixXd(ic.W0) * sig + u1 + u2);
       EXPECT_LT((VectorXd(hybrid.identifier().xhat()) - xhat1).norm(), 1e-14);
     }
   }
@@ -396,8 +407,8 @@ bool same_bits(const MatrixXd& a, const MatrixXd& b) {
 // Runs fixed N and Dynamic(N) side by side through the same closed loop (a crude plant so
 // that the states move: q'' = τ / 10 - q'), comparing every output and identifier state.
 template <int N>
-void expect_dynamic_equals_fixed(IdentifierStructure structure, SwitchingLaw law,
-                                 bool solved_gain, bool robust, int ticks) {
+void expect_dynamic_equals_fixed(IdentifierStructure structure, SwitchingLaw law, bool solved_gain,
+                                 bool robust, int ticks) {
   SCOPED_TRACE("N = " + std::to_string(N));
   HybridConfigT<N> fixed_cfg;
   fixed_cfg.identifier = unusual_identifier<N>(N, structure);
@@ -500,7 +511,8 @@ void expect_dynamic_equals_fixed(IdentifierStructure structure, SwitchingLaw law
     ASSERT_TRUE(same_bits(pf.tau, pdn.tau)) << "PD, tick " << k;
     ASSERT_EQ(obs_fixed.step(q_meas, qd, out_fixed.tau, dt),
               obs_dyn.step(VectorXd(q_meas), VectorXd(qd), VectorXd(out_fixed.tau), dt));
-    ASSERT_TRUE(same_bits(obs_fixed.W(), obs_dyn.W()) && same_bits(obs_fixed.xhat(), obs_dyn.xhat()))
+    ASSERT_TRUE(same_bits(obs_fixed.W(), obs_dyn.W()) &&
+                same_bits(obs_fixed.xhat(), obs_dyn.xhat()))
         << "observer, tick " << k;
     // a crude plant, so that the inputs move with the torque
     const Vector<N> qdd = out_fixed.tau / 10.0 - qd;
@@ -510,7 +522,8 @@ void expect_dynamic_equals_fixed(IdentifierStructure structure, SwitchingLaw law
 }
 
 TEST(NJointBits, DynamicEqualsFixedBitForBitOverManyTicks) {
-  for (IdentifierStructure s : {IdentifierStructure::parallel, IdentifierStructure::series_parallel}) {
+  for (IdentifierStructure s :
+       {IdentifierStructure::parallel, IdentifierStructure::series_parallel}) {
     for (SwitchingLaw law : {SwitchingLaw::boundary_layer, SwitchingLaw::sign}) {
       const bool solved = law == SwitchingLaw::sign, robust = s == IdentifierStructure::parallel;
       expect_dynamic_equals_fixed<2>(s, law, solved, robust, 3000);
@@ -630,7 +643,8 @@ double closed_loop_error(const HybridConfigT<N>& cfg, double* pd_error) {
       reference.sample_into(t, ref);
       ctrl.step_into(q, qd, ref, dt, out);
       if (is_fault(out.status)) return kInf;
-      if (t >= settle) worst[c] = std::max(worst[c], (VectorXd(q - VectorXd(ref.q))).cwiseAbs().maxCoeff());
+      if (t >= settle)
+        worst[c] = std::max(worst[c], (VectorXd(q - VectorXd(ref.q))).cwiseAbs().maxCoeff());
       plant.step(q, qd, VectorXd(out.tau), dt);
     }
   }

@@ -4,8 +4,6 @@
 // This file holds the one definition of the counting allocators for the neurocore_tests
 // binary; they are active only inside the counted regions below.
 #define NEUROCORE_ALLOC_COUNTER_DEFINE
-#include "alloc_counter.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "alloc_counter.hpp"
 #include "neurocore/neurocore.hpp"
 
 // Arguments for the noexcept checks come from ref<T>() (declared, never defined, noexcept,
@@ -40,7 +39,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // --- static: every per-tick entry point is noexcept ------------------------------------------
 
-
 static_assert(noexcept(ref<const TwoLinkArm>().step(ref<ArmState>(), v(), 0.0)));
 static_assert(noexcept(ref<const TwoLinkArm>().step(ref<ArmState>(), v(), 0.0,
                                                     Integrator::semi_implicit_euler)));
@@ -61,8 +59,7 @@ static_assert(noexcept(ref<const DnnIdentifier>().neural_term()));
 static_assert(noexcept(ref<DnnIdentifier>().reset()));
 static_assert(noexcept(ref<const DnnIdentifier>().sigma(v())));
 static_assert(noexcept(ref<PDController>().step(v(), v(), ref<const ReferenceSample>(), 0.0)));
-static_assert(
-    noexcept(ref<HybridController>().step(v(), v(), ref<const ReferenceSample>(), 0.0)));
+static_assert(noexcept(ref<HybridController>().step(v(), v(), ref<const ReferenceSample>(), 0.0)));
 static_assert(noexcept(ref<Controller>().step(v(), v(), ref<const ReferenceSample>(), 0.0)));
 static_assert(noexcept(ref<Controller>().reset()));
 static_assert(noexcept(ref<const Reference>().sample(0.0)));
@@ -81,8 +78,8 @@ constexpr bool per_tick_calls_are_noexcept() {
   static_assert(noexcept(ref<const DnnIdentifierT<N>>().neural_term_into(ref<Vector<N>>())));
   static_assert(noexcept(ref<const DnnIdentifierT<N>>().sigma_into(vn<N>(), ref<Vector<N>>())));
   static_assert(noexcept(ref<DnnIdentifierT<N>>().reset()));
-  static_assert(noexcept(ref<ControllerT<N>>().step_into(vn<N>(), vn<N>(), ref<const Sample>(),
-                                                         0.0, ref<Output>())));
+  static_assert(noexcept(
+      ref<ControllerT<N>>().step_into(vn<N>(), vn<N>(), ref<const Sample>(), 0.0, ref<Output>())));
   static_assert(noexcept(ref<ControllerT<N>>().step(vn<N>(), vn<N>(), ref<const Sample>(), 0.0)));
   static_assert(noexcept(ref<HybridControllerT<N>>().step_into(
       vn<N>(), vn<N>(), ref<const Sample>(), 0.0, ref<Output>())));
@@ -164,7 +161,8 @@ TEST(RealTimeRules, PlantStepAllocatesNothing) {
 }
 
 TEST(RealTimeRules, IdentifierStepAllocatesNothing) {
-  for (IdentifierStructure structure : {IdentifierStructure::parallel, IdentifierStructure::series_parallel}) {
+  for (IdentifierStructure structure :
+       {IdentifierStructure::parallel, IdentifierStructure::series_parallel}) {
     IdentifierConfig cfg;
     cfg.structure = structure;
     cfg.gain_source = GainSource::solved;
@@ -198,10 +196,18 @@ void run_controller(C& controller, const Reference& reference, int& faults,
     Vector2 q(std::sin(t) + 0.1, std::cos(t) - 0.1), qd(std::cos(t), -std::sin(t));
     if (k % 13 == 0) {
       switch ((k / 13) % 4) {
-        case 0: q[0] = kNaN; break;
-        case 1: qd[1] = std::numeric_limits<double>::infinity(); break;
-        case 2: ref.qdd[0] = kNaN; break;
-        default: q[1] = 1e300; break;
+        case 0:
+          q[0] = kNaN;
+          break;
+        case 1:
+          qd[1] = std::numeric_limits<double>::infinity();
+          break;
+        case 2:
+          ref.qdd[0] = kNaN;
+          break;
+        default:
+          q[1] = 1e300;
+          break;
       }
     }
     const ControlOutput out = controller.step(q, qd, ref, 1e-4);

@@ -1,5 +1,5 @@
-// References (docs/theory.md section 4) and the closed-loop simulator, ending with the paper's claims
-// (docs/theory.md section 5) on its default 20 s scenario.
+// References (docs/theory.md section 4) and the closed-loop simulator, ending with the paper's
+// claims (docs/theory.md section 5) on its default 20 s scenario.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -44,9 +44,9 @@ TEST(SinusoidReference, PaperIsSinCos) {
     EXPECT_NEAR(s.qdd[0], -std::sin(t), tol);
     EXPECT_NEAR(s.qdd[1], -std::cos(t), tol);
   }
-  EXPECT_THROW(SinusoidReference(Vector2(kNaN, 1), Vector2::Ones(), Vector2::Zero(),
-                                 Vector2::Zero()),
-               ConfigError);
+  EXPECT_THROW(
+      SinusoidReference(Vector2(kNaN, 1), Vector2::Ones(), Vector2::Zero(), Vector2::Zero()),
+      ConfigError);
 }
 
 TEST(ConstantReference, HoldsStill) {

@@ -178,33 +178,45 @@ TEST(Riccati, ScalarClosedForm) {
                                    MatrixXd::Constant(1, 1, 1.5));
   EXPECT_NEAR(P(0, 0), 0.375, 1e-15);
   // Q = 0 with R > 0: the only stabilizing solution is P = 0, which is not positive definite
-  expect_error([] {
-    solve_riccati(MatrixXd::Constant(1, 1, -1.0), MatrixXd::Ones(1, 1), MatrixXd::Zero(1, 1));
-  }, {"positive definite"});
+  expect_error(
+      [] {
+        solve_riccati(MatrixXd::Constant(1, 1, -1.0), MatrixXd::Ones(1, 1), MatrixXd::Zero(1, 1));
+      },
+      {"positive definite"});
 }
 
 TEST(Riccati, NoStabilizingSolution) {
   // a² < r q: the scalar quadratic has no real root
-  expect_error([] {
-    solve_riccati(MatrixXd::Constant(1, 1, -1.0), MatrixXd::Constant(1, 1, 2.0),
-                  MatrixXd::Constant(1, 1, 0.6));
-  }, {"no stabilizing solution"});
+  expect_error(
+      [] {
+        solve_riccati(MatrixXd::Constant(1, 1, -1.0), MatrixXd::Constant(1, 1, 2.0),
+                      MatrixXd::Constant(1, 1, 0.6));
+      },
+      {"no stabilizing solution"});
   // a² = r q: the double root p = -a / r makes A + R P = 0, not Hurwitz
-  expect_error([] {
-    solve_riccati(MatrixXd::Constant(1, 1, -2.0), MatrixXd::Constant(1, 1, 1.0),
-                  MatrixXd::Constant(1, 1, 4.0));
-  }, {"no stabilizing solution"});
+  expect_error(
+      [] {
+        solve_riccati(MatrixXd::Constant(1, 1, -2.0), MatrixXd::Constant(1, 1, 1.0),
+                      MatrixXd::Constant(1, 1, 4.0));
+      },
+      {"no stabilizing solution"});
   // matrix case: the identifier's default A with R, Q too large
-  expect_error([] {
-    solve_riccati(-2.0 * MatrixXd::Identity(2, 2), 3.0 * MatrixXd::Identity(2, 2),
-                  2.0 * MatrixXd::Identity(2, 2));
-  }, {"no stabilizing solution"});
+  expect_error(
+      [] {
+        solve_riccati(-2.0 * MatrixXd::Identity(2, 2), 3.0 * MatrixXd::Identity(2, 2),
+                      2.0 * MatrixXd::Identity(2, 2));
+      },
+      {"no stabilizing solution"});
 }
 
-MatrixXd scalar(double v) { return MatrixXd::Constant(1, 1, v); }
+MatrixXd scalar(double v) {
+  return MatrixXd::Constant(1, 1, v);
+}
 
 // The smaller root of 2 a p + r p² + q = 0 without the cancellation in (-a - sqrt(a² - rq)) / r.
-double scalar_root(double a, double r, double q) { return q / (-a + std::sqrt(a * a - r * q)); }
+double scalar_root(double a, double r, double q) {
+  return q / (-a + std::sqrt(a * a - r * q));
+}
 
 // (t A, t s R, t Q / s) has the solution P / s for every time scale t > 0 and unit scale s > 0
 // (the equation is multiplied by t, and P R P = (P / s)(s R)(P / s) s), with the same closed loop
@@ -215,8 +227,11 @@ TEST(Riccati, ImaginaryAxisTestIsRelativeToTheProblemsScale) {
   // the issue's case: r = 0 is the Lyapunov equation, p = -q / (2a) = 5e9
   EXPECT_NEAR(solve_riccati(scalar(-1e-10), scalar(0.0), scalar(1.0))(0, 0), 5e9, 1e-15 * 5e9);
   // the same slow time scale with r > 0, and R, Q in units 1e23 apart (‖H‖ = 1e11, gap 0.95)
-  for (auto [a, r, q] : {std::tuple{-1e-10, 1e-30, 1.0}, {-1e-10, 5e-21, 1.0},
-                         {-1.0, 1e-12, 1e11}, {-1e-6, 1e-12, 0.5}, {-3e7, 1e9, 0.5}}) {
+  for (auto [a, r, q] : {std::tuple{-1e-10, 1e-30, 1.0},
+                         {-1e-10, 5e-21, 1.0},
+                         {-1.0, 1e-12, 1e11},
+                         {-1e-6, 1e-12, 0.5},
+                         {-3e7, 1e9, 0.5}}) {
     const double p = scalar_root(a, r, q);
     EXPECT_NEAR(solve_riccati(scalar(a), scalar(r), scalar(q))(0, 0), p, 1e-13 * p)
         << a << " " << r << " " << q;
@@ -429,10 +444,12 @@ TEST(FrequencyCondition, SufficientForTheRiccatiSolution) {
   EXPECT_TRUE(fc.satisfied);
   EXPECT_NEAR(fc.min_eigenvalue, 2.5, 1e-14);
   // R must be invertible
-  expect_error([] {
-    frequency_condition(-MatrixXd::Identity(2, 2), MatrixXd::Zero(2, 2),
-                        MatrixXd::Identity(2, 2));
-  }, {"frequency_condition: R", "positive definite"});
+  expect_error(
+      [] {
+        frequency_condition(-MatrixXd::Identity(2, 2), MatrixXd::Zero(2, 2),
+                            MatrixXd::Identity(2, 2));
+      },
+      {"frequency_condition: R", "positive definite"});
 }
 
 }  // namespace

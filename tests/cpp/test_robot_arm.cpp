@@ -4,8 +4,6 @@
 // Its own program (built only with Pinocchio), so it holds its own definition of the counting
 // allocators.
 #define NEUROCORE_ALLOC_COUNTER_DEFINE
-#include "alloc_counter.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "alloc_counter.hpp"
 #include "neurocore/robot_arm.hpp"
 #include "neurocore/two_link_arm.hpp"
 
@@ -46,7 +45,9 @@ RobotArmConfig paper_friction() {
   return c;
 }
 
-VectorXd dyn(const Vector2& v) { return VectorXd(v); }
+VectorXd dyn(const Vector2& v) {
+  return VectorXd(v);
+}
 
 // An example-robot-data URDF, or "" when the package was not found at configure time.
 std::string robot_urdf(const std::string& relative) {
@@ -70,13 +71,19 @@ void expect_matches_two_link_arm(RobotArm& robot, const TwoLinkArm& arm) {
     const VectorXd Q = dyn(q), QD = dyn(qd);
     EXPECT_LE((robot.mass_matrix(Q) - MatrixXd(arm.mass_matrix(q))).cwiseAbs().maxCoeff(), 1e-9);
     EXPECT_LE((robot.coriolis_times_qd(Q, QD) - dyn(arm.coriolis_matrix(q, qd) * qd))
-                  .cwiseAbs().maxCoeff(), 1e-9);
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-9);
     EXPECT_LE((robot.gravity(Q) - dyn(arm.gravity(q))).cwiseAbs().maxCoeff(), 1e-9);
     EXPECT_LE((robot.friction(QD) - dyn(arm.friction(qd))).cwiseAbs().maxCoeff(), 1e-15);
     EXPECT_LE((robot.forward_dynamics(Q, QD, dyn(tau)) - dyn(arm.forward_dynamics(q, qd, tau)))
-                  .cwiseAbs().maxCoeff(), 1e-9);
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-9);
     EXPECT_LE((robot.inverse_dynamics(Q, QD, dyn(qdd)) - dyn(arm.inverse_dynamics(q, qd, qdd)))
-                  .cwiseAbs().maxCoeff(), 1e-9);
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-9);
   }
 }
 
@@ -268,7 +275,8 @@ TEST(RobotArm, BadConfigsNameTheFieldAndValue) {
   EXPECT_NE(config_error(kTwoLink, c).find("no movable joint"), std::string::npos);
   // locking one joint leaves a one-joint arm
   c.locked_joints = {"joint1"};
-  EXPECT_EQ(RobotArm::from_urdf_file(kTwoLink, c).joint_names(), std::vector<std::string>{"joint2"});
+  EXPECT_EQ(RobotArm::from_urdf_file(kTwoLink, c).joint_names(),
+            std::vector<std::string>{"joint2"});
 
   EXPECT_NE(config_error("/no/such/file.urdf", {}).find("cannot open"), std::string::npos);
   EXPECT_THROW(RobotArm::from_urdf_string("<robot name='x'><link name='a'/>", {}), ConfigError);
@@ -334,7 +342,8 @@ TEST(RobotArm, PandaWithLockedFingersHasSevenJoints) {
   c.locked_joints = {"panda_finger_joint1", "panda_finger_joint2"};
   RobotArm robot = RobotArm::from_urdf_file(urdf, c);
   ASSERT_EQ(robot.n_joints(), 7);
-  for (int i = 0; i < 7; ++i) EXPECT_EQ(robot.joint_names()[i], "panda_joint" + std::to_string(i + 1));
+  for (int i = 0; i < 7; ++i)
+    EXPECT_EQ(robot.joint_names()[i], "panda_joint" + std::to_string(i + 1));
   EXPECT_DOUBLE_EQ(robot.position_lower_limit()[3], -3.0718);
   EXPECT_DOUBLE_EQ(robot.effort_limit()[0], 87.0);
   // without locking, the fingers are two more (prismatic) joints

@@ -75,7 +75,7 @@ TYPED_TEST(FaultTimeout, PdTorqueAfterRecoveryIsTheLaw) {
   if constexpr (std::is_same_v<TypeParam, PDController>) {
     PDController c(timeout_config<PDConfig>(0, 1));
     const ReferenceSample ref = reference();
-    EXPECT_EQ(c.step(kBad, kQd, ref, kDt).tau, kSafe);  // max_hold_ticks = 0: safe at once
+    EXPECT_EQ(c.step(kBad, kQd, ref, kDt).tau, kSafe);     // max_hold_ticks = 0: safe at once
     const ControlOutput back = c.step(kQ, kQd, ref, kDt);  // recovery_ticks = 1
     EXPECT_EQ(back.status, Status::ok);
     EXPECT_EQ(back.tau, -10.0 * (kQ - ref.q) - 5.0 * (kQd - ref.qd));
@@ -127,8 +127,8 @@ TYPED_TEST(FaultTimeout, DefaultIsTenMillisecondsAtTenKilohertz) {
   EXPECT_EQ(c.config().safety.safe_torque, Vector2::Zero());
   const ReferenceSample ref = reference();
   c.step(kQ, kQd, ref, kDt);
-  for (int k = 1; k <= 100; ++k) ASSERT_FALSE(has(c.step(kBad, kQd, ref, kDt).status,
-                                                  Status::fault_timeout)) << k;
+  for (int k = 1; k <= 100; ++k)
+    ASSERT_FALSE(has(c.step(kBad, kQd, ref, kDt).status, Status::fault_timeout)) << k;
   EXPECT_EQ(c.step(kBad, kQd, ref, kDt).tau, Vector2::Zero());
 }
 
@@ -189,7 +189,7 @@ TEST(NonFiniteTorque, HybridOverflowIsReplacedByTheFallbackAndCountsTowardsTheTi
   for (int k = 1; k <= 2; ++k) {
     const ControlOutput out = c.step(kQ, kQd, ref, kDt);
     EXPECT_EQ(out.status, Status::identifier_fault) << k;
-    EXPECT_EQ(out.tau, Vector2::Zero()) << k;  // hold_last of no torque yet
+    EXPECT_EQ(out.tau, Vector2::Zero()) << k;          // hold_last of no torque yet
     EXPECT_EQ(c.identifier().W(), cfg.identifier.W0);  // its update overflows too: rejected
   }
   const ControlOutput out = c.step(kQ, kQd, ref, kDt);

@@ -107,8 +107,8 @@ struct FirstPrinciples {
   // derivative is a central difference along (q + s q', q' + s q'').
   Vector2 euler_lagrange(const Vector2& q, const Vector2& qd, const Vector2& qdd) const {
     const double h = 1e-4;
-    const Vector2 ddt = (dL_dqd(q + h * qd, qd + h * qdd) - dL_dqd(q - h * qd, qd - h * qdd)) /
-                        (2 * h);
+    const Vector2 ddt =
+        (dL_dqd(q + h * qd, qd + h * qdd) - dL_dqd(q - h * qd, qd - h * qdd)) / (2 * h);
     return ddt - dL_dq(q, qd);
   }
 };
@@ -129,8 +129,8 @@ TEST(TwoLinkArm, MassMatrixMatchesSpecFormulaAndIsSymmetricPositiveDefinite) {
       const double m11 = p.m1 * (p.r1 * p.r1 / 4 + l1 * l1 / 3) +
                          p.m2 * (l1 * l1 + p.r2 * p.r2 / 4 + l2 * l2 / 3 + l1 * l2 * c2) +
                          mL * (l1 * l1 + l2 * l2 + 2 * l1 * l2 * c2);
-      const double m12 = p.m2 * (p.r2 * p.r2 / 4 + l2 * l2 / 3 + l1 * l2 * c2 / 2) +
-                         mL * (l2 * l2 + l1 * l2 * c2);
+      const double m12 =
+          p.m2 * (p.r2 * p.r2 / 4 + l2 * l2 / 3 + l1 * l2 * c2 / 2) + mL * (l2 * l2 + l1 * l2 * c2);
       const double m22 = p.m2 * (p.r2 * p.r2 / 4 + l2 * l2 / 3) + mL * l2 * l2;
       const double tol = 1e-13 * m11;  // a few roundings of sums of the same terms
       EXPECT_NEAR(M(0, 0), m11, tol);
@@ -143,8 +143,7 @@ TEST(TwoLinkArm, MassMatrixMatchesSpecFormulaAndIsSymmetricPositiveDefinite) {
       // and the kinetic energy it defines is the one of the geometry
       const Vector2 qd = random_vector(rng, 5.0);
       const FirstPrinciples fp{p};
-      EXPECT_NEAR(arm.kinetic_energy(q, qd), fp.kinetic(q, qd),
-                  1e-12 * (1 + fp.kinetic(q, qd)));
+      EXPECT_NEAR(arm.kinetic_energy(q, qd), fp.kinetic(q, qd), 1e-12 * (1 + fp.kinetic(q, qd)));
       EXPECT_NEAR(arm.potential_energy(q), fp.potential(q), 1e-12 * (1 + p.g * 10 * (l1 + l2)));
     }
   }
@@ -162,8 +161,8 @@ TEST(TwoLinkArm, MdotMinusTwoVIsSkewSymmetric) {
       const Matrix2 Mdot = (arm.mass_matrix(q + h * qd) - arm.mass_matrix(q - h * qd)) / (2 * h);
       const Matrix2 N = Mdot - 2 * arm.coriolis_matrix(q, qd);
       const double scale = arm.mass_matrix(q).norm() * (1 + qd.squaredNorm() * qd.norm());
-      EXPECT_LT((N + N.transpose()).norm(), 1e-8 * scale) << "q = " << q.transpose()
-                                                          << ", qd = " << qd.transpose();
+      EXPECT_LT((N + N.transpose()).norm(), 1e-8 * scale)
+          << "q = " << q.transpose() << ", qd = " << qd.transpose();
       // and the skew part is not trivially zero: the property is about V, not about nothing
       if (std::abs(std::sin(q[1])) > 0.1 && qd.norm() > 1.0) {
         EXPECT_GT(N.norm(), 1e-3);
@@ -238,8 +237,8 @@ TEST(TwoLinkArm, ForwardAndInverseDynamicsRoundTrip) {
       const Vector2 back = arm.inverse_dynamics(q, qd, qdd);
       // one 2x2 solve and one product, both well conditioned (cond M < 1e3 here), on terms of
       // size |τ| + |V q'| + |G| ≤ ~1e3: about 1e-13 absolute
-      const double scale = 1 + tau.norm() + (arm.coriolis_matrix(q, qd) * qd).norm() +
-                           arm.gravity(q).norm();
+      const double scale =
+          1 + tau.norm() + (arm.coriolis_matrix(q, qd) * qd).norm() + arm.gravity(q).norm();
       EXPECT_LT((back - tau).norm(), 1e-12 * scale);
       // and the other way round
       const Vector2 qdd2 = arm.forward_dynamics(q, qd, arm.inverse_dynamics(q, qd, qdd));
@@ -355,10 +354,14 @@ TEST(TwoLinkArm, RejectsBadParametersNamingTheField) {
     bool zero_allowed;
   };
   const Scalar scalars[] = {
-      {"m1", &ArmParams::m1, false},         {"m2", &ArmParams::m2, false},
-      {"l1", &ArmParams::l1, false},         {"l2", &ArmParams::l2, false},
-      {"r1", &ArmParams::r1, false},         {"r2", &ArmParams::r2, false},
-      {"m_load", &ArmParams::m_load, true},  {"g", &ArmParams::g, true},
+      {"m1", &ArmParams::m1, false},
+      {"m2", &ArmParams::m2, false},
+      {"l1", &ArmParams::l1, false},
+      {"l2", &ArmParams::l2, false},
+      {"r1", &ArmParams::r1, false},
+      {"r2", &ArmParams::r2, false},
+      {"m_load", &ArmParams::m_load, true},
+      {"g", &ArmParams::g, true},
       {"friction_epsilon", &ArmParams::friction_epsilon, false},
   };
   const std::pair<double, const char*> bad[] = {
@@ -412,8 +415,8 @@ TEST(TwoLinkArm, RejectsParametersWhoseDynamicsOverflow) {
   p.m1 = p.m2 = 1e4;
   p.l1 = p.l2 = 50.0;
   const TwoLinkArm big(p);
-  EXPECT_TRUE(big.forward_dynamics(Vector2(0.3, 1.0), Vector2(1.0, -1.0), Vector2(5.0, 1.0))
-                  .allFinite());
+  EXPECT_TRUE(
+      big.forward_dynamics(Vector2(0.3, 1.0), Vector2(1.0, -1.0), Vector2(5.0, 1.0)).allFinite());
 }
 
 TEST(TwoLinkArm, StepRefusesABadTimeStepAndKeepsTheState) {

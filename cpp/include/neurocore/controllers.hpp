@@ -86,7 +86,7 @@ class SafetyGuardT : detail::JointCountCheck<N> {
   }
 
   SafetyConfigT<N> c_;
-  Vec last_tau_;               // the last torque commanded
+  Vec last_tau_;                // the last torque commanded
   std::int64_t fault_run_ = 0;  // consecutive fault ticks
   std::int64_t valid_run_ = 0;  // consecutive valid ticks while latched
   bool latched_ = false;
@@ -151,8 +151,8 @@ template <int N>
 struct PDConfigT : detail::JointCountCheck<N> {
   PDConfigT() = default;
   explicit PDConfigT(Eigen::Index n) : safety(n) {}  // Dynamic: n joints
-  double kp = 10.0;  // position gain of eq. (36)
-  double kd = 5.0;   // velocity gain of eq. (36)
+  double kp = 10.0;                                  // position gain of eq. (36)
+  double kd = 5.0;                                   // velocity gain of eq. (36)
   SafetyConfigT<N> safety;
 
   Eigen::Index joints() const noexcept { return safety.joints(); }
@@ -189,13 +189,12 @@ struct HybridConfigT : detail::JointCountCheck<N> {
   using Mat = Matrix<N>;
   HybridConfigT() : HybridConfigT(N == Dynamic ? 0 : N) {}
   // Dynamic: n joints (identifier, Qc and safety all sized n); fixed N: n must be N
-  explicit HybridConfigT(Eigen::Index n)
-      : identifier(n), Qc(Mat::Identity(n, n)), safety(n) {}
+  explicit HybridConfigT(Eigen::Index n) : identifier(n), Qc(Mat::Identity(n, n)), safety(n) {}
 
   IdentifierConfigT<N> identifier;  // the DNN of eq. (5); its Λ and A are the controller's too
-  double k = 10.0;              // k in eqs. (34)/(35); Theorem 2 needs k > λmax(Pc) sup‖d‖
-  double delta = 0.1;           // δ, boundary-layer width in eq. (35)
-  Mat Qc;                       // Qc in Aᵀ Pc + Pc A = -Qc; I
+  double k = 10.0;                  // k in eqs. (34)/(35); Theorem 2 needs k > λmax(Pc) sup‖d‖
+  double delta = 0.1;               // δ, boundary-layer width in eq. (35)
+  Mat Qc;                           // Qc in Aᵀ Pc + Pc A = -Qc; I
   SwitchingLaw switching = SwitchingLaw::boundary_layer;
   bool learning = true;     // false: K̄ = 0, W stays at W(0)
   bool neural_term = true;  // false: u1 = φ - A x*, the sliding-mode compensator alone

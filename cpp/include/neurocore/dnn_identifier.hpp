@@ -48,12 +48,12 @@ struct IdentifierConfigT : detail::JointCountCheck<N> {
   Vec Lambda;   // diagonal of Λ in eq. (3): q̄ = q' + Λ q; 1
 
   GainSource gain_source = GainSource::direct;
-  Mat K_bar;     // K̄ = K P, Remark 3 (gain_source direct); 10 I
-  Mat K;         // K in eq. (12) (gain_source solved); I
-  Mat W_bar;     // W̄ in eq. (8): R = W̄ + Λf⁻¹; 0.5 I
-  Mat Lambda_f;  // Λf in A2; 2 I
-  Mat D_sigma;   // Dσ in A1: Q = Q0 + Dσ; 0.5 I
-  Mat Q0;        // Q0 in A3, also sets the dead zone; I
+  Mat K_bar;             // K̄ = K P, Remark 3 (gain_source direct); 10 I
+  Mat K;                 // K in eq. (12) (gain_source solved); I
+  Mat W_bar;             // W̄ in eq. (8): R = W̄ + Λf⁻¹; 0.5 I
+  Mat Lambda_f;          // Λf in A2; 2 I
+  Mat D_sigma;           // Dσ in A1: Q = Q0 + Dσ; 0.5 I
+  Mat Q0;                // Q0 in A3, also sets the dead zone; I
   double eta_bar = 1.0;  // η̄ in A2, modelling-error bound
 
   Vec xhat0;  // x̂(0); 0
@@ -124,7 +124,7 @@ class DnnIdentifierT : detail::JointCountCheck<N> {
   const Vec& error() const noexcept { return delta_; }  // Δ = x̂ - q̄ of the last update
   bool learning_active() const noexcept { return s_; }  // s of the last step
   double dead_zone_threshold() const noexcept { return threshold_; }  // sqrt(η̄ / λmin(Q0))
-  const Mat& gain() const noexcept { return K_bar_; }                // K̄ in use
+  const Mat& gain() const noexcept { return K_bar_; }                 // K̄ in use
   const Mat& P() const noexcept { return P_; }  // Riccati/Lyapunov solution (solved gain)
   const Config& config() const noexcept { return config_; }
 

@@ -1,5 +1,5 @@
-// Reference trajectories q*(t) with q*'(t) and q*''(t) (docs/theory.md section 4), for N joints; the
-// names without T are the paper's two joints (SinusoidReference = SinusoidReferenceT<2>).
+// Reference trajectories q*(t) with q*'(t) and q*''(t) (docs/theory.md section 4), for N joints;
+// the names without T are the paper's two joints (SinusoidReference = SinusoidReferenceT<2>).
 #pragma once
 
 #include <vector>

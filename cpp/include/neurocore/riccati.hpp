@@ -1,5 +1,5 @@
-// Matrix equations solved once at configuration time (docs/theory.md section 3). They may allocate and
-// throw ConfigError; they never run on the per-tick path.
+// Matrix equations solved once at configuration time (docs/theory.md section 3). They may allocate
+// and throw ConfigError; they never run on the per-tick path.
 #pragma once
 
 #include <Eigen/Dense>

@@ -72,7 +72,7 @@ class RobotArm {
 
   int n_joints() const noexcept;
   const std::vector<std::string>& joint_names() const noexcept;
-  const std::string& name() const noexcept;  // the URDF's robot name
+  const std::string& name() const noexcept;       // the URDF's robot name
   const RobotArmConfig& config() const noexcept;  // nu and kappa filled to n_joints() values
 
   // From the URDF's <limit> tags (Pinocchio's defaults where a joint has none).

@@ -27,9 +27,9 @@ namespace neurocore {
 // larger values land in the last bin). record() is O(1), noexcept and never allocates.
 class Histogram {
  public:
-  static constexpr int kExactBits = 7;                        // values below 2^7 are exact
-  static constexpr int kSubBins = 1 << (kExactBits - 1);      // bins per power of two above
-  static constexpr int kMaxBits = 40;                         // top bin starts at 2^40 - width
+  static constexpr int kExactBits = 7;                    // values below 2^7 are exact
+  static constexpr int kSubBins = 1 << (kExactBits - 1);  // bins per power of two above
+  static constexpr int kMaxBits = 40;                     // top bin starts at 2^40 - width
   static constexpr int kBins = (1 << kExactBits) + (kMaxBits - kExactBits) * kSubBins;
 
   Histogram();

@@ -32,8 +32,8 @@ struct SimConfig {
   double duration = 20.0;  // simulated time [s]
   int log_every = 1;       // record every log_every-th tick
   Integrator integrator = Integrator::rk4;
-  Vector2 q0{0.0, 0.0};    // q(0) [rad]
-  Vector2 qd0{3.14, 0.6};  // q'(0) [rad/s]
+  Vector2 q0{0.0, 0.0};                    // q(0) [rad]
+  Vector2 qd0{3.14, 0.6};                  // q'(0) [rad/s]
   Vector2 noise_std_q = Vector2::Zero();   // Gaussian measurement noise on q [rad]
   Vector2 noise_std_qd = Vector2::Zero();  // Gaussian measurement noise on q' [rad/s]
   Disturbance disturbance;
@@ -59,9 +59,9 @@ struct SimLog {
   std::vector<std::uint8_t> status;
   // how many ticks (not samples) carried each status flag, in bit order of Status
   std::array<std::int64_t, kStatusFlagCount> flag_ticks{};
-  std::int64_t ticks = 0;   // ticks run (fewer than steps() when diverged or stopped)
-  bool diverged = false;    // the plant state became non-finite; the run stopped there
-  bool stopped = false;     // the stop flag was raised; the run stopped there
+  std::int64_t ticks = 0;  // ticks run (fewer than steps() when diverged or stopped)
+  bool diverged = false;   // the plant state became non-finite; the run stopped there
+  bool stopped = false;    // the stop flag was raised; the run stopped there
   // Σ_k Σ_i |τ_i(t_k) - τ_i(t_k-1)| over every tick, logged or not: the chattering measure
   double torque_variation = 0;
   // per joint, how often τ_i changed sign between ticks (zeros skipped), over every tick: the

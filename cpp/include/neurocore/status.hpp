@@ -13,7 +13,7 @@ enum class Status : std::uint8_t {
   // identifier state would leave its bounds (update rejected), or the control law gave a
   // non-finite torque (the fallback torque is commanded instead)
   identifier_fault = 1u << 2,
-  plant_fault = 1u << 3,        // plant step refused (non-finite result or bad dt): state kept
+  plant_fault = 1u << 3,  // plant step refused (non-finite result or bad dt): state kept
   // latched: faults lasted past SafetyConfig::max_hold_ticks, the safe torque is commanded until
   // recovery_ticks consecutive valid ticks (or reset())
   fault_timeout = 1u << 4,
@@ -22,7 +22,9 @@ enum class Status : std::uint8_t {
 constexpr Status operator|(Status a, Status b) noexcept {
   return static_cast<Status>(static_cast<std::uint8_t>(a) | static_cast<std::uint8_t>(b));
 }
-constexpr Status& operator|=(Status& a, Status b) noexcept { return a = a | b; }
+constexpr Status& operator|=(Status& a, Status b) noexcept {
+  return a = a | b;
+}
 constexpr bool has(Status s, Status flag) noexcept {
   return (static_cast<std::uint8_t>(s) & static_cast<std::uint8_t>(flag)) != 0;
 }

@@ -1,5 +1,6 @@
-// Planar two-link arm of docs/theory.md section 2 (paper eq. 1): M(q) q'' + V(q, q') q' + G(q) + F(q') = τ,
-// q1 measured from the horizontal, links as solid cylinders, optional point payload at the tip.
+// Planar two-link arm of docs/theory.md section 2 (paper eq. 1): M(q) q'' + V(q, q') q' + G(q) +
+// F(q') = τ, q1 measured from the horizontal, links as solid cylinders, optional point payload at
+// the tip.
 #pragma once
 
 #include <Eigen/Dense>
@@ -20,15 +21,15 @@ enum class Integrator : std::uint8_t {
 };
 
 struct ArmParams {
-  double m1 = 0.8;       // link 1 mass m1 [kg]
-  double m2 = 2.3;       // link 2 mass m2 [kg]
-  double l1 = 1.0;       // link 1 length l1 [m]
-  double l2 = 1.0;       // link 2 length l2 [m]
-  double r1 = 0.5;       // link 1 radius r1 [m]
-  double r2 = 0.5;       // link 2 radius r2 [m]
-  double m_load = 0.0;   // tip payload m_L [kg]
-  double g = 9.81;       // gravity g [m/s²]
-  Vector2 nu{0.4, 0.4};  // viscous friction ν_i [N m s/rad]
+  double m1 = 0.8;          // link 1 mass m1 [kg]
+  double m2 = 2.3;          // link 2 mass m2 [kg]
+  double l1 = 1.0;          // link 1 length l1 [m]
+  double l2 = 1.0;          // link 2 length l2 [m]
+  double r1 = 0.5;          // link 1 radius r1 [m]
+  double r2 = 0.5;          // link 2 radius r2 [m]
+  double m_load = 0.0;      // tip payload m_L [kg]
+  double g = 9.81;          // gravity g [m/s²]
+  Vector2 nu{0.4, 0.4};     // viscous friction ν_i [N m s/rad]
   Vector2 kappa{0.8, 0.8};  // Coulomb friction κ_i [N m]
   FrictionModel friction_model = FrictionModel::sign;
   double friction_epsilon = 1e-3;  // ε of the smooth model [rad/s]
@@ -49,10 +50,10 @@ class TwoLinkArm {
 
   const ArmParams& params() const noexcept { return p_; }
 
-  Matrix2 mass_matrix(const Vector2& q) const noexcept;                        // M(q)
+  Matrix2 mass_matrix(const Vector2& q) const noexcept;                         // M(q)
   Matrix2 coriolis_matrix(const Vector2& q, const Vector2& qd) const noexcept;  // V(q, q')
-  Vector2 gravity(const Vector2& q) const noexcept;                            // G(q)
-  Vector2 friction(const Vector2& qd) const noexcept;                          // F(q')
+  Vector2 gravity(const Vector2& q) const noexcept;                             // G(q)
+  Vector2 friction(const Vector2& qd) const noexcept;                           // F(q')
   // q'' = M⁻¹ (τ - V q' - G - F)
   Vector2 forward_dynamics(const Vector2& q, const Vector2& qd, const Vector2& tau) const noexcept;
   // τ = M q'' + V q' + G + F

@@ -32,8 +32,8 @@ nc::RtConfig unprivileged(std::int64_t period_ns) {
 }  // namespace
 
 TEST(Histogram, BinsCoverEveryValueWithinOneSixtyFourth) {
-  for (std::int64_t v : {0LL, 1LL, 127LL, 128LL, 129LL, 1000LL, 4095LL, 4096LL, 123456789LL,
-                         (1LL << 39) + 12345}) {
+  for (std::int64_t v :
+       {0LL, 1LL, 127LL, 128LL, 129LL, 1000LL, 4095LL, 4096LL, 123456789LL, (1LL << 39) + 12345}) {
     const int b = nc::Histogram::bin_of(v);
     EXPECT_LE(nc::Histogram::bin_lower(b), v) << v;
     EXPECT_GE(nc::Histogram::bin_upper(b), v) << v;
@@ -89,8 +89,7 @@ TEST(RtLoop, RunsEveryCycleInOrderOnThePeriodGrid) {
     EXPECT_GE(seen[i].wake_ns, seen[i].release_ns);  // never woken early
     if (i == 0) continue;
     // releases on the grid, and a skipped period is exactly where the loop fell behind
-    EXPECT_EQ(seen[i].release_ns - seen[0].release_ns,
-              (seen[i].period - seen[0].period) * period);
+    EXPECT_EQ(seen[i].release_ns - seen[0].release_ns, (seen[i].period - seen[0].period) * period);
     EXPECT_GT(seen[i].period, seen[i - 1].period);
     EXPECT_GE(seen[i].release_ns, ends[i - 1]) << "cycle " << i << " burst after an overrun";
   }
