@@ -2,14 +2,13 @@
 validate field by field but cannot work, the log's memory cap, Ctrl-C, and objects used by two
 runs at once."""
 
-import os
-import signal
 import threading
 import time
 
 import numpy as np
 import pytest
 
+from interrupt import ctrl_c_after
 from neurocore import _core
 
 
@@ -80,19 +79,9 @@ def test_a_log_too_large_is_refused_before_allocating_with_what_would_fit():
 def test_ctrl_c_stops_a_long_run_promptly():
     # a run of about a minute of compute; SIGINT after 0.2 s must end it long before that
     controller = _core.HybridController()
-    # a shell that starts a job in the background makes it ignore SIGINT: restore Python's
-    # own handler for this test, as an interactive session has it
-    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
-    timer = threading.Timer(0.2, lambda: os.kill(os.getpid(), signal.SIGINT))
-    start = time.monotonic()
-    timer.start()
-    try:
-        with pytest.raises(KeyboardInterrupt):
-            run(controller, duration=3e4, log_every=100_000)
-    finally:
-        elapsed = time.monotonic() - start
-        timer.join()
-        signal.signal(signal.SIGINT, previous)
+    with pytest.raises(KeyboardInterrupt), ctrl_c_after(0.2) as clock:
+        run(controller, duration=3e4, log_every=100_000)
+    elapsed = clock["elapsed"]
     assert elapsed < 10.0, elapsed
     controller.reset()  # no longer in use: usable again
     assert run(controller, duration=0.01).ticks == 100

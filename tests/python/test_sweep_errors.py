@@ -2,15 +2,13 @@
 (on_error="raise"), or every item comes back with the failures marked (on_error="keep");
 Ctrl-C cancels what has not started."""
 
-import os
-import signal
 import threading
-import time
 
 import numpy as np
 import pytest
 
 import neurocore as nc
+from interrupt import ctrl_c_after
 
 
 def scenarios(n=6, bad=(2,)):
@@ -70,15 +68,7 @@ def test_ctrl_c_cancels_a_sweep_promptly():
     # 40 runs of ~5 s of compute each on a thread pool: minutes of work; SIGINT after 0.5 s
     long = [nc.Scenario.paper("pd", duration=2000.0, log_every=100_000, settle_time=0.0)
             for _ in range(40)]
-    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
-    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
-    start = time.monotonic()
-    timer.start()
-    try:
-        with pytest.raises(KeyboardInterrupt):
-            nc.sweep(long)
-    finally:
-        elapsed = time.monotonic() - start
-        timer.join()
-        signal.signal(signal.SIGINT, previous)
+    with pytest.raises(KeyboardInterrupt), ctrl_c_after(0.5) as clock:
+        nc.sweep(long)
+    elapsed = clock["elapsed"]
     assert elapsed < 20.0, elapsed
