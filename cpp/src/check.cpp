@@ -1,8 +1,11 @@
 #include "check.hpp"
 
+#include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <sstream>
+
+#include "joint_math.hpp"
 
 namespace neurocore::check {
 
@@ -146,3 +149,37 @@ void same_joints(const std::string& field, Eigen::Index joints, Eigen::Index n,
 }
 
 }  // namespace neurocore::check
+
+// The configuration-time helpers of joint_math.hpp live here, beside the checks, so that
+// Eigen's LU and eigensolvers for MatrixXd are compiled in one translation unit only.
+namespace neurocore::detail {
+
+// A 2x2 goes through Eigen's fixed-size closed forms, which the two-link code always used;
+// anything else through MatrixXd, so that fixed N and Dynamic agree for every n.
+
+Eigen::MatrixXd inverse(const Eigen::MatrixXd& m) {
+  if (m.rows() == 2 && m.cols() == 2) return Eigen::MatrixXd(Eigen::Matrix2d(m).inverse());
+  return m.inverse();
+}
+
+Eigen::MatrixXd product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  Eigen::MatrixXd out(a.rows(), b.cols());
+  for (Eigen::Index i = 0; i < a.rows(); ++i)
+    for (Eigen::Index j = 0; j < b.cols(); ++j) {
+      double s = a(i, 0) * b(0, j);
+      for (Eigen::Index k = 1; k < a.cols(); ++k) s += a(i, k) * b(k, j);
+      out(i, j) = s;
+    }
+  return out;
+}
+
+double min_symmetric_eigenvalue(const Eigen::MatrixXd& m) {
+  if (m.rows() == 2 && m.cols() == 2) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(Eigen::Matrix2d(m), Eigen::EigenvaluesOnly);
+    return es.eigenvalues().minCoeff();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(m, Eigen::EigenvaluesOnly);
+  return es.eigenvalues().minCoeff();
+}
+
+}  // namespace neurocore::detail

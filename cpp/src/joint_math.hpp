@@ -15,8 +15,7 @@
 // fixed N and Dynamic agree for every n.
 #pragma once
 
-#include <Eigen/Dense>
-#include <cmath>
+#include <Eigen/Core>
 
 namespace neurocore::detail {
 
@@ -146,31 +145,10 @@ inline double squared_frobenius(const M& m) noexcept {
   }
 }
 
-// Configuration time (allocates).
-inline Eigen::MatrixXd inverse(const Eigen::MatrixXd& m) {
-  if (m.rows() == 2 && m.cols() == 2) return Eigen::MatrixXd(Eigen::Matrix2d(m).inverse());
-  return m.inverse();
-}
-
-inline Eigen::MatrixXd product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  Eigen::MatrixXd out(a.rows(), b.cols());
-  for (Eigen::Index i = 0; i < a.rows(); ++i)
-    for (Eigen::Index j = 0; j < b.cols(); ++j) {
-      double s = a(i, 0) * b(0, j);
-      for (Eigen::Index k = 1; k < a.cols(); ++k) s += a(i, k) * b(k, j);
-      out(i, j) = s;
-    }
-  return out;
-}
-
-// Smallest eigenvalue of a symmetric matrix.
-inline double min_symmetric_eigenvalue(const Eigen::MatrixXd& m) {
-  if (m.rows() == 2 && m.cols() == 2) {
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(Eigen::Matrix2d(m), Eigen::EigenvaluesOnly);
-    return es.eigenvalues().minCoeff();
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(m, Eigen::EigenvaluesOnly);
-  return es.eigenvalues().minCoeff();
-}
+// Configuration time (allocates; defined in check.cpp, so that Eigen's LU and eigensolvers
+// are compiled once rather than in every translation unit that uses them).
+Eigen::MatrixXd inverse(const Eigen::MatrixXd& m);
+Eigen::MatrixXd product(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b);
+double min_symmetric_eigenvalue(const Eigen::MatrixXd& m);  // of a symmetric matrix
 
 }  // namespace neurocore::detail
