@@ -60,6 +60,7 @@ void bind_reference(py::module_& m) {
                ", frequency=" + f(r.frequency()) + ", phase=" + f(r.phase()) +
                ", offset=" + f(r.offset()) + ")";
       });
+  document_fields(sinusoid, "SinusoidReference");
   value_semantics(
       sinusoid,
       [](const SinusoidReference& a, const SinusoidReference& b) {
@@ -81,6 +82,7 @@ void bind_reference(py::module_& m) {
         return "ConstantReference(q=[" + std::to_string(r.value()[0]) + ", " +
                std::to_string(r.value()[1]) + "])";
       });
+  document_fields(constant, "ConstantReference");
   value_semantics(
       constant,
       [](const ConstantReference& a, const ConstantReference& b) {
@@ -122,6 +124,7 @@ void bind_reference(py::module_& m) {
         return "SampledReference(" + std::to_string(r.times().size()) + " samples, t in [" +
                std::to_string(r.times().front()) + ", " + std::to_string(r.times().back()) + "])";
       });
+  document_fields(sampled, "SampledReference");
   value_semantics(
       sampled,
       [](const SampledReference& a, const SampledReference& b) {

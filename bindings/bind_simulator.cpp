@@ -55,10 +55,12 @@ void bind_simulator(py::module_& m) {
       field("noise_std_qd", &SimConfig::noise_std_qd),
       field("disturbance", &SimConfig::disturbance), field("seed", &SimConfig::seed),
       field("max_log_bytes", &SimConfig::max_log_bytes))
-      .def_property_readonly("steps", &SimConfig::steps)
+      .def_property_readonly("steps", &SimConfig::steps,
+                             "ticks the run takes, round(duration / dt) [ticks]")
       .def_property_readonly("log_bytes", &SimConfig::log_bytes,
-                             "bytes the run's log needs (refused above max_log_bytes)")
-      .def_property_readonly("log_samples", &SimConfig::log_samples);
+                             "what the run's log needs (refused above max_log_bytes) [bytes]")
+      .def_property_readonly("log_samples", &SimConfig::log_samples,
+                             "samples the log holds, ceil(steps / log_every) [count]");
 
   py::class_<SimLog>(m, "SimLog",
                      "Recorded samples of one run; arrays are read-only views, time-major.")

@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "field_docs.hpp"
 #include "neurocore/status.hpp"
 
 namespace neurocore::bind {
@@ -245,7 +246,8 @@ struct type_caster<neurocore::bind::FieldValue<M>> {
 
 namespace neurocore::bind {
 
-// A read-write attribute whose setter converts the value itself (see the top of the file).
+// A read-write attribute whose setter converts the value itself (see the top of the file), with
+// the docstring field_docs.hpp has for type_name.name.
 template <class T, class M>
 void def_field(py::class_<T>& cls, const std::string& type_name, const char* name, M T::*member) {
   if constexpr (std::is_enum_v<M>) refuse_unknown_values<M>();
@@ -255,7 +257,7 @@ void def_field(py::class_<T>& cls, const std::string& type_name, const char* nam
       [member, field](T& self, const FieldValue<M>& value) {
         self.*member = detail::convert<M>(value.object, field);
       },
-      py::return_value_policy::reference_internal);
+      py::return_value_policy::reference_internal, field_doc(type_name, name));
 }
 
 template <class T, class... Members>

@@ -13,8 +13,6 @@ class RobotArmConfig:
     RobotArm options: nu, kappa (n,) per-joint viscous [N m s/rad] and Coulomb [N m] friction (empty: zero), friction_model, friction_epsilon [rad/s], payload_mass [kg] at payload_offset (3,) [m] in payload_frame (empty: the last joint's child link), locked_joints (names). Sizes and names are checked when the robot is built.
     """
     __hash__: typing.ClassVar[None] = None
-    friction_model: neurocore._core.FrictionModel
-    payload_frame: str
     def __copy__(self) -> RobotArmConfig:
         ...
     def __deepcopy__(self, memo: dict) -> RobotArmConfig:
@@ -39,37 +37,65 @@ class RobotArmConfig:
         """
     @property
     def friction_epsilon(self) -> float:
-        ...
+        """
+        ε of the smooth friction model κ tanh(q'/ε) [rad/s]
+        """
     @friction_epsilon.setter
     def friction_epsilon(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def kappa(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def friction_model(self) -> neurocore._core.FrictionModel:
+        """
+        FrictionModel of the Coulomb term: sign, κ sgn(q'), or smooth, κ tanh(q'/ε)
+        """
+    @friction_model.setter
+    def friction_model(self, arg1: neurocore._core.FrictionModel) -> None:
         ...
+    @property
+    def kappa(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        κ_i: Coulomb friction per unlocked joint; empty is zero, (n,) [N m]
+        """
     @kappa.setter
     def kappa(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
     def locked_joints(self) -> list[str]:
-        ...
+        """
+        names of the joints held at 0 and removed from q (a gripper's fingers, say)
+        """
     @locked_joints.setter
     def locked_joints(self, arg1: collections.abc.Sequence[str]) -> None:
         ...
     @property
     def nu(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        ν_i: viscous friction per unlocked joint, in joint_names() order; empty is zero, (n,) [N m s/rad]
+        """
     @nu.setter
     def nu(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def payload_mass(self) -> float:
+    def payload_frame(self) -> str:
+        """
+        name of the URDF link or frame the payload is fixed to; empty: the child link of the last joint
+        """
+    @payload_frame.setter
+    def payload_frame(self, arg1: str) -> None:
         ...
+    @property
+    def payload_mass(self) -> float:
+        """
+        point payload at payload_offset in payload_frame; 0 is none [kg]
+        """
     @payload_mass.setter
     def payload_mass(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def payload_offset(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
-        ...
+        """
+        the payload's position in payload_frame, (3,) [m]
+        """
     @payload_offset.setter
     def payload_offset(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
         ...
@@ -98,13 +124,17 @@ class RobotState:
         ...
     @property
     def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        q: joint positions, in joint_names() order, (n,) [rad]
+        """
     @q.setter
     def q(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
     def qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        q': joint velocities, (n,) [rad/s]
+        """
     @qd.setter
     def qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...

@@ -1,0 +1,98 @@
+"""Every field of every bound value type says what it is and in which unit (the docstrings come
+from one table, bindings/field_docs.hpp, by class and field name)."""
+
+import re
+import types
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from neurocore import _core
+
+# a unit in brackets has a letter in it ([N m], [1/s], [rad/s²]; not [0, 1])
+UNIT = re.compile(r"\[[^\]]*[^\W\d_][^\]]*\]")
+UNITLESS = ("dimensionless", "count")
+
+
+def modules():
+    """neurocore._core, neurocore._robot when built, and their submodules."""
+    found = [_core]
+    try:
+        from neurocore import _robot
+
+        found.append(_robot)
+    except ImportError:
+        pass
+    for m in list(found):
+        found += [v for v in vars(m).values() if isinstance(v, types.ModuleType)
+                  and v.__name__.startswith(m.__name__ + ".")]
+    return found
+
+
+def value_types():
+    """The classes bound as values: picklable and compared by value (configs, states, the
+    references' parameters), not the enums."""
+    return [pytest.param(cls, id=f"{m.__name__}.{name}")
+            for m in modules() for name, cls in sorted(vars(m).items())
+            if isinstance(cls, type) and cls.__module__ == m.__name__
+            and "__getstate__" in vars(cls) and "__eq__" in vars(cls)
+            and not hasattr(cls, "__members__")]
+
+
+def properties(cls):
+    return {name: p for name, p in vars(cls).items() if isinstance(p, property)}
+
+
+def default_of(cls, name):
+    try:
+        return getattr(cls(), name)
+    except TypeError:  # no default constructor (the references): their fields are numbers
+        return 0.0
+
+
+def test_the_walk_finds_the_value_types():
+    found = {p.values[0].__name__ for p in value_types()}
+    assert {"ArmParams", "ArmState", "SafetyConfig", "ControlOutput", "PDConfig", "HybridConfig",
+            "IdentifierConfig", "SimConfig", "Disturbance", "ReferenceSample",
+            "SinusoidReference", "ConstantReference", "SampledReference"} <= found
+
+
+@pytest.mark.parametrize("cls", value_types())
+def test_every_field_has_a_docstring_with_its_unit(cls):
+    props = properties(cls)
+    assert props, f"{cls.__name__} has no properties"
+    for name, prop in props.items():
+        doc = (prop.__doc__ or "").strip()
+        where = f"{cls.__name__}.{name}"
+        assert doc, f"{where} has no docstring: add it to bindings/field_docs.hpp"
+        assert "|" not in doc, f"{where}: write abs(x), not |x| (Sphinx)"
+        value = default_of(cls, name)
+        if isinstance(value, bool):
+            assert "flag" in doc, f"{where} (a bool) should say it is a flag: {doc!r}"
+        elif isinstance(value, (int, float, np.ndarray)):
+            assert UNIT.search(doc) or any(w in doc for w in UNITLESS), \
+                f"{where} states no unit ([...], dimensionless or count): {doc!r}"
+        # enums, nested configs and names need no unit, only the docstring
+
+
+def test_the_docs_carry_the_papers_symbols_and_units():
+    assert _core.HybridConfig.k.__doc__.startswith("k in eqs. (34)/(35)")
+    assert "[N m]" in _core.HybridConfig.k.__doc__
+    assert "λmax(Pc)·sup‖d‖" in _core.HybridConfig.k.__doc__
+    assert "(n, n) [1/s]" in _core.IdentifierConfig.A.__doc__
+    assert "[rad/s]" in _core.SinusoidReference.frequency.__doc__
+    # read-only properties get theirs from the same table (document_fields)
+    assert _core.ConstantReference.value.__doc__ == "q*: the set point, (n,) [rad]"
+    assert "[s]" in _core.SampledReference.times.__doc__
+
+
+def test_the_type_stubs_carry_the_field_docs():
+    # `make stubs` copies the docstrings into _core.pyi, where editors show them
+    stub = Path(_core.__file__).with_name("_core.pyi")
+    if not stub.exists():
+        stub = Path(__file__).resolve().parents[2] / "python" / "neurocore" / "_core.pyi"
+    text = stub.read_text()
+    for cls, name in ((_core.HybridConfig, "k"), (_core.IdentifierConfig, "A"),
+                      (_core.Disturbance, "random_bandwidth"), (_core.SimConfig, "dt")):
+        assert getattr(cls, name).__doc__ in text, f"{cls.__name__}.{name}: run make stubs"
