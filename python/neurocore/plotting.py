@@ -15,7 +15,7 @@ from matplotlib.figure import Figure
 
 KINDS = ("overview", "tracking", "tracking_error", "torque", "weights", "identification")
 #: kind -> (rows, columns, figure size in inches) of the figure plot_result makes
-LAYOUTS = {"overview": (3, 2, (11, 9)), "tracking": (2, 1, (8, 6)),
+LAYOUTS = {"overview": (4, 2, (11, 11)), "tracking": (2, 1, (8, 6)),
            "identification": (2, 1, (8, 6)), "tracking_error": (1, 1, (8.0, 4.5)),
            "torque": (1, 1, (8.0, 4.5)), "weights": (1, 1, (8.0, 4.5))}
 #: the kinds drawn on one pair of axes, which ``ax=`` can take
@@ -49,6 +49,17 @@ def tracking(ax, r, joint: int):
     ax.set_ylabel(f"q{joint + 1} [rad]")
 
 
+def joint_error(ax, r, joint: int):
+    """e = q - q* of one joint: what the tracking panel above it cannot show once q and q*
+    overlap."""
+    ax.plot(r.t, r.tracking_error[:, joint], lw=1.0, color="C3", label=f"e{joint + 1}")
+    ax.axhline(0.0, color="0.35", lw=0.8)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel(f"e{joint + 1} = q{joint + 1} - q*{joint + 1} [rad]")
+    ax.grid(alpha=0.3)
+    legend(ax)
+
+
 def identification(ax, r, joint: int):
     joint_pair(ax, r.t, r.xhat, r.qbar, joint, f"x̂{joint + 1}", f"q̄{joint + 1}")
     ax.set_ylabel(f"q̄{joint + 1} [rad/s]")
@@ -68,7 +79,7 @@ def weights(ax, r):
         for j in range(2):
             ax.plot(r.t, r.W[:, i, j], lw=1.0, label=f"W{i + 1}{j + 1}")
     ax.set_xlabel("t [s]")
-    ax.set_ylabel("W (dimensionless)")
+    ax.set_ylabel("W [rad/s²]")  # x̂' = A x̂ + W σ + u: σ is dimensionless, x̂' in rad/s²
     ax.grid(alpha=0.3)
     legend(ax)
 
@@ -84,12 +95,13 @@ def tracking_error(ax, r, label: Optional[str] = None):
 
 def _draw(r, kind: str, axes) -> None:
     if kind == "overview":
-        tracking(axes[0], r, 0)
-        tracking(axes[1], r, 1)
-        torque(axes[2], r)
-        weights(axes[3], r)
-        identification(axes[4], r, 0)
-        identification(axes[5], r, 1)
+        for j in range(2):  # each joint's column: q against q*, then e = q - q*
+            tracking(axes[j], r, j)
+            joint_error(axes[2 + j], r, j)
+        torque(axes[4], r)
+        weights(axes[5], r)
+        identification(axes[6], r, 0)
+        identification(axes[7], r, 1)
         axes[0].figure.suptitle(f"neurocore: {r.scenario.name}")
     elif kind in ("tracking", "identification"):
         for j in range(2):

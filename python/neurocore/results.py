@@ -169,10 +169,11 @@ class SimResult:
         return data.save(self, path)
 
     def plot(self, kind: str = "overview", fig=None, ax=None):
-        """A matplotlib Figure: ``"overview"`` (tracking, torque, weights, identification),
-        ``"tracking"``, ``"tracking_error"``, ``"torque"``, ``"weights"`` or
-        ``"identification"``; drawn into ``fig``, or for the single-panel kinds into ``ax``,
-        when given, else into a new pyplot figure (see :func:`neurocore.plotting.plot_result`).
+        """A matplotlib Figure: ``"overview"`` (per joint q against q* and e = q - q*; torque,
+        weights, identification), ``"tracking"``, ``"tracking_error"``, ``"torque"``,
+        ``"weights"`` or ``"identification"``; drawn into ``fig``, or for the single-panel kinds
+        into ``ax``, when given, else into a new pyplot figure (see
+        :func:`neurocore.plotting.plot_result`). Every axis is labelled with its unit.
         """
         from neurocore import plotting
 
