@@ -59,6 +59,71 @@ def test_noise_study_numbers_are_sane(noise):
         assert shift["series_parallel"] > shift["parallel"]
 
 
+def test_noise_figure_puts_sigma_zero_on_a_symlog_axis(noise):
+    from neurocore.studies import noise as noise_module
+
+    levels = noise.summary["levels"]  # 0, 0.01, 0.1
+    data = studies.StudyData(noise.rows, noise.summary, dict(
+        levels=list(levels), velocity_ratio=10.0, seeds=1, duration=8.0, settle_time=4.0))
+    fig = noise_module._figure(data)
+    for ax in fig.axes:
+        assert ax.get_xscale() == "symlog"
+        assert 0 < ax.xaxis.get_transform().linthresh < levels[levels > 0].min()
+        assert "[rad" in ax.get_xlabel() and "[rad" in ax.get_ylabel()
+    # σ = 0 is drawn at 0 itself, not moved by hand onto a log axis
+    bias = fig.axes[0]
+    assert all(line.get_xdata()[0] == 0.0 for line in bias.lines)
+    np.testing.assert_array_equal(bias.lines[0].get_xdata(), levels)
+
+
+def test_payload_histogram_bins_geometrically_on_a_log_axis():
+    from neurocore.studies import payload as payload_module
+
+    rng = np.random.default_rng(0)
+    err = np.exp(rng.normal(np.log([1e-1, 1e-2, 1e-3]), 0.5, size=(200, 3)))
+    data = studies.StudyData([], dict(errors=err, m_load=rng.uniform(0, 2, 200)), dict(
+        n_plants=200, payload=(0.0, 2.0), friction_scale=(0.5, 2.0), mass_scale=(0.9, 1.1),
+        duration=4.0, settle_time=2.0))
+    hist, box, scatter = payload_module._figure(data).axes[:3]
+    assert hist.get_xscale() == box.get_yscale() == scatter.get_yscale() == "log"
+    for bars in hist.containers:
+        left = np.array([p.get_x() for p in bars.patches])
+        right = left + np.array([p.get_width() for p in bars.patches])
+        np.testing.assert_allclose(right[:-1], left[1:])
+        ratio = right / left
+        np.testing.assert_allclose(ratio, ratio[0], rtol=1e-9)  # geometric: one ratio
+        assert left[0] <= err.min() and err.max() <= right[-1]
+    # every plant counted once per controller
+    assert [sum(p.get_height() for p in bars.patches) for bars in hist.containers] == [200] * 3
+
+
+def test_gains_figure_keeps_legend_and_colorbars_off_the_cells():
+    from neurocore.studies import gains as gains_module
+
+    ks, ds = np.array([1.0, 10.0, 100.0]), np.array([1e-3, 1e-2, 1e-1])
+    err = np.outer(ks, ds) * 1e-3
+    lost = np.zeros((3, 3), bool)
+    lost[0, 0] = True
+    data = studies.StudyData([], dict(k=ks, delta=ds, rms_tracking_error=err, chattering=err * 10,
+                                      lost=lost, delta_discrete_limit=ks * 1e-4),
+                             dict(duration=6.0, settle_time=3.0))
+    fig = gains_module._figure(data)
+    fig.draw_without_rendering()
+    maps = [ax for ax in fig.axes if ax.collections and ax.get_label() != "<colorbar>"]
+    colorbars = [ax for ax in fig.axes if ax.get_label() == "<colorbar>"]
+    assert len(maps) == 2 and len(colorbars) == 2
+    legend, = fig.legends
+    assert len(legend.get_texts()) == 3
+    for ax in maps:
+        cells = ax.get_window_extent()
+        assert ax.get_legend() is None
+        assert not legend.get_window_extent().overlaps(cells)
+        for bar in colorbars:
+            assert not bar.get_window_extent().overlaps(cells)
+        assert ax.get_xlabel() == "boundary layer δ [rad/s]"
+        assert ax.get_ylabel() == "sliding gain k [N m]"
+
+
 def test_payload_study(tmp_path):
     r = studies.payload_study(tmp_path, n_plants=30, duration=3.0, settle_time=1.5,
                               payload=(0.5, 1.5), progress=False)
@@ -92,13 +157,32 @@ def test_gains_study(tmp_path):
     assert chatter[1, 0] > 100 * chatter[1, 1]
 
 
-def test_animate_study_writes_a_gif(tmp_path):
+def test_animate_study_writes_a_gif_with_the_frame_duration_it_states(tmp_path):
     Image = pytest.importorskip("PIL.Image")
-    r = studies.animate_study(tmp_path, duration=1.0, fps=5, progress=False)
+    r = studies.animate_study(tmp_path, duration=0.35, progress=False)  # default: 70 ms
     _written(r, ["animate.gif"])
+    assert r.summary["frame_ms"] == 70 and "one frame every 70 ms" in r.notes[0]
     with Image.open(tmp_path / "animate.gif") as gif:
         assert gif.n_frames == r.summary["frames"] == 5
+        durations = []
+        for i in range(gif.n_frames):
+            gif.seek(i)
+            durations.append(gif.info["duration"])
+    assert durations == [70] * 5  # what the note says, not 60 ms for a stated 67
     assert set(r.summary["final_error"]) == {"pd", "hybrid"}
+
+
+def test_animation_frames_have_units_and_readable_fonts():
+    data = studies.run_animate(duration=0.2, frame_ms=100, progress=False)
+    fig, update, moving = studies.animation_figure(data)
+    update(0.1)
+    assert len(fig.axes) == 2
+    for ax in fig.axes:
+        assert ax.get_xlabel() == "x [m]" and ax.get_ylabel() == "y [m]"
+        texts = [ax.title, ax.xaxis.label, ax.yaxis.label, *ax.texts,
+                 *ax.get_legend().get_texts(), *ax.get_xticklabels()]
+        assert min(t.get_fontsize() for t in texts) >= 10
+        assert "t = " in ax.texts[0].get_text() and "rad" in ax.texts[0].get_text()
 
 
 def test_animate_without_a_writer_says_what_to_install(tmp_path, monkeypatch):
@@ -121,7 +205,8 @@ def test_animate_without_a_writer_says_what_to_install(tmp_path, monkeypatch):
     ("payload", dict(duration=2.0, settle_time=3.0), "settle_time"),
     ("payload", dict(n_plants=2, payload=(1.0, 0.0)), "payload"),
     ("gains", dict(k_values=[-1.0]), "k_values"),
-    ("animate", dict(fps=0), "fps"),
+    ("animate", dict(frame_ms=0), "frame_ms"),
+    ("animate", dict(frame_ms=67), "multiple of 10 ms"),
 ])
 def test_bad_study_arguments_are_named(tmp_path, name, kwargs, match):
     with pytest.raises(ValueError, match=match):

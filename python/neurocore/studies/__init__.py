@@ -16,7 +16,13 @@ from __future__ import annotations
 
 from typing import Dict, Optional
 
-from neurocore.studies.animate import animate_study, arm_points, run_animate, write_animate
+from neurocore.studies.animate import (
+    animate_study,
+    animation_figure,
+    arm_points,
+    run_animate,
+    write_animate,
+)
 from neurocore.studies.common import StudyData, StudyResult
 from neurocore.studies.gains import (
     LOST_THRESHOLD,
@@ -41,7 +47,7 @@ STUDIES: Dict[str, tuple] = {
     "noise": (noise_study, dict(levels=(0.0, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3), seeds=10)),
     "payload": (payload_study, dict(n_plants=5000, duration=10.0, settle_time=5.0)),
     "gains": (gains_study, dict(n=32)),
-    "animate": (animate_study, dict(duration=20.0, fps=25)),
+    "animate": (animate_study, dict(duration=20.0, frame_ms=40)),
 }
 
 
@@ -59,8 +65,8 @@ def run_study(name: str, out, *, large: bool = False, executor=None,
 
 __all__ = [
     "CONTROLLERS", "LOOPS", "LOST_THRESHOLD", "NOISE_LEVELS", "STRUCTURES", "STUDIES",
-    "StudyData", "StudyResult", "animate_study", "arm_points", "discrete_gain_limit",
-    "gains_study", "identification_truth", "noise_study", "payload_study", "run_animate",
-    "run_gains", "run_noise", "run_payload", "run_study", "write_animate", "write_gains",
-    "write_noise", "write_payload",
+    "StudyData", "StudyResult", "animate_study", "animation_figure", "arm_points",
+    "discrete_gain_limit", "gains_study", "identification_truth", "noise_study", "payload_study",
+    "run_animate", "run_gains", "run_noise", "run_payload", "run_study", "write_animate",
+    "write_gains", "write_noise", "write_payload",
 ]

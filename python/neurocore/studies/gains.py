@@ -104,10 +104,12 @@ def _figure(data: StudyData):
         a.set_yscale("log")
         a.set_xlim(*_log_edges(ds))
         a.set_ylim(*_log_edges(ks))
-        a.set_xlabel("boundary layer δ")
-        a.set_ylabel("sliding gain k")
+        a.set_xlabel("boundary layer δ [rad/s]")
+        a.set_ylabel("sliding gain k [N m]")
         a.set_title(title)
-        a.legend(fontsize=7, loc="lower right")
+    # one legend for both panels, below them: inside, it would cover cells
+    fig.legend(*ax[0].get_legend_handles_labels(), loc="outside lower center", ncol=3,
+               fontsize=8, frameon=False)
     fig.suptitle(f"Hybrid controller over k and δ ({cfg['duration']:g} s runs, errors over "
                  f"t >= {cfg['settle_time']:g} s)")
     return fig

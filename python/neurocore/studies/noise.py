@@ -99,30 +99,33 @@ def run_noise(*, levels: Sequence[float] = NOISE_LEVELS, seeds: int = 3,
 def _figure(data: StudyData):
     summary, cfg = data.summary, data.settings
     x = np.array(cfg["levels"])
-    x_plot = np.where(x > 0, x, x[x > 0].min() / 3 if (x > 0).any() else 1e-4)  # σ = 0 at left
+    # symlog: σ = 0 sits at 0, on the linear stretch below the smallest non-zero level
+    linthresh = x[x > 0].min() / 3 if (x > 0).any() else 1e-4
     fig, ax = plotting.new_figure(2, 2, size=(11, 8))
-    panels = (("bias_norm", "‖mean(x̂ - q̄_true)‖: identification bias"),
-              ("bias_shift", "‖bias(σ) - bias(0)‖: bias caused by the noise"),
-              ("id_rms_true", "RMS of x̂ - q̄_true"),
-              ("tracking", "RMS tracking error ‖q - q*‖ [rad]"))
-    for a, (key, title) in zip(ax, panels):
+    panels = (("bias_norm", "‖mean(x̂ - q̄_true)‖: identification bias", "‖bias‖ [rad/s]"),
+              ("bias_shift", "‖bias(σ) - bias(0)‖: bias caused by the noise",
+               "bias shift [rad/s]"),
+              ("id_rms_true", "RMS of x̂ - q̄_true", "RMS x̂ - q̄_true [rad/s]"),
+              ("tracking", "RMS tracking error ‖q - q*‖", "RMS ‖q - q*‖ [rad]"))
+    for a, (key, title, ylabel) in zip(ax, panels):
         for color, name in enumerate(CURVES):
             y = summary[name][key]
             style = dict(fmt="-o" if name.endswith("/parallel") else "--s", color=f"C{color}")
             if key == "tracking":
                 if name == "pd/series_parallel":
                     continue  # the PD loop does not use its observer: same runs as parallel
-                a.errorbar(x_plot, y, yerr=summary[name]["tracking_std"], ms=4, capsize=2,
+                a.errorbar(x, y, yerr=summary[name]["tracking_std"], ms=4, capsize=2,
                            label="PD" if name.startswith("pd") else name, **style)
             else:
                 shown = x > 0 if key == "bias_shift" else slice(None)  # shift(0) = 0
-                a.plot(x_plot[shown], y[shown], style["fmt"], color=style["color"], ms=4,
+                a.plot(x[shown], y[shown], style["fmt"], color=style["color"], ms=4,
                        label=name)
-        a.set_xscale("log")
+        a.set_xscale("symlog", linthresh=linthresh)
         a.set_yscale("log")
         a.set_title(title, fontsize=10)
-        a.set_xlabel(f"noise std σ on q [rad] (q': {cfg['velocity_ratio']:g} σ); leftmost point "
-                     "σ = 0")
+        a.set_ylabel(ylabel)
+        a.set_xlabel(f"noise std σ on q [rad] (q': {cfg['velocity_ratio']:g} σ); linear below "
+                     f"{linthresh:.2g} rad")
         a.grid(alpha=0.3, which="both")
         a.legend(fontsize=7)
     fig.suptitle("Measurement noise: parallel against series-parallel identifier "

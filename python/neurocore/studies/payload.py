@@ -66,12 +66,15 @@ def run_payload(*, n_plants: int = 1000, payload=(0.0, 2.0), friction_scale=(0.5
 def _figure(data: StudyData):
     err, m_load, cfg = data.summary["errors"], data.summary["m_load"], data.settings
     fig, ax = plotting.new_figure(1, 3, size=(15, 4.5))
-    log_e = np.log10(np.maximum(err, 1e-12))
-    bins = np.linspace(log_e.min(), log_e.max(), 40)
+    # geometric bins on a log axis, like the error axes of the other two panels
+    shown = err[np.isfinite(err) & (err > 0)]
+    low, high = (shown.min(), shown.max()) if shown.size else (1e-3, 1.0)
+    bins = np.geomspace(low / 1.01, high * 1.01, 41)  # 40 bins, every error inside
     for j, c in enumerate(CONTROLLERS):
-        ax[0].hist(log_e[:, j], bins=bins, alpha=0.6, label=c)
+        ax[0].hist(err[:, j], bins=bins, alpha=0.6, label=c)
         ax[2].scatter(m_load, err[:, j], s=4, alpha=0.5, label=c)
-    ax[0].set_xlabel("log10 RMS tracking error [rad]")
+    ax[0].set_xscale("log")
+    ax[0].set_xlabel("RMS tracking error [rad]")
     ax[0].set_ylabel("plants")
     ax[0].set_title(f"{cfg['n_plants']} plants")
     ax[1].boxplot([err[:, j] for j in range(len(CONTROLLERS))], whis=(5, 95))
