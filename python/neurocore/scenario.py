@@ -6,7 +6,7 @@ import copy
 import dataclasses
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Optional, Sequence, Union
+from typing import Literal, Optional, Sequence, Union, get_args
 
 import numpy as np
 
@@ -14,8 +14,12 @@ from neurocore import _core
 
 ControllerConfig = Union[_core.PDConfig, _core.HybridConfig]
 
-#: The controller kinds of :meth:`Scenario.paper`.
-PAPER_CONTROLLERS = ("pd", "hybrid", "sliding", "sign")
+#: The controller kinds of :meth:`Scenario.paper`, as a type: mypy and editors catch a misspelt
+#: one before the run does.
+ControllerName = Literal["pd", "hybrid", "sliding", "sign"]
+PAPER_CONTROLLERS = get_args(ControllerName)
+#: The identifier structures by name (the members of IdentifierStructure).
+StructureName = Literal["parallel", "series_parallel"]
 
 #: The fields of the C++ SimConfig (dt, duration, log_every, integrator, q0, qd0, noise_std_q,
 #: noise_std_qd, disturbance, seed), read from the binding, not typed here again.
@@ -108,7 +112,7 @@ class Scenario:
     @classmethod
     def paper(
         cls,
-        controller: str = "hybrid",
+        controller: ControllerName = "hybrid",
         *,
         duration: Optional[float] = None,
         log_every: int = 10,
@@ -117,7 +121,7 @@ class Scenario:
         k: Optional[float] = None,
         delta: Optional[float] = None,
         learning: bool = True,
-        structure: Union[str, _core.IdentifierStructure] = "parallel",
+        structure: Union[StructureName, _core.IdentifierStructure] = "parallel",
         **overrides,
     ) -> "Scenario":
         """The paper's setup (docs/theory.md section 5) for one controller kind.

@@ -278,3 +278,39 @@ def test_metrics_refuse_a_settle_time_that_leaves_no_sample():
     with pytest.raises(ValueError, match="settle_time = 0.5 s leaves no sample"):
         r.metrics(settle_time=0.5)
     assert r.metrics(settle_time=0.0)["rms_tracking_error"] > 0
+
+
+def test_paper_controller_names_are_one_literal_type():
+    from typing import get_args
+
+    from neurocore import scenario as scenario_module
+    from neurocore import studies
+
+    assert get_args(scenario_module.ControllerName) == scenario_module.PAPER_CONTROLLERS
+    assert set(get_args(scenario_module.StructureName)) == set(
+        nc.IdentifierStructure.__members__)
+    assert set(get_args(studies.StudyName)) == set(studies.STUDIES)
+    for name in scenario_module.PAPER_CONTROLLERS:  # every name the type allows runs
+        assert nc.Scenario.paper(name).name == name
+
+
+def test_mypy_catches_a_misspelt_controller_name(tmp_path):
+    pytest.importorskip("mypy")
+    import subprocess
+    import sys
+
+    script = tmp_path / "user.py"
+    script.write_text(
+        "import neurocore as nc\n"
+        "from neurocore import studies\n"
+        "nc.Scenario.paper('hybird')\n"                      # line 3: an error
+        "nc.Scenario.paper('hybrid', structure='paralel')\n"  # line 4: an error
+        "studies.run_study('nosie', 'out')\n"                 # line 5: an error
+        "nc.Scenario.paper('sliding', structure='series_parallel')\n"
+        "nc.Scenario.paper('pd', structure=nc.IdentifierStructure.parallel)\n"
+        "studies.animate_study('out', controllers=['pd', 'sign'])\n")
+    done = subprocess.run([sys.executable, "-m", "mypy", "--no-incremental", "--cache-dir",
+                           str(tmp_path / "cache"), str(script)], capture_output=True, text=True)
+    errors = [line for line in done.stdout.splitlines() if ": error:" in line]
+    assert [line.split(":")[1] for line in errors] == ["3", "4", "5"], done.stdout
+    assert "'hybird'" in errors[0] and '"paper"' in errors[0]

@@ -14,7 +14,7 @@ two minutes on two cores; ``large=True`` runs more.
 
 from __future__ import annotations
 
-from typing import Dict, Optional
+from typing import Dict, Literal, Optional
 
 from neurocore.studies.animate import (
     animate_study,
@@ -42,6 +42,9 @@ from neurocore.studies.noise import (
 )
 from neurocore.studies.payload import CONTROLLERS, payload_study, run_payload, write_payload
 
+#: The studies by name, as a type (mypy catches a misspelt one).
+StudyName = Literal["noise", "payload", "gains", "animate"]
+
 #: name -> (function, keyword arguments of the large run)
 STUDIES: Dict[str, tuple] = {
     "noise": (noise_study, dict(levels=(0.0, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3), seeds=10)),
@@ -51,7 +54,7 @@ STUDIES: Dict[str, tuple] = {
 }
 
 
-def run_study(name: str, out, *, large: bool = False, executor=None,
+def run_study(name: StudyName, out, *, large: bool = False, executor=None,
               progress: Optional[bool] = None, **kwargs) -> StudyResult:
     """Run one study by name into ``out``; ``large`` picks the bigger configuration, keywords
     override either."""
@@ -65,7 +68,7 @@ def run_study(name: str, out, *, large: bool = False, executor=None,
 
 __all__ = [
     "CONTROLLERS", "LOOPS", "LOST_THRESHOLD", "NOISE_LEVELS", "STRUCTURES", "STUDIES",
-    "StudyData", "StudyResult", "animate_study", "animation_figure", "arm_points",
+    "StudyData", "StudyName", "StudyResult", "animate_study", "animation_figure", "arm_points",
     "discrete_gain_limit", "gains_study", "identification_truth", "noise_study", "payload_study",
     "run_animate", "run_gains", "run_noise", "run_payload", "run_study", "write_animate",
     "write_gains", "write_noise", "write_payload",

@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import time
-from typing import List, Optional, Sequence
+from typing import List, Literal, Optional, Sequence
 
 import numpy as np
 
 from neurocore import _core, plotting, report
-from neurocore.scenario import Scenario
+from neurocore.scenario import ControllerName, Scenario
 from neurocore.studies.common import StudyData, StudyResult
 from neurocore.sweeps import sweep
 
@@ -20,7 +20,7 @@ def arm_points(q: np.ndarray, arm: _core.ArmParams) -> np.ndarray:
     return np.array([[0.0, 0.0], elbow, tip])
 
 
-def pick_format(fmt: Optional[str]) -> str:
+def pick_format(fmt: Optional[Literal["gif", "mp4"]]) -> str:
     """"gif" (by pillow) or "mp4" (by ffmpeg): the one asked for, or whichever is installed."""
     from matplotlib import animation
 
@@ -49,7 +49,7 @@ def frame_times(duration: float, frame_ms: int) -> np.ndarray:
     return np.arange(count) * (frame_ms / 1000)
 
 
-def run_animate(*, controllers: Sequence[str] = ("pd", "hybrid"), duration: float = 8.0,
+def run_animate(*, controllers: Sequence[ControllerName] = ("pd", "hybrid"), duration: float = 8.0,
                 frame_ms: int = 70, executor=None,
                 progress: Optional[bool] = None) -> StudyData:
     """Each controller's run from the paper's initial state; ``summary["results"]`` holds the
@@ -158,9 +158,9 @@ def write_animate(data: StudyData, out, ext: str = "gif") -> List:
     return [path]
 
 
-def animate_study(out, *, controllers: Sequence[str] = ("pd", "hybrid"),
+def animate_study(out, *, controllers: Sequence[ControllerName] = ("pd", "hybrid"),
                   duration: float = 8.0, frame_ms: int = 70,
-                  fmt: Optional[str] = None, executor=None,
+                  fmt: Optional[Literal["gif", "mp4"]] = None, executor=None,
                   progress: Optional[bool] = None) -> StudyResult:
     """Side by side, each controller's arm (solid) against the reference arm (dashed), with
     the tip's trace, from the paper's initial state: :func:`run_animate`, then
