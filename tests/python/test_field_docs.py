@@ -87,6 +87,14 @@ def test_the_docs_carry_the_papers_symbols_and_units():
     assert "[s]" in _core.SampledReference.times.__doc__
 
 
+def test_disturbance_frequencies_state_their_different_units():
+    # the sine's frequency is angular, the random part's bandwidth is in Hz: both say so
+    sine, bandwidth = (getattr(_core.Disturbance, n).__doc__
+                       for n in ("sine_frequency", "random_bandwidth"))
+    assert "[rad/s]" in sine and "not Hz" in sine
+    assert "[Hz]" in bandwidth and "not rad/s" in bandwidth
+
+
 def test_the_type_stubs_carry_the_field_docs():
     # `make stubs` copies the docstrings into _core.pyi, where editors show them
     stub = Path(_core.__file__).with_name("_core.pyi")
