@@ -247,8 +247,11 @@ void HybridControllerT<N>::step_into(const Vec& q, const Vec& qd, const Sample& 
   detail::mat_vec(config_.identifier.A, x_star, out.u1);
   out.u1 = phi - out.u1;  // eq. (28): φ - A x*
   if (config_.neural_term) {
-    identifier_.neural_term_into(neural);
-    out.u1 -= neural;  // - W σ
+    if (config_.u1_regressor == U1Regressor::xhat)
+      identifier_.neural_term_xhat_into(neural);  // - W σ(x̂), as printed
+    else
+      identifier_.neural_term_into(neural);  // - W σ, the identifier's own regressor
+    out.u1 -= neural;
   }
   out.delta_star = identifier_.qbar() - x_star;  // Erratum 5
   for (Eigen::Index i = 0; i < n; ++i) {

@@ -153,6 +153,12 @@ void DnnIdentifierT<N>::neural_term_into(Vec& out) const noexcept {
 }
 
 template <int N>
+void DnnIdentifierT<N>::neural_term_xhat_into(Vec& out) const noexcept {
+  if (!sized(out)) return;
+  detail::mat_vec(W_, sigma_xhat_, out);
+}
+
+template <int N>
 Status DnnIdentifierT<N>::step(const Vec& q, const Vec& qd, const Vec& u, double dt,
                                bool learn) noexcept {
   const Status measured = measure(q, qd);

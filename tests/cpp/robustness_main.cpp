@@ -137,6 +137,7 @@ std::unique_ptr<Controller> random_controller(Rng& rng, const SafetyConfig& safe
   c.switching = chance(rng, 0.7) ? SwitchingLaw::boundary_layer : SwitchingLaw::sign;
   c.learning = chance(rng, 0.8);
   c.neural_term = chance(rng, 0.8);
+  c.u1_regressor = chance(rng, 0.5) ? U1Regressor::identifier : U1Regressor::xhat;
   c.safety = safety;
   return std::make_unique<HybridController>(c);
 }

@@ -146,6 +146,75 @@ TEST(HybridController, NeuralTermOffLeavesPhiMinusAXStar) {
   }
 }
 
+// u1_regressor = xhat is the control law as printed, u1 = φ - A x* - W σ(x̂), for the
+// series-parallel structure too, tick after tick (W and x̂ moving); the identifier still learns
+// on its own regressor σ(q̄).
+TEST(HybridController, U1RegressorXhatUsesSigmaOfXhatForSeriesParallel) {
+  HybridConfig cfg;
+  cfg.identifier.structure = IdentifierStructure::series_parallel;
+  cfg.identifier.Lambda = Vector2(1.5, 0.8);
+  cfg.identifier.A << -3.0, 0.5, 0.0, -2.0;
+  cfg.identifier.xhat0 = Vector2(0.2, -0.1);
+  cfg.identifier.W0 << 0.5, -1.0, 2.0, 0.1;
+  cfg.u1_regressor = U1Regressor::xhat;
+  HybridController printed(cfg);
+  HybridConfig own_cfg = cfg;
+  own_cfg.u1_regressor = U1Regressor::identifier;
+  HybridController own(own_cfg);
+  const Scenario s;
+  const Matrix2 L = cfg.identifier.Lambda.asDiagonal();
+  const Matrix2& A = cfg.identifier.A;
+  const double dt = 1e-3;
+  for (int k = 0; k < 5; ++k) {
+    const Vector2 q = s.q + Vector2(0.05 * k, -0.02 * k), qd = s.qd + Vector2(-0.1 * k, 0.3 * k);
+    const Vector2 xhat = printed.identifier().xhat();  // the state the tick starts from
+    const Matrix2 W = printed.identifier().W();
+    const ControlOutput out = printed.step(q, qd, s.ref, dt);
+    ASSERT_EQ(out.status, Status::ok);
+
+    const Vector2 qbar = qd + L * q;
+    const Vector2 x_star = s.ref.qd + L * s.ref.q;
+    const Vector2 phi = s.ref.qdd + L * s.ref.qd;
+    const Vector2 u1 = phi - A * x_star - W * sigma_ref(cfg.identifier, xhat);
+    EXPECT_LT((out.u1 - u1).norm(), 1e-13) << "tick " << k;
+    // the identifier's update is untouched: x̂' = A x̂ + W σ(q̄) + τ
+    const Vector2 xhat_next =
+        xhat + dt * (A * xhat + W * sigma_ref(cfg.identifier, qbar) + out.tau);
+    EXPECT_LT((printed.identifier().xhat() - xhat_next).norm(), 1e-14) << "tick " << k;
+    ASSERT_GT((xhat - qbar).norm(), 0.5);  // x̂ ≠ q̄, so σ(x̂) ≠ σ(q̄)
+    if (k == 0) {
+      // the same state in both controllers: u1 differs by exactly W (σ(q̄) - σ(x̂)), all of
+      // it in u1 (u2 depends on q̄ and x* only)
+      const ControlOutput mine = own.step(q, qd, s.ref, dt);
+      const Vector2 gap = W * (sigma_ref(cfg.identifier, qbar) - sigma_ref(cfg.identifier, xhat));
+      EXPECT_GT(gap.norm(), 0.5);
+      EXPECT_LT((out.u1 - mine.u1 - gap).norm(), 1e-13);
+      EXPECT_EQ(out.u2, mine.u2);
+    }
+  }
+}
+
+// For the parallel structure the identifier's regressor is σ(x̂): both options are one law, to
+// the bit, over a run in which W and x̂ move.
+TEST(HybridController, U1RegressorOptionsAgreeForParallel) {
+  HybridConfig cfg;
+  cfg.identifier.xhat0 = Vector2(0.2, -0.1);
+  HybridController own(cfg);
+  cfg.u1_regressor = U1Regressor::xhat;
+  HybridController printed(cfg);
+  for (int k = 0; k < 2000; ++k) {
+    const double t = 1e-3 * k;
+    const Vector2 q(std::sin(t) + 0.3, std::cos(2 * t)), qd(std::cos(t), -2 * std::sin(2 * t));
+    const ReferenceSample ref = make_ref({std::sin(t), std::cos(t)}, {std::cos(t), -std::sin(t)},
+                                         {-std::sin(t), -std::cos(t)});
+    const ControlOutput a = own.step(q, qd, ref, 1e-3), b = printed.step(q, qd, ref, 1e-3);
+    ASSERT_EQ(a.tau, b.tau) << "tick " << k;
+    ASSERT_EQ(a.u1, b.u1) << "tick " << k;
+  }
+  EXPECT_GT((own.identifier().W() - cfg.identifier.W0).norm(), 1e-2);  // W moved
+  EXPECT_EQ(own.identifier().W(), printed.identifier().W());
+}
+
 TEST(HybridController, LearningOffKeepsW0) {
   HybridConfig cfg;
   cfg.learning = false;

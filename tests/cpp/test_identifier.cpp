@@ -137,6 +137,8 @@ TEST(DnnIdentifier, StepIsTheExplicitEulerUpdate) {
       ASSERT_EQ(id.measure(q, qd), Status::ok);
       EXPECT_EQ(id.qbar(), qbar);
       EXPECT_LT((id.neural_term() - W * s).norm(), 1e-15);
+      // the printed u1's term W σ(x̂), whatever the structure
+      EXPECT_LT((id.neural_term_xhat() - W * sigma_ref(cfg, xhat)).norm(), 1e-15);
       const Vector2 xhat_next = xhat + dt * (cfg.A * xhat + W * s + u);
       const Matrix2 W_next = W - dt * cfg.K_bar * delta * s.transpose();  // ‖Δ‖ > 0.1 here
 

@@ -11,6 +11,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "neurocore/neurocore.hpp"
@@ -296,6 +297,11 @@ TYPED_TEST(NJoint, IdentifierStepIsTheExplicitEulerUpdate) {
       ASSERT_EQ(id.measure(q, qd), Status::ok);
       EXPECT_LT((VectorXd(id.qbar()) - qbar).norm(), 1e-15);
       EXPECT_LT((VectorXd(id.neural_term()) - W * s).norm(), 1e-14);
+      Vec xhat_term(n);  // W σ(x̂) whatever the structure, into the caller's buffer
+      id.neural_term_xhat_into(xhat_term);
+      EXPECT_LT(
+          (VectorXd(xhat_term) - W * sigma_ref(cfg.sigma_a, cfg.sigma_b, cfg.sigma_c, xhat)).norm(),
+          1e-14);
       Vec sigma_out(n);
       id.sigma_into(q, sigma_out);
       EXPECT_LT(
@@ -322,11 +328,15 @@ TYPED_TEST(NJoint, HybridStepTermsMatchAHandComputation) {
   constexpr int N = TypeParam::N;
   const Index n = TypeParam::n;
   for (SwitchingLaw law : {SwitchingLaw::boundary_layer, SwitchingLaw::sign}) {
-    for (IdentifierStructure structure :
-         {IdentifierStructure::parallel, IdentifierStructure::series_parallel}) {
+    for (auto [structure, regressor] :
+         {std::pair{IdentifierStructure::parallel, U1Regressor::identifier},
+          std::pair{IdentifierStructure::parallel, U1Regressor::xhat},
+          std::pair{IdentifierStructure::series_parallel, U1Regressor::identifier},
+          std::pair{IdentifierStructure::series_parallel, U1Regressor::xhat}}) {
       HybridConfigT<N> cfg = hybrid_config<N>(n);
       cfg.identifier = unusual_identifier<N>(n, structure);
       cfg.switching = law;
+      cfg.u1_regressor = regressor;
       cfg.k = 7.0;
       cfg.delta = 0.1;
       for (Index i = 0; i < n; ++i)
@@ -351,10 +361,16 @@ TYPED_TEST(NJoint, HybridStepTermsMatchAHandComputation) {
       const VectorXd qbar = VectorXd(qd) + L.cwiseProduct(VectorXd(q));
       const VectorXd phi = VectorXd(ref.qdd) + L.cwiseProduct(VectorXd(ref.qd));
       const IdentifierConfigT<N>& ic = cfg.identifier;
+      // σ of the identifier (σ(x̂) parallel, σ(q̄) series-parallel) and σ of u1 (the same, or
+      // σ(x̂) when u1_regressor = xhat)
       const VectorXd sig =
           sigma_ref(ic.sigma_a, ic.sigma_b, ic.sigma_c,
                     structure == IdentifierStructure::parallel ? VectorXd(ic.xhat0) : qbar);
-      const VectorXd u1 = phi - A * x_star - MatrixXd(ic.W0) * sig;
+      const VectorXd sig_u1 =
+          regressor == U1Regressor::xhat
+              ? sigma_ref(ic.sigma_a, ic.sigma_b, ic.sigma_c, VectorXd(ic.xhat0))
+              : sig;
+      const VectorXd u1 = phi - A * x_star - MatrixXd(ic.W0) * sig_u1;
       const VectorXd delta_star = qbar - x_star;
       VectorXd sw(n);
       for (Index i = 0; i < n; ++i) {

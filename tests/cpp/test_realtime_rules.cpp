@@ -56,6 +56,7 @@ static_assert(noexcept(ref<DnnIdentifier>().step(v(), v(), v(), 0.0, false)));
 static_assert(noexcept(ref<DnnIdentifier>().measure(v(), v())));
 static_assert(noexcept(ref<DnnIdentifier>().update(v(), 0.0, false)));
 static_assert(noexcept(ref<const DnnIdentifier>().neural_term()));
+static_assert(noexcept(ref<const DnnIdentifier>().neural_term_xhat()));
 static_assert(noexcept(ref<DnnIdentifier>().reset()));
 static_assert(noexcept(ref<const DnnIdentifier>().sigma(v())));
 static_assert(noexcept(ref<PDController>().step(v(), v(), ref<const ReferenceSample>(), 0.0)));
@@ -76,6 +77,7 @@ constexpr bool per_tick_calls_are_noexcept() {
   static_assert(noexcept(ref<DnnIdentifierT<N>>().measure(vn<N>(), vn<N>())));
   static_assert(noexcept(ref<DnnIdentifierT<N>>().update(vn<N>(), 0.0, false)));
   static_assert(noexcept(ref<const DnnIdentifierT<N>>().neural_term_into(ref<Vector<N>>())));
+  static_assert(noexcept(ref<const DnnIdentifierT<N>>().neural_term_xhat_into(ref<Vector<N>>())));
   static_assert(noexcept(ref<const DnnIdentifierT<N>>().sigma_into(vn<N>(), ref<Vector<N>>())));
   static_assert(noexcept(ref<DnnIdentifierT<N>>().reset()));
   static_assert(noexcept(
@@ -291,6 +293,10 @@ void expect_njoint_ticks_allocate_nothing(Eigen::Index n) {
   scfg.identifier.leakage = 0.01;
   scfg.identifier.w_max = 50.0;
   HybridControllerT<N> sliding(scfg);
+  HybridConfigT<N> xcfg(n);  // series-parallel with the printed u1, W σ(x̂)
+  xcfg.identifier.structure = IdentifierStructure::series_parallel;
+  xcfg.u1_regressor = U1Regressor::xhat;
+  HybridControllerT<N> printed(xcfg);
   PDConfigT<N> pcfg(n);
   pcfg.safety.torque_limit = Vec::Constant(n, 5.0);
   PDControllerT<N> pd(pcfg);
@@ -316,7 +322,8 @@ void expect_njoint_ticks_allocate_nothing(Eigen::Index n) {
   const SampledReferenceT<N> sampled(t, knots);
   const ConstantReferenceT<N> constant(amp);
   const ReferenceT<N>* refs[] = {&sinusoid, &sampled, &constant};
-  ControllerT<N>* controllers[] = {&hybrid, &sliding, &pd};
+  ControllerT<N>* controllers[] = {&hybrid, &sliding, &printed, &pd};
+  constexpr int kControllers = sizeof(controllers) / sizeof(controllers[0]);
 
   ReferenceSampleT<N> ref(n);
   ControlOutputT<N> out(n);
@@ -351,16 +358,18 @@ void expect_njoint_ticks_allocate_nothing(Eigen::Index n) {
   const AllocCounts counts = c.stop();
   EXPECT_EQ(counts.total(), 0) << counts.operator_new << " operator new, " << counts.c_alloc
                                << " C allocs";
-  int expected = 4 * ((kNTicks + 12) / 13);
+  // every controller and the observer on each NaN tick
+  int expected = (kControllers + 1) * ((kNTicks + 12) / 13);
   if constexpr (N == Dynamic) {
-    // ticks k % 17 == 0 but not k % 13 == 0 add three controller faults each
+    // ticks k % 17 == 0 but not k % 13 == 0 add one fault per controller
     int extra = 0;
     for (int k = 0; k < kNTicks; ++k) extra += k % 17 == 0 && k % 13 != 0;
-    expected += 3 * extra;
+    expected += kControllers * extra;
   }
   EXPECT_EQ(faults, expected);
   EXPECT_TRUE(std::isfinite(checksum));
-  EXPECT_TRUE(observer.W().allFinite() && hybrid.identifier().W().allFinite());
+  EXPECT_TRUE(observer.W().allFinite() && hybrid.identifier().W().allFinite() &&
+              printed.identifier().W().allFinite());
 }
 
 TEST(RealTimeRules, NJointTicksAllocateNothing) {

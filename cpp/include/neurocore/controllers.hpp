@@ -184,6 +184,13 @@ enum class SwitchingLaw : std::uint8_t {
   sign,            // sign(Δ*), eq. (34): pure sliding mode, chatters
 };
 
+// Which σ the neural term W σ of u1 is evaluated on (docs/theory.md section 4). The two agree
+// for the parallel structure; for the series-parallel one they are the two readings of eq. (28).
+enum class U1Regressor : std::uint8_t {
+  identifier,  // the identifier's own regressor: σ(x̂) parallel, σ(q̄) series-parallel
+  xhat,        // σ(x̂) for either structure: the control law as printed
+};
+
 template <int N>
 struct HybridConfigT : detail::JointCountCheck<N> {
   using Mat = Matrix<N>;
@@ -198,14 +205,16 @@ struct HybridConfigT : detail::JointCountCheck<N> {
   SwitchingLaw switching = SwitchingLaw::boundary_layer;
   bool learning = true;     // false: K̄ = 0, W stays at W(0)
   bool neural_term = true;  // false: u1 = φ - A x*, the sliding-mode compensator alone
+  U1Regressor u1_regressor = U1Regressor::identifier;  // σ of u1's W σ
   SafetyConfigT<N> safety;
 
   Eigen::Index joints() const noexcept { return identifier.joints(); }
   void validate() const;
 };
 
-// u = u1 + u2 with u1 = φ - A x* - W σ, u2 = -k Pc⁻¹ sat(Δ*/δ) (or sign), x* = q*' + Λ q*,
-// φ = q*'' + Λ q*'. Owns its identifier, which it feeds the torque actually applied.
+// u = u1 + u2 with u1 = φ - A x* - W σ (σ chosen by u1_regressor), u2 = -k Pc⁻¹ sat(Δ*/δ)
+// (or sign), x* = q*' + Λ q*, φ = q*'' + Λ q*'. Owns its identifier, which it feeds the torque
+// actually applied.
 template <int N>
 class HybridControllerT final : public ControllerT<N>, public HasIdentifierT<N> {
  public:

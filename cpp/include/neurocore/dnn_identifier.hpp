@@ -75,9 +75,9 @@ struct IdentifierConfigT : detail::JointCountCheck<N> {
   Eigen::Index n_;
 };
 
-// The per-tick calls (step, measure, update, neural_term_into, sigma_into) are noexcept and
+// The per-tick calls (step, measure, update, neural_term*_into, sigma_into) are noexcept and
 // allocation-free for every N, Dynamic included: they work in storage sized at construction.
-// The value-returning helpers (qbar_of, sigma, neural_term) allocate their result when
+// The value-returning helpers (qbar_of, sigma, neural_term*) allocate their result when
 // N = Dynamic; the per-tick path of a Dynamic identifier uses the *_into forms. A Dynamic
 // argument of the wrong size is a measurement_fault (or, for an *_into output, leaves it
 // untouched), never a crash.
@@ -116,6 +116,10 @@ class DnnIdentifierT : detail::JointCountCheck<N> {
   // series-parallel structure): the term that u1 cancels.
   Vec neural_term() const noexcept;
   void neural_term_into(Vec& out) const noexcept;
+  // W σ(x̂) whatever the structure: the neural term of u1 as the paper prints it
+  // (HybridConfig.u1_regressor = xhat). The same as neural_term() for the parallel structure.
+  Vec neural_term_xhat() const noexcept;
+  void neural_term_xhat_into(Vec& out) const noexcept;
 
   Eigen::Index joints() const noexcept { return config_.joints(); }
   const Vec& qbar() const noexcept { return qbar_; }  // q̄ of the last measurement
@@ -176,6 +180,13 @@ template <int N>
 Vector<N> DnnIdentifierT<N>::neural_term() const noexcept {
   Vec out(joints());
   neural_term_into(out);
+  return out;
+}
+
+template <int N>
+Vector<N> DnnIdentifierT<N>::neural_term_xhat() const noexcept {
+  Vec out(joints());
+  neural_term_xhat_into(out);
   return out;
 }
 
