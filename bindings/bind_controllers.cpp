@@ -25,6 +25,10 @@ void bind_controllers(py::module_& m) {
   py::enum_<SwitchingLaw>(m, "SwitchingLaw", "Sliding-mode switching function of u2.")
       .value("boundary_layer", SwitchingLaw::boundary_layer, "sat(Delta*/delta), eq. (35)")
       .value("sign", SwitchingLaw::sign, "sign(Delta*), eq. (34)");
+  py::enum_<U1Regressor>(m, "U1Regressor", "Which sigma the neural term W sigma of u1 uses.")
+      .value("identifier", U1Regressor::identifier,
+             "the identifier's own: sigma(xhat) parallel, sigma(qbar) series-parallel")
+      .value("xhat", U1Regressor::xhat, "sigma(xhat) for either structure, as printed");
 
   value_type<SafetyConfig>(
       m, "SafetyConfig",
@@ -54,7 +58,8 @@ void bind_controllers(py::module_& m) {
       field("identifier", &HybridConfig::identifier), field("k", &HybridConfig::k),
       field("delta", &HybridConfig::delta), field("Qc", &HybridConfig::Qc),
       field("switching", &HybridConfig::switching), field("learning", &HybridConfig::learning),
-      field("neural_term", &HybridConfig::neural_term), field("safety", &HybridConfig::safety));
+      field("neural_term", &HybridConfig::neural_term), field("safety", &HybridConfig::safety),
+      field("u1_regressor", &HybridConfig::u1_regressor));
 
   py::class_<Controller>(m, "Controller", "A per-tick controller.")
       .def(

@@ -33,6 +33,7 @@ from neurocore._core import (
     IdentifierStructure,
     SwitchingLaw,
     TwoLinkArm,
+    U1Regressor,
     __version__,
     frequency_condition,
     is_fault,
@@ -110,5 +111,6 @@ __all__ = [
     "SweepResult",
     "SwitchingLaw",
     "TwoLinkArm",
+    "U1Regressor",
     "__version__",
 ]

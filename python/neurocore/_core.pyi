@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'ArmState', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'IdentifierStructure', 'Integrator', 'PDConfig', 'PDController', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'Status', 'SwitchingLaw', 'TwoLinkArm', 'cancel_runs', 'frequency_condition', 'is_fault', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
+__all__: list[str] = ['ArmParams', 'ArmState', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'IdentifierStructure', 'Integrator', 'PDConfig', 'PDController', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'Status', 'SwitchingLaw', 'TwoLinkArm', 'U1Regressor', 'cancel_runs', 'frequency_condition', 'is_fault', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
 class ConfigError(ValueError):
     pass
 class Status:
@@ -904,6 +904,53 @@ class SwitchingLaw:
     @property
     def value(self) -> int:
         ...
+class U1Regressor:
+    """
+    Which sigma the neural term W sigma of u1 uses.
+    
+    Members:
+    
+      identifier : the identifier's own: sigma(xhat) parallel, sigma(qbar) series-parallel
+    
+      xhat : sigma(xhat) for either structure, as printed
+    """
+    __members__: typing.ClassVar[dict[str, U1Regressor]]
+    identifier: typing.ClassVar[U1Regressor]
+    xhat: typing.ClassVar[U1Regressor]
+    @typing.overload
+    def __eq__(self, other: U1Regressor) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: U1Regressor) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class SafetyConfig:
     """
     Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (abs(q), abs(q') above it count as faults), the fault torque policy, and the fault timeout: after max_hold_ticks consecutive fault ticks the controller commands safe_torque (2,) [N m] and latches Status.fault_timeout until recovery_ticks consecutive valid ticks or reset().
@@ -1060,6 +1107,7 @@ class HybridConfig:
     neural_term: bool
     safety: SafetyConfig
     switching: SwitchingLaw
+    u1_regressor: U1Regressor
     def __copy__(self) -> HybridConfig:
         ...
     def __deepcopy__(self, memo: dict) -> HybridConfig:
@@ -1068,7 +1116,7 @@ class HybridConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, identifier: IdentifierConfig = ..., k: float = ..., delta: float = ..., Qc: numpy.typing.ArrayLike = ..., switching: SwitchingLaw = ..., learning: bool = ..., neural_term: bool = ..., safety: SafetyConfig = ...) -> None:
+    def __init__(self, *, identifier: IdentifierConfig = ..., k: float = ..., delta: float = ..., Qc: numpy.typing.ArrayLike = ..., switching: SwitchingLaw = ..., learning: bool = ..., neural_term: bool = ..., safety: SafetyConfig = ..., u1_regressor: U1Regressor = ...) -> None:
         """
         Keyword construction from field values; the others keep the paper's defaults.
         """

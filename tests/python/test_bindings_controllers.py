@@ -18,21 +18,34 @@ def sat(z):
 
 
 def expected_hybrid(cfg, ident_cfg, xhat, W, q, qd, ref):
-    """u1 = φ - A x* - W σ(x̂), u2 = -k Pc⁻¹ sat(Δ*/δ) or sign(Δ*), docs/theory.md section 4."""
+    """u1 = φ - A x* - W σ, u2 = -k Pc⁻¹ sat(Δ*/δ) or sign(Δ*), docs/theory.md section 4, with σ
+    the identifier's (σ(x̂) parallel, σ(q̄) series-parallel) or, for u1_regressor = xhat, σ(x̂).
+    Returns u1, u2, Δ*, q̄ and the identifier's σ."""
     lam = np.asarray(ident_cfg.Lambda)
     A = ident_cfg.A
     qbar = qd + lam * q
     x_star = ref.qd + lam * ref.q
     phi = ref.qdd + lam * ref.qd
-    sig = np.asarray(ident_cfg.sigma_a) / (1 + np.exp(-np.asarray(ident_cfg.sigma_b) * xhat)) \
-        - ident_cfg.sigma_c
-    u1 = phi - A @ x_star - (W @ sig if cfg.neural_term else 0)
+
+    def sigma(z):
+        return np.asarray(ident_cfg.sigma_a) / (1 + np.exp(-np.asarray(ident_cfg.sigma_b) * z)) \
+            - ident_cfg.sigma_c
+
+    series = ident_cfg.structure == _core.IdentifierStructure.series_parallel
+    sig = sigma(qbar) if series else sigma(xhat)
+    sig_u1 = sigma(xhat) if cfg.u1_regressor == _core.U1Regressor.xhat else sig
+    u1 = phi - A @ x_star - (W @ sig_u1 if cfg.neural_term else 0)
     d_star = qbar - x_star
     Pc = _core.solve_lyapunov(A, cfg.Qc)
     switch = sat(d_star / cfg.delta) if cfg.switching == _core.SwitchingLaw.boundary_layer \
         else np.sign(d_star)
     u2 = -cfg.k * np.linalg.inv(Pc) @ switch
     return u1, u2, d_star, qbar, sig
+
+
+# x̂(0) away from q̄, so that σ(x̂) and σ(q̄) differ from the first tick
+SERIES_PARALLEL = _core.IdentifierConfig(structure=_core.IdentifierStructure.series_parallel,
+                                         xhat0=[1.5, -2.0])
 
 
 def test_pd_step_is_eq_36():
@@ -48,7 +61,11 @@ def test_pd_step_is_eq_36():
     {}, dict(switching=_core.SwitchingLaw.sign), dict(neural_term=False), dict(learning=False),
     dict(k=3.0, delta=0.5, Qc=[[2.0, 0.3], [0.3, 1.0]],
          identifier=_core.IdentifierConfig(A=[[-3.0, 0.5], [0.0, -1.0]], Lambda=[2.0, 0.5])),
-], ids=["paper", "sign", "no_neural_term", "no_learning", "general"])
+    dict(identifier=SERIES_PARALLEL),
+    dict(identifier=SERIES_PARALLEL, u1_regressor=_core.U1Regressor.xhat),
+    dict(u1_regressor=_core.U1Regressor.xhat),
+], ids=["paper", "sign", "no_neural_term", "no_learning", "general", "series_parallel",
+        "series_parallel_u1_xhat", "parallel_u1_xhat"])
 def test_hybrid_steps_match_hand_computed_law(kwargs):
     cfg = _core.HybridConfig(**kwargs)
     ctl = _core.HybridController(cfg)
@@ -213,6 +230,10 @@ def test_wrong_types_and_shapes_raise_type_error():
         ctl.step(Q, QD, "ref", DT)
     with pytest.raises(TypeError, match=r"HybridConfig\.switching: expected SwitchingLaw"):
         _core.HybridConfig(switching="sign")
+    with pytest.raises(TypeError, match=r"HybridConfig\.u1_regressor: expected U1Regressor"):
+        _core.HybridConfig(u1_regressor="xhat")
+    with pytest.raises(ValueError, match=r"U1Regressor\(2\): not a value of U1Regressor"):
+        _core.HybridConfig(u1_regressor=_core.U1Regressor(2))
     with pytest.raises(ValueError, match=r"HybridConfig\.Qc: expected a 2x2 matrix"):
         _core.HybridConfig(Qc=np.eye(3))
     with pytest.raises(TypeError):

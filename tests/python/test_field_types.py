@@ -13,7 +13,7 @@ CONFIGS = [_core.ArmParams, _core.ArmState, _core.IdentifierConfig, _core.Safety
            _core.PDConfig, _core.HybridConfig, _core.Disturbance, _core.SimConfig,
            _core.ReferenceSample, _core.ControlOutput]
 ENUMS = [_core.FrictionModel, _core.Integrator, _core.FaultTorque, _core.SwitchingLaw,
-         _core.IdentifierStructure, _core.GainSource]
+         _core.IdentifierStructure, _core.GainSource, _core.U1Regressor]
 
 
 def fields_where(test):

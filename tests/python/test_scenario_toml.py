@@ -23,7 +23,8 @@ def everything_changed() -> nc.Scenario:
         xhat_bound=1e5, w_bound=1e5)
     controller = nc.HybridConfig(identifier=identifier, k=12.0, delta=0.05,
                                  Qc=[[2.0, 0.0], [0.0, 3.0]], switching=nc.SwitchingLaw.sign,
-                                 learning=False, neural_term=False, safety=safety)
+                                 learning=False, neural_term=False, safety=safety,
+                                 u1_regressor=nc.U1Regressor.xhat)
     arm = nc.ArmParams(m1=1.1, m2=2.2, l1=1.2, l2=0.9, r1=0.6, r2=0.4, m_load=0.5, g=9.7,
                        nu=[0.3, 0.2], kappa=[0.1, 0.2], friction_model=nc.FrictionModel.smooth,
                        friction_epsilon=0.02)
@@ -68,6 +69,9 @@ def test_the_everything_scenario_changes_every_field():
     lambda: everything_changed(),
     *[lambda kind=kind: nc.Scenario.paper(kind) for kind in nc.scenario.PAPER_CONTROLLERS],
     lambda: nc.Scenario.paper("hybrid", structure="series_parallel", learning=False),
+    lambda: nc.Scenario(controller=nc.HybridConfig(
+        identifier=nc.IdentifierConfig(structure=nc.IdentifierStructure.series_parallel),
+        u1_regressor=nc.U1Regressor.xhat)),
     lambda: nc.Scenario(reference=nc.ConstantReference([0.5, -0.5])),
     lambda: nc.Scenario(reference=nc.SinusoidReference([1, 2], [3, 4], [5, 6], [7, 8])),
 ])
@@ -84,6 +88,7 @@ def test_enums_are_written_by_name_and_inf_as_inf():
     text = everything_changed().to_toml()
     assert 'switching = "sign"' in text and 'integrator = "semi_implicit_euler"' in text
     assert 'kind = "sampled"' in text and 'type = "hybrid"' in text
+    assert 'u1_regressor = "xhat"' in text
     assert "torque_limit = [\n" in text or "torque_limit = [50.0, 30.0]" in text
     assert "inf" in nc.Scenario().to_toml()  # the default torque limit is off: inf
 
@@ -114,6 +119,8 @@ def test_keys_left_out_keep_their_defaults():
     ('[controller]\ntype = "mpc"\n', "controller.type must be one of pd, hybrid"),
     ('[sim]\nintegrator = "rk5"\n', "sim.integrator: 'rk5' is no Integrator (rk4, "),
     ('[controller]\nswitching = "Sign"\n', "controller.switching: 'Sign' is no SwitchingLaw"),
+    ('[controller]\nu1_regressor = "qbar"\n',
+     "controller.u1_regressor: 'qbar' is no U1Regressor (identifier, xhat)"),
     ("[sim]\ndt = -1.0\n", "SimConfig.dt"),
     ("[arm]\nm1 = -1.0\n", "ArmParams.m1"),
     ("[sim]\nq0 = 1.0\n", "sim: SimConfig.q0: expected 2 values"),
@@ -128,6 +135,8 @@ def test_bad_files_are_refused_with_the_place_and_value(text, message):
 @pytest.mark.parametrize("text, message", [
     ('[sim]\ndt = "fast"\n', "SimConfig.dt: expected a real number, got 'fast'"),
     ("[sim]\nintegrator = 1\n", "sim.integrator: expected the name of a Integrator"),
+    ("[controller]\nu1_regressor = 1\n",
+     "controller.u1_regressor: expected the name of a U1Regressor"),
     ("sim = 3\n", "sim: expected a table"),
     ('[controller.safety]\nmax_hold_ticks = 1.5\n', "SafetyConfig.max_hold_ticks"),
 ])

@@ -30,7 +30,7 @@ def non_default_values():
         _core.PDConfig(kp=20.0, kd=1.0 / 3.0, safety=safety),
         _core.HybridConfig(identifier=ident, k=7.5, delta=0.05, Qc=[[2.0, 0.1], [0.1, 1.0]],
                            switching=_core.SwitchingLaw.sign, learning=False, neural_term=False,
-                           safety=safety),
+                           safety=safety, u1_regressor=_core.U1Regressor.xhat),
         safety,
         _core.SimConfig(dt=2e-4, duration=3.0, log_every=5,
                         integrator=_core.Integrator.semi_implicit_euler, q0=[0.1, 0.2],
