@@ -19,9 +19,10 @@ Discretization (section 9.2, as neurocore's simulator does it): at tick k (t_k =
    external disturbance d is evaluated once, at t_k, and the identifier never sees it.
 
 The logged q, q', x̂, W are those at t_k, before the tick advances them. Coulomb friction is
-κ sign(q') with sign(0) = 0. Series-parallel structure: σ = σ(q̄_k) in the identifier *and* in
-the controller's u1 = φ - A x* - W_k σ(q̄_k), which is what the C++ does
-(DnnIdentifier::neural_term; theory.md section 4 writes σ(x̂) there for both structures).
+κ sign(q') with sign(0) = 0. Series-parallel structure: σ = σ(q̄_k) in the identifier, and in
+the controller's u1 = φ - A x* - W_k σ(q̄_k) by default (u1_regressor "identifier"), or
+u1 = φ - A x* - W_k σ(x̂_k) as theory.md section 4 prints it (u1_regressor "xhat"); for the
+parallel structure both are σ(x̂_k).
 
 Not covered: measurement noise, the random disturbance, measurement faults and the fault
 torque, leakage and the weight cap, the smooth friction model, the semi-implicit integrator.
@@ -37,6 +38,7 @@ params are the fields of Params (all keyword, all optional; the defaults are the
                  the paper's identification experiment)
     switching    "boundary_layer" (sat(Δ*/δ), eq. 35) or "sign" (sign(Δ*), eq. 34); hybrid only
     structure    "parallel" (σ(x̂)) or "series_parallel" (σ(q̄))
+    u1_regressor "identifier" (u1's W σ with the identifier's σ) or "xhat" (W σ(x̂) always)
     gain_source  "direct" (K̄ = K_bar) or "solved" (K̄ = K P, P from the Riccati equation
                  Aᵀ P + P A + P R P + Q = 0 (parallel) or Aᵀ P + P A = -Q (series-parallel),
                  R = W̄ + Λf⁻¹, Q = Q0 + Dσ)
@@ -112,6 +114,7 @@ class Params:
     controller: str = "hybrid"
     switching: str = "boundary_layer"
     structure: str = "parallel"
+    u1_regressor: str = "identifier"
     gain_source: str = "direct"
     neural_term: bool = True
     k: float = 10.0
@@ -138,6 +141,7 @@ class Params:
     def __post_init__(self):
         choices = {"controller": ("hybrid", "pd"), "switching": ("boundary_layer", "sign"),
                    "structure": ("parallel", "series_parallel"),
+                   "u1_regressor": ("identifier", "xhat"),
                    "gain_source": ("direct", "solved")}
         for name, allowed in choices.items():
             if getattr(self, name) not in allowed:
@@ -278,6 +282,7 @@ def numpy_loop(duration: float = 1.0, dt: float = 1e-4, log_every: int = 1,
     limit = np.array(p.torque_limit)
     dist, disturbed = p.disturbance, p.disturbance.active
     series = p.structure == "series_parallel"
+    u1_xhat = p.u1_regressor == "xhat"
     q, qd = np.array(Q0_INIT, float), np.array(QD0_INIT, float)
     xhat, W = np.array(p.xhat0, float), np.array(p.W0, float)
     last_tau, variation = np.zeros(2), 0.0
@@ -291,7 +296,8 @@ def numpy_loop(duration: float = 1.0, dt: float = 1e-4, log_every: int = 1,
         if p.controller == "hybrid":
             x_star = qsd + lam * qs
             phi = qsdd + lam * qsd
-            u1 = phi - A @ x_star - (W @ sig if p.neural_term else 0.0)  # eq. (28)
+            sig_u1 = _np_sigma(xhat) if u1_xhat else sig  # σ of u1's neural term
+            u1 = phi - A @ x_star - (W @ sig_u1 if p.neural_term else 0.0)  # eq. (28)
             z = qbar - x_star  # Δ* (Erratum 5)
             u2 = -k_pc_inv @ (np.clip(z / p.delta, -1, 1) if p.switching == "boundary_layer"
                               else np.sign(z))
@@ -371,6 +377,7 @@ def python_loop(duration: float = 1.0, dt: float = 1e-4, log_every: int = 1,
     lim1, lim2 = p.torque_limit
     hybrid, boundary = p.controller == "hybrid", p.switching == "boundary_layer"
     series, neural = p.structure == "series_parallel", p.neural_term
+    u1_xhat = p.u1_regressor == "xhat"
     kp, kd = p.kp, p.kd
     dist, disturbed = p.disturbance, p.disturbance.active
     h_dt, s_dt = dt / 2, dt / 6
@@ -405,7 +412,12 @@ def python_loop(duration: float = 1.0, dt: float = 1e-4, log_every: int = 1,
             u11 = rdd1 + l1 * rd1 - (a11 * xs1 + a12 * xs2)
             u12 = rdd2 + l2 * rd2 - (a21 * xs1 + a22 * xs2)
             if neural:
-                u11, u12 = u11 - ws1, u12 - ws2
+                if u1_xhat:  # W σ(x̂) in u1 (the identifier keeps its own σ)
+                    x1, x2 = sig(xh1), sig(xh2)
+                    u11 -= w11 * x1 + w12 * x2
+                    u12 -= w21 * x1 + w22 * x2
+                else:
+                    u11, u12 = u11 - ws1, u12 - ws2
             z1, z2 = sw(qb1 - xs1), sw(qb2 - xs2)
             u21, u22 = -(g11 * z1 + g12 * z2), -(g21 * z1 + g22 * z2)
             tau1, tau2 = u11 + u21, u12 + u22

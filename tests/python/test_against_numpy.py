@@ -11,9 +11,10 @@ component (max-abs) of q, qd, tau, xhat and W (and u1, u2, q̄), below 1e-8.
   there; it agrees too, to 7e-13, but is left out of the suite);
 - the original 1 s cases (PD observer, boundary layer, sign law) against both loops (the sign
   law only over 1 s: it amplifies rounding, see test_sign_law_is_too_sensitive_...);
-- each feature beyond the paper's defaults (series-parallel structure, solved gains, payload,
-  torque limits, the deterministic disturbances, general non-diagonal matrices) over 1-2 s
-  against python_loop, the all-features combinations against numpy_loop too;
+- each feature beyond the paper's defaults (series-parallel structure, with either u1
+  regressor, solved gains, payload, torque limits, the deterministic disturbances, general
+  non-diagonal matrices) over 1-2 s against python_loop, the all-features combinations against
+  numpy_loop too, and the series-parallel structure with the printed u1 (W σ(x̂)) over 5 s;
 - the oracle's solved matrices (P, K̄, Pc, the dead-zone threshold) against the C++ ones.
 
 The file runs in 20-30 s on a loaded 2-core machine (the 20 s runs take 2-4 s each, the
@@ -37,6 +38,7 @@ _STRUCTURE = {"parallel": _core.IdentifierStructure.parallel,
               "series_parallel": _core.IdentifierStructure.series_parallel}
 _GAIN = {"direct": _core.GainSource.direct, "solved": _core.GainSource.solved}
 _LAW = {"boundary_layer": _core.SwitchingLaw.boundary_layer, "sign": _core.SwitchingLaw.sign}
+_U1 = {"identifier": _core.U1Regressor.identifier, "xhat": _core.U1Regressor.xhat}
 
 
 def cpp_objects(p: oracle.Params, duration: float, log_every: int = 1):
@@ -61,7 +63,7 @@ def cpp_objects(p: oracle.Params, duration: float, log_every: int = 1):
         return config, arm, controller, ref, _core.DnnIdentifier(identifier)
     controller = _core.HybridController(_core.HybridConfig(
         identifier=identifier, k=p.k, delta=p.delta, Qc=m(p.Qc), switching=_LAW[p.switching],
-        neural_term=p.neural_term, safety=safety))
+        neural_term=p.neural_term, u1_regressor=_U1[p.u1_regressor], safety=safety))
     return config, arm, controller, ref, None
 
 
@@ -187,6 +189,9 @@ FEATURE_CASES = {
     # name: (oracle parameters, duration)
     "series_parallel_hybrid": (dict(structure="series_parallel"), 2.0),
     "series_parallel_pd": (dict(controller="pd", structure="series_parallel"), 2.0),
+    # u1 = φ - A x* - W σ(x̂) as printed, beside the series-parallel identifier's σ(q̄)
+    "series_parallel_u1_xhat_hybrid": (dict(structure="series_parallel", u1_regressor="xhat"),
+                                       2.0),
     "riccati_gain_hybrid": (dict(gain_source="solved"), 2.0),
     "riccati_gain_pd": (dict(controller="pd", gain_source="solved"), 2.0),
     "lyapunov_gain_hybrid": (dict(structure="series_parallel", gain_source="solved"), 2.0),
@@ -211,9 +216,11 @@ FEATURE_CASES = {
     "everything_pd": (dict(EVERYTHING, controller="pd", torque_limit=(15.0, 5.0)), 2.0),
     "everything_general_hybrid": (dict(GENERAL, **EVERYTHING, torque_limit=(35.0, 20.0)),
                                   1.0),
+    "everything_u1_xhat_hybrid": (dict(GENERAL, **EVERYTHING, u1_regressor="xhat"), 1.0),
 }
 # the combinations that numpy_loop checks too (1 s each: it is ten times slower)
-NUMPY_CASES = ("everything_hybrid", "everything_pd", "everything_general_hybrid")
+NUMPY_CASES = ("everything_hybrid", "everything_pd", "everything_general_hybrid",
+               "everything_u1_xhat_hybrid")
 
 
 @pytest.fixture(scope="module", params=list(FEATURE_CASES))
@@ -245,6 +252,19 @@ def test_each_feature_changes_the_run(feature_case):
                  for f in ("q", "tau", "xhat", "W"))
     assert change > 1e-3, f"{name}: the feature changes the run by only {change:.3g}"
     assert cpp.s.sum() > 0 and np.max(np.abs(cpp.W - cpp.W[0])) > 1e-3
+
+
+def test_series_parallel_with_the_printed_u1_matches_the_oracle_over_5_s():
+    """u1_regressor = xhat (u1 = φ - A x* - W σ(x̂), the identifier on σ(q̄)) over 5 s against
+    python_loop; the oracle's other reading (W σ(q̄) in u1) departs from this run by far more
+    than the tolerance, so the agreement tells the two options apart."""
+    kwargs = dict(structure="series_parallel", u1_regressor="xhat")
+    cpp = run_cpp(duration=5.0, **kwargs)
+    assert_agree("series-parallel, u1 with σ(x̂), 5 s", cpp,
+                 oracle.python_loop(duration=5.0, dt=DT, **kwargs), 5.0)
+    other = oracle.python_loop(duration=5.0, dt=DT, structure="series_parallel")
+    assert np.max(np.abs(cpp.tau - other["tau"])) > 1.0
+    assert np.max(np.abs(cpp.xhat - cpp.qbar)) > 0.1  # x̂ ≠ q̄: σ(x̂) and σ(q̄) differ
 
 
 LIMITED = [name for name, (kwargs, _) in FEATURE_CASES.items() if "torque_limit" in kwargs]
