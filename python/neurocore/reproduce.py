@@ -19,12 +19,25 @@ from neurocore.scenario import Scenario
 
 #: the long horizon that boundedness needs [s] (a few seconds of compute at log_every = 1000)
 LONG = 600.0
-#: the sliding-mode gains over which the two identifier structures are compared
+#: the sliding-mode gains over which the identifier structures are compared
 GAINS = (5.0, 10.0, 20.0, 40.0, 80.0)
+#: the hybrid loops compared over GAINS: name (scenario hybrid_NAME_kK), identifier structure,
+#: HybridConfig.u1_regressor and a label. The series-parallel structure runs with both u1
+#: regressors: σ(q̄), its own (the default), and σ(x̂), the control law as printed.
+K_VARIANTS = (
+    ("parallel", "parallel", "identifier", "parallel"),
+    ("series_parallel", "series_parallel", "identifier", "series-parallel, u1 with σ(q̄)"),
+    ("series_parallel_u1_xhat", "series_parallel", "xhat", "series-parallel, u1 with σ(x̂)"),
+)
 
 
 def _with_leakage(scenario: Scenario, leakage: float) -> Scenario:
     scenario.controller.identifier.leakage = leakage  # σ_w of the σ-modification
+    return scenario
+
+
+def _with_u1_regressor(scenario: Scenario, regressor: str) -> Scenario:
+    scenario.controller.u1_regressor = _core.U1Regressor.__members__[regressor]
     return scenario
 
 
@@ -50,10 +63,10 @@ SCENARIOS: Dict[str, Callable[[], Scenario]] = {
     "hybrid_leakage_600s": lambda: _with_leakage(_long("hybrid", "hybrid_leakage_600s"), 0.01),
 }
 for _k in GAINS:
-    for _structure in ("parallel", "series_parallel"):
-        _name = f"hybrid_{_structure}_k{_k:g}"
-        SCENARIOS[_name] = (lambda k=_k, st=_structure, n=_name:
-                            Scenario.paper("hybrid", k=k, structure=st, name=n))
+    for _variant, _structure, _regressor, _ in K_VARIANTS:
+        _name = f"hybrid_{_variant}_k{_k:g}"
+        SCENARIOS[_name] = (lambda k=_k, st=_structure, u1=_regressor, n=_name: _with_u1_regressor(
+            Scenario.paper("hybrid", k=k, structure=st, name=n), u1))
 
 
 def verdicts(results: Dict[str, SimResult]) -> List[Verdict]:
@@ -89,14 +102,31 @@ def saturation(r: SimResult) -> float:
     return float(np.mean(np.any(np.abs(r.u2[after]) >= bound * (1 - 1e-12), axis=1)))
 
 
-def structures_over_k(results: Dict[str, SimResult]) -> List[Tuple[float, float, float, float,
-                                                                    float]]:
-    """(k, parallel RMS, series-parallel RMS, parallel saturation, series-parallel saturation)."""
+def regressor_gap(r: SimResult) -> Tuple[np.ndarray, float]:
+    """W (σ(q̄) - σ(x̂)) over t >= settle time: how far apart the two readings of u1's neural term
+    are along the run (the identifier's own σ of the hybrid config). Returns its RMS per joint
+    [N m] and the fraction of samples on which it exceeds u2's bound k Pc⁻¹ on some joint."""
+    c = r.scenario.controller
+    bound = np.abs(np.diag(_core.HybridController(c).Pc)) ** -1 * c.k
+    sigma = _core.DnnIdentifier(c.identifier).sigma
+    after = np.flatnonzero(r.t >= r.scenario.settle_time)
+    gap = np.array([r.W[i] @ (sigma(r.qbar[i]) - sigma(r.xhat[i])) for i in after])
+    return (np.sqrt(np.mean(gap**2, axis=0)),
+            float(np.mean(np.any(np.abs(gap) > bound, axis=1))))
+
+
+def structures_over_k(results: Dict[str, SimResult]) -> List[Dict[str, object]]:
+    """One row per k of GAINS: {"k", "rms": {variant: RMS tracking error [rad]},
+    "saturated": {variant: saturation()}} over the K_VARIANTS, and for the series-parallel run
+    with σ(x̂) in u1 the regressor_gap(): "gap_rms" per joint [N m], "gap_above_bound"."""
     rows = []
     for k in GAINS:
-        p, s = results[f"hybrid_parallel_k{k:g}"], results[f"hybrid_series_parallel_k{k:g}"]
-        rows.append((k, p.metrics()["rms_tracking_error"], s.metrics()["rms_tracking_error"],
-                     saturation(p), saturation(s)))
+        runs = {v: results[f"hybrid_{v}_k{k:g}"] for v, *_ in K_VARIANTS}
+        gap_rms, above = regressor_gap(runs["series_parallel_u1_xhat"])
+        rows.append({"k": k,
+                     "rms": {v: float(r.metrics()["rms_tracking_error"]) for v, r in runs.items()},
+                     "saturated": {v: saturation(r) for v, r in runs.items()},
+                     "gap_rms": [float(g) for g in gap_rms], "gap_above_bound": above})
     return rows
 
 
@@ -184,12 +214,38 @@ def report(metrics: Dict[str, dict], verdicts_: List[Verdict], findings: Dict[st
         f"(q'' = τ - ν q') gives ({u[0]:.3g}, {u[1]:.3g}) rad/s.", "",
         "### Parallel against series-parallel structure over the sliding gain k", "",
         "RMS tracking error [rad] and the fraction of samples where u2 sits at its bound "
-        "k Pc⁻¹ (Δ* outside the boundary layer):", "",
-        "| k | parallel RMS | series-parallel RMS | ratio | parallel saturated | "
-        "series-parallel saturated |", "|---|---|---|---|---|---|",
+        "k Pc⁻¹ (Δ* outside the boundary layer). The series-parallel structure runs with both "
+        "readings of u1's neural term (`HybridConfig.u1_regressor`): W σ(q̄), the identifier's "
+        "own regressor (the default), and W σ(x̂), the control law as printed. The last two "
+        "columns are the difference of the two, W (σ(q̄) - σ(x̂)), along the σ(x̂) run: its RMS "
+        "per joint and the fraction of samples on which it exceeds u2's bound on some joint.",
+        "",
+        "| k | parallel RMS | series-parallel RMS, σ(q̄) in u1 | series-parallel RMS, σ(x̂) in "
+        "u1 | σ(q̄) / parallel | σ(x̂) / σ(q̄) | saturated: parallel, σ(q̄), σ(x̂) | "
+        "W (σ(q̄) - σ(x̂)) RMS [N m] | above u2's bound |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
-    for k, p, s, sp, ss in findings["structures"]:
-        lines.append(f"| {k:g} | {p:.3g} | {s:.3g} | {s / p:.3g} | {sp:.2f} | {ss:.2f} |")
+    for row in findings["structures"]:
+        rms, sat = row["rms"], row["saturated"]
+        p, s, x = rms["parallel"], rms["series_parallel"], rms["series_parallel_u1_xhat"]
+        g = row["gap_rms"]
+        lines.append(
+            f"| {row['k']:g} | {p:.3g} | {s:.3g} | {x:.3g} | {s / p:.3g} | {x / s:.3g} | "
+            f"{sat['parallel']:.2f}, {sat['series_parallel']:.2f}, "
+            f"{sat['series_parallel_u1_xhat']:.2f} | {g[0]:.3g}, {g[1]:.3g} | "
+            f"{row['gap_above_bound']:.2f} |")
+    ident = {v: [metrics[f"hybrid_{v}_k{k:g}"]["rms_identification_error"] for k in GAINS]
+             for v in ("parallel", "series_parallel")}
+    lines += [
+        "", "W σ(q̄) is what enters the series-parallel identifier's model and learning law, "
+        "W σ(x̂) enters neither, and the series-parallel x̂ stays far from q̄ (RMS ‖Δ‖ "
+        f"{min(ident['series_parallel']):.3g}-{max(ident['series_parallel']):.3g} rad/s over "
+        f"these runs, against {min(ident['parallel']):.3g}-{max(ident['parallel']):.3g} for the "
+        "parallel structure). With σ(x̂) in u1, Δ*' = A Δ* + u2 + d keeps W (σ(q̄) - σ(x̂)) in "
+        "the mismatch d. u2 covers it only where its bound k Pc⁻¹ exceeds it (compare the "
+        "saturated fraction of the σ(x̂) run with the last column); inside the boundary layer the "
+        "larger d still leaves a larger Δ*.",
+    ]
     lines += ["", "## Metrics", "", DEFINITIONS, "",
               "| scenario | duration [s] | " + " | ".join(METRIC_COLUMNS) + " |",
               "|---|---|" + "---|" * len(METRIC_COLUMNS)]
@@ -221,7 +277,7 @@ def reproduce(out: Path, verbose: bool = True) -> Dict[str, object]:
         "bias_unit_gain": [float(v) for v in unit_gain_bias()],
         "structures": structures_over_k(results),
     }
-    written = reproduce_figures.figures(results, out, GAINS)
+    written = reproduce_figures.figures(results, out, GAINS, K_VARIANTS)
     seconds = time.perf_counter() - start
     summary = {
         "version": _core.__version__,

@@ -1,20 +1,23 @@
 """The figures of `neurocore reproduce`: the paper's Figs. 2-8 and the comparisons that show what
 the verdicts rest on (tick-by-tick torque of both switching laws, ‖W‖ over the long horizon,
-the two identifier structures over k)."""
+the identifier structures and u1's regressor over k)."""
 
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Dict, List, Sequence
+from typing import Dict, List, Sequence, Tuple
 
 import numpy as np
+from matplotlib.ticker import NullFormatter
 
 from neurocore import plotting
 from neurocore.report import save_figure
 from neurocore.results import SimResult
 
 
-def figures(results: Dict[str, SimResult], out: Path, gains: Sequence[float]) -> List[Path]:
+def figures(results: Dict[str, SimResult], out: Path, gains: Sequence[float],
+            variants: Sequence[Tuple[str, ...]]) -> List[Path]:
+    """variants: the (name, ..., label) rows of reproduce.K_VARIANTS, run as hybrid_NAME_kK."""
     written = []
 
     def save(fig, name):
@@ -54,7 +57,7 @@ def figures(results: Dict[str, SimResult], out: Path, gains: Sequence[float]) ->
 
     save(switching_laws(hybrid, sign), "compare_boundary_vs_sign.png")
     save(long_horizon_weights(results), "long_horizon_weights.png")
-    save(structures_over_k(results, gains), "series_parallel_over_k.png")
+    save(structures_over_k(results, gains, variants), "series_parallel_over_k.png")
     return written
 
 
@@ -104,15 +107,17 @@ def long_horizon_weights(results: Dict[str, SimResult]):
     return fig
 
 
-def structures_over_k(results: Dict[str, SimResult], gains: Sequence[float]):
+def structures_over_k(results: Dict[str, SimResult], gains: Sequence[float],
+                      variants: Sequence[Tuple[str, ...]]):
     fig, ax = plotting.new_figure()
-    for structure, marker in (("parallel", "o"), ("series_parallel", "s")):
-        rms = [results[f"hybrid_{structure}_k{k:g}"].metrics()["rms_tracking_error"]
-               for k in gains]
-        ax[0].loglog(gains, rms, marker=marker, label=structure.replace("_", "-"))
+    for (name, *_, label), marker in zip(variants, "os^v"):
+        rms = [results[f"hybrid_{name}_k{k:g}"].metrics()["rms_tracking_error"] for k in gains]
+        ax[0].loglog(gains, rms, marker=marker, label=label)
+    ax[0].set_xticks(list(gains), [f"{k:g}" for k in gains])  # the gains run, not 10^n
+    ax[0].xaxis.set_minor_formatter(NullFormatter())
     ax[0].set_xlabel("sliding-mode gain k")
     ax[0].set_ylabel("RMS tracking error, t >= 5 s [rad]")
-    ax[0].set_title("Hybrid controller: identifier structure against k")
+    ax[0].set_title("Hybrid controller: identifier structure and u1's σ against k")
     ax[0].grid(alpha=0.3, which="both")
     plotting.legend(ax[0])
     return fig

@@ -5,9 +5,10 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
-from neurocore import cli, reproduce
+from neurocore import Scenario, U1Regressor, cli, reproduce, simulate
 
 EXPECTED_FIGURES = {
     "fig2_identification_q1.png", "fig3_identification_q2.png",
@@ -63,6 +64,52 @@ def test_report_lists_claims_metrics_definitions_and_figures(out):
     assert ("Not supported by the measurement" in report) == bool(failed)
     for claim in failed:
         assert claim in report.split("Not supported by the measurement")[1]
+
+
+def test_k_curve_holds_the_series_parallel_run_with_the_printed_u1(out):
+    """The k-curve compares three loops at each k, the series-parallel structure with both u1
+    regressors; each row of the report is the numbers of metrics.json, which are the runs'."""
+    summary = json.loads((out / "metrics.json").read_text())
+    report = (out / "report.md").read_text()
+    rows = summary["findings"]["structures"]
+    assert [row["k"] for row in rows] == list(reproduce.GAINS)
+    for row in rows:
+        k = row["k"]
+        for variant, structure, regressor, _ in reproduce.K_VARIANTS:
+            name = f"hybrid_{variant}_k{k:g}"
+            scenario = reproduce.SCENARIOS[name]()
+            assert scenario.controller.k == k
+            assert scenario.controller.identifier.structure.name == structure
+            assert scenario.controller.u1_regressor == U1Regressor.__members__[regressor]
+            toml = (out / "scenarios" / f"{name}.toml").read_text()
+            assert f'u1_regressor = "{regressor}"' in toml
+            assert row["rms"][variant] == summary["scenarios"][name]["rms_tracking_error"]
+            assert 0 <= row["saturated"][variant] <= 1
+        rms = row["rms"]
+        p, s, x = rms["parallel"], rms["series_parallel"], rms["series_parallel_u1_xhat"]
+        assert x != s  # the two u1 regressors are different loops
+        assert all(g > 0 for g in row["gap_rms"]) and 0 <= row["gap_above_bound"] <= 1
+        assert (f"| {k:g} | {p:.3g} | {s:.3g} | {x:.3g} | {s / p:.3g} | {x / s:.3g} | "
+                in report)
+    assert "σ(x̂) in u1" in report and "`HybridConfig.u1_regressor`" in report
+
+
+def test_regressor_gap_is_the_difference_of_the_two_u1_terms():
+    """regressor_gap() against W (σ(q̄) - σ(x̂)) from the log, with σ of eq. (6) written out for
+    the paper's a = b = 2, c = 0.5, and u2's bound k Pc⁻¹ = 4 k I."""
+    s = Scenario.paper("hybrid", structure="series_parallel", duration=1.0, settle_time=0.5)
+    s.controller.u1_regressor = U1Regressor.xhat
+    r = simulate(s)
+    rms, above = reproduce.regressor_gap(r)
+
+    def sigma(z):
+        return 2.0 / (1.0 + np.exp(-2.0 * z)) - 0.5
+
+    after = r.t >= 0.5
+    gap = np.einsum("nij,nj->ni", r.W, sigma(r.qbar) - sigma(r.xhat))[after]
+    np.testing.assert_allclose(rms, np.sqrt(np.mean(gap**2, axis=0)), rtol=1e-12)
+    assert above == np.mean(np.any(np.abs(gap) > 4 * s.controller.k, axis=1))
+    assert rms.min() > 0.1  # x̂ ≠ q̄: the two terms differ on this run
 
 
 def test_strict_fails_exactly_when_a_claim_does_not_hold(out, tmp_path):
