@@ -192,7 +192,6 @@ class ArmParams:
     Two-link arm parameters (theory §2), paper defaults. Masses [kg], lengths and radii [m], g [m/s^2], nu (2,) viscous [N m s/rad], kappa (2,) Coulomb [N m].
     """
     __hash__: typing.ClassVar[None] = None
-    friction_model: FrictionModel
     def __copy__(self) -> ArmParams:
         ...
     def __deepcopy__(self, memo: dict) -> ArmParams:
@@ -217,67 +216,97 @@ class ArmParams:
         """
     @property
     def friction_epsilon(self) -> float:
-        ...
+        """
+        ε of the smooth friction model κ tanh(q'/ε) [rad/s]
+        """
     @friction_epsilon.setter
     def friction_epsilon(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def g(self) -> float:
+    def friction_model(self) -> FrictionModel:
+        """
+        FrictionModel of F's Coulomb term: sign, κ sgn(q') (the paper's), or smooth, κ tanh(q'/ε)
+        """
+    @friction_model.setter
+    def friction_model(self, arg1: FrictionModel) -> None:
         ...
+    @property
+    def g(self) -> float:
+        """
+        g: gravitational acceleration in G(q) [m/s²]
+        """
     @g.setter
     def g(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def kappa(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        κ_i: Coulomb friction of F(q'), (2,) [N m]
+        """
     @kappa.setter
     def kappa(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def l1(self) -> float:
-        ...
+        """
+        l1: length of link 1 [m]
+        """
     @l1.setter
     def l1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def l2(self) -> float:
-        ...
+        """
+        l2: length of link 2 [m]
+        """
     @l2.setter
     def l2(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def m1(self) -> float:
-        ...
+        """
+        m1: mass of link 1, a solid cylinder [kg]
+        """
     @m1.setter
     def m1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def m2(self) -> float:
-        ...
+        """
+        m2: mass of link 2, a solid cylinder [kg]
+        """
     @m2.setter
     def m2(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def m_load(self) -> float:
-        ...
+        """
+        m_L: point payload at the tip of link 2; 0 is none [kg]
+        """
     @m_load.setter
     def m_load(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def nu(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        ν_i: viscous friction of F(q') = ν q' + κ sgn(q'), (2,) [N m s/rad]
+        """
     @nu.setter
     def nu(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def r1(self) -> float:
-        ...
+        """
+        r1: radius of link 1 (its inertia about the joint is m1 (r1²/4 + l1²/3)) [m]
+        """
     @r1.setter
     def r1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def r2(self) -> float:
-        ...
+        """
+        r2: radius of link 2 [m]
+        """
     @r2.setter
     def r2(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -306,13 +335,17 @@ class ArmState:
         ...
     @property
     def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        q: joint angles, q1 from the horizontal, q2 relative to link 1, (2,) [rad]
+        """
     @q.setter
     def q(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        q': joint velocities, (2,) [rad/s]
+        """
     @qd.setter
     def qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
@@ -476,8 +509,6 @@ class IdentifierConfig:
     Dynamic neural network identifier configuration (theory §3), paper defaults. Vectors (2,), matrices (2, 2). ``Lambda`` is the diagonal of Lambda in eq. (3).
     """
     __hash__: typing.ClassVar[None] = None
-    gain_source: GainSource
-    structure: IdentifierStructure
     def __copy__(self) -> IdentifierConfig:
         ...
     def __deepcopy__(self, memo: dict) -> IdentifierConfig:
@@ -502,109 +533,161 @@ class IdentifierConfig:
         """
     @property
     def A(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
+        """
+        A in eq. (5): the network's stable (Hurwitz) linear part, (n, n) [1/s]
+        """
     @A.setter
     def A(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def D_sigma(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
+        """
+        Dσ of A1, the sigmoid's Lipschitz bound; Q = Q0 + Dσ, (n, n) [1/s]
+        """
     @D_sigma.setter
     def D_sigma(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def K(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
+        """
+        K in eq. (12): K̄ = K P when gain_source is solved, (n, n) [1/s²] (P dimensionless)
+        """
     @K.setter
     def K(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def K_bar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
+        """
+        K̄ = K P of the learning law W' = -s K̄ Δ σᵀ, used as given when gain_source is direct, (n, n) [1/s²]
+        """
     @K_bar.setter
     def K_bar(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def Lambda(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        diagonal of Λ in eq. (3), q̄ = q' + Λ q: positive filter gains, (n,) [1/s]
+        """
     @Lambda.setter
     def Lambda(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def Lambda_f(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
+        """
+        Λf of A2, the modelling error's weight; R = W̄ + Λf⁻¹, (n, n) [s]
+        """
     @Lambda_f.setter
     def Lambda_f(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def Q0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
+        """
+        Q0 of A3: Q = Q0 + Dσ, and the dead zone: W learns only while ‖Δ‖ > sqrt(η̄ / λmin(Q0)), (n, n) [1/s]
+        """
     @Q0.setter
     def Q0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def W0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
+        """
+        W(0): the initial weights, (n, n) [rad/s²] (σ is dimensionless, and u = τ enters x̂' with unit gain)
+        """
     @W0.setter
     def W0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def W_bar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
+        """
+        W̄ of eq. (8), the bound on the ideal weights; R = W̄ + Λf⁻¹ in the Riccati equation, (n, n) [1/s]
+        """
     @W_bar.setter
     def W_bar(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def eta_bar(self) -> float:
-        ...
+        """
+        η̄ of A2: the modelling-error bound; the dead zone is sqrt(η̄ / λmin(Q0)) in rad/s [rad²/s³]
+        """
     @eta_bar.setter
     def eta_bar(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def leakage(self) -> float:
+    def gain_source(self) -> GainSource:
+        """
+        GainSource of K̄: direct, K_bar as given (Remark 3), or solved, K̄ = K P with P from the Riccati (parallel) or Lyapunov (series-parallel) equation
+        """
+    @gain_source.setter
+    def gain_source(self, arg1: GainSource) -> None:
         ...
+    @property
+    def leakage(self) -> float:
+        """
+        σ_w of the σ-modification W' = -s K̄ Δ σᵀ - σ_w K̄ W (beyond the paper; 0 is off) [s]
+        """
     @leakage.setter
     def leakage(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def sigma_a(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        a_i of σ_i(z) = a_i / (1 + exp(-b_i z_i)) - c_i, eq. (6): the sigmoid's range, (n,) [dimensionless]
+        """
     @sigma_a.setter
     def sigma_a(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def sigma_b(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        b_i of eq. (6): the sigmoid's steepness, z being x̂ or q̄, (n,) [s/rad]
+        """
     @sigma_b.setter
     def sigma_b(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def sigma_c(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        c_i of eq. (6): the sigmoid's offset, (n,) [dimensionless]
+        """
     @sigma_c.setter
     def sigma_c(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
-    def w_bound(self) -> float:
+    def structure(self) -> IdentifierStructure:
+        """
+        IdentifierStructure: parallel, σ(x̂) in x̂' = A x̂ + W σ + u (the paper's), or series_parallel, σ(q̄) (Remark 2)
+        """
+    @structure.setter
+    def structure(self, arg1: IdentifierStructure) -> None:
         ...
+    @property
+    def w_bound(self) -> float:
+        """
+        divergence guard: an update that takes ‖W‖_F beyond it is rejected (Status.identifier_fault) [rad/s²]
+        """
     @w_bound.setter
     def w_bound(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def w_max(self) -> float:
-        ...
+        """
+        W_max: W is projected onto ‖W‖_F <= W_max (beyond the paper; inf is off) [rad/s²]
+        """
     @w_max.setter
     def w_max(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def xhat0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        x̂(0): the network's initial state, an estimate of q̄, (n,) [rad/s]
+        """
     @xhat0.setter
     def xhat0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def xhat_bound(self) -> float:
-        ...
+        """
+        divergence guard: an update that takes some abs(x̂_i) beyond it is rejected (Status.identifier_fault) [rad/s]
+        """
     @xhat_bound.setter
     def xhat_bound(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -706,19 +789,25 @@ class ReferenceSample:
         ...
     @property
     def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        q*: the reference angles, (n,) [rad]
+        """
     @q.setter
     def q(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        q*': the reference velocities, (n,) [rad/s]
+        """
     @qd.setter
     def qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def qdd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        q*'': the reference accelerations, (n,) [rad/s²]
+        """
     @qdd.setter
     def qdd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
@@ -755,16 +844,24 @@ class SinusoidReference(Reference):
         ...
     @property
     def amplitude(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        amplitude_i of q*_i = offset_i + amplitude_i sin(frequency_i t + phase_i), (n,) [rad]
+        """
     @property
     def frequency(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        frequency_i: the angular frequency ω_i of sin(ω_i t + phase_i), ω = 2π f, (n,) [rad/s]
+        """
     @property
     def offset(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        offset_i: the centre of q*_i, (n,) [rad]
+        """
     @property
     def phase(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        phase_i of sin(frequency_i t + phase_i), (n,) [rad]
+        """
 class ConstantReference(Reference):
     """
     A set point q* (2,).
@@ -785,7 +882,9 @@ class ConstantReference(Reference):
         ...
     @property
     def value(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        q*: the set point, (n,) [rad]
+        """
 class SampledReference(Reference):
     """
     Trajectory from samples t (N,) strictly increasing and q (N, 2), interpolated by a natural cubic spline; holds the end values outside [t[0], t[-1]].
@@ -806,10 +905,14 @@ class SampledReference(Reference):
         ...
     @property
     def times(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        the sample times t, strictly increasing, (N,) [s]
+        """
     @property
     def values(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
-        ...
+        """
+        q* at the sample times, (N, n) [rad]
+        """
 class FaultTorque:
     """
     Torque output on a fault tick.
@@ -956,7 +1059,6 @@ class SafetyConfig:
     Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (abs(q), abs(q') above it count as faults), the fault torque policy, and the fault timeout: after max_hold_ticks consecutive fault ticks the controller commands safe_torque (2,) [N m] and latches Status.fault_timeout until recovery_ticks consecutive valid ticks or reset().
     """
     __hash__: typing.ClassVar[None] = None
-    fault_torque: FaultTorque
     def __copy__(self) -> SafetyConfig:
         ...
     def __deepcopy__(self, memo: dict) -> SafetyConfig:
@@ -980,32 +1082,50 @@ class SafetyConfig:
         Raises ValueError naming the first bad field.
         """
     @property
-    def max_hold_ticks(self) -> int:
+    def fault_torque(self) -> FaultTorque:
+        """
+        FaultTorque of a fault tick: hold_last repeats the last valid torque, zero commands 0
+        """
+    @fault_torque.setter
+    def fault_torque(self, arg1: FaultTorque) -> None:
         ...
+    @property
+    def max_hold_ticks(self) -> int:
+        """
+        consecutive fault ticks after which the controller commands safe_torque and latches Status.fault_timeout (100: 10 ms at 10 kHz) [ticks]
+        """
     @max_hold_ticks.setter
     def max_hold_ticks(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def measurement_bound(self) -> float:
-        ...
+        """
+        a measured abs(q_i) or abs(q'_i), or a reference abs(q*_i), abs(q*'_i) or abs(q*''_i), above this is treated like NaN (Status.measurement_fault) [rad, rad/s or rad/s², as the quantity]
+        """
     @measurement_bound.setter
     def measurement_bound(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def recovery_ticks(self) -> int:
-        ...
+        """
+        consecutive valid ticks that clear the fault-timeout latch; the last of them commands the normal torque [ticks]
+        """
     @recovery_ticks.setter
     def recovery_ticks(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def safe_torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        torque while the fault timeout is latched; finite and within torque_limit, (n,) [N m]
+        """
     @safe_torque.setter
     def safe_torque(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def torque_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        per-joint limit abs(τ_i) <= torque_limit_i: the torque is clipped (Status.torque_limited); inf is off (the default), (n,) [N m]
+        """
     @torque_limit.setter
     def torque_limit(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
@@ -1014,7 +1134,6 @@ class ControlOutput:
     One tick's output: tau, u1, u2, delta_star (2,) and status.
     """
     __hash__: typing.ClassVar[None] = None
-    status: Status
     def __copy__(self) -> ControlOutput:
         ...
     def __deepcopy__(self, memo: dict) -> ControlOutput:
@@ -1035,25 +1154,41 @@ class ControlOutput:
         ...
     @property
     def delta_star(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        Δ* = q̄ - x* = e' + Λ e: the sliding variable (hybrid; 0 for PD and on a fault tick), (n,) [rad/s]
+        """
     @delta_star.setter
     def delta_star(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
-    def tau(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def status(self) -> Status:
+        """
+        Status flags of the tick (flag bits; Status.ok is none)
+        """
+    @status.setter
+    def status(self, arg1: Status) -> None:
         ...
+    @property
+    def tau(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        τ: the torque to apply, u1 + u2 after the limits (or the fault torque), always finite, (n,) [N m]
+        """
     @tau.setter
     def tau(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def u1(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        u1 of eq. (28): direct linearization φ - A x* - W σ (hybrid; 0 for PD and on a fault tick), (n,) [N m]
+        """
     @u1.setter
     def u1(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def u2(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        u2 of eqs. (34)/(35): sliding-mode compensator -k Pc⁻¹ sat(Δ*/δ) (hybrid; 0 for PD and on a fault tick), (n,) [N m]
+        """
     @u2.setter
     def u2(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
@@ -1062,7 +1197,6 @@ class PDConfig:
     PD baseline of eq. (36): kp, kd, safety.
     """
     __hash__: typing.ClassVar[None] = None
-    safety: SafetyConfig
     def __copy__(self) -> PDConfig:
         ...
     def __deepcopy__(self, memo: dict) -> PDConfig:
@@ -1087,27 +1221,33 @@ class PDConfig:
         """
     @property
     def kd(self) -> float:
-        ...
+        """
+        kd of eq. (36): velocity gain [N m s/rad]
+        """
     @kd.setter
     def kd(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def kp(self) -> float:
-        ...
+        """
+        kp of eq. (36), τ = -kp (q - q*) - kd (q' - q*'): position gain [N m/rad]
+        """
     @kp.setter
     def kp(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def safety(self) -> SafetyConfig:
+        """
+        SafetyConfig: torque limits and what a fault tick commands
+        """
+    @safety.setter
+    def safety(self, arg1: SafetyConfig) -> None:
         ...
 class HybridConfig:
     """
     Hybrid neuro / sliding-mode controller (theory §4): identifier, k, delta, Qc (2, 2), switching, learning (False: K_bar = 0), neural_term (False: sliding mode alone), safety.
     """
     __hash__: typing.ClassVar[None] = None
-    identifier: IdentifierConfig
-    learning: bool
-    neural_term: bool
-    safety: SafetyConfig
-    switching: SwitchingLaw
-    u1_regressor: U1Regressor
     def __copy__(self) -> HybridConfig:
         ...
     def __deepcopy__(self, memo: dict) -> HybridConfig:
@@ -1132,21 +1272,75 @@ class HybridConfig:
         """
     @property
     def Qc(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        ...
+        """
+        Qc in Aᵀ Pc + Pc A = -Qc, the Lyapunov equation that gives the Pc of u2, (n, n) [1/s] (Pc dimensionless)
+        """
     @Qc.setter
     def Qc(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
         ...
     @property
     def delta(self) -> float:
-        ...
+        """
+        δ in eq. (35): boundary-layer width of sat(Δ*/δ); once inside the layer abs(e_i) <= δ/λ_i [rad/s]
+        """
     @delta.setter
     def delta(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def k(self) -> float:
+    def identifier(self) -> IdentifierConfig:
+        """
+        IdentifierConfig of the DNN of eq. (5) the controller owns; its Λ and A are the controller's too
+        """
+    @identifier.setter
+    def identifier(self, arg1: IdentifierConfig) -> None:
         ...
+    @property
+    def k(self) -> float:
+        """
+        k in eqs. (34)/(35): sliding-mode gain, u2 = -k Pc⁻¹ sat(Δ*/δ) [N m]; Theorem 2 needs k > λmax(Pc)·sup‖d‖
+        """
     @k.setter
     def k(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def learning(self) -> bool:
+        """
+        flag: False freezes W at W(0) (K̄ = 0, no leakage)
+        """
+    @learning.setter
+    def learning(self, arg1: bool) -> None:
+        ...
+    @property
+    def neural_term(self) -> bool:
+        """
+        flag: False leaves W σ out of u1 (u1 = φ - A x*): the sliding-mode compensator alone
+        """
+    @neural_term.setter
+    def neural_term(self, arg1: bool) -> None:
+        ...
+    @property
+    def safety(self) -> SafetyConfig:
+        """
+        SafetyConfig: torque limits and what a fault tick commands
+        """
+    @safety.setter
+    def safety(self, arg1: SafetyConfig) -> None:
+        ...
+    @property
+    def switching(self) -> SwitchingLaw:
+        """
+        SwitchingLaw of u2: boundary_layer, sat(Δ*/δ) of eq. (35), or sign, sgn(Δ*) of eq. (34), which chatters
+        """
+    @switching.setter
+    def switching(self, arg1: SwitchingLaw) -> None:
+        ...
+    @property
+    def u1_regressor(self) -> U1Regressor:
+        """
+        which σ u1 cancels: identifier = the identifier's own regressor (σ(q̄) series-parallel, σ(x̂) parallel), xhat = σ(x̂) always, the printed law
+        """
+    @u1_regressor.setter
+    def u1_regressor(self, arg1: U1Regressor) -> None:
         ...
 class Controller:
     """
@@ -1223,43 +1417,57 @@ class Disturbance:
         """
     @property
     def constant(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        constant torque, (2,) [N m]
+        """
     @constant.setter
     def constant(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def random_bandwidth(self) -> float:
-        ...
+        """
+        corner frequency f_c of the random torque's first-order filter, in Hz, not rad/s (its correlation at a lag h is exp(-2π f_c h)) [Hz]
+        """
     @random_bandwidth.setter
     def random_bandwidth(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def random_std(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        stationary standard deviation of the band-limited Gaussian torque (first-order filtered white noise), 0 is off, (2,) [N m]
+        """
     @random_std.setter
     def random_std(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def sine_amplitude(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        amplitude of the sine torque sine_amplitude_i sin(sine_frequency_i t), (2,) [N m]
+        """
     @sine_amplitude.setter
     def sine_amplitude(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def sine_frequency(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        angular frequency ω_i of the sine torque sin(ω_i t), in rad/s, not Hz (ω = 2π f), (2,) [rad/s]
+        """
     @sine_frequency.setter
     def sine_frequency(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def step(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        step torque, applied from step_time on, (2,) [N m]
+        """
     @step.setter
     def step(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def step_time(self) -> float:
-        ...
+        """
+        time the step torque starts [s]
+        """
     @step_time.setter
     def step_time(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -1268,8 +1476,6 @@ class SimConfig:
     Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (2,), measurement noise_std_q / noise_std_qd (2,), disturbance, seed, max_log_bytes (the log is allocated up front; a run whose log needs more is refused, see log_bytes).
     """
     __hash__: typing.ClassVar[None] = None
-    disturbance: Disturbance
-    integrator: Integrator
     def __copy__(self) -> SimConfig:
         ...
     def __deepcopy__(self, memo: dict) -> SimConfig:
@@ -1293,70 +1499,108 @@ class SimConfig:
         Raises ValueError naming the first bad field.
         """
     @property
-    def dt(self) -> float:
+    def disturbance(self) -> Disturbance:
+        """
+        Disturbance: the external joint torque d(t) on the plant (the controller and identifier do not see it)
+        """
+    @disturbance.setter
+    def disturbance(self, arg1: Disturbance) -> None:
         ...
+    @property
+    def dt(self) -> float:
+        """
+        control and integration step, at most 1e-2 (1e-4: 10 kHz) [s]
+        """
     @dt.setter
     def dt(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def duration(self) -> float:
-        ...
+        """
+        simulated time [s]
+        """
     @duration.setter
     def duration(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def integrator(self) -> Integrator:
+        """
+        Integrator of the plant: rk4 (the default) or semi_implicit_euler; the torque is held over the step
+        """
+    @integrator.setter
+    def integrator(self, arg1: Integrator) -> None:
+        ...
+    @property
     def log_bytes(self) -> int:
         """
-        bytes the run's log needs (refused above max_log_bytes)
+        what the run's log needs (refused above max_log_bytes) [bytes]
         """
     @property
     def log_every(self) -> int:
-        ...
+        """
+        record every log_every-th tick [ticks]
+        """
     @log_every.setter
     def log_every(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def log_samples(self) -> int:
-        ...
+        """
+        samples the log holds, ceil(steps / log_every) [count]
+        """
     @property
     def max_log_bytes(self) -> int:
-        ...
+        """
+        cap on the log, which is allocated before the loop: a run whose log needs more is refused (default 4 GiB) [bytes]
+        """
     @max_log_bytes.setter
     def max_log_bytes(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def noise_std_q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        standard deviation of the Gaussian measurement noise on q, white at the control rate, (2,) [rad]
+        """
     @noise_std_q.setter
     def noise_std_q(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def noise_std_qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        standard deviation of the Gaussian measurement noise on q', (2,) [rad/s]
+        """
     @noise_std_qd.setter
     def noise_std_qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def q0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        q(0): initial joint angles, (2,) [rad]
+        """
     @q0.setter
     def q0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def qd0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        q'(0): initial joint velocities, (2,) [rad/s]
+        """
     @qd0.setter
     def qd0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def seed(self) -> int:
-        ...
+        """
+        seeds the measurement noise and the random disturbance (an integer, dimensionless)
+        """
     @seed.setter
     def seed(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def steps(self) -> int:
-        ...
+        """
+        ticks the run takes, round(duration / dt) [ticks]
+        """
 class SimLog:
     """
     Recorded samples of one run; arrays are read-only views, time-major.
