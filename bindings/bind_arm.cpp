@@ -41,7 +41,10 @@ void bind_arm(py::module_& m) {
       .def("potential_energy", &TwoLinkArm::potential_energy, py::arg("q"))
       .def("energy", &TwoLinkArm::energy, py::arg("q"), py::arg("qd"),
            "Kinetic plus potential energy [J].")
-      .def("step", &TwoLinkArm::step, py::arg("state"), py::arg("tau"), py::arg("dt"),
+      .def("step",
+           static_cast<Status (TwoLinkArm::*)(ArmState&, const Vector2&, double, Integrator)
+                           const noexcept>(&TwoLinkArm::step),
+           py::arg("state"), py::arg("tau"), py::arg("dt"),
            py::arg_v("method", Integrator::rk4, "Integrator.rk4"),
            "Advances state (ArmState, in place) by dt [s] with tau (2,) held; returns Status. "
            "On a non-finite result the state is kept and Status.plant_fault returned.")

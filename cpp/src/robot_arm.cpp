@@ -194,7 +194,8 @@ pinocchio::Model prepare(const pinocchio::Model& full, RobotArmConfig& config) {
 }  // namespace
 
 RobotArm::RobotArm(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-RobotArm::RobotArm(const RobotArm& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
+RobotArm::RobotArm(const RobotArm& other)
+    : PlantT(other), impl_(std::make_unique<Impl>(*other.impl_)) {}
 RobotArm::RobotArm(RobotArm&& other) noexcept = default;
 RobotArm& RobotArm::operator=(const RobotArm& other) {
   if (this != &other) impl_ = std::make_unique<Impl>(*other.impl_);

@@ -4,12 +4,44 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 
 #include "check.hpp"
 
 namespace neurocore {
 
-void Disturbance::validate() const {
+namespace {
+
+// n, or ConfigError when a config of fixed N is built for another count
+Eigen::Index checked_joints(const char* type, int expected, Eigen::Index n) {
+  if ((expected != Dynamic && n != expected) || n < 0)
+    throw ConfigError(
+        std::string(type) + ": expected " +
+        (expected == Dynamic ? std::string("a joint count >= 0") : std::to_string(expected)) +
+        " joints, got " + std::to_string(n));
+  return n;
+}
+
+}  // namespace
+
+template <int N>
+DisturbanceT<N>::DisturbanceT(Eigen::Index n) : n_(checked_joints("Disturbance", N, n)) {
+  constant = Vec::Zero(n);
+  sine_amplitude = Vec::Zero(n);
+  sine_frequency = Vec::Ones(n);
+  step = Vec::Zero(n);
+  random_std = Vec::Zero(n);
+}
+
+template <int N>
+void DisturbanceT<N>::validate() const {
+  const Eigen::Index n = joints();
+  check::joint_count("Disturbance", n);
+  check::vector_size("Disturbance.constant", constant.size(), n);
+  check::vector_size("Disturbance.sine_amplitude", sine_amplitude.size(), n);
+  check::vector_size("Disturbance.sine_frequency", sine_frequency.size(), n);
+  check::vector_size("Disturbance.step", step.size(), n);
+  check::vector_size("Disturbance.random_std", random_std.size(), n);
   check::finite("Disturbance.constant", constant);
   check::finite("Disturbance.sine_amplitude", sine_amplitude);
   check::finite("Disturbance.sine_frequency", sine_frequency);
@@ -19,7 +51,24 @@ void Disturbance::validate() const {
   check::positive("Disturbance.random_bandwidth", random_bandwidth);
 }
 
-void SimConfig::validate() const {
+template <int N>
+SimConfigT<N>::SimConfigT(Eigen::Index n) : disturbance(checked_joints("SimConfig", N, n)), n_(n) {
+  q0 = Vec::Zero(n);
+  qd0 = Vec::Zero(n);
+  if constexpr (N == 2) qd0 << 3.14, 0.6;  // the paper's initial state
+  noise_std_q = Vec::Zero(n);
+  noise_std_qd = Vec::Zero(n);
+}
+
+template <int N>
+void SimConfigT<N>::validate() const {
+  const Eigen::Index n = joints();
+  check::joint_count("SimConfig", n);
+  check::vector_size("SimConfig.q0", q0.size(), n);
+  check::vector_size("SimConfig.qd0", qd0.size(), n);
+  check::vector_size("SimConfig.noise_std_q", noise_std_q.size(), n);
+  check::vector_size("SimConfig.noise_std_qd", noise_std_qd.size(), n);
+  check::same_joints("SimConfig.disturbance", disturbance.joints(), n, "those of SimConfig");
   check::positive("SimConfig.dt", dt);
   if (dt > kMaxDt)
     check::fail("SimConfig.dt", "at most " + check::format(kMaxDt) + " s for the integrator",
@@ -30,12 +79,13 @@ void SimConfig::validate() const {
     check::fail("SimConfig.duration", "at most 1e11 steps of dt", check::format(duration));
   if (steps() < 1)
     check::fail("SimConfig.duration", "at least one step dt", check::format(duration));
-  if (max_log_bytes < kLogBytesPerSample)
+  const std::int64_t per_sample = bytes_per_sample(n);
+  if (max_log_bytes < per_sample)
     check::fail("SimConfig.max_log_bytes",
-                "at least one sample (" + std::to_string(kLogBytesPerSample) + " bytes)",
+                "at least one sample (" + std::to_string(per_sample) + " bytes)",
                 std::to_string(max_log_bytes));
-  if (log_bytes() > max_log_bytes) {
-    const std::int64_t fits = max_log_bytes / kLogBytesPerSample;  // samples that fit
+  const std::int64_t fits = max_log_bytes / per_sample;  // samples that fit
+  if (log_samples() > fits) {
     check::fail("SimConfig.log_every",
                 "large enough for the log to fit max_log_bytes = " + std::to_string(max_log_bytes) +
                     " (this run needs " + std::to_string(log_bytes()) + " bytes; log_every >= " +
@@ -49,93 +99,149 @@ void SimConfig::validate() const {
   disturbance.validate();
 }
 
-std::int64_t SimConfig::steps() const noexcept {
+template <int N>
+std::int64_t SimConfigT<N>::steps() const noexcept {
   return static_cast<std::int64_t>(std::llround(duration / dt));
 }
 
-std::int64_t SimConfig::log_samples() const noexcept {
+template <int N>
+std::int64_t SimConfigT<N>::log_samples() const noexcept {
   return (steps() + log_every - 1) / log_every;
 }
 
-std::int64_t SimConfig::log_bytes() const noexcept {
-  return log_samples() * kLogBytesPerSample;
+template <int N>
+std::int64_t SimConfigT<N>::log_bytes() const noexcept {
+  const std::int64_t per_sample = bytes_per_sample(joints());
+  const std::int64_t samples = log_samples();
+  // a thousand-joint run over 1e11 steps would overflow: report it as "more than any cap"
+  if (samples > std::numeric_limits<std::int64_t>::max() / per_sample)
+    return std::numeric_limits<std::int64_t>::max();
+  return samples * per_sample;
 }
 
 namespace {
 
-// Per-tick random sources, owned by one run so that a seed reproduces it.
+// Per-tick random sources, owned by one run so that a seed reproduces it. Its vectors are
+// sized at construction; the per-tick calls write into the caller's.
+template <int N>
 class Noise {
  public:
-  Noise(const SimConfig& c) : c_(c), rng_(c.seed) {
+  using Vec = Vector<N>;
+  explicit Noise(const SimConfigT<N>& c)
+      : c_(c), rng_(c.seed), random_(Vec::Zero(c.joints())), draw_(Vec::Zero(c.joints())) {
     decay_ = std::exp(-2 * M_PI * c.disturbance.random_bandwidth * c.dt);
     drive_ = std::sqrt(1 - decay_ * decay_);
-    // parts that are off cost nothing per tick (the sine alone would be two libm calls)
+    // parts that are off cost nothing per tick (the sine alone would be a libm call per joint)
     has_sine_ = c.disturbance.sine_amplitude.cwiseAbs().maxCoeff() > 0;
     has_random_ = c.disturbance.random_std.maxCoeff() > 0;
   }
-  Vector2 gauss(const Vector2& std) {
-    return {std[0] > 0 ? std[0] * normal_(rng_) : 0.0, std[1] > 0 ? std[1] * normal_(rng_) : 0.0};
+  // out = std ∘ (a standard normal draw per joint); joints of zero std draw nothing.
+  void gauss_into(const Vec& std, Vec& out) {
+    for (Eigen::Index i = 0; i < std.size(); ++i)
+      out[i] = std[i] > 0 ? std[i] * normal_(rng_) : 0.0;
   }
-  // d(t_k); advances the band-limited part (a first-order Gauss-Markov process, exact
+  // out = x + noise of std
+  void add_gauss_into(const Vec& x, const Vec& std, Vec& out) {
+    gauss_into(std, draw_);
+    out = x + draw_;
+  }
+  // out = d(t_k); advances the band-limited part (a first-order Gauss-Markov process, exact
   // discretization, stationary standard deviation random_std).
-  Vector2 disturbance(double t) {
-    const Disturbance& d = c_.disturbance;
-    Vector2 out = d.constant;
+  void disturbance_into(double t, Vec& out) {
+    const DisturbanceT<N>& d = c_.disturbance;
+    out = d.constant;
     if (has_sine_)
       out += d.sine_amplitude.cwiseProduct((d.sine_frequency * t).array().sin().matrix());
     if (t >= d.step_time) out += d.step;
     if (has_random_) {
-      random_ = decay_ * random_ + drive_ * gauss(d.random_std);
+      gauss_into(d.random_std, draw_);
+      random_ = decay_ * random_ + drive_ * draw_;
       out += random_;
     }
-    return out;
   }
 
  private:
-  const SimConfig& c_;
+  const SimConfigT<N>& c_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_;
   double decay_, drive_;
   bool has_sine_, has_random_;
-  Vector2 random_ = Vector2::Zero();
+  Vec random_;
+  Vec draw_;  // one draw per joint, the workspace of the calls above
 };
 
-void put(std::vector<double>& v, std::int64_t row, const Vector2& x) {
-  v[2 * row] = x[0];
-  v[2 * row + 1] = x[1];
+// Row `row` of an n-column buffer.
+template <class V>
+void put(std::vector<double>& buffer, std::int64_t row, const V& x) {
+  const Eigen::Index n = x.size();
+  for (Eigen::Index j = 0; j < n; ++j) buffer[n * row + j] = x[j];
 }
 
-}  // namespace
+void put_nan(std::vector<double>& buffer, std::int64_t row, Eigen::Index size) {
+  for (Eigen::Index j = 0; j < size; ++j)
+    buffer[size * row + j] = std::numeric_limits<double>::quiet_NaN();
+}
 
-SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& controller,
-                const Reference& reference, DnnIdentifier* observer,
-                const std::atomic<bool>* stop) {
+// Throws ConfigError when the parts were built for different joint counts.
+template <int N>
+void check_joints(const SimConfigT<N>& config, Eigen::Index plant, const ControllerT<N>& controller,
+                  const ReferenceT<N>& reference, const DnnIdentifierT<N>* observer) {
+  const Eigen::Index n = config.joints();
+  if (plant == n && controller.joints() == n && reference.joints() == n &&
+      (!observer || observer->joints() == n))
+    return;
+  std::string message = "simulate: the joint counts disagree: SimConfig " + std::to_string(n) +
+                        ", plant " + std::to_string(plant) + ", controller " +
+                        std::to_string(controller.joints()) + ", reference " +
+                        std::to_string(reference.joints());
+  if (observer) message += ", observer " + std::to_string(observer->joints());
+  throw ConfigError(message);
+}
+
+// The loop, for a plant seen as a PlantT<N> or (the paper's arm) as the concrete const
+// TwoLinkArm, whose step is then a direct call.
+template <int N, class Plant>
+SimLog run(const SimConfigT<N>& config, Plant& plant, ControllerT<N>& controller,
+           const ReferenceT<N>& reference, DnnIdentifierT<N>* observer,
+           const std::atomic<bool>* stop) {
+  using Vec = Vector<N>;
   config.validate();
+  check_joints(config, plant.joints(), controller, reference, observer);
+  const Eigen::Index n = config.joints();
   const std::int64_t steps = config.steps(), rows = config.log_samples();
   SimLog log;
+  log.joints = n;
   for (auto* v : {&log.t, &log.s}) v->assign(rows, 0.0);
   for (auto* v :
        {&log.q, &log.qd, &log.q_ref, &log.qd_ref, &log.tau, &log.u1, &log.u2, &log.xhat, &log.qbar})
-    v->assign(2 * rows, 0.0);
-  log.W.assign(4 * rows, 0.0);
+    v->assign(n * rows, 0.0);
+  log.W.assign(n * n * rows, 0.0);
   log.status.assign(rows, 0);
+  log.sign_changes.assign(n, 0);
 
   // x̂, W and q̄ all come from one identifier, so that Δ = x̂ - q̄ holds in the log
-  const auto* owner = dynamic_cast<const HasIdentifier*>(&controller);
-  const DnnIdentifier* logged = owner ? &owner->identifier() : observer;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto* owner = dynamic_cast<const HasIdentifierT<N>*>(&controller);
+  const DnnIdentifierT<N>* logged = owner ? &owner->identifier() : observer;
 
-  Noise noise(config);
-  ArmState x{config.q0, config.qd0};
+  // the loop's workspace: sized here, so that no tick allocates (for Dynamic too)
+  Noise<N> noise(config);
+  PlantStateT<N> x{config.q0, config.qd0};
+  Vec q_meas = Vec::Zero(n), qd_meas = Vec::Zero(n);   // the measurement, when noisy
+  Vec tau_applied = Vec::Zero(n), d_t = Vec::Zero(n);  // τ + d(t), when disturbed
+  Vec last_tau = Vec::Zero(n);
+  ReferenceSampleT<N> ref(n);
+  ControlOutputT<N> out(n);
+  std::vector<int> last_sign(n, 0);  // of the last non-zero τ_i
   std::int64_t row = 0;
-  Vector2 last_tau = Vector2::Zero();
-  int last_sign[2] = {0, 0};  // of the last non-zero τ_i
   const auto start = std::chrono::steady_clock::now();
   // noise and disturbance that are off cost nothing per tick (and draw nothing either way)
   const bool noisy = config.noise_std_q.maxCoeff() > 0 || config.noise_std_qd.maxCoeff() > 0;
-  const Disturbance& d = config.disturbance;
-  const bool disturbed = d.constant != Vector2::Zero() || d.sine_amplitude != Vector2::Zero() ||
-                         d.step != Vector2::Zero() || d.random_std.maxCoeff() > 0;
+  const DisturbanceT<N>& d = config.disturbance;
+  const bool disturbed = !d.constant.isZero(0) || !d.sine_amplitude.isZero(0) ||
+                         !d.step.isZero(0) || d.random_std.maxCoeff() > 0;
+  const Vec& q_in = noisy ? q_meas : x.q;  // what the controller measures
+  const Vec& qd_in = noisy ? qd_meas : x.qd;
+  const Vec& tau_in = disturbed ? tau_applied : out.tau;  // what the plant receives
   std::int64_t k = 0, until_record = 0;  // a countdown, not k % log_every: no division per tick
   std::int64_t until_stop_check = 0;
   for (; k < steps; ++k) {
@@ -149,26 +255,38 @@ SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& cont
     const double t = static_cast<double>(k) * config.dt;
     const bool record = until_record == 0;
     until_record = record ? config.log_every - 1 : until_record - 1;
-    const Vector2 q_meas = noisy ? Vector2(x.q + noise.gauss(config.noise_std_q)) : x.q;
-    const Vector2 qd_meas = noisy ? Vector2(x.qd + noise.gauss(config.noise_std_qd)) : x.qd;
-    const ReferenceSample ref = reference.sample(t);
+    if (noisy) {
+      noise.add_gauss_into(x.q, config.noise_std_q, q_meas);
+      noise.add_gauss_into(x.qd, config.noise_std_qd, qd_meas);
+    }
+    reference.sample_into(t, ref);
     if (record) {  // true state and identifier state at t_k, before this tick advances them
       put(log.q, row, x.q);
       put(log.qd, row, x.qd);
-      put(log.xhat, row, logged ? logged->xhat() : Vector2(nan, nan));
-      const Matrix2 W = logged ? logged->W() : Matrix2::Constant(nan);
-      for (int i = 0; i < 4; ++i) log.W[4 * row + i] = W(i / 2, i % 2);
+      if (logged) {
+        put(log.xhat, row, logged->xhat());
+        const auto& W = logged->W();
+        double* w = &log.W[n * n * row];
+        for (Eigen::Index r = 0; r < n; ++r)
+          for (Eigen::Index c = 0; c < n; ++c) w[n * r + c] = W(r, c);
+      } else {
+        put_nan(log.xhat, row, n);
+        put_nan(log.W, row, n * n);
+      }
     }
 
-    ControlOutput out = controller.step(q_meas, qd_meas, ref, config.dt);
-    if (observer) out.status |= observer->step(q_meas, qd_meas, out.tau, config.dt);
-    const Status plant = arm.step(x, disturbed ? Vector2(out.tau + noise.disturbance(t)) : out.tau,
-                                  config.dt, config.integrator);
-    out.status |= plant;
+    controller.step_into(q_in, qd_in, ref, config.dt, out);
+    if (observer) out.status |= observer->step(q_in, qd_in, out.tau, config.dt);
+    if (disturbed) {
+      noise.disturbance_into(t, d_t);
+      tau_applied = out.tau + d_t;
+    }
+    const Status plant_status = plant.step(x, tau_in, config.dt, config.integrator);
+    out.status |= plant_status;
 
     if (k > 0) log.torque_variation += (out.tau - last_tau).cwiseAbs().sum();
     last_tau = out.tau;
-    for (int i = 0; i < 2; ++i) {
+    for (Eigen::Index i = 0; i < n; ++i) {
       const int sign = (out.tau[i] > 0) - (out.tau[i] < 0);
       log.sign_changes[i] += sign != 0 && sign == -last_sign[i];
       if (sign != 0) last_sign[i] = sign;
@@ -182,12 +300,15 @@ SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& cont
       put(log.tau, row, out.tau);
       put(log.u1, row, out.u1);
       put(log.u2, row, out.u2);
-      put(log.qbar, row, logged ? logged->qbar() : Vector2(nan, nan));
+      if (logged)
+        put(log.qbar, row, logged->qbar());
+      else
+        put_nan(log.qbar, row, n);
       log.s[row] = logged && logged->learning_active() ? 1.0 : 0.0;
       log.status[row] = static_cast<std::uint8_t>(out.status);
       ++row;
     }
-    if (has(plant, Status::plant_fault)) {
+    if (has(plant_status, Status::plant_fault)) {
       log.diverged = true;
       ++k;
       break;
@@ -201,11 +322,45 @@ SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& cont
     for (auto* v : {&log.t, &log.s}) v->resize(row);
     for (auto* v : {&log.q, &log.qd, &log.q_ref, &log.qd_ref, &log.tau, &log.u1, &log.u2, &log.xhat,
                     &log.qbar})
-      v->resize(2 * row);
-    log.W.resize(4 * row);
+      v->resize(n * row);
+    log.W.resize(n * n * row);
     log.status.resize(row);
   }
   return log;
 }
+
+}  // namespace
+
+template <int N>
+SimLog simulate(const SimConfigT<N>& config, PlantT<N>& plant, ControllerT<N>& controller,
+                const ReferenceT<N>& reference,
+                typename detail::NonDeduced<DnnIdentifierT<N>>::type* observer,
+                const std::atomic<bool>* stop) {
+  return run<N>(config, plant, controller, reference, observer, stop);
+}
+
+SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& controller,
+                const Reference& reference, DnnIdentifier* observer,
+                const std::atomic<bool>* stop) {
+  return run<2>(config, arm, controller, reference, observer, stop);
+}
+
+template struct DisturbanceT<2>;
+template struct DisturbanceT<6>;
+template struct DisturbanceT<7>;
+template struct DisturbanceT<Dynamic>;
+template struct SimConfigT<2>;
+template struct SimConfigT<6>;
+template struct SimConfigT<7>;
+template struct SimConfigT<Dynamic>;
+template SimLog simulate<2>(const SimConfigT<2>&, PlantT<2>&, ControllerT<2>&, const ReferenceT<2>&,
+                            DnnIdentifierT<2>*, const std::atomic<bool>*);
+template SimLog simulate<6>(const SimConfigT<6>&, PlantT<6>&, ControllerT<6>&, const ReferenceT<6>&,
+                            DnnIdentifierT<6>*, const std::atomic<bool>*);
+template SimLog simulate<7>(const SimConfigT<7>&, PlantT<7>&, ControllerT<7>&, const ReferenceT<7>&,
+                            DnnIdentifierT<7>*, const std::atomic<bool>*);
+template SimLog simulate<Dynamic>(const SimConfigT<Dynamic>&, PlantT<Dynamic>&,
+                                  ControllerT<Dynamic>&, const ReferenceT<Dynamic>&,
+                                  DnnIdentifierT<Dynamic>*, const std::atomic<bool>*);
 
 }  // namespace neurocore

@@ -23,8 +23,9 @@
 #include <vector>
 
 #include "neurocore/config_error.hpp"
+#include "neurocore/plant.hpp"
 #include "neurocore/status.hpp"
-#include "neurocore/two_link_arm.hpp"  // FrictionModel, Integrator
+#include "neurocore/two_link_arm.hpp"  // FrictionModel
 
 namespace neurocore {
 
@@ -48,13 +49,10 @@ struct RobotArmConfig {
   void validate() const;
 };
 
-// Position and velocity of every joint.
-struct RobotState {
-  Eigen::VectorXd q;
-  Eigen::VectorXd qd;
-};
+// Position and velocity of every joint, n_joints() values each.
+using RobotState = PlantStateT<Dynamic>;
 
-class RobotArm {
+class RobotArm : public PlantT<Dynamic> {
  public:
   // Throw ConfigError on a bad config or a URDF that cannot be parsed or used.
   static RobotArm from_urdf_file(const std::string& path, const RobotArmConfig& config = {});
@@ -71,6 +69,7 @@ class RobotArm {
   static const char* pinocchio_version() noexcept;
 
   int n_joints() const noexcept;
+  Eigen::Index joints() const noexcept override { return n_joints(); }  // PlantT's name for it
   const std::vector<std::string>& joint_names() const noexcept;
   const std::string& name() const noexcept;       // the URDF's robot name
   const RobotArmConfig& config() const noexcept;  // nu and kappa filled to n_joints() values
@@ -98,7 +97,7 @@ class RobotArm {
   // result, a bad dt, or q, q' or τ not of n_joints() values, x is left as it was and
   // plant_fault is returned.
   Status step(RobotState& x, const Eigen::VectorXd& tau, double dt,
-              Integrator method = Integrator::rk4) noexcept;
+              Integrator method = Integrator::rk4) noexcept override;
 
  private:
   struct Impl;

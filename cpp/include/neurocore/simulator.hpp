@@ -1,5 +1,7 @@
 // Closed-loop simulator: plant, controller and reference at a fixed step, torque held over the
 // step (zero-order hold), every log_every-th tick recorded into buffers sized before the loop.
+// For N joints over any PlantT<N> (TwoLinkArm, RobotArm, a user's plant); the names without T
+// are the paper's two joints (SimConfig = SimConfigT<2>).
 #pragma once
 
 #include <array>
@@ -8,6 +10,7 @@
 #include <vector>
 
 #include "neurocore/controllers.hpp"
+#include "neurocore/plant.hpp"
 #include "neurocore/two_link_arm.hpp"
 
 namespace neurocore {
@@ -15,45 +18,78 @@ namespace neurocore {
 // External torque on the joints, the sum of every part (each off at zero):
 //   d(t) = constant + sine_amplitude ∘ sin(sine_frequency t) + [t ≥ step_time] step
 //          + band-limited Gaussian noise (first-order, corner random_bandwidth, std random_std)
-struct Disturbance {
-  Vector2 constant = Vector2::Zero();        // [N m]
-  Vector2 sine_amplitude = Vector2::Zero();  // [N m]
-  Vector2 sine_frequency = Vector2::Ones();  // [rad/s]
-  Vector2 step = Vector2::Zero();            // [N m], applied from step_time on
-  double step_time = 0.0;                    // [s]
-  Vector2 random_std = Vector2::Zero();      // stationary standard deviation [N m]
-  double random_bandwidth = 10.0;            // corner frequency [Hz]
+// For Dynamic construct with the joint count, DisturbanceT<Dynamic>(n); every vector is then
+// sized n (zeros, sine_frequency ones).
+template <int N>
+struct DisturbanceT : detail::JointCountCheck<N> {
+  using Vec = Vector<N>;
+  DisturbanceT() : DisturbanceT(N == Dynamic ? 0 : N) {}
+  explicit DisturbanceT(Eigen::Index n);  // for fixed N, n must be N
 
-  void validate() const;
+  Vec constant;                    // [N m]
+  Vec sine_amplitude;              // [N m]
+  Vec sine_frequency;              // [rad/s]; 1
+  Vec step;                        // [N m], applied from step_time on
+  double step_time = 0.0;          // [s]
+  Vec random_std;                  // stationary standard deviation [N m]
+  double random_bandwidth = 10.0;  // corner frequency [Hz]
+
+  Eigen::Index joints() const noexcept { return N == Dynamic ? n_ : N; }
+  void validate() const;  // throws ConfigError naming the field (sizes first)
+
+ private:
+  Eigen::Index n_;
 };
 
-struct SimConfig {
+// For fixed N the default constructor gives the defaults; for Dynamic construct with the joint
+// count, SimConfigT<Dynamic>(n). q0 and qd0 default to the paper's (0, 0) and (3.14, 0.6) for
+// N = 2, and to zeros for every other N.
+template <int N>
+struct SimConfigT : detail::JointCountCheck<N> {
+  using Vec = Vector<N>;
+  SimConfigT() : SimConfigT(N == Dynamic ? 0 : N) {}
+  explicit SimConfigT(Eigen::Index n);  // for fixed N, n must be N
+
   double dt = 1e-4;        // control and integration step [s] (10 kHz)
   double duration = 20.0;  // simulated time [s]
   int log_every = 1;       // record every log_every-th tick
   Integrator integrator = Integrator::rk4;
-  Vector2 q0{0.0, 0.0};                    // q(0) [rad]
-  Vector2 qd0{3.14, 0.6};                  // q'(0) [rad/s]
-  Vector2 noise_std_q = Vector2::Zero();   // Gaussian measurement noise on q [rad]
-  Vector2 noise_std_qd = Vector2::Zero();  // Gaussian measurement noise on q' [rad/s]
-  Disturbance disturbance;
+  Vec q0;            // q(0) [rad]
+  Vec qd0;           // q'(0) [rad/s]
+  Vec noise_std_q;   // Gaussian measurement noise on q [rad]; 0
+  Vec noise_std_qd;  // Gaussian measurement noise on q' [rad/s]; 0
+  DisturbanceT<N> disturbance;
   std::uint64_t seed = 0;  // seeds the noise and the random disturbance
   // The log is allocated before the loop: a run whose log would need more is refused, with the
   // bytes it needs and the log_every that would fit. 4 GiB by default.
   std::int64_t max_log_bytes = std::int64_t{4} << 30;
 
   static constexpr double kMaxDt = 1e-2;  // beyond this RK4 is unreliable on the stiff loop
-  // t, s, q, qd, q_ref, qd_ref, tau, u1, u2, xhat, qbar (2 each), W (4) doubles and a status byte
-  static constexpr std::int64_t kLogBytesPerSample = 8 * (2 + 9 * 2 + 4) + 1;
-  void validate() const;
+  // One log sample of n joints: t and s, q, qd, q_ref, qd_ref, tau, u1, u2, xhat, qbar (n
+  // each), W (n²) doubles and a status byte (193 bytes for the paper's two joints).
+  static constexpr std::int64_t bytes_per_sample(Eigen::Index n) noexcept {
+    return 8 * (2 + 9 * static_cast<std::int64_t>(n) + static_cast<std::int64_t>(n) * n) + 1;
+  }
+
+  Eigen::Index joints() const noexcept { return N == Dynamic ? n_ : N; }
+  void validate() const;                      // throws ConfigError naming the field
   std::int64_t steps() const noexcept;        // round(duration / dt)
   std::int64_t log_samples() const noexcept;  // ceil(steps / log_every)
-  std::int64_t log_bytes() const noexcept;    // log_samples() · kLogBytesPerSample
+  // log_samples() · bytes_per_sample(joints()), saturating at INT64_MAX
+  std::int64_t log_bytes() const noexcept;
+
+ private:
+  Eigen::Index n_;
 };
 
+using Disturbance = DisturbanceT<2>;
+using SimConfig = SimConfigT<2>;
+
 // Every recorded tick k: the true state at t_k, the reference, and what the controller did over
-// [t_k, t_k + dt]. Vectors are row-major: q[2i + j] is joint j of sample i, W[4i + 2r + c].
+// [t_k, t_k + dt]. Vectors of the n = joints joints are row-major: q[n i + j] is joint j of
+// sample i, W[n² i + n r + c] is W(r, c) of sample i.
 struct SimLog {
+  std::int64_t joints = 2;
   std::int64_t samples = 0;
   std::vector<double> t, q, qd, q_ref, qd_ref, tau, u1, u2, xhat, qbar, W, s;
   std::vector<std::uint8_t> status;
@@ -64,21 +100,62 @@ struct SimLog {
   bool stopped = false;    // the stop flag was raised; the run stopped there
   // Σ_k Σ_i |τ_i(t_k) - τ_i(t_k-1)| over every tick, logged or not: the chattering measure
   double torque_variation = 0;
-  // per joint, how often τ_i changed sign between ticks (zeros skipped), over every tick: the
-  // switching frequency is sign_changes / duration
-  std::array<std::int64_t, 2> sign_changes{};
+  // per joint (joints entries), how often τ_i changed sign between ticks (zeros skipped), over
+  // every tick: the switching frequency is sign_changes / duration
+  std::vector<std::int64_t> sign_changes = std::vector<std::int64_t>(2, 0);
   double wall_seconds = 0;  // time spent in the loop
 };
 
-// Runs the loop. The controller is used as given (not reset). observer, when given, is an
-// identifier run beside the controller on q̄ and the applied torque (the paper's
-// identification experiment under PD); x̂, W and q̄ are logged from the controller's own
-// identifier if it has one (HasIdentifier), else from observer, else NaN. stop, when given, is
-// read every kStopCheckTicks ticks (a relaxed atomic load, no allocation): raising it from any
-// thread ends the run there with SimLog::stopped set and the ticks so far kept.
+namespace detail {
+// Keeps a parameter out of template argument deduction (std::type_identity of C++20), so that
+// simulate(config, plant, controller, reference, nullptr, &stop) deduces N from the others.
+template <class T>
+struct NonDeduced {
+  using type = T;
+};
+}  // namespace detail
+
+// Runs the loop over n = config.joints() joints. The joint counts of config, plant,
+// controller, reference and observer must agree (ConfigError naming each part and its count
+// otherwise). The controller and plant are used as given (not reset). observer, when given,
+// is an identifier run beside the controller on the measurement and the applied torque (the
+// paper's identification experiment under PD); x̂, W and q̄ are logged from the controller's
+// own identifier if it has one (HasIdentifierT<N>), else from observer, else NaN. stop, when
+// given, is read every kStopCheckTicks ticks (a relaxed atomic load, no allocation): raising
+// it from any thread ends the run there with SimLog::stopped set and the ticks so far kept.
+// Every buffer the loop uses is allocated before it: a tick allocates nothing, Dynamic
+// included.
 constexpr std::int64_t kStopCheckTicks = 4096;
+template <int N>
+SimLog simulate(const SimConfigT<N>& config, PlantT<N>& plant, ControllerT<N>& controller,
+                const ReferenceT<N>& reference,
+                typename detail::NonDeduced<DnnIdentifierT<N>>::type* observer = nullptr,
+                const std::atomic<bool>* stop = nullptr);
+
+// The paper's arm: the same loop, stepping the const arm directly (simulate never changes it).
 SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& controller,
                 const Reference& reference, DnnIdentifier* observer = nullptr,
                 const std::atomic<bool>* stop = nullptr);
+
+extern template struct DisturbanceT<2>;
+extern template struct DisturbanceT<6>;
+extern template struct DisturbanceT<7>;
+extern template struct DisturbanceT<Dynamic>;
+extern template struct SimConfigT<2>;
+extern template struct SimConfigT<6>;
+extern template struct SimConfigT<7>;
+extern template struct SimConfigT<Dynamic>;
+extern template SimLog simulate<2>(const SimConfigT<2>&, PlantT<2>&, ControllerT<2>&,
+                                   const ReferenceT<2>&, DnnIdentifierT<2>*,
+                                   const std::atomic<bool>*);
+extern template SimLog simulate<6>(const SimConfigT<6>&, PlantT<6>&, ControllerT<6>&,
+                                   const ReferenceT<6>&, DnnIdentifierT<6>*,
+                                   const std::atomic<bool>*);
+extern template SimLog simulate<7>(const SimConfigT<7>&, PlantT<7>&, ControllerT<7>&,
+                                   const ReferenceT<7>&, DnnIdentifierT<7>*,
+                                   const std::atomic<bool>*);
+extern template SimLog simulate<Dynamic>(const SimConfigT<Dynamic>&, PlantT<Dynamic>&,
+                                         ControllerT<Dynamic>&, const ReferenceT<Dynamic>&,
+                                         DnnIdentifierT<Dynamic>*, const std::atomic<bool>*);
 
 }  // namespace neurocore

@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include "neurocore/plant.hpp"
 #include "neurocore/status.hpp"
 #include "neurocore/types.hpp"
 
@@ -13,11 +14,6 @@ namespace neurocore {
 enum class FrictionModel : std::uint8_t {
   sign,    // κ sign(q'), the paper's exact model (sign(0) = 0)
   smooth,  // κ tanh(q'/ε), for variable-step integrators that stall on the discontinuity
-};
-
-enum class Integrator : std::uint8_t {
-  rk4,                  // classic 4th-order Runge-Kutta, torque held over the step (default)
-  semi_implicit_euler,  // q' first, then q with the new q': symplectic, 1st order
 };
 
 struct ArmParams {
@@ -39,14 +35,13 @@ struct ArmParams {
 };
 
 // Position and velocity, the state x = (q, q') of paper eq. (2).
-struct ArmState {
-  Vector2 q = Vector2::Zero();
-  Vector2 qd = Vector2::Zero();
-};
+using ArmState = PlantStateT<2>;
 
-class TwoLinkArm {
+class TwoLinkArm : public PlantT<2> {
  public:
   explicit TwoLinkArm(const ArmParams& params = ArmParams{});
+
+  Eigen::Index joints() const noexcept override { return 2; }
 
   const ArmParams& params() const noexcept { return p_; }
 
@@ -63,9 +58,15 @@ class TwoLinkArm {
   double energy(const Vector2& q, const Vector2& qd) const noexcept;
 
   // Advances x by dt with τ held. On a non-finite result x is left as it was and plant_fault
-  // is returned, so a caller never integrates from NaN.
+  // is returned, so a caller never integrates from NaN. const: the arm keeps no workspace, so
+  // a const arm steps too.
   Status step(ArmState& x, const Vector2& tau, double dt,
               Integrator method = Integrator::rk4) const noexcept;
+  // PlantT's step: the same (the overload above, for callers that see a PlantT<2>).
+  Status step(ArmState& x, const Vector2& tau, double dt,
+              Integrator method = Integrator::rk4) noexcept override {
+    return static_cast<const TwoLinkArm&>(*this).step(x, tau, dt, method);
+  }
 
  private:
   // Sines and cosines of q1 and q2: every trigonometric value M, V and G need.

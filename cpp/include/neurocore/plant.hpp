@@ -1,0 +1,46 @@
+// What a simulated arm offers a closed loop: its joint count and a fixed-step advance of its
+// state under a held torque. The simulator (simulator.hpp) and a user's own loop drive any arm
+// through this interface: the paper's TwoLinkArm (N = 2), RobotArm from a URDF (Dynamic), or a
+// plant of the user's.
+#pragma once
+
+#include <cstdint>
+
+#include "neurocore/status.hpp"
+#include "neurocore/types.hpp"
+
+namespace neurocore {
+
+enum class Integrator : std::uint8_t {
+  rk4,                  // classic 4th-order Runge-Kutta, torque held over the step (default)
+  semi_implicit_euler,  // q' first, then q with the new q': symplectic, 1st order
+};
+
+// Position and velocity, the state x = (q, q') of paper eq. (2), for N joints. For Dynamic the
+// caller sizes both vectors.
+template <int N>
+struct PlantStateT {
+  Vector<N> q = Vector<N>::Zero(N == Dynamic ? 0 : N);   // [rad] (or [m] for a prismatic joint)
+  Vector<N> qd = Vector<N>::Zero(N == Dynamic ? 0 : N);  // [rad/s] (or [m/s])
+};
+
+template <int N>
+class PlantT : detail::JointCountCheck<N> {
+ public:
+  using State = PlantStateT<N>;
+  virtual ~PlantT() = default;
+  virtual Eigen::Index joints() const noexcept = 0;
+  // Advances x by dt with tau held (zero-order hold); allocation-free. On a non-finite
+  // result, a bad dt or wrong sizes, x is left as it was and Status::plant_fault is returned,
+  // so a caller never integrates from NaN. Non-const: a plant may keep a workspace.
+  virtual Status step(PlantStateT<N>& x, const Vector<N>& tau, double dt,
+                      Integrator method = Integrator::rk4) noexcept = 0;
+
+ protected:
+  // a plant is used through references; copies belong to the concrete types
+  PlantT() = default;
+  PlantT(const PlantT&) = default;
+  PlantT& operator=(const PlantT&) = default;
+};
+
+}  // namespace neurocore
