@@ -10,6 +10,7 @@ add_executable(neurocore_tests
   test_reference_simulator.cpp
   test_riccati.cpp
   test_safety.cpp
+  test_simulator.cpp
   test_two_link_arm.cpp)
 target_link_libraries(neurocore_tests PRIVATE neurocore::neurocore GTest::gtest GTest::gtest_main)
 gtest_discover_tests(neurocore_tests DISCOVERY_TIMEOUT 60)

@@ -6,6 +6,7 @@
 #define NEUROCORE_ALLOC_COUNTER_DEFINE
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -15,6 +16,7 @@
 
 #include "alloc_counter.hpp"
 #include "neurocore/neurocore.hpp"
+#include "test_plants.hpp"
 
 // Arguments for the noexcept checks come from ref<T>() (declared, never defined, noexcept,
 // only used unevaluated) rather than temporaries like Vector2(): Eigen's constructors are not
@@ -51,6 +53,11 @@ static_assert(noexcept(ref<const TwoLinkArm>().inverse_dynamics(v(), v(), v())))
 static_assert(noexcept(ref<const TwoLinkArm>().kinetic_energy(v(), v())));
 static_assert(noexcept(ref<const TwoLinkArm>().potential_energy(v())));
 static_assert(noexcept(ref<const TwoLinkArm>().energy(v(), v())));
+static_assert(noexcept(ref<TwoLinkArm>().step(ref<ArmState>(), v(), 0.0)));  // PlantT's override
+static_assert(noexcept(ref<PlantT<2>>().step(ref<PlantStateT<2>>(), v(), 0.0)));
+static_assert(noexcept(ref<PlantT<6>>().step(ref<PlantStateT<6>>(), vn<6>(), 0.0)));
+static_assert(noexcept(ref<PlantT<Dynamic>>().step(ref<PlantStateT<Dynamic>>(), vn<Dynamic>(),
+                                                   0.0)));
 static_assert(noexcept(ref<DnnIdentifier>().step(v(), v(), v(), 0.0)));
 static_assert(noexcept(ref<DnnIdentifier>().step(v(), v(), v(), 0.0, false)));
 static_assert(noexcept(ref<DnnIdentifier>().measure(v(), v())));
@@ -368,6 +375,102 @@ TEST(RealTimeRules, NJointTicksAllocateNothing) {
   expect_njoint_ticks_allocate_nothing<6>(6);
   expect_njoint_ticks_allocate_nothing<7>(7);
   expect_njoint_ticks_allocate_nothing<Dynamic>(6);
+}
+
+// --- the simulator's loop: every tick of simulate() allocates nothing, for any N ---------------
+
+// One run with every per-tick part switched on (measurement noise, every disturbance, an
+// observer, a log every third tick, a stop flag that is polled but never raised), the plant
+// wrapped so that the allocations of every tick after the first are counted.
+template <int N>
+void expect_simulate_ticks_allocate_nothing(PlantT<N>& plant, ControllerT<N>& controller,
+                                            const ReferenceT<N>& reference) {
+  const Eigen::Index n = plant.joints();
+  SCOPED_TRACE("N = " + std::to_string(N) + ", n = " + std::to_string(n));
+  SimConfigT<N> c(n);
+  c.duration = 1.0;  // 10^4 ticks, the stop flag polled three times
+  c.log_every = 3;
+  c.seed = 5;
+  c.qd0.setConstant(0.5);
+  c.noise_std_q.setConstant(1e-3);
+  c.noise_std_qd.setConstant(1e-3);
+  c.disturbance.constant.setConstant(0.1);
+  c.disturbance.sine_amplitude.setConstant(0.2);
+  c.disturbance.step.setConstant(0.3);
+  c.disturbance.step_time = 0.5;
+  c.disturbance.random_std.setConstant(0.1);
+  DnnIdentifierT<N> observer{IdentifierConfigT<N>(n)};
+  const std::atomic<bool> stop{false};
+  nc_test::CountingPlant<N> counted(plant, c.steps());
+  const SimLog log = simulate(c, counted, controller, reference, &observer, &stop);
+  EXPECT_EQ(counted.calls(), c.steps());  // the counted window spans the whole run
+  EXPECT_EQ(log.ticks, c.steps());
+  EXPECT_EQ(counted.counts().total(), 0) << counted.counts().operator_new << " operator new, "
+                                         << counted.counts().c_alloc << " C allocs";
+  EXPECT_TRUE(std::isfinite(log.torque_variation) && log.torque_variation > 0);
+  EXPECT_TRUE(std::isfinite(log.W.back()));
+}
+
+template <int N>
+SinusoidReferenceT<N> reference_of(Eigen::Index n) {
+  const Vector<N> amp = Vector<N>::Constant(n, 0.5), freq = Vector<N>::LinSpaced(n, 0.5, 2.0),
+                  zero = Vector<N>::Zero(n);
+  return {amp, freq, zero, zero};
+}
+
+template <int N>
+nc_test::DecoupledJoints<N> decoupled(Eigen::Index n) {
+  return {Vector<N>::LinSpaced(n, 0.5, 1.5), Vector<N>::Constant(n, 0.4)};
+}
+
+TEST(RealTimeRules, SimulateTicksAllocateNothing) {
+  {
+    TwoLinkArm arm;
+    HybridController hybrid;
+    expect_simulate_ticks_allocate_nothing<2>(arm, hybrid, SinusoidReference::paper());
+  }
+  {
+    nc_test::DecoupledJoints<6> plant = decoupled<6>(6);
+    HybridControllerT<6> hybrid;
+    expect_simulate_ticks_allocate_nothing<6>(plant, hybrid, reference_of<6>(6));
+    PDControllerT<6> pd;
+    expect_simulate_ticks_allocate_nothing<6>(plant, pd, reference_of<6>(6));
+  }
+  {
+    nc_test::DecoupledJoints<7> plant = decoupled<7>(7);
+    HybridControllerT<7> hybrid;
+    expect_simulate_ticks_allocate_nothing<7>(plant, hybrid, reference_of<7>(7));
+  }
+  {
+    nc_test::DecoupledJoints<Dynamic> plant = decoupled<Dynamic>(6);
+    HybridControllerT<Dynamic> hybrid{HybridConfigT<Dynamic>(6)};
+    expect_simulate_ticks_allocate_nothing<Dynamic>(plant, hybrid, reference_of<Dynamic>(6));
+    nc_test::DynamicTwoLinkArm arm;
+    PDControllerT<Dynamic> pd{PDConfigT<Dynamic>(2)};
+    expect_simulate_ticks_allocate_nothing<Dynamic>(arm, pd, reference_of<Dynamic>(2));
+  }
+}
+
+// The counted window above is not vacuous: a plant that allocates on a tick is caught.
+TEST(RealTimeRules, TheSimulateWindowSeesATickThatAllocates) {
+  class Allocating final : public PlantT<Dynamic> {
+   public:
+    Eigen::Index joints() const noexcept override { return 2; }
+    Status step(PlantStateT<Dynamic>& x, const VectorX& tau, double dt,
+                Integrator method) noexcept override {
+      const VectorX copy = tau;  // the bug: a heap vector per tick
+      return inner_.step(x, copy, dt, method);
+    }
+
+   private:
+    nc_test::DynamicTwoLinkArm inner_;
+  } plant;
+  SimConfigT<Dynamic> c(2);
+  c.duration = 0.01;  // 100 ticks
+  PDControllerT<Dynamic> pd{PDConfigT<Dynamic>(2)};
+  nc_test::CountingPlant<Dynamic> counted(plant, c.steps());
+  simulate(c, counted, pd, reference_of<Dynamic>(2));
+  if (nc_test::c_allocators_counted()) EXPECT_EQ(counted.counts().c_alloc, 99);
 }
 
 }  // namespace
