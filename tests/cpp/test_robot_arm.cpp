@@ -6,6 +6,7 @@
 #define NEUROCORE_ALLOC_COUNTER_DEFINE
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -15,7 +16,9 @@
 
 #include "alloc_counter.hpp"
 #include "neurocore/robot_arm.hpp"
+#include "neurocore/simulator.hpp"
 #include "neurocore/two_link_arm.hpp"
+#include "test_plants.hpp"
 
 namespace unevaluated {
 template <class T>
@@ -123,25 +126,32 @@ TEST(RobotArm, SmoothFrictionMatchesToo) {
   expect_matches_two_link_arm(robot, TwoLinkArm(p));
 }
 
-// The paper's PD loop for 20 s at 10 kHz, both plants side by side.
+// The paper's PD loop for 20 s at 10 kHz through simulate(): the URDF arm in the generic loop
+// (simulate<Dynamic> over PlantT) against TwoLinkArm in the paper's, every tick logged.
 void expect_same_pd_run(RobotArm& robot, const TwoLinkArm& arm, Integrator method) {
-  const double dt = 1e-4;
-  ArmState x{Vector2(0.0, 0.0), Vector2(3.14, 0.6)};
-  RobotState y{VectorXd(x.q), VectorXd(x.qd)};
-  VectorXd tau_dyn(2);
-  double worst = 0;
-  for (int k = 0; k < 200000; ++k) {
-    const double t = k * dt;
-    const Vector2 q_ref(std::sin(t), std::cos(t)), qd_ref(std::cos(t), -std::sin(t));
-    const Vector2 tau = -10.0 * (x.q - q_ref) - 5.0 * (x.qd - qd_ref);
-    tau_dyn = -10.0 * (y.q - dyn(q_ref)) - 5.0 * (y.qd - dyn(qd_ref));
-    ASSERT_EQ(arm.step(x, tau, dt, method), Status::ok);
-    ASSERT_EQ(robot.step(y, tau_dyn, dt, method), Status::ok);
-    worst = std::max(worst, (y.q - dyn(x.q)).cwiseAbs().maxCoeff());
+  SimConfig c;  // the paper's: 20 s at 1e-4 s from q = (0, 0), q' = (3.14, 0.6)
+  c.integrator = method;
+  PDController pd;
+  const SimLog a = simulate(c, arm, pd, SinusoidReference::paper());
+  SimConfigT<Dynamic> d(2);
+  d.integrator = method;
+  d.q0 = dyn(c.q0);
+  d.qd0 = dyn(c.qd0);
+  PDControllerT<Dynamic> pd_dyn{PDConfigT<Dynamic>(2)};
+  const SimLog b = simulate(d, robot, pd_dyn, SinusoidReferenceT<Dynamic>::paper());
+  ASSERT_EQ(a.ticks, 200000);
+  ASSERT_EQ(b.ticks, a.ticks);
+  ASSERT_EQ(b.samples, a.samples);
+  EXPECT_FALSE(a.diverged || b.diverged);
+  double worst = 0, worst_qd = 0;
+  for (std::size_t i = 0; i < a.q.size(); ++i) {
+    worst = std::max(worst, std::abs(a.q[i] - b.q[i]));
+    worst_qd = std::max(worst_qd, std::abs(a.qd[i] - b.qd[i]));
   }
   EXPECT_LE(worst, 1e-8);
-  EXPECT_LE((y.qd - dyn(x.qd)).cwiseAbs().maxCoeff(), 1e-8);
-  std::cout << "max |q_robot - q_two_link| over 20 s: " << worst << "\n";
+  EXPECT_LE(worst_qd, 1e-8);
+  EXPECT_GT(*std::max_element(a.q.begin(), a.q.end()), 0.5);  // the arm moved
+  std::cout << "max |q_robot - q_two_link| over 20 s: " << worst << ", q': " << worst_qd << "\n";
 }
 
 TEST(RobotArm, PDRunMatchesTwoLinkArm) {
@@ -333,6 +343,31 @@ TEST(RobotArmRealTime, UR5StepAllocatesNothing) {
   RobotArm robot = RobotArm::from_urdf_file(urdf, c);
   EXPECT_EQ(robot.n_joints(), 6);
   expect_steps_allocate_nothing(robot);
+}
+
+// The closed loop of simulate() on the UR5: the hybrid controller for six Dynamic joints,
+// every tick after the first counted, none allocates (RobotArm's workspace, the loop's).
+TEST(RobotArmRealTime, UR5ClosedLoopTicksAllocateNothing) {
+  const std::string urdf = robot_urdf(kUr5);
+  if (urdf.empty()) GTEST_SKIP() << "example-robot-data not found at configure time";
+  RobotArmConfig rc;
+  rc.nu = VectorXd::Constant(6, 0.5);
+  rc.kappa = VectorXd::Constant(6, 0.2);
+  RobotArm robot = RobotArm::from_urdf_file(urdf, rc);
+  SimConfigT<Dynamic> c(6);
+  c.duration = 0.2;
+  c.log_every = 2;
+  c.noise_std_q.setConstant(1e-4);
+  c.disturbance.random_std.setConstant(0.1);
+  HybridControllerT<Dynamic> hybrid{HybridConfigT<Dynamic>(6)};
+  const SinusoidReferenceT<Dynamic> ref(VectorXd::Constant(6, 0.3), VectorXd::Constant(6, 1.0),
+                                        VectorXd::Zero(6), VectorXd::Zero(6));
+  nc_test::CountingPlant<Dynamic> counted(robot, c.steps());
+  const SimLog log = simulate(c, counted, hybrid, ref);
+  EXPECT_EQ(counted.calls(), c.steps());
+  EXPECT_FALSE(log.diverged);
+  EXPECT_EQ(counted.counts().total(), 0) << counted.counts().operator_new << " operator new, "
+                                         << counted.counts().c_alloc << " C allocs";
 }
 
 TEST(RobotArm, PandaWithLockedFingersHasSevenJoints) {
