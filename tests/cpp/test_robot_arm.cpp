@@ -370,6 +370,39 @@ TEST(RobotArmRealTime, UR5ClosedLoopTicksAllocateNothing) {
                                          << counted.counts().c_alloc << " C allocs";
 }
 
+// What examples/rt_hybrid_6dof.cpp does per cycle: the fixed-size HybridControllerT<6> on the
+// UR5, copying q, q' and τ across the Vector<6> / VectorXd boundary into buffers sized before.
+TEST(RobotArmRealTime, FixedSizeControllerOnUR5ThroughABoundaryCopyAllocatesNothing) {
+  const std::string urdf = robot_urdf(kUr5);
+  if (urdf.empty()) GTEST_SKIP() << "example-robot-data not found at configure time";
+  RobotArm robot = RobotArm::from_urdf_file(urdf);
+  HybridControllerT<6> controller;
+  const SinusoidReferenceT<6> reference(Vector<6>::Constant(0.3), Vector<6>::LinSpaced(6, 0.5, 1.5),
+                                        Vector<6>::Zero(), Vector<6>::Zero());
+  PlantStateT<6> x;
+  ReferenceSampleT<6> r;
+  ControlOutputT<6> u;
+  RobotState y{VectorXd::Zero(6), VectorXd::Zero(6)};
+  VectorXd tau = VectorXd::Zero(6);
+  int faults = 0;
+  CountAllocations c;
+  for (int k = 0; k < 5000; ++k) {
+    reference.sample_into(1e-4 * k, r);
+    controller.step_into(x.q, x.qd, r, 1e-4, u);
+    y.q = x.q;
+    y.qd = x.qd;
+    tau = u.tau;
+    faults += is_fault(robot.step(y, tau, 1e-4));
+    x.q = y.q;
+    x.qd = y.qd;
+  }
+  const AllocCounts counts = c.stop();
+  EXPECT_EQ(counts.total(), 0) << counts.operator_new << " operator new, " << counts.c_alloc
+                               << " C allocs";
+  EXPECT_EQ(faults, 0);
+  EXPECT_TRUE(x.q.allFinite() && x.q.cwiseAbs().maxCoeff() > 0);  // the arm moved
+}
+
 TEST(RobotArm, PandaWithLockedFingersHasSevenJoints) {
   const std::string urdf = robot_urdf(kPanda);
   if (urdf.empty()) GTEST_SKIP() << "example-robot-data not found at configure time";
