@@ -4,6 +4,7 @@
 #include "neurocore/config_error.hpp"
 #include "neurocore/controllers.hpp"
 #include "neurocore/dnn_identifier.hpp"
+#include "neurocore/plant.hpp"
 #include "neurocore/reference.hpp"
 #include "neurocore/riccati.hpp"
 #if defined(__linux__)
