@@ -4,6 +4,8 @@ find_package(benchmark REQUIRED)
 
 add_executable(neurocore_bench bench_core.cpp)
 target_link_libraries(neurocore_bench PRIVATE neurocore::neurocore benchmark::benchmark)
+# examples/decoupled_joints.hpp, the n-joint plant of the closed-loop benchmarks
+target_include_directories(neurocore_bench PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 
 add_executable(neurocore_latency latency.cpp)
 target_link_libraries(neurocore_latency PRIVATE neurocore::neurocore)

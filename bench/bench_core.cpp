@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "decoupled_joints.hpp"  // examples/: the n-joint stand-in plant
 #include "neurocore/neurocore.hpp"
 
 namespace nc = neurocore;
@@ -214,6 +215,59 @@ void BM_ClosedLoop(benchmark::State& state) {
   state.counters["ticks"] = static_cast<double>(c.steps());
 }
 BENCHMARK(BM_ClosedLoop)->Unit(benchmark::kMillisecond);
+
+// The same closed loop through the PlantT<2> interface (simulate<2>): the plant step becomes a
+// virtual call, the only difference from BM_ClosedLoop.
+void BM_ClosedLoopPlantT(benchmark::State& state) {
+  nc::SimConfig c;
+  c.duration = 10.0;
+  c.log_every = 10;
+  nc::TwoLinkArm arm;
+  nc::PlantT<2>& plant = arm;
+  const nc::SinusoidReference ref = nc::SinusoidReference::paper();
+  nc::HybridController ctrl;
+  double loop_seconds = 0;
+  for (auto _ : state) {
+    ctrl.reset();
+    const nc::SimLog log = nc::simulate(c, plant, ctrl, ref);
+    loop_seconds += log.wall_seconds;
+    benchmark::DoNotOptimize(log.q.data());
+  }
+  const double ticks = static_cast<double>(c.steps()) * static_cast<double>(state.iterations());
+  state.counters["ns_per_tick"] = 1e9 * loop_seconds / ticks;
+}
+BENCHMARK(BM_ClosedLoopPlantT)->Unit(benchmark::kMillisecond);
+
+// simulate() for n joints: the hybrid controller on n decoupled joints (m_i q_i'' + ν_i q_i' =
+// τ_i, examples/decoupled_joints.hpp, RK4) tracking sinusoids, 1 s at 10 kHz, every 10th tick
+// logged; ns_per_tick is the loop's own time (SimLog::wall_seconds).
+template <int N, int n>
+void BM_ClosedLoopN(benchmark::State& state) {
+  using Vec = nc::Vector<N>;
+  DecoupledJoints<N> plant(Vec::LinSpaced(n, 0.5, 1.5), Vec::Constant(n, 0.4));
+  nc::HybridControllerT<N> ctrl{nc::HybridConfigT<N>(n)};
+  const nc::SinusoidReferenceT<nc::Dynamic> dyn = reference_n(n);
+  const nc::SinusoidReferenceT<N> ref(dyn.amplitude(), dyn.frequency(), dyn.phase(), dyn.offset());
+  nc::SimConfigT<N> c(n);
+  c.duration = 1.0;
+  c.log_every = 10;
+  c.qd0.setOnes();
+  double loop_seconds = 0;
+  for (auto _ : state) {
+    ctrl.reset();
+    const nc::SimLog log = nc::simulate(c, plant, ctrl, ref);
+    loop_seconds += log.wall_seconds;
+    benchmark::DoNotOptimize(log.q.data());
+  }
+  const double ticks = static_cast<double>(c.steps()) * static_cast<double>(state.iterations());
+  state.counters["ns_per_tick"] = 1e9 * loop_seconds / ticks;
+}
+BENCHMARK_TEMPLATE2(BM_ClosedLoopN, 2, 2)->Name("BM_ClosedLoopN/2")->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE2(BM_ClosedLoopN, 6, 6)->Name("BM_ClosedLoopN/6")->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE2(BM_ClosedLoopN, 7, 7)->Name("BM_ClosedLoopN/7")->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE2(BM_ClosedLoopN, nc::Dynamic, 6)
+    ->Name("BM_ClosedLoopN/Dynamic/6")
+    ->Unit(benchmark::kMillisecond);
 
 // A stable, coupled (one Jordan block); the identifier's defaults R = W̄ + Λf⁻¹ = I, Q = Q0 + Dσ =
 // 1.5 I. n = 50 and 100 show the solvers' O(n³) cost beyond the arm's own sizes.

@@ -4,9 +4,12 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <string>
 
 #include "neurocore/robot_arm.hpp"
+#include "neurocore/simulator.hpp"
 #include "neurocore/two_link_arm.hpp"
 
 namespace nc = neurocore;
@@ -34,13 +37,22 @@ void run(benchmark::State& state, nc::RobotArm arm, nc::Integrator method) {
 }
 
 const std::string kRobots = NEUROCORE_EXAMPLE_ROBOT_DATA_DIR;
-const std::string kUr5 = kRobots + "/ur_description/urdf/ur5_robot.urdf";
+// NEUROCORE_UR5_URDF in the environment overrides the configure-time path
+const std::string kUr5 = std::getenv("NEUROCORE_UR5_URDF")
+                             ? std::getenv("NEUROCORE_UR5_URDF")
+                             : kRobots + "/ur_description/urdf/ur5_robot.urdf";
+
+bool readable(const std::string& path) {
+  return static_cast<bool>(std::ifstream(path));
+}
 const std::string kPanda = kRobots + "/panda_description/urdf/panda.urdf";
 
 void BM_RobotUR5Rk4(benchmark::State& s) {
+  if (!readable(kUr5)) return s.SkipWithError(("no UR5 URDF at " + kUr5).c_str());
   run(s, robot(kUr5), nc::Integrator::rk4);
 }
 void BM_RobotUR5Euler(benchmark::State& s) {
+  if (!readable(kUr5)) return s.SkipWithError(("no UR5 URDF at " + kUr5).c_str());
   run(s, robot(kUr5), nc::Integrator::semi_implicit_euler);
 }
 void BM_RobotPandaRk4(benchmark::State& s) {
@@ -59,8 +71,33 @@ void BM_TwoLinkArmRk4(benchmark::State& state) {
   }
 }
 
+// One closed-loop tick of simulate() on the UR5: RobotArm::step by RK4 through Pinocchio, the
+// hybrid controller for six Dynamic joints with its identifier, the reference, the log (every
+// 10th tick), 1 s at 10 kHz; ns_per_tick is the loop's own time (SimLog::wall_seconds).
+void BM_ClosedLoopUR5Rk4(benchmark::State& state) {
+  if (!readable(kUr5)) return state.SkipWithError(("no UR5 URDF at " + kUr5).c_str());
+  nc::RobotArm arm = robot(kUr5);
+  nc::HybridControllerT<nc::Dynamic> ctrl{nc::HybridConfigT<nc::Dynamic>(6)};
+  const nc::SinusoidReferenceT<nc::Dynamic> ref(Eigen::VectorXd::Constant(6, 0.3),
+                                                Eigen::VectorXd::LinSpaced(6, 0.5, 1.5),
+                                                Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6));
+  nc::SimConfigT<nc::Dynamic> c(6);
+  c.duration = 1.0;
+  c.log_every = 10;
+  double loop_seconds = 0;
+  for (auto _ : state) {
+    ctrl.reset();
+    const nc::SimLog log = nc::simulate(c, arm, ctrl, ref);
+    loop_seconds += log.wall_seconds;
+    benchmark::DoNotOptimize(log.q.data());
+  }
+  const double ticks = static_cast<double>(c.steps()) * static_cast<double>(state.iterations());
+  state.counters["ns_per_tick"] = 1e9 * loop_seconds / ticks;
+}
+
 }  // namespace
 
+BENCHMARK(BM_ClosedLoopUR5Rk4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RobotUR5Rk4);
 BENCHMARK(BM_RobotUR5Euler);
 BENCHMARK(BM_RobotPandaRk4);

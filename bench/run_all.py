@@ -46,6 +46,14 @@ CORE = {
     "BM_Lyapunov/100": ("Lyapunov solve n = 100", None),
 }
 
+# closed-loop benchmarks of simulate<N> -> label (their ns_per_tick counter is reported)
+CLOSED_LOOP_N = {
+    "BM_ClosedLoopPlantT": "closed loop step, paper's arm through PlantT<2> (virtual step)",
+    "BM_ClosedLoopN/6": "closed loop step n = 6 (fixed size, decoupled joints)",
+    "BM_ClosedLoopN/7": "closed loop step n = 7 (fixed size, decoupled joints)",
+    "BM_ClosedLoopN/Dynamic/6": "closed loop step n = 6 (Dynamic, decoupled joints)",
+}
+
 
 def run(cmd: list[str], **kw) -> subprocess.CompletedProcess:
     print("+", " ".join(str(c) for c in cmd), flush=True)
@@ -129,6 +137,14 @@ def core_benchmarks(build: Path, results: Path, reps: int) -> tuple[list, bool]:
         rows.append(dict(label="10 s simulated at 10 kHz (whole simulate() call)", unit="ms",
                          min=ms[0], median=ms[len(ms) // 2], max=ms[-1], target=20.0,
                          source="BM_ClosedLoop real_time"))
+    # the loop's own time per tick for the generic simulate<N> (decoupled joints for n > 2)
+    for name, label in CLOSED_LOOP_N.items():
+        runs = per_run.get(name)
+        if runs:
+            ticks = sorted(r["ns_per_tick"] for r in runs)
+            rows.append(dict(label=label, unit="ns", min=ticks[0],
+                             median=ticks[len(ticks) // 2], max=ticks[-1], target=None,
+                             source=f"{name} ns_per_tick x{len(ticks)}"))
     return rows, True
 
 

@@ -35,3 +35,10 @@ def test_real_time_example_is_the_compiled_one():
     block = re.search(r"```cpp\n// examples/minimal_loop.cpp\n(.*?)```", README.read_text(), re.S)
     source = (README.parent / "examples" / "minimal_loop.cpp").read_text()
     assert block and block.group(1) == source.split("\n", 1)[1]
+
+
+def test_n_joint_example_is_the_compiled_one():
+    # the README quotes examples/simulate_6dof.cpp, which the C++ build compiles
+    block = re.search(r"```cpp\n// examples/simulate_6dof.cpp\n(.*?)```", README.read_text(), re.S)
+    source = (README.parent / "examples" / "simulate_6dof.cpp").read_text()
+    assert block and block.group(1) == source.split("\n", 1)[1]
