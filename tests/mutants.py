@@ -82,7 +82,11 @@ MUTANTS = [
            "std::isfinite(1.0 / det)))",
            "    if (false)"),
     Mutant("log byte cap removed", "cpp/src/simulator.cpp",
-           "  if (log_bytes() > max_log_bytes) {", "  if (false) {"),
+           "  if (log_samples() > fits) {", "  if (false) {"),
+    Mutant("simulator joint counts unchecked", "cpp/src/simulator.cpp",
+           "  check_joints(config, plant.joints(), controller, reference, observer);", ""),
+    Mutant("SimConfig.q0 size unchecked", "cpp/src/simulator.cpp",
+           '  check::vector_size("SimConfig.q0", q0.size(), n);', ""),
     Mutant("stop flag ignored", "cpp/src/simulator.cpp",
            "      if (stop->load(std::memory_order_relaxed)) {", "      if (false) {"),
 ]
