@@ -2,6 +2,7 @@
 
 #include "fields.hpp"
 #include "in_use.hpp"
+#include "joints.hpp"
 #include "neurocore/controllers.hpp"
 
 namespace neurocore::bind {
@@ -10,68 +11,124 @@ namespace {
 // step_into reads its vectors straight from the NumPy buffer: the Eigen type caster costs
 // about a microsecond per argument, the whole budget of a per-tick call.
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-Vector2 vector2(const Array& a, const char* name) {
-  if (a.ndim() != 1 || a.shape(0) != 2)
-    throw py::type_error(std::string(name) + " must have shape (2,)");
+
+template <int N>
+void read_vector(const Array& a, Eigen::Index n, const char* name, Vector<N>& out) {
+  if (a.ndim() != 1 || a.shape(0) != n)
+    throw py::type_error(std::string(name) + " must have shape (" + std::to_string(n) + ",)");
+  if constexpr (N == Dynamic) out.resize(n);  // the workspace's size: no allocation once sized
   const double* p = a.data();
-  return {p[0], p[1]};
+  for (Eigen::Index i = 0; i < n; ++i) out[i] = p[i];
+}
+
+// The per-call vectors of step_into and step_buffer: on the stack for fixed N, one workspace
+// per thread for Dynamic (resized only when the joint count changes), so that a Python loop
+// allocates nothing per tick either way.
+template <int N>
+struct Workspace {
+  Vector<N> q, qd;
+  ReferenceSampleT<N> ref;
+  ControlOutputT<N> out;
+  void size(Eigen::Index n) {
+    if constexpr (N == Dynamic) {
+      if (ref.q.size() == n) return;
+      q.resize(n), qd.resize(n), ref = ReferenceSampleT<N>(n), out = ControlOutputT<N>(n);
+    }
+  }
+};
+
+template <class Sample>
+void expect_sample(const Sample& ref, Eigen::Index n) {
+  expect_size(ref.q, n, "ref.q");
+  expect_size(ref.qd, n, "ref.qd");
+  expect_size(ref.qdd, n, "ref.qdd");
 }
 }  // namespace
 
+template <int N>
 void bind_controllers(py::module_& m) {
-  py::enum_<FaultTorque>(m, "FaultTorque", "Torque output on a fault tick.")
-      .value("hold_last", FaultTorque::hold_last, "repeat the last valid torque")
-      .value("zero", FaultTorque::zero, "command zero torque");
-  py::enum_<SwitchingLaw>(m, "SwitchingLaw", "Sliding-mode switching function of u2.")
-      .value("boundary_layer", SwitchingLaw::boundary_layer, "sat(Delta*/delta), eq. (35)")
-      .value("sign", SwitchingLaw::sign, "sign(Delta*), eq. (34)");
+  if constexpr (N == 2) {  // the enums once, in neurocore._core
+    py::enum_<FaultTorque>(m, "FaultTorque", "Torque output on a fault tick.")
+        .value("hold_last", FaultTorque::hold_last, "repeat the last valid torque")
+        .value("zero", FaultTorque::zero, "command zero torque");
+    py::enum_<SwitchingLaw>(m, "SwitchingLaw", "Sliding-mode switching function of u2.")
+        .value("boundary_layer", SwitchingLaw::boundary_layer, "sat(Delta*/delta), eq. (35)")
+        .value("sign", SwitchingLaw::sign, "sign(Delta*), eq. (34)");
+  }
+  using Safety = SafetyConfigT<N>;
+  using Output = ControlOutputT<N>;
+  using PD = PDConfigT<N>;
+  using Hybrid = HybridConfigT<N>;
+  using Controller = ControllerT<N>;
+  using Sample = ReferenceSampleT<N>;
+  using Vec = Vector<N>;
 
-  value_type<SafetyConfig>(
+  value_type<Safety>(
       m, "SafetyConfig",
-      "Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (abs(q), abs(q') "
-      "above it count as faults), the fault torque policy, and the fault timeout: after "
-      "max_hold_ticks "
-      "consecutive fault ticks the controller commands safe_torque (2,) [N m] and latches "
-      "Status.fault_timeout until recovery_ticks consecutive valid ticks or reset().",
-      field("torque_limit", &SafetyConfig::torque_limit),
-      field("measurement_bound", &SafetyConfig::measurement_bound),
-      field("fault_torque", &SafetyConfig::fault_torque),
-      field("max_hold_ticks", &SafetyConfig::max_hold_ticks),
-      field("safe_torque", &SafetyConfig::safe_torque),
-      field("recovery_ticks", &SafetyConfig::recovery_ticks));
-  value_type<ControlOutput>(
-      m, "ControlOutput", "One tick's output: tau, u1, u2, delta_star (2,) and status.",
-      field("tau", &ControlOutput::tau), field("u1", &ControlOutput::u1),
-      field("u2", &ControlOutput::u2), field("delta_star", &ControlOutput::delta_star),
-      field("status", &ControlOutput::status));
-  value_type<PDConfig>(m, "PDConfig", "PD baseline of eq. (36): kp, kd, safety.",
-                       field("kp", &PDConfig::kp), field("kd", &PDConfig::kd),
-                       field("safety", &PDConfig::safety));
-  value_type<HybridConfig>(
+      sized_doc<N>(
+          "Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (abs(q), abs(q') "
+          "above it count as faults), the fault torque policy, and the fault timeout: after "
+          "max_hold_ticks "
+          "consecutive fault ticks the controller commands safe_torque (2,) [N m] and latches "
+          "Status.fault_timeout until recovery_ticks consecutive valid ticks or reset().")
+          .c_str(),
+      field("torque_limit", &Safety::torque_limit),
+      field("measurement_bound", &Safety::measurement_bound),
+      field("fault_torque", &Safety::fault_torque),
+      field("max_hold_ticks", &Safety::max_hold_ticks),
+      field("safe_torque", &Safety::safe_torque),
+      field("recovery_ticks", &Safety::recovery_ticks));
+  value_type<Output>(
+      m, "ControlOutput",
+      sized_doc<N>("One tick's output: tau, u1, u2, delta_star (2,) and status.").c_str(),
+      field("tau", &Output::tau), field("u1", &Output::u1), field("u2", &Output::u2),
+      field("delta_star", &Output::delta_star), field("status", &Output::status));
+  value_type<PD>(m, "PDConfig", "PD baseline of eq. (36): kp, kd, safety.", field("kp", &PD::kp),
+                 field("kd", &PD::kd), field("safety", &PD::safety));
+  value_type<Hybrid>(
       m, "HybridConfig",
-      "Hybrid neuro / sliding-mode controller (theory §4): identifier, k, delta, Qc (2, 2), "
-      "switching, learning (False: K_bar = 0), neural_term (False: sliding mode alone), safety.",
-      field("identifier", &HybridConfig::identifier), field("k", &HybridConfig::k),
-      field("delta", &HybridConfig::delta), field("Qc", &HybridConfig::Qc),
-      field("switching", &HybridConfig::switching), field("learning", &HybridConfig::learning),
-      field("neural_term", &HybridConfig::neural_term), field("safety", &HybridConfig::safety));
+      sized_doc<N>("Hybrid neuro / sliding-mode controller (theory §4): identifier, k, delta, Qc "
+                   "(2, 2), switching, learning (False: K_bar = 0), neural_term (False: sliding "
+                   "mode alone), safety.")
+          .c_str(),
+      field("identifier", &Hybrid::identifier), field("k", &Hybrid::k),
+      field("delta", &Hybrid::delta), field("Qc", &Hybrid::Qc),
+      field("switching", &Hybrid::switching), field("learning", &Hybrid::learning),
+      field("neural_term", &Hybrid::neural_term), field("safety", &Hybrid::safety));
 
+  const std::string inputs_doc =
+      N == Dynamic ? "Fastest per-tick call: inputs (5n+1,) = [q (n values), qd, q*, q*', q*'', "
+                     "dt]; writes the torque into tau (n,) and returns the Status bits as int."
+                   : "Fastest per-tick call: inputs (11,) = [q1, q2, qd1, qd2, q*1, q*2, q*'1, "
+                     "q*'2, q*''1, q*''2, dt]; writes the torque into tau (2,) and returns the "
+                     "Status bits as int.";
   py::class_<Controller>(m, "Controller", "A per-tick controller.")
       .def(
           "step",
-          [](Controller& c, const Vector2& q, const Vector2& qd, const ReferenceSample& ref,
-             double dt) {
+          [](Controller& c, const Vec& q, const Vec& qd, const Sample& ref, double dt) {
             ensure_not_in_use(&c, "this controller");
+            expect_size(q, c.joints(), "q");
+            expect_size(qd, c.joints(), "qd");
+            expect_sample(ref, c.joints());
             return c.step(q, qd, ref, dt);
           },
           py::arg("q"), py::arg("qd"), py::arg("ref"), py::arg("dt"),
-          "One tick: measured q, qd (2,), ReferenceSample ref, period dt [s] -> ControlOutput.")
+          sized_doc<N>("One tick: measured q, qd (2,), ReferenceSample ref, period dt [s] -> "
+                       "ControlOutput.")
+              .c_str())
       .def(
           "step_into",
-          [](Controller& c, const Array& q, const Array& qd, const ReferenceSample& ref, double dt,
-             ControlOutput& out) {
+          [](Controller& c, const Array& q, const Array& qd, const Sample& ref, double dt,
+             Output& out) {
             ensure_not_in_use(&c, "this controller");
-            out = c.step(vector2(q, "q"), vector2(qd, "qd"), ref, dt);
+            const Eigen::Index n = c.joints();
+            expect_sample(ref, n);
+            expect_size(out.tau, n, "out.tau");
+            thread_local Workspace<N> w;
+            w.size(n);
+            read_vector(q, n, "q", w.q);
+            read_vector(qd, n, "qd", w.qd);
+            c.step_into(w.q, w.qd, ref, dt, out);
             return out.status;
           },
           py::arg("q"), py::arg("qd"), py::arg("ref"), py::arg("dt"), py::arg("out"),
@@ -81,45 +138,63 @@ void bind_controllers(py::module_& m) {
           "step_buffer",
           [](Controller& c, const Array& inputs, py::array& tau) {
             ensure_not_in_use(&c, "this controller");
+            const Eigen::Index n = c.joints();
             // one tick from one flat buffer: the cheapest call pybind11 can make per tick
-            if (inputs.ndim() != 1 || inputs.shape(0) != 11)
-              throw py::type_error("inputs must have shape (11,)");
+            if (inputs.ndim() != 1 || inputs.shape(0) != 5 * n + 1)
+              throw py::type_error("inputs must have shape (" + std::to_string(5 * n + 1) + ",)");
             // the caller's own array, never a converted copy, or the torque would be lost
-            if (!tau.dtype().is(py::dtype::of<double>()) || tau.ndim() != 1 || tau.shape(0) != 2 ||
-                !tau.writeable() || !(tau.flags() & py::array::c_style))
-              throw py::type_error("tau must be a writeable contiguous float64 array, shape (2,)");
+            if (!tau.dtype().is(py::dtype::of<double>()) || tau.ndim() != 1 ||
+                tau.shape(0) != n || !tau.writeable() || !(tau.flags() & py::array::c_style))
+              throw py::type_error(
+                  "tau must be a writeable contiguous float64 array, shape (" +
+                  std::to_string(n) + ",)");
+            thread_local Workspace<N> w;
+            w.size(n);
             const double* x = inputs.data();
-            ReferenceSample ref;
-            ref.q = {x[4], x[5]};
-            ref.qd = {x[6], x[7]};
-            ref.qdd = {x[8], x[9]};
-            const ControlOutput out = c.step({x[0], x[1]}, {x[2], x[3]}, ref, x[10]);
+            for (Eigen::Index i = 0; i < n; ++i) {
+              w.q[i] = x[i];
+              w.qd[i] = x[n + i];
+              w.ref.q[i] = x[2 * n + i];
+              w.ref.qd[i] = x[3 * n + i];
+              w.ref.qdd[i] = x[4 * n + i];
+            }
+            c.step_into(w.q, w.qd, w.ref, x[5 * n], w.out);
             double* t = static_cast<double*>(tau.mutable_data());
-            t[0] = out.tau[0];
-            t[1] = out.tau[1];
-            return static_cast<int>(out.status);
+            for (Eigen::Index i = 0; i < n; ++i) t[i] = w.out.tau[i];
+            return static_cast<int>(w.out.status);
           },
-          py::arg("inputs"), py::arg("tau"),
-          "Fastest per-tick call: inputs (11,) = [q1, q2, qd1, qd2, q*1, q*2, q*'1, q*'2, "
-          "q*''1, q*''2, dt]; writes the torque into tau (2,) and returns the Status bits as int.")
+          py::arg("inputs"), py::arg("tau"), inputs_doc.c_str())
       .def(
           "reset",
           [](Controller& c) {
             ensure_not_in_use(&c, "this controller");
             c.reset();
           },
-          "Back to the initial state (identifier included); not while a simulate() runs it.");
-  py::class_<PDController, Controller>(m, "PDController", "tau = -kp (q - q*) - kd (q' - q*').")
-      .def(py::init<const PDConfig&>(), py::arg_v("config", PDConfig{}, "PDConfig()"))
-      .def_property_readonly("config", &PDController::config);
-  py::class_<HybridController, Controller>(m, "HybridController",
-                                           "u = u1 + u2: direct linearization on the DNN "
-                                           "identifier plus a sliding-mode compensator.")
-      .def(py::init<const HybridConfig&>(), py::arg_v("config", HybridConfig{}, "HybridConfig()"))
-      .def_property_readonly("config", &HybridController::config)
-      .def_property_readonly("identifier", &HybridController::identifier,
+          "Back to the initial state (identifier included); not while a simulate() runs it.")
+      .def_property_readonly("n_joints",
+                             [](const Controller& c) { return static_cast<std::int64_t>(c.joints()); });
+
+  py::class_<PDControllerT<N>, Controller> pd(m, "PDController",
+                                              "tau = -kp (q - q*) - kd (q' - q*').");
+  py::class_<HybridControllerT<N>, Controller> hybrid(
+      m, "HybridController",
+      "u = u1 + u2: direct linearization on the DNN identifier plus a sliding-mode compensator.");
+  if constexpr (N == Dynamic) {  // no default config: the joint count has none
+    pd.def(py::init<const PD&>(), py::arg("config"));
+    hybrid.def(py::init<const Hybrid&>(), py::arg("config"));
+  } else {
+    pd.def(py::init<const PD&>(), py::arg_v("config", PD{}, "PDConfig()"));
+    hybrid.def(py::init<const Hybrid&>(), py::arg_v("config", Hybrid{}, "HybridConfig()"));
+  }
+  pd.def_property_readonly("config", &PDControllerT<N>::config);
+  hybrid.def_property_readonly("config", &HybridControllerT<N>::config)
+      .def_property_readonly("identifier", &HybridControllerT<N>::identifier,
                              py::return_value_policy::reference_internal)
-      .def_property_readonly("Pc", &HybridController::Pc, "Pc (2, 2) of A^T Pc + Pc A = -Qc");
+      .def_property_readonly("Pc", &HybridControllerT<N>::Pc,
+                             sized_doc<N>("Pc (2, 2) of A^T Pc + Pc A = -Qc").c_str());
 }
+
+template void bind_controllers<2>(py::module_&);
+template void bind_controllers<Dynamic>(py::module_&);
 
 }  // namespace neurocore::bind

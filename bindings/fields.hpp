@@ -8,20 +8,29 @@
 // strings, complex values and arrays; vectors and matrices refuse strings, complex and object
 // arrays (TypeError) and wrong shapes (ValueError, with the expected size); bools take only
 // True or False. The enum types of the fields refuse values that are none of their members.
+//
+// The same template binds the fixed-size types (the paper's two joints) and their Dynamic
+// instantiations (neurocore._core.njoint): a Dynamic type is constructed with its joint count
+// (``HybridConfig(n_joints, **fields)``), which its pickle state carries, and each of its vector
+// and matrix fields takes n values or n x n, its nested configs n joints (ValueError otherwise,
+// naming the field, the expected and the given size).
 #pragma once
 
 #include <pybind11/eigen.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "neurocore/status.hpp"
+#include "neurocore/types.hpp"
 
 namespace neurocore::bind {
 
@@ -34,12 +43,29 @@ struct has_validate<T, std::void_t<decltype(std::declval<const T&>().validate())
     : std::true_type {};
 
 namespace detail {
+template <int N>
+std::integral_constant<int, N> joint_count_of(const ::neurocore::detail::JointCountCheck<N>*);
+std::integral_constant<int, 0> joint_count_of(const void*);
+}  // namespace detail
+
+// The Dynamic instantiations of the joint-count templates (IdentifierConfigT<Dynamic>, ...):
+// sized by the joint count given at construction.
+template <class T>
+constexpr bool is_dynamic_v =
+    decltype(detail::joint_count_of(static_cast<T*>(nullptr)))::value == Dynamic;
+
+template <class T, class = void>
+struct has_joints : std::false_type {};
+template <class T>
+struct has_joints<T, std::void_t<decltype(std::declval<const T&>().joints())>> : std::true_type {};
+
+namespace detail {
 
 // One field of two values: exact element-wise equality (NaN unequal, as for Python floats).
 template <class V>
 bool field_equal(const V& a, const V& b) {
-  if constexpr (std::is_base_of_v<Eigen::MatrixBase<V>, V>) {
-    return (a.array() == b.array()).all();
+  if constexpr (std::is_base_of_v<Eigen::MatrixBase<V>, V>) {  // Dynamic sizes may differ
+    return a.rows() == b.rows() && a.cols() == b.cols() && (a.array() == b.array()).all();
   } else if constexpr (std::is_arithmetic_v<V> || std::is_enum_v<V>) {
     return a == b;
   } else {  // a nested bound value type: its own __eq__
@@ -109,14 +135,18 @@ inline bool to_bool(const py::handle& v, const std::string& field) {
 }
 
 // A vector (R x 1) or matrix from anything NumPy reads as real numbers of that shape. A
-// dynamic dimension takes any size here; the config's validate() checks it against n.
+// dynamic dimension takes n entries, or any number when n < 0 (a type without a joint count,
+// whose validate() checks the size).
 template <class M>
-M to_matrix(const py::handle& v, const std::string& field) {
+M to_matrix(const py::handle& v, const std::string& field, Eigen::Index n) {
   constexpr int R = M::RowsAtCompileTime, C = M::ColsAtCompileTime;
-  static_assert(C == 1 || (R > 0 && C > 0), "config matrices are fixed-size");
-  const std::string expected = C == 1
-                                   ? (R > 0 ? std::to_string(R) + " values" : "a vector")
-                                   : "a " + std::to_string(R) + "x" + std::to_string(C) + " matrix";
+  static_assert(C == 1 || (R > 0 && C > 0) || (R == Dynamic && C == Dynamic),
+                "config matrices are fixed-size or n x n");
+  const Eigen::Index rows = R > 0 ? R : n, cols = C > 0 ? C : n;  // < 0: any
+  const std::string expected =
+      C == 1 ? (rows >= 0 ? std::to_string(rows) + " values" : "a vector")
+             : (rows >= 0 ? "a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix"
+                          : "a matrix");
   if (PyUnicode_Check(v.ptr()) || PyBytes_Check(v.ptr()))
     throw py::type_error(field + ": expected " + expected + ", got " + describe(v));
   py::array a;
@@ -128,8 +158,9 @@ M to_matrix(const py::handle& v, const std::string& field) {
   if (!real_kind(a.dtype().kind()))
     throw py::type_error(field + ": expected " + expected + " (real numbers), got " +
                          py::str(a.dtype()).cast<std::string>() + " values " + describe(v));
-  const bool fits = C == 1 ? a.ndim() == 1 && (R < 0 || a.shape(0) == R)
-                           : a.ndim() == 2 && a.shape(0) == R && a.shape(1) == C;
+  const bool fits = C == 1 ? a.ndim() == 1 && (rows < 0 || a.shape(0) == rows)
+                           : a.ndim() == 2 && (rows < 0 || a.shape(0) == rows) &&
+                                 (cols < 0 || a.shape(1) == cols);
   if (!fits) {
     const std::string got = C == 1 && a.ndim() == 1
                                 ? std::to_string(a.shape(0))
@@ -138,10 +169,11 @@ M to_matrix(const py::handle& v, const std::string& field) {
   }
   const auto d = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
   M out;
-  const auto rows = static_cast<Eigen::Index>(a.shape(0));
-  out.resize(rows, C);  // a no-op for fixed sizes, which match by now
-  for (Eigen::Index r = 0; r < rows; ++r)
-    for (int c = 0; c < C; ++c) out(r, c) = d.data()[r * C + c];
+  const auto r_n = static_cast<Eigen::Index>(a.shape(0));
+  const auto c_n = C == 1 ? Eigen::Index{1} : static_cast<Eigen::Index>(a.shape(1));
+  out.resize(r_n, c_n);  // a no-op for fixed sizes, which match by now
+  for (Eigen::Index r = 0; r < r_n; ++r)
+    for (Eigen::Index c = 0; c < c_n; ++c) out(r, c) = d.data()[r * c_n + c];
   return out;
 }
 
@@ -151,10 +183,12 @@ py::handle bound_type() {
   return py::type::handle_of(py::cast(M{}));
 }
 
+// n: the joint count of the value the field belongs to (< 0: none), which a Dynamic field's
+// size and a nested Dynamic config's joint count must equal.
 template <class M>
-M convert(const py::handle& v, const std::string& field) {
+M convert(const py::handle& v, const std::string& field, Eigen::Index n = -1) {
   if constexpr (std::is_base_of_v<Eigen::MatrixBase<M>, M>) {
-    return to_matrix<M>(v, field);
+    return to_matrix<M>(v, field, n);
   } else if constexpr (std::is_same_v<M, bool>) {
     return to_bool(v, field);
   } else if constexpr (std::is_floating_point_v<M>) {
@@ -163,7 +197,13 @@ M convert(const py::handle& v, const std::string& field) {
     return to_integer<M>(v, field);
   } else {  // an enum or a nested config
     try {
-      return v.cast<M>();
+      M value = v.cast<M>();
+      if constexpr (is_dynamic_v<M>) {
+        if (n >= 0 && value.joints() != n)
+          throw py::value_error(field + ": expected " + std::to_string(n) + " joints, got " +
+                                std::to_string(value.joints()));
+      }
+      return value;
     } catch (const py::cast_error&) {            // not an M
     } catch (const py::reference_cast_error&) {  // None (which pybind11 would take for
     }                                            // "try the next overload")
@@ -245,15 +285,33 @@ struct type_caster<neurocore::bind::FieldValue<M>> {
 
 namespace neurocore::bind {
 
+// The joint count of a value of T: its joints(), or for a Dynamic type without one
+// (ReferenceSample, ControlOutput) the size of its first field, a vector of n; -1 for a type
+// that is not Dynamic (its fields have fixed sizes).
+template <class T, class First>
+Eigen::Index joints_of(const T& self, First T::*first) {
+  if constexpr (!is_dynamic_v<T>) {
+    return -1;
+  } else if constexpr (has_joints<T>::value) {
+    return self.joints();
+  } else {
+    static_assert(std::is_base_of_v<Eigen::MatrixBase<First>, First>,
+                  "a Dynamic value type without joints() must have a vector first");
+    return (self.*first).rows();
+  }
+}
+
 // A read-write attribute whose setter converts the value itself (see the top of the file).
-template <class T, class M>
-void def_field(py::class_<T>& cls, const std::string& type_name, const char* name, M T::*member) {
+// first: T's first field, which joints_of() may need.
+template <class T, class M, class First>
+void def_field(py::class_<T>& cls, const std::string& type_name, const char* name, M T::*member,
+               First T::*first) {
   if constexpr (std::is_enum_v<M>) refuse_unknown_values<M>();
   const std::string field = type_name + "." + name;
   cls.def_property(
       name, [member](const T& self) -> const M& { return self.*member; },
-      [member, field](T& self, const FieldValue<M>& value) {
-        self.*member = detail::convert<M>(value.object, field);
+      [member, field, first](T& self, const FieldValue<M>& value) {
+        self.*member = detail::convert<M>(value.object, field, joints_of(self, first));
       },
       py::return_value_policy::reference_internal);
 }
@@ -263,17 +321,24 @@ py::class_<T> value_type(py::module_& m, const char* name, const char* doc,
                          std::pair<const char*, Members>... fields) {
   py::class_<T> cls(m, name, doc);
   std::string type_name = name;
-  (def_field(cls, type_name, fields.first, fields.second), ...);
+  const auto first = std::get<0>(std::make_tuple(fields.second...));
+  (def_field(cls, type_name, fields.first, fields.second, first), ...);
   auto names =
       std::make_shared<std::vector<std::string>>(std::vector<std::string>{fields.first...});
 
-  // A validated value from field values; what the keyword constructor and unpickling share.
-  auto from_fields = [names, type_name](const py::dict& values, const char* context) {
-    py::object obj = py::cast(T{});
+  // A validated value of n joints (ignored unless T is Dynamic) from field values; what the
+  // keyword constructor and unpickling share.
+  auto from_fields = [names, type_name](const py::dict& values, const char* context,
+                                        Eigen::Index n) {
+    py::object obj;
+    if constexpr (is_dynamic_v<T>)
+      obj = py::cast(T(n));
+    else
+      obj = py::cast(T{});
     for (auto item : values) {
       const auto key = py::str(item.first).cast<std::string>();
       bool known = false;
-      for (const auto& n : *names) known = known || n == key;
+      for (const auto& name : *names) known = known || name == key;
       if (!known) throw py::type_error(type_name + context + " '" + key + "'");
       obj.attr(item.first) = item.second;
     }
@@ -281,10 +346,64 @@ py::class_<T> value_type(py::module_& m, const char* name, const char* doc,
     if constexpr (has_validate<T>::value) value.validate();
     return value;
   };
-  cls.def(py::init([from_fields](const py::kwargs& kwargs) {
-            return from_fields(kwargs, "() got an unexpected keyword argument");
-          }),
-          "Keyword construction from field values; the others keep the paper's defaults.");
+  if constexpr (is_dynamic_v<T>) {
+    // the joint count first: every field's size is checked against it as it is set
+    auto joint_count = [type_name](const py::handle& n_joints) {
+      const auto n = detail::to_integer<Eigen::Index>(n_joints, type_name + ".n_joints");
+      if (n < 1)
+        throw py::value_error(type_name + ".n_joints: expected at least 1, got " +
+                              std::to_string(n));
+      return n;
+    };
+    cls.def(py::init([from_fields, joint_count](const FieldValue<std::int64_t>& n_joints,
+                                                const py::kwargs& kwargs) {
+              return from_fields(kwargs, "() got an unexpected keyword argument",
+                                 joint_count(n_joints.object));
+            }),
+            py::arg("n_joints"),
+            "Construction with the joint count and field values by keyword; the other fields "
+            "keep the paper's defaults, sized n_joints.");
+    cls.def(py::pickle(
+        [names](const py::object& self) {
+          py::dict state;
+          state["n_joints"] = self.attr("n_joints");
+          for (const auto& n : *names) state[n.c_str()] = self.attr(n.c_str());
+          return state;
+        },
+        [from_fields, joint_count, type_name](const py::dict& state) {
+          if (!state.contains("n_joints"))
+            throw py::type_error(type_name + " pickle state has no n_joints");
+          py::dict fields;
+          for (auto item : state)
+            if (py::str(item.first).cast<std::string>() != "n_joints") fields[item.first] = item.second;
+          return from_fields(fields, " pickle state has an unknown field",
+                             joint_count(state["n_joints"]));
+        }));
+  } else {
+    cls.def(py::init([from_fields](const py::kwargs& kwargs) {
+              return from_fields(kwargs, "() got an unexpected keyword argument", 0);
+            }),
+            "Keyword construction from field values; the others keep the paper's defaults.");
+    cls.def(py::pickle(
+        [names](const py::object& self) {
+          py::dict state;
+          for (const auto& n : *names) state[n.c_str()] = self.attr(n.c_str());
+          return state;
+        },
+        [from_fields](const py::dict& state) {
+          return from_fields(state, " pickle state has an unknown field", 0);
+        }));
+  }
+  if constexpr (has_joints<T>::value || is_dynamic_v<T>)
+    cls.def_property_readonly(
+        "n_joints",
+        [first](const T& self) {
+          if constexpr (has_joints<T>::value)
+            return static_cast<std::int64_t>(self.joints());
+          else
+            return static_cast<std::int64_t>(joints_of(self, first));
+        },
+        "The joint count every vector (n,) and matrix (n, n) field has.");
 
   auto equal = [fields...](const T& a, const T& b) {
     return (detail::field_equal(a.*(fields.second), b.*(fields.second)) && ...);
@@ -298,6 +417,8 @@ py::class_<T> value_type(py::module_& m, const char* name, const char* doc,
 
   cls.def("__repr__", [names, type_name](const py::object& self) {
     std::string out = type_name + "(";
+    if constexpr (is_dynamic_v<T>)
+      out += "n_joints=" + py::repr(self.attr("n_joints")).cast<std::string>() + ", ";
     for (std::size_t i = 0; i < names->size(); ++i) {
       py::object v = self.attr((*names)[i].c_str());
       if (py::isinstance<py::array>(v)) v = v.attr("tolist")();
@@ -309,15 +430,6 @@ py::class_<T> value_type(py::module_& m, const char* name, const char* doc,
   cls.def("__copy__", [](const T& self) { return T(self); });
   cls.def(
       "__deepcopy__", [](const T& self, const py::dict&) { return T(self); }, py::arg("memo"));
-  cls.def(py::pickle(
-      [names](const py::object& self) {
-        py::dict state;
-        for (const auto& n : *names) state[n.c_str()] = self.attr(n.c_str());
-        return state;
-      },
-      [from_fields](const py::dict& state) {
-        return from_fields(state, " pickle state has an unknown field");
-      }));
   if constexpr (has_validate<T>::value)
     cls.def("validate", &T::validate, "Raises ValueError naming the first bad field.");
   return cls;
