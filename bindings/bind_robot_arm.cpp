@@ -6,7 +6,11 @@
 // that pybind11 knows those types here.
 #include <pybind11/numpy.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "fields.hpp"
+#include "in_use.hpp"
 #include "neurocore/robot_arm.hpp"
 
 namespace neurocore::bind {
@@ -76,7 +80,7 @@ PYBIND11_MODULE(_robot, m) {
   using namespace neurocore;
   using namespace neurocore::bind;
   m.doc() = "neurocore RobotArm: robots from URDF files simulated by Pinocchio (optional).";
-  py::module_::import("neurocore._core");
+  py::module_::import("neurocore._core");  // also registers njoint.Plant, RobotArm's base
   m.attr("pinocchio_version") = RobotArm::pinocchio_version();
 
   value_type<RobotArmConfig>(
@@ -97,22 +101,60 @@ PYBIND11_MODULE(_robot, m) {
                          "Robot state: q (n,) joint positions, qd (n,) joint velocities.",
                          field("q", &RobotState::q), field("qd", &RobotState::qd));
 
-  const auto from_file = [](const py::object& path, const py::object& friction,
-                            const py::object& payload, const py::object& locked_joints,
-                            const py::object& config) {
-    return RobotArm::from_urdf_file(path_string(path),
-                                    merged_config(config, friction, payload, locked_joints));
+  // A robot remembers the URDF it was built from (its text, and its file when there was one):
+  // equality, pickling and scenario files need it, and Pinocchio's model cannot give it back.
+  const auto with_source = [](RobotArm arm, const std::string& xml, const py::object& path) {
+    py::object self = py::cast(std::move(arm));
+    self.attr("_urdf") = xml;
+    self.attr("_urdf_path") = path;
+    return self;
   };
-  const auto from_string = [](const std::string& xml, const py::object& friction,
-                              const py::object& payload, const py::object& locked_joints,
-                              const py::object& config) {
-    return RobotArm::from_urdf_string(xml, merged_config(config, friction, payload, locked_joints));
+  const auto from_file = [with_source](const py::object& path, const py::object& friction,
+                                       const py::object& payload, const py::object& locked_joints,
+                                       const py::object& config) {
+    const std::string file = path_string(path);
+    RobotArm arm =
+        RobotArm::from_urdf_file(file, merged_config(config, friction, payload, locked_joints));
+    std::ifstream in(file);  // it opened and parsed above
+    std::stringstream xml;
+    xml << in.rdbuf();
+    const py::object absolute = py::module_::import("os").attr("path").attr("abspath")(file);
+    return with_source(std::move(arm), xml.str(), absolute);
+  };
+  const auto from_string = [with_source](const std::string& xml, const py::object& friction,
+                                         const py::object& payload,
+                                         const py::object& locked_joints,
+                                         const py::object& config) {
+    return with_source(
+        RobotArm::from_urdf_string(xml, merged_config(config, friction, payload, locked_joints)),
+        xml, py::none());
+  };
+  // A copy with the same source (the attributes are immutable strings).
+  const auto copy = [](const py::object& self) {
+    py::object other = py::cast(RobotArm(self.cast<const RobotArm&>()));
+    other.attr("__dict__").attr("update")(self.attr("__dict__"));
+    return other;
+  };
+  // Equal robots: the same URDF text and config (NotImplemented for other types).
+  const auto same = [](const py::object& a, const py::object& b, bool equal) -> py::object {
+    if (!py::isinstance(b, py::type::of(a)))
+      return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+    const bool same = a.attr("_urdf").equal(b.attr("_urdf")) &&
+                      a.attr("config").equal(b.attr("config"));
+    return py::bool_(same == equal);
+  };
+  // The workspace of a robot that a simulate() is running must not be touched meanwhile.
+  const auto idle = [](const RobotArm& a) {
+    ensure_not_in_use(static_cast<const PlantT<Dynamic>*>(&a), "this RobotArm");
   };
 
-  py::class_<RobotArm>(m, "RobotArm",
-                       "A fixed-base robot from a URDF, M(q) q'' + C(q, q') q' + G(q) + F(q') = "
-                       "tau, simulated by Pinocchio with neurocore's friction F. Not for use by "
-                       "two threads at once (it owns one workspace); copy.copy gives another.")
+  py::class_<RobotArm, PlantT<Dynamic>>(
+      m, "RobotArm", py::dynamic_attr(),
+      "A fixed-base robot from a URDF, M(q) q'' + C(q, q') q' + G(q) + F(q') = tau, simulated "
+      "by Pinocchio with neurocore's friction F: a neurocore.njoint.Plant, which "
+      "neurocore.njoint.simulate() drives. Not for use by two threads at once (it owns one "
+      "workspace); copy.copy gives another. Robots compare equal when their URDF text and "
+      "config are; they pickle as both.")
       .def_static("from_urdf", from_file, py::arg("path"), py::kw_only(),
                   py::arg("friction") = py::none(), py::arg("payload") = py::none(),
                   py::arg("locked_joints") = py::none(), py::arg("config") = py::none(),
@@ -121,6 +163,12 @@ PYBIND11_MODULE(_robot, m) {
                   py::arg("friction") = py::none(), py::arg("payload") = py::none(),
                   py::arg("locked_joints") = py::none(), py::arg("config") = py::none(),
                   "Like from_urdf, from the URDF's XML text.")
+      .def_property_readonly(
+          "urdf", [](const py::object& self) { return self.attr("_urdf"); },
+          "The URDF text the robot was built from.")
+      .def_property_readonly(
+          "urdf_path", [](const py::object& self) { return self.attr("_urdf_path"); },
+          "The absolute path of the URDF file it was built from (from_urdf), or None.")
       .def_property_readonly("n_joints", &RobotArm::n_joints)
       .def_property_readonly("joint_names", &RobotArm::joint_names)
       .def_property_readonly("name", &RobotArm::name, "The URDF's robot name.")
@@ -140,23 +188,75 @@ PYBIND11_MODULE(_robot, m) {
       .def_property_readonly("effort_limits", &RobotArm::effort_limit,
                              "(n,) joint torque (force) limits from the URDF [N m or N].")
       .def("friction", &RobotArm::friction, py::arg("qd"), "F(q'), (n,).")
-      .def("forward_dynamics", &RobotArm::forward_dynamics, py::arg("q"), py::arg("qd"),
-           py::arg("tau"), "q'' (n,) for torque tau (n,), by the articulated-body algorithm.")
-      .def("inverse_dynamics", &RobotArm::inverse_dynamics, py::arg("q"), py::arg("qd"),
-           py::arg("qdd"), "tau (n,) that produces q'' (recursive Newton-Euler plus friction).")
-      .def("mass_matrix", &RobotArm::mass_matrix, py::arg("q"), "M(q), (n, n), symmetric.")
-      .def("gravity", &RobotArm::gravity, py::arg("q"), "G(q), (n,).")
-      .def("coriolis_times_qd", &RobotArm::coriolis_times_qd, py::arg("q"), py::arg("qd"),
-           "C(q, q') q', (n,), the Coriolis and centripetal torques.")
-      .def("step", &RobotArm::step, py::arg("state"), py::arg("tau"), py::arg("dt"),
-           py::arg_v("method", Integrator::rk4, "Integrator.rk4"),
-           "Advances state (RobotState, in place) by dt [s] with tau (n,) held; returns Status. "
-           "On a non-finite result, a bad dt or wrong sizes the state is kept and "
-           "Status.plant_fault returned.")
-      .def("__copy__", [](const RobotArm& a) { return RobotArm(a); })
       .def(
-          "__deepcopy__", [](const RobotArm& a, const py::dict&) { return RobotArm(a); },
+          "forward_dynamics",
+          [idle](RobotArm& a, const VectorXd& q, const VectorXd& qd, const VectorXd& tau) {
+            idle(a);
+            return a.forward_dynamics(q, qd, tau);
+          },
+          py::arg("q"), py::arg("qd"), py::arg("tau"),
+          "q'' (n,) for torque tau (n,), by the articulated-body algorithm.")
+      .def(
+          "inverse_dynamics",
+          [idle](RobotArm& a, const VectorXd& q, const VectorXd& qd, const VectorXd& qdd) {
+            idle(a);
+            return a.inverse_dynamics(q, qd, qdd);
+          },
+          py::arg("q"), py::arg("qd"), py::arg("qdd"),
+          "tau (n,) that produces q'' (recursive Newton-Euler plus friction).")
+      .def(
+          "mass_matrix",
+          [idle](RobotArm& a, const VectorXd& q) {
+            idle(a);
+            return a.mass_matrix(q);
+          },
+          py::arg("q"), "M(q), (n, n), symmetric.")
+      .def(
+          "gravity",
+          [idle](RobotArm& a, const VectorXd& q) {
+            idle(a);
+            return a.gravity(q);
+          },
+          py::arg("q"), "G(q), (n,).")
+      .def(
+          "coriolis_times_qd",
+          [idle](RobotArm& a, const VectorXd& q, const VectorXd& qd) {
+            idle(a);
+            return a.coriolis_times_qd(q, qd);
+          },
+          py::arg("q"), py::arg("qd"), "C(q, q') q', (n,), the Coriolis and centripetal torques.")
+      .def(
+          "step",
+          [idle](RobotArm& a, RobotState& state, const VectorXd& tau, double dt,
+                 Integrator method) {
+            idle(a);
+            return a.step(state, tau, dt, method);
+          },
+          py::arg("state"), py::arg("tau"), py::arg("dt"),
+          py::arg_v("method", Integrator::rk4, "Integrator.rk4"),
+          "Advances state (RobotState, in place) by dt [s] with tau (n,) held; returns Status. "
+          "On a non-finite result, a bad dt or wrong sizes the state is kept and "
+          "Status.plant_fault returned.")
+      .def("__copy__", copy)
+      .def(
+          "__deepcopy__", [copy](const py::object& self, const py::dict&) { return copy(self); },
           py::arg("memo"))
+      .def(
+          "__eq__", [same](const py::object& a, const py::object& b) { return same(a, b, true); },
+          py::is_operator())
+      .def(
+          "__ne__", [same](const py::object& a, const py::object& b) { return same(a, b, false); },
+          py::is_operator())
+      .def(py::pickle(
+          [](const py::object& self) {
+            return py::make_tuple(self.attr("_urdf"), self.attr("config"),
+                                  self.attr("__dict__"));
+          },
+          [](const py::tuple& s) {
+            RobotArm arm = RobotArm::from_urdf_string(s[0].cast<std::string>(),
+                                                      s[1].cast<RobotArmConfig>());
+            return std::make_pair(std::move(arm), s[2].cast<py::dict>());
+          }))
       .def("__repr__", [](const RobotArm& a) {
         return "RobotArm('" + a.name() + "', n_joints=" + std::to_string(a.n_joints()) + ")";
       });

@@ -11,6 +11,7 @@
 
 #include "fields.hpp"
 #include "in_use.hpp"
+#include "joints.hpp"
 #include "neurocore/simulator.hpp"
 
 namespace neurocore::bind {
@@ -30,38 +31,64 @@ py::array view(const py::object& owner, const std::vector<T>& v, std::int64_t ro
   a.attr("setflags")(py::arg("write") = false);  // the log is a record, not a workspace
   return a;
 }
-}  // namespace
 
-void bind_simulator(py::module_& m) {
-  value_type<Disturbance>(
-      m, "Disturbance",
-      "External joint torque, the sum of: constant (2,), sine_amplitude (2,) at sine_frequency "
-      "(2,) [rad/s], step (2,) from step_time [s], band-limited Gaussian random_std (2,) with "
-      "corner random_bandwidth [Hz]. All [N m]; zero is off.",
-      field("constant", &Disturbance::constant),
-      field("sine_amplitude", &Disturbance::sine_amplitude),
-      field("sine_frequency", &Disturbance::sine_frequency), field("step", &Disturbance::step),
-      field("step_time", &Disturbance::step_time), field("random_std", &Disturbance::random_std),
-      field("random_bandwidth", &Disturbance::random_bandwidth));
-  value_type<SimConfig>(
-      m, "SimConfig",
-      "Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (2,), measurement "
-      "noise_std_q / noise_std_qd (2,), disturbance, seed, max_log_bytes (the log is allocated up "
-      "front; a run whose log needs more is refused, see log_bytes).",
-      field("dt", &SimConfig::dt), field("duration", &SimConfig::duration),
-      field("log_every", &SimConfig::log_every), field("integrator", &SimConfig::integrator),
-      field("q0", &SimConfig::q0), field("qd0", &SimConfig::qd0),
-      field("noise_std_q", &SimConfig::noise_std_q),
-      field("noise_std_qd", &SimConfig::noise_std_qd),
-      field("disturbance", &SimConfig::disturbance), field("seed", &SimConfig::seed),
-      field("max_log_bytes", &SimConfig::max_log_bytes))
-      .def_property_readonly("steps", &SimConfig::steps)
-      .def_property_readonly("log_bytes", &SimConfig::log_bytes,
-                             "bytes the run's log needs (refused above max_log_bytes)")
-      .def_property_readonly("log_samples", &SimConfig::log_samples);
+// Runs run(stop) on a worker thread while this one, which Python's signal handlers run on,
+// polls for Ctrl-C: KeyboardInterrupt raises the loop's stop flag and the run ends within a
+// few thousand ticks instead of at its end. Called with the GIL held; releases it meanwhile.
+template <class Run>
+SimLog run_interruptible(Run run) {
+  std::atomic<bool> stop{false};
+  std::mutex mutex;
+  std::condition_variable finished;
+  bool done = false, interrupted = false, cancelled = false;
+  const std::uint64_t epoch = cancel_epoch.load();
+  SimLog log;
+  std::exception_ptr error;
+  {
+    py::gil_scoped_release release;
+    std::thread worker([&] {
+      try {
+        log = run(&stop);
+      } catch (...) {
+        error = std::current_exception();
+      }
+      const std::lock_guard<std::mutex> lock(mutex);
+      done = true;
+      finished.notify_one();
+    });
+    std::unique_lock<std::mutex> lock(mutex);
+    // a short run returns as soon as it ends; a long one is polled every 10 ms
+    while (!finished.wait_for(lock, std::chrono::milliseconds(10), [&] { return done; })) {
+      if (interrupted || cancelled) continue;
+      if (cancel_epoch.load() != epoch) {
+        cancelled = true;
+        stop.store(true);
+        continue;
+      }
+      lock.unlock();
+      {
+        py::gil_scoped_acquire acquire;
+        if (PyErr_CheckSignals() != 0) {  // a handler raised: keep its exception
+          interrupted = true;
+          stop.store(true);
+        }
+      }
+      lock.lock();
+    }
+    lock.unlock();
+    worker.join();
+  }
+  if (interrupted) throw py::error_already_set();
+  if (cancelled) throw std::runtime_error("simulate() was cancelled by cancel_runs()");
+  if (error) std::rethrow_exception(error);
+  return log;
+}
 
+void bind_log(py::module_& m) {
   py::class_<SimLog>(m, "SimLog",
-                     "Recorded samples of one run; arrays are read-only views, time-major.")
+                     "Recorded samples of one run; arrays are read-only views, time-major, n = "
+                     "joints: vectors (samples, n), W (samples, n, n).")
+      .def_readonly("joints", &SimLog::joints, "the joint count n of the run")
       .def_readonly("samples", &SimLog::samples)
       .def_readonly("ticks", &SimLog::ticks)
       .def_readonly("diverged", &SimLog::diverged)
@@ -71,7 +98,11 @@ void bind_simulator(py::module_& m) {
                     "sum over every tick and joint of abs(tau_k - tau_k-1) [N m]")
       .def_property_readonly(
           "sign_changes",
-          [](const SimLog& l) { return py::make_tuple(l.sign_changes[0], l.sign_changes[1]); },
+          [](const SimLog& l) {
+            py::tuple t(l.sign_changes.size());
+            for (std::size_t j = 0; j < l.sign_changes.size(); ++j) t[j] = l.sign_changes[j];
+            return t;
+          },
           "per joint, sign changes of tau between consecutive ticks (zeros skipped), every tick")
       .def_property_readonly("flag_ticks",
                              [](const SimLog& l) {
@@ -83,82 +114,113 @@ void bind_simulator(py::module_& m) {
 #define NC_VIEW(name, ...)                                   \
   .def_property_readonly(#name, [](const py::object& self) { \
     const SimLog& l = self.cast<const SimLog&>();            \
+    const auto n = static_cast<py::ssize_t>(l.joints);       \
+    (void)n;                                                 \
     return view(self, l.name, l.samples, {__VA_ARGS__});     \
   })
-          NC_VIEW(t) NC_VIEW(s) NC_VIEW(status) NC_VIEW(q, 2) NC_VIEW(qd, 2) NC_VIEW(q_ref, 2)
-              NC_VIEW(qd_ref, 2) NC_VIEW(tau, 2) NC_VIEW(u1, 2) NC_VIEW(u2, 2) NC_VIEW(xhat, 2)
-                  NC_VIEW(qbar, 2) NC_VIEW(W, 2, 2)
+          NC_VIEW(t) NC_VIEW(s) NC_VIEW(status) NC_VIEW(q, n) NC_VIEW(qd, n) NC_VIEW(q_ref, n)
+              NC_VIEW(qd_ref, n) NC_VIEW(tau, n) NC_VIEW(u1, n) NC_VIEW(u2, n) NC_VIEW(xhat, n)
+                  NC_VIEW(qbar, n) NC_VIEW(W, n, n)
 #undef NC_VIEW
       ;
-
-  m.def(
-      "simulate",
-      [](const SimConfig& config, const TwoLinkArm& arm, Controller& controller,
-         const Reference& reference, DnnIdentifier* observer) {
-        config.validate();  // raise before the GIL is released
-        const auto* owner = dynamic_cast<const HasIdentifier*>(&controller);
-        const InUse in_use{{&controller, "the controller"},
-                           {owner ? &owner->identifier() : nullptr, "the controller's identifier"},
-                           {observer, "the observer"}};
-        // The loop runs on a worker thread while this one, which Python's signal handlers
-        // run on, polls for Ctrl-C: KeyboardInterrupt raises the loop's stop flag and the run
-        // ends within a few thousand ticks instead of at its end.
-        std::atomic<bool> stop{false};
-        std::mutex mutex;
-        std::condition_variable finished;
-        bool done = false, interrupted = false, cancelled = false;
-        const std::uint64_t epoch = cancel_epoch.load();
-        SimLog log;
-        std::exception_ptr error;
-        {
-          py::gil_scoped_release release;
-          std::thread worker([&] {
-            try {
-              log = simulate(config, arm, controller, reference, observer, &stop);
-            } catch (...) {
-              error = std::current_exception();
-            }
-            const std::lock_guard<std::mutex> lock(mutex);
-            done = true;
-            finished.notify_one();
-          });
-          std::unique_lock<std::mutex> lock(mutex);
-          // a short run returns as soon as it ends; a long one is polled every 10 ms
-          while (!finished.wait_for(lock, std::chrono::milliseconds(10), [&] { return done; })) {
-            if (interrupted || cancelled) continue;
-            if (cancel_epoch.load() != epoch) {
-              cancelled = true;
-              stop.store(true);
-              continue;
-            }
-            lock.unlock();
-            {
-              py::gil_scoped_acquire acquire;
-              if (PyErr_CheckSignals() != 0) {  // a handler raised: keep its exception
-                interrupted = true;
-                stop.store(true);
-              }
-            }
-            lock.lock();
-          }
-          lock.unlock();
-          worker.join();
-        }
-        if (interrupted) throw py::error_already_set();
-        if (cancelled) throw std::runtime_error("simulate() was cancelled by cancel_runs()");
-        if (error) std::rethrow_exception(error);
-        return log;
-      },
-      py::arg("config"), py::arg("arm"), py::arg("controller"), py::arg("reference"),
-      py::arg("observer") = nullptr,
-      "Run the closed loop in C++ with the GIL released; returns SimLog. observer: a "
-      "DnnIdentifier run beside the controller on the applied torque (identification under "
-      "PD). Ctrl-C (KeyboardInterrupt) stops the run within milliseconds. The controller and "
-      "observer may not be used from another thread while the run lasts (RuntimeError).");
-  m.def(
-      "cancel_runs", [] { cancel_epoch.fetch_add(1); },
-      "Stop every simulate() under way in this process, on any thread, within about 10 ms "
-      "(each raises RuntimeError). What sweep() calls on Ctrl-C.");
 }
+
+const char* kSimulateDoc =
+    "Run the closed loop in C++ with the GIL released; returns SimLog. observer: a "
+    "DnnIdentifier run beside the controller on the applied torque (identification under "
+    "PD). Ctrl-C (KeyboardInterrupt) stops the run within milliseconds. The controller and "
+    "observer may not be used from another thread while the run lasts (RuntimeError).";
+}  // namespace
+
+template <int N>
+void bind_simulator(py::module_& m) {
+  using Dist = DisturbanceT<N>;
+  using Sim = SimConfigT<N>;
+  value_type<Dist>(
+      m, "Disturbance",
+      sized_doc<N>("External joint torque, the sum of: constant (2,), sine_amplitude (2,) at "
+                   "sine_frequency (2,) [rad/s], step (2,) from step_time [s], band-limited "
+                   "Gaussian random_std (2,) with corner random_bandwidth [Hz]. All [N m]; zero "
+                   "is off.")
+          .c_str(),
+      field("constant", &Dist::constant), field("sine_amplitude", &Dist::sine_amplitude),
+      field("sine_frequency", &Dist::sine_frequency), field("step", &Dist::step),
+      field("step_time", &Dist::step_time), field("random_std", &Dist::random_std),
+      field("random_bandwidth", &Dist::random_bandwidth));
+  value_type<Sim>(
+      m, "SimConfig",
+      (sized_doc<N>("Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (2,), "
+                    "measurement noise_std_q / noise_std_qd (2,), disturbance, seed, "
+                    "max_log_bytes (the log is allocated up front; a run whose log needs more is "
+                    "refused, see log_bytes).") +
+       (N == Dynamic ? " q0 and qd0 default to zeros." : ""))
+          .c_str(),
+      field("dt", &Sim::dt), field("duration", &Sim::duration),
+      field("log_every", &Sim::log_every), field("integrator", &Sim::integrator),
+      field("q0", &Sim::q0), field("qd0", &Sim::qd0), field("noise_std_q", &Sim::noise_std_q),
+      field("noise_std_qd", &Sim::noise_std_qd), field("disturbance", &Sim::disturbance),
+      field("seed", &Sim::seed), field("max_log_bytes", &Sim::max_log_bytes))
+      .def_property_readonly("steps", &Sim::steps)
+      .def_property_readonly("log_bytes", &Sim::log_bytes,
+                             "bytes the run's log needs (refused above max_log_bytes)")
+      .def_property_readonly("log_samples", &Sim::log_samples);
+
+  if constexpr (N == 2) {
+    bind_log(m);
+    m.def(
+        "simulate",
+        [](const SimConfig& config, const TwoLinkArm& arm, Controller& controller,
+           const Reference& reference, DnnIdentifier* observer) {
+          config.validate();  // raise before the GIL is released
+          const auto* owner = dynamic_cast<const HasIdentifier*>(&controller);
+          const InUse in_use{
+              {&controller, "the controller"},
+              {owner ? &owner->identifier() : nullptr, "the controller's identifier"},
+              {observer, "the observer"}};
+          return run_interruptible([&](const std::atomic<bool>* stop) {
+            return simulate(config, arm, controller, reference, observer, stop);
+          });
+        },
+        py::arg("config"), py::arg("arm"), py::arg("controller"), py::arg("reference"),
+        py::arg("observer") = nullptr, kSimulateDoc);
+    m.def(
+        "cancel_runs", [] { cancel_epoch.fetch_add(1); },
+        "Stop every simulate() under way in this process, on any thread, within about 10 ms "
+        "(each raises RuntimeError). What sweep() calls on Ctrl-C.");
+  } else {
+    using Plant = PlantT<N>;
+    py::class_<Plant>(m, "Plant",
+                      "A simulated arm of n joints that simulate() can drive: neurocore.RobotArm "
+                      "(URDF robots, optional).")
+        .def_property_readonly(
+            "n_joints", [](const Plant& p) { return static_cast<std::int64_t>(p.joints()); });
+    m.def(
+        "simulate",
+        [](const Sim& config, Plant& plant, ControllerT<N>& controller,
+           const ReferenceT<N>& reference, DnnIdentifierT<N>* observer) {
+          config.validate();  // raise before the GIL is released
+          const auto* owner = dynamic_cast<const HasIdentifierT<N>*>(&controller);
+          // the plant too: a RobotArm steps in a workspace of its own
+          const InUse in_use{
+              {&controller, "the controller"},
+              {owner ? &owner->identifier() : nullptr, "the controller's identifier"},
+              {observer, "the observer"},
+              {&plant, "the plant"}};
+          return run_interruptible([&](const std::atomic<bool>* stop) {
+            return simulate<N>(config, plant, controller, reference, observer, stop);
+          });
+        },
+        py::arg("config"), py::arg("plant"), py::arg("controller"), py::arg("reference"),
+        py::arg("observer") = nullptr,
+        (std::string(kSimulateDoc) +
+         " The joint counts of config, plant, controller, reference and observer must agree "
+         "(ValueError naming each otherwise); the plant (a RobotArm) may not be used from "
+         "another thread while the run lasts either.")
+            .c_str());
+  }
+}
+
+template void bind_simulator<2>(py::module_&);
+template void bind_simulator<Dynamic>(py::module_&);
 
 }  // namespace neurocore::bind

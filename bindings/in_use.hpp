@@ -14,9 +14,16 @@ namespace neurocore::bind {
 
 namespace py = pybind11;
 
+// One set for every extension module of neurocore (_core runs the loops, _robot's RobotArm
+// is a plant they drive): kept in pybind11's data shared between modules, made by the first.
 inline std::unordered_set<const void*>& objects_in_use() {
-  static std::unordered_set<const void*> in_use;
-  return in_use;
+  static auto* in_use = [] {
+    constexpr const char* key = "neurocore.objects_in_use";
+    void* set = py::get_shared_data(key);
+    if (!set) set = py::set_shared_data(key, new std::unordered_set<const void*>());
+    return static_cast<std::unordered_set<const void*>*>(set);
+  }();
+  return *in_use;
 }
 
 // Raises RuntimeError when `object` is inside a running simulate().

@@ -14,6 +14,7 @@ template <int N>
 void bind_reference(py::module_& m);
 template <int N>
 void bind_controllers(py::module_& m);
+template <int N>
 void bind_simulator(py::module_& m);
 }  // namespace neurocore::bind
 
@@ -77,7 +78,7 @@ PYBIND11_MODULE(_core, m) {
   bind::bind_identifier<2>(m);
   bind::bind_reference<2>(m);
   bind::bind_controllers<2>(m);
-  bind::bind_simulator(m);
+  bind::bind_simulator<2>(m);
 
   // The same classes for any joint count: the Dynamic instantiations, constructed with n.
   py::module_ nj = m.def_submodule(
@@ -91,4 +92,5 @@ PYBIND11_MODULE(_core, m) {
   bind::bind_identifier<Dynamic>(nj);
   bind::bind_reference<Dynamic>(nj);
   bind::bind_controllers<Dynamic>(nj);
+  bind::bind_simulator<Dynamic>(nj);
 }
