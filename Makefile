@@ -136,12 +136,16 @@ build/bench/.configured: CMakeLists.txt $(VENV)/.deps | system-deps
 	  -DPython_EXECUTABLE=$(abspath $(VPY))
 	touch $@
 
-# Regenerates the extension's type stubs after a binding change (commit the result).
+# Regenerates the extension's type stubs after a binding change (commit the result). _core has a
+# submodule, njoint, so its stubs are a package: python/neurocore/_core/{__init__,njoint}.pyi.
 stubs: $(VENV)/.installed
 	$(VPY) -m pip install -q pybind11-stubgen
+	rm -rf build/stubs/neurocore/_core
 	$(VENV)/bin/pybind11-stubgen neurocore._core -o build/stubs
-	$(VPY) bindings/stub_signatures.py build/stubs/neurocore/_core.pyi
-	cp build/stubs/neurocore/_core.pyi python/neurocore/_core.pyi
+	$(VPY) bindings/stub_signatures.py build/stubs/neurocore/_core/__init__.pyi \
+	  build/stubs/neurocore/_core/njoint.pyi
+	mkdir -p python/neurocore/_core
+	cp build/stubs/neurocore/_core/__init__.pyi build/stubs/neurocore/_core/njoint.pyi python/neurocore/_core/
 	if $(VPY) -c 'import neurocore._robot'; then $(VENV)/bin/pybind11-stubgen neurocore._robot -o build/stubs \
 	  && cp build/stubs/neurocore/_robot.pyi python/neurocore/_robot.pyi; fi
 

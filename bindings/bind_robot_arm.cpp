@@ -103,11 +103,12 @@ PYBIND11_MODULE(_robot, m) {
 
   // A robot remembers the URDF it was built from (its text, and its file when there was one):
   // equality, pickling and scenario files need it, and Pinocchio's model cannot give it back.
+  // (FieldValue<RobotArm>: a Python object that the signatures and stubs call a RobotArm)
   const auto with_source = [](RobotArm arm, const std::string& xml, const py::object& path) {
     py::object self = py::cast(std::move(arm));
     self.attr("_urdf") = xml;
     self.attr("_urdf_path") = path;
-    return self;
+    return FieldValue<RobotArm>{self};
   };
   const auto from_file = [with_source](const py::object& path, const py::object& friction,
                                        const py::object& payload, const py::object& locked_joints,
@@ -133,15 +134,15 @@ PYBIND11_MODULE(_robot, m) {
   const auto copy = [](const py::object& self) {
     py::object other = py::cast(RobotArm(self.cast<const RobotArm&>()));
     other.attr("__dict__").attr("update")(self.attr("__dict__"));
-    return other;
+    return FieldValue<RobotArm>{other};
   };
   // Equal robots: the same URDF text and config (NotImplemented for other types).
-  const auto same = [](const py::object& a, const py::object& b, bool equal) -> py::object {
+  const auto same = [](const py::object& a, const py::object& b, bool equal) {
     if (!py::isinstance(b, py::type::of(a)))
-      return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+      return FieldValue<bool>{py::reinterpret_borrow<py::object>(Py_NotImplemented)};
     const bool same = a.attr("_urdf").equal(b.attr("_urdf")) &&
                       a.attr("config").equal(b.attr("config"));
-    return py::bool_(same == equal);
+    return FieldValue<bool>{py::bool_(same == equal)};
   };
   // The workspace of a robot that a simulate() is running must not be touched meanwhile.
   const auto idle = [](const RobotArm& a) {
@@ -164,10 +165,10 @@ PYBIND11_MODULE(_robot, m) {
                   py::arg("locked_joints") = py::none(), py::arg("config") = py::none(),
                   "Like from_urdf, from the URDF's XML text.")
       .def_property_readonly(
-          "urdf", [](const py::object& self) { return self.attr("_urdf"); },
+          "urdf", [](const py::object& self) -> py::str { return self.attr("_urdf"); },
           "The URDF text the robot was built from.")
       .def_property_readonly(
-          "urdf_path", [](const py::object& self) { return self.attr("_urdf_path"); },
+          "urdf_path", [](const py::object& self) -> py::object { return self.attr("_urdf_path"); },
           "The absolute path of the URDF file it was built from (from_urdf), or None.")
       .def_property_readonly("n_joints", &RobotArm::n_joints)
       .def_property_readonly("joint_names", &RobotArm::joint_names)
@@ -248,7 +249,7 @@ PYBIND11_MODULE(_robot, m) {
           "__ne__", [same](const py::object& a, const py::object& b) { return same(a, b, false); },
           py::is_operator())
       .def(py::pickle(
-          [](const py::object& self) {
+          [](const py::object& self) -> py::tuple {
             return py::make_tuple(self.attr("_urdf"), self.attr("config"),
                                   self.attr("__dict__"));
           },

@@ -1,7 +1,8 @@
 """neurocore: neural adaptive control of a two-link manipulator.
 
 The maths runs in the C++ core (``neurocore._core``); this package adds scenarios, results as
-NumPy arrays, plotting and a command line.
+NumPy arrays, plotting and a command line. The top-level classes are the paper's two joints;
+:mod:`neurocore.njoint` has the same for any number of joints (robots from URDF files).
 """
 
 from neurocore._core import (
@@ -41,6 +42,7 @@ from neurocore._core import (
     solve_riccati,
 )
 
+from neurocore import njoint
 from neurocore.data import load_result
 from neurocore.replicates import replicate_seeds, replicates
 from neurocore.results import SimResult, simulate
@@ -82,6 +84,7 @@ __all__ = [
     "Integrator",
     "is_fault",
     "load_result",
+    "njoint",
     "PDConfig",
     "PDController",
     "perturbed_arm",

@@ -4,6 +4,7 @@ neurocore RobotArm: robots from URDF files simulated by Pinocchio (optional).
 from __future__ import annotations
 import collections.abc
 import neurocore._core
+import neurocore._core.njoint
 import numpy
 import numpy.typing
 import typing
@@ -108,25 +109,34 @@ class RobotState:
     @qd.setter
     def qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
-class RobotArm:
+class RobotArm(neurocore._core.njoint.Plant):
     """
-    A fixed-base robot from a URDF, M(q) q'' + C(q, q') q' + G(q) + F(q') = tau, simulated by Pinocchio with neurocore's friction F. Not for use by two threads at once (it owns one workspace); copy.copy gives another.
+    A fixed-base robot from a URDF, M(q) q'' + C(q, q') q' + G(q) + F(q') = tau, simulated by Pinocchio with neurocore's friction F: a neurocore.njoint.Plant, which neurocore.njoint.simulate() drives. Not for use by two threads at once (it owns one workspace); copy.copy gives another. Robots compare equal when their URDF text and config are; they pickle as both.
     """
+    __hash__: typing.ClassVar[None] = None
     @staticmethod
-    def from_urdf(path: typing.Any, *, friction: typing.Any = None, payload: typing.Any = None, locked_joints: typing.Any = None, config: typing.Any = None) -> RobotArm:
+    def from_urdf(path: typing.Any, *, friction: typing.Any = None, payload: typing.Any = None, locked_joints: typing.Any = None, config: typing.Any = None) -> typing.Any:
         """
         Builds the robot of a URDF file (path: str or os.PathLike). Keywords: friction = dict(nu=[...], kappa=[...], model=FrictionModel, epsilon=float), per-joint viscous [N m s/rad] and Coulomb [N m] friction (default zero); payload = a mass [kg] at the child link of the last joint, or dict(mass=, frame=link or frame name, offset=(3,) [m] in that frame); locked_joints = joint names held at 0 and removed (a gripper's fingers); config = a RobotArmConfig the other keywords override. Meshes are never loaded. Raises ConfigError (a ValueError) naming the bad field.
         """
     @staticmethod
-    def from_urdf_string(urdf: str, *, friction: typing.Any = None, payload: typing.Any = None, locked_joints: typing.Any = None, config: typing.Any = None) -> RobotArm:
+    def from_urdf_string(urdf: str, *, friction: typing.Any = None, payload: typing.Any = None, locked_joints: typing.Any = None, config: typing.Any = None) -> typing.Any:
         """
         Like from_urdf, from the URDF's XML text.
         """
-    def __copy__(self) -> RobotArm:
+    def __copy__(self) -> typing.Any:
         ...
-    def __deepcopy__(self, memo: dict) -> RobotArm:
+    def __deepcopy__(self, memo: dict) -> typing.Any:
+        ...
+    def __eq__(self, arg0: typing.Any) -> typing.Any:
+        ...
+    def __getstate__(self) -> tuple:
+        ...
+    def __ne__(self, arg0: typing.Any) -> typing.Any:
         ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def coriolis_times_qd(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
@@ -181,6 +191,16 @@ class RobotArm:
     def position_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         (n, 2) array of [lower, upper] joint positions from the URDF [rad or m].
+        """
+    @property
+    def urdf(self) -> str:
+        """
+        The URDF text the robot was built from.
+        """
+    @property
+    def urdf_path(self) -> typing.Any:
+        """
+        The absolute path of the URDF file it was built from (from_urdf), or None.
         """
     @property
     def velocity_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:

@@ -8,16 +8,17 @@ from typing import Dict, Optional, Tuple
 import numpy as np
 
 from neurocore import _core
-from neurocore.scenario import Scenario
+from neurocore.scenario import Scenario, family
 from neurocore.status import STATUS_FLAGS  # noqa: F401  (the flag names, in bit order)
 
 
 @dataclass(repr=False)
 class SimResult:
     """One run, time-major: ``t`` (N,), ``q, qd, q_ref, qd_ref, tau, u1, u2, xhat, qbar``
-    (N, 2), ``W`` (N, 2, 2), ``s`` (N,) dead-zone flag, ``status`` (N,) Status bits
+    (N, n), ``W`` (N, n, n), ``s`` (N,) dead-zone flag, ``status`` (N,) Status bits
     (``status & Status.torque_limited``; :func:`neurocore.status_names` and
-    :func:`neurocore.status_counts` decode them).
+    :func:`neurocore.status_counts` decode them), for the n joints of the arm (2 for the
+    paper's).
 
     Row i is the true state at ``t[i]`` and what the controller applied over
     [t[i], t[i] + dt]; ``qbar`` is what the controller measured. ``xhat``/``W`` are NaN when
@@ -45,7 +46,7 @@ class SimResult:
     #: Σ over every tick and joint of abs(τ_k - τ_(k-1)) [N m], the chattering measure
     torque_variation: float = 0.0
     #: per joint, sign changes of τ_i between consecutive ticks (zeros skipped), every tick
-    sign_changes: Tuple[int, int] = (0, 0)
+    sign_changes: Tuple[int, ...] = (0, 0)
     wall_seconds: float = 0.0
 
     @classmethod
@@ -65,13 +66,18 @@ class SimResult:
         )
 
     @property
+    def n_joints(self) -> int:
+        """n, the joint count of the run."""
+        return int(self.q.shape[1])
+
+    @property
     def tracking_error(self) -> np.ndarray:
-        """e = q - q*, (N, 2) [rad]."""
+        """e = q - q*, (N, n) [rad]."""
         return self.q - self.q_ref
 
     @property
     def identification_error(self) -> np.ndarray:
-        """Δ = x̂ - q̄, (N, 2)."""
+        """Δ = x̂ - q̄, (N, n)."""
         return self.xhat - self.qbar
 
     def metrics(self, settle_time: Optional[float] = None) -> Dict[str, object]:
@@ -80,7 +86,8 @@ class SimResult:
 
         - ``rms_tracking_error`` = sqrt(mean_k ‖e_k‖²) (Euclidean norm over the joints) and
           ``rms_tracking_error_per_joint`` [j] = sqrt(mean_k e_kj²); the norm equals
-          sqrt(Σ_j rms_j²), i.e. √2 times the pooled per-joint RMS most papers quote [rad];
+          sqrt(Σ_j rms_j²), i.e. √n times (for the paper's two joints √2 times) the
+          pooled per-joint RMS most papers quote [rad];
         - ``max_tracking_error`` = max_k ‖e_k‖ and ``max_tracking_error_per_joint`` [j] =
           max_k abs(e_kj) [rad];
         - the same four for Δ (``*_identification_error*``) [rad/s], None without an identifier;
@@ -148,8 +155,8 @@ class SimResult:
                 f"rms_tracking_error={rms})")
 
     def to_pandas(self):
-        """A time-indexed pandas DataFrame, columns ``q_1, q_2, qd_1, ..., tau_2, W_1_2, s,
-        status`` (see :func:`neurocore.data.to_pandas`)."""
+        """A time-indexed pandas DataFrame, columns ``q_1 ... q_n, qd_1, ..., tau_n, W_1_1 ...
+        W_n_n, s, status`` (see :func:`neurocore.data.to_pandas`)."""
         from neurocore import data
 
         return data.to_pandas(self)
@@ -184,5 +191,5 @@ def simulate(scenario: Scenario) -> SimResult:
     if not isinstance(scenario, Scenario):
         raise TypeError(f"simulate() takes a Scenario, got {type(scenario).__name__}")
     config, arm, controller, reference, observer = scenario.build()
-    log = _core.simulate(config, arm, controller, reference, observer)
+    log = family(scenario.arm).simulate(config, arm, controller, reference, observer)
     return SimResult.from_log(scenario, log)

@@ -11,18 +11,26 @@ from typing import Optional, Sequence, Union
 import numpy as np
 
 from neurocore import _core
+from neurocore._core import njoint as _nj
 
-ControllerConfig = Union[_core.PDConfig, _core.HybridConfig]
+ControllerConfig = Union[_core.PDConfig, _core.HybridConfig, _nj.PDConfig, _nj.HybridConfig]
 
 #: The controller kinds of :meth:`Scenario.paper`.
 PAPER_CONTROLLERS = ("pd", "hybrid", "sliding", "sign")
 
 #: The fields of the C++ SimConfig (dt, duration, log_every, integrator, q0, qd0, noise_std_q,
-#: noise_std_qd, disturbance, seed), read from the binding, not typed here again.
+#: noise_std_qd, disturbance, seed), read from the binding, not typed here again (njoint's
+#: SimConfig has the same).
 SIM_FIELDS = tuple(_core.SimConfig().__getstate__())
 
 # the fields holding a bound config (mutable): a Scenario keeps copies of its own
 _CONFIG_FIELDS = ("controller", "arm", "observer", "sim")
+
+
+def family(arm):
+    """The module whose classes a scenario of ``arm`` uses: ``neurocore._core`` for the two-link
+    arm (ArmParams), ``neurocore._core.njoint`` for a RobotArm (any njoint.Plant)."""
+    return _nj if isinstance(arm, _nj.Plant) else _core
 
 
 @dataclass(repr=False)
@@ -36,16 +44,22 @@ class Scenario:
     hold theirs: changing a copy's ``controller.k`` leaves the original as it was. The C++
     objects are built fresh for each :func:`neurocore.simulate` call, so a scenario can be run
     many times. Scenarios compare equal when every field does.
+
+    ``arm`` is the paper's two-link arm (:class:`ArmParams`) or a :class:`neurocore.RobotArm`
+    of n joints (URDF robots, optional). With a RobotArm the controller, reference, observer
+    and sim are the :mod:`neurocore.njoint` classes of n joints (:meth:`paper` builds them),
+    and the run goes through :func:`neurocore.njoint.simulate` on a copy of the robot.
     """
 
     name: str = "hybrid"
     controller: ControllerConfig = field(default_factory=_core.HybridConfig)
-    arm: _core.ArmParams = field(default_factory=_core.ArmParams)
-    reference: _core.Reference = field(default_factory=_core.SinusoidReference.paper)
+    arm: Union[_core.ArmParams, _nj.Plant] = field(default_factory=_core.ArmParams)
+    reference: Union[_core.Reference, _nj.Reference] = field(
+        default_factory=_core.SinusoidReference.paper)
     #: identifier run beside the controller on the applied torque (the paper's identification
     #: experiment under PD); a hybrid controller logs its own identifier instead
-    observer: Optional[_core.IdentifierConfig] = None
-    sim: _core.SimConfig = field(default_factory=_core.SimConfig)
+    observer: Optional[Union[_core.IdentifierConfig, _nj.IdentifierConfig]] = None
+    sim: Union[_core.SimConfig, _nj.SimConfig] = field(default_factory=_core.SimConfig)
     settle_time: float = 5.0  # [s], metrics of tracking are taken after it
 
     def __post_init__(self) -> None:
@@ -53,29 +67,47 @@ class Scenario:
         for name in _CONFIG_FIELDS:  # C++ copies: nested configs are never shared
             setattr(self, name, copy.copy(getattr(self, name)))
 
+    @property
+    def n_joints(self) -> int:
+        """The joint count of the arm: 2 for ArmParams, the robot's for a RobotArm."""
+        return self.arm.n_joints if isinstance(self.arm, _nj.Plant) else 2
+
     def _check(self) -> None:
-        if not isinstance(self.controller, (_core.PDConfig, _core.HybridConfig)):
-            raise TypeError(
-                "Scenario.controller must be a PDConfig or HybridConfig, got "
-                f"{type(self.controller).__name__}"
-            )
-        if not isinstance(self.arm, _core.ArmParams):
-            raise TypeError(f"Scenario.arm must be an ArmParams, got {type(self.arm).__name__}")
-        if not isinstance(self.reference, _core.Reference):
-            raise TypeError(
-                f"Scenario.reference must be a Reference, got {type(self.reference).__name__}"
-            )
-        if self.observer is not None and not isinstance(self.observer, _core.IdentifierConfig):
-            raise TypeError("Scenario.observer must be an IdentifierConfig or None")
-        if not isinstance(self.sim, _core.SimConfig):
-            raise TypeError(f"Scenario.sim must be a SimConfig, got {type(self.sim).__name__}")
+        if not isinstance(self.arm, (_core.ArmParams, _nj.Plant)):
+            raise TypeError("Scenario.arm must be an ArmParams or a RobotArm, got "
+                            f"{type(self.arm).__name__}")
+        m = family(self.arm)
+        n = self.n_joints
+
+        def check(value, types, what, article="a"):
+            names = " or ".join(t.__name__ for t in types)
+            if m is _core and not isinstance(value, types):
+                raise TypeError(f"Scenario.{what} must be {article} {names}, got "
+                                f"{type(value).__name__}")
+            if m is _nj and not isinstance(value, types):
+                raise TypeError(
+                    f"Scenario.{what} must be {article} neurocore.njoint.{names} of {n} joints "
+                    "for a RobotArm (Scenario.paper(arm=robot) builds one), got "
+                    f"{type(value).__module__}.{type(value).__name__}")
+            if m is _nj and value.n_joints != n:
+                raise ValueError(f"Scenario.{what}: expected {n} joints (those of the arm), "
+                                 f"got {value.n_joints}")
+
+        check(self.controller, (m.PDConfig, m.HybridConfig), "controller")
+        check(self.reference, (m.Reference,), "reference")
+        if self.observer is not None:
+            if m is _core and not isinstance(self.observer, _core.IdentifierConfig):
+                raise TypeError("Scenario.observer must be an IdentifierConfig or None")
+            check(self.observer, (m.IdentifierConfig,), "observer", "an")
+        check(self.sim, (m.SimConfig,), "sim")
         if not (np.isfinite(self.settle_time) and self.settle_time >= 0):
             raise ValueError(
                 f"Scenario.settle_time must be finite and >= 0, got {self.settle_time}"
             )
         # fail now, not when the run starts
         self.sim.validate()
-        self.arm.validate()
+        if m is _core:
+            self.arm.validate()
         self.controller.validate()
         if self.observer is not None:
             self.observer.validate()
@@ -135,6 +167,17 @@ class Scenario:
         ``log_every`` defaults to 10 here, not to SimConfig's 1: the paper's runs log every
         tenth tick (1 ms), which its figures need no more than. Other keywords replace
         Scenario fields.
+
+        ``arm=`` a :class:`neurocore.RobotArm` of n joints gives the same setup for that robot,
+        from the :mod:`neurocore.njoint` classes with the paper's defaults sized n, and:
+
+        - the controller's ``safety.torque_limit`` is the robot's ``effort_limits`` (the URDF's
+          ``<limit effort>``; joints without a finite positive one stay unlimited);
+        - for n = 2 the start and the reference are the paper's (the shipped two-link URDF
+          then runs the paper's experiment); for any other n the run starts at rest,
+          q0 = qd0 = 0 unless given, and the reference, unless ``reference=`` is given, is a
+          constant hold at q0 (njoint.ConstantReference(q0)): the paper's sinusoid has two
+          joints, and a trajectory for a robot is the user's to choose.
         """
         if controller not in PAPER_CONTROLLERS:
             raise ValueError(
@@ -158,17 +201,27 @@ class Scenario:
             raise TypeError(
                 f"Scenario.paper() got unexpected keyword(s): {', '.join(sorted(unknown))}"
             )
-        identifier = _core.IdentifierConfig(structure=structure_value)
+        arm = overrides.get("arm")
+        m = family(arm)
+        n = arm.n_joints if m is _nj else 2
+        size = (n,) if m is _nj else ()  # the joint count the njoint constructors take first
+        identifier = m.IdentifierConfig(*size, structure=structure_value)
+        safety = m.SafetyConfig(*size)
+        if m is _nj:
+            limits = np.asarray(arm.effort_limits, dtype=float)
+            usable = np.isfinite(limits) & (limits > 0)
+            safety.torque_limit = np.where(usable, limits, np.inf)
         observer = None
         if controller == "pd":
             if k is not None or delta is not None:
                 raise ValueError("k and delta apply to the hybrid controllers, not to 'pd'")
-            config: ControllerConfig = _core.PDConfig()
+            config: ControllerConfig = m.PDConfig(*size, safety=safety)
             if not learning:
-                identifier.K_bar = np.zeros((2, 2))
+                identifier.K_bar = np.zeros((n, n))
             observer = identifier
         else:
-            config = _core.HybridConfig(identifier=identifier, learning=learning)
+            config = m.HybridConfig(*size, identifier=identifier, learning=learning,
+                                    safety=safety)
             if k is not None:
                 config.k = k
             if delta is not None:
@@ -181,8 +234,15 @@ class Scenario:
         sim = {name: value for name, value in given.items() if value is not None}
         sim["log_every"] = log_every
         sim.update({name: overrides.pop(name) for name in SIM_FIELDS if name in overrides})
-        fields = dict(name=controller, controller=config, observer=observer,
-                      sim=_core.SimConfig(**sim))
+        if m is _nj and n == 2:  # the paper's start (SimConfig(2) of njoint starts at rest)
+            paper_sim = _core.SimConfig()
+            sim.setdefault("q0", paper_sim.q0)
+            sim.setdefault("qd0", paper_sim.qd0)
+        sim_config = m.SimConfig(*size, **sim)
+        fields = dict(name=controller, controller=config, observer=observer, sim=sim_config)
+        if m is _nj:
+            fields["reference"] = (_nj.SinusoidReference.paper() if n == 2
+                                   else _nj.ConstantReference(sim_config.q0))
         fields.update(overrides)
         return cls(**fields)
 
@@ -215,11 +275,14 @@ class Scenario:
         return text
 
     def build(self):
-        """Fresh C++ objects: (SimConfig, TwoLinkArm, controller, reference, observer or None)."""
-        if isinstance(self.controller, _core.PDConfig):
-            controller = _core.PDController(self.controller)
+        """Fresh C++ objects: (SimConfig, arm, controller, reference, observer or None), where
+        arm is a TwoLinkArm, or for a RobotArm scenario a copy of the robot (each run steps a
+        workspace of its own, so runs of one scenario may go at once)."""
+        m = family(self.arm)
+        if isinstance(self.controller, m.PDConfig):
+            controller = m.PDController(self.controller)
         else:
-            controller = _core.HybridController(self.controller)
-        observer = _core.DnnIdentifier(self.observer) if self.observer is not None else None
-        return (copy.copy(self.sim), _core.TwoLinkArm(self.arm), controller, self.reference,
-                observer)
+            controller = m.HybridController(self.controller)
+        observer = m.DnnIdentifier(self.observer) if self.observer is not None else None
+        arm = _core.TwoLinkArm(self.arm) if m is _core else copy.copy(self.arm)
+        return (copy.copy(self.sim), arm, controller, self.reference, observer)

@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'ArmState', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'IdentifierStructure', 'Integrator', 'PDConfig', 'PDController', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'Status', 'SwitchingLaw', 'TwoLinkArm', 'cancel_runs', 'frequency_condition', 'is_fault', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
+from . import njoint
+__all__: list[str] = ['ArmParams', 'ArmState', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'IdentifierStructure', 'Integrator', 'PDConfig', 'PDController', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'Status', 'SwitchingLaw', 'TwoLinkArm', 'cancel_runs', 'frequency_condition', 'is_fault', 'njoint', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
 class ConfigError(ValueError):
     pass
 class Status:
@@ -567,6 +568,11 @@ class IdentifierConfig:
     def leakage(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def n_joints(self) -> int:
+        """
+        The joint count every vector (n,) and matrix (n, n) field has.
+        """
+    @property
     def sigma_a(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @sigma_a.setter
@@ -672,6 +678,9 @@ class DnnIdentifier:
         dead-zone flag s of the last step
         """
     @property
+    def n_joints(self) -> int:
+        ...
+    @property
     def qbar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         qbar = qd + Lambda q of the last measurement (2,) [rad/s]
@@ -730,6 +739,9 @@ class Reference:
         """
         q*, q*', q*'' at time t [s].
         """
+    @property
+    def n_joints(self) -> int:
+        ...
 class SinusoidReference(Reference):
     """
     q*_i = offset_i + amplitude_i sin(frequency_i t + phase_i).
@@ -945,6 +957,11 @@ class SafetyConfig:
     def measurement_bound(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def n_joints(self) -> int:
+        """
+        The joint count every vector (n,) and matrix (n, n) field has.
+        """
+    @property
     def recovery_ticks(self) -> int:
         ...
     @recovery_ticks.setter
@@ -1050,6 +1067,11 @@ class PDConfig:
     @kp.setter
     def kp(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def n_joints(self) -> int:
+        """
+        The joint count every vector (n,) and matrix (n, n) field has.
+        """
 class HybridConfig:
     """
     Hybrid neuro / sliding-mode controller (theory §4): identifier, k, delta, Qc (2, 2), switching, learning (False: K_bar = 0), neural_term (False: sliding mode alone), safety.
@@ -1100,6 +1122,11 @@ class HybridConfig:
     @k.setter
     def k(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+    @property
+    def n_joints(self) -> int:
+        """
+        The joint count every vector (n,) and matrix (n, n) field has.
+        """
 class Controller:
     """
     A per-tick controller.
@@ -1120,6 +1147,9 @@ class Controller:
         """
         Like step(), but writes into out (a ControlOutput you keep) and returns its status: out.tau and the other fields are views, so a Python loop creates no array per tick.
         """
+    @property
+    def n_joints(self) -> int:
+        ...
 class PDController(Controller):
     """
     tau = -kp (q - q*) - kd (q' - q*').
@@ -1179,6 +1209,11 @@ class Disturbance:
     @constant.setter
     def constant(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
+    @property
+    def n_joints(self) -> int:
+        """
+        The joint count every vector (n,) and matrix (n, n) field has.
+        """
     @property
     def random_bandwidth(self) -> float:
         ...
@@ -1277,6 +1312,11 @@ class SimConfig:
     def max_log_bytes(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def n_joints(self) -> int:
+        """
+        The joint count every vector (n,) and matrix (n, n) field has.
+        """
+    @property
     def noise_std_q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         ...
     @noise_std_q.setter
@@ -1311,7 +1351,7 @@ class SimConfig:
         ...
 class SimLog:
     """
-    Recorded samples of one run; arrays are read-only views, time-major.
+    Recorded samples of one run; arrays are read-only views, time-major, n = joints: vectors (samples, n), W (samples, n, n).
     """
     @property
     def W(self) -> numpy.ndarray:
@@ -1322,6 +1362,11 @@ class SimLog:
     @property
     def flag_ticks(self) -> dict:
         ...
+    @property
+    def joints(self) -> int:
+        """
+        the joint count n of the run
+        """
     @property
     def q(self) -> numpy.ndarray:
         ...
@@ -1344,7 +1389,7 @@ class SimLog:
     def samples(self) -> int:
         ...
     @property
-    def sign_changes(self) -> tuple[int, int]:
+    def sign_changes(self) -> tuple:
         """
         per joint, sign changes of tau between consecutive ticks (zeros skipped), every tick
         """
