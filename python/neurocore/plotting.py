@@ -14,10 +14,24 @@ import numpy as np
 from matplotlib.figure import Figure
 
 KINDS = ("overview", "tracking", "tracking_error", "torque", "weights", "identification")
-#: kind -> (rows, columns, figure size in inches) of the figure plot_result makes
+#: kind -> (rows, columns, figure size in inches) of the figure plot_result makes for the
+#: paper's two joints (:func:`layout` gives them for n)
 LAYOUTS = {"overview": (3, 2, (11, 9)), "tracking": (2, 1, (8, 6)),
            "identification": (2, 1, (8, 6)), "tracking_error": (1, 1, (8.0, 4.5)),
            "torque": (1, 1, (8.0, 4.5)), "weights": (1, 1, (8.0, 4.5))}
+
+
+def layout(kind: str, n: int = 2):
+    """(rows, columns, figure size) of a kind for n joints: "tracking" and "identification"
+    have a panel per joint; the overview of n != 2 joints has four panels (tracking,
+    torque, weights, identification), each with a line per joint."""
+    if n == 2:
+        return LAYOUTS[kind]
+    if kind in ("tracking", "identification"):
+        return (n, 1, (8.0, 1.2 + 1.6 * n))
+    if kind == "overview":
+        return (2, 2, (13, 8))
+    return LAYOUTS[kind]
 #: the kinds drawn on one pair of axes, which ``ax=`` can take
 SINGLE_PANEL = ("tracking_error", "torque", "weights")
 
@@ -54,8 +68,8 @@ def identification(ax, r, joint: int):
     ax.set_ylabel(f"q̄{joint + 1} [rad/s]")
 
 
-def torque(ax, r, joints: Sequence[int] = (0, 1)):
-    for j in joints:
+def torque(ax, r, joints: Optional[Sequence[int]] = None):
+    for j in range(r.tau.shape[1]) if joints is None else joints:
         ax.plot(r.t, r.tau[:, j], lw=0.8, label=f"τ{j + 1}")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("τ [N m]")
@@ -64,13 +78,28 @@ def torque(ax, r, joints: Sequence[int] = (0, 1)):
 
 
 def weights(ax, r):
-    for i in range(2):
-        for j in range(2):
-            ax.plot(r.t, r.W[:, i, j], lw=1.0, label=f"W{i + 1}{j + 1}")
+    n = r.W.shape[1]
+    for i in range(n):
+        for j in range(n):
+            ax.plot(r.t, r.W[:, i, j], lw=1.0, label=f"W{i + 1}{j + 1}" if n < 10
+                    else f"W{i + 1},{j + 1}")
     ax.set_xlabel("t [s]")
     ax.set_ylabel("W (dimensionless)")
     ax.grid(alpha=0.3)
-    legend(ax)
+    legend(ax, ncol=max(1, n // 3))
+
+
+def all_joints(ax, t, actual, target, name: str, target_name: str, unit: str):
+    """Every joint on one axes: the signal solid, what it should follow dashed, one colour
+    per joint."""
+    for j in range(actual.shape[1]):
+        line, = ax.plot(t, actual[:, j], lw=1.0, label=f"{name}{j + 1}")
+        ax.plot(t, target[:, j], "--", lw=0.9, color=line.get_color(),
+                label=f"{target_name}{j + 1}")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel(f"{name}, {target_name} [{unit}]")
+    ax.grid(alpha=0.3)
+    legend(ax, ncol=2)
 
 
 def tracking_error(ax, r, label: Optional[str] = None):
@@ -83,7 +112,8 @@ def tracking_error(ax, r, label: Optional[str] = None):
 
 
 def _draw(r, kind: str, axes) -> None:
-    if kind == "overview":
+    n = r.q.shape[1]
+    if kind == "overview" and n == 2:
         tracking(axes[0], r, 0)
         tracking(axes[1], r, 1)
         torque(axes[2], r)
@@ -91,15 +121,22 @@ def _draw(r, kind: str, axes) -> None:
         identification(axes[4], r, 0)
         identification(axes[5], r, 1)
         axes[0].figure.suptitle(f"neurocore: {r.scenario.name}")
+    elif kind == "overview":
+        all_joints(axes[0], r.t, r.q, r.q_ref, "q", "q*", "rad")
+        torque(axes[1], r)
+        weights(axes[2], r)
+        all_joints(axes[3], r.t, r.xhat, r.qbar, "x̂", "q̄", "rad/s")
+        axes[0].figure.suptitle(f"neurocore: {r.scenario.name} ({n} joints)")
     elif kind in ("tracking", "identification"):
-        for j in range(2):
+        for j in range(n):
             (tracking if kind == "tracking" else identification)(axes[j], r, j)
     else:
         {"torque": torque, "weights": weights, "tracking_error": tracking_error}[kind](axes[0], r)
 
 
 def plot_result(r, kind: str = "overview", fig=None, ax=None):
-    """Draws one kind of plot of a SimResult and returns its figure.
+    """Draws one kind of plot of a SimResult and returns its figure: a line per joint, for the
+    n joints of the run (:func:`layout` says which panels).
 
     ``ax``: axes to draw a single-panel kind into (``"tracking_error"``, ``"torque"``,
     ``"weights"``); ``fig``: a figure to add the kind's panels to (every kind); neither: a
@@ -110,12 +147,12 @@ def plot_result(r, kind: str = "overview", fig=None, ax=None):
         if fig is not None:
             raise ValueError("give fig or ax, not both")
         if kind not in SINGLE_PANEL:
+            rows, cols, _ = layout(kind, r.q.shape[1])
             raise ValueError(f"ax takes the single-panel kinds ({', '.join(SINGLE_PANEL)}); "
-                             f"{kind!r} has {LAYOUTS[kind][0] * LAYOUTS[kind][1]} panels: "
-                             "pass fig instead")
+                             f"{kind!r} has {rows * cols} panels: pass fig instead")
         _draw(r, kind, [ax])
         return ax.figure
-    rows, cols, size = LAYOUTS[kind]
+    rows, cols, size = layout(kind, r.q.shape[1])
     if fig is None:
         import matplotlib.pyplot as plt
 

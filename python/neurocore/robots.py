@@ -129,6 +129,8 @@ def load(name: str, *, friction=None, payload=None, locked_joints=None, config=N
     path = urdf_path(name)
     if locked_joints is None and (config is None or not config.locked_joints):
         locked_joints = list(ROBOTS[name][1])
-    return _extension().RobotArm.from_urdf(
+    robot = _extension().RobotArm.from_urdf(
         path, friction=friction, payload=payload, locked_joints=locked_joints, config=config
     )
+    robot._robot_name = name  # a scenario file names it so: robot = "ur5" (scenario_toml)
+    return robot

@@ -116,8 +116,9 @@ class Scenario:
         from neurocore.scenario_toml import compact_repr
 
         observer = "None" if self.observer is None else compact_repr(self.observer)
+        arm = repr(self.arm) if isinstance(self.arm, _nj.Plant) else compact_repr(self.arm)
         return (f"Scenario(name={self.name!r}, controller={compact_repr(self.controller)}, "
-                f"arm={compact_repr(self.arm)}, reference={self.reference!r}, "
+                f"arm={arm}, reference={self.reference!r}, "
                 f"observer={observer}, sim={compact_repr(self.sim)}, "
                 f"settle_time={self.settle_time!r})")
 

@@ -32,6 +32,23 @@ The format (one table per Scenario field; keys left out keep their defaults)::
 A key that is no field is refused with its place (``unknown key 'controller.kk'``), an enum
 name that is no member likewise; a value of the wrong type is refused by the config type,
 which names the field. No code runs on loading: TOML holds only data.
+
+A robot from a URDF (:class:`neurocore.RobotArm`, optional) is an ``[arm]`` table with
+``robot`` (a name of :data:`neurocore.robots.ROBOTS`) or ``urdf`` (a path, relative to the
+file's folder when it is read from a file, else to the working directory) and the fields of
+its ``RobotArmConfig``::
+
+    [arm]
+    robot = "ur5"              # or: urdf = "robots/my_arm.urdf"
+    nu = [0.5, 0.5, 0.5, 0.1, 0.1, 0.1]
+    payload_mass = 1.0
+
+The other tables are then those of :mod:`neurocore.njoint` for the robot's n joints (vectors
+of n, matrices n x n; the joint count comes from the robot, never from a table); a table left
+out keeps the defaults that ``Scenario()`` would need to be given, so a robot scenario file
+gives at least its controller and reference, or is written by :meth:`Scenario.to_toml`. A
+robot built from URDF text (``RobotArm.from_urdf_string``) has no file to name: such a
+scenario cannot be written (ValueError naming ``arm``).
 """
 
 from __future__ import annotations
@@ -40,28 +57,32 @@ import dataclasses
 import re
 import sys
 from pathlib import Path
-from typing import Any, Dict, Union
+from typing import Any, Dict, Optional, Union
 
 import numpy as np
 
 from neurocore import _core
+from neurocore._core import njoint as _nj
 
 if sys.version_info >= (3, 11):
     import tomllib
 else:  # pragma: no cover - Python 3.9/3.10
     import tomli as tomllib
 
-#: controller ``type`` names and their config types
-CONTROLLER_TYPES = {"pd": _core.PDConfig, "hybrid": _core.HybridConfig}
-#: reference ``kind`` names: type, constructor arguments, the attribute each is read from
+#: controller ``type`` names and their config type names (in the arm's family of classes)
+CONTROLLER_TYPES = {"pd": "PDConfig", "hybrid": "HybridConfig"}
+#: reference ``kind`` names: type name, constructor arguments, the attribute each is read from
 REFERENCE_KINDS = {
-    "sinusoid": (_core.SinusoidReference, {"amplitude": "amplitude", "frequency": "frequency",
-                                           "phase": "phase", "offset": "offset"}),
-    "constant": (_core.ConstantReference, {"q": "value"}),
-    "sampled": (_core.SampledReference, {"t": "times", "q": "values"}),
+    "sinusoid": ("SinusoidReference", {"amplitude": "amplitude", "frequency": "frequency",
+                                       "phase": "phase", "offset": "offset"}),
+    "constant": ("ConstantReference", {"q": "value"}),
+    "sampled": ("SampledReference", {"t": "times", "q": "values"}),
 }
-_CONFIG_TYPES = {"arm": _core.ArmParams, "observer": _core.IdentifierConfig,
-                 "sim": _core.SimConfig}
+#: the scenario tables that hold one config, and its type name
+_CONFIG_TYPES = {"observer": "IdentifierConfig", "sim": "SimConfig"}
+#: the keys of an [arm] table that name a robot rather than a RobotArmConfig field
+ROBOT_KEYS = ("robot", "urdf")
+_BOUND_MODULES = ("neurocore._core", "neurocore._core.njoint", "neurocore._robot")
 
 
 def is_enum(value) -> bool:
@@ -71,15 +92,32 @@ def is_enum(value) -> bool:
 
 def is_value_type(value) -> bool:
     """A bound config type whose pickle state is a dict of its fields."""
-    return type(value).__module__ == "neurocore._core" and isinstance(
+    return type(value).__module__ in _BOUND_MODULES and isinstance(
         getattr(value, "__getstate__", lambda: None)(), dict)
+
+
+def is_njoint(value) -> bool:
+    """A value of neurocore.njoint, built with its joint count."""
+    return type(value).__module__ == "neurocore._core.njoint"
+
+
+def _fields(config) -> Dict[str, Any]:
+    """The fields of a bound config (its pickle state without the joint count)."""
+    state = config.__getstate__()
+    state.pop("n_joints", None)
+    return state
+
+
+def _blank(cls, n: Optional[int]):
+    """A default ``cls``: sized n for the njoint types."""
+    return cls(n) if n is not None else cls()
 
 
 def config_to_dict(config) -> Dict[str, Any]:
     """A bound config's fields as plain data: lists for vectors and matrices, enum names,
-    nested configs as dicts."""
+    nested configs as dicts (an njoint config's joint count is left out: the arm gives it)."""
     out: Dict[str, Any] = {}
-    for key, value in config.__getstate__().items():
+    for key, value in _fields(config).items():
         if is_value_type(value):
             out[key] = config_to_dict(value)
         elif is_enum(value):
@@ -91,30 +129,40 @@ def config_to_dict(config) -> Dict[str, Any]:
     return out
 
 
-def compact_repr(config) -> str:
-    """``Type(field=value, ...)`` with only the fields that differ from the type's defaults
-    (nested configs likewise): ``HybridConfig(k=20.0, safety=SafetyConfig(max_hold_ticks=7))``."""
-    defaults = type(config)().__getstate__()
+def _differences(config) -> list:
+    n = config.n_joints if is_njoint(config) else None
+    defaults = _fields(_blank(type(config), n))
     parts = []
-    for key, value in config.__getstate__().items():
+    for key, value in _fields(config).items():
         if is_value_type(value):
-            inner = compact_repr(value)
-            if inner != f"{type(value).__name__}()":
-                parts.append(f"{key}={inner}")
+            inner = _differences(value)
+            if inner:
+                parts.append(f"{key}={type(value).__name__}({', '.join(inner)})")
         elif isinstance(value, np.ndarray):
             if not np.array_equal(value, defaults[key]):
                 parts.append(f"{key}={value.tolist()}")
         elif value != defaults[key]:
             parts.append(f"{key}={type(value).__name__}.{value.name}" if is_enum(value)
                          else f"{key}={value!r}")
+    return parts
+
+
+def compact_repr(config) -> str:
+    """``Type(field=value, ...)`` with only the fields that differ from the type's defaults
+    (nested configs likewise): ``HybridConfig(k=20.0, safety=SafetyConfig(max_hold_ticks=7))``;
+    an njoint config starts with its joint count, ``HybridConfig(n_joints=6, k=20.0)``."""
+    parts = _differences(config)
+    if is_njoint(config):
+        parts.insert(0, f"n_joints={config.n_joints}")
     return f"{type(config).__name__}({', '.join(parts)})"
 
 
-def config_from_dict(cls, data: Dict[str, Any], where: str):
-    """A ``cls`` built from plain data (fields left out keep their defaults). ``where`` is the
-    place of ``data`` in the file, for the error messages."""
+def config_from_dict(cls, data: Dict[str, Any], where: str, n: Optional[int] = None):
+    """A ``cls`` built from plain data (fields left out keep their defaults); ``n``: the joint
+    count of an njoint type. ``where`` is the place of ``data`` in the file, for the error
+    messages."""
     _require_table(data, where)
-    defaults = cls().__getstate__()
+    defaults = _fields(_blank(cls, n))
     kwargs: Dict[str, Any] = {}
     for key, value in data.items():
         place = f"{where}.{key}"
@@ -122,51 +170,104 @@ def config_from_dict(cls, data: Dict[str, Any], where: str):
             raise ValueError(f"unknown key {place!r}")
         default = defaults[key]
         if is_value_type(default):
-            kwargs[key] = config_from_dict(type(default), value, place)
+            kwargs[key] = config_from_dict(type(default), value, place,
+                                           n if is_njoint(default) else None)
         elif is_enum(default):
             kwargs[key] = _enum(type(default), value, place)
         else:
             kwargs[key] = value
-    return _build(cls, kwargs, where)
+    return _build(cls, kwargs, where, n)
 
 
 def reference_to_dict(reference) -> Dict[str, Any]:
-    for kind, (cls, args) in REFERENCE_KINDS.items():
-        if type(reference) is cls:
+    for kind, (name, args) in REFERENCE_KINDS.items():
+        if type(reference) in (getattr(_core, name), getattr(_nj, name)):
             return {"kind": kind,
                     **{arg: np.asarray(getattr(reference, attr)).tolist()
                        for arg, attr in args.items()}}
     raise TypeError(f"Scenario.reference: no file form for {type(reference).__name__}")
 
 
-def reference_from_dict(data: Dict[str, Any], where: str = "reference"):
+def reference_from_dict(data: Dict[str, Any], where: str = "reference", family=_core,
+                        n: int = 2):
+    """The reference a [reference] table describes, of ``family`` (``neurocore._core``, or
+    ``neurocore._core.njoint`` for a robot of n joints)."""
     _require_table(data, where)
     data = dict(data)
     kind = data.pop("kind", "sinusoid")
     if kind not in REFERENCE_KINDS:
         raise ValueError(f"{where}.kind must be one of {', '.join(REFERENCE_KINDS)}, "
                          f"got {kind!r}")
-    cls, args = REFERENCE_KINDS[kind]
+    name, args = REFERENCE_KINDS[kind]
+    cls = getattr(family, name)
     for key in data:
         if key not in args:
             raise ValueError(f"unknown key '{where}.{key}' (a {kind} reference has "
                              f"{', '.join(args)})")
-    if kind == "sinusoid":  # keys left out keep the paper's values
-        paper = _core.SinusoidReference.paper()
+    if kind == "sinusoid" and n == 2:  # keys left out keep the paper's values
+        paper = family.SinusoidReference.paper()
         data = {arg: data.get(arg, getattr(paper, attr)) for arg, attr in args.items()}
     missing = [arg for arg in args if arg not in data]
     if missing:
-        raise ValueError(f"{where}: a {kind} reference needs {', '.join(missing)}")
+        raise ValueError(f"{where}: a {kind} reference needs {', '.join(missing)}"
+                         + (f" (the paper's values are for 2 joints, the arm has {n})"
+                            if kind == "sinusoid" else ""))
     return _build(cls, data, where)
+
+
+def arm_to_dict(arm) -> Dict[str, Any]:
+    """The [arm] table: ArmParams' fields, or for a RobotArm the robot's name or URDF file and
+    its RobotArmConfig's fields."""
+    if not isinstance(arm, _nj.Plant):
+        return config_to_dict(arm)
+    name = getattr(arm, "_robot_name", None)
+    path = getattr(arm, "urdf_path", None)
+    if name is not None:
+        out: Dict[str, Any] = {"robot": name}
+    elif path is not None:
+        out = {"urdf": str(path)}
+    else:
+        raise ValueError("arm: a RobotArm built from URDF text (from_urdf_string) has no file "
+                         "that a scenario file could name: build it with "
+                         "RobotArm.from_urdf(path) or neurocore.robots.load(name)")
+    out.update(config_to_dict(arm.config))
+    return out
+
+
+def arm_from_dict(data: Dict[str, Any], where: str = "arm", base: Optional[Path] = None):
+    """ArmParams, or a RobotArm when the table has ``robot`` or ``urdf`` (a relative ``urdf``
+    is taken from ``base``, the scenario file's folder)."""
+    _require_table(data, where)
+    if not any(key in data for key in ROBOT_KEYS):
+        return config_from_dict(_core.ArmParams, data, where)
+    from neurocore import robots
+
+    data = dict(data)
+    robot, urdf = data.pop("robot", None), data.pop("urdf", None)
+    if robot is not None and urdf is not None:
+        raise ValueError(f"{where}: give robot or urdf, not both")
+    for key, value in (("robot", robot), ("urdf", urdf)):
+        if value is not None and not isinstance(value, str):
+            raise TypeError(f"{where}.{key}: expected a string, got {value!r}")
+    config = config_from_dict(robots.RobotArmConfig, data, where)
+    try:
+        if robot is not None:
+            return robots.load(robot, config=config)
+        path = Path(urdf)
+        if not path.is_absolute() and base is not None:
+            path = base / path
+        return robots.RobotArm.from_urdf(path, config=config)
+    except ValueError as err:  # unknown robot, a URDF that does not load: say where
+        raise ValueError(f"{where}.{'robot' if robot is not None else 'urdf'}: {err}") from None
 
 
 def scenario_to_dict(scenario) -> Dict[str, Any]:
     """Every field of a Scenario as plain data (the TOML tables); no observer, no key."""
     out: Dict[str, Any] = {"name": scenario.name, "settle_time": float(scenario.settle_time)}
     controller = scenario.controller
-    kind = next(k for k, cls in CONTROLLER_TYPES.items() if type(controller) is cls)
+    kind = next(k for k, name in CONTROLLER_TYPES.items() if type(controller).__name__ == name)
     out["controller"] = {"type": kind, **config_to_dict(controller)}
-    out["arm"] = config_to_dict(scenario.arm)
+    out["arm"] = arm_to_dict(scenario.arm)
     out["reference"] = reference_to_dict(scenario.reference)
     if scenario.observer is not None:
         out["observer"] = config_to_dict(scenario.observer)
@@ -174,9 +275,10 @@ def scenario_to_dict(scenario) -> Dict[str, Any]:
     return out
 
 
-def scenario_from_dict(data: Dict[str, Any]):
-    """The Scenario that :func:`scenario_to_dict` (or a TOML file) describes."""
-    from neurocore.scenario import Scenario
+def scenario_from_dict(data: Dict[str, Any], base: Optional[Path] = None):
+    """The Scenario that :func:`scenario_to_dict` (or a TOML file) describes; ``base``: the
+    folder a relative ``arm.urdf`` is in."""
+    from neurocore.scenario import Scenario, family
 
     _require_table(data, "the scenario")
     known = {f.name for f in dataclasses.fields(Scenario)}
@@ -184,6 +286,10 @@ def scenario_from_dict(data: Dict[str, Any]):
         if key not in known:
             raise ValueError(f"unknown key {key!r} (a scenario has {', '.join(sorted(known))})")
     fields: Dict[str, Any] = {k: data[k] for k in ("name", "settle_time") if k in data}
+    if "arm" in data:
+        fields["arm"] = arm_from_dict(data["arm"], base=base)
+    m = family(fields.get("arm"))
+    n = fields["arm"].n_joints if m is _nj else None
     if "controller" in data:
         table = dict(data["controller"]) if isinstance(data["controller"], dict) \
             else data["controller"]
@@ -192,12 +298,14 @@ def scenario_from_dict(data: Dict[str, Any]):
         if kind not in CONTROLLER_TYPES:
             raise ValueError(f"controller.type must be one of {', '.join(CONTROLLER_TYPES)}, "
                              f"got {kind!r}")
-        fields["controller"] = config_from_dict(CONTROLLER_TYPES[kind], table, "controller")
-    for key, cls in _CONFIG_TYPES.items():
+        fields["controller"] = config_from_dict(getattr(m, CONTROLLER_TYPES[kind]), table,
+                                                "controller", n)
+    for key, name in _CONFIG_TYPES.items():
         if key in data:
-            fields[key] = config_from_dict(cls, data[key], key)
+            fields[key] = config_from_dict(getattr(m, name), data[key], key, n)
     if "reference" in data:
-        fields["reference"] = reference_from_dict(data["reference"])
+        fields["reference"] = reference_from_dict(data["reference"], family=m,
+                                                  n=2 if n is None else n)
     return Scenario(**fields)
 
 
@@ -229,7 +337,7 @@ def loads(text: str):
 
 def load(path: Union[str, Path]):
     with open(path, "rb") as f:
-        return scenario_from_dict(tomllib.load(f))
+        return scenario_from_dict(tomllib.load(f), base=Path(path).resolve().parent)
 
 
 def save(scenario, path: Union[str, Path]) -> None:
@@ -252,8 +360,8 @@ def _enum(cls, value, where: str):
                          f"({', '.join(cls.__members__)})") from None
 
 
-def _build(cls, kwargs: Dict[str, Any], where: str):
+def _build(cls, kwargs: Dict[str, Any], where: str, n: Optional[int] = None):
     try:
-        return cls(**kwargs)
+        return cls(n, **kwargs) if n is not None else cls(**kwargs)
     except (TypeError, ValueError) as err:  # the type names the field; add where it was
         raise type(err)(f"{where}: {err}") from None

@@ -145,7 +145,8 @@ def _config_fields(obj) -> Dict[str, object]:
 
 
 def _is_value_type(v) -> bool:
-    return type(v).__module__ == "neurocore._core" and isinstance(
+    return type(v).__module__ in ("neurocore._core", "neurocore._core.njoint",
+                                  "neurocore._robot") and isinstance(
         getattr(v, "__getstate__", lambda: None)(), dict)
 
 
@@ -156,6 +157,8 @@ def scenario_parameters(scenario: Scenario) -> Dict[str, object]:
         v = getattr(scenario, f.name)
         if f.name == "controller":
             values["controller"] = {"type": type(v).__name__, **_config_fields(v)}
+        elif f.name == "arm" and isinstance(v, _core.njoint.Plant):  # a RobotArm
+            values["arm"] = {"robot": v.name, **_config_fields(v.config)}
         elif f.name in ("arm", "observer", "sim"):
             values[f.name] = _config_fields(v) if v is not None else None
         elif f.name == "reference":
