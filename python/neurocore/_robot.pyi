@@ -115,24 +115,24 @@ class RobotArm(neurocore._core.njoint.Plant):
     """
     __hash__: typing.ClassVar[None] = None
     @staticmethod
-    def from_urdf(path: typing.Any, *, friction: typing.Any = None, payload: typing.Any = None, locked_joints: typing.Any = None, config: typing.Any = None) -> typing.Any:
+    def from_urdf(path: typing.Any, *, friction: typing.Any = None, payload: typing.Any = None, locked_joints: typing.Any = None, config: typing.Any = None) -> RobotArm:
         """
         Builds the robot of a URDF file (path: str or os.PathLike). Keywords: friction = dict(nu=[...], kappa=[...], model=FrictionModel, epsilon=float), per-joint viscous [N m s/rad] and Coulomb [N m] friction (default zero); payload = a mass [kg] at the child link of the last joint, or dict(mass=, frame=link or frame name, offset=(3,) [m] in that frame); locked_joints = joint names held at 0 and removed (a gripper's fingers); config = a RobotArmConfig the other keywords override. Meshes are never loaded. Raises ConfigError (a ValueError) naming the bad field.
         """
     @staticmethod
-    def from_urdf_string(urdf: str, *, friction: typing.Any = None, payload: typing.Any = None, locked_joints: typing.Any = None, config: typing.Any = None) -> typing.Any:
+    def from_urdf_string(urdf: str, *, friction: typing.Any = None, payload: typing.Any = None, locked_joints: typing.Any = None, config: typing.Any = None) -> RobotArm:
         """
         Like from_urdf, from the URDF's XML text.
         """
-    def __copy__(self) -> typing.Any:
+    def __copy__(self) -> RobotArm:
         ...
-    def __deepcopy__(self, memo: dict) -> typing.Any:
+    def __deepcopy__(self, memo: dict) -> RobotArm:
         ...
-    def __eq__(self, arg0: typing.Any) -> typing.Any:
+    def __eq__(self, arg0: typing.Any) -> bool:
         ...
     def __getstate__(self) -> tuple:
         ...
-    def __ne__(self, arg0: typing.Any) -> typing.Any:
+    def __ne__(self, arg0: typing.Any) -> bool:
         ...
     def __repr__(self) -> str:
         ...
