@@ -75,8 +75,7 @@ void bind_controllers(py::module_& m) {
       field("torque_limit", &Safety::torque_limit),
       field("measurement_bound", &Safety::measurement_bound),
       field("fault_torque", &Safety::fault_torque),
-      field("max_hold_ticks", &Safety::max_hold_ticks),
-      field("safe_torque", &Safety::safe_torque),
+      field("max_hold_ticks", &Safety::max_hold_ticks), field("safe_torque", &Safety::safe_torque),
       field("recovery_ticks", &Safety::recovery_ticks));
   value_type<Output>(
       m, "ControlOutput",
@@ -143,11 +142,10 @@ void bind_controllers(py::module_& m) {
             if (inputs.ndim() != 1 || inputs.shape(0) != 5 * n + 1)
               throw py::type_error("inputs must have shape (" + std::to_string(5 * n + 1) + ",)");
             // the caller's own array, never a converted copy, or the torque would be lost
-            if (!tau.dtype().is(py::dtype::of<double>()) || tau.ndim() != 1 ||
-                tau.shape(0) != n || !tau.writeable() || !(tau.flags() & py::array::c_style))
-              throw py::type_error(
-                  "tau must be a writeable contiguous float64 array, shape (" +
-                  std::to_string(n) + ",)");
+            if (!tau.dtype().is(py::dtype::of<double>()) || tau.ndim() != 1 || tau.shape(0) != n ||
+                !tau.writeable() || !(tau.flags() & py::array::c_style))
+              throw py::type_error("tau must be a writeable contiguous float64 array, shape (" +
+                                   std::to_string(n) + ",)");
             thread_local Workspace<N> w;
             w.size(n);
             const double* x = inputs.data();
@@ -171,8 +169,8 @@ void bind_controllers(py::module_& m) {
             c.reset();
           },
           "Back to the initial state (identifier included); not while a simulate() runs it.")
-      .def_property_readonly("n_joints",
-                             [](const Controller& c) { return static_cast<std::int64_t>(c.joints()); });
+      .def_property_readonly(
+          "n_joints", [](const Controller& c) { return static_cast<std::int64_t>(c.joints()); });
 
   py::class_<PDControllerT<N>, Controller> pd(m, "PDController",
                                               "tau = -kp (q - q*) - kd (q' - q*').");

@@ -100,8 +100,8 @@ void bind_identifier(py::module_& m) {
       .def("neural_term", &D::neural_term,
            sized_doc<N>("W sigma at the current state (sigma of qbar for series-parallel), (2,).")
                .c_str())
-      .def_property_readonly(
-          "n_joints", [](const D& d) { return static_cast<std::int64_t>(d.joints()); })
+      .def_property_readonly("n_joints",
+                             [](const D& d) { return static_cast<std::int64_t>(d.joints()); })
       .def_property_readonly("qbar", &D::qbar,
                              sized_doc<N>("qbar = qd + Lambda q of the last measurement (2,) "
                                           "[rad/s]")
@@ -113,8 +113,7 @@ void bind_identifier(py::module_& m) {
                              "dead-zone flag s of the last step")
       .def_property_readonly("dead_zone_threshold", &D::dead_zone_threshold)
       .def_property_readonly("gain", &D::gain, sized_doc<N>("K_bar in use (2, 2)").c_str())
-      .def_property_readonly("P", &D::P,
-                             sized_doc<N>("Riccati / Lyapunov solution (2, 2)").c_str())
+      .def_property_readonly("P", &D::P, sized_doc<N>("Riccati / Lyapunov solution (2, 2)").c_str())
       .def_property_readonly("config", &D::config);
 }
 

@@ -64,8 +64,7 @@ void bind_reference(py::module_& m) {
             return py::make_tuple(r.amplitude(), r.frequency(), r.phase(), r.offset());
           },
           [](const py::tuple& s) {
-            return Sinusoid(s[0].cast<Vec>(), s[1].cast<Vec>(), s[2].cast<Vec>(),
-                            s[3].cast<Vec>());
+            return Sinusoid(s[0].cast<Vec>(), s[1].cast<Vec>(), s[2].cast<Vec>(), s[3].cast<Vec>());
           }))
       .def("__repr__", [](const Sinusoid& r) {
         auto f = [](const Vec& v) {

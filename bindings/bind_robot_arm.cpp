@@ -123,8 +123,7 @@ PYBIND11_MODULE(_robot, m) {
     return with_source(std::move(arm), xml.str(), absolute);
   };
   const auto from_string = [with_source](const std::string& xml, const py::object& friction,
-                                         const py::object& payload,
-                                         const py::object& locked_joints,
+                                         const py::object& payload, const py::object& locked_joints,
                                          const py::object& config) {
     return with_source(
         RobotArm::from_urdf_string(xml, merged_config(config, friction, payload, locked_joints)),
@@ -140,8 +139,8 @@ PYBIND11_MODULE(_robot, m) {
   const auto same = [](const py::object& a, const py::object& b, bool equal) {
     if (!py::isinstance(b, py::type::of(a)))
       return FieldValue<bool>{py::reinterpret_borrow<py::object>(Py_NotImplemented)};
-    const bool same = a.attr("_urdf").equal(b.attr("_urdf")) &&
-                      a.attr("config").equal(b.attr("config"));
+    const bool same =
+        a.attr("_urdf").equal(b.attr("_urdf")) && a.attr("config").equal(b.attr("config"));
     return FieldValue<bool>{py::bool_(same == equal)};
   };
   // The workspace of a robot that a simulate() is running must not be touched meanwhile.
@@ -250,12 +249,11 @@ PYBIND11_MODULE(_robot, m) {
           py::is_operator())
       .def(py::pickle(
           [](const py::object& self) -> py::tuple {
-            return py::make_tuple(self.attr("_urdf"), self.attr("config"),
-                                  self.attr("__dict__"));
+            return py::make_tuple(self.attr("_urdf"), self.attr("config"), self.attr("__dict__"));
           },
           [](const py::tuple& s) {
-            RobotArm arm = RobotArm::from_urdf_string(s[0].cast<std::string>(),
-                                                      s[1].cast<RobotArmConfig>());
+            RobotArm arm =
+                RobotArm::from_urdf_string(s[0].cast<std::string>(), s[1].cast<RobotArmConfig>());
             return std::make_pair(std::move(arm), s[2].cast<py::dict>());
           }))
       .def("__repr__", [](const RobotArm& a) {

@@ -155,11 +155,11 @@ void bind_simulator(py::module_& m) {
                     "refused, see log_bytes).") +
        (N == Dynamic ? " q0 and qd0 default to zeros." : ""))
           .c_str(),
-      field("dt", &Sim::dt), field("duration", &Sim::duration),
-      field("log_every", &Sim::log_every), field("integrator", &Sim::integrator),
-      field("q0", &Sim::q0), field("qd0", &Sim::qd0), field("noise_std_q", &Sim::noise_std_q),
-      field("noise_std_qd", &Sim::noise_std_qd), field("disturbance", &Sim::disturbance),
-      field("seed", &Sim::seed), field("max_log_bytes", &Sim::max_log_bytes))
+      field("dt", &Sim::dt), field("duration", &Sim::duration), field("log_every", &Sim::log_every),
+      field("integrator", &Sim::integrator), field("q0", &Sim::q0), field("qd0", &Sim::qd0),
+      field("noise_std_q", &Sim::noise_std_q), field("noise_std_qd", &Sim::noise_std_qd),
+      field("disturbance", &Sim::disturbance), field("seed", &Sim::seed),
+      field("max_log_bytes", &Sim::max_log_bytes))
       .def_property_readonly("steps", &Sim::steps)
       .def_property_readonly("log_bytes", &Sim::log_bytes,
                              "bytes the run's log needs (refused above max_log_bytes)")

@@ -375,7 +375,8 @@ py::class_<T> value_type(py::module_& m, const char* name, const char* doc,
             throw py::type_error(type_name + " pickle state has no n_joints");
           py::dict fields;
           for (auto item : state)
-            if (py::str(item.first).cast<std::string>() != "n_joints") fields[item.first] = item.second;
+            if (py::str(item.first).cast<std::string>() != "n_joints")
+              fields[item.first] = item.second;
           return from_fields(fields, " pickle state has an unknown field",
                              joint_count(state["n_joints"]));
         }));
