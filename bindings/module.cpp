@@ -85,7 +85,7 @@ PYBIND11_MODULE(_core, m) {
       "njoint",
       "The classes of neurocore._core for any number of joints n (C++ N = Dynamic), with the "
       "same names, fields and methods: configs are constructed with the joint count, "
-      "HybridConfig(n_joints, **fields), and their defaults are the paper's sized n. The enums "
+      "``HybridConfig(n_joints, **fields)``, and their defaults are the paper's sized n. The enums "
       "are those of neurocore._core.");
   // a module pickle and the import system find by name, like neurocore._core itself
   py::module_::import("sys").attr("modules")["neurocore._core.njoint"] = nj;

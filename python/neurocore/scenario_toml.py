@@ -44,10 +44,11 @@ its ``RobotArmConfig``::
     payload_mass = 1.0
 
 The other tables are then those of :mod:`neurocore.njoint` for the robot's n joints (vectors
-of n, matrices n x n; the joint count comes from the robot, never from a table); a table left
-out keeps the defaults that ``Scenario()`` would need to be given, so a robot scenario file
-gives at least its controller and reference, or is written by :meth:`Scenario.to_toml`. A
-robot built from URDF text (``RobotArm.from_urdf_string``) has no file to name: such a
+of n, matrices n x n; the joint count comes from the robot, never from a table), and a table
+left out gives the njoint defaults sized n: ``[controller]`` ``HybridConfig(n)``, ``[sim]``
+``SimConfig(n)`` (at rest at q0 = 0), ``[reference]`` a constant hold at ``sim.q0`` (the
+paper's sinusoid has two joints; a ``sinusoid`` table for n != 2 gives all four of its keys).
+A robot built from URDF text (``RobotArm.from_urdf_string``) has no file to name: such a
 scenario cannot be written (ValueError naming ``arm``).
 """
 
@@ -306,6 +307,10 @@ def scenario_from_dict(data: Dict[str, Any], base: Optional[Path] = None):
     if "reference" in data:
         fields["reference"] = reference_from_dict(data["reference"], family=m,
                                                   n=2 if n is None else n)
+    if m is _nj:  # tables left out: the njoint classes' defaults, sized by the robot
+        fields.setdefault("controller", _nj.HybridConfig(n))
+        fields.setdefault("sim", _nj.SimConfig(n))
+        fields.setdefault("reference", _nj.ConstantReference(fields["sim"].q0))
     return Scenario(**fields)
 
 

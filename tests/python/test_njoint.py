@@ -579,6 +579,15 @@ def test_a_robot_scenario_round_trips_through_toml_by_name(ur5):
     assert back == s and back.arm.config.payload_mass == 1.0
 
 
+@needs_data
+def test_a_robot_scenario_file_needs_only_its_arm(ur5):
+    s = nc.Scenario.from_toml_string('[arm]\nrobot = "ur5"\n[sim]\nq0 = [0, -1, 1, 0, 0, 0]\n')
+    assert s.controller == nj.HybridConfig(6) and s.observer is None
+    assert s.sim == nj.SimConfig(6, q0=[0, -1, 1, 0, 0, 0])
+    assert s.reference == nj.ConstantReference([0, -1, 1, 0, 0, 0])  # a hold at q0
+    assert s.arm == ur5
+
+
 @needs_robots
 def test_a_urdf_path_in_a_scenario_file_is_relative_to_the_file(tmp_path, two_link):
     (tmp_path / "arms").mkdir()
