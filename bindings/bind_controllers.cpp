@@ -37,6 +37,19 @@ struct Workspace {
   }
 };
 
+// The workspace of one call: `local` (on the caller's stack) for fixed N, this thread's for
+// Dynamic, sized n.
+template <int N>
+Workspace<N>& workspace(Workspace<N>& local, Eigen::Index n) {
+  if constexpr (N == Dynamic) {
+    thread_local Workspace<N> w;
+    w.size(n);
+    return w;
+  } else {
+    return local;
+  }
+}
+
 template <class Sample>
 void expect_sample(const Sample& ref, Eigen::Index n) {
   expect_size(ref.q, n, "ref.q");
@@ -123,8 +136,8 @@ void bind_controllers(py::module_& m) {
             const Eigen::Index n = c.joints();
             expect_sample(ref, n);
             expect_size(out.tau, n, "out.tau");
-            thread_local Workspace<N> w;
-            w.size(n);
+            Workspace<N> local;
+            Workspace<N>& w = workspace(local, n);
             read_vector(q, n, "q", w.q);
             read_vector(qd, n, "qd", w.qd);
             c.step_into(w.q, w.qd, ref, dt, out);
@@ -146,8 +159,8 @@ void bind_controllers(py::module_& m) {
                 !tau.writeable() || !(tau.flags() & py::array::c_style))
               throw py::type_error("tau must be a writeable contiguous float64 array, shape (" +
                                    std::to_string(n) + ",)");
-            thread_local Workspace<N> w;
-            w.size(n);
+            Workspace<N> local;
+            Workspace<N>& w = workspace(local, n);
             const double* x = inputs.data();
             for (Eigen::Index i = 0; i < n; ++i) {
               w.q[i] = x[i];

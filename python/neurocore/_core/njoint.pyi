@@ -1,5 +1,5 @@
 """
-The classes of neurocore._core for any number of joints n (C++ N = Dynamic), with the same names, fields and methods: configs are constructed with the joint count, HybridConfig(n_joints, **fields), and their defaults are the paper's sized n. The enums are those of neurocore._core.
+The classes of neurocore._core for any number of joints n (C++ N = Dynamic), with the same names, fields and methods: configs are constructed with the joint count, ``HybridConfig(n_joints, **fields)``, and their defaults are the paper's sized n. The enums are those of neurocore._core.
 """
 from __future__ import annotations
 import neurocore._core
