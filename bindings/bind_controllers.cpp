@@ -50,11 +50,10 @@ Workspace<N>& workspace(Workspace<N>& local, Eigen::Index n) {
   }
 }
 
+// A ReferenceSample's fields always have its joint count (its setters check), so q says it.
 template <class Sample>
 void expect_sample(const Sample& ref, Eigen::Index n) {
   expect_size(ref.q, n, "ref.q");
-  expect_size(ref.qd, n, "ref.qd");
-  expect_size(ref.qdd, n, "ref.qdd");
 }
 }  // namespace
 

@@ -7,6 +7,7 @@ The tests that need a RobotArm skip without Pinocchio (as tests/python/test_robo
 import copy
 import dataclasses
 import pickle
+import re
 import threading
 import time
 
@@ -293,6 +294,35 @@ def test_per_tick_calls_refuse_vectors_of_another_joint_count():
     assert out.status & nc.Status.measurement_fault and np.all(np.isfinite(out.tau))
 
 
+SIX, TWO = np.zeros(6), np.zeros(2)
+IDENTIFIER_CALLS = {  # each per-tick or query call with one argument of the wrong size
+    "step q": lambda d: d.step(TWO, SIX, SIX, 1e-4),
+    "step qd": lambda d: d.step(SIX, TWO, SIX, 1e-4),
+    "step u": lambda d: d.step(SIX, SIX, TWO, 1e-4), "measure q": lambda d: d.measure(TWO, SIX),
+    "measure qd": lambda d: d.measure(SIX, TWO), "update u": lambda d: d.update(TWO, 1e-4),
+    "qbar_of q": lambda d: d.qbar_of(TWO, SIX), "qbar_of qd": lambda d: d.qbar_of(SIX, TWO),
+    "sigma z": lambda d: d.sigma(TWO),
+}
+
+
+@pytest.mark.parametrize("call", IDENTIFIER_CALLS, ids=list(IDENTIFIER_CALLS))
+def test_identifier_calls_name_the_argument_of_the_wrong_size(call):
+    d = nj.DnnIdentifier(nj.IdentifierConfig(6))
+    with pytest.raises(ValueError, match=rf"^{call.split()[1]}: expected 6 values, got 2$"):
+        IDENTIFIER_CALLS[call](d)
+    np.testing.assert_array_equal(d.qbar, np.zeros(6))  # nothing was measured
+
+
+@pytest.mark.parametrize("arg", ["q", "qd", "ref.q"])
+def test_controller_step_names_the_argument_of_the_wrong_size(arg):
+    q, qd = (TWO if arg == name else SIX for name in ("q", "qd"))
+    ref = nj.ReferenceSample(2 if arg == "ref.q" else 6)  # its fields share its size
+    with pytest.raises(ValueError, match=rf"^{re.escape(arg)}: expected 6 values, got 2$"):
+        nj.PDController(nj.PDConfig(6)).step(q, qd, ref, 1e-4)
+    with pytest.raises(ValueError, match=r"ReferenceSample\.qd: expected 6 values, got 2"):
+        nj.ReferenceSample(6).qd = TWO
+
+
 def test_references_of_n_joints():
     t = 0.7
     amplitude, frequency = np.array([1.0, 0.5, 2.0]), np.array([1.0, 2.0, 3.0])
@@ -412,8 +442,10 @@ def test_a_robot_inside_a_running_simulation_cannot_be_used_elsewhere(ur5):
     else:
         pytest.fail("the run never marked the robot in use")
     state = nc.RobotState(q=np.zeros(6), qd=np.zeros(6))
-    for call in (lambda: robot.step(state, np.zeros(6), 1e-4),
-                 lambda: robot.mass_matrix(np.zeros(6)),
+    z = np.zeros(6)
+    for call in (lambda: robot.step(state, z, 1e-4), lambda: robot.mass_matrix(z),
+                 lambda: robot.forward_dynamics(z, z, z), lambda: robot.inverse_dynamics(z, z, z),
+                 lambda: robot.coriolis_times_qd(z, z),
                  lambda: nj.simulate(nj.SimConfig(6, duration=0.01), robot,
                                      nj.PDController(nj.PDConfig(6)),
                                      nj.ConstantReference([0.0] * 6)),
@@ -485,8 +517,24 @@ def test_a_robot_scenario_refuses_configs_of_the_other_family_or_size(ur5):
         dataclasses.replace(good, reference=nj.SinusoidReference.paper())
     with pytest.raises(TypeError, match=r"Scenario\.sim must be a SimConfig, got SimConfig"):
         dataclasses.replace(nc.Scenario(), sim=nj.SimConfig(2))  # two-link arm, njoint sim
+    pd = nc.Scenario.paper("pd", arm=ur5)
+    with pytest.raises(ValueError, match=r"^Scenario\.observer: expected 6 joints .*got 2$"):
+        dataclasses.replace(pd, observer=nj.IdentifierConfig(2))
+    with pytest.raises(TypeError, match=r"Scenario\.observer must be an neurocore\.njoint\."
+                                        r"IdentifierConfig of 6 joints"):
+        dataclasses.replace(pd, observer=_core.IdentifierConfig())
     with pytest.raises(TypeError, match=r"Scenario\.arm must be an ArmParams or a RobotArm"):
         nc.Scenario(arm=_core.TwoLinkArm())
+
+
+@needs_robots
+def test_joints_without_a_usable_effort_limit_stay_unlimited(two_link):
+    # effort="0" is what a URDF without a real limit often says: not a torque limit of zero
+    urdf = two_link.urdf.replace('effort="100"', 'effort="0"', 1)
+    robot = nc.RobotArm.from_urdf_string(urdf, friction=PAPER_FRICTION)
+    np.testing.assert_array_equal(robot.effort_limits, [0.0, 100.0])
+    s = nc.Scenario.paper("hybrid", arm=robot)
+    np.testing.assert_array_equal(s.controller.safety.torque_limit, [np.inf, 100.0])
 
 
 @needs_data
@@ -612,6 +660,8 @@ def test_scenario_files_refuse_what_a_robot_cannot_take(ur5, two_link):
         nc.Scenario.from_toml_string('[arm]\nrobot = "ur5"\nnuu = 1.0\n')
     with pytest.raises(ValueError, match=r"^arm: give robot or urdf, not both"):
         nc.Scenario.from_toml_string('[arm]\nrobot = "ur5"\nurdf = "x.urdf"\n')
+    with pytest.raises(TypeError, match=r"^arm\.robot: expected a string, got 5"):
+        nc.Scenario.from_toml_string('[arm]\nrobot = 5\n')
     with pytest.raises(ValueError, match=r"^arm\.robot: unknown robot 'ur6'"):
         nc.Scenario.from_toml_string('[arm]\nrobot = "ur6"\n')
     with pytest.raises(ValueError, match=r"^reference: a sinusoid reference needs amplitude, "
