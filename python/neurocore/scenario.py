@@ -86,7 +86,7 @@ class Scenario:
                                 f"{type(value).__name__}")
             if m is _nj and not isinstance(value, types):
                 raise TypeError(
-                    f"Scenario.{what} must be {article} neurocore.njoint.{names} of {n} joints "
+                    f"Scenario.{what} must be a neurocore.njoint.{names} of {n} joints "
                     "for a RobotArm (Scenario.paper(arm=robot) builds one), got "
                     f"{type(value).__module__}.{type(value).__name__}")
             if m is _nj and value.n_joints != n:

@@ -520,7 +520,7 @@ def test_a_robot_scenario_refuses_configs_of_the_other_family_or_size(ur5):
     pd = nc.Scenario.paper("pd", arm=ur5)
     with pytest.raises(ValueError, match=r"^Scenario\.observer: expected 6 joints .*got 2$"):
         dataclasses.replace(pd, observer=nj.IdentifierConfig(2))
-    with pytest.raises(TypeError, match=r"Scenario\.observer must be an neurocore\.njoint\."
+    with pytest.raises(TypeError, match=r"Scenario\.observer must be a neurocore\.njoint\."
                                         r"IdentifierConfig of 6 joints"):
         dataclasses.replace(pd, observer=_core.IdentifierConfig())
     with pytest.raises(TypeError, match=r"Scenario\.arm must be an ArmParams or a RobotArm"):
