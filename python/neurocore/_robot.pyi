@@ -4,6 +4,7 @@ neurocore RobotArm: robots from URDF files simulated by Pinocchio (optional).
 from __future__ import annotations
 import collections.abc
 import neurocore._core
+import neurocore._core.njoint
 import numpy
 import numpy.typing
 import typing
@@ -138,10 +139,11 @@ class RobotState:
     @qd.setter
     def qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
-class RobotArm:
+class RobotArm(neurocore._core.njoint.Plant):
     """
-    A fixed-base robot from a URDF, M(q) q'' + C(q, q') q' + G(q) + F(q') = tau, simulated by Pinocchio with neurocore's friction F. Not for use by two threads at once (it owns one workspace); copy.copy gives another.
+    A fixed-base robot from a URDF, M(q) q'' + C(q, q') q' + G(q) + F(q') = tau, simulated by Pinocchio with neurocore's friction F: a neurocore.njoint.Plant, which neurocore.njoint.simulate() drives. Not for use by two threads at once (it owns one workspace); copy.copy gives another. Robots compare equal when their URDF text and config are; they pickle as both.
     """
+    __hash__: typing.ClassVar[None] = None
     @staticmethod
     def from_urdf(path: typing.Any, *, friction: typing.Any = None, payload: typing.Any = None, locked_joints: typing.Any = None, config: typing.Any = None) -> RobotArm:
         """
@@ -156,7 +158,15 @@ class RobotArm:
         ...
     def __deepcopy__(self, memo: dict) -> RobotArm:
         ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> tuple:
+        ...
+    def __ne__(self, arg0: typing.Any) -> bool:
+        ...
     def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
         ...
     def coriolis_times_qd(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
@@ -211,6 +221,16 @@ class RobotArm:
     def position_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         (n, 2) array of [lower, upper] joint positions from the URDF [rad or m].
+        """
+    @property
+    def urdf(self) -> str:
+        """
+        The URDF text the robot was built from.
+        """
+    @property
+    def urdf_path(self) -> typing.Any:
+        """
+        The absolute path of the URDF file it was built from (from_urdf), or None.
         """
     @property
     def velocity_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:

@@ -96,11 +96,11 @@ def test_disturbance_frequencies_state_their_different_units():
 
 
 def test_the_type_stubs_carry_the_field_docs():
-    # `make stubs` copies the docstrings into _core.pyi, where editors show them
-    stub = Path(_core.__file__).with_name("_core.pyi")
-    if not stub.exists():
-        stub = Path(__file__).resolve().parents[2] / "python" / "neurocore" / "_core.pyi"
-    text = stub.read_text()
+    # `make stubs` copies the docstrings into the _core stub package, where editors show them
+    stubs = Path(__file__).resolve().parents[2] / "python" / "neurocore" / "_core"
+    text = (stubs / "__init__.pyi").read_text()
+    njoint = (stubs / "njoint.pyi").read_text()
+    assert _core.njoint.HybridConfig.k.__doc__ in njoint, "njoint.HybridConfig.k: run make stubs"
     for cls, name in ((_core.HybridConfig, "k"), (_core.IdentifierConfig, "A"),
                       (_core.Disturbance, "random_bandwidth"), (_core.SimConfig, "dt")):
         assert getattr(cls, name).__doc__ in text, f"{cls.__name__}.{name}: run make stubs"

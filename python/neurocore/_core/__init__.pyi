@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'ArmState', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'IdentifierStructure', 'Integrator', 'PDConfig', 'PDController', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'Status', 'SwitchingLaw', 'TwoLinkArm', 'U1Regressor', 'cancel_runs', 'frequency_condition', 'is_fault', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
+from . import njoint
+__all__: list[str] = ['ArmParams', 'ArmState', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'IdentifierStructure', 'Integrator', 'PDConfig', 'PDController', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'Status', 'SwitchingLaw', 'TwoLinkArm', 'U1Regressor', 'cancel_runs', 'frequency_condition', 'is_fault', 'njoint', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
 class ConfigError(ValueError):
     pass
 class Status:
@@ -628,6 +629,11 @@ class IdentifierConfig:
     def leakage(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def n_joints(self) -> int:
+        """
+        The joint count every vector (n,) and matrix (n, n) field has.
+        """
+    @property
     def sigma_a(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         a_i of σ_i(z) = a_i / (1 + exp(-b_i z_i)) - c_i, eq. (6): the sigmoid's range, (n,) [dimensionless]
@@ -755,6 +761,9 @@ class DnnIdentifier:
         dead-zone flag s of the last step
         """
     @property
+    def n_joints(self) -> int:
+        ...
+    @property
     def qbar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         qbar = qd + Lambda q of the last measurement (2,) [rad/s]
@@ -819,6 +828,9 @@ class Reference:
         """
         q*, q*', q*'' at time t [s].
         """
+    @property
+    def n_joints(self) -> int:
+        ...
 class SinusoidReference(Reference):
     """
     q*_i = offset_i + amplitude_i sin(frequency_i t + phase_i).
@@ -1106,6 +1118,11 @@ class SafetyConfig:
     def measurement_bound(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def n_joints(self) -> int:
+        """
+        The joint count every vector (n,) and matrix (n, n) field has.
+        """
+    @property
     def recovery_ticks(self) -> int:
         """
         consecutive valid ticks that clear the fault-timeout latch; the last of them commands the normal torque [ticks]
@@ -1236,6 +1253,11 @@ class PDConfig:
     def kp(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def n_joints(self) -> int:
+        """
+        The joint count every vector (n,) and matrix (n, n) field has.
+        """
+    @property
     def safety(self) -> SafetyConfig:
         """
         SafetyConfig: torque limits and what a fault tick commands
@@ -1311,6 +1333,11 @@ class HybridConfig:
     def learning(self, arg1: bool) -> None:
         ...
     @property
+    def n_joints(self) -> int:
+        """
+        The joint count every vector (n,) and matrix (n, n) field has.
+        """
+    @property
     def neural_term(self) -> bool:
         """
         flag: False leaves W σ out of u1 (u1 = φ - A x*): the sliding-mode compensator alone
@@ -1362,6 +1389,9 @@ class Controller:
         """
         Like step(), but writes into out (a ControlOutput you keep) and returns its status: out.tau and the other fields are views, so a Python loop creates no array per tick.
         """
+    @property
+    def n_joints(self) -> int:
+        ...
 class PDController(Controller):
     """
     tau = -kp (q - q*) - kd (q' - q*').
@@ -1423,6 +1453,11 @@ class Disturbance:
     @constant.setter
     def constant(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
+    @property
+    def n_joints(self) -> int:
+        """
+        The joint count every vector (n,) and matrix (n, n) field has.
+        """
     @property
     def random_bandwidth(self) -> float:
         """
@@ -1557,6 +1592,11 @@ class SimConfig:
     def max_log_bytes(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
+    def n_joints(self) -> int:
+        """
+        The joint count every vector (n,) and matrix (n, n) field has.
+        """
+    @property
     def noise_std_q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         standard deviation of the Gaussian measurement noise on q, white at the control rate, (2,) [rad]
@@ -1603,7 +1643,7 @@ class SimConfig:
         """
 class SimLog:
     """
-    Recorded samples of one run; arrays are read-only views, time-major.
+    Recorded samples of one run; arrays are read-only views, time-major, n = joints: vectors (samples, n), W (samples, n, n).
     """
     @property
     def W(self) -> numpy.ndarray:
@@ -1614,6 +1654,11 @@ class SimLog:
     @property
     def flag_ticks(self) -> dict:
         ...
+    @property
+    def joints(self) -> int:
+        """
+        the joint count n of the run
+        """
     @property
     def q(self) -> numpy.ndarray:
         ...
@@ -1636,7 +1681,7 @@ class SimLog:
     def samples(self) -> int:
         ...
     @property
-    def sign_changes(self) -> tuple[int, int]:
+    def sign_changes(self) -> tuple:
         """
         per joint, sign changes of tau between consecutive ticks (zeros skipped), every tick
         """
