@@ -169,8 +169,10 @@ PYBIND11_MODULE(_robot, m) {
       .def_property_readonly(
           "urdf_path", [](const py::object& self) -> py::object { return self.attr("_urdf_path"); },
           "The absolute path of the URDF file it was built from (from_urdf), or None.")
-      .def_property_readonly("n_joints", &RobotArm::n_joints)
-      .def_property_readonly("joint_names", &RobotArm::joint_names)
+      .def_property_readonly("n_joints", &RobotArm::n_joints,
+                             "Unlocked 1-DoF joints, the size of q, q' and tau [count].")
+      .def_property_readonly("joint_names", &RobotArm::joint_names,
+                             "The unlocked joints' URDF names, in the order of q.")
       .def_property_readonly("name", &RobotArm::name, "The URDF's robot name.")
       .def_property_readonly("config", &RobotArm::config,
                              "The RobotArmConfig in use (nu and kappa of n_joints values).")

@@ -44,9 +44,22 @@ def properties(cls):
     return {name: p for name, p in vars(cls).items() if isinstance(p, property)}
 
 
+def example_of(cls):
+    """An instance to read field types from: the default one, an njoint type's at two joints,
+    or for RobotArm (built from a URDF) the shipped two-link arm."""
+    if cls.__name__ == "RobotArm":
+        from neurocore import robots
+
+        return robots.load("two_link")
+    try:
+        return cls()
+    except TypeError:  # an njoint type: built with its joint count
+        return cls(2)
+
+
 def default_of(cls, name):
     try:
-        return getattr(cls(), name)
+        return getattr(example_of(cls), name)
     except TypeError:  # no default constructor (the references): their fields are numbers
         return 0.0
 
