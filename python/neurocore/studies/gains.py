@@ -27,11 +27,18 @@ def discrete_gain_limit(k: float, dt: float = 1e-4, arm: Optional[_core.ArmParam
     config = _core.HybridConfig(k=k)
     if Qc is not None:
         config.Qc = Qc
-    pc_inv = np.linalg.eigvalsh(np.linalg.inv(_core.HybridController(config).Pc)).max()
     plant = _core.TwoLinkArm(arm if arm is not None else _core.ArmParams())
     m_inv = max(np.linalg.eigvalsh(np.linalg.inv(plant.mass_matrix([0.0, q2]))).max()
                 for q2 in np.linspace(-np.pi, np.pi, 73))
-    return k * pc_inv * m_inv * dt / 2
+    return layer_limit(k, _core.HybridController(config).Pc, m_inv, dt)
+
+
+def layer_limit(k: float, Pc: np.ndarray, m_inv_max: float, dt: float) -> float:
+    """k λmax(Pc⁻¹) m_inv_max dt / 2: the δ below which the boundary layer's gain
+    (k/δ) λmax(Pc⁻¹), acting through an inverse inertia up to m_inv_max = sup λmax(M⁻¹), is too
+    fast for an explicit step of dt (see :func:`discrete_gain_limit`)."""
+    pc_inv = np.linalg.eigvalsh(np.linalg.inv(np.asarray(Pc, dtype=float))).max()
+    return float(k * pc_inv * m_inv_max * dt / 2)
 
 
 def _log_edges(v: np.ndarray) -> tuple:

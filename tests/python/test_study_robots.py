@@ -1,0 +1,201 @@
+"""The robots study (neurocore.studies.robots): its rules for the reference and the gains,
+checked against the C++ reference and controller, the hand-written two-link arm, and the
+limits of the UR5 and the Panda. Without Pinocchio (or the robots' URDFs) the tests that need
+a RobotArm skip, saying why."""
+
+import math
+
+import numpy as np
+import pytest
+
+import neurocore as nc
+from neurocore import robots
+from neurocore.studies import robots as study
+
+try:
+    robots._extension()
+    HAVE_ROBOTS, WHY_NOT = True, ""
+except robots.RobotSupportUnavailable as err:
+    HAVE_ROBOTS, WHY_NOT = False, str(err)
+
+try:
+    robots.urdf_path("ur5")
+    HAVE_DATA, WHY_NO_DATA = True, ""
+except robots.RobotDataUnavailable as err:
+    HAVE_DATA, WHY_NO_DATA = False, str(err)
+
+needs_robots = pytest.mark.skipif(not HAVE_ROBOTS, reason=f"no RobotArm here: {WHY_NOT}")
+needs_data = pytest.mark.skipif(
+    not (HAVE_ROBOTS and HAVE_DATA), reason=WHY_NOT or f"no robot data: {WHY_NO_DATA}"
+)
+
+
+@pytest.fixture(scope="module")
+def designs():
+    if not (HAVE_ROBOTS and HAVE_DATA):
+        pytest.skip(WHY_NOT or f"no robot data: {WHY_NO_DATA}")
+    return {name: study.design(study.load_robot(name), name) for name in study.ROBOT_NAMES}
+
+
+# --- the design's formulas are the C++ ones ---------------------------------------------------
+
+
+def test_reference_samples_are_the_cpp_sinusoid():
+    a, w, phase, offset = [0.5, 0.3], [1.0, 2.5], [0.0, math.pi / 2], [0.2, -1.0]
+    ref = nc.SinusoidReference(a, w, phase, offset)
+    t = np.array([0.0, 0.37, 1.9, 7.5])
+    q, qd, qdd = study.reference_samples(np.array(offset), np.array(a), np.array(w),
+                                         np.array(phase), t)
+    for i, ti in enumerate(t):
+        s = ref.sample(ti)
+        np.testing.assert_allclose(q[i], s.q, rtol=0, atol=1e-15)
+        np.testing.assert_allclose(qd[i], s.qd, rtol=0, atol=1e-13)
+        np.testing.assert_allclose(qdd[i], s.qdd, rtol=0, atol=1e-13)
+
+
+def test_sliding_u1_is_the_controllers_u1():
+    # the sliding-only controller's u1 = φ - A x* does not depend on the measurement
+    config = nc.HybridConfig(neural_term=False)
+    config.identifier.A = np.diag([-2.0, -3.0])
+    config.identifier.Lambda = [1.0, 0.5]
+    rng = np.random.default_rng(3)
+    for _ in range(5):
+        q, qd, qdd = rng.uniform(-2, 2, (3, 2))
+        out = nc.HybridController(config).step(rng.uniform(-1, 1, 2), rng.uniform(-1, 1, 2),
+                                               nc.ReferenceSample(q=q, qd=qd, qdd=qdd), 1e-4)
+        u1 = study.sliding_u1(q[None], qd[None], qdd[None], config.identifier.A,
+                              config.identifier.Lambda)
+        np.testing.assert_allclose(u1[0], out.u1, rtol=1e-14, atol=1e-13)
+
+
+def test_layer_limit_is_the_gains_studys_discrete_limit():
+    from neurocore.studies import discrete_gain_limit
+    from neurocore.studies.gains import layer_limit
+
+    Pc = nc.HybridController(nc.HybridConfig()).Pc
+    # k λmax(Pc⁻¹) m dt / 2 with Pc = I/4: 10 · 4 · m · 1e-4 / 2
+    assert layer_limit(10.0, Pc, 3.0, 1e-4) == pytest.approx(10 * 4 * 3.0 * 1e-4 / 2, rel=1e-12)
+    arm = nc.TwoLinkArm()  # M depends on q2 only
+    m_inv = max(1 / np.linalg.eigvalsh(arm.mass_matrix([0.0, q2])).min()
+                for q2 in np.linspace(-np.pi, np.pi, 73))
+    assert discrete_gain_limit(10.0) == pytest.approx(layer_limit(10.0, Pc, m_inv, 1e-4),
+                                                      rel=1e-12)
+
+
+@needs_robots
+def test_mismatch_is_the_two_link_arms_inverse_dynamics_less_u1():
+    # Pinocchio's two-link URDF against the hand-written TwoLinkArm, and u1 in closed form:
+    # with A = -2 I and Λ = I, u1 = q*'' + 3 q*' + 2 q*
+    friction = dict(nu=[0.7, 0.3], kappa=[1.1, 0.4])
+    robot = robots.load("two_link", friction=friction)
+    arm = nc.TwoLinkArm(nc.ArmParams(**friction))
+    t = np.linspace(0.0, 7.0, 50)
+    q, qd, qdd = study.reference_samples(np.array([0.3, -0.4]), np.array([0.5, 0.8]),
+                                         np.array([1.0, 1.7]), np.array([0.0, 1.0]), t)
+    d = study.mismatch(robot, q, qd, qdd, -2.0 * np.eye(2), np.ones(2))
+    for i in range(len(t)):
+        expected = arm.inverse_dynamics(q[i], qd[i], qdd[i]) - (qdd[i] + 3 * qd[i] + 2 * q[i])
+        np.testing.assert_allclose(d[i], expected, rtol=0, atol=1e-9)
+
+
+# --- the rules on the UR5 and the Panda ---------------------------------------------------------
+
+
+@needs_data
+def test_nominal_pose_is_mid_range(designs):
+    np.testing.assert_array_equal(designs["ur5"].nominal, np.zeros(6))  # ±2π and ±π joints
+    panda = study.load_robot("panda")
+    lo, hi = panda.position_limits.T
+    np.testing.assert_allclose(designs["panda"].nominal, (lo + hi) / 2, rtol=0, atol=1e-15)
+    assert designs["panda"].nominal[3] == pytest.approx((-3.0718 - 0.0698) / 2, abs=1e-4)
+
+
+@needs_data
+@pytest.mark.parametrize("name", study.ROBOT_NAMES)
+def test_reference_stays_inside_the_position_and_speed_limits(designs, name):
+    d, robot = designs[name], study.load_robot(name)
+    lo, hi = robot.position_limits.T
+    t = np.random.default_rng(0).uniform(0, 100, 20000)  # times the design never looked at
+    q, qd, _ = d.reference(t)
+    room = np.minimum(d.nominal - lo, hi - d.nominal)
+    assert np.all(np.abs(q - d.nominal) <= room / 2 + 1e-12)  # half the room to the limits
+    assert np.all(np.abs(qd) <= robot.velocity_limits / 2 + 1e-12)
+    assert np.all(d.amplitude > 0.1)  # and the joints do move
+    assert len(d.amplitude) == robot.n_joints == {"ur5": 6, "panda": 7}[name]
+
+
+@needs_data
+@pytest.mark.parametrize("name", study.ROBOT_NAMES)
+def test_the_sliding_bound_covers_the_load_along_the_reference(designs, name):
+    d, robot = designs[name], study.load_robot(name)
+    t = np.random.default_rng(1).uniform(0, d.horizon, 3000)  # off the design's grid
+    q, qd, qdd = d.reference(t)
+    # the torque u2 has to give, at times between the grid's, stays within sup ‖d‖ (to 0.1 %)
+    load = np.linalg.norm(study.mismatch(robot, q, qd, qdd, d.A, d.Lambda), axis=1)
+    assert load.max() <= d.d_sup * 1.001
+    # on these arms gravity dominates it: the bound is above the gravity load everywhere, and
+    # the sliding term's capacity per joint is margin times that or more
+    gravity = np.array([np.linalg.norm(robot.gravity(x)) for x in q])
+    assert gravity.max() <= d.gravity_sup * 1.001 and d.gravity_sup <= d.d_sup
+    assert np.all(d.sliding_capacity() >= d.margin * gravity.max())
+    # k is Theorem 2's bound times the margin, Pc the controller's Lyapunov solution
+    np.testing.assert_allclose(d.A.T @ d.Pc + d.Pc @ d.A, -d.Qc, rtol=0, atol=1e-14)
+    assert d.k == pytest.approx(d.margin * np.linalg.eigvalsh(d.Pc).max() * d.d_sup, rel=1e-14)
+
+
+@needs_data
+def test_a_larger_margin_or_payload_gives_a_larger_k(designs):
+    ur5 = study.load_robot("ur5")
+    wider = study.design(ur5, margin=4.0)
+    base = designs["ur5"]
+    assert wider.k == pytest.approx(2 * base.k, rel=1e-14)
+    assert wider.delta_discrete == pytest.approx(2 * base.delta_discrete, rel=1e-14)
+    assert wider.delta == pytest.approx(2 * base.delta, rel=1e-14)  # the layer follows k
+    from neurocore import robots
+
+    heavy = robots.load("ur5", friction=study.friction_rule(ur5.effort_limits), payload=3.0)
+    loaded = study.design(heavy)
+    assert loaded.gravity_sup > base.gravity_sup + 3.0 * 9.81 * 0.5  # 3 kg, > 0.5 m out
+    assert loaded.k > base.k
+
+
+@needs_data
+@pytest.mark.parametrize("name", study.ROBOT_NAMES)
+def test_the_layer_and_pd_rules(designs, name):
+    d, robot = designs[name], study.load_robot(name)
+    t = np.linspace(0, d.horizon, 997)
+    q, _, _ = d.reference(t)
+    m_inv = max(1 / np.linalg.eigvalsh(robot.mass_matrix(x)).min() for x in q)
+    assert m_inv <= d.m_inv_max * 1.001
+    # δ_dt = k λmax(Pc⁻¹) sup λmax(M⁻¹) dt / 2, and δ = max(0.1, 2 δ_dt)
+    assert d.delta_discrete == pytest.approx(
+        d.k * np.linalg.eigvalsh(np.linalg.inv(d.Pc)).max() * d.m_inv_max * d.dt / 2, rel=1e-12)
+    assert d.delta == max(0.1, 2 * d.delta_discrete)
+    # the finding the summary states: on both arms the paper's δ = 0.1 is below the limit
+    assert d.delta_discrete > 0.1
+    # PD: critically damped on the heaviest inertia, kd at most half its discrete limit
+    assert d.m_heavy == pytest.approx(np.linalg.eigvalsh(robot.mass_matrix(d.nominal)).max())
+    assert d.kp == pytest.approx(d.kd**2 / (4 * d.m_heavy), rel=1e-12)
+    assert d.kd <= 1 / (d.dt * d.m_inv_max) * (1 + 1e-12)
+    assert d.pd_bandwidth <= 10.0
+    if d.pd_bandwidth < 10.0:  # lowered only as far as the cap needs
+        assert d.kd == pytest.approx(1 / (d.dt * d.m_inv_max), rel=1e-12)
+    np.testing.assert_array_equal(d.torque_limit, robot.effort_limits)
+    np.testing.assert_allclose(d.nu, 0.01 * robot.effort_limits, rtol=1e-15)
+    np.testing.assert_allclose(d.kappa, 0.02 * robot.effort_limits, rtol=1e-15)
+
+
+@needs_robots
+def test_on_the_paper_arm_the_papers_layer_is_wide_enough():
+    d = study.design(study.load_robot("two_link"), "two_link")
+    assert d.delta_discrete < 0.1 and d.delta == 0.1
+
+
+@needs_robots
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(margin=0.0), "margin"), (dict(dt=-1e-4), "dt"), (dict(frequency=np.nan), "frequency"),
+    (dict(limit_fraction=1.5), "limit_fraction"), (dict(amplitude=0.0), "amplitude"),
+])
+def test_bad_design_arguments_are_named(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        study.design(robots.load("two_link"), **kwargs)
