@@ -71,10 +71,19 @@ def _simulate(args) -> int:
 def _study(args) -> int:
     from concurrent.futures import ThreadPoolExecutor
 
-    from neurocore.studies import STUDIES, run_study
+    from neurocore.studies import STUDIES, run_study, unavailable
 
     if args.workers is not None and args.workers < 1:
         raise ValueError(f"--workers must be >= 1, got {args.workers}")
+    names = list(STUDIES) if args.name == "all" else [args.name]
+    missing = {name: unavailable(name) for name in names}
+    if args.name != "all" and missing[args.name] is not None:
+        raise ValueError(f"study {args.name} cannot run here: {missing[args.name]}")
+    names = [name for name in names if missing[name] is None]
+    if not args.quiet:  # `all` runs what this installation can run, and says what it left out
+        for name, why in missing.items():
+            if why is not None:
+                print(f"{name}: skipped, {why}", file=sys.stderr)
     client = None
     if args.dask:
         try:
@@ -90,7 +99,7 @@ def _study(args) -> int:
         executor = ThreadPoolExecutor(max_workers=args.workers) if args.workers else None
     try:
         with atomic_output(args.out) as out:  # every study of the command, or none
-            for name in list(STUDIES) if args.name == "all" else [args.name]:
+            for name in names:
                 result = run_study(name, out, large=args.large, executor=executor,
                                    progress=False if args.quiet else None)
                 if not args.quiet:
@@ -149,7 +158,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p.set_defaults(run=_simulate, parser=p)
 
-    p = sub.add_parser("study", help="noise, payload, gains or animate study: figures and tables")
+    p = sub.add_parser("study", help="noise, payload, gains, animate or robots study: figures "
+                       "and tables")
     p.add_argument("name", choices=(*STUDIES, "all"))
     p.add_argument("--out", default="out/studies", help="output folder (default: out/studies)")
     p.add_argument("--large", action="store_true", help="the bigger configuration (minutes)")

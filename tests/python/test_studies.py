@@ -153,11 +153,26 @@ def test_cli_study_wires_name_out_large_and_workers(tmp_path, monkeypatch, capsy
     assert isinstance(executor, ThreadPoolExecutor) and executor._max_workers == 1
     assert "payload: 0.1 s" in capsys.readouterr().out
     calls.clear()
+    monkeypatch.setattr(studies, "unavailable", lambda name: None)
     assert cli.main(["study", "all", "--out", str(tmp_path), "--quiet"]) == 0
     assert [c[0] for c in calls] == list(studies.STUDIES) and calls[0][3] is None
     assert capsys.readouterr().out == ""
     assert cli.main(["study", "gains", "--workers", "0"]) == 2
     assert "--workers" in capsys.readouterr().err
+
+
+def test_cli_study_skips_what_cannot_run_here_and_says_why(tmp_path, monkeypatch, capsys):
+    ran = []
+    monkeypatch.setattr(studies, "run_study", lambda name, out, **kw: ran.append(name) or
+                        studies.StudyResult(name, [], [], {}, 0.0, []))
+    monkeypatch.setattr(studies, "unavailable",
+                        lambda name: "no RobotArm here" if name == "robots" else None)
+    assert cli.main(["study", "robots", "--out", str(tmp_path / "a")]) == 2
+    assert "study robots cannot run here: no RobotArm here" in capsys.readouterr().err
+    assert ran == [] and not (tmp_path / "a").exists()
+    assert cli.main(["study", "all", "--out", str(tmp_path / "b")]) == 0
+    assert ran == [n for n in studies.STUDIES if n != "robots"]
+    assert "robots: skipped, no RobotArm here" in capsys.readouterr().err
 
 
 def test_a_study_runs_without_writing_and_writes_from_its_data(tmp_path):

@@ -5,6 +5,8 @@ run and a markdown summary: ``neurocore study NAME --out DIR [--large]``.
 - ``payload``: PD, sliding-only and hybrid over a Monte-Carlo range of payloads and frictions
 - ``gains``: tracking error and chattering over a grid of the sliding gain k and layer δ
 - ``animate``: the arm following the reference, as a GIF (or MP4)
+- ``robots``: PD, sliding-only and hybrid on the UR5 (6 joints) and the Panda (7 joints), gains
+  by documented rules (needs Pinocchio: ``pip install "neurocore[robots]"``)
 
 Each study is a module with a ``run_NAME(...)`` that runs and returns the data
 (:class:`StudyData`), a ``write_NAME(data, out)`` that writes its figures and tables, and
@@ -35,6 +37,16 @@ from neurocore.studies.noise import (
     write_noise,
 )
 from neurocore.studies.payload import CONTROLLERS, payload_study, run_payload, write_payload
+from neurocore.studies.robots import (
+    CASES,
+    ROBOT_NAMES,
+    RobotDesign,
+    StudyUnavailable,
+    robots_study,
+    run_robots,
+    write_robots,
+)
+from neurocore.studies.robots import unavailable_reason as _robots_unavailable
 
 #: name -> (function, keyword arguments of the large run)
 STUDIES: Dict[str, tuple] = {
@@ -42,7 +54,17 @@ STUDIES: Dict[str, tuple] = {
     "payload": (payload_study, dict(n_plants=5000, duration=10.0, settle_time=5.0)),
     "gains": (gains_study, dict(n=32)),
     "animate": (animate_study, dict(duration=20.0, fps=25)),
+    "robots": (robots_study, dict(duration=30.0, settle_time=5.0)),
 }
+
+#: name -> a function saying why that study cannot run here (None when it can)
+_REQUIREMENTS = {"robots": _robots_unavailable}
+
+
+def unavailable(name: str) -> Optional[str]:
+    """Why the study ``name`` cannot run in this installation, or None when it can."""
+    check = _REQUIREMENTS.get(name)
+    return None if check is None else check()
 
 
 def run_study(name: str, out, *, large: bool = False, executor=None,
@@ -58,9 +80,10 @@ def run_study(name: str, out, *, large: bool = False, executor=None,
 
 
 __all__ = [
-    "CONTROLLERS", "LOOPS", "LOST_THRESHOLD", "NOISE_LEVELS", "STRUCTURES", "STUDIES",
-    "StudyData", "StudyResult", "animate_study", "arm_points", "discrete_gain_limit",
-    "gains_study", "identification_truth", "noise_study", "payload_study", "run_animate",
-    "run_gains", "run_noise", "run_payload", "run_study", "write_animate", "write_gains",
-    "write_noise", "write_payload",
+    "CASES", "CONTROLLERS", "LOOPS", "LOST_THRESHOLD", "NOISE_LEVELS", "ROBOT_NAMES",
+    "STRUCTURES", "STUDIES", "RobotDesign", "StudyData", "StudyResult", "StudyUnavailable",
+    "animate_study", "arm_points", "discrete_gain_limit", "gains_study", "identification_truth",
+    "noise_study", "payload_study", "robots_study", "run_animate", "run_gains", "run_noise",
+    "run_payload", "run_robots", "run_study", "unavailable", "write_animate", "write_gains",
+    "write_noise", "write_payload", "write_robots",
 ]

@@ -30,13 +30,17 @@ The rules, applied by :func:`design` to any ``RobotArm``:
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
-from typing import Dict, Optional, Sequence, Tuple
+from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from neurocore import _core
+from neurocore import _core, plotting, report
+from neurocore.scenario import Scenario
+from neurocore.studies.common import StudyData, StudyResult
 from neurocore.studies.gains import layer_limit
+from neurocore.sweeps import sweep
 
 #: the robots of the default run (names of :data:`neurocore.robots.ROBOTS`)
 ROBOT_NAMES = ("ur5", "panda")
@@ -49,6 +53,11 @@ COULOMB_PER_EFFORT = 0.02
 PAPER_A = -2.0
 PAPER_LAMBDA = 1.0
 PAPER_DELTA = 0.1
+
+
+class StudyUnavailable(RuntimeError):
+    """The robots study needs a RobotArm (Pinocchio), the robots' URDFs and the n-joint
+    simulator; the message says which is missing."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -235,3 +244,294 @@ def design_notes(d: RobotDesign) -> Sequence[str]:
 
 def _vec(v) -> str:
     return "(" + ", ".join(f"{x:.3g}" for x in np.asarray(v).ravel()) + ")"
+
+
+# --- the runs -----------------------------------------------------------------------------------
+
+#: what runs on each robot: (label, controller kind, boundary layer: the rule's or the paper's)
+CASES = (
+    ("pd", "pd", None),
+    ("sliding", "sliding", "rule"),
+    ("hybrid", "hybrid", "rule"),
+    ("sliding, δ 0.1", "sliding", "paper"),
+    ("hybrid, δ 0.1", "hybrid", "paper"),
+)
+
+
+def unavailable_reason() -> Optional[str]:
+    """Why this study cannot run here (no RobotArm, no robot data, no n-joint simulator), or
+    None when it can."""
+    from neurocore import robots
+
+    try:
+        robots._extension()
+        robots.urdf_path(ROBOT_NAMES[0])
+    except (robots.RobotSupportUnavailable, robots.RobotDataUnavailable) as err:
+        return str(err)
+    if _njoint() is None:
+        return "this neurocore has no n-joint simulator (neurocore.njoint)"
+    return None
+
+
+def _njoint():
+    try:
+        from neurocore import njoint
+    except ImportError:
+        return None
+    return njoint
+
+
+def controller_config(d: RobotDesign, kind: str, layer: Optional[str] = None):
+    """The n-joint controller config of one case: ``kind`` "pd", "sliding" or "hybrid",
+    ``layer`` "rule" (δ of the design) or "paper" (δ = 0.1) for the sliding-mode ones; torque
+    limits from the effort limits for every kind."""
+    nj = _njoint()
+    n = d.n_joints
+    safety = nj.SafetyConfig(n, torque_limit=d.torque_limit)
+    if kind == "pd":
+        return nj.PDConfig(n, kp=d.kp, kd=d.kd, safety=safety)
+    if kind not in ("sliding", "hybrid") or layer not in ("rule", "paper"):
+        raise ValueError(f"no such case: kind {kind!r}, layer {layer!r}")
+    config = nj.HybridConfig(n, k=d.k, delta=d.delta if layer == "rule" else d.delta_paper,
+                             Qc=d.Qc, neural_term=kind == "hybrid", safety=safety)
+    config.identifier.A = d.A
+    config.identifier.Lambda = d.Lambda
+    config.validate()
+    return config
+
+
+def measure(result) -> Dict[str, object]:
+    """This study's numbers of one run beside SimResult.metrics(): per joint the peak abs(τ_i)
+    over the logged samples, the share of ticks the torque limits clipped, and ‖W‖_F and
+    ‖e‖ over time (every 10th logged sample), for the figures."""
+    ticks = max(int(result.ticks), 1)
+    step = 10
+    w = result.W.reshape(len(result.t), -1)
+    return {
+        "peak_torque_per_joint": [float(v) for v in np.max(np.abs(result.tau), axis=0)],
+        "torque_limited_share": result.flag_ticks.get("torque_limited", 0) / ticks,
+        "series_t": result.t[::step].copy(),
+        "series_w_norm": np.linalg.norm(w, axis=1)[::step],
+        "series_e_norm": np.linalg.norm(result.q - result.q_ref, axis=1)[::step],
+    }
+
+
+def _row(robot: str, label: str, kind: str, d: RobotDesign, delta, m: Dict[str, object],
+         duration: float) -> Dict[str, object]:
+    peak = np.asarray(m["peak_torque_per_joint"]) / d.torque_limit
+    switching = np.asarray(m["switching_frequency"], dtype=float)
+    return {
+        "robot": robot, "case": label, "controller": kind,
+        "k": None if kind == "pd" else d.k, "delta": delta,
+        "kp": d.kp if kind == "pd" else None, "kd": d.kd if kind == "pd" else None,
+        "rms_tracking_error": m["rms_tracking_error"],
+        "rms_per_joint": [float(v) for v in m["rms_tracking_error_per_joint"]],
+        "max_tracking_error": m["max_tracking_error"],
+        "peak_torque_over_limit": [float(v) for v in peak],
+        "peak_torque_over_limit_max": float(peak.max()),
+        "torque_limited_share": float(m["torque_limited_share"]),
+        "switching_frequency": [float(v) for v in switching],
+        "switching_frequency_max": float(switching.max()),
+        "chattering": m["torque_variation"] / duration,
+        "max_weight_norm": None if kind == "pd" else m["max_weight_norm"],
+        "final_weight_norm": None if kind == "pd" else m["final_weight_norm"],
+        "diverged": bool(m["diverged"]),
+    }
+
+
+def findings(rows, designs: Dict[str, RobotDesign]) -> list:
+    """The finding for each robot, as the numbers of ``rows`` say it, good or bad for the
+    paper's method."""
+    out = []
+    for robot, d in designs.items():
+        by = {r["case"]: r for r in rows if r["robot"] == robot}
+        pd_, sl, hy = by["pd"], by["sliding"], by["hybrid"]
+        ranked = sorted(by.values(), key=lambda r: (r["diverged"], r["rms_tracking_error"]))
+        words = [f"**{robot}**: lowest RMS error {ranked[0]['rms_tracking_error']:.3g} rad "
+                 f"({ranked[0]['case']})."]
+        ratio = hy["rms_tracking_error"] / pd_["rms_tracking_error"]
+        words.append(f"Hybrid {hy['rms_tracking_error']:.3g} rad against PD "
+                     f"{pd_['rms_tracking_error']:.3g} rad: "
+                     + (f"{1 / ratio:.3g} times better." if ratio < 1 else
+                        f"{ratio:.3g} times worse: here the paper's method does worse than PD."))
+        gain = sl["rms_tracking_error"] / hy["rms_tracking_error"]
+        words.append(f"The neural term {'lowers' if gain > 1 else 'raises'} the sliding-only "
+                     f"error by a factor {max(gain, 1 / gain):.3g} "
+                     f"({sl['rms_tracking_error']:.3g} → {hy['rms_tracking_error']:.3g} rad).")
+        bound = d.delta / d.Lambda.min()
+        worst = max(hy["rms_per_joint"])
+        words.append(f"Theorem 2 with the layer promises abs(e_i) ≲ δ/λ = {bound:.3g} rad; the "
+                     f"hybrid's worst joint has RMS {worst:.3g} rad.")
+        paper = by["hybrid, δ 0.1"]
+        words.append(
+            f"With the paper's δ = {d.delta_paper:g} (below δ_dt = {d.delta_discrete:.3g}) the "
+            f"hybrid's torque switches up to {paper['switching_frequency_max']:.3g} Hz (rule's "
+            f"δ: {hy['switching_frequency_max']:.3g} Hz), chattering "
+            f"{paper['chattering']:.3g} against {hy['chattering']:.3g} N m/s, RMS "
+            f"{paper['rms_tracking_error']:.3g} rad"
+            + (", and the run diverged." if paper["diverged"] else "."))
+        limited = [r["case"] for r in by.values() if r["torque_limited_share"] > 0.01]
+        if limited:
+            words.append("Torque limits clip more than 1 % of the ticks for: "
+                         + ", ".join(limited) + ".")
+        if hy["max_weight_norm"] is not None:
+            words.append(f"‖W‖_F of the hybrid reaches {hy['max_weight_norm']:.3g} "
+                         f"(ends at {hy['final_weight_norm']:.3g}).")
+        diverged = [r["case"] for r in by.values() if r["diverged"]]
+        if diverged:
+            words.append("Diverged: " + ", ".join(diverged) + ".")
+        out.append(" ".join(words))
+    return out
+
+
+def _bars(ax, rows, robot: str, key: str, cases) -> None:
+    """Grouped bars of a per-joint quantity: joints on x, one bar per case."""
+    by = {r["case"]: r for r in rows if r["robot"] == robot}
+    n = len(next(iter(by.values()))[key])
+    width = 0.8 / len(cases)
+    for j, case in enumerate(cases):
+        ax.bar(np.arange(n) + (j - (len(cases) - 1) / 2) * width, by[case][key], width,
+               label=case, color=f"C{j}")
+    ax.set_xticks(np.arange(n), [f"{i + 1}" for i in range(n)])
+    ax.set_xlabel("joint")
+    ax.grid(alpha=0.3, axis="y", which="both")
+
+
+def _figure(data: StudyData):
+    rows, cfg = data.rows, data.settings
+    names, cases = cfg["robots"], [c[0] for c in cfg["cases"]]
+    fig, ax = plotting.new_figure(3, len(names), size=(6.5 * len(names), 11))
+    ax = ax.reshape(3, len(names))
+    for col, robot in enumerate(names):
+        d = data.summary["designs"][robot]
+        _bars(ax[0, col], rows, robot, "rms_per_joint", cases)
+        ax[0, col].set_yscale("log")
+        ax[0, col].axhline(d.delta / d.Lambda.min(), color="k", ls=":", lw=1,
+                           label="δ/λ (rule's layer)")
+        ax[0, col].set_ylabel("RMS tracking error [rad]")
+        ax[0, col].set_title(f"{robot} ({d.n_joints} joints)")
+        _bars(ax[1, col], rows, robot, "peak_torque_over_limit", cases)
+        ax[1, col].axhline(1.0, color="k", ls="--", lw=1, label="effort limit")
+        ax[1, col].set_ylabel("peak abs(τ_i) / effort limit")
+        _bars(ax[2, col], rows, robot, "switching_frequency", cases)
+        ax[2, col].set_yscale("symlog", linthresh=1.0)
+        ax[2, col].set_ylabel("sign changes of τ_i per second [Hz]")
+    for r in range(3):
+        plotting.legend(ax[r, -1])
+    fig.suptitle(f"PD, sliding-only and hybrid on {', '.join(names)}: gains by rule, "
+                 f"{cfg['duration']:g} s runs, errors over t >= {cfg['settle_time']:g} s")
+    return fig
+
+
+def _series_figure(data: StudyData):
+    cfg, series = data.settings, data.summary["series"]
+    names, cases = cfg["robots"], [c for c in cfg["cases"]]
+    fig, ax = plotting.new_figure(2, len(names), size=(6.5 * len(names), 7.5))
+    ax = ax.reshape(2, len(names))
+    for col, robot in enumerate(names):
+        for j, (case, kind, _) in enumerate(cases):
+            s = series[robot][case]
+            ax[0, col].semilogy(s["t"], np.maximum(s["e_norm"], 1e-9), color=f"C{j}", lw=1,
+                                label=case)
+            if kind != "pd":
+                ax[1, col].plot(s["t"], s["w_norm"], color=f"C{j}", lw=1,
+                                ls="-" if kind == "hybrid" else "--", label=case)
+        ax[0, col].set_title(robot)
+        ax[0, col].set_ylabel("‖q - q*‖ [rad]")
+        ax[1, col].set_ylabel("‖W‖_F (sliding: its identifier, unused)")
+        ax[1, col].set_xlabel("t [s]")
+        for a in ax[:, col]:
+            a.grid(alpha=0.3, which="both")
+    plotting.legend(ax[0, -1])
+    plotting.legend(ax[1, -1])
+    fig.suptitle("Tracking error and network weights over time")
+    return fig
+
+
+def write_robots(data: StudyData, out) -> Tuple[List, List[str]]:
+    """robots.png, robots_time.png, robots.csv and robots.md into ``out``; returns
+    (files, notes)."""
+    out = report.prepare(out)
+    cfg, designs = data.settings, data.summary["designs"]
+    files = [report.save_figure(_figure(data), out / "robots.png"),
+             report.save_figure(_series_figure(data), out / "robots_time.png"),
+             report.write_csv(out / "robots.csv", data.rows)]
+    notes = [
+        f"{cfg['duration']:g} s runs at dt = {cfg['dt']:g} s (RK4), starting on the reference; "
+        f"errors over t >= {cfg['settle_time']:g} s. Every gain comes from the rules below "
+        "(neurocore.studies.robots), none tuned per robot: the reference is the mid-range pose "
+        "plus 0.5 rad (at most half the room to the limits and half the speed limit) at 1 rad/s "
+        "with phases i π/2; friction ν_i = 0.01 s/rad · τmax_i, κ_i = 0.02 τmax_i; torque "
+        "limits = URDF effort limits; A = −2 I, Λ = I, Qc = I as in the paper; "
+        f"k = {cfg['margin']:g} · λmax(Pc) · sup ‖d‖ (Theorem 2) with d = τ_ID(q*, q*', q*'') "
+        "− (φ − A x*) along the reference; δ = max(0.1, 2 δ_dt), δ_dt = k λmax(Pc⁻¹) "
+        "sup λmax(M⁻¹) dt / 2 the narrowest layer the step can carry; PD critically damped at "
+        "10 rad/s on λmax(M(q_nom)), kd capped at 1/(dt sup λmax(M⁻¹)).",
+    ]
+    for d in designs.values():
+        notes += list(design_notes(d))
+    notes += findings(data.rows, designs)
+    header = ["robot", "case", "δ", "RMS ‖e‖ [rad]", "RMS per joint [rad]",
+              "peak abs(τ)/limit", "limited ticks", "switching max [Hz]", "chattering [N m/s]",
+              "max ‖W‖_F", "diverged"]
+    table = [[r["robot"], r["case"], r["delta"], r["rms_tracking_error"], r["rms_per_joint"],
+              r["peak_torque_over_limit_max"], f"{100 * r['torque_limited_share']:.2g} %",
+              r["switching_frequency_max"], r["chattering"], r["max_weight_norm"],
+              r["diverged"]] for r in data.rows]
+    files.append(report.write_markdown(out / "robots.md",
+                                       "Study: the method on a 6- and a 7-joint arm", notes,
+                                       header, table, files[:2]))
+    return files, notes
+
+
+def run_robots(*, robots: Sequence[str] = ROBOT_NAMES, duration: float = 10.0,
+               settle_time: float = 2.0, dt: float = 1e-4, margin: float = 2.0,
+               executor=None, progress: Optional[bool] = None) -> StudyData:
+    """Every case of :data:`CASES` on every robot, gains by :func:`design`. Runs start on the
+    reference (q(0) = q*(0), q'(0) = q*'(0)). ``summary["designs"]`` holds each robot's
+    :class:`RobotDesign`, ``summary["series"][robot][case]`` its ‖e‖ and ‖W‖_F over time."""
+    if not 0 <= settle_time < duration:
+        raise ValueError(f"settle_time must be in [0, duration), got {settle_time!r}")
+    robots = list(robots)
+    if not robots:
+        raise ValueError("robots must name at least one robot")
+    reason = unavailable_reason()
+    if reason is not None:
+        raise StudyUnavailable(f"the robots study cannot run here: {reason}")
+    nj = _njoint()
+    designs, scenarios, keys = {}, [], []
+    for robot in robots:
+        arm = load_robot(robot)
+        d = designs[robot] = design(arm, robot, horizon=duration, dt=dt, margin=margin)
+        reference = nj.SinusoidReference(d.amplitude, d.frequency, d.phase, d.nominal)
+        q0, qd0, _ = d.reference([0.0])
+        for label, kind, layer in CASES:
+            sim = nj.SimConfig(d.n_joints, dt=dt, duration=duration, log_every=10,
+                               q0=q0[0], qd0=qd0[0])
+            scenarios.append(Scenario(name=f"{robot}/{label}",
+                                      controller=controller_config(d, kind, layer), arm=arm,
+                                      reference=reference, sim=sim, settle_time=settle_time))
+            keys.append((robot, label, kind, layer))
+    runs = sweep(scenarios, executor, progress=progress, measure=measure)
+    rows, series = [], {robot: {} for robot in robots}
+    for (robot, label, kind, layer), it in zip(keys, runs):
+        d = designs[robot]
+        delta = None if kind == "pd" else (d.delta if layer == "rule" else d.delta_paper)
+        rows.append(_row(robot, label, kind, d, delta, it.metrics, duration))
+        series[robot][label] = {"t": it.metrics["series_t"], "e_norm": it.metrics["series_e_norm"],
+                                "w_norm": it.metrics["series_w_norm"]}
+    settings = dict(robots=robots, cases=CASES, duration=duration, settle_time=settle_time,
+                    dt=dt, margin=margin)
+    return StudyData(rows, {"designs": designs, "series": series}, settings)
+
+
+def robots_study(out, *, robots: Sequence[str] = ROBOT_NAMES, duration: float = 10.0,
+                 settle_time: float = 2.0, dt: float = 1e-4, margin: float = 2.0,
+                 executor=None, progress: Optional[bool] = None) -> StudyResult:
+    """:func:`run_robots`, then :func:`write_robots` into ``out``."""
+    start = time.perf_counter()
+    data = run_robots(robots=robots, duration=duration, settle_time=settle_time, dt=dt,
+                      margin=margin, executor=executor, progress=progress)
+    files, notes = write_robots(data, out)
+    return StudyResult("robots", files, data.rows, data.summary, time.perf_counter() - start,
+                       notes)
