@@ -199,3 +199,30 @@ def test_on_the_paper_arm_the_papers_layer_is_wide_enough():
 def test_bad_design_arguments_are_named(kwargs, match):
     with pytest.raises(ValueError, match=match):
         study.design(robots.load("two_link"), **kwargs)
+
+
+# --- the report says what the numbers say -------------------------------------------------------
+
+
+def _fake_rows(robot, rms):
+    """One row per case with the given RMS errors (case -> rad), everything else plain."""
+    return [{"robot": robot, "case": case, "rms_tracking_error": rms[case],
+             "rms_per_joint": [rms[case]] * 2, "switching_frequency_max": 10.0,
+             "chattering": 1.0, "torque_limited_share": 0.0, "diverged": False,
+             "max_weight_norm": None if kind == "pd" else 2.0,
+             "final_weight_norm": None if kind == "pd" else 2.0}
+            for case, kind, _ in study.CASES]
+
+
+@needs_robots
+@pytest.mark.parametrize("hybrid, verdict", [(0.01, "10 times better"),
+                                             (0.5, "5 times worse: here the paper's method "
+                                                   "does worse than PD")])
+def test_findings_state_the_comparison_either_way(hybrid, verdict):
+    d = study.design(study.load_robot("two_link"), "arm")
+    rms = {"pd": 0.1, "sliding": 0.2, "hybrid": hybrid, "sliding, δ 0.1": 0.3,
+           "hybrid, δ 0.1": 0.4}
+    text, = study.findings(_fake_rows("arm", rms), {"arm": d})
+    assert verdict in text
+    assert text.startswith(f"**arm**: lowest RMS error {min(rms.values()):.3g} rad")
+    assert ("lowers" if hybrid < 0.2 else "raises") + " the sliding-only error" in text
