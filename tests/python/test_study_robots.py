@@ -3,6 +3,7 @@ checked against the C++ reference and controller, the hand-written two-link arm,
 limits of the UR5 and the Panda. Without Pinocchio (or the robots' URDFs) the tests that need
 a RobotArm skip, saying why."""
 
+import csv
 import math
 
 import numpy as np
@@ -28,6 +29,8 @@ needs_robots = pytest.mark.skipif(not HAVE_ROBOTS, reason=f"no RobotArm here: {W
 needs_data = pytest.mark.skipif(
     not (HAVE_ROBOTS and HAVE_DATA), reason=WHY_NOT or f"no robot data: {WHY_NO_DATA}"
 )
+WHY_NO_STUDY = study.unavailable_reason()
+needs_study = pytest.mark.skipif(WHY_NO_STUDY is not None, reason=str(WHY_NO_STUDY))
 
 
 @pytest.fixture(scope="module")
@@ -207,7 +210,8 @@ def test_bad_design_arguments_are_named(kwargs, match):
 def _fake_rows(robot, rms):
     """One row per case with the given RMS errors (case -> rad), everything else plain."""
     return [{"robot": robot, "case": case, "rms_tracking_error": rms[case],
-             "rms_per_joint": [rms[case]] * 2, "switching_frequency_max": 10.0,
+             "rms_per_joint": [rms[case]] * 2, "max_tracking_error": 2 * rms[case],
+             "switching_frequency_max": 10.0,
              "chattering": 1.0, "torque_limited_share": 0.0, "diverged": False,
              "max_weight_norm": None if kind == "pd" else 2.0,
              "final_weight_norm": None if kind == "pd" else 2.0}
@@ -226,3 +230,80 @@ def test_findings_state_the_comparison_either_way(hybrid, verdict):
     assert verdict in text
     assert text.startswith(f"**arm**: lowest RMS error {min(rms.values()):.3g} rad")
     assert ("lowers" if hybrid < 0.2 else "raises") + " the sliding-only error" in text
+
+
+# --- the runs -------------------------------------------------------------------------------------
+
+
+@needs_study
+@pytest.mark.parametrize("kind, layer", [("pd", None), ("sliding", "rule"), ("hybrid", "paper")])
+def test_controller_configs_carry_the_design(designs, kind, layer):
+    d = designs["panda"]
+    c = study.controller_config(d, kind, layer)
+    assert c.n_joints == 7
+    np.testing.assert_array_equal(c.safety.torque_limit, d.torque_limit)
+    if kind == "pd":
+        assert (c.kp, c.kd) == (d.kp, d.kd)
+        return
+    assert c.k == d.k and c.delta == (d.delta if layer == "rule" else 0.1)
+    assert c.neural_term == (kind == "hybrid")
+    np.testing.assert_array_equal(c.Qc, d.Qc)
+    np.testing.assert_array_equal(c.identifier.A, d.A)
+    np.testing.assert_array_equal(c.identifier.Lambda, d.Lambda)
+    # the controller's own Pc is the one the design's k was computed with
+    np.testing.assert_allclose(nc.njoint.HybridController(c).Pc, d.Pc, rtol=0, atol=1e-15)
+
+
+@pytest.fixture(scope="module")
+def ran(tmp_path_factory):
+    if WHY_NO_STUDY is not None:
+        pytest.skip(WHY_NO_STUDY)
+    out = tmp_path_factory.mktemp("robots")
+    return out, study.robots_study(out, duration=3.0, settle_time=1.0, progress=False)
+
+
+@needs_study
+def test_robots_study_writes_its_files_and_a_row_per_run(ran):
+    out, r = ran
+    assert sorted(p.name for p in r.files) == ["robots.csv", "robots.md", "robots.png",
+                                               "robots_time.png"]
+    with open(out / "robots.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert [(row["robot"], row["case"]) for row in rows] == \
+        [(robot, case[0]) for robot in study.ROBOT_NAMES for case in study.CASES]
+    for row in r.rows:
+        n = {"ur5": 6, "panda": 7}[row["robot"]]
+        assert len(row["rms_per_joint"]) == len(row["peak_torque_over_limit"]) == n
+        # the norm RMS is the root of the sum of the per-joint mean squares (theory §8)
+        assert row["rms_tracking_error"] == pytest.approx(
+            math.sqrt(sum(v * v for v in row["rms_per_joint"])), rel=1e-12)
+        assert not row["diverged"]
+    text = (out / "robots.md").read_text()
+    for d in r.summary["designs"].values():  # says how the gains were chosen, with the numbers
+        assert f"k = 2 · λmax(Pc) · sup ‖d‖ = {d.k:.3g}" in text
+        assert f"so δ = {d.delta:.3g}" in text and f"kp = {d.kp:.3g}" in text
+
+
+@needs_study
+def test_robots_study_findings(ran):
+    _, r = ran
+    by = {(row["robot"], row["case"]): row for row in r.rows}
+    for robot in study.ROBOT_NAMES:
+        d = r.summary["designs"][robot]
+        rms = {case[0]: by[robot, case[0]]["rms_tracking_error"] for case in study.CASES}
+        # the hybrid controller beats PD and the sliding term alone; alone, the sliding term at
+        # the layer the step allows is worse than PD
+        assert rms["hybrid"] < rms["pd"] / 3 and rms["hybrid"] < rms["sliding"] / 10
+        assert rms["sliding"] > rms["pd"]
+        assert by[robot, "hybrid"]["max_tracking_error"] < d.delta / d.Lambda.min()
+        for case in study.CASES:
+            row = by[robot, case[0]]
+            assert row["peak_torque_over_limit_max"] <= 1 + 1e-12  # the limits hold
+            if case[2] == "paper":
+                # below the discrete-time limit the layer is gone: some τ_i changes sign on
+                # about every tick (10 kHz), pinned at the torque limits
+                assert row["switching_frequency_max"] > 0.45 / d.dt
+                assert row["torque_limited_share"] > 0.5
+            else:
+                assert row["switching_frequency_max"] < 100.0
+                assert row["torque_limited_share"] == 0.0

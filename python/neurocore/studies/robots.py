@@ -354,14 +354,19 @@ def findings(rows, designs: Dict[str, RobotDesign]) -> list:
                      f"{pd_['rms_tracking_error']:.3g} rad: "
                      + (f"{1 / ratio:.3g} times better." if ratio < 1 else
                         f"{ratio:.3g} times worse: here the paper's method does worse than PD."))
+        alone = sl["rms_tracking_error"] / pd_["rms_tracking_error"]
+        words.append(f"The sliding term alone ({sl['rms_tracking_error']:.3g} rad) is "
+                     + (f"{1 / alone:.3g} times better than PD." if alone < 1 else
+                        f"{alone:.3g} times worse than PD."))
         gain = sl["rms_tracking_error"] / hy["rms_tracking_error"]
         words.append(f"The neural term {'lowers' if gain > 1 else 'raises'} the sliding-only "
                      f"error by a factor {max(gain, 1 / gain):.3g} "
                      f"({sl['rms_tracking_error']:.3g} → {hy['rms_tracking_error']:.3g} rad).")
         bound = d.delta / d.Lambda.min()
-        worst = max(hy["rms_per_joint"])
-        words.append(f"Theorem 2 with the layer promises abs(e_i) ≲ δ/λ = {bound:.3g} rad; the "
-                     f"hybrid's worst joint has RMS {worst:.3g} rad.")
+        worst = hy["max_tracking_error"]  # max ‖e‖ after settling, ≥ every abs(e_i)
+        verdict = "holds" if worst <= bound else "is exceeded"
+        words.append(f"The layer's ultimate bound abs(e_i) ≤ δ/λ = {bound:.3g} rad {verdict}: "
+                     f"the hybrid's max ‖e‖ after settling is {worst:.3g} rad.")
         paper = by["hybrid, δ 0.1"]
         words.append(
             f"With the paper's δ = {d.delta_paper:g} (below δ_dt = {d.delta_discrete:.3g}) the "
@@ -436,6 +441,11 @@ def _series_figure(data: StudyData):
             if kind != "pd":
                 ax[1, col].plot(s["t"], s["w_norm"], color=f"C{j}", lw=1,
                                 ls="-" if kind == "hybrid" else "--", label=case)
+        # the runs start on the reference: show the errors after settling, not the first ticks'
+        after = [s["e_norm"][s["t"] >= cfg["settle_time"]] for s in series[robot].values()]
+        low = min((a.min() for a in after if a.size), default=None)
+        if low is not None:
+            ax[0, col].set_ylim(bottom=max(low, 1e-12) / 3)
         ax[0, col].set_title(robot)
         ax[0, col].set_ylabel("‖q - q*‖ [rad]")
         ax[1, col].set_ylabel("‖W‖_F (sliding: its identifier, unused)")
