@@ -207,14 +207,16 @@ def test_bad_design_arguments_are_named(kwargs, match):
 # --- the report says what the numbers say -------------------------------------------------------
 
 
-def _fake_rows(robot, rms):
-    """One row per case with the given RMS errors (case -> rad), everything else plain."""
+def _fake_rows(robot, rms, w_end=2.0):
+    """One row per case with the given RMS errors (case -> rad), everything else plain; ‖W‖_F
+    2 half-way, w_end at the end."""
     return [{"robot": robot, "case": case, "rms_tracking_error": rms[case],
              "rms_per_joint": [rms[case]] * 2, "max_tracking_error": 2 * rms[case],
              "switching_frequency_max": 10.0,
              "chattering": 1.0, "torque_limited_share": 0.0, "diverged": False,
-             "max_weight_norm": None if kind == "pd" else 2.0,
-             "final_weight_norm": None if kind == "pd" else 2.0}
+             "max_weight_norm": None if kind == "pd" else 3.0,
+             "half_weight_norm": None if kind == "pd" else 2.0,
+             "final_weight_norm": None if kind == "pd" else w_end}
             for case, kind, _ in study.CASES]
 
 
@@ -230,6 +232,15 @@ def test_findings_state_the_comparison_either_way(hybrid, verdict):
     assert verdict in text
     assert text.startswith(f"**arm**: lowest RMS error {min(rms.values()):.3g} rad")
     assert ("lowers" if hybrid < 0.2 else "raises") + " the sliding-only error" in text
+    assert "2 half-way and 2 at the end, level over the second half" in text
+
+
+@needs_robots
+def test_findings_tell_a_weight_drift_from_a_plateau():
+    d = study.design(study.load_robot("two_link"), "arm")
+    rms = dict.fromkeys([case[0] for case in study.CASES], 0.1)
+    text, = study.findings(_fake_rows("arm", rms, w_end=2.2), {"arm": d})
+    assert "2 half-way and 2.2 at the end, still rising" in text
 
 
 # --- the runs -------------------------------------------------------------------------------------

@@ -303,15 +303,16 @@ def controller_config(d: RobotDesign, kind: str, layer: Optional[str] = None):
 def measure(result) -> Dict[str, object]:
     """This study's numbers of one run beside SimResult.metrics(): per joint the peak abs(τ_i)
     over the logged samples, the share of ticks the torque limits clipped, and ‖W‖_F and
-    ‖e‖ over time (every 10th logged sample), for the figures."""
+    ‖e‖ over time (every 10th logged sample), for the figures, and ‖W‖_F half-way through."""
     ticks = max(int(result.ticks), 1)
     step = 10
-    w = result.W.reshape(len(result.t), -1)
+    w_norm = np.linalg.norm(result.W.reshape(len(result.t), -1), axis=1)
     return {
+        "half_weight_norm": float(w_norm[len(w_norm) // 2]),  # to tell a plateau from a drift
         "peak_torque_per_joint": [float(v) for v in np.max(np.abs(result.tau), axis=0)],
         "torque_limited_share": result.flag_ticks.get("torque_limited", 0) / ticks,
         "series_t": result.t[::step].copy(),
-        "series_w_norm": np.linalg.norm(w, axis=1)[::step],
+        "series_w_norm": w_norm[::step],
         "series_e_norm": np.linalg.norm(result.q - result.q_ref, axis=1)[::step],
     }
 
@@ -334,6 +335,7 @@ def _row(robot: str, label: str, kind: str, d: RobotDesign, delta, m: Dict[str, 
         "switching_frequency_max": float(switching.max()),
         "chattering": m["torque_variation"] / duration,
         "max_weight_norm": None if kind == "pd" else m["max_weight_norm"],
+        "half_weight_norm": None if kind == "pd" else m["half_weight_norm"],
         "final_weight_norm": None if kind == "pd" else m["final_weight_norm"],
         "diverged": bool(m["diverged"]),
     }
@@ -380,8 +382,12 @@ def findings(rows, designs: Dict[str, RobotDesign]) -> list:
             words.append("Torque limits clip more than 1 % of the ticks for: "
                          + ", ".join(limited) + ".")
         if hy["max_weight_norm"] is not None:
-            words.append(f"‖W‖_F of the hybrid reaches {hy['max_weight_norm']:.3g} "
-                         f"(ends at {hy['final_weight_norm']:.3g}).")
+            half, end = hy["half_weight_norm"], hy["final_weight_norm"]
+            trend = ("still rising: the weight drift of the printed law (theory §7)"
+                     if end > 1.05 * half else "level over the second half")
+            words.append(f"‖W‖_F of the hybrid: from {d.n_joints} (W(0) = ones) to at most "
+                         f"{hy['max_weight_norm']:.3g}, {half:.3g} half-way and {end:.3g} at the "
+                         f"end, {trend}.")
         diverged = [r["case"] for r in by.values() if r["diverged"]]
         if diverged:
             words.append("Diverged: " + ", ".join(diverged) + ".")
