@@ -491,7 +491,7 @@ def write_robots(data: StudyData, out) -> Tuple[List, List[str]]:
               "peak abs(τ)/limit", "limited ticks", "switching max [Hz]", "chattering [N m/s]",
               "max ‖W‖_F", "diverged"]
     table = [[r["robot"], r["case"], r["delta"], r["rms_tracking_error"], r["rms_per_joint"],
-              r["peak_torque_over_limit_max"], f"{100 * r['torque_limited_share']:.2g} %",
+              r["peak_torque_over_limit_max"], f"{100 * r['torque_limited_share']:.3g} %",
               r["switching_frequency_max"], r["chattering"], r["max_weight_norm"],
               r["diverged"]] for r in data.rows]
     files.append(report.write_markdown(out / "robots.md",
