@@ -208,10 +208,14 @@ class RobotArm(neurocore._core.njoint.Plant):
         """
     @property
     def joint_names(self) -> list[str]:
-        ...
+        """
+        The unlocked joints' URDF names, in the order of q.
+        """
     @property
     def n_joints(self) -> int:
-        ...
+        """
+        Unlocked 1-DoF joints, the size of q, q' and tau [count].
+        """
     @property
     def name(self) -> str:
         """
