@@ -12,7 +12,8 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def _mutants():
-    spec = importlib.util.spec_from_file_location("neurocore_mutants", ROOT / "tests" / "mutants.py")
+    path = ROOT / "tests" / "mutants.py"
+    spec = importlib.util.spec_from_file_location("neurocore_mutants", path)
     module = importlib.util.module_from_spec(spec)
     sys.modules[spec.name] = module  # dataclasses look their module up while the class is built
     spec.loader.exec_module(module)
