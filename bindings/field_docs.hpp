@@ -161,34 +161,34 @@ inline constexpr FieldDoc kFieldDocs[] = {
     {"SampledReference", "times", "the sample times t, strictly increasing, (N,) [s]"},
     {"SampledReference", "values", "q* at the sample times, (N, n) [rad]"},
 
-    // SimConfig and Disturbance (theory §5, §9.2; the two-link simulator: shapes (2,))
+    // SimConfig and Disturbance (theory §5, §9.2; shapes (n,): 2 for the two-link simulator)
     {"SimConfig", "dt", "control and integration step, at most 1e-2 (1e-4: 10 kHz) [s]"},
     {"SimConfig", "duration", "simulated time [s]"},
     {"SimConfig", "log_every", "record every log_every-th tick [ticks]"},
     {"SimConfig", "integrator", "Integrator of the plant: rk4 (the default) or "
                                 "semi_implicit_euler; the torque is held over the step"},
-    {"SimConfig", "q0", "q(0): initial joint angles, (2,) [rad]"},
-    {"SimConfig", "qd0", "q'(0): initial joint velocities, (2,) [rad/s]"},
+    {"SimConfig", "q0", "q(0): initial joint angles, (n,) [rad]"},
+    {"SimConfig", "qd0", "q'(0): initial joint velocities, (n,) [rad/s]"},
     {"SimConfig", "noise_std_q", "standard deviation of the Gaussian measurement noise on q, "
-                                 "white at the control rate, (2,) [rad]"},
+                                 "white at the control rate, (n,) [rad]"},
     {"SimConfig", "noise_std_qd", "standard deviation of the Gaussian measurement noise on q', "
-                                  "(2,) [rad/s]"},
+                                  "(n,) [rad/s]"},
     {"SimConfig", "disturbance", "Disturbance: the external joint torque d(t) on the plant "
                                  "(the controller and identifier do not see it)"},
     {"SimConfig", "seed", "seeds the measurement noise and the random disturbance (an "
                           "integer, dimensionless)"},
     {"SimConfig", "max_log_bytes", "cap on the log, which is allocated before the loop: a run "
                                    "whose log needs more is refused (default 4 GiB) [bytes]"},
-    {"Disturbance", "constant", "constant torque, (2,) [N m]"},
+    {"Disturbance", "constant", "constant torque, (n,) [N m]"},
     {"Disturbance", "sine_amplitude", "amplitude of the sine torque sine_amplitude_i "
-                                      "sin(sine_frequency_i t), (2,) [N m]"},
+                                      "sin(sine_frequency_i t), (n,) [N m]"},
     {"Disturbance", "sine_frequency", "angular frequency ω_i of the sine torque sin(ω_i t), in "
-                                      "rad/s, not Hz (ω = 2π f), (2,) [rad/s]"},
-    {"Disturbance", "step", "step torque, applied from step_time on, (2,) [N m]"},
+                                      "rad/s, not Hz (ω = 2π f), (n,) [rad/s]"},
+    {"Disturbance", "step", "step torque, applied from step_time on, (n,) [N m]"},
     {"Disturbance", "step_time", "time the step torque starts [s]"},
     {"Disturbance", "random_std", "stationary standard deviation of the band-limited Gaussian "
                                   "torque (first-order filtered white noise), 0 is off, "
-                                  "(2,) [N m]"},
+                                  "(n,) [N m]"},
     {"Disturbance", "random_bandwidth", "corner frequency f_c of the random torque's "
                                         "first-order filter, in Hz, not rad/s (its correlation "
                                         "at a lag h is exp(-2π f_c h)) [Hz]"},

@@ -117,3 +117,16 @@ def test_the_type_stubs_carry_the_field_docs():
     for cls, name in ((_core.HybridConfig, "k"), (_core.IdentifierConfig, "A"),
                       (_core.Disturbance, "random_bandwidth"), (_core.SimConfig, "dt")):
         assert getattr(cls, name).__doc__ in text, f"{cls.__name__}.{name}: run make stubs"
+
+
+def test_njoint_field_docs_give_shapes_in_n_not_two():
+    """The table serves the n-joint classes too: their docs say (n,) and (n, n), never a
+    two-joint shape."""
+    from neurocore._core import njoint
+
+    classes = [cls for cls in vars(njoint).values() if isinstance(cls, type)]
+    docs = {f"{cls.__name__}.{name}": p.__doc__ or ""
+            for cls in classes for name, p in properties(cls).items()}
+    assert "SimConfig.q0" in docs and "Disturbance.constant" in docs
+    bad = {k: d for k, d in docs.items() if "(2," in d or "(2, 2)" in d}
+    assert not bad, bad
