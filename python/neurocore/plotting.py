@@ -23,14 +23,14 @@ LAYOUTS = {"overview": (4, 2, (11, 11)), "tracking": (2, 1, (8, 6)),
 
 def layout(kind: str, n: int = 2):
     """(rows, columns, figure size) of a kind for n joints: "tracking" and "identification"
-    have a panel per joint; the overview of n != 2 joints has four panels (tracking,
-    torque, weights, identification), each with a line per joint."""
+    have a panel per joint; the overview of n != 2 joints has five panels (tracking, tracking
+    error e = q - q*, torque, weights, identification), each with a line per joint."""
     if n == 2:
         return LAYOUTS[kind]
     if kind in ("tracking", "identification"):
         return (n, 1, (8.0, 1.2 + 1.6 * n))
     if kind == "overview":
-        return (2, 2, (13, 8))
+        return (3, 2, (13, 11))
     return LAYOUTS[kind]
 #: the kinds drawn on one pair of axes, which ``ax=`` can take
 SINGLE_PANEL = ("tracking_error", "torque", "weights")
@@ -70,6 +70,17 @@ def joint_error(ax, r, joint: int):
     ax.axhline(0.0, color="0.35", lw=0.8)
     ax.set_xlabel("t [s]")
     ax.set_ylabel(f"e{joint + 1} = q{joint + 1} - q*{joint + 1} [rad]")
+    ax.grid(alpha=0.3)
+    legend(ax)
+
+
+def all_errors(ax, r):
+    """e = q - q* of every joint on one axes, a line per joint."""
+    for j in range(r.tracking_error.shape[1]):
+        ax.plot(r.t, r.tracking_error[:, j], lw=1.0, label=f"e{j + 1}")
+    ax.axhline(0.0, color="0.35", lw=0.8)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("e = q - q* [rad]")
     ax.grid(alpha=0.3)
     legend(ax)
 
@@ -135,9 +146,11 @@ def _draw(r, kind: str, axes) -> None:
         axes[0].figure.suptitle(f"neurocore: {r.scenario.name}")
     elif kind == "overview":
         all_joints(axes[0], r.t, r.q, r.q_ref, "q", "q*", "rad")
-        torque(axes[1], r)
-        weights(axes[2], r)
-        all_joints(axes[3], r.t, r.xhat, r.qbar, "x̂", "q̄", "rad/s")
+        all_errors(axes[1], r)
+        torque(axes[2], r)
+        weights(axes[3], r)
+        all_joints(axes[4], r.t, r.xhat, r.qbar, "x̂", "q̄", "rad/s")
+        axes[5].remove()  # five panels on a 3 x 2 grid
         axes[0].figure.suptitle(f"neurocore: {r.scenario.name} ({n} joints)")
     elif kind in ("tracking", "identification"):
         for j in range(n):

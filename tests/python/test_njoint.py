@@ -611,7 +611,21 @@ def test_a_robot_result_plots_a_line_per_joint(ur5_result):
     assert [line.get_label() for line in torque.axes[0].lines] == [f"τ{j}" for j in range(1, 7)]
     assert len(ur5_result.plot("tracking", fig=Figure()).axes) == 6
     overview = ur5_result.plot("overview", fig=Figure())
-    assert [len(ax.lines) for ax in overview.axes] == [12, 6, 36, 12]
+    # tracking, error (and its zero line), torque, weights, identification
+    assert [len(ax.lines) for ax in overview.axes] == [12, 7, 6, 36, 12]
+
+
+@needs_data
+def test_a_robot_overview_has_a_tracking_error_panel_with_a_line_per_joint(ur5_result):
+    from matplotlib.figure import Figure
+
+    panel = ur5_result.plot("overview", fig=Figure()).axes[1]
+    assert panel.get_ylabel() == "e = q - q* [rad]"
+    for j in range(6):
+        line, = [ln for ln in panel.lines if ln.get_label() == f"e{j + 1}"]
+        np.testing.assert_array_equal(line.get_xdata(), ur5_result.t)
+        np.testing.assert_array_equal(line.get_ydata(),
+                                      ur5_result.q[:, j] - ur5_result.q_ref[:, j])
 
 
 # --- scenario files ----------------------------------------------------------------------------
