@@ -179,7 +179,7 @@ Over the logged samples t_k >= t_s (settle time, 5 s), with e = q - q* and Δ = 
   Σ_k Σ_i |τ_i(t_k) - τ_i(t_k-1)| over every tick [N m]; `switching_frequency` = sign changes
   of τ_i per second over every tick, per joint [Hz].
 - `max_weight_norm` = max_k ‖W_k‖_F (Frobenius), `max_weight_element` = max_k max_ij |W_ij|
-  (dimensionless)."""
+  [rad/s²] (σ is dimensionless)."""
 
 
 def report(metrics: Dict[str, dict], verdicts_: List[Verdict], findings: Dict[str, object],

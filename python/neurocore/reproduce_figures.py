@@ -101,7 +101,7 @@ def long_horizon_weights(results: Dict[str, SimResult]):
     for a, title in ((ax[0], "printed learning law"), (ax[1], "σ-modification")):
         a.set_title(f"‖W‖_F, {title}")
         a.set_xlabel("t [s]")
-        a.set_ylabel("‖W‖_F (dimensionless)")
+        a.set_ylabel("‖W‖_F [rad/s²]")
         a.grid(alpha=0.3)
         a.legend(loc="lower right", fontsize=8)
     return fig

@@ -92,7 +92,8 @@ class SimResult:
           max_k abs(e_kj) [rad];
         - the same four for Δ (``*_identification_error*``) [rad/s], None without an identifier;
         - ``max_weight_norm`` and ``final_weight_norm``: ‖W‖_F (Frobenius), and
-          ``max_weight_element`` = max abs(W_ij), over every logged sample (dimensionless);
+          ``max_weight_element`` = max abs(W_ij), over every logged sample [rad/s²] (σ is
+          dimensionless);
         - ``peak_torque`` = max abs(τ_i) over the logged samples [N m];
         - ``torque_variation`` = Σ over every tick and joint of abs(τ_k - τ_(k-1)) [N m];
         - ``switching_frequency`` [i]: sign changes of τ_i between ticks, every tick, per second

@@ -454,7 +454,7 @@ def _series_figure(data: StudyData):
             ax[0, col].set_ylim(bottom=max(low, 1e-12) / 3)
         ax[0, col].set_title(robot)
         ax[0, col].set_ylabel("‖q - q*‖ [rad]")
-        ax[1, col].set_ylabel("‖W‖_F (sliding: its identifier, unused)")
+        ax[1, col].set_ylabel("‖W‖_F [rad/s²] (sliding: its identifier, unused)")
         ax[1, col].set_xlabel("t [s]")
         for a in ax[:, col]:
             a.grid(alpha=0.3, which="both")
