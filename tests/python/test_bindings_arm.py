@@ -44,7 +44,7 @@ def energy_first_principles(p, q, qd):
     return kinetic, potential
 
 
-def spec_friction(p, qd):
+def theory_friction(p, qd):
     return np.asarray(p.nu) * qd + np.asarray(p.kappa) * np.sign(qd)
 
 
@@ -93,7 +93,7 @@ def test_inverse_then_forward_dynamics_round_trip():
         np.testing.assert_allclose(arm.forward_dynamics(q, qd, tau), qdd, rtol=0, atol=1e-12)
         # and the terms are the ones docs/theory.md section 2 names
         expected = (arm.mass_matrix(q) @ qdd + arm.coriolis_matrix(q, qd) @ qd + arm.gravity(q)
-                    + spec_friction(arm.params, qd))
+                    + theory_friction(arm.params, qd))
         np.testing.assert_allclose(tau, expected, rtol=1e-14, atol=1e-12)
 
 

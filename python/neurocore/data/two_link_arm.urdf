@@ -5,7 +5,8 @@
 
      Inertia about the centre of mass of a solid cylinder whose axis is x: m r^2/2 about x, and
      m (r^2/4 + l^2/12) about the transverse axes y and z; with the parallel-axis term m (l/2)^2
-     the inertia about the joint axis z is m (r^2/4 + l^2/3), the term of the spec's M11 and M22.
+     the inertia about the joint axis z is m (r^2/4 + l^2/3), the term of M11 and M22 in
+     docs/theory.md section 2.
        link1: ixx = 0.8 * 0.125 = 0.1,  iyy = izz = 0.8 * (1/16 + 1/12) = 7/60
        link2: ixx = 2.3 * 0.125 = 0.2875, iyy = izz = 2.3 * (1/16 + 1/12) = 2.3 * 7/48
 
