@@ -23,8 +23,8 @@ FORMAT = "neurocore.SimResult/1"
 
 
 def to_pandas(result):
-    """A DataFrame indexed by time ``t`` [s]: ``q_1, q_2, qd_1, ..., tau_2`` (joint numbering
-    from 1), ``W_1_1 ... W_2_2`` (row, column), ``s`` and ``status``."""
+    """A DataFrame indexed by time ``t`` [s]: ``q_1 ... q_n, qd_1, ..., tau_n`` for n joints
+    (numbered from 1), ``W_1_1 ... W_n_n`` (row, column), ``s`` and ``status``."""
     try:
         import pandas as pd
     except ImportError:
@@ -46,8 +46,8 @@ def to_pandas(result):
 
 
 def to_xarray(result):
-    """An ``xarray.Dataset`` over dims ``time`` [s], ``joint`` (1, 2) and for ``W`` ``row`` and
-    ``col`` (1, 2); the run's scalars and its scenario (TOML text) are attributes."""
+    """An ``xarray.Dataset`` over dims ``time`` [s], ``joint`` (1 ... n) and for ``W`` ``row``
+    and ``col`` (1 ... n); the run's scalars and its scenario (TOML text) are attributes."""
     try:
         import xarray as xr
     except ImportError:

@@ -23,8 +23,8 @@ PAPER_CONTROLLERS = get_args(ControllerName)
 StructureName = Literal["parallel", "series_parallel"]
 
 #: The fields of the C++ SimConfig (dt, duration, log_every, integrator, q0, qd0, noise_std_q,
-#: noise_std_qd, disturbance, seed), read from the binding, not typed here again (njoint's
-#: SimConfig has the same).
+#: noise_std_qd, disturbance, seed, max_log_bytes), read from the binding, not typed here again
+#: (njoint's SimConfig has the same).
 SIM_FIELDS = tuple(_core.SimConfig().__getstate__())
 
 # the fields holding a bound config (mutable): a Scenario keeps copies of its own

@@ -6,7 +6,8 @@ run and a markdown summary: ``neurocore study NAME --out DIR [--large]``.
 - ``gains``: tracking error and chattering over a grid of the sliding gain k and layer δ
 - ``animate``: the arm following the reference, as a GIF (or MP4)
 - ``robots``: PD, sliding-only and hybrid on the UR5 (6 joints) and the Panda (7 joints), gains
-  by documented rules (needs Pinocchio: ``pip install "neurocore[robots]"``)
+  by documented rules (needs neurocore built with Pinocchio: see the README's section
+  "Robots from URDF")
 
 Each study is a module with a ``run_NAME(...)`` that runs and returns the data
 (:class:`StudyData`), a ``write_NAME(data, out)`` that writes its figures and tables, and
