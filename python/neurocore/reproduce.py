@@ -93,11 +93,17 @@ def verdicts(results: Dict[str, SimResult]) -> List[Verdict]:
     return out
 
 
+def u2_bound(k: float, Pc) -> np.ndarray:
+    """The largest abs(u2_i) that u2 = -k Pc⁻¹ sw can give with every abs(sw_j) <= 1, per joint:
+    k Σ_j abs((Pc⁻¹)_ij) [N m]; k / Pc_ii for a diagonal Pc (the paper's Pc = I/4: 4k)."""
+    return k * np.abs(np.linalg.inv(np.asarray(Pc, dtype=float))).sum(axis=1)
+
+
 def saturation(r: SimResult) -> float:
     """Fraction of samples (t >= settle time) on which u2 sits at its bound k Pc⁻¹ on some
     joint, i.e. Δ* is outside the boundary layer."""
     c = r.scenario.controller
-    bound = np.abs(np.diag(_core.HybridController(c).Pc)) ** -1 * c.k
+    bound = u2_bound(c.k, _core.HybridController(c).Pc)
     after = r.t >= r.scenario.settle_time
     return float(np.mean(np.any(np.abs(r.u2[after]) >= bound * (1 - 1e-12), axis=1)))
 
@@ -107,7 +113,7 @@ def regressor_gap(r: SimResult) -> Tuple[np.ndarray, float]:
     are along the run (the identifier's own σ of the hybrid config). Returns its RMS per joint
     [N m] and the fraction of samples on which it exceeds u2's bound k Pc⁻¹ on some joint."""
     c = r.scenario.controller
-    bound = np.abs(np.diag(_core.HybridController(c).Pc)) ** -1 * c.k
+    bound = u2_bound(c.k, _core.HybridController(c).Pc)
     sigma = _core.DnnIdentifier(c.identifier).sigma
     after = np.flatnonzero(r.t >= r.scenario.settle_time)
     gap = np.array([r.W[i] @ (sigma(r.qbar[i]) - sigma(r.xhat[i])) for i in after])

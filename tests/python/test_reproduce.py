@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from neurocore import Scenario, U1Regressor, cli, reproduce, simulate
+from neurocore import Scenario, U1Regressor, _core, cli, reproduce, simulate
 
 EXPECTED_FIGURES = {
     "fig2_identification_q1.png", "fig3_identification_q2.png",
@@ -110,6 +110,15 @@ def test_regressor_gap_is_the_difference_of_the_two_u1_terms():
     np.testing.assert_allclose(rms, np.sqrt(np.mean(gap**2, axis=0)), rtol=1e-12)
     assert above == np.mean(np.any(np.abs(gap) > 4 * s.controller.k, axis=1))
     assert rms.min() > 0.1  # x̂ ≠ q̄: the two terms differ on this run
+
+
+def test_u2_bound_is_the_largest_u2_the_law_can_give():
+    # u2 = -k Pc⁻¹ sw, abs(sw_j) <= 1: the paper's Pc = I/4 gives 4k; for Pc = [[2, 1], [1, 2]],
+    # Pc⁻¹ = [[2, -1], [-1, 2]] / 3, the largest abs(u2_i) is k (2 + 1) / 3 = k (sw = ±(1, -1))
+    Pc = _core.HybridController(_core.HybridConfig()).Pc
+    np.testing.assert_allclose(reproduce.u2_bound(5.0, Pc), [20.0, 20.0], rtol=1e-15)
+    np.testing.assert_allclose(reproduce.u2_bound(5.0, [[2.0, 1.0], [1.0, 2.0]]), [5.0, 5.0],
+                               rtol=1e-14)
 
 
 def test_strict_fails_exactly_when_a_claim_does_not_hold(out, tmp_path):

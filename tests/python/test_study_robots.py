@@ -43,32 +43,24 @@ def designs():
 # --- the design's formulas are the C++ ones ---------------------------------------------------
 
 
-def test_reference_samples_are_the_cpp_sinusoid():
-    a, w, phase, offset = [0.5, 0.3], [1.0, 2.5], [0.0, math.pi / 2], [0.2, -1.0]
-    ref = nc.SinusoidReference(a, w, phase, offset)
+def test_reference_samples_are_the_sinusoid_in_closed_form():
+    a, w, phase, offset = (np.array(v) for v in ([0.5, 0.3], [1.0, 2.5], [0.0, math.pi / 2],
+                                                  [0.2, -1.0]))
     t = np.array([0.0, 0.37, 1.9, 7.5])
-    q, qd, qdd = study.reference_samples(np.array(offset), np.array(a), np.array(w),
-                                         np.array(phase), t)
-    for i, ti in enumerate(t):
-        s = ref.sample(ti)
-        np.testing.assert_allclose(q[i], s.q, rtol=0, atol=1e-15)
-        np.testing.assert_allclose(qd[i], s.qd, rtol=0, atol=1e-13)
-        np.testing.assert_allclose(qdd[i], s.qdd, rtol=0, atol=1e-13)
+    q, qd, qdd = study.reference_samples(offset, a, w, phase, t)
+    angle = w * t[:, None] + phase
+    np.testing.assert_allclose(q, offset + a * np.sin(angle), rtol=0, atol=1e-15)
+    np.testing.assert_allclose(qd, a * w * np.cos(angle), rtol=0, atol=1e-13)
+    np.testing.assert_allclose(qdd, -a * w**2 * np.sin(angle), rtol=0, atol=1e-13)
 
 
-def test_sliding_u1_is_the_controllers_u1():
-    # the sliding-only controller's u1 = φ - A x* does not depend on the measurement
-    config = nc.HybridConfig(neural_term=False)
-    config.identifier.A = np.diag([-2.0, -3.0])
-    config.identifier.Lambda = [1.0, 0.5]
-    rng = np.random.default_rng(3)
-    for _ in range(5):
-        q, qd, qdd = rng.uniform(-2, 2, (3, 2))
-        out = nc.HybridController(config).step(rng.uniform(-1, 1, 2), rng.uniform(-1, 1, 2),
-                                               nc.ReferenceSample(q=q, qd=qd, qdd=qdd), 1e-4)
-        u1 = study.sliding_u1(q[None], qd[None], qdd[None], config.identifier.A,
-                              config.identifier.Lambda)
-        np.testing.assert_allclose(u1[0], out.u1, rtol=1e-14, atol=1e-13)
+def test_sliding_u1_is_phi_less_a_x_star():
+    # u1 = φ - A x*, x* = q*' + Λ q*, φ = q*'' + Λ q*' (docs/theory.md section 4), at 3 joints
+    A, Lambda = np.array([[-2.0, 0.3, 0.0], [0.0, -3.0, 0.1], [0.2, 0.0, -1.5]]), [1.0, 0.5, 2.0]
+    q, qd, qdd = np.random.default_rng(3).uniform(-2, 2, (3, 5, 3))
+    u1 = study.sliding_u1(q, qd, qdd, A, Lambda)
+    expected = (qdd + Lambda * qd) - (qd + Lambda * q) @ A.T
+    np.testing.assert_allclose(u1, expected, rtol=1e-14, atol=1e-13)
 
 
 def test_layer_limit_is_the_gains_studys_discrete_limit():
@@ -202,6 +194,36 @@ def test_on_the_paper_arm_the_papers_layer_is_wide_enough():
 def test_bad_design_arguments_are_named(kwargs, match):
     with pytest.raises(ValueError, match=match):
         study.design(robots.load("two_link"), **kwargs)
+
+
+def test_a_nominal_pose_on_or_outside_the_position_limits_is_refused():
+    from types import SimpleNamespace
+
+    arm = SimpleNamespace(position_limits=[[-1.0, 1.0], [0.0, 2.0]], velocity_limits=[3.0, 3.0])
+    np.testing.assert_allclose(study.reference_amplitudes(arm, np.array([0.0, 1.0]),
+                                                          np.ones(2)), [0.5, 0.5])
+    for nominal in ([0.0, 2.0], [1.5, 1.0]):
+        with pytest.raises(ValueError, match="not inside the position limits"):
+            study.reference_amplitudes(arm, np.array(nominal), np.ones(2))
+
+
+def test_a_case_that_is_not_one_is_refused():
+    from types import SimpleNamespace
+
+    d = SimpleNamespace(n_joints=2, torque_limit=np.full(2, 10.0), kp=1.0, kd=1.0)
+    for kind, layer in (("bogus", "rule"), ("hybrid", None), ("sliding", "wide")):
+        with pytest.raises(ValueError, match="no such case"):
+            study.controller_config(d, kind, layer)
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(settle_time=0.5), r"settle_time must be in \[0, duration\)"),
+    (dict(settle_time=-1.0), r"settle_time must be in \[0, duration\)"),
+    (dict(robots=[]), "at least one robot"),
+])
+def test_bad_study_arguments_are_refused_before_any_run(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        study.run_robots(**{"robots": ["ur5"], "duration": 0.5, "settle_time": 0.1, **kwargs})
 
 
 # --- the report says what the numbers say -------------------------------------------------------

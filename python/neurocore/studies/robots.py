@@ -37,6 +37,8 @@ from typing import Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 from neurocore import _core, plotting, report
+from neurocore import njoint as nj
+from neurocore.reproduce import u2_bound
 from neurocore.scenario import Scenario
 from neurocore.studies.common import StudyData, StudyResult
 from neurocore.studies.gains import layer_limit
@@ -56,8 +58,8 @@ PAPER_DELTA = 0.1
 
 
 class StudyUnavailable(RuntimeError):
-    """The robots study needs a RobotArm (Pinocchio), the robots' URDFs and the n-joint
-    simulator; the message says which is missing."""
+    """The robots study needs a RobotArm (Pinocchio) and the robots' URDFs; the message says
+    which is missing."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -109,8 +111,8 @@ class RobotDesign:
         return reference_samples(self.nominal, self.amplitude, self.frequency, self.phase, t)
 
     def sliding_capacity(self) -> np.ndarray:
-        """The largest abs(u2_i) the sliding term can give, k (Pc⁻¹)_ii per joint [N m]."""
-        return self.k * np.diag(np.linalg.inv(self.Pc))
+        """The largest abs(u2_i) the sliding term can give per joint [N m] (:func:`u2_bound`)."""
+        return u2_bound(self.k, self.Pc)
 
 
 def nominal_pose(arm) -> np.ndarray:
@@ -137,19 +139,24 @@ def reference_amplitudes(arm, nominal: np.ndarray, frequency: np.ndarray, *,
 
 def reference_samples(offset, amplitude, frequency, phase, t):
     """q* = offset + a sin(ω t + φ) and its first two derivatives at the times t, each
-    (len(t), n): the design's view of the SinusoidReference the runs use."""
-    t = np.atleast_1d(np.asarray(t, dtype=float))[:, None]
-    angle = frequency * t + phase
-    s, c = np.sin(angle), np.cos(angle)
-    return offset + amplitude * s, amplitude * frequency * c, -amplitude * frequency**2 * s
+    (len(t), n): sampled from the SinusoidReference the runs use."""
+    reference = nj.SinusoidReference(amplitude, frequency, phase, offset)
+    samples = [reference.sample(ti) for ti in np.atleast_1d(np.asarray(t, dtype=float))]
+    return tuple(np.array([getattr(x, name) for x in samples]) for name in ("q", "qd", "qdd"))
 
 
 def sliding_u1(q, qd, qdd, A: np.ndarray, Lambda: np.ndarray) -> np.ndarray:
     """u1 of the sliding-only controller on the reference, φ − A x* with x* = q*' + Λ q* and
-    φ = q*'' + Λ q*' (docs/theory.md section 4), rows of (len(t), n)."""
-    x_star = qd + Lambda * q
-    phi = qdd + Lambda * qd
-    return phi - x_star @ np.asarray(A).T
+    φ = q*'' + Λ q*' (docs/theory.md section 4), rows of (len(t), n): the C++ controller's u1,
+    which does not depend on the measurement (the reference is passed as one)."""
+    q, qd, qdd = (np.atleast_2d(np.asarray(x, dtype=float)) for x in (q, qd, qdd))
+    n = q.shape[1]
+    config = nj.HybridConfig(n, neural_term=False)
+    config.identifier.A = A
+    config.identifier.Lambda = Lambda
+    controller = nj.HybridController(config)
+    return np.array([controller.step(a, b, nj.ReferenceSample(n, q=a, qd=b, qdd=c), 1e-4).u1
+                     for a, b, c in zip(q, qd, qdd)])
 
 
 def mismatch(arm, q, qd, qdd, A: np.ndarray, Lambda: np.ndarray) -> np.ndarray:
@@ -259,8 +266,7 @@ CASES = (
 
 
 def unavailable_reason() -> Optional[str]:
-    """Why this study cannot run here (no RobotArm, no robot data, no n-joint simulator), or
-    None when it can."""
+    """Why this study cannot run here (no RobotArm, no robot data), or None when it can."""
     from neurocore import robots
 
     try:
@@ -268,24 +274,13 @@ def unavailable_reason() -> Optional[str]:
         robots.urdf_path(ROBOT_NAMES[0])
     except (robots.RobotSupportUnavailable, robots.RobotDataUnavailable) as err:
         return str(err)
-    if _njoint() is None:
-        return "this neurocore has no n-joint simulator (neurocore.njoint)"
     return None
-
-
-def _njoint():
-    try:
-        from neurocore import njoint
-    except ImportError:
-        return None
-    return njoint
 
 
 def controller_config(d: RobotDesign, kind: str, layer: Optional[str] = None):
     """The n-joint controller config of one case: ``kind`` "pd", "sliding" or "hybrid",
     ``layer`` "rule" (δ of the design) or "paper" (δ = 0.1) for the sliding-mode ones; torque
     limits from the effort limits for every kind."""
-    nj = _njoint()
     n = d.n_joints
     safety = nj.SafetyConfig(n, torque_limit=d.torque_limit)
     if kind == "pd":
@@ -514,7 +509,6 @@ def run_robots(*, robots: Sequence[str] = ROBOT_NAMES, duration: float = 10.0,
     reason = unavailable_reason()
     if reason is not None:
         raise StudyUnavailable(f"the robots study cannot run here: {reason}")
-    nj = _njoint()
     designs, scenarios, keys = {}, [], []
     for robot in robots:
         arm = load_robot(robot)
