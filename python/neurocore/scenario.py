@@ -83,10 +83,10 @@ class Scenario:
         m = family(self.arm)
         n = self.n_joints
 
-        def check(value, types, what, article="a"):
+        def check(value, types, what, article="a", or_none=""):
             names = " or ".join(t.__name__ for t in types)
             if m is _core and not isinstance(value, types):
-                raise TypeError(f"Scenario.{what} must be {article} {names}, got "
+                raise TypeError(f"Scenario.{what} must be {article} {names}{or_none}, got "
                                 f"{type(value).__name__}")
             if m is _nj and not isinstance(value, types):
                 raise TypeError(
@@ -100,9 +100,7 @@ class Scenario:
         check(self.controller, (m.PDConfig, m.HybridConfig), "controller")
         check(self.reference, (m.Reference,), "reference")
         if self.observer is not None:
-            if m is _core and not isinstance(self.observer, _core.IdentifierConfig):
-                raise TypeError("Scenario.observer must be an IdentifierConfig or None")
-            check(self.observer, (m.IdentifierConfig,), "observer", "an")
+            check(self.observer, (m.IdentifierConfig,), "observer", "an", " or None")
         check(self.sim, (m.SimConfig,), "sim")
         if not (np.isfinite(self.settle_time) and self.settle_time >= 0):
             raise ValueError(

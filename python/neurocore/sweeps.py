@@ -22,6 +22,7 @@ from tqdm.auto import tqdm
 from neurocore import _core
 from neurocore.results import SimResult, simulate
 from neurocore.scenario import Scenario
+from neurocore.scenario_toml import is_value_type
 
 KEEP = ("metrics", "results")
 ON_ERROR = ("raise", "keep")
@@ -141,13 +142,7 @@ def _is_enum(value) -> bool:
 def _config_fields(obj) -> Dict[str, object]:
     """The fields of a bound value type (their pickle state), nested value types as dicts."""
     state = dict(obj.__getstate__())
-    return {k: _config_fields(v) if _is_value_type(v) else v for k, v in state.items()}
-
-
-def _is_value_type(v) -> bool:
-    return type(v).__module__ in ("neurocore._core", "neurocore._core.njoint",
-                                  "neurocore._robot") and isinstance(
-        getattr(v, "__getstate__", lambda: None)(), dict)
+    return {k: _config_fields(v) if is_value_type(v) else v for k, v in state.items()}
 
 
 def scenario_parameters(scenario: Scenario) -> Dict[str, object]:

@@ -107,6 +107,9 @@ def test_bad_types_raise_type_error():
         nc.Scenario(controller="hybrid")
     with pytest.raises(TypeError, match="Scenario.sim must be a SimConfig"):
         nc.Scenario(sim=nc.ArmParams())
+    with pytest.raises(TypeError, match="Scenario.observer must be an IdentifierConfig or None, "
+                                        "got HybridConfig"):
+        nc.Scenario(observer=nc.HybridConfig())
     with pytest.raises(TypeError, match="sets sim from its keywords"):
         nc.Scenario.paper(sim=nc.SimConfig())
     with pytest.raises(TypeError, match="Scenario"):
