@@ -129,9 +129,16 @@ PYBIND11_MODULE(_robot, m) {
         RobotArm::from_urdf_string(xml, merged_config(config, friction, payload, locked_joints)),
         xml, py::none());
   };
-  // A copy with the same source (the attributes are immutable strings).
-  const auto copy = [](const py::object& self) {
-    py::object other = py::cast(RobotArm(self.cast<const RobotArm&>()));
+  // The workspace of a robot that a simulate() is running must not be touched meanwhile.
+  const auto idle = [](const RobotArm& a) {
+    ensure_not_in_use(static_cast<const PlantT<Dynamic>*>(&a), "this RobotArm");
+  };
+  // A copy with the same source (the attributes are immutable strings); it copies the
+  // workspace, so not while a simulate() writes it.
+  const auto copy = [idle](const py::object& self) {
+    const RobotArm& arm = self.cast<const RobotArm&>();
+    idle(arm);
+    py::object other = py::cast(RobotArm(arm));
     other.attr("__dict__").attr("update")(self.attr("__dict__"));
     return FieldValue<RobotArm>{other};
   };
@@ -142,10 +149,6 @@ PYBIND11_MODULE(_robot, m) {
     const bool same =
         a.attr("_urdf").equal(b.attr("_urdf")) && a.attr("config").equal(b.attr("config"));
     return FieldValue<bool>{py::bool_(same == equal)};
-  };
-  // The workspace of a robot that a simulate() is running must not be touched meanwhile.
-  const auto idle = [](const RobotArm& a) {
-    ensure_not_in_use(static_cast<const PlantT<Dynamic>*>(&a), "this RobotArm");
   };
 
   py::class_<RobotArm, PlantT<Dynamic>>(
