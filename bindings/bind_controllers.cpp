@@ -104,7 +104,7 @@ void bind_controllers(py::module_& m) {
       m, "HybridConfig",
       sized_doc<N>("Hybrid neuro / sliding-mode controller (theory §4): identifier, k, delta, Qc "
                    "(2, 2), switching, learning (False: K_bar = 0), neural_term (False: sliding "
-                   "mode alone), safety.")
+                   "mode alone), u1_regressor (the sigma of u1's W sigma: U1Regressor), safety.")
           .c_str(),
       field("identifier", &Hybrid::identifier), field("k", &Hybrid::k),
       field("delta", &Hybrid::delta), field("Qc", &Hybrid::Qc),

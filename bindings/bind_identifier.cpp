@@ -100,6 +100,10 @@ void bind_identifier(py::module_& m) {
       .def("neural_term", &D::neural_term,
            sized_doc<N>("W sigma at the current state (sigma of qbar for series-parallel), (2,).")
                .c_str())
+      .def("neural_term_xhat", &D::neural_term_xhat,
+           sized_doc<N>("W sigma(xhat) whatever the structure, (2,): u1's neural term as the "
+                        "paper prints it (HybridConfig.u1_regressor = xhat).")
+               .c_str())
       .def_property_readonly("n_joints",
                              [](const D& d) { return static_cast<std::int64_t>(d.joints()); })
       .def_property_readonly("qbar", &D::qbar,
