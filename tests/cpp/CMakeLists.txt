@@ -13,6 +13,8 @@ add_executable(neurocore_tests
   test_simulator.cpp
   test_two_link_arm.cpp)
 target_link_libraries(neurocore_tests PRIVATE neurocore::neurocore GTest::gtest GTest::gtest_main)
+# examples/decoupled_joints.hpp: the n-joint plant the tests share with the examples and bench
+target_include_directories(neurocore_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 gtest_discover_tests(neurocore_tests DISCOVERY_TIMEOUT 60)
 
 # Further test programs: the installed package's consumer, the randomized robustness program,

@@ -5,6 +5,8 @@
 add_executable(neurocore_robot_tests ${CMAKE_CURRENT_LIST_DIR}/test_robot_arm.cpp)
 target_link_libraries(neurocore_robot_tests PRIVATE neurocore::robot GTest::gtest
                       GTest::gtest_main)
+# examples/: the plants and the URDF-arm adapter the tests share with the examples
+target_include_directories(neurocore_robot_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 find_package(example-robot-data CONFIG QUIET)
 set(_nc_erd_robots "")
 if(example-robot-data_FOUND)

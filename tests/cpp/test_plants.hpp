@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "alloc_counter.hpp"
+#include "decoupled_joints.hpp"  // examples/
 #include "neurocore/plant.hpp"
 #include "neurocore/two_link_arm.hpp"
 
@@ -36,37 +37,9 @@ class DynamicTwoLinkArm final : public neurocore::PlantT<neurocore::Dynamic> {
   neurocore::TwoLinkArm arm_;
 };
 
-// n decoupled joints m_i q_i'' + ν_i q_i' = τ_i, by the same fixed-step schemes as the arms.
-template <int N>
-class DecoupledJoints final : public neurocore::PlantT<N> {
- public:
-  using Vec = neurocore::Vector<N>;
-  DecoupledJoints(const Vec& inertia, const Vec& damping) : m_(inertia), nu_(damping) {}
-  Eigen::Index joints() const noexcept override { return m_.size(); }
-  neurocore::Status step(neurocore::PlantStateT<N>& x, const Vec& tau, double dt,
-                         neurocore::Integrator method) noexcept override {
-    const Eigen::Index n = m_.size();
-    if (x.q.size() != n || x.qd.size() != n || tau.size() != n || !(dt > 0))
-      return neurocore::Status::plant_fault;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const auto a = [&](double v) { return (tau[i] - nu_[i] * v) / m_[i]; };
-      const double q = x.q[i], v = x.qd[i];
-      if (method == neurocore::Integrator::semi_implicit_euler) {
-        x.qd[i] = v + dt * a(v);
-        x.q[i] = q + dt * x.qd[i];
-      } else {
-        const double k1 = a(v), v2 = v + 0.5 * dt * k1, k2 = a(v2), v3 = v + 0.5 * dt * k2,
-                     k3 = a(v3), v4 = v + dt * k3, k4 = a(v4);
-        x.q[i] = q + dt / 6 * (v + 2 * v2 + 2 * v3 + v4);
-        x.qd[i] = v + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-      }
-    }
-    return neurocore::Status::ok;
-  }
-
- private:
-  Vec m_, nu_;
-};
+// n decoupled joints m_i q_i'' + ν_i q_i' = τ_i: the examples' plant (examples/
+// decoupled_joints.hpp), so the tests cover the one implementation the examples and bench run.
+using ::DecoupledJoints;
 
 // Steps another plant and counts the allocations made from the end of its first step to the
 // end of step number `last`: every tick of a simulate() run but the first, whole (reference,

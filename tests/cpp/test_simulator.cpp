@@ -360,6 +360,47 @@ SimConfigT<N> six_joint_config() {
   return c;
 }
 
+// PlantT's contract (plant.hpp): a non-finite result, a bad dt or wrong sizes keep the state
+// and return plant_fault, for both schemes and both kinds of sizes.
+template <int N>
+void expect_decoupled_joints_keep_the_state_on_faults() {
+  DecoupledJoints<N> plant = six_joints<N>();
+  PlantStateT<N> x, before;
+  x.q = Vector<N>::LinSpaced(6, -0.3, 0.4);
+  x.qd = Vector<N>::LinSpaced(6, 1.0, -0.5);
+  const Vector<N> tau = Vector<N>::Constant(6, 0.5);
+  Vector<N> nan_tau = tau, huge_tau = tau;
+  nan_tau[2] = kNaN;
+  huge_tau[0] = 1e308;  // finite, but q'' = τ/m (m = 0.5) overflows to inf
+  const double inf = std::numeric_limits<double>::infinity();
+  for (Integrator method : {Integrator::rk4, Integrator::semi_implicit_euler}) {
+    before = x;
+    for (const Vector<N>* t : {&nan_tau, &huge_tau}) {
+      EXPECT_EQ(plant.step(x, *t, 1e-3, method), Status::plant_fault);
+      EXPECT_EQ(x.q, before.q);
+      EXPECT_EQ(x.qd, before.qd);
+    }
+    for (double dt : {0.0, -1e-3, kNaN, inf}) {
+      EXPECT_EQ(plant.step(x, tau, dt, method), Status::plant_fault) << dt;
+      EXPECT_EQ(x.q, before.q);
+      EXPECT_EQ(x.qd, before.qd);
+    }
+    ASSERT_EQ(plant.step(x, tau, 1e-3, method), Status::ok);  // a good step still moves it
+    EXPECT_NE(x.q, before.q);
+  }
+  if constexpr (N == Dynamic) {
+    before = x;
+    EXPECT_EQ(plant.step(x, Vector<N>::Zero(5), 1e-3, Integrator::rk4), Status::plant_fault);
+    EXPECT_EQ(x.q, before.q);
+    EXPECT_EQ(x.qd, before.qd);
+  }
+}
+
+TEST(DecoupledJointsPlant, KeepsTheStateAndFaultsOnNonFiniteResultsAndBadDt) {
+  expect_decoupled_joints_keep_the_state_on_faults<6>();
+  expect_decoupled_joints_keep_the_state_on_faults<Dynamic>();
+}
+
 TEST(SimulatorSixJoints, HybridAndPDWithObserverAreTheHandWrittenLoop) {
   const SinusoidReferenceT<6> ref = six_joint_reference<6>();
   DecoupledJoints<6> plant = six_joints<6>(), plant2 = six_joints<6>();
