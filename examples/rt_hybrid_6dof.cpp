@@ -10,9 +10,9 @@
 //   neurocore_rt_hybrid_6dof [seconds=10] [--urdf PATH] [--priority N] [--cpu N] [--period-us N]
 //
 // RobotArm speaks Eigen::VectorXd (its joint count comes from the URDF) and the controller
-// Vector<6>: the cycle copies between them in storage sized before the loop, so it allocates
-// nothing. Simulated time advances one control period per executed cycle, so the trajectory
-// does not depend on timing.
+// Vector<6>: SixJointUrdfArm (examples/six_joint_urdf_arm.hpp) copies between them in storage
+// sized before the loop, so the cycle allocates nothing. Simulated time advances one control
+// period per executed cycle, so the trajectory does not depend on timing.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -27,7 +27,7 @@
 #include "decoupled_joints.hpp"
 #include "neurocore/neurocore.hpp"
 #ifdef NEUROCORE_EXAMPLE_WITH_ROBOT_ARM
-#include "neurocore/robot_arm.hpp"
+#include "six_joint_urdf_arm.hpp"  // SixJointUrdfArm: RobotArm as a PlantT<6>
 #endif
 
 namespace nc = neurocore;
@@ -46,45 +46,6 @@ int usage(const char* argv0) {
                argv0);
   return 2;
 }
-
-#ifdef NEUROCORE_EXAMPLE_WITH_ROBOT_ARM
-// A URDF arm of six joints as a PlantT<6>, the controller's fixed size: RobotArm is a
-// PlantT<Dynamic> (its joint count comes from the URDF), so each step copies the state and the
-// torque across the Vector<6> / VectorXd boundary, into buffers sized once here.
-class SixJointUrdfArm final : public nc::PlantT<kJoints> {
- public:
-  explicit SixJointUrdfArm(const std::string& urdf) : arm_(load(urdf)) {
-    state_.q.setZero(kJoints);
-    state_.qd.setZero(kJoints);
-    tau_.setZero(kJoints);
-  }
-  const std::string& name() const { return arm_.name(); }
-  Eigen::Index joints() const noexcept override { return kJoints; }
-  nc::Status step(nc::PlantStateT<kJoints>& x, const Vec6& tau, double dt,
-                  nc::Integrator method) noexcept override {
-    state_.q = x.q;  // Vector<6> -> VectorXd of size 6: a copy, no allocation
-    state_.qd = x.qd;
-    tau_ = tau;
-    const nc::Status s = arm_.step(state_, tau_, dt, method);  // keeps state_ on a fault
-    x.q = state_.q;                                            // and back
-    x.qd = state_.qd;
-    return s;
-  }
-
- private:
-  static nc::RobotArm load(const std::string& urdf) {
-    nc::RobotArmConfig c;  // the paper's friction on every joint
-    c.nu = Eigen::VectorXd::Constant(kJoints, 0.4);
-    c.kappa = Eigen::VectorXd::Constant(kJoints, 0.8);
-    // nu and kappa of six values: a URDF of another joint count is refused (ConfigError)
-    return nc::RobotArm::from_urdf_file(urdf, c);
-  }
-
-  nc::RobotArm arm_;
-  nc::RobotState state_;
-  Eigen::VectorXd tau_;
-};
-#endif
 
 }  // namespace
 

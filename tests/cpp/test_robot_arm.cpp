@@ -18,6 +18,7 @@
 #include "neurocore/robot_arm.hpp"
 #include "neurocore/simulator.hpp"
 #include "neurocore/two_link_arm.hpp"
+#include "six_joint_urdf_arm.hpp"  // examples/
 #include "test_plants.hpp"
 
 namespace unevaluated {
@@ -370,12 +371,16 @@ TEST(RobotArmRealTime, UR5ClosedLoopTicksAllocateNothing) {
                                          << counted.counts().c_alloc << " C allocs";
 }
 
-// What examples/rt_hybrid_6dof.cpp does per cycle: the fixed-size HybridControllerT<6> on the
-// UR5, copying q, q' and τ across the Vector<6> / VectorXd boundary into buffers sized before.
-TEST(RobotArmRealTime, FixedSizeControllerOnUR5ThroughABoundaryCopyAllocatesNothing) {
+// examples/rt_hybrid_6dof.cpp's cycle: the fixed-size HybridControllerT<6> on the UR5 through
+// the example's SixJointUrdfArm adapter, whose steps are RobotArm::step's to the bit and, with
+// the controller's, allocate nothing.
+TEST(RobotArmRealTime, SixJointUrdfArmIsRobotArmStepAndAllocatesNothing) {
   const std::string urdf = robot_urdf(kUr5);
   if (urdf.empty()) GTEST_SKIP() << "example-robot-data not found at configure time";
-  RobotArm robot = RobotArm::from_urdf_file(urdf);
+  SixJointUrdfArm plant(urdf);
+  RobotArm robot = RobotArm::from_urdf_file(urdf, SixJointUrdfArm::config());
+  EXPECT_EQ(plant.joints(), 6);
+  EXPECT_EQ(plant.name(), robot.name());
   HybridControllerT<6> controller;
   const SinusoidReferenceT<6> reference(Vector<6>::Constant(0.3), Vector<6>::LinSpaced(6, 0.5, 1.5),
                                         Vector<6>::Zero(), Vector<6>::Zero());
@@ -384,23 +389,32 @@ TEST(RobotArmRealTime, FixedSizeControllerOnUR5ThroughABoundaryCopyAllocatesNoth
   ControlOutputT<6> u;
   RobotState y{VectorXd::Zero(6), VectorXd::Zero(6)};
   VectorXd tau = VectorXd::Zero(6);
-  int faults = 0;
+  int faults = 0, mismatches = 0;
   CountAllocations c;
   for (int k = 0; k < 5000; ++k) {
     reference.sample_into(1e-4 * k, r);
     controller.step_into(x.q, x.qd, r, 1e-4, u);
-    y.q = x.q;
-    y.qd = x.qd;
+    const Integrator method = k % 2 ? Integrator::rk4 : Integrator::semi_implicit_euler;
     tau = u.tau;
-    faults += is_fault(robot.step(y, tau, 1e-4));
-    x.q = y.q;
-    x.qd = y.qd;
+    const Status expected = robot.step(y, tau, 1e-4, method);  // the same step on RobotArm
+    const Status got = plant.step(x, u.tau, 1e-4, method);
+    faults += is_fault(got);
+    for (int i = 0; i < 6; ++i) mismatches += x.q[i] != y.q[i] || x.qd[i] != y.qd[i];
+    mismatches += got != expected;
   }
   const AllocCounts counts = c.stop();
   EXPECT_EQ(counts.total(), 0) << counts.operator_new << " operator new, " << counts.c_alloc
                                << " C allocs";
   EXPECT_EQ(faults, 0);
+  EXPECT_EQ(mismatches, 0);
   EXPECT_TRUE(x.q.allFinite() && x.q.cwiseAbs().maxCoeff() > 0);  // the arm moved
+  // a fault keeps the state, as RobotArm's step does
+  const PlantStateT<6> before = x;
+  EXPECT_EQ(plant.step(x, Vector<6>::Constant(kNaN), 1e-4, Integrator::rk4), Status::plant_fault);
+  EXPECT_EQ(x.q, before.q);
+  EXPECT_EQ(x.qd, before.qd);
+  // a URDF of another joint count is refused at construction
+  EXPECT_THROW(SixJointUrdfArm{kTwoLink}, ConfigError);
 }
 
 TEST(RobotArm, PandaWithLockedFingersHasSevenJoints) {
