@@ -1,5 +1,6 @@
 #include "neurocore/simulator.hpp"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -198,6 +199,12 @@ void check_joints(const SimConfigT<N>& config, Eigen::Index plant, const Control
   throw ConfigError(message);
 }
 
+// The log's buffers of n values per sample, in one list for sizing them and for trimming them.
+std::array<std::vector<double>*, 9> per_joint_buffers(SimLog& log) {
+  return {&log.q,  &log.qd, &log.q_ref, &log.qd_ref, &log.tau,
+          &log.u1, &log.u2, &log.xhat,  &log.qbar};
+}
+
 // The loop, for a plant seen as a PlantT<N> or (the paper's arm) as the concrete const
 // TwoLinkArm, whose step is then a direct call.
 template <int N, class Plant>
@@ -212,9 +219,7 @@ SimLog run(const SimConfigT<N>& config, Plant& plant, ControllerT<N>& controller
   SimLog log;
   log.joints = n;
   for (auto* v : {&log.t, &log.s}) v->assign(rows, 0.0);
-  for (auto* v :
-       {&log.q, &log.qd, &log.q_ref, &log.qd_ref, &log.tau, &log.u1, &log.u2, &log.xhat, &log.qbar})
-    v->assign(n * rows, 0.0);
+  for (auto* v : per_joint_buffers(log)) v->assign(n * rows, 0.0);
   log.W.assign(n * n * rows, 0.0);
   log.status.assign(rows, 0);
   log.sign_changes.assign(n, 0);
@@ -320,9 +325,7 @@ SimLog run(const SimConfigT<N>& config, Plant& plant, ControllerT<N>& controller
   log.samples = row;
   if (row < rows) {  // the run stopped early: drop the rows never written
     for (auto* v : {&log.t, &log.s}) v->resize(row);
-    for (auto* v : {&log.q, &log.qd, &log.q_ref, &log.qd_ref, &log.tau, &log.u1, &log.u2, &log.xhat,
-                    &log.qbar})
-      v->resize(n * row);
+    for (auto* v : per_joint_buffers(log)) v->resize(n * row);
     log.W.resize(n * n * row);
     log.status.resize(row);
   }

@@ -481,6 +481,40 @@ TEST(SimulatorSixJoints, DynamicEqualsFixed) {
   EXPECT_GT(x.torque_variation, 0.0);
 }
 
+// A plant that faults from its `last`-th step on: the run stops early and trims its log.
+class FaultsAfter final : public PlantT<Dynamic> {
+ public:
+  FaultsAfter(PlantT<Dynamic>& inner, int last) : inner_(inner), last_(last) {}
+  Eigen::Index joints() const noexcept override { return inner_.joints(); }
+  Status step(PlantStateT<Dynamic>& x, const VectorX& tau, double dt,
+              Integrator method) noexcept override {
+    return ++calls_ >= last_ ? Status::plant_fault : inner_.step(x, tau, dt, method);
+  }
+
+ private:
+  PlantT<Dynamic>& inner_;
+  int last_, calls_ = 0;
+};
+
+TEST(SimulatorSixJoints, AnEarlyStopTrimsEveryBufferToTheSamplesWritten) {
+  DecoupledJoints<Dynamic> inner = six_joints<Dynamic>();
+  FaultsAfter plant(inner, 101);
+  SimConfigT<Dynamic> c = six_joint_config<Dynamic>();  // log_every 5
+  HybridControllerT<Dynamic> hybrid{HybridConfigT<Dynamic>(6)};
+  const SimLog log = simulate(c, plant, hybrid, six_joint_reference<Dynamic>());
+  EXPECT_TRUE(log.diverged);
+  EXPECT_EQ(log.ticks, 101);
+  ASSERT_EQ(log.samples, 21);  // ticks 0, 5, ..., 100
+  const auto rows = static_cast<std::size_t>(log.samples);
+  for (const std::vector<double>* v : {&log.t, &log.s}) EXPECT_EQ(v->size(), rows);
+  for (const std::vector<double>* v :
+       {&log.q, &log.qd, &log.q_ref, &log.qd_ref, &log.tau, &log.u1, &log.u2, &log.xhat, &log.qbar})
+    EXPECT_EQ(v->size(), 6 * rows);
+  EXPECT_EQ(log.W.size(), 36 * rows);
+  EXPECT_EQ(log.status.size(), rows);
+  EXPECT_TRUE(std::isfinite(log.q.back()) && std::isfinite(log.qbar.back()));  // written rows
+}
+
 // --- refusals -------------------------------------------------------------------------------
 
 template <class F>
