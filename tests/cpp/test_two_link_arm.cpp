@@ -115,7 +115,7 @@ struct FirstPrinciples {
 
 // --- M, V, G, F ------------------------------------------------------------------------------
 
-TEST(TwoLinkArm, MassMatrixMatchesSpecFormulaAndIsSymmetricPositiveDefinite) {
+TEST(TwoLinkArm, MassMatrixMatchesTheoryFormulaAndIsSymmetricPositiveDefinite) {
   std::mt19937_64 rng(1);
   std::vector<ArmParams> params{ArmParams{}};
   for (int i = 0; i < 20; ++i) params.push_back(random_params(rng, i % 2 == 1));
