@@ -360,6 +360,47 @@ SimConfigT<N> six_joint_config() {
   return c;
 }
 
+// PlantT's contract (plant.hpp): a non-finite result, a bad dt or wrong sizes keep the state
+// and return plant_fault, for both schemes and both kinds of sizes.
+template <int N>
+void expect_decoupled_joints_keep_the_state_on_faults() {
+  DecoupledJoints<N> plant = six_joints<N>();
+  PlantStateT<N> x, before;
+  x.q = Vector<N>::LinSpaced(6, -0.3, 0.4);
+  x.qd = Vector<N>::LinSpaced(6, 1.0, -0.5);
+  const Vector<N> tau = Vector<N>::Constant(6, 0.5);
+  Vector<N> nan_tau = tau, huge_tau = tau;
+  nan_tau[2] = kNaN;
+  huge_tau[0] = 1e308;  // finite, but q'' = τ/m (m = 0.5) overflows to inf
+  const double inf = std::numeric_limits<double>::infinity();
+  for (Integrator method : {Integrator::rk4, Integrator::semi_implicit_euler}) {
+    before = x;
+    for (const Vector<N>* t : {&nan_tau, &huge_tau}) {
+      EXPECT_EQ(plant.step(x, *t, 1e-3, method), Status::plant_fault);
+      EXPECT_EQ(x.q, before.q);
+      EXPECT_EQ(x.qd, before.qd);
+    }
+    for (double dt : {0.0, -1e-3, kNaN, inf}) {
+      EXPECT_EQ(plant.step(x, tau, dt, method), Status::plant_fault) << dt;
+      EXPECT_EQ(x.q, before.q);
+      EXPECT_EQ(x.qd, before.qd);
+    }
+    ASSERT_EQ(plant.step(x, tau, 1e-3, method), Status::ok);  // a good step still moves it
+    EXPECT_NE(x.q, before.q);
+  }
+  if constexpr (N == Dynamic) {
+    before = x;
+    EXPECT_EQ(plant.step(x, Vector<N>::Zero(5), 1e-3, Integrator::rk4), Status::plant_fault);
+    EXPECT_EQ(x.q, before.q);
+    EXPECT_EQ(x.qd, before.qd);
+  }
+}
+
+TEST(DecoupledJointsPlant, KeepsTheStateAndFaultsOnNonFiniteResultsAndBadDt) {
+  expect_decoupled_joints_keep_the_state_on_faults<6>();
+  expect_decoupled_joints_keep_the_state_on_faults<Dynamic>();
+}
+
 TEST(SimulatorSixJoints, HybridAndPDWithObserverAreTheHandWrittenLoop) {
   const SinusoidReferenceT<6> ref = six_joint_reference<6>();
   DecoupledJoints<6> plant = six_joints<6>(), plant2 = six_joints<6>();
@@ -438,6 +479,40 @@ TEST(SimulatorSixJoints, DynamicEqualsFixed) {
   const SimLog y = simulate(d, dyn_plant, b, six_joint_reference<Dynamic>());
   expect_same_log(x, y, 1e-12);
   EXPECT_GT(x.torque_variation, 0.0);
+}
+
+// A plant that faults from its `last`-th step on: the run stops early and trims its log.
+class FaultsAfter final : public PlantT<Dynamic> {
+ public:
+  FaultsAfter(PlantT<Dynamic>& inner, int last) : inner_(inner), last_(last) {}
+  Eigen::Index joints() const noexcept override { return inner_.joints(); }
+  Status step(PlantStateT<Dynamic>& x, const VectorX& tau, double dt,
+              Integrator method) noexcept override {
+    return ++calls_ >= last_ ? Status::plant_fault : inner_.step(x, tau, dt, method);
+  }
+
+ private:
+  PlantT<Dynamic>& inner_;
+  int last_, calls_ = 0;
+};
+
+TEST(SimulatorSixJoints, AnEarlyStopTrimsEveryBufferToTheSamplesWritten) {
+  DecoupledJoints<Dynamic> inner = six_joints<Dynamic>();
+  FaultsAfter plant(inner, 101);
+  SimConfigT<Dynamic> c = six_joint_config<Dynamic>();  // log_every 5
+  HybridControllerT<Dynamic> hybrid{HybridConfigT<Dynamic>(6)};
+  const SimLog log = simulate(c, plant, hybrid, six_joint_reference<Dynamic>());
+  EXPECT_TRUE(log.diverged);
+  EXPECT_EQ(log.ticks, 101);
+  ASSERT_EQ(log.samples, 21);  // ticks 0, 5, ..., 100
+  const auto rows = static_cast<std::size_t>(log.samples);
+  for (const std::vector<double>* v : {&log.t, &log.s}) EXPECT_EQ(v->size(), rows);
+  for (const std::vector<double>* v :
+       {&log.q, &log.qd, &log.q_ref, &log.qd_ref, &log.tau, &log.u1, &log.u2, &log.xhat, &log.qbar})
+    EXPECT_EQ(v->size(), 6 * rows);
+  EXPECT_EQ(log.W.size(), 36 * rows);
+  EXPECT_EQ(log.status.size(), rows);
+  EXPECT_TRUE(std::isfinite(log.q.back()) && std::isfinite(log.qbar.back()));  // written rows
 }
 
 // --- refusals -------------------------------------------------------------------------------
