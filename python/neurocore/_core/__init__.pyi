@@ -711,6 +711,10 @@ class DnnIdentifier:
         """
         W sigma at the current state (sigma of qbar for series-parallel), (2,).
         """
+    def neural_term_xhat(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        W sigma(xhat) whatever the structure, (2,): u1's neural term as the paper prints it (HybridConfig.u1_regressor = xhat).
+        """
     def qbar_of(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
         qbar = qd + Lambda q (eq. 3) with this identifier's Lambda, without measuring.
@@ -1267,7 +1271,7 @@ class PDConfig:
         ...
 class HybridConfig:
     """
-    Hybrid neuro / sliding-mode controller (theory §4): identifier, k, delta, Qc (2, 2), switching, learning (False: K_bar = 0), neural_term (False: sliding mode alone), safety.
+    Hybrid neuro / sliding-mode controller (theory §4): identifier, k, delta, Qc (2, 2), switching, learning (False: K_bar = 0), neural_term (False: sliding mode alone), u1_regressor (the sigma of u1's W sigma: U1Regressor), safety.
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> HybridConfig:
@@ -1448,7 +1452,7 @@ class Disturbance:
     @property
     def constant(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
-        constant torque, (2,) [N m]
+        constant torque, (n,) [N m]
         """
     @constant.setter
     def constant(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
@@ -1469,7 +1473,7 @@ class Disturbance:
     @property
     def random_std(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
-        stationary standard deviation of the band-limited Gaussian torque (first-order filtered white noise), 0 is off, (2,) [N m]
+        stationary standard deviation of the band-limited Gaussian torque (first-order filtered white noise), 0 is off, (n,) [N m]
         """
     @random_std.setter
     def random_std(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
@@ -1477,7 +1481,7 @@ class Disturbance:
     @property
     def sine_amplitude(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
-        amplitude of the sine torque sine_amplitude_i sin(sine_frequency_i t), (2,) [N m]
+        amplitude of the sine torque sine_amplitude_i sin(sine_frequency_i t), (n,) [N m]
         """
     @sine_amplitude.setter
     def sine_amplitude(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
@@ -1485,7 +1489,7 @@ class Disturbance:
     @property
     def sine_frequency(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
-        angular frequency ω_i of the sine torque sin(ω_i t), in rad/s, not Hz (ω = 2π f), (2,) [rad/s]
+        angular frequency ω_i of the sine torque sin(ω_i t), in rad/s, not Hz (ω = 2π f), (n,) [rad/s]
         """
     @sine_frequency.setter
     def sine_frequency(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
@@ -1493,7 +1497,7 @@ class Disturbance:
     @property
     def step(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
-        step torque, applied from step_time on, (2,) [N m]
+        step torque, applied from step_time on, (n,) [N m]
         """
     @step.setter
     def step(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
@@ -1599,7 +1603,7 @@ class SimConfig:
     @property
     def noise_std_q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
-        standard deviation of the Gaussian measurement noise on q, white at the control rate, (2,) [rad]
+        standard deviation of the Gaussian measurement noise on q, white at the control rate, (n,) [rad]
         """
     @noise_std_q.setter
     def noise_std_q(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
@@ -1607,7 +1611,7 @@ class SimConfig:
     @property
     def noise_std_qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
-        standard deviation of the Gaussian measurement noise on q', (2,) [rad/s]
+        standard deviation of the Gaussian measurement noise on q', (n,) [rad/s]
         """
     @noise_std_qd.setter
     def noise_std_qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
@@ -1615,7 +1619,7 @@ class SimConfig:
     @property
     def q0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
-        q(0): initial joint angles, (2,) [rad]
+        q(0): initial joint angles, (n,) [rad]
         """
     @q0.setter
     def q0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
@@ -1623,7 +1627,7 @@ class SimConfig:
     @property
     def qd0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
-        q'(0): initial joint velocities, (2,) [rad/s]
+        q'(0): initial joint velocities, (n,) [rad/s]
         """
     @qd0.setter
     def qd0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
