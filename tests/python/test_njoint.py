@@ -18,19 +18,7 @@ import neurocore as nc
 from neurocore import _core, njoint as nj, robots
 from interrupt import ctrl_c_after
 
-try:
-    robots._extension()
-    HAVE_ROBOTS, WHY_NOT = True, ""
-except robots.RobotSupportUnavailable as err:
-    HAVE_ROBOTS, WHY_NOT = False, str(err)
-try:
-    robots.urdf_path("ur5")
-    HAVE_DATA, WHY_NO_DATA = True, ""
-except robots.RobotDataUnavailable as err:
-    HAVE_DATA, WHY_NO_DATA = False, str(err)
-needs_robots = pytest.mark.skipif(not HAVE_ROBOTS, reason=f"no RobotArm here: {WHY_NOT}")
-needs_data = pytest.mark.skipif(not (HAVE_ROBOTS and HAVE_DATA),
-                                reason=WHY_NOT or f"no robot data: {WHY_NO_DATA}")
+from robot_support import needs_data, needs_robots
 
 PAPER_FRICTION = dict(nu=[0.4, 0.4], kappa=[0.8, 0.8])  # TwoLinkArm()'s
 CONFIGS = ["IdentifierConfig", "SafetyConfig", "PDConfig", "HybridConfig", "ControlOutput",

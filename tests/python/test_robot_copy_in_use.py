@@ -10,15 +10,10 @@ import pytest
 
 from neurocore import _core, njoint as nj, robots
 
-try:
-    robots._extension()
-    robots.urdf_path("ur5")
-    WHY_NOT = ""
-except (robots.RobotSupportUnavailable, robots.RobotDataUnavailable) as err:
-    WHY_NOT = str(err)
+from robot_support import needs_data
 
 
-@pytest.mark.skipif(bool(WHY_NOT), reason=f"no RobotArm or robot data here: {WHY_NOT}")
+@needs_data
 def test_a_robot_inside_a_running_simulation_cannot_be_copied():
     robot = robots.load("ur5")
     done = []

@@ -13,22 +13,7 @@ import neurocore as nc
 from neurocore import robots
 from neurocore.studies import robots as study
 
-try:
-    robots._extension()
-    HAVE_ROBOTS, WHY_NOT = True, ""
-except robots.RobotSupportUnavailable as err:
-    HAVE_ROBOTS, WHY_NOT = False, str(err)
-
-try:
-    robots.urdf_path("ur5")
-    HAVE_DATA, WHY_NO_DATA = True, ""
-except robots.RobotDataUnavailable as err:
-    HAVE_DATA, WHY_NO_DATA = False, str(err)
-
-needs_robots = pytest.mark.skipif(not HAVE_ROBOTS, reason=f"no RobotArm here: {WHY_NOT}")
-needs_data = pytest.mark.skipif(
-    not (HAVE_ROBOTS and HAVE_DATA), reason=WHY_NOT or f"no robot data: {WHY_NO_DATA}"
-)
+from robot_support import HAVE_DATA, HAVE_ROBOTS, WHY_NO_DATA, WHY_NOT, needs_data, needs_robots
 WHY_NO_STUDY = study.unavailable_reason()
 needs_study = pytest.mark.skipif(WHY_NO_STUDY is not None, reason=str(WHY_NO_STUDY))
 
