@@ -34,24 +34,12 @@ endif()
 # which installs a CMake prefix at site-packages/cmeel.prefix, so `pip install .` works where
 # the system has no Eigen 3.4. A version range would fail against Debian's 3.4.0 config file,
 # so ask for 3.4 and fall back to an unversioned lookup plus our own check.
+include(cmake/NeurocoreCmeelPrefix.cmake)
 find_package(Eigen3 3.4 QUIET NO_MODULE)
 if(NOT Eigen3_FOUND)
-  # The Python that builds the package (scikit-build-core passes Python_EXECUTABLE) sees its
-  # build requirements, in an isolated build environment too.
-  set(_nc_python "${Python_EXECUTABLE}")
-  if(NOT _nc_python)
-    find_package(Python3 QUIET COMPONENTS Interpreter)
-    set(_nc_python "${Python3_EXECUTABLE}")
-  endif()
-  if(_nc_python)
-    execute_process(
-      COMMAND "${_nc_python}" -c
-        "import importlib.metadata as m; print(m.distribution('cmeel-eigen').locate_file('cmeel.prefix'))"
-      OUTPUT_VARIABLE _nc_cmeel_prefix OUTPUT_STRIP_TRAILING_WHITESPACE
-      RESULT_VARIABLE _nc_cmeel_result ERROR_QUIET)
-    if(_nc_cmeel_result EQUAL 0 AND IS_DIRECTORY "${_nc_cmeel_prefix}")
-      find_package(Eigen3 3.4 QUIET NO_MODULE PATHS "${_nc_cmeel_prefix}" NO_DEFAULT_PATH)
-    endif()
+  neurocore_cmeel_prefix(cmeel-eigen _nc_cmeel_prefix)
+  if(_nc_cmeel_prefix)
+    find_package(Eigen3 3.4 QUIET NO_MODULE PATHS "${_nc_cmeel_prefix}" NO_DEFAULT_PATH)
   endif()
 endif()
 if(NOT Eigen3_FOUND)

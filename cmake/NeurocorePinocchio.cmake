@@ -39,22 +39,11 @@ endif()
 
 set(NEUROCORE_HAVE_PINOCCHIO OFF)
 if(NOT _nc_pin_mode STREQUAL "OFF")
-  # the cmeel prefix of the Python that builds the package (as for Eigen above) goes on
+  # libpinocchio's cmeel prefix (neurocore_cmeel_prefix, as for Eigen) goes on
   # CMAKE_PREFIX_PATH, so that Pinocchio's own dependencies are found there too
-  set(_nc_python "${Python_EXECUTABLE}")
-  if(NOT _nc_python)
-    find_package(Python3 QUIET COMPONENTS Interpreter)
-    set(_nc_python "${Python3_EXECUTABLE}")
-  endif()
-  if(_nc_python)
-    execute_process(
-      COMMAND "${_nc_python}" -c
-        "import importlib.metadata as m; print(m.distribution('libpinocchio').locate_file('cmeel.prefix'))"
-      OUTPUT_VARIABLE _nc_pin_prefix OUTPUT_STRIP_TRAILING_WHITESPACE
-      RESULT_VARIABLE _nc_pin_result ERROR_QUIET)
-    if(_nc_pin_result EQUAL 0 AND IS_DIRECTORY "${_nc_pin_prefix}")
-      list(APPEND CMAKE_PREFIX_PATH "${_nc_pin_prefix}")
-    endif()
+  neurocore_cmeel_prefix(libpinocchio _nc_pin_prefix)
+  if(_nc_pin_prefix)
+    list(APPEND CMAKE_PREFIX_PATH "${_nc_pin_prefix}")
   endif()
   # (Pinocchio's and coal's config files trip CMake 3.30+'s FindBoost policy warning CMP0167
   # and a deprecation warning: theirs to fix, harmless here.)
