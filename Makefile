@@ -26,7 +26,7 @@ test: lint test-cpp test-python docs test-fuzz test-sanitize
 
 # C++ formatting is checked, not applied: `make format` applies it
 CXX_SOURCES = $(shell git ls-files 'cpp/*.hpp' 'cpp/*.cpp' 'bindings/*.hpp' 'bindings/*.cpp' \
-  'tests/*.hpp' 'tests/*.cpp' 'examples/*.hpp' 'examples/*.cpp' 'bench/*.cpp' 2>/dev/null)
+  'tests/*.hpp' 'tests/*.cpp' 'examples/*.hpp' 'examples/*.cpp' 'bench/*.hpp' 'bench/*.cpp' 2>/dev/null)
 lint: $(VENV)/.deps | system-deps
 	$(VPY) -m ruff check python tests bench bindings
 	clang-format --dry-run --Werror $(CXX_SOURCES)

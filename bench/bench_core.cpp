@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "closed_loop.hpp"
 #include "decoupled_joints.hpp"  // examples/: the n-joint stand-in plant
 #include "neurocore/neurocore.hpp"
 
@@ -203,15 +204,7 @@ void BM_ClosedLoop(benchmark::State& state) {
   const nc::TwoLinkArm arm;
   const nc::SinusoidReference ref = nc::SinusoidReference::paper();
   nc::HybridController ctrl;
-  double loop_seconds = 0;
-  for (auto _ : state) {
-    ctrl.reset();
-    const nc::SimLog log = nc::simulate(c, arm, ctrl, ref);
-    loop_seconds += log.wall_seconds;
-    benchmark::DoNotOptimize(log.q.data());
-  }
-  const double ticks = static_cast<double>(c.steps()) * static_cast<double>(state.iterations());
-  state.counters["ns_per_tick"] = 1e9 * loop_seconds / ticks;
+  time_closed_loop(state, c, arm, ctrl, ref);
   state.counters["ticks"] = static_cast<double>(c.steps());
 }
 BENCHMARK(BM_ClosedLoop)->Unit(benchmark::kMillisecond);
@@ -226,15 +219,7 @@ void BM_ClosedLoopPlantT(benchmark::State& state) {
   nc::PlantT<2>& plant = arm;
   const nc::SinusoidReference ref = nc::SinusoidReference::paper();
   nc::HybridController ctrl;
-  double loop_seconds = 0;
-  for (auto _ : state) {
-    ctrl.reset();
-    const nc::SimLog log = nc::simulate(c, plant, ctrl, ref);
-    loop_seconds += log.wall_seconds;
-    benchmark::DoNotOptimize(log.q.data());
-  }
-  const double ticks = static_cast<double>(c.steps()) * static_cast<double>(state.iterations());
-  state.counters["ns_per_tick"] = 1e9 * loop_seconds / ticks;
+  time_closed_loop(state, c, plant, ctrl, ref);
 }
 BENCHMARK(BM_ClosedLoopPlantT)->Unit(benchmark::kMillisecond);
 
@@ -252,15 +237,7 @@ void BM_ClosedLoopN(benchmark::State& state) {
   c.duration = 1.0;
   c.log_every = 10;
   c.qd0.setOnes();
-  double loop_seconds = 0;
-  for (auto _ : state) {
-    ctrl.reset();
-    const nc::SimLog log = nc::simulate(c, plant, ctrl, ref);
-    loop_seconds += log.wall_seconds;
-    benchmark::DoNotOptimize(log.q.data());
-  }
-  const double ticks = static_cast<double>(c.steps()) * static_cast<double>(state.iterations());
-  state.counters["ns_per_tick"] = 1e9 * loop_seconds / ticks;
+  time_closed_loop(state, c, plant, ctrl, ref);
 }
 BENCHMARK_TEMPLATE2(BM_ClosedLoopN, 2, 2)->Name("BM_ClosedLoopN/2")->Unit(benchmark::kMillisecond);
 BENCHMARK_TEMPLATE2(BM_ClosedLoopN, 6, 6)->Name("BM_ClosedLoopN/6")->Unit(benchmark::kMillisecond);

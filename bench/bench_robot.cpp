@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 
+#include "closed_loop.hpp"
 #include "neurocore/robot_arm.hpp"
 #include "neurocore/simulator.hpp"
 #include "neurocore/two_link_arm.hpp"
@@ -84,15 +85,7 @@ void BM_ClosedLoopUR5Rk4(benchmark::State& state) {
   nc::SimConfigT<nc::Dynamic> c(6);
   c.duration = 1.0;
   c.log_every = 10;
-  double loop_seconds = 0;
-  for (auto _ : state) {
-    ctrl.reset();
-    const nc::SimLog log = nc::simulate(c, arm, ctrl, ref);
-    loop_seconds += log.wall_seconds;
-    benchmark::DoNotOptimize(log.q.data());
-  }
-  const double ticks = static_cast<double>(c.steps()) * static_cast<double>(state.iterations());
-  state.counters["ns_per_tick"] = 1e9 * loop_seconds / ticks;
+  time_closed_loop(state, c, arm, ctrl, ref);
 }
 
 }  // namespace
