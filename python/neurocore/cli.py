@@ -90,7 +90,8 @@ def _study(args) -> int:
             import distributed
         except ImportError:
             raise ValueError(
-                "--dask needs dask.distributed: pip install 'neurocore[studies]'"
+                '--dask needs dask.distributed: pip install ".[studies]" from a clone of '
+                "neurocore"
             ) from None
         client = (distributed.Client(distributed.LocalCluster(dashboard_address=None))
                   if args.dask == "local" else distributed.Client(args.dask))

@@ -25,11 +25,7 @@ FORMAT = "neurocore.SimResult/1"
 def to_pandas(result):
     """A DataFrame indexed by time ``t`` [s]: ``q_1 ... q_n, qd_1, ..., tau_n`` for n joints
     (numbered from 1), ``W_1_1 ... W_n_n`` (row, column), ``s`` and ``status``."""
-    try:
-        import pandas as pd
-    except ImportError:
-        raise ImportError("SimResult.to_pandas() needs pandas: pip install pandas "
-                          "(or pip install 'neurocore[studies]')") from None
+    import pandas as pd  # a dependency of neurocore, loaded on first use
     columns = {}
     for name in ARRAYS[1:]:
         values = getattr(result, name)
@@ -51,7 +47,8 @@ def to_xarray(result):
     try:
         import xarray as xr
     except ImportError:
-        raise ImportError("SimResult.to_xarray() needs xarray: pip install xarray") from None
+        raise ImportError('SimResult.to_xarray() needs xarray: pip install ".[data]" from a clone '
+                          "of neurocore (or pip install xarray)") from None
     variables = {}
     for name in ARRAYS[1:]:
         values = getattr(result, name)

@@ -9,9 +9,9 @@ locked, leaving its 7 arm joints), and ``"two_link"``, the paper's arm shipped w
 (``data/two_link_arm.urdf``, equal to ``TwoLinkArm()``). Meshes are never loaded: dynamics
 needs only the URDF's inertias.
 
-Install: ``pip install "neurocore[robots]"`` (libpinocchio and example-robot-data) for a
-neurocore built with Pinocchio; building it needs ``libpinocchio`` and ``cmeel-urdfdom-headers``
-in the environment that builds (``pip install --no-build-isolation .``).
+Install: ``pip install ".[robots]"`` from a clone of neurocore (libpinocchio's shared libraries
+and example-robot-data's URDFs; every build of neurocore compiles RobotArm, since libpinocchio
+is a build requirement).
 """
 
 from __future__ import annotations
@@ -28,7 +28,8 @@ __all__ = [
     "urdf_path",
 ]
 
-_INSTALL = 'pip install "neurocore[robots]"'
+#: what to run, from a clone of neurocore, for RobotArm and the shipped robots
+_INSTALL = 'pip install ".[robots]" (from a clone of neurocore)'
 
 
 class RobotSupportUnavailable(ImportError):
@@ -63,16 +64,13 @@ def _extension():
         if err.name != "neurocore._robot":
             raise
         raise RobotSupportUnavailable(
-            "neurocore.RobotArm is not available: this neurocore was built without Pinocchio. "
-            "Install it (pip install libpinocchio cmeel-urdfdom-headers, or "
-            f'{_INSTALL}), then rebuild neurocore in that environment '
-            "(pip install --no-build-isolation .); its build log then says "
-            "'neurocore: Pinocchio ... building RobotArm'."
+            "neurocore.RobotArm is not available: this neurocore was built without Pinocchio "
+            f"(NEUROCORE_WITH_PINOCCHIO=OFF). Reinstall it with RobotArm: {_INSTALL}."
         ) from err
     except ImportError as err:  # the module is there, libpinocchio's shared libraries are not
         raise RobotSupportUnavailable(
             "neurocore.RobotArm needs libpinocchio's shared libraries, which did not load "
-            f"({err}): {_INSTALL} (or pip install libpinocchio) into this environment."
+            f"({err}): {_INSTALL} in this environment."
         ) from err
     try:
         installed = _distribution("libpinocchio").version
@@ -82,7 +80,8 @@ def _extension():
     if installed is not None and installed.split(".")[:2] != built.split(".")[:2]:
         raise RobotSupportUnavailable(
             f"neurocore's RobotArm was built against Pinocchio {built} but libpinocchio "
-            f"{installed} is installed: pip install 'libpinocchio=={built}', or rebuild neurocore"
+            f"{installed} is installed: pip install 'libpinocchio=={built}', or reinstall "
+            f"neurocore against it: {_INSTALL}"
         )
     return module
 
@@ -99,7 +98,7 @@ def _robots_dir() -> Path:
     except importlib.metadata.PackageNotFoundError as err:
         raise RobotDataUnavailable(
             "the UR5 and Panda URDFs come from example-robot-data, which is not installed: "
-            f"pip install example-robot-data (or {_INSTALL})"
+            f"{_INSTALL}"
         ) from err
     return Path(dist.locate_file("cmeel.prefix/share/example-robot-data/robots"))
 

@@ -49,7 +49,7 @@ def test_to_xarray_has_time_joint_and_row_col(result):
 
 def test_without_xarray_the_error_names_it(result, monkeypatch):
     monkeypatch.setitem(sys.modules, "xarray", None)
-    with pytest.raises(ImportError, match="needs xarray: pip install xarray"):
+    with pytest.raises(ImportError, match=r"needs xarray: pip install \"\.\[data\]\""):
         result.to_xarray()
 
 
