@@ -4,7 +4,6 @@ by the paper's reproduction (:mod:`neurocore.reproduce`) and the studies
 
 from __future__ import annotations
 
-import csv
 import os
 import shutil
 import tempfile
@@ -29,11 +28,13 @@ def fmt(v) -> str:
 
 
 def markdown_table(header: Sequence[str], rows: Sequence[Sequence[object]]) -> List[str]:
-    """The lines of a markdown table; cells that are not strings go through :func:`fmt`."""
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(v if isinstance(v, str) else fmt(v) for v in row) + " |"
-              for row in rows]
-    return lines
+    """The lines of a markdown table (pandas' ``to_markdown``, through tabulate); cells that
+    are not strings go through :func:`fmt` first, and no cell is parsed back into a number."""
+    import pandas as pd  # loaded on first use: import neurocore stays light
+
+    cells = [[v if isinstance(v, str) else fmt(v) for v in row] for row in rows]
+    table = pd.DataFrame(cells, columns=list(header), dtype=object)
+    return table.to_markdown(index=False, tablefmt="pipe", disable_numparse=True).splitlines()
 
 
 def prepare(out) -> Path:
@@ -49,11 +50,10 @@ def save_figure(fig, path: Path, dpi: int = 110) -> Path:
 
 
 def write_csv(path: Path, rows: List[Dict[str, object]]) -> Path:
-    """One line per row, the columns of the first row."""
-    with open(path, "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
+    """One line per row, the columns of the first row (pandas' ``to_csv``)."""
+    import pandas as pd
+
+    pd.DataFrame(rows, columns=list(rows[0])).to_csv(path, index=False, na_rep="nan")
     return path
 
 

@@ -313,5 +313,18 @@ def test_the_report_format_is_shared_by_the_studies_and_the_reproduction():
     assert [report.fmt(v) for v in (None, float("nan"), np.float32(0.5), True, np.bool_(False),
                                     1234.5678, 7, "text")] == \
         ["n/a", "n/a", "0.5", "yes", "no", "1.23e+03", "7", "text"]
-    assert report.markdown_table(["a", "b"], [[1.0, "x"], [None, True]]) == \
-        ["| a | b |", "|---|---|", "| 1 | x |", "| n/a | yes |"]
+    lines = report.markdown_table(["a", "b"], [[1.0, "x"], [None, True], ["1e+03", 2.5]])
+    cells = [[c.strip() for c in line.strip("|").split("|")] for line in lines]
+    assert cells[0] == ["a", "b"] and all(set(c) <= set(":-") for c in cells[1])
+    # cells keep fmt's text: "1e+03" is not parsed back into a number
+    assert cells[2:] == [["1", "x"], ["n/a", "yes"], ["1e+03", "2.5"]]
+
+
+def test_the_csv_writer_keeps_every_column_and_value(tmp_path):
+    from neurocore import report
+
+    rows = [{"name": "a", "rms": 0.1234567890123, "ok": True},
+            {"name": "b", "rms": float("nan"), "ok": False}]
+    back = _csv(report.write_csv(tmp_path / "t.csv", rows))
+    assert back == [{"name": "a", "rms": "0.1234567890123", "ok": "True"},
+                    {"name": "b", "rms": "nan", "ok": "False"}]
