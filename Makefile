@@ -115,7 +115,7 @@ system-deps:
 $(VENV)/.deps: pyproject.toml Makefile | system-deps
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install -q "scikit-build-core>=0.11" "pybind11>=2.12" "cmeel-eigen>=3.4,<3.5" \
-	  numpy matplotlib tomli-w pytest scipy hypothesis tqdm pandas xarray "dask[distributed]" ruff \
+	  numpy matplotlib tomli-w pytest scipy hypothesis tqdm pandas tabulate xarray "dask[distributed]" ruff \
 	  mypy $(ROBOT_PACKAGES)
 	touch $@
 
@@ -133,7 +133,7 @@ build/cpp/.configured: CMakeLists.txt $(VENV)/.deps | system-deps
 build/bench/.configured: CMakeLists.txt $(VENV)/.deps | system-deps
 	cmake -S . -B build/bench -G Ninja -DCMAKE_BUILD_TYPE=Release \
 	  -DNEUROCORE_BUILD_TESTS=OFF -DNEUROCORE_BUILD_BENCH=ON -DNEUROCORE_BUILD_EXAMPLES=ON \
-	  -DPython_EXECUTABLE=$(abspath $(VPY))
+	  -DPython_EXECUTABLE=$(abspath $(VPY)) -Dpybind11_DIR=$$($(VPY) -m pybind11 --cmakedir)
 	touch $@
 
 # Regenerates the extension's type stubs after a binding change (commit the result). _core has a

@@ -9,3 +9,13 @@ target_include_directories(neurocore_bench PRIVATE ${PROJECT_SOURCE_DIR}/example
 
 add_executable(neurocore_latency latency.cpp)
 target_link_libraries(neurocore_latency PRIVATE neurocore::neurocore)
+
+# bench/python_floor.cpp: what a pybind11 call costs with nothing inside, for bench/compare.py;
+# built when the configure step finds pybind11 (the Makefile passes the venv's pybind11_DIR).
+find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG QUIET)
+if(pybind11_FOUND)
+  pybind11_add_module(_bench_floor python_floor.cpp)
+else()
+  message(STATUS "neurocore: pybind11 not found, no Python call floor benchmark")
+endif()

@@ -245,6 +245,9 @@ BENCHMARK_TEMPLATE2(BM_ClosedLoopN, 7, 7)->Name("BM_ClosedLoopN/7")->Unit(benchm
 BENCHMARK_TEMPLATE2(BM_ClosedLoopN, nc::Dynamic, 6)
     ->Name("BM_ClosedLoopN/Dynamic/6")
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE2(BM_ClosedLoopN, nc::Dynamic, 7)
+    ->Name("BM_ClosedLoopN/Dynamic/7")
+    ->Unit(benchmark::kMillisecond);
 
 // A stable, coupled (one Jordan block); the identifier's defaults R = W̄ + Λf⁻¹ = I, Q = Q0 + Dσ =
 // 1.5 I. n = 50 and 100 show the solvers' O(n³) cost beyond the arm's own sizes.

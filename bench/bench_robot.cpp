@@ -1,6 +1,6 @@
 // RobotArm::step (URDF robots through Pinocchio): the UR5 and Panda of example-robot-data and
 // the paper's two-link URDF, against TwoLinkArm::step for scale. Built only with Pinocchio
-// (bench/robot.cmake); run by hand: build/bench/bench/neurocore_bench_robot.
+// (bench/robot.cmake); `make bench` runs it (bench/run_all.py).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -72,25 +72,33 @@ void BM_TwoLinkArmRk4(benchmark::State& state) {
   }
 }
 
-// One closed-loop tick of simulate() on the UR5: RobotArm::step by RK4 through Pinocchio, the
-// hybrid controller for six Dynamic joints with its identifier, the reference, the log (every
-// 10th tick), 1 s at 10 kHz; ns_per_tick is the loop's own time (SimLog::wall_seconds).
-void BM_ClosedLoopUR5Rk4(benchmark::State& state) {
-  if (!readable(kUr5)) return state.SkipWithError(("no UR5 URDF at " + kUr5).c_str());
-  nc::RobotArm arm = robot(kUr5);
-  nc::HybridControllerT<nc::Dynamic> ctrl{nc::HybridConfigT<nc::Dynamic>(6)};
-  const nc::SinusoidReferenceT<nc::Dynamic> ref(Eigen::VectorXd::Constant(6, 0.3),
-                                                Eigen::VectorXd::LinSpaced(6, 0.5, 1.5),
-                                                Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6));
-  nc::SimConfigT<nc::Dynamic> c(6);
+// One closed-loop tick of simulate() on a URDF robot: RobotArm::step by RK4 through Pinocchio,
+// the hybrid controller for its n Dynamic joints with its identifier, the reference, the log
+// (every 10th tick), 1 s at 10 kHz; ns_per_tick is the loop's own time (SimLog::wall_seconds).
+void closed_loop(benchmark::State& state, nc::RobotArm arm) {
+  const Eigen::Index n = arm.n_joints();
+  nc::HybridControllerT<nc::Dynamic> ctrl{nc::HybridConfigT<nc::Dynamic>(n)};
+  const nc::SinusoidReferenceT<nc::Dynamic> ref(Eigen::VectorXd::Constant(n, 0.3),
+                                                Eigen::VectorXd::LinSpaced(n, 0.5, 1.5),
+                                                Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n));
+  nc::SimConfigT<nc::Dynamic> c(n);
   c.duration = 1.0;
   c.log_every = 10;
   time_closed_loop(state, c, arm, ctrl, ref);
+}
+void BM_ClosedLoopUR5Rk4(benchmark::State& state) {
+  if (!readable(kUr5)) return state.SkipWithError(("no UR5 URDF at " + kUr5).c_str());
+  closed_loop(state, robot(kUr5));
+}
+void BM_ClosedLoopPandaRk4(benchmark::State& state) {
+  if (!readable(kPanda)) return state.SkipWithError(("no Panda URDF at " + kPanda).c_str());
+  closed_loop(state, robot(kPanda, {"panda_finger_joint1", "panda_finger_joint2"}));
 }
 
 }  // namespace
 
 BENCHMARK(BM_ClosedLoopUR5Rk4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ClosedLoopPandaRk4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RobotUR5Rk4);
 BENCHMARK(BM_RobotUR5Euler);
 BENCHMARK(BM_RobotPandaRk4);

@@ -1,4 +1,5 @@
-"""What the C++ core buys: the paper's hybrid scenario (boundary layer, 10 kHz) run four ways.
+"""What the C++ core buys: the paper's hybrid scenario (boundary layer, 10 kHz) run five ways,
+and what one controller tick costs from Python beside a bare pybind11 call of the same arity.
 
     python bench/compare.py [--duration 10] [--slow-duration 1] [--json bench/results/compare.json]
 
@@ -67,8 +68,11 @@ def run_simulate(duration: float, repeats: int = 3):
     return best, {name: np.array(getattr(result, name)) for name in FIELDS}, result.wall_seconds
 
 
-def per_call_ns(number: int = 200_000) -> dict:
-    """One controller tick from Python, by each per-step entry point (best of 5)."""
+def per_call_ns(number: int = 200_000, floor_dir: pathlib.Path | None = None) -> tuple:
+    """One controller tick from Python, by each per-step entry point, and the floor: bare
+    pybind11 methods of bench/python_floor.cpp (none, or step_buffer's two arrays), timed in the
+    same process (best of 5 each). Returns ({call: ns}, {floor: ns}); the floor is empty when
+    build/bench has no _bench_floor module."""
     import timeit
 
     controller, out, tau = _core.HybridController(), _core.ControlOutput(), np.empty(2)
@@ -80,8 +84,20 @@ def per_call_ns(number: int = 200_000) -> dict:
         "step_into(q, qd, ref, dt, out)": lambda: controller.step_into(q, qd, ref, DT, out),
         "step(q, qd, ref, dt)": lambda: controller.step(q, qd, ref, DT),
     }
-    return {name: min(timeit.repeat(call, number=number, repeat=5)) / number * 1e9
-            for name, call in calls.items()}
+    floors = {}
+    if floor_dir is not None and any(floor_dir.glob("_bench_floor*.so")):
+        sys.path.insert(0, str(floor_dir))
+        import _bench_floor
+
+        floor = _bench_floor.Floor()
+        floors = {"no arguments": floor.nothing,
+                  "two arrays": lambda: floor.two_arrays(inputs, tau)}
+
+    def best(call) -> float:
+        return min(timeit.repeat(call, number=number, repeat=5)) / number * 1e9
+
+    return ({name: best(call) for name, call in calls.items()},
+            {name: best(call) for name, call in floors.items()})
 
 
 def run_api(duration: float):
@@ -126,6 +142,10 @@ def main(argv=None) -> int:
                         default=pathlib.Path(__file__).resolve().parent / "results"
                         / "compare.json",
                         help="where to write the results (default bench/results/compare.json)")
+    parser.add_argument("--floor-dir", type=pathlib.Path,
+                        default=pathlib.Path(__file__).resolve().parents[1] / "build" / "bench"
+                        / "bench",
+                        help="where make bench built _bench_floor (default build/bench/bench)")
     args = parser.parse_args(argv)
     if not (args.duration > 0 and 0 < args.slow_duration <= args.duration):
         parser.error("need 0 < --slow-duration <= --duration")
@@ -175,17 +195,19 @@ def main(argv=None) -> int:
           f"the bare _core.simulate call and {100 * overhead:+.1f} % against the "
           f"{sim_loop_wall:.4f} "
           "s spent inside its C++ loop (the rest: sizing the log buffers, building the objects)")
-    calls = per_call_ns()
+    calls, floors = per_call_ns(floor_dir=args.floor_dir)
     print("one controller tick called from Python (best of 5 x 200000 calls):")
     for name, ns in calls.items():
         print(f"  {name:<32} {ns:7.0f} ns")
+    for name, ns in floors.items():
+        print(f"  bare pybind11 method, {name:<11} {ns:7.0f} ns")
 
     bad = [r["name"] for r in rows if not r["max_abs_deviation_from_cpp"] < TOL]
     result = {
         "scenario": "paper hybrid, boundary layer", "dt": DT, "duration": args.duration,
         "slow_duration": args.slow_duration, "tolerance": TOL, "runs": rows,
         "cpp_loop_wall_s": cpp_loop_wall, "agree": not bad,
-        "simulate_overhead_vs_cpp_loop": overhead, "per_call_ns": calls,
+        "simulate_overhead_vs_cpp_loop": overhead, "per_call_ns": calls, "floor_ns": floors,
         "environment": {"neurocore": neurocore.__version__, "python": platform.python_version(),
                         "numpy": np.__version__, "machine": platform.machine(),
                         "cpus": os.cpu_count()},

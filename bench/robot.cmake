@@ -1,5 +1,5 @@
 # RobotArm's benchmark (URDF robots through Pinocchio), only with NEUROCORE_HAVE_PINOCCHIO and
-# example-robot-data's URDFs; not part of bench/run_all.py, run it by hand.
+# example-robot-data's URDFs; bench/run_all.py runs it.
 find_package(benchmark REQUIRED)
 find_package(example-robot-data CONFIG QUIET)
 if(example-robot-data_FOUND)
