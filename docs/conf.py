@@ -20,7 +20,8 @@ extensions = [
     "myst_parser",
 ]
 source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
-exclude_patterns = []
+# the benchmark summary `make bench` writes; performance.md includes it
+exclude_patterns = ["performance/summary.md"]
 
 # the maths: $...$, $$...$$ and amsmath environments; #-links to headings of theory.md
 myst_enable_extensions = ["dollarmath", "amsmath"]

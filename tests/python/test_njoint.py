@@ -687,19 +687,3 @@ def test_robot_arms_compare_and_pickle_by_urdf_and_config(two_link):
     assert robots.load("two_link") != two_link  # no friction: another config
     assert nc.RobotArm.from_urdf_string(two_link.urdf, friction=PAPER_FRICTION) == two_link
     assert two_link != "two_link" and not (two_link == 2)
-
-
-@needs_data
-def test_the_readme_example_of_n_joints_runs(tmp_path, monkeypatch, capsys):
-    import re
-    from pathlib import Path
-
-    readme = (Path(__file__).resolve().parents[2] / "README.md").read_text()
-    block = next(b for b in re.findall(r"```python\n(.*?)```", readme, flags=re.S)
-                 if "arm=ur5" in b)
-    monkeypatch.chdir(tmp_path)
-    namespace = {}
-    exec(compile(block, "README.md", "exec"), namespace)  # noqa: S102
-    per_joint = eval(capsys.readouterr().out)  # noqa: S307 - the printed list
-    assert len(per_joint) == 6 and max(per_joint) < 0.1
-    assert nc.Scenario.from_toml(tmp_path / "ur5.toml") == namespace["scenario"]

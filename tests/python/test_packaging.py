@@ -1,7 +1,7 @@
 """Building from source: the CMake project takes Eigen from the cmeel-eigen build requirement
-when the system has none (how `pip install .` works off Debian), and the README's C++ install
-line needs no GoogleTest. Each configures the project in a temporary folder; the first also
-compiles one translation unit."""
+when the system has none (how `pip install .` works off Debian), and the C++ install line of
+docs/install.md needs no GoogleTest. Each configures the project in a temporary folder; the
+first also compiles one translation unit."""
 
 import importlib.metadata
 import json
@@ -91,8 +91,8 @@ def test_eigen_from_cmeel_when_the_system_has_none(tmp_path):
     assert (build / target).is_file()
 
 
-def test_readme_install_line_needs_no_googletest(tmp_path):
-    readme = (ROOT / "README.md").read_text()
+def test_docs_install_line_needs_no_googletest(tmp_path):
+    readme = (ROOT / "docs" / "install.md").read_text()
     block = next(
         b for b in re.findall(r"```sh\n(.*?)```", readme, flags=re.S) if "cmake --install" in b
     )

@@ -1,44 +1,153 @@
-"""The README's Python quick start runs as written and prints what it says."""
+"""The README and the docs pages say what is true: every Python snippet runs as written and
+prints what its comments say, the C++ snippets are the compiled examples, every page the README
+links exists, and the performance table is the one `make bench` wrote."""
 
+import importlib.util
 import re
 from pathlib import Path
 
-README = Path(__file__).resolve().parents[2] / "README.md"
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+README = ROOT / "README.md"
+DOCS = ROOT / "docs"
+SUMMARY = DOCS / "performance" / "summary.md"
+PAGES = [README] + sorted(p for p in DOCS.glob("*.md"))
 
 
-def test_quick_start_runs(capsys, tmp_path, monkeypatch):
-    monkeypatch.chdir(tmp_path)  # it saves a figure
-    blocks = re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
-    assert blocks, "README has no python block"
+def _robots_here() -> bool:
+    from neurocore import robots
+
+    try:
+        robots._extension()
+        robots.urdf_path("ur5")
+    except ImportError:
+        return False
+    return True
+
+
+def _snippets():
+    for page in PAGES:
+        for i, block in enumerate(re.findall(r"```python\n(.*?)```", page.read_text(), re.S)):
+            yield pytest.param(block, id=f"{page.relative_to(ROOT)}[{i}]")
+
+
+def _printed_comments(block: str):
+    """The comment of every print(...) line, in order: what that line prints must begin it."""
+    return [m.group(1) for m in re.finditer(r"^print\(.*\)\s+# (.+)$", block, re.M)]
+
+
+@pytest.mark.parametrize("block", list(_snippets()))
+def test_snippet_runs_and_prints_what_it_says(block, capsys, tmp_path, monkeypatch):
+    if ("robots." in block or "RobotArm" in block) and not _robots_here():
+        pytest.skip("needs RobotArm and example-robot-data: pip install \".[robots]\"")
+    monkeypatch.chdir(tmp_path)  # snippets save figures and scenario files
+    exec(compile(block, "snippet", "exec"), {})  # noqa: S102
+    printed = capsys.readouterr().out.splitlines()
+    comments = _printed_comments(block)
+    assert len(printed) == len(comments), (printed, comments)
+    for out, comment in zip(printed, comments):
+        assert comment.startswith(out), f"prints {out!r}, its comment says {comment!r}"
+
+
+def test_the_quick_start_does_what_it_says(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    block = re.findall(r"```python\n(.*?)```", README.read_text(), re.S)[0]
     namespace = {}
-    exec(compile(blocks[0], "README.md", "exec"), namespace)  # noqa: S102
-    out = capsys.readouterr().out
-    assert "ArmParams.m1 must be positive and finite, got -1" in out
-    rms = float(out.splitlines()[0])
-    assert rms < 0.01  # the README says 0.0054 rad
+    exec(compile(block, "README.md", "exec"), namespace)  # noqa: S102
     r = namespace["r"]
+    assert r.scenario.controller.identifier.leakage == 0.01 and r.scenario.controller.k == 20.0
     assert r.q.shape[1:] == (2,) and r.W.shape[1:] == (2, 2)
-    assert r.scenario.controller.safety.torque_limit.tolist() == [50.0, 30.0]
-    assert r.scenario.controller.identifier.leakage == 0.01
     assert (tmp_path / "hybrid.png").exists()
 
 
-def test_sweep_example_runs(capsys):
-    blocks = re.findall(r"```python\n(.*?)```", README.read_text(), flags=re.S)
-    sweep_block = next(b for b in blocks if "nc.sweep" in b)
-    exec(compile(sweep_block, "README.md", "exec"), {})  # noqa: S102
-    assert 0 < float(capsys.readouterr().out) < 0.01  # the README says 0.0056 rad
+def _cpp_blocks():
+    for page in PAGES:
+        yield from re.findall(r"```cpp\n// (examples/\S+)\n(.*?)```", page.read_text(), re.S)
 
 
-def test_real_time_example_is_the_compiled_one():
-    # the README quotes examples/minimal_loop.cpp, which the C++ build compiles
-    block = re.search(r"```cpp\n// examples/minimal_loop.cpp\n(.*?)```", README.read_text(), re.S)
-    source = (README.parent / "examples" / "minimal_loop.cpp").read_text()
-    assert block and block.group(1) == source.split("\n", 1)[1]
+def test_cpp_snippets_are_the_compiled_examples():
+    # the pages quote examples/*.cpp, which the C++ build compiles
+    blocks = list(_cpp_blocks())
+    assert {name for name, _ in blocks} >= {"examples/minimal_loop.cpp",
+                                            "examples/simulate_6dof.cpp"}
+    for name, body in blocks:
+        assert body == (ROOT / name).read_text().split("\n", 1)[1], name
 
 
-def test_n_joint_example_is_the_compiled_one():
-    # the README quotes examples/simulate_6dof.cpp, which the C++ build compiles
-    block = re.search(r"```cpp\n// examples/simulate_6dof.cpp\n(.*?)```", README.read_text(), re.S)
-    source = (README.parent / "examples" / "simulate_6dof.cpp").read_text()
-    assert block and block.group(1) == source.split("\n", 1)[1]
+def test_readme_is_a_short_product_page_whose_links_exist():
+    text = README.read_text()
+    assert len(text.splitlines()) <= 250
+    for target in re.findall(r"\]\(([^)#]+)(?:#[^)]*)?\)", text):
+        if not target.startswith(("http://", "https://", "out/")):
+            assert (ROOT / target).exists(), target
+    for phrase in ("measured before", "before/after", "predates", "measured by"):
+        assert phrase not in text.lower(), phrase
+
+
+def test_the_figure_the_readme_shows_is_one_make_demo_writes():
+    from neurocore import reproduce_figures
+
+    figure = re.search(r"!\[[^\]]*\]\(out/([^)]+)\)", README.read_text()).group(1)
+    assert f'"{figure}"' in Path(reproduce_figures.__file__).read_text()
+
+
+def _tables(text: str):
+    """Every markdown table of a text, as lists of row lines."""
+    tables, current = [], []
+    for line in text.splitlines() + [""]:
+        if line.startswith("|"):
+            current.append(line)
+        elif current:
+            tables.append(current)
+            current = []
+    return tables
+
+
+def _section(text: str, heading: str):
+    return text.split(heading, 1)[1].split("\n## ", 1)[0]
+
+
+def test_the_readme_performance_table_is_the_benchmark_summary():
+    readme = README.read_text()
+    shown = readme.split("<!-- performance:", 1)[1].split("<!-- end performance -->", 1)[0]
+    headline = _tables(_section(SUMMARY.read_text(), "## Headline"))[0]
+    assert _tables(shown)[0] == headline
+
+
+def test_the_docs_performance_page_includes_the_summary():
+    page = (DOCS / "performance.md").read_text()
+    assert "```{include} performance/summary.md" in page
+
+
+def _number(cell: str) -> float:
+    return float(cell.replace(",", "").split()[0])
+
+
+def test_every_verdict_of_the_summary_follows_from_its_numbers():
+    # written by bench/run_all.py: a verdict is "met" exactly when the median is within the
+    # target, which bench/run_all.py states once (TARGETS)
+    spec = importlib.util.spec_from_file_location("run_all", ROOT / "bench" / "run_all.py")
+    run_all = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(run_all)
+    text = SUMMARY.read_text()
+    assert "load average" in text and "compiler" in text and "machine" in text
+    verdicts = 0
+    for table in _tables(text):
+        header = [c.strip() for c in table[0].strip("|").split("|")]
+        if "verdict" not in header or "target" not in header:
+            continue
+        value_col = "p99.9" if "p99.9" in header else "median"
+        for line in table[2:]:
+            cells = [c.strip() for c in line.strip("|").split("|")]
+            target, verdict = cells[header.index("target")], cells[header.index("verdict")]
+            if not target:
+                assert verdict == "", line
+                continue
+            limit = _number(target.split("≤", 1)[1])
+            assert limit in run_all.TARGETS.values(), line
+            value = _number(cells[header.index(value_col)])
+            if value != limit:  # shown rounded: equal to the target, either verdict is right
+                assert verdict == ("met" if value < limit else "**missed**"), line
+            verdicts += 1
+    assert verdicts >= 5

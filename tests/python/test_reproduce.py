@@ -154,12 +154,12 @@ def test_cli_simulate_prints_metrics(capsys, tmp_path):
     assert (tmp_path / "pd.png").exists() and (tmp_path / "pd.json").exists()
 
 
-def test_readme_claims_table_is_what_reproduce_measures(out):
-    # every verdict of the report stands in the README with the same value and verdict
-    readme = (Path(__file__).resolve().parents[2] / "README.md").read_text()
+def test_the_docs_claims_table_is_what_reproduce_measures(out):
+    # every verdict of the report stands in docs/paper.md with the same value and verdict
+    page = (Path(__file__).resolve().parents[2] / "docs" / "paper.md").read_text()
     rows = {cells[0]: cells for cells in (
         [c.strip() for c in line.strip("|").split("|")]
-        for line in readme.splitlines() if line.startswith("| "))}
+        for line in page.splitlines() if line.startswith("| "))}
     summary = json.loads((out / "metrics.json").read_text())
     for v in summary["claims"]:
         assert v["claim"] in rows, v["claim"]

@@ -333,14 +333,14 @@ def test_robot_module_is_optional_in_the_source_tree():
 
 
 @needs_data
-def test_readme_robot_example_runs(capsys):
+def test_docs_robot_example_runs(capsys):
     import re
 
-    readme = (ROOT / "README.md").read_text()
+    readme = (ROOT / "docs" / "robots.md").read_text()
     block = next(b for b in re.findall(r"```python\n(.*?)```", readme, flags=re.S)
                  if "nc.robots.load" in b)
     namespace = {}
-    exec(compile(block, "README.md", "exec"), namespace)  # noqa: S102
+    exec(compile(block, "docs/robots.md", "exec"), namespace)  # noqa: S102
     assert capsys.readouterr().out.split() == ["6", "7"]
     assert namespace["status"] == nc.Status.ok
     assert namespace["two_link"].n_joints == 2
