@@ -104,3 +104,21 @@ def test_docs_install_line_needs_no_googletest(tmp_path):
         "-DCMAKE_DISABLE_FIND_PACKAGE_GTest=ON", "-DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON",
     )
     assert _cache(build)["NEUROCORE_BUILD_TESTS"] == "OFF"
+
+
+def test_every_pip_build_has_robotarm_and_runs_it_with_the_robots_extra():
+    # RobotArm is compiled in every pip build (a build that cannot find Pinocchio fails rather
+    # than dropping it), against the libpinocchio range the robots extra installs to run it
+    try:
+        import tomllib
+    except ModuleNotFoundError:  # Python < 3.11
+        import tomli as tomllib
+
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    requires = project["build-system"]["requires"]
+    runtime = project["project"]["optional-dependencies"]["robots"]
+    pin = [r for r in requires if r.startswith("libpinocchio")]
+    assert pin and pin[0] in runtime, (requires, runtime)
+    assert "cmeel-urdfdom-headers" in requires
+    defines = project["tool"]["scikit-build"]["cmake"]["define"]
+    assert defines["NEUROCORE_WITH_PINOCCHIO"] == "ON"

@@ -34,7 +34,7 @@ def _snippets():
 
 def _printed_comments(block: str):
     """The comment of every print(...) line, in order: what that line prints must begin it."""
-    return [m.group(1) for m in re.finditer(r"^print\(.*\)\s+# (.+)$", block, re.M)]
+    return [m.group(1) for m in re.finditer(r"^\s*print\(.*\)\s+# (.+)$", block, re.M)]
 
 
 @pytest.mark.parametrize("block", list(_snippets()))

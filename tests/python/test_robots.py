@@ -254,7 +254,7 @@ def test_named_robots_say_what_to_install_without_robot_data(monkeypatch):
         raise importlib.metadata.PackageNotFoundError(name)
 
     monkeypatch.setattr(robots, "_distribution", missing)
-    with pytest.raises(robots.RobotDataUnavailable, match="pip install example-robot-data"):
+    with pytest.raises(robots.RobotDataUnavailable, match=r"pip install \"\.\[robots\]\""):
         robots.load("ur5")
 
 
@@ -277,6 +277,28 @@ def test_import_neither_imports_nor_loads_pinocchio():
         assert "neurocore._robot" not in sys.modules
         maps = open("/proc/self/maps").read()
         assert "libpinocchio" not in maps
+        print("ok")
+    """)
+    assert proc.returncode == 0 and proc.stdout.strip() == "ok", proc.stderr
+
+
+def test_without_libpinocchio_robotarm_says_to_install_the_robots_extra():
+    # every build has neurocore._robot; without the robots extra its libraries do not load
+    proc = _python("""
+        import sys
+        class Block:
+            def find_spec(self, name, path=None, target=None):
+                if name == "neurocore._robot":
+                    raise ImportError("libpinocchio_default.so.4.1: cannot open shared object")
+        sys.meta_path.insert(0, Block())
+        import neurocore as nc
+        try:
+            nc.RobotArm
+        except ImportError as err:
+            assert "shared libraries" in str(err), err
+            assert 'pip install ".[robots]" (from a clone of neurocore)' in str(err), err
+        else:
+            raise AssertionError("RobotArm without libpinocchio")
         print("ok")
     """)
     assert proc.returncode == 0 and proc.stdout.strip() == "ok", proc.stderr
