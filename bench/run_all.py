@@ -11,10 +11,10 @@
      and the paper's scenario run five ways
   5. `import neurocore` in a fresh interpreter
 and writes the summary, with the machine, its load, the compiler and the command, to
-bench/results/summary.md and docs/performance/summary.md (the tracked copy the README and the
-docs show). Every target is stated once, in TARGETS; "met" or "missed" is computed here. Speed
-is never a test: a missed target is reported, not failed; only a program that cannot run makes
-this exit 1.
+bench/results/summary.md and docs/performance/summary.md (the tracked copy the docs include),
+and its headline table into the README. Every target is stated once, in TARGETS; "met" or
+"missed" is computed here. Speed is never a test: a missed target is reported, not failed;
+only a program that cannot run makes this exit 1.
 """
 
 from __future__ import annotations
@@ -33,6 +33,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 TRACKED = ROOT / "docs" / "performance" / "summary.md"
+README = ROOT / "README.md"
+#: the README's copy of the headline table sits between these two lines
+README_START, README_END = "<!-- performance:", "<!-- end performance -->"
 
 #: row key -> the target its median must not exceed, in the row's unit. The only place a target
 #: is written: the summary's "target" and "verdict" columns come from here.
@@ -356,6 +359,27 @@ def summary(env: dict, rows: list, lat: list, rt_text: str, compare: dict, args)
     return "\n".join(lines) + "\n"
 
 
+def headline(text: str) -> str:
+    """What the README shows of a summary: its machine and load lines, then its headline
+    table."""
+    where = [line for line in text.splitlines()
+             if line.startswith(("- machine:", "- load average"))]
+    part = text.split("## Headline\n\n", 1)[1]
+    rows = [line for line in part.split("\n\n", 1)[0].splitlines() if line.startswith("|")]
+    return "\n".join(where + [""] + rows) + "\n"
+
+
+def update_readme(text: str) -> None:
+    """Puts the summary's headline table into the README, between its markers."""
+    readme = README.read_text()
+    if README_START not in readme:
+        return
+    before, rest = readme.split(README_START, 1)
+    comment, rest = rest.split("\n", 1)
+    after = rest.split(README_END, 1)[1]
+    README.write_text(f"{before}{README_START}{comment}\n{headline(text)}{README_END}{after}")
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--build-dir", default=str(ROOT / "build" / "bench"))
@@ -365,7 +389,7 @@ def main() -> int:
     ap.add_argument("--command", default="make bench",
                     help="how this run was started, for the summary (default: make bench)")
     ap.add_argument("--no-tracked", action="store_true",
-                    help=f"do not write {TRACKED.relative_to(ROOT)}")
+                    help=f"do not write {TRACKED.relative_to(ROOT)} and the README's table")
     args = ap.parse_args()
     build = Path(args.build_dir)
     results = ROOT / "bench" / "results"
@@ -400,6 +424,7 @@ def main() -> int:
     if not args.no_tracked:
         TRACKED.parent.mkdir(parents=True, exist_ok=True)
         TRACKED.write_text(text)
+        update_readme(text)
     print()
     print(text)
     print(f"raw results in {results.relative_to(ROOT)}/"

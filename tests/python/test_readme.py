@@ -109,10 +109,15 @@ def _section(text: str, heading: str):
 
 
 def test_the_readme_performance_table_is_the_benchmark_summary():
+    # make bench writes both; the README shows the summary's machine, load and headline table
     readme = README.read_text()
     shown = readme.split("<!-- performance:", 1)[1].split("<!-- end performance -->", 1)[0]
-    headline = _tables(_section(SUMMARY.read_text(), "## Headline"))[0]
+    summary = SUMMARY.read_text()
+    headline = _tables(_section(summary, "## Headline"))[0]
     assert _tables(shown)[0] == headline
+    for key in ("- machine:", "- load average"):
+        line = next(x for x in summary.splitlines() if x.startswith(key))
+        assert line in shown.splitlines(), key
 
 
 def test_the_docs_performance_page_includes_the_summary():
