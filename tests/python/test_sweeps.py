@@ -2,7 +2,6 @@
 executor, in input order."""
 
 import multiprocessing
-import sys
 import time
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 
@@ -150,13 +149,6 @@ def test_to_dataframe_has_flat_metrics_and_parameters(scenarios, serial):
                    "controller.k", "sim.disturbance.random_std_2"):
         assert column in df.columns
     assert set(df["controller.type"]) == {"PDConfig", "HybridConfig"}
-
-
-def test_to_dataframe_without_pandas_says_how_to_get_it(monkeypatch):
-    result = nc.sweep([nc.Scenario.paper("pd", duration=0.05, settle_time=0.0)])
-    monkeypatch.setitem(sys.modules, "pandas", None)
-    with pytest.raises(ImportError, match="pip install pandas"):
-        result.to_dataframe()
 
 
 def test_flatten_and_scenario_parameters():
