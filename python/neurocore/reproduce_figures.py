@@ -7,17 +7,18 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Dict, List, Sequence, Tuple
 
-import numpy as np
 from matplotlib.ticker import NullFormatter
 
 from neurocore import plotting
+from neurocore.claims import weight_norm
 from neurocore.report import save_figure
 from neurocore.results import SimResult
 
 
 def figures(results: Dict[str, SimResult], out: Path, gains: Sequence[float],
-            variants: Sequence[Tuple[str, ...]]) -> List[Path]:
-    """variants: the (name, ..., label) rows of reproduce.K_VARIANTS, run as hybrid_NAME_kK."""
+            variants: Sequence[Tuple[str, ...]], horizon: float) -> List[Path]:
+    """variants: the (name, ..., label) rows of reproduce.K_VARIANTS, run as hybrid_NAME_kK;
+    horizon: the longest run of the boundedness claims, PREFIX_{horizon}s [s]."""
     written = []
 
     def save(fig, name):
@@ -56,7 +57,7 @@ def figures(results: Dict[str, SimResult], out: Path, gains: Sequence[float],
     save(fig, "compare_pd_vs_hybrid.png")
 
     save(switching_laws(hybrid, sign), "compare_boundary_vs_sign.png")
-    save(long_horizon_weights(results), "long_horizon_weights.png")
+    save(long_horizon_weights(results, horizon), "long_horizon_weights.png")
     save(structures_over_k(results, gains, variants), "series_parallel_over_k.png")
     return written
 
@@ -87,20 +88,21 @@ def switching_laws(layer: SimResult, sign: SimResult, start: float = 10.0, width
     return fig
 
 
-def long_horizon_weights(results: Dict[str, SimResult]):
-    """‖W‖_F over the long horizon: the printed law (PD and hybrid loop) against the
-    σ-modification, side by side."""
+def long_horizon_weights(results: Dict[str, SimResult], horizon: float):
+    """‖W‖_F over the long horizon (runs PREFIX_{horizon}s), against log t as the boundedness
+    verdicts read it: the printed law (PD and hybrid loop) and the σ-modification, side by
+    side."""
     fig, ax = plotting.new_figure(1, 2, size=(11, 4.5))
-    for name, label in (("pd_600s", "PD loop, printed law"),
-                        ("hybrid_600s", "hybrid loop, printed law")):
-        r = results[name]
-        ax[0].plot(r.t, np.linalg.norm(r.W.reshape(len(r.t), -1), axis=1), label=label)
-    r = results["hybrid_leakage_600s"]
-    ax[1].plot(r.t, np.linalg.norm(r.W.reshape(len(r.t), -1), axis=1), color="C2",
+    for name, label in (("pd", "PD loop, printed law"), ("hybrid", "hybrid loop, printed law")):
+        r = results[f"{name}_{horizon:g}s"]
+        ax[0].plot(r.t[1:], weight_norm(r.W)[1:], label=label)  # t = 0 has no log
+    r = results[f"hybrid_leakage_{horizon:g}s"]
+    ax[1].plot(r.t[1:], weight_norm(r.W)[1:], color="C2",
                label="hybrid loop, σ-modification σ_w = 0.01")
     for a, title in ((ax[0], "printed learning law"), (ax[1], "σ-modification")):
         a.set_title(f"‖W‖_F, {title}")
-        a.set_xlabel("t [s]")
+        a.set_xscale("log")
+        a.set_xlabel("t [s] (log scale)")
         a.set_ylabel("‖W‖_F [rad/s²]")
         a.grid(alpha=0.3)
         a.legend(loc="lower right", fontsize=8)

@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import reproduction_runs
 
 from neurocore import Scenario, U1Regressor, _core, cli, reproduce, simulate
 
@@ -19,8 +20,17 @@ EXPECTED_FIGURES = {
 }
 
 
+@pytest.fixture(scope="module", autouse=True)
+def shared_runs():
+    """Every reproduction in this module simulates through the session's shared runs: the
+    scenarios are the same each time, and test_claims uses them too."""
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(reproduce, "simulate", reproduction_runs.simulate)
+        yield
+
+
 @pytest.fixture(scope="module")
-def out(tmp_path_factory):
+def out(tmp_path_factory, shared_runs):
     out = tmp_path_factory.mktemp("reproduce")
     assert cli.main(["reproduce", "--out", str(out), "--quiet"]) == 0
     return out
@@ -35,12 +45,18 @@ def test_writes_every_figure_as_png(out):
 
 def test_metrics_json_holds_every_scenario_and_the_claims(out):
     summary = json.loads((out / "metrics.json").read_text())
-    assert set(summary["scenarios"]) == set(reproduce.SCENARIOS)
+    assert set(summary["scenarios"]) == set(reproduce.SCENARIOS) | set(reproduce.WARM_STARTS)
     verdicts = summary["claims"]
     assert len(verdicts) >= 10 and all(isinstance(v["holds"], bool) for v in verdicts)
     assert summary["all_claims_hold"] == all(v["holds"] for v in verdicts)
-    for key in ("claim", "measured", "value", "needs", "note"):
+    for key in ("claim", "measured", "value", "value_text", "needs", "note", "outcome",
+                "threshold", "ablation"):
         assert all(key in v for v in verdicts)
+    for v in verdicts:  # a claim that holds is measured on its ablation, where it fails
+        assert v["outcome"] == ("yes" if v["holds"] else v["outcome"])
+        assert (v["ablation"] is not None) == v["holds"]
+        if v["holds"]:
+            assert v["ablation"]["outcome"] == "no" and v["ablation"]["run"]
     hybrid = summary["scenarios"]["hybrid"]
     assert hybrid["rms_tracking_error"] < summary["scenarios"]["pd"]["rms_tracking_error"] / 100
     # both forms of the error: the norm is the root sum of squares of the per-joint RMS
@@ -59,11 +75,27 @@ def test_report_lists_claims_metrics_definitions_and_figures(out):
     for fig in EXPECTED_FIGURES:
         assert f"({fig})" in report
     # a verdict that fails is shown as such, and said plainly
-    failed = [v["claim"] for v in summary["claims"] if not v["holds"]]
-    assert ("**no**" in report) == bool(failed)
-    assert ("Not supported by the measurement" in report) == bool(failed)
-    for claim in failed:
-        assert claim in report.split("Not supported by the measurement")[1]
+    for outcome, cell, text in (("no", "**no**", "Not supported by the measurement"),
+                                ("not shown", "**not shown**", "Not shown (the horizons")):
+        listed = [v["claim"] for v in summary["claims"] if v["outcome"] == outcome]
+        assert (f"| {cell} |" in report) == bool(listed)
+        assert (text in report) == bool(listed)
+        for claim in listed:
+            assert claim in report.split(text)[1].split("\n\n")[0]
+    # each row is the verdict of metrics.json, its value with the digits that separate it
+    # from the threshold
+    for v in summary["claims"]:
+        row = next(line for line in report.splitlines() if line.startswith(f"| {v['claim']} |"))
+        cells = [c.strip() for c in row.strip("|").split("|")]
+        assert cells[2] == v["value_text"] and cells[3] == v["needs"]
+        if v["threshold"] is not None and v["value"] != v["threshold"]:
+            assert float(cells[2]) != v["threshold"]
+
+
+def test_report_claims_table_is_claims_table_of_the_verdicts(out):
+    report = (out / "report.md").read_text()
+    found = reproduce.verdicts(reproduction_runs.all_runs())
+    assert "\n".join(reproduce.claims_table(found)) in report
 
 
 def test_k_curve_holds_the_series_parallel_run_with_the_printed_u1(out):
@@ -161,17 +193,21 @@ def test_readme_claims_table_is_what_reproduce_measures(out):
         [c.strip() for c in line.strip("|").split("|")]
         for line in readme.splitlines() if line.startswith("| "))}
     summary = json.loads((out / "metrics.json").read_text())
+    cell = {"yes": "yes", "no": "**no**", "not shown": "**not shown**"}
     for v in summary["claims"]:
         assert v["claim"] in rows, v["claim"]
         cells = rows[v["claim"]]
-        assert cells[2] == f"{v['value']:.3g}", (v["claim"], cells[2])
-        assert cells[4] == ("yes" if v["holds"] else "**no**"), v["claim"]
+        assert cells[2] == v["value_text"], (v["claim"], cells[2])
+        assert cells[4] == cell[v["outcome"]], v["claim"]
 
 
 def test_writes_every_scenario_it_ran_as_toml(out):
     from neurocore import Scenario
 
     files = {p.stem: p for p in (out / "scenarios").glob("*.toml")}
-    assert set(files) == set(reproduce.SCENARIOS)
+    assert set(files) == set(reproduce.SCENARIOS) | set(reproduce.WARM_STARTS)
     for name, make in reproduce.SCENARIOS.items():
         assert Scenario.from_toml(files[name]) == make()
+    for name, source in reproduce.WARM_STARTS.items():  # started from the weights it learned
+        learned = reproduction_runs.run(source)
+        assert Scenario.from_toml(files[name]) == reproduce.warm_start(name, learned)
