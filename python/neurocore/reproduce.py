@@ -141,7 +141,8 @@ def _two(r: Dict[str, SimResult], prefix: str, horizons=(LONG, LONGER)) -> List[
 
 def verdicts(results: Dict[str, SimResult]) -> List[Tuple[Verdict, Optional[Verdict], str]]:
     """(verdict, the same claim on its ablation, what the ablation is) per claim; the ablation
-    is None for a claim that already does not hold."""
+    is None (and its description "") for the printed law's weights, whose claim the σ-modification
+    claim's ablation already shows failing."""
     r = results
     pairs = [
         (claims.hybrid_beats_pd(r["pd"], r["hybrid"]),
@@ -185,8 +186,7 @@ def verdicts(results: Dict[str, SimResult]) -> List[Tuple[Verdict, Optional[Verd
     for v, ablated, _ in pairs:
         if ablated is not None and ablated.claim != v.claim:
             raise AssertionError(f"{ablated.claim} is not the ablation of {v.claim}")
-    return [(v, ablated if v.holds else None, what if v.holds else "")
-            for v, ablated, what in pairs]
+    return pairs
 
 
 def u2_bound(k: float, Pc) -> np.ndarray:
@@ -288,8 +288,8 @@ Claims = List[Tuple[Verdict, Optional[Verdict], str]]
 
 
 def claims_table(found: Claims) -> List[str]:
-    """The claims as report.md prints them: one row per claim with its verdict and, for a claim
-    that holds, the same claim on its ablation."""
+    """The claims as report.md prints them: one row per claim with its verdict and the same
+    claim on its ablation."""
     lines = ["| claim | measured as | value | needs | holds | on its ablation | note |",
              "|---|---|---|---|---|---|---|"]
     for v, ablated, what in found:
@@ -318,9 +318,10 @@ def report(metrics: Dict[str, dict], found: Claims, findings: Dict[str, object],
         "## Claims",
         "",
         "Each verdict can fail: \"no\" means the measurement does not show the claim, \"not "
-        "shown\" that its two horizons disagree. Each claim that holds is measured again on "
-        "its ablation, a different run without the ingredient the claim is about, where it "
-        "must come out \"no\".",
+        "shown\" that its two horizons disagree. Each claim is measured again on its "
+        "ablation, a different run without the ingredient the claim is about, where it must "
+        "come out \"no\" (the printed law's weights, already \"no\", are the ablation of the "
+        "σ-modification's).",
         "",
     ]
     lines += claims_table(found)

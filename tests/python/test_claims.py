@@ -80,14 +80,17 @@ def found():
     return {v.claim: (v, ablated, what) for v, ablated, what in reproduce.verdicts(all_runs())}
 
 
-def test_every_claim_that_holds_says_no_on_its_ablation(found):
+def test_every_claim_says_no_on_its_ablation(found):
     assert len(found) == 10
     for claim, (v, ablated, what) in found.items():
         if v.holds:
             assert ablated is not None and what, claim
+        if ablated is not None:
             assert ablated.outcome == "no", (claim, ablated)
-        else:
-            assert ablated is None, claim
+    # only the printed law's weights go without one: they are the σ-modification's ablation
+    assert [c for c, (_, a, _) in found.items() if a is None] == [
+        "the weights stay bounded (PD loop, printed law)",
+        "the weights stay bounded (hybrid loop, printed law)"]
 
 
 def test_hybrid_beats_pd_and_not_with_the_feedforward_alone():
@@ -130,7 +133,7 @@ def test_the_training_accuracy_alone_needs_no_learning():
 
     tolerance = claims.TRAINING_TOLERANCE * run("pd").metrics()["rms_tracking_error"]
     frozen_sign = simulate(Scenario.paper("sign", learning=False))
-    assert claims.time_within(frozen_sign, tolerance) < 5.0
+    assert claims.time_within(frozen_sign, tolerance) < 4.0  # docs/theory.md section 10
 
 
 def test_boundary_layer_removes_chattering_and_not_when_it_is_thin():
@@ -221,3 +224,24 @@ def test_identification_error_hybrid_loop_and_not_without_learning_on_a_run_away
 def test_sigma_modification_costs_nothing_in_tracking():
     plain = run("hybrid_600s").metrics()["rms_tracking_error"]
     assert run("hybrid_leakage_600s").metrics()["rms_tracking_error"] <= 1.1 * plain
+
+
+def test_theory_states_the_thresholds_and_ablations_the_code_uses():
+    """docs/theory.md section 10 explains the verdicts in words: its numbers are these."""
+    from pathlib import Path
+
+    theory = (Path(__file__).resolve().parents[2] / "docs" / "theory.md").read_text()
+    section = theory.split("## 10. How the reproduction judges the paper's claims")[1]
+    for text in (f"at most {claims.GROWTH_PER_DECADE:.0%}".replace("%", " %"),
+                 f"{claims.TRAINING_TOLERANCE:.0%}".replace("%", " %") + " of PD's",
+                 f"at most {claims.TRAINING_DELAY:g} s",
+                 f"{reproduce.LONG:g} s and {reproduce.LONGER:g} s",
+                 f"{reproduce.ABLATION_LONG:g} s and {reproduce.ABLATION_LONGER:g} s",
+                 f"q* = ({reproduce.RAMP:g} t, 1)"):
+        assert text in section, text
+    for name, field, value in (("hybrid_thin_layer", "delta", "δ = 0.001"),
+                               ("hybrid_wide_layer", "delta", "δ = 10")):
+        assert value == f"δ = {getattr(reproduce.SCENARIOS[name]().controller, field):g}"
+        assert value in section
+    gain = reproduce.SCENARIOS["hybrid_slow_learning"]().controller.identifier.K_bar[0, 0]
+    assert f"K̄ = {gain:g} I" in section

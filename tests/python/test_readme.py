@@ -3,6 +3,10 @@
 import re
 from pathlib import Path
 
+from reproduction_runs import all_runs
+
+from neurocore import reproduce
+
 README = Path(__file__).resolve().parents[2] / "README.md"
 
 
@@ -42,3 +46,19 @@ def test_n_joint_example_is_the_compiled_one():
     block = re.search(r"```cpp\n// examples/simulate_6dof.cpp\n(.*?)```", README.read_text(), re.S)
     source = (README.parent / "examples" / "simulate_6dof.cpp").read_text()
     assert block and block.group(1) == source.split("\n", 1)[1]
+
+
+def test_readme_claims_table_is_what_reproduce_measures():
+    """Every verdict of `neurocore reproduce` stands in the README as report.md prints it: a
+    table row whose cells are the claim, what it measures, its value (with the digits that
+    separate it from the threshold), what it needs and the verdict. The runs are the
+    reproduction's own, shared with test_claims and test_reproduce."""
+    rows = {cells[0]: cells for cells in (
+        [c.strip() for c in line.strip("|").split("|")]
+        for line in README.read_text().splitlines() if line.startswith("| "))}
+    cell = {"yes": "yes", "no": "**no**", "not shown": "**not shown**"}
+    for v, _, _ in reproduce.verdicts(all_runs()):
+        assert v.claim in rows, v.claim
+        cells = rows[v.claim]
+        assert cells[2] == v.value_text, (v.claim, cells[2])
+        assert cells[4] == cell[v.outcome], v.claim

@@ -3,7 +3,6 @@
 import json
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -52,10 +51,10 @@ def test_metrics_json_holds_every_scenario_and_the_claims(out):
     for key in ("claim", "measured", "value", "value_text", "needs", "note", "outcome",
                 "threshold", "ablation"):
         assert all(key in v for v in verdicts)
-    for v in verdicts:  # a claim that holds is measured on its ablation, where it fails
-        assert v["outcome"] == ("yes" if v["holds"] else v["outcome"])
-        assert (v["ablation"] is not None) == v["holds"]
-        if v["holds"]:
+    for v in verdicts:  # each claim that holds is measured on its ablation, where it fails
+        assert v["holds"] == (v["outcome"] == "yes")
+        assert v["ablation"] is not None or not v["holds"]
+        if v["ablation"] is not None:
             assert v["ablation"]["outcome"] == "no" and v["ablation"]["run"]
     hybrid = summary["scenarios"]["hybrid"]
     assert hybrid["rms_tracking_error"] < summary["scenarios"]["pd"]["rms_tracking_error"] / 100
@@ -184,21 +183,6 @@ def test_cli_simulate_prints_metrics(capsys, tmp_path):
     metrics = json.loads(capsys.readouterr().out)
     assert metrics["rms_tracking_error"] > 0
     assert (tmp_path / "pd.png").exists() and (tmp_path / "pd.json").exists()
-
-
-def test_readme_claims_table_is_what_reproduce_measures(out):
-    # every verdict of the report stands in the README with the same value and verdict
-    readme = (Path(__file__).resolve().parents[2] / "README.md").read_text()
-    rows = {cells[0]: cells for cells in (
-        [c.strip() for c in line.strip("|").split("|")]
-        for line in readme.splitlines() if line.startswith("| "))}
-    summary = json.loads((out / "metrics.json").read_text())
-    cell = {"yes": "yes", "no": "**no**", "not shown": "**not shown**"}
-    for v in summary["claims"]:
-        assert v["claim"] in rows, v["claim"]
-        cells = rows[v["claim"]]
-        assert cells[2] == v["value_text"], (v["claim"], cells[2])
-        assert cells[4] == cell[v["outcome"]], v["claim"]
 
 
 def test_writes_every_scenario_it_ran_as_toml(out):
