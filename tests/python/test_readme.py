@@ -156,3 +156,24 @@ def test_every_verdict_of_the_summary_follows_from_its_numbers():
                 assert verdict == ("met" if value < limit else "**missed**"), line
             verdicts += 1
     assert verdicts >= 5
+
+
+def test_the_docs_claims_table_is_what_reproduce_measures():
+    """Every verdict of `neurocore reproduce` stands in docs/paper.md as report.md prints it: a
+    table row whose cells are the claim, what it measures, its value (with the digits that
+    separate it from the threshold), what it needs and the verdict. The runs are the
+    reproduction's own, shared with test_claims and test_reproduce."""
+    from reproduction_runs import all_runs
+
+    from neurocore import reproduce
+
+    page = (DOCS / "paper.md").read_text()
+    rows = {cells[0]: cells for cells in (
+        [c.strip() for c in line.strip("|").split("|")]
+        for line in page.splitlines() if line.startswith("| "))}
+    cell = {"yes": "yes", "no": "**no**", "not shown": "**not shown**"}
+    for v, _, _ in reproduce.verdicts(all_runs()):
+        assert v.claim in rows, v.claim
+        cells = rows[v.claim]
+        assert cells[2] == v.value_text, (v.claim, cells[2])
+        assert cells[4] == cell[v.outcome], v.claim
