@@ -150,6 +150,22 @@ void same_joints(const std::string& field, Eigen::Index joints, Eigen::Index n,
 
 }  // namespace neurocore::check
 
+namespace neurocore::detail {
+
+Eigen::Index constructed_joints(const char* type, int N, Eigen::Index n) {
+  // the cap first: a fixed N is within it, and a huge n must not reach any allocation
+  if (n > kMaxJoints)
+    throw ConfigError(std::string(type) + ": expected at most " + std::to_string(kMaxJoints) +
+                      " joints (neurocore::kMaxJoints), got " + std::to_string(n));
+  if ((N != Dynamic && n != N) || n < 0)
+    throw ConfigError(std::string(type) + ": expected " +
+                      (N == Dynamic ? std::string("a joint count >= 0") : std::to_string(N)) +
+                      " joints, got " + std::to_string(n));
+  return n;
+}
+
+}  // namespace neurocore::detail
+
 // The configuration-time helpers of joint_math.hpp live here, beside the checks, so that
 // Eigen's LU and eigensolvers for MatrixXd are compiled in one translation unit only.
 namespace neurocore::detail {

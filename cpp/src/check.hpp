@@ -3,9 +3,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <initializer_list>
 #include <string>
 
 #include "neurocore/config_error.hpp"
+#include "neurocore/types.hpp"  // detail::constructed_joints, defined in check.cpp
 
 namespace neurocore::check {
 
@@ -14,6 +16,17 @@ std::string format(const Eigen::MatrixXd& m);
 
 [[noreturn]] void fail(const std::string& field, const std::string& requirement,
                        const std::string& value);
+
+// An enum field holding one of its values, named in order (a C++ caller can cast any byte
+// into an enum class): "SimConfig.integrator: expected one of rk4, semi_implicit_euler, got 7".
+template <class Enum>
+void enum_value(const std::string& field, Enum v, std::initializer_list<const char*> names) {
+  const auto index = static_cast<unsigned>(v);
+  if (index < names.size()) return;
+  std::string list;
+  for (const char* name : names) list += (list.empty() ? "" : ", ") + std::string(name);
+  fail(field, "one of " + list, std::to_string(index));
+}
 
 void finite(const std::string& field, double v);
 void positive(const std::string& field, double v);         // finite and > 0
@@ -33,6 +46,8 @@ void hurwitz(const std::string& field, const Eigen::MatrixXd& m);
 // compares like with like: "IdentifierConfig.A: expected 6x6, got 5x5",
 // "IdentifierConfig.Lambda: expected 6, got 5".
 void joint_count(const std::string& owner, Eigen::Index n);  // at least one joint
+// The joint count a constructor is given is checked by detail::constructed_joints (types.hpp,
+// defined with these): the fixed N, at least 0, at most kMaxJoints.
 void vector_size(const std::string& field, Eigen::Index size, Eigen::Index n);
 void matrix_size(const std::string& field, Eigen::Index rows, Eigen::Index cols, Eigen::Index n);
 // A sub-config built for another joint count:

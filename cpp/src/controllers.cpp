@@ -12,8 +12,12 @@
 namespace neurocore {
 namespace {
 
+// The largest entry of k Pc⁻¹ a HybridConfig may give: so large a gain saturates every torque
+// for any Δ* above 1e-150, and its products with bounded values stay finite.
+constexpr double kMaxSwitchingGain = 1e150;
+
 template <int N>
-bool inputs_valid(const SafetyConfigT<N>& safety, const Vector<N>& q, const Vector<N>& qd,
+bool inputs_valid(double measurement_bound, const Vector<N>& q, const Vector<N>& qd,
                   const ReferenceSampleT<N>& ref, double dt, Eigen::Index n) noexcept {
   // a Dynamic input of the wrong size is a fault like a NaN (never read past its end)
   if (!(q.size() == n && qd.size() == n && ref.q.size() == n && ref.qd.size() == n &&
@@ -22,7 +26,7 @@ bool inputs_valid(const SafetyConfigT<N>& safety, const Vector<N>& q, const Vect
   // |v| ≤ min(bound, DBL_MAX) is false for NaN and ±inf, so one comparison per value checks
   // "finite and within the bound". The reference is bounded too, since a finite but absurd
   // sample (1e300) would otherwise become the torque and, under hold_last, stick.
-  const double bound = std::min(safety.measurement_bound, std::numeric_limits<double>::max());
+  const double bound = std::min(measurement_bound, std::numeric_limits<double>::max());
   bool ok = std::isfinite(dt) && dt > 0;
   for (const Vector<N>* v : {&q, &qd, &ref.q, &ref.qd, &ref.qdd})
     for (Eigen::Index i = 0; i < n; ++i) ok &= std::abs((*v)[i]) <= bound;
@@ -35,26 +39,11 @@ bool output_sized(const ControlOutputT<N>& out, Eigen::Index n) noexcept {
          out.delta_star.size() == n;
 }
 
-// The whole config is checked before any member is built from it, so that Pc is never solved
-// for an invalid A and the first error reported is the first bad field.
-template <class Config>
-const Config& validated(const Config& config) {
-  config.validate();
-  return config;
-}
-
-std::string fixed_joints_message(const char* type, int expected, Eigen::Index n) {
-  return std::string(type) + ": expected " +
-         (expected == Dynamic ? std::string("a joint count >= 0") : std::to_string(expected)) +
-         " joints, got " + std::to_string(n);
-}
-
 }  // namespace
 
 template <int N>
-SafetyConfigT<N>::SafetyConfigT(Eigen::Index n) : n_(n) {
-  if ((N != Dynamic && n != N) || n < 0)
-    throw ConfigError(fixed_joints_message("SafetyConfig", N, n));
+SafetyConfigT<N>::SafetyConfigT(Eigen::Index n)
+    : n_(detail::constructed_joints("SafetyConfig", N, n)) {
   torque_limit = Vec::Constant(n, std::numeric_limits<double>::infinity());
   safe_torque = Vec::Zero(n);
 }
@@ -67,6 +56,7 @@ void SafetyConfigT<N>::validate(const char* owner) const {
   check::vector_size(o + ".safe_torque", safe_torque.size(), joints());
   check::positive_or_inf(o + ".torque_limit", torque_limit);
   check::positive_or_inf(o + ".measurement_bound", measurement_bound);
+  check::enum_value(o + ".fault_torque", fault_torque, {"hold_last", "zero"});
   if (max_hold_ticks < 0)
     check::fail(o + ".max_hold_ticks", "at least 0", std::to_string(max_hold_ticks));
   if (recovery_ticks < 1)
@@ -78,7 +68,7 @@ void SafetyConfigT<N>::validate(const char* owner) const {
 }
 
 template <int N>
-SafetyGuardT<N>::SafetyGuardT(const SafetyConfigT<N>& config) : c_(validated(config)) {
+SafetyGuardT<N>::SafetyGuardT(const SafetyConfigT<N>& config) : c_((config.validate(), config)) {
   last_tau_ = Vec::Zero(c_.joints());
 }
 
@@ -146,33 +136,37 @@ void PDConfigT<N>::validate() const {
 }
 
 template <int N>
-PDControllerT<N>::PDControllerT(const Config& config)
-    : config_(validated(config)), safety_(config_.safety) {}
-
-template <int N>
-void PDControllerT<N>::reset() noexcept {
-  safety_.reset();
-}
-
-template <int N>
-void PDControllerT<N>::step_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
-                                 Output& out) noexcept {
+void ControllerT<N>::step_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
+                               Output& out) noexcept {
   const Eigen::Index n = joints();
   out.status = Status::ok;
   if (!output_sized(out, n)) {
     out.status = Status::measurement_fault;
     return;
   }
+  record_measurement(q, qd);
   out.u1.setZero();
   out.u2.setZero();
   out.delta_star.setZero();
-  if (!inputs_valid(config_.safety, q, qd, ref, dt, n)) {
+  if (!inputs_valid(measurement_bound_, q, qd, ref, dt, n)) {
+    // the law is not run: nothing trustworthy to compute (or learn) from this tick
     out.status = Status::measurement_fault;
     safety_.on_fault_into(out.status, out.tau);
     return;
   }
-  out.tau = -config_.kp * (q - ref.q) - config_.kd * (qd - ref.qd);
+  law_into(q, qd, ref, dt, out);
   safety_.on_valid_into(out.tau, out.status);
+  torque_applied(out.tau, dt, out.status);
+}
+
+template <int N>
+PDControllerT<N>::PDControllerT(const Config& config)
+    : ControllerT<N>(ControllerT<N>::validated(config).safety), config_(config) {}
+
+template <int N>
+void PDControllerT<N>::law_into(const Vec& q, const Vec& qd, const Sample& ref, double /*dt*/,
+                                Output& out) noexcept {
+  out.tau = -config_.kp * (q - ref.q) - config_.kd * (qd - ref.qd);
 }
 
 template <int N>
@@ -183,25 +177,31 @@ void HybridConfigT<N>::validate() const {
   check::matrix_size("HybridConfig.Qc", Qc.rows(), Qc.cols(), joints());
   check::nonnegative("HybridConfig.k", k);
   check::positive("HybridConfig.delta", delta);
+  check::enum_value("HybridConfig.switching", switching, {"boundary_layer", "sign"});
+  check::enum_value("HybridConfig.u1_regressor", u1_regressor, {"identifier", "xhat"});
   check::positive_definite("HybridConfig.Qc", Qc);
   safety.validate("HybridConfig");
-  // Qc = 1e-300 I is positive definite, but k Pc⁻¹ overflows and every torque would be replaced
-  // by the fallback: a controller that never acts
+  // Qc = 1e-300 I is positive definite, but k Pc⁻¹ is then ~1e301: every torque would sit at
+  // its limit (or be replaced by the fallback), a controller that never acts. The bound is on
+  // the gain itself, so that every joint count gets the same answer: the 2x2 closed-form
+  // inverse used to overflow there while the LU of larger sizes stayed finite.
   const Eigen::MatrixXd k_Pc_inv = k * detail::inverse(solve_lyapunov(identifier.A, Qc));
-  if (!k_Pc_inv.allFinite())
-    check::fail(
-        "HybridConfig.Qc",
-        "a scale for which k Pc^-1 (A^T Pc + Pc A = -Qc) is finite, with k = " + check::format(k),
-        check::format(Qc));
+  if (!k_Pc_inv.allFinite() || k_Pc_inv.cwiseAbs().maxCoeff() > kMaxSwitchingGain)
+    check::fail("HybridConfig.Qc",
+                "a scale for which every entry of k Pc^-1 (A^T Pc + Pc A = -Qc) is at most " +
+                    check::format(kMaxSwitchingGain) + ", with k = " + check::format(k),
+                check::format(Qc));
 }
 
 template <int N>
 HybridControllerT<N>::HybridControllerT(const Config& config)
-    : config_(validated(config)), identifier_(config_.identifier), safety_(config_.safety) {
+    : ControllerT<N>(ControllerT<N>::validated(config).safety),
+      config_(config),
+      identifier_(config_.identifier) {
   const Eigen::MatrixXd Pc = solve_lyapunov(config_.identifier.A, config_.Qc);
   Pc_ = Pc;
   k_Pc_inv_ = config_.k * detail::inverse(Pc);
-  const Eigen::Index n = joints();
+  const Eigen::Index n = this->joints();
   x_star_.resize(n);
   phi_.resize(n);
   switching_.resize(n);
@@ -209,31 +209,19 @@ HybridControllerT<N>::HybridControllerT(const Config& config)
 }
 
 template <int N>
-void HybridControllerT<N>::reset() noexcept {
-  identifier_.reset();
-  safety_.reset();
+void HybridControllerT<N>::record_measurement(const Vec& q, const Vec& qd) noexcept {
+  identifier_.measure(q, qd);
 }
 
 template <int N>
-void HybridControllerT<N>::step_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
-                                     Output& out) noexcept {
-  const Eigen::Index n = joints();
-  out.status = Status::ok;
-  if (!output_sized(out, n)) {
-    out.status = Status::measurement_fault;
-    return;
-  }
-  // q̄ is recorded even on a fault tick, so that what is logged is what was measured
-  identifier_.measure(q, qd);
-  if (!inputs_valid(config_.safety, q, qd, ref, dt, n)) {
-    // learning is frozen and x̂ held: nothing trustworthy to learn from this tick
-    out.status = Status::measurement_fault;
-    out.u1.setZero();
-    out.u2.setZero();
-    out.delta_star.setZero();
-    safety_.on_fault_into(out.status, out.tau);
-    return;
-  }
+void HybridControllerT<N>::torque_applied(const Vec& tau, double dt, Status& status) noexcept {
+  status |= identifier_.update(tau, dt, config_.learning);
+}
+
+template <int N>
+void HybridControllerT<N>::law_into([[maybe_unused]] const Vec& q, [[maybe_unused]] const Vec& qd,
+                                    const Sample& ref, double /*dt*/, Output& out) noexcept {
+  const Eigen::Index n = this->joints();
   // workspace: on the stack for fixed N (registers, as the two-joint code had), the members
   // sized at construction for Dynamic (where the locals stay empty and allocate nothing)
   Vec local_x_star, local_phi, local_switching, local_neural;
@@ -265,34 +253,10 @@ void HybridControllerT<N>::step_into(const Vec& q, const Vec& qd, const Sample& 
   }
   detail::scaled_mat_vec(-1.0, k_Pc_inv_, switching, out.u2);  // u2 = -k Pc⁻¹ sw
   out.tau = out.u1 + out.u2;
-  safety_.on_valid_into(out.tau, out.status);
-  // the identifier sees the torque actually applied, u = τ
-  out.status |= identifier_.update(out.tau, dt, config_.learning);
 }
 
-template struct SafetyConfigT<2>;
-template struct SafetyConfigT<6>;
-template struct SafetyConfigT<7>;
-template struct SafetyConfigT<Dynamic>;
-template class SafetyGuardT<2>;
-template class SafetyGuardT<6>;
-template class SafetyGuardT<7>;
-template class SafetyGuardT<Dynamic>;
-template struct PDConfigT<2>;
-template struct PDConfigT<6>;
-template struct PDConfigT<7>;
-template struct PDConfigT<Dynamic>;
-template class PDControllerT<2>;
-template class PDControllerT<6>;
-template class PDControllerT<7>;
-template class PDControllerT<Dynamic>;
-template struct HybridConfigT<2>;
-template struct HybridConfigT<6>;
-template struct HybridConfigT<7>;
-template struct HybridConfigT<Dynamic>;
-template class HybridControllerT<2>;
-template class HybridControllerT<6>;
-template class HybridControllerT<7>;
-template class HybridControllerT<Dynamic>;
+#define NEUROCORE_CONTROLLERS_DEFINE_(N) NEUROCORE_CONTROLLERS_INSTANTIATIONS(N, )
+NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_CONTROLLERS_DEFINE_)
+#undef NEUROCORE_CONTROLLERS_DEFINE_
 
 }  // namespace neurocore

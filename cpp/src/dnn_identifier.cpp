@@ -11,11 +11,8 @@
 namespace neurocore {
 
 template <int N>
-IdentifierConfigT<N>::IdentifierConfigT(Eigen::Index n) : n_(n) {
-  if ((N != Dynamic && n != N) || n < 0)
-    throw ConfigError("IdentifierConfig: expected " +
-                      (N == Dynamic ? std::string("a joint count >= 0") : std::to_string(N)) +
-                      " joints, got " + std::to_string(n));
+IdentifierConfigT<N>::IdentifierConfigT(Eigen::Index n)
+    : n_(detail::constructed_joints("IdentifierConfig", N, n)) {
   A = Vec::Constant(n, -2.0).asDiagonal();
   sigma_a = Vec::Constant(n, 2.0);
   sigma_b = Vec::Constant(n, 2.0);
@@ -50,6 +47,8 @@ void IdentifierConfigT<N>::validate() const {
   check::vector_size("IdentifierConfig.xhat0", xhat0.size(), n);
   check::matrix_size("IdentifierConfig.W0", W0.rows(), W0.cols(), n);
 
+  check::enum_value("IdentifierConfig.structure", structure, {"parallel", "series_parallel"});
+  check::enum_value("IdentifierConfig.gain_source", gain_source, {"direct", "solved"});
   check::hurwitz("IdentifierConfig.A", A);
   check::positive("IdentifierConfig.sigma_a", sigma_a);
   check::positive("IdentifierConfig.sigma_b", sigma_b);
@@ -220,13 +219,8 @@ Status DnnIdentifierT<N>::update(const Vec& u, double dt, bool learn) noexcept {
   return Status::ok;
 }
 
-template struct IdentifierConfigT<2>;
-template struct IdentifierConfigT<6>;
-template struct IdentifierConfigT<7>;
-template struct IdentifierConfigT<Dynamic>;
-template class DnnIdentifierT<2>;
-template class DnnIdentifierT<6>;
-template class DnnIdentifierT<7>;
-template class DnnIdentifierT<Dynamic>;
+#define NEUROCORE_IDENTIFIER_DEFINE_(N) NEUROCORE_IDENTIFIER_INSTANTIATIONS(N, )
+NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_IDENTIFIER_DEFINE_)
+#undef NEUROCORE_IDENTIFIER_DEFINE_
 
 }  // namespace neurocore

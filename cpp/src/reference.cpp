@@ -228,17 +228,8 @@ ReferenceSampleT<N> SampledReferenceT<N>::sample(double t) const noexcept {
   return r;
 }
 
-template class SinusoidReferenceT<2>;
-template class SinusoidReferenceT<6>;
-template class SinusoidReferenceT<7>;
-template class SinusoidReferenceT<Dynamic>;
-template class ConstantReferenceT<2>;
-template class ConstantReferenceT<6>;
-template class ConstantReferenceT<7>;
-template class ConstantReferenceT<Dynamic>;
-template class SampledReferenceT<2>;
-template class SampledReferenceT<6>;
-template class SampledReferenceT<7>;
-template class SampledReferenceT<Dynamic>;
+#define NEUROCORE_REFERENCE_DEFINE_(N) NEUROCORE_REFERENCE_INSTANTIATIONS(N, )
+NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_REFERENCE_DEFINE_)
+#undef NEUROCORE_REFERENCE_DEFINE_
 
 }  // namespace neurocore

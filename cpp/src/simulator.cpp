@@ -11,22 +11,9 @@
 
 namespace neurocore {
 
-namespace {
-
-// n, or ConfigError when a config of fixed N is built for another count
-Eigen::Index checked_joints(const char* type, int expected, Eigen::Index n) {
-  if ((expected != Dynamic && n != expected) || n < 0)
-    throw ConfigError(
-        std::string(type) + ": expected " +
-        (expected == Dynamic ? std::string("a joint count >= 0") : std::to_string(expected)) +
-        " joints, got " + std::to_string(n));
-  return n;
-}
-
-}  // namespace
-
 template <int N>
-DisturbanceT<N>::DisturbanceT(Eigen::Index n) : n_(checked_joints("Disturbance", N, n)) {
+DisturbanceT<N>::DisturbanceT(Eigen::Index n)
+    : n_(detail::constructed_joints("Disturbance", N, n)) {
   constant = Vec::Zero(n);
   sine_amplitude = Vec::Zero(n);
   sine_frequency = Vec::Ones(n);
@@ -53,7 +40,8 @@ void DisturbanceT<N>::validate() const {
 }
 
 template <int N>
-SimConfigT<N>::SimConfigT(Eigen::Index n) : disturbance(checked_joints("SimConfig", N, n)), n_(n) {
+SimConfigT<N>::SimConfigT(Eigen::Index n)
+    : disturbance(detail::constructed_joints("SimConfig", N, n)), n_(n) {
   q0 = Vec::Zero(n);
   qd0 = Vec::Zero(n);
   if constexpr (N == 2) qd0 << 3.14, 0.6;  // the paper's initial state
@@ -70,6 +58,7 @@ void SimConfigT<N>::validate() const {
   check::vector_size("SimConfig.noise_std_q", noise_std_q.size(), n);
   check::vector_size("SimConfig.noise_std_qd", noise_std_qd.size(), n);
   check::same_joints("SimConfig.disturbance", disturbance.joints(), n, "those of SimConfig");
+  check::enum_value("SimConfig.integrator", integrator, {"rk4", "semi_implicit_euler"});
   check::positive("SimConfig.dt", dt);
   if (dt > kMaxDt)
     check::fail("SimConfig.dt", "at most " + check::format(kMaxDt) + " s for the integrator",
@@ -348,22 +337,8 @@ SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& cont
   return run<2>(config, arm, controller, reference, observer, stop);
 }
 
-template struct DisturbanceT<2>;
-template struct DisturbanceT<6>;
-template struct DisturbanceT<7>;
-template struct DisturbanceT<Dynamic>;
-template struct SimConfigT<2>;
-template struct SimConfigT<6>;
-template struct SimConfigT<7>;
-template struct SimConfigT<Dynamic>;
-template SimLog simulate<2>(const SimConfigT<2>&, PlantT<2>&, ControllerT<2>&, const ReferenceT<2>&,
-                            DnnIdentifierT<2>*, const std::atomic<bool>*);
-template SimLog simulate<6>(const SimConfigT<6>&, PlantT<6>&, ControllerT<6>&, const ReferenceT<6>&,
-                            DnnIdentifierT<6>*, const std::atomic<bool>*);
-template SimLog simulate<7>(const SimConfigT<7>&, PlantT<7>&, ControllerT<7>&, const ReferenceT<7>&,
-                            DnnIdentifierT<7>*, const std::atomic<bool>*);
-template SimLog simulate<Dynamic>(const SimConfigT<Dynamic>&, PlantT<Dynamic>&,
-                                  ControllerT<Dynamic>&, const ReferenceT<Dynamic>&,
-                                  DnnIdentifierT<Dynamic>*, const std::atomic<bool>*);
+#define NEUROCORE_SIMULATOR_DEFINE_(N) NEUROCORE_SIMULATOR_INSTANTIATIONS(N, )
+NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_SIMULATOR_DEFINE_)
+#undef NEUROCORE_SIMULATOR_DEFINE_
 
 }  // namespace neurocore

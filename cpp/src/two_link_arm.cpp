@@ -36,17 +36,6 @@ JointTrig rotate(const JointTrig& base, const Vector2& q, const Vector2& h) noex
   return {base.s * ch + base.c * sh, base.c * ch - base.s * sh};
 }
 
-// F(q'); accel() needs it inline, four times per RK4 step.
-[[gnu::always_inline]] inline Vector2 friction_of(const ArmParams& p, const Vector2& qd) noexcept {
-  if (p.friction_model == FrictionModel::sign) {
-    // sign(0) = 0; bool arithmetic instead of branches, which mispredict at reversals
-    const auto sign = [](double v) { return static_cast<double>((v > 0) - (v < 0)); };
-    return {p.nu[0] * qd[0] + p.kappa[0] * sign(qd[0]), p.nu[1] * qd[1] + p.kappa[1] * sign(qd[1])};
-  }
-  return {p.nu[0] * qd[0] + p.kappa[0] * std::tanh(qd[0] / p.friction_epsilon),
-          p.nu[1] * qd[1] + p.kappa[1] * std::tanh(qd[1] / p.friction_epsilon)};
-}
-
 }  // namespace
 
 void ArmParams::validate() const {
@@ -61,6 +50,7 @@ void ArmParams::validate() const {
   check::nonnegative("ArmParams.nu", nu);
   check::nonnegative("ArmParams.kappa", kappa);
   check::positive("ArmParams.friction_epsilon", friction_epsilon);
+  check::enum_value("ArmParams.friction_model", friction_model, {"sign", "smooth"});
   // Fields valid one by one can still give an arm whose dynamics overflows (l2 = 1e300 makes
   // M22 = inf, so q'' = NaN): M must be finite and invertible for every q2 and gravity finite.
   // det M is concave in cos q2, so the ends cos q2 = ±1 decide.
@@ -86,7 +76,7 @@ TwoLinkArm::TwoLinkArm(const ArmParams& params) : TwoLinkArm(params, Unchecked{}
   p_.validate();
 }
 
-TwoLinkArm::TwoLinkArm(const ArmParams& params, Unchecked) : p_(params) {
+TwoLinkArm::TwoLinkArm(const ArmParams& params, Unchecked) : AccelerationPlantT(2), p_(params) {
   const double l1 = p_.l1, l2 = p_.l2, m1 = p_.m1, m2 = p_.m2, mL = p_.m_load;
   // docs/theory.md section 2, split into the parts that do and do not depend on cos q2.
   m22_ = m2 * (p_.r2 * p_.r2 / 4 + l2 * l2 / 3) + mL * l2 * l2;
@@ -121,7 +111,9 @@ Vector2 TwoLinkArm::gravity(const Vector2& q) const noexcept {
 }
 
 Vector2 TwoLinkArm::friction(const Vector2& qd) const noexcept {
-  return friction_of(p_, qd);
+  Vector2 f;
+  detail::friction_into(p_.friction_model, p_.friction_epsilon, p_.nu, p_.kappa, qd, f);
+  return f;
 }
 
 // Inline in step(): as four calls, the stages could not overlap.
@@ -130,7 +122,8 @@ Vector2 TwoLinkArm::friction(const Vector2& qd) const noexcept {
   const double m11 = m11_const_ + m11_cos_ * a.c2, m12 = m12_const_ + m12_cos_ * a.c2;
   const double h = vm_ * a.s2;
   const double c12 = a.c1 * a.c2 - a.s1 * a.s2;  // cos(q1 + q2)
-  const Vector2 f = friction_of(p_, qd);
+  Vector2 f;
+  detail::friction_into(p_.friction_model, p_.friction_epsilon, p_.nu, p_.kappa, qd, f);
   // rhs = τ - V q' - G - F, written out from docs/theory.md section 2
   const double r1 =
       tau[0] + h * qd[1] * qd[0] + h * (qd[0] + qd[1]) * qd[1] - (g1_ * a.c1 + g12_ * c12) - f[0];
@@ -166,30 +159,16 @@ double TwoLinkArm::energy(const Vector2& q, const Vector2& qd) const noexcept {
 
 Status TwoLinkArm::step(ArmState& x, const Vector2& tau, double dt,
                         Integrator method) const noexcept {
-  if (!(std::isfinite(dt) && dt > 0)) return Status::plant_fault;  // state kept, like a NaN
-  ArmState next;
-  if (method == Integrator::semi_implicit_euler) {
-    next.qd = x.qd + dt * forward_dynamics(x.q, x.qd, tau);
-    next.q = x.q + dt * next.qd;
-  } else {
-    // The trigonometry is most of the cost: sin and cos of q once, then each stage rotates
-    // them by its small offset h (exact to rounding, see rotate()).
-    const JointTrig base = joint_trig(x.q);
-    const auto at = [&](const JointTrig& t) -> Angles { return {t.c[0], t.s[0], t.c[1], t.s[1]}; };
-    const Vector2 k1q = x.qd;
-    const Vector2 k1v = accel(at(base), x.qd, tau);
-    const Vector2 k2q = x.qd + 0.5 * dt * k1v;
-    const Vector2 k2v = accel(at(rotate(base, x.q, 0.5 * dt * k1q)), k2q, tau);
-    const Vector2 k3q = x.qd + 0.5 * dt * k2v;
-    const Vector2 k3v = accel(at(rotate(base, x.q, 0.5 * dt * k2q)), k3q, tau);
-    const Vector2 k4q = x.qd + dt * k3v;
-    const Vector2 k4v = accel(at(rotate(base, x.q, dt * k3q)), k4q, tau);
-    next.q = x.q + (dt / 6) * (k1q + 2 * k2q + 2 * k3q + k4q);
-    next.qd = x.qd + (dt / 6) * (k1v + 2 * k2v + 2 * k3v + k4v);
-  }
-  if (!(next.q.allFinite() && next.qd.allFinite())) return Status::plant_fault;
-  x = next;
-  return Status::ok;
+  // The trigonometry is most of the cost: sin and cos of q once, at the step's first stage,
+  // then each later stage rotates them by its small offset c·dir (exact to rounding, see
+  // rotate()).
+  JointTrig base{};
+  const auto stage = [&](const StagePosition<2>& at, const Vector2& v, Vector2& qdd) noexcept {
+    const JointTrig t = at.dir ? rotate(base, at.q0, at.c * *at.dir) : (base = joint_trig(at.q0));
+    qdd = accel({t.c[0], t.s[0], t.c[1], t.s[1]}, v, tau);
+  };
+  IntegratorWorkspaceT<2> w(2);
+  return integrate<2>(stage, x, tau, dt, method, w);
 }
 
 }  // namespace neurocore

@@ -15,6 +15,7 @@
 namespace {
 
 using namespace neurocore;
+using Eigen::VectorXd;
 
 using nc_test::kInf;
 using nc_test::kNaN;
@@ -26,6 +27,88 @@ ReferenceSample make_ref(const Vector2& q, const Vector2& qd, const Vector2& qdd
   r.qd = qd;
   r.qdd = qdd;
   return r;
+}
+
+// --- the fault protocol, written once in ControllerT ------------------------------------------
+
+// A controller written as controllers.hpp tells a new one to be: only its law (τ = q* - q, or
+// whatever it was told to return) and a counter of the ticks the law ran.
+struct EchoConfig {
+  SafetyConfig safety;
+  void validate() const { safety.validate("EchoConfig"); }
+};
+class EchoController final : public Controller {
+ public:
+  explicit EchoController(const EchoConfig& c) : Controller(Controller::validated(c).safety) {}
+  Vector2 next = Vector2::Zero();  // the torque the law returns
+  int law_ticks = 0, applied_ticks = 0, resets = 0;
+  Vector2 applied = Vector2::Zero();
+
+ protected:
+  void law_into(const Vector2&, const Vector2&, const ReferenceSample&, double,
+                ControlOutput& out) noexcept override {
+    ++law_ticks;
+    out.tau = next;
+  }
+  void torque_applied(const Vector2& tau, double, Status&) noexcept override {
+    ++applied_ticks;
+    applied = tau;
+  }
+  void reset_law() noexcept override { ++resets; }
+};
+
+TEST(ControllerProtocol, ANewControllerGetsTheFaultPathClippingAndTimeoutForFree) {
+  EchoConfig cfg;
+  cfg.safety.torque_limit = Vector2(5.0, 5.0);
+  cfg.safety.max_hold_ticks = 2;
+  cfg.safety.recovery_ticks = 1;
+  EchoController c(cfg);
+  const ReferenceSample ref;
+  ControlOutput out;
+  out.u1 = out.u2 = out.delta_star = Vector2(9.0, 9.0);  // stale values the protocol clears
+  c.next = Vector2(1.0, -7.0);
+  c.step_into(Vector2::Zero(), Vector2::Zero(), ref, 1e-4, out);
+  EXPECT_EQ(out.status, Status::torque_limited);
+  EXPECT_EQ(out.tau, Vector2(1.0, -5.0));    // clipped by the guard
+  EXPECT_EQ(c.applied, Vector2(1.0, -5.0));  // the hook sees the torque commanded
+  EXPECT_EQ(out.u1, Vector2::Zero());
+  EXPECT_EQ(out.delta_star, Vector2::Zero());
+  // a NaN measurement, a reference beyond the bound and a bad dt: the law does not run, the
+  // last torque is held, then the timeout commands safe_torque (zero) and latches
+  const int ran = c.law_ticks;
+  c.step_into(Vector2(kNaN, 0.0), Vector2::Zero(), ref, 1e-4, out);
+  EXPECT_EQ(out.status, Status::measurement_fault);
+  EXPECT_EQ(out.tau, Vector2(1.0, -5.0));
+  ReferenceSample far = ref;
+  far.qd[1] = 2e3;  // measurement_bound 1e3
+  c.step_into(Vector2::Zero(), Vector2::Zero(), far, 1e-4, out);
+  EXPECT_EQ(out.status, Status::measurement_fault);
+  c.step_into(Vector2::Zero(), Vector2::Zero(), ref, 0.0, out);
+  EXPECT_EQ(out.status, Status::measurement_fault | Status::fault_timeout);
+  EXPECT_EQ(out.tau, Vector2::Zero());
+  EXPECT_EQ(c.law_ticks, ran);
+  EXPECT_EQ(c.applied_ticks, ran);  // torque_applied runs on valid ticks only
+  // a non-finite law torque is a fault too (identifier_fault), never commanded
+  c.reset();
+  EXPECT_EQ(c.resets, 1);
+  c.next = Vector2(kInf, 0.0);
+  c.step_into(Vector2::Zero(), Vector2::Zero(), ref, 1e-4, out);
+  EXPECT_TRUE(has(out.status, Status::identifier_fault));
+  EXPECT_TRUE(out.tau.allFinite());
+  // an output of the wrong size (Dynamic) is refused before anything runs
+  PDControllerT<Dynamic> pd{PDConfigT<Dynamic>(3)};
+  ControlOutputT<Dynamic> small(2);
+  pd.step_into(VectorXd::Zero(3), VectorXd::Zero(3), ReferenceSampleT<Dynamic>(3), 1e-4, small);
+  EXPECT_EQ(small.status, Status::measurement_fault);
+  // the config is validated before the guard is built: its first bad field is named
+  cfg.safety.recovery_ticks = 0;
+  try {
+    EchoController bad(cfg);
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("EchoConfig.safety.recovery_ticks"), std::string::npos)
+        << e.what();
+  }
 }
 
 // --- PD --------------------------------------------------------------------------------------

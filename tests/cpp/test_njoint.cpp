@@ -681,3 +681,77 @@ TEST(NJointClosedLoop, HybridTracksASinusoidOnSixDecoupledJoints) {
 }
 
 }  // namespace
+
+// --- bounds: the joint-count cap, enum fields, and the same checks for every size -------------
+
+TEST(NJointBounds, EveryConstructorRefusesMoreThanKMaxJointsBeforeAllocating) {
+  // 2^31 joints would ask for gigabytes per vector and terabytes per matrix: the refusal has to
+  // come first (an allocation of that size would throw bad_alloc or get the process killed)
+  const Index huge = Index{1} << 31;
+  const std::string at_most = "expected at most 64 joints (neurocore::kMaxJoints), got ";
+  expect_message([&] { SafetyConfigT<Dynamic> c(huge); }, "SafetyConfig: " + at_most);
+  expect_message([&] { PDConfigT<Dynamic> c(huge); }, "SafetyConfig: " + at_most);
+  expect_message([&] { HybridConfigT<Dynamic> c(huge); }, "IdentifierConfig: " + at_most);
+  expect_message([&] { IdentifierConfigT<Dynamic> c(huge); }, "IdentifierConfig: " + at_most);
+  expect_message([&] { SimConfigT<Dynamic> c(huge); }, "SimConfig: " + at_most);
+  expect_message([&] { DisturbanceT<Dynamic> c(huge); }, "Disturbance: " + at_most);
+  expect_message([&] { ControlOutputT<Dynamic> c(huge); }, "ControlOutput: " + at_most);
+  expect_message([&] { ReferenceSampleT<Dynamic> c(huge); }, "ReferenceSample: " + at_most);
+  expect_message([&] { IdentifierConfigT<Dynamic> c(kMaxJoints + 1); },
+                 at_most + std::to_string(kMaxJoints + 1));
+  // the cap itself is a valid count: a 64-joint PD controller builds and steps
+  PDControllerT<Dynamic> pd{PDConfigT<Dynamic>(kMaxJoints)};
+  const ReferenceSampleT<Dynamic> ref(kMaxJoints);
+  const ControlOutputT<Dynamic> out =
+      pd.step(VectorXd::Ones(kMaxJoints), VectorXd::Zero(kMaxJoints), ref, 1e-4);
+  EXPECT_EQ(out.status, Status::ok);
+  EXPECT_EQ(out.tau, VectorXd::Constant(kMaxJoints, -10.0));  // -kp (q - q*)
+}
+
+template <class Config, class Enum>
+void expect_enum_refused(Config c, Enum Config::*field, const std::string& message) {
+  c.*field = static_cast<Enum>(7);
+  expect_message([&] { c.validate(); }, message);
+}
+
+TEST(NJointBounds, ValidateRefusesEnumValuesOutsideTheirRange) {
+  expect_enum_refused(SafetyConfigT<Dynamic>(3), &SafetyConfigT<Dynamic>::fault_torque,
+                      "SafetyConfig.fault_torque must be one of hold_last, zero, got 7");
+  expect_enum_refused(HybridConfigT<Dynamic>(3), &HybridConfigT<Dynamic>::switching,
+                      "HybridConfig.switching must be one of boundary_layer, sign, got 7");
+  expect_enum_refused(HybridConfig{}, &HybridConfig::u1_regressor,
+                      "HybridConfig.u1_regressor must be one of identifier, xhat, got 7");
+  expect_enum_refused(IdentifierConfigT<6>{}, &IdentifierConfigT<6>::structure,
+                      "IdentifierConfig.structure must be one of parallel, series_parallel");
+  expect_enum_refused(IdentifierConfig{}, &IdentifierConfig::gain_source,
+                      "IdentifierConfig.gain_source must be one of direct, solved, got 7");
+  expect_enum_refused(SimConfig{}, &SimConfig::integrator,
+                      "SimConfig.integrator must be one of rk4, semi_implicit_euler, got 7");
+  expect_enum_refused(ArmParams{}, &ArmParams::friction_model,
+                      "ArmParams.friction_model must be one of sign, smooth, got 7");
+  // nested: the owner's validate() reaches the safety config's enum
+  PDConfigT<7> pd;
+  pd.safety.fault_torque = static_cast<FaultTorque>(2);
+  expect_message([&] { PDControllerT<7> c(pd); },
+                 "PDConfig.safety.fault_torque must be one of hold_last, zero, got 2");
+}
+
+// Qc = 1e-300 I is positive definite, but k Pc⁻¹ ~ 4e301 saturates every torque: the two-joint
+// config used to be refused only because the 2x2 closed-form inverse overflowed, while the LU
+// of three joints stayed finite and the controller was built. Every size gets the same check.
+TEST(NJointBounds, AnUnusablySmallQcIsRefusedForEveryJointCount) {
+  const auto refused = [](auto config) {
+    using Config = decltype(config);
+    const Index n = config.joints();
+    config.Qc = 1e-300 * Config::Mat::Identity(n, n);
+    expect_message([&] { config.validate(); }, "HybridConfig.Qc must be a scale for which");
+    config.Qc = 1e-6 * Config::Mat::Identity(n, n);  // small but usable: k Pc⁻¹ = 4e7 I
+    config.validate();
+  };
+  refused(HybridConfig{});
+  refused(HybridConfigT<6>{});
+  refused(HybridConfigT<7>{});
+  refused(HybridConfigT<Dynamic>(2));
+  refused(HybridConfigT<Dynamic>(3));
+  refused(HybridConfigT<Dynamic>(kMaxJoints));
+}

@@ -596,11 +596,17 @@ TEST(SimulatorRefusals, TheLogCapCountsTheBytesOfNJoints) {
   EXPECT_NE(e.find("log_every >= 100 fits"), std::string::npos) << e;
   c.log_every = 100;
   EXPECT_EQ(simulate(c, plant, ctrl, six_joint_reference<6>()).samples, 100);
-  // a log too large to count in 64 bits is refused too, not wrapped around
-  SimConfigT<Dynamic> huge(100000);
-  huge.duration = 1e6;
+  // the largest log the caps allow (kMaxJoints joints, 1e11 steps) is counted exactly in 64
+  // bits, so log_bytes() never wraps around (it saturates, were the caps ever raised)
+  static_assert(SimConfigT<Dynamic>::bytes_per_sample(kMaxJoints) <=
+                std::numeric_limits<std::int64_t>::max() / std::int64_t{100000000000});
+  SimConfigT<Dynamic> huge(kMaxJoints);
+  huge.duration = 1e7;
   huge.dt = 1e-4;
-  EXPECT_EQ(huge.log_bytes(), std::numeric_limits<std::int64_t>::max());
+  EXPECT_EQ(huge.steps(), std::int64_t{100000000000});
+  EXPECT_EQ(huge.log_bytes(),
+            std::int64_t{100000000000} * SimConfigT<Dynamic>::bytes_per_sample(kMaxJoints));
+  EXPECT_THROW(SimConfigT<Dynamic>(100000), ConfigError);  // before sizing anything
 }
 
 }  // namespace

@@ -98,10 +98,10 @@ template <int N>
 struct ControlOutputT : detail::JointCountCheck<N> {
   ControlOutputT() : ControlOutputT(N == Dynamic ? 0 : N) {}
   explicit ControlOutputT(Eigen::Index n)
-      : tau(Vector<N>::Zero(N == Dynamic ? n : N)),
-        u1(Vector<N>::Zero(N == Dynamic ? n : N)),
-        u2(Vector<N>::Zero(N == Dynamic ? n : N)),
-        delta_star(Vector<N>::Zero(N == Dynamic ? n : N)) {}
+      : tau(Vector<N>::Zero(N == Dynamic ? detail::constructed_joints("ControlOutput", N, n) : N)),
+        u1(Vector<N>::Zero(tau.size())),
+        u2(Vector<N>::Zero(tau.size())),
+        delta_star(Vector<N>::Zero(tau.size())) {}
   Vector<N> tau;         // torque to apply (after limits), always finite
   Vector<N> u1;          // direct linearization term (hybrid)
   Vector<N> u2;          // sliding-mode term (hybrid)
@@ -109,6 +109,32 @@ struct ControlOutputT : detail::JointCountCheck<N> {
   Status status = Status::ok;
 };
 
+// The interface every controller has, and the fault protocol every controller runs.
+//
+// step_into() is written once, here, and is not virtual: it checks the output's size, lets
+// the controller record the measurement (record_measurement), checks the measurement, the
+// reference and dt, and then either commands the SafetyGuard's fallback torque (a fault tick:
+// the law is not run) or runs the controller's law_into() and hands its torque to the guard
+// (clipping, fault timeout, a non-finite torque is a fault), and finally tells the controller
+// the torque actually applied (torque_applied). A controller implements only its law.
+//
+// Writing a controller (a new file, e.g. cpp/include/neurocore/my_controller.hpp + cpp/src):
+//   template <int N>
+//   class MyControllerT final : public ControllerT<N> {
+//    public:
+//     explicit MyControllerT(const MyConfigT<N>& config)  // validate the whole config first,
+//         : ControllerT<N>(ControllerT<N>::validated(config).safety), config_(config) {}
+//    protected:
+//     void law_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
+//                   Output& out) noexcept override;  // writes out.tau (u1, u2, delta_star
+//                                                    // are zero unless the law sets them)
+//   };
+// law_into() runs only on a tick whose inputs are finite, within measurement_bound and of
+// joints() values each, so it needs no checks of its own; it must be noexcept and allocate
+// nothing (size any workspace in the constructor). Override reset_law() when the law keeps
+// state, and record_measurement() / torque_applied() when it needs the measurement of a fault
+// tick or the torque the guard let through (HybridControllerT does both for its identifier).
+// The config holds a SafetyConfigT<N> safety; its joint count is the controller's joints().
 template <int N>
 class ControllerT : detail::JointCountCheck<N> {
  public:
@@ -120,10 +146,13 @@ class ControllerT : detail::JointCountCheck<N> {
   // result is written into out. Allocation-free for every N. With Dynamic, inputs of the wrong
   // size are a measurement fault; an out of the wrong size gets only out.status =
   // measurement_fault (there is nowhere to write a torque) and the controller is not stepped.
-  virtual void step_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
-                         Output& out) noexcept = 0;
-  virtual void reset() noexcept = 0;
-  virtual Eigen::Index joints() const noexcept = 0;
+  void step_into(const Vec& q, const Vec& qd, const Sample& ref, double dt, Output& out) noexcept;
+  // Back to the state after construction: the guard's and the law's.
+  void reset() noexcept {
+    safety_.reset();
+    reset_law();
+  }
+  Eigen::Index joints() const noexcept { return n_; }
   // The same tick, returning a new ControlOutput (allocated when N = Dynamic).
   Output step(const Vec& q, const Vec& qd, const Sample& ref, double dt) noexcept {
     if constexpr (N == Dynamic) {
@@ -136,6 +165,35 @@ class ControllerT : detail::JointCountCheck<N> {
       return out;
     }
   }
+
+ protected:
+  // safety is the controller's config's, validated with the rest of it first (see validated)
+  explicit ControllerT(const SafetyConfigT<N>& safety)
+      : safety_(safety), measurement_bound_(safety.measurement_bound), n_(safety.joints()) {}
+  ControllerT(const ControllerT&) = default;
+  ControllerT& operator=(const ControllerT&) = default;
+
+  // The control law on a valid tick: writes out.tau (and u1, u2, delta_star if it has them).
+  virtual void law_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
+                        Output& out) noexcept = 0;
+  // Every tick whose output is sized, before the inputs are checked (fault ticks included).
+  virtual void record_measurement(const Vec& /*q*/, const Vec& /*qd*/) noexcept {}
+  // After the guard on a valid tick: tau is the torque commanded; may add status flags.
+  virtual void torque_applied(const Vec& /*tau*/, double /*dt*/, Status& /*status*/) noexcept {}
+  virtual void reset_law() noexcept {}
+
+  // The whole config is checked before any member is built from it (the guard included), so
+  // that the first error reported is the first bad field: ControllerT<N>(validated(c).safety).
+  template <class Config>
+  static const Config& validated(const Config& config) {
+    config.validate();
+    return config;
+  }
+
+ private:
+  SafetyGuardT<N> safety_;
+  double measurement_bound_;  // of the input check
+  Eigen::Index n_;
 };
 
 // Implemented by controllers that own a DNN identifier, so that a simulator or a user's loop
@@ -168,15 +226,14 @@ class PDControllerT final : public ControllerT<N> {
   using typename ControllerT<N>::Output;
   using Config = PDConfigT<N>;
   explicit PDControllerT(const Config& config = Config{});
-  void step_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
-                 Output& out) noexcept override;
-  void reset() noexcept override;
-  Eigen::Index joints() const noexcept override { return config_.joints(); }
   const Config& config() const noexcept { return config_; }
+
+ protected:
+  void law_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
+                Output& out) noexcept override;
 
  private:
   Config config_;
-  SafetyGuardT<N> safety_;
 };
 
 enum class SwitchingLaw : std::uint8_t {
@@ -224,20 +281,24 @@ class HybridControllerT final : public ControllerT<N>, public HasIdentifierT<N> 
   using Mat = Matrix<N>;
   using Config = HybridConfigT<N>;
   explicit HybridControllerT(const Config& config = Config{});
-  void step_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
-                 Output& out) noexcept override;
-  void reset() noexcept override;
-  Eigen::Index joints() const noexcept override { return config_.joints(); }
   const DnnIdentifierT<N>& identifier() const noexcept override { return identifier_; }
   const Config& config() const noexcept { return config_; }
   const Mat& Pc() const noexcept { return Pc_; }
+
+ protected:
+  void law_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
+                Output& out) noexcept override;
+  // q̄ is recorded even on a fault tick, so that what is logged is what was measured
+  void record_measurement(const Vec& q, const Vec& qd) noexcept override;
+  // the identifier learns from the torque actually applied, u = τ (valid ticks only)
+  void torque_applied(const Vec& tau, double dt, Status& status) noexcept override;
+  void reset_law() noexcept override { identifier_.reset(); }
 
  private:
   Config config_;
   DnnIdentifierT<N> identifier_;
   Mat Pc_;
   Mat k_Pc_inv_;  // k Pc⁻¹
-  SafetyGuardT<N> safety_;
   // step_into()'s workspace, sized at construction
   Vec x_star_, phi_, switching_, neural_;
 };
@@ -252,29 +313,18 @@ using PDController = PDControllerT<2>;
 using HybridConfig = HybridConfigT<2>;
 using HybridController = HybridControllerT<2>;
 
-extern template struct SafetyConfigT<2>;
-extern template struct SafetyConfigT<6>;
-extern template struct SafetyConfigT<7>;
-extern template struct SafetyConfigT<Dynamic>;
-extern template class SafetyGuardT<2>;
-extern template class SafetyGuardT<6>;
-extern template class SafetyGuardT<7>;
-extern template class SafetyGuardT<Dynamic>;
-extern template struct PDConfigT<2>;
-extern template struct PDConfigT<6>;
-extern template struct PDConfigT<7>;
-extern template struct PDConfigT<Dynamic>;
-extern template class PDControllerT<2>;
-extern template class PDControllerT<6>;
-extern template class PDControllerT<7>;
-extern template class PDControllerT<Dynamic>;
-extern template struct HybridConfigT<2>;
-extern template struct HybridConfigT<6>;
-extern template struct HybridConfigT<7>;
-extern template struct HybridConfigT<Dynamic>;
-extern template class HybridControllerT<2>;
-extern template class HybridControllerT<6>;
-extern template class HybridControllerT<7>;
-extern template class HybridControllerT<Dynamic>;
+// The explicit instantiations, one per joint count of NEUROCORE_FOR_EACH_JOINT_COUNT:
+// declared extern here, defined in cpp/src/controllers.cpp (EXTERN empty).
+#define NEUROCORE_CONTROLLERS_INSTANTIATIONS(N, EXTERN) \
+  EXTERN template struct SafetyConfigT<N>;              \
+  EXTERN template class SafetyGuardT<N>;                \
+  EXTERN template class ControllerT<N>;                 \
+  EXTERN template struct PDConfigT<N>;                  \
+  EXTERN template class PDControllerT<N>;               \
+  EXTERN template struct HybridConfigT<N>;              \
+  EXTERN template class HybridControllerT<N>;
+#define NEUROCORE_CONTROLLERS_EXTERN_(N) NEUROCORE_CONTROLLERS_INSTANTIATIONS(N, extern)
+NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_CONTROLLERS_EXTERN_)
+#undef NEUROCORE_CONTROLLERS_EXTERN_
 
 }  // namespace neurocore

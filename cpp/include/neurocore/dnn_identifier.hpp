@@ -190,13 +190,13 @@ Vector<N> DnnIdentifierT<N>::neural_term_xhat() const noexcept {
   return out;
 }
 
-extern template struct IdentifierConfigT<2>;
-extern template struct IdentifierConfigT<6>;
-extern template struct IdentifierConfigT<7>;
-extern template struct IdentifierConfigT<Dynamic>;
-extern template class DnnIdentifierT<2>;
-extern template class DnnIdentifierT<6>;
-extern template class DnnIdentifierT<7>;
-extern template class DnnIdentifierT<Dynamic>;
+// The explicit instantiations, one per joint count of NEUROCORE_FOR_EACH_JOINT_COUNT:
+// declared extern here, defined in cpp/src/dnn_identifier.cpp (EXTERN empty).
+#define NEUROCORE_IDENTIFIER_INSTANTIATIONS(N, EXTERN) \
+  EXTERN template struct IdentifierConfigT<N>;         \
+  EXTERN template class DnnIdentifierT<N>;
+#define NEUROCORE_IDENTIFIER_EXTERN_(N) NEUROCORE_IDENTIFIER_INSTANTIATIONS(N, extern)
+NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_IDENTIFIER_EXTERN_)
+#undef NEUROCORE_IDENTIFIER_EXTERN_
 
 }  // namespace neurocore

@@ -4,6 +4,8 @@
 #include "neurocore/config_error.hpp"
 #include "neurocore/controllers.hpp"
 #include "neurocore/dnn_identifier.hpp"
+#include "neurocore/friction.hpp"
+#include "neurocore/integrator.hpp"
 #include "neurocore/plant.hpp"
 #include "neurocore/reference.hpp"
 #include "neurocore/riccati.hpp"

@@ -2,6 +2,14 @@
 // state under a held torque. The simulator (simulator.hpp) and a user's own loop drive any arm
 // through this interface: the paper's TwoLinkArm (N = 2), RobotArm from a URDF (Dynamic), or a
 // plant of the user's.
+//
+// Two ways to write a plant:
+//  - it gives its acceleration q'' = f(q, q', τ): derive AccelerationPlantT<N>
+//    (integrator.hpp) and implement joints() and accel_into(); the core's RK4 and
+//    semi-implicit Euler (integrate()) step it, the same code for every plant.
+//  - it integrates itself (a simulator with its own integrator, e.g. MuJoCo's mj_step, or a
+//    wrapper around another plant): derive PlantT<N> and implement joints() and step()
+//    directly, keeping step()'s promises below.
 #pragma once
 
 #include <cstdint>

@@ -13,9 +13,9 @@ template <int N>
 struct ReferenceSampleT : detail::JointCountCheck<N> {
   ReferenceSampleT() : ReferenceSampleT(N == Dynamic ? 0 : N) {}
   explicit ReferenceSampleT(Eigen::Index n)
-      : q(Vector<N>::Zero(N == Dynamic ? n : N)),
-        qd(Vector<N>::Zero(N == Dynamic ? n : N)),
-        qdd(Vector<N>::Zero(N == Dynamic ? n : N)) {}
+      : q(Vector<N>::Zero(N == Dynamic ? detail::constructed_joints("ReferenceSample", N, n) : N)),
+        qd(Vector<N>::Zero(q.size())),
+        qdd(Vector<N>::Zero(q.size())) {}
   Vector<N> q;    // q*
   Vector<N> qd;   // q*'
   Vector<N> qdd;  // q*''
@@ -122,17 +122,14 @@ SinusoidReferenceT<6> SinusoidReferenceT<6>::paper() = delete;
 template <>
 SinusoidReferenceT<7> SinusoidReferenceT<7>::paper() = delete;
 
-extern template class SinusoidReferenceT<2>;
-extern template class SinusoidReferenceT<6>;
-extern template class SinusoidReferenceT<7>;
-extern template class SinusoidReferenceT<Dynamic>;
-extern template class ConstantReferenceT<2>;
-extern template class ConstantReferenceT<6>;
-extern template class ConstantReferenceT<7>;
-extern template class ConstantReferenceT<Dynamic>;
-extern template class SampledReferenceT<2>;
-extern template class SampledReferenceT<6>;
-extern template class SampledReferenceT<7>;
-extern template class SampledReferenceT<Dynamic>;
+// The explicit instantiations, one per joint count of NEUROCORE_FOR_EACH_JOINT_COUNT:
+// declared extern here, defined in cpp/src/reference.cpp (EXTERN empty).
+#define NEUROCORE_REFERENCE_INSTANTIATIONS(N, EXTERN) \
+  EXTERN template class SinusoidReferenceT<N>;        \
+  EXTERN template class ConstantReferenceT<N>;        \
+  EXTERN template class SampledReferenceT<N>;
+#define NEUROCORE_REFERENCE_EXTERN_(N) NEUROCORE_REFERENCE_INSTANTIATIONS(N, extern)
+NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_REFERENCE_EXTERN_)
+#undef NEUROCORE_REFERENCE_EXTERN_
 
 }  // namespace neurocore

@@ -137,25 +137,16 @@ SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& cont
                 const Reference& reference, DnnIdentifier* observer = nullptr,
                 const std::atomic<bool>* stop = nullptr);
 
-extern template struct DisturbanceT<2>;
-extern template struct DisturbanceT<6>;
-extern template struct DisturbanceT<7>;
-extern template struct DisturbanceT<Dynamic>;
-extern template struct SimConfigT<2>;
-extern template struct SimConfigT<6>;
-extern template struct SimConfigT<7>;
-extern template struct SimConfigT<Dynamic>;
-extern template SimLog simulate<2>(const SimConfigT<2>&, PlantT<2>&, ControllerT<2>&,
-                                   const ReferenceT<2>&, DnnIdentifierT<2>*,
-                                   const std::atomic<bool>*);
-extern template SimLog simulate<6>(const SimConfigT<6>&, PlantT<6>&, ControllerT<6>&,
-                                   const ReferenceT<6>&, DnnIdentifierT<6>*,
-                                   const std::atomic<bool>*);
-extern template SimLog simulate<7>(const SimConfigT<7>&, PlantT<7>&, ControllerT<7>&,
-                                   const ReferenceT<7>&, DnnIdentifierT<7>*,
-                                   const std::atomic<bool>*);
-extern template SimLog simulate<Dynamic>(const SimConfigT<Dynamic>&, PlantT<Dynamic>&,
-                                         ControllerT<Dynamic>&, const ReferenceT<Dynamic>&,
-                                         DnnIdentifierT<Dynamic>*, const std::atomic<bool>*);
+// The explicit instantiations, one per joint count of NEUROCORE_FOR_EACH_JOINT_COUNT:
+// declared extern here, defined in cpp/src/simulator.cpp (EXTERN empty).
+#define NEUROCORE_SIMULATOR_INSTANTIATIONS(N, EXTERN)                                   \
+  EXTERN template struct DisturbanceT<N>;                                               \
+  EXTERN template struct SimConfigT<N>;                                                 \
+  EXTERN template SimLog simulate<N>(const SimConfigT<N>&, PlantT<N>&, ControllerT<N>&, \
+                                     const ReferenceT<N>&, DnnIdentifierT<N>*,          \
+                                     const std::atomic<bool>*);
+#define NEUROCORE_SIMULATOR_EXTERN_(N) NEUROCORE_SIMULATOR_INSTANTIATIONS(N, extern)
+NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_SIMULATOR_EXTERN_)
+#undef NEUROCORE_SIMULATOR_EXTERN_
 
 }  // namespace neurocore

@@ -5,16 +5,13 @@
 
 #include <Eigen/Dense>
 
+#include "neurocore/friction.hpp"
+#include "neurocore/integrator.hpp"
 #include "neurocore/plant.hpp"
 #include "neurocore/status.hpp"
 #include "neurocore/types.hpp"
 
 namespace neurocore {
-
-enum class FrictionModel : std::uint8_t {
-  sign,    // κ sign(q'), the paper's exact model (sign(0) = 0)
-  smooth,  // κ tanh(q'/ε), for variable-step integrators that stall on the discontinuity
-};
 
 struct ArmParams {
   double m1 = 0.8;          // link 1 mass m1 [kg]
@@ -37,7 +34,9 @@ struct ArmParams {
 // Position and velocity, the state x = (q, q') of paper eq. (2).
 using ArmState = PlantStateT<2>;
 
-class TwoLinkArm : public PlantT<2> {
+// An AccelerationPlantT: it gives q'' and the core's integrate() steps it. Its step() is its
+// own only to reuse the trigonometry of q across the RK4 stages (the same integrate()).
+class TwoLinkArm : public AccelerationPlantT<2> {
  public:
   explicit TwoLinkArm(const ArmParams& params = ArmParams{});
 
@@ -51,15 +50,20 @@ class TwoLinkArm : public PlantT<2> {
   Vector2 friction(const Vector2& qd) const noexcept;                           // F(q')
   // q'' = M⁻¹ (τ - V q' - G - F)
   Vector2 forward_dynamics(const Vector2& q, const Vector2& qd, const Vector2& tau) const noexcept;
+  // The same into qdd: AccelerationPlantT's interface.
+  void accel_into(const Vector2& q, const Vector2& qd, const Vector2& tau,
+                  Vector2& qdd) noexcept override {
+    qdd = forward_dynamics(q, qd, tau);
+  }
   // τ = M q'' + V q' + G + F
   Vector2 inverse_dynamics(const Vector2& q, const Vector2& qd, const Vector2& qdd) const noexcept;
   double kinetic_energy(const Vector2& q, const Vector2& qd) const noexcept;
   double potential_energy(const Vector2& q) const noexcept;  // zero with both links horizontal
   double energy(const Vector2& q, const Vector2& qd) const noexcept;
 
-  // Advances x by dt with τ held. On a non-finite result x is left as it was and plant_fault
-  // is returned, so a caller never integrates from NaN. const: the arm keeps no workspace, so
-  // a const arm steps too.
+  // Advances x by dt with τ held (integrate()). On a non-finite result x is left as it was and
+  // plant_fault is returned, so a caller never integrates from NaN. const: the arm keeps no
+  // workspace, so a const arm steps too.
   Status step(ArmState& x, const Vector2& tau, double dt,
               Integrator method = Integrator::rk4) const noexcept;
   // PlantT's step: the same (the overload above, for callers that see a PlantT<2>).

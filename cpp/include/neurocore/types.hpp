@@ -22,13 +22,24 @@ using Matrix2 = Matrix<2>;
 using VectorX = Vector<Dynamic>;
 using MatrixX = Matrix<Dynamic>;
 
+// The most joints any config, controller, identifier or plant is built for. Every constructor
+// that takes a joint count n refuses a larger one (ConfigError naming the type and n) before it
+// allocates anything: the identifier's W and the solvers' matrices grow like n² and their
+// eigen-decompositions like n³ (1000 joints took minutes and gigabytes), and no arm has more.
+constexpr Eigen::Index kMaxJoints = 64;
+
+// The joint counts the library is compiled for, listed once: the paper's two-link arm, the
+// usual 6- and 7-axis arms, and Dynamic for any other count. X(N) is applied to each: the
+// headers declare their explicit instantiations extern with it and cpp/src defines them.
+#define NEUROCORE_FOR_EACH_JOINT_COUNT(X) X(2) X(6) X(7) X(::neurocore::Dynamic)
+
 namespace detail {
 
-// The joint counts the library is compiled for (explicit instantiations in cpp/src): the
-// paper's two-link arm, the usual 6- and 7-axis arms, and Dynamic for any other count.
 template <int N>
 constexpr bool is_instantiated_joint_count() {
-  return N == 2 || N == 6 || N == 7 || N == Dynamic;
+#define NEUROCORE_IS_JOINT_COUNT_(M) N == (M) ||
+  return NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_IS_JOINT_COUNT_) false;
+#undef NEUROCORE_IS_JOINT_COUNT_
 }
 
 template <int N>
@@ -37,6 +48,11 @@ struct JointCountCheck {
                 "neurocore is compiled for N = 2, 6, 7 and neurocore::Dynamic joints; use "
                 "Dynamic (sized at construction) for other joint counts");
 };
+
+// n, for a `type` of N joints constructed with n of them; ConfigError ("SafetyConfig: expected
+// 2 joints, got 3", "... at most kMaxJoints = 64 ...") when N is fixed and n is not N, or n is
+// negative or above kMaxJoints. Called before anything is sized n. (check.cpp)
+Eigen::Index constructed_joints(const char* type, int N, Eigen::Index n);
 
 }  // namespace detail
 
