@@ -7,7 +7,15 @@
 // about 90 s and 3 GB of compiler memory instead of about 12 s and 1 GB.
 #include "neurocore/robot_arm.hpp"
 
+#include <sys/stat.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/crba.hpp>
@@ -36,19 +44,9 @@ std::string join(const std::vector<std::string>& names) {
   return out;
 }
 
-// F(q') into out (sized n), written exactly like TwoLinkArm's friction.
-[[gnu::always_inline]] inline void friction_into(const RobotArmConfig& c, const VectorXd& qd,
-                                                 VectorXd& out) noexcept {
-  const Eigen::Index n = qd.size();
-  if (c.friction_model == FrictionModel::sign) {
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double v = qd[i];
-      out[i] = c.nu[i] * v + c.kappa[i] * static_cast<double>((v > 0) - (v < 0));
-    }
-  } else {
-    for (Eigen::Index i = 0; i < n; ++i)
-      out[i] = c.nu[i] * qd[i] + c.kappa[i] * std::tanh(qd[i] / c.friction_epsilon);
-  }
+// F(q') into out (sized n): the friction of every plant.
+void friction_into(const RobotArmConfig& c, const VectorXd& qd, VectorXd& out) noexcept {
+  detail::friction_into(c.friction_model, c.friction_epsilon, c.nu, c.kappa, qd, out);
 }
 
 }  // namespace
@@ -57,6 +55,7 @@ void RobotArmConfig::validate() const {
   check::nonnegative("RobotArmConfig.nu", nu);
   check::nonnegative("RobotArmConfig.kappa", kappa);
   check::positive("RobotArmConfig.friction_epsilon", friction_epsilon);
+  check::enum_value("RobotArmConfig.friction_model", friction_model, {"sign", "smooth"});
   check::nonnegative("RobotArmConfig.payload_mass", payload_mass);
   check::finite("RobotArmConfig.payload_offset", payload_offset);
   std::set<std::string> seen;
@@ -67,28 +66,44 @@ void RobotArmConfig::validate() const {
   }
 }
 
+// The model is immutable once built and shared by every copy of a RobotArm (Pinocchio's
+// Model/Data split: the Model describes the robot, a Data is one computation's workspace), so
+// a copy per run costs a Data, not a deep copy of the model.
 struct RobotArm::Impl {
-  pinocchio::Model model;
-  pinocchio::Data data;
+  std::shared_ptr<const pinocchio::Model> model;
+  pinocchio::Data data;  // this copy's own
   RobotArmConfig config;
   std::vector<std::string> joint_names;
   int n = 0;
   VectorXd lower, upper, velocity, effort;
-  // step() workspace: every vector it touches, sized at construction
-  VectorXd tau_net, k1v, k2v, k3v, k4v, q2, v2, q3, v3, q4, v4, q_next, v_next;
+  VectorXd tau_net;  // accel()'s workspace, sized at construction
 
   Impl(pinocchio::Model m, RobotArmConfig c)
-      : model(std::move(m)), data(model), config(std::move(c)), n(model.nv) {
-    for (pinocchio::JointIndex j = 1; j < static_cast<pinocchio::JointIndex>(model.njoints); ++j)
-      joint_names.push_back(model.names[j]);
-    lower = model.lowerPositionLimit;
-    upper = model.upperPositionLimit;
-    velocity = model.upperVelocityLimit;
-    effort = model.upperEffortLimit;
-    for (VectorXd* v :
-         {&tau_net, &k1v, &k2v, &k3v, &k4v, &q2, &v2, &q3, &v3, &q4, &v4, &q_next, &v_next})
-      v->setZero(n);
+      : model(std::make_shared<const pinocchio::Model>(std::move(m))),
+        data(*model),
+        config(std::move(c)),
+        n(model->nv) {
+    for (pinocchio::JointIndex j = 1; j < static_cast<pinocchio::JointIndex>(model->njoints); ++j)
+      joint_names.push_back(model->names[j]);
+    lower = model->lowerPositionLimit;
+    upper = model->upperPositionLimit;
+    velocity = model->upperVelocityLimit;
+    effort = model->upperEffortLimit;
+    tau_net.setZero(n);
   }
+  // a copy shares the model and builds its own Data
+  Impl(const Impl& other)
+      : model(other.model),
+        data(*model),
+        config(other.config),
+        joint_names(other.joint_names),
+        n(other.n),
+        lower(other.lower),
+        upper(other.upper),
+        velocity(other.velocity),
+        effort(other.effort),
+        tau_net(other.tau_net) {}
+  Impl& operator=(const Impl&) = delete;
 
   // q'' = M⁻¹ (τ − C q' − G − F) into out, by ABA; q, v, tau have n entries. The WORLD
   // convention measured ~15 % faster than LOCAL on the UR5 (bench/bench_robot.cpp).
@@ -96,7 +111,7 @@ struct RobotArm::Impl {
                                            const VectorXd& tau, VectorXd& out) noexcept {
     friction_into(config, v, tau_net);
     tau_net = tau - tau_net;
-    pinocchio::aba(model, data, CRef(q), CRef(v), CRef(tau_net), pinocchio::Convention::WORLD);
+    pinocchio::aba(*model, data, CRef(q), CRef(v), CRef(tau_net), pinocchio::Convention::WORLD);
     out = data.ddq;
   }
 
@@ -191,43 +206,191 @@ pinocchio::Model prepare(const pinocchio::Model& full, RobotArmConfig& config) {
   return model;
 }
 
+// The URDF file's text, or ConfigError: only a regular file is read (not /dev/zero, a FIFO or
+// a directory, which would be read until bad_alloc or block forever), and at most
+// RobotArm::kMaxUrdfBytes of it.
+std::string read_urdf_file(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0)
+    throw ConfigError("RobotArm: cannot open the URDF file '" + path + "'");
+  if (!S_ISREG(st.st_mode))
+    throw ConfigError("RobotArm: the URDF file '" + path +
+                      "' is not a regular file (a device, FIFO or directory is not read)");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError("RobotArm: cannot open the URDF file '" + path + "'");
+  // in chunks up to one byte past the cap, whatever stat() said (the file may grow meanwhile)
+  std::string text;
+  char chunk[1 << 16];
+  while (in && static_cast<std::int64_t>(text.size()) <= RobotArm::kMaxUrdfBytes) {
+    in.read(chunk, sizeof chunk);
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  }
+  if (static_cast<std::int64_t>(text.size()) > RobotArm::kMaxUrdfBytes)
+    throw ConfigError("RobotArm: the URDF file '" + path + "' is larger than " +
+                      std::to_string(RobotArm::kMaxUrdfBytes) + " bytes (RobotArm::kMaxUrdfBytes)");
+  return text;
+}
+
+// How often <tag appears as an element in xml (comments included: an over-count only refuses
+// sooner).
+std::int64_t count_elements(const std::string& xml, const std::string& tag) {
+  const std::string open = "<" + tag;
+  std::int64_t count = 0;
+  for (std::size_t at = xml.find(open); at != std::string::npos; at = xml.find(open, at + 1)) {
+    const std::size_t after = at + open.size();
+    if (after >= xml.size() || std::strchr(" \t\r\n/>", xml[after])) ++count;
+  }
+  return count;
+}
+
+// Refuses, before anything parses it, a URDF over the byte cap or with more links or joints
+// than RobotArm::kMaxUrdfLinks: urdfdom and Pinocchio walk the kinematic tree recursively, so
+// a chain of thousands of links would overflow the stack (a segfault, not an error).
+void check_urdf_size(const std::string& xml, const std::string& what) {
+  if (static_cast<std::int64_t>(xml.size()) > RobotArm::kMaxUrdfBytes)
+    throw ConfigError("RobotArm: " + what + " has " + std::to_string(xml.size()) +
+                      " bytes, expected at most " + std::to_string(RobotArm::kMaxUrdfBytes) +
+                      " (RobotArm::kMaxUrdfBytes)");
+  for (const char* tag : {"link", "joint"}) {
+    const std::int64_t count = count_elements(xml, tag);
+    if (count > RobotArm::kMaxUrdfLinks)
+      throw ConfigError("RobotArm: " + what + " has " + std::to_string(count) + " <" + tag +
+                        "> elements, expected at most " + std::to_string(RobotArm::kMaxUrdfLinks) +
+                        " (RobotArm::kMaxUrdfLinks)");
+  }
+}
+
+// The rigid-body data Pinocchio would take as given: every link's mass finite and >= 0, its
+// rotational inertia finite and positive semidefinite (zero for a point mass or a massless
+// link), every moving joint's axis finite and non-zero. A negative-definite inertia otherwise
+// simulates with Status::ok and a mass matrix that is not positive definite.
+// The text of link `name` in xml, from its <link to its </link> ("" if not found, or <link/>).
+std::string link_text(const std::string& xml, const std::string& name) {
+  for (const char* quote : {"'", "\""}) {
+    const std::string key = "name=" + std::string(quote) + name + quote;
+    for (std::size_t at = xml.find(key); at != std::string::npos; at = xml.find(key, at + 1)) {
+      const std::size_t open = xml.rfind('<', at);
+      if (open == std::string::npos || xml.compare(open, 5, "<link") != 0) continue;
+      const std::size_t close = xml.find('>', at);
+      if (close == std::string::npos || xml[close - 1] == '/') return "";  // <link .../>
+      const std::size_t end = xml.find("</link", close);
+      return xml.substr(open, end == std::string::npos ? std::string::npos : end - open);
+    }
+  }
+  return "";
+}
+
+// The first value of attribute `attr` after `from` in text, as the number strtod reads ("nan"
+// and "inf" included); false when there is none.
+bool attribute_number(const std::string& text, const std::string& attr, std::size_t from,
+                      double& value, std::string& raw) {
+  const std::size_t at = text.find(" " + attr + "=", from);
+  if (at == std::string::npos || at + attr.size() + 2 >= text.size()) return false;
+  const char quote = text[at + attr.size() + 2];
+  const std::size_t begin = at + attr.size() + 3, end = text.find(quote, begin);
+  if (end == std::string::npos) return false;
+  raw = text.substr(begin, end - begin);
+  value = std::strtod(raw.c_str(), nullptr);
+  return true;
+}
+
+void check_urdf_physics(const ::urdf::ModelInterface& tree, const std::string& xml,
+                        const std::string& what) {
+  const auto bad = [&](const std::string& thing, const std::string& requirement,
+                       const std::string& value) {
+    throw ConfigError("RobotArm: " + what + ": " + thing + " must be " + requirement + ", got " +
+                      value);
+  };
+  for (const auto& [name, link] : tree.links_) {
+    if (!link) continue;
+    // urdfdom does not read "nan" or "inf" as numbers: it logs an error and leaves that link's
+    // mass and inertia at zero, a massless link. The text itself is checked for them.
+    const std::string text = link_text(xml, name);
+    const std::size_t inertial = text.find("<inertial");
+    if (inertial != std::string::npos) {
+      double v = 0;
+      std::string raw;
+      const std::size_t mass = text.find("<mass", inertial);
+      if (mass != std::string::npos && attribute_number(text, "value", mass, v, raw) &&
+          !std::isfinite(v))
+        bad("link '" + name + "' <inertial> mass", "finite and >= 0", raw);
+      for (const char* attr : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"})
+        if (attribute_number(text, attr, inertial, v, raw) && !std::isfinite(v))
+          bad("link '" + name + "' <inertial> inertia " + attr, "finite", raw);
+    }
+    if (!link->inertial) continue;
+    const ::urdf::Inertial& in = *link->inertial;
+    const std::string thing = "link '" + name + "' <inertial>";
+    if (!(std::isfinite(in.mass) && in.mass >= 0))
+      bad(thing + " mass", "finite and >= 0", check::format(in.mass));
+    Eigen::Matrix3d I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    if (!I.allFinite()) bad(thing + " inertia", "finite", check::format(I));
+    const double lowest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues()[0];
+    const double scale = I.cwiseAbs().maxCoeff();
+    if (lowest < -1e-12 * scale)
+      bad(thing + " inertia",
+          "positive semidefinite (smallest eigenvalue " + check::format(lowest) + ")",
+          check::format(I));
+  }
+  for (const auto& [name, joint] : tree.joints_) {
+    if (!joint) continue;
+    const int type = joint->type;
+    if (type != ::urdf::Joint::REVOLUTE && type != ::urdf::Joint::CONTINUOUS &&
+        type != ::urdf::Joint::PRISMATIC && type != ::urdf::Joint::PLANAR)
+      continue;
+    const Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
+    if (!(axis.allFinite() && axis.norm() > 0))
+      bad("joint '" + name + "' <axis>", "finite and non-zero", check::format(axis));
+  }
+}
+
 }  // namespace
 
-RobotArm::RobotArm(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+RobotArm::RobotArm(std::unique_ptr<Impl> impl)
+    : AccelerationPlantT(impl->n), impl_(std::move(impl)) {}
 RobotArm::RobotArm(const RobotArm& other)
-    : PlantT(other), impl_(std::make_unique<Impl>(*other.impl_)) {}
+    : AccelerationPlantT(other), impl_(std::make_unique<Impl>(*other.impl_)) {}
 RobotArm::RobotArm(RobotArm&& other) noexcept = default;
 RobotArm& RobotArm::operator=(const RobotArm& other) {
-  if (this != &other) impl_ = std::make_unique<Impl>(*other.impl_);
+  if (this != &other) {
+    AccelerationPlantT::operator=(other);
+    impl_ = std::make_unique<Impl>(*other.impl_);
+  }
   return *this;
 }
 RobotArm& RobotArm::operator=(RobotArm&& other) noexcept = default;
 RobotArm::~RobotArm() = default;
 
 RobotArm RobotArm::from_urdf_file(const std::string& path, const RobotArmConfig& config) {
-  if (!std::ifstream(path)) throw ConfigError("RobotArm: cannot open the URDF file '" + path + "'");
-  pinocchio::Model full;
-  try {
-    pinocchio::urdf::buildModel(path, full);
-  } catch (const std::exception& e) {
-    throw ConfigError("RobotArm: cannot build a model from the URDF file '" + path +
-                      "': " + e.what());
-  }
-  RobotArmConfig c = config;
-  pinocchio::Model model = prepare(full, c);
-  return RobotArm(std::make_unique<Impl>(std::move(model), std::move(c)));
+  return from_urdf(read_urdf_file(path), "the URDF file '" + path + "'", config);
 }
 
 RobotArm RobotArm::from_urdf_string(const std::string& urdf_xml, const RobotArmConfig& config) {
+  return from_urdf(urdf_xml, "the URDF text", config);
+}
+
+RobotArm RobotArm::from_urdf(const std::string& xml, const std::string& what,
+                             const RobotArmConfig& config) {
+  check_urdf_size(xml, what);
+  const std::shared_ptr<::urdf::ModelInterface> tree = ::urdf::parseURDF(xml);
+  if (!tree)
+    throw ConfigError("RobotArm: cannot build a model from " + what +
+                      ": not a valid URDF (urdfdom could not parse it)");
+  check_urdf_physics(*tree, xml, what);
   pinocchio::Model full;
   try {
-    pinocchio::urdf::buildModelFromXML(urdf_xml, full);
+    pinocchio::urdf::buildModel(tree, full);
   } catch (const std::exception& e) {
-    throw ConfigError(std::string("RobotArm: cannot build a model from the URDF text: ") +
-                      e.what());
+    throw ConfigError("RobotArm: cannot build a model from " + what + ": " + e.what());
   }
   RobotArmConfig c = config;
   pinocchio::Model model = prepare(full, c);
+  if (model.nv > kMaxJoints)
+    throw ConfigError("RobotArm: " + what + " has " + std::to_string(model.nv) +
+                      " movable joints, expected at most " + std::to_string(kMaxJoints) +
+                      " (neurocore::kMaxJoints; lock the others with "
+                      "RobotArmConfig.locked_joints)");
   return RobotArm(std::make_unique<Impl>(std::move(model), std::move(c)));
 }
 
@@ -242,7 +405,10 @@ const std::vector<std::string>& RobotArm::joint_names() const noexcept {
   return impl_->joint_names;
 }
 const std::string& RobotArm::name() const noexcept {
-  return impl_->model.name;
+  return impl_->model->name;
+}
+const void* RobotArm::shared_model() const noexcept {
+  return impl_->model.get();
 }
 const RobotArmConfig& RobotArm::config() const noexcept {
   return impl_->config;
@@ -282,7 +448,7 @@ VectorXd RobotArm::inverse_dynamics(const VectorXd& q, const VectorXd& qd, const
   s.expect_size("inverse_dynamics", "q", q);
   s.expect_size("inverse_dynamics", "qd", qd);
   s.expect_size("inverse_dynamics", "qdd", qdd);
-  VectorXd tau = pinocchio::rnea(s.model, s.data, CRef(q), CRef(qd), CRef(qdd));
+  VectorXd tau = pinocchio::rnea(*s.model, s.data, CRef(q), CRef(qd), CRef(qdd));
   VectorXd f(s.n);
   friction_into(s.config, qd, f);
   return tau + f;
@@ -291,7 +457,7 @@ VectorXd RobotArm::inverse_dynamics(const VectorXd& q, const VectorXd& qd, const
 MatrixXd RobotArm::mass_matrix(const VectorXd& q) {
   Impl& s = *impl_;
   s.expect_size("mass_matrix", "q", q);
-  pinocchio::crba(s.model, s.data, CRef(q), pinocchio::Convention::WORLD);
+  pinocchio::crba(*s.model, s.data, CRef(q), pinocchio::Convention::WORLD);
   MatrixXd M = s.data.M;  // CRBA fills the upper triangle
   M.triangularView<Eigen::StrictlyLower>() = s.data.M.transpose();
   return M;
@@ -300,45 +466,20 @@ MatrixXd RobotArm::mass_matrix(const VectorXd& q) {
 VectorXd RobotArm::gravity(const VectorXd& q) {
   Impl& s = *impl_;
   s.expect_size("gravity", "q", q);
-  return pinocchio::computeGeneralizedGravity(s.model, s.data, CRef(q));
+  return pinocchio::computeGeneralizedGravity(*s.model, s.data, CRef(q));
 }
 
 VectorXd RobotArm::coriolis_times_qd(const VectorXd& q, const VectorXd& qd) {
   Impl& s = *impl_;
   s.expect_size("coriolis_times_qd", "q", q);
   s.expect_size("coriolis_times_qd", "qd", qd);
-  VectorXd nle = pinocchio::nonLinearEffects(s.model, s.data, CRef(q), CRef(qd));  // C q' + G
-  return nle - pinocchio::computeGeneralizedGravity(s.model, s.data, CRef(q));
+  VectorXd nle = pinocchio::nonLinearEffects(*s.model, s.data, CRef(q), CRef(qd));  // C q' + G
+  return nle - pinocchio::computeGeneralizedGravity(*s.model, s.data, CRef(q));
 }
 
-Status RobotArm::step(RobotState& x, const VectorXd& tau, double dt, Integrator method) noexcept {
-  Impl& s = *impl_;
-  if (!(std::isfinite(dt) && dt > 0)) return Status::plant_fault;  // state kept, like a NaN
-  if (x.q.size() != s.n || x.qd.size() != s.n || tau.size() != s.n) return Status::plant_fault;
-  if (method == Integrator::semi_implicit_euler) {
-    s.accel(x.q, x.qd, tau, s.k1v);
-    s.v_next = x.qd + dt * s.k1v;
-    s.q_next = x.q + dt * s.v_next;
-  } else {
-    // classic RK4 with τ held, the stages of TwoLinkArm::step
-    const double h = 0.5 * dt;
-    s.accel(x.q, x.qd, tau, s.k1v);
-    s.q2 = x.q + h * x.qd;
-    s.v2 = x.qd + h * s.k1v;
-    s.accel(s.q2, s.v2, tau, s.k2v);
-    s.q3 = x.q + h * s.v2;
-    s.v3 = x.qd + h * s.k2v;
-    s.accel(s.q3, s.v3, tau, s.k3v);
-    s.q4 = x.q + dt * s.v3;
-    s.v4 = x.qd + dt * s.k3v;
-    s.accel(s.q4, s.v4, tau, s.k4v);
-    s.q_next = x.q + (dt / 6) * (x.qd + 2 * s.v2 + 2 * s.v3 + s.v4);
-    s.v_next = x.qd + (dt / 6) * (s.k1v + 2 * s.k2v + 2 * s.k3v + s.k4v);
-  }
-  if (!(s.q_next.allFinite() && s.v_next.allFinite())) return Status::plant_fault;
-  x.q = s.q_next;
-  x.qd = s.v_next;
-  return Status::ok;
+void RobotArm::accel_into(const VectorXd& q, const VectorXd& qd, const VectorXd& tau,
+                          VectorXd& qdd) noexcept {
+  impl_->accel(q, qd, tau, qdd);
 }
 
 }  // namespace neurocore

@@ -5,10 +5,13 @@
 // allocators.
 #define NEUROCORE_ALLOC_COUNTER_DEFINE
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -209,6 +212,37 @@ TEST(RobotArm, CopiesStepIndependently) {
   EXPECT_EQ(x.q, y.q);
   RobotArm c = std::move(b);
   EXPECT_EQ(c.n_joints(), 2);
+}
+
+// Copies share the immutable Pinocchio model (no deep copy per run) and each has its own Data:
+// interleaved steps of two copies from different states give each copy's own trajectory,
+// bit for bit the one a lone arm computes.
+TEST(RobotArm, CopiesShareTheModelAndStepIndependently) {
+  const RobotArm original = RobotArm::from_urdf_file(kTwoLink, paper_friction());
+  RobotArm a = original, b = original, c = original;
+  EXPECT_NE(original.shared_model(), nullptr);
+  EXPECT_EQ(a.shared_model(), original.shared_model());
+  EXPECT_EQ(b.shared_model(), original.shared_model());
+  RobotArm assigned = RobotArm::from_urdf_string(
+      std::string(std::istreambuf_iterator<char>(std::ifstream(kTwoLink).rdbuf()), {}));
+  EXPECT_NE(assigned.shared_model(), original.shared_model());  // built from another parse
+  assigned = a;
+  EXPECT_EQ(assigned.shared_model(), original.shared_model());
+  const RobotState start_a{dyn(Vector2(0.1, 0.2)), dyn(Vector2(1.0, -1.0))};
+  const RobotState start_b{dyn(Vector2(-1.0, 2.0)), dyn(Vector2(0.0, 3.0))};
+  RobotState xa = start_a, xb = start_b, lone_a = start_a, lone_b = start_b;
+  const VectorXd tau = dyn(Vector2(1.0, 2.0));
+  for (int k = 0; k < 100; ++k) {  // a and b interleaved: a shared Data would mix them
+    ASSERT_EQ(a.step(xa, tau, 1e-3), Status::ok);
+    ASSERT_EQ(b.step(xb, tau, 1e-3), Status::ok);
+  }
+  for (int k = 0; k < 100; ++k) ASSERT_EQ(c.step(lone_a, tau, 1e-3), Status::ok);
+  for (int k = 0; k < 100; ++k) ASSERT_EQ(assigned.step(lone_b, tau, 1e-3), Status::ok);
+  EXPECT_EQ(xa.q, lone_a.q);
+  EXPECT_EQ(xa.qd, lone_a.qd);
+  EXPECT_EQ(xb.q, lone_b.q);
+  EXPECT_EQ(xb.qd, lone_b.qd);
+  EXPECT_NE(xa.q, xb.q);
 }
 
 TEST(RobotArm, StepRefusesBadInputAndKeepsTheState) {
@@ -438,6 +472,101 @@ TEST(RobotArm, PandaWithLockedFingersHasSevenJoints) {
   for (int i = 0; i < 7; ++i) q[i] = u(rng), qd[i] = u(rng), tau[i] = 10 * u(rng);
   const VectorXd qdd = robot.forward_dynamics(q, qd, tau);
   EXPECT_LE((robot.inverse_dynamics(q, qd, qdd) - tau).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+// --- URDF input bounds and physics -------------------------------------------------------------
+
+std::string urdf_error(const std::string& xml) {
+  try {
+    RobotArm::from_urdf_string(xml);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A serial chain of `links` links joined by revolute joints about z, each link a unit mass
+// with the given inertia and mass text, joints with the given axis.
+std::string chain_urdf(
+    int links, const std::string& mass = "1",
+    const std::string& inertia = "ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'",
+    const std::string& axis = "0 0 1") {
+  std::ostringstream u;
+  u << "<robot name='chain'><link name='l0'/>";
+  for (int i = 1; i < links; ++i) {
+    u << "<link name='l" << i << "'><inertial><mass value='" << mass << "'/><inertia " << inertia
+      << "/></inertial></link><joint name='j" << i << "' type='revolute'><parent link='l" << i - 1
+      << "'/><child link='l" << i << "'/><origin xyz='0 0 0.1'/><axis xyz='" << axis
+      << "'/><limit lower='-1' upper='1' effort='10' velocity='1'/></joint>";
+  }
+  u << "</robot>";
+  return u.str();
+}
+
+TEST(RobotArmUrdfBounds, AFileThatIsNotARegularFileIsRefusedBeforeReading) {
+  for (const char* path : {"/dev/zero", "/dev/null", "/tmp"}) {
+    const std::string e = config_error(path, {});
+    EXPECT_NE(e.find("is not a regular file"), std::string::npos) << path << ": " << e;
+  }
+  const std::string fifo = testing::TempDir() + "neurocore_urdf_fifo";
+  std::remove(fifo.c_str());
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  // read, the FIFO would block forever (no writer): refused from its type alone
+  EXPECT_NE(config_error(fifo, {}).find("is not a regular file"), std::string::npos);
+  std::remove(fifo.c_str());
+}
+
+TEST(RobotArmUrdfBounds, TextsAndFilesOverTheByteCapAreRefused) {
+  // a valid URDF padded with a comment to one byte over the cap
+  std::string big = chain_urdf(3);
+  big.insert(big.find("</robot>"),
+             "<!--" + std::string(RobotArm::kMaxUrdfBytes - big.size() - 6, 'x') + "-->");
+  ASSERT_EQ(static_cast<std::int64_t>(big.size()), RobotArm::kMaxUrdfBytes + 1);
+  EXPECT_NE(urdf_error(big).find("bytes, expected at most 16777216"), std::string::npos)
+      << urdf_error(big).substr(0, 200);
+  const std::string path = testing::TempDir() + "neurocore_big.urdf";
+  std::ofstream(path) << big;
+  EXPECT_NE(config_error(path, {}).find("is larger than 16777216 bytes"), std::string::npos);
+  // one byte less is read and parsed
+  big.erase(big.find("xx"), 1);
+  std::ofstream(path) << big;
+  EXPECT_EQ(RobotArm::from_urdf_file(path).n_joints(), 2);
+  std::remove(path.c_str());
+}
+
+TEST(RobotArmUrdfBounds, ALongChainIsRefusedBeforeParsingAndTheCapItselfParses) {
+  // 5000 links overflowed the stack in the recursive tree walks (a segfault)
+  const std::string e = urdf_error(chain_urdf(5000));
+  EXPECT_NE(e.find("5000 <link> elements, expected at most 1000"), std::string::npos) << e;
+  // a chain at the link cap parses without crashing, and its 999 joints exceed kMaxJoints
+  const std::string at_cap = urdf_error(chain_urdf(RobotArm::kMaxUrdfLinks));
+  EXPECT_NE(at_cap.find("999 movable joints, expected at most 64"), std::string::npos) << at_cap;
+  EXPECT_EQ(RobotArm::from_urdf_string(chain_urdf(kMaxJoints + 1)).n_joints(), kMaxJoints);
+  EXPECT_NE(urdf_error(chain_urdf(kMaxJoints + 2)).find("65 movable joints"), std::string::npos);
+}
+
+TEST(RobotArmUrdfBounds, BadPhysicsIsRefusedNamingTheLinkOrJoint) {
+  ASSERT_EQ(urdf_error(chain_urdf(3)), "");
+  const auto expect = [](const std::string& xml, const std::string& what) {
+    const std::string e = urdf_error(xml);
+    EXPECT_NE(e.find(what), std::string::npos)
+        << "expected \"" << what << "\", got \"" << e << "\"";
+  };
+  // urdfdom does not read "nan" or "inf" as numbers and leaves them zero (a massless link)
+  expect(chain_urdf(3, "nan"), "link 'l1' <inertial> mass must be finite and >= 0, got nan");
+  expect(chain_urdf(3, "-inf"), "link 'l1' <inertial> mass must be finite and >= 0, got -inf");
+  expect(chain_urdf(3, "-1"), "link 'l1' <inertial> mass must be finite and >= 0, got -1");
+  expect(chain_urdf(3, "1", "ixx='inf' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'"),
+         "link 'l1' <inertial> inertia ixx must be finite, got inf");
+  // negative definite: simulated before with Status::ok and a mass-matrix eigenvalue < 0
+  expect(chain_urdf(3, "1", "ixx='-1' ixy='0' ixz='0' iyy='-1' iyz='0' izz='-1'"),
+         "link 'l1' <inertial> inertia must be positive semidefinite (smallest eigenvalue -1)");
+  expect(chain_urdf(3, "1", "ixx='1' ixy='2' ixz='0' iyy='1' iyz='0' izz='1'"),
+         "positive semidefinite (smallest eigenvalue -0.99999");
+  expect(chain_urdf(3, "1", "ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'", "0 0 0"),
+         "joint 'j1' <axis> must be finite and non-zero");
+  // a point mass (zero rotational inertia) is physical and accepted
+  EXPECT_EQ(urdf_error(chain_urdf(3, "1", "ixx='0' ixy='0' ixz='0' iyy='0' iyz='0' izz='0'")), "");
 }
 
 }  // namespace

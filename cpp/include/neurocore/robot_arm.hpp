@@ -18,14 +18,16 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "neurocore/config_error.hpp"
+#include "neurocore/friction.hpp"
+#include "neurocore/integrator.hpp"
 #include "neurocore/plant.hpp"
 #include "neurocore/status.hpp"
-#include "neurocore/two_link_arm.hpp"  // FrictionModel
 
 namespace neurocore {
 
@@ -52,11 +54,21 @@ struct RobotArmConfig {
 // Position and velocity of every joint, n_joints() values each.
 using RobotState = PlantStateT<Dynamic>;
 
-class RobotArm : public PlantT<Dynamic> {
+class RobotArm : public AccelerationPlantT<Dynamic> {
  public:
-  // Throw ConfigError on a bad config or a URDF that cannot be parsed or used.
+  // Throw ConfigError on a bad config or a URDF that cannot be parsed or used: a path that is
+  // not a regular file, a text over kMaxUrdfBytes or with more than kMaxUrdfLinks links or
+  // joints (refused before parsing), a link with a non-finite or negative mass or an inertia
+  // that is not finite and positive semidefinite, a moving joint with a zero axis, or more
+  // than kMaxJoints movable joints left after locking (each error names the link or joint).
   static RobotArm from_urdf_file(const std::string& path, const RobotArmConfig& config = {});
   static RobotArm from_urdf_string(const std::string& urdf_xml, const RobotArmConfig& config = {});
+
+  // The URDF input bounds. Bytes: real robot descriptions are kilobytes to a few megabytes.
+  // Links (and joints): urdfdom and Pinocchio walk the tree recursively, so a chain of some
+  // thousands of links would overflow the stack; no arm needs more than a few hundred.
+  static constexpr std::int64_t kMaxUrdfBytes = std::int64_t{16} << 20;  // 16 MiB
+  static constexpr std::int64_t kMaxUrdfLinks = 1000;
 
   RobotArm(const RobotArm& other);
   RobotArm(RobotArm&& other) noexcept;
@@ -71,7 +83,10 @@ class RobotArm : public PlantT<Dynamic> {
   int n_joints() const noexcept;
   Eigen::Index joints() const noexcept override { return n_joints(); }  // PlantT's name for it
   const std::vector<std::string>& joint_names() const noexcept;
-  const std::string& name() const noexcept;       // the URDF's robot name
+  const std::string& name() const noexcept;  // the URDF's robot name
+  // The Pinocchio model this arm simulates, immutable and shared by every copy (each copy has
+  // its own Pinocchio Data): copies return the same address. For tests and diagnostics.
+  const void* shared_model() const noexcept;
   const RobotArmConfig& config() const noexcept;  // nu and kappa filled to n_joints() values
 
   // From the URDF's <limit> tags (Pinocchio's defaults where a joint has none).
@@ -93,15 +108,18 @@ class RobotArm : public PlantT<Dynamic> {
   Eigen::VectorXd gravity(const Eigen::VectorXd& q);      // G(q)
   Eigen::VectorXd coriolis_times_qd(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);  // C q'
 
-  // Advances x by dt with τ held, like TwoLinkArm::step, allocation-free. On a non-finite
-  // result, a bad dt, or q, q' or τ not of n_joints() values, x is left as it was and
-  // plant_fault is returned.
-  Status step(RobotState& x, const Eigen::VectorXd& tau, double dt,
-              Integrator method = Integrator::rk4) noexcept override;
+  // q'' = M⁻¹ (τ − C q' − G − F) into qdd, allocation-free (AccelerationPlantT's interface):
+  // step(), inherited, integrates it like TwoLinkArm's, allocation-free. On a non-finite
+  // result, a bad dt, or q, q' or τ not of n_joints() values, step() leaves x as it was and
+  // returns plant_fault.
+  void accel_into(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& tau,
+                  Eigen::VectorXd& qdd) noexcept override;
 
  private:
   struct Impl;
   explicit RobotArm(std::unique_ptr<Impl> impl);
+  static RobotArm from_urdf(const std::string& xml, const std::string& what,
+                            const RobotArmConfig& config);
   std::unique_ptr<Impl> impl_;
 };
 
