@@ -28,6 +28,7 @@
 #include "neurocore/integrator.hpp"
 #include "neurocore/plant.hpp"
 #include "neurocore/status.hpp"
+#include "neurocore/two_link_arm.hpp"  // kept for code that used it through this header
 
 namespace neurocore {
 
