@@ -5,16 +5,17 @@
 
 using namespace neurocore;
 
-// Any arm is a PlantT<N>. The easy way to write one: give its joint count and its acceleration,
-// noexcept and allocation-free, and the core integrates it (AccelerationPlantT; RobotArm is an
-// AccelerationPlantT<Dynamic>). Here six decoupled joints q_i'' = τ_i - 0.4 q_i'.
-class SixJoints final : public AccelerationPlantT<6> {
+// Any arm is a PlantT<N>: its joint count and a noexcept, allocation-free step. Here six
+// decoupled joints q_i'' = τ_i - 0.4 q_i' (semi-implicit Euler); RobotArm is a PlantT<Dynamic>.
+class SixJoints final : public PlantT<6> {
  public:
-  SixJoints() : AccelerationPlantT<6>(6) {}
   Eigen::Index joints() const noexcept override { return 6; }
-  void accel_into(const Vector<6>& /*q*/, const Vector<6>& qd, const Vector<6>& tau,
-                  Vector<6>& qdd) noexcept override {
-    qdd = tau - 0.4 * qd;
+  Status step(PlantStateT<6>& x, const Vector<6>& tau, double dt, Integrator) noexcept override {
+    const Vector<6> qd = x.qd + dt * (tau - 0.4 * x.qd), q = x.q + dt * qd;
+    if (!(dt > 0 && q.allFinite() && qd.allFinite())) return Status::plant_fault;  // x kept
+    x.q = q;
+    x.qd = qd;
+    return Status::ok;
   }
 };
 
