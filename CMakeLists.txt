@@ -57,6 +57,8 @@ message(STATUS "neurocore: Eigen ${Eigen3_VERSION} from ${Eigen3_DIR}")
 
 # Optional: RobotArm (URDF robots simulated by Pinocchio); sets NEUROCORE_HAVE_PINOCCHIO
 include(cmake/NeurocorePinocchio.cmake)
+# Optional: MujocoArm (MJCF/URDF robots simulated by MuJoCo); sets NEUROCORE_HAVE_MUJOCO
+include(cmake/NeurocoreMujoco.cmake)
 
 add_subdirectory(cpp)
 

@@ -15,6 +15,9 @@ OUT    ?= out
 # RobotArm (URDF robots through Pinocchio), optional: the build enables it when it finds these.
 # pin (Pinocchio's Python bindings) only cross-checks RobotArm in the tests.
 ROBOT_PACKAGES ?= "libpinocchio>=4.1,<5" cmeel-urdfdom-headers "example-robot-data>=4" pin
+# MujocoArm (MJCF/URDF robots through MuJoCo), optional: PyPI's mujoco ships the C library and
+# headers the build links (the `mujoco` extra of pyproject.toml).
+MUJOCO_PACKAGES ?= "mujoco>=4.2"
 
 .PHONY: demo test lint format test-cpp test-python test-fuzz test-sanitize docs bench soak mutants stubs \
   system-deps clean
@@ -116,7 +119,7 @@ $(VENV)/.deps: pyproject.toml Makefile | system-deps
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install -q "scikit-build-core>=0.11" "pybind11>=2.12" "cmeel-eigen>=3.4,<3.5" \
 	  numpy matplotlib tomli-w pytest scipy hypothesis tqdm pandas xarray "dask[distributed]" ruff \
-	  mypy $(ROBOT_PACKAGES)
+	  mypy $(ROBOT_PACKAGES) $(MUJOCO_PACKAGES)
 	touch $@
 
 # Rebuilt only when a source file changed; the CMake build tree in build/ makes it incremental.

@@ -1,6 +1,8 @@
 // RobotArm::step (URDF robots through Pinocchio): the UR5 and Panda of example-robot-data and
-// the paper's two-link URDF, against TwoLinkArm::step for scale. Built only with Pinocchio
-// (bench/robot.cmake); run by hand: build/bench/bench/neurocore_bench_robot.
+// the paper's two-link URDF, against TwoLinkArm::step for scale; with MuJoCo too, MujocoArm's
+// step on the same UR5 URDF (MuJoCo's RK4 and Euler, contact and limits off as RobotArm has
+// neither). Built only with Pinocchio (bench/robot.cmake); run by hand:
+// build/bench/bench/neurocore_bench_robot.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -12,6 +14,9 @@
 #include "neurocore/robot_arm.hpp"
 #include "neurocore/simulator.hpp"
 #include "neurocore/two_link_arm.hpp"
+#ifdef NEUROCORE_BENCH_MUJOCO
+#include "neurocore/mujoco_arm.hpp"
+#endif
 
 namespace nc = neurocore;
 
@@ -26,8 +31,9 @@ nc::RobotArm robot(const std::string& urdf, const std::vector<std::string>& lock
   return nc::RobotArm::from_urdf_file(urdf, c);
 }
 
-void run(benchmark::State& state, nc::RobotArm arm, nc::Integrator method) {
-  const int n = arm.n_joints();
+template <class Arm>
+void run(benchmark::State& state, Arm arm, nc::Integrator method) {
+  const int n = static_cast<int>(arm.joints());
   nc::RobotState x{Eigen::VectorXd::Constant(n, 0.3), Eigen::VectorXd::Constant(n, 0.5)};
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(n);
   for (auto _ : state) {
@@ -72,6 +78,25 @@ void BM_TwoLinkArmRk4(benchmark::State& state) {
   }
 }
 
+#ifdef NEUROCORE_BENCH_MUJOCO
+// The same UR5 URDF through MuJoCo: one mj_step per 1e-4 s step, its RK4 or its Euler.
+nc::MujocoArm mujoco_ur5(nc::MujocoIntegrator integrator) {
+  nc::MujocoArmConfig c;
+  c.integrator = integrator;
+  c.contact = false;
+  c.joint_limits = false;
+  return nc::MujocoArm::from_file(kUr5, c);
+}
+void BM_MujocoUR5Rk4(benchmark::State& s) {
+  if (!readable(kUr5)) return s.SkipWithError(("no UR5 URDF at " + kUr5).c_str());
+  run(s, mujoco_ur5(nc::MujocoIntegrator::rk4), nc::Integrator::rk4);
+}
+void BM_MujocoUR5Euler(benchmark::State& s) {
+  if (!readable(kUr5)) return s.SkipWithError(("no UR5 URDF at " + kUr5).c_str());
+  run(s, mujoco_ur5(nc::MujocoIntegrator::euler), nc::Integrator::rk4);
+}
+#endif
+
 // One closed-loop tick of simulate() on the UR5: RobotArm::step by RK4 through Pinocchio, the
 // hybrid controller for six Dynamic joints with its identifier, the reference, the log (every
 // 10th tick), 1 s at 10 kHz; ns_per_tick is the loop's own time (SimLog::wall_seconds).
@@ -93,6 +118,10 @@ void BM_ClosedLoopUR5Rk4(benchmark::State& state) {
 BENCHMARK(BM_ClosedLoopUR5Rk4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RobotUR5Rk4);
 BENCHMARK(BM_RobotUR5Euler);
+#ifdef NEUROCORE_BENCH_MUJOCO
+BENCHMARK(BM_MujocoUR5Rk4);
+BENCHMARK(BM_MujocoUR5Euler);
+#endif
 BENCHMARK(BM_RobotPandaRk4);
 BENCHMARK(BM_RobotTwoLinkUrdfRk4);
 BENCHMARK(BM_TwoLinkArmRk4);

@@ -10,6 +10,11 @@ if(example-robot-data_FOUND)
   target_compile_definitions(neurocore_bench_robot PRIVATE
     NEUROCORE_TWO_LINK_URDF="${PROJECT_SOURCE_DIR}/python/neurocore/data/two_link_arm.urdf"
     NEUROCORE_EXAMPLE_ROBOT_DATA_DIR="${_nc_erd_robots}")
+  # MujocoArm's step on the same UR5, in the same program, when MuJoCo is there too
+  if(NEUROCORE_HAVE_MUJOCO)
+    target_link_libraries(neurocore_bench_robot PRIVATE neurocore::mujoco)
+    target_compile_definitions(neurocore_bench_robot PRIVATE NEUROCORE_BENCH_MUJOCO=1)
+  endif()
 else()
   message(STATUS "neurocore: example-robot-data not found, no RobotArm benchmark")
 endif()

@@ -2,7 +2,8 @@
 """Run every neurocore benchmark and print one summary table.
 
 `make bench` runs this from the repository root after building build/bench. It runs
-  1. the Google Benchmark programs (bench/bench_core.cpp), repeated, JSON into bench/results/
+  1. the Google Benchmark programs (bench/bench_core.cpp), repeated, JSON into bench/results/;
+     with Pinocchio (and MuJoCo), the UR5 plant steps of bench/bench_robot.cpp too
   2. the per-call latency harness (bench/latency.cpp) over 10^6 closed-loop ticks
   3. the real-time example (examples/rt_hybrid.cpp) for a few seconds at 10 kHz
   4. bench/compare.py (C++ against NumPy and pure Python loops), if it exists
@@ -54,6 +55,14 @@ CLOSED_LOOP_N = {
     "BM_ClosedLoopN/Dynamic/6": "closed loop step n = 6 (Dynamic, decoupled joints)",
 }
 
+# name in bench_robot.cpp -> label: one 1e-4 s step of the UR5 (example-robot-data's URDF)
+ROBOT = {
+    "BM_RobotUR5Rk4": "UR5 step: RobotArm (Pinocchio ABA), RK4",
+    "BM_RobotUR5Euler": "UR5 step: RobotArm (Pinocchio ABA), semi-implicit Euler",
+    "BM_MujocoUR5Rk4": "UR5 step: MujocoArm (MuJoCo mj_step), its RK4",
+    "BM_MujocoUR5Euler": "UR5 step: MujocoArm (MuJoCo mj_step), its Euler",
+}
+
 
 def run(cmd: list[str], **kw) -> subprocess.CompletedProcess:
     print("+", " ".join(str(c) for c in cmd), flush=True)
@@ -94,22 +103,49 @@ def build_info(build: Path) -> dict:
     }
 
 
-def core_benchmarks(build: Path, results: Path, reps: int) -> tuple[list, bool]:
-    exe = build / "bench" / "neurocore_bench"
-    out = results / "core.json"
+SCALE = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
+
+
+def google_benchmark(exe: Path, out: Path, reps: int, *extra: str) -> dict[str, list[dict]] | None:
+    """The repetitions of each benchmark of a Google Benchmark program, by name (None: failed)."""
     proc = run([str(exe), f"--benchmark_repetitions={reps}",
                 "--benchmark_enable_random_interleaving=true",
-                f"--benchmark_out={out}", "--benchmark_out_format=json"])
+                f"--benchmark_out={out}", "--benchmark_out_format=json", *extra])
     if proc.returncode != 0:
         print(proc.stdout, proc.stderr, sep="\n")
-        return [], False
-    data = json.loads(out.read_text())
+        return None
     per_run: dict[str, list[dict]] = {}
-    for b in data["benchmarks"]:
-        if b.get("run_type") == "iteration":
+    for b in json.loads(out.read_text())["benchmarks"]:
+        if b.get("run_type") == "iteration" and not b.get("error_occurred"):
             per_run.setdefault(b["run_name"], []).append(b)
+    return per_run
+
+
+def robot_benchmarks(build: Path, results: Path, reps: int) -> tuple[list, bool]:
+    """The UR5 rows of bench_robot.cpp, when it was built (Pinocchio and example-robot-data)."""
+    # bench/robot.cmake is included from the top level: the program is in the build root
+    exe = build / "neurocore_bench_robot"
+    if not exe.exists():
+        return [], True
+    per_run = google_benchmark(exe, results / "robot.json", reps,
+                               "--benchmark_filter=BM_(Robot|Mujoco)UR5")
+    if per_run is None:
+        return [], False
     rows = []
-    scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
+    for name, label in ROBOT.items():
+        if runs := per_run.get(name):
+            times = sorted(r["real_time"] * SCALE[r["time_unit"]] for r in runs)
+            rows.append(dict(label=label, unit="ns", min=times[0], median=times[len(times) // 2],
+                             max=times[-1], target=None, source=f"{name} x{len(times)}"))
+    return rows, True
+
+
+def core_benchmarks(build: Path, results: Path, reps: int) -> tuple[list, bool]:
+    per_run = google_benchmark(build / "bench" / "neurocore_bench", results / "core.json", reps)
+    if per_run is None:
+        return [], False
+    rows = []
+    scale = SCALE
     for name, (label, target) in CORE.items():
         runs = per_run.get(name)
         if not runs:
@@ -196,6 +232,9 @@ def main() -> int:
     ok = True
 
     core, good = core_benchmarks(build, results, args.repetitions)
+    ok &= good
+    robot, good = robot_benchmarks(build, results, args.repetitions)
+    core += robot
     ok &= good
     lat, good, _ = latency(build, results, args.ticks)
     ok &= good

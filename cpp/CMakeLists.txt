@@ -50,3 +50,6 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/neurocoreConfig.cmake"
 if(NEUROCORE_HAVE_PINOCCHIO)
   include(robot.cmake)
 endif()
+if(NEUROCORE_HAVE_MUJOCO)
+  include(mujoco.cmake)
+endif()

@@ -121,11 +121,30 @@ def urdf_path(name: str) -> Path:
     return path
 
 
-def load(name: str, *, friction=None, payload=None, locked_joints=None, config=None):
+def load(name: str, *, friction=None, payload=None, locked_joints=None, config=None,
+         engine: str = "pinocchio", **engine_options):
     """A ``RobotArm`` of a robot of :data:`ROBOTS`: ``"two_link"``, ``"ur5"`` (6 joints),
     ``"panda"`` (7 joints: fingers locked unless ``locked_joints`` or ``config`` lock others).
     The keywords are those of ``RobotArm.from_urdf``: ``friction=dict(nu=[...], kappa=[...])``
-    per joint, ``payload=mass`` or ``dict(mass=, frame=, offset=)``."""
+    per joint, ``payload=mass`` or ``dict(mass=, frame=, offset=)``.
+
+    ``engine="mujoco"`` gives the same robot simulated by MuJoCo instead, a
+    ``neurocore.mujoco.MujocoArm`` (see :func:`neurocore.mujoco.load`): ``config`` is then a
+    ``MujocoArmConfig`` and further keywords are its fields (``contact=``, ``timestep=``...);
+    friction and payload are the model's own there."""
+    if engine == "mujoco":
+        if friction is not None or payload is not None:
+            raise TypeError("robots.load(engine='mujoco'): friction and payload are the "
+                            "model's own in MuJoCo (joint damping, frictionloss, bodies)")
+        from neurocore import mujoco
+
+        if locked_joints is not None:
+            engine_options["locked_joints"] = list(locked_joints)
+        return mujoco.load(name, config=config, **engine_options)
+    if engine != "pinocchio":
+        raise ValueError(f"unknown engine {engine!r}; known: pinocchio, mujoco")
+    if engine_options:
+        raise TypeError(f"robots.load: unexpected keywords {sorted(engine_options)}")
     path = urdf_path(name)
     if locked_joints is None and (config is None or not config.locked_joints):
         locked_joints = list(ROBOTS[name][1])

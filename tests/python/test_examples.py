@@ -66,3 +66,19 @@ def test_per_tick_control_matches_the_cpp_loop(tmp_path):
     found = re.findall(r"(step_into|step_buffer): 2000 ticks, .* simulate\(\): (\S+) rad", out)
     assert [m for m, _ in found] == ["step_into", "step_buffer"], out
     assert all(float(d) <= 1e-12 for _, d in found), out
+
+
+def test_mujoco_tick_by_tick_matches_the_cpp_loop(tmp_path):
+    pytest.importorskip("mujoco")
+    from neurocore import mujoco as ncm
+
+    out = run("mujoco_tick_by_tick.py", "--duration", 0.2, cwd=tmp_path)
+    assert re.search(r"python loop: 2000 ticks, \S+ us a tick", out), out
+    try:
+        ncm._extension()
+    except ncm.MujocoSupportUnavailable:
+        assert "no in-C++ comparison" in out, out
+        return
+    assert re.search(r"c\+\+ loop: 2000 ticks, \S+ us a tick", out), out
+    diff = float(re.search(r"max abs difference python - c\+\+: (\S+) rad", out).group(1))
+    assert diff <= 1e-12, out

@@ -1,0 +1,229 @@
+// neurocore._mujoco: MujocoArm, MJCF/URDF robots simulated by MuJoCo. Its own extension module,
+// built only with MuJoCo (NEUROCORE_HAVE_MUJOCO): neurocore._core never links libmujoco, so
+// `import neurocore` neither needs it nor loads it; python/neurocore/mujoco.py imports this
+// module on first use and says what to install when it is missing. The enums, Status and
+// ConfigError come from _core, imported first so that pybind11 knows those types here.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "fields.hpp"
+#include "in_use.hpp"
+#include "neurocore/mujoco_arm.hpp"
+
+namespace neurocore::bind {
+namespace {
+
+using Eigen::VectorXd;
+using State = MujocoArm::State;
+
+std::string path_string(const py::object& path) {
+  return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
+}
+
+// config, then each keyword (a MujocoArmConfig field name) set on a copy of it, through the
+// field's own setter, so that a bad value's error names the field.
+MujocoArmConfig merged_config(const py::object& config, const py::kwargs& fields) {
+  py::object c = py::cast(config.is_none() ? MujocoArmConfig{} : config.cast<MujocoArmConfig>());
+  for (auto item : fields) {
+    const auto key = py::str(item.first).cast<std::string>();
+    if (!py::hasattr(py::type::of(c), key.c_str()) || key == "validate")
+      throw py::type_error("MujocoArm: unknown keyword '" + key +
+                           "' (expected config or a MujocoArmConfig field: timestep, integrator, "
+                           "contact, joint_limits, friction_loss, locked_joints)");
+    c.attr(key.c_str()) = item.second;
+  }
+  return c.cast<MujocoArmConfig>();
+}
+
+const char* kFromFileDoc =
+    "Builds the robot of an MJCF or URDF file (path: str or os.PathLike; MuJoCo tells them "
+    "apart). config = a MujocoArmConfig; keywords set its fields (timestep=, integrator=, "
+    "contact=, joint_limits=, friction_loss=, locked_joints=). The joint torque enters as "
+    "qfrc_applied (the model's actuators are switched off); MuJoCo integrates at "
+    "config.timestep with config.integrator (RK4 by default). Mesh geoms are dropped. Raises "
+    "ConfigError (a ValueError) naming the cause.";
+
+}  // namespace
+}  // namespace neurocore::bind
+
+PYBIND11_MODULE(_mujoco, m) {
+  using namespace neurocore;
+  using namespace neurocore::bind;
+  m.doc() = "neurocore MujocoArm: MJCF/URDF robots simulated by MuJoCo (optional).";
+  py::module_::import("neurocore._core");  // also registers njoint.Plant, MujocoArm's base
+  m.attr("mujoco_version") = MujocoArm::mujoco_version();
+  m.attr("mujoco_header_version") = MujocoArm::mujoco_header_version();
+
+  // The state type PlantStateT<Dynamic> is RobotState of neurocore._robot when that module is
+  // built: one pybind11 type may be registered once, so take it from there when it loads.
+  try {
+    py::module_::import("neurocore._robot");
+  } catch (const py::error_already_set&) {
+  }
+  if (py::detail::get_type_info(typeid(State))) {
+    m.attr("RobotState") = py::type::of<State>();
+  } else {
+    value_type<State>(m, "RobotState",
+                      "Robot state: q (n,) joint positions, qd (n,) joint velocities.",
+                      field("q", &State::q), field("qd", &State::qd));
+  }
+
+  py::enum_<MujocoIntegrator>(m, "MujocoIntegrator",
+                              "MuJoCo's integrator for a MujocoArm (mjOption.integrator).")
+      .value("model", MujocoIntegrator::model, "the model's <option integrator>")
+      .value("euler", MujocoIntegrator::euler, "semi-implicit Euler, damping implicit")
+      .value("rk4", MujocoIntegrator::rk4, "4th-order Runge-Kutta (default)")
+      .value("implicit", MujocoIntegrator::implicit, "implicit in velocity")
+      .value("implicitfast", MujocoIntegrator::implicitfast,
+             "implicit in velocity, no RNE derivative");
+
+  value_type<MujocoArmConfig>(
+      m, "MujocoArmConfig",
+      "MujocoArm options: timestep [s] (MuJoCo's; 0 keeps the model's), integrator, contact, "
+      "joint_limits, friction_loss (False disables each in MuJoCo), locked_joints (names "
+      "removed before compiling, their bodies welded).",
+      field("timestep", &MujocoArmConfig::timestep),
+      field("integrator", &MujocoArmConfig::integrator),
+      field("contact", &MujocoArmConfig::contact),
+      field("joint_limits", &MujocoArmConfig::joint_limits),
+      field("friction_loss", &MujocoArmConfig::friction_loss),
+      field("locked_joints", &MujocoArmConfig::locked_joints));
+
+  // A robot remembers its model text (and file): equality, pickling and scenario files need it.
+  const auto with_source = [](MujocoArm arm, const std::string& xml, const py::object& path) {
+    py::object self = py::cast(std::move(arm));
+    self.attr("_xml") = xml;
+    self.attr("_xml_path") = path;
+    return FieldValue<MujocoArm>{self};
+  };
+  const auto from_file = [with_source](const py::object& path, const py::object& config,
+                                       const py::kwargs& fields) {
+    const std::string file = path_string(path);
+    MujocoArm arm = MujocoArm::from_file(file, merged_config(config, fields));
+    std::ifstream in(file);
+    std::stringstream xml;
+    xml << in.rdbuf();
+    const py::object absolute = py::module_::import("os").attr("path").attr("abspath")(file);
+    return with_source(std::move(arm), xml.str(), absolute);
+  };
+  const auto from_string = [with_source](const std::string& xml, const py::object& config,
+                                         const py::kwargs& fields) {
+    return with_source(MujocoArm::from_string(xml, merged_config(config, fields)), xml, py::none());
+  };
+  const auto idle = [](const MujocoArm& a) {
+    ensure_not_in_use(static_cast<const PlantT<Dynamic>*>(&a), "this MujocoArm");
+  };
+  const auto copy = [idle](const py::object& self) {
+    const MujocoArm& arm = self.cast<const MujocoArm&>();
+    idle(arm);
+    py::object other = py::cast(MujocoArm(arm));
+    other.attr("__dict__").attr("update")(self.attr("__dict__"));
+    return FieldValue<MujocoArm>{other};
+  };
+  const auto same = [](const py::object& a, const py::object& b, bool equal) {
+    if (!py::isinstance(b, py::type::of(a)))
+      return FieldValue<bool>{py::reinterpret_borrow<py::object>(Py_NotImplemented)};
+    const bool same =
+        a.attr("_xml").equal(b.attr("_xml")) && a.attr("config").equal(b.attr("config"));
+    return FieldValue<bool>{py::bool_(same == equal)};
+  };
+
+  py::class_<MujocoArm, PlantT<Dynamic>>(
+      m, "MujocoArm", py::dynamic_attr(),
+      "A robot simulated by MuJoCo from an MJCF or URDF model: a neurocore.njoint.Plant, which "
+      "neurocore.njoint.simulate() drives. The torque enters as generalized forces "
+      "(qfrc_applied); the model's damping, armature, friction loss, joint limits and contact "
+      "act as MuJoCo computes them. The compiled model is shared between copies (copy.copy), "
+      "each has its own mjData. Robots compare equal when their model text and config are; "
+      "they pickle as both.")
+      .def_static("from_file", from_file, py::arg("path"), py::kw_only(),
+                  py::arg("config") = py::none(), kFromFileDoc)
+      .def_static("from_string", from_string, py::arg("xml"), py::kw_only(),
+                  py::arg("config") = py::none(), "Like from_file, from MJCF or URDF text.")
+      .def_property_readonly(
+          "xml", [](const py::object& self) -> py::str { return self.attr("_xml"); },
+          "The model text (MJCF or URDF) the robot was built from.")
+      .def_property_readonly(
+          "xml_path", [](const py::object& self) -> py::object { return self.attr("_xml_path"); },
+          "The absolute path of the model file it was built from (from_file), or None.")
+      .def_property_readonly("n_joints", &MujocoArm::n_joints,
+                             "Hinge and slide joints, the size of q, q' and tau [count].")
+      .def_property_readonly("joint_names", &MujocoArm::joint_names,
+                             "The joints' names in the model, in the order of q.")
+      .def_property_readonly("config", &MujocoArm::config, "The MujocoArmConfig in use.")
+      .def_property_readonly("timestep", &MujocoArm::timestep,
+                             "MuJoCo's opt.timestep h in use; step(dt) needs dt = k h [s].")
+      .def_property_readonly(
+          "position_limits",
+          [](const MujocoArm& a) {
+            Eigen::MatrixXd l(a.n_joints(), 2);
+            l.col(0) = a.position_lower_limit();
+            l.col(1) = a.position_upper_limit();
+            return l;
+          },
+          "(n, 2) array of [lower, upper] joint ranges, ±inf where unlimited [rad or m].")
+      .def_property_readonly("damping", &MujocoArm::damping,
+                             "(n,) the model's joint damping b [N m s/rad].")
+      .def_property_readonly("armature", &MujocoArm::armature,
+                             "(n,) the model's joint armature [kg m²].")
+      .def_property_readonly("home", &MujocoArm::home,
+                             "(n,) the model's reference configuration qpos0 [rad or m].")
+      .def(
+          "forward_dynamics",
+          [idle](MujocoArm& a, const VectorXd& q, const VectorXd& qd, const VectorXd& tau) {
+            idle(a);
+            return a.forward_dynamics(q, qd, tau);
+          },
+          py::arg("q"), py::arg("qd"), py::arg("tau"),
+          "q'' (n,) for torque tau (n,) from mj_forward, constraints (contact, limits) included.")
+      .def(
+          "mass_matrix",
+          [idle](MujocoArm& a, const VectorXd& q) {
+            idle(a);
+            return a.mass_matrix(q);
+          },
+          py::arg("q"), "M(q), (n, n), armature included (mj_fullM).")
+      .def(
+          "bias",
+          [idle](MujocoArm& a, const VectorXd& q, const VectorXd& qd) {
+            idle(a);
+            return a.bias(q, qd);
+          },
+          py::arg("q"), py::arg("qd"), "C(q, q') q' + G(q), (n,) (mjData.qfrc_bias).")
+      .def(
+          "step",
+          [idle](MujocoArm& a, State& state, const VectorXd& tau, double dt) {
+            idle(a);
+            return a.step(state, tau, dt);
+          },
+          py::arg("state"), py::arg("tau"), py::arg("dt"),
+          "Advances state (RobotState, in place) by dt [s], a whole multiple of timestep, "
+          "with tau (n,) held; returns Status. On a non-finite input or result, a MuJoCo "
+          "instability warning, a bad dt or wrong sizes the state is kept and "
+          "Status.plant_fault returned.")
+      .def("__copy__", copy)
+      .def(
+          "__deepcopy__", [copy](const py::object& self, const py::dict&) { return copy(self); },
+          py::arg("memo"))
+      .def(
+          "__eq__", [same](const py::object& a, const py::object& b) { return same(a, b, true); },
+          py::is_operator())
+      .def(
+          "__ne__", [same](const py::object& a, const py::object& b) { return same(a, b, false); },
+          py::is_operator())
+      .def(py::pickle(
+          [](const py::object& self) -> py::tuple {
+            return py::make_tuple(self.attr("_xml"), self.attr("config"), self.attr("__dict__"));
+          },
+          [](const py::tuple& s) {
+            MujocoArm arm =
+                MujocoArm::from_string(s[0].cast<std::string>(), s[1].cast<MujocoArmConfig>());
+            return std::make_pair(std::move(arm), s[2].cast<py::dict>());
+          }))
+      .def("__repr__", [](const MujocoArm& a) {
+        return "MujocoArm(n_joints=" + std::to_string(a.n_joints()) + ")";
+      });
+}

@@ -1,0 +1,128 @@
+// A robot simulated by MuJoCo, from an MJCF model or a URDF: the plant of a user's own MuJoCo
+// model, with its joint damping, armature, friction loss and contact.
+//
+// Optional component: built only when CMake finds MuJoCo (NEUROCORE_WITH_MUJOCO; PyPI's
+// `mujoco` ships the library and headers), in the library neurocore::mujoco. MuJoCo's headers
+// stay out of this one (pimpl), so code that uses MujocoArm compiles without them.
+//
+// How the torque is applied: τ goes into mjData.qfrc_applied, a generalized force on each
+// joint, and the model's actuators are switched off (mjDSBL_ACTUATION), so that only
+// neurocore's torque drives the joints (a position actuator would otherwise add its own).
+// Torque limits are the controller's (SafetyConfig.torque_limit). Everything else the model
+// carries acts as MuJoCo computes it: gravity, joint damping (viscous, −b q'), armature (added
+// to M's diagonal), friction loss (a dry-friction constraint), joint limits and contact.
+//
+// Integration: MuJoCo's own, at opt.timestep h = MujocoArmConfig.timestep (the simulation's dt
+// by default) with MujocoArmConfig.integrator (RK4 by default, as the other plants). step(x, τ,
+// dt) runs dt / h mj_step calls, so dt must be a whole multiple of h. The `method` argument of
+// step() is ignored: MuJoCo's integrator is a model option, fixed at construction.
+//
+// Joints: every joint must be a hinge or a slide (1 DoF, nq = nv), so q = qpos and q' = qvel
+// have n_joints() entries in the model's joint order; lock the others (a gripper's fingers)
+// with MujocoArmConfig.locked_joints, which removes them before compiling (their body is then
+// welded to its parent at the joint's reference position). Meshes are dropped at load (mesh
+// geoms and mesh assets): the dynamics need the bodies' inertias only, and a URDF's meshes are
+// rarely where MuJoCo would look; a geom that matters for contact must be a primitive.
+//
+// The compiled model is shared, immutable, between copies; each copy owns its mjData (MuJoCo's
+// workspace, allocated once at construction: step() allocates nothing). Not thread-safe: give
+// each thread its own copy.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "neurocore/config_error.hpp"
+#include "neurocore/plant.hpp"
+#include "neurocore/status.hpp"
+
+namespace neurocore {
+
+enum class MujocoIntegrator : std::uint8_t {
+  model,         // the model's own <option integrator> (MuJoCo's default: Euler)
+  euler,         // mjINT_EULER: semi-implicit Euler, joint damping implicit
+  rk4,           // mjINT_RK4: classic 4th-order Runge-Kutta, τ held (default)
+  implicit,      // mjINT_IMPLICIT: implicit in velocity
+  implicitfast,  // mjINT_IMPLICITFAST: implicit in velocity, no RNE derivative
+};
+
+struct MujocoArmConfig {
+  // MuJoCo's opt.timestep h [s]: the default is SimConfig.dt's (the paper's 10 kHz); 0 keeps
+  // the model's <option timestep>. step(dt) needs dt = k h for a whole k >= 1.
+  double timestep = 1e-4;
+  MujocoIntegrator integrator = MujocoIntegrator::rk4;
+  bool contact = true;        // false: mjDSBL_CONTACT, no contact forces
+  bool joint_limits = true;   // false: mjDSBL_LIMIT, joint ranges not enforced
+  bool friction_loss = true;  // false: mjDSBL_FRICTIONLOSS, the joints' dry friction dropped
+  // Joints removed before compiling, e.g. a gripper's fingers (their bodies welded).
+  std::vector<std::string> locked_joints;
+
+  // The checks that need no model (signs, finiteness, names); MujocoArm checks the names
+  // against the model. Throws ConfigError naming the field and its value.
+  void validate() const;
+};
+
+class MujocoArm : public PlantT<Dynamic> {
+ public:
+  using State = PlantStateT<Dynamic>;
+
+  // Throw ConfigError on a bad config or a model MuJoCo cannot load or neurocore cannot use.
+  // A file may be MJCF or URDF (MuJoCo tells them by their root element), its relative paths
+  // taken from its folder; a string is MJCF or URDF text.
+  static MujocoArm from_file(const std::string& path, const MujocoArmConfig& config = {});
+  static MujocoArm from_string(const std::string& xml, const MujocoArmConfig& config = {});
+
+  MujocoArm(const MujocoArm& other);  // shares the model, makes its own mjData
+  MujocoArm(MujocoArm&& other) noexcept;
+  MujocoArm& operator=(const MujocoArm& other);
+  MujocoArm& operator=(MujocoArm&& other) noexcept;
+  ~MujocoArm();
+
+  // The MuJoCo version of the loaded library ("4.2.0") and the header's it was built with.
+  static std::string mujoco_version();
+  static int mujoco_header_version() noexcept;  // mjVERSION_HEADER, e.g. 4002000
+
+  int n_joints() const noexcept;
+  Eigen::Index joints() const noexcept override { return n_joints(); }
+  const std::vector<std::string>& joint_names() const noexcept;
+  const MujocoArmConfig& config() const noexcept;
+  double timestep() const noexcept;  // the model's opt.timestep h [s] in use
+  // The model's joint ranges (±∞ where a joint has none) [rad] or [m], n_joints() values each.
+  const Eigen::VectorXd& position_lower_limit() const noexcept;
+  const Eigen::VectorXd& position_upper_limit() const noexcept;
+  // The model's joint damping b (viscous, −b q') [N m s/rad] and armature (rotor inertia added
+  // to M's diagonal) [kg m²], n_joints() values each.
+  const Eigen::VectorXd& damping() const noexcept;
+  const Eigen::VectorXd& armature() const noexcept;
+  // The model's reference configuration qpos0 (the state a fresh mjData starts in).
+  Eigen::VectorXd home() const;
+  // The shared compiled model and this copy's data, as `const mjModel*` / `mjData*` behind
+  // void (MuJoCo's types stay out of this header): for callers that use MuJoCo's API directly
+  // (contact forces, site positions). Writing to the data between steps is the caller's risk.
+  const void* mj_model() const noexcept;
+  void* mj_data() noexcept;
+
+  // Configuration-time dynamics through mj_forward at (q, q', τ): they allocate their results.
+  // A vector of the wrong size throws std::invalid_argument.
+  // q'' from mj_forward, constraints included (contact, limits, friction loss as enabled).
+  Eigen::VectorXd forward_dynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                   const Eigen::VectorXd& tau);
+  Eigen::MatrixXd mass_matrix(const Eigen::VectorXd& q);  // M(q) by mj_fullM, armature included
+  // C(q, q') q' + G(q): mjData.qfrc_bias (passive forces such as damping excluded)
+  Eigen::VectorXd bias(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
+
+  // Advances x by dt with τ held: dt / h calls of mj_step, allocation-free. On a non-finite
+  // input or result, a MuJoCo warning (its instability checks), dt not a whole multiple of h,
+  // or q, q' or τ not of n_joints() values, x is left as it was and plant_fault is returned.
+  Status step(State& x, const Eigen::VectorXd& tau, double dt,
+              Integrator method = Integrator::rk4) noexcept override;
+
+ private:
+  struct Impl;
+  explicit MujocoArm(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace neurocore
