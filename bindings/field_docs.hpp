@@ -209,14 +209,16 @@ inline constexpr FieldDoc kFieldDocs[] = {
     {"RobotArmConfig", "payload_offset", "the payload's position in payload_frame, (3,) [m]"},
     {"RobotArmConfig", "locked_joints", "names of the joints held at 0 and removed from q "
                                         "(a gripper's fingers, say)"},
- // MujocoArmConfig (neurocore._mujoco)
+
+    // MujocoArmConfig (neurocore._mujoco)
     {"MujocoArmConfig", "timestep", "MuJoCo's opt.timestep h; step(dt) runs dt/h MuJoCo steps, "
                                     "so dt must be a whole multiple; 0 keeps the model's [s]"},
     {"MujocoArmConfig", "integrator", "MujocoIntegrator: rk4 (default), euler, implicit, "
                                       "implicitfast, or model (the model's <option>)"},
-    {"MujocoArmConfig", "contact", "False disables contact forces (mjDSBL_CONTACT)"},
-    {"MujocoArmConfig", "joint_limits", "False stops enforcing joint ranges (mjDSBL_LIMIT)"},
-    {"MujocoArmConfig", "friction_loss", "False drops the joints' dry friction "
+    {"MujocoArmConfig", "contact", "flag: False disables contact forces (mjDSBL_CONTACT)"},
+    {"MujocoArmConfig", "joint_limits", "flag: False stops enforcing joint ranges "
+                                        "(mjDSBL_LIMIT)"},
+    {"MujocoArmConfig", "friction_loss", "flag: False drops the joints' dry friction "
                                          "(mjDSBL_FRICTIONLOSS)"},
     {"MujocoArmConfig", "locked_joints", "names of the joints removed before compiling, their "
                                          "bodies welded at the reference pose"},

@@ -348,12 +348,14 @@ TEST(MujocoArmContact, TipOnTableKeepsLimitsAndStaysFinite) {
     // the table's top is at -1.2 and the tip sphere's radius 0.05: the tip centre rests near
     // -1.15, sinking no more than 3 cm into MuJoCo's soft contact (a spring-damper of time
     // constant 0.02 s by default: PD pushes it in 2.1 cm, the hybrid 0.9 cm)
+    EXPECT_EQ(on.log.flag_ticks[3], 0) << who << ": no plant fault";  // bit 3: plant_fault
     EXPECT_GT(on.lowest_tip, -1.18) << who;
     EXPECT_LT(on.lowest_tip, -1.13) << who << ": the tip reached the table";
     std::cout << who << " on the table: lowest tip " << on.lowest_tip
               << " m (free: " << free.lowest_tip << "), max |tau| " << on.worst_tau
               << " N m, RMS error " << on.rms_error << " rad (free: " << free.rms_error
-              << "), torque-limited ticks " << on.log.flag_ticks[3] << "\n";
+              << "), torque-limited ticks " << on.log.flag_ticks[0] << ", identifier-fault ticks "
+              << on.log.flag_ticks[2] << "\n";
   }
 }
 

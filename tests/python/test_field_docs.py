@@ -1,6 +1,7 @@
 """Every field of every bound value type says what it is and in which unit (the docstrings come
 from one table, bindings/field_docs.hpp, by class and field name)."""
 
+import importlib
 import re
 import types
 from pathlib import Path
@@ -16,14 +17,14 @@ UNITLESS = ("dimensionless", "count")
 
 
 def modules():
-    """neurocore._core, neurocore._robot when built, and their submodules."""
+    """neurocore._core, neurocore._robot and neurocore._mujoco when built, and their
+    submodules."""
     found = [_core]
-    try:
-        from neurocore import _robot
-
-        found.append(_robot)
-    except ImportError:
-        pass
+    for optional in ("_robot", "_mujoco"):
+        try:
+            found.append(importlib.import_module(f"neurocore.{optional}"))
+        except ImportError:
+            pass
     for m in list(found):
         found += [v for v in vars(m).values() if isinstance(v, types.ModuleType)
                   and v.__name__.startswith(m.__name__ + ".")]
@@ -51,6 +52,10 @@ def example_of(cls):
         from neurocore import robots
 
         return robots.load("two_link")
+    if cls.__name__ == "MujocoArm":
+        from neurocore import mujoco
+
+        return mujoco.load("two_link")
     try:
         return cls()
     except TypeError:  # an njoint type: built with its joint count
