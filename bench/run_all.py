@@ -92,6 +92,9 @@ BENCHMARKS = {
     "BM_RobotPandaRk4": ("robots", "Panda step, RK4", None),
     "BM_RobotTwoLinkUrdfRk4": ("robots", "the paper's arm from its URDF, RK4 step", None),
     "BM_TwoLinkArmRk4": ("robots", "TwoLinkArm RK4 step, for scale", None),
+    "BM_MujocoUR5Rk4": ("robots", "UR5 step through MuJoCo (MujocoArm, mj_step), its RK4", None),
+    "BM_MujocoUR5Euler": ("robots", "UR5 step through MuJoCo (MujocoArm, mj_step), its Euler",
+                          None),
     "BM_ClosedLoopUR5Rk4": ("robots", "closed-loop tick on the UR5 (hybrid, 6 Dynamic joints, "
                             "RK4)", "ns_per_tick"),
     "BM_ClosedLoopPandaRk4": ("robots", "closed-loop tick on the Panda (hybrid, 7 Dynamic "
@@ -101,7 +104,7 @@ BENCHMARKS = {
 SECTIONS = {
     "two-link": "The paper's two-link arm",
     "n joints": "n joints (the same templates at n = 2, 6, 7 and Dynamic)",
-    "robots": "URDF robots through Pinocchio (RobotArm)",
+    "robots": "URDF robots through Pinocchio (RobotArm) and MuJoCo (MujocoArm)",
     "solvers": "Riccati and Lyapunov solvers (configuration time)",
     "python": "From Python",
 }
