@@ -17,7 +17,7 @@ OUT    ?= out
 ROBOT_PACKAGES ?= "libpinocchio>=4.1,<5" cmeel-urdfdom-headers "example-robot-data>=4" pin
 # MujocoArm (MJCF/URDF robots through MuJoCo), optional: PyPI's mujoco ships the C library and
 # headers the build links (the `mujoco` extra of pyproject.toml).
-MUJOCO_PACKAGES ?= "mujoco>=4.2"
+MUJOCO_PACKAGES ?= "mujoco>=4.2,<4.3"
 
 .PHONY: demo test lint format test-cpp test-python test-fuzz test-sanitize docs bench soak mutants stubs \
   system-deps clean

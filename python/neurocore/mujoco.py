@@ -2,8 +2,9 @@
 
 ``neurocore.mujoco.MujocoArm`` (with ``MujocoArmConfig``, ``MujocoIntegrator`` and
 ``RobotState``) lives in the extension module ``neurocore._mujoco``, built only when the build
-finds MuJoCo (PyPI's ``mujoco`` ships its C library and headers) and linked to that library;
-nothing here imports it before first use, so ``import neurocore`` works without it.
+finds MuJoCo (every pip build does: PyPI's ``mujoco`` ships its C library and headers) and
+linked to that library; nothing here imports it before first use, so ``import neurocore``
+works without it.
 
 A ``MujocoArm`` is a ``neurocore.njoint.Plant``: ``njoint.simulate`` drives it like a
 ``RobotArm``. It is built from an MJCF or URDF model (``MujocoArm.from_file(path)``,
@@ -14,8 +15,8 @@ integrates at ``config.timestep`` (the simulation's dt, 1e-4 s by default) with 
 limits and contact act as MuJoCo computes them; mesh geoms are dropped (the dynamics need the
 inertias only).
 
-Install: ``pip install "neurocore[mujoco]"`` (from a clone: ``pip install ".[mujoco]"``), then
-build neurocore in that environment (``pip install --no-build-isolation .``).
+Install, from a clone: ``pip install ".[mujoco]"`` (every pip build compiles MujocoArm;
+the extra installs the MuJoCo library it runs against).
 """
 
 from __future__ import annotations
@@ -31,7 +32,7 @@ __all__ = [
     "model_path",
 ]
 
-_INSTALL = 'pip install "neurocore[mujoco]" (from a clone: pip install ".[mujoco]")'
+_INSTALL = 'pip install ".[mujoco]" (from a clone of neurocore)'
 _EXPORTED = ("MujocoArm", "MujocoArmConfig", "MujocoIntegrator", "RobotState")
 
 
@@ -49,9 +50,8 @@ def _extension():
             raise
         raise MujocoSupportUnavailable(
             "neurocore.mujoco.MujocoArm is not available: this neurocore was built without "
-            f"MuJoCo. Install it ({_INSTALL}), then rebuild neurocore in that environment "
-            "(pip install --no-build-isolation .); its build log then says "
-            "'neurocore: MuJoCo ... building MujocoArm'."
+            f"MuJoCo (configured with NEUROCORE_WITH_MUJOCO=OFF). From a clone, {_INSTALL} "
+            "builds it with MujocoArm."
         ) from err
     except ImportError as err:  # the module is there, libmujoco is not (or another version)
         raise MujocoSupportUnavailable(

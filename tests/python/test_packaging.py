@@ -122,3 +122,20 @@ def test_every_pip_build_has_robotarm_and_runs_it_with_the_robots_extra():
     assert "cmeel-urdfdom-headers" in requires
     defines = project["tool"]["scikit-build"]["cmake"]["define"]
     assert defines["NEUROCORE_WITH_PINOCCHIO"] == "ON"
+
+
+def test_every_pip_build_has_mujocoarm_against_the_mujoco_the_extra_installs():
+    # MujocoArm likewise: mujoco-core (libmujoco and its headers) is a build requirement, and the
+    # mujoco extra installs the same minor version, which libmujoco's soname names
+    try:
+        import tomllib
+    except ModuleNotFoundError:  # Python < 3.11
+        import tomli as tomllib
+
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    requires = project["build-system"]["requires"]
+    runtime = project["project"]["optional-dependencies"]["mujoco"]
+    built = [r[len("mujoco-core"):] for r in requires if r.startswith("mujoco-core")]
+    assert built and [r[len("mujoco"):] for r in runtime if r.startswith("mujoco")] == built
+    defines = project["tool"]["scikit-build"]["cmake"]["define"]
+    assert defines["NEUROCORE_WITH_MUJOCO"] == "ON"
