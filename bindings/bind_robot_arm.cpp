@@ -11,56 +11,91 @@
 
 #include "fields.hpp"
 #include "in_use.hpp"
+#include "joints.hpp"
 #include "neurocore/robot_arm.hpp"
 
 namespace neurocore::bind {
 namespace {
 
 using Eigen::VectorXd;
+using PyVector = FieldValue<VectorXd>;  // converted by argument(), which names it
 
 std::string path_string(const py::object& path) {
   return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
 }
 
+// A list of names (locked_joints): a str is refused, not read as its characters.
+std::vector<std::string> to_names(const py::handle& v, const std::string& name) {
+  const auto fail = [&] {
+    return py::type_error(name + ": expected a list of joint names (str), got " +
+                          detail::describe(v));
+  };
+  if (PyUnicode_Check(v.ptr()) || PyBytes_Check(v.ptr()) || !py::isinstance<py::iterable>(v))
+    throw fail();
+  std::vector<std::string> out;
+  for (auto item : py::reinterpret_borrow<py::iterable>(v)) {
+    if (!PyUnicode_Check(item.ptr())) throw fail();
+    out.push_back(item.cast<std::string>());
+  }
+  return out;
+}
+
+std::string to_text(const py::handle& v, const std::string& name) {
+  if (!PyUnicode_Check(v.ptr()))
+    throw py::type_error(name + ": expected a str, got " + detail::describe(v));
+  return v.cast<std::string>();
+}
+
 // The keyword arguments of from_urdf over a base config: friction=dict(nu=, kappa=, model=,
-// epsilon=), payload=mass or dict(mass=, frame=, offset=), locked_joints=[names].
+// epsilon=), payload=mass or dict(mass=, frame=, offset=), locked_joints=[names]. Every value
+// goes through the checked conversion of fields.hpp, so that a bad one is a TypeError or
+// ValueError naming it (not pybind11's RuntimeError "Unable to cast").
 RobotArmConfig merged_config(const py::object& config, const py::object& friction,
                              const py::object& payload, const py::object& locked_joints) {
-  RobotArmConfig c = config.is_none() ? RobotArmConfig{} : config.cast<RobotArmConfig>();
-  const auto take = [](const py::dict& d, const char* what,
-                       std::initializer_list<const char*> keys) {
-    for (auto item : d) {
+  const std::string where = "RobotArm.from_urdf: ";
+  RobotArmConfig c = config.is_none() ? RobotArmConfig{}
+                                      : detail::convert<RobotArmConfig>(config, where + "config");
+  const auto table = [&](const py::object& d, const char* what,
+                         std::initializer_list<const char*> keys) {
+    if (!py::isinstance<py::dict>(d))
+      throw py::type_error(where + what + ": expected a dict, got " + detail::describe(d));
+    const py::dict out = py::reinterpret_borrow<py::dict>(d);
+    for (auto item : out) {
       const auto key = py::str(item.first).cast<std::string>();
       bool known = false;
       for (const char* k : keys) known = known || key == k;
       if (!known) {
         std::string list;
         for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
-        throw py::type_error(std::string("RobotArm.from_urdf: unknown key '") + key + "' in " +
-                             what + " (expected " + list + ")");
+        throw py::type_error(where + "unknown key '" + key + "' in " + what + " (expected " + list +
+                             ")");
       }
     }
+    return out;
   };
   if (!friction.is_none()) {
-    const py::dict f = friction.cast<py::dict>();
-    take(f, "friction", {"nu", "kappa", "model", "epsilon"});
-    if (f.contains("nu")) c.nu = f["nu"].cast<VectorXd>();
-    if (f.contains("kappa")) c.kappa = f["kappa"].cast<VectorXd>();
-    if (f.contains("model")) c.friction_model = f["model"].cast<FrictionModel>();
-    if (f.contains("epsilon")) c.friction_epsilon = f["epsilon"].cast<double>();
+    const py::dict f = table(friction, "friction", {"nu", "kappa", "model", "epsilon"});
+    const auto name = [&](const char* key) { return where + "friction['" + key + "']"; };
+    if (f.contains("nu")) c.nu = detail::convert<VectorXd>(f["nu"], name("nu"));
+    if (f.contains("kappa")) c.kappa = detail::convert<VectorXd>(f["kappa"], name("kappa"));
+    if (f.contains("model"))
+      c.friction_model = detail::convert<FrictionModel>(f["model"], name("model"));
+    if (f.contains("epsilon"))
+      c.friction_epsilon = detail::convert<double>(f["epsilon"], name("epsilon"));
   }
   if (!payload.is_none()) {
     if (py::isinstance<py::dict>(payload)) {
-      const py::dict p = payload.cast<py::dict>();
-      take(p, "payload", {"mass", "frame", "offset"});
-      if (p.contains("mass")) c.payload_mass = p["mass"].cast<double>();
-      if (p.contains("frame")) c.payload_frame = p["frame"].cast<std::string>();
-      if (p.contains("offset")) c.payload_offset = p["offset"].cast<Eigen::Vector3d>();
+      const py::dict p = table(payload, "payload", {"mass", "frame", "offset"});
+      const auto name = [&](const char* key) { return where + "payload['" + key + "']"; };
+      if (p.contains("mass")) c.payload_mass = detail::convert<double>(p["mass"], name("mass"));
+      if (p.contains("frame")) c.payload_frame = to_text(p["frame"], name("frame"));
+      if (p.contains("offset"))
+        c.payload_offset = detail::convert<Eigen::Vector3d>(p["offset"], name("offset"));
     } else {
-      c.payload_mass = payload.cast<double>();
+      c.payload_mass = detail::convert<double>(payload, where + "payload");
     }
   }
-  if (!locked_joints.is_none()) c.locked_joints = locked_joints.cast<std::vector<std::string>>();
+  if (!locked_joints.is_none()) c.locked_joints = to_names(locked_joints, where + "locked_joints");
   return c;
 }
 
@@ -192,55 +227,75 @@ PYBIND11_MODULE(_robot, m) {
                              "(n,) joint speed limits from the URDF [rad/s or m/s].")
       .def_property_readonly("effort_limits", &RobotArm::effort_limit,
                              "(n,) joint torque (force) limits from the URDF [N m or N].")
-      .def("friction", &RobotArm::friction, py::arg("qd"), "F(q'), (n,).")
+      .def(
+          "friction",
+          [](const RobotArm& a, const PyVector& qd) {
+            return a.friction(argument(qd, "RobotArm.friction.qd", a.n_joints()));
+          },
+          py::arg("qd"), "F(q'), (n,).")
       .def(
           "forward_dynamics",
-          [idle](RobotArm& a, const VectorXd& q, const VectorXd& qd, const VectorXd& tau) {
+          [idle](RobotArm& a, const PyVector& q, const PyVector& qd, const PyVector& tau) {
             idle(a);
-            return a.forward_dynamics(q, qd, tau);
+            const auto n = a.n_joints();
+            return a.forward_dynamics(argument(q, "RobotArm.forward_dynamics.q", n),
+                                      argument(qd, "RobotArm.forward_dynamics.qd", n),
+                                      argument(tau, "RobotArm.forward_dynamics.tau", n));
           },
           py::arg("q"), py::arg("qd"), py::arg("tau"),
           "q'' (n,) for torque tau (n,), by the articulated-body algorithm.")
       .def(
           "inverse_dynamics",
-          [idle](RobotArm& a, const VectorXd& q, const VectorXd& qd, const VectorXd& qdd) {
+          [idle](RobotArm& a, const PyVector& q, const PyVector& qd, const PyVector& qdd) {
             idle(a);
-            return a.inverse_dynamics(q, qd, qdd);
+            const auto n = a.n_joints();
+            return a.inverse_dynamics(argument(q, "RobotArm.inverse_dynamics.q", n),
+                                      argument(qd, "RobotArm.inverse_dynamics.qd", n),
+                                      argument(qdd, "RobotArm.inverse_dynamics.qdd", n));
           },
           py::arg("q"), py::arg("qd"), py::arg("qdd"),
           "tau (n,) that produces q'' (recursive Newton-Euler plus friction).")
       .def(
           "mass_matrix",
-          [idle](RobotArm& a, const VectorXd& q) {
+          [idle](RobotArm& a, const PyVector& q) {
             idle(a);
-            return a.mass_matrix(q);
+            return a.mass_matrix(argument(q, "RobotArm.mass_matrix.q", a.n_joints()));
           },
           py::arg("q"), "M(q), (n, n), symmetric.")
       .def(
           "gravity",
-          [idle](RobotArm& a, const VectorXd& q) {
+          [idle](RobotArm& a, const PyVector& q) {
             idle(a);
-            return a.gravity(q);
+            return a.gravity(argument(q, "RobotArm.gravity.q", a.n_joints()));
           },
           py::arg("q"), "G(q), (n,).")
       .def(
           "coriolis_times_qd",
-          [idle](RobotArm& a, const VectorXd& q, const VectorXd& qd) {
+          [idle](RobotArm& a, const PyVector& q, const PyVector& qd) {
             idle(a);
-            return a.coriolis_times_qd(q, qd);
+            const auto n = a.n_joints();
+            return a.coriolis_times_qd(argument(q, "RobotArm.coriolis_times_qd.q", n),
+                                       argument(qd, "RobotArm.coriolis_times_qd.qd", n));
           },
           py::arg("q"), py::arg("qd"), "C(q, q') q', (n,), the Coriolis and centripetal torques.")
       .def(
           "step",
-          [idle](RobotArm& a, RobotState& state, const VectorXd& tau, double dt,
+          [idle](RobotArm& a, RobotState& state, const PyVector& tau, const FieldValue<double>& dt,
                  Integrator method) {
             idle(a);
-            return a.step(state, tau, dt, method);
+            // sizes from Python are a caller's mistake, refused naming the argument; the C++
+            // per-tick step keeps reporting them as Status.plant_fault
+            const auto n = a.n_joints();
+            expect_size(state.q, n, "RobotArm.step.state.q");
+            expect_size(state.qd, n, "RobotArm.step.state.qd");
+            return a.step(state, argument(tau, "RobotArm.step.tau", n),
+                          argument(dt, "RobotArm.step.dt"), method);
           },
           py::arg("state"), py::arg("tau"), py::arg("dt"),
           py::arg_v("method", Integrator::rk4, "Integrator.rk4"),
           "Advances state (RobotState, in place) by dt [s] with tau (n,) held; returns Status. "
-          "On a non-finite result, a bad dt or wrong sizes the state is kept and "
+          "Raises ValueError naming the argument when tau or the state has another size than "
+          "n_joints; on a non-finite result or a bad dt the state is kept and "
           "Status.plant_fault returned.")
       .def("__copy__", copy)
       .def(
@@ -256,12 +311,22 @@ PYBIND11_MODULE(_robot, m) {
           [](const py::object& self) -> py::tuple {
             return py::make_tuple(self.attr("_urdf"), self.attr("config"), self.attr("__dict__"));
           },
+          // The robot is rebuilt from the state's URDF text; what the attributes claim about
+          // it (its text, file and robot name) is checked against that text by
+          // neurocore.robots._checked_attributes, which refuses a tampered claim.
           [](const py::tuple& s) {
-            RobotArm arm =
-                RobotArm::from_urdf_string(s[0].cast<std::string>(), s[1].cast<RobotArmConfig>());
-            return std::make_pair(std::move(arm), s[2].cast<py::dict>());
+            if (s.size() != 3)
+              throw py::value_error("RobotArm pickle state: expected (urdf, config, attributes)");
+            const std::string xml = to_text(s[0], "RobotArm pickle state: urdf");
+            RobotArmConfig config =
+                bind::detail::convert<RobotArmConfig>(s[1], "RobotArm pickle state: config");
+            py::dict attributes =
+                py::module_::import("neurocore.robots").attr("_checked_attributes")(s[0], s[2]);
+            RobotArm arm = RobotArm::from_urdf_string(xml, config);
+            return std::make_pair(std::move(arm), attributes);
           }))
       .def("__repr__", [](const RobotArm& a) {
         return "RobotArm('" + a.name() + "', n_joints=" + std::to_string(a.n_joints()) + ")";
       });
+  reduce_as_protocol_2(m);  // pickle.dumps(robot, protocol=0) must not abort the process
 }

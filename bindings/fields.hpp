@@ -5,9 +5,11 @@
 // so a pickled state with a bad field raises ValueError on load.
 //
 // Every field converts what it is given itself, so that errors name the field: numbers refuse
-// strings, complex values and arrays; vectors and matrices refuse strings, complex and object
-// arrays (TypeError) and wrong shapes (ValueError, with the expected size); bools take only
-// True or False. The enum types of the fields refuse values that are none of their members.
+// strings, bools, complex values and arrays; vectors and matrices refuse strings, bool, complex
+// and object arrays and masked arrays (TypeError: the mask would be dropped) and wrong shapes
+// (ValueError, with the expected size); bools take only True or False. The enum types of the
+// fields refuse values that are none of their members. detail::convert is that one checked
+// conversion; the free functions (solve_riccati, ...) and RobotArm's arguments use it too.
 //
 // The same template binds the fixed-size types (the paper's two joints) and their Dynamic
 // instantiations (neurocore._core.njoint): a Dynamic type is constructed with its joint count
@@ -92,14 +94,26 @@ inline std::pair<char, py::ssize_t> numpy_kind(const py::handle& v) {
   return {0, 0};
 }
 
+// Integer or floating-point dtypes. Not bool: True where a number is meant is a mistake that
+// would otherwise run as 1.0; not complex: the imaginary part would be dropped.
 inline bool real_kind(char kind) {
-  return kind == 'b' || kind == 'i' || kind == 'u' || kind == 'f';
+  return kind == 'i' || kind == 'u' || kind == 'f';
+}
+
+// A NumPy masked array (or np.ma.masked): reading it as numbers would drop the mask.
+inline bool is_masked(const py::handle& v) {
+  return py::isinstance(v, py::module_::import("numpy").attr("ma").attr("MaskedArray"));
+}
+
+inline bool is_bool(const py::handle& v) {
+  const auto [kind, ndim] = numpy_kind(v);
+  return PyBool_Check(v.ptr()) || (kind == 'b' && ndim == 0);
 }
 
 inline double to_float(const py::handle& v, const std::string& field) {
   const auto [kind, ndim] = numpy_kind(v);
   if (PyUnicode_Check(v.ptr()) || PyBytes_Check(v.ptr()) || PyComplex_Check(v.ptr()) ||
-      (kind && (!real_kind(kind) || ndim > 0)))
+      is_bool(v) || is_masked(v) || (kind && (!real_kind(kind) || ndim > 0)))
     throw py::type_error(field + ": expected a real number, got " + describe(v));
   const double d = PyFloat_AsDouble(v.ptr());
   if (d == -1.0 && PyErr_Occurred()) {
@@ -113,6 +127,8 @@ inline double to_float(const py::handle& v, const std::string& field) {
 
 template <class I>
 I to_integer(const py::handle& v, const std::string& field) {
+  if (is_bool(v) || is_masked(v))  // bool is an int to Python; True joints is a mistake
+    throw py::type_error(field + ": expected an integer, got " + describe(v));
   PyObject* index = PyNumber_Index(v.ptr());  // ints and NumPy ints; not floats or strings
   if (!index) {
     PyErr_Clear();
@@ -148,7 +164,7 @@ M to_matrix(const py::handle& v, const std::string& field, Eigen::Index n) {
       C == 1 ? (rows >= 0 ? std::to_string(rows) + " values" : "a vector")
              : (rows >= 0 ? "a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix"
                           : "a matrix");
-  if (PyUnicode_Check(v.ptr()) || PyBytes_Check(v.ptr()))
+  if (PyUnicode_Check(v.ptr()) || PyBytes_Check(v.ptr()) || is_masked(v))
     throw py::type_error(field + ": expected " + expected + ", got " + describe(v));
   py::array a;
   try {
@@ -285,6 +301,45 @@ struct type_caster<neurocore::bind::FieldValue<M>> {
 }  // namespace pybind11::detail
 
 namespace neurocore::bind {
+
+// An argument of a bound function, converted as a config field is (detail::convert), so that a
+// bool, complex, masked or string argument is refused naming it; "function.argument" is the
+// name. FieldValue<M> in the signature keeps M's name in the docstrings and stubs.
+template <class M>
+M argument(const FieldValue<M>& value, const std::string& name, Eigen::Index n = -1) {
+  return detail::convert<M>(value.object, name, n);
+}
+
+// pickle's protocols 0 and 1 (and a direct obj.__reduce__()) go through copyreg._reduce_ex,
+// which pybind11 types cannot take: the process aborts ("instance allocation failed"). This
+// gives every class of module m (not its exceptions) the reduction protocol 2 makes,
+// (copyreg.__newobj__, (type,), __getstate__()), for every protocol; a type without a pickle
+// state of its own raises TypeError "cannot pickle".
+inline void reduce_as_protocol_2(py::module_& m) {
+  const py::object newobj = py::module_::import("copyreg").attr("__newobj__");
+  const py::object plain = py::module_::import("builtins").attr("object").attr("__getstate__");
+  const auto name = m.attr("__name__").cast<std::string>();
+  for (auto item : py::reinterpret_borrow<py::dict>(m.attr("__dict__"))) {
+    const py::handle cls = item.second;
+    if (!PyType_Check(cls.ptr()) ||
+        PyType_IsSubtype(reinterpret_cast<PyTypeObject*>(cls.ptr()),
+                         reinterpret_cast<PyTypeObject*>(PyExc_BaseException)) ||
+        py::str(cls.attr("__module__")).cast<std::string>() != name)
+      continue;
+    const auto reduce = [newobj, plain](const py::handle& self) -> py::tuple {
+      const py::handle type = py::type::handle_of(self);
+      const py::object getstate = type.attr("__getstate__");
+      if (getstate.is(plain))
+        throw py::type_error("cannot pickle '" + type.attr("__name__").cast<std::string>() +
+                             "' object");
+      return py::make_tuple(newobj, py::make_tuple(type), self.attr("__getstate__")());
+    };
+    cls.attr("__reduce_ex__") = py::cpp_function(
+        [reduce](const py::handle& self, const py::handle&) { return reduce(self); },
+        py::name("__reduce_ex__"), py::is_method(cls), py::arg("protocol"));
+    cls.attr("__reduce__") = py::cpp_function(reduce, py::name("__reduce__"), py::is_method(cls));
+  }
+}
 
 // The joint count of a value of T: its joints(), or for a Dynamic type without one
 // (ReferenceSample, ControlOutput) the size of its first field, a vector of n; -1 for a type

@@ -93,4 +93,6 @@ PYBIND11_MODULE(_core, m) {
   bind::bind_reference<Dynamic>(nj);
   bind::bind_controllers<Dynamic>(nj);
   bind::bind_simulator<Dynamic>(nj);
+  bind::reduce_as_protocol_2(m);  // pickle.dumps(x, protocol=0) must not abort the process
+  bind::reduce_as_protocol_2(nj);
 }

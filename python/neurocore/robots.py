@@ -127,10 +127,59 @@ def load(name: str, *, friction=None, payload=None, locked_joints=None, config=N
     The keywords are those of ``RobotArm.from_urdf``: ``friction=dict(nu=[...], kappa=[...])``
     per joint, ``payload=mass`` or ``dict(mass=, frame=, offset=)``."""
     path = urdf_path(name)
-    if locked_joints is None and (config is None or not config.locked_joints):
+    # getattr: a config that is no RobotArmConfig is from_urdf's to refuse, naming it
+    if locked_joints is None and not getattr(config, "locked_joints", None):
         locked_joints = list(ROBOTS[name][1])
     robot = _extension().RobotArm.from_urdf(
         path, friction=friction, payload=payload, locked_joints=locked_joints, config=config
     )
     robot._robot_name = name  # a scenario file names it so: robot = "ur5" (scenario_toml)
     return robot
+
+
+def _text(path: Path) -> str:
+    # as the binding reads a URDF: bytes as UTF-8, newlines untranslated
+    return path.read_bytes().decode("utf-8", errors="replace")
+
+
+def _checked_attributes(urdf: str, attributes) -> dict:
+    """The attributes of an unpickled RobotArm, checked against the URDF text it is rebuilt from
+    (``RobotArm.__setstate__`` calls this): a pickle is data anyone can edit, and what it claims
+    about the robot must hold. ``_urdf`` must be that text; ``_urdf_path``, when the file is
+    there, must hold that text (a file that is not there is no claim this machine can check:
+    it is dropped, and the robot then has no file, as one built from_urdf_string); a
+    ``_robot_name`` must name a robot of :data:`ROBOTS` whose installed URDF is that text
+    (dropped when its data is not installed here). Anything else: ValueError saying what."""
+    if not isinstance(attributes, dict):
+        raise ValueError(f"RobotArm pickle state: attributes must be a dict, got "
+                         f"{type(attributes).__name__}")
+    out = dict(attributes)
+    if out.get("_urdf", urdf) != urdf:
+        raise ValueError("RobotArm pickle state: its _urdf is not the URDF it is built from")
+    out["_urdf"] = urdf
+    path = out.get("_urdf_path")
+    if path is not None:
+        if not isinstance(path, str) or not Path(path).is_absolute():
+            raise ValueError(f"RobotArm pickle state: _urdf_path must be an absolute path, "
+                             f"got {path!r}")
+        if Path(path).is_file():
+            if _text(Path(path)) != urdf:
+                raise ValueError(f"RobotArm pickle state: {path} holds another URDF than the "
+                                 "one the robot is built from")
+        else:
+            out["_urdf_path"] = None
+    else:
+        out["_urdf_path"] = None
+    name = out.get("_robot_name")
+    if name is not None:
+        if not isinstance(name, str) or name not in ROBOTS:
+            raise ValueError(f"RobotArm pickle state: unknown robot name {name!r}")
+        try:
+            shipped = _text(urdf_path(name))
+        except RobotDataUnavailable:
+            del out["_robot_name"]
+        else:
+            if shipped != urdf:
+                raise ValueError(f"RobotArm pickle state: it claims to be {name!r}, whose URDF "
+                                 "is another")
+    return out

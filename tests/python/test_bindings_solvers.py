@@ -225,7 +225,8 @@ def test_riccati_wrong_types_raise_type_error():
         _core.solve_riccati("A", [[1.0]], [[1.0]])
     with pytest.raises(TypeError):
         _core.solve_riccati([[-1.0]], None, [[1.0]])
-    with pytest.raises(TypeError):
+    # a shape error is a ValueError naming the argument, as for every config field
+    with pytest.raises(ValueError, match="solve_riccati.A: expected a matrix"):
         _core.solve_riccati(np.zeros((2, 2, 2)), np.eye(2), np.eye(2))
 
 
