@@ -8,7 +8,12 @@ as TOML text (:mod:`neurocore.scenario_toml`) and a format version.
 
 from __future__ import annotations
 
+import contextlib
 import json
+import math
+import os
+import zipfile
+import zlib
 from pathlib import Path
 from typing import Union
 
@@ -20,6 +25,8 @@ from neurocore import scenario_toml
 ARRAYS = ("t", "q", "qd", "q_ref", "qd_ref", "tau", "u1", "u2", "xhat", "qbar", "W", "s",
           "status")
 FORMAT = "neurocore.SimResult/1"
+#: the arrays a run never logs NaN or inf in (the torque is never non-finite; t is the clock)
+FINITE = ("t", "tau")
 
 
 def to_pandas(result):
@@ -67,38 +74,174 @@ def to_xarray(result):
 
 def save(result, path: Union[str, Path]) -> Path:
     """Write ``result`` to ``path`` (``.npz`` is added when missing, as NumPy does); returns
-    the path written."""
+    the path written. Atomic: the file is written beside ``path`` under a temporary name and
+    renamed over it when complete, so a full disk or a crash leaves the previous file (or
+    none), never a truncated one. ``path`` must name a regular file: a device, a FIFO or a
+    folder is refused (ValueError), before anything is written."""
     path = Path(path)
+    for target in (path, path.with_name(path.name + ".npz")):
+        if target.exists() and not target.is_file():
+            raise ValueError(f"{target}: exists and is not a regular file")
     if path.suffix != ".npz":
         path = path.with_name(path.name + ".npz")
     arrays = {name: np.asarray(getattr(result, name)) for name in ARRAYS}
-    np.savez(path, format=np.array(FORMAT), scenario=np.array(result.scenario.to_toml()),
-             **{k: np.asarray(v) for k, v in _scalars(result).items()}, **arrays)
+    members = dict(format=np.array(FORMAT), scenario=np.array(result.scenario.to_toml()),
+                   **{k: np.asarray(v) for k, v in _scalars(result).items()}, **arrays)
+    _write_atomically(path, lambda f: np.savez(f, **members))
     return path
+
+
+def _write_atomically(path: Path, write) -> None:
+    """``write(file)`` into a temporary file in ``path``'s folder, then ``os.replace`` onto
+    ``path`` (atomic on POSIX: readers see the old file or the new one); the temporary file is
+    removed when anything fails."""
+    import tempfile  # on first use: it costs a tenth of a second at import (random, hashlib)
+
+    fd, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            write(f)
+            f.flush()
+            os.fsync(f.fileno())
+        os.chmod(temporary, 0o666 & ~_UMASK)  # mkstemp's 0600 is not what a user file gets
+        os.replace(temporary, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(temporary)
+        raise
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+_UMASK = _umask()  # read once, at import: os.umask can only be read by setting it
+
+#: a member of a result file whose declared (uncompressed) size exceeds its stored size this
+#: many times is refused before it is read: neurocore writes stored (uncompressed) archives,
+#: and a 6 MB archive must not expand into gigabytes (a zip bomb)
+MAX_EXPANSION = 64
+#: the scenario's TOML text and the JSON of flag_ticks are small: at most this many bytes
+MAX_TEXT_BYTES = 1 << 20
 
 
 def load_result(path: Union[str, Path]):
     """The SimResult that :meth:`SimResult.save` wrote: equal arrays, an equal scenario, equal
-    ``metrics()``. Refuses (ValueError) a file that is no such archive; never unpickles."""
+    ``metrics()``. Refuses (ValueError, naming the member) a file that is no such archive: not
+    a zip, truncated, a member missing, an array whose shape, dtype or size does not fit the
+    header and the scenario (checked from each member's header before its data is read), a
+    value out of range (``ticks`` < 0, a non-finite time or torque). Never unpickles."""
+    with open(path, "rb") as file:  # ours to close: np.load leaks a path it fails to read
+        if not zipfile.is_zipfile(file):
+            raise ValueError(f"{path}: not a neurocore result file (not a zip archive)")
+        file.seek(0)
+        try:
+            with np.load(file, allow_pickle=False) as f:
+                return _read(f, path)
+        except (zipfile.BadZipFile, EOFError, KeyError, zlib.error, OSError, RecursionError,
+                TypeError, json.JSONDecodeError) as err:  # truncated, tampered
+            raise ValueError(f"{path}: not a readable neurocore result file "
+                             f"({type(err).__name__}: {err})") from None
+
+
+def _member(f, name: str, path, kinds: str, shape=None):
+    """The array ``name`` of the archive, after checking its header: its dtype kind is one of
+    ``kinds``, its shape equals ``shape`` (a tuple, None entries free) and its declared size
+    fits what is stored."""
+    if name not in f.files:
+        raise ValueError(f"{path}: missing {name}")
+    info = f.zip.getinfo(f"{name}.npy")
+    if info.compress_type != zipfile.ZIP_STORED and \
+            info.file_size > MAX_EXPANSION * max(info.compress_size, 1):
+        raise ValueError(f"{path}: {name} declares {info.file_size} bytes in "
+                         f"{info.compress_size} (more than a result file holds)")
+    with f.zip.open(info) as member:
+        version = np.lib.format.read_magic(member)
+        read_header = (np.lib.format.read_array_header_1_0 if version == (1, 0)
+                       else np.lib.format.read_array_header_2_0)
+        got_shape, _, dtype = read_header(member)
+        header = member.tell()
+    if dtype.kind not in kinds or dtype.hasobject:
+        raise ValueError(f"{path}: {name} has dtype {dtype}, expected kind {kinds!r}")
+    if shape is not None and (len(got_shape) != len(shape) or any(
+            want is not None and got != want for got, want in zip(got_shape, shape))):
+        raise ValueError(f"{path}: {name} has shape {got_shape}, expected "
+                         f"{tuple('N' if w is None else w for w in shape)}")
+    nbytes = int(np.prod(got_shape, dtype=np.int64)) * dtype.itemsize
+    if header + nbytes != info.file_size:
+        raise ValueError(f"{path}: {name} declares {nbytes} bytes of data, its member holds "
+                         f"{info.file_size - header}")
+    return f[name]
+
+
+def _text(f, name: str, path) -> str:
+    value = _member(f, name, path, "U", ())
+    if value.nbytes > 4 * MAX_TEXT_BYTES:
+        raise ValueError(f"{path}: {name} is longer than {MAX_TEXT_BYTES} characters")
+    return str(value)
+
+
+def _scalar(f, name: str, path, kinds: str):
+    return _member(f, name, path, kinds, ())[()]
+
+
+def _read(f, path):
     from neurocore.results import SimResult
 
-    with np.load(path, allow_pickle=False) as f:
-        if "format" not in f.files or str(f["format"]) != FORMAT:
-            raise ValueError(f"{path}: not a neurocore result file (no format {FORMAT!r})")
-        missing = [n for n in (*ARRAYS, "scenario", "flag_ticks") if n not in f.files]
-        if missing:
-            raise ValueError(f"{path}: missing {', '.join(missing)}")
-        scenario = scenario_toml.loads(str(f["scenario"]))
-        return SimResult(
-            scenario=scenario,
-            **{name: f[name] for name in ARRAYS},
-            flag_ticks={str(k): int(v) for k, v in json.loads(str(f["flag_ticks"])).items()},
-            ticks=int(f["ticks"]),
-            diverged=bool(f["diverged"]),
-            torque_variation=float(f["torque_variation"]),
-            sign_changes=tuple(int(c) for c in f["sign_changes"]),
-            wall_seconds=float(f["wall_seconds"]),
-        )
+    if "format" not in f.files or _text(f, "format", path) != FORMAT:
+        raise ValueError(f"{path}: not a neurocore result file (no format {FORMAT!r})")
+    missing = [n for n in (*ARRAYS, "scenario", "flag_ticks", "ticks", "diverged",
+                           "torque_variation", "sign_changes", "wall_seconds")
+               if n not in f.files]
+    if missing:
+        raise ValueError(f"{path}: missing {', '.join(missing)}")
+    scenario = scenario_toml.loads(_text(f, "scenario", path))
+    n, sim = scenario.n_joints, scenario.sim
+    ticks = int(_scalar(f, "ticks", path, "iu"))
+    if not 0 <= ticks <= sim.steps:
+        raise ValueError(f"{path}: ticks = {ticks}, expected 0 ... {sim.steps} (the scenario's "
+                         "steps)")
+    t = _member(f, "t", path, "f", (None,))
+    samples = len(t)
+    if samples > sim.log_samples:
+        raise ValueError(f"{path}: {samples} samples, more than the scenario logs "
+                         f"({sim.log_samples})")
+    shapes = {"t": (samples,), "s": (samples,), "status": (samples,),
+              "W": (samples, n, n)}
+    kinds = {"status": "u"}
+    arrays = {name: _member(f, name, path, kinds.get(name, "f"),
+                            shapes.get(name, (samples, n))) for name in ARRAYS}
+    for name in FINITE:
+        if not np.all(np.isfinite(arrays[name])):
+            raise ValueError(f"{path}: {name} holds NaN or inf (a run never logs them there)")
+    if np.any(np.diff(arrays["t"]) <= 0):
+        raise ValueError(f"{path}: t is not increasing")
+    flags = json.loads(_text(f, "flag_ticks", path))
+    if not isinstance(flags, dict) or not all(
+            isinstance(v, int) and not isinstance(v, bool) and 0 <= v <= ticks
+            for v in flags.values()):
+        raise ValueError(f"{path}: flag_ticks must map flag names to tick counts in "
+                         f"0 ... {ticks}")
+    sign_changes = _member(f, "sign_changes", path, "iu", (n,))
+    torque_variation = float(_scalar(f, "torque_variation", path, "f"))
+    wall_seconds = float(_scalar(f, "wall_seconds", path, "f"))
+    for name, value in (("torque_variation", torque_variation), ("wall_seconds", wall_seconds)):
+        if not (math.isfinite(value) and value >= 0):
+            raise ValueError(f"{path}: {name} = {value}, expected finite and >= 0")
+    if np.any(sign_changes < 0) or np.any(sign_changes > ticks):
+        raise ValueError(f"{path}: sign_changes must be counts in 0 ... {ticks}")
+    return SimResult(
+        scenario=scenario,
+        **arrays,
+        flag_ticks={str(k): int(v) for k, v in flags.items()},
+        ticks=ticks,
+        diverged=bool(_scalar(f, "diverged", path, "b")),
+        torque_variation=torque_variation,
+        sign_changes=tuple(int(c) for c in sign_changes),
+        wall_seconds=wall_seconds,
+    )
 
 
 def _scalars(result) -> dict:
