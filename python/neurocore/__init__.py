@@ -1,4 +1,5 @@
-"""neurocore: neural adaptive control of a two-link manipulator.
+"""neurocore: neural adaptive control of robot manipulators (the paper's two-link arm and
+URDF robots), simulated in C++.
 
 The maths runs in the C++ core (``neurocore._core``); this package adds scenarios, results as
 NumPy arrays, plotting and a command line. The top-level classes are the paper's two joints;

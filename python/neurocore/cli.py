@@ -1,27 +1,35 @@
-"""Command line: ``neurocore reproduce --out DIR`` and ``neurocore simulate ...``."""
+"""Command line: ``neurocore reproduce --out DIR``, ``neurocore simulate ...`` and
+``neurocore study NAME``.
+
+Its contract: a run succeeds (exit code 0; ``reproduce --strict`` 1 when a paper claim fails),
+or it prints one line ``neurocore: error: ...`` to stderr and exits with 2 (no traceback), or
+Ctrl-C stops it with one line and exit code 130. Heavy modules (matplotlib, the studies) load
+only when a command needs them, so ``neurocore --help`` starts fast.
+"""
 
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import inspect
-import json
 import sys
 from pathlib import Path
 from typing import List, Optional
 
 from neurocore import _core
 from neurocore import scenario as _scenario
-from neurocore.report import atomic_output, check_output_folder
+from neurocore.report import atomic_output, check_output_folder, json_text, safe_file_name
+
+#: the names of the studies (neurocore.studies.STUDIES), for --help without importing them
+_STUDY_NAMES = ("noise", "payload", "gains", "animate", "robots")
 
 
 def _reproduce(args) -> int:
     from neurocore.reproduce import reproduce
 
-    with atomic_output(args.out) as out:
+    with atomic_output(args.out, "reproduce") as out:
         summary = reproduce(out, verbose=not args.quiet)
     if not args.quiet:
-        print(f"moved into {Path(args.out).resolve()}")
+        print(f"into {Path(args.out).resolve()}")
     return 0 if summary["all_claims_hold"] or not args.strict else 1
 
 
@@ -35,9 +43,15 @@ def _simulation_scenario(args):
                  and getattr(args, a.dest) != a.default]
         if given:
             raise ValueError(f"--config sets the whole scenario: drop {', '.join(given)}")
-        if not Path(args.config).is_file():
+        config = Path(args.config)
+        if not config.exists():
             raise ValueError(f"--config: no such file: {args.config}")
-        return Scenario.from_toml(args.config)
+        if not config.is_file():  # /dev/zero, a FIFO, a folder: never read
+            raise ValueError(f"--config: {args.config} is not a regular file")
+        try:
+            return Scenario.from_toml(args.config)
+        except RecursionError:
+            raise ValueError(f"--config: {args.config} nests its tables too deeply") from None
     # options left out keep Scenario.paper()'s defaults
     given = {name: getattr(args, name) for name in ("duration", "k", "delta", "settle_time")
              if getattr(args, name) is not None}
@@ -51,20 +65,28 @@ def _simulate(args) -> int:
     scenario = _simulation_scenario(args)
     if args.out is not None:
         check_output_folder(args.out)  # before the run, not after it
-    result = simulate(scenario)
+    # the files are named after the scenario, which a --config file names: a safe file name,
+    # so that '../x' or an absolute path cannot write outside --out
+    stem = safe_file_name(scenario.name) if args.out is not None else None
+    try:
+        result = simulate(scenario)
+    except MemoryError:
+        raise ValueError(f"not enough memory for the run's log ({scenario.sim.log_bytes} bytes "
+                         "by sim.max_log_bytes): raise sim.log_every or shorten the run") from None
     metrics = result.metrics()
-    print(json.dumps(metrics, indent=2))
+    text = json_text(metrics)
+    print(text)
     if args.out:
         from matplotlib.figure import Figure
 
         from neurocore.plotting import LAYOUTS
 
-        with atomic_output(args.out) as out:
+        with atomic_output(args.out, "simulate") as out:
             fig = Figure(figsize=LAYOUTS["overview"][2], layout="constrained")  # not pyplot's
-            result.plot(fig=fig).savefig(out / f"{scenario.name}.png", dpi=110)
-            (out / f"{scenario.name}.json").write_text(json.dumps(metrics, indent=2) + "\n")
+            result.plot(fig=fig).savefig(out / f"{stem}.png", dpi=110)
+            (out / f"{stem}.json").write_text(text + "\n")
         out = Path(args.out)
-        print(f"wrote {out / (scenario.name + '.png')} and {scenario.name}.json", file=sys.stderr)
+        print(f"wrote {out / (stem + '.png')} and {stem}.json", file=sys.stderr)
     return 0
 
 
@@ -98,15 +120,15 @@ def _study(args) -> int:
     else:  # None: sweep() makes a thread pool over every core
         executor = ThreadPoolExecutor(max_workers=args.workers) if args.workers else None
     try:
-        with atomic_output(args.out) as out:  # every study of the command, or none
-            for name in names:
+        for name in names:  # each study is a writer of its own: they write side by side
+            with atomic_output(args.out, f"study {name}") as out:
                 result = run_study(name, out, large=args.large, executor=executor,
                                    progress=False if args.quiet else None)
-                if not args.quiet:
-                    for note in result.notes:
-                        print(f"  {note}")
-                    print(f"{name}: {result.seconds:.1f} s, wrote "
-                          + ", ".join(p.name for p in result.files))
+            if not args.quiet:
+                for note in result.notes:
+                    print(f"  {note}")
+                print(f"{name}: {result.seconds:.1f} s, wrote "
+                      + ", ".join(p.name for p in result.files))
         if not args.quiet:
             print(f"into {Path(args.out).resolve()}")
     finally:
@@ -118,14 +140,16 @@ def _study(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    # choices and defaults come from where they are defined, not typed here again
-    from neurocore.studies import STUDIES
-
+    # choices and defaults come from where they are defined, not typed here again; the
+    # studies' names too, once their package is loaded (importing it for --help costs seconds)
+    studies = sys.modules.get("neurocore.studies")
+    study_names = tuple(studies.STUDIES) if studies is not None else _STUDY_NAMES
     paper = inspect.signature(_scenario.Scenario.paper).parameters
-    settle = {f.name: f.default for f in dataclasses.fields(_scenario.Scenario)}["settle_time"]
 
     parser = argparse.ArgumentParser(
-        prog="neurocore", description="Neural adaptive control of a two-link manipulator."
+        prog="neurocore",
+        description="Neural adaptive control of robot manipulators: the paper's two-link arm "
+                    "and URDF robots, simulated in C++.",
     )
     parser.add_argument("--version", action="version", version=f"neurocore {_core.__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
@@ -149,7 +173,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--structure", default=paper["structure"].default,
                    choices=tuple(_core.IdentifierStructure.__members__))
     p.add_argument("--settle-time", type=float,
-                   help=f"tracking metrics are taken after this time [s] (default {settle:g})")
+                   help="tracking metrics are taken after this time [s] (default: "
+                        f"{_scenario.SETTLE_FRACTION:g} of the run, at most "
+                        f"{_scenario.SETTLE_TIME:g} s)")
     p.add_argument("--out", help="folder for a plot and the metrics as JSON")
     p.add_argument("--config", metavar="SCENARIO.toml",
                    help="run this scenario file instead (every field: controller, arm, "
@@ -160,7 +186,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("study", help="noise, payload, gains, animate or robots study: figures "
                        "and tables")
-    p.add_argument("name", choices=(*STUDIES, "all"))
+    p.add_argument("name", choices=(*study_names, "all"))
     p.add_argument("--out", default="out/studies", help="output folder (default: out/studies)")
     p.add_argument("--large", action="store_true", help="the bigger configuration (minutes)")
     p.add_argument("--workers", type=int, help="threads (default: one per core; 1 = serial)")
@@ -173,12 +199,26 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Optional[List[str]] = None) -> int:
-    args = build_parser().parse_args(argv)
     try:
+        args = build_parser().parse_args(argv)
         return args.run(args)
+    except KeyboardInterrupt:  # Ctrl-C: one line and the shell's code for SIGINT
+        print("neurocore: interrupted", file=sys.stderr)
+        return 130
     except (ValueError, TypeError, OSError) as err:  # one line, no traceback
-        print(f"neurocore: error: {err}", file=sys.stderr)
+        print(f"neurocore: error: {_one_line(err)}", file=sys.stderr)
         return 2
+    except RecursionError:
+        print("neurocore: error: the input nests too deeply", file=sys.stderr)
+        return 2
+    except MemoryError:
+        print("neurocore: error: not enough memory for the run", file=sys.stderr)
+        return 2
+
+
+def _one_line(err: BaseException) -> str:
+    text = " ".join(str(err).split()) or type(err).__name__
+    return text if len(text) <= 500 else text[:497] + "..."
 
 
 if __name__ == "__main__":

@@ -3,7 +3,6 @@ ablation figures, metrics.json, and report.md with the claims' verdicts (neuroco
 
 from __future__ import annotations
 
-import json
 import platform
 import time
 from pathlib import Path
@@ -13,7 +12,7 @@ import numpy as np
 
 from neurocore import _core, claims, reproduce_figures
 from neurocore.claims import Verdict
-from neurocore.report import fmt
+from neurocore.report import fmt, json_text
 from neurocore.results import SimResult, simulate
 from neurocore.scenario import Scenario
 
@@ -292,7 +291,7 @@ def reproduce(out: Path, verbose: bool = True) -> Dict[str, object]:
         "all_claims_hold": all(v.holds for v in found),
         "findings": findings,
     }
-    (out / "metrics.json").write_text(json.dumps(summary, indent=2) + "\n")
+    (out / "metrics.json").write_text(json_text(summary) + "\n")  # NaN, inf: null
     # what ran, rerunnable: neurocore simulate --config out/scenarios/NAME.toml
     (out / "scenarios").mkdir(exist_ok=True)
     for name, r in results.items():
@@ -301,5 +300,6 @@ def reproduce(out: Path, verbose: bool = True) -> Dict[str, object]:
     if verbose:
         for v in found:
             print(f"  [{'yes' if v.holds else 'NO '}] {v.claim}: {v.value:.3g} (needs {v.needs})")
-        print(f"wrote {len(written)} figures, metrics.json and report.md to {out.resolve()}")
+        # not out's path: the command line gives a staging folder that is gone once it returns
+        print(f"wrote {len(written)} figures, metrics.json and report.md")
     return summary

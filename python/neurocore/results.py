@@ -99,12 +99,19 @@ class SimResult:
         - ``switching_frequency`` [i]: sign changes of τ_i between ticks, every tick, per second
           of the run [Hz].
 
-        Raises ValueError when no sample lies at or after settle_time: the error metrics would be
-        empty, and a silent None or NaN would pass unnoticed through sweeps and reports."""
+        Raises ValueError when no sample lies at or after settle_time (saying so when the run
+        diverged and stopped before it): the error metrics would be empty, and a silent None or
+        NaN would pass unnoticed through sweeps and reports."""
         settle = self.scenario.settle_time if settle_time is None else settle_time
         after = self.t >= settle
         if not after.any():
             end = float(self.t[-1]) if len(self.t) else 0.0
+            if self.diverged:  # the run stopped early: settle_time is not what went wrong
+                raise ValueError(
+                    f"the run diverged and stopped after {self.ticks} tick(s), at t = {end:g} s, "
+                    f"before settle_time = {settle:g} s: there is nothing to measure (see "
+                    f"fault_ticks {dict(self.flag_ticks)})"
+                )
             raise ValueError(
                 f"settle_time = {settle:g} s leaves no sample to measure (the run's last sample "
                 f"is at {end:g} s): lower settle_time or lengthen the run"

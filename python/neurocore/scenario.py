@@ -31,6 +31,18 @@ SIM_FIELDS = tuple(_core.SimConfig().__getstate__())
 _CONFIG_FIELDS = ("controller", "arm", "observer", "sim")
 
 
+#: the paper's settle time [s]: its tracking metrics are taken over t >= 5 s of a 20 s run
+SETTLE_TIME = 5.0
+#: the share of a run shorter than 4 SETTLE_TIME that its default settle time leaves out
+SETTLE_FRACTION = 0.25
+
+
+def default_settle_time(duration: float) -> float:
+    """A Scenario's settle time when none is given: min(5 s, duration / 4) (the paper's 5 s of
+    its 20 s runs; a quarter of a shorter run, so that its metrics have samples)."""
+    return min(SETTLE_TIME, SETTLE_FRACTION * float(duration))
+
+
 def family(arm):
     """The module whose classes a scenario of ``arm`` uses: ``neurocore._core`` for the two-link
     arm (ArmParams), ``neurocore._core.njoint`` for a RobotArm (any njoint.Plant)."""
@@ -42,12 +54,13 @@ class Scenario:
     """One closed-loop experiment (docs/theory.md section 5). Defaults are the paper's hybrid run.
 
     ``sim`` is the C++ :class:`SimConfig` of the run (``scenario.sim.duration``, ``.dt``,
-    ``.log_every``, ``.q0``, ...; its defaults are the C++ ones). Every field can be swapped
-    with :func:`dataclasses.replace`. A scenario holds its own copies of the configs it is
-    given, and copies of a scenario (``dataclasses.replace``, ``copy.copy``, ``copy.deepcopy``)
-    hold theirs: changing a copy's ``controller.k`` leaves the original as it was. The C++
-    objects are built fresh for each :func:`neurocore.simulate` call, so a scenario can be run
-    many times. Scenarios compare equal when every field does.
+    ``.log_every``, ``.q0``, ...; its defaults are the C++ ones). ``settle_time`` left out is
+    min(5 s, sim.duration / 4): the paper's 5 s, or a quarter of a shorter run. Every field
+    can be swapped with :func:`dataclasses.replace`. A scenario holds its own copies of the
+    configs it is given, and copies of a scenario (``dataclasses.replace``, ``copy.copy``,
+    ``copy.deepcopy``) hold theirs: changing a copy's ``controller.k`` leaves the original as
+    it was. The C++ objects are built fresh for each :func:`neurocore.simulate` call, so a
+    scenario can be run many times. Scenarios compare equal when every field does.
 
     ``arm`` is the paper's two-link arm (:class:`ArmParams`) or a :class:`neurocore.RobotArm`
     of n joints (URDF robots, optional). With a RobotArm the controller, reference, observer
@@ -64,9 +77,14 @@ class Scenario:
     #: experiment under PD); a hybrid controller logs its own identifier instead
     observer: Optional[Union[_core.IdentifierConfig, _nj.IdentifierConfig]] = None
     sim: Union[_core.SimConfig, _nj.SimConfig] = field(default_factory=_core.SimConfig)
-    settle_time: float = 5.0  # [s], metrics of tracking are taken after it
+    #: [s], metrics of tracking are taken after it. Left out (None): the paper's 5 s
+    #: (SETTLE_TIME), or a quarter of a shorter run (SETTLE_FRACTION of sim.duration), so that
+    #: a short run has samples to measure; the number is fixed at construction
+    settle_time: Optional[float] = None
 
     def __post_init__(self) -> None:
+        if self.settle_time is None and isinstance(self.sim, (_core.SimConfig, _nj.SimConfig)):
+            self.settle_time = default_settle_time(self.sim.duration)
         self._check()
         for name in _CONFIG_FIELDS:  # C++ copies: nested configs are never shared
             setattr(self, name, copy.copy(getattr(self, name)))
@@ -102,6 +120,10 @@ class Scenario:
         if self.observer is not None:
             check(self.observer, (m.IdentifierConfig,), "observer", "an", " or None")
         check(self.sim, (m.SimConfig,), "sim")
+        if isinstance(self.settle_time, bool) or not isinstance(
+                self.settle_time, (int, float, np.integer, np.floating)):
+            raise TypeError(f"Scenario.settle_time must be a number of seconds, got "
+                            f"{self.settle_time!r}")
         if not (np.isfinite(self.settle_time) and self.settle_time >= 0):
             raise ValueError(
                 f"Scenario.settle_time must be finite and >= 0, got {self.settle_time}"
