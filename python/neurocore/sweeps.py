@@ -17,7 +17,6 @@ from dataclasses import dataclass, fields
 from typing import Callable, Dict, Iterable, Iterator, List, Optional, Sequence, overload
 
 import numpy as np
-from tqdm.auto import tqdm
 
 from neurocore import _core
 from neurocore.results import SimResult, simulate
@@ -206,8 +205,16 @@ def sweep(
     :class:`SweepError` naming it (index and name), with the items completed so far on
     ``.completed``; ``"keep"`` runs everything and returns every item, failures marked
     (``item.error``, empty metrics, NaN in :meth:`SweepResult.metric`).
-    Ctrl-C cancels the scenarios not started, stops the running ones of a thread pool within
-    milliseconds, and raises KeyboardInterrupt.
+    Ctrl-C (KeyboardInterrupt) cancels the scenarios not started and raises KeyboardInterrupt
+    once the running ones have stopped; what stops them depends on the executor:
+
+    - a thread pool (the default, or a ThreadPoolExecutor passed in): the runs of this process
+      stop within milliseconds (:func:`neurocore._core.cancel_runs`); the pool stays usable;
+    - a :class:`~concurrent.futures.ProcessPoolExecutor`: its worker processes are terminated
+      (a C++ run in another process cannot be reached otherwise), within a second; the pool
+      is then broken and cannot take more work: make a new one;
+    - a Dask ``Client.get_executor()``: its pending and running futures are cancelled on the
+      cluster, which stops a task's process only as the cluster does (the workers stay up).
     """
     if keep not in KEEP:
         raise ValueError(f"keep must be 'metrics' or 'results', got {keep!r}")
@@ -238,8 +245,7 @@ def sweep(
     start = time.perf_counter()
     own = executor is None
     pool = ThreadPoolExecutor(max_workers=os.cpu_count() or 1) if own else executor
-    bar = (tqdm(total=len(scenarios), desc="neurocore sweep", unit="run", file=sys.stderr)
-           if progress and scenarios else None)
+    bar = _progress_bar(len(scenarios)) if progress and scenarios else None
     outputs: List[Optional[tuple]] = [None] * len(scenarios)
 
     def items() -> List[SweepItem]:  # what has finished, in input order
@@ -267,6 +273,8 @@ def sweep(
     except KeyboardInterrupt:
         _cancel(futures)
         _core.cancel_runs()  # the runs under way in this process stop within milliseconds
+        if _is_process_pool(pool):
+            _stop_workers(pool)  # runs in other processes: cancel_runs() cannot reach them
         raise
     finally:
         if bar is not None:
@@ -274,6 +282,34 @@ def sweep(
         if own:
             pool.shutdown(wait=True, cancel_futures=True)
     return SweepResult(items(), time.perf_counter() - start, type(pool).__name__)
+
+
+def _progress_bar(total: int):
+    from tqdm.auto import tqdm  # on first use: tqdm.auto costs a tenth of a second to import
+
+    return tqdm(total=total, desc="neurocore sweep", unit="run", file=sys.stderr)
+
+
+def _is_process_pool(pool) -> bool:
+    # without importing concurrent.futures.process (multiprocessing: a tenth of a second at
+    # import): a pool can only be a ProcessPoolExecutor once that module is loaded
+    process = sys.modules.get("concurrent.futures.process")
+    return process is not None and isinstance(pool, process.ProcessPoolExecutor)
+
+
+def _stop_workers(pool, timeout: float = 1.0) -> None:
+    """Cancel a process pool's pending work and terminate its workers (SIGTERM, then SIGKILL
+    for any still there after ``timeout`` seconds)."""
+    processes = list((getattr(pool, "_processes", None) or {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for p in processes:
+        p.terminate()
+    deadline = time.monotonic() + timeout
+    for p in processes:
+        p.join(max(0.0, deadline - time.monotonic()))
+        if p.is_alive():
+            p.kill()
+            p.join()
 
 
 def _cancel(futures) -> None:
