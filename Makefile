@@ -53,12 +53,16 @@ $(VENV)/.docs-deps: $(VENV)/.deps pyproject.toml
 	$(VPY) -m pip install -q -r $(VENV)/docs-requirements.txt
 	touch $@
 
-# atheris fuzzes the configuration entry points through the bindings for a bounded time.
-FUZZ_SECONDS ?= 60
+# atheris fuzzes, for a bounded time each (60 s in all): the configuration entry points through
+# the bindings (fuzz_config.py), and the public Python API, TOML files, the command line and
+# result files with hostile values (fuzz_api.py). A crash, a signal or a broken contract fails.
+FUZZ_SECONDS ?= 30
 test-fuzz: $(VENV)/.installed $(VENV)/.fuzz-deps
-	mkdir -p build/fuzz/corpus
+	mkdir -p build/fuzz/corpus build/fuzz/corpus-api
 	$(VPY) tests/fuzz/fuzz_config.py -max_total_time=$(FUZZ_SECONDS) -seed=1 -print_final_stats=1 \
 	  -artifact_prefix=build/fuzz/ build/fuzz/corpus
+	$(VPY) tests/fuzz/fuzz_api.py -max_total_time=$(FUZZ_SECONDS) -seed=1 -print_final_stats=1 \
+	  -rss_limit_mb=4096 -artifact_prefix=build/fuzz/api- build/fuzz/corpus-api
 
 $(VENV)/.fuzz-deps: $(VENV)/.deps
 	$(VPY) -m pip install -q atheris

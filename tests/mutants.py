@@ -4,7 +4,10 @@ a scratch copy of the tree, rebuilds incrementally, runs the C++ suite (ctest: G
 randomized robustness program, the real-time loop tests) and then the Python suite against the
 mutated extension, and records which suite killed it. Every mutant must be killed.
 
-    python tests/mutants.py [--python PATH] [--only NAME ...] [--keep DIR]
+    python tests/mutants.py [--python PATH] [--only NAME ...] [--keep DIR] [--installed]
+
+--installed runs mutants of the Python layer (python/) without a C++ build, against the
+compiled modules the interpreter has installed.
 
 `make mutants` runs it with the project's virtual environment (not part of `make test`: a full
 run takes a while). Prints a table and exits 1 if any mutant survived.
@@ -94,6 +97,49 @@ MUTANTS = [
            '  check::vector_size("SimConfig.q0", q0.size(), n);', ""),
     Mutant("stop flag ignored", "cpp/src/simulator.cpp",
            "      if (stop->load(std::memory_order_relaxed)) {", "      if (false) {"),
+    # the bindings: the one checked conversion of Python values (bindings/fields.hpp)
+    Mutant("bools accepted as numbers", "bindings/fields.hpp",
+           "      is_bool(v) || is_masked(v) || (kind && (!real_kind(kind) || ndim > 0)))",
+           "      is_masked(v) || (kind && (!real_kind(kind) || ndim > 0)))"),
+    Mutant("bools accepted as joint counts", "bindings/fields.hpp",
+           "  if (is_bool(v) || is_masked(v))  // bool is an int",
+           "  if (false)  // bool is an int"),
+    Mutant("masked arrays read without their mask", "bindings/fields.hpp",
+           "PyBytes_Check(v.ptr()) || is_masked(v))\n    throw py::type_error(field + "
+           "\": expected \" + expected",
+           "PyBytes_Check(v.ptr()))\n    throw py::type_error(field + \": expected \" + expected"),
+    Mutant("solvers take complex matrices (imaginary part dropped)", "bindings/bind_riccati.cpp",
+           "      return argument(v, std::string(function) + \".\" + name);",
+           "      return v.object.cast<Eigen::MatrixXd>();"),
+    Mutant("RobotArm.step takes any tau size from Python", "bindings/bind_robot_arm.cpp",
+           "argument(tau, \"RobotArm.step.tau\", n)", "argument(tau, \"RobotArm.step.tau\")"),
+    Mutant("tampered RobotArm pickle accepted", "bindings/bind_robot_arm.cpp",
+           "py::module_::import(\"neurocore.robots\").attr(\"_checked_attributes\")(s[0], s[2]);",
+           "s[2].cast<py::dict>();"),
+    # the Python layer: files, folders, the command line, cancellation
+    Mutant("path sanitiser off", "python/neurocore/report.py",
+           "    safe = _UNSAFE.sub(\"_\", name).lstrip(\".\")[:_MAX_NAME]", "    safe = name"),
+    Mutant("output-folder guard off (a user's file replaced)", "python/neurocore/report.py",
+           "        if target.exists() and relative not in owned and not legacy:",
+           "        if False:"),
+    Mutant("manifest entries outside the folder followed", "python/neurocore/report.py",
+           "        if tab and not line.startswith(\"#\") and _inside(out, relative):",
+           "        if tab and not line.startswith(\"#\"):"),
+    Mutant("atomic save made non-atomic", "python/neurocore/data.py",
+           "    _write_atomically(path, lambda f: np.savez(f, **members))",
+           "    np.savez(path, **members)"),
+    Mutant("result member sizes unchecked", "python/neurocore/data.py",
+           "    if header + nbytes != info.file_size:", "    if False:"),
+    Mutant("zip bomb check removed", "python/neurocore/data.py",
+           "    if info.compress_type != zipfile.ZIP_STORED and \\\n",
+           "    if False and \\\n"),
+    Mutant("NaN written into metrics JSON", "python/neurocore/report.py",
+           "        return float(value) if math.isfinite(value) else None",
+           "        return float(value)"),
+    Mutant("Ctrl-C gives a traceback", "python/neurocore/cli.py",
+           "        return 130\n", "        raise\n"),
+    Mutant("process-pool workers left running on Ctrl-C", "python/neurocore/sweeps.py",
+           "            _stop_workers(pool)  # runs in other processes", "            pass  #"),
 ]
 
 
@@ -126,9 +172,15 @@ def main(argv=None) -> int:
                         help="interpreter with the test dependencies and pybind11")
     parser.add_argument("--only", nargs="*", help="run only mutants whose name contains these")
     parser.add_argument("--keep", help="scratch folder to use and keep (default: a temporary one)")
+    parser.add_argument("--installed", action="store_true",
+                        help="mutants of the Python layer only: no C++ build, the Python suite "
+                             "runs against the compiled modules --python has installed")
     args = parser.parse_args(argv)
 
     mutants = [m for m in MUTANTS if not args.only or any(o in m.name for o in args.only)]
+    if args.installed and any(not m.path.startswith("python/") for m in mutants):
+        print("--installed runs mutants of python/ only (the others need a build)")
+        return 2
     scratch = Path(args.keep or tempfile.mkdtemp(prefix="neurocore-mutants-"))
     tree, build, log = scratch / "tree", scratch / "build", scratch / "log.txt"
     if tree.exists():
@@ -141,7 +193,14 @@ def main(argv=None) -> int:
     configure = ["cmake", "-S", tree, "-B", build, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
                  "-DNEUROCORE_BUILD_TESTS=ON", "-DNEUROCORE_BUILD_PYTHON=ON",
                  f"-DPython_EXECUTABLE={args.python}", f"-Dpybind11_DIR={pybind11_dir}"]
-    if not (run(configure, tree, log) and run(["cmake", "--build", build, "-j", jobs], tree, log)):
+    compiled = []  # --installed: the compiled modules the interpreter has
+    if args.installed:
+        installed = Path(subprocess.run(
+            [args.python, "-c", "import neurocore, os; print(os.path.dirname(neurocore.__file__))"],
+            check=True, capture_output=True, text=True).stdout.strip())
+        compiled = [*installed.glob("_core*.so"), *installed.glob("_robot*.so")]
+    elif not (run(configure, tree, log) and run(["cmake", "--build", build, "-j", jobs], tree,
+                                                log)):
         print(f"the unmutated tree does not build; see {log}")
         return 2
     pkg = scratch / "pkg"
@@ -150,18 +209,23 @@ def main(argv=None) -> int:
         if pkg.exists():
             shutil.rmtree(pkg)
         shutil.copytree(tree / "python" / "neurocore", pkg / "neurocore")
-        for so in (build / "bindings").glob("_core*.so"):
+        built = [*(build / "bindings").glob("_core*.so"), *build.rglob("_robot*.so")]
+        for so in compiled if args.installed else built:
             shutil.copy2(so, pkg / "neurocore")
         env = dict(os.environ, PYTHONPATH=str(pkg))
         return run([args.python, "-m", "pytest", "-q", "-x", "-p", "no:cacheprovider",
                     str(tree / "tests" / "python"), "-k", "not studies and not sweep"],
                    scratch, log, env=env)
 
-    def suites() -> str:
-        """The first suite that fails, or '' if all pass."""
+    def suites(python_only: bool = False) -> str:
+        """The first suite that fails, or '' if all pass. python_only: a mutant of the
+        bindings or the Python layer, which the C++ suite cannot see (it is not run)."""
+        if args.installed:  # the Python layer only: nothing to build, no C++ suite
+            return "" if python_suite() else "pytest"
         if not run(["cmake", "--build", build, "-j", jobs], tree, log):
             return "build"
-        if not run(["ctest", "--test-dir", build, "--stop-on-failure", "-j", jobs], tree, log):
+        if not python_only and not run(["ctest", "--test-dir", build, "--stop-on-failure", "-j",
+                                        jobs], tree, log):
             return "ctest"
         return "" if python_suite() else "pytest"
 
@@ -179,12 +243,13 @@ def main(argv=None) -> int:
             continue
         target.write_text(original.replace(m.old, m.new))
         start = time.monotonic()
-        killed_by = suites()
+        killed_by = suites(python_only=m.path.startswith(("bindings/", "python/")))
         rows.append((m.name, f"killed by {killed_by}" if killed_by else "SURVIVED",
                      time.monotonic() - start))
         target.write_text(original)
         print(f"  {rows[-1][0]:55s} {rows[-1][1]}", flush=True)
-    run(["cmake", "--build", build, "-j", jobs], tree, log)  # leave the scratch build clean
+    if not args.installed:
+        run(["cmake", "--build", build, "-j", jobs], tree, log)  # leave the scratch build clean
 
     print("\n| mutant | result | seconds |\n| --- | --- | --- |")
     for name, result, seconds in rows:
