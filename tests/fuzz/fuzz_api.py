@@ -34,9 +34,8 @@ SPECIALS = (0.0, -0.0, 1.0, -1.0, 1e-300, 1e300, -1e300, math.inf, -math.inf, ma
 WORK = Path(tempfile.mkdtemp(prefix="neurocore-fuzz-api-"))
 SANDBOX = WORK / "sandbox"  # the working directory; nothing but --out may appear in it
 OUT = SANDBOX / "out"
-SANDBOX.mkdir()
+SANDBOX.mkdir()  # the CLI runs in it (relative paths land there), the fuzzer where it started
 KNOWN = {"sandbox", "seed.npz", "result.npz", "scenario.toml"}  # this file's own, in WORK
-os.chdir(SANDBOX)
 SEED_RESULT = WORK / "seed.npz"
 nc.simulate(nc.Scenario.paper("pd", duration=0.01, log_every=1)).save(SEED_RESULT)
 SEED_BYTES = SEED_RESULT.read_bytes()
@@ -161,11 +160,15 @@ def toml_text(fdp) -> str:
 def run_cli(argv) -> None:
     """cli.main in-process: 0 or 2, one error line at most, nothing outside --out."""
     err = io.StringIO()
-    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(err):
-        try:
+    start = os.getcwd()
+    os.chdir(SANDBOX)
+    try:
+        with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(err):
             code = cli.main(argv)
-        except SystemExit as e:  # argparse: a usage error
-            code = e.code
+    except SystemExit as e:  # argparse: a usage error
+        code = e.code
+    finally:
+        os.chdir(start)
     assert code in (0, 2), (argv, code, err.getvalue())
     errors = [line for line in err.getvalue().splitlines() if line.startswith("neurocore:")]
     assert len(errors) <= 1 and "Traceback" not in err.getvalue(), err.getvalue()
