@@ -33,13 +33,13 @@ _CONFIG_FIELDS = ("controller", "arm", "observer", "sim")
 
 #: the paper's settle time [s]: its tracking metrics are taken over t >= 5 s of a 20 s run
 SETTLE_TIME = 5.0
-#: the share of a run shorter than 4 SETTLE_TIME that its default settle time leaves out
-SETTLE_FRACTION = 0.25
+#: the share of a run shorter than 2 SETTLE_TIME that its default settle time leaves out
+SETTLE_FRACTION = 0.5
 
 
 def default_settle_time(duration: float) -> float:
-    """A Scenario's settle time when none is given: min(5 s, duration / 4) (the paper's 5 s of
-    its 20 s runs; a quarter of a shorter run, so that its metrics have samples)."""
+    """A Scenario's settle time when none is given: min(5 s, duration / 2) (the paper's 5 s for
+    every run of 10 s or more; half of a shorter run, so that its metrics have samples)."""
     return min(SETTLE_TIME, SETTLE_FRACTION * float(duration))
 
 
@@ -55,7 +55,7 @@ class Scenario:
 
     ``sim`` is the C++ :class:`SimConfig` of the run (``scenario.sim.duration``, ``.dt``,
     ``.log_every``, ``.q0``, ...; its defaults are the C++ ones). ``settle_time`` left out is
-    min(5 s, sim.duration / 4): the paper's 5 s, or a quarter of a shorter run. Every field
+    min(5 s, sim.duration / 2): the paper's 5 s, or half of a shorter run. Every field
     can be swapped with :func:`dataclasses.replace`. A scenario holds its own copies of the
     configs it is given, and copies of a scenario (``dataclasses.replace``, ``copy.copy``,
     ``copy.deepcopy``) hold theirs: changing a copy's ``controller.k`` leaves the original as
@@ -78,8 +78,8 @@ class Scenario:
     observer: Optional[Union[_core.IdentifierConfig, _nj.IdentifierConfig]] = None
     sim: Union[_core.SimConfig, _nj.SimConfig] = field(default_factory=_core.SimConfig)
     #: [s], metrics of tracking are taken after it. Left out (None): the paper's 5 s
-    #: (SETTLE_TIME), or a quarter of a shorter run (SETTLE_FRACTION of sim.duration), so that
-    #: a short run has samples to measure; the number is fixed at construction
+    #: (SETTLE_TIME), or half of a run shorter than 10 s (SETTLE_FRACTION of sim.duration),
+    #: so that a short run has samples to measure; the number is fixed at construction
     settle_time: Optional[float] = None
 
     def __post_init__(self) -> None:

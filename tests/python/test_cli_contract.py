@@ -201,10 +201,11 @@ def test_a_run_diverged_on_its_first_tick_says_so(tmp_path, capsys, monkeypatch)
 def test_short_runs_work_with_the_default_settle_time(capsys):
     code, out, err = run(["simulate", "--duration", "2"], capsys)
     assert code == 0, err
-    assert json.loads(out)["settle_time"] == 0.5  # a quarter of the run
-    assert results.simulate(Scenario.paper(duration=1)).metrics()["settle_time"] == 0.25
+    assert json.loads(out)["settle_time"] == 1.0  # half of the run
+    assert results.simulate(Scenario.paper(duration=1)).metrics()["settle_time"] == 0.5
     assert Scenario.paper().settle_time == 5.0  # the paper's 20 s run: its 5 s
     assert Scenario.paper(duration=100).settle_time == 5.0
+    assert Scenario.paper(duration=10).settle_time == 5.0  # every run of 10 s or more: 5 s
 
 
 def test_metrics_json_holds_no_nan_or_infinity(tmp_path, capsys, monkeypatch):

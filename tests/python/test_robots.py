@@ -135,14 +135,18 @@ def test_bad_configs_raise_config_errors_that_name_the_field():
 def test_step_refuses_wrong_sizes_and_keeps_the_state():
     robot = robots.load("two_link", friction=PAPER_FRICTION)
     x = nc.RobotState(q=[0.1, 0.2], qd=[0.0, 0.0])
-    assert robot.step(x, np.zeros(3), 1e-3) == nc.Status.plant_fault
+    # wrong sizes from Python are the caller's mistake: ValueError naming the argument (the C++
+    # per-tick step reports them as plant_fault, tests/cpp/test_robot_arm.cpp)
+    with pytest.raises(ValueError, match="RobotArm.step.tau: expected 2 values, got 3"):
+        robot.step(x, np.zeros(3), 1e-3)
     assert robot.step(x, [np.nan, 0.0], 1e-3) == nc.Status.plant_fault
     assert robot.step(x, [0.0, 0.0], 0.0) == nc.Status.plant_fault
     np.testing.assert_array_equal(x.q, [0.1, 0.2])
     bad = nc.RobotState(q=[0.0] * 3, qd=[0.0] * 3)
-    assert robot.step(bad, [0.0, 0.0], 1e-3) == nc.Status.plant_fault
+    with pytest.raises(ValueError, match="RobotArm.step.state.q: expected 2 values, got 3"):
+        robot.step(bad, [0.0, 0.0], 1e-3)
     assert robot.step(x, [0.0, 0.0], 1e-3, nc.Integrator.semi_implicit_euler) == nc.Status.ok
-    with pytest.raises(ValueError, match="mass_matrix: q has 3 values, expected 2"):
+    with pytest.raises(ValueError, match="RobotArm.mass_matrix.q: expected 2 values, got 3"):
         robot.mass_matrix(np.zeros(3))
 
 
