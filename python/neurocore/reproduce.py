@@ -4,7 +4,6 @@ ablation figures, metrics.json, and report.md with the claims' verdicts (neuroco
 from __future__ import annotations
 
 import dataclasses
-import json
 import platform
 import time
 from pathlib import Path
@@ -14,7 +13,7 @@ import numpy as np
 
 from neurocore import _core, claims, reproduce_figures
 from neurocore.claims import Verdict
-from neurocore.report import fmt
+from neurocore.report import fmt, json_text
 from neurocore.results import SimResult, simulate
 from neurocore.scenario import Scenario
 
@@ -416,7 +415,7 @@ def reproduce(out: Path, verbose: bool = True) -> Dict[str, object]:
         "all_claims_hold": all(v.holds for v, *_ in found),
         "findings": findings,
     }
-    (out / "metrics.json").write_text(json.dumps(summary, indent=2) + "\n")
+    (out / "metrics.json").write_text(json_text(summary) + "\n")  # NaN, inf: null
     # what ran, rerunnable: neurocore simulate --config out/scenarios/NAME.toml
     (out / "scenarios").mkdir(exist_ok=True)
     for name, r in results.items():
@@ -427,5 +426,6 @@ def reproduce(out: Path, verbose: bool = True) -> Dict[str, object]:
             against = "" if ablated is None else f"; on its ablation {ablated.value_text}, " \
                 f"{ablated.outcome}"
             print(f"  [{v.outcome}] {v.claim}: {v.value_text} (needs {v.needs}){against}")
-        print(f"wrote {len(written)} figures, metrics.json and report.md to {out.resolve()}")
+        # not out's path: the command line gives a staging folder that is gone once it returns
+        print(f"wrote {len(written)} figures, metrics.json and report.md")
     return summary
