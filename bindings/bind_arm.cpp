@@ -27,7 +27,9 @@ void bind_arm(py::module_& m) {
   py::class_<TwoLinkArm>(m, "TwoLinkArm",
                          "Planar two-link arm M(q) q'' + V(q, q') q' + G(q) + F(q') = tau.")
       .def(py::init<const ArmParams&>(), py::arg_v("params", ArmParams{}, "ArmParams()"))
-      .def_property_readonly("params", &TwoLinkArm::params)
+      .def_property_readonly(
+          "params", [](const TwoLinkArm& a) { return a.params(); },
+          "A copy of the parameters the arm was built with: changing it changes nothing.")
       .def("mass_matrix", &TwoLinkArm::mass_matrix, py::arg("q"), "M(q), (2, 2).")
       .def("coriolis_matrix", &TwoLinkArm::coriolis_matrix, py::arg("q"), py::arg("qd"),
            "V(q, q'), (2, 2), the paper's centripetal-Coriolis matrix.")

@@ -201,8 +201,15 @@ void bind_controllers(py::module_& m) {
     pd.def(py::init<const PD&>(), py::arg_v("config", PD{}, "PDConfig()"));
     hybrid.def(py::init<const Hybrid&>(), py::arg_v("config", Hybrid{}, "HybridConfig()"));
   }
-  pd.def_property_readonly("config", &PDControllerT<N>::config);
-  hybrid.def_property_readonly("config", &HybridControllerT<N>::config)
+  // copies: a write to a built controller's config would skip its validation (issue 20)
+  pd.def_property_readonly(
+      "config", [](const PDControllerT<N>& c) { return c.config(); },
+      "A copy of the configuration the controller was built with: changing it changes nothing.");
+  hybrid
+      .def_property_readonly(
+          "config", [](const HybridControllerT<N>& c) { return c.config(); },
+          "A copy of the configuration the controller was built with: changing it changes "
+          "nothing.")
       .def_property_readonly("identifier", &HybridControllerT<N>::identifier,
                              py::return_value_policy::reference_internal)
       .def_property_readonly("Pc", &HybridControllerT<N>::Pc,

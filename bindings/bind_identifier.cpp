@@ -118,7 +118,10 @@ void bind_identifier(py::module_& m) {
       .def_property_readonly("dead_zone_threshold", &D::dead_zone_threshold)
       .def_property_readonly("gain", &D::gain, sized_doc<N>("K_bar in use (2, 2)").c_str())
       .def_property_readonly("P", &D::P, sized_doc<N>("Riccati / Lyapunov solution (2, 2)").c_str())
-      .def_property_readonly("config", &D::config);
+      .def_property_readonly(
+          "config", [](const D& d) { return d.config(); },
+          "A copy of the configuration the identifier was built with: changing it changes "
+          "nothing.");
 }
 
 template void bind_identifier<2>(py::module_&);

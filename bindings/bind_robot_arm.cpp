@@ -177,8 +177,11 @@ PYBIND11_MODULE(_robot, m) {
       .def_property_readonly("joint_names", &RobotArm::joint_names,
                              "The unlocked joints' URDF names, in the order of q.")
       .def_property_readonly("name", &RobotArm::name, "The URDF's robot name.")
-      .def_property_readonly("config", &RobotArm::config,
-                             "The RobotArmConfig in use (nu and kappa of n_joints values).")
+      // a copy: resizing the live config's nu made friction() read past it (issue 20)
+      .def_property_readonly(
+          "config", [](const RobotArm& a) { return a.config(); },
+          "A copy of the RobotArmConfig in use (nu and kappa of n_joints values): changing it "
+          "changes nothing.")
       .def_property_readonly(
           "position_limits",
           [](const RobotArm& a) {

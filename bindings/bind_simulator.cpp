@@ -125,10 +125,21 @@ void bind_log(py::module_& m) {
       ;
 }
 
+// One live object in two roles: the controller's identifier as the observer too would be
+// stepped twice per tick, changing the trajectory silently (issue 20).
+template <class Owner, class Identifier>
+void refuse_shared_identifier(const Owner* owner, const Identifier* observer) {
+  if (owner && observer && &owner->identifier() == observer)
+    throw py::value_error(
+        "observer: this is the controller's own identifier (controller.identifier); an "
+        "observer must be a DnnIdentifier of its own");
+}
+
 const char* kSimulateDoc =
     "Run the closed loop in C++ with the GIL released; returns SimLog. observer: a "
     "DnnIdentifier run beside the controller on the applied torque (identification under "
-    "PD). Ctrl-C (KeyboardInterrupt) stops the run within milliseconds. The controller and "
+    "PD), never the controller's own identifier. The run reads a copy of config taken at the "
+    "call. Ctrl-C (KeyboardInterrupt) stops the run within milliseconds. The controller and "
     "observer may not be used from another thread while the run lasts (RuntimeError).";
 }  // namespace
 
@@ -171,10 +182,12 @@ void bind_simulator(py::module_& m) {
     bind_log(m);
     m.def(
         "simulate",
-        [](const SimConfig& config, const TwoLinkArm& arm, Controller& controller,
+        // config by value: the run reads its own copy, which no other thread can change
+        [](const SimConfig config, const TwoLinkArm& arm, Controller& controller,
            const Reference& reference, DnnIdentifier* observer) {
           config.validate();  // raise before the GIL is released
           const auto* owner = dynamic_cast<const HasIdentifier*>(&controller);
+          refuse_shared_identifier(owner, observer);
           const InUse in_use{
               {&controller, "the controller"},
               {owner ? &owner->identifier() : nullptr, "the controller's identifier"},
@@ -198,10 +211,11 @@ void bind_simulator(py::module_& m) {
             "n_joints", [](const Plant& p) { return static_cast<std::int64_t>(p.joints()); });
     m.def(
         "simulate",
-        [](const Sim& config, Plant& plant, ControllerT<N>& controller,
+        [](const Sim config, Plant& plant, ControllerT<N>& controller,
            const ReferenceT<N>& reference, DnnIdentifierT<N>* observer) {
           config.validate();  // raise before the GIL is released
           const auto* owner = dynamic_cast<const HasIdentifierT<N>*>(&controller);
+          refuse_shared_identifier(owner, observer);
           // the plant too: a RobotArm steps in a workspace of its own
           const InUse in_use{
               {&controller, "the controller"},

@@ -199,7 +199,7 @@ class RobotArm(neurocore._core.njoint.Plant):
     @property
     def config(self) -> RobotArmConfig:
         """
-        The RobotArmConfig in use (nu and kappa of n_joints values).
+        A copy of the RobotArmConfig in use (nu and kappa of n_joints values): changing it changes nothing.
         """
     @property
     def effort_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:

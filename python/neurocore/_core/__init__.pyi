@@ -396,7 +396,9 @@ class TwoLinkArm:
         """
     @property
     def params(self) -> ArmParams:
-        ...
+        """
+        A copy of the parameters the arm was built with: changing it changes nothing.
+        """
 class FrequencyCondition:
     """
     Result of the frequency condition (paper eq. 10).
@@ -745,7 +747,9 @@ class DnnIdentifier:
         """
     @property
     def config(self) -> IdentifierConfig:
-        ...
+        """
+        A copy of the configuration the identifier was built with: changing it changes nothing.
+        """
     @property
     def dead_zone_threshold(self) -> float:
         ...
@@ -1404,7 +1408,9 @@ class PDController(Controller):
         ...
     @property
     def config(self) -> PDConfig:
-        ...
+        """
+        A copy of the configuration the controller was built with: changing it changes nothing.
+        """
 class HybridController(Controller):
     """
     u = u1 + u2: direct linearization on the DNN identifier plus a sliding-mode compensator.
@@ -1418,7 +1424,9 @@ class HybridController(Controller):
         """
     @property
     def config(self) -> HybridConfig:
-        ...
+        """
+        A copy of the configuration the controller was built with: changing it changes nothing.
+        """
     @property
     def identifier(self) -> DnnIdentifier:
         ...
@@ -1739,7 +1747,7 @@ def riccati_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, 
     """
 def simulate(config: SimConfig, arm: TwoLinkArm, controller: Controller, reference: Reference, observer: DnnIdentifier = None) -> SimLog:
     """
-    Run the closed loop in C++ with the GIL released; returns SimLog. observer: a DnnIdentifier run beside the controller on the applied torque (identification under PD). Ctrl-C (KeyboardInterrupt) stops the run within milliseconds. The controller and observer may not be used from another thread while the run lasts (RuntimeError).
+    Run the closed loop in C++ with the GIL released; returns SimLog. observer: a DnnIdentifier run beside the controller on the applied torque (identification under PD), never the controller's own identifier. The run reads a copy of config taken at the call. Ctrl-C (KeyboardInterrupt) stops the run within milliseconds. The controller and observer may not be used from another thread while the run lasts (RuntimeError).
     """
 def solve_lyapunov(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
     """

@@ -247,7 +247,9 @@ class DnnIdentifier:
         """
     @property
     def config(self) -> IdentifierConfig:
-        ...
+        """
+        A copy of the configuration the identifier was built with: changing it changes nothing.
+        """
     @property
     def dead_zone_threshold(self) -> float:
         ...
@@ -775,7 +777,9 @@ class PDController(Controller):
         ...
     @property
     def config(self) -> PDConfig:
-        ...
+        """
+        A copy of the configuration the controller was built with: changing it changes nothing.
+        """
 class HybridController(Controller):
     """
     u = u1 + u2: direct linearization on the DNN identifier plus a sliding-mode compensator.
@@ -789,7 +793,9 @@ class HybridController(Controller):
         """
     @property
     def config(self) -> HybridConfig:
-        ...
+        """
+        A copy of the configuration the controller was built with: changing it changes nothing.
+        """
     @property
     def identifier(self) -> DnnIdentifier:
         ...
@@ -1025,5 +1031,5 @@ class Plant:
         ...
 def simulate(config: SimConfig, plant: Plant, controller: Controller, reference: Reference, observer: DnnIdentifier = None) -> neurocore._core.SimLog:
     """
-    Run the closed loop in C++ with the GIL released; returns SimLog. observer: a DnnIdentifier run beside the controller on the applied torque (identification under PD). Ctrl-C (KeyboardInterrupt) stops the run within milliseconds. The controller and observer may not be used from another thread while the run lasts (RuntimeError). The joint counts of config, plant, controller, reference and observer must agree (ValueError naming each otherwise); the plant (a RobotArm) may not be used from another thread while the run lasts either.
+    Run the closed loop in C++ with the GIL released; returns SimLog. observer: a DnnIdentifier run beside the controller on the applied torque (identification under PD), never the controller's own identifier. The run reads a copy of config taken at the call. Ctrl-C (KeyboardInterrupt) stops the run within milliseconds. The controller and observer may not be used from another thread while the run lasts (RuntimeError). The joint counts of config, plant, controller, reference and observer must agree (ValueError naming each otherwise); the plant (a RobotArm) may not be used from another thread while the run lasts either.
     """
