@@ -137,7 +137,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(run=_reproduce)
 
     p = sub.add_parser("simulate", help="run one paper scenario and print its metrics")
-    p.add_argument("--controller", default=paper["controller"].default,
+    p.add_argument("--controller", default=paper["kind"].default,
                    choices=_scenario.PAPER_CONTROLLERS)
     p.add_argument("--duration", type=float,
                    help=f"simulated seconds (default {_core.SimConfig().duration:g})")

@@ -6,19 +6,19 @@ import copy
 import dataclasses
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Literal, Optional, Sequence, Union, get_args
+from typing import Literal, Optional, Sequence, Union
 
 import numpy as np
 
-from neurocore import _core
+from neurocore import _core, registry
 from neurocore._core import njoint as _nj
+from neurocore.registry import ControllerName
 
 ControllerConfig = Union[_core.PDConfig, _core.HybridConfig, _nj.PDConfig, _nj.HybridConfig]
 
-#: The controller kinds of :meth:`Scenario.paper`, as a type: mypy and editors catch a misspelt
-#: one before the run does.
-ControllerName = Literal["pd", "hybrid", "sliding", "sign"]
-PAPER_CONTROLLERS = get_args(ControllerName)
+#: The controller kinds of :meth:`Scenario.paper` (neurocore.registry.KINDS); ControllerName is
+#: their type.
+PAPER_CONTROLLERS = registry.kind_names()
 #: The identifier structures by name (the members of IdentifierStructure).
 StructureName = Literal["parallel", "series_parallel"]
 
@@ -97,7 +97,9 @@ class Scenario:
                 raise ValueError(f"Scenario.{what}: expected {n} joints (those of the arm), "
                                  f"got {value.n_joints}")
 
-        check(self.controller, (m.PDConfig, m.HybridConfig), "controller")
+        check(self.controller,
+              tuple(getattr(m, t.config) for t in registry.CONTROLLER_TYPES.values()),
+              "controller")
         check(self.reference, (m.Reference,), "reference")
         if self.observer is not None:
             check(self.observer, (m.IdentifierConfig,), "observer", "an", " or None")
@@ -143,7 +145,8 @@ class Scenario:
     @classmethod
     def paper(
         cls,
-        controller: ControllerName = "hybrid",
+        kind: ControllerName = "hybrid",
+        /,
         *,
         duration: Optional[float] = None,
         log_every: int = 10,
@@ -155,7 +158,8 @@ class Scenario:
         structure: Union[StructureName, _core.IdentifierStructure] = "parallel",
         **overrides,
     ) -> "Scenario":
-        """The paper's setup (docs/theory.md section 5) for one controller kind.
+        """The paper's setup (docs/theory.md section 5) for one controller kind (the kinds
+        of :data:`neurocore.registry.KINDS`, given first, by position).
 
         ``"pd"``: the PD baseline of eq. (36) with the identifier observing on the side (the
         identification experiment, Figs. 2-5); ``"hybrid"``: u1 + u2 with the boundary layer
@@ -163,6 +167,9 @@ class Scenario:
         pure sign law of eq. (34). ``k``/``delta`` set the sliding-mode gain and boundary
         layer, ``learning=False`` freezes W at W(0), ``structure`` is ``"parallel"`` or
         ``"series_parallel"``, or the :class:`IdentifierStructure` member of that name.
+        The kind may be given by keyword too (``controller="pd"``); ``controller=`` a config
+        replaces the kind's config whole, like any other Scenario field given as a keyword
+        (the kind then names the scenario and says whether an identifier observes).
 
         ``duration``, ``q0``, ``qd0`` and every other :class:`SimConfig` field given as a
         keyword (``seed=``, ``noise_std_q=``, ``dt=``, ...) set ``sim``; left out, they keep
@@ -182,9 +189,11 @@ class Scenario:
           constant hold at q0 (njoint.ConstantReference(q0)): the paper's sinusoid has two
           joints, and a trajectory for a robot is the user's to choose.
         """
-        if controller not in PAPER_CONTROLLERS:
+        if isinstance(overrides.get("controller"), str):  # the kind by keyword, as before
+            kind = overrides.pop("controller")
+        if kind not in registry.KINDS:
             raise ValueError(
-                f"controller must be one of {', '.join(PAPER_CONTROLLERS)}, got {controller!r}"
+                f"controller must be one of {', '.join(PAPER_CONTROLLERS)}, got {kind!r}"
             )
         if isinstance(structure, _core.IdentifierStructure):
             structure_value = structure
@@ -214,25 +223,26 @@ class Scenario:
             limits = np.asarray(arm.effort_limits, dtype=float)
             usable = np.isfinite(limits) & (limits > 0)
             safety.torque_limit = np.where(usable, limits, np.inf)
-        observer = None
-        if controller == "pd":
-            if k is not None or delta is not None:
-                raise ValueError("k and delta apply to the hybrid controllers, not to 'pd'")
-            config: ControllerConfig = m.PDConfig(*size, safety=safety)
-            if not learning:
-                identifier.K_bar = np.zeros((n, n))
-            observer = identifier
-        else:
-            config = m.HybridConfig(*size, identifier=identifier, learning=learning,
-                                    safety=safety)
-            if k is not None:
-                config.k = k
-            if delta is not None:
-                config.delta = delta
-            config.neural_term = controller != "sliding"
-            if controller == "sign":
-                config.switching = _core.SwitchingLaw.sign
-            config.validate()
+        entry = registry.KINDS[kind]
+        ctype = registry.CONTROLLER_TYPES[entry.type]
+        config_cls = getattr(m, ctype.config)
+        fields_of = set(config_cls(*size).__getstate__())
+        if (k is not None or delta is not None) and not {"k", "delta"} <= fields_of:
+            raise ValueError(f"k and delta apply to the hybrid controllers, not to {kind!r}")
+        given_config = dict(safety=safety)
+        if "identifier" in fields_of:
+            given_config.update(identifier=identifier, learning=learning)
+        elif not learning:
+            identifier.K_bar = np.zeros((n, n))
+        config: ControllerConfig = config_cls(*size, **given_config)
+        if k is not None:
+            config.k = k
+        if delta is not None:
+            config.delta = delta
+        if entry.preset is not None:
+            entry.preset(config)
+        config.validate()
+        observer = identifier if ctype.observes else None
         given = dict(duration=duration, q0=q0, qd0=qd0)
         sim = {name: value for name, value in given.items() if value is not None}
         sim["log_every"] = log_every
@@ -242,7 +252,7 @@ class Scenario:
             sim.setdefault("q0", paper_sim.q0)
             sim.setdefault("qd0", paper_sim.qd0)
         sim_config = m.SimConfig(*size, **sim)
-        fields = dict(name=controller, controller=config, observer=observer, sim=sim_config)
+        fields = dict(name=kind, controller=config, observer=observer, sim=sim_config)
         if m is _nj:
             fields["reference"] = (_nj.SinusoidReference.paper() if n == 2
                                    else _nj.ConstantReference(sim_config.q0))
@@ -282,10 +292,7 @@ class Scenario:
         arm is a TwoLinkArm, or for a RobotArm scenario a copy of the robot (each run steps a
         workspace of its own, so runs of one scenario may go at once)."""
         m = family(self.arm)
-        if isinstance(self.controller, m.PDConfig):
-            controller = m.PDController(self.controller)
-        else:
-            controller = m.HybridController(self.controller)
+        controller = getattr(m, registry.type_of(self.controller).controller)(self.controller)
         observer = m.DnnIdentifier(self.observer) if self.observer is not None else None
         arm = _core.TwoLinkArm(self.arm) if m is _core else copy.copy(self.arm)
         return (copy.copy(self.sim), arm, controller, self.reference, observer)

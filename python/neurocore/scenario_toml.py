@@ -62,7 +62,7 @@ from typing import Any, Dict, Optional, Union
 
 import numpy as np
 
-from neurocore import _core
+from neurocore import _core, registry
 from neurocore._core import njoint as _nj
 
 if sys.version_info >= (3, 11):
@@ -70,8 +70,9 @@ if sys.version_info >= (3, 11):
 else:  # pragma: no cover - Python 3.9/3.10
     import tomli as tomllib
 
-#: controller ``type`` names and their config type names (in the arm's family of classes)
-CONTROLLER_TYPES = {"pd": "PDConfig", "hybrid": "HybridConfig"}
+#: controller ``type`` names and their config type names (in the arm's family of classes), from
+#: neurocore.registry
+CONTROLLER_TYPES = {key: t.config for key, t in registry.CONTROLLER_TYPES.items()}
 #: reference ``kind`` names: type name, constructor arguments, the attribute each is read from
 REFERENCE_KINDS = {
     "sinusoid": ("SinusoidReference", {"amplitude": "amplitude", "frequency": "frequency",

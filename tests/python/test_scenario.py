@@ -317,3 +317,45 @@ def test_mypy_catches_a_misspelt_controller_name(tmp_path):
     errors = [line for line in done.stdout.splitlines() if ": error:" in line]
     assert [line.split(":")[1] for line in errors] == ["3", "4", "5"], done.stdout
     assert "'hybird'" in errors[0] and '"paper"' in errors[0]
+
+
+def test_paper_takes_a_controller_config_as_a_field():
+    """Scenario.paper(kind, controller=cfg) raised 'got multiple values for argument
+    controller' (issue 21): the kind is positional, controller= the config that replaces it."""
+    cfg = nc.HybridConfig(k=7.0, delta=0.02)
+    s = nc.Scenario.paper("hybrid", controller=cfg, duration=1.0)
+    assert s.controller == cfg and s.name == "hybrid" and s.sim.duration == 1.0
+    cfg.k = 1.0  # the scenario holds its own copy
+    assert s.controller.k == 7.0
+    assert nc.Scenario.paper(controller="pd") == nc.Scenario.paper("pd")  # the kind by keyword
+    with pytest.raises(ValueError, match="controller must be one of"):
+        nc.Scenario.paper(controller="lqr")
+
+
+def test_registry_names_every_bound_controller():
+    """Each bound controller class and its config are one CONTROLLER_TYPES entry, and each
+    kind of Scenario.paper names one: found from the modules, not from a list kept here."""
+    from neurocore import _core, registry
+    from neurocore._core import njoint
+
+    for module in (_core, njoint):
+        bound = {name for name, cls in vars(module).items() if isinstance(cls, type)
+                 and issubclass(cls, module.Controller) and cls is not module.Controller}
+        assert bound == {t.controller for t in registry.CONTROLLER_TYPES.values()}
+        for t in registry.CONTROLLER_TYPES.values():
+            assert t.config == t.controller.replace("Controller", "Config")
+            assert registry.type_of(getattr(module, t.config)(*(() if module is _core else (3,))))\
+                is t
+    assert set(registry.KINDS) == set(scenario_module_kinds())
+    for kind in registry.KINDS.values():
+        assert kind.type in registry.CONTROLLER_TYPES
+        built = nc.Scenario.paper(kind.name).build()[2]
+        assert type(built).__name__ == registry.CONTROLLER_TYPES[kind.type].controller
+    with pytest.raises(TypeError, match="a controller config must be one of PDConfig"):
+        registry.type_of(nc.SimConfig())
+
+
+def scenario_module_kinds():
+    from neurocore import scenario as scenario_module
+
+    return scenario_module.PAPER_CONTROLLERS
