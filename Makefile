@@ -116,7 +116,7 @@ $(VENV)/.deps: pyproject.toml Makefile | system-deps
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install -q "scikit-build-core>=0.11" "pybind11>=2.12" "cmeel-eigen>=3.4,<3.5" \
 	  numpy matplotlib tomli-w pytest scipy hypothesis tqdm pandas xarray "dask[distributed]" ruff \
-	  mypy $(ROBOT_PACKAGES)
+	  mypy pybind11-stubgen $(ROBOT_PACKAGES)
 	touch $@
 
 # Rebuilt only when a source file changed; the CMake build tree in build/ makes it incremental.
@@ -136,18 +136,12 @@ build/bench/.configured: CMakeLists.txt $(VENV)/.deps | system-deps
 	  -DPython_EXECUTABLE=$(abspath $(VPY))
 	touch $@
 
-# Regenerates the extension's type stubs after a binding change (commit the result). _core has a
-# submodule, njoint, so its stubs are a package: python/neurocore/_core/{__init__,njoint}.pyi.
+# Regenerates the extensions' type stubs after a binding change (commit the result; the tests
+# fail while the committed stubs differ from what the build generates: tests/python/test_stubs.py).
 stubs: $(VENV)/.installed
-	$(VPY) -m pip install -q pybind11-stubgen
-	rm -rf build/stubs/neurocore/_core
-	$(VENV)/bin/pybind11-stubgen neurocore._core -o build/stubs
-	$(VPY) bindings/stub_signatures.py build/stubs/neurocore/_core/__init__.pyi \
-	  build/stubs/neurocore/_core/njoint.pyi
-	mkdir -p python/neurocore/_core
-	cp build/stubs/neurocore/_core/__init__.pyi build/stubs/neurocore/_core/njoint.pyi python/neurocore/_core/
-	if $(VPY) -c 'import neurocore._robot'; then $(VENV)/bin/pybind11-stubgen neurocore._robot -o build/stubs \
-	  && cp build/stubs/neurocore/_robot.pyi python/neurocore/_robot.pyi; fi
+	rm -rf build/stubs && mkdir -p build/stubs
+	$(VPY) bindings/stub_signatures.py --generate build/stubs > build/stubs/files.txt
+	cd build/stubs && cp --parents $$(cat files.txt) ../../python/
 
 clean:
 	rm -rf build $(VENV) $(OUT)

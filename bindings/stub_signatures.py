@@ -9,6 +9,9 @@ default value. `make stubs` runs it after pybind11-stubgen on both stub files of
 
     python bindings/stub_signatures.py build/stubs/neurocore/_core/__init__.pyi \
         build/stubs/neurocore/_core/njoint.pyi
+
+or, the whole of `make stubs` (pybind11-stubgen on every extension module, then this), into a
+folder: ``python bindings/stub_signatures.py --generate build/stubs``.
 """
 
 from __future__ import annotations
@@ -72,7 +75,7 @@ def rewrite(path: str) -> None:
     if done == 0:
         raise SystemExit(f"{stub}: no keyword constructor found: has the stub format changed?")
     stub.write_text("".join(blocks))
-    print(f"{stub}: {done} keyword constructors with their fields")
+    print(f"{stub}: {done} keyword constructors with their fields", file=sys.stderr)
 
 
 def main(*paths: str) -> None:
@@ -80,5 +83,35 @@ def main(*paths: str) -> None:
         rewrite(path)
 
 
+#: the stub files of the package, relative to python/: what `make stubs` writes and the tests
+#: compare (tests/python/test_stubs.py)
+STUB_FILES = ("neurocore/_core/__init__.pyi", "neurocore/_core/njoint.pyi", "neurocore/_robot.pyi")
+
+
+def generate(out: Path) -> list:
+    """Runs pybind11-stubgen on the installed extension modules into ``out`` and gives the
+    keyword constructors their signatures; returns the stub files written (relative to out;
+    _robot's only when neurocore was built with it)."""
+    import importlib
+    import subprocess
+
+    def stubgen(module: str) -> None:
+        subprocess.run([sys.executable, "-m", "pybind11_stubgen", module, "-o", str(out)],
+                       check=True, capture_output=True, text=True)
+
+    stubgen("neurocore._core")
+    main(*(str(out / name) for name in STUB_FILES[:2]))
+    written = list(STUB_FILES[:2])
+    try:
+        importlib.import_module("neurocore._robot")
+    except ImportError:
+        return written
+    stubgen("neurocore._robot")
+    return written + [STUB_FILES[2]]
+
+
 if __name__ == "__main__":
-    main(*sys.argv[1:])
+    if sys.argv[1:2] == ["--generate"]:  # make stubs: python stub_signatures.py --generate DIR
+        print("\n".join(generate(Path(sys.argv[2]))))
+    else:
+        main(*sys.argv[1:])
