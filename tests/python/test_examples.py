@@ -66,3 +66,17 @@ def test_per_tick_control_matches_the_cpp_loop(tmp_path):
     found = re.findall(r"(step_into|step_buffer): 2000 ticks, .* simulate\(\): (\S+) rad", out)
     assert [m for m, _ in found] == ["step_into", "step_buffer"], out
     assert all(float(d) <= 1e-12 for _, d in found), out
+
+
+def test_numpy_plant_loop(tmp_path):
+    """A controller driving a plant that is not neurocore's: PD's steady-state error on the
+    loaded joints is the closed form -g0 / kp, and the hybrid tracks the paper's sinusoid."""
+    out = run("numpy_plant_loop.py", "--duration", 10.0, cwd=tmp_path)
+    lists = re.search(r"error: \[(.*)\] rad, predicted -g0/kp: \[(.*)\] rad", out)
+    measured, predicted = (np.array(json.loads(f"[{g}]")) for g in lists.groups())
+    np.testing.assert_allclose(measured, predicted, rtol=1e-3)
+    assert np.all(np.abs(predicted) > 1e-2)  # the load is felt: the check is not 0 == 0
+    rms = float(re.search(r"hybrid rms tracking error over the second half: (\S+) rad",
+                          out).group(1))
+    assert rms < 0.02  # the paper's hybrid on its own arm: about 2e-3 rad after 5 s
+    assert re.search(r"controller call: \d+\.\d+ us a tick", out)
