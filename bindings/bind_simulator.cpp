@@ -5,6 +5,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -135,6 +136,59 @@ void refuse_shared_identifier(const Owner* owner, const Identifier* observer) {
         "observer must be a DnnIdentifier of its own");
 }
 
+// A plant written in Python: a subclass of neurocore.njoint.Plant that calls
+// Plant.__init__(self, n_joints) and defines step(q, qd, tau, dt) -> (q, qd), the state after
+// dt with tau held. simulate() calls it every tick from its worker thread, taking the GIL for
+// the call (so it costs microseconds a tick, not nanoseconds, and allocates: a Python plant
+// is for trying a model, not for the real-time path). A result of the wrong size or not
+// finite is a plant fault, which ends the run as for any plant; an exception raised by step()
+// ends it too and is raised again by simulate().
+class PythonPlant : public PlantT<Dynamic> {
+ public:
+  explicit PythonPlant(Eigen::Index n) : n_(n) {
+    if (n < 1)
+      throw py::value_error("Plant.n_joints: expected at least 1, got " + std::to_string(n));
+  }
+  Eigen::Index joints() const noexcept override { return n_; }
+  Status step(PlantStateT<Dynamic>& x, const VectorX& tau, double dt,
+              Integrator) noexcept override {
+    if (error_) return Status::plant_fault;  // the run is ending: no more calls
+    py::gil_scoped_acquire gil;
+    try {
+      const py::function step = py::get_override(static_cast<const PlantT<Dynamic>*>(this), "step");
+      if (!step) throw py::type_error("a Python Plant must define step(q, qd, tau, dt)");
+      const py::tuple next = step(x.q, x.qd, tau, dt);
+      if (next.size() != 2) throw py::value_error("Plant.step must return (q, qd)");
+      const auto q = next[0].cast<VectorX>(), qd = next[1].cast<VectorX>();
+      if (q.size() != n_ || qd.size() != n_ || !q.allFinite() || !qd.allFinite())
+        return Status::plant_fault;  // x kept, as every plant does
+      x.q = q;
+      x.qd = qd;
+      return Status::ok;
+    } catch (py::error_already_set& e) {
+      error_ = std::make_unique<py::error_already_set>(std::move(e));
+    } catch (const py::builtin_exception& e) {  // TypeError, ValueError, ... as they are
+      e.set_error();
+      error_ = std::make_unique<py::error_already_set>();
+    } catch (const std::exception& e) {
+      PyErr_SetString(PyExc_RuntimeError, e.what());
+      error_ = std::make_unique<py::error_already_set>();
+    }
+    return Status::plant_fault;
+  }
+  // After a run, with the GIL held: raises what step() raised, once.
+  void raise_error() {
+    if (!error_) return;
+    const auto error = std::move(error_);
+    error->restore();
+    throw py::error_already_set();
+  }
+
+ private:
+  Eigen::Index n_;
+  std::unique_ptr<py::error_already_set> error_;
+};
+
 const char* kSimulateDoc =
     "Run the closed loop in C++ with the GIL released; returns SimLog. observer: a "
     "DnnIdentifier run beside the controller on the applied torque (identification under "
@@ -204,9 +258,15 @@ void bind_simulator(py::module_& m) {
         "(each raises RuntimeError). What sweep() calls on Ctrl-C.");
   } else {
     using Plant = PlantT<N>;
-    py::class_<Plant>(m, "Plant",
-                      "A simulated arm of n joints that simulate() can drive: neurocore.RobotArm "
-                      "(URDF robots, optional).")
+    py::class_<Plant, PythonPlant>(
+        m, "Plant",
+        "A simulated arm of n joints that simulate() can drive: neurocore.RobotArm (URDF "
+        "robots, optional), or a class of your own: subclass Plant, call "
+        "Plant.__init__(self, n_joints) and define step(q, qd, tau, dt) returning (q, qd), the "
+        "state after dt [s] with tau (n,) held. simulate() then calls it every tick (with the "
+        "GIL: microseconds a tick); a non-finite result ends the run as diverged, an exception "
+        "ends it and is raised again.")
+        .def(py::init<Eigen::Index>(), py::arg("n_joints"))
         .def_property_readonly(
             "n_joints", [](const Plant& p) { return static_cast<std::int64_t>(p.joints()); });
     m.def(
@@ -222,9 +282,11 @@ void bind_simulator(py::module_& m) {
               {owner ? &owner->identifier() : nullptr, "the controller's identifier"},
               {observer, "the observer"},
               {&plant, "the plant"}};
-          return run_interruptible([&](const std::atomic<bool>* stop) {
+          SimLog log = run_interruptible([&](const std::atomic<bool>* stop) {
             return simulate<N>(config, plant, controller, reference, observer, stop);
           });
+          if (auto* python = dynamic_cast<PythonPlant*>(&plant)) python->raise_error();
+          return log;
         },
         py::arg("config"), py::arg("plant"), py::arg("controller"), py::arg("reference"),
         py::arg("observer") = nullptr,

@@ -1024,8 +1024,10 @@ class SimConfig:
         """
 class Plant:
     """
-    A simulated arm of n joints that simulate() can drive: neurocore.RobotArm (URDF robots, optional).
+    A simulated arm of n joints that simulate() can drive: neurocore.RobotArm (URDF robots, optional), or a class of your own: subclass Plant, call Plant.__init__(self, n_joints) and define step(q, qd, tau, dt) returning (q, qd), the state after dt [s] with tau (n,) held. simulate() then calls it every tick (with the GIL: microseconds a tick); a non-finite result ends the run as diverged, an exception ends it and is raised again.
     """
+    def __init__(self, n_joints: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
     @property
     def n_joints(self) -> int:
         ...

@@ -1,0 +1,98 @@
+"""A plant written in Python (a subclass of njoint.Plant defining step) runs in the C++ loop of
+simulate(): the trajectory is the one a Python tick loop over the same plant and controller
+gives, and its failures end the run the way every plant's do."""
+
+import numpy as np
+import pytest
+
+from neurocore import njoint as nj
+
+INERTIA = np.array([0.8, 0.3, 1.2])
+DAMPING = np.array([0.5, 0.2, 0.1])
+LOAD = np.array([2.0, -1.0, 0.5])
+
+
+class LoadedJoints(nj.Plant):
+    """I q'' + b q' + g0 = tau per joint, semi-implicit Euler."""
+
+    def __init__(self):
+        super().__init__(3)
+        self.calls = 0
+
+    def step(self, q, qd, tau, dt):
+        self.calls += 1
+        qd = qd + dt * (tau - DAMPING * qd - LOAD) / INERTIA
+        return q + dt * qd, qd
+
+
+def test_a_python_plant_runs_in_simulate_as_in_a_python_loop():
+    plant, pd = LoadedJoints(), nj.PDConfig(3)
+    reference = nj.ConstantReference([0.5, -0.25, 1.0])
+    config = nj.SimConfig(3, duration=0.5, log_every=1)
+    log = nj.simulate(config, plant, nj.PDController(pd), reference)
+    assert plant.calls == log.ticks == config.steps and not log.diverged
+
+    controller, q, qd = nj.PDController(pd), np.zeros(3), np.zeros(3)
+    for k in range(config.steps):
+        np.testing.assert_array_equal(log.q[k], q)
+        tau = controller.step(q, qd, reference.sample(k * config.dt), config.dt).tau
+        np.testing.assert_array_equal(log.tau[k], tau)
+        q, qd = LoadedJoints().step(q, qd, tau, config.dt)
+
+
+def test_a_python_plant_settles_where_the_closed_form_says():
+    """At rest under PD, tau = g0 = -kp e: e = -g0 / kp (an independent derivation)."""
+    pd = nj.PDConfig(3)
+    reference = nj.ConstantReference([0.5, -0.25, 1.0])
+    log = nj.simulate(nj.SimConfig(3, duration=20.0, log_every=1000), LoadedJoints(),
+                      nj.PDController(pd), reference)
+    np.testing.assert_allclose(log.q[-1] - reference.value, -LOAD / pd.kp, rtol=1e-4)
+
+
+class Failing(nj.Plant):
+    def __init__(self, result, fail_at=3):
+        super().__init__(3)
+        self.result, self.fail_at, self.calls = result, fail_at, 0
+
+    def step(self, q, qd, tau, dt):
+        self.calls += 1
+        if self.calls < self.fail_at:
+            return q, qd
+        if isinstance(self.result, Exception):
+            raise self.result
+        return self.result
+
+
+def _run(plant):
+    return nj.simulate(nj.SimConfig(3, duration=0.01), plant, nj.PDController(nj.PDConfig(3)),
+                       nj.ConstantReference([0.0] * 3))
+
+
+def test_an_exception_in_step_ends_the_run_and_is_raised_again():
+    plant = Failing(ZeroDivisionError("my model divided by zero"))
+    with pytest.raises(ZeroDivisionError, match="my model divided by zero"):
+        _run(plant)
+    assert plant.calls == 3  # no call after the one that raised
+
+
+@pytest.mark.parametrize("result", [
+    (np.full(3, np.nan), np.zeros(3)),  # not finite
+    (np.zeros(2), np.zeros(3)),  # wrong size
+])
+def test_a_bad_state_from_step_is_a_plant_fault(result):
+    plant = Failing(result)
+    log = _run(plant)
+    assert log.diverged and log.ticks == 3 and plant.calls == 3
+    assert log.flag_ticks["plant_fault"] == 1
+
+
+def test_a_python_plant_needs_its_joint_count():
+    with pytest.raises(ValueError, match="n_joints: expected at least 1, got 0"):
+        nj.Plant(0)
+
+    class NoStep(nj.Plant):
+        def __init__(self):
+            super().__init__(3)
+
+    with pytest.raises(TypeError, match=r"must define step\(q, qd, tau, dt\)"):
+        _run(NoStep())
