@@ -21,8 +21,23 @@ from interrupt import ctrl_c_after
 from robot_support import needs_data, needs_robots
 
 PAPER_FRICTION = dict(nu=[0.4, 0.4], kappa=[0.8, 0.8])  # TwoLinkArm()'s
-CONFIGS = ["IdentifierConfig", "SafetyConfig", "PDConfig", "HybridConfig", "ControlOutput",
-           "ReferenceSample", "Disturbance", "SimConfig"]
+def value_types(module) -> list:
+    """The classes of ``module`` bound as values of n joints (built with the joint count, pickled
+    as a dict of fields): found from the module, so that a new config is covered here unasked."""
+    found = []
+    for name, cls in sorted(vars(module).items()):
+        if not (isinstance(cls, type) and cls.__module__ == module.__name__):
+            continue
+        try:
+            state = cls(2).__getstate__()
+        except (TypeError, AttributeError):  # a reference, a controller: no (n) constructor
+            continue
+        if isinstance(state, dict) and "n_joints" in state:
+            found.append(name)
+    return found
+
+
+CONFIGS = value_types(_core.njoint)
 
 
 def fields(config) -> dict:
@@ -108,8 +123,15 @@ ARRAY_FIELDS = [pytest.param(name, key, value.shape, id=f"{name}.{key}")
 
 
 def test_the_array_field_list_covers_every_config():
-    assert {p.values[0] for p in ARRAY_FIELDS} == set(CONFIGS) - {"PDConfig"}
-    assert len(ARRAY_FIELDS) == 32  # 13 + Qc + 2 + 4 + 3 + 5 + 4
+    # the discovery finds what the bindings have (a list kept here would miss a new one)...
+    assert {"IdentifierConfig", "SafetyConfig", "PDConfig", "HybridConfig", "ControlOutput",
+            "ReferenceSample", "Disturbance", "SimConfig"} <= set(CONFIGS)
+    # ...and every config with a vector or matrix field has each of them in the list
+    for name in CONFIGS:
+        arrays = {k for k, v in fields(getattr(nj, name)(6)).items()
+                  if isinstance(v, np.ndarray)}
+        assert arrays == {p.values[1] for p in ARRAY_FIELDS if p.values[0] == name}
+        assert arrays or name == "PDConfig"  # kp, kd and a nested safety: no array of its own
 
 
 @pytest.mark.parametrize("name, key, shape", ARRAY_FIELDS)
