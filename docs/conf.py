@@ -26,6 +26,12 @@ exclude_patterns = []
 myst_enable_extensions = ["dollarmath", "amsmath"]
 myst_heading_anchors = 3
 
+# RobotArm is optional (built with Pinocchio): without it the page keeps its place, empty
+try:
+    import neurocore._robot  # noqa: F401
+except ImportError:
+    autodoc_mock_imports = ["neurocore._robot"]
+
 autodoc_member_order = "bysource"
 autodoc_default_options = {"members": True, "undoc-members": True}
 autodoc_typehints = "signature"
