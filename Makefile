@@ -116,7 +116,7 @@ $(VENV)/.deps: pyproject.toml Makefile | system-deps
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install -q "scikit-build-core>=0.11" "pybind11>=2.12" "cmeel-eigen>=3.4,<3.5" \
 	  numpy matplotlib tomli-w pytest scipy hypothesis tqdm pandas xarray "dask[distributed]" ruff \
-	  mypy pybind11-stubgen $(ROBOT_PACKAGES)
+	  mypy "pybind11-stubgen==3.0.0" $(ROBOT_PACKAGES)
 	touch $@
 
 # Rebuilt only when a source file changed; the CMake build tree in build/ makes it incremental.
