@@ -1,3 +1,4 @@
+#include "either.hpp"
 #include "fields.hpp"
 #include "neurocore/two_link_arm.hpp"
 
@@ -23,31 +24,42 @@ void bind_arm(py::module_& m) {
 
   value_type<ArmState>(m, "ArmState", "Arm state x = (q, q'): q (2,) [rad], qd (2,) [rad/s].",
                        field("q", &ArmState::q), field("qd", &ArmState::qd));
+}
 
-  py::class_<TwoLinkArm>(m, "TwoLinkArm",
-                         "Planar two-link arm M(q) q'' + V(q, q') q' + G(q) + F(q') = tau.")
+namespace {
+// A const member function of TwoLinkArm as a method of the bound TwoLinkPlant.
+template <class R, class... A>
+auto on_arm(R (TwoLinkArm::*f)(A...) const noexcept) {
+  return [f](const TwoLinkPlant& p, A... a) -> R { return (p.arm().*f)(a...); };
+}
+}  // namespace
+
+// After bind_simulator, which binds its base neurocore.Plant.
+void bind_two_link_arm(py::module_& m) {
+  using Step = Status (TwoLinkArm::*)(ArmState&, const Vector2&, double, Integrator) const noexcept;
+  py::class_<TwoLinkPlant, PlantT<Dynamic>>(
+      m, "TwoLinkArm",
+      "Planar two-link arm M(q) q'' + V(q, q') q' + G(q) + F(q') = tau: a neurocore.Plant of "
+      "two joints, which simulate() steps directly (the fixed-size loop).")
       .def(py::init<const ArmParams&>(), py::arg_v("params", ArmParams{}, "ArmParams()"))
       .def_property_readonly(
-          "params", [](const TwoLinkArm& a) { return a.params(); },
+          "params", [](const TwoLinkPlant& a) { return a.arm().params(); },
           "A copy of the parameters the arm was built with: changing it changes nothing.")
-      .def("mass_matrix", &TwoLinkArm::mass_matrix, py::arg("q"), "M(q), (2, 2).")
-      .def("coriolis_matrix", &TwoLinkArm::coriolis_matrix, py::arg("q"), py::arg("qd"),
+      .def("mass_matrix", on_arm(&TwoLinkArm::mass_matrix), py::arg("q"), "M(q), (2, 2).")
+      .def("coriolis_matrix", on_arm(&TwoLinkArm::coriolis_matrix), py::arg("q"), py::arg("qd"),
            "V(q, q'), (2, 2), the paper's centripetal-Coriolis matrix.")
-      .def("gravity", &TwoLinkArm::gravity, py::arg("q"), "G(q), (2,) [N m].")
-      .def("friction", &TwoLinkArm::friction, py::arg("qd"), "F(q'), (2,) [N m].")
-      .def("forward_dynamics", &TwoLinkArm::forward_dynamics, py::arg("q"), py::arg("qd"),
+      .def("gravity", on_arm(&TwoLinkArm::gravity), py::arg("q"), "G(q), (2,) [N m].")
+      .def("friction", on_arm(&TwoLinkArm::friction), py::arg("qd"), "F(q'), (2,) [N m].")
+      .def("forward_dynamics", on_arm(&TwoLinkArm::forward_dynamics), py::arg("q"), py::arg("qd"),
            py::arg("tau"), "q'' (2,) [rad/s^2] for torque tau (2,) [N m].")
-      .def("inverse_dynamics", &TwoLinkArm::inverse_dynamics, py::arg("q"), py::arg("qd"),
+      .def("inverse_dynamics", on_arm(&TwoLinkArm::inverse_dynamics), py::arg("q"), py::arg("qd"),
            py::arg("qdd"), "tau (2,) [N m] that produces q''.")
-      .def("kinetic_energy", &TwoLinkArm::kinetic_energy, py::arg("q"), py::arg("qd"))
-      .def("potential_energy", &TwoLinkArm::potential_energy, py::arg("q"))
-      .def("energy", &TwoLinkArm::energy, py::arg("q"), py::arg("qd"),
+      .def("kinetic_energy", on_arm(&TwoLinkArm::kinetic_energy), py::arg("q"), py::arg("qd"))
+      .def("potential_energy", on_arm(&TwoLinkArm::potential_energy), py::arg("q"))
+      .def("energy", on_arm(&TwoLinkArm::energy), py::arg("q"), py::arg("qd"),
            "Kinetic plus potential energy [J].")
-      .def("step",
-           static_cast<Status (TwoLinkArm::*)(ArmState&, const Vector2&, double, Integrator)
-                           const noexcept>(&TwoLinkArm::step),
-           py::arg("state"), py::arg("tau"), py::arg("dt"),
-           py::arg_v("method", Integrator::rk4, "Integrator.rk4"),
+      .def("step", on_arm(static_cast<Step>(&TwoLinkArm::step)), py::arg("state"), py::arg("tau"),
+           py::arg("dt"), py::arg_v("method", Integrator::rk4, "Integrator.rk4"),
            "Advances state (ArmState, in place) by dt [s] with tau (2,) held; returns Status. "
            "On a non-finite result the state is kept and Status.plant_fault returned.")
       .def("__repr__", [](const py::object& self) {

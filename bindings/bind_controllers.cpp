@@ -1,5 +1,6 @@
 #include <pybind11/numpy.h>
 
+#include "either.hpp"
 #include "fields.hpp"
 #include "in_use.hpp"
 #include "joints.hpp"
@@ -57,68 +58,74 @@ void expect_sample(const Sample& ref, Eigen::Index n) {
 }
 }  // namespace
 
+// One tick of step_buffer on a controller of either instantiation: the flat inputs
+// [q, qd, q*, q*', q*'', dt] of n joints each and the torque written into tau.
 template <int N>
-void bind_controllers(py::module_& m) {
-  if constexpr (N == 2) {  // the enums once, in neurocore._core
-    py::enum_<FaultTorque>(m, "FaultTorque", "Torque output on a fault tick.")
-        .value("hold_last", FaultTorque::hold_last, "repeat the last valid torque")
-        .value("zero", FaultTorque::zero, "command zero torque");
-    py::enum_<SwitchingLaw>(m, "SwitchingLaw", "Sliding-mode switching function of u2.")
-        .value("boundary_layer", SwitchingLaw::boundary_layer, "sat(Delta*/delta), eq. (35)")
-        .value("sign", SwitchingLaw::sign, "sign(Delta*), eq. (34)");
-    py::enum_<U1Regressor>(m, "U1Regressor", "Which sigma the neural term W sigma of u1 uses.")
-        .value("identifier", U1Regressor::identifier,
-               "the identifier's own: sigma(xhat) parallel, sigma(qbar) series-parallel")
-        .value("xhat", U1Regressor::xhat, "sigma(xhat) for either structure, as printed");
+int step_buffer_of(ControllerT<N>& c, Eigen::Index n, const double* x, double* t) {
+  Workspace<N> local;
+  Workspace<N>& w = workspace(local, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    w.q[i] = x[i];
+    w.qd[i] = x[n + i];
+    w.ref.q[i] = x[2 * n + i];
+    w.ref.qd[i] = x[3 * n + i];
+    w.ref.qdd[i] = x[4 * n + i];
   }
+  c.step_into(w.q, w.qd, w.ref, x[5 * n], w.out);
+  for (Eigen::Index i = 0; i < n; ++i) t[i] = w.out.tau[i];
+  return static_cast<int>(w.out.status);
+}
+
+void bind_controllers(py::module_& m) {
+  py::enum_<FaultTorque>(m, "FaultTorque", "Torque output on a fault tick.")
+      .value("hold_last", FaultTorque::hold_last, "repeat the last valid torque")
+      .value("zero", FaultTorque::zero, "command zero torque");
+  py::enum_<SwitchingLaw>(m, "SwitchingLaw", "Sliding-mode switching function of u2.")
+      .value("boundary_layer", SwitchingLaw::boundary_layer, "sat(Delta*/delta), eq. (35)")
+      .value("sign", SwitchingLaw::sign, "sign(Delta*), eq. (34)");
+  py::enum_<U1Regressor>(m, "U1Regressor", "Which sigma the neural term W sigma of u1 uses.")
+      .value("identifier", U1Regressor::identifier,
+             "the identifier's own: sigma(xhat) parallel, sigma(qbar) series-parallel")
+      .value("xhat", U1Regressor::xhat, "sigma(xhat) for either structure, as printed");
+  constexpr int N = Dynamic;
   using Safety = SafetyConfigT<N>;
   using Output = ControlOutputT<N>;
   using PD = PDConfigT<N>;
   using Hybrid = HybridConfigT<N>;
-  using Controller = ControllerT<N>;
+  using Controller = AnyController;
   using Sample = ReferenceSampleT<N>;
   using Vec = Vector<N>;
 
   value_type<Safety>(
       m, "SafetyConfig",
-      sized_doc<N>(
-          "Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (abs(q), abs(q') "
-          "above it count as faults), the fault torque policy, and the fault timeout: after "
-          "max_hold_ticks "
-          "consecutive fault ticks the controller commands safe_torque (2,) [N m] and latches "
-          "Status.fault_timeout until recovery_ticks consecutive valid ticks or reset().")
-          .c_str(),
+      "Torque limits torque_limit (n,) [N m] (inf = off), measurement_bound (abs(q), abs(q') "
+      "above it count as faults), the fault torque policy, and the fault timeout: after "
+      "max_hold_ticks consecutive fault ticks the controller commands safe_torque (n,) [N m] "
+      "and latches Status.fault_timeout until recovery_ticks consecutive valid ticks or reset().",
       field("torque_limit", &Safety::torque_limit),
       field("measurement_bound", &Safety::measurement_bound),
       field("fault_torque", &Safety::fault_torque),
       field("max_hold_ticks", &Safety::max_hold_ticks), field("safe_torque", &Safety::safe_torque),
       field("recovery_ticks", &Safety::recovery_ticks));
-  value_type<Output>(
-      m, "ControlOutput",
-      sized_doc<N>("One tick's output: tau, u1, u2, delta_star (2,) and status.").c_str(),
-      field("tau", &Output::tau), field("u1", &Output::u1), field("u2", &Output::u2),
-      field("delta_star", &Output::delta_star), field("status", &Output::status));
+  value_type<Output>(m, "ControlOutput",
+                     "One tick's output: tau, u1, u2, delta_star (n,) and status.",
+                     field("tau", &Output::tau), field("u1", &Output::u1), field("u2", &Output::u2),
+                     field("delta_star", &Output::delta_star), field("status", &Output::status));
   value_type<PD>(m, "PDConfig", "PD baseline of eq. (36): kp, kd, safety.", field("kp", &PD::kp),
                  field("kd", &PD::kd), field("safety", &PD::safety));
   value_type<Hybrid>(
       m, "HybridConfig",
-      sized_doc<N>("Hybrid neuro / sliding-mode controller (theory §4): identifier, k, delta, Qc "
-                   "(2, 2), switching, learning (False: K_bar = 0), neural_term (False: sliding "
-                   "mode alone), u1_regressor (the sigma of u1's W sigma: U1Regressor), safety.")
-          .c_str(),
+      "Hybrid neuro / sliding-mode controller (theory §4): identifier, k, delta, Qc (n, n), "
+      "switching, learning (False: K_bar = 0), neural_term (False: sliding mode alone), "
+      "u1_regressor (the sigma of u1's W sigma: U1Regressor), safety.",
       field("identifier", &Hybrid::identifier), field("k", &Hybrid::k),
       field("delta", &Hybrid::delta), field("Qc", &Hybrid::Qc),
       field("switching", &Hybrid::switching), field("learning", &Hybrid::learning),
       field("neural_term", &Hybrid::neural_term), field("safety", &Hybrid::safety),
       field("u1_regressor", &Hybrid::u1_regressor));
 
-  const std::string inputs_doc =
-      N == Dynamic ? "Fastest per-tick call: inputs (5n+1,) = [q (n values), qd, q*, q*', q*'', "
-                     "dt]; writes the torque into tau (n,) and returns the Status bits as int."
-                   : "Fastest per-tick call: inputs (11,) = [q1, q2, qd1, qd2, q*1, q*2, q*'1, "
-                     "q*'2, q*''1, q*''2, dt]; writes the torque into tau (2,) and returns the "
-                     "Status bits as int.";
-  py::class_<Controller>(m, "Controller", "A per-tick controller.")
+  // the fixed-size controller for two joints, the Dynamic one otherwise (either.hpp)
+  py::class_<Controller>(m, "Controller", "A per-tick controller of n joints.")
       .def(
           "step",
           [](Controller& c, const Vec& q, const Vec& qd, const Sample& ref, double dt) {
@@ -126,12 +133,15 @@ void bind_controllers(py::module_& m) {
             expect_size(q, c.joints(), "q");
             expect_size(qd, c.joints(), "qd");
             expect_sample(ref, c.joints());
-            return c.step(q, qd, ref, dt);
+            if (auto* any = c.any()) return any->step(q, qd, ref, dt);
+            ReferenceSampleT<2> ref2;
+            copy(ref2, ref);
+            Output out(2);
+            copy(out, c.two()->step(q, qd, ref2, dt));
+            return out;
           },
           py::arg("q"), py::arg("qd"), py::arg("ref"), py::arg("dt"),
-          sized_doc<N>("One tick: measured q, qd (2,), ReferenceSample ref, period dt [s] -> "
-                       "ControlOutput.")
-              .c_str())
+          "One tick: measured q, qd (n,), ReferenceSample ref, period dt [s] -> ControlOutput.")
       .def(
           "step_into",
           [](Controller& c, const Array& q, const Array& qd, const Sample& ref, double dt,
@@ -140,11 +150,20 @@ void bind_controllers(py::module_& m) {
             const Eigen::Index n = c.joints();
             expect_sample(ref, n);
             expect_size(out.tau, n, "out.tau");
-            Workspace<N> local;
-            Workspace<N>& w = workspace(local, n);
-            read_vector(q, n, "q", w.q);
-            read_vector(qd, n, "qd", w.qd);
-            c.step_into(w.q, w.qd, ref, dt, out);
+            if (auto* any = c.any()) {
+              Workspace<Dynamic> local;
+              Workspace<Dynamic>& w = workspace(local, n);
+              read_vector(q, n, "q", w.q);
+              read_vector(qd, n, "qd", w.qd);
+              any->step_into(w.q, w.qd, ref, dt, out);
+            } else {
+              Workspace<2> w;
+              read_vector(q, n, "q", w.q);
+              read_vector(qd, n, "qd", w.qd);
+              copy(w.ref, ref);
+              c.two()->step_into(w.q, w.qd, w.ref, dt, w.out);
+              copy(out, w.out);  // out is sized 2 already: no allocation
+            }
             return out.status;
           },
           py::arg("q"), py::arg("qd"), py::arg("ref"), py::arg("dt"), py::arg("out"),
@@ -163,60 +182,45 @@ void bind_controllers(py::module_& m) {
                 !tau.writeable() || !(tau.flags() & py::array::c_style))
               throw py::type_error("tau must be a writeable contiguous float64 array, shape (" +
                                    std::to_string(n) + ",)");
-            Workspace<N> local;
-            Workspace<N>& w = workspace(local, n);
-            const double* x = inputs.data();
-            for (Eigen::Index i = 0; i < n; ++i) {
-              w.q[i] = x[i];
-              w.qd[i] = x[n + i];
-              w.ref.q[i] = x[2 * n + i];
-              w.ref.qd[i] = x[3 * n + i];
-              w.ref.qdd[i] = x[4 * n + i];
-            }
-            c.step_into(w.q, w.qd, w.ref, x[5 * n], w.out);
             double* t = static_cast<double*>(tau.mutable_data());
-            for (Eigen::Index i = 0; i < n; ++i) t[i] = w.out.tau[i];
-            return static_cast<int>(w.out.status);
+            if (auto* two = c.two()) return step_buffer_of<2>(*two, 2, inputs.data(), t);
+            return step_buffer_of<Dynamic>(*c.any(), n, inputs.data(), t);
           },
-          py::arg("inputs"), py::arg("tau"), inputs_doc.c_str())
+          py::arg("inputs"), py::arg("tau"),
+          "Fastest per-tick call: inputs (5n+1,) = [q (n values), qd, q*, q*', q*'', dt]; writes "
+          "the torque into tau (n,) and returns the Status bits as int.")
       .def(
           "reset",
           [](Controller& c) {
             ensure_not_in_use(&c, "this controller");
-            c.reset();
+            if (auto* two = c.two())
+              two->reset();
+            else
+              c.any()->reset();
           },
           "Back to the initial state (identifier included); not while a simulate() runs it.")
       .def_property_readonly(
           "n_joints", [](const Controller& c) { return static_cast<std::int64_t>(c.joints()); });
 
-  py::class_<PDControllerT<N>, Controller> pd(m, "PDController",
-                                              "tau = -kp (q - q*) - kd (q' - q*').");
-  py::class_<HybridControllerT<N>, Controller> hybrid(
+  py::class_<AnyPD, Controller> pd(m, "PDController", "tau = -kp (q - q*) - kd (q' - q*').");
+  py::class_<AnyHybrid, Controller> hybrid(
       m, "HybridController",
       "u = u1 + u2: direct linearization on the DNN identifier plus a sliding-mode compensator.");
-  if constexpr (N == Dynamic) {  // no default config: the joint count has none
-    pd.def(py::init<const PD&>(), py::arg("config"));
-    hybrid.def(py::init<const Hybrid&>(), py::arg("config"));
-  } else {
-    pd.def(py::init<const PD&>(), py::arg_v("config", PD{}, "PDConfig()"));
-    hybrid.def(py::init<const Hybrid&>(), py::arg_v("config", Hybrid{}, "HybridConfig()"));
-  }
+  pd.def(py::init<const PD&>(), py::arg_v("config", PD(2), "PDConfig()"));
+  hybrid.def(py::init<const Hybrid&>(), py::arg_v("config", Hybrid(2), "HybridConfig()"));
   // copies: a write to a built controller's config would skip its validation (issue 20)
   pd.def_property_readonly(
-      "config", [](const PDControllerT<N>& c) { return c.config(); },
+      "config", [](const AnyPD& c) { return c.config(); },
       "A copy of the configuration the controller was built with: changing it changes nothing.");
   hybrid
       .def_property_readonly(
-          "config", [](const HybridControllerT<N>& c) { return c.config(); },
+          "config", [](const AnyHybrid& c) { return c.config(); },
           "A copy of the configuration the controller was built with: changing it changes "
           "nothing.")
-      .def_property_readonly("identifier", &HybridControllerT<N>::identifier,
-                             py::return_value_policy::reference_internal)
-      .def_property_readonly("Pc", &HybridControllerT<N>::Pc,
-                             sized_doc<N>("Pc (2, 2) of A^T Pc + Pc A = -Qc").c_str());
+      .def_property_readonly(
+          "identifier", [](const AnyHybrid& c) { return c.identifier(); },
+          py::return_value_policy::reference_internal)
+      .def_property_readonly("Pc", &AnyHybrid::Pc, "Pc (n, n) of A^T Pc + Pc A = -Qc");
 }
-
-template void bind_controllers<2>(py::module_&);
-template void bind_controllers<Dynamic>(py::module_&);
 
 }  // namespace neurocore::bind

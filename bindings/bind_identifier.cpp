@@ -1,3 +1,4 @@
+#include "either.hpp"
 #include "fields.hpp"
 #include "in_use.hpp"
 #include "joints.hpp"
@@ -5,26 +6,23 @@
 
 namespace neurocore::bind {
 
-template <int N>
 void bind_identifier(py::module_& m) {
-  if constexpr (N == 2) {  // the enums once, in neurocore._core
-    py::enum_<IdentifierStructure>(m, "IdentifierStructure",
-                                   "Which signal the identifier's sigma is evaluated on.")
-        .value("parallel", IdentifierStructure::parallel, "sigma(xhat): the paper's choice")
-        .value("series_parallel", IdentifierStructure::series_parallel, "sigma(qbar): Remark 2");
-    py::enum_<GainSource>(m, "GainSource", "Where the learning gain K_bar comes from.")
-        .value("direct", GainSource::direct, "K_bar as given (Remark 3)")
-        .value("solved", GainSource::solved, "K_bar = K P, P from Riccati / Lyapunov");
-  }
+  py::enum_<IdentifierStructure>(m, "IdentifierStructure",
+                                 "Which signal the identifier's sigma is evaluated on.")
+      .value("parallel", IdentifierStructure::parallel, "sigma(xhat): the paper's choice")
+      .value("series_parallel", IdentifierStructure::series_parallel, "sigma(qbar): Remark 2");
+  py::enum_<GainSource>(m, "GainSource", "Where the learning gain K_bar comes from.")
+      .value("direct", GainSource::direct, "K_bar as given (Remark 3)")
+      .value("solved", GainSource::solved, "K_bar = K P, P from Riccati / Lyapunov");
 
-  using C = IdentifierConfigT<N>;
-  using D = DnnIdentifierT<N>;
-  using Vec = Vector<N>;
+  using C = IdentifierConfigT<Dynamic>;
+  using D = AnyIdentifier;
+  using Vec = VectorX;
+  using VecOut = Eigen::VectorXd;
+  using MatOut = Eigen::MatrixXd;
   value_type<C>(m, "IdentifierConfig",
-                sized_doc<N>("Dynamic neural network identifier configuration (theory §3), paper "
-                             "defaults. Vectors (2,), matrices (2, 2). ``Lambda`` is the diagonal "
-                             "of Lambda in eq. (3).")
-                    .c_str(),
+                "Dynamic neural network identifier configuration (theory §3), paper defaults. "
+                "Vectors (n,), matrices (n, n). ``Lambda`` is the diagonal of Lambda in eq. (3).",
                 field("structure", &C::structure), field("A", &C::A), field("sigma_a", &C::sigma_a),
                 field("sigma_b", &C::sigma_b), field("sigma_c", &C::sigma_c),
                 field("Lambda", &C::Lambda), field("gain_source", &C::gain_source),
@@ -34,12 +32,11 @@ void bind_identifier(py::module_& m) {
                 field("leakage", &C::leakage), field("w_max", &C::w_max),
                 field("xhat_bound", &C::xhat_bound), field("w_bound", &C::w_bound));
 
+  // the fixed-size identifier for two joints, the Dynamic one otherwise (either.hpp)
   py::class_<D> cls(m, "DnnIdentifier",
-                    "Parallel / series-parallel DNN identifier with dead-zone learning.");
-  if constexpr (N == Dynamic)
-    cls.def(py::init<const C&>(), py::arg("config"));
-  else
-    cls.def(py::init<const C&>(), py::arg_v("config", C{}, "IdentifierConfig()"));
+                    "Parallel / series-parallel DNN identifier with dead-zone learning, of the "
+                    "config's joint count n.");
+  cls.def(py::init<const C&>(), py::arg_v("config", C(2), "IdentifierConfig()"));
   cls.def(
          "step",
          [](D& d, const Vec& q, const Vec& qd, const Vec& u, double dt, bool learn) {
@@ -47,46 +44,49 @@ void bind_identifier(py::module_& m) {
            expect_size(q, d.joints(), "q");
            expect_size(qd, d.joints(), "qd");
            expect_size(u, d.joints(), "u");
-           return d.step(q, qd, u, dt, learn);
+           if (auto* two = d.two()) return two->step(q, qd, u, dt, learn);
+           return d.any()->step(q, qd, u, dt, learn);
          },
          py::arg("q"), py::arg("qd"), py::arg("u"), py::arg("dt"), py::arg("learn") = true,
-         sized_doc<N>("One tick: measure(q, qd) then update(u, dt, learn). q [rad], qd [rad/s], "
-                      "applied input u [N m] (2,), dt [s]; returns Status.")
-             .c_str())
+         "One tick: measure(q, qd) then update(u, dt, learn). q [rad], qd [rad/s], applied "
+         "input u [N m] (n,), dt [s]; returns Status.")
       .def(
           "measure",
           [](D& d, const Vec& q, const Vec& qd) {
             ensure_not_in_use(&d, "this identifier");
             expect_size(q, d.joints(), "q");
             expect_size(qd, d.joints(), "qd");
-            return d.measure(q, qd);
+            if (auto* two = d.two()) return two->measure(q, qd);
+            return d.any()->measure(q, qd);
           },
           py::arg("q"), py::arg("qd"),
-          sized_doc<N>("Form qbar = qd + Lambda q (eq. 3) from the measurement (2,); returns "
-                       "Status.")
-              .c_str())
+          "Form qbar = qd + Lambda q (eq. 3) from the measurement (n,); returns Status.")
       .def(
           "update",
           [](D& d, const Vec& u, double dt, bool learn) {
             ensure_not_in_use(&d, "this identifier");
             expect_size(u, d.joints(), "u");
-            return d.update(u, dt, learn);
+            if (auto* two = d.two()) return two->update(u, dt, learn);
+            return d.any()->update(u, dt, learn);
           },
           py::arg("u"), py::arg("dt"), py::arg("learn") = true,
-          sized_doc<N>("Advance xhat and W by dt [s] from the last measured qbar and applied u "
-                       "(2,) [N m]; learn=False freezes W; returns Status.")
-              .c_str())
+          "Advance xhat and W by dt [s] from the last measured qbar and applied u (n,) [N m]; "
+          "learn=False freezes W; returns Status.")
       .def("reset",
            [](D& d) {
              ensure_not_in_use(&d, "this identifier");
-             d.reset();
+             d.visit([](auto& x) {
+               x.reset();
+               return 0;
+             });
            })
       .def(
           "qbar_of",
           [](const D& d, const Vec& q, const Vec& qd) {
             expect_size(q, d.joints(), "q");
             expect_size(qd, d.joints(), "qd");
-            return d.qbar_of(q, qd);
+            if (auto* two = d.two()) return VecOut(two->qbar_of(q, qd));
+            return VecOut(d.any()->qbar_of(q, qd));
           },
           py::arg("q"), py::arg("qd"),
           "qbar = qd + Lambda q (eq. 3) with this identifier's Lambda, without measuring.")
@@ -94,37 +94,60 @@ void bind_identifier(py::module_& m) {
           "sigma",
           [](const D& d, const Vec& z) {
             expect_size(z, d.joints(), "z");
-            return d.sigma(z);
+            if (auto* two = d.two()) return VecOut(two->sigma(z));
+            return VecOut(d.any()->sigma(z));
           },
-          py::arg("z"), sized_doc<N>("sigma(z) of eq. (6), (2,).").c_str())
-      .def("neural_term", &D::neural_term,
-           sized_doc<N>("W sigma at the current state (sigma of qbar for series-parallel), (2,).")
-               .c_str())
-      .def("neural_term_xhat", &D::neural_term_xhat,
-           sized_doc<N>("W sigma(xhat) whatever the structure, (2,): u1's neural term as the "
-                        "paper prints it (HybridConfig.u1_regressor = xhat).")
-               .c_str())
+          py::arg("z"), "sigma(z) of eq. (6), (n,).")
+      .def(
+          "neural_term",
+          [](const D& d) { return d.visit([](const auto& x) { return VecOut(x.neural_term()); }); },
+          "W sigma at the current state (sigma of qbar for series-parallel), (n,).")
+      .def(
+          "neural_term_xhat",
+          [](const D& d) {
+            return d.visit([](const auto& x) { return VecOut(x.neural_term_xhat()); });
+          },
+          "W sigma(xhat) whatever the structure, (n,): u1's neural term as the paper prints it "
+          "(HybridConfig.u1_regressor = xhat).")
       .def_property_readonly("n_joints",
                              [](const D& d) { return static_cast<std::int64_t>(d.joints()); })
-      .def_property_readonly("qbar", &D::qbar,
-                             sized_doc<N>("qbar = qd + Lambda q of the last measurement (2,) "
-                                          "[rad/s]")
-                                 .c_str())
-      .def_property_readonly("xhat", &D::xhat, sized_doc<N>("xhat (2,)").c_str())
-      .def_property_readonly("W", &D::W, sized_doc<N>("W (2, 2)").c_str())
-      .def_property_readonly("error", &D::error, "Delta = xhat - qbar of the last update")
-      .def_property_readonly("learning_active", &D::learning_active,
-                             "dead-zone flag s of the last step")
-      .def_property_readonly("dead_zone_threshold", &D::dead_zone_threshold)
-      .def_property_readonly("gain", &D::gain, sized_doc<N>("K_bar in use (2, 2)").c_str())
-      .def_property_readonly("P", &D::P, sized_doc<N>("Riccati / Lyapunov solution (2, 2)").c_str())
       .def_property_readonly(
-          "config", [](const D& d) { return d.config(); },
+          "qbar",
+          [](const D& d) { return d.visit([](const auto& x) { return VecOut(x.qbar()); }); },
+          "qbar = qd + Lambda q of the last measurement (n,) [rad/s]")
+      .def_property_readonly(
+          "xhat",
+          [](const D& d) { return d.visit([](const auto& x) { return VecOut(x.xhat()); }); },
+          "xhat (n,)")
+      .def_property_readonly(
+          "W", [](const D& d) { return d.visit([](const auto& x) { return MatOut(x.W()); }); },
+          "W (n, n)")
+      .def_property_readonly(
+          "error",
+          [](const D& d) { return d.visit([](const auto& x) { return VecOut(x.error()); }); },
+          "Delta = xhat - qbar of the last update")
+      .def_property_readonly(
+          "learning_active",
+          [](const D& d) { return d.visit([](const auto& x) { return x.learning_active(); }); },
+          "dead-zone flag s of the last step")
+      .def_property_readonly(
+          "dead_zone_threshold",
+          [](const D& d) { return d.visit([](const auto& x) { return x.dead_zone_threshold(); }); })
+      .def_property_readonly(
+          "gain",
+          [](const D& d) { return d.visit([](const auto& x) { return MatOut(x.gain()); }); },
+          "K_bar in use (n, n)")
+      .def_property_readonly(
+          "P", [](const D& d) { return d.visit([](const auto& x) { return MatOut(x.P()); }); },
+          "Riccati / Lyapunov solution (n, n)")
+      .def_property_readonly(
+          "config",
+          [](const D& d) {
+            if (auto* two = d.two()) return to_dynamic<IdentifierConfigT>(two->config());
+            return C(d.any()->config());
+          },
           "A copy of the configuration the identifier was built with: changing it changes "
           "nothing.");
 }
-
-template void bind_identifier<2>(py::module_&);
-template void bind_identifier<Dynamic>(py::module_&);
 
 }  // namespace neurocore::bind

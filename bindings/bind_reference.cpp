@@ -1,5 +1,7 @@
+#include <array>
 #include <memory>
 
+#include "either.hpp"
 #include "fields.hpp"
 #include "joints.hpp"
 #include "neurocore/reference.hpp"
@@ -7,13 +9,14 @@
 namespace neurocore::bind {
 
 namespace {
+using Vec = Eigen::VectorXd;
+using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 // References are immutable values: equal when their parameters are, hashable by them.
-template <int N>
-bool same(const Vector<N>& a, const Vector<N>& b) {
+bool same(const Vec& a, const Vec& b) {
   return a.size() == b.size() && (a.array() == b.array()).all();
 }
-template <int N>
-py::tuple floats(const Vector<N>& v) {
+py::tuple floats(const Vec& v) {
   py::tuple t(v.size());
   for (Eigen::Index i = 0; i < v.size(); ++i) t[i] = v[i];
   return t;
@@ -27,137 +30,171 @@ void value_semantics(py::class_<R, Base, std::shared_ptr<R>>& cls, Equal equal, 
       "__ne__", [equal](const R& a, const R& b) { return !equal(a, b); }, py::is_operator());
   cls.def("__hash__", [key](const R& r) { return py::hash(key(r)); });
 }
+
+// Vector v as the fixed-size Vector2 of a two-joint reference.
+Vector2 two(const Vec& v) {
+  return v;
+}
+
+using Sinusoid = AnyReferenceOf<SinusoidReferenceT>;
+using Constant = AnyReferenceOf<ConstantReferenceT>;
+using Sampled = AnyReferenceOf<SampledReferenceT>;
+
+// the fixed-size reference when every vector has two values, the Dynamic one otherwise (which
+// refuses sizes that disagree)
+Sinusoid make_sinusoid(const Vec& amplitude, const Vec& frequency, const Vec& phase,
+                       const Vec& offset) {
+  if (amplitude.size() == 2 && frequency.size() == 2 && phase.size() == 2 && offset.size() == 2)
+    return Sinusoid(SinusoidReferenceT<2>(two(amplitude), two(frequency), two(phase), two(offset)));
+  return Sinusoid(SinusoidReferenceT<Dynamic>(amplitude, frequency, phase, offset));
+}
+Constant make_constant(const Vec& q) {
+  if (q.size() == 2) return Constant(ConstantReferenceT<2>(two(q)));
+  return Constant(ConstantReferenceT<Dynamic>(q));
+}
+Sampled make_sampled(const Vec& t, const RowMat& q) {
+  std::vector<double> times(t.data(), t.data() + t.size());
+  if (q.cols() == 2) {
+    std::vector<Vector2> rows(static_cast<std::size_t>(q.rows()));
+    for (Eigen::Index i = 0; i < q.rows(); ++i) rows[i] = q.row(i).transpose();
+    return Sampled(SampledReferenceT<2>(std::move(times), std::move(rows)));
+  }
+  std::vector<VectorX> rows(static_cast<std::size_t>(q.rows()));
+  for (Eigen::Index i = 0; i < q.rows(); ++i) rows[i] = q.row(i).transpose();
+  return Sampled(SampledReferenceT<Dynamic>(std::move(times), std::move(rows)));
+}
 }  // namespace
 
-template <int N>
 void bind_reference(py::module_& m) {
-  using Vec = Vector<N>;
-  using Sample = ReferenceSampleT<N>;
-  using Reference = ReferenceT<N>;
-  using Sinusoid = SinusoidReferenceT<N>;
-  using Constant = ConstantReferenceT<N>;
-  using Sampled = SampledReferenceT<N>;
+  using Sample = ReferenceSampleT<Dynamic>;
 
-  value_type<Sample>(m, "ReferenceSample",
-                     sized_doc<N>("q*, q*', q*'' at one time: q, qd, qdd, each (2,).").c_str(),
+  value_type<Sample>(m, "ReferenceSample", "q*, q*', q*'' at one time: q, qd, qdd, each (n,).",
                      field("q", &Sample::q), field("qd", &Sample::qd), field("qdd", &Sample::qdd));
 
-  py::class_<Reference, std::shared_ptr<Reference>>(m, "Reference", "A reference trajectory.")
-      .def("sample", &Reference::sample, py::arg("t"), "q*, q*', q*'' at time t [s].")
+  py::class_<AnyReference, std::shared_ptr<AnyReference>>(m, "Reference",
+                                                          "A reference trajectory of n joints.")
+      .def("sample", &AnyReference::sample, py::arg("t"), "q*, q*', q*'' at time t [s].")
       .def_property_readonly(
-          "n_joints", [](const Reference& r) { return static_cast<std::int64_t>(r.joints()); });
+          "n_joints", [](const AnyReference& r) { return static_cast<std::int64_t>(r.joints()); });
 
-  py::class_<Sinusoid, Reference, std::shared_ptr<Sinusoid>> sinusoid(
+  auto vec = [](auto get) {
+    return
+        [get](const Sinusoid& r) { return r.visit([get](const auto& x) { return Vec(get(x)); }); };
+  };
+  py::class_<Sinusoid, AnyReference, std::shared_ptr<Sinusoid>> sinusoid(
       m, "SinusoidReference", "q*_i = offset_i + amplitude_i sin(frequency_i t + phase_i).");
   sinusoid
-      .def(py::init<const Vec&, const Vec&, const Vec&, const Vec&>(), py::arg("amplitude"),
-           py::arg("frequency"), py::arg("phase"), py::arg("offset"))
-      .def_static("paper", &Sinusoid::paper,
-                  N == Dynamic ? "The paper's q* = (sin t, cos t), two joints."
-                               : "The paper's q* = (sin t, cos t).")
-      .def_property_readonly("amplitude", &Sinusoid::amplitude)
-      .def_property_readonly("frequency", &Sinusoid::frequency)
-      .def_property_readonly("phase", &Sinusoid::phase)
-      .def_property_readonly("offset", &Sinusoid::offset)
+      .def(py::init(&make_sinusoid), py::arg("amplitude"), py::arg("frequency"), py::arg("phase"),
+           py::arg("offset"))
+      .def_static(
+          "paper", [] { return Sinusoid(SinusoidReferenceT<2>::paper()); },
+          "The paper's q* = (sin t, cos t), two joints.")
+      .def_property_readonly("amplitude", vec([](const auto& x) { return x.amplitude(); }))
+      .def_property_readonly("frequency", vec([](const auto& x) { return x.frequency(); }))
+      .def_property_readonly("phase", vec([](const auto& x) { return x.phase(); }))
+      .def_property_readonly("offset", vec([](const auto& x) { return x.offset(); }))
       .def(py::pickle(
-          [](const Sinusoid& r) {
-            return py::make_tuple(r.amplitude(), r.frequency(), r.phase(), r.offset());
+          [](const py::object& self) {
+            return py::make_tuple(self.attr("amplitude"), self.attr("frequency"),
+                                  self.attr("phase"), self.attr("offset"));
           },
           [](const py::tuple& s) {
-            return Sinusoid(s[0].cast<Vec>(), s[1].cast<Vec>(), s[2].cast<Vec>(), s[3].cast<Vec>());
+            return make_sinusoid(s[0].cast<Vec>(), s[1].cast<Vec>(), s[2].cast<Vec>(),
+                                 s[3].cast<Vec>());
           }))
-      .def("__repr__", [](const Sinusoid& r) {
-        auto f = [](const Vec& v) {
+      .def("__repr__", [](const py::object& self) {
+        auto f = [&self](const char* name) {
+          const Vec v = self.attr(name).cast<Vec>();
           std::string out = "[";
           for (Eigen::Index i = 0; i < v.size(); ++i)
             out += (i ? ", " : "") + py::repr(py::float_(v[i])).cast<std::string>();
           return out + "]";
         };
-        return "SinusoidReference(amplitude=" + f(r.amplitude()) +
-               ", frequency=" + f(r.frequency()) + ", phase=" + f(r.phase()) +
-               ", offset=" + f(r.offset()) + ")";
+        return "SinusoidReference(amplitude=" + f("amplitude") + ", frequency=" + f("frequency") +
+               ", phase=" + f("phase") + ", offset=" + f("offset") + ")";
       });
   document_fields(sinusoid, "SinusoidReference");
+  auto params = [](const Sinusoid& r) {
+    return r.visit([](const auto& x) {
+      return std::array<Vec, 4>{x.amplitude(), x.frequency(), x.phase(), x.offset()};
+    });
+  };
   value_semantics(
       sinusoid,
-      [](const Sinusoid& a, const Sinusoid& b) {
-        return same<N>(a.amplitude(), b.amplitude()) && same<N>(a.frequency(), b.frequency()) &&
-               same<N>(a.phase(), b.phase()) && same<N>(a.offset(), b.offset());
+      [params](const Sinusoid& a, const Sinusoid& b) {
+        const auto x = params(a), y = params(b);
+        return same(x[0], y[0]) && same(x[1], y[1]) && same(x[2], y[2]) && same(x[3], y[3]);
       },
-      [](const Sinusoid& r) {
-        return py::make_tuple(floats<N>(r.amplitude()), floats<N>(r.frequency()),
-                              floats<N>(r.phase()), floats<N>(r.offset()));
+      [params](const Sinusoid& r) {
+        const auto x = params(r);
+        return py::make_tuple(floats(x[0]), floats(x[1]), floats(x[2]), floats(x[3]));
       });
 
-  py::class_<Constant, Reference, std::shared_ptr<Constant>> constant(
-      m, "ConstantReference", sized_doc<N>("A set point q* (2,).").c_str());
-  constant.def(py::init<const Vec&>(), py::arg("q"))
-      .def_property_readonly("value", &Constant::value)
-      .def(py::pickle([](const Constant& r) { return py::make_tuple(r.value()); },
-                      [](const py::tuple& s) { return Constant(s[0].cast<Vec>()); }))
-      .def("__repr__", [](const Constant& r) {
+  auto value_of = [](const Constant& r) {
+    return r.visit([](const auto& x) { return Vec(x.value()); });
+  };
+  py::class_<Constant, AnyReference, std::shared_ptr<Constant>> constant(m, "ConstantReference",
+                                                                         "A set point q* (n,).");
+  constant.def(py::init(&make_constant), py::arg("q"))
+      .def_property_readonly("value", value_of)
+      .def(py::pickle([value_of](const Constant& r) { return py::make_tuple(value_of(r)); },
+                      [](const py::tuple& s) { return make_constant(s[0].cast<Vec>()); }))
+      .def("__repr__", [value_of](const Constant& r) {
+        const Vec v = value_of(r);
         std::string out = "ConstantReference(q=[";
-        for (Eigen::Index i = 0; i < r.value().size(); ++i)
-          out += (i ? ", " : "") + std::to_string(r.value()[i]);
+        for (Eigen::Index i = 0; i < v.size(); ++i) out += (i ? ", " : "") + std::to_string(v[i]);
         return out + "])";
       });
   document_fields(constant, "ConstantReference");
   value_semantics(
-      constant, [](const Constant& a, const Constant& b) { return same<N>(a.value(), b.value()); },
-      [](const Constant& r) { return floats<N>(r.value()); });
+      constant,
+      [value_of](const Constant& a, const Constant& b) { return same(value_of(a), value_of(b)); },
+      [value_of](const Constant& r) { return floats(value_of(r)); });
 
-  using RowMat = Eigen::Matrix<double, Eigen::Dynamic, N, Eigen::RowMajor>;
-  auto make_sampled = [](const Eigen::VectorXd& t, const RowMat& q) {
-    std::vector<Vec> rows(static_cast<std::size_t>(q.rows()));
-    for (Eigen::Index i = 0; i < q.rows(); ++i) rows[i] = q.row(i).transpose();
-    return Sampled(std::vector<double>(t.data(), t.data() + t.size()), std::move(rows));
+  auto times_of = [](const Sampled& r) { return r.visit([](const auto& x) { return x.times(); }); };
+  auto values_of = [](const Sampled& r) {
+    return r.visit([](const auto& x) {
+      RowMat q(x.values().size(), x.joints());
+      for (std::size_t i = 0; i < x.values().size(); ++i) q.row(i) = x.values()[i].transpose();
+      return q;
+    });
   };
-  py::class_<Sampled, Reference, std::shared_ptr<Sampled>> sampled(
+  py::class_<Sampled, AnyReference, std::shared_ptr<Sampled>> sampled(
       m, "SampledReference",
-      sized_doc<N>("Trajectory from samples t (N,) strictly increasing and q (N, 2), "
-                   "interpolated by a natural cubic spline; holds the end values outside "
-                   "[t[0], t[-1]].")
-          .c_str());
-  sampled.def(py::init(make_sampled), py::arg("t"), py::arg("q"))
-      .def_property_readonly("times",
-                             [](const Sampled& r) {
-                               return Eigen::Map<const Eigen::VectorXd>(
-                                   r.times().data(), static_cast<Eigen::Index>(r.times().size()));
-                             })
-      .def_property_readonly("values",
-                             [](const Sampled& r) {
-                               RowMat q(r.values().size(), r.joints());
-                               for (std::size_t i = 0; i < r.values().size(); ++i)
-                                 q.row(i) = r.values()[i].transpose();
-                               return q;
-                             })
+      "Trajectory from samples t (N,) strictly increasing and q (N, n), interpolated by a "
+      "natural cubic spline; holds the end values outside [t[0], t[-1]].");
+  sampled.def(py::init(&make_sampled), py::arg("t"), py::arg("q"))
+      .def_property_readonly(
+          "times",
+          [times_of](const Sampled& r) {
+            const std::vector<double> t = times_of(r);
+            return Vec(Eigen::Map<const Vec>(t.data(), static_cast<Eigen::Index>(t.size())));
+          })
+      .def_property_readonly("values", values_of)
       .def(py::pickle(
           [](const py::object& self) {
             return py::make_tuple(py::object(self.attr("times")), py::object(self.attr("values")));
           },
-          [make_sampled](const py::tuple& s) {
-            return make_sampled(s[0].cast<Eigen::VectorXd>(), s[1].cast<RowMat>());
-          }))
-      .def("__repr__", [](const Sampled& r) {
-        return "SampledReference(" + std::to_string(r.times().size()) + " samples, t in [" +
-               std::to_string(r.times().front()) + ", " + std::to_string(r.times().back()) + "])";
+          [](const py::tuple& s) { return make_sampled(s[0].cast<Vec>(), s[1].cast<RowMat>()); }))
+      .def("__repr__", [times_of](const Sampled& r) {
+        const std::vector<double> t = times_of(r);
+        return "SampledReference(" + std::to_string(t.size()) + " samples, t in [" +
+               std::to_string(t.front()) + ", " + std::to_string(t.back()) + "])";
       });
   document_fields(sampled, "SampledReference");
   value_semantics(
       sampled,
-      [](const Sampled& a, const Sampled& b) {
-        if (a.times() != b.times() || a.values().size() != b.values().size()) return false;
-        for (std::size_t i = 0; i < a.values().size(); ++i)
-          if (!same<N>(a.values()[i], b.values()[i])) return false;
-        return true;
+      [times_of, values_of](const Sampled& a, const Sampled& b) {
+        if (times_of(a) != times_of(b)) return false;
+        const RowMat x = values_of(a), y = values_of(b);
+        return x.rows() == y.rows() && x.cols() == y.cols() && (x.array() == y.array()).all();
       },
-      [](const Sampled& r) {  // the ends: equal references hash alike, cheaply
-        return py::make_tuple(r.times().size(), r.times().front(), r.times().back(),
-                              floats<N>(r.values().front()), floats<N>(r.values().back()));
+      [times_of, values_of](const Sampled& r) {  // the ends: equal references hash alike
+        const std::vector<double> t = times_of(r);
+        const RowMat q = values_of(r);
+        return py::make_tuple(t.size(), t.front(), t.back(), floats(q.row(0).transpose()),
+                              floats(q.row(q.rows() - 1).transpose()));
       });
 }
-
-template void bind_reference<2>(py::module_&);
-template void bind_reference<Dynamic>(py::module_&);
 
 }  // namespace neurocore::bind

@@ -80,7 +80,7 @@ PYBIND11_MODULE(_robot, m) {
   using namespace neurocore;
   using namespace neurocore::bind;
   m.doc() = "neurocore RobotArm: robots from URDF files simulated by Pinocchio (optional).";
-  py::module_::import("neurocore._core");  // also registers njoint.Plant, RobotArm's base
+  py::module_::import("neurocore._core");  // also registers neurocore.Plant, RobotArm's base
   m.attr("pinocchio_version") = RobotArm::pinocchio_version();
 
   value_type<RobotArmConfig>(
@@ -154,8 +154,8 @@ PYBIND11_MODULE(_robot, m) {
   py::class_<RobotArm, PlantT<Dynamic>>(
       m, "RobotArm", py::dynamic_attr(),
       "A fixed-base robot from a URDF, M(q) q'' + C(q, q') q' + G(q) + F(q') = tau, simulated "
-      "by Pinocchio with neurocore's friction F: a neurocore.njoint.Plant, which "
-      "neurocore.njoint.simulate() drives. Not for use by two threads at once (it owns one "
+      "by Pinocchio with neurocore's friction F: a neurocore.Plant, which "
+      "neurocore.simulate() drives. Not for use by two threads at once (it owns one "
       "workspace); copy.copy gives another. Robots compare equal when their URDF text and "
       "config are; they pickle as both.")
       .def_static("from_urdf", from_file, py::arg("path"), py::kw_only(),

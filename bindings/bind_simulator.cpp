@@ -10,9 +10,11 @@
 #include <stdexcept>
 #include <thread>
 
+#include "either.hpp"
 #include "fields.hpp"
 #include "in_use.hpp"
 #include "joints.hpp"
+#include "neurocore/config_error.hpp"
 #include "neurocore/simulator.hpp"
 
 namespace neurocore::bind {
@@ -126,17 +128,7 @@ void bind_log(py::module_& m) {
       ;
 }
 
-// One live object in two roles: the controller's identifier as the observer too would be
-// stepped twice per tick, changing the trajectory silently (issue 20).
-template <class Owner, class Identifier>
-void refuse_shared_identifier(const Owner* owner, const Identifier* observer) {
-  if (owner && observer && &owner->identifier() == observer)
-    throw py::value_error(
-        "observer: this is the controller's own identifier (controller.identifier); an "
-        "observer must be a DnnIdentifier of its own");
-}
-
-// A plant written in Python: a subclass of neurocore.njoint.Plant that calls
+// A plant written in Python: a subclass of neurocore.Plant that calls
 // Plant.__init__(self, n_joints) and defines step(q, qd, tau, dt) -> (q, qd), the state after
 // dt with tau held. simulate() calls it every tick from its worker thread, taking the GIL for
 // the call (so it costs microseconds a tick, not nanoseconds, and allocates: a Python plant
@@ -197,29 +189,92 @@ const char* kSimulateDoc =
     "observer may not be used from another thread while the run lasts (RuntimeError).";
 }  // namespace
 
-template <int N>
+// SimConfig(n_joints=2) starts where the paper does, q0 = (0, 0), qd0 = (3.14, 0.6): the
+// defaults of the fixed-size SimConfigT<2>; other joint counts start at rest at zero.
+template <>
+struct Defaults<SimConfigT<Dynamic>> {
+  static SimConfigT<Dynamic> make(Eigen::Index n) {
+    SimConfigT<Dynamic> config(n);
+    if (n == 2) {
+      const SimConfigT<2> paper;
+      config.q0 = paper.q0;
+      config.qd0 = paper.qd0;
+    }
+    return config;
+  }
+};
+
+// One closed-loop run of any joint count. Two joints take the fixed-size loop simulate<2>
+// (the paper's fast path: the two-link arm stepped directly, any other plant through
+// TwoJointPlant) with the fixed-size controller, reference and observer the Any* objects
+// hold for two joints; other counts take simulate<Dynamic>.
+SimLog simulate_any(const SimConfigT<Dynamic>& config, const TwoLinkArm* arm,
+                    PlantT<Dynamic>* plant, AnyController& controller,
+                    const AnyReference& reference, AnyIdentifier* observer) {
+  config.validate();  // raise before the GIL is released
+  const Eigen::Index n = config.joints();
+  const Eigen::Index plant_n = arm ? 2 : plant->joints();
+  if (plant_n != n || controller.joints() != n || reference.joints() != n ||
+      (observer && observer->joints() != n)) {
+    std::string message = "simulate: the joint counts disagree: SimConfig " + std::to_string(n) +
+                          ", plant " + std::to_string(plant_n) + ", controller " +
+                          std::to_string(controller.joints()) + ", reference " +
+                          std::to_string(reference.joints());
+    if (observer) message += ", observer " + std::to_string(observer->joints());
+    throw ConfigError(message);
+  }
+  const AnyIdentifier* own = controller.identifier();
+  if (own && observer && own == observer)
+    throw py::value_error(
+        "observer: this is the controller's own identifier (controller.identifier); an "
+        "observer must be a DnnIdentifier of its own");
+  // the plant too: a RobotArm steps in a workspace of its own
+  const InUse in_use{{&controller, "the controller"},
+                     {own, "the controller's identifier"},
+                     {observer, "the observer"},
+                     {plant, "the plant"}};
+  SimLog log;
+  if (n == 2) {
+    const SimConfigT<2> fixed = to_fixed<SimConfigT>(config);
+    ControllerT<2>& c = *controller.two();
+    const ReferenceT<2>& r = *reference.two();
+    DnnIdentifierT<2>* o = observer ? observer->two() : nullptr;
+    if (arm) {
+      log = run_interruptible(
+          [&](const std::atomic<bool>* stop) { return simulate(fixed, *arm, c, r, o, stop); });
+    } else {
+      TwoJointPlant two(*plant);
+      log = run_interruptible(
+          [&](const std::atomic<bool>* stop) { return simulate<2>(fixed, two, c, r, o, stop); });
+    }
+  } else {
+    log = run_interruptible([&](const std::atomic<bool>* stop) {
+      return simulate<Dynamic>(config, *plant, *controller.any(), *reference.any(),
+                               observer ? observer->any() : nullptr, stop);
+    });
+  }
+  if (auto* python = dynamic_cast<PythonPlant*>(plant)) python->raise_error();
+  return log;
+}
+
 void bind_simulator(py::module_& m) {
-  using Dist = DisturbanceT<N>;
-  using Sim = SimConfigT<N>;
+  using Dist = DisturbanceT<Dynamic>;
+  using Sim = SimConfigT<Dynamic>;
   value_type<Dist>(
       m, "Disturbance",
-      sized_doc<N>("External joint torque, the sum of: constant (2,), sine_amplitude (2,) at "
-                   "sine_frequency (2,) [rad/s], step (2,) from step_time [s], band-limited "
-                   "Gaussian random_std (2,) with corner random_bandwidth [Hz]. All [N m]; zero "
-                   "is off.")
-          .c_str(),
+      "External joint torque, the sum of: constant (n,), sine_amplitude (n,) at "
+      "sine_frequency (n,) [rad/s], step (n,) from step_time [s], band-limited Gaussian "
+      "random_std (n,) with corner random_bandwidth [Hz]. All [N m]; zero is off.",
       field("constant", &Dist::constant), field("sine_amplitude", &Dist::sine_amplitude),
       field("sine_frequency", &Dist::sine_frequency), field("step", &Dist::step),
       field("step_time", &Dist::step_time), field("random_std", &Dist::random_std),
       field("random_bandwidth", &Dist::random_bandwidth));
   value_type<Sim>(
       m, "SimConfig",
-      (sized_doc<N>("Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (2,), "
-                    "measurement noise_std_q / noise_std_qd (2,), disturbance, seed, "
-                    "max_log_bytes (the log is allocated up front; a run whose log needs more is "
-                    "refused, see log_bytes).") +
-       (N == Dynamic ? " q0 and qd0 default to zeros." : ""))
-          .c_str(),
+      "Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (n,), measurement "
+      "noise_std_q / noise_std_qd (n,), disturbance, seed, max_log_bytes (the log is allocated "
+      "up front; a run whose log needs more is refused, see log_bytes). q0 and qd0 default to "
+      "the paper's (0, 0) and (3.14, 0.6) for two joints, to zeros for any other count.",
       field("dt", &Sim::dt), field("duration", &Sim::duration), field("log_every", &Sim::log_every),
       field("integrator", &Sim::integrator), field("q0", &Sim::q0), field("qd0", &Sim::qd0),
       field("noise_std_q", &Sim::noise_std_q), field("noise_std_qd", &Sim::noise_std_qd),
@@ -232,73 +287,39 @@ void bind_simulator(py::module_& m) {
       .def_property_readonly("log_samples", &Sim::log_samples,
                              "samples the log holds, ceil(steps / log_every) [count]");
 
-  if constexpr (N == 2) {
-    bind_log(m);
-    m.def(
-        "simulate",
-        // config by value: the run reads its own copy, which no other thread can change
-        [](const SimConfig config, const TwoLinkArm& arm, Controller& controller,
-           const Reference& reference, DnnIdentifier* observer) {
-          config.validate();  // raise before the GIL is released
-          const auto* owner = dynamic_cast<const HasIdentifier*>(&controller);
-          refuse_shared_identifier(owner, observer);
-          const InUse in_use{
-              {&controller, "the controller"},
-              {owner ? &owner->identifier() : nullptr, "the controller's identifier"},
-              {observer, "the observer"}};
-          return run_interruptible([&](const std::atomic<bool>* stop) {
-            return simulate(config, arm, controller, reference, observer, stop);
-          });
-        },
-        py::arg("config"), py::arg("arm"), py::arg("controller"), py::arg("reference"),
-        py::arg("observer") = nullptr, kSimulateDoc);
-    m.def(
-        "cancel_runs", [] { cancel_epoch.fetch_add(1); },
-        "Stop every simulate() under way in this process, on any thread, within about 10 ms "
-        "(each raises RuntimeError). What sweep() calls on Ctrl-C.");
-  } else {
-    using Plant = PlantT<N>;
-    py::class_<Plant, PythonPlant>(
-        m, "Plant",
-        "A simulated arm of n joints that simulate() can drive: neurocore.RobotArm (URDF "
-        "robots, optional), or a class of your own: subclass Plant, call "
-        "Plant.__init__(self, n_joints) and define step(q, qd, tau, dt) returning (q, qd), the "
-        "state after dt [s] with tau (n,) held. simulate() then calls it every tick (with the "
-        "GIL: microseconds a tick); a non-finite result ends the run as diverged, an exception "
-        "ends it and is raised again.")
-        .def(py::init<Eigen::Index>(), py::arg("n_joints"))
-        .def_property_readonly(
-            "n_joints", [](const Plant& p) { return static_cast<std::int64_t>(p.joints()); });
-    m.def(
-        "simulate",
-        [](const Sim config, Plant& plant, ControllerT<N>& controller,
-           const ReferenceT<N>& reference, DnnIdentifierT<N>* observer) {
-          config.validate();  // raise before the GIL is released
-          const auto* owner = dynamic_cast<const HasIdentifierT<N>*>(&controller);
-          refuse_shared_identifier(owner, observer);
-          // the plant too: a RobotArm steps in a workspace of its own
-          const InUse in_use{
-              {&controller, "the controller"},
-              {owner ? &owner->identifier() : nullptr, "the controller's identifier"},
-              {observer, "the observer"},
-              {&plant, "the plant"}};
-          SimLog log = run_interruptible([&](const std::atomic<bool>* stop) {
-            return simulate<N>(config, plant, controller, reference, observer, stop);
-          });
-          if (auto* python = dynamic_cast<PythonPlant*>(&plant)) python->raise_error();
-          return log;
-        },
-        py::arg("config"), py::arg("plant"), py::arg("controller"), py::arg("reference"),
-        py::arg("observer") = nullptr,
-        (std::string(kSimulateDoc) +
-         " The joint counts of config, plant, controller, reference and observer must agree "
-         "(ValueError naming each otherwise); the plant (a RobotArm) may not be used from "
-         "another thread while the run lasts either.")
-            .c_str());
-  }
+  bind_log(m);
+  using Plant = PlantT<Dynamic>;
+  py::class_<Plant, PythonPlant>(
+      m, "Plant",
+      "A simulated arm of n joints that simulate() can drive: neurocore.TwoLinkArm, "
+      "neurocore.RobotArm (URDF robots, optional), or a class of your own: subclass Plant, call "
+      "Plant.__init__(self, n_joints) and define step(q, qd, tau, dt) returning (q, qd), the "
+      "state after dt [s] with tau (n,) held. simulate() then calls it every tick (with the "
+      "GIL: microseconds a tick); a non-finite result ends the run as diverged, an exception "
+      "ends it and is raised again.")
+      .def(py::init<Eigen::Index>(), py::arg("n_joints"))
+      .def_property_readonly("n_joints",
+                             [](const Plant& p) { return static_cast<std::int64_t>(p.joints()); });
+  const std::string doc =
+      std::string(kSimulateDoc) +
+      " The joint counts of config, plant, controller, reference and observer must agree "
+      "(ValueError naming each otherwise); the plant (a RobotArm) may not be used from "
+      "another thread while the run lasts either.";
+  // config by value: the run reads its own copy, which no other thread can change
+  m.def(
+      "simulate",
+      [](const Sim config, Plant& plant, AnyController& controller, const AnyReference& reference,
+         AnyIdentifier* observer) {
+        if (const auto* two_link = dynamic_cast<const TwoLinkPlant*>(&plant))
+          return simulate_any(config, &two_link->arm(), nullptr, controller, reference, observer);
+        return simulate_any(config, nullptr, &plant, controller, reference, observer);
+      },
+      py::arg("config"), py::arg("plant"), py::arg("controller"), py::arg("reference"),
+      py::arg("observer") = nullptr, doc.c_str());
+  m.def(
+      "cancel_runs", [] { cancel_epoch.fetch_add(1); },
+      "Stop every simulate() under way in this process, on any thread, within about 10 ms "
+      "(each raises RuntimeError). What sweep() calls on Ctrl-C.");
 }
-
-template void bind_simulator<2>(py::module_&);
-template void bind_simulator<Dynamic>(py::module_&);
 
 }  // namespace neurocore::bind

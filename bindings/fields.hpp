@@ -9,9 +9,9 @@
 // arrays (TypeError) and wrong shapes (ValueError, with the expected size); bools take only
 // True or False. The enum types of the fields refuse values that are none of their members.
 //
-// The same template binds the fixed-size types (the paper's two joints) and their Dynamic
-// instantiations (neurocore._core.njoint): a Dynamic type is constructed with its joint count
-// (``HybridConfig(n_joints, **fields)``), which its pickle state carries, and each of its vector
+// The same template binds the fixed-size types (ArmParams, ...) and the Dynamic instantiations
+// of the joint-count templates: a Dynamic type is constructed with its joint count
+// (``HybridConfig(n_joints=2, **fields)``), which its pickle state carries, and each of its vector
 // and matrix fields takes n values or n x n, its nested configs n joints (ValueError otherwise,
 // naming the field, the expected and the given size).
 #pragma once
@@ -318,6 +318,13 @@ void def_field(py::class_<T>& cls, const std::string& type_name, const char* nam
       py::return_value_policy::reference_internal, field_doc(type_name, name));
 }
 
+// The value of n joints that the keyword constructor starts from: T(n), the paper's defaults
+// sized n, unless a type's bindings specialize it (SimConfig's start at n = 2).
+template <class T>
+struct Defaults {
+  static T make(Eigen::Index n) { return T(n); }
+};
+
 template <class T, class... Members>
 py::class_<T> value_type(py::module_& m, const char* name, const char* doc,
                          std::pair<const char*, Members>... fields) {
@@ -334,7 +341,7 @@ py::class_<T> value_type(py::module_& m, const char* name, const char* doc,
                                         Eigen::Index n) {
     py::object obj;
     if constexpr (is_dynamic_v<T>)
-      obj = py::cast(T(n));
+      obj = py::cast(Defaults<T>::make(n));
     else
       obj = py::cast(T{});
     for (auto item : values) {
@@ -362,9 +369,9 @@ py::class_<T> value_type(py::module_& m, const char* name, const char* doc,
               return from_fields(kwargs, "() got an unexpected keyword argument",
                                  joint_count(n_joints.object));
             }),
-            py::arg("n_joints"),
-            "Construction with the joint count and field values by keyword; the other fields "
-            "keep the paper's defaults, sized n_joints.");
+            py::arg("n_joints") = 2,
+            "Construction with the joint count (the paper's 2 by default) and field values by "
+            "keyword; the other fields keep the paper's defaults, sized n_joints.");
     cls.def(py::pickle(
         [names](const py::object& self) {
           py::dict state;

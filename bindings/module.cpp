@@ -6,22 +6,21 @@
 
 namespace neurocore::bind {
 void bind_arm(py::module_& m);
+void bind_two_link_arm(py::module_& m);  // after bind_simulator: its base is neurocore.Plant
 void bind_riccati(py::module_& m);
-// instantiated for 2 (neurocore._core) and Dynamic (neurocore._core.njoint)
-template <int N>
+// one family for every joint count: the fixed-size two-joint core underneath (either.hpp)
 void bind_identifier(py::module_& m);
-template <int N>
 void bind_reference(py::module_& m);
-template <int N>
 void bind_controllers(py::module_& m);
-template <int N>
 void bind_simulator(py::module_& m);
 }  // namespace neurocore::bind
 
 PYBIND11_MODULE(_core, m) {
   namespace py = pybind11;
   using namespace neurocore;
-  m.doc() = "neurocore C++ core: two-link arm, DNN identifier, hybrid controller, simulator.";
+  m.doc() =
+      "neurocore C++ core: two-link arm, DNN identifier, controllers, simulator, for any joint "
+      "count.";
   m.attr("__version__") = NEUROCORE_VERSION;
   py::register_exception<ConfigError>(m, "ConfigError", PyExc_ValueError);
 
@@ -75,22 +74,9 @@ PYBIND11_MODULE(_core, m) {
 
   bind::bind_arm(m);
   bind::bind_riccati(m);
-  bind::bind_identifier<2>(m);
-  bind::bind_reference<2>(m);
-  bind::bind_controllers<2>(m);
-  bind::bind_simulator<2>(m);
-
-  // The same classes for any joint count: the Dynamic instantiations, constructed with n.
-  py::module_ nj = m.def_submodule(
-      "njoint",
-      "The classes of neurocore._core for any number of joints n (C++ N = Dynamic), with the "
-      "same names, fields and methods: configs are constructed with the joint count, "
-      "``HybridConfig(n_joints, **fields)``, and their defaults are the paper's sized n. The enums "
-      "are those of neurocore._core.");
-  // a module pickle and the import system find by name, like neurocore._core itself
-  py::module_::import("sys").attr("modules")["neurocore._core.njoint"] = nj;
-  bind::bind_identifier<Dynamic>(nj);
-  bind::bind_reference<Dynamic>(nj);
-  bind::bind_controllers<Dynamic>(nj);
-  bind::bind_simulator<Dynamic>(nj);
+  bind::bind_identifier(m);
+  bind::bind_reference(m);
+  bind::bind_controllers(m);
+  bind::bind_simulator(m);
+  bind::bind_two_link_arm(m);
 }

@@ -1,8 +1,9 @@
 """neurocore: neural adaptive control of a two-link manipulator.
 
 The maths runs in the C++ core (``neurocore._core``); this package adds scenarios, results as
-NumPy arrays, plotting and a command line. The top-level classes are the paper's two joints;
-:mod:`neurocore.njoint` has the same for any number of joints (robots from URDF files).
+NumPy arrays, plotting and a command line. One family of classes serves every joint count: a
+config takes it first (``HybridConfig(n_joints=6, k=20.0)``; the paper's 2 by default), and
+two joints run the fixed-size C++ core underneath (robots from URDF files: neurocore.robots).
 """
 
 from neurocore._core import (
@@ -23,6 +24,7 @@ from neurocore._core import (
     IdentifierConfig,
     Integrator,
     PDConfig,
+    Plant,
     PDController,
     Reference,
     ReferenceSample,
@@ -43,7 +45,6 @@ from neurocore._core import (
     solve_riccati,
 )
 
-from neurocore import njoint
 from neurocore.data import load_result
 from neurocore.replicates import replicate_seeds, replicates
 from neurocore.results import SimResult, simulate
@@ -85,10 +86,10 @@ __all__ = [
     "Integrator",
     "is_fault",
     "load_result",
-    "njoint",
     "PDConfig",
     "PDController",
     "perturbed_arm",
+    "Plant",
     "Reference",
     "replicate_seeds",
     "replicates",

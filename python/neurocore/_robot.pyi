@@ -4,7 +4,6 @@ neurocore RobotArm: robots from URDF files simulated by Pinocchio (optional).
 from __future__ import annotations
 import collections.abc
 import neurocore._core
-import neurocore._core.njoint
 import numpy
 import numpy.typing
 import typing
@@ -139,9 +138,9 @@ class RobotState:
     @qd.setter
     def qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
-class RobotArm(neurocore._core.njoint.Plant):
+class RobotArm(neurocore._core.Plant):
     """
-    A fixed-base robot from a URDF, M(q) q'' + C(q, q') q' + G(q) + F(q') = tau, simulated by Pinocchio with neurocore's friction F: a neurocore.njoint.Plant, which neurocore.njoint.simulate() drives. Not for use by two threads at once (it owns one workspace); copy.copy gives another. Robots compare equal when their URDF text and config are; they pickle as both.
+    A fixed-base robot from a URDF, M(q) q'' + C(q, q') q' + G(q) + F(q') = tau, simulated by Pinocchio with neurocore's friction F: a neurocore.Plant, which neurocore.simulate() drives. Not for use by two threads at once (it owns one workspace); copy.copy gives another. Robots compare equal when their URDF text and config are; they pickle as both.
     """
     __hash__: typing.ClassVar[None] = None
     @staticmethod

@@ -8,7 +8,7 @@ from typing import Dict, Optional, Tuple
 import numpy as np
 
 from neurocore import _core
-from neurocore.scenario import Scenario, family
+from neurocore.scenario import Scenario
 from neurocore.status import STATUS_FLAGS  # noqa: F401  (the flag names, in bit order)
 
 
@@ -193,5 +193,5 @@ def simulate(scenario: Scenario) -> SimResult:
     if not isinstance(scenario, Scenario):
         raise TypeError(f"simulate() takes a Scenario, got {type(scenario).__name__}")
     config, arm, controller, reference, observer = scenario.build()
-    log = family(scenario.arm).simulate(config, arm, controller, reference, observer)
+    log = _core.simulate(config, arm, controller, reference, observer)
     return SimResult.from_log(scenario, log)

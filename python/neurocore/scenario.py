@@ -11,10 +11,9 @@ from typing import Literal, Optional, Sequence, Union
 import numpy as np
 
 from neurocore import _core, registry
-from neurocore._core import njoint as _nj
 from neurocore.registry import ControllerName
 
-ControllerConfig = Union[_core.PDConfig, _core.HybridConfig, _nj.PDConfig, _nj.HybridConfig]
+ControllerConfig = Union[_core.PDConfig, _core.HybridConfig]
 
 #: The controller kinds of :meth:`Scenario.paper` (neurocore.registry.KINDS); ControllerName is
 #: their type.
@@ -23,18 +22,18 @@ PAPER_CONTROLLERS = registry.kind_names()
 StructureName = Literal["parallel", "series_parallel"]
 
 #: The fields of the C++ SimConfig (dt, duration, log_every, integrator, q0, qd0, noise_std_q,
-#: noise_std_qd, disturbance, seed, max_log_bytes), read from the binding, not typed here again
-#: (njoint's SimConfig has the same).
-SIM_FIELDS = tuple(_core.SimConfig().__getstate__())
+#: noise_std_qd, disturbance, seed, max_log_bytes), read from the binding, not typed here again.
+SIM_FIELDS = tuple(k for k in _core.SimConfig().__getstate__() if k != "n_joints")
 
 # the fields holding a bound config (mutable): a Scenario keeps copies of its own
 _CONFIG_FIELDS = ("controller", "arm", "observer", "sim")
 
 
-def family(arm):
-    """The module whose classes a scenario of ``arm`` uses: ``neurocore._core`` for the two-link
-    arm (ArmParams), ``neurocore._core.njoint`` for a RobotArm (any njoint.Plant)."""
-    return _nj if isinstance(arm, _nj.Plant) else _core
+def plant_of(arm):
+    """The plant a run of ``arm`` steps: a TwoLinkArm of ArmParams, or a copy of a RobotArm (or
+    any other neurocore.Plant; each run steps a workspace of its own). The one place that looks
+    at the arm's type: every other part of a scenario is the same for any joint count."""
+    return _core.TwoLinkArm(arm) if isinstance(arm, _core.ArmParams) else copy.copy(arm)
 
 
 @dataclass(repr=False)
@@ -50,20 +49,19 @@ class Scenario:
     many times. Scenarios compare equal when every field does.
 
     ``arm`` is the paper's two-link arm (:class:`ArmParams`) or a :class:`neurocore.RobotArm`
-    of n joints (URDF robots, optional). With a RobotArm the controller, reference, observer
-    and sim are the :mod:`neurocore.njoint` classes of n joints (:meth:`paper` builds them),
-    and the run goes through :func:`neurocore.njoint.simulate` on a copy of the robot.
+    of n joints (URDF robots, optional). The controller, reference, observer and sim are then
+    built for n joints (:meth:`paper` builds them), and the run steps a copy of the robot.
     """
 
     name: str = "hybrid"
     controller: ControllerConfig = field(default_factory=_core.HybridConfig)
-    arm: Union[_core.ArmParams, _nj.Plant] = field(default_factory=_core.ArmParams)
-    reference: Union[_core.Reference, _nj.Reference] = field(
+    arm: Union[_core.ArmParams, _core.Plant] = field(default_factory=_core.ArmParams)
+    reference: _core.Reference = field(
         default_factory=_core.SinusoidReference.paper)
     #: identifier run beside the controller on the applied torque (the paper's identification
     #: experiment under PD); a hybrid controller logs its own identifier instead
-    observer: Optional[Union[_core.IdentifierConfig, _nj.IdentifierConfig]] = None
-    sim: Union[_core.SimConfig, _nj.SimConfig] = field(default_factory=_core.SimConfig)
+    observer: Optional[_core.IdentifierConfig] = None
+    sim: _core.SimConfig = field(default_factory=_core.SimConfig)
     settle_time: float = 5.0  # [s], metrics of tracking are taken after it
 
     def __post_init__(self) -> None:
@@ -74,44 +72,39 @@ class Scenario:
     @property
     def n_joints(self) -> int:
         """The joint count of the arm: 2 for ArmParams, the robot's for a RobotArm."""
-        return self.arm.n_joints if isinstance(self.arm, _nj.Plant) else 2
+        return getattr(self.arm, "n_joints", 2)  # ArmParams: the paper's two joints
 
     def _check(self) -> None:
-        if not isinstance(self.arm, (_core.ArmParams, _nj.Plant)):
+        # a TwoLinkArm is a built plant: a scenario holds its parameters, ArmParams
+        if not isinstance(self.arm, (_core.ArmParams, _core.Plant)) or \
+                isinstance(self.arm, _core.TwoLinkArm):
             raise TypeError("Scenario.arm must be an ArmParams or a RobotArm, got "
                             f"{type(self.arm).__name__}")
-        m = family(self.arm)
         n = self.n_joints
 
         def check(value, types, what, article="a", or_none=""):
             names = " or ".join(t.__name__ for t in types)
-            if m is _core and not isinstance(value, types):
+            if not isinstance(value, types):
                 raise TypeError(f"Scenario.{what} must be {article} {names}{or_none}, got "
                                 f"{type(value).__name__}")
-            if m is _nj and not isinstance(value, types):
-                raise TypeError(
-                    f"Scenario.{what} must be a neurocore.njoint.{names} of {n} joints "
-                    "for a RobotArm (Scenario.paper(arm=robot) builds one), got "
-                    f"{type(value).__module__}.{type(value).__name__}")
-            if m is _nj and value.n_joints != n:
+            if value.n_joints != n:
                 raise ValueError(f"Scenario.{what}: expected {n} joints (those of the arm), "
                                  f"got {value.n_joints}")
 
         check(self.controller,
-              tuple(getattr(m, t.config) for t in registry.CONTROLLER_TYPES.values()),
+              tuple(getattr(_core, t.config) for t in registry.CONTROLLER_TYPES.values()),
               "controller")
-        check(self.reference, (m.Reference,), "reference")
+        check(self.reference, (_core.Reference,), "reference")
         if self.observer is not None:
-            check(self.observer, (m.IdentifierConfig,), "observer", "an", " or None")
-        check(self.sim, (m.SimConfig,), "sim")
+            check(self.observer, (_core.IdentifierConfig,), "observer", "an", " or None")
+        check(self.sim, (_core.SimConfig,), "sim")
         if not (np.isfinite(self.settle_time) and self.settle_time >= 0):
             raise ValueError(
                 f"Scenario.settle_time must be finite and >= 0, got {self.settle_time}"
             )
         # fail now, not when the run starts
         self.sim.validate()
-        if m is _core:
-            self.arm.validate()
+        getattr(self.arm, "validate", lambda: None)()  # ArmParams; a RobotArm was on loading
         self.controller.validate()
         if self.observer is not None:
             self.observer.validate()
@@ -120,7 +113,7 @@ class Scenario:
         from neurocore.scenario_toml import compact_repr
 
         observer = "None" if self.observer is None else compact_repr(self.observer)
-        arm = repr(self.arm) if isinstance(self.arm, _nj.Plant) else compact_repr(self.arm)
+        arm = compact_repr(self.arm) if hasattr(self.arm, "validate") else repr(self.arm)
         return (f"Scenario(name={self.name!r}, controller={compact_repr(self.controller)}, "
                 f"arm={arm}, reference={self.reference!r}, "
                 f"observer={observer}, sim={compact_repr(self.sim)}, "
@@ -179,14 +172,14 @@ class Scenario:
         Scenario fields.
 
         ``arm=`` a :class:`neurocore.RobotArm` of n joints gives the same setup for that robot,
-        from the :mod:`neurocore.njoint` classes with the paper's defaults sized n, and:
+        with the paper's defaults sized n, and:
 
         - the controller's ``safety.torque_limit`` is the robot's ``effort_limits`` (the URDF's
           ``<limit effort>``; joints without a finite positive one stay unlimited);
         - for n = 2 the start and the reference are the paper's (the shipped two-link URDF
           then runs the paper's experiment); for any other n the run starts at rest,
           q0 = qd0 = 0 unless given, and the reference, unless ``reference=`` is given, is a
-          constant hold at q0 (njoint.ConstantReference(q0)): the paper's sinusoid has two
+          constant hold at q0 (ConstantReference(q0)): the paper's sinusoid has two
           joints, and a trajectory for a robot is the user's to choose.
         """
         if isinstance(overrides.get("controller"), str):  # the kind by keyword, as before
@@ -214,19 +207,17 @@ class Scenario:
                 f"Scenario.paper() got unexpected keyword(s): {', '.join(sorted(unknown))}"
             )
         arm = overrides.get("arm")
-        m = family(arm)
-        n = arm.n_joints if m is _nj else 2
-        size = (n,) if m is _nj else ()  # the joint count the njoint constructors take first
-        identifier = m.IdentifierConfig(*size, structure=structure_value)
-        safety = m.SafetyConfig(*size)
-        if m is _nj:
+        n = getattr(arm, "n_joints", 2)  # no arm, ArmParams: the paper's two joints
+        identifier = _core.IdentifierConfig(n, structure=structure_value)
+        safety = _core.SafetyConfig(n)
+        if hasattr(arm, "effort_limits"):  # a robot's URDF limits
             limits = np.asarray(arm.effort_limits, dtype=float)
             usable = np.isfinite(limits) & (limits > 0)
             safety.torque_limit = np.where(usable, limits, np.inf)
         entry = registry.KINDS[kind]
         ctype = registry.CONTROLLER_TYPES[entry.type]
-        config_cls = getattr(m, ctype.config)
-        fields_of = set(config_cls(*size).__getstate__())
+        config_cls = getattr(_core, ctype.config)
+        fields_of = set(config_cls(n).__getstate__())
         if (k is not None or delta is not None) and not {"k", "delta"} <= fields_of:
             raise ValueError(f"k and delta apply to the hybrid controllers, not to {kind!r}")
         given_config = dict(safety=safety)
@@ -234,7 +225,7 @@ class Scenario:
             given_config.update(identifier=identifier, learning=learning)
         elif not learning:
             identifier.K_bar = np.zeros((n, n))
-        config: ControllerConfig = config_cls(*size, **given_config)
+        config: ControllerConfig = config_cls(n, **given_config)
         if k is not None:
             config.k = k
         if delta is not None:
@@ -247,15 +238,10 @@ class Scenario:
         sim = {name: value for name, value in given.items() if value is not None}
         sim["log_every"] = log_every
         sim.update({name: overrides.pop(name) for name in SIM_FIELDS if name in overrides})
-        if m is _nj and n == 2:  # the paper's start (SimConfig(2) of njoint starts at rest)
-            paper_sim = _core.SimConfig()
-            sim.setdefault("q0", paper_sim.q0)
-            sim.setdefault("qd0", paper_sim.qd0)
-        sim_config = m.SimConfig(*size, **sim)
-        fields = dict(name=kind, controller=config, observer=observer, sim=sim_config)
-        if m is _nj:
-            fields["reference"] = (_nj.SinusoidReference.paper() if n == 2
-                                   else _nj.ConstantReference(sim_config.q0))
+        sim_config = _core.SimConfig(n, **sim)  # SimConfig(2) starts where the paper does
+        fields = dict(name=kind, controller=config, observer=observer, sim=sim_config,
+                      reference=(_core.SinusoidReference.paper() if n == 2
+                                 else _core.ConstantReference(sim_config.q0)))
         fields.update(overrides)
         return cls(**fields)
 
@@ -291,8 +277,6 @@ class Scenario:
         """Fresh C++ objects: (SimConfig, arm, controller, reference, observer or None), where
         arm is a TwoLinkArm, or for a RobotArm scenario a copy of the robot (each run steps a
         workspace of its own, so runs of one scenario may go at once)."""
-        m = family(self.arm)
-        controller = getattr(m, registry.type_of(self.controller).controller)(self.controller)
-        observer = m.DnnIdentifier(self.observer) if self.observer is not None else None
-        arm = _core.TwoLinkArm(self.arm) if m is _core else copy.copy(self.arm)
-        return (copy.copy(self.sim), arm, controller, self.reference, observer)
+        controller = getattr(_core, registry.type_of(self.controller).controller)(self.controller)
+        observer = _core.DnnIdentifier(self.observer) if self.observer is not None else None
+        return (copy.copy(self.sim), plant_of(self.arm), controller, self.reference, observer)

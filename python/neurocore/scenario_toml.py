@@ -43,11 +43,11 @@ its ``RobotArmConfig``::
     nu = [0.5, 0.5, 0.5, 0.1, 0.1, 0.1]
     payload_mass = 1.0
 
-The other tables are then those of :mod:`neurocore.njoint` for the robot's n joints (vectors
-of n, matrices n x n; the joint count comes from the robot, never from a table), and a table
-left out gives the njoint defaults sized n: ``[controller]`` ``HybridConfig(n)``, ``[sim]``
-``SimConfig(n)`` (at rest at q0 = 0), ``[reference]`` a constant hold at ``sim.q0`` (the
-paper's sinusoid has two joints; a ``sinusoid`` table for n != 2 gives all four of its keys).
+The other tables are then sized for the robot's n joints (vectors of n, matrices n x n; the
+joint count comes from the robot, never from a table), and a table left out gives the defaults
+sized n: ``[controller]`` ``HybridConfig(n)``, ``[sim]`` ``SimConfig(n)`` (for n != 2 at rest
+at q0 = 0), ``[reference]`` the paper's sinusoid for n = 2, else a constant hold at ``sim.q0``
+(a ``sinusoid`` table for n != 2 gives all four of its keys).
 A robot built from URDF text (``RobotArm.from_urdf_string``) has no file to name: such a
 scenario cannot be written (ValueError naming ``arm``).
 """
@@ -63,14 +63,13 @@ from typing import Any, Dict, Optional, Union
 import numpy as np
 
 from neurocore import _core, registry
-from neurocore._core import njoint as _nj
 
 if sys.version_info >= (3, 11):
     import tomllib
 else:  # pragma: no cover - Python 3.9/3.10
     import tomli as tomllib
 
-#: controller ``type`` names and their config type names (in the arm's family of classes), from
+#: controller ``type`` names and their config type names (in neurocore._core), from
 #: neurocore.registry
 CONTROLLER_TYPES = {key: t.config for key, t in registry.CONTROLLER_TYPES.items()}
 #: reference ``kind`` names: type name, constructor arguments, the attribute each is read from
@@ -84,7 +83,7 @@ REFERENCE_KINDS = {
 _CONFIG_TYPES = {"observer": "IdentifierConfig", "sim": "SimConfig"}
 #: the keys of an [arm] table that name a robot rather than a RobotArmConfig field
 ROBOT_KEYS = ("robot", "urdf")
-_BOUND_MODULES = ("neurocore._core", "neurocore._core.njoint", "neurocore._robot")
+_BOUND_MODULES = ("neurocore._core", "neurocore._robot")
 
 
 def is_enum(value) -> bool:
@@ -98,9 +97,9 @@ def is_value_type(value) -> bool:
         getattr(value, "__getstate__", lambda: None)(), dict)
 
 
-def is_njoint(value) -> bool:
-    """A value of neurocore.njoint, built with its joint count."""
-    return type(value).__module__ == "neurocore._core.njoint"
+def is_sized(value) -> bool:
+    """A value of neurocore._core built with its joint count (HybridConfig(n_joints=6), ...)."""
+    return type(value).__module__ == "neurocore._core" and hasattr(type(value), "n_joints")
 
 
 def _fields(config) -> Dict[str, Any]:
@@ -111,13 +110,13 @@ def _fields(config) -> Dict[str, Any]:
 
 
 def _blank(cls, n: Optional[int]):
-    """A default ``cls``: sized n for the njoint types."""
+    """A default ``cls``: sized n when given (the types built with a joint count)."""
     return cls(n) if n is not None else cls()
 
 
 def config_to_dict(config) -> Dict[str, Any]:
     """A bound config's fields as plain data: lists for vectors and matrices, enum names,
-    nested configs as dicts (an njoint config's joint count is left out: the arm gives it)."""
+    nested configs as dicts (the joint count is left out: the arm gives it)."""
     out: Dict[str, Any] = {}
     for key, value in _fields(config).items():
         if is_value_type(value):
@@ -132,7 +131,7 @@ def config_to_dict(config) -> Dict[str, Any]:
 
 
 def _differences(config) -> list:
-    n = config.n_joints if is_njoint(config) else None
+    n = config.n_joints if is_sized(config) else None
     defaults = _fields(_blank(type(config), n))
     parts = []
     for key, value in _fields(config).items():
@@ -152,16 +151,17 @@ def _differences(config) -> list:
 def compact_repr(config) -> str:
     """``Type(field=value, ...)`` with only the fields that differ from the type's defaults
     (nested configs likewise): ``HybridConfig(k=20.0, safety=SafetyConfig(max_hold_ticks=7))``;
-    an njoint config starts with its joint count, ``HybridConfig(n_joints=6, k=20.0)``."""
+    a config of other than the paper's two joints starts with its joint count,
+    ``HybridConfig(n_joints=6, k=20.0)``."""
     parts = _differences(config)
-    if is_njoint(config):
+    if is_sized(config) and config.n_joints != 2:
         parts.insert(0, f"n_joints={config.n_joints}")
     return f"{type(config).__name__}({', '.join(parts)})"
 
 
 def config_from_dict(cls, data: Dict[str, Any], where: str, n: Optional[int] = None):
     """A ``cls`` built from plain data (fields left out keep their defaults); ``n``: the joint
-    count of an njoint type. ``where`` is the place of ``data`` in the file, for the error
+    count of a type built with one. ``where`` is the place of ``data`` in the file, for the error
     messages."""
     _require_table(data, where)
     defaults = _fields(_blank(cls, n))
@@ -173,7 +173,7 @@ def config_from_dict(cls, data: Dict[str, Any], where: str, n: Optional[int] = N
         default = defaults[key]
         if is_value_type(default):
             kwargs[key] = config_from_dict(type(default), value, place,
-                                           n if is_njoint(default) else None)
+                                           n if is_sized(default) else None)
         elif is_enum(default):
             kwargs[key] = _enum(type(default), value, place)
         else:
@@ -183,17 +183,15 @@ def config_from_dict(cls, data: Dict[str, Any], where: str, n: Optional[int] = N
 
 def reference_to_dict(reference) -> Dict[str, Any]:
     for kind, (name, args) in REFERENCE_KINDS.items():
-        if type(reference) in (getattr(_core, name), getattr(_nj, name)):
+        if type(reference) is getattr(_core, name):
             return {"kind": kind,
                     **{arg: np.asarray(getattr(reference, attr)).tolist()
                        for arg, attr in args.items()}}
     raise TypeError(f"Scenario.reference: no file form for {type(reference).__name__}")
 
 
-def reference_from_dict(data: Dict[str, Any], where: str = "reference", family=_core,
-                        n: int = 2):
-    """The reference a [reference] table describes, of ``family`` (``neurocore._core``, or
-    ``neurocore._core.njoint`` for a robot of n joints)."""
+def reference_from_dict(data: Dict[str, Any], where: str = "reference", n: int = 2):
+    """The reference a [reference] table describes, for an arm of n joints."""
     _require_table(data, where)
     data = dict(data)
     kind = data.pop("kind", "sinusoid")
@@ -201,13 +199,13 @@ def reference_from_dict(data: Dict[str, Any], where: str = "reference", family=_
         raise ValueError(f"{where}.kind must be one of {', '.join(REFERENCE_KINDS)}, "
                          f"got {kind!r}")
     name, args = REFERENCE_KINDS[kind]
-    cls = getattr(family, name)
+    cls = getattr(_core, name)
     for key in data:
         if key not in args:
             raise ValueError(f"unknown key '{where}.{key}' (a {kind} reference has "
                              f"{', '.join(args)})")
     if kind == "sinusoid" and n == 2:  # keys left out keep the paper's values
-        paper = family.SinusoidReference.paper()
+        paper = _core.SinusoidReference.paper()
         data = {arg: data.get(arg, getattr(paper, attr)) for arg, attr in args.items()}
     missing = [arg for arg in args if arg not in data]
     if missing:
@@ -220,7 +218,7 @@ def reference_from_dict(data: Dict[str, Any], where: str = "reference", family=_
 def arm_to_dict(arm) -> Dict[str, Any]:
     """The [arm] table: ArmParams' fields, or for a RobotArm the robot's name or URDF file and
     its RobotArmConfig's fields."""
-    if not isinstance(arm, _nj.Plant):
+    if isinstance(arm, _core.ArmParams):
         return config_to_dict(arm)
     name = getattr(arm, "_robot_name", None)
     path = getattr(arm, "urdf_path", None)
@@ -280,7 +278,7 @@ def scenario_to_dict(scenario) -> Dict[str, Any]:
 def scenario_from_dict(data: Dict[str, Any], base: Optional[Path] = None):
     """The Scenario that :func:`scenario_to_dict` (or a TOML file) describes; ``base``: the
     folder a relative ``arm.urdf`` is in."""
-    from neurocore.scenario import Scenario, family
+    from neurocore.scenario import Scenario
 
     _require_table(data, "the scenario")
     known = {f.name for f in dataclasses.fields(Scenario)}
@@ -290,8 +288,7 @@ def scenario_from_dict(data: Dict[str, Any], base: Optional[Path] = None):
     fields: Dict[str, Any] = {k: data[k] for k in ("name", "settle_time") if k in data}
     if "arm" in data:
         fields["arm"] = arm_from_dict(data["arm"], base=base)
-    m = family(fields.get("arm"))
-    n = fields["arm"].n_joints if m is _nj else None
+    n = getattr(fields.get("arm"), "n_joints", None)  # a robot's; ArmParams: the default 2
     if "controller" in data:
         table = dict(data["controller"]) if isinstance(data["controller"], dict) \
             else data["controller"]
@@ -300,18 +297,18 @@ def scenario_from_dict(data: Dict[str, Any], base: Optional[Path] = None):
         if kind not in CONTROLLER_TYPES:
             raise ValueError(f"controller.type must be one of {', '.join(CONTROLLER_TYPES)}, "
                              f"got {kind!r}")
-        fields["controller"] = config_from_dict(getattr(m, CONTROLLER_TYPES[kind]), table,
+        fields["controller"] = config_from_dict(getattr(_core, CONTROLLER_TYPES[kind]), table,
                                                 "controller", n)
     for key, name in _CONFIG_TYPES.items():
         if key in data:
-            fields[key] = config_from_dict(getattr(m, name), data[key], key, n)
+            fields[key] = config_from_dict(getattr(_core, name), data[key], key, n)
     if "reference" in data:
-        fields["reference"] = reference_from_dict(data["reference"], family=m,
-                                                  n=2 if n is None else n)
-    if m is _nj:  # tables left out: the njoint classes' defaults, sized by the robot
-        fields.setdefault("controller", _nj.HybridConfig(n))
-        fields.setdefault("sim", _nj.SimConfig(n))
-        fields.setdefault("reference", _nj.ConstantReference(fields["sim"].q0))
+        fields["reference"] = reference_from_dict(data["reference"], n=2 if n is None else n)
+    if n is not None:  # tables left out: the defaults, sized by the robot
+        fields.setdefault("controller", _core.HybridConfig(n))
+        fields.setdefault("sim", _core.SimConfig(n))
+        fields.setdefault("reference", _core.SinusoidReference.paper() if n == 2
+                          else _core.ConstantReference(fields["sim"].q0))
     return Scenario(**fields)
 
 

@@ -142,6 +142,7 @@ def _is_enum(value) -> bool:
 def _config_fields(obj) -> Dict[str, object]:
     """The fields of a bound value type (their pickle state), nested value types as dicts."""
     state = dict(obj.__getstate__())
+    state.pop("n_joints", None)  # the arm says it
     return {k: _config_fields(v) if is_value_type(v) else v for k, v in state.items()}
 
 
@@ -152,7 +153,7 @@ def scenario_parameters(scenario: Scenario) -> Dict[str, object]:
         v = getattr(scenario, f.name)
         if f.name == "controller":
             values["controller"] = {"type": type(v).__name__, **_config_fields(v)}
-        elif f.name == "arm" and isinstance(v, _core.njoint.Plant):  # a RobotArm
+        elif f.name == "arm" and isinstance(v, _core.Plant):  # a RobotArm
             values["arm"] = {"robot": v.name, **_config_fields(v.config)}
         elif f.name in ("arm", "observer", "sim"):
             values[f.name] = _config_fields(v) if v is not None else None

@@ -221,10 +221,10 @@ def test_safety_config_validates_on_construction():
         _core.SafetyConfig(torque_limit=[0.0, 1.0])
 
 
-def test_wrong_types_and_shapes_raise_type_error():
+def test_wrong_types_and_shapes_raise():
     # (config fields name themselves in their errors: test_field_types.py)
     ctl = _core.HybridController()
-    with pytest.raises(TypeError):
+    with pytest.raises(ValueError, match=r"^q: expected 2 values, got 3$"):
         ctl.step([0.0, 0.0, 0.0], QD, REF, DT)
     with pytest.raises(TypeError):
         ctl.step(Q, QD, "ref", DT)
@@ -237,7 +237,7 @@ def test_wrong_types_and_shapes_raise_type_error():
     with pytest.raises(ValueError, match=r"HybridConfig\.Qc: expected a 2x2 matrix"):
         _core.HybridConfig(Qc=np.eye(3))
     with pytest.raises(TypeError):
-        _core.SampledReference([0.0, 1.0, 2.0], np.zeros((3, 3)))
+        _core.SampledReference([0.0, 1.0, 2.0], "q")
     with pytest.raises(TypeError):
         _core.HybridController(_core.PDConfig())
 

@@ -156,7 +156,7 @@ def test_wrong_shapes_and_types_raise_naming_the_field():
         _core.IdentifierConfig(A=[[1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
     with pytest.raises(TypeError, match=r"IdentifierConfig\.structure: expected Identifier"):
         _core.IdentifierConfig(structure="parallel")
-    with pytest.raises(TypeError):
+    with pytest.raises(ValueError, match=r"^q: expected 2 values, got 3$"):
         _core.DnnIdentifier().step([1.0, 2.0, 3.0], [0.0, 0.0], [0.0, 0.0], DT)
 
 
@@ -181,3 +181,14 @@ def test_update_past_the_bounds_is_rejected_as_identifier_fault():
     np.testing.assert_array_equal(ident.W, np.ones((2, 2)))
     assert _core.is_fault(_core.Status.identifier_fault)
     assert not _core.is_fault(_core.Status.torque_limited)
+
+
+def test_an_A_too_ill_conditioned_for_its_lyapunov_equation_is_refused_naming_it():
+    # found by test_properties.py: solve_lyapunov's own error named no field
+    for n in (2, 3):
+        A = -np.eye(n)
+        A[1, 0] = 1.15730323e157
+        A[0, 0] = 0.0
+        with pytest.raises(ValueError, match=r"^IdentifierConfig\.A must be .*solvable, got .*"
+                                             r"solve_lyapunov: ill-conditioned"):
+            _core.IdentifierConfig(n, A=A)

@@ -45,16 +45,13 @@ def properties(cls):
 
 
 def example_of(cls):
-    """An instance to read field types from: the default one, an njoint type's at two joints,
-    or for RobotArm (built from a URDF) the shipped two-link arm."""
+    """An instance to read field types from: the default one, or for RobotArm (built from a
+    URDF) the shipped two-link arm."""
     if cls.__name__ == "RobotArm":
         from neurocore import robots
 
         return robots.load("two_link")
-    try:
-        return cls()
-    except TypeError:  # an njoint type: built with its joint count
-        return cls(2)
+    return cls()
 
 
 def default_of(cls, name):
@@ -109,22 +106,18 @@ def test_disturbance_frequencies_state_their_different_units():
 
 
 def test_the_type_stubs_carry_the_field_docs():
-    # `make stubs` copies the docstrings into the _core stub package, where editors show them
-    stubs = Path(__file__).resolve().parents[2] / "python" / "neurocore" / "_core"
-    text = (stubs / "__init__.pyi").read_text()
-    njoint = (stubs / "njoint.pyi").read_text()
-    assert _core.njoint.HybridConfig.k.__doc__ in njoint, "njoint.HybridConfig.k: run make stubs"
+    # `make stubs` copies the docstrings into the _core stub, where editors show them
+    text = (Path(__file__).resolve().parents[2] / "python" / "neurocore" / "_core.pyi").read_text()
     for cls, name in ((_core.HybridConfig, "k"), (_core.IdentifierConfig, "A"),
                       (_core.Disturbance, "random_bandwidth"), (_core.SimConfig, "dt")):
         assert getattr(cls, name).__doc__ in text, f"{cls.__name__}.{name}: run make stubs"
 
 
-def test_njoint_field_docs_give_shapes_in_n_not_two():
-    """The table serves the n-joint classes too: their docs say (n,) and (n, n), never a
-    two-joint shape."""
-    from neurocore._core import njoint
-
-    classes = [cls for cls in vars(njoint).values() if isinstance(cls, type)]
+def test_field_docs_of_the_joint_count_types_give_shapes_in_n_not_two():
+    """The classes serve any joint count: their docs say (n,) and (n, n), never a two-joint
+    shape (ArmParams and ArmState, of the two-link arm only, aside)."""
+    classes = [cls for cls in vars(_core).values() if isinstance(cls, type)
+               and cls not in (_core.ArmParams, _core.ArmState, _core.TwoLinkArm)]
     docs = {f"{cls.__name__}.{name}": p.__doc__ or ""
             for cls in classes for name, p in properties(cls).items()}
     assert "SimConfig.q0" in docs and "Disturbance.constant" in docs

@@ -19,7 +19,8 @@ ENUMS = [_core.FrictionModel, _core.Integrator, _core.FaultTorque, _core.Switchi
 def fields_where(test):
     """(class, field name, default) of every config field whose default passes test."""
     return [pytest.param(cls, name, value, id=f"{cls.__name__}.{name}")
-            for cls in CONFIGS for name, value in cls().__getstate__().items() if test(value)]
+            for cls in CONFIGS for name, value in cls().__getstate__().items()
+            if test(value) and name != "n_joints"]  # the joint count: test_joint_counts.py
 
 
 FLOATS = fields_where(lambda v: isinstance(v, float))

@@ -1,10 +1,10 @@
 """DnnIdentifier.neural_term_xhat() is W sigma(xhat) whatever the structure (u1's neural term as
-the paper prints it), both families; HybridConfig's docstring names every field."""
+the paper prints it), for two joints and for three; HybridConfig's docstring names every field."""
 
 import numpy as np
 import pytest
 
-from neurocore import _core, njoint as nj
+from neurocore import _core
 
 
 def sigma(cfg, z):  # eq. (6): sigma_i(z) = a_i / (1 + exp(-b_i z)) - c_i
@@ -13,10 +13,10 @@ def sigma(cfg, z):  # eq. (6): sigma_i(z) = a_i / (1 + exp(-b_i z)) - c_i
 
 
 FAMILIES = {
-    "two_link": (lambda: _core.IdentifierConfig(
+    "two_joints": (lambda: _core.IdentifierConfig(
         structure=_core.IdentifierStructure.series_parallel), _core.DnnIdentifier, 2),
-    "njoint": (lambda: nj.IdentifierConfig(
-        3, structure=_core.IdentifierStructure.series_parallel), nj.DnnIdentifier, 3),
+    "three_joints": (lambda: _core.IdentifierConfig(
+        3, structure=_core.IdentifierStructure.series_parallel), _core.DnnIdentifier, 3),
 }
 
 
@@ -38,8 +38,8 @@ def test_neural_term_xhat_is_W_sigma_of_xhat_for_series_parallel(family):
     assert np.max(np.abs(ident.neural_term_xhat() - ident.neural_term())) > 1e-3
 
 
-@pytest.mark.parametrize("config", [_core.HybridConfig, nj.HybridConfig])
-def test_hybrid_config_docstring_names_every_field(config):
+def test_hybrid_config_docstring_names_every_field():
+    config = _core.HybridConfig
     fields = [name for name in dir(config) if not name.startswith("_") and name != "n_joints"
               and isinstance(getattr(config, name), property)]  # n_joints: derived, read-only
     assert "u1_regressor" in fields

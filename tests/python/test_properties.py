@@ -61,6 +61,7 @@ def field_values(default):
 def kwargs_for(cls):
     """Up to three fields set, so that valid objects come up as often as rejected ones."""
     fields = cls().__getstate__()
+    fields.pop("n_joints", None)  # two joints, as the steps below: test_joint_counts.py sizes
     names = st.lists(st.sampled_from(sorted(fields)), max_size=3, unique=True)
     return names.flatmap(lambda chosen: st.fixed_dictionaries(
         {name: field_values(fields[name]) for name in chosen}))
@@ -266,8 +267,12 @@ def test_controller_torque_is_always_finite(ctl, ticks):
     for q, qd, ref, dt in ticks:
         try:
             out = ctl.step(q, qd, ref, dt)
-        except TypeError:
+        except TypeError:  # not a vector
             event("TypeError")
+            continue
+        except ValueError as err:  # a vector of another size, refused naming it
+            assert re.match(r"^(q|qd): expected 2 values, got \d+$", str(err)), str(err)
+            event("ValueError")
             continue
         event(str(out.status))
         assert np.all(np.isfinite(out.tau)), (q, qd, dt, out.tau)

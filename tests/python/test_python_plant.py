@@ -1,18 +1,18 @@
-"""A plant written in Python (a subclass of njoint.Plant defining step) runs in the C++ loop of
+"""A plant written in Python (a subclass of neurocore.Plant defining step) runs in the C++ loop of
 simulate(): the trajectory is the one a Python tick loop over the same plant and controller
 gives, and its failures end the run the way every plant's do."""
 
 import numpy as np
 import pytest
 
-from neurocore import njoint as nj
+from neurocore import _core
 
 INERTIA = np.array([0.8, 0.3, 1.2])
 DAMPING = np.array([0.5, 0.2, 0.1])
 LOAD = np.array([2.0, -1.0, 0.5])
 
 
-class LoadedJoints(nj.Plant):
+class LoadedJoints(_core.Plant):
     """I q'' + b q' + g0 = tau per joint, semi-implicit Euler."""
 
     def __init__(self):
@@ -26,13 +26,13 @@ class LoadedJoints(nj.Plant):
 
 
 def test_a_python_plant_runs_in_simulate_as_in_a_python_loop():
-    plant, pd = LoadedJoints(), nj.PDConfig(3)
-    reference = nj.ConstantReference([0.5, -0.25, 1.0])
-    config = nj.SimConfig(3, duration=0.5, log_every=1)
-    log = nj.simulate(config, plant, nj.PDController(pd), reference)
+    plant, pd = LoadedJoints(), _core.PDConfig(3)
+    reference = _core.ConstantReference([0.5, -0.25, 1.0])
+    config = _core.SimConfig(3, duration=0.5, log_every=1)
+    log = _core.simulate(config, plant, _core.PDController(pd), reference)
     assert plant.calls == log.ticks == config.steps and not log.diverged
 
-    controller, q, qd = nj.PDController(pd), np.zeros(3), np.zeros(3)
+    controller, q, qd = _core.PDController(pd), np.zeros(3), np.zeros(3)
     for k in range(config.steps):
         np.testing.assert_array_equal(log.q[k], q)
         tau = controller.step(q, qd, reference.sample(k * config.dt), config.dt).tau
@@ -42,14 +42,14 @@ def test_a_python_plant_runs_in_simulate_as_in_a_python_loop():
 
 def test_a_python_plant_settles_where_the_closed_form_says():
     """At rest under PD, tau = g0 = -kp e: e = -g0 / kp (an independent derivation)."""
-    pd = nj.PDConfig(3)
-    reference = nj.ConstantReference([0.5, -0.25, 1.0])
-    log = nj.simulate(nj.SimConfig(3, duration=20.0, log_every=1000), LoadedJoints(),
-                      nj.PDController(pd), reference)
+    pd = _core.PDConfig(3)
+    reference = _core.ConstantReference([0.5, -0.25, 1.0])
+    log = _core.simulate(_core.SimConfig(3, duration=20.0, log_every=1000), LoadedJoints(),
+                      _core.PDController(pd), reference)
     np.testing.assert_allclose(log.q[-1] - reference.value, -LOAD / pd.kp, rtol=1e-4)
 
 
-class Failing(nj.Plant):
+class Failing(_core.Plant):
     def __init__(self, result, fail_at=3):
         super().__init__(3)
         self.result, self.fail_at, self.calls = result, fail_at, 0
@@ -64,8 +64,8 @@ class Failing(nj.Plant):
 
 
 def _run(plant):
-    return nj.simulate(nj.SimConfig(3, duration=0.01), plant, nj.PDController(nj.PDConfig(3)),
-                       nj.ConstantReference([0.0] * 3))
+    return _core.simulate(_core.SimConfig(3, duration=0.01), plant,
+                          _core.PDController(_core.PDConfig(3)), _core.ConstantReference([0.0] * 3))
 
 
 def test_an_exception_in_step_ends_the_run_and_is_raised_again():
@@ -88,9 +88,9 @@ def test_a_bad_state_from_step_is_a_plant_fault(result):
 
 def test_a_python_plant_needs_its_joint_count():
     with pytest.raises(ValueError, match="n_joints: expected at least 1, got 0"):
-        nj.Plant(0)
+        _core.Plant(0)
 
-    class NoStep(nj.Plant):
+    class NoStep(_core.Plant):
         def __init__(self):
             super().__init__(3)
 

@@ -8,7 +8,7 @@ import time
 import numpy as np
 import pytest
 
-from neurocore import _core, njoint as nj, robots
+from neurocore import _core, robots
 
 from robot_support import needs_data
 
@@ -20,8 +20,8 @@ def test_a_robot_inside_a_running_simulation_cannot_be_copied():
 
     def long_run():
         try:
-            nj.simulate(nj.SimConfig(6, duration=3e4, log_every=1_000_000), robot,
-                        nj.PDController(nj.PDConfig(6)), nj.ConstantReference([0.0] * 6))
+            _core.simulate(_core.SimConfig(6, duration=3e4, log_every=1_000_000), robot,
+                        _core.PDController(_core.PDConfig(6)), _core.ConstantReference([0.0] * 6))
         except RuntimeError as e:
             done.append(str(e))
 

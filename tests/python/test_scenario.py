@@ -46,7 +46,7 @@ def test_the_run_is_configured_once_with_the_defaults_of_the_cpp_simconfig():
     paper.sim.log_every = nc.SimConfig().log_every
     assert paper.sim == nc.SimConfig()  # every other field as SimConfig has it
     # every SimConfig field is a keyword of paper(), read from the binding
-    assert nc.scenario.SIM_FIELDS == tuple(nc.SimConfig().__getstate__())
+    assert nc.scenario.SIM_FIELDS == tuple(nc.SimConfig().__getstate__())[1:]  # n_joints first
     s = nc.Scenario.paper("hybrid", integrator=nc.Integrator.semi_implicit_euler, dt=2e-4,
                           disturbance=nc.Disturbance(constant=[1.0, 0.0]))
     assert s.sim.integrator == nc.Integrator.semi_implicit_euler and s.sim.dt == 2e-4
@@ -336,16 +336,14 @@ def test_registry_names_every_bound_controller():
     """Each bound controller class and its config are one CONTROLLER_TYPES entry, and each
     kind of Scenario.paper names one: found from the modules, not from a list kept here."""
     from neurocore import _core, registry
-    from neurocore._core import njoint
 
-    for module in (_core, njoint):
-        bound = {name for name, cls in vars(module).items() if isinstance(cls, type)
-                 and issubclass(cls, module.Controller) and cls is not module.Controller}
-        assert bound == {t.controller for t in registry.CONTROLLER_TYPES.values()}
-        for t in registry.CONTROLLER_TYPES.values():
-            assert t.config == t.controller.replace("Controller", "Config")
-            assert registry.type_of(getattr(module, t.config)(*(() if module is _core else (3,))))\
-                is t
+    bound = {name for name, cls in vars(_core).items() if isinstance(cls, type)
+             and issubclass(cls, _core.Controller) and cls is not _core.Controller}
+    assert bound == {t.controller for t in registry.CONTROLLER_TYPES.values()}
+    for t in registry.CONTROLLER_TYPES.values():
+        assert t.config == t.controller.replace("Controller", "Config")
+        for n in (2, 3):
+            assert registry.type_of(getattr(_core, t.config)(n)) is t
     assert set(registry.KINDS) == set(scenario_module_kinds())
     for kind in registry.KINDS.values():
         assert kind.type in registry.CONTROLLER_TYPES

@@ -59,7 +59,7 @@ def test_the_everything_scenario_changes_every_field():
     # and every field of every config is in the file
     def count(config):
         return sum(count(v) if scenario_toml.is_value_type(v) else 1
-                   for v in config.__getstate__().values())
+                   for k, v in config.__getstate__().items() if k != "n_joints")  # the arm's
     fields = (2 + 1 + count(s.controller) + count(s.arm) + 3 + count(s.observer)
               + count(s.sim))
     assert len(changed) == fields

@@ -20,7 +20,7 @@ def test_committed_stubs_are_the_generated_ones(tmp_path):
     finally:
         sys.path.pop(0)
     written = stub_signatures.generate(tmp_path)
-    assert written[:2] == list(stub_signatures.STUB_FILES[:2])
+    assert written[:1] == list(stub_signatures.STUB_FILES[:1])
     for name in written:
         committed = (ROOT / "python" / name).read_text().splitlines()
         generated = (tmp_path / name).read_text().splitlines()

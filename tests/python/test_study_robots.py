@@ -269,7 +269,7 @@ def test_controller_configs_carry_the_design(designs, kind, layer):
     np.testing.assert_array_equal(c.identifier.A, d.A)
     np.testing.assert_array_equal(c.identifier.Lambda, d.Lambda)
     # the controller's own Pc is the one the design's k was computed with
-    np.testing.assert_allclose(nc.njoint.HybridController(c).Pc, d.Pc, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(nc.HybridController(c).Pc, d.Pc, rtol=0, atol=1e-15)
 
 
 @pytest.fixture(scope="module")

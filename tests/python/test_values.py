@@ -113,6 +113,9 @@ def test_equal_values_compare_equal_and_are_unhashable(obj):
 @pytest.mark.parametrize("obj", VALUES, ids=_ids)
 def test_values_that_differ_in_any_one_field_are_unequal(obj):
     for name, value in obj.__getstate__().items():
+        if name == "n_joints":  # the joint count, read-only: a value of another count differs
+            assert type(obj)(n_joints=3) != obj
+            continue
         other = copy.copy(obj)
         setattr(other, name, changed(value))
         assert other != obj and not other == obj, name

@@ -37,7 +37,6 @@ from typing import Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 from neurocore import _core, plotting, report
-from neurocore import njoint as nj
 from neurocore.reproduce import u2_bound
 from neurocore.scenario import Scenario
 from neurocore.studies.common import StudyData, StudyResult
@@ -140,7 +139,7 @@ def reference_amplitudes(arm, nominal: np.ndarray, frequency: np.ndarray, *,
 def reference_samples(offset, amplitude, frequency, phase, t):
     """q* = offset + a sin(ω t + φ) and its first two derivatives at the times t, each
     (len(t), n): sampled from the SinusoidReference the runs use."""
-    reference = nj.SinusoidReference(amplitude, frequency, phase, offset)
+    reference = _core.SinusoidReference(amplitude, frequency, phase, offset)
     samples = [reference.sample(ti) for ti in np.atleast_1d(np.asarray(t, dtype=float))]
     return tuple(np.array([getattr(x, name) for x in samples]) for name in ("q", "qd", "qdd"))
 
@@ -151,11 +150,11 @@ def sliding_u1(q, qd, qdd, A: np.ndarray, Lambda: np.ndarray) -> np.ndarray:
     which does not depend on the measurement (the reference is passed as one)."""
     q, qd, qdd = (np.atleast_2d(np.asarray(x, dtype=float)) for x in (q, qd, qdd))
     n = q.shape[1]
-    config = nj.HybridConfig(n, neural_term=False)
+    config = _core.HybridConfig(n, neural_term=False)
     config.identifier.A = A
     config.identifier.Lambda = Lambda
-    controller = nj.HybridController(config)
-    return np.array([controller.step(a, b, nj.ReferenceSample(n, q=a, qd=b, qdd=c), 1e-4).u1
+    controller = _core.HybridController(config)
+    return np.array([controller.step(a, b, _core.ReferenceSample(n, q=a, qd=b, qdd=c), 1e-4).u1
                      for a, b, c in zip(q, qd, qdd)])
 
 
@@ -282,12 +281,12 @@ def controller_config(d: RobotDesign, kind: str, layer: Optional[str] = None):
     ``layer`` "rule" (δ of the design) or "paper" (δ = 0.1) for the sliding-mode ones; torque
     limits from the effort limits for every kind."""
     n = d.n_joints
-    safety = nj.SafetyConfig(n, torque_limit=d.torque_limit)
+    safety = _core.SafetyConfig(n, torque_limit=d.torque_limit)
     if kind == "pd":
-        return nj.PDConfig(n, kp=d.kp, kd=d.kd, safety=safety)
+        return _core.PDConfig(n, kp=d.kp, kd=d.kd, safety=safety)
     if kind not in ("sliding", "hybrid") or layer not in ("rule", "paper"):
         raise ValueError(f"no such case: kind {kind!r}, layer {layer!r}")
-    config = nj.HybridConfig(n, k=d.k, delta=d.delta if layer == "rule" else d.delta_paper,
+    config = _core.HybridConfig(n, k=d.k, delta=d.delta if layer == "rule" else d.delta_paper,
                              Qc=d.Qc, neural_term=kind == "hybrid", safety=safety)
     config.identifier.A = d.A
     config.identifier.Lambda = d.Lambda
@@ -513,10 +512,10 @@ def run_robots(*, robots: Sequence[str] = ROBOT_NAMES, duration: float = 10.0,
     for robot in robots:
         arm = load_robot(robot)
         d = designs[robot] = design(arm, robot, horizon=duration, dt=dt, margin=margin)
-        reference = nj.SinusoidReference(d.amplitude, d.frequency, d.phase, d.nominal)
+        reference = _core.SinusoidReference(d.amplitude, d.frequency, d.phase, d.nominal)
         q0, qd0, _ = d.reference([0.0])
         for label, kind, layer in CASES:
-            sim = nj.SimConfig(d.n_joints, dt=dt, duration=duration, log_every=10,
+            sim = _core.SimConfig(d.n_joints, dt=dt, duration=duration, log_every=10,
                                q0=q0[0], qd0=qd0[0])
             scenarios.append(Scenario(name=f"{robot}/{label}",
                                       controller=controller_config(d, kind, layer), arm=arm,

@@ -1,12 +1,462 @@
 """
-The classes of neurocore._core for any number of joints n (C++ N = Dynamic), with the same names, fields and methods: configs are constructed with the joint count, ``HybridConfig(n_joints, **fields)``, and their defaults are the paper's sized n. The enums are those of neurocore._core.
+neurocore C++ core: two-link arm, DNN identifier, controllers, simulator, for any joint count.
 """
 from __future__ import annotations
-import neurocore._core
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'PDConfig', 'PDController', 'Plant', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SinusoidReference', 'simulate']
+__all__: list[str] = ['ArmParams', 'ArmState', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'IdentifierStructure', 'Integrator', 'PDConfig', 'PDController', 'Plant', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'Status', 'SwitchingLaw', 'TwoLinkArm', 'U1Regressor', 'cancel_runs', 'frequency_condition', 'is_fault', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
+class ConfigError(ValueError):
+    pass
+class Status:
+    """
+    Per-tick status flags, as the per-tick calls return them. neurocore.Status is the enum.IntFlag of the same bits (combine with ``|``, test with ``&``, prints its flags). A Status compares equal to the int of its bits (so to neurocore.Status), ``&`` and ``|`` with an int give an int, and it is false when no flag is set; every call that takes a Status also takes such an int.
+    
+    Members:
+    
+      ok
+    
+      torque_limited
+    
+      measurement_fault
+    
+      identifier_fault
+    
+      plant_fault
+    
+      fault_timeout
+    """
+    __members__: typing.ClassVar[dict[str, Status]]
+    fault_timeout: typing.ClassVar[Status]
+    identifier_fault: typing.ClassVar[Status]
+    measurement_fault: typing.ClassVar[Status]
+    ok: typing.ClassVar[Status]
+    plant_fault: typing.ClassVar[Status]
+    torque_limited: typing.ClassVar[Status]
+    def __and__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __bool__(self) -> bool:
+        ...
+    def __eq__(self, other: typing.Any) -> typing.Any:
+        ...
+    @typing.overload
+    def __ge__(self, other: Status) -> bool:
+        ...
+    @typing.overload
+    def __ge__(self, other: typing.Any) -> None:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    @typing.overload
+    def __gt__(self, other: Status) -> bool:
+        ...
+    @typing.overload
+    def __gt__(self, other: typing.Any) -> None:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __le__(self, other: Status) -> bool:
+        ...
+    @typing.overload
+    def __le__(self, other: typing.Any) -> None:
+        ...
+    @typing.overload
+    def __lt__(self, other: Status) -> bool:
+        ...
+    @typing.overload
+    def __lt__(self, other: typing.Any) -> None:
+        ...
+    def __ne__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __or__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __rand__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __ror__(self, other: typing.Any) -> typing.Any:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class FrictionModel:
+    """
+    Coulomb friction model of F(q').
+    
+    Members:
+    
+      sign : κ sign(q'), the paper's exact model
+    
+      smooth : κ tanh(q'/ε), for variable-step integrators
+    """
+    __members__: typing.ClassVar[dict[str, FrictionModel]]
+    sign: typing.ClassVar[FrictionModel]
+    smooth: typing.ClassVar[FrictionModel]
+    @typing.overload
+    def __eq__(self, other: FrictionModel) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: FrictionModel) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Integrator:
+    """
+    Fixed-step integrator, torque held over the step.
+    
+    Members:
+    
+      rk4
+    
+      semi_implicit_euler
+    """
+    __members__: typing.ClassVar[dict[str, Integrator]]
+    rk4: typing.ClassVar[Integrator]
+    semi_implicit_euler: typing.ClassVar[Integrator]
+    @typing.overload
+    def __eq__(self, other: Integrator) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Integrator) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class ArmParams:
+    """
+    Two-link arm parameters (theory §2), paper defaults. Masses [kg], lengths and radii [m], g [m/s^2], nu (2,) viscous [N m s/rad], kappa (2,) Coulomb [N m].
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __copy__(self) -> ArmParams:
+        ...
+    def __deepcopy__(self, memo: dict) -> ArmParams:
+        ...
+    def __eq__(self, arg0: ArmParams) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, m1: float = ..., m2: float = ..., l1: float = ..., l2: float = ..., r1: float = ..., r2: float = ..., m_load: float = ..., g: float = ..., nu: numpy.typing.ArrayLike = ..., kappa: numpy.typing.ArrayLike = ..., friction_model: FrictionModel = ..., friction_epsilon: float = ...) -> None:
+        """
+        Keyword construction from field values; the others keep the paper's defaults.
+        """
+    def __ne__(self, arg0: ArmParams) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def validate(self) -> None:
+        """
+        Raises ValueError naming the first bad field.
+        """
+    @property
+    def friction_epsilon(self) -> float:
+        """
+        ε of the smooth friction model κ tanh(q'/ε) [rad/s]
+        """
+    @friction_epsilon.setter
+    def friction_epsilon(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def friction_model(self) -> FrictionModel:
+        """
+        FrictionModel of F's Coulomb term: sign, κ sgn(q') (the paper's), or smooth, κ tanh(q'/ε)
+        """
+    @friction_model.setter
+    def friction_model(self, arg1: FrictionModel) -> None:
+        ...
+    @property
+    def g(self) -> float:
+        """
+        g: gravitational acceleration in G(q) [m/s²]
+        """
+    @g.setter
+    def g(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def kappa(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        κ_i: Coulomb friction of F(q'), (2,) [N m]
+        """
+    @kappa.setter
+    def kappa(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def l1(self) -> float:
+        """
+        l1: length of link 1 [m]
+        """
+    @l1.setter
+    def l1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def l2(self) -> float:
+        """
+        l2: length of link 2 [m]
+        """
+    @l2.setter
+    def l2(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def m1(self) -> float:
+        """
+        m1: mass of link 1, a solid cylinder [kg]
+        """
+    @m1.setter
+    def m1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def m2(self) -> float:
+        """
+        m2: mass of link 2, a solid cylinder [kg]
+        """
+    @m2.setter
+    def m2(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def m_load(self) -> float:
+        """
+        m_L: point payload at the tip of link 2; 0 is none [kg]
+        """
+    @m_load.setter
+    def m_load(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def nu(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        ν_i: viscous friction of F(q') = ν q' + κ sgn(q'), (2,) [N m s/rad]
+        """
+    @nu.setter
+    def nu(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def r1(self) -> float:
+        """
+        r1: radius of link 1 (its inertia about the joint is m1 (r1²/4 + l1²/3)) [m]
+        """
+    @r1.setter
+    def r1(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def r2(self) -> float:
+        """
+        r2: radius of link 2 [m]
+        """
+    @r2.setter
+    def r2(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class ArmState:
+    """
+    Arm state x = (q, q'): q (2,) [rad], qd (2,) [rad/s].
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __copy__(self) -> ArmState:
+        ...
+    def __deepcopy__(self, memo: dict) -> ArmState:
+        ...
+    def __eq__(self, arg0: ArmState) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, *, q: numpy.typing.ArrayLike = ..., qd: numpy.typing.ArrayLike = ...) -> None:
+        """
+        Keyword construction from field values; the others keep the paper's defaults.
+        """
+    def __ne__(self, arg0: ArmState) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        q: joint angles, q1 from the horizontal, q2 relative to link 1, (2,) [rad]
+        """
+    @q.setter
+    def q(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        q': joint velocities, (2,) [rad/s]
+        """
+    @qd.setter
+    def qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+class FrequencyCondition:
+    """
+    Result of the frequency condition (paper eq. 10).
+    """
+    def __bool__(self) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def min_eigenvalue(self) -> float:
+        ...
+    @property
+    def satisfied(self) -> bool:
+        ...
+class IdentifierStructure:
+    """
+    Which signal the identifier's sigma is evaluated on.
+    
+    Members:
+    
+      parallel : sigma(xhat): the paper's choice
+    
+      series_parallel : sigma(qbar): Remark 2
+    """
+    __members__: typing.ClassVar[dict[str, IdentifierStructure]]
+    parallel: typing.ClassVar[IdentifierStructure]
+    series_parallel: typing.ClassVar[IdentifierStructure]
+    @typing.overload
+    def __eq__(self, other: IdentifierStructure) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: IdentifierStructure) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class GainSource:
+    """
+    Where the learning gain K_bar comes from.
+    
+    Members:
+    
+      direct : K_bar as given (Remark 3)
+    
+      solved : K_bar = K P, P from Riccati / Lyapunov
+    """
+    __members__: typing.ClassVar[dict[str, GainSource]]
+    direct: typing.ClassVar[GainSource]
+    solved: typing.ClassVar[GainSource]
+    @typing.overload
+    def __eq__(self, other: GainSource) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: GainSource) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class IdentifierConfig:
     """
     Dynamic neural network identifier configuration (theory §3), paper defaults. Vectors (n,), matrices (n, n). ``Lambda`` is the diagonal of Lambda in eq. (3).
@@ -20,9 +470,9 @@ class IdentifierConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, n_joints: int, *, structure: neurocore._core.IdentifierStructure = ..., A: numpy.typing.ArrayLike = ..., sigma_a: numpy.typing.ArrayLike = ..., sigma_b: numpy.typing.ArrayLike = ..., sigma_c: numpy.typing.ArrayLike = ..., Lambda: numpy.typing.ArrayLike = ..., gain_source: neurocore._core.GainSource = ..., K_bar: numpy.typing.ArrayLike = ..., K: numpy.typing.ArrayLike = ..., W_bar: numpy.typing.ArrayLike = ..., Lambda_f: numpy.typing.ArrayLike = ..., D_sigma: numpy.typing.ArrayLike = ..., Q0: numpy.typing.ArrayLike = ..., eta_bar: float = ..., xhat0: numpy.typing.ArrayLike = ..., W0: numpy.typing.ArrayLike = ..., leakage: float = ..., w_max: float = ..., xhat_bound: float = ..., w_bound: float = ...) -> None:
+    def __init__(self, n_joints: int = 2, *, structure: IdentifierStructure = ..., A: numpy.typing.ArrayLike = ..., sigma_a: numpy.typing.ArrayLike = ..., sigma_b: numpy.typing.ArrayLike = ..., sigma_c: numpy.typing.ArrayLike = ..., Lambda: numpy.typing.ArrayLike = ..., gain_source: GainSource = ..., K_bar: numpy.typing.ArrayLike = ..., K: numpy.typing.ArrayLike = ..., W_bar: numpy.typing.ArrayLike = ..., Lambda_f: numpy.typing.ArrayLike = ..., D_sigma: numpy.typing.ArrayLike = ..., Q0: numpy.typing.ArrayLike = ..., eta_bar: float = ..., xhat0: numpy.typing.ArrayLike = ..., W0: numpy.typing.ArrayLike = ..., leakage: float = ..., w_max: float = ..., xhat_bound: float = ..., w_bound: float = ...) -> None:
         """
-        Construction with the joint count and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
+        Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
     def __ne__(self, arg0: IdentifierConfig) -> bool:
         ...
@@ -115,12 +565,12 @@ class IdentifierConfig:
     def eta_bar(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def gain_source(self) -> neurocore._core.GainSource:
+    def gain_source(self) -> GainSource:
         """
         GainSource of K̄: direct, K_bar as given (Remark 3), or solved, K̄ = K P with P from the Riccati (parallel) or Lyapunov (series-parallel) equation
         """
     @gain_source.setter
-    def gain_source(self, arg1: neurocore._core.GainSource) -> None:
+    def gain_source(self, arg1: GainSource) -> None:
         ...
     @property
     def leakage(self) -> float:
@@ -160,12 +610,12 @@ class IdentifierConfig:
     def sigma_c(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def structure(self) -> neurocore._core.IdentifierStructure:
+    def structure(self) -> IdentifierStructure:
         """
         IdentifierStructure: parallel, σ(x̂) in x̂' = A x̂ + W σ + u (the paper's), or series_parallel, σ(q̄) (Remark 2)
         """
     @structure.setter
-    def structure(self, arg1: neurocore._core.IdentifierStructure) -> None:
+    def structure(self, arg1: IdentifierStructure) -> None:
         ...
     @property
     def w_bound(self) -> float:
@@ -201,11 +651,11 @@ class IdentifierConfig:
         ...
 class DnnIdentifier:
     """
-    Parallel / series-parallel DNN identifier with dead-zone learning.
+    Parallel / series-parallel DNN identifier with dead-zone learning, of the config's joint count n.
     """
-    def __init__(self, config: IdentifierConfig) -> None:
+    def __init__(self, config: IdentifierConfig = ...) -> None:
         ...
-    def measure(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> neurocore._core.Status:
+    def measure(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> Status:
         """
         Form qbar = qd + Lambda q (eq. 3) from the measurement (n,); returns Status.
         """
@@ -227,11 +677,11 @@ class DnnIdentifier:
         """
         sigma(z) of eq. (6), (n,).
         """
-    def step(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, learn: bool = True) -> neurocore._core.Status:
+    def step(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, learn: bool = True) -> Status:
         """
         One tick: measure(q, qd) then update(u, dt, learn). q [rad], qd [rad/s], applied input u [N m] (n,), dt [s]; returns Status.
         """
-    def update(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, learn: bool = True) -> neurocore._core.Status:
+    def update(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, learn: bool = True) -> Status:
         """
         Advance xhat and W by dt [s] from the last measured qbar and applied u (n,) [N m]; learn=False freezes W; returns Status.
         """
@@ -294,9 +744,9 @@ class ReferenceSample:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, n_joints: int, *, q: numpy.typing.ArrayLike = ..., qd: numpy.typing.ArrayLike = ..., qdd: numpy.typing.ArrayLike = ...) -> None:
+    def __init__(self, n_joints: int = 2, *, q: numpy.typing.ArrayLike = ..., qd: numpy.typing.ArrayLike = ..., qdd: numpy.typing.ArrayLike = ...) -> None:
         """
-        Construction with the joint count and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
+        Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
     def __ne__(self, arg0: ReferenceSample) -> bool:
         ...
@@ -335,7 +785,7 @@ class ReferenceSample:
         ...
 class Reference:
     """
-    A reference trajectory.
+    A reference trajectory of n joints.
     """
     def sample(self, t: typing.SupportsFloat | typing.SupportsIndex) -> ReferenceSample:
         """
@@ -355,7 +805,7 @@ class SinusoidReference(Reference):
         """
     def __eq__(self, arg0: SinusoidReference) -> bool:
         ...
-    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
+    def __getstate__(self) -> tuple[..., ..., ..., ...]:
         ...
     def __hash__(self) -> int:
         ...
@@ -438,6 +888,147 @@ class SampledReference(Reference):
         """
         q* at the sample times, (N, n) [rad]
         """
+class FaultTorque:
+    """
+    Torque output on a fault tick.
+    
+    Members:
+    
+      hold_last : repeat the last valid torque
+    
+      zero : command zero torque
+    """
+    __members__: typing.ClassVar[dict[str, FaultTorque]]
+    hold_last: typing.ClassVar[FaultTorque]
+    zero: typing.ClassVar[FaultTorque]
+    @typing.overload
+    def __eq__(self, other: FaultTorque) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: FaultTorque) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class SwitchingLaw:
+    """
+    Sliding-mode switching function of u2.
+    
+    Members:
+    
+      boundary_layer : sat(Delta*/delta), eq. (35)
+    
+      sign : sign(Delta*), eq. (34)
+    """
+    __members__: typing.ClassVar[dict[str, SwitchingLaw]]
+    boundary_layer: typing.ClassVar[SwitchingLaw]
+    sign: typing.ClassVar[SwitchingLaw]
+    @typing.overload
+    def __eq__(self, other: SwitchingLaw) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: SwitchingLaw) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class U1Regressor:
+    """
+    Which sigma the neural term W sigma of u1 uses.
+    
+    Members:
+    
+      identifier : the identifier's own: sigma(xhat) parallel, sigma(qbar) series-parallel
+    
+      xhat : sigma(xhat) for either structure, as printed
+    """
+    __members__: typing.ClassVar[dict[str, U1Regressor]]
+    identifier: typing.ClassVar[U1Regressor]
+    xhat: typing.ClassVar[U1Regressor]
+    @typing.overload
+    def __eq__(self, other: U1Regressor) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: U1Regressor) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class SafetyConfig:
     """
     Torque limits torque_limit (n,) [N m] (inf = off), measurement_bound (abs(q), abs(q') above it count as faults), the fault torque policy, and the fault timeout: after max_hold_ticks consecutive fault ticks the controller commands safe_torque (n,) [N m] and latches Status.fault_timeout until recovery_ticks consecutive valid ticks or reset().
@@ -451,9 +1042,9 @@ class SafetyConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, n_joints: int, *, torque_limit: numpy.typing.ArrayLike = ..., measurement_bound: float = ..., fault_torque: neurocore._core.FaultTorque = ..., max_hold_ticks: int = ..., safe_torque: numpy.typing.ArrayLike = ..., recovery_ticks: int = ...) -> None:
+    def __init__(self, n_joints: int = 2, *, torque_limit: numpy.typing.ArrayLike = ..., measurement_bound: float = ..., fault_torque: FaultTorque = ..., max_hold_ticks: int = ..., safe_torque: numpy.typing.ArrayLike = ..., recovery_ticks: int = ...) -> None:
         """
-        Construction with the joint count and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
+        Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
     def __ne__(self, arg0: SafetyConfig) -> bool:
         ...
@@ -466,12 +1057,12 @@ class SafetyConfig:
         Raises ValueError naming the first bad field.
         """
     @property
-    def fault_torque(self) -> neurocore._core.FaultTorque:
+    def fault_torque(self) -> FaultTorque:
         """
         FaultTorque of a fault tick: hold_last repeats the last valid torque, zero commands 0
         """
     @fault_torque.setter
-    def fault_torque(self, arg1: neurocore._core.FaultTorque) -> None:
+    def fault_torque(self, arg1: FaultTorque) -> None:
         ...
     @property
     def max_hold_ticks(self) -> int:
@@ -531,9 +1122,9 @@ class ControlOutput:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, n_joints: int, *, tau: numpy.typing.ArrayLike = ..., u1: numpy.typing.ArrayLike = ..., u2: numpy.typing.ArrayLike = ..., delta_star: numpy.typing.ArrayLike = ..., status: neurocore._core.Status = ...) -> None:
+    def __init__(self, n_joints: int = 2, *, tau: numpy.typing.ArrayLike = ..., u1: numpy.typing.ArrayLike = ..., u2: numpy.typing.ArrayLike = ..., delta_star: numpy.typing.ArrayLike = ..., status: Status = ...) -> None:
         """
-        Construction with the joint count and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
+        Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
     def __ne__(self, arg0: ControlOutput) -> bool:
         ...
@@ -555,12 +1146,12 @@ class ControlOutput:
         The joint count every vector (n,) and matrix (n, n) field has.
         """
     @property
-    def status(self) -> neurocore._core.Status:
+    def status(self) -> Status:
         """
         Status flags of the tick (flag bits; Status.ok is none)
         """
     @status.setter
-    def status(self, arg1: neurocore._core.Status) -> None:
+    def status(self, arg1: Status) -> None:
         ...
     @property
     def tau(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -599,9 +1190,9 @@ class PDConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, n_joints: int, *, kp: float = ..., kd: float = ..., safety: SafetyConfig = ...) -> None:
+    def __init__(self, n_joints: int = 2, *, kp: float = ..., kd: float = ..., safety: SafetyConfig = ...) -> None:
         """
-        Construction with the joint count and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
+        Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
     def __ne__(self, arg0: PDConfig) -> bool:
         ...
@@ -655,9 +1246,9 @@ class HybridConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, n_joints: int, *, identifier: IdentifierConfig = ..., k: float = ..., delta: float = ..., Qc: numpy.typing.ArrayLike = ..., switching: neurocore._core.SwitchingLaw = ..., learning: bool = ..., neural_term: bool = ..., safety: SafetyConfig = ..., u1_regressor: neurocore._core.U1Regressor = ...) -> None:
+    def __init__(self, n_joints: int = 2, *, identifier: IdentifierConfig = ..., k: float = ..., delta: float = ..., Qc: numpy.typing.ArrayLike = ..., switching: SwitchingLaw = ..., learning: bool = ..., neural_term: bool = ..., safety: SafetyConfig = ..., u1_regressor: U1Regressor = ...) -> None:
         """
-        Construction with the joint count and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
+        Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
     def __ne__(self, arg0: HybridConfig) -> bool:
         ...
@@ -731,24 +1322,24 @@ class HybridConfig:
     def safety(self, arg1: SafetyConfig) -> None:
         ...
     @property
-    def switching(self) -> neurocore._core.SwitchingLaw:
+    def switching(self) -> SwitchingLaw:
         """
         SwitchingLaw of u2: boundary_layer, sat(Δ*/δ) of eq. (35), or sign, sgn(Δ*) of eq. (34), which chatters
         """
     @switching.setter
-    def switching(self, arg1: neurocore._core.SwitchingLaw) -> None:
+    def switching(self, arg1: SwitchingLaw) -> None:
         ...
     @property
-    def u1_regressor(self) -> neurocore._core.U1Regressor:
+    def u1_regressor(self) -> U1Regressor:
         """
         which σ u1 cancels: identifier = the identifier's own regressor (σ(q̄) series-parallel, σ(x̂) parallel), xhat = σ(x̂) always, the printed law
         """
     @u1_regressor.setter
-    def u1_regressor(self, arg1: neurocore._core.U1Regressor) -> None:
+    def u1_regressor(self, arg1: U1Regressor) -> None:
         ...
 class Controller:
     """
-    A per-tick controller.
+    A per-tick controller of n joints.
     """
     def reset(self) -> None:
         """
@@ -762,7 +1353,7 @@ class Controller:
         """
         Fastest per-tick call: inputs (5n+1,) = [q (n values), qd, q*, q*', q*'', dt]; writes the torque into tau (n,) and returns the Status bits as int.
         """
-    def step_into(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], ref: ReferenceSample, dt: typing.SupportsFloat | typing.SupportsIndex, out: ControlOutput) -> neurocore._core.Status:
+    def step_into(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], ref: ReferenceSample, dt: typing.SupportsFloat | typing.SupportsIndex, out: ControlOutput) -> Status:
         """
         Like step(), but writes into out (a ControlOutput you keep) and returns its status: out.tau and the other fields are views, so a Python loop creates no array per tick.
         """
@@ -773,7 +1364,7 @@ class PDController(Controller):
     """
     tau = -kp (q - q*) - kd (q' - q*').
     """
-    def __init__(self, config: PDConfig) -> None:
+    def __init__(self, config: PDConfig = ...) -> None:
         ...
     @property
     def config(self) -> PDConfig:
@@ -784,7 +1375,7 @@ class HybridController(Controller):
     """
     u = u1 + u2: direct linearization on the DNN identifier plus a sliding-mode compensator.
     """
-    def __init__(self, config: HybridConfig) -> None:
+    def __init__(self, config: HybridConfig = ...) -> None:
         ...
     @property
     def Pc(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
@@ -812,9 +1403,9 @@ class Disturbance:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, n_joints: int, *, constant: numpy.typing.ArrayLike = ..., sine_amplitude: numpy.typing.ArrayLike = ..., sine_frequency: numpy.typing.ArrayLike = ..., step: numpy.typing.ArrayLike = ..., step_time: float = ..., random_std: numpy.typing.ArrayLike = ..., random_bandwidth: float = ...) -> None:
+    def __init__(self, n_joints: int = 2, *, constant: numpy.typing.ArrayLike = ..., sine_amplitude: numpy.typing.ArrayLike = ..., sine_frequency: numpy.typing.ArrayLike = ..., step: numpy.typing.ArrayLike = ..., step_time: float = ..., random_std: numpy.typing.ArrayLike = ..., random_bandwidth: float = ...) -> None:
         """
-        Construction with the joint count and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
+        Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
     def __ne__(self, arg0: Disturbance) -> bool:
         ...
@@ -889,7 +1480,7 @@ class Disturbance:
         ...
 class SimConfig:
     """
-    Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (n,), measurement noise_std_q / noise_std_qd (n,), disturbance, seed, max_log_bytes (the log is allocated up front; a run whose log needs more is refused, see log_bytes). q0 and qd0 default to zeros.
+    Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (n,), measurement noise_std_q / noise_std_qd (n,), disturbance, seed, max_log_bytes (the log is allocated up front; a run whose log needs more is refused, see log_bytes). q0 and qd0 default to the paper's (0, 0) and (3.14, 0.6) for two joints, to zeros for any other count.
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> SimConfig:
@@ -900,9 +1491,9 @@ class SimConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, n_joints: int, *, dt: float = ..., duration: float = ..., log_every: int = ..., integrator: neurocore._core.Integrator = ..., q0: numpy.typing.ArrayLike = ..., qd0: numpy.typing.ArrayLike = ..., noise_std_q: numpy.typing.ArrayLike = ..., noise_std_qd: numpy.typing.ArrayLike = ..., disturbance: Disturbance = ..., seed: int = ..., max_log_bytes: int = ...) -> None:
+    def __init__(self, n_joints: int = 2, *, dt: float = ..., duration: float = ..., log_every: int = ..., integrator: Integrator = ..., q0: numpy.typing.ArrayLike = ..., qd0: numpy.typing.ArrayLike = ..., noise_std_q: numpy.typing.ArrayLike = ..., noise_std_qd: numpy.typing.ArrayLike = ..., disturbance: Disturbance = ..., seed: int = ..., max_log_bytes: int = ...) -> None:
         """
-        Construction with the joint count and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
+        Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
     def __ne__(self, arg0: SimConfig) -> bool:
         ...
@@ -939,12 +1530,12 @@ class SimConfig:
     def duration(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def integrator(self) -> neurocore._core.Integrator:
+    def integrator(self) -> Integrator:
         """
         Integrator of the plant: rk4 (the default) or semi_implicit_euler; the torque is held over the step
         """
     @integrator.setter
-    def integrator(self, arg1: neurocore._core.Integrator) -> None:
+    def integrator(self, arg1: Integrator) -> None:
         ...
     @property
     def log_bytes(self) -> int:
@@ -1022,16 +1613,196 @@ class SimConfig:
         """
         ticks the run takes, round(duration / dt) [ticks]
         """
+class SimLog:
+    """
+    Recorded samples of one run; arrays are read-only views, time-major, n = joints: vectors (samples, n), W (samples, n, n).
+    """
+    @property
+    def W(self) -> numpy.ndarray:
+        ...
+    @property
+    def diverged(self) -> bool:
+        ...
+    @property
+    def flag_ticks(self) -> dict:
+        ...
+    @property
+    def joints(self) -> int:
+        """
+        the joint count n of the run
+        """
+    @property
+    def q(self) -> numpy.ndarray:
+        ...
+    @property
+    def q_ref(self) -> numpy.ndarray:
+        ...
+    @property
+    def qbar(self) -> numpy.ndarray:
+        ...
+    @property
+    def qd(self) -> numpy.ndarray:
+        ...
+    @property
+    def qd_ref(self) -> numpy.ndarray:
+        ...
+    @property
+    def s(self) -> numpy.ndarray:
+        ...
+    @property
+    def samples(self) -> int:
+        ...
+    @property
+    def sign_changes(self) -> tuple:
+        """
+        per joint, sign changes of tau between consecutive ticks (zeros skipped), every tick
+        """
+    @property
+    def status(self) -> numpy.ndarray:
+        ...
+    @property
+    def stopped(self) -> bool:
+        """
+        the run was stopped (Ctrl-C) before its end
+        """
+    @property
+    def t(self) -> numpy.ndarray:
+        ...
+    @property
+    def tau(self) -> numpy.ndarray:
+        ...
+    @property
+    def ticks(self) -> int:
+        ...
+    @property
+    def torque_variation(self) -> float:
+        """
+        sum over every tick and joint of abs(tau_k - tau_k-1) [N m]
+        """
+    @property
+    def u1(self) -> numpy.ndarray:
+        ...
+    @property
+    def u2(self) -> numpy.ndarray:
+        ...
+    @property
+    def wall_seconds(self) -> float:
+        ...
+    @property
+    def xhat(self) -> numpy.ndarray:
+        ...
 class Plant:
     """
-    A simulated arm of n joints that simulate() can drive: neurocore.RobotArm (URDF robots, optional), or a class of your own: subclass Plant, call Plant.__init__(self, n_joints) and define step(q, qd, tau, dt) returning (q, qd), the state after dt [s] with tau (n,) held. simulate() then calls it every tick (with the GIL: microseconds a tick); a non-finite result ends the run as diverged, an exception ends it and is raised again.
+    A simulated arm of n joints that simulate() can drive: neurocore.TwoLinkArm, neurocore.RobotArm (URDF robots, optional), or a class of your own: subclass Plant, call Plant.__init__(self, n_joints) and define step(q, qd, tau, dt) returning (q, qd), the state after dt [s] with tau (n,) held. simulate() then calls it every tick (with the GIL: microseconds a tick); a non-finite result ends the run as diverged, an exception ends it and is raised again.
     """
     def __init__(self, n_joints: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def n_joints(self) -> int:
         ...
-def simulate(config: SimConfig, plant: Plant, controller: Controller, reference: Reference, observer: DnnIdentifier = None) -> neurocore._core.SimLog:
+class TwoLinkArm(Plant):
+    """
+    Planar two-link arm M(q) q'' + V(q, q') q' + G(q) + F(q') = tau: a neurocore.Plant of two joints, which simulate() steps directly (the fixed-size loop).
+    """
+    def __init__(self, params: ArmParams = ...) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def coriolis_matrix(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        """
+        V(q, q'), (2, 2), the paper's centripetal-Coriolis matrix.
+        """
+    def energy(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
+        """
+        Kinetic plus potential energy [J].
+        """
+    def forward_dynamics(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        q'' (2,) [rad/s^2] for torque tau (2,) [N m].
+        """
+    def friction(self, qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        F(q'), (2,) [N m].
+        """
+    def gravity(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        G(q), (2,) [N m].
+        """
+    def inverse_dynamics(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qdd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        tau (2,) [N m] that produces q''.
+        """
+    def kinetic_energy(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
+        ...
+    def mass_matrix(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        """
+        M(q), (2, 2).
+        """
+    def potential_energy(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
+        ...
+    def step(self, state: ArmState, tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> Status:
+        """
+        Advances state (ArmState, in place) by dt [s] with tau (2,) held; returns Status. On a non-finite result the state is kept and Status.plant_fault returned.
+        """
+    @property
+    def params(self) -> ArmParams:
+        """
+        A copy of the parameters the arm was built with: changing it changes nothing.
+        """
+def cancel_runs() -> None:
+    """
+    Stop every simulate() under way in this process, on any thread, within about 10 ms (each raises RuntimeError). What sweep() calls on Ctrl-C.
+    """
+def frequency_condition(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> FrequencyCondition:
+    """
+    Check A^T R^-1 A - Q >= 1/4 (A^T R^-1 - R^-1 A) R (A^T R^-1 - R^-1 A)^T, sufficient for a positive Riccati solution. R must be positive definite.
+    """
+def is_fault(status: Status) -> bool:
+    ...
+def riccati_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], P: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> float:
+    """
+    Relative Frobenius residual of the Riccati equation at P.
+    """
+def simulate(config: SimConfig, plant: Plant, controller: Controller, reference: Reference, observer: DnnIdentifier = None) -> SimLog:
     """
     Run the closed loop in C++ with the GIL released; returns SimLog. observer: a DnnIdentifier run beside the controller on the applied torque (identification under PD), never the controller's own identifier. The run reads a copy of config taken at the call. Ctrl-C (KeyboardInterrupt) stops the run within milliseconds. The controller and observer may not be used from another thread while the run lasts (RuntimeError). The joint counts of config, plant, controller, reference and observer must agree (ValueError naming each otherwise); the plant (a RobotArm) may not be used from another thread while the run lasts either.
     """
+def solve_lyapunov(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    """
+    Solve  A^T P + P A = -Q  for P; A (n, n) Hurwitz, Q (n, n) symmetric (P > 0 when
+    Q > 0). O(n^3) (Bartels-Stewart). SciPy's solve_continuous_lyapunov(a, q) solves
+    a X + X a^H = q, so the same P is solve_continuous_lyapunov(A.T, -Q):
+    
+    >>> import numpy as np, scipy.linalg
+    >>> from neurocore import solve_lyapunov
+    >>> A = np.array([[-1.0, 2.0], [0.0, -3.0]]); Q = np.array([[2.0, 0.5], [0.5, 1.0]])
+    >>> X = scipy.linalg.solve_continuous_lyapunov(A.T, -Q)
+    >>> np.allclose(solve_lyapunov(A, Q), X, rtol=1e-12, atol=0)
+    True
+    """
+def solve_riccati(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], R: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    """
+    Solve  A^T P + P A + P R P + Q = 0  (paper eq. 11) for the symmetric P > 0 with
+    A + R P Hurwitz (the stabilizing solution). A, R, Q: (n, n); A Hurwitz, R and Q symmetric
+    positive semidefinite. O(n^3) (Hamiltonian sign function, Newton refinement). Raises ValueError
+    saying why when no stabilizing solution exists (for scalars: when a^2 <= r q) or it is not
+    positive definite.
+    
+    Note the sign of P R P: this is not SciPy's CARE  a^T X + X a - X b r^-1 b^T X + q = 0, whose
+    argument names these resemble. The same equation is the CARE with b = B and r = -I for any
+    factor R = B B^T, or with b = I and r = -R^-1 when R is invertible; SciPy accepts such a
+    negative definite r and returns the stabilizing solution, the one neurocore returns:
+    
+    >>> import numpy as np, scipy.linalg
+    >>> from neurocore import solve_riccati
+    >>> A = np.array([[-2.0, 0.3], [0.0, -2.0]]); R = np.eye(2); Q = 1.5 * np.eye(2)
+    >>> P = solve_riccati(A, R, Q)
+    >>> X = scipy.linalg.solve_continuous_are(A, np.eye(2), Q, -np.linalg.inv(R))
+    >>> np.allclose(P, X, rtol=1e-12, atol=0)
+    True
+    >>> B = np.array([[1.0], [0.5]])  # R = B B^T of rank 1
+    >>> X = scipy.linalg.solve_continuous_are(A, B, Q, -np.eye(1))
+    >>> np.allclose(solve_riccati(A, B @ B.T, Q), X, rtol=1e-12, atol=0)
+    True
+    """
+__version__: str = '0.1.0'

@@ -1,7 +1,8 @@
-"""neurocore.njoint: the classes of the two-link path for any number of joints (the C++ Dynamic
-instantiations), bound from the same templates. At n = 2 they are the paper's classes (same
-defaults, same ticks bit for bit); for n = 6 their defaults scale with n and every size is
-checked; a RobotArm runs through njoint.simulate and Scenario like the two-link arm does.
+"""One family of classes for any number of joints: configs built with the joint count (the
+paper's 2 by default), controllers, identifiers and references of the config's count. At n = 2
+the defaults are the paper's and the fixed-size core runs underneath; for n = 6 the defaults
+scale with n and every size is checked; a RobotArm runs through simulate and Scenario like the
+two-link arm does.
 The tests that need a RobotArm skip without Pinocchio (as tests/python/test_robots.py)."""
 
 import copy
@@ -15,7 +16,7 @@ import numpy as np
 import pytest
 
 import neurocore as nc
-from neurocore import _core, njoint as nj, robots
+from neurocore import _core, robots
 from interrupt import ctrl_c_after
 
 from robot_support import needs_data, needs_robots
@@ -30,14 +31,14 @@ def value_types(module) -> list:
             continue
         try:
             state = cls(2).__getstate__()
-        except (TypeError, AttributeError):  # a reference, a controller: no (n) constructor
+        except (TypeError, ValueError, AttributeError):  # an enum, a reference, a controller
             continue
         if isinstance(state, dict) and "n_joints" in state:
             found.append(name)
     return found
 
 
-CONFIGS = value_types(_core.njoint)
+CONFIGS = value_types(_core)
 
 
 def fields(config) -> dict:
@@ -62,31 +63,32 @@ def assert_same_state(a: dict, b: dict, where=""):
 # --- the same classes, for n joints ------------------------------------------------------------
 
 
-def test_njoint_is_the_submodule_of_the_extension_with_the_same_class_names():
-    assert nj.HybridConfig is _core.njoint.HybridConfig
-    assert type(nj.HybridConfig(3)).__module__ == "neurocore._core.njoint"
-    for name in CONFIGS + ["DnnIdentifier", "PDController", "HybridController", "Controller",
-                           "SinusoidReference", "ConstantReference", "SampledReference",
-                           "Reference"]:
-        two, n = getattr(_core, name), getattr(nj, name)
-        assert two is not n
-        public = {a for a in dir(two) if not a.startswith("_")}
-        assert public <= set(dir(n)), (name, public - set(dir(n)))
-    assert nj.simulate is _core.njoint.simulate and nj.SimLog is _core.SimLog
+def test_one_family_under_the_plain_names():
+    assert nc.HybridConfig is _core.HybridConfig and nc.Plant is _core.Plant
+    assert type(_core.HybridConfig(3)).__module__ == "neurocore._core"
+    assert not [name for name, v in vars(_core).items() if type(v) is type(nc)]  # no submodule
+    assert sorted(CONFIGS) == ["ControlOutput", "Disturbance", "HybridConfig", "IdentifierConfig",
+                               "PDConfig", "ReferenceSample", "SafetyConfig", "SimConfig"]
+    for n in (2, 6):  # the objects of either joint count have the same interface
+        for a in (_core.HybridController(_core.HybridConfig(n)),
+                  _core.DnnIdentifier(_core.IdentifierConfig(n)),
+                  _core.ConstantReference(np.zeros(n))):
+            assert a.n_joints == n
 
 
 @pytest.mark.parametrize("name", CONFIGS)
 def test_at_two_joints_every_default_is_the_two_joint_classes(name):
     two = fields(getattr(_core, name)())
-    n = fields(getattr(nj, name)(2))
-    if name == "SimConfig":  # the only difference, documented: njoint starts at rest
-        np.testing.assert_array_equal(n.pop("qd0"), [0.0, 0.0])
-        two.pop("qd0")
+    n = fields(getattr(_core, name)(2))
     assert_same_state(two, n, name)
+    if name == "SimConfig":  # the paper's start at two joints, at rest for any other count
+        np.testing.assert_array_equal(n["q0"], [0.0, 0.0])
+        np.testing.assert_array_equal(n["qd0"], [3.14, 0.6])
+        np.testing.assert_array_equal(_core.SimConfig(3).qd0, np.zeros(3))
 
 
 def test_six_joint_defaults_are_the_papers_sized_six():
-    i6, e = nj.IdentifierConfig(6), np.eye(6)
+    i6, e = _core.IdentifierConfig(6), np.eye(6)
     assert i6.n_joints == 6
     np.testing.assert_array_equal(i6.A, -2 * e)
     np.testing.assert_array_equal(i6.K_bar, 10 * e)
@@ -96,29 +98,30 @@ def test_six_joint_defaults_are_the_papers_sized_six():
     for m, v in ((i6.K, e), (i6.Q0, e), (i6.W_bar, 0.5 * e), (i6.Lambda_f, 2 * e),
                  (i6.D_sigma, 0.5 * e), (i6.xhat0, np.zeros(6))):
         np.testing.assert_array_equal(m, v)
-    h6 = nj.HybridConfig(6)
+    h6 = _core.HybridConfig(6)
     np.testing.assert_array_equal(h6.Qc, e)
-    assert h6.identifier == i6 and h6.safety == nj.SafetyConfig(6)
+    assert h6.identifier == i6 and h6.safety == _core.SafetyConfig(6)
     assert np.all(np.isinf(h6.safety.torque_limit)) and h6.safety.torque_limit.shape == (6,)
     assert (h6.k, h6.delta) == (10.0, 0.1)
-    s6 = nj.SimConfig(6)
+    s6 = _core.SimConfig(6)
     np.testing.assert_array_equal(s6.q0, np.zeros(6))
     np.testing.assert_array_equal(s6.qd0, np.zeros(6))
     np.testing.assert_array_equal(s6.disturbance.sine_frequency, np.ones(6))
-    np.testing.assert_array_equal(nj.ControlOutput(6).tau, np.zeros(6))
+    np.testing.assert_array_equal(_core.ControlOutput(6).tau, np.zeros(6))
     # the log of a sample: t and s, nine vectors of n and W
-    assert nj.SimConfig(6, duration=1e-4).log_bytes == 8 * (2 + 9 * 6 + 36) + 1
+    assert _core.SimConfig(6, duration=1e-4).log_bytes == 8 * (2 + 9 * 6 + 36) + 1
 
 
 def test_keyword_construction_sets_fields_and_keeps_the_others():
-    h = nj.HybridConfig(n_joints=4, k=20.0, safety=nj.SafetyConfig(4, torque_limit=[1, 2, 3, 4]))
+    h = _core.HybridConfig(n_joints=4, k=20.0,
+                           safety=_core.SafetyConfig(4, torque_limit=[1, 2, 3, 4]))
     assert h.k == 20.0 and h.n_joints == 4 and h.delta == 0.1
     np.testing.assert_array_equal(h.safety.torque_limit, [1, 2, 3, 4])
-    assert nj.HybridConfig(4, k=20.0) == nj.HybridConfig(n_joints=4, k=20.0)
+    assert _core.HybridConfig(4, k=20.0) == _core.HybridConfig(n_joints=4, k=20.0)
 
 
 ARRAY_FIELDS = [pytest.param(name, key, value.shape, id=f"{name}.{key}")
-                for name in CONFIGS for key, value in fields(getattr(nj, name)(6)).items()
+                for name in CONFIGS for key, value in fields(getattr(_core, name)(6)).items()
                 if isinstance(value, np.ndarray)]
 
 
@@ -128,7 +131,7 @@ def test_the_array_field_list_covers_every_config():
             "ReferenceSample", "Disturbance", "SimConfig"} <= set(CONFIGS)
     # ...and every config with a vector or matrix field has each of them in the list
     for name in CONFIGS:
-        arrays = {k for k, v in fields(getattr(nj, name)(6)).items()
+        arrays = {k for k, v in fields(getattr(_core, name)(6)).items()
                   if isinstance(v, np.ndarray)}
         assert arrays == {p.values[1] for p in ARRAY_FIELDS if p.values[0] == name}
         assert arrays or name == "PDConfig"  # kp, kd and a nested safety: no array of its own
@@ -136,7 +139,7 @@ def test_the_array_field_list_covers_every_config():
 
 @pytest.mark.parametrize("name, key, shape", ARRAY_FIELDS)
 def test_a_field_of_the_wrong_size_is_refused_naming_it_and_both_sizes(name, key, shape):
-    cls = getattr(nj, name)
+    cls = getattr(_core, name)
     wrong = np.zeros((2,) * len(shape))
     expected = "6 values, got 2" if len(shape) == 1 else r"a 6x6 matrix, got shape \(2, 2\)"
     with pytest.raises(ValueError, match=rf"^{name}\.{key}: expected {expected}$"):
@@ -151,43 +154,44 @@ def test_a_field_of_the_wrong_size_is_refused_naming_it_and_both_sizes(name, key
 
 def test_a_nested_config_of_another_joint_count_is_refused():
     with pytest.raises(ValueError, match=r"^HybridConfig\.identifier: expected 6 joints, got 3$"):
-        nj.HybridConfig(6, identifier=nj.IdentifierConfig(3))
-    h = nj.HybridConfig(6)
+        _core.HybridConfig(6, identifier=_core.IdentifierConfig(3))
+    h = _core.HybridConfig(6)
     with pytest.raises(ValueError, match=r"^HybridConfig\.safety: expected 6 joints, got 2$"):
-        h.safety = nj.SafetyConfig(2)
+        h.safety = _core.SafetyConfig(2)
     with pytest.raises(ValueError, match=r"^SimConfig\.disturbance: expected 6 joints, got 5$"):
-        nj.SimConfig(6, disturbance=nj.Disturbance(5))
+        _core.SimConfig(6, disturbance=_core.Disturbance(5))
+    with pytest.raises(ValueError, match=r"^PDConfig\.safety: expected 6 joints, got 2$"):
+        _core.PDConfig(6, safety=_core.SafetyConfig())  # the default is two joints
     with pytest.raises(TypeError, match=r"^PDConfig\.safety: expected SafetyConfig"):
-        nj.PDConfig(6, safety=_core.SafetyConfig())  # the two-joint class is another type
+        _core.PDConfig(6, safety=_core.IdentifierConfig(6))
 
 
-def test_the_joint_count_is_required_and_at_least_one():
-    with pytest.raises(TypeError):
-        nj.HybridConfig()
+def test_the_joint_count_is_two_by_default_and_at_least_one():
+    assert _core.HybridConfig().n_joints == 2 and _core.HybridConfig(n_joints=3).n_joints == 3
     with pytest.raises(ValueError, match=r"^IdentifierConfig\.n_joints: expected at least 1"):
-        nj.IdentifierConfig(0)
+        _core.IdentifierConfig(0)
     with pytest.raises(TypeError, match=r"^SafetyConfig\.n_joints: expected an integer"):
-        nj.SafetyConfig(2.0)
+        _core.SafetyConfig(2.0)
     with pytest.raises(TypeError, match="unexpected keyword argument 'kk'"):
-        nj.HybridConfig(3, kk=1.0)
+        _core.HybridConfig(3, kk=1.0)
 
 
 def test_validate_checks_the_values_as_for_two_joints():
     with pytest.raises(ValueError, match=r"HybridConfig\.delta"):
-        nj.HybridConfig(6, delta=0.0)
+        _core.HybridConfig(6, delta=0.0)
     with pytest.raises(ValueError, match=r"IdentifierConfig\.A"):
-        nj.IdentifierConfig(6, A=np.eye(6))  # not Hurwitz
+        _core.IdentifierConfig(6, A=np.eye(6))  # not Hurwitz
 
 
 @pytest.mark.parametrize("name", CONFIGS)
-def test_njoint_configs_pickle_copy_and_compare_by_value(name):
-    cls = getattr(nj, name)
+def test_configs_pickle_copy_and_compare_by_value(name):
+    cls = getattr(_core, name)
     a = cls(5)
     assert a.__getstate__()["n_joints"] == 5
     for b in (pickle.loads(pickle.dumps(a)), copy.copy(a), copy.deepcopy(a)):
         assert b == a and not (b != a) and type(b) is cls and b.n_joints == 5
     assert cls(5) != cls(4)  # sizes differ: unequal, never an error
-    assert a != getattr(_core, name)() and cls(2) != getattr(_core, name)()
+    assert a != cls() and cls(2) == cls()
     other = copy.copy(a)
     arrays = [k for k, v in fields(a).items() if isinstance(v, np.ndarray)]
     if arrays:  # a value no default has
@@ -200,20 +204,20 @@ def test_njoint_configs_pickle_copy_and_compare_by_value(name):
 
 
 def test_a_bad_pickled_state_raises_on_load():
-    state = nj.HybridConfig(3).__getstate__()
+    state = _core.HybridConfig(3).__getstate__()
     bad = dict(state, Qc=np.eye(2))
-    obj = nj.HybridConfig.__new__(nj.HybridConfig)
+    obj = _core.HybridConfig.__new__(_core.HybridConfig)
     with pytest.raises(ValueError, match=r"HybridConfig\.Qc: expected a 3x3 matrix"):
         obj.__setstate__(bad)
     no_n = {k: v for k, v in state.items() if k != "n_joints"}
     with pytest.raises(TypeError, match="no n_joints"):
-        nj.HybridConfig.__new__(nj.HybridConfig).__setstate__(no_n)
+        _core.HybridConfig.__new__(_core.HybridConfig).__setstate__(no_n)
 
 
 def test_repr_starts_with_the_joint_count():
-    assert repr(nj.ReferenceSample(2)) == ("ReferenceSample(n_joints=2, q=[0.0, 0.0], "
+    assert repr(_core.ReferenceSample(2)) == ("ReferenceSample(n_joints=2, q=[0.0, 0.0], "
                                            "qd=[0.0, 0.0], qdd=[0.0, 0.0])")
-    assert nc.scenario_toml.compact_repr(nj.HybridConfig(6, k=20.0)) == \
+    assert nc.scenario_toml.compact_repr(_core.HybridConfig(6, k=20.0)) == \
         "HybridConfig(n_joints=6, k=20.0)"
 
 
@@ -227,21 +231,21 @@ def random_ticks(rng, count, n=2):
 
 
 @pytest.mark.parametrize("kind", ["pd", "hybrid", "sign", "series_parallel"])
-def test_at_two_joints_the_njoint_controllers_tick_as_the_two_joint_ones_bit_for_bit(kind):
+def test_at_two_joints_the_controllers_of_n_joints_2_tick_as_the_defaults_bit_for_bit(kind):
     identifier = dict(structure=_core.IdentifierStructure.series_parallel) \
         if kind == "series_parallel" else {}
     hybrid = dict(switching=_core.SwitchingLaw.sign) if kind == "sign" else {}
     if kind == "pd":
-        a, b = _core.PDController(), nj.PDController(nj.PDConfig(2))
+        a, b = _core.PDController(), _core.PDController(_core.PDConfig(2))
     else:
         a = _core.HybridController(_core.HybridConfig(
             identifier=_core.IdentifierConfig(**identifier), **hybrid))
-        b = nj.HybridController(nj.HybridConfig(2, identifier=nj.IdentifierConfig(
+        b = _core.HybridController(_core.HybridConfig(2, identifier=_core.IdentifierConfig(
             2, **identifier), **hybrid))
     rng = np.random.default_rng(7)
     for q, qd, r, rd, rdd in random_ticks(rng, 500):
         two = a.step(q, qd, _core.ReferenceSample(q=r, qd=rd, qdd=rdd), 1e-4)
-        n = b.step(q, qd, nj.ReferenceSample(2, q=r, qd=rd, qdd=rdd), 1e-4)
+        n = b.step(q, qd, _core.ReferenceSample(2, q=r, qd=rd, qdd=rdd), 1e-4)
         for f in ("tau", "u1", "u2", "delta_star"):
             np.testing.assert_array_equal(getattr(two, f), getattr(n, f))
         assert two.status == n.status
@@ -250,8 +254,8 @@ def test_at_two_joints_the_njoint_controllers_tick_as_the_two_joint_ones_bit_for
         np.testing.assert_array_equal(a.Pc, b.Pc)
 
 
-def test_at_two_joints_the_njoint_identifier_steps_as_the_two_joint_one():
-    a, b = _core.DnnIdentifier(), nj.DnnIdentifier(nj.IdentifierConfig(2))
+def test_at_two_joints_the_identifier_of_n_joints_2_steps_as_the_default():
+    a, b = _core.DnnIdentifier(), _core.DnnIdentifier(_core.IdentifierConfig(2))
     rng = np.random.default_rng(3)
     for q, qd, u, _, _ in random_ticks(rng, 300):
         assert a.step(q, qd, u, 1e-3) == b.step(q, qd, u, 1e-3)
@@ -262,12 +266,12 @@ def test_at_two_joints_the_njoint_identifier_steps_as_the_two_joint_one():
 
 
 def test_step_step_into_and_step_buffer_agree_for_six_joints():
-    config = nj.HybridConfig(6)
-    by_step, by_into, by_buffer = (nj.HybridController(config) for _ in range(3))
-    out, tau = nj.ControlOutput(6), np.zeros(6)
+    config = _core.HybridConfig(6)
+    by_step, by_into, by_buffer = (_core.HybridController(config) for _ in range(3))
+    out, tau = _core.ControlOutput(6), np.zeros(6)
     rng = np.random.default_rng(11)
     for q, qd, r, rd, rdd in random_ticks(rng, 200, n=6):
-        ref = nj.ReferenceSample(6, q=r, qd=rd, qdd=rdd)
+        ref = _core.ReferenceSample(6, q=r, qd=rd, qdd=rdd)
         expected = by_step.step(q, qd, ref, 1e-4)
         assert by_into.step_into(q, qd, ref, 1e-4, out) == expected.status
         np.testing.assert_array_equal(out.tau, expected.tau)
@@ -280,16 +284,16 @@ def test_step_step_into_and_step_buffer_agree_for_six_joints():
 
 
 def test_per_tick_calls_refuse_vectors_of_another_joint_count():
-    c = nj.HybridController(nj.HybridConfig(6))
-    ref6, z6, z2 = nj.ReferenceSample(6), np.zeros(6), np.zeros(2)
+    c = _core.HybridController(_core.HybridConfig(6))
+    ref6, z6, z2 = _core.ReferenceSample(6), np.zeros(6), np.zeros(2)
     with pytest.raises(ValueError, match=r"^q: expected 6 values, got 2$"):
         c.step(z2, z6, ref6, 1e-4)
     with pytest.raises(ValueError, match=r"^ref\.q: expected 6 values, got 3$"):
-        c.step(z6, z6, nj.ReferenceSample(3), 1e-4)
+        c.step(z6, z6, _core.ReferenceSample(3), 1e-4)
     with pytest.raises(TypeError, match=r"qd must have shape \(6,\)"):
-        c.step_into(z6, z2, ref6, 1e-4, nj.ControlOutput(6))
+        c.step_into(z6, z2, ref6, 1e-4, _core.ControlOutput(6))
     with pytest.raises(ValueError, match=r"^out\.tau: expected 6 values, got 2$"):
-        c.step_into(z6, z6, ref6, 1e-4, nj.ControlOutput(2))
+        c.step_into(z6, z6, ref6, 1e-4, _core.ControlOutput(2))
     with pytest.raises(TypeError, match=r"inputs must have shape \(31,\)"):
         c.step_buffer(np.zeros(11), z6)
     with pytest.raises(TypeError, match=r"shape \(6,\)"):
@@ -317,7 +321,7 @@ IDENTIFIER_CALLS = {  # each per-tick or query call with one argument of the wro
 
 @pytest.mark.parametrize("call", IDENTIFIER_CALLS, ids=list(IDENTIFIER_CALLS))
 def test_identifier_calls_name_the_argument_of_the_wrong_size(call):
-    d = nj.DnnIdentifier(nj.IdentifierConfig(6))
+    d = _core.DnnIdentifier(_core.IdentifierConfig(6))
     with pytest.raises(ValueError, match=rf"^{call.split()[1]}: expected 6 values, got 2$"):
         IDENTIFIER_CALLS[call](d)
     np.testing.assert_array_equal(d.qbar, np.zeros(6))  # nothing was measured
@@ -326,39 +330,39 @@ def test_identifier_calls_name_the_argument_of_the_wrong_size(call):
 @pytest.mark.parametrize("arg", ["q", "qd", "ref.q"])
 def test_controller_step_names_the_argument_of_the_wrong_size(arg):
     q, qd = (TWO if arg == name else SIX for name in ("q", "qd"))
-    ref = nj.ReferenceSample(2 if arg == "ref.q" else 6)  # its fields share its size
+    ref = _core.ReferenceSample(2 if arg == "ref.q" else 6)  # its fields share its size
     with pytest.raises(ValueError, match=rf"^{re.escape(arg)}: expected 6 values, got 2$"):
-        nj.PDController(nj.PDConfig(6)).step(q, qd, ref, 1e-4)
+        _core.PDController(_core.PDConfig(6)).step(q, qd, ref, 1e-4)
     with pytest.raises(ValueError, match=r"ReferenceSample\.qd: expected 6 values, got 2"):
-        nj.ReferenceSample(6).qd = TWO
+        _core.ReferenceSample(6).qd = TWO
 
 
 def test_references_of_n_joints():
     t = 0.7
     amplitude, frequency = np.array([1.0, 0.5, 2.0]), np.array([1.0, 2.0, 3.0])
     phase, offset = np.array([0.0, 0.3, -1.0]), np.array([0.1, 0.2, 0.3])
-    s = nj.SinusoidReference(amplitude, frequency, phase, offset).sample(t)
+    s = _core.SinusoidReference(amplitude, frequency, phase, offset).sample(t)
     np.testing.assert_allclose(s.q, offset + amplitude * np.sin(frequency * t + phase), atol=1e-14)
     np.testing.assert_allclose(s.qd, amplitude * frequency * np.cos(frequency * t + phase),
                                atol=1e-14)
     np.testing.assert_allclose(s.qdd, -amplitude * frequency**2 * np.sin(frequency * t + phase),
                                atol=1e-13)
-    hold = nj.ConstantReference([1.0, 2.0, 3.0, 4.0])
+    hold = _core.ConstantReference([1.0, 2.0, 3.0, 4.0])
     assert hold.n_joints == 4
     np.testing.assert_array_equal(hold.sample(5.0).q, [1, 2, 3, 4])
     times, values = np.array([0.0, 1.0, 2.0]), np.arange(15.0).reshape(3, 5)
-    sampled = nj.SampledReference(times, values)
+    sampled = _core.SampledReference(times, values)
     np.testing.assert_array_equal(sampled.values, values)
     np.testing.assert_allclose(sampled.sample(1.0).q, values[1])
-    for r in (nj.SinusoidReference(amplitude, frequency, phase, offset), hold, sampled):
+    for r in (_core.SinusoidReference(amplitude, frequency, phase, offset), hold, sampled):
         back = pickle.loads(pickle.dumps(r))
         assert back == r and hash(back) == hash(r)
     with pytest.raises(ValueError, match=r"SinusoidReference\.phase: expected 3, got 2"):
-        nj.SinusoidReference(amplitude, frequency, [0.0, 0.0], offset)
+        _core.SinusoidReference(amplitude, frequency, [0.0, 0.0], offset)
     # the paper's reference, two joints, at n = 2 as the two-joint one
-    np.testing.assert_array_equal(nj.SinusoidReference.paper().sample(t).q,
+    np.testing.assert_array_equal(_core.SinusoidReference.paper().sample(t).q,
                                   _core.SinusoidReference.paper().sample(t).q)
-    assert repr(nj.ConstantReference([1.0, 2.0])) == repr(_core.ConstantReference([1.0, 2.0]))
+    assert repr(_core.ConstantReference([1.0, 2.0])) == repr(_core.ConstantReference([1.0, 2.0]))
 
 
 # --- simulate over a RobotArm --------------------------------------------------------------------
@@ -375,25 +379,25 @@ def ur5():
 
 
 @needs_robots
-def test_a_robot_arm_is_an_njoint_plant(two_link):
-    assert isinstance(two_link, nj.Plant) and two_link.n_joints == 2
+def test_a_robot_arm_is_a_plant(two_link):
+    assert isinstance(two_link, _core.Plant) and two_link.n_joints == 2
 
 
 @needs_robots
 @pytest.mark.parametrize("kind", ["pd", "hybrid"])
-def test_njoint_simulate_of_the_two_link_urdf_is_the_two_joint_fast_path(two_link, kind):
+def test_simulate_of_the_two_link_urdf_is_the_two_joint_run(two_link, kind):
     # the Dynamic loop over the URDF arm against the fixed-size loop over TwoLinkArm: the same
     # controller ticks bit for bit (above), the two plants agree to rounding (test_robots.py)
-    config, sim = _core.SimConfig(duration=3.0), nj.SimConfig(2, duration=3.0, qd0=[3.14, 0.6])
+    config, sim = _core.SimConfig(duration=3.0), _core.SimConfig(2, duration=3.0, qd0=[3.14, 0.6])
     reference = _core.SinusoidReference.paper()
     if kind == "pd":
-        c2, cn = _core.PDController(), nj.PDController(nj.PDConfig(2))
-        o2, on = _core.DnnIdentifier(), nj.DnnIdentifier(nj.IdentifierConfig(2))
+        c2, cn = _core.PDController(), _core.PDController(_core.PDConfig(2))
+        o2, on = _core.DnnIdentifier(), _core.DnnIdentifier(_core.IdentifierConfig(2))
     else:
-        c2, cn = _core.HybridController(), nj.HybridController(nj.HybridConfig(2))
+        c2, cn = _core.HybridController(), _core.HybridController(_core.HybridConfig(2))
         o2 = on = None
     fast = _core.simulate(config, _core.TwoLinkArm(), c2, reference, o2)
-    log = nj.simulate(sim, two_link, cn, nj.SinusoidReference.paper(), on)
+    log = _core.simulate(sim, two_link, cn, _core.SinusoidReference.paper(), on)
     assert log.joints == 2 and log.samples == fast.samples == 30000
     for name in ("t", "q", "qd", "tau", "u1", "u2", "xhat", "qbar", "W"):
         np.testing.assert_allclose(getattr(log, name), getattr(fast, name), rtol=0, atol=1e-8,
@@ -407,35 +411,37 @@ def test_the_per_tick_controller_gives_the_torques_of_simulate(ur5):
     # replaying the logged measurements through a fresh controller reproduces every torque:
     # simulate runs the very per-tick call Python users get
     q0 = np.array([0.0, -1.2, 1.0, -0.5, 0.3, 0.0])
-    reference = nj.SinusoidReference([0.2] * 6, [1.0, 2.0, 1.5, 1.0, 3.0, 2.0], [0.0] * 6, q0)
-    config, sim = nj.HybridConfig(6), nj.SimConfig(6, duration=0.1, q0=q0)
-    log = nj.simulate(sim, ur5, nj.HybridController(config), reference)
+    reference = _core.SinusoidReference([0.2] * 6, [1.0, 2.0, 1.5, 1.0, 3.0, 2.0], [0.0] * 6, q0)
+    config, sim = _core.HybridConfig(6), _core.SimConfig(6, duration=0.1, q0=q0)
+    log = _core.simulate(sim, ur5, _core.HybridController(config), reference)
     assert log.q.shape == (1000, 6) and log.W.shape == (1000, 6, 6) and log.joints == 6
-    replay = nj.HybridController(config)
+    replay = _core.HybridController(config)
     for k in range(log.samples):
         out = replay.step(log.q[k], log.qd[k], reference.sample(log.t[k]), sim.dt)
         np.testing.assert_array_equal(out.tau, log.tau[k])
 
 
 @needs_data
-def test_njoint_simulate_refuses_parts_of_other_joint_counts(ur5):
+def test_simulate_refuses_parts_of_other_joint_counts(ur5):
     with pytest.raises(ValueError, match="joint counts disagree: SimConfig 2, plant 6"):
-        nj.simulate(nj.SimConfig(2), ur5, nj.PDController(nj.PDConfig(2)),
-                    nj.ConstantReference([0.0, 0.0]))
-    with pytest.raises(TypeError):  # the two-link classes are not njoint's
-        nj.simulate(nj.SimConfig(6), ur5, _core.PDController(), nj.ConstantReference([0.0] * 6))
+        _core.simulate(_core.SimConfig(2), ur5, _core.PDController(_core.PDConfig(2)),
+                    _core.ConstantReference([0.0, 0.0]))
+    with pytest.raises(ValueError,
+                       match="joint counts disagree: SimConfig 6, plant 6, controller 2"):
+        _core.simulate(_core.SimConfig(6), ur5, _core.PDController(),
+                       _core.ConstantReference([0.0] * 6))
 
 
 @needs_data
 def test_a_robot_inside_a_running_simulation_cannot_be_used_elsewhere(ur5):
     robot = copy.copy(ur5)
-    controller = nj.PDController(nj.PDConfig(6))
+    controller = _core.PDController(_core.PDConfig(6))
     done = []
 
     def long_run():
         try:
-            nj.simulate(nj.SimConfig(6, duration=3e4, log_every=1_000_000), robot, controller,
-                        nj.ConstantReference([0.0] * 6))
+            _core.simulate(_core.SimConfig(6, duration=3e4, log_every=1_000_000), robot, controller,
+                        _core.ConstantReference([0.0] * 6))
         except RuntimeError as e:
             done.append(str(e))
 
@@ -456,9 +462,9 @@ def test_a_robot_inside_a_running_simulation_cannot_be_used_elsewhere(ur5):
     for call in (lambda: robot.step(state, z, 1e-4), lambda: robot.mass_matrix(z),
                  lambda: robot.forward_dynamics(z, z, z), lambda: robot.inverse_dynamics(z, z, z),
                  lambda: robot.coriolis_times_qd(z, z),
-                 lambda: nj.simulate(nj.SimConfig(6, duration=0.01), robot,
-                                     nj.PDController(nj.PDConfig(6)),
-                                     nj.ConstantReference([0.0] * 6)),
+                 lambda: _core.simulate(_core.SimConfig(6, duration=0.01), robot,
+                                     _core.PDController(_core.PDConfig(6)),
+                                     _core.ConstantReference([0.0] * 6)),
                  controller.reset):
         with pytest.raises(RuntimeError, match="inside a running simulate"):
             call()
@@ -473,10 +479,10 @@ def test_a_robot_inside_a_running_simulation_cannot_be_used_elsewhere(ur5):
                     reason="signals reach the main thread only")
 def test_ctrl_c_stops_a_robot_run(ur5):
     # about two hours of compute at the UR5's 23 us a tick: KeyboardInterrupt ends it
-    controller = nj.HybridController(nj.HybridConfig(6))
+    controller = _core.HybridController(_core.HybridConfig(6))
     with pytest.raises(KeyboardInterrupt), ctrl_c_after(0.2):
-        nj.simulate(nj.SimConfig(6, duration=3e4, log_every=1_000_000), ur5, controller,
-                    nj.ConstantReference([0.0] * 6))
+        _core.simulate(_core.SimConfig(6, duration=3e4, log_every=1_000_000), ur5, controller,
+                    _core.ConstantReference([0.0] * 6))
     controller.reset()  # no longer in use
 
 
@@ -489,8 +495,8 @@ def test_the_paper_scenario_of_the_two_link_urdf_is_the_papers_run(two_link, kin
     # Scenario.paper(arm=robot) at n = 2 is the paper's experiment: start, reference, gains
     paper = nc.Scenario.paper(kind, duration=3.0, settle_time=1.0)
     robot = nc.Scenario.paper(kind, duration=3.0, settle_time=1.0, arm=two_link)
-    assert isinstance(robot.controller, (nj.PDConfig, nj.HybridConfig))
-    assert robot.reference == nj.SinusoidReference.paper()
+    assert isinstance(robot.controller, (_core.PDConfig, _core.HybridConfig))
+    assert robot.reference == _core.SinusoidReference.paper()
     a, b = nc.simulate(paper), nc.simulate(robot)
     for name in ("q", "tau", "W", "xhat"):
         np.testing.assert_allclose(getattr(b, name), getattr(a, name), rtol=0, atol=1e-8)
@@ -504,12 +510,12 @@ def test_the_paper_scenario_of_a_robot_sizes_everything_by_its_joints(ur5):
     assert s.n_joints == 6 and s.controller.n_joints == 6 and s.sim.n_joints == 6
     assert s.controller.k == 5.0
     np.testing.assert_array_equal(s.controller.safety.torque_limit, ur5.effort_limits)
-    assert s.reference == nj.ConstantReference([0.0, -1.0, 1.0, 0.0, 0.5, 0.0])  # hold at q0
+    assert s.reference == _core.ConstantReference([0.0, -1.0, 1.0, 0.0, 0.5, 0.0])  # hold at q0
     np.testing.assert_array_equal(s.sim.qd0, np.zeros(6))
     pd = nc.Scenario.paper("pd", arm=ur5, learning=False)
-    assert isinstance(pd.observer, nj.IdentifierConfig)
+    assert isinstance(pd.observer, _core.IdentifierConfig)
     np.testing.assert_array_equal(pd.observer.K_bar, np.zeros((6, 6)))
-    given = nj.SinusoidReference([0.1] * 6, [1.0] * 6, [0.0] * 6, [0.0] * 6)
+    given = _core.SinusoidReference([0.1] * 6, [1.0] * 6, [0.0] * 6, [0.0] * 6)
     assert nc.Scenario.paper("hybrid", arm=ur5, reference=given).reference == given
     assert s.arm == ur5 and s.arm is not ur5  # a copy of its own
     assert "RobotArm('ur5'" in repr(s) and "HybridConfig(n_joints=6" in repr(s)
@@ -517,22 +523,23 @@ def test_the_paper_scenario_of_a_robot_sizes_everything_by_its_joints(ur5):
 
 @needs_data
 def test_a_robot_scenario_refuses_configs_of_the_other_family_or_size(ur5):
-    with pytest.raises(TypeError, match=r"Scenario\.controller must be a neurocore\.njoint\."
-                                        r"PDConfig or HybridConfig of 6 joints"):
-        nc.Scenario(arm=ur5)  # the default controller is the two-link one
+    with pytest.raises(ValueError, match=r"^Scenario\.controller: expected 6 joints .*got 2$"):
+        nc.Scenario(arm=ur5)  # the default controller is the paper's two joints
     good = nc.Scenario.paper("hybrid", arm=ur5)
     with pytest.raises(ValueError, match=r"^Scenario\.sim: expected 6 joints .*got 7$"):
-        dataclasses.replace(good, sim=nj.SimConfig(7))
+        dataclasses.replace(good, sim=_core.SimConfig(7))
     with pytest.raises(ValueError, match=r"^Scenario\.reference: expected 6 joints .*got 2$"):
-        dataclasses.replace(good, reference=nj.SinusoidReference.paper())
-    with pytest.raises(TypeError, match=r"Scenario\.sim must be a SimConfig, got SimConfig"):
-        dataclasses.replace(nc.Scenario(), sim=nj.SimConfig(2))  # two-link arm, njoint sim
+        dataclasses.replace(good, reference=_core.SinusoidReference.paper())
+    with pytest.raises(ValueError, match=r"^Scenario\.sim: expected 2 joints .*got 6$"):
+        dataclasses.replace(nc.Scenario(), sim=_core.SimConfig(6))
+    with pytest.raises(TypeError, match=r"Scenario\.sim must be a SimConfig, got PDConfig"):
+        dataclasses.replace(nc.Scenario(), sim=_core.PDConfig())
     pd = nc.Scenario.paper("pd", arm=ur5)
     with pytest.raises(ValueError, match=r"^Scenario\.observer: expected 6 joints .*got 2$"):
-        dataclasses.replace(pd, observer=nj.IdentifierConfig(2))
-    with pytest.raises(TypeError, match=r"Scenario\.observer must be a neurocore\.njoint\."
-                                        r"IdentifierConfig of 6 joints"):
-        dataclasses.replace(pd, observer=_core.IdentifierConfig())
+        dataclasses.replace(pd, observer=_core.IdentifierConfig(2))
+    with pytest.raises(TypeError, match=r"Scenario\.observer must be an IdentifierConfig or "
+                                        r"None, got SimConfig"):
+        dataclasses.replace(pd, observer=_core.SimConfig(6))
     with pytest.raises(TypeError, match=r"Scenario\.arm must be an ArmParams or a RobotArm"):
         nc.Scenario(arm=_core.TwoLinkArm())
 
@@ -654,9 +661,9 @@ def test_a_robot_scenario_round_trips_through_toml_by_name(ur5):
 @needs_data
 def test_a_robot_scenario_file_needs_only_its_arm(ur5):
     s = nc.Scenario.from_toml_string('[arm]\nrobot = "ur5"\n[sim]\nq0 = [0, -1, 1, 0, 0, 0]\n')
-    assert s.controller == nj.HybridConfig(6) and s.observer is None
-    assert s.sim == nj.SimConfig(6, q0=[0, -1, 1, 0, 0, 0])
-    assert s.reference == nj.ConstantReference([0, -1, 1, 0, 0, 0])  # a hold at q0
+    assert s.controller == _core.HybridConfig(6) and s.observer is None
+    assert s.sim == _core.SimConfig(6, q0=[0, -1, 1, 0, 0, 0])
+    assert s.reference == _core.ConstantReference([0, -1, 1, 0, 0, 0])  # a hold at q0
     assert s.arm == ur5
 
 
@@ -671,7 +678,7 @@ def test_a_urdf_path_in_a_scenario_file_is_relative_to_the_file(tmp_path, two_li
         '[sim]\nduration = 0.5\n')
     s = nc.Scenario.from_toml(tmp_path / "run.toml")
     assert s.arm.urdf_path == str(urdf) and s.arm == two_link
-    assert s.controller == nj.PDConfig(2, kp=20.0) and s.sim.duration == 0.5
+    assert s.controller == _core.PDConfig(2, kp=20.0) and s.sim.duration == 0.5
     assert nc.Scenario.from_toml_string(s.to_toml()) == s  # written with its absolute path
     (tmp_path / "bad.toml").write_text('[arm]\nurdf = "nowhere.urdf"\n')
     with pytest.raises(ValueError, match=r"^arm\.urdf: .*cannot open the URDF file"):

@@ -1,0 +1,271 @@
+// One Python family for every joint count over the two instantiations underneath: Python sees
+// only the Dynamic value types (configs, ReferenceSample, ControlOutput), while a controller,
+// identifier or reference built for two joints holds the fixed-size T<2> (the paper's fast
+// path, bit-identical to the two-joint core) and one built for any other count holds T<Dynamic>.
+// The choice is made once, at construction, where a two-joint config is converted to its
+// fixed-size twin; every call then dispatches on one pointer test.
+#pragma once
+
+#include <memory>
+#include <utility>
+
+#include "neurocore/controllers.hpp"
+#include "neurocore/dnn_identifier.hpp"
+#include "neurocore/reference.hpp"
+#include "neurocore/simulator.hpp"
+#include "neurocore/two_link_arm.hpp"
+
+namespace neurocore::bind {
+
+// Field-by-field copies between instantiations of one config template (sizes agree: a Dynamic
+// value's fields always have its joint count, which the caller has checked is 2). A Dynamic
+// target already sized is written in place, without allocating.
+template <int M, int N>
+void copy(IdentifierConfigT<M>& to, const IdentifierConfigT<N>& from) {
+  to.structure = from.structure, to.A = from.A, to.sigma_a = from.sigma_a;
+  to.sigma_b = from.sigma_b, to.sigma_c = from.sigma_c, to.Lambda = from.Lambda;
+  to.gain_source = from.gain_source, to.K_bar = from.K_bar, to.K = from.K;
+  to.W_bar = from.W_bar, to.Lambda_f = from.Lambda_f, to.D_sigma = from.D_sigma, to.Q0 = from.Q0;
+  to.eta_bar = from.eta_bar, to.xhat0 = from.xhat0, to.W0 = from.W0, to.leakage = from.leakage;
+  to.w_max = from.w_max, to.xhat_bound = from.xhat_bound, to.w_bound = from.w_bound;
+}
+template <int M, int N>
+void copy(SafetyConfigT<M>& to, const SafetyConfigT<N>& from) {
+  to.torque_limit = from.torque_limit, to.measurement_bound = from.measurement_bound;
+  to.fault_torque = from.fault_torque, to.max_hold_ticks = from.max_hold_ticks;
+  to.safe_torque = from.safe_torque, to.recovery_ticks = from.recovery_ticks;
+}
+template <int M, int N>
+void copy(PDConfigT<M>& to, const PDConfigT<N>& from) {
+  to.kp = from.kp, to.kd = from.kd;
+  copy(to.safety, from.safety);
+}
+template <int M, int N>
+void copy(HybridConfigT<M>& to, const HybridConfigT<N>& from) {
+  copy(to.identifier, from.identifier);
+  to.k = from.k, to.delta = from.delta, to.Qc = from.Qc, to.switching = from.switching;
+  to.learning = from.learning, to.neural_term = from.neural_term;
+  to.u1_regressor = from.u1_regressor;
+  copy(to.safety, from.safety);
+}
+template <int M, int N>
+void copy(DisturbanceT<M>& to, const DisturbanceT<N>& from) {
+  to.constant = from.constant, to.sine_amplitude = from.sine_amplitude;
+  to.sine_frequency = from.sine_frequency, to.step = from.step, to.step_time = from.step_time;
+  to.random_std = from.random_std, to.random_bandwidth = from.random_bandwidth;
+}
+template <int M, int N>
+void copy(SimConfigT<M>& to, const SimConfigT<N>& from) {
+  to.dt = from.dt, to.duration = from.duration, to.log_every = from.log_every;
+  to.integrator = from.integrator, to.q0 = from.q0, to.qd0 = from.qd0;
+  to.noise_std_q = from.noise_std_q, to.noise_std_qd = from.noise_std_qd;
+  copy(to.disturbance, from.disturbance);
+  to.seed = from.seed, to.max_log_bytes = from.max_log_bytes;
+}
+template <int M, int N>
+void copy(ReferenceSampleT<M>& to, const ReferenceSampleT<N>& from) noexcept {
+  to.q = from.q, to.qd = from.qd, to.qdd = from.qdd;
+}
+template <int M, int N>
+void copy(ControlOutputT<M>& to, const ControlOutputT<N>& from) noexcept {
+  to.tau = from.tau, to.u1 = from.u1, to.u2 = from.u2, to.delta_star = from.delta_star;
+  to.status = from.status;
+}
+
+// The fixed-size twin of a two-joint Dynamic value, and back.
+template <template <int> class T>
+T<2> to_fixed(const T<Dynamic>& v) {
+  T<2> out;
+  copy(out, v);
+  return out;
+}
+template <template <int> class T>
+T<Dynamic> to_dynamic(const T<2>& v) {
+  T<Dynamic> out(2);
+  copy(out, v);
+  return out;
+}
+
+// An identifier of either instantiation: owned (neurocore.DnnIdentifier) or a view of a
+// controller's own (HybridController.identifier).
+class AnyIdentifier {
+ public:
+  using Two = DnnIdentifierT<2>;
+  using Any = DnnIdentifierT<Dynamic>;
+  explicit AnyIdentifier(const IdentifierConfigT<Dynamic>& config) {
+    config.validate();
+    if (config.joints() == 2) {
+      own_two_ = std::make_unique<Two>(to_fixed<IdentifierConfigT>(config));
+      two_ = own_two_.get();
+    } else {
+      own_any_ = std::make_unique<Any>(config);
+      any_ = own_any_.get();
+    }
+  }
+  // views: the identifier stays its owner's (Python keeps the owner alive)
+  explicit AnyIdentifier(Two* borrowed) : two_(borrowed) {}
+  explicit AnyIdentifier(Any* borrowed) : any_(borrowed) {}
+
+  Two* two() const noexcept { return two_; }
+  Any* any() const noexcept { return any_; }
+  Eigen::Index joints() const noexcept { return two_ ? 2 : any_->joints(); }
+  // f(identifier) for whichever instantiation this holds; f returns one type for both
+  template <class F>
+  auto visit(F&& f) const {
+    return two_ ? f(*two_) : f(*any_);
+  }
+
+ private:
+  std::unique_ptr<Two> own_two_;
+  std::unique_ptr<Any> own_any_;
+  Two* two_ = nullptr;
+  Any* any_ = nullptr;
+};
+
+// A controller of either instantiation (neurocore.Controller).
+class AnyController {
+ public:
+  virtual ~AnyController() = default;
+  ControllerT<2>* two() const noexcept { return two_; }
+  ControllerT<Dynamic>* any() const noexcept { return any_; }
+  Eigen::Index joints() const noexcept { return two_ ? 2 : any_->joints(); }
+  // the controller's own identifier, nullptr for a controller without one
+  virtual const AnyIdentifier* identifier() const noexcept { return nullptr; }
+
+ protected:
+  ControllerT<2>* two_ = nullptr;
+  ControllerT<Dynamic>* any_ = nullptr;
+};
+
+// Owns a C<2> or a C<Dynamic> built from a Dynamic config, which it keeps as given.
+template <template <int> class C>
+class AnyControllerOf : public AnyController {
+ public:
+  using Config = typename C<Dynamic>::Config;
+  explicit AnyControllerOf(const Config& config) : config_(config) {
+    config.validate();  // errors name the fields of the config as given
+    if (config.joints() == 2) {
+      using Fixed = typename C<2>::Config;
+      Fixed fixed;
+      copy(fixed, config);
+      own_two_ = std::make_unique<C<2>>(fixed);
+      two_ = own_two_.get();
+    } else {
+      own_any_ = std::make_unique<C<Dynamic>>(config);
+      any_ = own_any_.get();
+    }
+  }
+  const Config& config() const noexcept { return config_; }
+  C<2>* two_of() const noexcept { return own_two_.get(); }
+  C<Dynamic>* any_of() const noexcept { return own_any_.get(); }
+
+ private:
+  Config config_;
+  std::unique_ptr<C<2>> own_two_;
+  std::unique_ptr<C<Dynamic>> own_any_;
+};
+
+using AnyPD = AnyControllerOf<PDControllerT>;
+
+class AnyHybrid final : public AnyControllerOf<HybridControllerT> {
+ public:
+  explicit AnyHybrid(const HybridConfigT<Dynamic>& config)
+      : AnyControllerOf(config),
+        identifier_(
+            two_of()
+                ? AnyIdentifier(const_cast<DnnIdentifierT<2>*>(&two_of()->identifier()))
+                : AnyIdentifier(const_cast<DnnIdentifierT<Dynamic>*>(&any_of()->identifier()))) {}
+  const AnyIdentifier* identifier() const noexcept override { return &identifier_; }
+  Eigen::MatrixXd Pc() const {
+    return two_of() ? Eigen::MatrixXd(two_of()->Pc()) : Eigen::MatrixXd(any_of()->Pc());
+  }
+
+ private:
+  AnyIdentifier identifier_;
+};
+
+// A reference of either instantiation (neurocore.Reference); immutable once built.
+class AnyReference {
+ public:
+  virtual ~AnyReference() = default;
+  const ReferenceT<2>* two() const noexcept { return two_; }
+  const ReferenceT<Dynamic>* any() const noexcept { return any_; }
+  Eigen::Index joints() const noexcept { return two_ ? 2 : any_->joints(); }
+  ReferenceSampleT<Dynamic> sample(double t) const {
+    if (!two_) return any_->sample(t);
+    ReferenceSampleT<Dynamic> out(2);
+    copy(out, two_->sample(t));
+    return out;
+  }
+
+ protected:
+  const ReferenceT<2>* two_ = nullptr;
+  const ReferenceT<Dynamic>* any_ = nullptr;
+};
+
+template <template <int> class R>
+class AnyReferenceOf final : public AnyReference {
+ public:
+  explicit AnyReferenceOf(R<2> r) : own_two_(std::make_unique<R<2>>(std::move(r))) {
+    two_ = own_two_.get();
+  }
+  explicit AnyReferenceOf(R<Dynamic> r) : own_any_(std::make_unique<R<Dynamic>>(std::move(r))) {
+    any_ = own_any_.get();
+  }
+  template <class F>
+  auto visit(F&& f) const {
+    return own_two_ ? f(*own_two_) : f(*own_any_);
+  }
+
+ private:
+  std::unique_ptr<R<2>> own_two_;
+  std::unique_ptr<R<Dynamic>> own_any_;
+};
+
+// A Dynamic plant of two joints seen as a PlantT<2>, so that a two-joint run (a two-link URDF
+// robot, a Python plant) takes the fixed-size loop with the fixed-size controller. Its
+// workspace is sized at construction: step() allocates nothing.
+class TwoJointPlant final : public PlantT<2> {
+ public:
+  explicit TwoJointPlant(PlantT<Dynamic>& plant) : plant_(plant), tau_(VectorX::Zero(2)) {
+    x_.q = VectorX::Zero(2);
+    x_.qd = VectorX::Zero(2);
+  }
+  Eigen::Index joints() const noexcept override { return 2; }
+  Status step(PlantStateT<2>& x, const Vector2& tau, double dt,
+              Integrator method) noexcept override {
+    x_.q = x.q, x_.qd = x.qd, tau_ = tau;
+    const Status status = plant_.step(x_, tau_, dt, method);
+    x.q = x_.q, x.qd = x_.qd;  // unchanged on a fault: the plant kept x_
+    return status;
+  }
+
+ private:
+  PlantT<Dynamic>& plant_;
+  PlantStateT<Dynamic> x_;
+  VectorX tau_;
+};
+
+// The two-link arm as Python sees it: a neurocore.Plant (PlantT<Dynamic>) of two joints, whose
+// runs take the fixed-size loop stepping the arm itself (simulate_any); this step() serves a
+// loop of Dynamic size, which simulate_any never gives it, without allocating.
+class TwoLinkPlant final : public PlantT<Dynamic> {
+ public:
+  explicit TwoLinkPlant(const ArmParams& params) : arm_(params) {}
+  const TwoLinkArm& arm() const noexcept { return arm_; }
+  Eigen::Index joints() const noexcept override { return 2; }
+  Status step(PlantStateT<Dynamic>& x, const VectorX& tau, double dt,
+              Integrator method) noexcept override {
+    if (x.q.size() != 2 || x.qd.size() != 2 || tau.size() != 2) return Status::plant_fault;
+    ArmState state;
+    state.q = x.q, state.qd = x.qd;
+    const Status status = arm_.step(state, Vector2(tau), dt, method);
+    x.q = state.q, x.qd = state.qd;
+    return status;
+  }
+
+ private:
+  TwoLinkArm arm_;
+};
+
+}  // namespace neurocore::bind
