@@ -71,7 +71,14 @@ void IdentifierConfigT<N>::validate() const {
   // A Hurwitz but absurdly scaled A (-1e300 I) passes the checks above, yet its Lyapunov
   // solution's inverse overflows: the solved gain and the controller's k Pc⁻¹ would be 0 or
   // inf, and the Euler step of x̂' = A x̂ would diverge at any usable control period.
-  const Eigen::MatrixXd P_lyap = solve_lyapunov(A, Q0 + D_sigma);
+  Eigen::MatrixXd P_lyap;
+  try {
+    P_lyap = solve_lyapunov(A, Q0 + D_sigma);
+  } catch (const ConfigError& e) {  // too ill-conditioned to solve at all: A's fault too
+    check::fail("IdentifierConfig.A",
+                "a scale whose Lyapunov equation A^T P + P A = -(Q0 + D_sigma) is solvable",
+                check::format(A) + " (" + e.what() + ")");
+  }
   if (!(P_lyap.allFinite() && detail::inverse(P_lyap).allFinite()))
     check::fail("IdentifierConfig.A",
                 "a scale whose Lyapunov solution P (A^T P + P A = -(Q0 + D_sigma)) and P^-1 "
