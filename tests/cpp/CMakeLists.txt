@@ -5,7 +5,7 @@ include(GoogleTest)
 add_executable(neurocore_tests
   test_controllers.cpp
   test_identifier.cpp
-  test_njoint.cpp
+  test_joint_counts.cpp
   test_realtime_rules.cpp
   test_reference_simulator.cpp
   test_riccati.cpp

@@ -408,6 +408,9 @@ TEST(IdentifierConfig, RejectsAnAWhoseLyapunovSolutionCannotBeInverted) {
   // Hurwitz and finite, but P = (Q0 + Dσ) / 2e300 and P⁻¹ overflows
   expect_config_error([](C& c) { c.A = -1e300 * Matrix2::Identity(); },
                       {"IdentifierConfig.A", "Lyapunov"});
+  // so ill-conditioned that solve_lyapunov itself refuses: still A's error, by name
+  expect_config_error([](C& c) { c.A << 0.0, 0.0, 1.15730323e157, -1.0; },
+                      {"IdentifierConfig.A", "solvable", "solve_lyapunov"});
   IdentifierConfig fast;
   fast.A = -1e4 * Matrix2::Identity();  // fast but sane
   EXPECT_NO_THROW(DnnIdentifier{fast});

@@ -287,7 +287,7 @@ TEST(RealTimeRules, ReferenceSampleAllocatesNothing) {
 // loop writes into, and for Dynamic the wrong-sized inputs) is built before the counted loop;
 // the loop is what a real-time tick of an n-joint arm does, with faults injected.
 template <int N>
-void expect_njoint_ticks_allocate_nothing(Eigen::Index n) {
+void expect_n_joint_ticks_allocate_nothing(Eigen::Index n) {
   SCOPED_TRACE("N = " + std::to_string(N) + ", n = " + std::to_string(n));
   using Vec = Vector<N>;
   HybridConfigT<N> hcfg(n);
@@ -380,10 +380,10 @@ void expect_njoint_ticks_allocate_nothing(Eigen::Index n) {
 }
 
 TEST(RealTimeRules, NJointTicksAllocateNothing) {
-  expect_njoint_ticks_allocate_nothing<2>(2);
-  expect_njoint_ticks_allocate_nothing<6>(6);
-  expect_njoint_ticks_allocate_nothing<7>(7);
-  expect_njoint_ticks_allocate_nothing<Dynamic>(6);
+  expect_n_joint_ticks_allocate_nothing<2>(2);
+  expect_n_joint_ticks_allocate_nothing<6>(6);
+  expect_n_joint_ticks_allocate_nothing<7>(7);
+  expect_n_joint_ticks_allocate_nothing<Dynamic>(6);
 }
 
 // --- the simulator's loop: every tick of simulate() allocates nothing, for any N ---------------
