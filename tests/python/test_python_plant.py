@@ -96,3 +96,39 @@ def test_a_python_plant_needs_its_joint_count():
 
     with pytest.raises(TypeError, match=r"must define step\(q, qd, tau, dt\)"):
         _run(NoStep())
+
+
+class TwoLinkInPython(_core.Plant):
+    """The two-link arm stepped through Python: two joints, so simulate() runs the fixed-size
+    loop with this plant behind a two-joint view."""
+
+    def __init__(self):
+        super().__init__(2)
+        self.arm = _core.TwoLinkArm()
+
+    def step(self, q, qd, tau, dt):
+        state = _core.ArmState(q=q, qd=qd)
+        assert self.arm.step(state, tau, dt) == _core.Status.ok
+        return state.q, state.qd
+
+
+def test_a_two_joint_python_plant_gives_the_two_link_arms_run_bit_for_bit():
+    config = _core.SimConfig(duration=0.05)  # the paper's start
+    runs = [_core.simulate(config, plant, _core.HybridController(), _core.SinusoidReference.paper())
+            for plant in (_core.TwoLinkArm(), TwoLinkInPython())]
+    assert runs[0].samples == runs[1].samples == 500 and not runs[1].diverged
+    for name in ("q", "qd", "tau", "xhat", "W"):
+        np.testing.assert_array_equal(getattr(runs[1], name), getattr(runs[0], name), name)
+
+
+def test_an_exception_in_a_two_joint_python_plant_is_raised_again():
+    class Raising(_core.Plant):
+        def __init__(self):
+            super().__init__(2)
+
+        def step(self, q, qd, tau, dt):
+            raise KeyError("two-joint plant")
+
+    with pytest.raises(KeyError, match="two-joint plant"):
+        _core.simulate(_core.SimConfig(duration=0.01), Raising(), _core.PDController(),
+                       _core.SinusoidReference.paper())
