@@ -53,7 +53,7 @@ PYBIND11_MODULE(_mujoco, m) {
   using namespace neurocore;
   using namespace neurocore::bind;
   m.doc() = "neurocore MujocoArm: MJCF/URDF robots simulated by MuJoCo (optional).";
-  py::module_::import("neurocore._core");  // also registers njoint.Plant, MujocoArm's base
+  py::module_::import("neurocore._core");  // also registers neurocore.Plant, MujocoArm's base
   m.attr("mujoco_version") = MujocoArm::mujoco_version();
   m.attr("mujoco_header_version") = MujocoArm::mujoco_header_version();
 
@@ -133,8 +133,8 @@ PYBIND11_MODULE(_mujoco, m) {
 
   py::class_<MujocoArm, PlantT<Dynamic>>(
       m, "MujocoArm", py::dynamic_attr(),
-      "A robot simulated by MuJoCo from an MJCF or URDF model: a neurocore.njoint.Plant, which "
-      "neurocore.njoint.simulate() drives. The torque enters as generalized forces "
+      "A robot simulated by MuJoCo from an MJCF or URDF model: a neurocore.Plant, which "
+      "neurocore._core.simulate() drives. The torque enters as generalized forces "
       "(qfrc_applied); the model's damping, armature, friction loss, joint limits and contact "
       "act as MuJoCo computes them. The compiled model is shared between copies (copy.copy), "
       "each has its own mjData. Robots compare equal when their model text and config are; "

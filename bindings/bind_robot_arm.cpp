@@ -115,7 +115,7 @@ PYBIND11_MODULE(_robot, m) {
   using namespace neurocore;
   using namespace neurocore::bind;
   m.doc() = "neurocore RobotArm: robots from URDF files simulated by Pinocchio (optional).";
-  py::module_::import("neurocore._core");  // also registers njoint.Plant, RobotArm's base
+  py::module_::import("neurocore._core");  // also registers neurocore.Plant, RobotArm's base
   m.attr("pinocchio_version") = RobotArm::pinocchio_version();
 
   value_type<RobotArmConfig>(
@@ -189,8 +189,8 @@ PYBIND11_MODULE(_robot, m) {
   py::class_<RobotArm, PlantT<Dynamic>>(
       m, "RobotArm", py::dynamic_attr(),
       "A fixed-base robot from a URDF, M(q) q'' + C(q, q') q' + G(q) + F(q') = tau, simulated "
-      "by Pinocchio with neurocore's friction F: a neurocore.njoint.Plant, which "
-      "neurocore.njoint.simulate() drives. Not for use by two threads at once (it owns one "
+      "by Pinocchio with neurocore's friction F: a neurocore.Plant, which "
+      "neurocore.simulate() drives. Not for use by two threads at once (it owns one "
       "workspace); copy.copy gives another. Robots compare equal when their URDF text and "
       "config are; they pickle as both.")
       .def_static("from_urdf", from_file, py::arg("path"), py::kw_only(),
@@ -212,8 +212,11 @@ PYBIND11_MODULE(_robot, m) {
       .def_property_readonly("joint_names", &RobotArm::joint_names,
                              "The unlocked joints' URDF names, in the order of q.")
       .def_property_readonly("name", &RobotArm::name, "The URDF's robot name.")
-      .def_property_readonly("config", &RobotArm::config,
-                             "The RobotArmConfig in use (nu and kappa of n_joints values).")
+      // a copy: resizing the live config's nu made friction() read past it (issue 20)
+      .def_property_readonly(
+          "config", [](const RobotArm& a) { return a.config(); },
+          "A copy of the RobotArmConfig in use (nu and kappa of n_joints values): changing it "
+          "changes nothing.")
       .def_property_readonly(
           "position_limits",
           [](const RobotArm& a) {

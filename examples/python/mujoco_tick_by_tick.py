@@ -8,7 +8,7 @@ into qfrc_applied, mj_step. neurocore contributes only ``controller.step_into(..
 created per tick). The model is the paper's two-link arm shipped with neurocore, or any MJCF
 or URDF of hinge and slide joints (--model; the reference is then a small sinusoid about the
 model's home pose). For comparison the same run goes through the in-C++ loop
-(``neurocore.njoint.simulate`` over ``neurocore.mujoco.MujocoArm``), when this neurocore was
+(``neurocore._core.simulate`` over ``neurocore.mujoco.MujocoArm``), when this neurocore was
 built with MuJoCo: the script prints both costs per tick and the largest difference between
 the trajectories.
 """
@@ -20,7 +20,7 @@ import mujoco
 import numpy as np
 
 from neurocore import mujoco as nc_mujoco
-from neurocore import njoint
+from neurocore import _core
 
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
 parser.add_argument("--duration", type=float, default=2.0, help="simulated seconds")
@@ -38,13 +38,13 @@ model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_ACTUATION
 n = model.nv
 ticks = round(args.duration / dt)
 
-config = njoint.HybridConfig(n)
+config = _core.HybridConfig(n)
 if args.model is None:
-    reference = njoint.SinusoidReference([1.0, 1.0], [1.0, 1.0], [0.0, np.pi / 2], [0.0, 0.0])
+    reference = _core.SinusoidReference([1.0, 1.0], [1.0, 1.0], [0.0, np.pi / 2], [0.0, 0.0])
     q0, qd0 = np.zeros(2), np.array([3.14, 0.6])  # the paper's initial state
 else:
     home = model.qpos0.copy()
-    reference = njoint.SinusoidReference(np.full(n, 0.3), np.linspace(0.5, 1.5, n),
+    reference = _core.SinusoidReference(np.full(n, 0.3), np.linspace(0.5, 1.5, n),
                                          np.zeros(n), home)
     q0, qd0 = home, np.zeros(n)
 
@@ -53,8 +53,8 @@ def python_loop() -> np.ndarray:
     """The user's loop: MjData stepped here, the controller called each tick."""
     data = mujoco.MjData(model)
     data.qpos[:], data.qvel[:] = q0, qd0
-    controller = njoint.HybridController(config)
-    out = njoint.ControlOutput(n)
+    controller = _core.HybridController(config)
+    out = _core.ControlOutput(n)
     q = np.empty((ticks, n))
     for k in range(ticks):
         q[k] = data.qpos
@@ -74,10 +74,10 @@ try:
 except nc_mujoco.MujocoSupportUnavailable as err:
     print(f"no in-C++ comparison: {err}")
 else:
-    sim = njoint.SimConfig(n, duration=args.duration, dt=dt, q0=q0, qd0=qd0)
+    sim = _core.SimConfig(n, duration=args.duration, dt=dt, q0=q0, qd0=qd0)
     start = time.perf_counter()
-    log = njoint.simulate(sim, arm, njoint.HybridController(config), reference)
+    log = _core.simulate(sim, arm, _core.HybridController(config), reference)
     cpp_us = (time.perf_counter() - start) / ticks * 1e6
     q_cpp = np.asarray(log.q).reshape(-1, n)[:ticks]
-    print(f"c++ loop: {ticks} ticks, {cpp_us:.2f} us a tick (njoint.simulate over MujocoArm)")
+    print(f"c++ loop: {ticks} ticks, {cpp_us:.2f} us a tick (_core.simulate over MujocoArm)")
     print(f"max abs difference python - c++: {np.max(np.abs(q_python - q_cpp)):.3g} rad")

@@ -6,10 +6,11 @@ finds MuJoCo (every pip build does: PyPI's ``mujoco`` ships its C library and he
 linked to that library; nothing here imports it before first use, so ``import neurocore``
 works without it.
 
-A ``MujocoArm`` is a ``neurocore.njoint.Plant``: ``njoint.simulate`` drives it like a
-``RobotArm``. It is built from an MJCF or URDF model (``MujocoArm.from_file(path)``,
-``from_string(xml)``, or :func:`load` for the named robots); the controller's torque enters as
-generalized joint forces (``qfrc_applied``), the model's actuators switched off, and MuJoCo
+A ``MujocoArm`` is a ``neurocore.Plant``: ``neurocore._core.simulate`` (and a Scenario)
+drives it like a ``RobotArm``. It is built from an MJCF or URDF model
+(``MujocoArm.from_file(path)``, ``from_string(xml)``, or :func:`load` for the named robots);
+the controller's torque enters as generalized joint forces (``qfrc_applied``), the model's
+actuators switched off, and MuJoCo
 integrates at ``config.timestep`` (the simulation's dt, 1e-4 s by default) with its RK4 unless
 ``config.integrator`` says otherwise. The model's damping, armature, friction loss, joint
 limits and contact act as MuJoCo computes them; mesh geoms are dropped (the dynamics need the

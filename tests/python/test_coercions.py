@@ -15,7 +15,7 @@ import pytest
 from robot_support import needs_data
 
 import neurocore as nc
-from neurocore import njoint
+from neurocore import _core
 
 #: values no number may be: (value, what the test calls it)
 NOT_A_NUMBER = [
@@ -69,7 +69,7 @@ def test_a_vector_field_refuses_bool_complex_and_masked_arrays(value):
     with pytest.raises(TypeError, match="ArmParams.nu"):
         nc.ArmParams(nu=value)
     with pytest.raises(TypeError, match="SimConfig.q0"):
-        njoint.SimConfig(2, q0=value)
+        _core.SimConfig(2, q0=value)
 
 
 @pytest.mark.parametrize("value", [v for v, _ in NOT_A_MATRIX],
@@ -81,7 +81,7 @@ def test_a_matrix_field_refuses_bool_complex_and_masked_arrays(value):
 
 @pytest.mark.parametrize("n", [True, False, np.True_, 2.0, "2"])
 def test_a_joint_count_is_an_integer_not_a_bool(n):
-    for cls in (njoint.HybridConfig, njoint.PDConfig, njoint.IdentifierConfig, njoint.SimConfig):
+    for cls in (_core.HybridConfig, _core.PDConfig, _core.IdentifierConfig, _core.SimConfig):
         with pytest.raises(TypeError, match=f"{cls.__name__}.n_joints: expected an integer"):
             cls(n)
 
@@ -238,9 +238,9 @@ def test_every_pickle_protocol_pickles_or_refuses_never_aborts():
     the process for every bound type; now each bound class reduces as protocol 2 does."""
     code = textwrap.dedent("""
         import pickle, neurocore as nc
-        from neurocore import _core, njoint
+        from neurocore import _core
         objects = [_core.SimConfig(), _core.HybridConfig(), _core.ArmParams(),
-                   njoint.SimConfig(3), njoint.HybridConfig(3), _core.Status.torque_limited,
+                   _core.SimConfig(3), _core.HybridConfig(3), _core.Status.torque_limited,
                    _core.Integrator.rk4, _core.PDController(), _core.TwoLinkArm(),
                    _core.SinusoidReference.paper()]
         try:

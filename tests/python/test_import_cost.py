@@ -23,7 +23,7 @@ def heavy_in(modules):
 
 
 def test_import_neurocore_loads_no_heavy_module():
-    modules = loaded_after("import neurocore, neurocore.njoint")
+    modules = loaded_after("import neurocore")
     assert "neurocore._core" in modules
     assert heavy_in(modules) == []
 

@@ -1,4 +1,4 @@
-"""neurocore.mujoco: MujocoArm from Python is a Plant that njoint.simulate drives, the named
+"""neurocore.mujoco: MujocoArm from Python is a Plant that _core.simulate drives, the named
 robots load through robots.load(engine="mujoco"), configs are checked, copies and pickles are
 the same robot, and without the extension the error says what to install."""
 
@@ -11,7 +11,7 @@ import pytest
 
 import neurocore as nc
 from neurocore import mujoco as ncm
-from neurocore import njoint
+from neurocore import _core
 from robot_support import HAVE_DATA, WHY_NO_DATA
 
 try:
@@ -52,7 +52,7 @@ def test_unknown_engine_and_misplaced_keywords_are_refused():
 @needs_mujoco
 def test_two_link_model_is_the_papers_arm():
     arm = nc.robots.load("two_link", engine="mujoco", friction_loss=False)
-    assert isinstance(arm, njoint.Plant)
+    assert isinstance(arm, _core.Plant)
     assert arm.n_joints == 2 and arm.joint_names == ["joint1", "joint2"]
     np.testing.assert_allclose(arm.damping, [0.4, 0.4])  # the paper's viscous ν
     paper = nc.TwoLinkArm(nc.ArmParams(kappa=[0.0, 0.0]))
@@ -111,10 +111,10 @@ def test_ur5_through_mujoco_runs_the_papers_hybrid_for_10_s():
     arm = nc.robots.load("ur5", engine="mujoco")
     assert arm.n_joints == 6
     n = arm.n_joints
-    sim = njoint.SimConfig(n, duration=10.0, log_every=100, q0=arm.home, qd0=np.zeros(n))
-    reference = njoint.SinusoidReference(np.full(n, 0.3), np.linspace(0.5, 1.5, n),
+    sim = _core.SimConfig(n, duration=10.0, log_every=100, q0=arm.home, qd0=np.zeros(n))
+    reference = _core.SinusoidReference(np.full(n, 0.3), np.linspace(0.5, 1.5, n),
                                          np.zeros(n), np.zeros(n))
-    log = njoint.simulate(sim, arm, njoint.HybridController(njoint.HybridConfig(n)), reference)
+    log = _core.simulate(sim, arm, _core.HybridController(_core.HybridConfig(n)), reference)
     assert log.ticks == 100000 and not log.diverged
     q, q_ref = np.asarray(log.q).reshape(-1, n), np.asarray(log.q_ref).reshape(-1, n)
     assert np.all(np.isfinite(q))
@@ -132,11 +132,11 @@ def test_panda_fingers_are_locked_as_in_robots_load():
 @needs_mujoco
 def test_contact_scene_table_holds_the_tip_and_limits_hold():
     arm = ncm.MujocoArm.from_string(ncm.contact_scene())
-    config = njoint.HybridConfig(2)
+    config = _core.HybridConfig(2)
     config.safety.torque_limit = [60.0, 60.0]
-    reference = njoint.SinusoidReference([1.0, 1.0], [1.0, 1.0], [0.0, np.pi / 2], [0.0, 0.0])
-    log = njoint.simulate(njoint.SimConfig(2, duration=6.0), arm,
-                          njoint.HybridController(config), reference)
+    reference = _core.SinusoidReference([1.0, 1.0], [1.0, 1.0], [0.0, np.pi / 2], [0.0, 0.0])
+    log = _core.simulate(_core.SimConfig(2, duration=6.0), arm,
+                          _core.HybridController(config), reference)
     q, tau = np.asarray(log.q).reshape(-1, 2), np.asarray(log.tau).reshape(-1, 2)
     assert not log.diverged and np.all(np.isfinite(q)) and np.all(np.isfinite(tau))
     assert np.max(np.abs(tau)) <= 60.0
