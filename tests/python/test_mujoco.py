@@ -34,7 +34,7 @@ def test_missing_extension_says_what_to_install(monkeypatch):
         return real(name, *args)
 
     monkeypatch.setattr(importlib, "import_module", without_mujoco)
-    with pytest.raises(ncm.MujocoSupportUnavailable, match=r'pip install "neurocore\[mujoco\]"'):
+    with pytest.raises(ncm.MujocoSupportUnavailable, match=r'pip install ".\[mujoco\]"'):
         ncm.MujocoArm  # noqa: B018
     with pytest.raises(ncm.MujocoSupportUnavailable, match=r'pip install ".\[mujoco\]"'):
         nc.robots.load("two_link", engine="mujoco")
