@@ -43,6 +43,15 @@ its ``RobotArmConfig``::
     nu = [0.5, 0.5, 0.5, 0.1, 0.1, 0.1]
     payload_mass = 1.0
 
+A robot simulated by MuJoCo (``neurocore.mujoco.MujocoArm``, optional) says
+``engine = "mujoco"`` and gives ``robot`` or ``mjcf`` (an MJCF or URDF file) and the fields of
+its ``MujocoArmConfig``::
+
+    [arm]
+    engine = "mujoco"
+    mjcf = "models/my_arm.xml"  # or: robot = "ur5"
+    contact = false
+
 The other tables are then sized for the robot's n joints (vectors of n, matrices n x n; the
 joint count comes from the robot, never from a table), and a table left out gives the defaults
 sized n: ``[controller]`` ``HybridConfig(n)``, ``[sim]`` ``SimConfig(n)`` (for n != 2 at rest
@@ -82,7 +91,7 @@ REFERENCE_KINDS = {
 #: the scenario tables that hold one config, and its type name
 _CONFIG_TYPES = {"observer": "IdentifierConfig", "sim": "SimConfig"}
 #: the keys of an [arm] table that name a robot rather than a RobotArmConfig field
-ROBOT_KEYS = ("robot", "urdf")
+ROBOT_KEYS = ("robot", "urdf", "mjcf")
 _BOUND_MODULES = ("neurocore._core", "neurocore._robot")
 
 
@@ -215,50 +224,73 @@ def reference_from_dict(data: Dict[str, Any], where: str = "reference", n: int =
     return _build(cls, data, where)
 
 
+def _is_mujoco(arm) -> bool:
+    return type(arm).__module__ == "neurocore._mujoco"
+
+
 def arm_to_dict(arm) -> Dict[str, Any]:
-    """The [arm] table: ArmParams' fields, or for a RobotArm the robot's name or URDF file and
-    its RobotArmConfig's fields."""
+    """The [arm] table: ArmParams' fields; for a RobotArm the robot's name or URDF file and its
+    RobotArmConfig's fields; for a MujocoArm ``engine = "mujoco"``, the robot's name or its
+    model file (``mjcf``, MJCF or URDF) and its MujocoArmConfig's fields."""
     if isinstance(arm, _core.ArmParams):
         return config_to_dict(arm)
+    mujoco = _is_mujoco(arm)
     name = getattr(arm, "_robot_name", None)
-    path = getattr(arm, "urdf_path", None)
+    path = getattr(arm, "xml_path" if mujoco else "urdf_path", None)
+    out: Dict[str, Any] = {"engine": "mujoco"} if mujoco else {}
     if name is not None:
-        out: Dict[str, Any] = {"robot": name}
+        out["robot"] = name
     elif path is not None:
-        out = {"urdf": str(path)}
+        out["mjcf" if mujoco else "urdf"] = str(path)
     else:
-        raise ValueError("arm: a RobotArm built from URDF text (from_urdf_string) has no file "
-                         "that a scenario file could name: build it with "
-                         "RobotArm.from_urdf(path) or neurocore.robots.load(name)")
+        raise ValueError("arm: a robot built from model text (from_urdf_string, from_string) has "
+                         "no file that a scenario file could name: build it from a file or with "
+                         "neurocore.robots.load(name)")
     out.update(config_to_dict(arm.config))
     return out
 
 
 def arm_from_dict(data: Dict[str, Any], where: str = "arm", base: Optional[Path] = None):
-    """ArmParams, or a RobotArm when the table has ``robot`` or ``urdf`` (a relative ``urdf``
-    is taken from ``base``, the scenario file's folder)."""
+    """ArmParams; a RobotArm when the table has ``robot`` or ``urdf``; a MujocoArm when it says
+    ``engine = "mujoco"`` (with ``robot``, or ``mjcf``: an MJCF or URDF file). A relative path is
+    taken from ``base``, the scenario file's folder."""
     _require_table(data, where)
-    if not any(key in data for key in ROBOT_KEYS):
+    if not any(key in data for key in ROBOT_KEYS + ("engine",)):
         return config_from_dict(_core.ArmParams, data, where)
     from neurocore import robots
 
     data = dict(data)
-    robot, urdf = data.pop("robot", None), data.pop("urdf", None)
-    if robot is not None and urdf is not None:
-        raise ValueError(f"{where}: give robot or urdf, not both")
-    for key, value in (("robot", robot), ("urdf", urdf)):
+    engine = data.pop("engine", "pinocchio")
+    if engine not in ("pinocchio", "mujoco"):
+        raise ValueError(f"{where}.engine: expected 'pinocchio' or 'mujoco', got {engine!r}")
+    file_key = "mjcf" if engine == "mujoco" else "urdf"
+    other = "urdf" if engine == "mujoco" else "mjcf"
+    if other in data:
+        raise ValueError(f"{where}.{other}: not a key of engine = {engine!r} (use {file_key})")
+    robot, path_text = data.pop("robot", None), data.pop(file_key, None)
+    if (robot is None) == (path_text is None):
+        raise ValueError(f"{where}: give robot or {file_key}, one of them")
+    for key, value in (("robot", robot), (file_key, path_text)):
         if value is not None and not isinstance(value, str):
             raise TypeError(f"{where}.{key}: expected a string, got {value!r}")
-    config = config_from_dict(robots.RobotArmConfig, data, where)
+    if engine == "mujoco":
+        from neurocore import mujoco
+
+        config = config_from_dict(mujoco.MujocoArmConfig, data, where)
+    else:
+        config = config_from_dict(robots.RobotArmConfig, data, where)
     try:
         if robot is not None:
-            return robots.load(robot, config=config)
-        path = Path(urdf)
+            return robots.load(robot, config=config, **({"engine": engine}
+                                                        if engine == "mujoco" else {}))
+        path = Path(path_text)
         if not path.is_absolute() and base is not None:
             path = base / path
+        if engine == "mujoco":
+            return mujoco.MujocoArm.from_file(path, config=config)
         return robots.RobotArm.from_urdf(path, config=config)
-    except ValueError as err:  # unknown robot, a URDF that does not load: say where
-        raise ValueError(f"{where}.{'robot' if robot is not None else 'urdf'}: {err}") from None
+    except ValueError as err:  # unknown robot, a model that does not load: say where
+        raise ValueError(f"{where}.{'robot' if robot is not None else file_key}: {err}") from None
 
 
 def scenario_to_dict(scenario) -> Dict[str, Any]:

@@ -142,3 +142,32 @@ def test_contact_scene_table_holds_the_tip_and_limits_hold():
     assert np.max(np.abs(tau)) <= 60.0
     tip_z = np.sin(q[:, 0]) + np.sin(q[:, 0] + q[:, 1])
     assert -1.17 < tip_z.min() < -1.13  # on the table (top -1.2, tip radius 0.05), not through
+
+
+@needs_mujoco
+def test_a_scenario_file_keeps_the_mujoco_engine(tmp_path):
+    # [arm] engine = "mujoco" with robot = or mjcf =: the file rebuilds a MujocoArm with its
+    # config, not the Pinocchio robot of the same name
+    for arm in (ncm.load("two_link", timestep=5e-5),
+                ncm.MujocoArm.from_file(ncm.model_path(), config=ncm.MujocoArmConfig(
+                    contact=False))):
+        scenario = nc.Scenario.paper("hybrid", arm=arm, duration=0.1)
+        scenario.to_toml(tmp_path / "s.toml")
+        back = nc.Scenario.from_toml(tmp_path / "s.toml")
+        assert type(back.arm).__name__ == "MujocoArm"
+        assert back.arm.config == arm.config and back.arm.xml == arm.xml
+        a, b = nc.simulate(scenario), nc.simulate(back)
+        np.testing.assert_array_equal(a.q, b.q)
+
+
+def test_a_scenario_file_refuses_an_unknown_engine_and_a_misplaced_file_key():
+    from neurocore.scenario_toml import arm_from_dict
+
+    with pytest.raises(ValueError, match="arm.engine: expected 'pinocchio' or 'mujoco'"):
+        arm_from_dict({"engine": "bullet", "robot": "ur5"})
+    with pytest.raises(ValueError, match="arm.mjcf: not a key of engine = 'pinocchio'"):
+        arm_from_dict({"mjcf": "arm.xml"})
+    with pytest.raises(ValueError, match="arm.urdf: not a key of engine = 'mujoco'"):
+        arm_from_dict({"engine": "mujoco", "urdf": "arm.urdf"})
+    with pytest.raises(ValueError, match="give robot or mjcf, one of them"):
+        arm_from_dict({"engine": "mujoco"})
