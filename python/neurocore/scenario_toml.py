@@ -268,8 +268,10 @@ def arm_from_dict(data: Dict[str, Any], where: str = "arm", base: Optional[Path]
     if other in data:
         raise ValueError(f"{where}.{other}: not a key of engine = {engine!r} (use {file_key})")
     robot, path_text = data.pop("robot", None), data.pop(file_key, None)
-    if (robot is None) == (path_text is None):
-        raise ValueError(f"{where}: give robot or {file_key}, one of them")
+    if robot is not None and path_text is not None:
+        raise ValueError(f"{where}: give robot or {file_key}, not both")
+    if robot is None and path_text is None:
+        raise ValueError(f"{where}: give robot or {file_key}")
     for key, value in (("robot", robot), (file_key, path_text)):
         if value is not None and not isinstance(value, str):
             raise TypeError(f"{where}.{key}: expected a string, got {value!r}")

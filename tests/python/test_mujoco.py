@@ -169,5 +169,7 @@ def test_a_scenario_file_refuses_an_unknown_engine_and_a_misplaced_file_key():
         arm_from_dict({"mjcf": "arm.xml"})
     with pytest.raises(ValueError, match="arm.urdf: not a key of engine = 'mujoco'"):
         arm_from_dict({"engine": "mujoco", "urdf": "arm.urdf"})
-    with pytest.raises(ValueError, match="give robot or mjcf, one of them"):
+    with pytest.raises(ValueError, match="arm: give robot or mjcf$"):
         arm_from_dict({"engine": "mujoco"})
+    with pytest.raises(ValueError, match="give robot or mjcf, not both"):
+        arm_from_dict({"engine": "mujoco", "robot": "ur5", "mjcf": "arm.xml"})
