@@ -1,9 +1,11 @@
 configure_file(version.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/include/neurocore/version.hpp" @ONLY)
 
 add_library(neurocore STATIC
+  src/baseline_controllers.cpp
   src/check.cpp
   src/controllers.cpp
   src/dnn_identifier.cpp
+  src/nominal_model.cpp
   src/reference.cpp
   src/riccati.cpp
   src/rt_loop.cpp

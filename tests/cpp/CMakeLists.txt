@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # One GoogleTest binary from one file per concept.
 add_executable(neurocore_tests
+  test_baselines.cpp
   test_controllers.cpp
   test_identifier.cpp
   test_njoint.cpp

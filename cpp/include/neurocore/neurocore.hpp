@@ -1,9 +1,11 @@
 // Umbrella header: everything neurocore offers.
 #pragma once
 
+#include "neurocore/baseline_controllers.hpp"
 #include "neurocore/config_error.hpp"
 #include "neurocore/controllers.hpp"
 #include "neurocore/dnn_identifier.hpp"
+#include "neurocore/nominal_model.hpp"
 #include "neurocore/plant.hpp"
 #include "neurocore/reference.hpp"
 #include "neurocore/riccati.hpp"

@@ -1,0 +1,215 @@
+// The controllers an engineer would compare the paper's hybrid against (docs/theory.md section
+// 10), for N joints, each through a NominalModelT<N> of its own (a clone of the one given):
+//   PDGravityControllerT       τ = -Kp e - Kd e' + ĝ(q)
+//   ComputedTorqueControllerT  τ = M̂(q)(q*'' - Kd e' - Kp e) + Ĉ(q, q') q' + ĝ(q) + F̂(q')
+//   SlotineLiControllerT       τ = Y(q, q', q'r, q''r) θ̂ - K s, θ̂' = -Γ Yᵀ s
+// with e = q - q*, e' = q' - q*'. Per tick like PD and the hybrid: step_into() is noexcept,
+// allocation-free for every N, reports through Status, and runs the same fault protocol
+// (SafetyConfig / SafetyGuard).
+#pragma once
+
+#include "neurocore/controllers.hpp"
+#include "neurocore/nominal_model.hpp"
+
+namespace neurocore {
+namespace detail {
+
+// Owns a copy of a model, copied again (clone()) when its owner is copied: each controller has
+// its own model and so its own workspace.
+template <class T>
+class Cloned {
+ public:
+  explicit Cloned(const T& t) : p_(t.clone()) {}
+  Cloned(const Cloned& other) : p_(other.p_->clone()) {}
+  Cloned& operator=(const Cloned& other) {
+    p_ = other.p_->clone();
+    return *this;
+  }
+  Cloned(Cloned&&) noexcept = default;
+  Cloned& operator=(Cloned&&) noexcept = default;
+  ~Cloned() = default;
+  T& operator*() const noexcept { return *p_; }
+  T* operator->() const noexcept { return p_.get(); }
+
+ private:
+  std::unique_ptr<T> p_;
+};
+
+}  // namespace detail
+
+template <int N>
+struct PDGravityConfigT : detail::JointCountCheck<N> {
+  using Vec = Vector<N>;
+  PDGravityConfigT() : PDGravityConfigT(N == Dynamic ? 0 : N) {}
+  explicit PDGravityConfigT(Eigen::Index n)  // Dynamic: n joints; fixed N: n must be N
+      : kp(Vec::Constant(n, 10.0)), kd(Vec::Constant(n, 5.0)), safety(n) {}
+  Vec kp;  // Kp, per joint (diagonal); PD's 10
+  Vec kd;  // Kd, per joint (diagonal); PD's 5
+  SafetyConfigT<N> safety;
+
+  Eigen::Index joints() const noexcept { return safety.joints(); }
+  void validate() const;
+};
+
+// PD + gravity compensation: τ = -Kp e - Kd e' + ĝ(q). Model dependence: the gravity ĝ only
+// (masses, centres of mass, payload); an error in it leaves a steady-state error of about
+// Kp⁻¹ (g - ĝ) at rest; inertia and friction are left to the feedback.
+template <int N>
+class PDGravityControllerT final : public ControllerT<N> {
+ public:
+  using typename ControllerT<N>::Vec;
+  using typename ControllerT<N>::Sample;
+  using typename ControllerT<N>::Output;
+  using Config = PDGravityConfigT<N>;
+  using Model = NominalModelT<N>;
+  PDGravityControllerT(const Config& config, const Model& model);
+  void step_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
+                 Output& out) noexcept override;
+  void reset() noexcept override;
+  Eigen::Index joints() const noexcept override { return config_.joints(); }
+  const Config& config() const noexcept { return config_; }
+  const Model& model() const noexcept { return *model_; }
+
+ private:
+  Config config_;
+  detail::Cloned<Model> model_;
+  SafetyGuardT<N> safety_;
+  Vec g_;  // workspace
+};
+
+template <int N>
+struct ComputedTorqueConfigT : detail::JointCountCheck<N> {
+  using Vec = Vector<N>;
+  ComputedTorqueConfigT() : ComputedTorqueConfigT(N == Dynamic ? 0 : N) {}
+  explicit ComputedTorqueConfigT(Eigen::Index n)
+      : kp(Vec::Constant(n, 100.0)), kd(Vec::Constant(n, 20.0)), safety(n) {}
+  // e'' + Kd e' + Kp e = 0 with an exact model: the defaults put both poles at -10 rad/s
+  Vec kp;  // Kp = ω², per joint
+  Vec kd;  // Kd = 2ω, per joint
+  SafetyConfigT<N> safety;
+
+  Eigen::Index joints() const noexcept { return safety.joints(); }
+  void validate() const;
+};
+
+// Computed torque (inverse-dynamics feedback linearization, PD on the error):
+// τ = M̂(q)(q*'' - Kd e' - Kp e) + Ĉ(q, q') q' + ĝ(q) + F̂(q'). Model dependence: all of it
+// (M̂, Ĉ, ĝ, F̂); with the exact model the error obeys e'' + Kd e' + Kp e = 0, with a wrong
+// one M̂⁻¹ times the model error drives it.
+template <int N>
+class ComputedTorqueControllerT final : public ControllerT<N> {
+ public:
+  using typename ControllerT<N>::Vec;
+  using typename ControllerT<N>::Sample;
+  using typename ControllerT<N>::Output;
+  using Config = ComputedTorqueConfigT<N>;
+  using Model = NominalModelT<N>;
+  ComputedTorqueControllerT(const Config& config, const Model& model);
+  void step_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
+                 Output& out) noexcept override;
+  void reset() noexcept override;
+  Eigen::Index joints() const noexcept override { return config_.joints(); }
+  const Config& config() const noexcept { return config_; }
+  const Model& model() const noexcept { return *model_; }
+
+ private:
+  Config config_;
+  detail::Cloned<Model> model_;
+  SafetyGuardT<N> safety_;
+  Vec a_;  // workspace: the commanded acceleration
+};
+
+template <int N>
+struct SlotineLiConfigT : detail::JointCountCheck<N> {
+  using Vec = Vector<N>;
+  SlotineLiConfigT() : SlotineLiConfigT(N == Dynamic ? 0 : N) {}
+  explicit SlotineLiConfigT(Eigen::Index n)
+      : lambda(Vec::Constant(n, 5.0)), k(Vec::Constant(n, 20.0)), safety(n) {}
+  Vec lambda;  // Λ, per joint: s = e' + Λ e [1/s]
+  Vec k;       // K, per joint: the feedback -K s [N m s/rad]
+  // Γ, the adaptation gain: parameter_count() x parameter_count() of the model, symmetric
+  // positive semidefinite. 0 turns adaptation off (θ̂ stays at the model's θ); a zero row and
+  // column freeze that parameter.
+  Eigen::MatrixXd Gamma;
+  // Optional projection of θ̂ onto the box theta_min ≤ θ̂ ≤ theta_max after each update (the
+  // Euclidean projection for a diagonal Γ); both empty: no projection. The model's θ must lie
+  // inside.
+  Eigen::VectorXd theta_min, theta_max;
+  SafetyConfigT<N> safety;
+
+  Eigen::Index joints() const noexcept { return safety.joints(); }
+  // parameters: the model's parameter_count(), which fixes the sizes of Γ and the bounds
+  void validate(Eigen::Index parameters) const;
+};
+
+// Slotine & Li, "On the adaptive control of robot manipulators", IJRR 6(3), 1987:
+// q'r = q*' - Λ e, q''r = q*'' - Λ e', s = q' - q'r = e' + Λ e,
+// τ = Y(q, q', q'r, q''r) θ̂ - K s, θ̂' = -Γ Yᵀ s (explicit Euler over the tick, after τ),
+// θ̂(0) = the model's θ. Model dependence: the structure of the dynamics (the regressor Y, exact
+// for a rigid arm with the modelled friction) and θ̂(0); the parameter values are learnt, so
+// mass errors and an unknown payload are adapted away along the trajectory. θ̂ is frozen on
+// fault ticks, and a non-finite update is refused (identifier_fault, θ̂ kept).
+template <int N>
+class SlotineLiControllerT final : public ControllerT<N> {
+ public:
+  using typename ControllerT<N>::Vec;
+  using typename ControllerT<N>::Sample;
+  using typename ControllerT<N>::Output;
+  using Config = SlotineLiConfigT<N>;
+  using Model = NominalModelT<N>;
+  SlotineLiControllerT(const Config& config, const Model& model);
+  void step_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
+                 Output& out) noexcept override;
+  void reset() noexcept override;  // also θ̂ = the model's θ
+  Eigen::Index joints() const noexcept override { return config_.joints(); }
+  const Config& config() const noexcept { return config_; }
+  const Model& model() const noexcept { return *model_; }
+  const Eigen::VectorXd& theta_hat() const noexcept { return theta_hat_; }  // θ̂
+  const Vec& s() const noexcept { return s_; }  // the last valid tick's s
+
+ private:
+  Config config_;
+  detail::Cloned<Model> model_;
+  SafetyGuardT<N> safety_;
+  bool adapting_;  // Γ ≠ 0
+  bool projecting_;
+  Eigen::VectorXd theta_hat_;
+  // workspace, sized at construction
+  typename Model::Regressor Y_;
+  Vec qr_d_, qr_dd_, s_, ks_;
+  Eigen::VectorXd yts_, theta_next_;
+};
+
+using PDGravityConfig = PDGravityConfigT<2>;
+using PDGravityController = PDGravityControllerT<2>;
+using ComputedTorqueConfig = ComputedTorqueConfigT<2>;
+using ComputedTorqueController = ComputedTorqueControllerT<2>;
+using SlotineLiConfig = SlotineLiConfigT<2>;
+using SlotineLiController = SlotineLiControllerT<2>;
+
+extern template struct PDGravityConfigT<2>;
+extern template struct PDGravityConfigT<6>;
+extern template struct PDGravityConfigT<7>;
+extern template struct PDGravityConfigT<Dynamic>;
+extern template class PDGravityControllerT<2>;
+extern template class PDGravityControllerT<6>;
+extern template class PDGravityControllerT<7>;
+extern template class PDGravityControllerT<Dynamic>;
+extern template struct ComputedTorqueConfigT<2>;
+extern template struct ComputedTorqueConfigT<6>;
+extern template struct ComputedTorqueConfigT<7>;
+extern template struct ComputedTorqueConfigT<Dynamic>;
+extern template class ComputedTorqueControllerT<2>;
+extern template class ComputedTorqueControllerT<6>;
+extern template class ComputedTorqueControllerT<7>;
+extern template class ComputedTorqueControllerT<Dynamic>;
+extern template struct SlotineLiConfigT<2>;
+extern template struct SlotineLiConfigT<6>;
+extern template struct SlotineLiConfigT<7>;
+extern template struct SlotineLiConfigT<Dynamic>;
+extern template class SlotineLiControllerT<2>;
+extern template class SlotineLiControllerT<6>;
+extern template class SlotineLiControllerT<7>;
+extern template class SlotineLiControllerT<Dynamic>;
+
+}  // namespace neurocore

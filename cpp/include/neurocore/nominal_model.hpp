@@ -1,0 +1,97 @@
+// A nominal model: what a model-based controller believes about the arm it drives, which may be
+// wrong. The true plant's model with stated errors (ModelErrors: masses and inertias scaled, an
+// unknown tip payload, friction unknown or wrong), docs/theory.md section 10. It offers, for the
+// baselines of baseline_controllers.hpp:
+//   gravity             ĝ(q)
+//   inverse dynamics    M̂(q) a + Ĉ(q, q') v + ĝ(q) + F̂(q')     (here with v = q')
+//   the regressor       Y(q, q', q'r, q''r) with Y θ = M(q) q''r + C(q, q') q'r + g(q) + F(q')
+// where C is the Christoffel-symbol Coriolis matrix (Ṁ - 2C skew-symmetric, which Slotine-Li
+// needs) and θ the model's parameters (linear in the masses, inertias and friction
+// coefficients). So inverse dynamics is Y(q, q', q', a) θ.
+//
+// Per tick (noexcept, no allocation): callers pass vectors of joints() entries and a Y of
+// joints() x parameter_count(); the controllers check sizes before they call. Not thread-safe
+// (a model may keep a workspace): each controller owns its own clone().
+#pragma once
+
+#include <memory>
+
+#include "neurocore/two_link_arm.hpp"
+#include "neurocore/types.hpp"
+
+namespace neurocore {
+
+// How the nominal model differs from the true plant.
+struct ModelErrors {
+  double mass_scale = 1.0;      // the model's link masses and inertias = the truth's x this (> 0)
+  bool payload_known = true;    // false: the model leaves out the truth's tip payload
+  double friction_scale = 1.0;  // the model's ν and κ = the truth's x this (0: friction unknown)
+
+  // Throws ConfigError naming the field and its value.
+  void validate() const;
+};
+
+template <int N>
+class NominalModelT : detail::JointCountCheck<N> {
+ public:
+  using Vec = Vector<N>;
+  using Regressor = Eigen::Matrix<double, N, Eigen::Dynamic>;  // joints() x parameter_count()
+  virtual ~NominalModelT() = default;
+  virtual std::unique_ptr<NominalModelT> clone() const = 0;
+
+  virtual Eigen::Index joints() const noexcept = 0;
+  virtual Eigen::Index parameter_count() const noexcept = 0;
+  virtual const Eigen::VectorXd& parameters() const noexcept = 0;  // θ of the model
+
+  virtual void gravity_into(const Vec& q, Vec& g) noexcept = 0;  // ĝ(q)
+  // τ = M̂(q) qdd + Ĉ(q, qd) qd + ĝ(q) + F̂(qd)
+  virtual void inverse_dynamics_into(const Vec& q, const Vec& qd, const Vec& qdd,
+                                     Vec& tau) noexcept = 0;
+  // Y(q, qd, qr_d, qr_dd): Y θ = M(q) qr_dd + C(q, qd) qr_d + g(q) + F(qd) for every θ
+  virtual void regressor_into(const Vec& q, const Vec& qd, const Vec& qr_d, const Vec& qr_dd,
+                              Regressor& Y) noexcept = 0;
+
+ protected:
+  NominalModelT() = default;
+  NominalModelT(const NominalModelT&) = default;
+  NominalModelT& operator=(const NominalModelT&) = default;
+};
+
+// The paper's two-link arm (docs/theory.md section 2) in closed form, from its ArmParams. With
+// h = b sin q2, the dynamics are linear in the 9 parameters
+//   θ = (a, b, d, e, f, ν1, ν2, κ1, κ2)
+//   a = M11 - 2b cos q2 (constant part), b = (m2/2 + mL) l1 l2, d = M22,
+//   e = (m1/2 + m2 + mL) g l1, f = (m2/2 + mL) g l2,
+// M = [a + 2b c2, d + b c2; d + b c2, d], C = h [-q2', -(q1' + q2'); q1', 0],
+// g = (e c1 + f c12, f c12), F = ν q' + κ σ(q') (σ = sign, or tanh(q'/ε) for the smooth model).
+class TwoLinkNominalModel final : public NominalModelT<2> {
+ public:
+  static constexpr Eigen::Index kParameters = 9;
+  // The model is the arm these parameters describe (validated: ConfigError).
+  explicit TwoLinkNominalModel(const ArmParams& model);
+  // The truth's parameters with the stated errors applied.
+  static TwoLinkNominalModel with_errors(const ArmParams& truth, const ModelErrors& errors);
+  // The parameters a model with these errors has: masses m1, m2 scaled, m_load 0 when the
+  // payload is unknown, ν and κ scaled.
+  static ArmParams apply(const ArmParams& truth, const ModelErrors& errors);
+
+  std::unique_ptr<NominalModelT<2>> clone() const override;
+  Eigen::Index joints() const noexcept override { return 2; }
+  Eigen::Index parameter_count() const noexcept override { return kParameters; }
+  const Eigen::VectorXd& parameters() const noexcept override { return theta_; }
+  const TwoLinkArm& arm() const noexcept { return arm_; }  // the model's arm
+
+  void gravity_into(const Vector2& q, Vector2& g) noexcept override;
+  void inverse_dynamics_into(const Vector2& q, const Vector2& qd, const Vector2& qdd,
+                             Vector2& tau) noexcept override;
+  void regressor_into(const Vector2& q, const Vector2& qd, const Vector2& qr_d,
+                      const Vector2& qr_dd, Regressor& Y) noexcept override;
+
+ private:
+  TwoLinkArm arm_;
+  Eigen::VectorXd theta_;
+};
+
+using NominalModel = NominalModelT<2>;
+
+}  // namespace neurocore
