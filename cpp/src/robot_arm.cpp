@@ -22,6 +22,7 @@
 #include <utility>
 
 #include "check.hpp"
+#include "robot_model.hpp"
 
 namespace neurocore {
 namespace {
@@ -204,7 +205,8 @@ RobotArm& RobotArm::operator=(const RobotArm& other) {
 RobotArm& RobotArm::operator=(RobotArm&& other) noexcept = default;
 RobotArm::~RobotArm() = default;
 
-RobotArm RobotArm::from_urdf_file(const std::string& path, const RobotArmConfig& config) {
+pinocchio::Model detail::robot_model_from_urdf_file(const std::string& path,
+                                                    RobotArmConfig& config) {
   if (!std::ifstream(path)) throw ConfigError("RobotArm: cannot open the URDF file '" + path + "'");
   pinocchio::Model full;
   try {
@@ -213,12 +215,11 @@ RobotArm RobotArm::from_urdf_file(const std::string& path, const RobotArmConfig&
     throw ConfigError("RobotArm: cannot build a model from the URDF file '" + path +
                       "': " + e.what());
   }
-  RobotArmConfig c = config;
-  pinocchio::Model model = prepare(full, c);
-  return RobotArm(std::make_unique<Impl>(std::move(model), std::move(c)));
+  return prepare(full, config);
 }
 
-RobotArm RobotArm::from_urdf_string(const std::string& urdf_xml, const RobotArmConfig& config) {
+pinocchio::Model detail::robot_model_from_urdf_string(const std::string& urdf_xml,
+                                                      RobotArmConfig& config) {
   pinocchio::Model full;
   try {
     pinocchio::urdf::buildModelFromXML(urdf_xml, full);
@@ -226,8 +227,18 @@ RobotArm RobotArm::from_urdf_string(const std::string& urdf_xml, const RobotArmC
     throw ConfigError(std::string("RobotArm: cannot build a model from the URDF text: ") +
                       e.what());
   }
+  return prepare(full, config);
+}
+
+RobotArm RobotArm::from_urdf_file(const std::string& path, const RobotArmConfig& config) {
   RobotArmConfig c = config;
-  pinocchio::Model model = prepare(full, c);
+  pinocchio::Model model = detail::robot_model_from_urdf_file(path, c);
+  return RobotArm(std::make_unique<Impl>(std::move(model), std::move(c)));
+}
+
+RobotArm RobotArm::from_urdf_string(const std::string& urdf_xml, const RobotArmConfig& config) {
+  RobotArmConfig c = config;
+  pinocchio::Model model = detail::robot_model_from_urdf_string(urdf_xml, c);
   return RobotArm(std::make_unique<Impl>(std::move(model), std::move(c)));
 }
 

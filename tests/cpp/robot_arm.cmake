@@ -2,7 +2,8 @@
 # counting allocators. The UR5 and Panda tests use example-robot-data's URDFs when its CMake
 # package is found (PyPI's example-robot-data installs it in the same cmeel prefix as
 # libpinocchio), and skip otherwise.
-add_executable(neurocore_robot_tests ${CMAKE_CURRENT_LIST_DIR}/test_robot_arm.cpp)
+add_executable(neurocore_robot_tests ${CMAKE_CURRENT_LIST_DIR}/test_robot_arm.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_baselines_robot.cpp)
 target_link_libraries(neurocore_robot_tests PRIVATE neurocore::robot GTest::gtest
                       GTest::gtest_main)
 # examples/: the plants and the URDF-arm adapter the tests share with the examples
