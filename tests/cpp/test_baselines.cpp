@@ -385,6 +385,38 @@ TEST(SlotineLiController, ZeroGammaNeverAdapts) {
   EXPECT_EQ(c.theta_hat(), model.parameters());
 }
 
+TEST(SlotineLiController, ANonFiniteUpdateIsRefusedAndThetaKept) {
+  const TwoLinkNominalModel model(ArmParams{});
+  SlotineLiConfig cfg;
+  cfg.Gamma = 1.7e308 * Eigen::MatrixXd::Identity(9, 9);  // finite, but Γ Yᵀ s dt overflows
+  SlotineLiController c(cfg, model);
+  const Tick t = hand_ticks()[0];
+  const ControlOutput out = c.step(t.q, t.qd, t.ref, 1.0);
+  EXPECT_TRUE(has(out.status, Status::identifier_fault));
+  EXPECT_TRUE(out.tau.allFinite());  // τ came from the θ̂ before the update
+  EXPECT_EQ(c.theta_hat(), model.parameters());
+}
+
+TEST(SlotineLiController, ThetaIsFrozenWhileTheFaultTimeoutIsLatched) {
+  const TwoLinkNominalModel model(ArmParams{});
+  SlotineLiConfig cfg;
+  cfg.Gamma = Eigen::MatrixXd::Identity(9, 9);
+  cfg.safety.max_hold_ticks = 0;  // the first fault latches
+  cfg.safety.recovery_ticks = 3;
+  SlotineLiController c(cfg, model);
+  const std::vector<Tick> ticks = hand_ticks();
+  c.step(Vector2(kNaN, 0), ticks[0].qd, ticks[0].ref, 1e-3);
+  // valid ticks while latched command safe_torque and must not adapt on it
+  for (int k = 1; k < 3; ++k) {
+    const ControlOutput out = c.step(ticks[k].q, ticks[k].qd, ticks[k].ref, 1e-3);
+    EXPECT_TRUE(has(out.status, Status::fault_timeout)) << k;
+    EXPECT_EQ(c.theta_hat(), model.parameters()) << k;
+  }
+  const ControlOutput out = c.step(ticks[3].q, ticks[3].qd, ticks[3].ref, 1e-3);
+  EXPECT_FALSE(is_fault(out.status));
+  EXPECT_NE(c.theta_hat(), model.parameters());  // recovered: adapting again
+}
+
 // --- the fault protocol ------------------------------------------------------------------------
 
 using Make2 = std::function<std::unique_ptr<Controller>(FaultTorque)>;
