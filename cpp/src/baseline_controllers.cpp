@@ -11,51 +11,6 @@
 namespace neurocore {
 namespace {
 
-// The input and output checks of PDControllerT::step_into (controllers.cpp), the same fault
-// protocol: a Dynamic input of the wrong size, a non-finite or out-of-bound measurement or
-// reference, or a bad dt is a measurement fault.
-template <int N>
-bool inputs_valid(const SafetyConfigT<N>& safety, const Vector<N>& q, const Vector<N>& qd,
-                  const ReferenceSampleT<N>& ref, double dt, Eigen::Index n) noexcept {
-  if (!(q.size() == n && qd.size() == n && ref.q.size() == n && ref.qd.size() == n &&
-        ref.qdd.size() == n))
-    return false;
-  const double bound = std::min(safety.measurement_bound, std::numeric_limits<double>::max());
-  bool ok = std::isfinite(dt) && dt > 0;
-  for (const Vector<N>* v : {&q, &qd, &ref.q, &ref.qd, &ref.qdd})
-    for (Eigen::Index i = 0; i < n; ++i) ok &= std::abs((*v)[i]) <= bound;
-  return ok;
-}
-
-// The start of every tick: false (with out.status set, the torque the fallback) when the law
-// must not run.
-template <int N>
-bool begin_tick(SafetyGuardT<N>& safety, const SafetyConfigT<N>& config, const Vector<N>& q,
-                const Vector<N>& qd, const ReferenceSampleT<N>& ref, double dt, Eigen::Index n,
-                ControlOutputT<N>& out) noexcept {
-  out.status = Status::ok;
-  if (!(out.tau.size() == n && out.u1.size() == n && out.u2.size() == n &&
-        out.delta_star.size() == n)) {
-    out.status = Status::measurement_fault;
-    return false;
-  }
-  out.u1.setZero();  // the hybrid's terms; none here
-  out.u2.setZero();
-  out.delta_star.setZero();
-  if (!inputs_valid(config, q, qd, ref, dt, n)) {
-    out.status = Status::measurement_fault;
-    safety.on_fault_into(out.status, out.tau);
-    return false;
-  }
-  return true;
-}
-
-template <class Config>
-const Config& validated(const Config& config) {
-  config.validate();
-  return config;
-}
-
 // Per-joint gains: n values, finite and >= 0.
 void check_gains(const std::string& field, const Eigen::MatrixXd& gains, Eigen::Index n) {
   check::vector_size(field, gains.size(), n);
@@ -82,23 +37,16 @@ void PDGravityConfigT<N>::validate() const {
 
 template <int N>
 PDGravityControllerT<N>::PDGravityControllerT(const Config& config, const Model& model)
-    : config_(validated(config)), model_(model), safety_(config_.safety) {
-  check_model("PDGravity", model, joints());
-  g_.setZero(joints());
+    : ControllerT<N>(ControllerT<N>::validated(config).safety), config_(config), model_(model) {
+  check_model("PDGravity", model, this->joints());
+  g_.setZero(this->joints());
 }
 
 template <int N>
-void PDGravityControllerT<N>::reset() noexcept {
-  safety_.reset();
-}
-
-template <int N>
-void PDGravityControllerT<N>::step_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
-                                        Output& out) noexcept {
-  if (!begin_tick(safety_, config_.safety, q, qd, ref, dt, joints(), out)) return;
+void PDGravityControllerT<N>::law_into(const Vec& q, const Vec& qd, const Sample& ref,
+                                       double /*dt*/, Output& out) noexcept {
   model_->gravity_into(q, g_);
   out.tau = g_ - config_.kp.cwiseProduct(q - ref.q) - config_.kd.cwiseProduct(qd - ref.qd);
-  safety_.on_valid_into(out.tau, out.status);
 }
 
 // --- computed torque -------------------------------------------------------------------------
@@ -113,23 +61,16 @@ void ComputedTorqueConfigT<N>::validate() const {
 
 template <int N>
 ComputedTorqueControllerT<N>::ComputedTorqueControllerT(const Config& config, const Model& model)
-    : config_(validated(config)), model_(model), safety_(config_.safety) {
-  check_model("ComputedTorque", model, joints());
-  a_.setZero(joints());
+    : ControllerT<N>(ControllerT<N>::validated(config).safety), config_(config), model_(model) {
+  check_model("ComputedTorque", model, this->joints());
+  a_.setZero(this->joints());
 }
 
 template <int N>
-void ComputedTorqueControllerT<N>::reset() noexcept {
-  safety_.reset();
-}
-
-template <int N>
-void ComputedTorqueControllerT<N>::step_into(const Vec& q, const Vec& qd, const Sample& ref,
-                                             double dt, Output& out) noexcept {
-  if (!begin_tick(safety_, config_.safety, q, qd, ref, dt, joints(), out)) return;
+void ComputedTorqueControllerT<N>::law_into(const Vec& q, const Vec& qd, const Sample& ref,
+                                            double /*dt*/, Output& out) noexcept {
   a_ = ref.qdd - config_.kd.cwiseProduct(qd - ref.qd) - config_.kp.cwiseProduct(q - ref.q);
   model_->inverse_dynamics_into(q, qd, a_, out.tau);  // M̂ a + Ĉ q' + ĝ + F̂
-  safety_.on_valid_into(out.tau, out.status);
 }
 
 // --- Slotine-Li ------------------------------------------------------------------------------
@@ -168,8 +109,8 @@ const SlotineLiConfigT<N>& validated_for(const SlotineLiConfigT<N>& config,
 
 template <int N>
 SlotineLiControllerT<N>::SlotineLiControllerT(const Config& config, const Model& model)
-    : config_(validated_for(config, model)), model_(model), safety_(config_.safety) {
-  const Eigen::Index n = config_.joints(), p = model.parameter_count();
+    : ControllerT<N>(validated_for(config, model).safety), config_(config), model_(model) {
+  const Eigen::Index n = this->joints(), p = model.parameter_count();
   check_model("SlotineLi", model, n);
   theta_hat_ = model.parameters();
   projecting_ = config_.theta_min.size() != 0;
@@ -188,18 +129,14 @@ SlotineLiControllerT<N>::SlotineLiControllerT(const Config& config, const Model&
 }
 
 template <int N>
-void SlotineLiControllerT<N>::reset() noexcept {
-  safety_.reset();
+void SlotineLiControllerT<N>::reset_law() noexcept {
   theta_hat_ = model_->parameters();
   s_.setZero();
 }
 
 template <int N>
-void SlotineLiControllerT<N>::step_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
-                                        Output& out) noexcept {
-  // θ̂ stays frozen on a fault tick: nothing trustworthy to adapt from
-  if (!begin_tick(safety_, config_.safety, q, qd, ref, dt, joints(), out)) return;
-  const Eigen::Index n = joints(), p = theta_hat_.size();
+void SlotineLiControllerT<N>::law_into(const Vec& q, const Vec& qd, const Sample& ref,
+                                       double /*dt*/, Output& out) noexcept {
   qr_d_ = ref.qd - config_.lambda.cwiseProduct(q - ref.q);      // q'r = q*' - Λ e
   qr_dd_ = ref.qdd - config_.lambda.cwiseProduct(qd - ref.qd);  // q''r = q*'' - Λ e'
   s_ = qd - qr_d_;                                              // s = e' + Λ e
@@ -207,8 +144,16 @@ void SlotineLiControllerT<N>::step_into(const Vec& q, const Vec& qd, const Sampl
   detail::mat_vec(Y_, theta_hat_, out.tau);
   ks_ = config_.k.cwiseProduct(s_);
   out.tau -= ks_;  // τ = Y θ̂ - K s
-  safety_.on_valid_into(out.tau, out.status);
-  if (!adapting_ || is_fault(out.status)) return;
+}
+
+template <int N>
+void SlotineLiControllerT<N>::torque_applied(const Vec& /*tau*/, double dt,
+                                             Status& status) noexcept {
+  // Runs on valid ticks only, after law_into() set Y_ and s_. θ̂ also stays frozen when the
+  // guard turned this tick into a fault (a non-finite torque, the fault timeout latched): the
+  // torque the law computed was not the one applied.
+  if (!adapting_ || is_fault(status)) return;
+  const Eigen::Index n = this->joints(), p = theta_hat_.size();
   // θ̂ += dt (-Γ Yᵀ s), in loops (no temporaries for the dynamic sizes)
   for (Eigen::Index j = 0; j < p; ++j) {
     double sum = Y_(0, j) * s_[0];
@@ -220,35 +165,14 @@ void SlotineLiControllerT<N>::step_into(const Vec& q, const Vec& qd, const Sampl
   if (projecting_)
     theta_next_ = theta_next_.cwiseMax(config_.theta_min).cwiseMin(config_.theta_max);
   if (!theta_next_.allFinite()) {
-    out.status |= Status::identifier_fault;  // refused: θ̂ kept
+    status |= Status::identifier_fault;  // refused: θ̂ kept
     return;
   }
   theta_hat_ = theta_next_;
 }
 
-template struct PDGravityConfigT<2>;
-template struct PDGravityConfigT<6>;
-template struct PDGravityConfigT<7>;
-template struct PDGravityConfigT<Dynamic>;
-template class PDGravityControllerT<2>;
-template class PDGravityControllerT<6>;
-template class PDGravityControllerT<7>;
-template class PDGravityControllerT<Dynamic>;
-template struct ComputedTorqueConfigT<2>;
-template struct ComputedTorqueConfigT<6>;
-template struct ComputedTorqueConfigT<7>;
-template struct ComputedTorqueConfigT<Dynamic>;
-template class ComputedTorqueControllerT<2>;
-template class ComputedTorqueControllerT<6>;
-template class ComputedTorqueControllerT<7>;
-template class ComputedTorqueControllerT<Dynamic>;
-template struct SlotineLiConfigT<2>;
-template struct SlotineLiConfigT<6>;
-template struct SlotineLiConfigT<7>;
-template struct SlotineLiConfigT<Dynamic>;
-template class SlotineLiControllerT<2>;
-template class SlotineLiControllerT<6>;
-template class SlotineLiControllerT<7>;
-template class SlotineLiControllerT<Dynamic>;
+#define NEUROCORE_BASELINES_DEFINE_(N) NEUROCORE_BASELINES_INSTANTIATIONS(N, )
+NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_BASELINES_DEFINE_)
+#undef NEUROCORE_BASELINES_DEFINE_
 
 }  // namespace neurocore

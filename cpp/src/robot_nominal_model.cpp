@@ -3,6 +3,7 @@
 #include "neurocore/robot_nominal_model.hpp"
 
 #include <cmath>
+#include <memory>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/regressor.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
@@ -21,25 +22,40 @@ using CRef = Eigen::Ref<const VectorXd>;
 
 }  // namespace
 
+// Like RobotArm::Impl: the model is immutable once built and shared by every copy (a controller
+// clones its model), and each copy computes in its own Data.
 struct RobotNominalModel::Impl {
-  pinocchio::Model model;
-  pinocchio::Data data;
+  std::shared_ptr<const pinocchio::Model> model;
+  pinocchio::Data data;  // this copy's own
   RobotArmConfig config;
   Eigen::Index n;
   VectorXd theta;
   VectorXd zero, v_sum;  // per-tick workspace
 
   Impl(pinocchio::Model m, RobotArmConfig c)
-      : model(std::move(m)), data(model), config(std::move(c)), n(model.nv) {
+      : model(std::make_shared<const pinocchio::Model>(std::move(m))),
+        data(*model),
+        config(std::move(c)),
+        n(model->nv) {
     theta.resize(12 * n);
     for (Eigen::Index j = 0; j < n; ++j)
       theta.segment<10>(10 * j) =
-          model.inertias[static_cast<pinocchio::JointIndex>(j + 1)].toDynamicParameters();
+          model->inertias[static_cast<pinocchio::JointIndex>(j + 1)].toDynamicParameters();
     theta.segment(10 * n, n) = config.nu;
     theta.segment(11 * n, n) = config.kappa;
     zero.setZero(n);
     v_sum.setZero(n);
   }
+  // a copy shares the model and builds its own Data
+  Impl(const Impl& other)
+      : model(other.model),
+        data(*model),
+        config(other.config),
+        n(other.n),
+        theta(other.theta),
+        zero(other.zero),
+        v_sum(other.v_sum) {}
+  Impl& operator=(const Impl&) = delete;
 
   // σ(v) of the friction model: sign (sign(0) = 0) or tanh(v/ε), as RobotArm's friction
   double sigma(double v) const noexcept {
@@ -48,7 +64,7 @@ struct RobotNominalModel::Impl {
   }
 
   const MatrixXd& y0(const VectorXd& q, const VectorXd& v, const VectorXd& a) noexcept {
-    return pinocchio::computeJointTorqueRegressor(model, data, CRef(q), CRef(v), CRef(a));
+    return pinocchio::computeJointTorqueRegressor(*model, data, CRef(q), CRef(v), CRef(a));
   }
 };
 
@@ -128,13 +144,13 @@ const RobotArmConfig& RobotNominalModel::config() const noexcept {
 }
 
 void RobotNominalModel::gravity_into(const VectorXd& q, VectorXd& g) noexcept {
-  g = pinocchio::computeGeneralizedGravity(impl_->model, impl_->data, CRef(q));
+  g = pinocchio::computeGeneralizedGravity(*impl_->model, impl_->data, CRef(q));
 }
 
 void RobotNominalModel::inverse_dynamics_into(const VectorXd& q, const VectorXd& qd,
                                               const VectorXd& qdd, VectorXd& tau) noexcept {
   Impl& s = *impl_;
-  tau = pinocchio::rnea(s.model, s.data, CRef(q), CRef(qd), CRef(qdd));
+  tau = pinocchio::rnea(*s.model, s.data, CRef(q), CRef(qd), CRef(qdd));
   for (Eigen::Index i = 0; i < s.n; ++i)
     tau[i] += s.config.nu[i] * qd[i] + s.config.kappa[i] * s.sigma(qd[i]);
 }
@@ -164,14 +180,14 @@ MatrixXd RobotNominalModel::rigid_body_regressor(const VectorXd& q, const Vector
 
 MatrixXd RobotNominalModel::mass_matrix(const VectorXd& q) {
   Impl& s = *impl_;
-  pinocchio::crba(s.model, s.data, CRef(q), pinocchio::Convention::WORLD);
+  pinocchio::crba(*s.model, s.data, CRef(q), pinocchio::Convention::WORLD);
   MatrixXd M = s.data.M;
   M.triangularView<Eigen::StrictlyLower>() = s.data.M.transpose();
   return M;
 }
 
 MatrixXd RobotNominalModel::coriolis_matrix(const VectorXd& q, const VectorXd& qd) {
-  return pinocchio::computeCoriolisMatrix(impl_->model, impl_->data, CRef(q), CRef(qd));
+  return pinocchio::computeCoriolisMatrix(*impl_->model, impl_->data, CRef(q), CRef(qd));
 }
 
 }  // namespace neurocore

@@ -3,9 +3,9 @@
 //   PDGravityControllerT       τ = -Kp e - Kd e' + ĝ(q)
 //   ComputedTorqueControllerT  τ = M̂(q)(q*'' - Kd e' - Kp e) + Ĉ(q, q') q' + ĝ(q) + F̂(q')
 //   SlotineLiControllerT       τ = Y(q, q', q'r, q''r) θ̂ - K s, θ̂' = -Γ Yᵀ s
-// with e = q - q*, e' = q' - q*'. Per tick like PD and the hybrid: step_into() is noexcept,
-// allocation-free for every N, reports through Status, and runs the same fault protocol
-// (SafetyConfig / SafetyGuard).
+// with e = q - q*, e' = q' - q*'. Each implements only its law_into(): ControllerT<N>::step_into
+// runs the fault protocol around it (SafetyConfig / SafetyGuard), as for PD and the hybrid, so
+// a tick is noexcept, allocation-free for every N and reports through Status.
 #pragma once
 
 #include "neurocore/controllers.hpp"
@@ -63,17 +63,16 @@ class PDGravityControllerT final : public ControllerT<N> {
   using Config = PDGravityConfigT<N>;
   using Model = NominalModelT<N>;
   PDGravityControllerT(const Config& config, const Model& model);
-  void step_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
-                 Output& out) noexcept override;
-  void reset() noexcept override;
-  Eigen::Index joints() const noexcept override { return config_.joints(); }
   const Config& config() const noexcept { return config_; }
   const Model& model() const noexcept { return *model_; }
+
+ protected:
+  void law_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
+                Output& out) noexcept override;
 
  private:
   Config config_;
   detail::Cloned<Model> model_;
-  SafetyGuardT<N> safety_;
   Vec g_;  // workspace
 };
 
@@ -105,17 +104,16 @@ class ComputedTorqueControllerT final : public ControllerT<N> {
   using Config = ComputedTorqueConfigT<N>;
   using Model = NominalModelT<N>;
   ComputedTorqueControllerT(const Config& config, const Model& model);
-  void step_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
-                 Output& out) noexcept override;
-  void reset() noexcept override;
-  Eigen::Index joints() const noexcept override { return config_.joints(); }
   const Config& config() const noexcept { return config_; }
   const Model& model() const noexcept { return *model_; }
+
+ protected:
+  void law_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
+                Output& out) noexcept override;
 
  private:
   Config config_;
   detail::Cloned<Model> model_;
-  SafetyGuardT<N> safety_;
   Vec a_;  // workspace: the commanded acceleration
 };
 
@@ -158,19 +156,21 @@ class SlotineLiControllerT final : public ControllerT<N> {
   using Config = SlotineLiConfigT<N>;
   using Model = NominalModelT<N>;
   SlotineLiControllerT(const Config& config, const Model& model);
-  void step_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
-                 Output& out) noexcept override;
-  void reset() noexcept override;  // also θ̂ = the model's θ
-  Eigen::Index joints() const noexcept override { return config_.joints(); }
   const Config& config() const noexcept { return config_; }
   const Model& model() const noexcept { return *model_; }
   const Eigen::VectorXd& theta_hat() const noexcept { return theta_hat_; }  // θ̂
   const Vec& s() const noexcept { return s_; }  // the last valid tick's s
 
+ protected:
+  void law_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
+                Output& out) noexcept override;
+  // θ̂' = -Γ Yᵀ s with this tick's Y and s, after the guard: frozen when it reported a fault
+  void torque_applied(const Vec& tau, double dt, Status& status) noexcept override;
+  void reset_law() noexcept override;  // θ̂ = the model's θ
+
  private:
   Config config_;
   detail::Cloned<Model> model_;
-  SafetyGuardT<N> safety_;
   bool adapting_;  // Γ ≠ 0
   bool projecting_;
   Eigen::VectorXd theta_hat_;
@@ -187,29 +187,17 @@ using ComputedTorqueController = ComputedTorqueControllerT<2>;
 using SlotineLiConfig = SlotineLiConfigT<2>;
 using SlotineLiController = SlotineLiControllerT<2>;
 
-extern template struct PDGravityConfigT<2>;
-extern template struct PDGravityConfigT<6>;
-extern template struct PDGravityConfigT<7>;
-extern template struct PDGravityConfigT<Dynamic>;
-extern template class PDGravityControllerT<2>;
-extern template class PDGravityControllerT<6>;
-extern template class PDGravityControllerT<7>;
-extern template class PDGravityControllerT<Dynamic>;
-extern template struct ComputedTorqueConfigT<2>;
-extern template struct ComputedTorqueConfigT<6>;
-extern template struct ComputedTorqueConfigT<7>;
-extern template struct ComputedTorqueConfigT<Dynamic>;
-extern template class ComputedTorqueControllerT<2>;
-extern template class ComputedTorqueControllerT<6>;
-extern template class ComputedTorqueControllerT<7>;
-extern template class ComputedTorqueControllerT<Dynamic>;
-extern template struct SlotineLiConfigT<2>;
-extern template struct SlotineLiConfigT<6>;
-extern template struct SlotineLiConfigT<7>;
-extern template struct SlotineLiConfigT<Dynamic>;
-extern template class SlotineLiControllerT<2>;
-extern template class SlotineLiControllerT<6>;
-extern template class SlotineLiControllerT<7>;
-extern template class SlotineLiControllerT<Dynamic>;
+// The explicit instantiations, one per joint count of NEUROCORE_FOR_EACH_JOINT_COUNT:
+// declared extern here, defined in cpp/src/baseline_controllers.cpp (EXTERN empty).
+#define NEUROCORE_BASELINES_INSTANTIATIONS(N, EXTERN) \
+  EXTERN template struct PDGravityConfigT<N>;         \
+  EXTERN template class PDGravityControllerT<N>;      \
+  EXTERN template struct ComputedTorqueConfigT<N>;    \
+  EXTERN template class ComputedTorqueControllerT<N>; \
+  EXTERN template struct SlotineLiConfigT<N>;         \
+  EXTERN template class SlotineLiControllerT<N>;
+#define NEUROCORE_BASELINES_EXTERN_(N) NEUROCORE_BASELINES_INSTANTIATIONS(N, extern)
+NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_BASELINES_EXTERN_)
+#undef NEUROCORE_BASELINES_EXTERN_
 
 }  // namespace neurocore
