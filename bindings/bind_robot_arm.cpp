@@ -11,7 +11,9 @@
 
 #include "fields.hpp"
 #include "in_use.hpp"
+#include "joints.hpp"
 #include "neurocore/robot_arm.hpp"
+#include "neurocore/robot_nominal_model.hpp"
 
 namespace neurocore::bind {
 namespace {
@@ -264,4 +266,50 @@ PYBIND11_MODULE(_robot, m) {
       .def("__repr__", [](const RobotArm& a) {
         return "RobotArm('" + a.name() + "', n_joints=" + std::to_string(a.n_joints()) + ")";
       });
+
+  // The baselines' nominal model of a URDF robot (theory §10); its base, njoint.NominalModel,
+  // and ModelErrors are _core's.
+  py::class_<RobotNominalModel, NominalModelT<Dynamic>>(
+      m, "RobotNominalModel",
+      "The nominal model of a URDF robot through Pinocchio: the model RobotArm builds from the "
+      "same URDF and config (truth), with ModelErrors applied. theta = the 10 dynamic "
+      "parameters of each body, then nu and kappa per joint: p = 12 n.")
+      .def_static(
+          "from_urdf",
+          [](const py::object& path, const RobotArmConfig& truth, const ModelErrors& errors) {
+            return RobotNominalModel::from_urdf_file(path_string(path), truth, errors);
+          },
+          py::arg("path"), py::arg_v("truth", RobotArmConfig{}, "RobotArmConfig()"),
+          py::arg_v("errors", ModelErrors{}, "ModelErrors()"),
+          "From a URDF file (str or os.PathLike) and the true robot's RobotArmConfig.")
+      .def_static("from_urdf_string", &RobotNominalModel::from_urdf_string, py::arg("urdf"),
+                  py::arg_v("truth", RobotArmConfig{}, "RobotArmConfig()"),
+                  py::arg_v("errors", ModelErrors{}, "ModelErrors()"),
+                  "Like from_urdf, from the URDF's XML text.")
+      .def_static(
+          "of",
+          [](const py::object& robot, const ModelErrors& errors) {
+            return RobotNominalModel::from_urdf_string(robot.attr("_urdf").cast<std::string>(),
+                                                       robot.attr("config").cast<RobotArmConfig>(),
+                                                       errors);
+          },
+          py::arg("robot"), py::arg_v("errors", ModelErrors{}, "ModelErrors()"),
+          "The nominal model of a RobotArm (its URDF text and config) with these errors.")
+      .def_property_readonly("config", &RobotNominalModel::config,
+                             "The model's RobotArmConfig: the truth's with the errors applied.")
+      .def(
+          "mass_matrix",
+          [](RobotNominalModel& model, const VectorXd& q) {
+            expect_size(q, model.joints(), "q");
+            return model.mass_matrix(q);
+          },
+          py::arg("q"), "M(q) of the model, (n, n).")
+      .def(
+          "coriolis_matrix",
+          [](RobotNominalModel& model, const VectorXd& q, const VectorXd& qd) {
+            expect_size(q, model.joints(), "q");
+            expect_size(qd, model.joints(), "qd");
+            return model.coriolis_matrix(q, qd);
+          },
+          py::arg("q"), py::arg("qd"), "C(q, q') of the model (Pinocchio's), (n, n).");
 }

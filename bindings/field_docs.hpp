@@ -83,6 +83,32 @@ inline constexpr FieldDoc kFieldDocs[] = {
     {"PDConfig", "kd", "kd of eq. (36): velocity gain [N m s/rad]"},
     {"PDConfig", "safety", "SafetyConfig: torque limits and what a fault tick commands"},
 
+    // The baselines, theory §10 (p: the nominal model's parameter count)
+    {"ModelErrors", "mass_scale", "the model's link masses and inertias = the truth's times "
+                                  "this, > 0 [dimensionless]"},
+    {"ModelErrors", "payload_known", "flag: False leaves the truth's tip payload out of the "
+                                     "model"},
+    {"ModelErrors", "friction_scale", "the model's ν and κ = the truth's times this; 0 is "
+                                      "friction unknown [dimensionless]"},
+    {"PDGravityConfig", "kp", "Kp of τ = -Kp e - Kd e' + ĝ(q), per joint, (n,) [N m/rad]"},
+    {"PDGravityConfig", "kd", "Kd of τ = -Kp e - Kd e' + ĝ(q), per joint, (n,) [N m s/rad]"},
+    {"PDGravityConfig", "safety", "SafetyConfig: torque limits and what a fault tick commands"},
+    {"ComputedTorqueConfig", "kp", "Kp = ω² of e'' + Kd e' + Kp e = 0 (exact model), per "
+                                   "joint, (n,) [1/s²]"},
+    {"ComputedTorqueConfig", "kd", "Kd = 2ω of e'' + Kd e' + Kp e = 0, per joint, (n,) [1/s]"},
+    {"ComputedTorqueConfig", "safety", "SafetyConfig: torque limits and what a fault tick "
+                                       "commands"},
+    {"SlotineLiConfig", "Lambda", "Λ of s = e' + Λ e and q'r = q*' - Λ e, per joint, (n,) "
+                                  "[1/s]"},
+    {"SlotineLiConfig", "k", "K of the feedback -K s, per joint, (n,) [N m s/rad]"},
+    {"SlotineLiConfig", "Gamma", "Γ of θ̂' = -Γ Yᵀ s: symmetric positive semidefinite, (p, p); "
+                                 "0 turns adaptation off [θ² per (N m rad/s s), per entry]"},
+    {"SlotineLiConfig", "theta_min", "lower bounds of the projection box of θ̂, (p,) or empty "
+                                     "(no projection); -inf leaves one open [θ's units]"},
+    {"SlotineLiConfig", "theta_max", "upper bounds of the projection box of θ̂, (p,) or empty; "
+                                     "the model's θ must lie in the box [θ's units]"},
+    {"SlotineLiConfig", "safety", "SafetyConfig: torque limits and what a fault tick commands"},
+
     // HybridConfig, eqs. (26)-(35), theory §4
     {"HybridConfig", "identifier", "IdentifierConfig of the DNN of eq. (5) the controller owns; "
                                    "its Λ and A are the controller's too"},

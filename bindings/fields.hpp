@@ -302,20 +302,43 @@ Eigen::Index joints_of(const T& self, First T::*first) {
   }
 }
 
+// A field whose size is not the joint count (SlotineLiConfig.Gamma is p x p, p the model's
+// parameter count): its setter takes any size, which the owner's validation checks.
+template <class T, class M>
+struct AnySize {
+  M T::*member;
+};
+
+namespace detail {
+template <class T, class M>
+const M& member_of(const T& self, M T::*member) {
+  return self.*member;
+}
+template <class T, class M>
+const M& member_of(const T& self, AnySize<T, M> field) {
+  return self.*(field.member);
+}
+}  // namespace detail
+
 // A read-write attribute whose setter converts the value itself (see the top of the file), with
 // the docstring field_docs.hpp has for type_name.name. first: T's first field, which joints_of()
-// may need.
+// may need; sized: whether a Dynamic field takes the joint count's size.
 template <class T, class M, class First>
 void def_field(py::class_<T>& cls, const std::string& type_name, const char* name, M T::*member,
-               First T::*first) {
+               First T::*first, bool sized = true) {
   if constexpr (std::is_enum_v<M>) refuse_unknown_values<M>();
   const std::string field = type_name + "." + name;
   cls.def_property(
       name, [member](const T& self) -> const M& { return self.*member; },
-      [member, field, first](T& self, const FieldValue<M>& value) {
-        self.*member = detail::convert<M>(value.object, field, joints_of(self, first));
+      [member, field, first, sized](T& self, const FieldValue<M>& value) {
+        self.*member = detail::convert<M>(value.object, field, sized ? joints_of(self, first) : -1);
       },
       py::return_value_policy::reference_internal, field_doc(type_name, name));
+}
+template <class T, class M, class First>
+void def_field(py::class_<T>& cls, const std::string& type_name, const char* name,
+               AnySize<T, M> field, First T::*first) {
+  def_field(cls, type_name, name, field.member, first, false);
 }
 
 template <class T, class... Members>
@@ -409,7 +432,9 @@ py::class_<T> value_type(py::module_& m, const char* name, const char* doc,
         "The joint count every vector (n,) and matrix (n, n) field has.");
 
   auto equal = [fields...](const T& a, const T& b) {
-    return (detail::field_equal(a.*(fields.second), b.*(fields.second)) && ...);
+    return (detail::field_equal(detail::member_of(a, fields.second),
+                                detail::member_of(b, fields.second)) &&
+            ...);
   };
   // is_operator: another type gives NotImplemented, so that Python falls back to False
   cls.def(
@@ -441,6 +466,10 @@ py::class_<T> value_type(py::module_& m, const char* name, const char* doc,
 template <class T, class M>
 std::pair<const char*, M T::*> field(const char* name, M T::*member) {
   return {name, member};
+}
+template <class T, class M>
+std::pair<const char*, AnySize<T, M>> any_size_field(const char* name, M T::*member) {
+  return {name, AnySize<T, M>{member}};
 }
 
 }  // namespace neurocore::bind

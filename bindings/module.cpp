@@ -16,6 +16,8 @@ template <int N>
 void bind_controllers(py::module_& m);
 template <int N>
 void bind_simulator(py::module_& m);
+template <int N>
+void bind_baselines(py::module_& m);
 }  // namespace neurocore::bind
 
 PYBIND11_MODULE(_core, m) {
@@ -78,6 +80,7 @@ PYBIND11_MODULE(_core, m) {
   bind::bind_identifier<2>(m);
   bind::bind_reference<2>(m);
   bind::bind_controllers<2>(m);
+  bind::bind_baselines<2>(m);
   bind::bind_simulator<2>(m);
 
   // The same classes for any joint count: the Dynamic instantiations, constructed with n.
@@ -92,5 +95,6 @@ PYBIND11_MODULE(_core, m) {
   bind::bind_identifier<Dynamic>(nj);
   bind::bind_reference<Dynamic>(nj);
   bind::bind_controllers<Dynamic>(nj);
+  bind::bind_baselines<Dynamic>(nj);
   bind::bind_simulator<Dynamic>(nj);
 }

@@ -78,7 +78,7 @@ void ComputedTorqueControllerT<N>::law_into(const Vec& q, const Vec& qd, const S
 template <int N>
 void SlotineLiConfigT<N>::validate(Eigen::Index parameters) const {
   check::joint_count("SlotineLiConfig", joints());
-  check_gains("SlotineLiConfig.lambda", lambda, joints());
+  check_gains("SlotineLiConfig.Lambda", Lambda, joints());
   check_gains("SlotineLiConfig.k", k, joints());
   check::matrix_size("SlotineLiConfig.Gamma", Gamma.rows(), Gamma.cols(), parameters);
   check::positive_semidefinite("SlotineLiConfig.Gamma", Gamma);
@@ -137,8 +137,8 @@ void SlotineLiControllerT<N>::reset_law() noexcept {
 template <int N>
 void SlotineLiControllerT<N>::law_into(const Vec& q, const Vec& qd, const Sample& ref,
                                        double /*dt*/, Output& out) noexcept {
-  qr_d_ = ref.qd - config_.lambda.cwiseProduct(q - ref.q);      // q'r = q*' - Λ e
-  qr_dd_ = ref.qdd - config_.lambda.cwiseProduct(qd - ref.qd);  // q''r = q*'' - Λ e'
+  qr_d_ = ref.qd - config_.Lambda.cwiseProduct(q - ref.q);      // q'r = q*' - Λ e
+  qr_dd_ = ref.qdd - config_.Lambda.cwiseProduct(qd - ref.qd);  // q''r = q*'' - Λ e'
   s_ = qd - qr_d_;                                              // s = e' + Λ e
   model_->regressor_into(q, qd, qr_d_, qr_dd_, Y_);
   detail::mat_vec(Y_, theta_hat_, out.tau);

@@ -320,7 +320,7 @@ TEST(SlotineLiController, FirstTickIsYThetaMinusKsAndThetaMovesByMinusGammaYts) 
   const ArmParams nominal = loaded_arm(FrictionModel::sign);
   const TwoLinkNominalModel model(nominal);
   SlotineLiConfig cfg;
-  cfg.lambda = Vector2(4.0, 6.0);
+  cfg.Lambda = Vector2(4.0, 6.0);
   cfg.k = Vector2(15.0, 25.0);
   Eigen::MatrixXd Gamma = Eigen::MatrixXd::Zero(9, 9);
   Gamma.diagonal() << 1, 2, 3, 4, 5, 0.5, 0.25, 0.1, 0.2;
@@ -534,9 +534,9 @@ TEST(Baselines, EveryConfigCheckNamesItsField) {
     {
       SlotineLiConfig c;
       c.Gamma = Eigen::MatrixXd::Identity(9, 9);
-      c.lambda[0] = bad;
-      expect_config_error([&] { SlotineLiController(c, model); }, "SlotineLiConfig.lambda");
-      c.lambda = Vector2(5, 5);
+      c.Lambda[0] = bad;
+      expect_config_error([&] { SlotineLiController(c, model); }, "SlotineLiConfig.Lambda");
+      c.Lambda = Vector2(5, 5);
       c.k[1] = bad;
       expect_config_error([&] { SlotineLiController(c, model); }, "SlotineLiConfig.k");
       c.k = Vector2(20, 20);
@@ -602,8 +602,8 @@ TEST(Baselines, DynamicSizesAreChecked) {
                       "ComputedTorqueConfig.kd");
   SlotineLiConfigT<Dynamic> sl(3);
   sl.Gamma = Eigen::MatrixXd::Identity(6, 6);
-  sl.lambda = Eigen::VectorXd::Constant(2, 1.0);
-  expect_config_error([&] { SlotineLiControllerT<Dynamic>(sl, model3); }, "SlotineLiConfig.lambda");
+  sl.Lambda = Eigen::VectorXd::Constant(2, 1.0);
+  expect_config_error([&] { SlotineLiControllerT<Dynamic>(sl, model3); }, "SlotineLiConfig.Lambda");
   // no joints
   expect_config_error([&] { PDGravityControllerT<Dynamic>(PDGravityConfigT<Dynamic>(), model3); },
                       "PDGravityConfig");

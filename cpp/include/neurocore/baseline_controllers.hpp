@@ -122,8 +122,8 @@ struct SlotineLiConfigT : detail::JointCountCheck<N> {
   using Vec = Vector<N>;
   SlotineLiConfigT() : SlotineLiConfigT(N == Dynamic ? 0 : N) {}
   explicit SlotineLiConfigT(Eigen::Index n)
-      : lambda(Vec::Constant(n, 5.0)), k(Vec::Constant(n, 20.0)), safety(n) {}
-  Vec lambda;  // Λ, per joint: s = e' + Λ e [1/s]
+      : Lambda(Vec::Constant(n, 5.0)), k(Vec::Constant(n, 20.0)), safety(n) {}
+  Vec Lambda;  // Λ, per joint: s = e' + Λ e [1/s]
   Vec k;       // K, per joint: the feedback -K s [N m s/rad]
   // Γ, the adaptation gain: parameter_count() x parameter_count() of the model, symmetric
   // positive semidefinite. 0 turns adaptation off (θ̂ stays at the model's θ); a zero row and
