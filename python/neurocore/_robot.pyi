@@ -8,7 +8,7 @@ import neurocore._core.njoint
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['RobotArm', 'RobotArmConfig', 'RobotState', 'pinocchio_version']
+__all__: list[str] = ['RobotArm', 'RobotArmConfig', 'RobotNominalModel', 'RobotState', 'pinocchio_version']
 class RobotArmConfig:
     """
     RobotArm options: nu, kappa (n,) per-joint viscous [N m s/rad] and Coulomb [N m] friction (empty: zero), friction_model, friction_epsilon [rad/s], payload_mass [kg] at payload_offset (3,) [m] in payload_frame (empty: the last joint's child link), locked_joints (names). Sizes and names are checked when the robot is built.
@@ -240,5 +240,37 @@ class RobotArm(neurocore._core.njoint.Plant):
     def velocity_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (n,) joint speed limits from the URDF [rad/s or m/s].
+        """
+class RobotNominalModel(neurocore._core.njoint.NominalModel):
+    """
+    The nominal model of a URDF robot through Pinocchio: the model RobotArm builds from the same URDF and config (truth), with ModelErrors applied. theta = the 10 dynamic parameters of each body, then nu and kappa per joint: p = 12 n.
+    """
+    @staticmethod
+    def from_urdf(path: typing.Any, truth: RobotArmConfig = ..., errors: neurocore._core.ModelErrors = ...) -> RobotNominalModel:
+        """
+        From a URDF file (str or os.PathLike) and the true robot's RobotArmConfig.
+        """
+    @staticmethod
+    def from_urdf_string(urdf: str, truth: RobotArmConfig = ..., errors: neurocore._core.ModelErrors = ...) -> RobotNominalModel:
+        """
+        Like from_urdf, from the URDF's XML text.
+        """
+    @staticmethod
+    def of(robot: typing.Any, errors: neurocore._core.ModelErrors = ...) -> RobotNominalModel:
+        """
+        The nominal model of a RobotArm (its URDF text and config) with these errors.
+        """
+    def coriolis_matrix(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        C(q, q') of the model (Pinocchio's), (n, n).
+        """
+    def mass_matrix(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        M(q) of the model, (n, n).
+        """
+    @property
+    def config(self) -> RobotArmConfig:
+        """
+        The model's RobotArmConfig: the truth's with the errors applied.
         """
 pinocchio_version: str = '4.1.0'

@@ -6,7 +6,7 @@ import neurocore._core
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'PDConfig', 'PDController', 'Plant', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SinusoidReference', 'simulate']
+__all__: list[str] = ['ComputedTorqueConfig', 'ComputedTorqueController', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'NominalModel', 'PDConfig', 'PDController', 'PDGravityConfig', 'PDGravityController', 'Plant', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SinusoidReference', 'SlotineLiConfig', 'SlotineLiController', 'simulate']
 class IdentifierConfig:
     """
     Dynamic neural network identifier configuration (theory §3), paper defaults. Vectors (n,), matrices (n, n). ``Lambda`` is the diagonal of Lambda in eq. (3).
@@ -793,6 +793,279 @@ class HybridController(Controller):
     @property
     def identifier(self) -> DnnIdentifier:
         ...
+class NominalModel:
+    """
+    What a model-based controller believes about the arm (theory §10): gravity, inverse dynamics and the regressor Y with Y theta = M(q) qr'' + C(q, q') qr' + g(q) + F(q'), linear in the parameters theta. A controller keeps its own copy of the model it is given.
+    """
+    def gravity(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        g(q) of the model, (n,) [N m].
+        """
+    def inverse_dynamics(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qdd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        M(q) qdd + C(q, qd) qd + g(q) + F(qd) of the model, (n,) [N m].
+        """
+    def regressor(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qr_d: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qr_dd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Y (2, p): Y theta = M(q) qr_dd + C(q, qd) qr_d + g(q) + F(qd) for every theta, C the Christoffel Coriolis matrix.
+        """
+    @property
+    def n_joints(self) -> int:
+        ...
+    @property
+    def parameter_count(self) -> int:
+        """
+        p, the size of theta [count].
+        """
+    @property
+    def parameters(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        theta (p,): the model's parameters (a copy).
+        """
+class PDGravityConfig:
+    """
+    PD + gravity compensation (theory §10): kp, kd (n,), safety.
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __copy__(self) -> PDGravityConfig:
+        ...
+    def __deepcopy__(self, memo: dict) -> PDGravityConfig:
+        ...
+    def __eq__(self, arg0: PDGravityConfig) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, n_joints: int, *, kp: numpy.typing.ArrayLike = ..., kd: numpy.typing.ArrayLike = ..., safety: SafetyConfig = ...) -> None:
+        """
+        Construction with the joint count and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
+        """
+    def __ne__(self, arg0: PDGravityConfig) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def validate(self) -> None:
+        """
+        Raises ValueError naming the first bad field.
+        """
+    @property
+    def kd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Kd of τ = -Kp e - Kd e' + ĝ(q), per joint, (n,) [N m s/rad]
+        """
+    @kd.setter
+    def kd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def kp(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Kp of τ = -Kp e - Kd e' + ĝ(q), per joint, (n,) [N m/rad]
+        """
+    @kp.setter
+    def kp(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def n_joints(self) -> int:
+        """
+        The joint count every vector (n,) and matrix (n, n) field has.
+        """
+    @property
+    def safety(self) -> SafetyConfig:
+        """
+        SafetyConfig: torque limits and what a fault tick commands
+        """
+    @safety.setter
+    def safety(self, arg1: SafetyConfig) -> None:
+        ...
+class ComputedTorqueConfig:
+    """
+    Computed torque (theory §10): kp, kd (n,), safety.
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __copy__(self) -> ComputedTorqueConfig:
+        ...
+    def __deepcopy__(self, memo: dict) -> ComputedTorqueConfig:
+        ...
+    def __eq__(self, arg0: ComputedTorqueConfig) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, n_joints: int, *, kp: numpy.typing.ArrayLike = ..., kd: numpy.typing.ArrayLike = ..., safety: SafetyConfig = ...) -> None:
+        """
+        Construction with the joint count and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
+        """
+    def __ne__(self, arg0: ComputedTorqueConfig) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def validate(self) -> None:
+        """
+        Raises ValueError naming the first bad field.
+        """
+    @property
+    def kd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Kd = 2ω of e'' + Kd e' + Kp e = 0, per joint, (n,) [1/s]
+        """
+    @kd.setter
+    def kd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def kp(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Kp = ω² of e'' + Kd e' + Kp e = 0 (exact model), per joint, (n,) [1/s²]
+        """
+    @kp.setter
+    def kp(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def n_joints(self) -> int:
+        """
+        The joint count every vector (n,) and matrix (n, n) field has.
+        """
+    @property
+    def safety(self) -> SafetyConfig:
+        """
+        SafetyConfig: torque limits and what a fault tick commands
+        """
+    @safety.setter
+    def safety(self, arg1: SafetyConfig) -> None:
+        ...
+class SlotineLiConfig:
+    """
+    Slotine-Li adaptive control (theory §10): Lambda, k (n,), the adaptation gain Gamma (p, p), the optional box theta_min, theta_max (p,), safety. Checked against the model's p when the controller is built (validate(parameters)).
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __copy__(self) -> SlotineLiConfig:
+        ...
+    def __deepcopy__(self, memo: dict) -> SlotineLiConfig:
+        ...
+    def __eq__(self, arg0: SlotineLiConfig) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, n_joints: int, *, Lambda: numpy.typing.ArrayLike = ..., k: numpy.typing.ArrayLike = ..., Gamma: numpy.typing.ArrayLike = ..., theta_min: numpy.typing.ArrayLike = ..., theta_max: numpy.typing.ArrayLike = ..., safety: SafetyConfig = ...) -> None:
+        """
+        Construction with the joint count and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
+        """
+    def __ne__(self, arg0: SlotineLiConfig) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def validate(self, parameters: typing.SupportsInt | typing.SupportsIndex) -> None:
+        """
+        Raises ValueError naming the first bad field, for a model of p = parameters.
+        """
+    @property
+    def Gamma(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Γ of θ̂' = -Γ Yᵀ s: symmetric positive semidefinite, (p, p); 0 turns adaptation off [θ² per (N m rad/s s), per entry]
+        """
+    @Gamma.setter
+    def Gamma(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
+        ...
+    @property
+    def Lambda(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Λ of s = e' + Λ e and q'r = q*' - Λ e, per joint, (n,) [1/s]
+        """
+    @Lambda.setter
+    def Lambda(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def k(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        K of the feedback -K s, per joint, (n,) [N m s/rad]
+        """
+    @k.setter
+    def k(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def n_joints(self) -> int:
+        """
+        The joint count every vector (n,) and matrix (n, n) field has.
+        """
+    @property
+    def safety(self) -> SafetyConfig:
+        """
+        SafetyConfig: torque limits and what a fault tick commands
+        """
+    @safety.setter
+    def safety(self, arg1: SafetyConfig) -> None:
+        ...
+    @property
+    def theta_max(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        upper bounds of the projection box of θ̂, (p,) or empty; the model's θ must lie in the box [θ's units]
+        """
+    @theta_max.setter
+    def theta_max(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def theta_min(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        lower bounds of the projection box of θ̂, (p,) or empty (no projection); -inf leaves one open [θ's units]
+        """
+    @theta_min.setter
+    def theta_min(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+class PDGravityController(Controller):
+    """
+    tau = -kp (q - q*) - kd (q' - q*') + g_hat(q): depends on the model's gravity only.
+    """
+    def __init__(self, config: PDGravityConfig, model: NominalModel) -> None:
+        ...
+    @property
+    def config(self) -> PDGravityConfig:
+        ...
+    @property
+    def model(self) -> NominalModel:
+        """
+        A copy of the controller's nominal model.
+        """
+class ComputedTorqueController(Controller):
+    """
+    tau = M_hat(q) (q*'' - kd e' - kp e) + C_hat q' + g_hat + F_hat: depends on all of the model.
+    """
+    def __init__(self, config: ComputedTorqueConfig, model: NominalModel) -> None:
+        ...
+    @property
+    def config(self) -> ComputedTorqueConfig:
+        ...
+    @property
+    def model(self) -> NominalModel:
+        """
+        A copy of the controller's nominal model.
+        """
+class SlotineLiController(Controller):
+    """
+    tau = Y(q, q', qr', qr'') theta_hat - k s, theta_hat' = -Gamma Y^T s (explicit Euler after each valid tick; frozen on fault ticks): depends on the model's structure and theta_hat(0) = its parameters.
+    """
+    def __init__(self, config: SlotineLiConfig, model: NominalModel) -> None:
+        ...
+    @property
+    def config(self) -> SlotineLiConfig:
+        ...
+    @property
+    def model(self) -> NominalModel:
+        """
+        A copy of the controller's nominal model.
+        """
+    @property
+    def s(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        s = e' + Lambda e of the last valid tick, (n,) [rad/s] (a copy).
+        """
+    @property
+    def theta_hat(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        theta_hat (p,), the adapted parameters (a copy).
+        """
 class Disturbance:
     """
     External joint torque, the sum of: constant (n,), sine_amplitude (n,) at sine_frequency (n,) [rad/s], step (n,) from step_time [s], band-limited Gaussian random_std (n,) with corner random_bandwidth [Hz]. All [N m]; zero is off.
