@@ -222,3 +222,17 @@ def test_robot_nominal_model_binds_and_a_wrong_joint_count_is_refused():
         _robot.RobotNominalModel.of(arm, _core.ModelErrors(mass_scale=-1.0))
     c = _core.njoint.PDGravityController(_core.njoint.PDGravityConfig(n), model)
     assert isinstance(c.model, _robot.RobotNominalModel)  # a copy, of the derived type
+
+
+def test_the_docs_example_runs_and_adaptation_pays_under_model_error(capsys):
+    """docs/baselines.md's example, as printed there: under its model error (masses +20 %,
+    payload unknown) the adaptive law tracks best and PD + gravity worst over the last 2.5 s."""
+    from pathlib import Path
+
+    page = (Path(__file__).resolve().parents[2] / "docs" / "baselines.md").read_text()
+    code = page.split("```python\n", 1)[1].split("```", 1)[0]
+    exec(compile(code, "docs/baselines.md", "exec"), {})
+    rms = {name: float(value) for name, value in
+           (line.split() for line in capsys.readouterr().out.splitlines())}
+    assert set(rms) == {"pd_gravity", "computed_torque", "slotine_li"}
+    assert rms["slotine_li"] < rms["computed_torque"] < rms["pd_gravity"]
