@@ -95,6 +95,11 @@ MUTANTS = [
            '  check::vector_size("SimConfig.q0", q0.size(), n);', ""),
     Mutant("stop flag ignored", "cpp/src/simulator.cpp",
            "      if (stop->load(std::memory_order_relaxed)) {", "      if (false) {"),
+    Mutant("Slotine-Li adapts on a tick the guard turned into a fault",
+           "cpp/src/baseline_controllers.cpp",
+           "  if (!adapting_ || is_fault(status)) return;", "  if (!adapting_) return;"),
+    Mutant("Slotine-Li accepts a non-finite adaptation step", "cpp/src/baseline_controllers.cpp",
+           "  if (!theta_next_.allFinite()) {", "  if (false) {"),
 ]
 
 
