@@ -15,6 +15,9 @@ OUT    ?= out
 # RobotArm (URDF robots through Pinocchio), optional: the build enables it when it finds these.
 # pin (Pinocchio's Python bindings) only cross-checks RobotArm in the tests.
 ROBOT_PACKAGES ?= "libpinocchio>=4.1,<5" cmeel-urdfdom-headers "example-robot-data>=4" pin
+# MujocoArm (MJCF/URDF robots through MuJoCo), optional: PyPI's mujoco ships the C library and
+# headers the build links (the `mujoco` extra of pyproject.toml).
+MUJOCO_PACKAGES ?= "mujoco>=4.2,<4.3"
 
 .PHONY: demo test lint format test-cpp test-python test-fuzz test-sanitize docs bench soak mutants stubs \
   system-deps clean
@@ -53,12 +56,16 @@ $(VENV)/.docs-deps: $(VENV)/.deps pyproject.toml
 	$(VPY) -m pip install -q -r $(VENV)/docs-requirements.txt
 	touch $@
 
-# atheris fuzzes the configuration entry points through the bindings for a bounded time.
-FUZZ_SECONDS ?= 60
+# atheris fuzzes, for a bounded time each (60 s in all): the configuration entry points through
+# the bindings (fuzz_config.py), and the public Python API, TOML files, the command line and
+# result files with hostile values (fuzz_api.py). A crash, a signal or a broken contract fails.
+FUZZ_SECONDS ?= 30
 test-fuzz: $(VENV)/.installed $(VENV)/.fuzz-deps
-	mkdir -p build/fuzz/corpus
+	mkdir -p build/fuzz/corpus build/fuzz/corpus-api
 	$(VPY) tests/fuzz/fuzz_config.py -max_total_time=$(FUZZ_SECONDS) -seed=1 -print_final_stats=1 \
 	  -artifact_prefix=build/fuzz/ build/fuzz/corpus
+	$(VPY) tests/fuzz/fuzz_api.py -max_total_time=$(FUZZ_SECONDS) -seed=1 -print_final_stats=1 \
+	  -rss_limit_mb=4096 -artifact_prefix=build/fuzz/api- build/fuzz/corpus-api
 
 $(VENV)/.fuzz-deps: $(VENV)/.deps
 	$(VPY) -m pip install -q atheris
@@ -115,8 +122,8 @@ system-deps:
 $(VENV)/.deps: pyproject.toml Makefile | system-deps
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install -q "scikit-build-core>=0.11" "pybind11>=2.12" "cmeel-eigen>=3.4,<3.5" \
-	  numpy matplotlib tomli-w pytest scipy hypothesis tqdm pandas xarray "dask[distributed]" ruff \
-	  mypy $(ROBOT_PACKAGES)
+	  numpy matplotlib tomli-w pytest scipy hypothesis tqdm pandas tabulate xarray "dask[distributed]" ruff \
+	  mypy "pybind11-stubgen==3.0.0" $(ROBOT_PACKAGES) $(MUJOCO_PACKAGES)
 	touch $@
 
 # Rebuilt only when a source file changed; the CMake build tree in build/ makes it incremental.
@@ -133,21 +140,15 @@ build/cpp/.configured: CMakeLists.txt $(VENV)/.deps | system-deps
 build/bench/.configured: CMakeLists.txt $(VENV)/.deps | system-deps
 	cmake -S . -B build/bench -G Ninja -DCMAKE_BUILD_TYPE=Release \
 	  -DNEUROCORE_BUILD_TESTS=OFF -DNEUROCORE_BUILD_BENCH=ON -DNEUROCORE_BUILD_EXAMPLES=ON \
-	  -DPython_EXECUTABLE=$(abspath $(VPY))
+	  -DPython_EXECUTABLE=$(abspath $(VPY)) -Dpybind11_DIR=$$($(VPY) -m pybind11 --cmakedir)
 	touch $@
 
-# Regenerates the extension's type stubs after a binding change (commit the result). _core has a
-# submodule, njoint, so its stubs are a package: python/neurocore/_core/{__init__,njoint}.pyi.
+# Regenerates the extensions' type stubs after a binding change (commit the result; the tests
+# fail while the committed stubs differ from what the build generates: tests/python/test_stubs.py).
 stubs: $(VENV)/.installed
-	$(VPY) -m pip install -q pybind11-stubgen
-	rm -rf build/stubs/neurocore/_core
-	$(VENV)/bin/pybind11-stubgen neurocore._core -o build/stubs
-	$(VPY) bindings/stub_signatures.py build/stubs/neurocore/_core/__init__.pyi \
-	  build/stubs/neurocore/_core/njoint.pyi
-	mkdir -p python/neurocore/_core
-	cp build/stubs/neurocore/_core/__init__.pyi build/stubs/neurocore/_core/njoint.pyi python/neurocore/_core/
-	if $(VPY) -c 'import neurocore._robot'; then $(VENV)/bin/pybind11-stubgen neurocore._robot -o build/stubs \
-	  && cp build/stubs/neurocore/_robot.pyi python/neurocore/_robot.pyi; fi
+	rm -rf build/stubs && mkdir -p build/stubs
+	$(VPY) bindings/stub_signatures.py --generate build/stubs > build/stubs/files.txt
+	cd build/stubs && cp --parents $$(cat files.txt) ../../python/
 
 clean:
 	rm -rf build $(VENV) $(OUT)

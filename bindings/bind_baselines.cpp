@@ -1,42 +1,65 @@
-// The baselines of issue 19 (baseline_controllers.hpp, docs/theory.md section 10): the nominal
+// The baselines of issue 19 (baseline_controllers.hpp, docs/theory.md section 11): the nominal
 // model with its stated errors, and PD + gravity, computed torque and Slotine-Li, each a
-// Controller that simulate() drives like PD and the hybrid. RobotNominalModel (Pinocchio) is
-// bound in neurocore._robot (bind_robot_arm.cpp).
+// neurocore.Controller that simulate() drives like PD and the hybrid. One Python family: the
+// configs are the Dynamic ones (n_joints first); a controller given a two-joint config and the
+// closed-form TwoLinkNominalModel holds the fixed-size C<2> (either.hpp), given any other model
+// (a URDF robot's RobotNominalModel, bound in neurocore._robot) the Dynamic C<Dynamic>.
 #include <memory>
-#include <type_traits>
+#include <string>
 
+#include "either.hpp"
 #include "fields.hpp"
 #include "in_use.hpp"
 #include "joints.hpp"
 #include "neurocore/baseline_controllers.hpp"
+#include "neurocore/config_error.hpp"
 
 namespace neurocore::bind {
 
-template <int N>
-void bind_baselines(py::module_& m) {
-  using Model = NominalModelT<N>;
-  using Vec = Vector<N>;
-  using PDG = PDGravityConfigT<N>;
-  using CT = ComputedTorqueConfigT<N>;
-  using SL = SlotineLiConfigT<N>;
-  if constexpr (N == 2) {  // not sized by the joint count: once, in neurocore._core
-    value_type<ModelErrors>(
-        m, "ModelErrors",
-        "How a nominal model differs from the true plant: mass_scale (links' masses and "
-        "inertias scaled), payload_known (False: the tip payload is left out), friction_scale "
-        "(nu and kappa scaled; 0: friction unknown).",
-        field("mass_scale", &ModelErrors::mass_scale),
-        field("payload_known", &ModelErrors::payload_known),
-        field("friction_scale", &ModelErrors::friction_scale));
+namespace {
+
+// A baseline controller of either instantiation, built from a Dynamic config (kept as given)
+// and a nominal model of the matching one.
+template <template <int> class C>
+class AnyBaseline final : public AnyController {
+ public:
+  using Config = typename C<Dynamic>::Config;
+  AnyBaseline(const Config& config, const NominalModelT<2>& model) : config_(config) {
+    if (config.joints() != 2)  // a fixed two-joint model: the config must be for two joints
+      throw ConfigError("model: a two-joint model, but the config has n_joints = " +
+                        std::to_string(config.joints()));
+    typename C<2>::Config fixed;
+    copy(fixed, config);
+    own_two_ = std::make_unique<C<2>>(fixed, model);
+    two_ = own_two_.get();
+  }
+  AnyBaseline(const Config& config, const NominalModelT<Dynamic>& model) : config_(config) {
+    own_any_ = std::make_unique<C<Dynamic>>(config, model);
+    any_ = own_any_.get();
+  }
+  const Config& config() const noexcept { return config_; }
+  C<2>* two_of() const noexcept { return own_two_.get(); }
+  C<Dynamic>* any_of() const noexcept { return own_any_.get(); }
+  // a copy of the controller's model, of its derived type (pybind11 downcasts the clone)
+  py::object model() const {
+    ensure_not_in_use(static_cast<const AnyController*>(this), "this controller");
+    return own_two_ ? py::cast(own_two_->model().clone()) : py::cast(own_any_->model().clone());
   }
 
-  // The model's per-tick calls, allocating their results here (analysis, not a loop): the
-  // controllers call the _into forms on their own clone.
-  py::class_<Model>(
-      m, "NominalModel",
-      "What a model-based controller believes about the arm (theory §10): gravity, inverse "
-      "dynamics and the regressor Y with Y theta = M(q) qr'' + C(q, q') qr' + g(q) + F(q'), "
-      "linear in the parameters theta. A controller keeps its own copy of the model it is given.")
+ private:
+  Config config_;
+  std::unique_ptr<C<2>> own_two_;
+  std::unique_ptr<C<Dynamic>> own_any_;
+};
+
+// The model's per-tick calls, allocating their results here (analysis, not a loop): the
+// controllers call the _into forms on their own clone.
+template <int N>
+py::class_<NominalModelT<N>> bind_model(py::module_& m, const char* name, const char* doc) {
+  using Model = NominalModelT<N>;
+  using Vec = Vector<N>;
+  py::class_<Model> model(m, name, doc);
+  model
       .def_property_readonly(
           "n_joints", [](const Model& model) { return static_cast<std::int64_t>(model.joints()); })
       .def_property_readonly(
@@ -54,7 +77,7 @@ void bind_baselines(py::module_& m) {
             model.gravity_into(q, g);
             return g;
           },
-          py::arg("q"), sized_doc<N>("g(q) of the model, (2,) [N m].").c_str())
+          py::arg("q"), "g(q) of the model, (n,) [N m].")
       .def(
           "inverse_dynamics",
           [](Model& model, const Vec& q, const Vec& qd, const Vec& qdd) {
@@ -66,7 +89,7 @@ void bind_baselines(py::module_& m) {
             return tau;
           },
           py::arg("q"), py::arg("qd"), py::arg("qdd"),
-          sized_doc<N>("M(q) qdd + C(q, qd) qd + g(q) + F(qd) of the model, (2,) [N m].").c_str())
+          "M(q) qdd + C(q, qd) qd + g(q) + F(qd) of the model, (n,) [N m].")
       .def(
           "regressor",
           [](Model& model, const Vec& q, const Vec& qd, const Vec& qr_d, const Vec& qr_dd) {
@@ -81,100 +104,117 @@ void bind_baselines(py::module_& m) {
             return Eigen::MatrixXd(Y);
           },
           py::arg("q"), py::arg("qd"), py::arg("qr_d"), py::arg("qr_dd"),
-          sized_doc<N>("Y (2, p): Y theta = M(q) qr_dd + C(q, qd) qr_d + g(q) + F(qd) for every "
-                       "theta, C the Christoffel Coriolis matrix.")
-              .c_str());
+          "Y (n, p): Y theta = M(q) qr_dd + C(q, qd) qr_d + g(q) + F(qd) for every theta, C the "
+          "Christoffel Coriolis matrix.");
+  return model;
+}
 
-  if constexpr (N == 2) {
-    py::class_<TwoLinkNominalModel, Model>(
-        m, "TwoLinkNominalModel",
-        "The paper's two-link arm as a nominal model, in closed form: theta = (a, b, d, e, f, "
-        "nu1, nu2, kappa1, kappa2) (theory §10), p = 9.")
-        .def(py::init<const ArmParams&>(), py::arg("params"),
-             "The model is the arm these parameters describe.")
-        .def_static("with_errors", &TwoLinkNominalModel::with_errors, py::arg("truth"),
-                    py::arg_v("errors", ModelErrors{}, "ModelErrors()"),
-                    "The true arm's parameters with the stated errors applied.")
-        .def_static("apply", &TwoLinkNominalModel::apply, py::arg("truth"), py::arg("errors"),
-                    "The ArmParams a model with these errors has.")
-        .def_property_readonly(
-            "params", [](const TwoLinkNominalModel& model) { return model.arm().params(); },
-            "The model's ArmParams.");
-  }
+// The controller class: built from (config, model) for either kind of model.
+template <template <int> class C>
+py::class_<AnyBaseline<C>, AnyController> bind_baseline(py::module_& m, const char* name,
+                                                        const char* doc) {
+  using Any = AnyBaseline<C>;
+  using Config = typename Any::Config;
+  py::class_<Any, AnyController> controller(m, name, doc);
+  controller
+      .def(py::init<const Config&, const NominalModelT<2>&>(), py::arg("config"), py::arg("model"))
+      .def(py::init<const Config&, const NominalModelT<Dynamic>&>(), py::arg("config"),
+           py::arg("model"))
+      // a copy: a write to a built controller's config would skip its validation (issue 20)
+      .def_property_readonly(
+          "config", [](const Any& c) { return c.config(); },
+          "A copy of the configuration the controller was built with: changing it changes "
+          "nothing.")
+      // the model is copied into the controller (clone()): later changes to the Python object
+      // do not reach it
+      .def_property_readonly("model", &Any::model, "A copy of the controller's nominal model.");
+  return controller;
+}
 
-  value_type<PDG>(
-      m, "PDGravityConfig",
-      sized_doc<N>("PD + gravity compensation (theory §10): kp, kd (2,), safety.").c_str(),
-      field("kp", &PDG::kp), field("kd", &PDG::kd), field("safety", &PDG::safety));
-  value_type<CT>(m, "ComputedTorqueConfig",
-                 sized_doc<N>("Computed torque (theory §10): kp, kd (2,), safety.").c_str(),
+}  // namespace
+
+void bind_baselines(py::module_& m) {
+  constexpr int N = Dynamic;
+  using PDG = PDGravityConfigT<N>;
+  using CT = ComputedTorqueConfigT<N>;
+  using SL = SlotineLiConfigT<N>;
+  value_type<ModelErrors>(
+      m, "ModelErrors",
+      "How a nominal model differs from the true plant: mass_scale (links' masses and "
+      "inertias scaled), payload_known (False: the tip payload is left out), friction_scale "
+      "(nu and kappa scaled; 0: friction unknown).",
+      field("mass_scale", &ModelErrors::mass_scale),
+      field("payload_known", &ModelErrors::payload_known),
+      field("friction_scale", &ModelErrors::friction_scale));
+
+  const char* model_doc =
+      "What a model-based controller believes about the arm (theory §11): gravity, inverse "
+      "dynamics and the regressor Y with Y theta = M(q) qr'' + C(q, q') qr' + g(q) + F(q'), "
+      "linear in the parameters theta. A controller keeps its own copy of the model it is given.";
+  bind_model<Dynamic>(m, "NominalModel", model_doc);
+  // the closed-form two-link model is a fixed-size one, so that its controllers run the
+  // fixed-size two-joint path; its base has the same methods as NominalModel
+  bind_model<2>(m, "TwoJointNominalModel",
+                "A nominal model of two joints in fixed size (the base of TwoLinkNominalModel), "
+                "with NominalModel's methods.");
+  py::class_<TwoLinkNominalModel, NominalModelT<2>>(
+      m, "TwoLinkNominalModel",
+      "The paper's two-link arm as a nominal model, in closed form: theta = (a, b, d, e, f, "
+      "nu1, nu2, kappa1, kappa2) (theory §11), p = 9.")
+      .def(py::init<const ArmParams&>(), py::arg("params"),
+           "The model is the arm these parameters describe.")
+      .def_static("with_errors", &TwoLinkNominalModel::with_errors, py::arg("truth"),
+                  py::arg_v("errors", ModelErrors{}, "ModelErrors()"),
+                  "The true arm's parameters with the stated errors applied.")
+      .def_static("apply", &TwoLinkNominalModel::apply, py::arg("truth"), py::arg("errors"),
+                  "The ArmParams a model with these errors has.")
+      .def_property_readonly(
+          "params", [](const TwoLinkNominalModel& model) { return model.arm().params(); },
+          "The model's ArmParams.");
+
+  value_type<PDG>(m, "PDGravityConfig",
+                  "PD + gravity compensation (theory §11): kp, kd (n,), safety.",
+                  field("kp", &PDG::kp), field("kd", &PDG::kd), field("safety", &PDG::safety));
+  value_type<CT>(m, "ComputedTorqueConfig", "Computed torque (theory §11): kp, kd (n,), safety.",
                  field("kp", &CT::kp), field("kd", &CT::kd), field("safety", &CT::safety));
   value_type<SL>(m, "SlotineLiConfig",
-                 sized_doc<N>("Slotine-Li adaptive control (theory §10): Lambda, k (2,), the "
-                              "adaptation gain Gamma (p, p), the optional box theta_min, "
-                              "theta_max (p,), safety. Checked against the model's p when the "
-                              "controller is built (validate(parameters)).")
-                     .c_str(),
+                 "Slotine-Li adaptive control (theory §11): Lambda, k (n,), the adaptation gain "
+                 "Gamma (p, p), the optional box theta_min, theta_max (p,), safety. Checked "
+                 "against the model's p when the controller is built (validate(parameters)).",
                  field("Lambda", &SL::Lambda), field("k", &SL::k),
                  any_size_field("Gamma", &SL::Gamma), any_size_field("theta_min", &SL::theta_min),
                  any_size_field("theta_max", &SL::theta_max), field("safety", &SL::safety))
       .def("validate", &SL::validate, py::arg("parameters"),
            "Raises ValueError naming the first bad field, for a model of p = parameters.");
 
-  // The model is copied into the controller (clone()): later changes to the Python object do
-  // not reach it, and `model` gives a copy of the controller's.
-  // (not while a simulate() runs the controller: they read its state)
-  const auto idle = [](const ControllerT<N>& c) { ensure_not_in_use(&c, "this controller"); };
-  // one getter per controller type (pybind11 needs its signature)
-  const auto model_copy = [idle](auto* type) {
-    using C = std::remove_pointer_t<decltype(type)>;
-    return [idle](const C& controller) {
-      idle(controller);
-      return controller.model().clone();
-    };
-  };
-  const char* model_doc = "A copy of the controller's nominal model.";
-  using PDGC = PDGravityControllerT<N>;
-  using CTC = ComputedTorqueControllerT<N>;
-  using SLC = SlotineLiControllerT<N>;
-  py::class_<PDGC, ControllerT<N>>(
+  bind_baseline<PDGravityControllerT>(
       m, "PDGravityController",
-      "tau = -kp (q - q*) - kd (q' - q*') + g_hat(q): depends on the model's gravity only.")
-      .def(py::init<const PDG&, const Model&>(), py::arg("config"), py::arg("model"))
-      .def_property_readonly("config", &PDGC::config)
-      .def_property_readonly("model", model_copy(static_cast<PDGC*>(nullptr)), model_doc);
-  py::class_<CTC, ControllerT<N>>(
+      "tau = -kp (q - q*) - kd (q' - q*') + g_hat(q): depends on the model's gravity only.");
+  bind_baseline<ComputedTorqueControllerT>(
       m, "ComputedTorqueController",
       "tau = M_hat(q) (q*'' - kd e' - kp e) + C_hat q' + g_hat + F_hat: depends on all of the "
-      "model.")
-      .def(py::init<const CT&, const Model&>(), py::arg("config"), py::arg("model"))
-      .def_property_readonly("config", &CTC::config)
-      .def_property_readonly("model", model_copy(static_cast<CTC*>(nullptr)), model_doc);
-  py::class_<SLC, ControllerT<N>>(
+      "model.");
+  using SLC = AnyBaseline<SlotineLiControllerT>;
+  bind_baseline<SlotineLiControllerT>(
       m, "SlotineLiController",
       "tau = Y(q, q', qr', qr'') theta_hat - k s, theta_hat' = -Gamma Y^T s (explicit Euler "
       "after each valid tick; frozen on fault ticks): depends on the model's structure and "
       "theta_hat(0) = its parameters.")
-      .def(py::init<const SL&, const Model&>(), py::arg("config"), py::arg("model"))
-      .def_property_readonly("config", &SLC::config)
-      .def_property_readonly("model", model_copy(static_cast<SLC*>(nullptr)), model_doc)
       .def_property_readonly(
           "theta_hat",
-          [idle](const SLC& c) {
-            idle(c);
-            return Eigen::VectorXd(c.theta_hat());
+          [](const SLC& c) {
+            ensure_not_in_use(static_cast<const AnyController*>(&c), "this controller");
+            return c.two_of() ? Eigen::VectorXd(c.two_of()->theta_hat())
+                              : Eigen::VectorXd(c.any_of()->theta_hat());
           },
           "theta_hat (p,), the adapted parameters (a copy).")
       .def_property_readonly(
           "s",
-          [idle](const SLC& c) {
-            idle(c);
-            return Vec(c.s());
+          [](const SLC& c) {
+            ensure_not_in_use(static_cast<const AnyController*>(&c), "this controller");
+            return c.two_of() ? Eigen::VectorXd(c.two_of()->s()) : Eigen::VectorXd(c.any_of()->s());
           },
-          sized_doc<N>("s = e' + Lambda e of the last valid tick, (2,) [rad/s] (a copy).").c_str());
+          "s = e' + Lambda e of the last valid tick, (n,) [rad/s] (a copy).");
 }
-
-template void bind_baselines<2>(py::module_&);
-template void bind_baselines<Dynamic>(py::module_&);
 
 }  // namespace neurocore::bind

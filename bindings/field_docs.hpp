@@ -83,7 +83,7 @@ inline constexpr FieldDoc kFieldDocs[] = {
     {"PDConfig", "kd", "kd of eq. (36): velocity gain [N m s/rad]"},
     {"PDConfig", "safety", "SafetyConfig: torque limits and what a fault tick commands"},
 
-    // The baselines, theory §10 (p: the nominal model's parameter count)
+    // The baselines, theory §11 (p: the nominal model's parameter count)
     {"ModelErrors", "mass_scale", "the model's link masses and inertias = the truth's times "
                                   "this, > 0 [dimensionless]"},
     {"ModelErrors", "payload_known", "flag: False leaves the truth's tip payload out of the "
@@ -235,6 +235,19 @@ inline constexpr FieldDoc kFieldDocs[] = {
     {"RobotArmConfig", "payload_offset", "the payload's position in payload_frame, (3,) [m]"},
     {"RobotArmConfig", "locked_joints", "names of the joints held at 0 and removed from q "
                                         "(a gripper's fingers, say)"},
+
+    // MujocoArmConfig (neurocore._mujoco)
+    {"MujocoArmConfig", "timestep", "MuJoCo's opt.timestep h; step(dt) runs dt/h MuJoCo steps, "
+                                    "so dt must be a whole multiple; 0 keeps the model's [s]"},
+    {"MujocoArmConfig", "integrator", "MujocoIntegrator: rk4 (default), euler, implicit, "
+                                      "implicitfast, or model (the model's <option>)"},
+    {"MujocoArmConfig", "contact", "flag: False disables contact forces (mjDSBL_CONTACT)"},
+    {"MujocoArmConfig", "joint_limits", "flag: False stops enforcing joint ranges "
+                                        "(mjDSBL_LIMIT)"},
+    {"MujocoArmConfig", "friction_loss", "flag: False drops the joints' dry friction "
+                                         "(mjDSBL_FRICTIONLOSS)"},
+    {"MujocoArmConfig", "locked_joints", "names of the joints removed before compiling, their "
+                                         "bodies welded at the reference pose"},
     {"RobotState", "q", "q: joint positions, in joint_names() order, (n,) [rad]"},
     {"RobotState", "qd", "q': joint velocities, (n,) [rad/s]"},
 };

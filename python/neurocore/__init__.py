@@ -1,11 +1,23 @@
-"""neurocore: neural adaptive control of a two-link manipulator.
+"""neurocore: neural adaptive control of robot manipulators (the paper's two-link arm and
+URDF robots), simulated in C++.
 
 The maths runs in the C++ core (``neurocore._core``); this package adds scenarios, results as
-NumPy arrays, plotting and a command line. The top-level classes are the paper's two joints;
-:mod:`neurocore.njoint` has the same for any number of joints (robots from URDF files).
+NumPy arrays, plotting and a command line. One family of classes serves every joint count: a
+config takes it first (``HybridConfig(n_joints=6, k=20.0)``; the paper's 2 by default), and
+two joints run the fixed-size C++ core underneath (robots from URDF files: neurocore.robots).
 """
 
 from neurocore._core import (
+    ComputedTorqueConfig,
+    ComputedTorqueController,
+    ModelErrors,
+    NominalModel,
+    PDGravityConfig,
+    PDGravityController,
+    SlotineLiConfig,
+    SlotineLiController,
+    TwoJointNominalModel,
+    TwoLinkNominalModel,
     ArmParams,
     ArmState,
     ConfigError,
@@ -23,6 +35,7 @@ from neurocore._core import (
     IdentifierConfig,
     Integrator,
     PDConfig,
+    Plant,
     PDController,
     Reference,
     ReferenceSample,
@@ -43,7 +56,6 @@ from neurocore._core import (
     solve_riccati,
 )
 
-from neurocore import njoint
 from neurocore.data import load_result
 from neurocore.replicates import replicate_seeds, replicates
 from neurocore.results import SimResult, simulate
@@ -85,10 +97,10 @@ __all__ = [
     "Integrator",
     "is_fault",
     "load_result",
-    "njoint",
     "PDConfig",
     "PDController",
     "perturbed_arm",
+    "Plant",
     "Reference",
     "replicate_seeds",
     "replicates",
@@ -116,4 +128,14 @@ __all__ = [
     "TwoLinkArm",
     "U1Regressor",
     "__version__",
+    "ComputedTorqueConfig",
+    "ComputedTorqueController",
+    "ModelErrors",
+    "NominalModel",
+    "PDGravityConfig",
+    "PDGravityController",
+    "SlotineLiConfig",
+    "SlotineLiController",
+    "TwoJointNominalModel",
+    "TwoLinkNominalModel",
 ]

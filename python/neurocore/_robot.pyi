@@ -4,7 +4,6 @@ neurocore RobotArm: robots from URDF files simulated by Pinocchio (optional).
 from __future__ import annotations
 import collections.abc
 import neurocore._core
-import neurocore._core.njoint
 import numpy
 import numpy.typing
 import typing
@@ -27,6 +26,10 @@ class RobotArmConfig:
         Keyword construction from field values; the others keep the paper's defaults.
         """
     def __ne__(self, arg0: RobotArmConfig) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
@@ -119,6 +122,10 @@ class RobotState:
         """
     def __ne__(self, arg0: RobotState) -> bool:
         ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -139,9 +146,9 @@ class RobotState:
     @qd.setter
     def qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
-class RobotArm(neurocore._core.njoint.Plant):
+class RobotArm(neurocore._core.Plant):
     """
-    A fixed-base robot from a URDF, M(q) q'' + C(q, q') q' + G(q) + F(q') = tau, simulated by Pinocchio with neurocore's friction F: a neurocore.njoint.Plant, which neurocore.njoint.simulate() drives. Not for use by two threads at once (it owns one workspace); copy.copy gives another. Robots compare equal when their URDF text and config are; they pickle as both.
+    A fixed-base robot from a URDF, M(q) q'' + C(q, q') q' + G(q) + F(q') = tau, simulated by Pinocchio with neurocore's friction F: a neurocore.Plant, which neurocore.simulate() drives. Not for use by two threads at once (it owns one workspace); copy.copy gives another. Robots compare equal when their URDF text and config are; they pickle as both.
     """
     __hash__: typing.ClassVar[None] = None
     @staticmethod
@@ -163,6 +170,10 @@ class RobotArm(neurocore._core.njoint.Plant):
     def __getstate__(self) -> tuple:
         ...
     def __ne__(self, arg0: typing.Any) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
@@ -194,12 +205,12 @@ class RobotArm(neurocore._core.njoint.Plant):
         """
     def step(self, state: RobotState, tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, method: neurocore._core.Integrator = ...) -> neurocore._core.Status:
         """
-        Advances state (RobotState, in place) by dt [s] with tau (n,) held; returns Status. On a non-finite result, a bad dt or wrong sizes the state is kept and Status.plant_fault returned.
+        Advances state (RobotState, in place) by dt [s] with tau (n,) held; returns Status. Raises ValueError naming the argument when tau or the state has another size than n_joints; on a non-finite result or a bad dt the state is kept and Status.plant_fault returned.
         """
     @property
     def config(self) -> RobotArmConfig:
         """
-        The RobotArmConfig in use (nu and kappa of n_joints values).
+        A copy of the RobotArmConfig in use (nu and kappa of n_joints values): changing it changes nothing.
         """
     @property
     def effort_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -241,7 +252,7 @@ class RobotArm(neurocore._core.njoint.Plant):
         """
         (n,) joint speed limits from the URDF [rad/s or m/s].
         """
-class RobotNominalModel(neurocore._core.njoint.NominalModel):
+class RobotNominalModel(neurocore._core.NominalModel):
     """
     The nominal model of a URDF robot through Pinocchio: the model RobotArm builds from the same URDF and config (truth), with ModelErrors applied. theta = the 10 dynamic parameters of each body, then nu and kappa per joint: p = 12 n.
     """
@@ -260,6 +271,10 @@ class RobotNominalModel(neurocore._core.njoint.NominalModel):
         """
         The nominal model of a RobotArm (its URDF text and config) with these errors.
         """
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
     def coriolis_matrix(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         C(q, q') of the model (Pinocchio's), (n, n).

@@ -9,9 +9,9 @@ locked, leaving its 7 arm joints), and ``"two_link"``, the paper's arm shipped w
 (``data/two_link_arm.urdf``, equal to ``TwoLinkArm()``). Meshes are never loaded: dynamics
 needs only the URDF's inertias.
 
-Install: ``pip install "neurocore[robots]"`` (libpinocchio and example-robot-data) for a
-neurocore built with Pinocchio; building it needs ``libpinocchio`` and ``cmeel-urdfdom-headers``
-in the environment that builds (``pip install --no-build-isolation .``).
+Install: ``pip install ".[robots]"`` from a clone of neurocore (libpinocchio's shared libraries
+and example-robot-data's URDFs; every build of neurocore compiles RobotArm, since libpinocchio
+is a build requirement).
 """
 
 from __future__ import annotations
@@ -28,7 +28,8 @@ __all__ = [
     "urdf_path",
 ]
 
-_INSTALL = 'pip install "neurocore[robots]"'
+#: what to run, from a clone of neurocore, for RobotArm and the shipped robots
+_INSTALL = 'pip install ".[robots]" (from a clone of neurocore)'
 
 
 class RobotSupportUnavailable(ImportError):
@@ -63,16 +64,13 @@ def _extension():
         if err.name != "neurocore._robot":
             raise
         raise RobotSupportUnavailable(
-            "neurocore.RobotArm is not available: this neurocore was built without Pinocchio. "
-            "Install it (pip install libpinocchio cmeel-urdfdom-headers, or "
-            f'{_INSTALL}), then rebuild neurocore in that environment '
-            "(pip install --no-build-isolation .); its build log then says "
-            "'neurocore: Pinocchio ... building RobotArm'."
+            "neurocore.RobotArm is not available: this neurocore was built without Pinocchio "
+            f"(NEUROCORE_WITH_PINOCCHIO=OFF). Reinstall it with RobotArm: {_INSTALL}."
         ) from err
     except ImportError as err:  # the module is there, libpinocchio's shared libraries are not
         raise RobotSupportUnavailable(
             "neurocore.RobotArm needs libpinocchio's shared libraries, which did not load "
-            f"({err}): {_INSTALL} (or pip install libpinocchio) into this environment."
+            f"({err}): {_INSTALL} in this environment."
         ) from err
     try:
         installed = _distribution("libpinocchio").version
@@ -82,7 +80,8 @@ def _extension():
     if installed is not None and installed.split(".")[:2] != built.split(".")[:2]:
         raise RobotSupportUnavailable(
             f"neurocore's RobotArm was built against Pinocchio {built} but libpinocchio "
-            f"{installed} is installed: pip install 'libpinocchio=={built}', or rebuild neurocore"
+            f"{installed} is installed: pip install 'libpinocchio=={built}', or reinstall "
+            f"neurocore against it: {_INSTALL}"
         )
     return module
 
@@ -99,7 +98,7 @@ def _robots_dir() -> Path:
     except importlib.metadata.PackageNotFoundError as err:
         raise RobotDataUnavailable(
             "the UR5 and Panda URDFs come from example-robot-data, which is not installed: "
-            f"pip install example-robot-data (or {_INSTALL})"
+            f"{_INSTALL}"
         ) from err
     return Path(dist.locate_file("cmeel.prefix/share/example-robot-data/robots"))
 
@@ -121,16 +120,84 @@ def urdf_path(name: str) -> Path:
     return path
 
 
-def load(name: str, *, friction=None, payload=None, locked_joints=None, config=None):
+def load(name: str, *, friction=None, payload=None, locked_joints=None, config=None,
+         engine: str = "pinocchio", **engine_options):
     """A ``RobotArm`` of a robot of :data:`ROBOTS`: ``"two_link"``, ``"ur5"`` (6 joints),
     ``"panda"`` (7 joints: fingers locked unless ``locked_joints`` or ``config`` lock others).
     The keywords are those of ``RobotArm.from_urdf``: ``friction=dict(nu=[...], kappa=[...])``
-    per joint, ``payload=mass`` or ``dict(mass=, frame=, offset=)``."""
+    per joint, ``payload=mass`` or ``dict(mass=, frame=, offset=)``.
+
+    ``engine="mujoco"`` gives the same robot simulated by MuJoCo instead, a
+    ``neurocore.mujoco.MujocoArm`` (see :func:`neurocore.mujoco.load`): ``config`` is then a
+    ``MujocoArmConfig`` and further keywords are its fields (``contact=``, ``timestep=``...);
+    friction and payload are the model's own there."""
+    if engine == "mujoco":
+        if friction is not None or payload is not None:
+            raise TypeError("robots.load(engine='mujoco'): friction and payload are the "
+                            "model's own in MuJoCo (joint damping, frictionloss, bodies)")
+        from neurocore import mujoco
+
+        if locked_joints is not None:
+            engine_options["locked_joints"] = list(locked_joints)
+        return mujoco.load(name, config=config, **engine_options)
+    if engine != "pinocchio":
+        raise ValueError(f"unknown engine {engine!r}; known: pinocchio, mujoco")
+    if engine_options:
+        raise TypeError(f"robots.load: unexpected keywords {sorted(engine_options)}")
     path = urdf_path(name)
-    if locked_joints is None and (config is None or not config.locked_joints):
+    # getattr: a config that is no RobotArmConfig is from_urdf's to refuse, naming it
+    if locked_joints is None and not getattr(config, "locked_joints", None):
         locked_joints = list(ROBOTS[name][1])
     robot = _extension().RobotArm.from_urdf(
         path, friction=friction, payload=payload, locked_joints=locked_joints, config=config
     )
     robot._robot_name = name  # a scenario file names it so: robot = "ur5" (scenario_toml)
     return robot
+
+
+def _text(path: Path) -> str:
+    # as the binding reads a URDF: bytes as UTF-8, newlines untranslated
+    return path.read_bytes().decode("utf-8", errors="replace")
+
+
+def _checked_attributes(urdf: str, attributes) -> dict:
+    """The attributes of an unpickled RobotArm, checked against the URDF text it is rebuilt from
+    (``RobotArm.__setstate__`` calls this): a pickle is data anyone can edit, and what it claims
+    about the robot must hold. ``_urdf`` must be that text; ``_urdf_path``, when the file is
+    there, must hold that text (a file that is not there is no claim this machine can check:
+    it is dropped, and the robot then has no file, as one built from_urdf_string); a
+    ``_robot_name`` must name a robot of :data:`ROBOTS` whose installed URDF is that text
+    (dropped when its data is not installed here). Anything else: ValueError saying what."""
+    if not isinstance(attributes, dict):
+        raise ValueError(f"RobotArm pickle state: attributes must be a dict, got "
+                         f"{type(attributes).__name__}")
+    out = dict(attributes)
+    if out.get("_urdf", urdf) != urdf:
+        raise ValueError("RobotArm pickle state: its _urdf is not the URDF it is built from")
+    out["_urdf"] = urdf
+    path = out.get("_urdf_path")
+    if path is not None:
+        if not isinstance(path, str) or not Path(path).is_absolute():
+            raise ValueError(f"RobotArm pickle state: _urdf_path must be an absolute path, "
+                             f"got {path!r}")
+        if Path(path).is_file():
+            if _text(Path(path)) != urdf:
+                raise ValueError(f"RobotArm pickle state: {path} holds another URDF than the "
+                                 "one the robot is built from")
+        else:
+            out["_urdf_path"] = None
+    else:
+        out["_urdf_path"] = None
+    name = out.get("_robot_name")
+    if name is not None:
+        if not isinstance(name, str) or name not in ROBOTS:
+            raise ValueError(f"RobotArm pickle state: unknown robot name {name!r}")
+        try:
+            shipped = _text(urdf_path(name))
+        except RobotDataUnavailable:
+            del out["_robot_name"]
+        else:
+            if shipped != urdf:
+                raise ValueError(f"RobotArm pickle state: it claims to be {name!r}, whose URDF "
+                                 "is another")
+    return out

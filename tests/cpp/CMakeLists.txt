@@ -6,7 +6,7 @@ add_executable(neurocore_tests
   test_baselines.cpp
   test_controllers.cpp
   test_identifier.cpp
-  test_njoint.cpp
+  test_joint_counts.cpp
   test_realtime_rules.cpp
   test_reference_simulator.cpp
   test_riccati.cpp
@@ -25,4 +25,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/robustness.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/rt_loop.cmake)
 if(NEUROCORE_HAVE_PINOCCHIO)
   include(${CMAKE_CURRENT_SOURCE_DIR}/robot_arm.cmake)
+endif()
+if(NEUROCORE_HAVE_MUJOCO)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/mujoco_arm.cmake)
 endif()

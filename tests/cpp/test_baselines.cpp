@@ -1,5 +1,5 @@
 // The baselines of baseline_controllers.hpp and the nominal model of nominal_model.hpp
-// (docs/theory.md section 10): the two-link regressor against the arm's dynamics, each law
+// (docs/theory.md section 11): the two-link regressor against the arm's dynamics, each law
 // against a hand computation, the fault protocol, every config check, the real-time rules, and
 // Slotine-Li's adaptation against its ablation (Γ = 0).
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 """The baselines' test oracle: PD + gravity, computed torque and Slotine-Li (docs/theory.md
-section 10) written again in NumPy from the maths, not from the C++, for
+section 11) written again in NumPy from the maths, not from the C++, for
 tests/python/test_baselines_against_numpy.py.
 
 The laws are evaluated on given plant states, vectorized over the K ticks of a run: arrays q,
@@ -114,7 +114,7 @@ def theta_of(p: dict) -> np.ndarray:
 
 def structured_dynamics(theta, q, qd, v, a) -> np.ndarray:
     """M(θ) a + C(θ; q, q') v + g(θ; q) + F(θ; q'), (K, 2), with M = [a + 2b c2, d + b c2;
-    d + b c2, d], g = (e c1 + f c12, f c12), F = ν q' + κ sign(q') (theory.md section 10)."""
+    d + b c2, d], g = (e c1 + f c12, f c12), F = ν q' + κ sign(q') (theory.md section 11)."""
     A, b, d, e, f, nu1, nu2, k1, k2 = theta
     c1, c2, s2 = np.cos(q[:, 0]), np.cos(q[:, 1]), np.sin(q[:, 1])
     c12 = np.cos(q[:, 0] + q[:, 1])

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import oracle_baselines as ob
+import neurocore as nc
 from neurocore import _core
 from robot_support import needs_robots
 
@@ -24,15 +25,15 @@ GAMMA = _G
 
 
 def nominal_model():
-    truth = _core.ArmParams(m_load=TRUTH["m_load"])
-    return _core.TwoLinkNominalModel.with_errors(truth, _core.ModelErrors(**ERRORS))
+    truth = nc.ArmParams(m_load=TRUTH["m_load"])
+    return nc.TwoLinkNominalModel.with_errors(truth, nc.ModelErrors(**ERRORS))
 
 
 def run(controller):
     """The C++ closed loop; returns (log, states) with states = (q, qd, q*, q*', q*'') (K, 2)."""
-    arm = _core.TwoLinkArm(_core.ArmParams(m_load=TRUTH["m_load"]))
-    config = _core.SimConfig(dt=DT, duration=DURATION, log_every=1)
-    log = _core.simulate(config, arm, controller, _core.SinusoidReference.paper())
+    arm = nc.TwoLinkArm(nc.ArmParams(m_load=TRUTH["m_load"]))
+    config = nc.SimConfig(dt=DT, duration=DURATION, log_every=1)
+    log = _core.simulate(config, arm, controller, nc.SinusoidReference.paper())
     assert log.ticks == round(DURATION / DT) and not log.diverged
     q_ref, qd_ref, qdd_ref = ob.sinusoid_reference(np.asarray(log.t))
     # the simulator's reference is the oracle's
@@ -84,8 +85,8 @@ def test_the_oracles_model_is_the_cpp_nominal_model(model_params):
 
 def test_pd_gravity_matches_the_oracle_over_5_s(model_params):
     kp, kd = np.array([30.0, 20.0]), np.array([8.0, 5.0])
-    log, (q, qd, q_ref, qd_ref, _) = run(_core.PDGravityController(
-        _core.PDGravityConfig(kp=kp, kd=kd), nominal_model()))
+    log, (q, qd, q_ref, qd_ref, _) = run(nc.PDGravityController(
+        nc.PDGravityConfig(kp=kp, kd=kd), nominal_model()))
     tau = ob.pd_gravity(model_params, kp, kd, q, qd, q_ref, qd_ref)
     assert max_dev(log.tau, tau) <= TOL
     # not trivial: the model's gravity is most of the torque, and it is the wrong one
@@ -95,8 +96,8 @@ def test_pd_gravity_matches_the_oracle_over_5_s(model_params):
 
 def test_computed_torque_matches_the_oracle_over_5_s(model_params):
     kp, kd = np.array([100.0, 64.0]), np.array([20.0, 16.0])
-    log, (q, qd, q_ref, qd_ref, qdd_ref) = run(_core.ComputedTorqueController(
-        _core.ComputedTorqueConfig(kp=kp, kd=kd), nominal_model()))
+    log, (q, qd, q_ref, qd_ref, qdd_ref) = run(nc.ComputedTorqueController(
+        nc.ComputedTorqueConfig(kp=kp, kd=kd), nominal_model()))
     tau = ob.computed_torque(model_params, kp, kd, q, qd, q_ref, qd_ref, qdd_ref)
     assert max_dev(log.tau, tau) <= TOL
     # the inertial and Coriolis terms are in it: it is not PD + gravity with these gains
@@ -113,8 +114,8 @@ def test_slotine_li_matches_the_oracle_over_5_s(model_params, box):
         Gamma = np.diag(np.diag(GAMMA))
         bounds = dict(theta_min=theta0 - 0.05 * np.abs(theta0) - 0.01,
                       theta_max=theta0 + 0.05 * np.abs(theta0) + 0.01)
-    controller = _core.SlotineLiController(
-        _core.SlotineLiConfig(Lambda=Lambda, k=k, Gamma=Gamma, **bounds), nominal_model())
+    controller = nc.SlotineLiController(
+        nc.SlotineLiConfig(Lambda=Lambda, k=k, Gamma=Gamma, **bounds), nominal_model())
     log, states = run(controller)
     tau, theta, clipped = ob.slotine_li(model_params, Lambda, k, Gamma, DT, *states,
                                         **bounds)
@@ -132,8 +133,8 @@ def test_slotine_li_matches_the_oracle_over_5_s(model_params, box):
 
 def test_slotine_li_with_gamma_zero_is_the_fixed_model_law(model_params):
     Lambda, k = np.array([5.0, 5.0]), np.array([20.0, 20.0])
-    controller = _core.SlotineLiController(
-        _core.SlotineLiConfig(Lambda=Lambda, k=k, Gamma=np.zeros((9, 9))), nominal_model())
+    controller = nc.SlotineLiController(
+        nc.SlotineLiConfig(Lambda=Lambda, k=k, Gamma=np.zeros((9, 9))), nominal_model())
     log, states = run(controller)
     tau, theta, _ = ob.slotine_li(model_params, Lambda, k, np.zeros((9, 9)), DT, *states)
     assert max_dev(log.tau, tau) <= TOL
@@ -149,31 +150,31 @@ def test_slotine_li_with_gamma_zero_is_the_fixed_model_law(model_params):
 @pytest.mark.parametrize("bad", [-1.0, np.nan, np.inf])
 def test_pd_gravity_and_computed_torque_refuse_bad_gains(cls, field, bad):
     with pytest.raises(ValueError, match=f"{cls}.{field}"):
-        getattr(_core, cls)(**{field: [1.0, bad]})
+        getattr(nc, cls)(**{field: [1.0, bad]})
     with pytest.raises(ValueError, match=f"{cls}.{field}"):
-        getattr(_core.njoint, cls)(3, **{field: [1.0, 2.0, bad]})
+        getattr(nc, cls)(3, **{field: [1.0, 2.0, bad]})
 
 
 @pytest.mark.parametrize("field", ["Lambda", "k"])
 def test_slotine_li_refuses_bad_gains(field):
-    config = _core.SlotineLiConfig(**{field: [1.0, -2.0]}, Gamma=np.eye(9))
+    config = nc.SlotineLiConfig(**{field: [1.0, -2.0]}, Gamma=np.eye(9))
     with pytest.raises(ValueError, match=f"SlotineLiConfig.{field}"):
-        _core.SlotineLiController(config, nominal_model())
+        nc.SlotineLiController(config, nominal_model())
     with pytest.raises(ValueError, match=f"SlotineLiConfig.{field}"):
         config.validate(9)
 
 
 def test_slotine_li_gamma_must_be_the_models_size_and_psd():
     with pytest.raises(ValueError, match="SlotineLiConfig.Gamma"):  # the default: empty
-        _core.SlotineLiController(_core.SlotineLiConfig(), nominal_model())
+        nc.SlotineLiController(nc.SlotineLiConfig(), nominal_model())
     with pytest.raises(ValueError, match="SlotineLiConfig.Gamma"):
-        _core.SlotineLiController(_core.SlotineLiConfig(Gamma=np.eye(8)), nominal_model())
+        nc.SlotineLiController(nc.SlotineLiConfig(Gamma=np.eye(8)), nominal_model())
     indefinite = np.eye(9)
     indefinite[2, 2] = -1.0
     with pytest.raises(ValueError, match="SlotineLiConfig.Gamma"):
-        _core.SlotineLiController(_core.SlotineLiConfig(Gamma=indefinite), nominal_model())
+        nc.SlotineLiController(nc.SlotineLiConfig(Gamma=indefinite), nominal_model())
     # Γ is p x p, not joint-sized, in the n-joint family too
-    config = _core.njoint.SlotineLiConfig(2, Gamma=np.eye(9))
+    config = nc.SlotineLiConfig(2, Gamma=np.eye(9))
     assert config.Gamma.shape == (9, 9)
     with pytest.raises(ValueError, match="SlotineLiConfig.Gamma"):
         config.validate(12)
@@ -183,23 +184,35 @@ def test_slotine_li_gamma_must_be_the_models_size_and_psd():
 def test_slotine_li_box_must_hold_the_models_parameters():
     theta = nominal_model().parameters
     ok = dict(Gamma=np.eye(9), theta_min=theta - 1, theta_max=theta + 1)
-    _core.SlotineLiController(_core.SlotineLiConfig(**ok), nominal_model())
+    nc.SlotineLiController(nc.SlotineLiConfig(**ok), nominal_model())
     for bad, field in ((dict(ok, theta_min=theta[:8] - 1), "theta_min"),
                        (dict(ok, theta_max=np.full(9, np.nan)), "theta_min"),
                        (dict(ok, theta_min=theta + 0.5), "theta_min, theta_max")):
         with pytest.raises(ValueError, match=f"SlotineLiConfig.{field}"):
-            _core.SlotineLiController(_core.SlotineLiConfig(**bad), nominal_model())
+            nc.SlotineLiController(nc.SlotineLiConfig(**bad), nominal_model())
+
+
+@pytest.mark.parametrize("kind", ["PDGravity", "ComputedTorque", "SlotineLi"])
+def test_the_two_link_model_takes_two_joint_configs_only(kind):
+    """The closed-form model is a fixed-size two-joint one: a config of another joint count is
+    refused, naming the model and the count, before any controller is built."""
+    config = getattr(nc, f"{kind}Config")(3)
+    message = "model: a two-joint model, but the config has n_joints = 3"
+    with pytest.raises(ValueError, match=message):
+        getattr(nc, f"{kind}Controller")(config, nominal_model())
+    assert isinstance(nominal_model(), nc.TwoJointNominalModel)
+    assert not isinstance(nominal_model(), nc.NominalModel)  # the fixed-size family's base
 
 
 def test_model_errors_are_checked():
-    truth = _core.ArmParams()
+    truth = nc.ArmParams()
     for field, bad in (("mass_scale", 0.0), ("mass_scale", np.nan), ("friction_scale", -1.0)):
         with pytest.raises(ValueError, match=f"ModelErrors.{field}"):
-            _core.ModelErrors(**{field: bad})
-    errors = _core.ModelErrors()
+            nc.ModelErrors(**{field: bad})
+    errors = nc.ModelErrors()
     errors.mass_scale = -2.0  # attributes are not checked as they are set: the model checks
     with pytest.raises(ValueError, match="ModelErrors.mass_scale"):
-        _core.TwoLinkNominalModel.with_errors(truth, errors)
+        nc.TwoLinkNominalModel.with_errors(truth, errors)
 
 
 @needs_robots
@@ -207,8 +220,8 @@ def test_robot_nominal_model_binds_and_a_wrong_joint_count_is_refused():
     from neurocore import _robot, robots
 
     arm = robots.load("two_link")
-    model = _robot.RobotNominalModel.of(arm, _core.ModelErrors(mass_scale=1.2))
-    assert isinstance(model, _core.njoint.NominalModel)
+    model = _robot.RobotNominalModel.of(arm, nc.ModelErrors(mass_scale=1.2))
+    assert isinstance(model, nc.NominalModel)
     n = arm.n_joints
     assert model.n_joints == n and model.parameter_count == 12 * n
     # exact errors: the model's inverse dynamics is the robot's
@@ -217,10 +230,10 @@ def test_robot_nominal_model_binds_and_a_wrong_joint_count_is_refused():
     assert max_dev(exact.inverse_dynamics(q, qd, a), arm.inverse_dynamics(q, qd, a)) < 1e-9
     assert max_dev(model.gravity(q), 1.2 * exact.gravity(q)) < 1e-9
     with pytest.raises(ValueError, match="PDGravity model"):
-        _core.njoint.PDGravityController(_core.njoint.PDGravityConfig(n + 1), model)
+        nc.PDGravityController(nc.PDGravityConfig(n + 1), model)
     with pytest.raises(ValueError, match="ModelErrors.mass_scale"):
-        _robot.RobotNominalModel.of(arm, _core.ModelErrors(mass_scale=-1.0))
-    c = _core.njoint.PDGravityController(_core.njoint.PDGravityConfig(n), model)
+        _robot.RobotNominalModel.of(arm, nc.ModelErrors(mass_scale=-1.0))
+    c = nc.PDGravityController(nc.PDGravityConfig(n), model)
     assert isinstance(c.model, _robot.RobotNominalModel)  # a copy, of the derived type
 
 
@@ -231,8 +244,10 @@ def test_the_docs_example_runs_and_adaptation_pays_under_model_error(capsys):
 
     page = (Path(__file__).resolve().parents[2] / "docs" / "baselines.md").read_text()
     code = page.split("```python\n", 1)[1].split("```", 1)[0]
-    exec(compile(code, "docs/baselines.md", "exec"), {})
-    rms = {name: float(value) for name, value in
-           (line.split() for line in capsys.readouterr().out.splitlines())}
+    namespace = {}
+    exec(compile(code, "docs/baselines.md", "exec"), namespace)
+    assert capsys.readouterr().out == "True\n"
+    rms = namespace["rms"]
     assert set(rms) == {"pd_gravity", "computed_torque", "slotine_li"}
+    assert 0.005 < rms["slotine_li"] < 0.02 and 0.1 < rms["pd_gravity"] < 0.3  # the page's words
     assert rms["slotine_li"] < rms["computed_torque"] < rms["pd_gravity"]

@@ -1,7 +1,7 @@
 """Building from source: the CMake project takes Eigen from the cmeel-eigen build requirement
-when the system has none (how `pip install .` works off Debian), and the README's C++ install
-line needs no GoogleTest. Each configures the project in a temporary folder; the first also
-compiles one translation unit."""
+when the system has none (how `pip install .` works off Debian), and the C++ install line of
+docs/install.md needs no GoogleTest. Each configures the project in a temporary folder; the
+first also compiles one translation unit."""
 
 import importlib.metadata
 import json
@@ -91,8 +91,8 @@ def test_eigen_from_cmeel_when_the_system_has_none(tmp_path):
     assert (build / target).is_file()
 
 
-def test_readme_install_line_needs_no_googletest(tmp_path):
-    readme = (ROOT / "README.md").read_text()
+def test_docs_install_line_needs_no_googletest(tmp_path):
+    readme = (ROOT / "docs" / "install.md").read_text()
     block = next(
         b for b in re.findall(r"```sh\n(.*?)```", readme, flags=re.S) if "cmake --install" in b
     )
@@ -104,3 +104,38 @@ def test_readme_install_line_needs_no_googletest(tmp_path):
         "-DCMAKE_DISABLE_FIND_PACKAGE_GTest=ON", "-DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON",
     )
     assert _cache(build)["NEUROCORE_BUILD_TESTS"] == "OFF"
+
+
+def test_every_pip_build_has_robotarm_and_runs_it_with_the_robots_extra():
+    # RobotArm is compiled in every pip build (a build that cannot find Pinocchio fails rather
+    # than dropping it), against the libpinocchio range the robots extra installs to run it
+    try:
+        import tomllib
+    except ModuleNotFoundError:  # Python < 3.11
+        import tomli as tomllib
+
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    requires = project["build-system"]["requires"]
+    runtime = project["project"]["optional-dependencies"]["robots"]
+    pin = [r for r in requires if r.startswith("libpinocchio")]
+    assert pin and pin[0] in runtime, (requires, runtime)
+    assert "cmeel-urdfdom-headers" in requires
+    defines = project["tool"]["scikit-build"]["cmake"]["define"]
+    assert defines["NEUROCORE_WITH_PINOCCHIO"] == "ON"
+
+
+def test_every_pip_build_has_mujocoarm_against_the_mujoco_the_extra_installs():
+    # MujocoArm likewise: mujoco-core (libmujoco and its headers) is a build requirement, and the
+    # mujoco extra installs the same minor version, which libmujoco's soname names
+    try:
+        import tomllib
+    except ModuleNotFoundError:  # Python < 3.11
+        import tomli as tomllib
+
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())
+    requires = project["build-system"]["requires"]
+    runtime = project["project"]["optional-dependencies"]["mujoco"]
+    built = [r[len("mujoco-core"):] for r in requires if r.startswith("mujoco-core")]
+    assert built and [r[len("mujoco"):] for r in runtime if r.startswith("mujoco")] == built
+    defines = project["tool"]["scikit-build"]["cmake"]["define"]
+    assert defines["NEUROCORE_WITH_MUJOCO"] == "ON"

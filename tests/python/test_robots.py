@@ -135,14 +135,18 @@ def test_bad_configs_raise_config_errors_that_name_the_field():
 def test_step_refuses_wrong_sizes_and_keeps_the_state():
     robot = robots.load("two_link", friction=PAPER_FRICTION)
     x = nc.RobotState(q=[0.1, 0.2], qd=[0.0, 0.0])
-    assert robot.step(x, np.zeros(3), 1e-3) == nc.Status.plant_fault
+    # wrong sizes from Python are the caller's mistake: ValueError naming the argument (the C++
+    # per-tick step reports them as plant_fault, tests/cpp/test_robot_arm.cpp)
+    with pytest.raises(ValueError, match="RobotArm.step.tau: expected 2 values, got 3"):
+        robot.step(x, np.zeros(3), 1e-3)
     assert robot.step(x, [np.nan, 0.0], 1e-3) == nc.Status.plant_fault
     assert robot.step(x, [0.0, 0.0], 0.0) == nc.Status.plant_fault
     np.testing.assert_array_equal(x.q, [0.1, 0.2])
     bad = nc.RobotState(q=[0.0] * 3, qd=[0.0] * 3)
-    assert robot.step(bad, [0.0, 0.0], 1e-3) == nc.Status.plant_fault
+    with pytest.raises(ValueError, match="RobotArm.step.state.q: expected 2 values, got 3"):
+        robot.step(bad, [0.0, 0.0], 1e-3)
     assert robot.step(x, [0.0, 0.0], 1e-3, nc.Integrator.semi_implicit_euler) == nc.Status.ok
-    with pytest.raises(ValueError, match="mass_matrix: q has 3 values, expected 2"):
+    with pytest.raises(ValueError, match="RobotArm.mass_matrix.q: expected 2 values, got 3"):
         robot.mass_matrix(np.zeros(3))
 
 
@@ -254,7 +258,7 @@ def test_named_robots_say_what_to_install_without_robot_data(monkeypatch):
         raise importlib.metadata.PackageNotFoundError(name)
 
     monkeypatch.setattr(robots, "_distribution", missing)
-    with pytest.raises(robots.RobotDataUnavailable, match="pip install example-robot-data"):
+    with pytest.raises(robots.RobotDataUnavailable, match=r"pip install \"\.\[robots\]\""):
         robots.load("ur5")
 
 
@@ -277,6 +281,28 @@ def test_import_neither_imports_nor_loads_pinocchio():
         assert "neurocore._robot" not in sys.modules
         maps = open("/proc/self/maps").read()
         assert "libpinocchio" not in maps
+        print("ok")
+    """)
+    assert proc.returncode == 0 and proc.stdout.strip() == "ok", proc.stderr
+
+
+def test_without_libpinocchio_robotarm_says_to_install_the_robots_extra():
+    # every build has neurocore._robot; without the robots extra its libraries do not load
+    proc = _python("""
+        import sys
+        class Block:
+            def find_spec(self, name, path=None, target=None):
+                if name == "neurocore._robot":
+                    raise ImportError("libpinocchio_default.so.4.1: cannot open shared object")
+        sys.meta_path.insert(0, Block())
+        import neurocore as nc
+        try:
+            nc.RobotArm
+        except ImportError as err:
+            assert "shared libraries" in str(err), err
+            assert 'pip install ".[robots]" (from a clone of neurocore)' in str(err), err
+        else:
+            raise AssertionError("RobotArm without libpinocchio")
         print("ok")
     """)
     assert proc.returncode == 0 and proc.stdout.strip() == "ok", proc.stderr
@@ -333,14 +359,14 @@ def test_robot_module_is_optional_in_the_source_tree():
 
 
 @needs_data
-def test_readme_robot_example_runs(capsys):
+def test_docs_robot_example_runs(capsys):
     import re
 
-    readme = (ROOT / "README.md").read_text()
+    readme = (ROOT / "docs" / "robots.md").read_text()
     block = next(b for b in re.findall(r"```python\n(.*?)```", readme, flags=re.S)
                  if "nc.robots.load" in b)
     namespace = {}
-    exec(compile(block, "README.md", "exec"), namespace)  # noqa: S102
+    exec(compile(block, "docs/robots.md", "exec"), namespace)  # noqa: S102
     assert capsys.readouterr().out.split() == ["6", "7"]
     assert namespace["status"] == nc.Status.ok
     assert namespace["two_link"].n_joints == 2

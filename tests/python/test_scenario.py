@@ -46,7 +46,7 @@ def test_the_run_is_configured_once_with_the_defaults_of_the_cpp_simconfig():
     paper.sim.log_every = nc.SimConfig().log_every
     assert paper.sim == nc.SimConfig()  # every other field as SimConfig has it
     # every SimConfig field is a keyword of paper(), read from the binding
-    assert nc.scenario.SIM_FIELDS == tuple(nc.SimConfig().__getstate__())
+    assert nc.scenario.SIM_FIELDS == tuple(nc.SimConfig().__getstate__())[1:]  # n_joints first
     s = nc.Scenario.paper("hybrid", integrator=nc.Integrator.semi_implicit_euler, dt=2e-4,
                           disturbance=nc.Disturbance(constant=[1.0, 0.0]))
     assert s.sim.integrator == nc.Integrator.semi_implicit_euler and s.sim.dt == 2e-4
@@ -317,3 +317,49 @@ def test_mypy_catches_a_misspelt_controller_name(tmp_path):
     errors = [line for line in done.stdout.splitlines() if ": error:" in line]
     assert [line.split(":")[1] for line in errors] == ["3", "4", "5"], done.stdout
     assert "'hybird'" in errors[0] and '"paper"' in errors[0]
+
+
+def test_paper_takes_a_controller_config_as_a_field():
+    """Scenario.paper(kind, controller=cfg) raised 'got multiple values for argument
+    controller' (issue 21): the kind is positional, controller= the config that replaces it."""
+    cfg = nc.HybridConfig(k=7.0, delta=0.02)
+    s = nc.Scenario.paper("hybrid", controller=cfg, duration=1.0)
+    assert s.controller == cfg and s.name == "hybrid" and s.sim.duration == 1.0
+    cfg.k = 1.0  # the scenario holds its own copy
+    assert s.controller.k == 7.0
+    assert nc.Scenario.paper(controller="pd") == nc.Scenario.paper("pd")  # the kind by keyword
+    with pytest.raises(ValueError, match="controller must be one of"):
+        nc.Scenario.paper(controller="lqr")
+
+
+def test_registry_names_every_bound_controller():
+    """Each bound controller class and its config are one CONTROLLER_TYPES entry, and each
+    kind of Scenario.paper names one: found from the modules, not from a list kept here."""
+    from neurocore import _core, registry
+
+    bound = {name for name, cls in vars(_core).items() if isinstance(cls, type)
+             and issubclass(cls, _core.Controller) and cls is not _core.Controller}
+    # the model-based baselines are listed apart: a Scenario does not build their models yet
+    assert bound == {t.controller for t in registry.CONTROLLER_TYPES.values()} | {
+        t.controller for t in registry.MODEL_BASED.values()}
+    assert not set(registry.MODEL_BASED) & set(registry.CONTROLLER_TYPES)
+    for t in registry.MODEL_BASED.values():
+        assert t.config == t.controller.replace("Controller", "Config")
+        assert getattr(_core, t.config)(3).n_joints == 3
+    for t in registry.CONTROLLER_TYPES.values():
+        assert t.config == t.controller.replace("Controller", "Config")
+        for n in (2, 3):
+            assert registry.type_of(getattr(_core, t.config)(n)) is t
+    assert set(registry.KINDS) == set(scenario_module_kinds())
+    for kind in registry.KINDS.values():
+        assert kind.type in registry.CONTROLLER_TYPES
+        built = nc.Scenario.paper(kind.name).build()[2]
+        assert type(built).__name__ == registry.CONTROLLER_TYPES[kind.type].controller
+    with pytest.raises(TypeError, match="a controller config must be one of PDConfig"):
+        registry.type_of(nc.SimConfig())
+
+
+def scenario_module_kinds():
+    from neurocore import scenario as scenario_module
+
+    return scenario_module.PAPER_CONTROLLERS

@@ -1,6 +1,6 @@
 // A nominal model: what a model-based controller believes about the arm it drives, which may be
 // wrong. The true plant's model with stated errors (ModelErrors: masses and inertias scaled, an
-// unknown tip payload, friction unknown or wrong), docs/theory.md section 10. It offers, for the
+// unknown tip payload, friction unknown or wrong), docs/theory.md section 11. It offers, for the
 // baselines of baseline_controllers.hpp:
 //   gravity             ĝ(q)
 //   inverse dynamics    M̂(q) a + Ĉ(q, q') v + ĝ(q) + F̂(q')     (here with v = q')

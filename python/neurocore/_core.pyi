@@ -1,12 +1,11 @@
 """
-neurocore C++ core: two-link arm, DNN identifier, hybrid controller, simulator.
+neurocore C++ core: two-link arm, DNN identifier, controllers, simulator, for any joint count.
 """
 from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-from . import njoint
-__all__: list[str] = ['ArmParams', 'ArmState', 'ComputedTorqueConfig', 'ComputedTorqueController', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'IdentifierStructure', 'Integrator', 'ModelErrors', 'NominalModel', 'PDConfig', 'PDController', 'PDGravityConfig', 'PDGravityController', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'SlotineLiConfig', 'SlotineLiController', 'Status', 'SwitchingLaw', 'TwoLinkArm', 'TwoLinkNominalModel', 'U1Regressor', 'cancel_runs', 'frequency_condition', 'is_fault', 'njoint', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
+__all__: list[str] = ['ArmParams', 'ArmState', 'ComputedTorqueConfig', 'ComputedTorqueController', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'IdentifierStructure', 'Integrator', 'ModelErrors', 'NominalModel', 'PDConfig', 'PDController', 'PDGravityConfig', 'PDGravityController', 'Plant', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'SlotineLiConfig', 'SlotineLiController', 'Status', 'SwitchingLaw', 'TwoJointNominalModel', 'TwoLinkArm', 'TwoLinkNominalModel', 'U1Regressor', 'cancel_runs', 'frequency_condition', 'is_fault', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
 class ConfigError(ValueError):
     pass
 class Status:
@@ -80,6 +79,10 @@ class Status:
         ...
     def __rand__(self, other: typing.Any) -> typing.Any:
         ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
     def __repr__(self) -> str:
         ...
     def __ror__(self, other: typing.Any) -> typing.Any:
@@ -129,6 +132,10 @@ class FrictionModel:
     @typing.overload
     def __ne__(self, other: typing.Any) -> bool:
         ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -176,6 +183,10 @@ class Integrator:
     @typing.overload
     def __ne__(self, other: typing.Any) -> bool:
         ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -206,6 +217,10 @@ class ArmParams:
         Keyword construction from field values; the others keep the paper's defaults.
         """
     def __ne__(self, arg0: ArmParams) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
@@ -330,6 +345,10 @@ class ArmState:
         """
     def __ne__(self, arg0: ArmState) -> bool:
         ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
@@ -350,58 +369,15 @@ class ArmState:
     @qd.setter
     def qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
-class TwoLinkArm:
-    """
-    Planar two-link arm M(q) q'' + V(q, q') q' + G(q) + F(q') = tau.
-    """
-    def __init__(self, params: ArmParams = ...) -> None:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def coriolis_matrix(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        """
-        V(q, q'), (2, 2), the paper's centripetal-Coriolis matrix.
-        """
-    def energy(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
-        """
-        Kinetic plus potential energy [J].
-        """
-    def forward_dynamics(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        """
-        q'' (2,) [rad/s^2] for torque tau (2,) [N m].
-        """
-    def friction(self, qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        """
-        F(q'), (2,) [N m].
-        """
-    def gravity(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        """
-        G(q), (2,) [N m].
-        """
-    def inverse_dynamics(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qdd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        """
-        tau (2,) [N m] that produces q''.
-        """
-    def kinetic_energy(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
-        ...
-    def mass_matrix(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        """
-        M(q), (2, 2).
-        """
-    def potential_energy(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
-        ...
-    def step(self, state: ArmState, tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> Status:
-        """
-        Advances state (ArmState, in place) by dt [s] with tau (2,) held; returns Status. On a non-finite result the state is kept and Status.plant_fault returned.
-        """
-    @property
-    def params(self) -> ArmParams:
-        ...
 class FrequencyCondition:
     """
     Result of the frequency condition (paper eq. 10).
     """
     def __bool__(self) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
@@ -445,6 +421,10 @@ class IdentifierStructure:
         ...
     @typing.overload
     def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
@@ -493,6 +473,10 @@ class GainSource:
     @typing.overload
     def __ne__(self, other: typing.Any) -> bool:
         ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -507,7 +491,7 @@ class GainSource:
         ...
 class IdentifierConfig:
     """
-    Dynamic neural network identifier configuration (theory §3), paper defaults. Vectors (2,), matrices (2, 2). ``Lambda`` is the diagonal of Lambda in eq. (3).
+    Dynamic neural network identifier configuration (theory §3), paper defaults. Vectors (n,), matrices (n, n). ``Lambda`` is the diagonal of Lambda in eq. (3).
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> IdentifierConfig:
@@ -518,11 +502,15 @@ class IdentifierConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, structure: IdentifierStructure = ..., A: numpy.typing.ArrayLike = ..., sigma_a: numpy.typing.ArrayLike = ..., sigma_b: numpy.typing.ArrayLike = ..., sigma_c: numpy.typing.ArrayLike = ..., Lambda: numpy.typing.ArrayLike = ..., gain_source: GainSource = ..., K_bar: numpy.typing.ArrayLike = ..., K: numpy.typing.ArrayLike = ..., W_bar: numpy.typing.ArrayLike = ..., Lambda_f: numpy.typing.ArrayLike = ..., D_sigma: numpy.typing.ArrayLike = ..., Q0: numpy.typing.ArrayLike = ..., eta_bar: float = ..., xhat0: numpy.typing.ArrayLike = ..., W0: numpy.typing.ArrayLike = ..., leakage: float = ..., w_max: float = ..., xhat_bound: float = ..., w_bound: float = ...) -> None:
+    def __init__(self, n_joints: int = 2, *, structure: IdentifierStructure = ..., A: numpy.typing.ArrayLike = ..., sigma_a: numpy.typing.ArrayLike = ..., sigma_b: numpy.typing.ArrayLike = ..., sigma_c: numpy.typing.ArrayLike = ..., Lambda: numpy.typing.ArrayLike = ..., gain_source: GainSource = ..., K_bar: numpy.typing.ArrayLike = ..., K: numpy.typing.ArrayLike = ..., W_bar: numpy.typing.ArrayLike = ..., Lambda_f: numpy.typing.ArrayLike = ..., D_sigma: numpy.typing.ArrayLike = ..., Q0: numpy.typing.ArrayLike = ..., eta_bar: float = ..., xhat0: numpy.typing.ArrayLike = ..., W0: numpy.typing.ArrayLike = ..., leakage: float = ..., w_max: float = ..., xhat_bound: float = ..., w_bound: float = ...) -> None:
         """
-        Keyword construction from field values; the others keep the paper's defaults.
+        Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
     def __ne__(self, arg0: IdentifierConfig) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
@@ -533,76 +521,76 @@ class IdentifierConfig:
         Raises ValueError naming the first bad field.
         """
     @property
-    def A(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+    def A(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         A in eq. (5): the network's stable (Hurwitz) linear part, (n, n) [1/s]
         """
     @A.setter
-    def A(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def A(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
         ...
     @property
-    def D_sigma(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+    def D_sigma(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         Dσ of A1, the sigmoid's Lipschitz bound; Q = Q0 + Dσ, (n, n) [1/s]
         """
     @D_sigma.setter
-    def D_sigma(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def D_sigma(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
         ...
     @property
-    def K(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+    def K(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         K in eq. (12): K̄ = K P when gain_source is solved, (n, n) [1/s²] (P dimensionless)
         """
     @K.setter
-    def K(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def K(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
         ...
     @property
-    def K_bar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+    def K_bar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         K̄ = K P of the learning law W' = -s K̄ Δ σᵀ, used as given when gain_source is direct, (n, n) [1/s²]
         """
     @K_bar.setter
-    def K_bar(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def K_bar(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
         ...
     @property
-    def Lambda(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def Lambda(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         diagonal of Λ in eq. (3), q̄ = q' + Λ q: positive filter gains, (n,) [1/s]
         """
     @Lambda.setter
-    def Lambda(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def Lambda(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def Lambda_f(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+    def Lambda_f(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         Λf of A2, the modelling error's weight; R = W̄ + Λf⁻¹, (n, n) [s]
         """
     @Lambda_f.setter
-    def Lambda_f(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def Lambda_f(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
         ...
     @property
-    def Q0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+    def Q0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         Q0 of A3: Q = Q0 + Dσ, and the dead zone: W learns only while ‖Δ‖ > sqrt(η̄ / λmin(Q0)), (n, n) [1/s]
         """
     @Q0.setter
-    def Q0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def Q0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
         ...
     @property
-    def W0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+    def W0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         W(0): the initial weights, (n, n) [rad/s²] (σ is dimensionless, and u = τ enters x̂' with unit gain)
         """
     @W0.setter
-    def W0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def W0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
         ...
     @property
-    def W_bar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+    def W_bar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         W̄ of eq. (8), the bound on the ideal weights; R = W̄ + Λf⁻¹ in the Riccati equation, (n, n) [1/s]
         """
     @W_bar.setter
-    def W_bar(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def W_bar(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
         ...
     @property
     def eta_bar(self) -> float:
@@ -634,28 +622,28 @@ class IdentifierConfig:
         The joint count every vector (n,) and matrix (n, n) field has.
         """
     @property
-    def sigma_a(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def sigma_a(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         a_i of σ_i(z) = a_i / (1 + exp(-b_i z_i)) - c_i, eq. (6): the sigmoid's range, (n,) [dimensionless]
         """
     @sigma_a.setter
-    def sigma_a(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def sigma_a(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def sigma_b(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def sigma_b(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         b_i of eq. (6): the sigmoid's steepness, z being x̂ or q̄, (n,) [s/rad]
         """
     @sigma_b.setter
-    def sigma_b(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def sigma_b(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def sigma_c(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def sigma_c(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         c_i of eq. (6): the sigmoid's offset, (n,) [dimensionless]
         """
     @sigma_c.setter
-    def sigma_c(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def sigma_c(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
     def structure(self) -> IdentifierStructure:
@@ -682,12 +670,12 @@ class IdentifierConfig:
     def w_max(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def xhat0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def xhat0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         x̂(0): the network's initial state, an estimate of q̄, (n,) [rad/s]
         """
     @xhat0.setter
-    def xhat0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def xhat0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
     def xhat_bound(self) -> float:
@@ -699,65 +687,71 @@ class IdentifierConfig:
         ...
 class DnnIdentifier:
     """
-    Parallel / series-parallel DNN identifier with dead-zone learning.
+    Parallel / series-parallel DNN identifier with dead-zone learning, of the config's joint count n.
     """
     def __init__(self, config: IdentifierConfig = ...) -> None:
         ...
-    def measure(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> Status:
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
+    def measure(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> Status:
         """
-        Form qbar = qd + Lambda q (eq. 3) from the measurement (2,); returns Status.
+        Form qbar = qd + Lambda q (eq. 3) from the measurement (n,); returns Status.
         """
-    def neural_term(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def neural_term(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        W sigma at the current state (sigma of qbar for series-parallel), (2,).
+        W sigma at the current state (sigma of qbar for series-parallel), (n,).
         """
-    def neural_term_xhat(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def neural_term_xhat(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        W sigma(xhat) whatever the structure, (2,): u1's neural term as the paper prints it (HybridConfig.u1_regressor = xhat).
+        W sigma(xhat) whatever the structure, (n,): u1's neural term as the paper prints it (HybridConfig.u1_regressor = xhat).
         """
-    def qbar_of(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def qbar_of(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         qbar = qd + Lambda q (eq. 3) with this identifier's Lambda, without measuring.
         """
     def reset(self) -> None:
         ...
-    def sigma(self, z: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def sigma(self, z: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        sigma(z) of eq. (6), (2,).
+        sigma(z) of eq. (6), (n,).
         """
-    def step(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, learn: bool = True) -> Status:
+    def step(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, learn: bool = True) -> Status:
         """
-        One tick: measure(q, qd) then update(u, dt, learn). q [rad], qd [rad/s], applied input u [N m] (2,), dt [s]; returns Status.
+        One tick: measure(q, qd) then update(u, dt, learn). q [rad], qd [rad/s], applied input u [N m] (n,), dt [s]; returns Status.
         """
-    def update(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, learn: bool = True) -> Status:
+    def update(self, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, learn: bool = True) -> Status:
         """
-        Advance xhat and W by dt [s] from the last measured qbar and applied u (2,) [N m]; learn=False freezes W; returns Status.
-        """
-    @property
-    def P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
-        """
-        Riccati / Lyapunov solution (2, 2)
+        Advance xhat and W by dt [s] from the last measured qbar and applied u (n,) [N m]; learn=False freezes W; returns Status.
         """
     @property
-    def W(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+    def P(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
-        W (2, 2)
+        Riccati / Lyapunov solution (n, n)
+        """
+    @property
+    def W(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        W (n, n)
         """
     @property
     def config(self) -> IdentifierConfig:
-        ...
+        """
+        A copy of the configuration the identifier was built with: changing it changes nothing.
+        """
     @property
     def dead_zone_threshold(self) -> float:
         ...
     @property
-    def error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def error(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         Delta = xhat - qbar of the last update
         """
     @property
-    def gain(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+    def gain(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
-        K_bar in use (2, 2)
+        K_bar in use (n, n)
         """
     @property
     def learning_active(self) -> bool:
@@ -768,18 +762,18 @@ class DnnIdentifier:
     def n_joints(self) -> int:
         ...
     @property
-    def qbar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def qbar(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        qbar = qd + Lambda q of the last measurement (2,) [rad/s]
+        qbar = qd + Lambda q of the last measurement (n,) [rad/s]
         """
     @property
-    def xhat(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def xhat(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        xhat (2,)
+        xhat (n,)
         """
 class ReferenceSample:
     """
-    q*, q*', q*'' at one time: q, qd, qdd, each (2,).
+    q*, q*', q*'' at one time: q, qd, qdd, each (n,).
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> ReferenceSample:
@@ -790,44 +784,57 @@ class ReferenceSample:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, q: numpy.typing.ArrayLike = ..., qd: numpy.typing.ArrayLike = ..., qdd: numpy.typing.ArrayLike = ...) -> None:
+    def __init__(self, n_joints: int = 2, *, q: numpy.typing.ArrayLike = ..., qd: numpy.typing.ArrayLike = ..., qdd: numpy.typing.ArrayLike = ...) -> None:
         """
-        Keyword construction from field values; the others keep the paper's defaults.
+        Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
     def __ne__(self, arg0: ReferenceSample) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
     @property
-    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def n_joints(self) -> int:
+        """
+        The joint count every vector (n,) and matrix (n, n) field has.
+        """
+    @property
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         q*: the reference angles, (n,) [rad]
         """
     @q.setter
-    def q(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def q(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         q*': the reference velocities, (n,) [rad/s]
         """
     @qd.setter
-    def qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def qdd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def qdd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         q*'': the reference accelerations, (n,) [rad/s²]
         """
     @qdd.setter
-    def qdd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def qdd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
 class Reference:
     """
-    A reference trajectory.
+    A reference trajectory of n joints.
     """
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
     def sample(self, t: typing.SupportsFloat | typing.SupportsIndex) -> ReferenceSample:
         """
         q*, q*', q*'' at time t [s].
@@ -842,68 +849,76 @@ class SinusoidReference(Reference):
     @staticmethod
     def paper() -> SinusoidReference:
         """
-        The paper's q* = (sin t, cos t).
+        The paper's q* = (sin t, cos t), two joints.
         """
     def __eq__(self, arg0: SinusoidReference) -> bool:
         ...
-    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]]:
+    def __getstate__(self) -> tuple[..., ..., ..., ...]:
         ...
     def __hash__(self) -> int:
         ...
-    def __init__(self, amplitude: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], frequency: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], phase: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], offset: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def __init__(self, amplitude: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], frequency: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], phase: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], offset: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     def __ne__(self, arg0: SinusoidReference) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
-    def amplitude(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def amplitude(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         amplitude_i of q*_i = offset_i + amplitude_i sin(frequency_i t + phase_i), (n,) [rad]
         """
     @property
-    def frequency(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def frequency(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         frequency_i: the angular frequency ω_i of sin(ω_i t + phase_i), ω = 2π f, (n,) [rad/s]
         """
     @property
-    def offset(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def offset(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         offset_i: the centre of q*_i, (n,) [rad]
         """
     @property
-    def phase(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def phase(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         phase_i of sin(frequency_i t + phase_i), (n,) [rad]
         """
 class ConstantReference(Reference):
     """
-    A set point q* (2,).
+    A set point q* (n,).
     """
     def __eq__(self, arg0: ConstantReference) -> bool:
         ...
-    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]]:
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
         ...
     def __hash__(self) -> int:
         ...
-    def __init__(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def __init__(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     def __ne__(self, arg0: ConstantReference) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: tuple) -> None:
         ...
     @property
-    def value(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def value(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         q*: the set point, (n,) [rad]
         """
 class SampledReference(Reference):
     """
-    Trajectory from samples t (N,) strictly increasing and q (N, 2), interpolated by a natural cubic spline; holds the end values outside [t[0], t[-1]].
+    Trajectory from samples t (N,) strictly increasing and q (N, n), interpolated by a natural cubic spline; holds the end values outside [t[0], t[-1]].
     """
     def __eq__(self, arg0: SampledReference) -> bool:
         ...
@@ -911,9 +926,13 @@ class SampledReference(Reference):
         ...
     def __hash__(self) -> int:
         ...
-    def __init__(self, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 2]"]) -> None:
+    def __init__(self, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
         ...
     def __ne__(self, arg0: SampledReference) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
@@ -925,7 +944,7 @@ class SampledReference(Reference):
         the sample times t, strictly increasing, (N,) [s]
         """
     @property
-    def values(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+    def values(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         q* at the sample times, (N, n) [rad]
         """
@@ -963,6 +982,10 @@ class FaultTorque:
         ...
     @typing.overload
     def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
@@ -1011,6 +1034,10 @@ class SwitchingLaw:
     @typing.overload
     def __ne__(self, other: typing.Any) -> bool:
         ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -1058,6 +1085,10 @@ class U1Regressor:
     @typing.overload
     def __ne__(self, other: typing.Any) -> bool:
         ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -1072,7 +1103,7 @@ class U1Regressor:
         ...
 class SafetyConfig:
     """
-    Torque limits torque_limit (2,) [N m] (inf = off), measurement_bound (abs(q), abs(q') above it count as faults), the fault torque policy, and the fault timeout: after max_hold_ticks consecutive fault ticks the controller commands safe_torque (2,) [N m] and latches Status.fault_timeout until recovery_ticks consecutive valid ticks or reset().
+    Torque limits torque_limit (n,) [N m] (inf = off), measurement_bound (abs(q), abs(q') above it count as faults), the fault torque policy, and the fault timeout: after max_hold_ticks consecutive fault ticks the controller commands safe_torque (n,) [N m] and latches Status.fault_timeout until recovery_ticks consecutive valid ticks or reset().
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> SafetyConfig:
@@ -1083,11 +1114,15 @@ class SafetyConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, torque_limit: numpy.typing.ArrayLike = ..., measurement_bound: float = ..., fault_torque: FaultTorque = ..., max_hold_ticks: int = ..., safe_torque: numpy.typing.ArrayLike = ..., recovery_ticks: int = ...) -> None:
+    def __init__(self, n_joints: int = 2, *, torque_limit: numpy.typing.ArrayLike = ..., measurement_bound: float = ..., fault_torque: FaultTorque = ..., max_hold_ticks: int = ..., safe_torque: numpy.typing.ArrayLike = ..., recovery_ticks: int = ...) -> None:
         """
-        Keyword construction from field values; the others keep the paper's defaults.
+        Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
     def __ne__(self, arg0: SafetyConfig) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
@@ -1135,24 +1170,24 @@ class SafetyConfig:
     def recovery_ticks(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
-    def safe_torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def safe_torque(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         torque while the fault timeout is latched; finite and within torque_limit, (n,) [N m]
         """
     @safe_torque.setter
-    def safe_torque(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def safe_torque(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def torque_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def torque_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         per-joint limit abs(τ_i) <= torque_limit_i: the torque is clipped (Status.torque_limited); inf is off (the default), (n,) [N m]
         """
     @torque_limit.setter
-    def torque_limit(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def torque_limit(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
 class ControlOutput:
     """
-    One tick's output: tau, u1, u2, delta_star (2,) and status.
+    One tick's output: tau, u1, u2, delta_star (n,) and status.
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> ControlOutput:
@@ -1163,24 +1198,33 @@ class ControlOutput:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, tau: numpy.typing.ArrayLike = ..., u1: numpy.typing.ArrayLike = ..., u2: numpy.typing.ArrayLike = ..., delta_star: numpy.typing.ArrayLike = ..., status: Status = ...) -> None:
+    def __init__(self, n_joints: int = 2, *, tau: numpy.typing.ArrayLike = ..., u1: numpy.typing.ArrayLike = ..., u2: numpy.typing.ArrayLike = ..., delta_star: numpy.typing.ArrayLike = ..., status: Status = ...) -> None:
         """
-        Keyword construction from field values; the others keep the paper's defaults.
+        Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
     def __ne__(self, arg0: ControlOutput) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
     def __setstate__(self, arg0: dict) -> None:
         ...
     @property
-    def delta_star(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def delta_star(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         Δ* = q̄ - x* = e' + Λ e: the sliding variable (hybrid; 0 for PD and on a fault tick), (n,) [rad/s]
         """
     @delta_star.setter
-    def delta_star(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def delta_star(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
+    @property
+    def n_joints(self) -> int:
+        """
+        The joint count every vector (n,) and matrix (n, n) field has.
+        """
     @property
     def status(self) -> Status:
         """
@@ -1190,28 +1234,28 @@ class ControlOutput:
     def status(self, arg1: Status) -> None:
         ...
     @property
-    def tau(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def tau(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         τ: the torque to apply, u1 + u2 after the limits (or the fault torque), always finite, (n,) [N m]
         """
     @tau.setter
-    def tau(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def tau(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def u1(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def u1(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         u1 of eq. (28): direct linearization φ - A x* - W σ (hybrid; 0 for PD and on a fault tick), (n,) [N m]
         """
     @u1.setter
-    def u1(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def u1(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def u2(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def u2(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         u2 of eqs. (34)/(35): sliding-mode compensator -k Pc⁻¹ sat(Δ*/δ) (hybrid; 0 for PD and on a fault tick), (n,) [N m]
         """
     @u2.setter
-    def u2(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def u2(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
 class PDConfig:
     """
@@ -1226,11 +1270,15 @@ class PDConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, kp: float = ..., kd: float = ..., safety: SafetyConfig = ...) -> None:
+    def __init__(self, n_joints: int = 2, *, kp: float = ..., kd: float = ..., safety: SafetyConfig = ...) -> None:
         """
-        Keyword construction from field values; the others keep the paper's defaults.
+        Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
     def __ne__(self, arg0: PDConfig) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
@@ -1271,7 +1319,7 @@ class PDConfig:
         ...
 class HybridConfig:
     """
-    Hybrid neuro / sliding-mode controller (theory §4): identifier, k, delta, Qc (2, 2), switching, learning (False: K_bar = 0), neural_term (False: sliding mode alone), u1_regressor (the sigma of u1's W sigma: U1Regressor), safety.
+    Hybrid neuro / sliding-mode controller (theory §4): identifier, k, delta, Qc (n, n), switching, learning (False: K_bar = 0), neural_term (False: sliding mode alone), u1_regressor (the sigma of u1's W sigma: U1Regressor), safety.
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> HybridConfig:
@@ -1282,11 +1330,15 @@ class HybridConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, identifier: IdentifierConfig = ..., k: float = ..., delta: float = ..., Qc: numpy.typing.ArrayLike = ..., switching: SwitchingLaw = ..., learning: bool = ..., neural_term: bool = ..., safety: SafetyConfig = ..., u1_regressor: U1Regressor = ...) -> None:
+    def __init__(self, n_joints: int = 2, *, identifier: IdentifierConfig = ..., k: float = ..., delta: float = ..., Qc: numpy.typing.ArrayLike = ..., switching: SwitchingLaw = ..., learning: bool = ..., neural_term: bool = ..., safety: SafetyConfig = ..., u1_regressor: U1Regressor = ...) -> None:
         """
-        Keyword construction from field values; the others keep the paper's defaults.
+        Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
     def __ne__(self, arg0: HybridConfig) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
@@ -1297,12 +1349,12 @@ class HybridConfig:
         Raises ValueError naming the first bad field.
         """
     @property
-    def Qc(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+    def Qc(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         Qc in Aᵀ Pc + Pc A = -Qc, the Lyapunov equation that gives the Pc of u2, (n, n) [1/s] (Pc dimensionless)
         """
     @Qc.setter
-    def Qc(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 2]"]) -> None:
+    def Qc(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
         ...
     @property
     def delta(self) -> float:
@@ -1375,19 +1427,23 @@ class HybridConfig:
         ...
 class Controller:
     """
-    A per-tick controller.
+    A per-tick controller of n joints.
     """
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
     def reset(self) -> None:
         """
         Back to the initial state (identifier included); not while a simulate() runs it.
         """
-    def step(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], ref: ReferenceSample, dt: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
+    def step(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], ref: ReferenceSample, dt: typing.SupportsFloat | typing.SupportsIndex) -> ControlOutput:
         """
-        One tick: measured q, qd (2,), ReferenceSample ref, period dt [s] -> ControlOutput.
+        One tick: measured q, qd (n,), ReferenceSample ref, period dt [s] -> ControlOutput.
         """
     def step_buffer(self, inputs: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], tau: numpy.ndarray) -> int:
         """
-        Fastest per-tick call: inputs (11,) = [q1, q2, qd1, qd2, q*1, q*2, q*'1, q*'2, q*''1, q*''2, dt]; writes the torque into tau (2,) and returns the Status bits as int.
+        Fastest per-tick call: inputs (5n+1,) = [q (n values), qd, q*, q*', q*'', dt]; writes the torque into tau (n,) and returns the Status bits as int.
         """
     def step_into(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], ref: ReferenceSample, dt: typing.SupportsFloat | typing.SupportsIndex, out: ControlOutput) -> Status:
         """
@@ -1402,23 +1458,35 @@ class PDController(Controller):
     """
     def __init__(self, config: PDConfig = ...) -> None:
         ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
     @property
     def config(self) -> PDConfig:
-        ...
+        """
+        A copy of the configuration the controller was built with: changing it changes nothing.
+        """
 class HybridController(Controller):
     """
     u = u1 + u2: direct linearization on the DNN identifier plus a sliding-mode compensator.
     """
     def __init__(self, config: HybridConfig = ...) -> None:
         ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
     @property
-    def Pc(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+    def Pc(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
-        Pc (2, 2) of A^T Pc + Pc A = -Qc
+        Pc (n, n) of A^T Pc + Pc A = -Qc
         """
     @property
     def config(self) -> HybridConfig:
-        ...
+        """
+        A copy of the configuration the controller was built with: changing it changes nothing.
+        """
     @property
     def identifier(self) -> DnnIdentifier:
         ...
@@ -1440,6 +1508,10 @@ class ModelErrors:
         Keyword construction from field values; the others keep the paper's defaults.
         """
     def __ne__(self, arg0: ModelErrors) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
@@ -1475,19 +1547,23 @@ class ModelErrors:
         ...
 class NominalModel:
     """
-    What a model-based controller believes about the arm (theory §10): gravity, inverse dynamics and the regressor Y with Y theta = M(q) qr'' + C(q, q') qr' + g(q) + F(q'), linear in the parameters theta. A controller keeps its own copy of the model it is given.
+    What a model-based controller believes about the arm (theory §11): gravity, inverse dynamics and the regressor Y with Y theta = M(q) qr'' + C(q, q') qr' + g(q) + F(q'), linear in the parameters theta. A controller keeps its own copy of the model it is given.
     """
-    def gravity(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
+    def gravity(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        g(q) of the model, (2,) [N m].
+        g(q) of the model, (n,) [N m].
         """
-    def inverse_dynamics(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qdd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def inverse_dynamics(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qdd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        M(q) qdd + C(q, qd) qd + g(q) + F(qd) of the model, (2,) [N m].
+        M(q) qdd + C(q, qd) qd + g(q) + F(qd) of the model, (n,) [N m].
         """
-    def regressor(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qr_d: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qr_dd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    def regressor(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qr_d: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qr_dd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
-        Y (2, p): Y theta = M(q) qr_dd + C(q, qd) qr_d + g(q) + F(qd) for every theta, C the Christoffel Coriolis matrix.
+        Y (n, p): Y theta = M(q) qr_dd + C(q, qd) qr_d + g(q) + F(qd) for every theta, C the Christoffel Coriolis matrix.
         """
     @property
     def n_joints(self) -> int:
@@ -1502,9 +1578,42 @@ class NominalModel:
         """
         theta (p,): the model's parameters (a copy).
         """
-class TwoLinkNominalModel(NominalModel):
+class TwoJointNominalModel:
     """
-    The paper's two-link arm as a nominal model, in closed form: theta = (a, b, d, e, f, nu1, nu2, kappa1, kappa2) (theory §10), p = 9.
+    A nominal model of two joints in fixed size (the base of TwoLinkNominalModel), with NominalModel's methods.
+    """
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
+    def gravity(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        g(q) of the model, (n,) [N m].
+        """
+    def inverse_dynamics(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qdd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        M(q) qdd + C(q, qd) qd + g(q) + F(qd) of the model, (n,) [N m].
+        """
+    def regressor(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qr_d: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qr_dd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Y (n, p): Y theta = M(q) qr_dd + C(q, qd) qr_d + g(q) + F(qd) for every theta, C the Christoffel Coriolis matrix.
+        """
+    @property
+    def n_joints(self) -> int:
+        ...
+    @property
+    def parameter_count(self) -> int:
+        """
+        p, the size of theta [count].
+        """
+    @property
+    def parameters(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        theta (p,): the model's parameters (a copy).
+        """
+class TwoLinkNominalModel(TwoJointNominalModel):
+    """
+    The paper's two-link arm as a nominal model, in closed form: theta = (a, b, d, e, f, nu1, nu2, kappa1, kappa2) (theory §11), p = 9.
     """
     @staticmethod
     def apply(truth: ArmParams, errors: ModelErrors) -> ArmParams:
@@ -1520,6 +1629,10 @@ class TwoLinkNominalModel(NominalModel):
         """
         The model is the arm these parameters describe.
         """
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
     @property
     def params(self) -> ArmParams:
         """
@@ -1527,7 +1640,7 @@ class TwoLinkNominalModel(NominalModel):
         """
 class PDGravityConfig:
     """
-    PD + gravity compensation (theory §10): kp, kd (2,), safety.
+    PD + gravity compensation (theory §11): kp, kd (n,), safety.
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> PDGravityConfig:
@@ -1538,11 +1651,15 @@ class PDGravityConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, kp: numpy.typing.ArrayLike = ..., kd: numpy.typing.ArrayLike = ..., safety: SafetyConfig = ...) -> None:
+    def __init__(self, n_joints: int = 2, *, kp: numpy.typing.ArrayLike = ..., kd: numpy.typing.ArrayLike = ..., safety: SafetyConfig = ...) -> None:
         """
-        Keyword construction from field values; the others keep the paper's defaults.
+        Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
     def __ne__(self, arg0: PDGravityConfig) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
@@ -1553,20 +1670,20 @@ class PDGravityConfig:
         Raises ValueError naming the first bad field.
         """
     @property
-    def kd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def kd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         Kd of τ = -Kp e - Kd e' + ĝ(q), per joint, (n,) [N m s/rad]
         """
     @kd.setter
-    def kd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def kd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def kp(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def kp(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         Kp of τ = -Kp e - Kd e' + ĝ(q), per joint, (n,) [N m/rad]
         """
     @kp.setter
-    def kp(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def kp(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
     def n_joints(self) -> int:
@@ -1583,7 +1700,7 @@ class PDGravityConfig:
         ...
 class ComputedTorqueConfig:
     """
-    Computed torque (theory §10): kp, kd (2,), safety.
+    Computed torque (theory §11): kp, kd (n,), safety.
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> ComputedTorqueConfig:
@@ -1594,11 +1711,15 @@ class ComputedTorqueConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, kp: numpy.typing.ArrayLike = ..., kd: numpy.typing.ArrayLike = ..., safety: SafetyConfig = ...) -> None:
+    def __init__(self, n_joints: int = 2, *, kp: numpy.typing.ArrayLike = ..., kd: numpy.typing.ArrayLike = ..., safety: SafetyConfig = ...) -> None:
         """
-        Keyword construction from field values; the others keep the paper's defaults.
+        Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
     def __ne__(self, arg0: ComputedTorqueConfig) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
@@ -1609,20 +1730,20 @@ class ComputedTorqueConfig:
         Raises ValueError naming the first bad field.
         """
     @property
-    def kd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def kd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         Kd = 2ω of e'' + Kd e' + Kp e = 0, per joint, (n,) [1/s]
         """
     @kd.setter
-    def kd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def kd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def kp(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def kp(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         Kp = ω² of e'' + Kd e' + Kp e = 0 (exact model), per joint, (n,) [1/s²]
         """
     @kp.setter
-    def kp(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def kp(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
     def n_joints(self) -> int:
@@ -1639,7 +1760,7 @@ class ComputedTorqueConfig:
         ...
 class SlotineLiConfig:
     """
-    Slotine-Li adaptive control (theory §10): Lambda, k (2,), the adaptation gain Gamma (p, p), the optional box theta_min, theta_max (p,), safety. Checked against the model's p when the controller is built (validate(parameters)).
+    Slotine-Li adaptive control (theory §11): Lambda, k (n,), the adaptation gain Gamma (p, p), the optional box theta_min, theta_max (p,), safety. Checked against the model's p when the controller is built (validate(parameters)).
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> SlotineLiConfig:
@@ -1650,11 +1771,15 @@ class SlotineLiConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, Lambda: numpy.typing.ArrayLike = ..., k: numpy.typing.ArrayLike = ..., Gamma: numpy.typing.ArrayLike = ..., theta_min: numpy.typing.ArrayLike = ..., theta_max: numpy.typing.ArrayLike = ..., safety: SafetyConfig = ...) -> None:
+    def __init__(self, n_joints: int = 2, *, Lambda: numpy.typing.ArrayLike = ..., k: numpy.typing.ArrayLike = ..., Gamma: numpy.typing.ArrayLike = ..., theta_min: numpy.typing.ArrayLike = ..., theta_max: numpy.typing.ArrayLike = ..., safety: SafetyConfig = ...) -> None:
         """
-        Keyword construction from field values; the others keep the paper's defaults.
+        Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
     def __ne__(self, arg0: SlotineLiConfig) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
@@ -1673,20 +1798,20 @@ class SlotineLiConfig:
     def Gamma(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> None:
         ...
     @property
-    def Lambda(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def Lambda(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         Λ of s = e' + Λ e and q'r = q*' - Λ e, per joint, (n,) [1/s]
         """
     @Lambda.setter
-    def Lambda(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def Lambda(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def k(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def k(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         K of the feedback -K s, per joint, (n,) [N m s/rad]
         """
     @k.setter
-    def k(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def k(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
     def n_joints(self) -> int:
@@ -1721,13 +1846,23 @@ class PDGravityController(Controller):
     """
     tau = -kp (q - q*) - kd (q' - q*') + g_hat(q): depends on the model's gravity only.
     """
+    @typing.overload
+    def __init__(self, config: PDGravityConfig, model: TwoJointNominalModel) -> None:
+        ...
+    @typing.overload
     def __init__(self, config: PDGravityConfig, model: NominalModel) -> None:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     @property
     def config(self) -> PDGravityConfig:
-        ...
+        """
+        A copy of the configuration the controller was built with: changing it changes nothing.
+        """
     @property
-    def model(self) -> NominalModel:
+    def model(self) -> typing.Any:
         """
         A copy of the controller's nominal model.
         """
@@ -1735,13 +1870,23 @@ class ComputedTorqueController(Controller):
     """
     tau = M_hat(q) (q*'' - kd e' - kp e) + C_hat q' + g_hat + F_hat: depends on all of the model.
     """
+    @typing.overload
+    def __init__(self, config: ComputedTorqueConfig, model: TwoJointNominalModel) -> None:
+        ...
+    @typing.overload
     def __init__(self, config: ComputedTorqueConfig, model: NominalModel) -> None:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     @property
     def config(self) -> ComputedTorqueConfig:
-        ...
+        """
+        A copy of the configuration the controller was built with: changing it changes nothing.
+        """
     @property
-    def model(self) -> NominalModel:
+    def model(self) -> typing.Any:
         """
         A copy of the controller's nominal model.
         """
@@ -1749,20 +1894,30 @@ class SlotineLiController(Controller):
     """
     tau = Y(q, q', qr', qr'') theta_hat - k s, theta_hat' = -Gamma Y^T s (explicit Euler after each valid tick; frozen on fault ticks): depends on the model's structure and theta_hat(0) = its parameters.
     """
+    @typing.overload
+    def __init__(self, config: SlotineLiConfig, model: TwoJointNominalModel) -> None:
+        ...
+    @typing.overload
     def __init__(self, config: SlotineLiConfig, model: NominalModel) -> None:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     @property
     def config(self) -> SlotineLiConfig:
-        ...
+        """
+        A copy of the configuration the controller was built with: changing it changes nothing.
+        """
     @property
-    def model(self) -> NominalModel:
+    def model(self) -> typing.Any:
         """
         A copy of the controller's nominal model.
         """
     @property
-    def s(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def s(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        s = e' + Lambda e of the last valid tick, (2,) [rad/s] (a copy).
+        s = e' + Lambda e of the last valid tick, (n,) [rad/s] (a copy).
         """
     @property
     def theta_hat(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -1771,7 +1926,7 @@ class SlotineLiController(Controller):
         """
 class Disturbance:
     """
-    External joint torque, the sum of: constant (2,), sine_amplitude (2,) at sine_frequency (2,) [rad/s], step (2,) from step_time [s], band-limited Gaussian random_std (2,) with corner random_bandwidth [Hz]. All [N m]; zero is off.
+    External joint torque, the sum of: constant (n,), sine_amplitude (n,) at sine_frequency (n,) [rad/s], step (n,) from step_time [s], band-limited Gaussian random_std (n,) with corner random_bandwidth [Hz]. All [N m]; zero is off.
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> Disturbance:
@@ -1782,11 +1937,15 @@ class Disturbance:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, constant: numpy.typing.ArrayLike = ..., sine_amplitude: numpy.typing.ArrayLike = ..., sine_frequency: numpy.typing.ArrayLike = ..., step: numpy.typing.ArrayLike = ..., step_time: float = ..., random_std: numpy.typing.ArrayLike = ..., random_bandwidth: float = ...) -> None:
+    def __init__(self, n_joints: int = 2, *, constant: numpy.typing.ArrayLike = ..., sine_amplitude: numpy.typing.ArrayLike = ..., sine_frequency: numpy.typing.ArrayLike = ..., step: numpy.typing.ArrayLike = ..., step_time: float = ..., random_std: numpy.typing.ArrayLike = ..., random_bandwidth: float = ...) -> None:
         """
-        Keyword construction from field values; the others keep the paper's defaults.
+        Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
     def __ne__(self, arg0: Disturbance) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
@@ -1797,12 +1956,12 @@ class Disturbance:
         Raises ValueError naming the first bad field.
         """
     @property
-    def constant(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def constant(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         constant torque, (n,) [N m]
         """
     @constant.setter
-    def constant(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def constant(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
     def n_joints(self) -> int:
@@ -1818,36 +1977,36 @@ class Disturbance:
     def random_bandwidth(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def random_std(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def random_std(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         stationary standard deviation of the band-limited Gaussian torque (first-order filtered white noise), 0 is off, (n,) [N m]
         """
     @random_std.setter
-    def random_std(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def random_std(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def sine_amplitude(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def sine_amplitude(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         amplitude of the sine torque sine_amplitude_i sin(sine_frequency_i t), (n,) [N m]
         """
     @sine_amplitude.setter
-    def sine_amplitude(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def sine_amplitude(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def sine_frequency(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def sine_frequency(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         angular frequency ω_i of the sine torque sin(ω_i t), in rad/s, not Hz (ω = 2π f), (n,) [rad/s]
         """
     @sine_frequency.setter
-    def sine_frequency(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def sine_frequency(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def step(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def step(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         step torque, applied from step_time on, (n,) [N m]
         """
     @step.setter
-    def step(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def step(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
     def step_time(self) -> float:
@@ -1859,7 +2018,7 @@ class Disturbance:
         ...
 class SimConfig:
     """
-    Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (2,), measurement noise_std_q / noise_std_qd (2,), disturbance, seed, max_log_bytes (the log is allocated up front; a run whose log needs more is refused, see log_bytes).
+    Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (n,), measurement noise_std_q / noise_std_qd (n,), disturbance, seed, max_log_bytes (the log is allocated up front; a run whose log needs more is refused, see log_bytes). q0 and qd0 default to the paper's (0, 0) and (3.14, 0.6) for two joints, to zeros for any other count.
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> SimConfig:
@@ -1870,11 +2029,15 @@ class SimConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, dt: float = ..., duration: float = ..., log_every: int = ..., integrator: Integrator = ..., q0: numpy.typing.ArrayLike = ..., qd0: numpy.typing.ArrayLike = ..., noise_std_q: numpy.typing.ArrayLike = ..., noise_std_qd: numpy.typing.ArrayLike = ..., disturbance: Disturbance = ..., seed: int = ..., max_log_bytes: int = ...) -> None:
+    def __init__(self, n_joints: int = 2, *, dt: float = ..., duration: float = ..., log_every: int = ..., integrator: Integrator = ..., q0: numpy.typing.ArrayLike = ..., qd0: numpy.typing.ArrayLike = ..., noise_std_q: numpy.typing.ArrayLike = ..., noise_std_qd: numpy.typing.ArrayLike = ..., disturbance: Disturbance = ..., seed: int = ..., max_log_bytes: int = ...) -> None:
         """
-        Keyword construction from field values; the others keep the paper's defaults.
+        Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
     def __ne__(self, arg0: SimConfig) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     def __repr__(self) -> str:
         ...
@@ -1948,36 +2111,36 @@ class SimConfig:
         The joint count every vector (n,) and matrix (n, n) field has.
         """
     @property
-    def noise_std_q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def noise_std_q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         standard deviation of the Gaussian measurement noise on q, white at the control rate, (n,) [rad]
         """
     @noise_std_q.setter
-    def noise_std_q(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def noise_std_q(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def noise_std_qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def noise_std_qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         standard deviation of the Gaussian measurement noise on q', (n,) [rad/s]
         """
     @noise_std_qd.setter
-    def noise_std_qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def noise_std_qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def q0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def q0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         q(0): initial joint angles, (n,) [rad]
         """
     @q0.setter
-    def q0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def q0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def qd0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def qd0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         q'(0): initial joint velocities, (n,) [rad/s]
         """
     @qd0.setter
-    def qd0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def qd0(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
     def seed(self) -> int:
@@ -1996,6 +2159,10 @@ class SimLog:
     """
     Recorded samples of one run; arrays are read-only views, time-major, n = joints: vectors (samples, n), W (samples, n, n).
     """
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
     @property
     def W(self) -> numpy.ndarray:
         ...
@@ -2070,6 +2237,72 @@ class SimLog:
     @property
     def xhat(self) -> numpy.ndarray:
         ...
+class Plant:
+    """
+    A simulated arm of n joints that simulate() can drive: neurocore.TwoLinkArm, neurocore.RobotArm (URDF robots, optional), or a class of your own: subclass Plant, call Plant.__init__(self, n_joints) and define step(q, qd, tau, dt) returning (q, qd), the state after dt [s] with tau (n,) held. simulate() then calls it every tick (with the GIL: microseconds a tick); a non-finite result ends the run as diverged, an exception ends it and is raised again.
+    """
+    def __init__(self, n_joints: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
+    @property
+    def n_joints(self) -> int:
+        ...
+class TwoLinkArm(Plant):
+    """
+    Planar two-link arm M(q) q'' + V(q, q') q' + G(q) + F(q') = tau: a neurocore.Plant of two joints, which simulate() steps directly (the fixed-size loop).
+    """
+    def __init__(self, params: ArmParams = ...) -> None:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def coriolis_matrix(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        """
+        V(q, q'), (2, 2), the paper's centripetal-Coriolis matrix.
+        """
+    def energy(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
+        """
+        Kinetic plus potential energy [J].
+        """
+    def forward_dynamics(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        q'' (2,) [rad/s^2] for torque tau (2,) [N m].
+        """
+    def friction(self, qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        F(q'), (2,) [N m].
+        """
+    def gravity(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        G(q), (2,) [N m].
+        """
+    def inverse_dynamics(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qdd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        tau (2,) [N m] that produces q''.
+        """
+    def kinetic_energy(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
+        ...
+    def mass_matrix(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"]:
+        """
+        M(q), (2, 2).
+        """
+    def potential_energy(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> float:
+        ...
+    def step(self, state: ArmState, tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> Status:
+        """
+        Advances state (ArmState, in place) by dt [s] with tau (2,) held; returns Status. On a non-finite result the state is kept and Status.plant_fault returned.
+        """
+    @property
+    def params(self) -> ArmParams:
+        """
+        A copy of the parameters the arm was built with: changing it changes nothing.
+        """
 def cancel_runs() -> None:
     """
     Stop every simulate() under way in this process, on any thread, within about 10 ms (each raises RuntimeError). What sweep() calls on Ctrl-C.
@@ -2084,9 +2317,9 @@ def riccati_residual(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, 
     """
     Relative Frobenius residual of the Riccati equation at P.
     """
-def simulate(config: SimConfig, arm: TwoLinkArm, controller: Controller, reference: Reference, observer: DnnIdentifier = None) -> SimLog:
+def simulate(config: SimConfig, plant: Plant, controller: Controller, reference: Reference, observer: DnnIdentifier = None) -> SimLog:
     """
-    Run the closed loop in C++ with the GIL released; returns SimLog. observer: a DnnIdentifier run beside the controller on the applied torque (identification under PD). Ctrl-C (KeyboardInterrupt) stops the run within milliseconds. The controller and observer may not be used from another thread while the run lasts (RuntimeError).
+    Run the closed loop in C++ with the GIL released; returns SimLog. observer: a DnnIdentifier run beside the controller on the applied torque (identification under PD), never the controller's own identifier. The run reads a copy of config taken at the call. Ctrl-C (KeyboardInterrupt) stops the run within milliseconds. The controller and observer may not be used from another thread while the run lasts (RuntimeError). The joint counts of config, plant, controller, reference and observer must agree (ValueError naming each otherwise); the plant (a RobotArm) may not be used from another thread while the run lasts either.
     """
 def solve_lyapunov(A: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], Q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
     """
