@@ -9,6 +9,7 @@
 #include <memory>
 #include <utility>
 
+#include "neurocore/baseline_controllers.hpp"
 #include "neurocore/controllers.hpp"
 #include "neurocore/dnn_identifier.hpp"
 #include "neurocore/reference.hpp"
@@ -38,6 +39,22 @@ void copy(SafetyConfigT<M>& to, const SafetyConfigT<N>& from) {
 template <int M, int N>
 void copy(PDConfigT<M>& to, const PDConfigT<N>& from) {
   to.kp = from.kp, to.kd = from.kd;
+  copy(to.safety, from.safety);
+}
+template <int M, int N>
+void copy(PDGravityConfigT<M>& to, const PDGravityConfigT<N>& from) {
+  to.kp = from.kp, to.kd = from.kd;
+  copy(to.safety, from.safety);
+}
+template <int M, int N>
+void copy(ComputedTorqueConfigT<M>& to, const ComputedTorqueConfigT<N>& from) {
+  to.kp = from.kp, to.kd = from.kd;
+  copy(to.safety, from.safety);
+}
+template <int M, int N>
+void copy(SlotineLiConfigT<M>& to, const SlotineLiConfigT<N>& from) {
+  to.Lambda = from.Lambda, to.k = from.k, to.Gamma = from.Gamma;
+  to.theta_min = from.theta_min, to.theta_max = from.theta_max;
   copy(to.safety, from.safety);
 }
 template <int M, int N>

@@ -13,6 +13,7 @@ void bind_identifier(py::module_& m);
 void bind_reference(py::module_& m);
 void bind_controllers(py::module_& m);
 void bind_simulator(py::module_& m);
+void bind_baselines(py::module_& m);
 }  // namespace neurocore::bind
 
 PYBIND11_MODULE(_core, m) {
@@ -77,6 +78,7 @@ PYBIND11_MODULE(_core, m) {
   bind::bind_identifier(m);
   bind::bind_reference(m);
   bind::bind_controllers(m);
+  bind::bind_baselines(m);
   bind::bind_simulator(m);
   bind::bind_two_link_arm(m);
   bind::reduce_as_protocol_2(m);  // pickle.dumps(x, protocol=0) must not abort the process

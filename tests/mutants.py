@@ -141,6 +141,11 @@ MUTANTS = [
            "        return 130\n", "        raise\n"),
     Mutant("process-pool workers left running on Ctrl-C", "python/neurocore/sweeps.py",
            "            _stop_workers(pool)  # runs in other processes", "            pass  #"),
+    Mutant("Slotine-Li adapts on a tick the guard turned into a fault",
+           "cpp/src/baseline_controllers.cpp",
+           "  if (!adapting_ || is_fault(status)) return;", "  if (!adapting_) return;"),
+    Mutant("Slotine-Li accepts a non-finite adaptation step", "cpp/src/baseline_controllers.cpp",
+           "  if (!theta_next_.allFinite()) {", "  if (false) {"),
 ]
 
 

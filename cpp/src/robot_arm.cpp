@@ -30,6 +30,7 @@
 #include <utility>
 
 #include "check.hpp"
+#include "robot_model.hpp"
 
 namespace neurocore {
 namespace {
@@ -362,16 +363,13 @@ RobotArm& RobotArm::operator=(const RobotArm& other) {
 RobotArm& RobotArm::operator=(RobotArm&& other) noexcept = default;
 RobotArm::~RobotArm() = default;
 
-RobotArm RobotArm::from_urdf_file(const std::string& path, const RobotArmConfig& config) {
-  return from_urdf(read_urdf_file(path), "the URDF file '" + path + "'", config);
-}
+namespace {
 
-RobotArm RobotArm::from_urdf_string(const std::string& urdf_xml, const RobotArmConfig& config) {
-  return from_urdf(urdf_xml, "the URDF text", config);
-}
-
-RobotArm RobotArm::from_urdf(const std::string& xml, const std::string& what,
-                             const RobotArmConfig& config) {
+// The checked URDF text `xml` (what: where it came from, for the errors) as the model a
+// RobotArm simulates: size, parse and physics checks, locked joints removed, the payload added,
+// at most kMaxJoints movable joints. config is validated and its nu and kappa filled per joint.
+pinocchio::Model model_from_urdf(const std::string& xml, const std::string& what,
+                                 RobotArmConfig& config) {
   check_urdf_size(xml, what);
   const std::shared_ptr<::urdf::ModelInterface> tree = ::urdf::parseURDF(xml);
   if (!tree)
@@ -384,13 +382,44 @@ RobotArm RobotArm::from_urdf(const std::string& xml, const std::string& what,
   } catch (const std::exception& e) {
     throw ConfigError("RobotArm: cannot build a model from " + what + ": " + e.what());
   }
-  RobotArmConfig c = config;
-  pinocchio::Model model = prepare(full, c);
+  pinocchio::Model model = prepare(full, config);
   if (model.nv > kMaxJoints)
     throw ConfigError("RobotArm: " + what + " has " + std::to_string(model.nv) +
                       " movable joints, expected at most " + std::to_string(kMaxJoints) +
                       " (neurocore::kMaxJoints; lock the others with "
                       "RobotArmConfig.locked_joints)");
+  return model;
+}
+
+std::string file_what(const std::string& path) {
+  return "the URDF file '" + path + "'";
+}
+
+}  // namespace
+
+// RobotNominalModel builds its model through these, so that it gets the same checks
+pinocchio::Model detail::robot_model_from_urdf_file(const std::string& path,
+                                                    RobotArmConfig& config) {
+  return model_from_urdf(read_urdf_file(path), file_what(path), config);
+}
+
+pinocchio::Model detail::robot_model_from_urdf_string(const std::string& urdf_xml,
+                                                      RobotArmConfig& config) {
+  return model_from_urdf(urdf_xml, "the URDF text", config);
+}
+
+RobotArm RobotArm::from_urdf_file(const std::string& path, const RobotArmConfig& config) {
+  return from_urdf(read_urdf_file(path), file_what(path), config);
+}
+
+RobotArm RobotArm::from_urdf_string(const std::string& urdf_xml, const RobotArmConfig& config) {
+  return from_urdf(urdf_xml, "the URDF text", config);
+}
+
+RobotArm RobotArm::from_urdf(const std::string& xml, const std::string& what,
+                             const RobotArmConfig& config) {
+  RobotArmConfig c = config;
+  pinocchio::Model model = model_from_urdf(xml, what, c);
   return RobotArm(std::make_unique<Impl>(std::move(model), std::move(c)));
 }
 

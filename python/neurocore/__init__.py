@@ -8,6 +8,16 @@ two joints run the fixed-size C++ core underneath (robots from URDF files: neuro
 """
 
 from neurocore._core import (
+    ComputedTorqueConfig,
+    ComputedTorqueController,
+    ModelErrors,
+    NominalModel,
+    PDGravityConfig,
+    PDGravityController,
+    SlotineLiConfig,
+    SlotineLiController,
+    TwoJointNominalModel,
+    TwoLinkNominalModel,
     ArmParams,
     ArmState,
     ConfigError,
@@ -118,4 +128,14 @@ __all__ = [
     "TwoLinkArm",
     "U1Regressor",
     "__version__",
+    "ComputedTorqueConfig",
+    "ComputedTorqueController",
+    "ModelErrors",
+    "NominalModel",
+    "PDGravityConfig",
+    "PDGravityController",
+    "SlotineLiConfig",
+    "SlotineLiController",
+    "TwoJointNominalModel",
+    "TwoLinkNominalModel",
 ]

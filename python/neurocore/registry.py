@@ -12,6 +12,11 @@ Two levels:
   defaults.
 
 Adding a controller is one entry in each (docs/adding.md).
+
+The model-based baselines (:data:`MODEL_BASED`: PD + gravity, computed torque, Slotine-Li,
+docs/baselines.md) are bound controllers too, but built from a config *and* a nominal model, which
+a Scenario does not describe yet: they are listed here, outside CONTROLLER_TYPES and the TOML and
+command-line choices, until it does.
 """
 
 from __future__ import annotations
@@ -22,7 +27,7 @@ from typing import Callable, Dict, Literal, Optional
 from neurocore import _core
 
 __all__ = ["CONTROLLER_TYPES", "ControllerKind", "ControllerName", "ControllerType", "KINDS",
-           "kind_names", "type_of"]
+           "MODEL_BASED", "kind_names", "type_of"]
 
 
 @dataclass(frozen=True)
@@ -58,6 +63,19 @@ CONTROLLER_TYPES: Dict[str, ControllerType] = {
     )
 }
 
+
+#: The bound controllers built from (config, nominal model): ``controller(config, model)``, the
+#: model a ``NominalModel`` (a URDF robot's ``RobotNominalModel``) or ``TwoLinkNominalModel``.
+MODEL_BASED: Dict[str, ControllerType] = {
+    t.key: t for t in (
+        ControllerType("pd_gravity", "PDGravityConfig", "PDGravityController",
+                       summary="tau = -kp e - kd e' + g_hat(q)"),
+        ControllerType("computed_torque", "ComputedTorqueConfig", "ComputedTorqueController",
+                       summary="tau = M_hat (q*'' - kd e' - kp e) + C_hat q' + g_hat + F_hat"),
+        ControllerType("slotine_li", "SlotineLiConfig", "SlotineLiController",
+                       summary="tau = Y theta_hat - k s, theta_hat' = -Gamma Y^T s"),
+    )
+}
 
 def _sliding(config) -> None:
     config.neural_term = False

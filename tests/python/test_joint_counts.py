@@ -67,8 +67,9 @@ def test_one_family_under_the_plain_names():
     assert nc.HybridConfig is _core.HybridConfig and nc.Plant is _core.Plant
     assert type(_core.HybridConfig(3)).__module__ == "neurocore._core"
     assert not [name for name, v in vars(_core).items() if type(v) is type(nc)]  # no submodule
-    assert sorted(CONFIGS) == ["ControlOutput", "Disturbance", "HybridConfig", "IdentifierConfig",
-                               "PDConfig", "ReferenceSample", "SafetyConfig", "SimConfig"]
+    assert sorted(CONFIGS) == ["ComputedTorqueConfig", "ControlOutput", "Disturbance",
+                               "HybridConfig", "IdentifierConfig", "PDConfig", "PDGravityConfig",
+                               "ReferenceSample", "SafetyConfig", "SimConfig", "SlotineLiConfig"]
     for n in (2, 6):  # the objects of either joint count have the same interface
         for a in (_core.HybridController(_core.HybridConfig(n)),
                   _core.DnnIdentifier(_core.IdentifierConfig(n)),
@@ -120,9 +121,16 @@ def test_keyword_construction_sets_fields_and_keeps_the_others():
     assert _core.HybridConfig(4, k=20.0) == _core.HybridConfig(n_joints=4, k=20.0)
 
 
+def joint_sized(value) -> bool:
+    """A field sized by the joint count (6 here); SlotineLiConfig's Gamma, theta_min and
+    theta_max are sized by the model's parameter count instead, empty by default, and checked
+    against it when the controller is built (test_baselines_against_numpy.py)."""
+    return isinstance(value, np.ndarray) and 6 in value.shape
+
+
 ARRAY_FIELDS = [pytest.param(name, key, value.shape, id=f"{name}.{key}")
                 for name in CONFIGS for key, value in fields(getattr(_core, name)(6)).items()
-                if isinstance(value, np.ndarray)]
+                if joint_sized(value)]
 
 
 def test_the_array_field_list_covers_every_config():
@@ -131,8 +139,7 @@ def test_the_array_field_list_covers_every_config():
             "ReferenceSample", "Disturbance", "SimConfig"} <= set(CONFIGS)
     # ...and every config with a vector or matrix field has each of them in the list
     for name in CONFIGS:
-        arrays = {k for k, v in fields(getattr(_core, name)(6)).items()
-                  if isinstance(v, np.ndarray)}
+        arrays = {k for k, v in fields(getattr(_core, name)(6)).items() if joint_sized(v)}
         assert arrays == {p.values[1] for p in ARRAY_FIELDS if p.values[0] == name}
         assert arrays or name == "PDConfig"  # kp, kd and a nested safety: no array of its own
 
@@ -193,7 +200,7 @@ def test_configs_pickle_copy_and_compare_by_value(name):
     assert cls(5) != cls(4)  # sizes differ: unequal, never an error
     assert a != cls() and cls(2) == cls()
     other = copy.copy(a)
-    arrays = [k for k, v in fields(a).items() if isinstance(v, np.ndarray)]
+    arrays = [k for k, v in fields(a).items() if isinstance(v, np.ndarray) and v.size]
     if arrays:  # a value no default has
         setattr(other, arrays[-1], np.full(getattr(a, arrays[-1]).shape, 0.25))
     else:
