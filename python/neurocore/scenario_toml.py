@@ -243,9 +243,10 @@ def arm_to_dict(arm) -> Dict[str, Any]:
     elif path is not None:
         out["mjcf" if mujoco else "urdf"] = str(path)
     else:
-        raise ValueError("arm: a robot built from model text (from_urdf_string, from_string) has "
-                         "no file that a scenario file could name: build it from a file or with "
-                         "neurocore.robots.load(name)")
+        built = "a MujocoArm built from model text (from_string)" if mujoco else \
+            "a RobotArm built from URDF text (from_urdf_string)"
+        raise ValueError(f"arm: {built} has no file that a scenario file could name: build it "
+                         "from a file or with neurocore.robots.load(name)")
     out.update(config_to_dict(arm.config))
     return out
 
