@@ -44,6 +44,9 @@ SEED_BYTES = SEED_RESULT.read_bytes()
 CONFIGS = [nc.SimConfig, nc.HybridConfig, nc.PDConfig, nc.IdentifierConfig, nc.ArmParams,
            nc.SafetyConfig, nc.Disturbance]
 FIELDS = {cls: sorted(cls().__getstate__()) for cls in CONFIGS}
+#: the fields a built config lets one assign (n_joints is given at construction only)
+SETTABLE = {cls: {name for name in FIELDS[cls] if getattr(cls, name).fset is not None}
+            for cls in CONFIGS}
 
 
 def floats(fdp, n):
@@ -112,7 +115,7 @@ def fuzz_field(fdp):
     cls = CONFIGS[fdp.ConsumeIntInRange(0, len(CONFIGS) - 1)]
     name = FIELDS[cls][fdp.ConsumeIntInRange(0, len(FIELDS[cls]) - 1)]
     value = hostile(fdp)
-    if fdp.ConsumeBool():
+    if fdp.ConsumeBool() or name not in SETTABLE[cls]:
         cls(**{name: value})
     else:
         setattr(cls(), name, value)
