@@ -73,7 +73,8 @@ $(VENV)/.fuzz-deps: $(VENV)/.deps
 
 # The C++ tests and the Python tests again, on a core built with AddressSanitizer and
 # UndefinedBehaviorSanitizer (any finding aborts). Python loads the sanitized extension from
-# build/asan/pkg with the ASan runtime preloaded.
+# build/asan/pkg with the ASan runtime preloaded; the path is absolute because the tests run
+# examples and the CLI in subprocesses from temporary folders, which must load it too.
 # libstdc++ is preloaded too: ASan must find __cxa_throw when it starts, before Python loads it
 ASAN_RT := $(shell $(CXX) -print-file-name=libasan.so 2>/dev/null) \
            $(shell $(CXX) -print-file-name=libstdc++.so 2>/dev/null)
@@ -83,7 +84,7 @@ test-sanitize: build/asan/.configured
 	$(SAN_ENV) ctest --test-dir build/asan --output-on-failure
 	rm -rf build/asan/pkg && mkdir -p build/asan/pkg
 	cp -r python/neurocore build/asan/pkg/ && cp build/asan/bindings/_core*.so build/asan/pkg/neurocore/
-	cd build/asan && $(SAN_ENV) LD_PRELOAD="$(ASAN_RT)" PYTHONPATH=pkg \
+	cd build/asan && $(SAN_ENV) LD_PRELOAD="$(ASAN_RT)" PYTHONPATH=$(abspath build/asan/pkg) \
 	  ../../$(VPY) -m pytest -p no:cacheprovider -q -x ../../tests/python \
 	  -k "not reproduce and not studies and not sweep"
 
