@@ -95,7 +95,7 @@ build/asan/.configured: CMakeLists.txt $(VENV)/.deps | system-deps
 	touch $@
 
 # Not part of `make test`: the randomized robustness program at a million cases and a random
-# seed (about 25 min on 2 cores); a failure prints the --case-seed that reruns it.
+# seed (about 40 min on one core); a failure prints the --case-seed that reruns it.
 SOAK_CASES ?= 1000000
 soak: build/cpp/.configured
 	cmake --build build/cpp -j $(JOBS) --target neurocore_robustness

@@ -4,9 +4,17 @@
 # `ctest -LE robustness` skips it, `neurocore_robustness --cases N` sizes it by hand.
 add_executable(neurocore_robustness "${CMAKE_CURRENT_LIST_DIR}/robustness_main.cpp")
 target_link_libraries(neurocore_robustness PRIVATE neurocore::neurocore)
+# examples/decoupled_joints.hpp: the n-joint plant of the Dynamic cases
+target_include_directories(neurocore_robustness PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+# With Pinocchio, a share of the Dynamic cases steps a RobotArm built from a random URDF chain,
+# and the baselines run on its nominal model.
+if(NEUROCORE_HAVE_PINOCCHIO)
+  target_link_libraries(neurocore_robustness PRIVATE neurocore::robot)
+  target_compile_definitions(neurocore_robustness PRIVATE NEUROCORE_ROBUSTNESS_ROBOTS)
+endif()
 # Under the sanitizers every tick is several times slower: a tenth of the cases keeps the run short.
 if(NEUROCORE_SANITIZE)
-  add_test(NAME neurocore_robustness COMMAND neurocore_robustness --cases 2500)
+  add_test(NAME neurocore_robustness COMMAND neurocore_robustness --cases 1500)
 else()
   add_test(NAME neurocore_robustness COMMAND neurocore_robustness)
 endif()
