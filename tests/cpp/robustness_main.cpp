@@ -101,12 +101,12 @@ std::string random_chain_urdf(Rng& rng, int n) {
     const double izz = uniform(rng, 1e-3, 0.2);
     u += "<link name='" + link + "'><inertial><origin xyz='0 0 " + std::to_string(len / 2) +
          "'/><mass value='" + std::to_string(m) + "'/><inertia ixx='" + std::to_string(ixx) +
-         "' ixy='0' ixz='0' iyy='" + std::to_string(iyy) + "' iyz='0' izz='" +
-         std::to_string(izz) + "'/></inertial></link>";
+         "' ixy='0' ixz='0' iyy='" + std::to_string(iyy) + "' iyz='0' izz='" + std::to_string(izz) +
+         "'/></inertial></link>";
     u += "<joint name='j" + std::to_string(i) + "' type='revolute'><parent link='" +
-         (i == 1 ? std::string("base") : "l" + std::to_string(i - 1)) + "'/><child link='" +
-         link + "'/><origin xyz='0 0 " + std::to_string(i == 1 ? 0.1 : len) +
-         "'/><axis xyz='" + axes[rng() % 3] + "'/><limit lower='-3' upper='3' effort='" +
+         (i == 1 ? std::string("base") : "l" + std::to_string(i - 1)) + "'/><child link='" + link +
+         "'/><origin xyz='0 0 " + std::to_string(i == 1 ? 0.1 : len) + "'/><axis xyz='" +
+         axes[rng() % 3] + "'/><limit lower='-3' upper='3' effort='" +
          std::to_string(uniform(rng, 5.0, 200.0)) + "' velocity='3'/></joint>";
   }
   return u + "</robot>";
@@ -190,9 +190,9 @@ std::unique_ptr<ControllerT<N>> random_controller(Rng& rng, const SafetyConfigT<
     c.Lambda = uniform_n<N>(rng, n, 0.5, 20.0);
     c.k = uniform_n<N>(rng, n, 0.0, 50.0);
     const Eigen::Index p = model->parameter_count();
-    c.Gamma = chance(rng, 0.2) ? Eigen::MatrixXd::Zero(p, p)
-                               : Eigen::MatrixXd(uniform(rng, 0.0, 5.0) *
-                                                 Eigen::MatrixXd::Identity(p, p));
+    c.Gamma = chance(rng, 0.2)
+                  ? Eigen::MatrixXd::Zero(p, p)
+                  : Eigen::MatrixXd(uniform(rng, 0.0, 5.0) * Eigen::MatrixXd::Identity(p, p));
     if (chance(rng, 0.5)) {  // a projection box around the model's parameters
       const Eigen::VectorXd margin = model->parameters().cwiseAbs().array() + 0.1;
       c.theta_min = model->parameters() - uniform(rng, 0.0, 2.0) * margin;
@@ -319,7 +319,8 @@ Case<2> two_link_case(Rng& rng) {
   c.stable = chance(rng, 0.1);
   ArmParams arm_params = random_arm(rng);
   c.safety = random_safety<2>(rng, 2);
-  const TwoLinkNominalModel model = TwoLinkNominalModel::with_errors(arm_params, random_errors(rng));
+  const TwoLinkNominalModel model =
+      TwoLinkNominalModel::with_errors(arm_params, random_errors(rng));
   c.controller = random_controller<2>(rng, c.safety, &model, c.controller_kind);
   c.reference = random_reference<2>(rng, 2);
   c.dt = kDts[rng() % 4];
@@ -500,8 +501,8 @@ void run_case(Case<N>& c, std::uint64_t case_seed, std::int64_t index, Rng& rng,
     ++tally.failures;
     if (tally.messages.size() < 20)
       tally.messages.push_back("case " + std::to_string(index) + " (--case-seed " +
-                               std::to_string(case_seed) + ", " + kPlantNames[c.plant_kind] +
-                               ", " + std::to_string(n) + " joints, " +
+                               std::to_string(case_seed) + ", " + kPlantNames[c.plant_kind] + ", " +
+                               std::to_string(n) + " joints, " +
                                kControllerNames[c.controller_kind] + "): " + what);
   };
   if (c.stable && !(worst_error <= kStableBound))
