@@ -61,7 +61,7 @@ from neurocore.replicates import replicate_seeds, replicates
 from neurocore.results import SimResult, simulate
 from neurocore.scenario import Scenario
 from neurocore.status import Status, status_counts, status_names
-from neurocore.sweeps import SweepError, SweepItem, SweepResult, sweep
+from neurocore.sweeps import SweepError, SweepItem, SweepResult, scenario_grid, sweep
 from neurocore.uncertainty import perturbed_arm
 
 _ROBOT_NAMES = ("RobotArm", "RobotArmConfig", "RobotState")
@@ -109,6 +109,7 @@ __all__ = [
     "SafetyConfig",
     "SampledReference",
     "Scenario",
+    "scenario_grid",
     "SimConfig",
     "SimLog",
     "SimResult",

@@ -55,6 +55,12 @@ def _simulation_scenario(args):
     # options left out keep Scenario.paper()'s defaults
     given = {name: getattr(args, name) for name in ("duration", "k", "delta", "settle_time")
              if getattr(args, name) is not None}
+    errors = {name: getattr(args, name) for name in ("mass_scale", "friction_scale")
+              if getattr(args, name) is not None}
+    if args.payload_unknown:
+        errors["payload_known"] = False
+    if errors:  # left out: the exact model, ModelErrors()
+        given["model_errors"] = _core.ModelErrors(**errors)
     return Scenario.paper(args.controller, log_every=args.log_every,
                           learning=not args.no_learning, structure=args.structure, **given)
 
@@ -171,6 +177,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--k", type=float, help="sliding-mode gain k (hybrid kinds)")
     p.add_argument("--delta", type=float, help="boundary-layer width delta (hybrid kinds)")
     p.add_argument("--no-learning", action="store_true", help="freeze W at W(0)")
+    errors = _core.ModelErrors()
+    p.add_argument("--mass-scale", type=float,
+                   help="the nominal model's link masses and inertias x this (model-based kinds; "
+                        f"default {errors.mass_scale:g})")
+    p.add_argument("--payload-unknown", action="store_true",
+                   help="the nominal model leaves out the tip payload (model-based kinds)")
+    p.add_argument("--friction-scale", type=float,
+                   help="the nominal model's friction x this, 0: unknown (model-based kinds; "
+                        f"default {errors.friction_scale:g})")
     p.add_argument("--structure", default=paper["structure"].default,
                    choices=tuple(_core.IdentifierStructure.__members__))
     p.add_argument("--settle-time", type=float,

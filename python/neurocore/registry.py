@@ -5,18 +5,16 @@ Two levels:
 
 - :data:`CONTROLLER_TYPES`: each bound controller, by the ``type`` key a scenario file gives it
   (``[controller] type = "pd"``): its config class and its controller class (names of
-  ``neurocore._core``), and whether the paper's setup runs an identifier beside it
-  (``observes``: a controller without an identifier of its own).
+  ``neurocore._core``), whether the paper's setup runs an identifier beside it (``observes``: a
+  controller without an identifier of its own), and whether it is built from a nominal model of
+  the arm (``model_based``: ``controller(config, model)``, the model the scenario's arm with its
+  ``model_errors``, :func:`neurocore.scenario.nominal_model_of`).
 - :data:`KINDS`: the named setups of :meth:`neurocore.Scenario.paper` (``"pd"``, ``"hybrid"``,
-  ``"sliding"``, ``"sign"``): a controller type and what the kind changes from that type's
-  defaults.
+  ``"sliding"``, ``"sign"``, and the model-based baselines ``"pd_gravity"``,
+  ``"computed_torque"``, ``"slotine_li"`` of docs/baselines.md): a controller type and what the
+  kind changes from that type's defaults.
 
 Adding a controller is one entry in each (docs/adding.md).
-
-The model-based baselines (:data:`MODEL_BASED`: PD + gravity, computed torque, Slotine-Li,
-docs/baselines.md) are bound controllers too, but built from a config *and* a nominal model, which
-a Scenario does not describe yet: they are listed here, outside CONTROLLER_TYPES and the TOML and
-command-line choices, until it does.
 """
 
 from __future__ import annotations
@@ -33,13 +31,16 @@ __all__ = ["CONTROLLER_TYPES", "ControllerKind", "ControllerName", "ControllerTy
 @dataclass(frozen=True)
 class ControllerType:
     """One bound controller: ``config`` and ``controller`` are class names in the module that
-    holds the arm's classes; ``observes``: the paper's setup runs the identifier beside it."""
+    holds the arm's classes; ``observes``: the paper's setup runs the identifier beside it;
+    ``model_based``: the controller is built from (config, nominal model)."""
 
     key: str
     config: str
     controller: str
     observes: bool = False
     summary: str = ""
+    #: built as ``controller(config, model)`` from a nominal model of the arm
+    model_based: bool = False
 
 
 @dataclass(frozen=True)
@@ -60,22 +61,23 @@ CONTROLLER_TYPES: Dict[str, ControllerType] = {
         ControllerType("hybrid", "HybridConfig", "HybridController",
                        summary="u1 + u2: direct linearization on the DNN identifier plus "
                                "sliding mode, eqs. (26)-(35)"),
-    )
-}
-
-
-#: The bound controllers built from (config, nominal model): ``controller(config, model)``, the
-#: model a ``NominalModel`` (a URDF robot's ``RobotNominalModel``) or ``TwoLinkNominalModel``.
-MODEL_BASED: Dict[str, ControllerType] = {
-    t.key: t for t in (
-        ControllerType("pd_gravity", "PDGravityConfig", "PDGravityController",
+        # the model-based baselines: controller(config, model), the model a NominalModel (a URDF
+        # robot's RobotNominalModel) or TwoLinkNominalModel
+        ControllerType("pd_gravity", "PDGravityConfig", "PDGravityController", model_based=True,
                        summary="tau = -kp e - kd e' + g_hat(q)"),
         ControllerType("computed_torque", "ComputedTorqueConfig", "ComputedTorqueController",
+                       model_based=True,
                        summary="tau = M_hat (q*'' - kd e' - kp e) + C_hat q' + g_hat + F_hat"),
-        ControllerType("slotine_li", "SlotineLiConfig", "SlotineLiController",
+        ControllerType("slotine_li", "SlotineLiConfig", "SlotineLiController", model_based=True,
                        summary="tau = Y theta_hat - k s, theta_hat' = -Gamma Y^T s"),
     )
 }
+
+#: The model-based entries of CONTROLLER_TYPES (a view, kept for the code that asks for them).
+MODEL_BASED: Dict[str, ControllerType] = {
+    key: t for key, t in CONTROLLER_TYPES.items() if t.model_based
+}
+
 
 def _sliding(config) -> None:
     config.neural_term = False
@@ -87,7 +89,8 @@ def _sign(config) -> None:
 
 #: The names of :data:`KINDS`, as a type: mypy and editors catch a misspelt one before the run
 #: does (a test keeps it equal to the table).
-ControllerName = Literal["pd", "hybrid", "sliding", "sign"]
+ControllerName = Literal["pd", "hybrid", "sliding", "sign", "pd_gravity", "computed_torque",
+                         "slotine_li"]
 
 KINDS: Dict[str, ControllerKind] = {
     k.name: k for k in (
@@ -97,6 +100,12 @@ KINDS: Dict[str, ControllerKind] = {
         ControllerKind("sliding", "hybrid", "the hybrid without the neural term (sliding mode "
                        "alone)", _sliding),
         ControllerKind("sign", "hybrid", "the hybrid with the pure sign law of eq. (34)", _sign),
+        ControllerKind("pd_gravity", "pd_gravity", "PD + gravity compensation from the nominal "
+                       "model (docs/baselines.md)"),
+        ControllerKind("computed_torque", "computed_torque", "computed torque on the nominal "
+                       "model (docs/baselines.md)"),
+        ControllerKind("slotine_li", "slotine_li", "Slotine-Li adaptive control from the "
+                       "nominal model, Gamma = I (docs/baselines.md)"),
     )
 }
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import copy
 import dataclasses
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal, Optional, Sequence, Union
@@ -13,7 +14,8 @@ import numpy as np
 from neurocore import _core, registry
 from neurocore.registry import ControllerName
 
-ControllerConfig = Union[_core.PDConfig, _core.HybridConfig]
+ControllerConfig = Union[_core.PDConfig, _core.HybridConfig, _core.PDGravityConfig,
+                         _core.ComputedTorqueConfig, _core.SlotineLiConfig]
 
 #: The controller kinds of :meth:`Scenario.paper` (neurocore.registry.KINDS); ControllerName is
 #: their type.
@@ -26,7 +28,7 @@ StructureName = Literal["parallel", "series_parallel"]
 SIM_FIELDS = tuple(k for k in _core.SimConfig().__getstate__() if k != "n_joints")
 
 # the fields holding a bound config (mutable): a Scenario keeps copies of its own
-_CONFIG_FIELDS = ("controller", "arm", "observer", "sim")
+_CONFIG_FIELDS = ("controller", "arm", "observer", "sim", "model_errors")
 
 
 #: the paper's settle time [s]: its tracking metrics are taken over t >= 5 s of a 20 s run
@@ -46,6 +48,23 @@ def plant_of(arm):
     any other neurocore.Plant; each run steps a workspace of its own). The one place that looks
     at the arm's type: every other part of a scenario is the same for any joint count."""
     return _core.TwoLinkArm(arm) if isinstance(arm, _core.ArmParams) else copy.copy(arm)
+
+
+def nominal_model_of(arm, errors: Optional[_core.ModelErrors] = None):
+    """What a model-based controller believes about ``arm`` (docs/baselines.md): the arm's own
+    model with ``errors`` (default: none) applied. ArmParams: a TwoLinkNominalModel (closed form,
+    p = 9); a RobotArm: its RobotNominalModel (Pinocchio, p = 12 n). Any other plant (a MujocoArm,
+    a Python Plant) has no nominal model here: ValueError naming its type. Beside plant_of, the
+    one other place that looks at the arm's type."""
+    errors = _core.ModelErrors() if errors is None else errors
+    if isinstance(arm, _core.ArmParams):
+        return _core.TwoLinkNominalModel.with_errors(arm, errors)
+    robot = sys.modules.get("neurocore._robot")  # loaded when there is a RobotArm, not loaded here
+    if robot is not None and isinstance(arm, robot.RobotArm):
+        return robot.RobotNominalModel.of(arm, errors)
+    raise ValueError(f"a {type(arm).__name__} has no nominal model: the model-based "
+                     "controllers run on the paper's arm (ArmParams) or a RobotArm (URDF, "
+                     "Pinocchio)")
 
 
 @dataclass(repr=False)
@@ -79,6 +98,10 @@ class Scenario:
     #: (SETTLE_TIME), or half of a run shorter than 10 s (SETTLE_FRACTION of sim.duration),
     #: so that a short run has samples to measure; the number is fixed at construction
     settle_time: Optional[float] = None
+    #: what the controller's nominal model gets wrong about the arm (the model-based kinds,
+    #: docs/baselines.md); the default is the exact model. The other kinds have no nominal
+    #: model: it changes nothing in their runs (so one value can be given to every kind)
+    model_errors: _core.ModelErrors = field(default_factory=_core.ModelErrors)
 
     def __post_init__(self) -> None:
         if self.settle_time is None and isinstance(self.sim, _core.SimConfig):
@@ -116,6 +139,9 @@ class Scenario:
         if self.observer is not None:
             check(self.observer, (_core.IdentifierConfig,), "observer", "an", " or None")
         check(self.sim, (_core.SimConfig,), "sim")
+        if not isinstance(self.model_errors, _core.ModelErrors):
+            raise TypeError("Scenario.model_errors must be a ModelErrors, got "
+                            f"{type(self.model_errors).__name__}")
         if isinstance(self.settle_time, bool) or not isinstance(
                 self.settle_time, (int, float, np.integer, np.floating)):
             raise TypeError(f"Scenario.settle_time must be a number of seconds, got "
@@ -127,7 +153,12 @@ class Scenario:
         # fail now, not when the run starts
         self.sim.validate()
         getattr(self.arm, "validate", lambda: None)()  # ArmParams; a RobotArm was on loading
-        self.controller.validate()
+        self.model_errors.validate()
+        ctype = registry.type_of(self.controller)
+        if ctype.model_based:  # built here once: checks the arm and the config against the model
+            self._controller(ctype)
+        else:
+            self.controller.validate()
         if self.observer is not None:
             self.observer.validate()
 
@@ -139,7 +170,8 @@ class Scenario:
         return (f"Scenario(name={self.name!r}, controller={compact_repr(self.controller)}, "
                 f"arm={arm}, reference={self.reference!r}, "
                 f"observer={observer}, sim={compact_repr(self.sim)}, "
-                f"settle_time={self.settle_time!r})")
+                f"settle_time={self.settle_time!r}, "
+                f"model_errors={compact_repr(self.model_errors)})")
 
     # copies never share a config, and never judge: a scenario changed after construction
     # copies as it is (simulate() and unpickling check it)
@@ -155,6 +187,8 @@ class Scenario:
 
     def __setstate__(self, state) -> None:
         self.__dict__.update(state)
+        # a pickle from before the field: its controller had no model, the exact one is right
+        self.__dict__.setdefault("model_errors", _core.ModelErrors())
         self._check()  # unpickling validates like construction does
 
     @classmethod
@@ -179,7 +213,11 @@ class Scenario:
         ``"pd"``: the PD baseline of eq. (36) with the identifier observing on the side (the
         identification experiment, Figs. 2-5); ``"hybrid"``: u1 + u2 with the boundary layer
         (Figs. 6-8); ``"sliding"``: hybrid without the neural term; ``"sign"``: hybrid with the
-        pure sign law of eq. (34). ``k``/``delta`` set the sliding-mode gain and boundary
+        pure sign law of eq. (34); ``"pd_gravity"``, ``"computed_torque"``, ``"slotine_li"``: the
+        model-based baselines of docs/baselines.md with their configs' defaults (Slotine-Li's
+        Gamma the identity of the model's p x p: p = 9 for the two-link arm, 12 n for a robot),
+        on the nominal model ``model_errors=`` describes (a :class:`ModelErrors`; default the
+        exact model). ``k``/``delta`` set the sliding-mode gain and boundary
         layer, ``learning=False`` freezes W at W(0), ``structure`` is ``"parallel"`` or
         ``"series_parallel"``, or the :class:`IdentifierStructure` member of that name.
         The kind may be given by keyword too (``controller="pd"``); ``controller=`` a config
@@ -245,8 +283,15 @@ class Scenario:
         given_config = dict(safety=safety)
         if "identifier" in fields_of:
             given_config.update(identifier=identifier, learning=learning)
+        elif ctype.model_based and not learning:  # no identifier to freeze
+            raise ValueError(f"learning applies to the kinds with an identifier, not to {kind!r} "
+                             "(a Slotine-Li run stops adapting with Gamma = 0)")
         elif not learning:
             identifier.K_bar = np.zeros((n, n))
+        if "Gamma" in fields_of:  # p x p, p the arm's model's parameter count
+            p = _model_for(ctype, arm if arm is not None else _core.ArmParams(),
+                           _core.ModelErrors()).parameter_count
+            given_config["Gamma"] = np.eye(p)
         config: ControllerConfig = config_cls(n, **given_config)
         if k is not None:
             config.k = k
@@ -254,7 +299,8 @@ class Scenario:
             config.delta = delta
         if entry.preset is not None:
             entry.preset(config)
-        config.validate()
+        if not ctype.model_based:  # a model-based one is checked against its model by cls()
+            config.validate()
         observer = identifier if ctype.observes else None
         given = dict(duration=duration, q0=q0, qd0=qd0)
         sim = {name: value for name, value in given.items() if value is not None}
@@ -299,6 +345,22 @@ class Scenario:
         """Fresh C++ objects: (SimConfig, arm, controller, reference, observer or None), where
         arm is a TwoLinkArm, or for a RobotArm scenario a copy of the robot (each run steps a
         workspace of its own, so runs of one scenario may go at once)."""
-        controller = getattr(_core, registry.type_of(self.controller).controller)(self.controller)
+        controller = self._controller(registry.type_of(self.controller))
         observer = _core.DnnIdentifier(self.observer) if self.observer is not None else None
         return (copy.copy(self.sim), plant_of(self.arm), controller, self.reference, observer)
+
+    def _controller(self, ctype: registry.ControllerType):
+        """The controller of the config, model-based ones on the arm's nominal model."""
+        cls = getattr(_core, ctype.controller)
+        if not ctype.model_based:
+            return cls(self.controller)
+        return cls(self.controller, _model_for(ctype, self.arm, self.model_errors))
+
+
+def _model_for(ctype: registry.ControllerType, arm, errors):
+    """nominal_model_of, its error naming the controller kind that needs the model."""
+    try:
+        return nominal_model_of(arm, errors)
+    except ValueError as err:
+        raise ValueError(f"Scenario.controller: {ctype.key!r} is a model-based controller and "
+                         f"{err}") from None

@@ -6,7 +6,9 @@ The format (one table per Scenario field; keys left out keep their defaults)::
     settle_time = 5.0
 
     [controller]
-    type = "hybrid"            # or "pd"; the other keys are HybridConfig's / PDConfig's fields
+    type = "hybrid"            # a key of registry.CONTROLLER_TYPES ("pd", "pd_gravity",
+                               # "computed_torque", "slotine_li"); the other keys are the
+                               # fields of its config (HybridConfig, PDConfig, ...)
     k = 20.0
     switching = "boundary_layer"
     [controller.identifier]    # IdentifierConfig; matrices are arrays of rows
@@ -28,6 +30,10 @@ The format (one table per Scenario field; keys left out keep their defaults)::
     seed = 7
     [sim.disturbance]          # Disturbance: sine_frequency in rad/s, random_bandwidth in Hz
     constant = [1.0, 0.0]
+
+    [model_errors]             # ModelErrors: what a model-based controller's nominal model
+    mass_scale = 1.2           # gets wrong (mass_scale, payload_known, friction_scale)
+    payload_known = false
 
 A key that is no field is refused with its place (``unknown key 'controller.kk'``), an enum
 name that is no member likewise; a value of the wrong type is refused by the config type,
@@ -89,7 +95,7 @@ REFERENCE_KINDS = {
     "sampled": ("SampledReference", {"t": "times", "q": "values"}),
 }
 #: the scenario tables that hold one config, and its type name
-_CONFIG_TYPES = {"observer": "IdentifierConfig", "sim": "SimConfig"}
+_CONFIG_TYPES = {"observer": "IdentifierConfig", "sim": "SimConfig", "model_errors": "ModelErrors"}
 #: the keys of an [arm] table that name a robot rather than a RobotArmConfig field
 ROBOT_KEYS = ("robot", "urdf", "mjcf")
 _BOUND_MODULES = ("neurocore._core", "neurocore._robot")
@@ -307,6 +313,7 @@ def scenario_to_dict(scenario) -> Dict[str, Any]:
     if scenario.observer is not None:
         out["observer"] = config_to_dict(scenario.observer)
     out["sim"] = config_to_dict(scenario.sim)
+    out["model_errors"] = config_to_dict(scenario.model_errors)
     return out
 
 
@@ -336,7 +343,8 @@ def scenario_from_dict(data: Dict[str, Any], base: Optional[Path] = None):
                                                 "controller", n)
     for key, name in _CONFIG_TYPES.items():
         if key in data:
-            fields[key] = config_from_dict(getattr(_core, name), data[key], key, n)
+            fields[key] = config_from_dict(getattr(_core, name), data[key], key,
+                                           n if key != "model_errors" else None)
     if "reference" in data:
         fields["reference"] = reference_from_dict(data["reference"], n=2 if n is None else n)
     if n is not None:  # tables left out: the defaults, sized by the robot

@@ -8,13 +8,17 @@ metrics (or whole results) come back the same way.
 
 from __future__ import annotations
 
+import copy
+import dataclasses
 import enum
+import itertools
 import os
 import sys
 import time
 from concurrent.futures import Executor, ThreadPoolExecutor, as_completed
 from dataclasses import dataclass, fields
-from typing import Callable, Dict, Iterable, Iterator, List, Optional, Sequence, overload
+from typing import (Any, Callable, Dict, Iterable, Iterator, List, Mapping, Optional, Sequence,
+                    Union, overload)
 
 import numpy as np
 
@@ -152,13 +156,72 @@ def scenario_parameters(scenario: Scenario) -> Dict[str, object]:
             values["controller"] = {"type": type(v).__name__, **_config_fields(v)}
         elif f.name == "arm" and isinstance(v, _core.Plant):  # a RobotArm
             values["arm"] = {"robot": v.name, **_config_fields(v.config)}
-        elif f.name in ("arm", "observer", "sim"):
+        elif f.name in ("arm", "observer", "sim", "model_errors"):
             values[f.name] = _config_fields(v) if v is not None else None
         elif f.name == "reference":
             values["reference"] = repr(v)
         else:
             values[f.name] = v
     return flatten(values)
+
+
+def scenario_grid(base: Scenario, values: Mapping[str, Sequence[Any]]) -> List[Scenario]:
+    """``base`` with every combination of ``values`` (the last key varying fastest, as in
+    :func:`itertools.product`). A key is a parameter's dotted name, as the columns of
+    :meth:`SweepResult.to_dataframe` give it: ``"controller.kp"``, ``"controller.safety.
+    torque_limit"``, ``"model_errors.mass_scale"``, ``"arm.m_load"``, ``"sim.seed"``,
+    ``"settle_time"``; its values are whole field values (a vector field takes vectors). Each
+    scenario is checked as it is built: a bad value raises ValueError/TypeError naming its key."""
+    if not isinstance(base, Scenario):
+        raise TypeError(f"base must be a Scenario, got {type(base).__name__}")
+    if not isinstance(values, Mapping):
+        raise TypeError(f"values must be a dict of parameter name -> values, got "
+                        f"{type(values).__name__}")
+    keys = list(values)
+    for key in keys:
+        if not isinstance(key, str):
+            raise TypeError(f"a parameter name must be a string, got {key!r}")
+        if isinstance(values[key], (str, bytes)) or not isinstance(values[key], Iterable):
+            raise TypeError(f"{key}: expected a sequence of values, got {values[key]!r}")
+    out = []
+    for combination in itertools.product(*(list(values[key]) for key in keys)):
+        scenario = base
+        for key, value in zip(keys, combination):
+            scenario = _with_parameter(scenario, key, value)
+        out.append(scenario)
+    return out
+
+
+def _with_parameter(scenario: Scenario, key: str, value) -> Scenario:
+    top, *path = key.split(".")
+    names = [f.name for f in fields(scenario)]
+    if top not in names:
+        raise ValueError(f"{key}: {top!r} is no Scenario field ({', '.join(names)})")
+    try:
+        if path:
+            holder = getattr(scenario, top)
+            if not is_value_type(holder):  # a robot: its parameters live in its URDF and config
+                raise ValueError(f"Scenario.{top} is a {type(holder).__name__}, whose "
+                                 "parameters a sweep cannot set: build a scenario for each")
+            value = _set_path(copy.copy(holder), path, key, value)
+        return dataclasses.replace(scenario, **{top: value})
+    except (TypeError, ValueError) as err:
+        raise type(err)(f"{key}: {err}") from None
+
+
+def _set_path(holder, path: List[str], key: str, value):
+    """``holder`` with the field at ``path`` set; nested configs are values: each level is got,
+    changed and set back."""
+    name, *rest = path
+    if name not in holder.__getstate__() or name == "n_joints":
+        raise ValueError(f"{type(holder).__name__} has no field {name!r}")
+    if rest:
+        child = getattr(holder, name)
+        if not is_value_type(child):
+            raise ValueError(f"{type(holder).__name__}.{name} has no fields")
+        value = _set_path(child, rest, key, value)
+    setattr(holder, name, value)
+    return holder
 
 
 def _run_batch(scenarios: List[Scenario], keep: str, measure: Optional[Measure]) -> List[tuple]:
@@ -179,8 +242,8 @@ def _run_batch(scenarios: List[Scenario], keep: str, measure: Optional[Measure])
 
 
 def sweep(
-    scenarios: Iterable[Scenario],
-    executor: Optional[Executor] = None,
+    scenarios: Union[Iterable[Scenario], Scenario],
+    executor: Union[Executor, Mapping[str, Sequence[Any]], None] = None,
     keep: str = "metrics",
     progress: Optional[bool] = None,
     *,
@@ -189,6 +252,11 @@ def sweep(
     on_error: str = "raise",
 ) -> SweepResult:
     """Run every scenario; results in input order, each with its scenario, seed and metrics.
+
+    ``sweep(base, values)``, a Scenario and a dict of parameter values (``{"model_errors.
+    mass_scale": [0.8, 1.0, 1.2]}``), runs :func:`scenario_grid(base, values) <scenario_grid>`
+    on the default thread pool; with an executor: ``sweep(scenario_grid(base, values),
+    executor)``.
 
     ``executor``: any :class:`concurrent.futures.Executor`; default a thread pool over every
     core, shut down afterwards (an executor passed in is left running). ``keep="results"``
@@ -215,6 +283,11 @@ def sweep(
     - a Dask ``Client.get_executor()``: its pending and running futures are cancelled on the
       cluster, which stops a task's process only as the cluster does (the workers stay up).
     """
+    if isinstance(scenarios, Scenario):
+        if not isinstance(executor, Mapping):
+            raise TypeError("sweep(base, values): a base Scenario needs a dict of parameter "
+                            f"values second, got {type(executor).__name__}")
+        scenarios, executor = scenario_grid(scenarios, executor), None
     if keep not in KEEP:
         raise ValueError(f"keep must be 'metrics' or 'results', got {keep!r}")
     if on_error not in ON_ERROR:

@@ -42,7 +42,8 @@ SEED_BYTES = SEED_RESULT.read_bytes()
 
 #: the configs whose fields are fuzzed, and their fields
 CONFIGS = [nc.SimConfig, nc.HybridConfig, nc.PDConfig, nc.IdentifierConfig, nc.ArmParams,
-           nc.SafetyConfig, nc.Disturbance]
+           nc.SafetyConfig, nc.Disturbance, nc.ModelErrors, nc.PDGravityConfig,
+           nc.ComputedTorqueConfig, nc.SlotineLiConfig]
 FIELDS = {cls: sorted(cls().__getstate__()) for cls in CONFIGS}
 #: the fields a built config lets one assign (n_joints is given at construction only)
 SETTABLE = {cls: {name for name in FIELDS[cls] if getattr(cls, name).fset is not None}
@@ -134,10 +135,12 @@ def fuzz_solvers(fdp):
 
 TOML_VALUES = ("1", "-1", "0", "1e400", "-1e400", "nan", "inf", "true", '"x"', "[]", "[1, 2]",
                "[[1, 2], [3, 4]]", "[true, false]", '"../../x"', '"/tmp/x"', "{}", "1e-300",
-               "9999999999999999999999")
+               "9999999999999999999999", '"pd_gravity"', '"computed_torque"', '"slotine_li"')
 TOML_KEYS = ("name", "settle_time", "controller.k", "controller.delta", "controller.type",
              "sim.duration", "sim.dt", "sim.log_every", "sim.q0", "sim.seed", "sim.max_log_bytes",
-             "arm.m1", "arm.nu", "observer.eta_bar", "reference.kind", "reference.q", "unknown")
+             "arm.m1", "arm.nu", "observer.eta_bar", "reference.kind", "reference.q",
+             "model_errors.mass_scale", "model_errors.payload_known",
+             "model_errors.friction_scale", "controller.kp", "controller.Gamma", "unknown")
 
 
 def toml_text(fdp) -> str:
@@ -188,14 +191,16 @@ def fuzz_toml_cli(fdp):
     run_cli(argv)
 
 
-CLI_VALUES = ("0", "-1", "nan", "inf", "1e300", "x", "", "0.01", "2", "True", "../x", "/")
+CLI_VALUES = ("0", "-1", "nan", "inf", "1e300", "x", "", "0.01", "2", "True", "../x", "/",
+              "pd_gravity", "computed_torque", "slotine_li")
 
 
 def fuzz_cli_options(fdp):
     argv = ["simulate", "--duration", "0.01"]
     for _ in range(fdp.ConsumeIntInRange(0, 3)):
         option = ("--duration", "--k", "--delta", "--settle-time", "--log-every",
-                  "--controller", "--structure")[fdp.ConsumeIntInRange(0, 6)]
+                  "--controller", "--structure", "--mass-scale",
+                  "--friction-scale")[fdp.ConsumeIntInRange(0, 8)]
         value = CLI_VALUES[fdp.ConsumeIntInRange(0, len(CLI_VALUES) - 1)]
         if option == "--duration" and value not in ("0", "-1", "nan", "x", ""):
             value = "0.01"  # bounded time per input

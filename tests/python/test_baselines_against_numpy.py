@@ -243,7 +243,9 @@ def test_the_docs_example_runs_and_adaptation_pays_under_model_error(capsys):
     from pathlib import Path
 
     page = (Path(__file__).resolve().parents[2] / "docs" / "baselines.md").read_text()
-    code = page.split("```python\n", 1)[1].split("```", 1)[0]
+    # the page's second example: the low-level one (the first is the Scenario kinds')
+    code = page.split("## The controllers themselves", 1)[1].split("```python\n", 1)[1] \
+        .split("```", 1)[0]
     namespace = {}
     exec(compile(code, "docs/baselines.md", "exec"), namespace)
     assert capsys.readouterr().out == "True\n"

@@ -339,13 +339,11 @@ def test_registry_names_every_bound_controller():
 
     bound = {name for name, cls in vars(_core).items() if isinstance(cls, type)
              and issubclass(cls, _core.Controller) and cls is not _core.Controller}
-    # the model-based baselines are listed apart: a Scenario does not build their models yet
-    assert bound == {t.controller for t in registry.CONTROLLER_TYPES.values()} | {
-        t.controller for t in registry.MODEL_BASED.values()}
-    assert not set(registry.MODEL_BASED) & set(registry.CONTROLLER_TYPES)
-    for t in registry.MODEL_BASED.values():
-        assert t.config == t.controller.replace("Controller", "Config")
-        assert getattr(_core, t.config)(3).n_joints == 3
+    assert bound == {t.controller for t in registry.CONTROLLER_TYPES.values()}
+    # the model-based ones (built on a nominal model) are the view MODEL_BASED
+    assert registry.MODEL_BASED == {k: t for k, t in registry.CONTROLLER_TYPES.items()
+                                    if t.model_based}
+    assert set(registry.MODEL_BASED) == {"pd_gravity", "computed_torque", "slotine_li"}
     for t in registry.CONTROLLER_TYPES.values():
         assert t.config == t.controller.replace("Controller", "Config")
         for n in (2, 3):

@@ -38,7 +38,9 @@ def everything_changed() -> nc.Scenario:
                        disturbance=disturbance, seed=2**63 + 5, max_log_bytes=2**30)
     reference = nc.SampledReference([0.0, 0.5, 1.0], [[0.0, 0.0], [0.5, 0.1], [0.0, 0.2]])
     return nc.Scenario(name="everything", controller=controller, arm=arm, reference=reference,
-                       observer=observer, sim=sim, settle_time=0.1)
+                       observer=observer, sim=sim, settle_time=0.1,
+                       model_errors=nc.ModelErrors(mass_scale=1.3, payload_known=False,
+                                                   friction_scale=0.0))
 
 
 def leaves(data, prefix=""):
@@ -61,7 +63,7 @@ def test_the_everything_scenario_changes_every_field():
         return sum(count(v) if scenario_toml.is_value_type(v) else 1
                    for k, v in config.__getstate__().items() if k != "n_joints")  # the arm's
     fields = (2 + 1 + count(s.controller) + count(s.arm) + 3 + count(s.observer)
-              + count(s.sim))
+              + count(s.sim) + count(s.model_errors))
     assert len(changed) == fields
 
 
