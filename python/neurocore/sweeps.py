@@ -168,10 +168,12 @@ def scenario_parameters(scenario: Scenario) -> Dict[str, object]:
 def scenario_grid(base: Scenario, values: Mapping[str, Sequence[Any]]) -> List[Scenario]:
     """``base`` with every combination of ``values`` (the last key varying fastest, as in
     :func:`itertools.product`). A key is a parameter's dotted name, as the columns of
-    :meth:`SweepResult.to_dataframe` give it: ``"controller.kp"``, ``"controller.safety.
-    torque_limit"``, ``"model_errors.mass_scale"``, ``"arm.m_load"``, ``"sim.seed"``,
-    ``"settle_time"``; its values are whole field values (a vector field takes vectors). Each
-    scenario is checked as it is built: a bad value raises ValueError/TypeError naming its key."""
+    :meth:`SweepResult.to_dataframe` give it: ``"controller.kp"``,
+    ``"controller.safety.torque_limit"``, ``"model_errors.mass_scale"``, ``"arm.m_load"``,
+    ``"sim.seed"``, ``"settle_time"``; its values are whole field values (a vector field takes
+    vectors). Each scenario is checked as it is built: a bad value raises ValueError or
+    TypeError naming its key; a robot's parameters (a RobotArm's) are refused: build a scenario
+    for each robot."""
     if not isinstance(base, Scenario):
         raise TypeError(f"base must be a Scenario, got {type(base).__name__}")
     if not isinstance(values, Mapping):
