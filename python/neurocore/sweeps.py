@@ -245,20 +245,20 @@ def _run_batch(scenarios: List[Scenario], keep: str, measure: Optional[Measure])
 
 def sweep(
     scenarios: Union[Iterable[Scenario], Scenario],
-    executor: Union[Executor, Mapping[str, Sequence[Any]], None] = None,
+    executor: Optional[Executor] = None,
     keep: str = "metrics",
     progress: Optional[bool] = None,
     *,
+    grid: Optional[Mapping[str, Sequence[Any]]] = None,
     batch_size: Optional[int] = None,
     measure: Optional[Measure] = None,
     on_error: str = "raise",
 ) -> SweepResult:
     """Run every scenario; results in input order, each with its scenario, seed and metrics.
 
-    ``sweep(base, values)``, a Scenario and a dict of parameter values (``{"model_errors.
-    mass_scale": [0.8, 1.0, 1.2]}``), runs :func:`scenario_grid(base, values) <scenario_grid>`
-    on the default thread pool; with an executor: ``sweep(scenario_grid(base, values),
-    executor)``.
+    ``sweep(base, grid={"model_errors.mass_scale": [0.8, 1.0, 1.2]})``, one Scenario and a
+    dict of parameter values, runs :func:`scenario_grid(base, grid) <scenario_grid>` (every
+    combination, the last key varying fastest), on any executor like a list does.
 
     ``executor``: any :class:`concurrent.futures.Executor`; default a thread pool over every
     core, shut down afterwards (an executor passed in is left running). ``keep="results"``
@@ -285,11 +285,14 @@ def sweep(
     - a Dask ``Client.get_executor()``: its pending and running futures are cancelled on the
       cluster, which stops a task's process only as the cluster does (the workers stay up).
     """
-    if isinstance(scenarios, Scenario):
-        if not isinstance(executor, Mapping):
-            raise TypeError("sweep(base, values): a base Scenario needs a dict of parameter "
-                            f"values second, got {type(executor).__name__}")
-        scenarios, executor = scenario_grid(scenarios, executor), None
+    if grid is not None:
+        if not isinstance(scenarios, Scenario):
+            raise TypeError("sweep(base, grid=...): the base must be one Scenario, got "
+                            f"{type(scenarios).__name__}")
+        scenarios = scenario_grid(scenarios, grid)
+    elif isinstance(scenarios, Scenario):
+        raise TypeError("sweep() of one Scenario needs grid= (a dict of parameter values, "
+                        "sweep(base, grid={'controller.k': [10, 20]})); a list runs as it is")
     if keep not in KEEP:
         raise ValueError(f"keep must be 'metrics' or 'results', got {keep!r}")
     if on_error not in ON_ERROR:

@@ -96,7 +96,8 @@ def test_model_errors_leave_a_kind_without_a_model_as_it_was():
 def test_a_sweep_over_model_errors_is_the_scenarios_one_by_one():
     base = nc.Scenario.paper("computed_torque", duration=0.2)
     scales = [0.8, 1.0, 1.2]
-    swept = nc.sweep(base, {"model_errors.mass_scale": scales}, keep="results", progress=False)
+    swept = nc.sweep(base, grid={"model_errors.mass_scale": scales}, keep="results",
+                     progress=False)
     by_hand = [dataclasses.replace(base, model_errors=nc.ModelErrors(mass_scale=m))
                for m in scales]
     assert [item.scenario for item in swept] == by_hand
@@ -132,11 +133,6 @@ def test_a_grid_is_the_product_the_last_key_fastest():
 def test_a_bad_grid_names_its_key(values, error, message):
     with pytest.raises(error, match=message):
         nc.scenario_grid(nc.Scenario.paper("pd_gravity"), values)
-
-
-def test_sweep_of_a_base_needs_its_values():
-    with pytest.raises(TypeError, match="a base Scenario needs a dict of parameter values"):
-        nc.sweep(nc.Scenario.paper("pd_gravity"))
 
 
 @needs_data
@@ -264,3 +260,17 @@ def test_a_pickle_from_before_model_errors_loads_with_the_exact_model():
     old = object.__new__(nc.Scenario)
     old.__setstate__(state)
     assert old == s and old.model_errors == nc.ModelErrors()
+
+
+def test_a_grid_runs_on_an_executor_given_and_is_refused_without_one_base():
+    from concurrent.futures import ThreadPoolExecutor
+
+    base = nc.Scenario.paper("pd_gravity", duration=0.1)
+    grid = {"model_errors.mass_scale": [0.9, 1.1]}
+    with ThreadPoolExecutor(1) as pool:
+        on_pool = nc.sweep(base, pool, grid=grid, progress=False)
+    assert [item.scenario for item in on_pool] == nc.scenario_grid(base, grid)
+    with pytest.raises(TypeError, match="needs grid="):
+        nc.sweep(base, progress=False)
+    with pytest.raises(TypeError, match="the base must be one Scenario, got list"):
+        nc.sweep([base], grid=grid, progress=False)
