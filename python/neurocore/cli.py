@@ -20,7 +20,7 @@ from neurocore import scenario as _scenario
 from neurocore.report import atomic_output, check_output_folder, json_text, safe_file_name
 
 #: the names of the studies (neurocore.studies.STUDIES), for --help without importing them
-_STUDY_NAMES = ("noise", "payload", "gains", "animate", "robots")
+_STUDY_NAMES = ("noise", "payload", "gains", "animate", "robots", "benchmark")
 
 
 def _reproduce(args) -> int:
@@ -185,8 +185,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p.set_defaults(run=_simulate, parser=p)
 
-    p = sub.add_parser("study", help="noise, payload, gains, animate or robots study: figures "
-                       "and tables")
+    p = sub.add_parser("study", help="noise, payload, gains, animate, robots or benchmark study: "
+                       "figures and tables")
     p.add_argument("name", choices=(*study_names, "all"))
     p.add_argument("--out", default="out/studies", help="output folder (default: out/studies)")
     p.add_argument("--large", action="store_true", help="the bigger configuration (minutes)")

@@ -177,3 +177,35 @@ def test_the_docs_claims_table_is_what_reproduce_measures():
         cells = rows[v.claim]
         assert cells[2] == v.value_text, (v.claim, cells[2])
         assert cells[4] == cell[v.outcome], v.claim
+
+
+BENCHMARK = DOCS / "benchmark" / "summary.md"
+
+
+@pytest.mark.xfail("<!-- benchmark:" not in README.read_text(), strict=True,
+                   reason="the README has no benchmark block yet: the lead places the markers "
+                          "<!-- benchmark: ... --> and <!-- end benchmark -->")
+def test_the_readme_benchmark_block_is_the_benchmark_summary():
+    # `neurocore study benchmark` writes benchmark_summary.md; docs/benchmark/summary.md is its
+    # tracked copy, and the README shows it whole between the markers
+    from neurocore.studies import benchmark
+
+    readme = README.read_text()
+    shown = readme.split(benchmark.README_START, 1)[1].split("\n", 1)[1]
+    shown = shown.split(benchmark.README_END, 1)[0]
+    assert shown == BENCHMARK.read_text()
+
+
+def test_the_tracked_benchmark_summary_is_a_study_output():
+    # what the study writes, not typed: its machine and time lines, one table row per arm and
+    # condition, and the reading's sentence about PD + gravity with an exact model
+    from neurocore.studies import benchmark
+
+    text = BENCHMARK.read_text()
+    assert text.startswith("- machine: ") and "\n- time: " in text
+    arms = [a for a in benchmark.ARM_NAMES if f"| {a} " in text]
+    assert "two_link" in arms
+    rows = [x for x in text.splitlines() if x.startswith("| ") and x.split("|")[1].strip()
+            in arms]
+    assert len(rows) == len(arms) * len(benchmark.CONDITIONS)
+    assert text.count("With an exact model") == len(arms)

@@ -8,11 +8,15 @@ run and a markdown summary: ``neurocore study NAME --out DIR [--large]``.
 - ``robots``: PD, sliding-only and hybrid on the UR5 (6 joints) and the Panda (7 joints), gains
   by documented rules (needs neurocore built with Pinocchio: see the README's section
   "Robots from URDF")
+- ``benchmark``: every controller (PD, PD + gravity, computed torque, Slotine-Li, the hybrid
+  with a model-based and with a model-free gain rule, sliding only) on the two-link arm, the
+  UR5 and the Panda under five conditions, tuned with the same budget, with a generated reading
 
 Each study is a module with a ``run_NAME(...)`` that runs and returns the data
 (:class:`StudyData`), a ``write_NAME(data, out)`` that writes its figures and tables, and
 ``NAME_study(out, ...)`` doing both (:class:`StudyResult`). The default sizes run in well under
-two minutes on two cores; ``large=True`` runs more.
+two minutes on two cores, except the benchmark, whose summary states its time; ``large=True``
+runs more.
 """
 
 from __future__ import annotations
@@ -26,6 +30,7 @@ from neurocore.studies.animate import (
     run_animate,
     write_animate,
 )
+from neurocore.studies.benchmark import benchmark_study, run_benchmark, write_benchmark
 from neurocore.studies.common import StudyData, StudyResult
 from neurocore.studies.gains import (
     LOST_THRESHOLD,
@@ -56,7 +61,7 @@ from neurocore.studies.robots import (
 from neurocore.studies.robots import unavailable_reason as _robots_unavailable
 
 #: The studies by name, as a type (mypy catches a misspelt one).
-StudyName = Literal["noise", "payload", "gains", "animate", "robots"]
+StudyName = Literal["noise", "payload", "gains", "animate", "robots", "benchmark"]
 
 #: name -> (function, keyword arguments of the large run)
 STUDIES: Dict[str, tuple] = {
@@ -65,6 +70,8 @@ STUDIES: Dict[str, tuple] = {
     "gains": (gains_study, dict(n=32)),
     "animate": (animate_study, dict(duration=20.0, frame_ms=40)),
     "robots": (robots_study, dict(duration=30.0, settle_time=5.0)),
+    # the benchmark's default is already its full size (its time is stated in its summary)
+    "benchmark": (benchmark_study, {}),
 }
 
 #: name -> a function saying why that study cannot run here (None when it can)
@@ -92,8 +99,10 @@ def run_study(name: StudyName, out, *, large: bool = False, executor=None,
 __all__ = [
     "CASES", "CONTROLLERS", "LOOPS", "LOST_THRESHOLD", "NOISE_LEVELS", "ROBOT_NAMES",
     "STRUCTURES", "STUDIES", "RobotDesign", "StudyData", "StudyName", "StudyResult",
-    "StudyUnavailable", "animate_study", "animation_figure", "arm_points", "discrete_gain_limit",
-    "gains_study", "identification_truth", "noise_study", "payload_study", "robots_study",
-    "run_animate", "run_gains", "run_noise", "run_payload", "run_robots", "run_study",
-    "unavailable", "write_animate", "write_gains", "write_noise", "write_payload", "write_robots",
+    "StudyUnavailable", "animate_study", "animation_figure", "arm_points", "benchmark_study",
+    "discrete_gain_limit", "gains_study", "identification_truth", "noise_study", "payload_study",
+    "robots_study",
+    "run_animate", "run_benchmark", "run_gains", "run_noise", "run_payload", "run_robots",
+    "run_study", "unavailable", "write_animate", "write_benchmark", "write_gains", "write_noise",
+    "write_payload", "write_robots",
 ]

@@ -1,0 +1,309 @@
+"""The benchmark study (neurocore.studies.benchmark): a table with every controller x condition
+x arm, gains frozen at the tuning condition's argmin, metrics equal to NumPy's on the logged
+arrays, a model-free rule that reads no model, and a reading that says what the numbers say,
+"loses" as readily as "wins". The runs are short, and on the two-link arm wherever the robots
+add nothing."""
+
+import dataclasses
+import re
+
+import numpy as np
+import pytest
+
+import neurocore as nc
+from neurocore import _core
+from neurocore.reproduce import u2_bound
+from neurocore.results import simulate
+from neurocore.studies import benchmark as bm
+
+from robot_support import HAVE_DATA, HAVE_ROBOTS, WHY_NOT, needs_data
+
+SHORT = dict(duration=2.0, settle_time=1.0, tune_duration=1.0, tune_settle=0.5)
+
+
+@pytest.fixture(scope="module")
+def two_link():
+    return bm.arm_setup("two_link")
+
+
+@pytest.fixture(scope="module")
+def ran(tmp_path_factory):
+    out = tmp_path_factory.mktemp("benchmark")
+    return out, bm.benchmark_study(out, arms=["two_link"], progress=False, **SHORT)
+
+
+# --- the table ----------------------------------------------------------------------------------
+
+def test_the_table_has_every_controller_condition_and_arm(ran):
+    _, r = ran
+    expected = [c for c in bm.LABELS if bm.baselines_unavailable() is None
+                or c not in bm.MODEL_BASED]
+    keys = [(row["arm"], row["condition"], row["controller"]) for row in r.rows]
+    assert sorted(keys) == sorted(("two_link", cond, c) for cond in bm.CONDITIONS
+                                  for c in expected)
+    assert all(np.isfinite(row["rms"]) and len(row["rms_per_joint"]) == 2 for row in r.rows)
+    # the conditions differ where they should: the heavier arm is tracked differently by PD
+    pd = {row["condition"]: row["rms"] for row in r.rows if row["controller"] == "pd"}
+    assert pd["masses +20 %"] != pd["exact"] and pd["payload"] != pd["exact"]
+
+
+def test_the_study_writes_its_files_and_the_summary_is_its_readme_block(ran):
+    out, r = ran
+    assert sorted(p.name for p in r.files) == sorted([
+        "benchmark_two_link.png", "benchmark.csv", "benchmark_tuning.csv", "benchmark.md",
+        "benchmark_summary.md"])
+    summary = (out / "benchmark_summary.md").read_text()
+    for reading in bm.reading(r.rows, ["two_link"]):
+        assert reading in summary and reading in (out / "benchmark.md").read_text()
+    assert summary.startswith("- machine: ") and "\n- time: " in summary
+    # one table line per arm and condition, one column per controller
+    lines = [x for x in summary.splitlines() if x.startswith("| two_link")]
+    assert len(lines) == len(bm.CONDITIONS)
+    assert all(x.count("|") == 3 + len(r.summary["gains"]) for x in lines)
+
+
+def test_update_readme_replaces_only_the_block_between_the_markers(tmp_path):
+    readme = tmp_path / "README.md"
+    readme.write_text("# x\n")
+    assert not bm.update_readme("new\n", readme)  # no markers: left alone
+    readme.write_text(f"a\n{bm.README_START} generated -->\nold\n{bm.README_END}\nb\n")
+    assert bm.update_readme("new\n", readme)
+    assert readme.read_text() == f"a\n{bm.README_START} generated -->\nnew\n{bm.README_END}\nb\n"
+
+
+# --- the tuning ---------------------------------------------------------------------------------
+
+def test_frozen_gains_are_the_tuning_conditions_argmin(ran):
+    _, r = ran
+    tuning = r.summary["tuning"]
+    for (arm, controller), gains in r.summary["gains"].items():
+        points = [t for t in tuning if t["arm"] == arm and t["controller"] == controller]
+        assert len(points) == len(bm.GRID) ** 2
+        best = min(points, key=lambda t: t["score"])
+        assert gains == best["gains"]
+        # and every condition ran with these gains
+        assert all(row["gains"] == gains for row in r.rows
+                   if row["arm"] == arm and row["controller"] == controller)
+
+
+def test_tune_ranks_a_diverged_run_last_and_picks_the_lowest_error():
+    def point(k, rms, diverged=False):
+        metrics = {"rms_tracking_error": rms, "diverged": diverged}
+        return {"arm": "a", "controller": "c", "gains": {"k": k}, "score": bm._score(metrics)}
+
+    rows = [point(1, 0.3), point(2, 0.001, diverged=True), point(3, 0.2), point(4, float("nan"))]
+    assert bm.tune(rows) == {("a", "c"): {"k": 3}}
+    assert bm._score({}) == float("inf")  # a failed run
+
+
+def test_the_grid_is_three_by_three_around_the_starting_rule(two_link):
+    for controller in bm.LABELS:
+        a, b, va, vb = bm.start_gains(two_link, controller)
+        points = bm.grid(two_link, controller)
+        assert len(points) == 9 and {(p[a] / va, p[b] / vb) for p in points} == {
+            (x, y) for x in bm.GRID for y in bm.GRID}
+        config = bm.controller_config(two_link, controller, points[4])
+        np.testing.assert_array_equal(config.safety.torque_limit, two_link.design.torque_limit)
+
+
+# --- the rules ----------------------------------------------------------------------------------
+
+def test_model_free_rule_gives_the_sliding_term_half_of_each_torque_limit():
+    limit = np.array([150.0, 150.0, 28.0])
+    rule = bm.model_free_gains(limit)
+    config = _core.HybridConfig(3, k=rule["k"], delta=rule["delta"], Qc=rule["Qc"])
+    # the controller's own Pc (Lyapunov with A = -2 I), not the rule's formula
+    bound = u2_bound(rule["k"], _core.HybridController(config).Pc)
+    np.testing.assert_allclose(bound, 0.5 * limit, rtol=1e-12)
+    assert rule["delta"] == 0.1
+
+
+@pytest.mark.parametrize("limit, a, share, match", [
+    ([100.0, np.inf], 2.0, 0.5, "torque_limit"), ([100.0, 0.0], 2.0, 0.5, "torque_limit"),
+    ([100.0], 0.0, 0.5, "a "), ([100.0], 2.0, 0.0, "share"), ([100.0], 2.0, 1.5, "share")])
+def test_model_free_rule_refuses_bad_inputs(limit, a, share, match):
+    with pytest.raises(ValueError, match=match):
+        bm.model_free_gains(limit, a=a, share=share)
+
+
+def test_model_free_rule_reads_no_model_and_the_model_rule_does(two_link):
+    # the same arm twice as heavy: the model rule's k follows the masses, the free rule's not
+    heavy = nc.ArmParams(m1=2 * nc.ArmParams().m1, m2=2 * nc.ArmParams().m2)
+    other = dataclasses.replace(two_link, design=bm.two_link_design(heavy))
+    for controller in ("hybrid_free", "sliding"):
+        assert bm.start_gains(other, controller) == bm.start_gains(two_link, controller)
+    assert bm.start_gains(other, "hybrid_model")[2] > 1.5 * bm.start_gains(
+        two_link, "hybrid_model")[2]
+
+
+def test_two_link_model_rule_is_theorem_2_on_the_exact_inverse_dynamics(two_link):
+    d = two_link.design
+    t = np.linspace(0, 2 * np.pi, 400)
+    q = np.stack([np.sin(t), np.cos(t)], 1)
+    qd = np.stack([np.cos(t), -np.sin(t)], 1)
+    qdd = -q
+    plant = nc.TwoLinkArm(nc.ArmParams())
+    u1 = (qdd + qd) + 2 * (qd + q)  # φ − A x* with A = −2 I, Λ = I
+    tau = np.array([plant.inverse_dynamics(a, b, c) for a, b, c in zip(q, qd, qdd)])
+    d_sup = np.linalg.norm(tau - u1, axis=1).max()
+    assert d.d_sup == pytest.approx(d_sup, rel=1e-3)  # the grids differ
+    assert d.k == pytest.approx(2 * 0.25 * d.d_sup, rel=1e-12)  # λmax(Pc) = 1/4
+    np.testing.assert_array_equal(d.torque_limit, [100.0, 100.0])  # the shipped URDF's
+
+
+def test_heavier_urdf_scales_every_mass_and_inertia_and_nothing_else():
+    from neurocore.robots import urdf_path
+
+    text = urdf_path("two_link").read_text()
+    heavy = bm.heavier_urdf(text, 1.2)
+    number = r'"([-0-9.e+]+)"'
+    for tag in (r"<mass\s+value=", r"ixx=", r"iyy=", r"izz="):
+        before = [float(x) for x in re.findall(tag + number, text)]
+        after = [float(x) for x in re.findall(tag + number, heavy)]
+        assert before and np.allclose(after, 1.2 * np.array(before), rtol=1e-15)
+    assert re.findall(r'<origin[^>]*>', heavy) == re.findall(r'<origin[^>]*>', text)
+
+
+@pytest.mark.skipif(not HAVE_ROBOTS, reason=f"no RobotArm here: {WHY_NOT}")
+def test_the_heavier_robot_has_its_mass_matrix_and_gravity_scaled():
+    from neurocore import robots
+
+    arm = robots.load("two_link")
+    heavy = robots._extension().RobotArm.from_urdf_string(
+        bm.heavier_urdf(robots.urdf_path("two_link").read_text(), 1.2))
+    q = np.array([0.3, -0.7])
+    np.testing.assert_allclose(heavy.mass_matrix(q), 1.2 * arm.mass_matrix(q), rtol=1e-12)
+    np.testing.assert_allclose(heavy.gravity(q), 1.2 * arm.gravity(q), rtol=1e-12)
+
+
+def test_conditions_change_what_they_say(two_link):
+    gains = bm.grid(two_link, "pd")[4]
+    run = {c: bm.scenario(two_link, "pd", c, gains, duration=2.0, settle_time=1.0)
+           for c in bm.CONDITIONS}
+    assert run["masses +20 %"].arm.m1 == pytest.approx(1.2 * nc.ArmParams().m1)
+    assert run["payload"].arm.m_load == 0.5 and run["exact"].arm == nc.ArmParams()
+    np.testing.assert_array_equal(run["noise"].sim.noise_std_q, [1e-3, 1e-3])
+    np.testing.assert_array_equal(run["exact"].sim.noise_std_q, [0, 0])
+    np.testing.assert_allclose(run["disturbance"].sim.disturbance.step, [10.0, 10.0])
+    assert bm.model_errors("masses +20 %").mass_scale == pytest.approx(1 / 1.2)
+    assert bm.model_errors("payload").payload_known is False
+    assert bm.model_errors("exact") == _core.ModelErrors()
+    with pytest.raises(ValueError, match="condition must be one of"):
+        bm.model_errors("wind")
+
+
+# --- the metrics --------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("controller, condition", [("sliding", "noise"), ("pd", "disturbance"),
+                                                   ("hybrid_free", "exact")])
+def test_metrics_equal_numpy_on_the_logged_arrays(two_link, controller, condition):
+    s = bm.scenario(two_link, controller, condition, bm.grid(two_link, controller)[4],
+                    duration=1.0, settle_time=0.4, log_every=1)
+    r = simulate(s)
+    m = r.metrics()
+    m.update(bm.measure(r))
+    row = bm._row("two_link", controller, condition, {}, m)
+    after = r.t >= 0.4
+    e = (r.q - r.q_ref)[after]
+    np.testing.assert_allclose(row["rms_per_joint"], np.sqrt((e**2).mean(axis=0)), rtol=1e-12)
+    assert row["rms"] == pytest.approx(np.sqrt((e**2).sum(axis=1).mean()), rel=1e-12)
+    assert row["peak_torque"] == pytest.approx(np.abs(r.tau).max(), rel=1e-15)
+    assert row["peak_torque_over_limit"] == pytest.approx(
+        (np.abs(r.tau).max(axis=0) / two_link.design.torque_limit).max(), rel=1e-15)
+    assert row["torque_variation_rate"] == pytest.approx(
+        np.abs(np.diff(r.tau, axis=0)).sum() / 1.0, rel=1e-9)
+    signs = np.sign(r.tau)
+    changes = []
+    for j in range(2):
+        nz = signs[:, j][signs[:, j] != 0]
+        changes.append(np.count_nonzero(nz[1:] != nz[:-1]))
+    assert row["switching_frequency"] == pytest.approx(max(changes) / 1.0, rel=1e-12)
+
+
+# --- the reading --------------------------------------------------------------------------------
+
+def _rows(rms):
+    """Rows of the exact and the payload conditions with these RMS errors by controller."""
+    return [{"arm": "arm", "condition": cond, "controller": c, "label": bm.LABELS[c],
+             "rms": v[i], "diverged": False}
+            for c, v in rms.items() for i, cond in enumerate(("exact", "payload"))]
+
+
+def test_the_reading_says_the_hybrid_loses_to_pd_gravity_with_an_exact_model():
+    rows = _rows({"pd_gravity": (0.001, 0.05), "hybrid_model": (0.004, 0.01),
+                  "hybrid_free": (0.002, 0.02), "pd": (0.1, 0.2)})
+    text = bm.reading(rows, ["arm"], ("exact", "payload"))[0]
+    assert ("With an exact model PD + gravity tracks better than the hybrid (0.001 rad vs "
+            "0.004 rad).") in text
+    assert "exact: the hybrid (0.004 rad) loses to PD + gravity (0.001 rad), hybrid " \
+           "(model-free rule) (0.002 rad)." in text
+    assert "payload: the hybrid tracks best (0.01 rad; next hybrid (model-free rule), " \
+           "0.02 rad)." in text
+    assert "Under model error it beats PD + gravity with payload (0.01 rad vs 0.05 rad)." in text
+    assert "The model-free rule's hybrid is better than the model rule's" in text
+
+
+def test_the_reading_flips_when_the_numbers_do():
+    rows = _rows({"pd_gravity": (0.004, 0.01), "hybrid_model": (0.001, 0.05),
+                  "hybrid_free": (0.002, 0.02), "pd": (0.1, 0.2)})
+    text = bm.reading(rows, ["arm"], ("exact", "payload"))[0]
+    assert ("With an exact model the hybrid tracks better than PD + gravity (0.001 rad vs "
+            "0.004 rad).") in text
+    assert "exact: the hybrid tracks best" in text
+    assert "payload: the hybrid (0.05 rad) loses to PD + gravity (0.01 rad), hybrid " \
+           "(model-free rule) (0.02 rad)." in text
+    assert "Under model error (masses, payload) it does not beat PD + gravity." in text
+    assert "The model-free rule's hybrid is no better than the model rule's" in text
+
+
+def test_the_reading_counts_a_diverged_run_as_the_worst():
+    rows = _rows({"pd_gravity": (0.001, 0.05), "hybrid_model": (0.004, 0.01)})
+    rows[0]["diverged"] = True  # PD + gravity, exact
+    text = bm.reading(rows, ["arm"], ("exact", "payload"))[0]
+    assert "exact: the hybrid tracks best (0.004 rad; next PD + gravity, diverged)." in text
+
+
+# --- the guards ---------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(arms=[]), "arms must name"), (dict(arms=["scara"]), "arms must name"),
+    (dict(conditions=["noise"]), "including 'exact'"),
+    (dict(conditions=["exact", "wind"]), "conditions must be"),
+    (dict(controllers=["lqr"]), "controllers must name"), (dict(controllers=[]), "controllers"),
+    (dict(duration=float("nan")), "duration must be"),
+    (dict(duration=2.0, settle_time=2.0), "settle_time must be in"),
+    (dict(tune_duration=1.0, tune_settle=1.0), "tune_settle must be in")])
+def test_run_benchmark_refuses_bad_settings(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        bm.run_benchmark(**{"arms": ["two_link"], **kwargs})
+
+
+def test_unknown_arm_and_controller_are_refused(two_link):
+    with pytest.raises(ValueError, match="arm must be one of"):
+        bm.arm_setup("scara")
+    with pytest.raises(ValueError, match="controller must be one of"):
+        bm.start_gains(two_link, "lqr")
+    with pytest.raises(ValueError, match="controller must be one of"):
+        bm.controller_config(two_link, "lqr", {})
+
+
+def test_robots_are_skipped_with_a_note_where_they_cannot_run(monkeypatch):
+    monkeypatch.setattr(bm.robots_study, "unavailable_reason", lambda: "no Pinocchio")
+    assert bm.unavailable_arms(bm.ARM_NAMES) == {"ur5": "no Pinocchio", "panda": "no Pinocchio"}
+    with pytest.raises(bm.robots_study.StudyUnavailable, match="no Pinocchio"):
+        bm.run_benchmark(arms=["ur5"])
+
+
+@needs_data
+@pytest.mark.skipif(not HAVE_DATA, reason="no robot data")
+def test_robot_setups_use_the_robots_studys_reference_and_limits():
+    from neurocore.studies import robots as robots_study
+
+    s = bm.arm_setup("ur5", duration=2.0)
+    d = robots_study.design(robots_study.load_robot("ur5"), "ur5", horizon=2.0)
+    np.testing.assert_array_equal(s.design.amplitude, d.amplitude)
+    np.testing.assert_array_equal(s.design.torque_limit, d.torque_limit)
+    assert s.truths["payload"].config.payload_mass == 1.0
+    q = d.nominal
+    np.testing.assert_allclose(s.truths["masses +20 %"].mass_matrix(q),
+                               1.2 * s.truths["exact"].mass_matrix(q), rtol=1e-10)
