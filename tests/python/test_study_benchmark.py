@@ -36,8 +36,7 @@ def ran(tmp_path_factory):
 
 def test_the_table_has_every_controller_condition_and_arm(ran):
     _, r = ran
-    expected = [c for c in bm.LABELS if bm.baselines_unavailable() is None
-                or c not in bm.MODEL_BASED]
+    expected = list(bm.LABELS)
     keys = [(row["arm"], row["condition"], row["controller"]) for row in r.rows]
     assert sorted(keys) == sorted(("two_link", cond, c) for cond in bm.CONDITIONS
                                   for c in expected)
@@ -192,6 +191,23 @@ def test_conditions_change_what_they_say(two_link):
         bm.model_errors("wind")
 
 
+@pytest.mark.parametrize("condition", bm.CONDITIONS)
+def test_the_baselines_believe_the_nominal_arm_under_every_condition(two_link, condition):
+    # the truth changes (heavier, a payload), the model-based controllers' model does not:
+    # it is the nominal arm's, whatever the condition; the model-free ones carry no model error
+    from neurocore.scenario import nominal_model_of
+
+    nominal = nominal_model_of(nc.ArmParams()).parameters
+    for controller in bm.MODEL_BASED:
+        s = bm.scenario(two_link, controller, condition, bm.grid(two_link, controller)[4],
+                        duration=1.0, settle_time=0.5)
+        np.testing.assert_allclose(nominal_model_of(s.arm, s.model_errors).parameters, nominal,
+                                   rtol=1e-12)
+    free = bm.scenario(two_link, "hybrid_free", condition, bm.grid(two_link, "sliding")[4],
+                       duration=1.0, settle_time=0.5)
+    assert free.model_errors == _core.ModelErrors()
+
+
 # --- the metrics --------------------------------------------------------------------------------
 
 @pytest.mark.parametrize("controller, condition", [("sliding", "noise"), ("pd", "disturbance"),
@@ -241,6 +257,8 @@ def test_the_reading_says_the_hybrid_loses_to_pd_gravity_with_an_exact_model():
            "0.02 rad)." in text
     assert "Under model error it beats PD + gravity with payload (0.01 rad vs 0.05 rad)." in text
     assert "The model-free rule's hybrid is better than the model rule's" in text
+    assert ("Model error multiplies the error of PD + gravity (the best model-based controller "
+            "on the exact model) by payload: x 50; the hybrid's by payload: x 2.5.") in text
 
 
 def test_the_reading_flips_when_the_numbers_do():
@@ -254,6 +272,8 @@ def test_the_reading_flips_when_the_numbers_do():
            "(model-free rule) (0.02 rad)." in text
     assert "Under model error (masses, payload) it does not beat PD + gravity." in text
     assert "The model-free rule's hybrid is no better than the model rule's" in text
+    assert "PD + gravity (the best model-based controller on the exact model) by payload: " \
+           "x 2.5; the hybrid's by payload: x 50." in text
 
 
 def test_the_reading_counts_a_diverged_run_as_the_worst():

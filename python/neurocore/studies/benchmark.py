@@ -64,7 +64,6 @@ joints.
 
 from __future__ import annotations
 
-import dataclasses
 import os
 import platform
 import re
@@ -76,8 +75,8 @@ from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from neurocore import _core, plotting, registry, report
-from neurocore.scenario import Scenario
+from neurocore import _core, plotting, report
+from neurocore.scenario import Scenario, nominal_model_of
 from neurocore.studies import robots as robots_study
 from neurocore.studies.common import StudyData, StudyResult
 from neurocore.studies.gains import layer_limit
@@ -237,16 +236,6 @@ def model_errors(condition: str):
     raise ValueError(f"condition must be one of {', '.join(CONDITIONS)}, got {condition!r}")
 
 
-def baselines_unavailable() -> Optional[str]:
-    """Why the model-based baselines cannot run as Scenarios here (None when they can)."""
-    fields = {f.name for f in dataclasses.fields(Scenario)}
-    missing = [k for k in MODEL_BASED if k not in registry.KINDS]
-    if "model_errors" not in fields or missing:
-        return ("this neurocore's Scenario has no model-based kinds yet (Scenario.model_errors, "
-                f"registry.KINDS {', '.join(missing)}): the baselines were left out")
-    return None
-
-
 # --- the arms ---------------------------------------------------------------------------------
 
 def two_link_torque_limit() -> np.ndarray:
@@ -335,11 +324,10 @@ def arm_setup(name: str, *, duration: Optional[float] = None) -> ArmSetup:
         truths["masses +20 %"] = _core.ArmParams(m1=nominal.m1 * MASS_SCALE,
                                                  m2=nominal.m2 * MASS_SCALE)
         truths["payload"] = _core.ArmParams(m_load=PAYLOAD[name])
-        p = _core.TwoLinkNominalModel(nominal).parameter_count
     else:
-        robot, truths = _robot_truths(name)
-        design = robots_study.design(robot, name, horizon=horizon, dt=DT)
-        p = 12 * robot.n_joints  # RobotNominalModel: 10 inertial parameters per body, ν, κ
+        nominal, truths = _robot_truths(name)
+        design = robots_study.design(nominal, name, horizon=horizon, dt=DT)
+    p = nominal_model_of(nominal).parameter_count
     return ArmSetup(name, design, truths, p, _bandwidth_rule(design))
 
 
@@ -433,7 +421,7 @@ def run_benchmark(*, arms: Sequence[str] = ARM_NAMES, controllers: Optional[Sequ
     ``duration`` and the others override the per-arm defaults (:data:`DURATION`, ...) for
     every arm. ``rows`` holds the benchmark's runs, ``summary["tuning"]`` the tuning runs and
     ``summary["gains"]`` the frozen gains by (arm, controller)."""
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     arms = list(arms)
     if not arms or any(a not in ARM_NAMES for a in arms):
         raise ValueError(f"arms must name some of {', '.join(ARM_NAMES)}, got {arms!r}")
@@ -444,10 +432,6 @@ def run_benchmark(*, arms: Sequence[str] = ARM_NAMES, controllers: Optional[Sequ
     chosen = list(LABELS) if controllers is None else list(controllers)
     if any(c not in LABELS for c in chosen) or not chosen:
         raise ValueError(f"controllers must name some of {', '.join(LABELS)}, got {chosen!r}")
-    why = baselines_unavailable()
-    if why is not None and any(c in MODEL_BASED for c in chosen):
-        notes.append(why)
-        chosen = [c for c in chosen if c not in MODEL_BASED]
     skipped = unavailable_arms(arms)
     for arm, reason in skipped.items():
         notes.append(f"{arm}: skipped, {reason}")
@@ -498,12 +482,13 @@ def run_benchmark(*, arms: Sequence[str] = ARM_NAMES, controllers: Optional[Sequ
             for (a, c, condition), it in zip(keys, runs)]
     for it in runs.failures:
         notes.append(f"{it.scenario.name} failed: {it.error}")
-    seconds = time.perf_counter() - start
+    seconds, cpu = time.perf_counter() - start, time.process_time() - cpu
     settings = dict(arms=arms, controllers=chosen, conditions=list(conditions),
                     durations={a: pick(DURATION, duration, a) for a in arms},
                     settle_times={a: pick(SETTLE, settle_time, a) for a in arms},
                     tune_durations={a: pick(TUNE_DURATION, tune_duration, a) for a in arms},
-                    seconds=seconds, machine=machine(), notes=notes)
+                    seconds=seconds, cpu_seconds=cpu, machine=machine(), load=_load(),
+                    notes=notes)
     return StudyData(rows, {"tuning": tuning, "gains": gains, "setups": setups}, settings)
 
 
@@ -518,6 +503,14 @@ def machine() -> str:
     except OSError:
         pass
     return f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}"
+
+
+def _load() -> str:
+    """The load average at the end of the run (other work on the machine slows the study)."""
+    try:
+        return ", ".join(f"{x:.1f}" for x in os.getloadavg())
+    except OSError:
+        return "n/a"
 
 
 # --- the reading ------------------------------------------------------------------------------
@@ -574,6 +567,7 @@ def reading(rows: Sequence[Dict], arms: Sequence[str], conditions: Sequence[str]
                 f"{c} ({_err(_by(rows, arm, c)[paper])} vs "
                 f"{_err(_by(rows, arm, c)['pd_gravity'])})" for c in wins) + ".") if wins
                 else "Under model error (masses, payload) it does not beat PD + gravity.")
+        words += _why(rows, arm, conditions, paper)
         if {"hybrid_model", "hybrid_free"} <= set(exact):
             m, f = exact["hybrid_model"], exact["hybrid_free"]
             verdict = ("better than" if _rank_key(f) < _rank_key(m) else "no better than")
@@ -581,6 +575,32 @@ def reading(rows: Sequence[Dict], arms: Sequence[str], conditions: Sequence[str]
                          f"exact model ({_err(f)} vs {_err(m)}).")
         out.append(" ".join(words))
     return out
+
+
+def _why(rows, arm: str, conditions, paper: str) -> List[str]:
+    """Why the ranking moves: how much model error (masses, payload) multiplies the error of
+    the model-based baseline that tracks best on the exact model, against the hybrid's."""
+    exact = _by(rows, arm, TUNING_CONDITION)
+    based = [exact[c] for c in MODEL_BASED if c in exact]
+    errors = [c for c in ("masses +20 %", "payload") if c in conditions]
+    if paper not in exact or not based or not errors:
+        return []
+    best = min(based, key=_rank_key)
+
+    def growth(controller: str) -> str:
+        parts = []
+        for c in errors:
+            r = _by(rows, arm, c).get(controller)
+            if r is None or _rank_key(r)[0] or _rank_key(exact[controller])[0]:
+                parts.append(f"{c}: diverged" if r is not None and r["diverged"] else
+                             f"{c}: n/a")
+            else:
+                parts.append(f"{c}: x {r['rms'] / exact[controller]['rms']:.3g}")
+        return ", ".join(parts)
+
+    return [f"Model error multiplies the error of {best['label']} (the best model-based "
+            f"controller on the exact model) by {growth(best['controller'])}; the hybrid's by "
+            f"{growth(paper)}."]
 
 
 # --- writing ----------------------------------------------------------------------------------
@@ -594,7 +614,9 @@ def summary_block(data: StudyData) -> str:
     the reading."""
     cfg = data.settings
     lines = [f"- machine: {cfg['machine']}",
-             f"- time: {cfg['seconds']:.0f} s for the whole study (tuning and benchmark, "
+             f"- load average (1, 5, 15 min) at the end: {cfg['load']}",
+             f"- time: {cfg['seconds']:.0f} s wall, {cfg['cpu_seconds']:.0f} s of CPU, for the "
+             f"whole study (tuning and benchmark, "
              f"{len(data.summary['tuning']) + len(data.rows)} runs), "
              "`neurocore study benchmark`", ""]
     for note in cfg["notes"]:
@@ -670,7 +692,8 @@ def write_benchmark(data: StudyData, out) -> Tuple[List, List[str]]:
             for c in cfg["controllers"])
         notes.append(f"Frozen gains on {arm}: {chosen}.")
     notes += reading(data.rows, cfg["arms"], cfg["conditions"])
-    notes.append(f"The whole study took {cfg['seconds']:.0f} s on {cfg['machine']}.")
+    notes.append(f"The whole study took {cfg['seconds']:.0f} s wall ({cfg['cpu_seconds']:.0f} s "
+                 f"of CPU) on {cfg['machine']}, load average {cfg['load']} at the end.")
     header = ["arm", "condition", "controller", "RMS ‖e‖ [rad]", "RMS per joint [rad]",
               "peak abs(τ) [N m]", "peak / limit", "torque variation [N m/s]",
               "switching max [Hz]", "diverged"]
