@@ -20,8 +20,9 @@ extensions = [
     "myst_parser",
 ]
 source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
-# the benchmark summary `make bench` writes; performance.md includes it
-exclude_patterns = ["performance/summary.md"]
+# the benchmark summary `make bench` writes; performance.md includes it. The benchmark study's
+# summary likewise: studies.md includes it
+exclude_patterns = ["performance/summary.md", "benchmark/summary.md"]
 
 # the maths: $...$, $$...$$ and amsmath environments; #-links to headings of theory.md
 myst_enable_extensions = ["dollarmath", "amsmath"]

@@ -207,5 +207,5 @@ def test_the_tracked_benchmark_summary_is_a_study_output():
     assert "two_link" in arms
     rows = [x for x in text.splitlines() if x.startswith("| ") and x.split("|")[1].strip()
             in arms]
-    assert len(rows) == len(arms) * len(benchmark.CONDITIONS)
+    assert len(rows) == len(arms) * (len(benchmark.CONDITIONS) + len(benchmark.TORQUE_USE))
     assert text.count("With an exact model") == len(arms)

@@ -55,9 +55,13 @@ def test_the_study_writes_its_files_and_the_summary_is_its_readme_block(ran):
     for reading in bm.reading(r.rows, ["two_link"]):
         assert reading in summary and reading in (out / "benchmark.md").read_text()
     assert summary.startswith("- machine: ") and "\n- time: " in summary
-    # one table line per arm and condition, one column per controller
+    # one table line per arm and condition, and per torque measure; a column per controller
     lines = [x for x in summary.splitlines() if x.startswith("| two_link")]
-    assert len(lines) == len(bm.CONDITIONS)
+    assert len(lines) == len(bm.CONDITIONS) + len(bm.TORQUE_USE)
+    exact = {row["controller"]: row for row in r.rows if row["condition"] == "exact"}
+    peaks = next(x for x in lines if "peak abs" in x).split("|")[3:-1]
+    assert [float(v) for v in peaks] == [float(f"{exact[c]['peak_torque_over_limit']:.3g}")
+                                         for c in bm.LABELS]
     assert all(x.count("|") == 3 + len(r.summary["gains"]) for x in lines)
 
 
@@ -327,3 +331,12 @@ def test_robot_setups_use_the_robots_studys_reference_and_limits():
     q = d.nominal
     np.testing.assert_allclose(s.truths["masses +20 %"].mass_matrix(q),
                                1.2 * s.truths["exact"].mass_matrix(q), rtol=1e-10)
+
+
+def test_a_failed_run_is_a_row_of_nan_ranked_worst():
+    row = bm._row("arm", "pd", "exact", {"kp": 1.0}, {})
+    assert row["diverged"] and np.isnan(row["rms"]) and np.isnan(row["peak_torque"])
+    rows = _rows({"pd_gravity": (0.001, 0.05), "hybrid_model": (0.004, 0.01)})
+    rows[0].update(rms=float("nan"), diverged=True)  # PD + gravity, exact, failed
+    text = bm.reading(rows, ["arm"], ("exact", "payload"))[0]
+    assert "exact: the hybrid tracks best (0.004 rad; next PD + gravity, diverged)." in text

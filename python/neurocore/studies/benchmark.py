@@ -610,8 +610,8 @@ README_START, README_END = "<!-- benchmark:", "<!-- end benchmark -->"
 
 def summary_block(data: StudyData) -> str:
     """The README's benchmark block (also docs/benchmark/summary.md): the machine and time,
-    the RMS tracking error of every controller (columns) per arm and condition (rows), and
-    the reading."""
+    the RMS tracking error of every controller (columns) per arm and condition (rows), the
+    torque use of each on the exact model, and the reading."""
     cfg = data.settings
     lines = [f"- machine: {cfg['machine']}",
              f"- load average (1, 5, 15 min) at the end: {cfg['load']}",
@@ -634,8 +634,23 @@ def summary_block(data: StudyData) -> str:
                 for c in cfg["controllers"]])
     lines += ["RMS tracking error ‖e‖ [rad] after the settle time (bold: the lowest):", ""]
     lines += report.markdown_table(header, table)
-    lines += [""] + reading(data.rows, cfg["arms"], cfg["conditions"])
+    use = []
+    for arm in cfg["arms"]:
+        by = _by(data.rows, arm, TUNING_CONDITION)
+        for key, what in TORQUE_USE:
+            use.append([arm, what] + [by[c][key] for c in cfg["controllers"]])
+    lines += ["", f"Torque use on the {TUNING_CONDITION} condition (every condition: "
+              "benchmark.md):", ""]
+    lines += report.markdown_table(["arm", "measure"] + header[2:], use)
+    for paragraph in reading(data.rows, cfg["arms"], cfg["conditions"]):
+        lines += ["", paragraph]
     return "\n".join(lines) + "\n"
+
+
+#: the torque-use rows of the summary: (row key, what it is)
+TORQUE_USE = (("peak_torque_over_limit", "peak abs(τ_i) / limit"),
+              ("torque_variation_rate", "torque variation [N m/s]"),
+              ("switching_frequency", "switching, max over joints [Hz]"))
 
 
 def _figure(data: StudyData, arm: str):
