@@ -19,7 +19,8 @@ ROBOT_PACKAGES ?= "libpinocchio>=4.1,<5" cmeel-urdfdom-headers "example-robot-da
 # headers the build links (the `mujoco` extra of pyproject.toml).
 MUJOCO_PACKAGES ?= "mujoco>=4.2,<4.3"
 
-.PHONY: demo test lint format test-cpp test-python test-fuzz test-sanitize docs bench soak mutants stubs \
+.PHONY: demo test lint format test-cpp test-python test-fuzz test-sanitize docs bench benchmark soak \
+  mutants stubs \
   system-deps clean
 
 demo: $(VENV)/.installed
@@ -105,6 +106,14 @@ soak: build/cpp/.configured
 # rebuilds, runs the suites and reports which mutants survived (every one must be killed).
 mutants: $(VENV)/.installed
 	$(VPY) tests/mutants.py --python $(abspath $(VPY))
+
+# Not part of `make test`: the benchmark study (every controller, three arms, five conditions;
+# several minutes on 2 cores), then its summary copied to docs/benchmark/summary.md and into
+# the README's block, which tests keep equal (commit both).
+benchmark: $(VENV)/.installed
+	$(VENV)/bin/neurocore study benchmark --out $(OUT)/studies/benchmark
+	$(VPY) -c 'import sys; from neurocore.studies import benchmark; benchmark.publish(sys.argv[1])' \
+	  $(OUT)/studies/benchmark
 
 bench: $(VENV)/.installed build/bench/.configured
 	cmake --build build/bench -j $(JOBS)

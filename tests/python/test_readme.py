@@ -182,9 +182,6 @@ def test_the_docs_claims_table_is_what_reproduce_measures():
 BENCHMARK = DOCS / "benchmark" / "summary.md"
 
 
-@pytest.mark.xfail("<!-- benchmark:" not in README.read_text(), strict=True,
-                   reason="the README has no benchmark block yet: the lead places the markers "
-                          "<!-- benchmark: ... --> and <!-- end benchmark -->")
 def test_the_readme_benchmark_block_is_the_benchmark_summary():
     # `neurocore study benchmark` writes benchmark_summary.md; docs/benchmark/summary.md is its
     # tracked copy, and the README shows it whole between the markers

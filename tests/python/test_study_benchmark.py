@@ -253,38 +253,40 @@ def test_the_reading_says_the_hybrid_loses_to_pd_gravity_with_an_exact_model():
     rows = _rows({"pd_gravity": (0.001, 0.05), "hybrid_model": (0.004, 0.01),
                   "hybrid_free": (0.002, 0.02), "pd": (0.1, 0.2)})
     text = bm.reading(rows, ["arm"], ("exact", "payload"))[0]
-    assert ("With an exact model PD + gravity tracks better than the hybrid (0.001 rad vs "
-            "0.004 rad).") in text
-    assert "exact: the hybrid (0.004 rad) loses to PD + gravity (0.001 rad), hybrid " \
+    assert ("With an exact model PD + gravity tracks better than the hybrid (model rule) "
+            "(0.001 rad vs 0.004 rad).") in text
+    assert "exact: the hybrid (model rule) (0.004 rad) loses to PD + gravity (0.001 rad), hybrid " \
            "(model-free rule) (0.002 rad)." in text
-    assert "payload: the hybrid tracks best (0.01 rad; next hybrid (model-free rule), " \
-           "0.02 rad)." in text
+    assert "payload: the hybrid (model rule) tracks best (0.01 rad; next hybrid " \
+           "(model-free rule), 0.02 rad)." in text
     assert "Under model error it beats PD + gravity with payload (0.01 rad vs 0.05 rad)." in text
     assert "The model-free rule's hybrid is better than the model rule's" in text
     assert ("Model error multiplies the error of PD + gravity (the best model-based controller "
-            "on the exact model) by payload: x 50; the hybrid's by payload: x 2.5.") in text
+            "on the exact model) by payload: x 50; the hybrid (model rule)'s by payload: "
+            "x 2.5.") in text
 
 
 def test_the_reading_flips_when_the_numbers_do():
     rows = _rows({"pd_gravity": (0.004, 0.01), "hybrid_model": (0.001, 0.05),
                   "hybrid_free": (0.002, 0.02), "pd": (0.1, 0.2)})
     text = bm.reading(rows, ["arm"], ("exact", "payload"))[0]
-    assert ("With an exact model the hybrid tracks better than PD + gravity (0.001 rad vs "
-            "0.004 rad).") in text
-    assert "exact: the hybrid tracks best" in text
-    assert "payload: the hybrid (0.05 rad) loses to PD + gravity (0.01 rad), hybrid " \
+    assert ("With an exact model the hybrid (model rule) tracks better than PD + gravity "
+            "(0.001 rad vs 0.004 rad).") in text
+    assert "exact: the hybrid (model rule) tracks best" in text
+    assert "payload: the hybrid (model rule) (0.05 rad) loses to PD + gravity (0.01 rad), hybrid " \
            "(model-free rule) (0.02 rad)." in text
     assert "Under model error (masses, payload) it does not beat PD + gravity." in text
     assert "The model-free rule's hybrid is no better than the model rule's" in text
     assert "PD + gravity (the best model-based controller on the exact model) by payload: " \
-           "x 2.5; the hybrid's by payload: x 50." in text
+           "x 2.5; the hybrid (model rule)'s by payload: x 50." in text
 
 
 def test_the_reading_counts_a_diverged_run_as_the_worst():
     rows = _rows({"pd_gravity": (0.001, 0.05), "hybrid_model": (0.004, 0.01)})
     rows[0]["diverged"] = True  # PD + gravity, exact
     text = bm.reading(rows, ["arm"], ("exact", "payload"))[0]
-    assert "exact: the hybrid tracks best (0.004 rad; next PD + gravity, diverged)." in text
+    assert "exact: the hybrid (model rule) tracks best (0.004 rad; next PD + gravity, " \
+           "diverged)." in text
 
 
 # --- the guards ---------------------------------------------------------------------------------
@@ -339,4 +341,5 @@ def test_a_failed_run_is_a_row_of_nan_ranked_worst():
     rows = _rows({"pd_gravity": (0.001, 0.05), "hybrid_model": (0.004, 0.01)})
     rows[0].update(rms=float("nan"), diverged=True)  # PD + gravity, exact, failed
     text = bm.reading(rows, ["arm"], ("exact", "payload"))[0]
-    assert "exact: the hybrid tracks best (0.004 rad; next PD + gravity, diverged)." in text
+    assert "exact: the hybrid (model rule) tracks best (0.004 rad; next PD + gravity, " \
+           "diverged)." in text

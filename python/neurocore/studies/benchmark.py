@@ -534,6 +534,7 @@ def reading(rows: Sequence[Dict], arms: Sequence[str], conditions: Sequence[str]
     against PD + gravity with the exact model and under model error, and the model-free rule
     against the model-based one."""
     out = []
+    hybrid = "the " + LABELS.get(paper, paper)  # which hybrid: two gain rules are in the table
     for arm in arms:
         words = [f"**{arm}**:"]
         for condition in conditions:
@@ -545,19 +546,19 @@ def reading(rows: Sequence[Dict], arms: Sequence[str], conditions: Sequence[str]
             better = [r for r in ranked if _rank_key(r) < _rank_key(hy)]
             if not better:
                 nxt = ranked[1] if len(ranked) > 1 else None
-                words.append(f"{condition}: the hybrid tracks best ({_err(hy)}"
+                words.append(f"{condition}: {hybrid} tracks best ({_err(hy)}"
                              + (f"; next {nxt['label']}, {_err(nxt)})." if nxt else ")."))
             else:
-                words.append(f"{condition}: the hybrid ({_err(hy)}) loses to "
+                words.append(f"{condition}: {hybrid} ({_err(hy)}) loses to "
                              + ", ".join(f"{r['label']} ({_err(r)})" for r in better) + ".")
         exact = _by(rows, arm, TUNING_CONDITION)
         if paper in exact and "pd_gravity" in exact:
             hy, pg = exact[paper], exact["pd_gravity"]
             if _rank_key(pg) < _rank_key(hy):
-                words.append(f"With an exact model PD + gravity tracks better than the hybrid "
+                words.append(f"With an exact model PD + gravity tracks better than {hybrid} "
                              f"({_err(pg)} vs {_err(hy)}).")
             else:
-                words.append(f"With an exact model the hybrid tracks better than PD + gravity "
+                words.append(f"With an exact model {hybrid} tracks better than PD + gravity "
                              f"({_err(hy)} vs {_err(pg)}).")
             wins = [c for c in ("masses +20 %", "payload") if c in conditions
                     and {paper, "pd_gravity"} <= set(_by(rows, arm, c))
@@ -586,6 +587,7 @@ def _why(rows, arm: str, conditions, paper: str) -> List[str]:
     if paper not in exact or not based or not errors:
         return []
     best = min(based, key=_rank_key)
+    hybrid = "the " + LABELS.get(paper, paper)
 
     def growth(controller: str) -> str:
         parts = []
@@ -599,7 +601,7 @@ def _why(rows, arm: str, conditions, paper: str) -> List[str]:
         return ", ".join(parts)
 
     return [f"Model error multiplies the error of {best['label']} (the best model-based "
-            f"controller on the exact model) by {growth(best['controller'])}; the hybrid's by "
+            f"controller on the exact model) by {growth(best['controller'])}; {hybrid}'s by "
             f"{growth(paper)}."]
 
 
@@ -752,3 +754,12 @@ def update_readme(summary: str, readme) -> bool:
     after = rest.split(README_END, 1)[1]
     readme.write_text(f"{before}{README_START}{comment}\n{summary}{README_END}{after}")
     return True
+
+
+def publish(out, docs="docs/benchmark/summary.md", readme="README.md") -> None:
+    """Copy the summary a run wrote in ``out`` to its tracked place (``docs``) and into the
+    README's benchmark block (``make benchmark`` calls this after the study)."""
+    summary = (Path(out) / "benchmark_summary.md").read_text()
+    Path(docs).write_text(summary)
+    if not update_readme(summary, readme):
+        raise ValueError(f"{readme} has no {README_START} ... {README_END} block")
