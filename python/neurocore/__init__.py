@@ -58,6 +58,7 @@ from neurocore._core import (
 
 from neurocore.data import load_result
 from neurocore.replicates import replicate_seeds, replicates
+from neurocore.robot_design import RobotDesign, design
 from neurocore.results import SimResult, simulate
 from neurocore.scenario import Scenario
 from neurocore.status import Status, status_counts, status_names
@@ -85,6 +86,7 @@ __all__ = [
     "Controller",
     "ControlOutput",
     "Disturbance",
+    "design",
     "DnnIdentifier",
     "FaultTorque",
     "frequency_condition",
@@ -106,6 +108,7 @@ __all__ = [
     "replicates",
     "ReferenceSample",
     "riccati_residual",
+    "RobotDesign",
     "SafetyConfig",
     "SampledReference",
     "Scenario",

@@ -11,8 +11,9 @@ from typing import Literal, Optional, Sequence, Union
 
 import numpy as np
 
-from neurocore import _core, registry
+from neurocore import _core, registry, robot_design
 from neurocore.registry import ControllerName
+from neurocore.robot_design import RobotDesign
 
 ControllerConfig = Union[_core.PDConfig, _core.HybridConfig, _core.PDGravityConfig,
                          _core.ComputedTorqueConfig, _core.SlotineLiConfig]
@@ -65,6 +66,24 @@ def nominal_model_of(arm, errors: Optional[_core.ModelErrors] = None):
     raise ValueError(f"a {type(arm).__name__} has no nominal model: the model-based "
                      "controllers run on the paper's arm (ArmParams) or a RobotArm (URDF, "
                      "Pinocchio)")
+
+
+def _design_for(design, arm, n: int, overrides: dict, start_needed: bool):
+    """The RobotDesign Scenario.paper uses: ``design`` itself when one is given, the rule's for a
+    robot of n != 2 joints it can size when ``design`` is True, else None (the setup without
+    it). Not computed when the given controller, reference and start leave nothing to it."""
+    if isinstance(design, RobotDesign):
+        if design.n_joints != n:
+            raise ValueError(f"design: a RobotDesign of {design.n_joints} joints for an arm of "
+                             f"{n}")
+        return design
+    if not isinstance(design, bool):
+        raise TypeError(f"design must be True, False or a RobotDesign, got {design!r}")
+    if not design or n == 2 or not robot_design.designable(arm):
+        return None
+    if "controller" in overrides and "reference" in overrides and not start_needed:
+        return None
+    return robot_design.scenario_design(arm, dt=overrides.get("dt", _core.SimConfig(n).dt))
 
 
 @dataclass(repr=False)
@@ -205,6 +224,7 @@ class Scenario:
         delta: Optional[float] = None,
         learning: bool = True,
         structure: Union[StructureName, _core.IdentifierStructure] = "parallel",
+        design: Union[bool, RobotDesign] = True,
         **overrides,
     ) -> "Scenario":
         """The paper's setup (docs/theory.md section 5) for one controller kind (the kinds
@@ -214,8 +234,9 @@ class Scenario:
         identification experiment, Figs. 2-5); ``"hybrid"``: u1 + u2 with the boundary layer
         (Figs. 6-8); ``"sliding"``: hybrid without the neural term; ``"sign"``: hybrid with the
         pure sign law of eq. (34); ``"pd_gravity"``, ``"computed_torque"``, ``"slotine_li"``: the
-        model-based baselines of docs/baselines.md with their configs' defaults (Slotine-Li's
-        Gamma the identity of the model's p x p: p = 9 for the two-link arm, 12 n for a robot),
+        model-based baselines of docs/baselines.md with their configs' defaults (a robot's gains
+        by the rule below; Slotine-Li's Gamma the identity of the model's p x p: p = 9 for the
+        two-link arm, 12 n for a robot),
         on the nominal model ``model_errors=`` describes (a :class:`ModelErrors`; default the
         exact model). ``k``/``delta`` set the sliding-mode gain and boundary
         layer, ``learning=False`` freezes W at W(0), ``structure`` is ``"parallel"`` or
@@ -237,10 +258,24 @@ class Scenario:
         - the controller's ``safety.torque_limit`` is the robot's ``effort_limits`` (the URDF's
           ``<limit effort>``; joints without a finite positive one stay unlimited);
         - for n = 2 the start and the reference are the paper's (the shipped two-link URDF
-          then runs the paper's experiment); for any other n the run starts at rest,
-          q0 = qd0 = 0 unless given, and the reference, unless ``reference=`` is given, is a
-          constant hold at q0 (ConstantReference(q0)): the paper's sinusoid has two
-          joints, and a trajectory for a robot is the user's to choose.
+          then runs the paper's experiment), and so are the gains;
+        - for any other n the gain design rule of :mod:`neurocore.robot_design` sizes the run
+          (``design=True``, the default): :func:`neurocore.robot_design.scenario_design` of the
+          arm at the run's ``dt``, whose reference (a sinusoid of 0.5 rad at most around the
+          middle of the joint ranges, ``reference=`` replaces it) the run follows, starting on it
+          (q0 = q*(0), qd0 = q*'(0) of the reference run, unless ``q0=``/``qd0=`` are given),
+          with the kind's gains from the rule (``controller=`` a config replaces them whole;
+          ``k=`` and ``delta=`` each replace that one number). The design examines one period
+          of the reference every 0.02 s, so it does not depend on ``duration`` (and costs a
+          fraction of a second per call: pass one ``design=`` to many scenarios);
+        - ``design=False`` gives the setup without the rule: the paper's gains sized n, a start
+          at rest (q0 = qd0 = 0 unless given) and, unless ``reference=`` is given, a constant
+          hold at q0 (ConstantReference(q0)). A robot the rule cannot size (a MujocoArm: no
+          inverse dynamics here, :func:`neurocore.robot_design.designable`) gets that setup
+          with ``design=True`` too;
+        - ``design=`` a :class:`neurocore.robot_design.RobotDesign` of n joints (one
+          :func:`neurocore.design` call reused over many scenarios) uses that design, for any
+          arm of its joint count.
         """
         if isinstance(overrides.get("controller"), str):  # the kind by keyword, as before
             kind = overrides.pop("controller")
@@ -268,6 +303,7 @@ class Scenario:
             )
         arm = overrides.get("arm")
         n = getattr(arm, "n_joints", 2)  # no arm, ArmParams: the paper's two joints
+        rule = _design_for(design, arm, n, overrides, q0 is None or qd0 is None)
         identifier = _core.IdentifierConfig(n, structure=structure_value)
         safety = _core.SafetyConfig(n)
         if hasattr(arm, "effort_limits"):  # a robot's URDF limits
@@ -293,6 +329,8 @@ class Scenario:
                            _core.ModelErrors()).parameter_count
             given_config["Gamma"] = np.eye(p)
         config: ControllerConfig = config_cls(n, **given_config)
+        if rule is not None:
+            rule.apply(config)
         if k is not None:
             config.k = k
         if delta is not None:
@@ -302,14 +340,24 @@ class Scenario:
         if not ctype.model_based:  # a model-based one is checked against its model by cls()
             config.validate()
         observer = identifier if ctype.observes else None
+        reference = overrides.get("reference")
+        if rule is not None:
+            if reference is None:
+                reference = rule.sinusoid()
+            if isinstance(reference, _core.Reference) and reference.n_joints == n:
+                start = reference.sample(0.0)  # start on the reference the run follows
+                q0 = start.q if q0 is None else q0
+                qd0 = start.qd if qd0 is None else qd0
         given = dict(duration=duration, q0=q0, qd0=qd0)
         sim = {name: value for name, value in given.items() if value is not None}
         sim["log_every"] = log_every
         sim.update({name: overrides.pop(name) for name in SIM_FIELDS if name in overrides})
         sim_config = _core.SimConfig(n, **sim)  # SimConfig(2) starts where the paper does
+        if reference is None:
+            reference = (_core.SinusoidReference.paper() if n == 2
+                         else _core.ConstantReference(sim_config.q0))
         fields = dict(name=kind, controller=config, observer=observer, sim=sim_config,
-                      reference=(_core.SinusoidReference.paper() if n == 2
-                                 else _core.ConstantReference(sim_config.q0)))
+                      reference=reference)
         fields.update(overrides)
         return cls(**fields)
 

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import neurocore as nc
-from neurocore import _core, cli, registry, results
+from neurocore import _core, cli, registry, results, robot_design
 from neurocore.scenario import nominal_model_of
 
 from robot_support import needs_data
@@ -72,10 +72,12 @@ def test_a_ur5_baseline_scenario_is_the_hand_built_run(kind):
     config = {"pd_gravity": nc.PDGravityConfig(6, safety=safety),
               "computed_torque": nc.ComputedTorqueConfig(6, safety=safety),
               "slotine_li": nc.SlotineLiConfig(6, Gamma=np.eye(72), safety=safety)}[kind]
+    rule = robot_design.scenario_design(robot)  # a robot's gains and reference are the rule's
+    rule.apply(config)
     assert s.controller == config
     controller = getattr(nc, registry.CONTROLLER_TYPES[kind].controller)(config, model)
-    log = _core.simulate(nc.SimConfig(6, duration=0.05, q0=[0.1] * 6), robot, controller,
-                         nc.ConstantReference([0.1] * 6))
+    sim = nc.SimConfig(6, duration=0.05, q0=[0.1] * 6, qd0=rule.start()[1])
+    log = _core.simulate(sim, robot, controller, rule.sinusoid())
     assert_same_run(nc.simulate(s), log)
 
 

@@ -513,7 +513,9 @@ def test_the_paper_scenario_of_the_two_link_urdf_is_the_papers_run(two_link, kin
 
 @needs_data
 def test_the_paper_scenario_of_a_robot_sizes_everything_by_its_joints(ur5):
-    s = nc.Scenario.paper("hybrid", arm=ur5, q0=[0.0, -1.0, 1.0, 0.0, 0.5, 0.0], k=5.0)
+    # without the gain design rule (design=False): the paper's setup sized 6, holding q0
+    s = nc.Scenario.paper("hybrid", arm=ur5, q0=[0.0, -1.0, 1.0, 0.0, 0.5, 0.0], k=5.0,
+                          design=False)
     assert s.n_joints == 6 and s.controller.n_joints == 6 and s.sim.n_joints == 6
     assert s.controller.k == 5.0
     np.testing.assert_array_equal(s.controller.safety.torque_limit, ur5.effort_limits)
@@ -563,12 +565,12 @@ def test_joints_without_a_usable_effort_limit_stay_unlimited(two_link):
 
 @needs_data
 def test_the_ur5_hybrid_holds_against_gravity_where_pd_sags(ur5):
-    # 2 s from rest at q = 0 (upper arm and forearm horizontal, the most gravity torque): PD's
-    # gains of the paper sag to an rms error of 1.27 rad, the hybrid holds to 0.042 rad
-    # (measured); both within the effort limits of the URDF, which Scenario.paper makes the
-    # controllers' torque limits
+    # 2 s from rest at q = 0 (upper arm and forearm horizontal, the most gravity torque), the
+    # paper's gains (design=False: without the robot's gain design rule, test_design.py): PD
+    # sags to an rms error of 1.27 rad, the hybrid holds to 0.042 rad (measured); both within
+    # the effort limits of the URDF, which Scenario.paper makes the controllers' torque limits
     results = {kind: nc.simulate(nc.Scenario.paper(kind, arm=ur5, duration=2.0,
-                                                   settle_time=1.0))
+                                                   settle_time=1.0, design=False))
                for kind in ("pd", "hybrid")}
     for r in results.values():
         assert not r.diverged and np.all(np.isfinite(r.tau))

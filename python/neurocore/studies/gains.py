@@ -9,6 +9,7 @@ from typing import List, Optional, Sequence, Tuple
 import numpy as np
 
 from neurocore import _core, plotting, report
+from neurocore.robot_design import layer_limit  # the robot rule's; importable from here
 from neurocore.scenario import Scenario
 from neurocore.studies.common import StudyData, StudyResult
 from neurocore.sweeps import sweep
@@ -31,14 +32,6 @@ def discrete_gain_limit(k: float, dt: float = 1e-4, arm: Optional[_core.ArmParam
     m_inv = max(np.linalg.eigvalsh(np.linalg.inv(plant.mass_matrix([0.0, q2]))).max()
                 for q2 in np.linspace(-np.pi, np.pi, 73))
     return layer_limit(k, _core.HybridController(config).Pc, m_inv, dt)
-
-
-def layer_limit(k: float, Pc: np.ndarray, m_inv_max: float, dt: float) -> float:
-    """k λmax(Pc⁻¹) m_inv_max dt / 2: the δ below which the boundary layer's gain
-    (k/δ) λmax(Pc⁻¹), acting through an inverse inertia up to m_inv_max = sup λmax(M⁻¹), is too
-    fast for an explicit step of dt (see :func:`discrete_gain_limit`)."""
-    pc_inv = np.linalg.eigvalsh(np.linalg.inv(np.asarray(Pc, dtype=float))).max()
-    return float(k * pc_inv * m_inv_max * dt / 2)
 
 
 def _log_edges(v: np.ndarray) -> tuple:
