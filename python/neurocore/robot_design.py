@@ -252,7 +252,11 @@ def design(arm, robot: Optional[str] = None, *, horizon: float = 10.0, dt: float
                         ("layer_margin", layer_margin), ("delta_paper", delta_paper),
                         ("pd_bandwidth", pd_bandwidth), ("frequency", frequency),
                         ("grid_step", grid_step)):
-        if not (np.isfinite(value) and value > 0):
+        try:  # a string or None is a bad number too, named like the others
+            good = np.isfinite(float(value)) and value > 0
+        except (TypeError, ValueError):
+            good = False
+        if not good:
             raise ValueError(f"{name} must be positive and finite, got {value!r}")
     if not designable(arm):
         missing = [name for name in _NEEDS if not hasattr(arm, name)]

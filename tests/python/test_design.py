@@ -230,7 +230,24 @@ def test_the_nominal_pose_of_an_unbounded_joint_has_room_inside_its_limits():
     np.testing.assert_array_equal(robot_design.nominal_pose(arm), [1.0, 0.0, 1.5, -3.0, 0.0])
 
 
-@pytest.mark.parametrize("name", ["horizon", "dt", "margin", "pd_bandwidth", "grid_step"])
-def test_design_names_a_bad_number(name):
-    with pytest.raises(ValueError, match=f"{name} must be positive and finite, got -1"):
-        nc.design(object(), **{name: -1.0})
+@pytest.mark.parametrize("name", ["horizon", "dt", "margin", "layer_margin", "delta_paper",
+                                  "pd_bandwidth", "frequency", "grid_step"])
+@pytest.mark.parametrize("value", [-1.0, 0.0, np.inf, np.nan, "x", None])
+def test_design_names_a_bad_number(name, value):
+    with pytest.raises(ValueError, match=f"^{name} must be positive and finite, got "):
+        nc.design(object(), **{name: value})
+
+
+@needs_data
+def test_scenario_paper_names_a_bad_dt_of_a_robot(ur5):
+    with pytest.raises(ValueError, match="^dt must be positive and finite, got 'x'"):
+        nc.Scenario.paper("hybrid", arm=ur5, dt="x")
+
+
+@needs_data
+def test_a_design_refuses_a_config_it_has_no_gains_for(ur5):
+    d = robot_design.scenario_design(ur5)
+    with pytest.raises(ValueError, match="the design is for 6 joints, the config has 2"):
+        d.apply(nc.HybridConfig())
+    with pytest.raises(TypeError, match="the design has no gains for a IdentifierConfig"):
+        d.apply(nc.IdentifierConfig(6))
