@@ -34,7 +34,8 @@ nc::RobotArm robot(const std::string& urdf, const std::vector<std::string>& lock
 template <class Arm>
 void run(benchmark::State& state, Arm arm, nc::Integrator method) {
   const int n = static_cast<int>(arm.joints());
-  nc::RobotState x{Eigen::VectorXd::Constant(n, 0.3), Eigen::VectorXd::Constant(n, 0.5)};
+  nc::ArmStateT<nc::Dynamic> x{Eigen::VectorXd::Constant(n, 0.3),
+                               Eigen::VectorXd::Constant(n, 0.5)};
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(n);
   for (auto _ : state) {
     const nc::Status s = arm.step(x, tau, 1e-4, method);

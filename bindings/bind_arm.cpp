@@ -1,5 +1,6 @@
 #include "either.hpp"
 #include "fields.hpp"
+#include "joints.hpp"
 #include "neurocore/two_link_arm.hpp"
 
 namespace neurocore::bind {
@@ -22,8 +23,13 @@ void bind_arm(py::module_& m) {
       field("kappa", &ArmParams::kappa), field("friction_model", &ArmParams::friction_model),
       field("friction_epsilon", &ArmParams::friction_epsilon));
 
-  value_type<ArmState>(m, "ArmState", "Arm state x = (q, q'): q (2,) [rad], qd (2,) [rad/s].",
-                       field("q", &ArmState::q), field("qd", &ArmState::qd));
+  // One state type for every plant of any joint count: ArmStateT<Dynamic>, which the two-link
+  // arm's step copies into its fixed-size ArmState (the same arithmetic, the same bits).
+  using State = ArmStateT<Dynamic>;
+  value_type<State>(m, "ArmState",
+                    "Arm state x = (q, q') of any plant: q (n,) [rad or m], qd (n,) [rad/s or "
+                    "m/s]; ArmState(q=q, qd=qd) takes n from q.",
+                    field("q", &State::q), field("qd", &State::qd));
 }
 
 namespace {
@@ -36,7 +42,6 @@ auto on_arm(R (TwoLinkArm::*f)(A...) const noexcept) {
 
 // After bind_simulator, which binds its base neurocore.Plant.
 void bind_two_link_arm(py::module_& m) {
-  using Step = Status (TwoLinkArm::*)(ArmState&, const Vector2&, double, Integrator) const noexcept;
   py::class_<TwoLinkPlant, PlantT<Dynamic>>(
       m, "TwoLinkArm",
       "Planar two-link arm M(q) q'' + V(q, q') q' + G(q) + F(q') = tau: a neurocore.Plant of "
@@ -58,10 +63,23 @@ void bind_two_link_arm(py::module_& m) {
       .def("potential_energy", on_arm(&TwoLinkArm::potential_energy), py::arg("q"))
       .def("energy", on_arm(&TwoLinkArm::energy), py::arg("q"), py::arg("qd"),
            "Kinetic plus potential energy [J].")
-      .def("step", on_arm(static_cast<Step>(&TwoLinkArm::step)), py::arg("state"), py::arg("tau"),
-           py::arg("dt"), py::arg_v("method", Integrator::rk4, "Integrator.rk4"),
-           "Advances state (ArmState, in place) by dt [s] with tau (2,) held; returns Status. "
-           "On a non-finite result the state is kept and Status.plant_fault returned.")
+      .def(
+          "step",
+          [](const TwoLinkPlant& p, ArmStateT<Dynamic>& state, const Vector2& tau, double dt,
+             Integrator method) {
+            // a state of another size is a caller's mistake, refused naming it; the C++
+            // per-tick step of a Dynamic plant keeps reporting it as Status.plant_fault
+            expect_size(state.q, 2, "TwoLinkArm.step.state.q");  // ArmState keeps qd q's size
+            ArmState x{state.q, state.qd};
+            const Status status = p.arm().step(x, tau, dt, method);
+            state.q = x.q, state.qd = x.qd;  // unchanged on a fault: the arm kept x
+            return status;
+          },
+          py::arg("state"), py::arg("tau"), py::arg("dt"),
+          py::arg_v("method", Integrator::rk4, "Integrator.rk4"),
+          "Advances state (ArmState of 2 joints, in place) by dt [s] with tau (2,) held; "
+          "returns Status. Raises ValueError when the state has another size than 2; on a "
+          "non-finite result the state is kept and Status.plant_fault returned.")
       .def("__repr__", [](const py::object& self) {
         return "TwoLinkArm(" + py::repr(self.attr("params")).cast<std::string>() + ")";
       });

@@ -11,6 +11,7 @@
 
 #include "fields.hpp"
 #include "in_use.hpp"
+#include "joints.hpp"
 #include "neurocore/mujoco_arm.hpp"
 
 namespace neurocore::bind {
@@ -53,23 +54,10 @@ PYBIND11_MODULE(_mujoco, m) {
   using namespace neurocore;
   using namespace neurocore::bind;
   m.doc() = "neurocore MujocoArm: MJCF/URDF robots simulated by MuJoCo (optional).";
-  py::module_::import("neurocore._core");  // also registers neurocore.Plant, MujocoArm's base
+  py::module_::import(
+      "neurocore._core");  // also registers neurocore.Plant, MujocoArm's base, and ArmState
   m.attr("mujoco_version") = MujocoArm::mujoco_version();
   m.attr("mujoco_header_version") = MujocoArm::mujoco_header_version();
-
-  // The state type PlantStateT<Dynamic> is RobotState of neurocore._robot when that module is
-  // built: one pybind11 type may be registered once, so take it from there when it loads.
-  try {
-    py::module_::import("neurocore._robot");
-  } catch (const py::error_already_set&) {
-  }
-  if (py::detail::get_type_info(typeid(State))) {
-    m.attr("RobotState") = py::type::of<State>();
-  } else {
-    value_type<State>(m, "RobotState",
-                      "Robot state: q (n,) joint positions, qd (n,) joint velocities.",
-                      field("q", &State::q), field("qd", &State::qd));
-  }
 
   py::enum_<MujocoIntegrator>(m, "MujocoIntegrator",
                               "MuJoCo's integrator for a MujocoArm (mjOption.integrator).")
@@ -197,13 +185,18 @@ PYBIND11_MODULE(_mujoco, m) {
           "step",
           [idle](MujocoArm& a, State& state, const VectorXd& tau, double dt) {
             idle(a);
+            // sizes from Python are a caller's mistake, refused naming the argument; the C++
+            // per-tick step keeps reporting them as Status.plant_fault
+            const auto n = a.n_joints();
+            expect_size(state.q, n, "MujocoArm.step.state.q");  // ArmState keeps qd q's size
+            expect_size(tau, n, "MujocoArm.step.tau");
             return a.step(state, tau, dt);
           },
           py::arg("state"), py::arg("tau"), py::arg("dt"),
-          "Advances state (RobotState, in place) by dt [s], a whole multiple of timestep, "
+          "Advances state (ArmState, in place) by dt [s], a whole multiple of timestep, "
           "with tau (n,) held; returns Status. On a non-finite input or result, a MuJoCo "
-          "instability warning, a bad dt or wrong sizes the state is kept and "
-          "Status.plant_fault returned.")
+          "instability warning or a bad dt the state is kept and Status.plant_fault returned; "
+          "a state or tau of another size than n_joints raises ValueError naming it.")
       .def("__copy__", copy)
       .def(
           "__deepcopy__", [copy](const py::object& self, const py::dict&) { return copy(self); },

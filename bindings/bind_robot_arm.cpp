@@ -133,10 +133,6 @@ PYBIND11_MODULE(_robot, m) {
       field("payload_offset", &RobotArmConfig::payload_offset),
       field("locked_joints", &RobotArmConfig::locked_joints));
 
-  value_type<RobotState>(m, "RobotState",
-                         "Robot state: q (n,) joint positions, qd (n,) joint velocities.",
-                         field("q", &RobotState::q), field("qd", &RobotState::qd));
-
   // A robot remembers the URDF it was built from (its text, and its file when there was one):
   // equality, pickling and scenario files need it, and Pinocchio's model cannot give it back.
   // (FieldValue<RobotArm>: a Python object that the signatures and stubs call a RobotArm)
@@ -284,20 +280,19 @@ PYBIND11_MODULE(_robot, m) {
           py::arg("q"), py::arg("qd"), "C(q, q') q', (n,), the Coriolis and centripetal torques.")
       .def(
           "step",
-          [idle](RobotArm& a, RobotState& state, const PyVector& tau, const FieldValue<double>& dt,
-                 Integrator method) {
+          [idle](RobotArm& a, ArmStateT<Dynamic>& state, const PyVector& tau,
+                 const FieldValue<double>& dt, Integrator method) {
             idle(a);
             // sizes from Python are a caller's mistake, refused naming the argument; the C++
             // per-tick step keeps reporting them as Status.plant_fault
             const auto n = a.n_joints();
-            expect_size(state.q, n, "RobotArm.step.state.q");
-            expect_size(state.qd, n, "RobotArm.step.state.qd");
+            expect_size(state.q, n, "RobotArm.step.state.q");  // ArmState keeps qd q's size
             return a.step(state, argument(tau, "RobotArm.step.tau", n),
                           argument(dt, "RobotArm.step.dt"), method);
           },
           py::arg("state"), py::arg("tau"), py::arg("dt"),
           py::arg_v("method", Integrator::rk4, "Integrator.rk4"),
-          "Advances state (RobotState, in place) by dt [s] with tau (n,) held; returns Status. "
+          "Advances state (ArmState, in place) by dt [s] with tau (n,) held; returns Status. "
           "Raises ValueError naming the argument when tau or the state has another size than "
           "n_joints; on a non-finite result or a bad dt the state is kept and "
           "Status.plant_fault returned.")

@@ -142,8 +142,7 @@ class PythonPlant : public PlantT<Dynamic> {
       throw py::value_error("Plant.n_joints: expected at least 1, got " + std::to_string(n));
   }
   Eigen::Index joints() const noexcept override { return n_; }
-  Status step(PlantStateT<Dynamic>& x, const VectorX& tau, double dt,
-              Integrator) noexcept override {
+  Status step(ArmStateT<Dynamic>& x, const VectorX& tau, double dt, Integrator) noexcept override {
     if (error_) return Status::plant_fault;  // the run is ending: no more calls
     py::gil_scoped_acquire gil;
     try {

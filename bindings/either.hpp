@@ -249,8 +249,7 @@ class TwoJointPlant final : public PlantT<2> {
     x_.qd = VectorX::Zero(2);
   }
   Eigen::Index joints() const noexcept override { return 2; }
-  Status step(PlantStateT<2>& x, const Vector2& tau, double dt,
-              Integrator method) noexcept override {
+  Status step(ArmStateT<2>& x, const Vector2& tau, double dt, Integrator method) noexcept override {
     x_.q = x.q, x_.qd = x.qd, tau_ = tau;
     const Status status = plant_.step(x_, tau_, dt, method);
     x.q = x_.q, x.qd = x_.qd;  // unchanged on a fault: the plant kept x_
@@ -259,7 +258,7 @@ class TwoJointPlant final : public PlantT<2> {
 
  private:
   PlantT<Dynamic>& plant_;
-  PlantStateT<Dynamic> x_;
+  ArmStateT<Dynamic> x_;
   VectorX tau_;
 };
 
@@ -271,7 +270,7 @@ class TwoLinkPlant final : public PlantT<Dynamic> {
   explicit TwoLinkPlant(const ArmParams& params) : arm_(params) {}
   const TwoLinkArm& arm() const noexcept { return arm_; }
   Eigen::Index joints() const noexcept override { return 2; }
-  Status step(PlantStateT<Dynamic>& x, const VectorX& tau, double dt,
+  Status step(ArmStateT<Dynamic>& x, const VectorX& tau, double dt,
               Integrator method) noexcept override {
     if (x.q.size() != 2 || x.qd.size() != 2 || tau.size() != 2) return Status::plant_fault;
     ArmState state;

@@ -42,10 +42,11 @@ inline constexpr FieldDoc kFieldDocs[] = {
                                     "paper's), or smooth, κ tanh(q'/ε)"},
     {"ArmParams", "friction_epsilon", "ε of the smooth friction model κ tanh(q'/ε) [rad/s]"},
 
-    // ArmState, eq. (2)
-    {"ArmState", "q", "q: joint angles, q1 from the horizontal, q2 relative to link 1, "
-                      "(2,) [rad]"},
-    {"ArmState", "qd", "q': joint velocities, (2,) [rad/s]"},
+    // ArmState, eq. (2): the state of every plant
+    {"ArmState", "q", "q: joint positions, (n,) [rad] (or [m] for a prismatic joint); for the "
+                      "two-link arm q1 from the horizontal, q2 relative to link 1; for a robot "
+                      "in joint_names() order"},
+    {"ArmState", "qd", "q': joint velocities, (n,) [rad/s] (or [m/s])"},
 
     // SafetyConfig (theory §9.3)
     {"SafetyConfig", "torque_limit", "per-joint limit abs(τ_i) <= torque_limit_i: the torque is "
@@ -219,7 +220,7 @@ inline constexpr FieldDoc kFieldDocs[] = {
                                         "first-order filter, in Hz, not rad/s (its correlation "
                                         "at a lag h is exp(-2π f_c h)) [Hz]"},
 
-    // RobotArmConfig and RobotState (neurocore._robot)
+    // RobotArmConfig (neurocore._robot)
     {"RobotArmConfig", "nu", "ν_i: viscous friction per unlocked joint, in joint_names() "
                              "order; empty is zero, (n,) [N m s/rad]"},
     {"RobotArmConfig", "kappa", "κ_i: Coulomb friction per unlocked joint; empty is zero, "
@@ -248,8 +249,6 @@ inline constexpr FieldDoc kFieldDocs[] = {
                                          "(mjDSBL_FRICTIONLOSS)"},
     {"MujocoArmConfig", "locked_joints", "names of the joints removed before compiling, their "
                                          "bodies welded at the reference pose"},
-    {"RobotState", "q", "q: joint positions, in joint_names() order, (n,) [rad]"},
-    {"RobotState", "qd", "q': joint velocities, (n,) [rad/s]"},
 };
 // clang-format on
 

@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <type_traits>
@@ -32,6 +33,7 @@
 #include <vector>
 
 #include "field_docs.hpp"
+#include "neurocore/plant.hpp"
 #include "neurocore/status.hpp"
 #include "neurocore/types.hpp"
 
@@ -51,11 +53,18 @@ std::integral_constant<int, N> joint_count_of(const ::neurocore::detail::JointCo
 std::integral_constant<int, 0> joint_count_of(const void*);
 }  // namespace detail
 
+// A Dynamic value whose joint count is the size of the vectors it is built from: ArmState,
+// the state of every plant, which `ArmState(q=q, qd=qd)` sizes from q (n_joints may be left
+// out). An aggregate, so it has no JointCountCheck base to be recognised by.
+template <class T>
+constexpr bool sized_by_fields_v = std::is_same_v<T, ArmStateT<Dynamic>>;
+
 // The Dynamic instantiations of the joint-count templates (IdentifierConfigT<Dynamic>, ...):
 // sized by the joint count given at construction.
 template <class T>
 constexpr bool is_dynamic_v =
-    decltype(detail::joint_count_of(static_cast<T*>(nullptr)))::value == Dynamic;
+    decltype(detail::joint_count_of(static_cast<T*>(nullptr)))::value == Dynamic ||
+    sized_by_fields_v<T>;
 
 template <class T, class = void>
 struct has_joints : std::false_type {};
@@ -402,6 +411,10 @@ template <class T>
 struct Defaults {
   static T make(Eigen::Index n) { return T(n); }
 };
+template <>
+struct Defaults<ArmStateT<Dynamic>> {  // at rest at zero
+  static ArmStateT<Dynamic> make(Eigen::Index n) { return {VectorX::Zero(n), VectorX::Zero(n)}; }
+};
 
 template <class T, class... Members>
 py::class_<T> value_type(py::module_& m, const char* name, const char* doc,
@@ -442,14 +455,48 @@ py::class_<T> value_type(py::module_& m, const char* name, const char* doc,
                               std::to_string(n));
       return n;
     };
-    cls.def(py::init([from_fields, joint_count](const FieldValue<std::int64_t>& n_joints,
-                                                const py::kwargs& kwargs) {
-              return from_fields(kwargs, "() got an unexpected keyword argument",
-                                 joint_count(n_joints.object));
-            }),
-            py::arg("n_joints") = 2,
-            "Construction with the joint count (the paper's 2 by default) and field values by "
-            "keyword; the other fields keep the paper's defaults, sized n_joints.");
+    if constexpr (sized_by_fields_v<T>) {
+      // n_joints left out: the size of the first field given as a vector (a value of another
+      // shape is refused by its field's setter), or 2, the paper's
+      cls.def(py::init([from_fields, joint_count, names, type_name](
+                           const FieldValue<std::optional<std::int64_t>>& n_joints,
+                           const py::kwargs& kwargs) {
+                Eigen::Index n = 2;
+                if (!n_joints.object.is_none()) {
+                  n = joint_count(n_joints.object);
+                } else {
+                  for (const auto& name : *names) {
+                    if (!kwargs.contains(name.c_str())) continue;
+                    const py::object v = kwargs[name.c_str()];
+                    if (!PyUnicode_Check(v.ptr()) && !PyBytes_Check(v.ptr()) &&
+                        py::len(py::module_::import("numpy").attr("shape")(v)) == 1) {
+                      n = static_cast<Eigen::Index>(py::len(v));
+                      if (n < 1)
+                        throw py::value_error(type_name + "." + name +
+                                              ": expected at least 1 value, got 0");
+                    }
+                    break;
+                  }
+                }
+                if (n > kMaxJoints)  // a plant has at most that many
+                  throw py::value_error(type_name + ".n_joints: expected at most kMaxJoints = " +
+                                        std::to_string(kMaxJoints) + ", got " + std::to_string(n));
+                return from_fields(kwargs, "() got an unexpected keyword argument", n);
+              }),
+              py::arg("n_joints") = py::none(),
+              "Construction from field values by keyword: q and qd of n values each (n_joints, "
+              "when given, must agree), or at rest at zero with n_joints joints (2 when neither "
+              "is given).");
+    } else {
+      cls.def(py::init([from_fields, joint_count](const FieldValue<std::int64_t>& n_joints,
+                                                  const py::kwargs& kwargs) {
+                return from_fields(kwargs, "() got an unexpected keyword argument",
+                                   joint_count(n_joints.object));
+              }),
+              py::arg("n_joints") = 2,
+              "Construction with the joint count (the paper's 2 by default) and field values by "
+              "keyword; the other fields keep the paper's defaults, sized n_joints.");
+    }
     cls.def(py::pickle(
         [names](const py::object& self) {
           py::dict state;

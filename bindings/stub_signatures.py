@@ -24,8 +24,9 @@ import numpy as np
 from neurocore import _core
 
 #: what pybind11-stubgen writes for a keyword constructor: ``(self, **kwargs)``, or with the
-#: joint count first, ``(self, n_joints: int = 2, **kwargs)``
-KWARGS_INIT = re.compile(r"    def __init__\(self, (?:n_joints: [^,]+, )?\*\*kwargs\) -> None:\n")
+#: joint count first, ``(self, n_joints: int = 2, **kwargs)`` (``int | None = None`` for
+#: ArmState, which its vectors may size)
+KWARGS_INIT = re.compile(r"    def __init__\(self, (?:(n_joints: [^,]+), )?\*\*kwargs\) -> None:\n")
 
 
 def annotation(value) -> str:
@@ -42,11 +43,12 @@ def annotation(value) -> str:
     raise TypeError(f"no stub type for {type(value).__name__}")
 
 
-def signature(cls) -> str:
+def signature(cls, joints: str | None) -> str:
+    """joints: the joint count parameter as pybind11-stubgen wrote it, or None."""
     state = cls().__getstate__()
-    sized = state.pop("n_joints", None) is not None  # built with the joint count, 2 by default
+    sized = state.pop("n_joints", None) is not None  # built with the joint count
     params = ", ".join(f"{name}: {annotation(value)} = ..." for name, value in state.items())
-    first = "n_joints: int = 2, " if sized else ""
+    first = f"{joints or 'n_joints: int = 2'}, " if sized else ""
     return f"    def __init__(self, {first}*, {params}) -> None:\n"
 
 
@@ -58,7 +60,8 @@ def rewrite(path: str) -> None:
         match = re.match(r"class (\w+)", block)
         init = KWARGS_INIT.search(block) if match else None
         if init:
-            blocks[i] = block.replace(init.group(0), signature(getattr(_core, match.group(1))))
+            cls = getattr(_core, match.group(1))
+            blocks[i] = block.replace(init.group(0), signature(cls, init.group(1)))
             done += 1
     if done == 0:
         raise SystemExit(f"{stub}: no keyword constructor found: has the stub format changed?")

@@ -92,7 +92,7 @@ int main(int argc, char** argv) try {
   // every joint swings by 0.3 rad about zero, each at its own frequency
   const nc::SinusoidReferenceT<kJoints> reference(
       Vec6::Constant(0.3), Vec6::LinSpaced(kJoints, 0.5, 1.5), Vec6::Zero(), Vec6::Zero());
-  nc::PlantStateT<kJoints> x;  // at rest at q = 0
+  nc::ArmStateT<kJoints> x;  // at rest at q = 0
   nc::ReferenceSampleT<kJoints> r;
   nc::ControlOutputT<kJoints> u;
   nc::RtLoop loop(rt);

@@ -10,7 +10,7 @@ using namespace neurocore;
 class SixJoints final : public PlantT<6> {
  public:
   Eigen::Index joints() const noexcept override { return 6; }
-  Status step(PlantStateT<6>& x, const Vector<6>& tau, double dt, Integrator) noexcept override {
+  Status step(ArmStateT<6>& x, const Vector<6>& tau, double dt, Integrator) noexcept override {
     const Vector<6> qd = x.qd + dt * (tau - 0.4 * x.qd), q = x.q + dt * qd;
     if (!(dt > 0 && q.allFinite() && qd.allFinite())) return Status::plant_fault;  // x kept
     x.q = q;

@@ -31,7 +31,7 @@ class SixJointUrdfArm final : public neurocore::PlantT<6> {
   }
   const std::string& name() const { return arm_.name(); }
   Eigen::Index joints() const noexcept override { return kJoints; }
-  neurocore::Status step(neurocore::PlantStateT<kJoints>& x, const Vec6& tau, double dt,
+  neurocore::Status step(neurocore::ArmStateT<kJoints>& x, const Vec6& tau, double dt,
                          neurocore::Integrator method) noexcept override {
     state_.q = x.q;  // Vector<6> -> VectorXd of size 6: a copy, no allocation
     state_.qd = x.qd;
@@ -44,6 +44,6 @@ class SixJointUrdfArm final : public neurocore::PlantT<6> {
 
  private:
   neurocore::RobotArm arm_;
-  neurocore::RobotState state_;
+  neurocore::ArmStateT<neurocore::Dynamic> state_;
   Eigen::VectorXd tau_;
 };

@@ -219,7 +219,7 @@ SimLog run(const SimConfigT<N>& config, Plant& plant, ControllerT<N>& controller
 
   // the loop's workspace: sized here, so that no tick allocates (for Dynamic too)
   Noise<N> noise(config);
-  PlantStateT<N> x{config.q0, config.qd0};
+  ArmStateT<N> x{config.q0, config.qd0};
   Vec q_meas = Vec::Zero(n), qd_meas = Vec::Zero(n);   // the measurement, when noisy
   Vec tau_applied = Vec::Zero(n), d_t = Vec::Zero(n);  // τ + d(t), when disturbed
   Vec last_tau = Vec::Zero(n);

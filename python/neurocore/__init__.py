@@ -64,7 +64,7 @@ from neurocore.status import Status, status_counts, status_names
 from neurocore.sweeps import SweepError, SweepItem, SweepResult, sweep
 from neurocore.uncertainty import perturbed_arm
 
-_ROBOT_NAMES = ("RobotArm", "RobotArmConfig", "RobotState")
+_ROBOT_NAMES = ("RobotArm", "RobotArmConfig")
 
 
 def __getattr__(name):

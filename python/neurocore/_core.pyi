@@ -328,7 +328,7 @@ class ArmParams:
         ...
 class ArmState:
     """
-    Arm state x = (q, q'): q (2,) [rad], qd (2,) [rad/s].
+    Arm state x = (q, q') of any plant: q (n,) [rad or m], qd (n,) [rad/s or m/s]; ArmState(q=q, qd=qd) takes n from q.
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> ArmState:
@@ -339,9 +339,9 @@ class ArmState:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, *, q: numpy.typing.ArrayLike = ..., qd: numpy.typing.ArrayLike = ...) -> None:
+    def __init__(self, n_joints: typing.SupportsInt | typing.SupportsIndex | None = None, *, q: numpy.typing.ArrayLike = ..., qd: numpy.typing.ArrayLike = ...) -> None:
         """
-        Keyword construction from field values; the others keep the paper's defaults.
+        Construction from field values by keyword: q and qd of n values each (n_joints, when given, must agree), or at rest at zero with n_joints joints (2 when neither is given).
         """
     def __ne__(self, arg0: ArmState) -> bool:
         ...
@@ -354,20 +354,25 @@ class ArmState:
     def __setstate__(self, arg0: dict) -> None:
         ...
     @property
-    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def n_joints(self) -> int:
         """
-        q: joint angles, q1 from the horizontal, q2 relative to link 1, (2,) [rad]
+        The joint count every vector (n,) and matrix (n, n) field has.
+        """
+    @property
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        q: joint positions, (n,) [rad] (or [m] for a prismatic joint); for the two-link arm q1 from the horizontal, q2 relative to link 1; for a robot in joint_names() order
         """
     @q.setter
-    def q(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def q(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        q': joint velocities, (2,) [rad/s]
+        q': joint velocities, (n,) [rad/s] (or [m/s])
         """
     @qd.setter
-    def qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+    def qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
 class FrequencyCondition:
     """
@@ -502,7 +507,7 @@ class IdentifierConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, n_joints: int = 2, *, structure: IdentifierStructure = ..., A: numpy.typing.ArrayLike = ..., sigma_a: numpy.typing.ArrayLike = ..., sigma_b: numpy.typing.ArrayLike = ..., sigma_c: numpy.typing.ArrayLike = ..., Lambda: numpy.typing.ArrayLike = ..., gain_source: GainSource = ..., K_bar: numpy.typing.ArrayLike = ..., K: numpy.typing.ArrayLike = ..., W_bar: numpy.typing.ArrayLike = ..., Lambda_f: numpy.typing.ArrayLike = ..., D_sigma: numpy.typing.ArrayLike = ..., Q0: numpy.typing.ArrayLike = ..., eta_bar: float = ..., xhat0: numpy.typing.ArrayLike = ..., W0: numpy.typing.ArrayLike = ..., leakage: float = ..., w_max: float = ..., xhat_bound: float = ..., w_bound: float = ...) -> None:
+    def __init__(self, n_joints: typing.SupportsInt | typing.SupportsIndex = 2, *, structure: IdentifierStructure = ..., A: numpy.typing.ArrayLike = ..., sigma_a: numpy.typing.ArrayLike = ..., sigma_b: numpy.typing.ArrayLike = ..., sigma_c: numpy.typing.ArrayLike = ..., Lambda: numpy.typing.ArrayLike = ..., gain_source: GainSource = ..., K_bar: numpy.typing.ArrayLike = ..., K: numpy.typing.ArrayLike = ..., W_bar: numpy.typing.ArrayLike = ..., Lambda_f: numpy.typing.ArrayLike = ..., D_sigma: numpy.typing.ArrayLike = ..., Q0: numpy.typing.ArrayLike = ..., eta_bar: float = ..., xhat0: numpy.typing.ArrayLike = ..., W0: numpy.typing.ArrayLike = ..., leakage: float = ..., w_max: float = ..., xhat_bound: float = ..., w_bound: float = ...) -> None:
         """
         Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
@@ -784,7 +789,7 @@ class ReferenceSample:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, n_joints: int = 2, *, q: numpy.typing.ArrayLike = ..., qd: numpy.typing.ArrayLike = ..., qdd: numpy.typing.ArrayLike = ...) -> None:
+    def __init__(self, n_joints: typing.SupportsInt | typing.SupportsIndex = 2, *, q: numpy.typing.ArrayLike = ..., qd: numpy.typing.ArrayLike = ..., qdd: numpy.typing.ArrayLike = ...) -> None:
         """
         Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
@@ -1114,7 +1119,7 @@ class SafetyConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, n_joints: int = 2, *, torque_limit: numpy.typing.ArrayLike = ..., measurement_bound: float = ..., fault_torque: FaultTorque = ..., max_hold_ticks: int = ..., safe_torque: numpy.typing.ArrayLike = ..., recovery_ticks: int = ...) -> None:
+    def __init__(self, n_joints: typing.SupportsInt | typing.SupportsIndex = 2, *, torque_limit: numpy.typing.ArrayLike = ..., measurement_bound: float = ..., fault_torque: FaultTorque = ..., max_hold_ticks: int = ..., safe_torque: numpy.typing.ArrayLike = ..., recovery_ticks: int = ...) -> None:
         """
         Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
@@ -1198,7 +1203,7 @@ class ControlOutput:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, n_joints: int = 2, *, tau: numpy.typing.ArrayLike = ..., u1: numpy.typing.ArrayLike = ..., u2: numpy.typing.ArrayLike = ..., delta_star: numpy.typing.ArrayLike = ..., status: Status = ...) -> None:
+    def __init__(self, n_joints: typing.SupportsInt | typing.SupportsIndex = 2, *, tau: numpy.typing.ArrayLike = ..., u1: numpy.typing.ArrayLike = ..., u2: numpy.typing.ArrayLike = ..., delta_star: numpy.typing.ArrayLike = ..., status: Status = ...) -> None:
         """
         Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
@@ -1270,7 +1275,7 @@ class PDConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, n_joints: int = 2, *, kp: float = ..., kd: float = ..., safety: SafetyConfig = ...) -> None:
+    def __init__(self, n_joints: typing.SupportsInt | typing.SupportsIndex = 2, *, kp: float = ..., kd: float = ..., safety: SafetyConfig = ...) -> None:
         """
         Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
@@ -1330,7 +1335,7 @@ class HybridConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, n_joints: int = 2, *, identifier: IdentifierConfig = ..., k: float = ..., delta: float = ..., Qc: numpy.typing.ArrayLike = ..., switching: SwitchingLaw = ..., learning: bool = ..., neural_term: bool = ..., safety: SafetyConfig = ..., u1_regressor: U1Regressor = ...) -> None:
+    def __init__(self, n_joints: typing.SupportsInt | typing.SupportsIndex = 2, *, identifier: IdentifierConfig = ..., k: float = ..., delta: float = ..., Qc: numpy.typing.ArrayLike = ..., switching: SwitchingLaw = ..., learning: bool = ..., neural_term: bool = ..., safety: SafetyConfig = ..., u1_regressor: U1Regressor = ...) -> None:
         """
         Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
@@ -1651,7 +1656,7 @@ class PDGravityConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, n_joints: int = 2, *, kp: numpy.typing.ArrayLike = ..., kd: numpy.typing.ArrayLike = ..., safety: SafetyConfig = ...) -> None:
+    def __init__(self, n_joints: typing.SupportsInt | typing.SupportsIndex = 2, *, kp: numpy.typing.ArrayLike = ..., kd: numpy.typing.ArrayLike = ..., safety: SafetyConfig = ...) -> None:
         """
         Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
@@ -1711,7 +1716,7 @@ class ComputedTorqueConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, n_joints: int = 2, *, kp: numpy.typing.ArrayLike = ..., kd: numpy.typing.ArrayLike = ..., safety: SafetyConfig = ...) -> None:
+    def __init__(self, n_joints: typing.SupportsInt | typing.SupportsIndex = 2, *, kp: numpy.typing.ArrayLike = ..., kd: numpy.typing.ArrayLike = ..., safety: SafetyConfig = ...) -> None:
         """
         Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
@@ -1771,7 +1776,7 @@ class SlotineLiConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, n_joints: int = 2, *, Lambda: numpy.typing.ArrayLike = ..., k: numpy.typing.ArrayLike = ..., Gamma: numpy.typing.ArrayLike = ..., theta_min: numpy.typing.ArrayLike = ..., theta_max: numpy.typing.ArrayLike = ..., safety: SafetyConfig = ...) -> None:
+    def __init__(self, n_joints: typing.SupportsInt | typing.SupportsIndex = 2, *, Lambda: numpy.typing.ArrayLike = ..., k: numpy.typing.ArrayLike = ..., Gamma: numpy.typing.ArrayLike = ..., theta_min: numpy.typing.ArrayLike = ..., theta_max: numpy.typing.ArrayLike = ..., safety: SafetyConfig = ...) -> None:
         """
         Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
@@ -1937,7 +1942,7 @@ class Disturbance:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, n_joints: int = 2, *, constant: numpy.typing.ArrayLike = ..., sine_amplitude: numpy.typing.ArrayLike = ..., sine_frequency: numpy.typing.ArrayLike = ..., step: numpy.typing.ArrayLike = ..., step_time: float = ..., random_std: numpy.typing.ArrayLike = ..., random_bandwidth: float = ...) -> None:
+    def __init__(self, n_joints: typing.SupportsInt | typing.SupportsIndex = 2, *, constant: numpy.typing.ArrayLike = ..., sine_amplitude: numpy.typing.ArrayLike = ..., sine_frequency: numpy.typing.ArrayLike = ..., step: numpy.typing.ArrayLike = ..., step_time: float = ..., random_std: numpy.typing.ArrayLike = ..., random_bandwidth: float = ...) -> None:
         """
         Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
@@ -2029,7 +2034,7 @@ class SimConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, n_joints: int = 2, *, dt: float = ..., duration: float = ..., log_every: int = ..., integrator: Integrator = ..., q0: numpy.typing.ArrayLike = ..., qd0: numpy.typing.ArrayLike = ..., noise_std_q: numpy.typing.ArrayLike = ..., noise_std_qd: numpy.typing.ArrayLike = ..., disturbance: Disturbance = ..., seed: int = ..., max_log_bytes: int = ...) -> None:
+    def __init__(self, n_joints: typing.SupportsInt | typing.SupportsIndex = 2, *, dt: float = ..., duration: float = ..., log_every: int = ..., integrator: Integrator = ..., q0: numpy.typing.ArrayLike = ..., qd0: numpy.typing.ArrayLike = ..., noise_std_q: numpy.typing.ArrayLike = ..., noise_std_qd: numpy.typing.ArrayLike = ..., disturbance: Disturbance = ..., seed: int = ..., max_log_bytes: int = ...) -> None:
         """
         Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
@@ -2296,7 +2301,7 @@ class TwoLinkArm(Plant):
         ...
     def step(self, state: ArmState, tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, method: Integrator = ...) -> Status:
         """
-        Advances state (ArmState, in place) by dt [s] with tau (2,) held; returns Status. On a non-finite result the state is kept and Status.plant_fault returned.
+        Advances state (ArmState of 2 joints, in place) by dt [s] with tau (2,) held; returns Status. Raises ValueError when the state has another size than 2; on a non-finite result the state is kept and Status.plant_fault returned.
         """
     @property
     def params(self) -> ArmParams:

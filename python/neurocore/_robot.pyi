@@ -7,7 +7,7 @@ import neurocore._core
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['RobotArm', 'RobotArmConfig', 'RobotNominalModel', 'RobotState', 'pinocchio_version']
+__all__: list[str] = ['RobotArm', 'RobotArmConfig', 'RobotNominalModel', 'pinocchio_version']
 class RobotArmConfig:
     """
     RobotArm options: nu, kappa (n,) per-joint viscous [N m s/rad] and Coulomb [N m] friction (empty: zero), friction_model, friction_epsilon [rad/s], payload_mass [kg] at payload_offset (3,) [m] in payload_frame (empty: the last joint's child link), locked_joints (names). Sizes and names are checked when the robot is built.
@@ -103,49 +103,6 @@ class RobotArmConfig:
     @payload_offset.setter
     def payload_offset(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
         ...
-class RobotState:
-    """
-    Robot state: q (n,) joint positions, qd (n,) joint velocities.
-    """
-    __hash__: typing.ClassVar[None] = None
-    def __copy__(self) -> RobotState:
-        ...
-    def __deepcopy__(self, memo: dict) -> RobotState:
-        ...
-    def __eq__(self, arg0: RobotState) -> bool:
-        ...
-    def __getstate__(self) -> dict:
-        ...
-    def __init__(self, **kwargs) -> None:
-        """
-        Keyword construction from field values; the others keep the paper's defaults.
-        """
-    def __ne__(self, arg0: RobotState) -> bool:
-        ...
-    def __reduce__(self) -> tuple:
-        ...
-    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, arg0: dict) -> None:
-        ...
-    @property
-    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        """
-        q: joint positions, in joint_names() order, (n,) [rad]
-        """
-    @q.setter
-    def q(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
-        ...
-    @property
-    def qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        """
-        q': joint velocities, (n,) [rad/s]
-        """
-    @qd.setter
-    def qd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
-        ...
 class RobotArm(neurocore._core.Plant):
     """
     A fixed-base robot from a URDF, M(q) q'' + C(q, q') q' + G(q) + F(q') = tau, simulated by Pinocchio with neurocore's friction F: a neurocore.Plant, which neurocore.simulate() drives. Not for use by two threads at once (it owns one workspace); copy.copy gives another. Robots compare equal when their URDF text and config are; they pickle as both.
@@ -203,9 +160,9 @@ class RobotArm(neurocore._core.Plant):
         """
         M(q), (n, n), symmetric.
         """
-    def step(self, state: RobotState, tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, method: neurocore._core.Integrator = ...) -> neurocore._core.Status:
+    def step(self, state: neurocore._core.ArmState, tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, method: neurocore._core.Integrator = ...) -> neurocore._core.Status:
         """
-        Advances state (RobotState, in place) by dt [s] with tau (n,) held; returns Status. Raises ValueError naming the argument when tau or the state has another size than n_joints; on a non-finite result or a bad dt the state is kept and Status.plant_fault returned.
+        Advances state (ArmState, in place) by dt [s] with tau (n,) held; returns Status. Raises ValueError naming the argument when tau or the state has another size than n_joints; on a non-finite result or a bad dt the state is kept and Status.plant_fault returned.
         """
     @property
     def config(self) -> RobotArmConfig:

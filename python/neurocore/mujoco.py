@@ -1,8 +1,8 @@
 """Robots simulated by MuJoCo: an optional part of neurocore.
 
-``neurocore.mujoco.MujocoArm`` (with ``MujocoArmConfig``, ``MujocoIntegrator`` and
-``RobotState``) lives in the extension module ``neurocore._mujoco``, built only when the build
-finds MuJoCo (every pip build does: PyPI's ``mujoco`` ships its C library and headers) and
+``neurocore.mujoco.MujocoArm`` (with ``MujocoArmConfig`` and ``MujocoIntegrator``; its state is
+``neurocore.ArmState``) lives in the extension module ``neurocore._mujoco``, built only when the
+build finds MuJoCo (every pip build does: PyPI's ``mujoco`` ships its C library and headers) and
 linked to that library; nothing here imports it before first use, so ``import neurocore``
 works without it.
 
@@ -34,7 +34,7 @@ __all__ = [
 ]
 
 _INSTALL = 'pip install ".[mujoco]" (from a clone of neurocore)'
-_EXPORTED = ("MujocoArm", "MujocoArmConfig", "MujocoIntegrator", "RobotState")
+_EXPORTED = ("MujocoArm", "MujocoArmConfig", "MujocoIntegrator")
 
 
 class MujocoSupportUnavailable(ImportError):

@@ -1,13 +1,13 @@
 """Robots from URDF files, simulated by Pinocchio: an optional part of neurocore.
 
-``neurocore.RobotArm`` (with ``RobotArmConfig`` and ``RobotState``) lives in the extension
-module ``neurocore._robot``, which is built only when the build finds Pinocchio and which links
-PyPI's ``libpinocchio``; nothing here imports it, or Pinocchio, before first use, so
-``import neurocore`` works without either. :func:`load` builds the named robots: ``"ur5"`` and
-``"panda"`` from the URDFs of PyPI's ``example-robot-data`` (the Panda's two finger joints
-locked, leaving its 7 arm joints), and ``"two_link"``, the paper's arm shipped with neurocore
-(``data/two_link_arm.urdf``, equal to ``TwoLinkArm()``). Meshes are never loaded: dynamics
-needs only the URDF's inertias.
+``neurocore.RobotArm`` (with ``RobotArmConfig``; its state is ``neurocore.ArmState``) lives in
+the extension module ``neurocore._robot``, which is built only when the build finds Pinocchio
+and which links PyPI's ``libpinocchio``; nothing here imports it, or Pinocchio, before first
+use, so ``import neurocore`` works without either. :func:`load` builds the named robots:
+``"ur5"`` and ``"panda"`` from the URDFs of PyPI's ``example-robot-data`` (the Panda's two
+finger joints locked, leaving its 7 arm joints), and ``"two_link"``, the paper's arm shipped
+with neurocore (``data/two_link_arm.urdf``, equal to ``TwoLinkArm()``). Meshes are never loaded:
+dynamics needs only the URDF's inertias.
 
 Install: ``pip install ".[robots]"`` from a clone of neurocore (libpinocchio's shared libraries
 and example-robot-data's URDFs; every build of neurocore compiles RobotArm, since libpinocchio
@@ -49,7 +49,7 @@ ROBOTS = {
     "panda": ("panda_description/urdf/panda.urdf", ("panda_finger_joint1", "panda_finger_joint2")),
 }
 
-_EXPORTED = ("RobotArm", "RobotArmConfig", "RobotState")
+_EXPORTED = ("RobotArm", "RobotArmConfig")
 
 
 def _distribution(name: str):

@@ -18,9 +18,8 @@ class DynamicTwoLinkArm final : public neurocore::PlantT<neurocore::Dynamic> {
  public:
   explicit DynamicTwoLinkArm(const neurocore::ArmParams& p = neurocore::ArmParams{}) : arm_(p) {}
   Eigen::Index joints() const noexcept override { return 2; }
-  neurocore::Status step(neurocore::PlantStateT<neurocore::Dynamic>& x,
-                         const neurocore::VectorX& tau, double dt,
-                         neurocore::Integrator method) noexcept override {
+  neurocore::Status step(neurocore::ArmStateT<neurocore::Dynamic>& x, const neurocore::VectorX& tau,
+                         double dt, neurocore::Integrator method) noexcept override {
     using neurocore::Vector2;
     if (x.q.size() != 2 || x.qd.size() != 2 || tau.size() != 2)
       return neurocore::Status::plant_fault;
@@ -50,7 +49,7 @@ class CountingPlant final : public neurocore::PlantT<N> {
  public:
   CountingPlant(neurocore::PlantT<N>& inner, std::int64_t last) : inner_(inner), last_(last) {}
   Eigen::Index joints() const noexcept override { return inner_.joints(); }
-  neurocore::Status step(neurocore::PlantStateT<N>& x, const neurocore::Vector<N>& tau, double dt,
+  neurocore::Status step(neurocore::ArmStateT<N>& x, const neurocore::Vector<N>& tau, double dt,
                          neurocore::Integrator method) noexcept override {
     const neurocore::Status s = inner_.step(x, tau, dt, method);
     ++calls_;

@@ -11,6 +11,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -39,6 +40,17 @@ using nc_test::CountAllocations;
 constexpr int kTicks = 1000000;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// --- static: one state type, fixed-size on the paper's path -----------------------------------
+
+// every plant's state is ArmStateT<N>; the two-link arm's keeps Eigen's fixed 2-vectors (no
+// heap, no size check), so the one type costs the paper's loop nothing
+static_assert(std::is_same_v<ArmState, ArmStateT<2>>);
+static_assert(std::is_same_v<PlantT<2>::State, ArmState>);
+static_assert(std::is_same_v<PlantT<Dynamic>::State, ArmStateT<Dynamic>>);
+static_assert(std::is_same_v<decltype(ArmState::q), Vector2> &&
+              std::is_same_v<decltype(ArmState::qd), Vector2>);
+static_assert(std::is_aggregate_v<ArmState> && std::is_aggregate_v<ArmStateT<Dynamic>>);
+
 // --- static: every per-tick entry point is noexcept ------------------------------------------
 
 static_assert(noexcept(ref<const TwoLinkArm>().step(ref<ArmState>(), v(), 0.0)));
@@ -54,10 +66,9 @@ static_assert(noexcept(ref<const TwoLinkArm>().kinetic_energy(v(), v())));
 static_assert(noexcept(ref<const TwoLinkArm>().potential_energy(v())));
 static_assert(noexcept(ref<const TwoLinkArm>().energy(v(), v())));
 static_assert(noexcept(ref<TwoLinkArm>().step(ref<ArmState>(), v(), 0.0)));  // PlantT's override
-static_assert(noexcept(ref<PlantT<2>>().step(ref<PlantStateT<2>>(), v(), 0.0)));
-static_assert(noexcept(ref<PlantT<6>>().step(ref<PlantStateT<6>>(), vn<6>(), 0.0)));
-static_assert(noexcept(ref<PlantT<Dynamic>>().step(ref<PlantStateT<Dynamic>>(), vn<Dynamic>(),
-                                                   0.0)));
+static_assert(noexcept(ref<PlantT<2>>().step(ref<ArmStateT<2>>(), v(), 0.0)));
+static_assert(noexcept(ref<PlantT<6>>().step(ref<ArmStateT<6>>(), vn<6>(), 0.0)));
+static_assert(noexcept(ref<PlantT<Dynamic>>().step(ref<ArmStateT<Dynamic>>(), vn<Dynamic>(), 0.0)));
 static_assert(noexcept(ref<DnnIdentifier>().step(v(), v(), v(), 0.0)));
 static_assert(noexcept(ref<DnnIdentifier>().step(v(), v(), v(), 0.0, false)));
 static_assert(noexcept(ref<DnnIdentifier>().measure(v(), v())));
@@ -465,7 +476,7 @@ TEST(RealTimeRules, TheSimulateWindowSeesATickThatAllocates) {
   class Allocating final : public PlantT<Dynamic> {
    public:
     Eigen::Index joints() const noexcept override { return 2; }
-    Status step(PlantStateT<Dynamic>& x, const VectorX& tau, double dt,
+    Status step(ArmStateT<Dynamic>& x, const VectorX& tau, double dt,
                 Integrator method) noexcept override {
       const VectorX copy = tau;  // the bug: a heap vector per tick
       return inner_.step(x, copy, dt, method);

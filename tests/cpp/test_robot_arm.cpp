@@ -38,8 +38,9 @@ using nc_test::AllocCounts;
 using nc_test::CountAllocations;
 using unevaluated::ref;
 
-static_assert(noexcept(ref<RobotArm>().step(ref<RobotState>(), ref<const VectorXd>(), 0.0)));
-static_assert(noexcept(ref<RobotArm>().step(ref<RobotState>(), ref<const VectorXd>(), 0.0,
+static_assert(noexcept(ref<RobotArm>().step(ref<ArmStateT<Dynamic>>(), ref<const VectorXd>(),
+                                            0.0)));
+static_assert(noexcept(ref<RobotArm>().step(ref<ArmStateT<Dynamic>>(), ref<const VectorXd>(), 0.0,
                                             Integrator::semi_implicit_euler)));
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -203,7 +204,7 @@ TEST(RobotArm, LimitsComeFromTheUrdf) {
 TEST(RobotArm, CopiesStepIndependently) {
   RobotArm a = RobotArm::from_urdf_file(kTwoLink, paper_friction());
   RobotArm b = a;
-  RobotState x{dyn(Vector2(0.1, 0.2)), dyn(Vector2(1.0, -1.0))}, y = x;
+  ArmStateT<Dynamic> x{dyn(Vector2(0.1, 0.2)), dyn(Vector2(1.0, -1.0))}, y = x;
   const VectorXd tau = dyn(Vector2(1.0, 2.0));
   for (int k = 0; k < 100; ++k) {
     ASSERT_EQ(a.step(x, tau, 1e-3), Status::ok);
@@ -228,9 +229,9 @@ TEST(RobotArm, CopiesShareTheModelAndStepIndependently) {
   EXPECT_NE(assigned.shared_model(), original.shared_model());  // built from another parse
   assigned = a;
   EXPECT_EQ(assigned.shared_model(), original.shared_model());
-  const RobotState start_a{dyn(Vector2(0.1, 0.2)), dyn(Vector2(1.0, -1.0))};
-  const RobotState start_b{dyn(Vector2(-1.0, 2.0)), dyn(Vector2(0.0, 3.0))};
-  RobotState xa = start_a, xb = start_b, lone_a = start_a, lone_b = start_b;
+  const ArmStateT<Dynamic> start_a{dyn(Vector2(0.1, 0.2)), dyn(Vector2(1.0, -1.0))};
+  const ArmStateT<Dynamic> start_b{dyn(Vector2(-1.0, 2.0)), dyn(Vector2(0.0, 3.0))};
+  ArmStateT<Dynamic> xa = start_a, xb = start_b, lone_a = start_a, lone_b = start_b;
   const VectorXd tau = dyn(Vector2(1.0, 2.0));
   for (int k = 0; k < 100; ++k) {  // a and b interleaved: a shared Data would mix them
     ASSERT_EQ(a.step(xa, tau, 1e-3), Status::ok);
@@ -247,9 +248,9 @@ TEST(RobotArm, CopiesShareTheModelAndStepIndependently) {
 
 TEST(RobotArm, StepRefusesBadInputAndKeepsTheState) {
   RobotArm robot = RobotArm::from_urdf_file(kTwoLink, paper_friction());
-  const RobotState start{dyn(Vector2(0.1, 0.2)), dyn(Vector2(1.0, -1.0))};
+  const ArmStateT<Dynamic> start{dyn(Vector2(0.1, 0.2)), dyn(Vector2(1.0, -1.0))};
   const VectorXd tau = dyn(Vector2(1.0, 2.0));
-  RobotState x = start;
+  ArmStateT<Dynamic> x = start;
   EXPECT_EQ(robot.step(x, VectorXd::Zero(3), 1e-3), Status::plant_fault);
   EXPECT_EQ(robot.step(x, VectorXd(), 1e-3), Status::plant_fault);
   EXPECT_EQ(robot.step(x, dyn(Vector2(kNaN, 0.0)), 1e-3), Status::plant_fault);
@@ -258,10 +259,10 @@ TEST(RobotArm, StepRefusesBadInputAndKeepsTheState) {
   EXPECT_EQ(robot.step(x, tau, kNaN), Status::plant_fault);
   EXPECT_EQ(robot.step(x, tau, 1e-3, Integrator::semi_implicit_euler), Status::ok);
   x = start;
-  RobotState wrong{VectorXd::Zero(3), VectorXd::Zero(2)};
+  ArmStateT<Dynamic> wrong{VectorXd::Zero(3), VectorXd::Zero(2)};
   EXPECT_EQ(robot.step(wrong, tau, 1e-3), Status::plant_fault);
   EXPECT_EQ(wrong.q.size(), 3);
-  wrong = RobotState{VectorXd::Zero(2), VectorXd::Zero(1)};
+  wrong = ArmStateT<Dynamic>{VectorXd::Zero(2), VectorXd::Zero(1)};
   EXPECT_EQ(robot.step(wrong, tau, 1e-3), Status::plant_fault);
   EXPECT_EQ(x.q, start.q);
   EXPECT_EQ(x.qd, start.qd);
@@ -341,7 +342,7 @@ TEST(RobotArm, BadConfigsNameTheFieldAndValue) {
 // 10^4 steps of each integrator, with a fault injected now and then, allocate nothing.
 void expect_steps_allocate_nothing(RobotArm& robot) {
   const int n = robot.n_joints();
-  RobotState x{VectorXd::Constant(n, 0.1), VectorXd::Constant(n, 0.5)}, y = x;
+  ArmStateT<Dynamic> x{VectorXd::Constant(n, 0.1), VectorXd::Constant(n, 0.5)}, y = x;
   VectorXd tau = VectorXd::Zero(n);
   const VectorXd nan_tau = VectorXd::Constant(n, kNaN), short_tau = VectorXd::Zero(n - 1);
   int faults = 0;
@@ -418,10 +419,10 @@ TEST(RobotArmRealTime, SixJointUrdfArmIsRobotArmStepAndAllocatesNothing) {
   HybridControllerT<6> controller;
   const SinusoidReferenceT<6> reference(Vector<6>::Constant(0.3), Vector<6>::LinSpaced(6, 0.5, 1.5),
                                         Vector<6>::Zero(), Vector<6>::Zero());
-  PlantStateT<6> x;
+  ArmStateT<6> x;
   ReferenceSampleT<6> r;
   ControlOutputT<6> u;
-  RobotState y{VectorXd::Zero(6), VectorXd::Zero(6)};
+  ArmStateT<Dynamic> y{VectorXd::Zero(6), VectorXd::Zero(6)};
   VectorXd tau = VectorXd::Zero(6);
   int faults = 0, mismatches = 0;
   CountAllocations c;
@@ -443,7 +444,7 @@ TEST(RobotArmRealTime, SixJointUrdfArmIsRobotArmStepAndAllocatesNothing) {
   EXPECT_EQ(mismatches, 0);
   EXPECT_TRUE(x.q.allFinite() && x.q.cwiseAbs().maxCoeff() > 0);  // the arm moved
   // a fault keeps the state, as RobotArm's step does
-  const PlantStateT<6> before = x;
+  const ArmStateT<6> before = x;
   EXPECT_EQ(plant.step(x, Vector<6>::Constant(kNaN), 1e-4, Integrator::rk4), Status::plant_fault);
   EXPECT_EQ(x.q, before.q);
   EXPECT_EQ(x.qd, before.qd);

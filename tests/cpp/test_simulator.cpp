@@ -28,7 +28,7 @@ using nc_test::DynamicTwoLinkArm;
 class MiscountedPlant final : public PlantT<6> {
  public:
   Eigen::Index joints() const noexcept override { return 5; }
-  Status step(PlantStateT<6>&, const Vector<6>&, double, Integrator) noexcept override {
+  Status step(ArmStateT<6>&, const Vector<6>&, double, Integrator) noexcept override {
     return Status::ok;
   }
 };
@@ -46,7 +46,7 @@ SimLog hand_loop(const SimConfigT<N>& c, Plant& plant, ControllerT<N>& ctrl,
   SimLog log;
   log.joints = n;
   log.sign_changes.assign(n, 0);
-  PlantStateT<N> x{c.q0, c.qd0};
+  ArmStateT<N> x{c.q0, c.qd0};
   Vector<N> last_tau = Vector<N>::Zero(n);
   std::vector<int> last_sign(n, 0);
   const auto push = [](std::vector<double>& v, const auto& m) {
@@ -365,7 +365,7 @@ SimConfigT<N> six_joint_config() {
 template <int N>
 void expect_decoupled_joints_keep_the_state_on_faults() {
   DecoupledJoints<N> plant = six_joints<N>();
-  PlantStateT<N> x, before;
+  ArmStateT<N> x, before;
   x.q = Vector<N>::LinSpaced(6, -0.3, 0.4);
   x.qd = Vector<N>::LinSpaced(6, 1.0, -0.5);
   const Vector<N> tau = Vector<N>::Constant(6, 0.5);
@@ -486,7 +486,7 @@ class FaultsAfter final : public PlantT<Dynamic> {
  public:
   FaultsAfter(PlantT<Dynamic>& inner, int last) : inner_(inner), last_(last) {}
   Eigen::Index joints() const noexcept override { return inner_.joints(); }
-  Status step(PlantStateT<Dynamic>& x, const VectorX& tau, double dt,
+  Status step(ArmStateT<Dynamic>& x, const VectorX& tau, double dt,
               Integrator method) noexcept override {
     return ++calls_ >= last_ ? Status::plant_fault : inner_.step(x, tau, dt, method);
   }

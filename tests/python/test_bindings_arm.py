@@ -246,8 +246,8 @@ def test_type_stubs_give_config_constructors_their_fields():
                                                    else ["self"]), name
         checked += 1
         sized += has_joints
-    # ArmParams, ArmState, ModelErrors; the eight joint-count templates and the three baselines
-    assert checked >= 11 and sized == 11
+    # ArmParams, ModelErrors; ArmState, the eight joint-count templates and the three baselines
+    assert checked >= 12 and sized == 12
 
 
 def test_mypy_catches_a_misspelt_config_field(tmp_path):

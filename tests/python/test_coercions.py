@@ -167,13 +167,13 @@ def test_from_urdf_names_the_bad_keyword(keywords, match):
 
 @needs_data
 def test_robot_methods_refuse_wrong_sizes_and_types_from_python(ur5):
-    state = nc.RobotState(q=np.zeros(6), qd=np.zeros(6))
+    state = nc.ArmState(q=np.zeros(6), qd=np.zeros(6))
     with pytest.raises(ValueError, match="RobotArm.step.tau: expected 6 values, got 5"):
         ur5.step(state, np.zeros(5), 1e-3)
     with pytest.raises(TypeError, match="RobotArm.step.dt"):
         ur5.step(state, np.zeros(6), True)
     with pytest.raises(ValueError, match="RobotArm.step.state.q"):
-        ur5.step(nc.RobotState(q=np.zeros(2), qd=np.zeros(6)), np.zeros(6), 1e-3)
+        ur5.step(nc.ArmState(q=np.zeros(2), qd=np.zeros(2)), np.zeros(6), 1e-3)
     np.testing.assert_array_equal(state.q, np.zeros(6))  # nothing stepped
     with pytest.raises(TypeError, match="RobotArm.forward_dynamics.tau"):
         ur5.forward_dynamics(np.zeros(6), np.zeros(6), np.zeros(6) + 1j)

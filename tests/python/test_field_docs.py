@@ -120,11 +120,11 @@ def test_the_type_stubs_carry_the_field_docs():
 
 def test_field_docs_of_the_joint_count_types_give_shapes_in_n_not_two():
     """The classes serve any joint count: their docs say (n,) and (n, n), never a two-joint
-    shape (ArmParams and ArmState, of the two-link arm only, aside)."""
+    shape (ArmParams, of the two-link arm only, aside)."""
     classes = [cls for cls in vars(_core).values() if isinstance(cls, type)
-               and cls not in (_core.ArmParams, _core.ArmState, _core.TwoLinkArm)]
+               and cls not in (_core.ArmParams, _core.TwoLinkArm)]
     docs = {f"{cls.__name__}.{name}": p.__doc__ or ""
             for cls in classes for name, p in properties(cls).items()}
-    assert "SimConfig.q0" in docs and "Disturbance.constant" in docs
+    assert "SimConfig.q0" in docs and "Disturbance.constant" in docs and "ArmState.q" in docs
     bad = {k: d for k, d in docs.items() if "(2," in d or "(2, 2)" in d}
     assert not bad, bad

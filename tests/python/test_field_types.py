@@ -111,10 +111,15 @@ def test_array_fields_name_the_expected_size(cls, name, default):
     else:
         cases = [([1, 2], r"shape \(2,\)"), (np.eye(3).tolist(), r"shape \(3, 3\)"),
                  ([[1, 2], [3]], r"\[\[1, 2\], \[3\]\]")]
+    # ArmState takes its joint count from a lone vector (test_arm_state.py): given the count,
+    # a vector of another size is refused like any field's
+    sized = {"n_joints": 2} if cls is _core.ArmState else {}
     for bad, got in cases:
         message = rf"^{cls.__name__}\.{name}: expected {size}, got {got}"
         with pytest.raises(ValueError, match=message):
-            cls(**{name: bad})
+            cls(**sized, **{name: bad})
+        with pytest.raises(ValueError, match=message):
+            setattr(cls(), name, bad)
 
 
 @pytest.mark.parametrize("cls, name, default", ARRAYS)

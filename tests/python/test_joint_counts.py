@@ -464,7 +464,7 @@ def test_a_robot_inside_a_running_simulation_cannot_be_used_elsewhere(ur5):
             break
     else:
         pytest.fail("the run never marked the robot in use")
-    state = nc.RobotState(q=np.zeros(6), qd=np.zeros(6))
+    state = nc.ArmState(q=np.zeros(6), qd=np.zeros(6))
     z = np.zeros(6)
     for call in (lambda: robot.step(state, z, 1e-4), lambda: robot.mass_matrix(z),
                  lambda: robot.forward_dynamics(z, z, z), lambda: robot.inverse_dynamics(z, z, z),

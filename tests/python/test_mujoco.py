@@ -83,7 +83,7 @@ def test_config_fields_are_checked_by_name():
 @needs_mujoco
 def test_step_faults_keep_the_state():
     arm = ncm.load("two_link")
-    state = ncm.RobotState(q=[0.2, 0.1], qd=[0.0, 0.0])
+    state = nc.ArmState(q=[0.2, 0.1], qd=[0.0, 0.0])
     assert arm.step(state, np.array([np.nan, 0.0]), 1e-4) == nc.Status.plant_fault
     assert arm.step(state, np.zeros(2), 1.5e-4) == nc.Status.plant_fault
     np.testing.assert_array_equal(state.q, [0.2, 0.1])
@@ -96,8 +96,8 @@ def test_copies_and_pickles_are_the_same_robot():
     arm = ncm.load("two_link", contact=False)
     for other in (copy.copy(arm), copy.deepcopy(arm), pickle.loads(pickle.dumps(arm))):
         assert other == arm and other is not arm
-        a = ncm.RobotState(q=[0.3, 0.2], qd=[0.0, 1.0])
-        b = ncm.RobotState(q=[0.3, 0.2], qd=[0.0, 1.0])
+        a = nc.ArmState(q=[0.3, 0.2], qd=[0.0, 1.0])
+        b = nc.ArmState(q=[0.3, 0.2], qd=[0.0, 1.0])
         for _ in range(100):
             arm.step(a, np.ones(2), 1e-4)
             other.step(b, np.ones(2), 1e-4)

@@ -78,7 +78,7 @@ def test_two_link_urdf_steps_like_two_link_arm():
     robot = robots.load("two_link", friction=PAPER_FRICTION)
     arm = nc.TwoLinkArm()
     x = nc.ArmState(q=[0.0, 0.0], qd=[3.14, 0.6])
-    y = nc.RobotState(q=[0.0, 0.0], qd=[3.14, 0.6])
+    y = nc.ArmState(q=[0.0, 0.0], qd=[3.14, 0.6])
     dt = 1e-4
     for k in range(20000):
         t = k * dt
@@ -134,7 +134,7 @@ def test_bad_configs_raise_config_errors_that_name_the_field():
 @needs_robots
 def test_step_refuses_wrong_sizes_and_keeps_the_state():
     robot = robots.load("two_link", friction=PAPER_FRICTION)
-    x = nc.RobotState(q=[0.1, 0.2], qd=[0.0, 0.0])
+    x = nc.ArmState(q=[0.1, 0.2], qd=[0.0, 0.0])
     # wrong sizes from Python are the caller's mistake: ValueError naming the argument (the C++
     # per-tick step reports them as plant_fault, tests/cpp/test_robot_arm.cpp)
     with pytest.raises(ValueError, match="RobotArm.step.tau: expected 2 values, got 3"):
@@ -142,7 +142,7 @@ def test_step_refuses_wrong_sizes_and_keeps_the_state():
     assert robot.step(x, [np.nan, 0.0], 1e-3) == nc.Status.plant_fault
     assert robot.step(x, [0.0, 0.0], 0.0) == nc.Status.plant_fault
     np.testing.assert_array_equal(x.q, [0.1, 0.2])
-    bad = nc.RobotState(q=[0.0] * 3, qd=[0.0] * 3)
+    bad = nc.ArmState(q=[0.0] * 3, qd=[0.0] * 3)
     with pytest.raises(ValueError, match="RobotArm.step.state.q: expected 2 values, got 3"):
         robot.step(bad, [0.0, 0.0], 1e-3)
     assert robot.step(x, [0.0, 0.0], 1e-3, nc.Integrator.semi_implicit_euler) == nc.Status.ok
@@ -156,7 +156,7 @@ def test_copies_are_independent_and_configs_pickle():
 
     robot = robots.load("two_link", friction=PAPER_FRICTION)
     clone = copy.deepcopy(robot)
-    x, y = nc.RobotState(q=[0.1, 0.2], qd=[1.0, 0.0]), nc.RobotState(q=[0.1, 0.2], qd=[1.0, 0.0])
+    x, y = nc.ArmState(q=[0.1, 0.2], qd=[1.0, 0.0]), nc.ArmState(q=[0.1, 0.2], qd=[1.0, 0.0])
     for _ in range(10):
         robot.step(x, [1.0, 0.0], 1e-3)
         clone.step(y, [1.0, 0.0], 1e-3)
@@ -219,7 +219,7 @@ def test_named_robot_dynamics_are_consistent(name):
             rtol=0, atol=1e-9,
         )
     # gravity compensated, without friction (Coulomb's sign(q') would kick at q' ~ 1e-18)
-    x = nc.RobotState(q=random_q(probe, rng), qd=np.zeros(n))
+    x = nc.ArmState(q=random_q(probe, rng), qd=np.zeros(n))
     for _ in range(100):
         assert probe.step(x, probe.gravity(x.q), 1e-3) == nc.Status.ok
     np.testing.assert_allclose(x.qd, 0, atol=1e-9)

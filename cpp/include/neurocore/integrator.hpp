@@ -46,8 +46,8 @@ struct IntegratorWorkspaceT {
 // returned, as PlantT::step promises. The operation order is the one the paper's recorded
 // trajectories were computed with (tests/cpp/test_simulator.cpp checks their fingerprints).
 template <int N, class Accel>
-[[gnu::always_inline]] inline Status integrate(Accel&& accel, PlantStateT<N>& x,
-                                               const Vector<N>& tau, double dt, Integrator method,
+[[gnu::always_inline]] inline Status integrate(Accel&& accel, ArmStateT<N>& x, const Vector<N>& tau,
+                                               double dt, Integrator method,
                                                IntegratorWorkspaceT<N>& w) noexcept {
   if (!(std::isfinite(dt) && dt > 0)) return Status::plant_fault;  // state kept, like a NaN
   const Eigen::Index n = w.k1v.size();
@@ -85,7 +85,7 @@ class AccelerationPlantT : public PlantT<N> {
   // them). noexcept and allocation-free: it runs four times per RK4 step.
   virtual void accel_into(const Vec& q, const Vec& qd, const Vec& tau, Vec& qdd) noexcept = 0;
 
-  Status step(PlantStateT<N>& x, const Vec& tau, double dt,
+  Status step(ArmStateT<N>& x, const Vec& tau, double dt,
               Integrator method = Integrator::rk4) noexcept override {
     return integrate<N>(
         [&](const StagePosition<N>& at, const Vec& v, Vec& qdd) noexcept {

@@ -66,7 +66,7 @@ struct MujocoArmConfig {
 
 class MujocoArm : public PlantT<Dynamic> {
  public:
-  using State = PlantStateT<Dynamic>;
+  using State = ArmStateT<Dynamic>;
 
   // Throw ConfigError on a bad config or a model MuJoCo cannot load or neurocore cannot use.
   // A file may be MJCF or URDF (MuJoCo tells them by their root element), its relative paths

@@ -24,24 +24,27 @@ enum class Integrator : std::uint8_t {
   semi_implicit_euler,  // q' first, then q with the new q': symplectic, 1st order
 };
 
-// Position and velocity, the state x = (q, q') of paper eq. (2), for N joints. For Dynamic the
-// caller sizes both vectors.
+// Position and velocity, the state x = (q, q') of paper eq. (2), for N joints: the one state
+// type of every arm (TwoLinkArm's ArmState = ArmStateT<2>, fixed-size on the hot path; RobotArm
+// and MujocoArm take ArmStateT<Dynamic>, whose vectors the caller sizes). An aggregate, so
+// `ArmState x{q, qd}` builds one.
 template <int N>
-struct PlantStateT {
+struct ArmStateT {
   Vector<N> q = Vector<N>::Zero(N == Dynamic ? 0 : N);   // [rad] (or [m] for a prismatic joint)
   Vector<N> qd = Vector<N>::Zero(N == Dynamic ? 0 : N);  // [rad/s] (or [m/s])
 };
+using ArmState = ArmStateT<2>;
 
 template <int N>
 class PlantT : detail::JointCountCheck<N> {
  public:
-  using State = PlantStateT<N>;
+  using State = ArmStateT<N>;
   virtual ~PlantT() = default;
   virtual Eigen::Index joints() const noexcept = 0;
   // Advances x by dt with tau held (zero-order hold); allocation-free. On a non-finite
   // result, a bad dt or wrong sizes, x is left as it was and Status::plant_fault is returned,
   // so a caller never integrates from NaN. Non-const: a plant may keep a workspace.
-  virtual Status step(PlantStateT<N>& x, const Vector<N>& tau, double dt,
+  virtual Status step(ArmStateT<N>& x, const Vector<N>& tau, double dt,
                       Integrator method = Integrator::rk4) noexcept = 0;
 
  protected:

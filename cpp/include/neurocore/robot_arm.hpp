@@ -52,9 +52,6 @@ struct RobotArmConfig {
   void validate() const;
 };
 
-// Position and velocity of every joint, n_joints() values each.
-using RobotState = PlantStateT<Dynamic>;
-
 class RobotArm : public AccelerationPlantT<Dynamic> {
  public:
   // Throw ConfigError on a bad config or a URDF that cannot be parsed or used: a path that is

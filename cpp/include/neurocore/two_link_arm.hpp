@@ -31,9 +31,6 @@ struct ArmParams {
   void validate() const;
 };
 
-// Position and velocity, the state x = (q, q') of paper eq. (2).
-using ArmState = PlantStateT<2>;
-
 // An AccelerationPlantT: it gives q'' and the core's integrate() steps it. Its step() is its
 // own only to reuse the trigonometry of q across the RK4 stages (the same integrate()).
 class TwoLinkArm : public AccelerationPlantT<2> {

@@ -31,7 +31,7 @@ double tracking_error(nc::Controller& controller) {
 class UnitJoints final : public nc::PlantT<6> {
  public:
   Eigen::Index joints() const noexcept override { return 6; }
-  nc::Status step(nc::PlantStateT<6>& x, const nc::Vector<6>& tau, double dt,
+  nc::Status step(nc::ArmStateT<6>& x, const nc::Vector<6>& tau, double dt,
                   nc::Integrator) noexcept override {
     x.qd += dt * tau;
     x.q += dt * x.qd;

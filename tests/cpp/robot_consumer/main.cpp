@@ -13,7 +13,7 @@ int main() {
   nc::RobotArm robot = nc::RobotArm::from_urdf_file(NEUROCORE_TWO_LINK_URDF, cfg);
   const nc::TwoLinkArm arm;
   nc::ArmState x{nc::Vector2(0.0, 0.0), nc::Vector2(3.14, 0.6)};
-  nc::RobotState y{Eigen::VectorXd(x.q), Eigen::VectorXd(x.qd)};
+  nc::ArmStateT<nc::Dynamic> y{Eigen::VectorXd(x.q), Eigen::VectorXd(x.qd)};
   const Eigen::VectorXd tau = Eigen::VectorXd::Constant(2, 1.0);
   for (int k = 0; k < 10000; ++k) {
     if (arm.step(x, nc::Vector2(1.0, 1.0), 1e-4) != nc::Status::ok ||
