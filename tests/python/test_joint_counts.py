@@ -67,7 +67,7 @@ def test_one_family_under_the_plain_names():
     assert nc.HybridConfig is _core.HybridConfig and nc.Plant is _core.Plant
     assert type(_core.HybridConfig(3)).__module__ == "neurocore._core"
     assert not [name for name, v in vars(_core).items() if type(v) is type(nc)]  # no submodule
-    assert sorted(CONFIGS) == ["ComputedTorqueConfig", "ControlOutput", "Disturbance",
+    assert sorted(CONFIGS) == ["ArmState", "ComputedTorqueConfig", "ControlOutput", "Disturbance",
                                "HybridConfig", "IdentifierConfig", "PDConfig", "PDGravityConfig",
                                "ReferenceSample", "SafetyConfig", "SimConfig", "SlotineLiConfig"]
     for n in (2, 6):  # the objects of either joint count have the same interface
