@@ -19,7 +19,8 @@ ROBOT_PACKAGES ?= "libpinocchio>=4.1,<5" cmeel-urdfdom-headers "example-robot-da
 # headers the build links (the `mujoco` extra of pyproject.toml).
 MUJOCO_PACKAGES ?= "mujoco>=4.2,<4.3"
 
-.PHONY: demo test lint format test-cpp test-python test-fuzz test-sanitize docs bench soak mutants stubs \
+.PHONY: demo test lint format test-cpp test-python test-fuzz test-sanitize docs bench instructions soak \
+  mutants stubs \
   system-deps clean
 
 demo: $(VENV)/.installed
@@ -109,6 +110,14 @@ mutants: $(VENV)/.installed
 bench: $(VENV)/.installed build/bench/.configured
 	cmake --build build/bench -j $(JOBS)
 	$(VPY) bench/run_all.py
+
+# Not part of `make bench` (a few minutes under valgrind): instructions per control tick and per
+# closed-loop tick, this tree against the commit before the one-family change (OLD), counted by
+# callgrind, so that the comparison holds on a loaded machine; writes
+# docs/performance/instructions.md. Builds both trees itself in build/instructions.
+OLD ?= 8377d5f
+instructions: | system-deps
+	$(PYTHON) bench/instructions.py --old $(OLD) --jobs $(JOBS) --write
 
 # Debian packages: installed only when missing.
 system-deps:

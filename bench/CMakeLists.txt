@@ -19,3 +19,8 @@ if(pybind11_FOUND)
 else()
   message(STATUS "neurocore: pybind11 not found, no Python call floor benchmark")
 endif()
+
+# bench/instructions.py counts this program's instructions per tick under callgrind, here and
+# on an older commit (the source uses only API both have).
+add_executable(neurocore_tick_instructions tick_instructions.cpp)
+target_link_libraries(neurocore_tick_instructions PRIVATE neurocore::neurocore)
