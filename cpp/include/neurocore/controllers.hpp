@@ -152,7 +152,10 @@ class ControllerT : detail::JointCountCheck<N> {
     safety_.reset();
     reset_law();
   }
-  Eigen::Index joints() const noexcept { return n_; }
+  // N itself for a fixed N: a compile-time count lets step_into()'s input checks unroll, as
+  // the per-controller step_into of the design before did (a run-time n cost the paper's tick
+  // 7 % more instructions, bench/instructions.py)
+  Eigen::Index joints() const noexcept { return N == Dynamic ? n_ : N; }
   // The same tick, returning a new ControlOutput (allocated when N = Dynamic).
   Output step(const Vec& q, const Vec& qd, const Sample& ref, double dt) noexcept {
     if constexpr (N == Dynamic) {
