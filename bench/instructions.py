@@ -124,8 +124,9 @@ def main(argv: list[str] | None = None) -> int:
 
     head = run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
                capture_output=True).stdout.strip()
-    dirty = run(["git", "-C", str(ROOT), "status", "--porcelain", "--untracked-files=no"],
-                capture_output=True).stdout.strip()
+    # uncommitted changes to what the loops are built from (docs do not count)
+    dirty = run(["git", "-C", str(ROOT), "status", "--porcelain", "--untracked-files=no", "--",
+                 "cpp", "bench", "CMakeLists.txt", "cmake"], capture_output=True).stdout.strip()
     old = run(["git", "-C", str(ROOT), "rev-parse", "--short", args.old],
               capture_output=True).stdout.strip()
     new_bin = build(ROOT, args.build / "new", args.jobs)
