@@ -153,8 +153,8 @@ class ControllerT : detail::JointCountCheck<N> {
     reset_law();
   }
   // N itself for a fixed N: a compile-time count lets step_into()'s input checks unroll, as
-  // the per-controller step_into of the design before did (a run-time n cost the paper's tick
-  // 7 % more instructions, bench/instructions.py)
+  // the per-controller step_into of the design before did (with a run-time n the paper's tick
+  // took over 5 % more instructions than before: bench/instructions.py)
   Eigen::Index joints() const noexcept { return N == Dynamic ? n_ : N; }
   // The same tick, returning a new ControlOutput (allocated when N = Dynamic).
   Output step(const Vec& q, const Vec& qd, const Sample& ref, double dt) noexcept {
