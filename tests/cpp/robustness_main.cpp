@@ -304,7 +304,7 @@ struct Case {
   SafetyConfigT<N> safety;
   std::unique_ptr<ControllerT<N>> controller;
   std::unique_ptr<ReferenceT<N>> reference;
-  PlantStateT<N> x;
+  ArmStateT<N> x;
   double dt = 1e-4;
   int ticks = 2000;
   double p_fault = 0.0;

@@ -67,7 +67,7 @@ def test_one_family_under_the_plain_names():
     assert nc.HybridConfig is _core.HybridConfig and nc.Plant is _core.Plant
     assert type(_core.HybridConfig(3)).__module__ == "neurocore._core"
     assert not [name for name, v in vars(_core).items() if type(v) is type(nc)]  # no submodule
-    assert sorted(CONFIGS) == ["ComputedTorqueConfig", "ControlOutput", "Disturbance",
+    assert sorted(CONFIGS) == ["ArmState", "ComputedTorqueConfig", "ControlOutput", "Disturbance",
                                "HybridConfig", "IdentifierConfig", "PDConfig", "PDGravityConfig",
                                "ReferenceSample", "SafetyConfig", "SimConfig", "SlotineLiConfig"]
     for n in (2, 6):  # the objects of either joint count have the same interface
@@ -464,7 +464,7 @@ def test_a_robot_inside_a_running_simulation_cannot_be_used_elsewhere(ur5):
             break
     else:
         pytest.fail("the run never marked the robot in use")
-    state = nc.RobotState(q=np.zeros(6), qd=np.zeros(6))
+    state = nc.ArmState(q=np.zeros(6), qd=np.zeros(6))
     z = np.zeros(6)
     for call in (lambda: robot.step(state, z, 1e-4), lambda: robot.mass_matrix(z),
                  lambda: robot.forward_dynamics(z, z, z), lambda: robot.inverse_dynamics(z, z, z),
