@@ -88,7 +88,16 @@ test-sanitize: build/asan/.configured
 	cp -r python/neurocore build/asan/pkg/ && cp build/asan/bindings/_core*.so build/asan/pkg/neurocore/
 	cd build/asan && $(SAN_ENV) LD_PRELOAD="$(ASAN_RT)" PYTHONPATH=$(abspath build/asan/pkg) \
 	  ../../$(VPY) -m pytest -p no:cacheprovider -q -x ../../tests/python \
+	  $(foreach t,$(SANITIZE_SKIP),--ignore=../../tests/python/$(t).py) \
 	  -k "not reproduce and not studies and not sweep"
+
+# Left out of the sanitized run (they all run in test-python): the long pure-Python oracles
+# and claim runs, the command line, examples, README and packaging in subprocesses, and the
+# studies. They reach the bindings through the same calls the in-process tests make, and
+# under ASan they would take most of the stage's time.
+SANITIZE_SKIP := test_against_numpy test_claims test_cli test_cli_contract test_cli_outputs \
+  test_examples test_readme test_packaging test_import_cost test_interrupt_pool test_stubs \
+  test_mutants_apply test_study_robots test_study_benchmark test_studies
 
 build/asan/.configured: CMakeLists.txt $(VENV)/.deps | system-deps
 	cmake -S . -B build/asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DNEUROCORE_SANITIZE=ON \
