@@ -155,10 +155,16 @@ def _member(f, name: str, path, kinds: str, shape=None):
         raise ValueError(f"{path}: {name} declares {info.file_size} bytes in "
                          f"{info.compress_size} (more than a result file holds)")
     with f.zip.open(info) as member:
-        version = np.lib.format.read_magic(member)
-        read_header = (np.lib.format.read_array_header_1_0 if version == (1, 0)
-                       else np.lib.format.read_array_header_2_0)
-        got_shape, _, dtype = read_header(member)
+        try:
+            version = np.lib.format.read_magic(member)
+            read_header = (np.lib.format.read_array_header_1_0 if version == (1, 0)
+                           else np.lib.format.read_array_header_2_0)
+            got_shape, _, dtype = read_header(member)
+        except Exception as err:  # NumPy's parser of untrusted header text
+            # raises what its tokenizer and literal_eval raise (tokenize.TokenError on an
+            # unclosed bracket, ...), not only ValueError: every failure is the file's fault
+            raise ValueError(f"{path}: {name} has an unreadable .npy header "
+                             f"({type(err).__name__}: {err})") from None
         header = member.tell()
     if dtype.kind not in kinds or dtype.hasobject:
         raise ValueError(f"{path}: {name} has dtype {dtype}, expected kind {kinds!r}")

@@ -132,6 +132,31 @@ def test_a_member_whose_header_lies_about_its_size_is_refused(saved, tmp_path):
         nc.load_result(liar)
 
 
+@pytest.mark.parametrize("header", [
+    "{'descr': '<U1', 'fortran_order': False, 'shape': (",  # unclosed: tokenize.TokenError
+    "{'descr': '<U1', 'fortran_order': False, 'shape': ()} )",  # unbalanced: SyntaxError
+    "not a dict at all",
+])
+def test_a_member_whose_header_text_is_garbage_is_refused(saved, tmp_path, header):
+    # the member's header is NumPy's to parse; whatever its parser raises on a tampered header
+    # (found by fuzz_api: a TokenError escaped load_result) is the file's fault: ValueError
+    _, path = saved
+    values = members(path)
+    text = header.encode("latin1")
+    text += b" " * (-(10 + len(text) + 1) % 64) + b"\n"  # padded as NumPy pads a header
+    broken = tmp_path / "broken.npz"
+    with zipfile.ZipFile(broken, "w") as z:
+        for name, value in values.items():
+            buffer = io.BytesIO()
+            np.save(buffer, value)
+            raw = buffer.getvalue()
+            if name == "scenario":
+                raw = b"\x93NUMPY\x01\x00" + len(text).to_bytes(2, "little") + text
+            z.writestr(f"{name}.npy", raw)
+    with pytest.raises(ValueError, match="scenario has an unreadable .npy header"):
+        nc.load_result(broken)
+
+
 def test_save_is_atomic_a_failed_write_leaves_the_old_file(saved, tmp_path, monkeypatch):
     result, _ = saved
     path = result.save(tmp_path / "run.npz")
