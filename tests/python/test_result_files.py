@@ -26,6 +26,17 @@ def members(path):
         return {name: f[name] for name in f.files}
 
 
+def write_raw(path, out, **edits):
+    """The archive at ``path`` with each member's .npy bytes passed through ``edits[name]``
+    (bytes -> bytes), the others as np.save writes them, saved to ``out``."""
+    with zipfile.ZipFile(out, "w") as z:
+        for name, value in members(path).items():
+            buffer = io.BytesIO()
+            np.save(buffer, value)
+            z.writestr(f"{name}.npy", edits.get(name, lambda raw: raw)(buffer.getvalue()))
+    return out
+
+
 def rewrite(path, out, **changes):
     """The archive at ``path`` with members replaced (None: removed), saved to ``out``."""
     values = members(path)
@@ -120,14 +131,7 @@ def test_a_zip_bomb_is_refused_from_its_header(saved, tmp_path, monkeypatch):
 
 def test_a_member_whose_header_lies_about_its_size_is_refused(saved, tmp_path):
     _, path = saved
-    values = members(path)
-    liar = tmp_path / "liar.npz"
-    with zipfile.ZipFile(liar, "w") as z:
-        for name, value in values.items():
-            buffer = io.BytesIO()
-            np.save(buffer, value)
-            raw = buffer.getvalue()
-            z.writestr(f"{name}.npy", raw[:-8] if name == "q" else raw)  # 8 bytes short
+    liar = write_raw(path, tmp_path / "liar.npz", q=lambda raw: raw[:-8])  # 8 bytes short
     with pytest.raises(ValueError, match="q declares"):
         nc.load_result(liar)
 
@@ -141,18 +145,10 @@ def test_a_member_whose_header_text_is_garbage_is_refused(saved, tmp_path, heade
     # the member's header is NumPy's to parse; whatever its parser raises on a tampered header
     # (found by fuzz_api: a TokenError escaped load_result) is the file's fault: ValueError
     _, path = saved
-    values = members(path)
     text = header.encode("latin1")
     text += b" " * (-(10 + len(text) + 1) % 64) + b"\n"  # padded as NumPy pads a header
-    broken = tmp_path / "broken.npz"
-    with zipfile.ZipFile(broken, "w") as z:
-        for name, value in values.items():
-            buffer = io.BytesIO()
-            np.save(buffer, value)
-            raw = buffer.getvalue()
-            if name == "scenario":
-                raw = b"\x93NUMPY\x01\x00" + len(text).to_bytes(2, "little") + text
-            z.writestr(f"{name}.npy", raw)
+    broken = write_raw(path, tmp_path / "broken.npz", scenario=lambda raw: (
+        b"\x93NUMPY\x01\x00" + len(text).to_bytes(2, "little") + text))
     with pytest.raises(ValueError, match="scenario has an unreadable .npy header"):
         nc.load_result(broken)
 
