@@ -343,3 +343,17 @@ def test_a_failed_run_is_a_row_of_nan_ranked_worst():
     text = bm.reading(rows, ["arm"], ("exact", "payload"))[0]
     assert "exact: the hybrid (model rule) tracks best (0.004 rad; next PD + gravity, " \
            "diverged)." in text
+
+
+def test_publish_copies_the_summary_and_refuses_a_readme_without_the_block(tmp_path):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "benchmark_summary.md").write_text("- machine: x\n")
+    docs, readme = tmp_path / "summary.md", tmp_path / "README.md"
+    readme.write_text(f"a\n{bm.README_START} c -->\nold\n{bm.README_END}\nb\n")
+    bm.publish(out, docs=docs, readme=readme)
+    assert docs.read_text() == "- machine: x\n"
+    assert readme.read_text() == f"a\n{bm.README_START} c -->\n- machine: x\n{bm.README_END}\nb\n"
+    readme.write_text("no block\n")
+    with pytest.raises(ValueError, match="has no <!-- benchmark:"):
+        bm.publish(out, docs=docs, readme=readme)
