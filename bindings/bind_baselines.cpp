@@ -33,7 +33,17 @@ class AnyBaseline final : public AnyController {
     own_two_ = std::make_unique<C<2>>(fixed, model);
     two_ = own_two_.get();
   }
+  // A Dynamic model of two joints (a two-link URDF robot's) gives the fixed-size controller
+  // too, through TwoJointModel: simulate() runs every two-joint controller in the fixed-size
+  // loop, which takes the controller's C<2> (it had none here once, and the run crashed).
   AnyBaseline(const Config& config, const NominalModelT<Dynamic>& model) : config_(config) {
+    if (config.joints() == 2 && model.joints() == 2) {
+      typename C<2>::Config fixed;
+      copy(fixed, config);
+      own_two_ = std::make_unique<C<2>>(fixed, TwoJointModel(model));
+      two_ = own_two_.get();
+      return;
+    }
     own_any_ = std::make_unique<C<Dynamic>>(config, model);
     any_ = own_any_.get();
   }
@@ -43,7 +53,10 @@ class AnyBaseline final : public AnyController {
   // a copy of the controller's model, of its derived type (pybind11 downcasts the clone)
   py::object model() const {
     ensure_not_in_use(static_cast<const AnyController*>(this), "this controller");
-    return own_two_ ? py::cast(own_two_->model().clone()) : py::cast(own_any_->model().clone());
+    if (own_any_) return py::cast(own_any_->model().clone());
+    if (const auto* wrapped = dynamic_cast<const TwoJointModel*>(&own_two_->model()))
+      return py::cast(wrapped->wrapped().clone());  // the model as given, of its own type
+    return py::cast(own_two_->model().clone());
   }
 
  private:

@@ -12,6 +12,7 @@
 #include "neurocore/baseline_controllers.hpp"
 #include "neurocore/controllers.hpp"
 #include "neurocore/dnn_identifier.hpp"
+#include "neurocore/nominal_model.hpp"
 #include "neurocore/reference.hpp"
 #include "neurocore/simulator.hpp"
 #include "neurocore/two_link_arm.hpp"
@@ -249,6 +250,7 @@ class TwoJointPlant final : public PlantT<2> {
     x_.qd = VectorX::Zero(2);
   }
   Eigen::Index joints() const noexcept override { return 2; }
+  void check_step(double dt) const override { plant_.check_step(dt); }
   Status step(ArmStateT<2>& x, const Vector2& tau, double dt, Integrator method) noexcept override {
     x_.q = x.q, x_.qd = x.qd, tau_ = tau;
     const Status status = plant_.step(x_, tau_, dt, method);
@@ -260,6 +262,53 @@ class TwoJointPlant final : public PlantT<2> {
   PlantT<Dynamic>& plant_;
   ArmStateT<Dynamic> x_;
   VectorX tau_;
+};
+
+// A Dynamic nominal model of two joints (a two-link URDF robot's RobotNominalModel) seen as a
+// NominalModelT<2>, so that a model-based controller of two joints is the fixed-size C<2> that
+// simulate_any's two-joint loop drives, whatever model it was given. It owns a clone of the
+// model and a workspace sized at construction: its per-tick calls allocate nothing.
+class TwoJointModel final : public NominalModelT<2> {
+ public:
+  explicit TwoJointModel(const NominalModelT<Dynamic>& model)
+      : model_(model.clone()),
+        q_(VectorX::Zero(2)),
+        qd_(VectorX::Zero(2)),
+        a_(VectorX::Zero(2)),
+        b_(VectorX::Zero(2)),
+        out_(VectorX::Zero(2)),
+        Y_(Eigen::MatrixXd::Zero(2, model.parameter_count())) {}
+  TwoJointModel(const TwoJointModel& other) : TwoJointModel(*other.model_) {}
+  std::unique_ptr<NominalModelT<2>> clone() const override {
+    return std::make_unique<TwoJointModel>(*this);
+  }
+  const NominalModelT<Dynamic>& wrapped() const noexcept { return *model_; }
+
+  Eigen::Index joints() const noexcept override { return 2; }
+  Eigen::Index parameter_count() const noexcept override { return model_->parameter_count(); }
+  const Eigen::VectorXd& parameters() const noexcept override { return model_->parameters(); }
+  void gravity_into(const Vector2& q, Vector2& g) noexcept override {
+    q_ = q;
+    model_->gravity_into(q_, out_);
+    g = out_;
+  }
+  void inverse_dynamics_into(const Vector2& q, const Vector2& qd, const Vector2& qdd,
+                             Vector2& tau) noexcept override {
+    q_ = q, qd_ = qd, a_ = qdd;
+    model_->inverse_dynamics_into(q_, qd_, a_, out_);
+    tau = out_;
+  }
+  void regressor_into(const Vector2& q, const Vector2& qd, const Vector2& qr_d,
+                      const Vector2& qr_dd, Regressor& Y) noexcept override {
+    q_ = q, qd_ = qd, a_ = qr_d, b_ = qr_dd;
+    model_->regressor_into(q_, qd_, a_, b_, Y_);
+    Y = Y_;  // the caller sized Y 2 x parameter_count(): no allocation
+  }
+
+ private:
+  std::unique_ptr<NominalModelT<Dynamic>> model_;
+  VectorX q_, qd_, a_, b_, out_;
+  Eigen::MatrixXd Y_;
 };
 
 // The two-link arm as Python sees it: a neurocore.Plant (PlantT<Dynamic>) of two joints, whose
