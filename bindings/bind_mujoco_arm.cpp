@@ -6,9 +6,6 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include <fstream>
-#include <sstream>
-
 #include "fields.hpp"
 #include "in_use.hpp"
 #include "joints.hpp"
@@ -27,7 +24,9 @@ std::string path_string(const py::object& path) {
 // config, then each keyword (a MujocoArmConfig field name) set on a copy of it, through the
 // field's own setter, so that a bad value's error names the field.
 MujocoArmConfig merged_config(const py::object& config, const py::kwargs& fields) {
-  py::object c = py::cast(config.is_none() ? MujocoArmConfig{} : config.cast<MujocoArmConfig>());
+  py::object c =
+      py::cast(config.is_none() ? MujocoArmConfig{}
+                                : detail::convert<MujocoArmConfig>(config, "MujocoArm: config"));
   for (auto item : fields) {
     const auto key = py::str(item.first).cast<std::string>();
     if (!py::hasattr(py::type::of(c), key.c_str()) || key == "validate")
@@ -80,26 +79,23 @@ PYBIND11_MODULE(_mujoco, m) {
       field("friction_loss", &MujocoArmConfig::friction_loss),
       field("locked_joints", &MujocoArmConfig::locked_joints));
 
-  // A robot remembers its model text (and file): equality, pickling and scenario files need it.
-  const auto with_source = [](MujocoArm arm, const std::string& xml, const py::object& path) {
+  // A robot remembers the file it was built from (None for text), for scenario files; its
+  // model text is the C++ object's own (model_xml), read once by MuJoCo: equality and pickling
+  // use that, not the file, which may have changed or be elsewhere by then.
+  const auto with_path = [](MujocoArm arm, const py::object& path) {
     py::object self = py::cast(std::move(arm));
-    self.attr("_xml") = xml;
     self.attr("_xml_path") = path;
     return FieldValue<MujocoArm>{self};
   };
-  const auto from_file = [with_source](const py::object& path, const py::object& config,
-                                       const py::kwargs& fields) {
+  const auto from_file = [with_path](const py::object& path, const py::object& config,
+                                     const py::kwargs& fields) {
     const std::string file = path_string(path);
     MujocoArm arm = MujocoArm::from_file(file, merged_config(config, fields));
-    std::ifstream in(file);
-    std::stringstream xml;
-    xml << in.rdbuf();
-    const py::object absolute = py::module_::import("os").attr("path").attr("abspath")(file);
-    return with_source(std::move(arm), xml.str(), absolute);
+    return with_path(std::move(arm), py::module_::import("os").attr("path").attr("abspath")(file));
   };
-  const auto from_string = [with_source](const std::string& xml, const py::object& config,
-                                         const py::kwargs& fields) {
-    return with_source(MujocoArm::from_string(xml, merged_config(config, fields)), xml, py::none());
+  const auto from_string = [with_path](const std::string& xml, const py::object& config,
+                                       const py::kwargs& fields) {
+    return with_path(MujocoArm::from_string(xml, merged_config(config, fields)), py::none());
   };
   const auto idle = [](const MujocoArm& a) {
     ensure_not_in_use(static_cast<const PlantT<Dynamic>*>(&a), "this MujocoArm");
@@ -114,8 +110,9 @@ PYBIND11_MODULE(_mujoco, m) {
   const auto same = [](const py::object& a, const py::object& b, bool equal) {
     if (!py::isinstance(b, py::type::of(a)))
       return FieldValue<bool>{py::reinterpret_borrow<py::object>(Py_NotImplemented)};
+    const MujocoArm &x = a.cast<const MujocoArm&>(), &y = b.cast<const MujocoArm&>();
     const bool same =
-        a.attr("_xml").equal(b.attr("_xml")) && a.attr("config").equal(b.attr("config"));
+        x.model_xml() == y.model_xml() && py::cast(x.config()).equal(py::cast(y.config()));
     return FieldValue<bool>{py::bool_(same == equal)};
   };
 
@@ -131,9 +128,10 @@ PYBIND11_MODULE(_mujoco, m) {
                   py::arg("config") = py::none(), kFromFileDoc)
       .def_static("from_string", from_string, py::arg("xml"), py::kw_only(),
                   py::arg("config") = py::none(), "Like from_file, from MJCF or URDF text.")
-      .def_property_readonly(
-          "xml", [](const py::object& self) -> py::str { return self.attr("_xml"); },
-          "The model text (MJCF or URDF) the robot was built from.")
+      .def_property_readonly("xml", &MujocoArm::model_xml,
+                             "The model as self-contained MJCF, as MuJoCo parsed it (includes "
+                             "expanded, a URDF converted): from_string(arm.xml, config=arm.config) "
+                             "builds the same robot anywhere.")
       .def_property_readonly(
           "xml_path", [](const py::object& self) -> py::object { return self.attr("_xml_path"); },
           "The absolute path of the model file it was built from (from_file), or None.")
@@ -141,7 +139,18 @@ PYBIND11_MODULE(_mujoco, m) {
                              "Hinge and slide joints, the size of q, q' and tau [count].")
       .def_property_readonly("joint_names", &MujocoArm::joint_names,
                              "The joints' names in the model, in the order of q.")
-      .def_property_readonly("config", &MujocoArm::config, "The MujocoArmConfig in use.")
+      // a copy: the robot was compiled with it, and a write could not change that
+      .def_property_readonly(
+          "config", [](const MujocoArm& a) { return a.config(); },
+          "A copy of the MujocoArmConfig the robot was built with: changing it changes nothing.")
+      .def_property_readonly("warning_count", &MujocoArm::warning_count,
+                             "MuJoCo's warnings on this robot so far: the compiler's, and each "
+                             "instability mj_step found (a step that returned plant_fault).")
+      .def_property_readonly("last_warning", &MujocoArm::last_warning,
+                             "The text of MuJoCo's last warning on this robot ('' if none).")
+      .def("check_step", &MujocoArm::check_step, py::arg("dt"),
+           "Raises ValueError naming SimConfig.dt unless dt is a whole multiple k timestep, "
+           "1 <= k <= 10000 (what simulate() checks before a run).")
       .def_property_readonly("timestep", &MujocoArm::timestep,
                              "MuJoCo's opt.timestep h in use; step(dt) needs dt = k h [s].")
       .def_property_readonly(
@@ -207,13 +216,26 @@ PYBIND11_MODULE(_mujoco, m) {
       .def(
           "__ne__", [same](const py::object& a, const py::object& b) { return same(a, b, false); },
           py::is_operator())
+      // the state: the self-contained MJCF, the config and the Python attributes; what
+      // unpickles is checked as any argument is (a bad state raises naming its part)
       .def(py::pickle(
           [](const py::object& self) -> py::tuple {
-            return py::make_tuple(self.attr("_xml"), self.attr("config"), self.attr("__dict__"));
+            const MujocoArm& a = self.cast<const MujocoArm&>();
+            return py::make_tuple(a.model_xml(), a.config(), self.attr("__dict__"));
           },
           [](const py::tuple& s) {
-            MujocoArm arm =
-                MujocoArm::from_string(s[0].cast<std::string>(), s[1].cast<MujocoArmConfig>());
+            if (s.size() != 3)
+              throw py::value_error("MujocoArm.__setstate__: expected (xml, config, dict), got " +
+                                    bind::detail::describe(s));
+            if (!py::isinstance<py::str>(s[0]))
+              throw py::type_error("MujocoArm.__setstate__: xml: expected str, got " +
+                                   bind::detail::describe(s[0]));
+            if (!py::isinstance<py::dict>(s[2]))
+              throw py::type_error("MujocoArm.__setstate__: dict: expected a dict, got " +
+                                   bind::detail::describe(s[2]));
+            const auto config =
+                bind::detail::convert<MujocoArmConfig>(s[1], "MujocoArm.__setstate__: config");
+            MujocoArm arm = MujocoArm::from_string(s[0].cast<std::string>(), config);
             return std::make_pair(std::move(arm), s[2].cast<py::dict>());
           }))
       .def("__repr__", [](const MujocoArm& a) {

@@ -5,6 +5,7 @@ add_library(neurocore STATIC
   src/check.cpp
   src/controllers.cpp
   src/dnn_identifier.cpp
+  src/model_file.cpp
   src/nominal_model.cpp
   src/reference.cpp
   src/riccati.cpp

@@ -3,14 +3,18 @@
 
 #include <mujoco/mujoco.h>
 
+#include <array>
+#include <atomic>
 #include <cmath>
-#include <fstream>
+#include <cstring>
 #include <limits>
+#include <mutex>
 #include <set>
 #include <stdexcept>
 #include <utility>
 
 #include "check.hpp"
+#include "model_file.hpp"
 
 namespace neurocore {
 namespace {
@@ -112,18 +116,49 @@ int integrator_of(MujocoIntegrator i, int model_default) {
   return model_default;
 }
 
-int warning_count(const mjData* d) noexcept {
-  int n = 0;
-  for (int i = 0; i < mjNWARNING; ++i) n += d->warning[i].number;
-  return n;
+bool any_warning(const mjData* d) noexcept {
+  for (int i = 0; i < mjNWARNING; ++i)
+    if (d->warning[i].number != 0) return true;
+  return false;
+}
+
+// MuJoCo's warnings go to its user handler, this one, instead of stdout and MUJOCO_LOG.TXT in
+// the working folder. A step's own warnings are read off its mjData (warning[], whose text
+// mju_warningText gives), so the handler only silences them; what it keeps is for the
+// compiler's warnings during a build, which run on the building thread: a process-wide count
+// and the last text, copied under a try-lock (a warning that finds the lock taken keeps its
+// count, not its text). No allocation, no TLS (which a dlopen'ed module may allocate lazily).
+std::atomic<std::int64_t> warning_messages{0};
+std::atomic_flag warning_text_busy = ATOMIC_FLAG_INIT;
+std::array<char, MujocoArm::kWarningChars> warning_text{};
+
+void record_warning(const char* message) noexcept {
+  if (!warning_text_busy.test_and_set(std::memory_order_acquire)) {
+    std::strncpy(warning_text.data(), message ? message : "", warning_text.size() - 1);
+    warning_text.back() = '\0';
+    warning_text_busy.clear(std::memory_order_release);
+  }
+  warning_messages.fetch_add(1, std::memory_order_acq_rel);
+}
+
+void install_warning_handler() {
+  static std::once_flag once;
+  std::call_once(once, [] { mju_user_warning = record_warning; });
+}
+
+void copy_text(std::array<char, MujocoArm::kWarningChars>& to, const char* text) noexcept {
+  std::strncpy(to.data(), text ? text : "", to.size() - 1);
+  to.back() = '\0';
 }
 
 }  // namespace
 
 void MujocoArmConfig::validate() const {
   check::nonnegative("MujocoArmConfig.timestep", timestep);
-  if (timestep > 1e-2)
-    check::fail("MujocoArmConfig.timestep", "at most 1e-2 s (or 0: the model's)",
+  if (timestep != 0 && (timestep < MujocoArm::kMinTimestep || timestep > MujocoArm::kMaxTimestep))
+    check::fail("MujocoArmConfig.timestep",
+                "0 (the model's) or " + check::format(MujocoArm::kMinTimestep) + " to " +
+                    check::format(MujocoArm::kMaxTimestep) + " s",
                 check::format(timestep));
   if (static_cast<int>(integrator) > static_cast<int>(MujocoIntegrator::implicitfast))
     check::fail("MujocoArmConfig.integrator", "a MujocoIntegrator",
@@ -143,6 +178,10 @@ struct MujocoArm::Impl {
   std::vector<std::string> joint_names;
   VectorXd lower, upper, damping, armature;
   int n = 0;
+  std::string xml;  // the model as MJCF, includes expanded (what a copy or a pickle rebuilds)
+  // MuJoCo's warnings on this copy's steps: how many, and the last one's text
+  std::int64_t warnings = 0;
+  std::array<char, kWarningChars> last_warning{};
 
   Impl(std::shared_ptr<const mjModel> m, MujocoArmConfig c)
       : model(std::move(m)), data(make_data(*model)), config(std::move(c)), n(model->nv) {
@@ -169,7 +208,8 @@ struct MujocoArm::Impl {
         upper(other.upper),
         damping(other.damping),
         armature(other.armature),
-        n(other.n) {}
+        n(other.n),
+        xml(other.xml) {}
 
   static DataPtr make_data(const mjModel& m) {
     DataPtr d(mj_makeData(&m));
@@ -177,11 +217,17 @@ struct MujocoArm::Impl {
     return d;
   }
 
+  // A query's argument: n values, finite (MuJoCo would reset its state on a NaN and answer
+  // with the home position's dynamics, silently).
   void expect_size(const char* what, const char* arg, const VectorXd& v) const {
     if (v.size() != n)
       throw std::invalid_argument(std::string("MujocoArm.") + what + ": " + arg + " has " +
                                   std::to_string(v.size()) + " values, expected " +
                                   std::to_string(n) + " (one per joint)");
+    if (!v.allFinite() || v.cwiseAbs().maxCoeff() > mjMAXVAL)
+      throw std::invalid_argument(std::string("MujocoArm.") + what + ": " + arg +
+                                  " must be finite and at most " + check::format(mjMAXVAL) +
+                                  " in magnitude, got " + check::format(v));
   }
 
   // mj_forward at (q, q', τ) on this copy's data, for the configuration-time queries.
@@ -196,18 +242,139 @@ struct MujocoArm::Impl {
 
 namespace {
 
+// What a spec may ask of memory before it is compiled: a few lines of MJCF can ask for
+// gigabytes (<size memory="64G"/>, a 100000 x 100000 height field or builtin texture, a
+// <replicate count="1000000">), which the compiler or mj_makeData would try to allocate.
+void check_spec_size(mjSpec* spec, const std::string& source) {
+  const auto too_big = [&](const std::string& what, double value, double cap,
+                           const char* cap_name) {
+    if (value > cap)
+      throw ConfigError("MujocoArm: " + source + " asks for " + what + " = " +
+                        check::format(value) + ", above " + check::format(cap) + " (" + cap_name +
+                        ")");
+  };
+  too_big("<size memory> bytes", static_cast<double>(spec->memory),
+          static_cast<double>(MujocoArm::kMaxDataBytes), "MujocoArm::kMaxDataBytes");
+  too_big("<size nuserdata>", spec->nuserdata, 1e6, "a million");
+  std::int64_t bodies = 0, elements = 0;
+  for (mjsElement* e = mjs_firstElement(spec, mjOBJ_BODY); e; e = mjs_nextElement(spec, e))
+    ++bodies;
+  for (int type : {mjOBJ_GEOM, mjOBJ_SITE, mjOBJ_JOINT, mjOBJ_CAMERA, mjOBJ_LIGHT, mjOBJ_FLEX,
+                   mjOBJ_SKIN, mjOBJ_TENDON, mjOBJ_ACTUATOR, mjOBJ_SENSOR, mjOBJ_KEY})
+    for (mjsElement* e = mjs_firstElement(spec, static_cast<mjtObj>(type)); e;
+         e = mjs_nextElement(spec, e))
+      ++elements;
+  too_big("bodies", static_cast<double>(bodies), static_cast<double>(MujocoArm::kMaxBodies),
+          "MujocoArm::kMaxBodies");
+  too_big("elements", static_cast<double>(elements), static_cast<double>(MujocoArm::kMaxElements),
+          "MujocoArm::kMaxElements");
+  for (mjsElement* e = mjs_firstElement(spec, mjOBJ_HFIELD); e; e = mjs_nextElement(spec, e)) {
+    const mjsHField* h = mjs_asHField(e);
+    too_big("height-field samples (nrow x ncol)", double(h->nrow) * double(h->ncol),
+            static_cast<double>(MujocoArm::kMaxSamples), "MujocoArm::kMaxSamples");
+  }
+  for (mjsElement* e = mjs_firstElement(spec, mjOBJ_TEXTURE); e; e = mjs_nextElement(spec, e)) {
+    const mjsTexture* t = mjs_asTexture(e);
+    // a cube or skybox texture is six squares of width x width
+    const double pixels = double(t->width) * double(std::max(t->height, t->width)) * 6.0;
+    too_big("texture pixels", pixels, static_cast<double>(MujocoArm::kMaxSamples),
+            "MujocoArm::kMaxSamples");
+  }
+}
+
+// A number of the compiled model that is not finite (an attribute given as "nan" or "inf",
+// which MuJoCo's parser accepts with at most a warning) is refused, naming the array.
+void check_model_finite(const mjModel* m, const std::string& source) {
+  const auto finite = [&](const char* name, const mjtNum* v, std::int64_t count) {
+    for (std::int64_t i = 0; i < count; ++i)
+      if (!std::isfinite(v[i]))
+        throw ConfigError("MujocoArm: " + source + " has a non-finite " + name + " (" +
+                          check::format(v[i]) + " at index " + std::to_string(i) + ")");
+  };
+  finite("timestep", &m->opt.timestep, 1);
+  finite("gravity", m->opt.gravity, 3);
+  finite("wind", m->opt.wind, 3);
+  finite("density", &m->opt.density, 1);
+  finite("viscosity", &m->opt.viscosity, 1);
+  finite("body pos", m->body_pos, 3 * m->nbody);
+  finite("body quat", m->body_quat, 4 * m->nbody);
+  finite("body ipos", m->body_ipos, 3 * m->nbody);
+  finite("body iquat", m->body_iquat, 4 * m->nbody);
+  finite("body mass", m->body_mass, m->nbody);
+  finite("body inertia", m->body_inertia, 3 * m->nbody);
+  finite("joint pos", m->jnt_pos, 3 * m->njnt);
+  finite("joint axis", m->jnt_axis, 3 * m->njnt);
+  finite("joint stiffness", m->jnt_stiffness, m->njnt);
+  finite("joint range", m->jnt_range, 2 * m->njnt);
+  finite("qpos0", m->qpos0, m->nq);
+  finite("qpos_spring", m->qpos_spring, m->nq);
+  finite("dof damping", m->dof_damping, m->nv);
+  finite("dof armature", m->dof_armature, m->nv);
+  finite("dof frictionloss", m->dof_frictionloss, m->nv);
+  finite("geom size", m->geom_size, 3 * m->ngeom);
+  finite("geom pos", m->geom_pos, 3 * m->ngeom);
+  finite("geom quat", m->geom_quat, 4 * m->ngeom);
+  finite("geom friction", m->geom_friction, 3 * m->ngeom);
+  finite("geom margin", m->geom_margin, m->ngeom);
+}
+
+// The spec as self-contained MJCF (includes expanded, a URDF converted): a copy or a pickle
+// rebuilds the robot from it anywhere, whatever the working folder or the files around it
+// are by then. Saved before meshes are dropped and joints locked, which the rebuild repeats.
+std::string save_xml(const mjSpec* spec, const std::string& source) {
+  char error[1024] = "";
+  std::string xml(1 << 16, '\0');
+  int needed =
+      mj_saveXMLString(spec, xml.data(), static_cast<int>(xml.size()), error, sizeof error);
+  if (needed > 0) {  // the buffer was too small: needed is the size it takes
+    xml.assign(static_cast<std::size_t>(needed) + 1, '\0');
+    needed = mj_saveXMLString(spec, xml.data(), static_cast<int>(xml.size()), error, sizeof error);
+  }
+  if (needed != 0)
+    throw ConfigError("MujocoArm: MuJoCo cannot write " + source + " back as MJCF: " + error);
+  xml.resize(std::strlen(xml.c_str()));
+  return xml;
+}
+
+struct Compiled {
+  std::shared_ptr<const mjModel> model;
+  std::string xml;
+};
+
 // The spec's model, prepared: meshes dropped, joints locked, options set, joints checked.
-std::shared_ptr<const mjModel> compile(mjSpec* spec, const MujocoArmConfig& config,
-                                       const std::string& source) {
+Compiled compile(mjSpec* spec, const MujocoArmConfig& config, const std::string& source) {
+  check_spec_size(spec, source);
   drop_meshes(spec);
-  lock_joints(spec, config.locked_joints);
-  mjModel* raw = mj_compile(spec, nullptr);
-  if (!raw)
-    throw ConfigError("MujocoArm: MuJoCo cannot compile " + source + ": " + mjs_getError(spec));
-  std::shared_ptr<mjModel> m(raw, ModelDeleter{});
+  const auto compiled = [&] {
+    mjModel* raw = mj_compile(spec, nullptr);
+    if (!raw)
+      throw ConfigError("MujocoArm: MuJoCo cannot compile " + source + ": " + mjs_getError(spec));
+    return std::shared_ptr<mjModel>(raw, ModelDeleter{});
+  };
+  // MuJoCo writes only a compiled spec: the text is of the model as given (a rebuild from it
+  // locks the joints again), then the joints are locked and the spec compiled again
+  Compiled out;
+  std::shared_ptr<mjModel> m = compiled();
+  out.xml = save_xml(spec, source);
+  if (!config.locked_joints.empty()) {
+    lock_joints(spec, config.locked_joints);
+    m = compiled();
+  }
+  if (static_cast<double>(m->nbuffer) > static_cast<double>(MujocoArm::kMaxModelBytes) ||
+      static_cast<double>(m->narena) > static_cast<double>(MujocoArm::kMaxDataBytes))
+    throw ConfigError("MujocoArm: " + source + " compiles to " + std::to_string(m->nbuffer) +
+                      " bytes of model and " + std::to_string(m->narena) +
+                      " of data arena, above MujocoArm::kMaxModelBytes = " +
+                      std::to_string(MujocoArm::kMaxModelBytes) +
+                      " or kMaxDataBytes = " + std::to_string(MujocoArm::kMaxDataBytes));
+  check_model_finite(m.get(), source);
   if (m->nv < 1)
     throw ConfigError("MujocoArm: " + source + " has no movable joint" +
                       (config.locked_joints.empty() ? "" : " after MujocoArmConfig.locked_joints"));
+  if (m->nv > kMaxJoints)
+    throw ConfigError("MujocoArm: " + source + " has " + std::to_string(m->nv) +
+                      " movable joints, more than kMaxJoints = " + std::to_string(kMaxJoints) +
+                      ": lock some with MujocoArmConfig.locked_joints");
   for (int j = 0; j < m->njnt; ++j) {
     const int type = m->jnt_type[j];
     if (type != mjJNT_HINGE && type != mjJNT_SLIDE) {
@@ -219,12 +386,20 @@ std::shared_ptr<const mjModel> compile(mjSpec* spec, const MujocoArmConfig& conf
     }
   }
   if (config.timestep > 0) m->opt.timestep = config.timestep;
+  // the model's own <option timestep> when config.timestep is 0: bounded like the config's, so
+  // that step()'s substep count is too
+  if (!(m->opt.timestep >= MujocoArm::kMinTimestep && m->opt.timestep <= MujocoArm::kMaxTimestep))
+    throw ConfigError(
+        "MujocoArm: " + source + " has <option timestep=\"" + check::format(m->opt.timestep) +
+        "\">, expected " + check::format(MujocoArm::kMinTimestep) + " to " +
+        check::format(MujocoArm::kMaxTimestep) + " s (or set MujocoArmConfig.timestep)");
   m->opt.integrator = integrator_of(config.integrator, m->opt.integrator);
   m->opt.disableflags |= mjDSBL_ACTUATION;  // neurocore's τ (qfrc_applied) drives the joints
   if (!config.contact) m->opt.disableflags |= mjDSBL_CONTACT;
   if (!config.joint_limits) m->opt.disableflags |= mjDSBL_LIMIT;
   if (!config.friction_loss) m->opt.disableflags |= mjDSBL_FRICTIONLOSS;
-  return m;
+  out.model = std::move(m);
+  return out;
 }
 
 }  // namespace
@@ -240,25 +415,42 @@ MujocoArm& MujocoArm::operator=(const MujocoArm& other) {
 MujocoArm& MujocoArm::operator=(MujocoArm&& other) noexcept = default;
 MujocoArm::~MujocoArm() = default;
 
+// The compiler's warnings during a build are kept like a step's (first of them in last_warning).
+MujocoArm MujocoArm::build(void* parsed, const MujocoArmConfig& config, const std::string& source) {
+  SpecPtr spec(static_cast<mjSpec*>(parsed));
+  const std::int64_t before = warning_messages.load();
+  Compiled compiled = compile(spec.get(), config, source);
+  auto impl = std::make_unique<Impl>(std::move(compiled.model), config);
+  impl->xml = std::move(compiled.xml);
+  // another thread's build may warn meanwhile: counted here too, at worst (configuration time)
+  impl->warnings = warning_messages.load() - before;
+  if (impl->warnings > 0 && !warning_text_busy.test_and_set(std::memory_order_acquire)) {
+    impl->last_warning = warning_text;
+    warning_text_busy.clear(std::memory_order_release);
+  }
+  return MujocoArm(std::move(impl));
+}
+
 MujocoArm MujocoArm::from_file(const std::string& path, const MujocoArmConfig& config) {
   config.validate();
-  if (!std::ifstream(path))
-    throw ConfigError("MujocoArm: cannot open the model file '" + path + "'");
+  install_warning_handler();
+  check::model_file("MujocoArm", "model file", path);
   char error[1024] = "";
-  SpecPtr spec(mj_parseXML(path.c_str(), nullptr, error, sizeof error));
+  mjSpec* spec = mj_parseXML(path.c_str(), nullptr, error, sizeof error);
   if (!spec) throw ConfigError("MujocoArm: MuJoCo cannot parse '" + path + "': " + error);
-  auto model = compile(spec.get(), config, "'" + path + "'");
-  return MujocoArm(std::make_unique<Impl>(std::move(model), config));
+  return build(spec, config, "'" + path + "'");
 }
 
 MujocoArm MujocoArm::from_string(const std::string& xml, const MujocoArmConfig& config) {
   config.validate();
+  install_warning_handler();
+  if (xml.find('\0') != std::string::npos)
+    throw ConfigError("MujocoArm: the model text contains a NUL byte");
   char error[1024] = "";
-  SpecPtr spec(mj_parseXMLString(xml.c_str(), nullptr, error, sizeof error));
+  mjSpec* spec = mj_parseXMLString(xml.c_str(), nullptr, error, sizeof error);
   if (!spec)
     throw ConfigError(std::string("MujocoArm: MuJoCo cannot parse the model text: ") + error);
-  auto model = compile(spec.get(), config, "the model text");
-  return MujocoArm(std::make_unique<Impl>(std::move(model), config));
+  return build(spec, config, "the model text");
 }
 
 std::string MujocoArm::mujoco_version() {
@@ -295,6 +487,15 @@ const VectorXd& MujocoArm::armature() const noexcept {
 VectorXd MujocoArm::home() const {
   return Eigen::Map<const VectorXd>(impl_->model->qpos0, impl_->n);
 }
+const std::string& MujocoArm::model_xml() const noexcept {
+  return impl_->xml;
+}
+std::int64_t MujocoArm::warning_count() const noexcept {
+  return impl_->warnings;
+}
+std::string MujocoArm::last_warning() const {
+  return impl_->last_warning.data();
+}
 const void* MujocoArm::mj_model() const noexcept {
   return impl_->model.get();
 }
@@ -328,6 +529,18 @@ VectorXd MujocoArm::bias(const VectorXd& q, const VectorXd& qd) {
   return Eigen::Map<const VectorXd>(s.data->qfrc_bias, s.n);
 }
 
+void MujocoArm::check_step(double dt) const {
+  const double h = impl_->model->opt.timestep;
+  const double substeps = std::round(dt / h);
+  if (!(std::isfinite(dt) && dt > 0) || substeps < 1 || substeps > kMaxSubsteps ||
+      std::abs(substeps * h - dt) > 1e-9 * dt)
+    check::fail("SimConfig.dt",
+                "a whole multiple k h of the MujocoArm's timestep h = " + check::format(h) +
+                    " s, with 1 <= k <= " + std::to_string(kMaxSubsteps) +
+                    " (MujocoArm::kMaxSubsteps)",
+                check::format(dt));
+}
+
 Status MujocoArm::step(State& x, const VectorXd& tau, double dt, Integrator) noexcept {
   Impl& s = *impl_;
   const mjModel* m = s.model.get();
@@ -335,24 +548,41 @@ Status MujocoArm::step(State& x, const VectorXd& tau, double dt, Integrator) noe
   if (!(std::isfinite(dt) && dt > 0)) return Status::plant_fault;
   if (x.q.size() != s.n || x.qd.size() != s.n || tau.size() != s.n) return Status::plant_fault;
   // Inputs that MuJoCo's own checks would refuse (NaN, or above mjMAXVAL) never reach it: it
-  // would reset its state and print a warning (stdout and MUJOCO_LOG.TXT, through its log
-  // handler). Only an acceleration above mjMAXVAL, found inside mj_step, still gets there.
+  // would reset its state and warn. Only an acceleration above mjMAXVAL, found inside mj_step,
+  // still gets there.
   if (!(x.q.allFinite() && x.qd.allFinite() && tau.allFinite())) return Status::plant_fault;
   if (x.q.cwiseAbs().maxCoeff() > mjMAXVAL || x.qd.cwiseAbs().maxCoeff() > mjMAXVAL)
     return Status::plant_fault;
+  // in double, and bounded: a huge dt or a tiny timestep must neither overflow an int (which
+  // ran no mj_step and reported ok) nor run for minutes inside one tick
   const double h = m->opt.timestep;
   const double substeps = std::round(dt / h);
-  if (substeps < 1 || std::abs(substeps * h - dt) > 1e-9 * dt) return Status::plant_fault;
+  if (!(substeps >= 1 && substeps <= kMaxSubsteps) || std::abs(substeps * h - dt) > 1e-9 * dt)
+    return Status::plant_fault;
 
   Eigen::Map<VectorXd>(d->qpos, s.n) = x.q;
   Eigen::Map<VectorXd>(d->qvel, s.n) = x.qd;
   Eigen::Map<VectorXd>(d->qfrc_applied, s.n) = tau;
-  const int warnings = warning_count(d);
-  for (int k = 0; k < static_cast<int>(substeps); ++k) mj_step(m, d);
-  // MuJoCo's instability checks (bad qpos, qvel, qacc: it would reset the state) warn
+  // MuJoCo's instability checks (bad qpos, qvel, qacc) reset the data, its warning counters
+  // included, and count the warning again: counters left from an earlier fault would hide the
+  // next one, so they start each step at zero and any count after a substep is a fault
+  for (int i = 0; i < mjNWARNING; ++i) d->warning[i].number = 0;
+  bool warned = false;
+  for (int k = 0; k < static_cast<int>(substeps) && !warned; ++k) {
+    mj_step(m, d);
+    warned = any_warning(d);
+  }
+  if (warned) {
+    ++s.warnings;
+    for (int i = 0; i < mjNWARNING; ++i)
+      if (d->warning[i].number != 0) {
+        copy_text(s.last_warning,
+                  mju_warningText(i, static_cast<std::size_t>(d->warning[i].lastinfo)));
+        break;
+      }
+  }
   const Eigen::Map<const VectorXd> q(d->qpos, s.n), qd(d->qvel, s.n);
-  if (warning_count(d) != warnings || !(q.allFinite() && qd.allFinite()))
-    return Status::plant_fault;
+  if (warned || !(q.allFinite() && qd.allFinite())) return Status::plant_fault;
   x.q = q;
   x.qd = qd;
   return Status::ok;

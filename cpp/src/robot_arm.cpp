@@ -30,6 +30,7 @@
 #include <utility>
 
 #include "check.hpp"
+#include "model_file.hpp"
 #include "robot_model.hpp"
 
 namespace neurocore {
@@ -207,29 +208,11 @@ pinocchio::Model prepare(const pinocchio::Model& full, RobotArmConfig& config) {
   return model;
 }
 
-// The URDF file's text, or ConfigError: only a regular file is read (not /dev/zero, a FIFO or
-// a directory, which would be read until bad_alloc or block forever), and at most
-// RobotArm::kMaxUrdfBytes of it.
+// The URDF file's text, or ConfigError (model_file.hpp: regular files only, at most
+// RobotArm::kMaxUrdfBytes).
 std::string read_urdf_file(const std::string& path) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0)
-    throw ConfigError("RobotArm: cannot open the URDF file '" + path + "'");
-  if (!S_ISREG(st.st_mode))
-    throw ConfigError("RobotArm: the URDF file '" + path +
-                      "' is not a regular file (a device, FIFO or directory is not read)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError("RobotArm: cannot open the URDF file '" + path + "'");
-  // in chunks up to one byte past the cap, whatever stat() said (the file may grow meanwhile)
-  std::string text;
-  char chunk[1 << 16];
-  while (in && static_cast<std::int64_t>(text.size()) <= RobotArm::kMaxUrdfBytes) {
-    in.read(chunk, sizeof chunk);
-    text.append(chunk, static_cast<std::size_t>(in.gcount()));
-  }
-  if (static_cast<std::int64_t>(text.size()) > RobotArm::kMaxUrdfBytes)
-    throw ConfigError("RobotArm: the URDF file '" + path + "' is larger than " +
-                      std::to_string(RobotArm::kMaxUrdfBytes) + " bytes (RobotArm::kMaxUrdfBytes)");
-  return text;
+  return check::read_model_file("RobotArm", "URDF file", path, RobotArm::kMaxUrdfBytes,
+                                "RobotArm::kMaxUrdfBytes");
 }
 
 // How often <tag appears as an element in xml (comments included: an over-count only refuses

@@ -203,6 +203,7 @@ SimLog run(const SimConfigT<N>& config, Plant& plant, ControllerT<N>& controller
   using Vec = Vector<N>;
   config.validate();
   check_joints(config, plant.joints(), controller, reference, observer);
+  plant.check_step(config.dt);
   const Eigen::Index n = config.joints();
   const std::int64_t steps = config.steps(), rows = config.log_samples();
   SimLog log;
@@ -237,14 +238,11 @@ SimLog run(const SimConfigT<N>& config, Plant& plant, ControllerT<N>& controller
   const Vec& qd_in = noisy ? qd_meas : x.qd;
   const Vec& tau_in = disturbed ? tau_applied : out.tau;  // what the plant receives
   std::int64_t k = 0, until_record = 0;  // a countdown, not k % log_every: no division per tick
-  std::int64_t until_stop_check = 0;
   for (; k < steps; ++k) {
-    if (stop && until_stop_check-- == 0) {
-      if (stop->load(std::memory_order_relaxed)) {
-        log.stopped = true;
-        break;
-      }
-      until_stop_check = kStopCheckTicks - 1;
+    // every tick: one relaxed load, and a stop waits for one tick however slow the plant is
+    if (stop && stop->load(std::memory_order_relaxed)) {
+      log.stopped = true;
+      break;
     }
     const double t = static_cast<double>(k) * config.dt;
     const bool record = until_record == 0;

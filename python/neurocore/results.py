@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
 from typing import Dict, Optional, Tuple
 
@@ -48,6 +49,9 @@ class SimResult:
     #: per joint, sign changes of τ_i between consecutive ticks (zeros skipped), every tick
     sign_changes: Tuple[int, ...] = (0, 0)
     wall_seconds: float = 0.0
+    #: what the plant warned of during the run (MuJoCo's instability warnings), also raised
+    #: as a RuntimeWarning by :func:`simulate`
+    plant_warnings: Tuple[str, ...] = ()
 
     @classmethod
     def from_log(cls, scenario: Scenario, log: _core.SimLog) -> "SimResult":
@@ -200,5 +204,12 @@ def simulate(scenario: Scenario) -> SimResult:
     if not isinstance(scenario, Scenario):
         raise TypeError(f"simulate() takes a Scenario, got {type(scenario).__name__}")
     config, arm, controller, reference, observer = scenario.build()
+    warned = getattr(arm, "warning_count", 0)  # a MujocoArm counts MuJoCo's warnings
     log = _core.simulate(config, arm, controller, reference, observer)
-    return SimResult.from_log(scenario, log)
+    result = SimResult.from_log(scenario, log)
+    if getattr(arm, "warning_count", 0) > warned:
+        count = arm.warning_count - warned
+        result.plant_warnings = (f"MuJoCo warned {count} time(s) in this run; the last: "
+                                 f"{arm.last_warning}",)
+        warnings.warn(result.plant_warnings[0], RuntimeWarning, stacklevel=2)
+    return result

@@ -6,16 +6,23 @@
 // Its own program (built only with MuJoCo), so it holds its own counting allocators.
 #define NEUROCORE_ALLOC_COUNTER_DEFINE
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "alloc_counter.hpp"
 #include "neurocore/controllers.hpp"
@@ -462,3 +469,210 @@ TEST(MujocoArmAgreement, PandaMatchesRobotArm) {
 #endif
 
 }  // namespace
+
+namespace {
+
+std::string refusal(const std::function<void()>& build) {
+  try {
+    build();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(no ConfigError)";
+}
+
+// A one-hinge model with `extra` inside <mujoco> and `body` inside its moving body.
+std::string pendulum(const std::string& extra = "", const std::string& body = "") {
+  return "<mujoco>" + extra +
+         "<worldbody><body name=\"link\"><joint name=\"hinge\" axis=\"0 1 0\"/>"
+         "<geom type=\"capsule\" fromto=\"0 0 0 0 0 -1\" size=\"0.05\" mass=\"1\"/>" +
+         body + "</body></worldbody></mujoco>";
+}
+
+}  // namespace
+
+// MuJoCo resets its data, warning counters included, when it finds an instability, and counts
+// the warning again: a plant that compared the counters before and after a step saw "no new
+// warning" from the second fault on and reported ok, with the state reset to home each tick.
+TEST(MujocoArm, EveryFaultIsReportedNotOnlyTheFirst) {
+  MujocoArm arm = MujocoArm::from_file(kTwoLink);
+  const State x0{VectorXd::Constant(2, 0.2), VectorXd::Constant(2, 0.1)};
+  for (int k = 1; k <= 3; ++k) {
+    State x = x0;
+    EXPECT_EQ(arm.step(x, VectorXd::Constant(2, 1e14), 1e-4), Status::plant_fault) << k;
+    EXPECT_EQ(x.q, x0.q) << k;
+    EXPECT_EQ(arm.warning_count(), k);
+  }
+  EXPECT_NE(arm.last_warning().find("QACC"), std::string::npos) << arm.last_warning();
+  // and a closed loop on the same arm diverges each time it is run, not only the first
+  for (int run = 0; run < 3; ++run) {
+    SimConfigT<Dynamic> c(2);
+    c.duration = 0.01;
+    PDConfigT<Dynamic> pd(2);
+    pd.kp = 1e13;
+    PDControllerT<Dynamic> controller{pd};
+    const SimLog log = simulate<Dynamic>(c, arm, controller, SinusoidReferenceT<Dynamic>::paper());
+    EXPECT_TRUE(log.diverged) << "run " << run;
+    EXPECT_LT(log.ticks, 10) << "run " << run;
+  }
+}
+
+// The substep count dt / h is a double, bounded: dt = 1e6 overflowed an int, ran no mj_step and
+// reported ok (the arm froze); a step of more than kMaxSubsteps is refused, not run for minutes.
+TEST(MujocoArm, StepsOfTooManySubstepsAreFaultsAndRefusedAtConfiguration) {
+  MujocoArm arm = MujocoArm::from_file(kTwoLink);
+  const State x0{VectorXd::Constant(2, 0.2), VectorXd::Zero(2)};
+  for (double dt : {1e6, 1e-4 * (MujocoArm::kMaxSubsteps + 1), 1e300}) {
+    State x = x0;
+    EXPECT_EQ(arm.step(x, VectorXd::Zero(2), dt), Status::plant_fault) << dt;
+    EXPECT_EQ(x.q, x0.q) << dt;
+    EXPECT_NE(refusal([&] { arm.check_step(dt); }).find("SimConfig.dt"), std::string::npos);
+  }
+  State x = x0;
+  EXPECT_EQ(arm.step(x, VectorXd::Zero(2), 1e-4 * MujocoArm::kMaxSubsteps), Status::ok);
+  EXPECT_NO_THROW(arm.check_step(1e-3));
+  const std::string e = refusal([&] { arm.check_step(1.5e-4); });
+  EXPECT_NE(e.find("SimConfig.dt must be a whole multiple k h of the MujocoArm's timestep h = "
+                   "0.0001 s"),
+            std::string::npos)
+      << e;
+  // simulate() asks before the loop: a dt the arm cannot take is refused, not "diverged at
+  // tick 1"
+  SimConfigT<Dynamic> c(2);
+  c.dt = 1.5e-4;
+  c.duration = 0.01;
+  PDControllerT<Dynamic> pd{PDConfigT<Dynamic>(2)};
+  EXPECT_NE(refusal([&] {
+              simulate<Dynamic>(c, arm, pd, SinusoidReferenceT<Dynamic>::paper());
+            }).find("SimConfig.dt"),
+            std::string::npos);
+}
+
+TEST(MujocoArm, TimestepsOutsideTheBoundsAreRefused) {
+  MujocoArmConfig model_own;
+  model_own.timestep = 0;  // the model's <option timestep>
+  for (const char* t : {"1e-300", "1e-12", "0.5"}) {
+    const std::string e = refusal([&] {
+      MujocoArm::from_string(pendulum(std::string("<option timestep=\"") + t + "\"/>"), model_own);
+    });
+    EXPECT_NE(e.find("option timestep"), std::string::npos) << t << ": " << e;
+  }
+  EXPECT_NE(refusal([&] {
+              MujocoArm::from_string(pendulum("<option timestep=\"nan\"/>"), model_own);
+            }).find("timestep"),
+            std::string::npos);
+  EXPECT_EQ(MujocoArm::from_string(pendulum("<option timestep=\"0.002\"/>"), model_own).timestep(),
+            0.002);
+  for (double t : {1e-300, 1e-12, 1e-8}) {
+    MujocoArmConfig c;
+    c.timestep = t;
+    EXPECT_NE(
+        refusal([&] { MujocoArm::from_string(pendulum(), c); }).find("MujocoArmConfig.timestep"),
+        std::string::npos)
+        << t;
+  }
+}
+
+// A few lines that would compile into gigabytes are refused before MuJoCo allocates them.
+TEST(MujocoArm, ModelsThatAskForGigabytesAreRefusedBeforeCompiling) {
+  const auto refused = [](const std::string& xml, const std::string& needle) {
+    const std::string e = refusal([&] { MujocoArm::from_string(xml); });
+    EXPECT_NE(e.find(needle), std::string::npos) << e;
+  };
+  refused(pendulum("<size memory=\"64G\"/>"), "kMaxDataBytes");
+  refused(pendulum("<asset><hfield name=\"h\" nrow=\"20000\" ncol=\"20000\" "
+                   "size=\"1 1 1 1\"/></asset>"),
+          "kMaxSamples");
+  refused(pendulum("<asset><texture name=\"t\" type=\"2d\" builtin=\"checker\" width=\"100000\" "
+                   "height=\"100000\"/></asset>"),
+          "kMaxSamples");
+  refused(pendulum("",
+                   "<replicate count=\"2000\" offset=\"0 0 0.01\"><body><geom size=\"0.01\" "
+                   "mass=\"0.001\"/></body></replicate>"),
+          "kMaxBodies");
+}
+
+// MuJoCo's parser takes "nan" for a number (with at most a warning): the model is refused.
+TEST(MujocoArm, NonFiniteNumbersInTheModelAreRefused) {
+  for (const auto& [xml, needle] : std::vector<std::pair<std::string, std::string>>{
+           {pendulum("<option gravity=\"0 0 nan\"/>"), "gravity"},
+           {"<mujoco><worldbody><body pos=\"nan 0 0\"><joint axis=\"0 1 0\"/><geom size=\"0.1\" "
+            "mass=\"1\"/></body></worldbody></mujoco>",
+            "non-finite"},
+           {"<mujoco><worldbody><body><joint axis=\"0 1 0\" damping=\"inf\"/><geom size=\"0.1\" "
+            "mass=\"1\"/></body></worldbody></mujoco>",
+            "non-finite"}}) {
+    const std::string e = refusal([&] { MujocoArm::from_string(xml); });
+    EXPECT_NE(e.find(needle), std::string::npos) << xml << ": " << e;
+  }
+}
+
+TEST(MujocoArm, ModelFilesAreRegularFilesNamedWithoutNul) {
+  const std::string fifo = ::testing::TempDir() + "neurocore_mujoco_fifo";
+  std::remove(fifo.c_str());
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_NE(refusal([&] { MujocoArm::from_file(fifo); }).find("is not a regular file"),
+            std::string::npos);  // not blocked forever in open()
+  std::remove(fifo.c_str());
+  EXPECT_NE(refusal([] { MujocoArm::from_file("/dev/zero"); }).find("is not a regular file"),
+            std::string::npos);
+  const std::string with_nul = kTwoLink + std::string(1, '\0') + ".bak";
+  EXPECT_NE(refusal([&] { MujocoArm::from_file(with_nul); }).find("NUL byte"), std::string::npos);
+  EXPECT_NE(
+      refusal([] { MujocoArm::from_string(std::string("<mujoco/>\0x", 11)); }).find("NUL byte"),
+      std::string::npos);
+}
+
+TEST(MujocoArm, DynamicsQueriesRefuseNonFiniteArguments) {
+  MujocoArm arm = MujocoArm::from_file(kTwoLink);
+  const VectorXd ok = VectorXd::Zero(2), nan = VectorXd::Constant(2, kNaN);
+  EXPECT_THROW(arm.forward_dynamics(nan, ok, ok), std::invalid_argument);
+  EXPECT_THROW(arm.forward_dynamics(ok, ok, VectorXd::Constant(2, INFINITY)),
+               std::invalid_argument);
+  EXPECT_THROW(arm.mass_matrix(nan), std::invalid_argument);
+  EXPECT_THROW(arm.bias(ok, nan), std::invalid_argument);
+  EXPECT_TRUE(arm.forward_dynamics(ok, ok, ok).allFinite());
+}
+
+// model_xml() is self-contained: a model with an <include> rebuilds from it with the included
+// file gone, to the same dynamics (a rebuild from the original text would resolve the include
+// against the working folder and build another robot, or none).
+TEST(MujocoArm, ModelXmlIsSelfContained) {
+  const std::string dir = ::testing::TempDir() + "neurocore_mujoco_include/";
+  ASSERT_EQ(std::system(("mkdir -p " + dir).c_str()), 0);
+  {
+    std::ofstream(dir + "forearm.xml")
+        << "<mujoco><body name=\"forearm\" pos=\"0 0 -1\"><joint name=\"elbow\" axis=\"0 1 0\"/>"
+           "<geom type=\"sphere\" size=\"0.1\" mass=\"2\"/></body></mujoco>";
+    std::ofstream(dir + "arm.xml")
+        << "<mujoco><worldbody><body name=\"upper\"><joint name=\"shoulder\" axis=\"0 1 0\"/>"
+           "<geom type=\"sphere\" size=\"0.1\" mass=\"1\"/><include file=\"forearm.xml\"/>"
+           "</body></worldbody></mujoco>";
+  }
+  MujocoArm arm = MujocoArm::from_file(dir + "arm.xml");
+  ASSERT_EQ(arm.n_joints(), 2);
+  std::remove((dir + "forearm.xml").c_str());
+  std::remove((dir + "arm.xml").c_str());
+  MujocoArm back = MujocoArm::from_string(arm.model_xml(), arm.config());
+  ASSERT_EQ(back.n_joints(), 2);
+  const VectorXd q = (VectorXd(2) << 0.3, -0.7).finished();
+  EXPECT_EQ(back.mass_matrix(q), arm.mass_matrix(q));
+  EXPECT_EQ(back.bias(q, VectorXd::Ones(2)), arm.bias(q, VectorXd::Ones(2)));
+  EXPECT_EQ(back.model_xml(), arm.model_xml());
+}
+
+// MuJoCo's default warning handler appends to MUJOCO_LOG.TXT in the working folder: a fault
+// in a step must leave no file behind (the warnings are kept on the arm instead).
+TEST(MujocoArm, WarningsWriteNoLogFile) {
+  const std::string dir = ::testing::TempDir() + "neurocore_mujoco_log/";
+  ASSERT_EQ(std::system(("rm -rf " + dir + " && mkdir -p " + dir).c_str()), 0);
+  char here[4096];
+  ASSERT_NE(getcwd(here, sizeof here), nullptr);
+  ASSERT_EQ(chdir(dir.c_str()), 0);
+  MujocoArm arm = MujocoArm::from_file(kTwoLink);
+  State x{VectorXd::Constant(2, 0.2), VectorXd::Zero(2)};
+  EXPECT_EQ(arm.step(x, VectorXd::Constant(2, 1e14), 1e-4), Status::plant_fault);
+  EXPECT_FALSE(std::ifstream("MUJOCO_LOG.TXT").good());
+  ASSERT_EQ(chdir(here), 0);
+  EXPECT_EQ(arm.warning_count(), 1);
+}

@@ -14,8 +14,15 @@
 //
 // Integration: MuJoCo's own, at opt.timestep h = MujocoArmConfig.timestep (the simulation's dt
 // by default) with MujocoArmConfig.integrator (RK4 by default, as the other plants). step(x, τ,
-// dt) runs dt / h mj_step calls, so dt must be a whole multiple of h. The `method` argument of
-// step() is ignored: MuJoCo's integrator is a model option, fixed at construction.
+// dt) runs dt / h mj_step calls, so dt must be a whole multiple of h, at most kMaxSubsteps of
+// them (check_step says so at configuration time). The `method` argument of step() is ignored:
+// MuJoCo's integrator is a model option, fixed at construction.
+//
+// Bounds: a model is refused (ConfigError) before it is compiled when it asks for more than
+// kMaxDataBytes of data memory, kMaxBodies bodies, kMaxElements other elements or kMaxSamples
+// height-field samples or texture pixels, and after, when it compiles to more than
+// kMaxModelBytes or has a non-finite number (a "nan" attribute). MuJoCo's warnings never reach
+// stdout or MUJOCO_LOG.TXT: warning_count() and last_warning() keep them.
 //
 // Joints: every joint must be a hinge or a slide (1 DoF, nq = nv), so q = qpos and q' = qvel
 // have n_joints() entries in the model's joint order; lock the others (a gripper's fingers)
@@ -30,6 +37,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -80,6 +88,17 @@ class MujocoArm : public PlantT<Dynamic> {
   MujocoArm& operator=(MujocoArm&& other) noexcept;
   ~MujocoArm();
 
+  // The bounds above. The timestep: 1e-7 s (10 MHz) to 1e-2 s; a step: kMaxSubsteps mj_steps.
+  static constexpr double kMinTimestep = 1e-7;
+  static constexpr double kMaxTimestep = 1e-2;
+  static constexpr int kMaxSubsteps = 10000;
+  static constexpr std::int64_t kMaxDataBytes = std::int64_t{256} << 20;   // 256 MiB
+  static constexpr std::int64_t kMaxModelBytes = std::int64_t{256} << 20;  // 256 MiB
+  static constexpr std::int64_t kMaxBodies = 1000;  // like RobotArm::kMaxUrdfLinks
+  static constexpr std::int64_t kMaxElements = 100000;
+  static constexpr std::int64_t kMaxSamples = std::int64_t{1} << 24;
+  static constexpr std::size_t kWarningChars = 256;  // of last_warning(), the rest cut
+
   // The MuJoCo version of the loaded library ("4.2.0") and the header's it was built with.
   static std::string mujoco_version();
   static int mujoco_header_version() noexcept;  // mjVERSION_HEADER, e.g. 4002000
@@ -98,6 +117,13 @@ class MujocoArm : public PlantT<Dynamic> {
   const Eigen::VectorXd& armature() const noexcept;
   // The model's reference configuration qpos0 (the state a fresh mjData starts in).
   Eigen::VectorXd home() const;
+  // The model as self-contained MJCF (includes expanded, a URDF converted, meshes and locks not
+  // yet applied): from_string(model_xml(), config()) builds the same robot anywhere.
+  const std::string& model_xml() const noexcept;
+  // MuJoCo's warnings on this object: at construction (the compiler's) and in its steps (an
+  // instability found by mj_step, which step() reports as plant_fault), and the last one's text.
+  std::int64_t warning_count() const noexcept;
+  std::string last_warning() const;
   // The shared compiled model and this copy's data, as `const mjModel*` / `mjData*` behind
   // void (MuJoCo's types stay out of this header): for callers that use MuJoCo's API directly
   // (contact forces, site positions). Writing to the data between steps is the caller's risk.
@@ -118,10 +144,13 @@ class MujocoArm : public PlantT<Dynamic> {
   // or q, q' or τ not of n_joints() values, x is left as it was and plant_fault is returned.
   Status step(State& x, const Eigen::VectorXd& tau, double dt,
               Integrator method = Integrator::rk4) noexcept override;
+  // ConfigError naming SimConfig.dt unless dt = k h with 1 <= k <= kMaxSubsteps.
+  void check_step(double dt) const override;
 
  private:
   struct Impl;
   explicit MujocoArm(std::unique_ptr<Impl> impl);
+  static MujocoArm build(void* spec, const MujocoArmConfig& config, const std::string& source);
   std::unique_ptr<Impl> impl_;
 };
 

@@ -46,6 +46,11 @@ class PlantT : detail::JointCountCheck<N> {
   // so a caller never integrates from NaN. Non-const: a plant may keep a workspace.
   virtual Status step(ArmStateT<N>& x, const Vector<N>& tau, double dt,
                       Integrator method = Integrator::rk4) noexcept = 0;
+  // Configuration time, before a loop steps the plant by dt: throws ConfigError naming
+  // SimConfig.dt when this plant cannot take steps of dt (a MujocoArm takes whole multiples of
+  // its timestep only), so that the run is refused saying why instead of faulting at its
+  // first tick. Every dt that SimConfig accepts by default.
+  virtual void check_step(double /*dt*/) const {}
 
  protected:
   // a plant is used through references; copies belong to the concrete types
