@@ -36,8 +36,8 @@ py::array view(const py::object& owner, const std::vector<T>& v, std::int64_t ro
 }
 
 // Runs run(stop) on a worker thread while this one, which Python's signal handlers run on,
-// polls for Ctrl-C: KeyboardInterrupt raises the loop's stop flag and the run ends within a
-// few thousand ticks instead of at its end. Called with the GIL held; releases it meanwhile.
+// polls for Ctrl-C every 10 ms: KeyboardInterrupt raises the loop's stop flag and the run ends
+// before its next tick instead of at its end. Called with the GIL held; releases it meanwhile.
 template <class Run>
 SimLog run_interruptible(Run run) {
   std::atomic<bool> stop{false};
@@ -138,8 +138,9 @@ void bind_log(py::module_& m) {
 class PythonPlant : public PlantT<Dynamic> {
  public:
   explicit PythonPlant(Eigen::Index n) : n_(n) {
-    if (n < 1)
-      throw py::value_error("Plant.n_joints: expected at least 1, got " + std::to_string(n));
+    if (n < 1 || n > kMaxJoints)
+      throw py::value_error("Plant.n_joints: expected 1 to " + std::to_string(kMaxJoints) +
+                            ", got " + std::to_string(n));
   }
   Eigen::Index joints() const noexcept override { return n_; }
   Status step(ArmStateT<Dynamic>& x, const VectorX& tau, double dt, Integrator) noexcept override {
@@ -148,11 +149,15 @@ class PythonPlant : public PlantT<Dynamic> {
     try {
       const py::function step = py::get_override(static_cast<const PlantT<Dynamic>*>(this), "step");
       if (!step) throw py::type_error("a Python Plant must define step(q, qd, tau, dt)");
-      const py::tuple next = step(x.q, x.qd, tau, dt);
-      if (next.size() != 2) throw py::value_error("Plant.step must return (q, qd)");
-      const auto q = next[0].cast<VectorX>(), qd = next[1].cast<VectorX>();
-      if (q.size() != n_ || qd.size() != n_ || !q.allFinite() || !qd.allFinite())
-        return Status::plant_fault;  // x kept, as every plant does
+      const py::object next = step(x.q, x.qd, tau, dt);
+      // (q, qd) as a tuple or list of two; each converted as every other input is (a wrong
+      // shape, complex, bool, masked or object values raise, naming what step returned)
+      if (!(PyTuple_Check(next.ptr()) || PyList_Check(next.ptr())) || py::len(next) != 2)
+        throw py::type_error("Plant.step must return (q, qd), got " + detail::describe(next));
+      const py::sequence pair = py::reinterpret_borrow<py::sequence>(next);
+      const auto q = detail::convert<VectorX>(pair[0], "Plant.step's returned q", n_);
+      const auto qd = detail::convert<VectorX>(pair[1], "Plant.step's returned qd", n_);
+      if (!q.allFinite() || !qd.allFinite()) return Status::plant_fault;  // x kept, as ever
       x.q = q;
       x.qd = qd;
       return Status::ok;
@@ -232,6 +237,12 @@ SimLog simulate_any(const SimConfigT<Dynamic>& config, const TwoLinkArm* arm,
                      {own, "the controller's identifier"},
                      {observer, "the observer"},
                      {plant, "the plant"}};
+  // Every Any* object of two joints holds its fixed-size form, which the two-joint loop takes;
+  // one that did not would be dereferenced as null below: refuse it instead of crashing.
+  if (n == 2 && (!controller.two() || !reference.two() || (observer && !observer->two())))
+    throw std::logic_error(
+        "simulate: a two-joint object without its fixed-size form (a neurocore bug: please "
+        "report it with the controller, reference and observer types)");
   SimLog log;
   if (n == 2) {
     const SimConfigT<2> fixed = to_fixed<SimConfigT>(config);
@@ -296,7 +307,11 @@ void bind_simulator(py::module_& m) {
       "state after dt [s] with tau (n,) held. simulate() then calls it every tick (with the "
       "GIL: microseconds a tick); a non-finite result ends the run as diverged, an exception "
       "ends it and is raised again.")
-      .def(py::init<Eigen::Index>(), py::arg("n_joints"))
+      // the checked conversion: Plant(True) is a mistake, not a one-joint plant
+      .def(py::init([](const FieldValue<std::int64_t>& n) {
+             return std::make_unique<PythonPlant>(argument<std::int64_t>(n, "Plant.n_joints"));
+           }),
+           py::arg("n_joints"))
       .def_property_readonly("n_joints",
                              [](const Plant& p) { return static_cast<std::int64_t>(p.joints()); });
   const std::string doc =

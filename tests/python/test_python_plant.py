@@ -76,19 +76,45 @@ def test_an_exception_in_step_ends_the_run_and_is_raised_again():
 
 
 @pytest.mark.parametrize("result", [
-    (np.full(3, np.nan), np.zeros(3)),  # not finite
-    (np.zeros(2), np.zeros(3)),  # wrong size
+    (np.full(3, np.nan), np.zeros(3)),  # not finite: the plant diverged
+    [np.zeros(3), np.full(3, np.inf)],  # a list of two is (q, qd) too
 ])
-def test_a_bad_state_from_step_is_a_plant_fault(result):
+def test_a_non_finite_state_from_step_is_a_plant_fault(result):
     plant = Failing(result)
     log = _run(plant)
     assert log.diverged and log.ticks == 3 and plant.calls == 3
     assert log.flag_ticks["plant_fault"] == 1
 
 
+# What step returns is converted as every other input is: a result that is no state of the
+# plant is the model's mistake, raised naming what was returned, never read by guesswork (the
+# imaginary part, the mask or the object dtype dropped, True taken for 1.0).
+@pytest.mark.parametrize("result, error, match", [
+    ((np.zeros(2), np.zeros(3)), ValueError, r"returned q: expected 3 values, got 2"),
+    ((np.zeros((1, 3)), np.zeros(3)), ValueError, r"returned q: expected 3 values, got shape"),
+    ((np.zeros(3), np.zeros(3, complex)), TypeError, r"returned qd: .*complex"),
+    ((np.zeros(3, bool), np.zeros(3)), TypeError, r"returned q: .*bool"),
+    ((np.ma.masked_array(np.zeros(3), [1, 0, 0]), np.zeros(3)), TypeError, r"returned q"),
+    ((np.array([0.0, None, 1.0], dtype=object), np.zeros(3)), TypeError, r"returned q"),
+    ((np.zeros(3), np.zeros(3), np.zeros(3)), TypeError, r"must return \(q, qd\), got"),
+    (np.zeros(3), TypeError, r"must return \(q, qd\), got"),
+    ({"q": 0, "qd": 0}, TypeError, r"must return \(q, qd\), got"),
+])
+def test_a_result_that_is_no_state_is_raised_naming_it(result, error, match):
+    plant = Failing(result)
+    with pytest.raises(error, match=match):
+        _run(plant)
+    assert plant.calls == 3  # no call after the bad result
+
+
 def test_a_python_plant_needs_its_joint_count():
-    with pytest.raises(ValueError, match="n_joints: expected at least 1, got 0"):
+    with pytest.raises(ValueError, match="n_joints: expected 1 to 64, got 0"):
         _core.Plant(0)
+    with pytest.raises(ValueError, match="n_joints: expected 1 to 64, got 65"):
+        _core.Plant(65)
+    for not_a_count in (True, 2.0, "2", None):  # True is no joint count
+        with pytest.raises(TypeError, match="Plant.n_joints: expected an integer"):
+            _core.Plant(not_a_count)
 
     class NoStep(_core.Plant):
         def __init__(self):

@@ -121,11 +121,10 @@ struct NonDeduced {
 // is an identifier run beside the controller on the measurement and the applied torque (the
 // paper's identification experiment under PD); x̂, W and q̄ are logged from the controller's
 // own identifier if it has one (HasIdentifierT<N>), else from observer, else NaN. stop, when
-// given, is read every kStopCheckTicks ticks (a relaxed atomic load, no allocation): raising
-// it from any thread ends the run there with SimLog::stopped set and the ticks so far kept.
-// Every buffer the loop uses is allocated before it: a tick allocates nothing, Dynamic
-// included.
-constexpr std::int64_t kStopCheckTicks = 4096;
+// given, is read at the start of every tick (a relaxed atomic load, no allocation): raising
+// it from any thread ends the run before the next tick, however long a tick takes, with
+// SimLog::stopped set and the ticks so far kept. Every buffer the loop uses is allocated
+// before it: a tick allocates nothing, Dynamic included.
 template <int N>
 SimLog simulate(const SimConfigT<N>& config, PlantT<N>& plant, ControllerT<N>& controller,
                 const ReferenceT<N>& reference,
