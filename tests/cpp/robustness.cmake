@@ -12,6 +12,11 @@ if(NEUROCORE_HAVE_PINOCCHIO)
   target_link_libraries(neurocore_robustness PRIVATE neurocore::robot)
   target_compile_definitions(neurocore_robustness PRIVATE NEUROCORE_ROBUSTNESS_ROBOTS)
 endif()
+# With MuJoCo, a share steps a MujocoArm built from a random URDF chain.
+if(NEUROCORE_HAVE_MUJOCO)
+  target_link_libraries(neurocore_robustness PRIVATE neurocore::mujoco)
+  target_compile_definitions(neurocore_robustness PRIVATE NEUROCORE_ROBUSTNESS_MUJOCO)
+endif()
 # Under the sanitizers every tick is several times slower: a tenth of the cases keeps the run short.
 if(NEUROCORE_SANITIZE)
   add_test(NAME neurocore_robustness COMMAND neurocore_robustness --cases 1500)

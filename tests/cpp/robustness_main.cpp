@@ -2,9 +2,10 @@
 // fault timeouts, and injected measurement faults (single ticks and sustained episodes of
 // hundreds of ticks), each run as a short closed loop by hand. Three plant families: the
 // paper's two-link arm (fixed-size core), n decoupled joints (the Dynamic core, 1 to 7 joints)
-// and, when built with Pinocchio, a RobotArm from a random serial-chain URDF; the controllers
-// are PD and the hybrid for every plant, and PD + gravity, computed torque and Slotine-Li on a
-// nominal model with random errors wherever a model exists (two-link arm, URDF robot). Oracles,
+// and, when built with Pinocchio, a RobotArm from a random serial-chain URDF, and with MuJoCo a
+// MujocoArm from one (random MuJoCo integrator and options); the controllers are PD and the
+// hybrid for every plant, and PD + gravity, computed torque and Slotine-Li on a nominal model
+// with random errors wherever a model exists (two-link arm, URDF robot). Oracles,
 // every tick: a finite torque within the limits; only known status bits; a measurement fault
 // flagged exactly when the inputs were bad (no missed fault, no false alarm); the fault timeout
 // exactly when SafetyConfig's documented rule says, with the safe torque; a finite plant state;
@@ -36,6 +37,9 @@
 #ifdef NEUROCORE_ROBUSTNESS_ROBOTS
 #include "neurocore/robot_arm.hpp"
 #include "neurocore/robot_nominal_model.hpp"
+#endif
+#ifdef NEUROCORE_ROBUSTNESS_MUJOCO
+#include "neurocore/mujoco_arm.hpp"
 #endif
 
 namespace {
@@ -89,16 +93,18 @@ ModelErrors random_errors(Rng& rng) {
   return e;
 }
 
-// A serial chain of n revolute joints: random link masses, inertias (positive definite,
-// diagonal), lengths and joint axes (each about x, y or z), effort limits and friction.
+// A serial chain of n revolute joints: random link masses, inertias (diagonal, physical),
+// lengths and joint axes (each about x, y or z), effort limits and friction.
 std::string random_chain_urdf(Rng& rng, int n) {
   std::string u = "<robot name='random_chain'><link name='base'/>";
   const char* const axes[] = {"1 0 0", "0 1 0", "0 0 1"};
   for (int i = 1; i <= n; ++i) {
     const std::string link = "l" + std::to_string(i);
     const double m = uniform(rng, 0.1, 5.0), len = uniform(rng, 0.05, 0.6);
+    // principal moments of a real body: each at most the sum of the other two (MuJoCo's
+    // compiler refuses any other; Pinocchio takes them)
     const double ixx = uniform(rng, 1e-3, 0.2), iyy = uniform(rng, 1e-3, 0.2);
-    const double izz = uniform(rng, 1e-3, 0.2);
+    const double izz = uniform(rng, std::abs(ixx - iyy) + 1e-4, ixx + iyy);
     u += "<link name='" + link + "'><inertial><origin xyz='0 0 " + std::to_string(len / 2) +
          "'/><mass value='" + std::to_string(m) + "'/><inertia ixx='" + std::to_string(ixx) +
          "' ixy='0' ixz='0' iyy='" + std::to_string(iyy) + "' iyz='0' izz='" + std::to_string(izz) +
@@ -252,9 +258,9 @@ std::unique_ptr<ReferenceT<N>> random_reference(Rng& rng, Eigen::Index n) {
   return std::make_unique<SampledReferenceT<N>>(t, q);
 }
 
-enum PlantKind { kTwoLink, kDecoupled, kRobot, kPlantKinds };
+enum PlantKind { kTwoLink, kDecoupled, kRobot, kMujoco, kPlantKinds };
 const char* const kPlantNames[kPlantKinds] = {"two-link arm", "decoupled joints",
-                                              "URDF chain (RobotArm)"};
+                                              "URDF chain (RobotArm)", "URDF chain (MujocoArm)"};
 
 struct Tally {
   std::int64_t cases = 0, ticks = 0, injected = 0, limited_cases = 0;
@@ -349,12 +355,26 @@ Case<2> two_link_case(Rng& rng) {
 }
 
 // The Dynamic core: n decoupled joints, or (with Pinocchio) a random URDF chain with a nominal
-// model of its own. Shorter runs: a URDF tick costs several microseconds.
-Case<Dynamic> dynamic_case(Rng& rng, bool robot) {
+// model of its own, or (with MuJoCo) a random URDF chain MuJoCo simulates, without a nominal
+// model. Shorter runs: a URDF tick costs several microseconds.
+Case<Dynamic> dynamic_case(Rng& rng, PlantKind kind) {
   const Eigen::Index n = 1 + Eigen::Index(rng() % 7);
   Case<Dynamic> c(n);
   c.safety = random_safety<Dynamic>(rng, n);
-  if (robot) {
+  if (kind == kMujoco) {
+#ifdef NEUROCORE_ROBUSTNESS_MUJOCO
+    c.plant_kind = kMujoco;
+    MujocoArmConfig config;
+    config.integrator = std::array<MujocoIntegrator, 4>{
+        MujocoIntegrator::rk4, MujocoIntegrator::euler, MujocoIntegrator::implicit,
+        MujocoIntegrator::implicitfast}[rng() % 4];
+    config.joint_limits = chance(rng, 0.5);
+    config.friction_loss = chance(rng, 0.5);
+    c.plant = std::make_unique<MujocoArm>(
+        MujocoArm::from_string(random_chain_urdf(rng, int(n)), config));
+#endif
+  }
+  if (kind == kRobot) {
 #ifdef NEUROCORE_ROBUSTNESS_ROBOTS
     c.plant_kind = kRobot;
     const std::string urdf = random_chain_urdf(rng, int(n));
@@ -376,7 +396,8 @@ Case<Dynamic> dynamic_case(Rng& rng, bool robot) {
   c.controller = random_controller<Dynamic>(rng, c.safety, c.model.get(), c.controller_kind);
   c.reference = random_reference<Dynamic>(rng, n);
   c.dt = kDts[rng() % 4];
-  c.ticks = c.plant_kind == kRobot ? 500 + int(rng() % 1001) : 1000 + int(rng() % 2001);
+  c.ticks = c.plant_kind == kRobot || c.plant_kind == kMujoco ? 500 + int(rng() % 1001)
+                                                               : 1000 + int(rng() % 2001);
   c.p_fault = std::array<double, 4>{0.0, 1e-3, 1e-2, 0.1}[rng() % 4];
   c.method = chance(rng, 0.5) ? Integrator::rk4 : Integrator::semi_implicit_euler;
   c.x.q = uniform_n<Dynamic>(rng, n, -M_PI, M_PI);
@@ -517,14 +538,9 @@ void run_case(Case<N>& c, std::uint64_t case_seed, std::int64_t index, Rng& rng,
            std::to_string(allocs.c_alloc) + " C allocations in the loop");
 }
 
-#ifdef NEUROCORE_ROBUSTNESS_ROBOTS
-constexpr bool kRobots = true;
-#else
-constexpr bool kRobots = false;
-#endif
-
-// Which plant family a case draws: 60 % the paper's arm, 25 % decoupled joints, 15 % a URDF
-// chain (decoupled joints instead when built without Pinocchio).
+// Which plant family a case draws: 60 % the paper's arm, 25 % decoupled joints, 10 % a URDF
+// chain in RobotArm, 5 % one in MujocoArm (decoupled joints instead when built without
+// Pinocchio or MuJoCo: dynamic_case falls back to them).
 void run_case(std::uint64_t case_seed, std::int64_t index, Tally& tally) {
   Rng rng(case_seed);
   const double family = uniform(rng, 0.0, 1.0);
@@ -532,7 +548,8 @@ void run_case(std::uint64_t case_seed, std::int64_t index, Tally& tally) {
     Case<2> c = two_link_case(rng);
     run_case(c, case_seed, index, rng, tally);
   } else {
-    Case<Dynamic> c = dynamic_case(rng, kRobots && family >= 0.85);
+    const PlantKind kind = family >= 0.95 ? kMujoco : family >= 0.85 ? kRobot : kDecoupled;
+    Case<Dynamic> c = dynamic_case(rng, kind);
     run_case(c, case_seed, index, rng, tally);
   }
 }
