@@ -2,6 +2,11 @@
 simulate(): the trajectory is the one a Python tick loop over the same plant and controller
 gives, and its failures end the run the way every plant's do."""
 
+import os
+import signal
+import threading
+import time
+
 import numpy as np
 import pytest
 
@@ -158,3 +163,38 @@ def test_an_exception_in_a_two_joint_python_plant_is_raised_again():
     with pytest.raises(KeyError, match="two-joint plant"):
         _core.simulate(_core.SimConfig(duration=0.01), Raising(), _core.PDController(),
                        _core.SinusoidReference.paper())
+
+
+class SlowSteps(_core.Plant):
+    """A plant whose step takes 5 ms (a heavy Python model): it sends this process SIGINT at
+    its tenth call and counts the calls that follow."""
+
+    def __init__(self):
+        super().__init__(3)
+        self.calls, self.after_signal = 0, 0
+
+    def step(self, q, qd, tau, dt):
+        self.calls += 1
+        if self.calls == 10:
+            os.kill(os.getpid(), signal.SIGINT)
+        elif self.calls > 10:
+            self.after_signal += 1
+        time.sleep(0.005)
+        return q, qd
+
+
+@pytest.mark.skipif(threading.current_thread() is not threading.main_thread(),
+                    reason="signals reach the main thread only")
+def test_ctrl_c_stops_a_slow_plant_within_a_few_ticks():
+    # The loop read its stop flag every 4096 ticks: 4096 x 5 ms = 20 s (34.5 s was measured)
+    # before KeyboardInterrupt. Read every tick, the run stops as soon as the 10 ms poll has
+    # seen the signal: a few ticks, counted here (not timed).
+    plant = SlowSteps()
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            _core.simulate(_core.SimConfig(3, duration=10.0), plant,
+                           _core.PDController(_core.PDConfig(3)), _core.ConstantReference([0.0] * 3))
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    assert plant.calls >= 10 and plant.after_signal <= 40, plant.after_signal
