@@ -146,6 +146,19 @@ MUTANTS = [
            "  if (!adapting_ || is_fault(status)) return;", "  if (!adapting_) return;"),
     Mutant("Slotine-Li accepts a non-finite adaptation step", "cpp/src/baseline_controllers.cpp",
            "  if (!theta_next_.allFinite()) {", "  if (false) {"),
+    # issue 30
+    Mutant("two-joint baselines on a URDF robot left Dynamic", "bindings/bind_baselines.cpp",
+           "    if (config.joints() == 2 && model.joints() == 2) {", "    if (false) {"),
+    Mutant("MuJoCo warning counters kept across steps", "cpp/src/mujoco_arm.cpp",
+           "  for (int i = 0; i < mjNWARNING; ++i) d->warning[i].number = 0;\n", ""),
+    Mutant("MuJoCo substeps unbounded", "cpp/src/mujoco_arm.cpp",
+           "!(substeps >= 1 && substeps <= kMaxSubsteps)", "!(substeps >= 1)"),
+    Mutant("simulate does not ask the plant about dt", "cpp/src/simulator.cpp",
+           "  plant.check_step(config.dt);\n", ""),
+    Mutant("MuJoCo model numbers not checked finite", "cpp/src/mujoco_arm.cpp",
+           "  check_model_finite(m.get(), source);\n", ""),
+    Mutant("MuJoCo opens any path (FIFO, device)", "cpp/src/mujoco_arm.cpp",
+           '  check::model_file("MujocoArm", "model file", path);\n', ""),
 ]
 
 
