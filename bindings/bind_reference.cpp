@@ -99,8 +99,11 @@ void bind_reference(py::module_& m) {
                                   self.attr("phase"), self.attr("offset"));
           },
           [](const py::tuple& s) {
-            return make_sinusoid(s[0].cast<Vec>(), s[1].cast<Vec>(), s[2].cast<Vec>(),
-                                 s[3].cast<Vec>());
+            const char* who = "SinusoidReference.__setstate__";
+            expect_parts(s, 4, who, "(amplitude, frequency, phase, offset)");
+            return make_sinusoid(part<Vec>(s, 0, who, "amplitude"),
+                                 part<Vec>(s, 1, who, "frequency"), part<Vec>(s, 2, who, "phase"),
+                                 part<Vec>(s, 3, who, "offset"));
           }))
       .def("__repr__", [](const py::object& self) {
         auto f = [&self](const char* name) {
@@ -138,7 +141,11 @@ void bind_reference(py::module_& m) {
   constant.def(py::init(&make_constant), py::arg("q"))
       .def_property_readonly("value", value_of)
       .def(py::pickle([value_of](const Constant& r) { return py::make_tuple(value_of(r)); },
-                      [](const py::tuple& s) { return make_constant(s[0].cast<Vec>()); }))
+                      [](const py::tuple& s) {
+                        const char* who = "ConstantReference.__setstate__";
+                        expect_parts(s, 1, who, "(q,)");
+                        return make_constant(part<Vec>(s, 0, who, "q"));
+                      }))
       .def("__repr__", [value_of](const Constant& r) {
         const Vec v = value_of(r);
         std::string out = "ConstantReference(q=[";
@@ -175,7 +182,11 @@ void bind_reference(py::module_& m) {
           [](const py::object& self) {
             return py::make_tuple(py::object(self.attr("times")), py::object(self.attr("values")));
           },
-          [](const py::tuple& s) { return make_sampled(s[0].cast<Vec>(), s[1].cast<RowMat>()); }))
+          [](const py::tuple& s) {
+            const char* who = "SampledReference.__setstate__";
+            expect_parts(s, 2, who, "(t, q)");
+            return make_sampled(part<Vec>(s, 0, who, "t"), part<RowMat>(s, 1, who, "q"));
+          }))
       .def("__repr__", [times_of](const Sampled& r) {
         const std::vector<double> t = times_of(r);
         return "SampledReference(" + std::to_string(t.size()) + " samples, t in [" +

@@ -319,6 +319,21 @@ M argument(const FieldValue<M>& value, const std::string& name, Eigen::Index n =
   return detail::convert<M>(value.object, name, n);
 }
 
+// A pickle state handed to __setstate__ (by pickle, or by anyone): a tuple of `count` parts
+// (ValueError naming the layout otherwise), each converted as a field is, so that a bad part
+// raises naming it ("SinusoidReference.__setstate__: phase: expected ...") instead of
+// pybind11's "Unable to cast ... to C++ type '?'" or reading past the tuple's end.
+inline void expect_parts(const py::tuple& state, std::size_t count, const std::string& who,
+                         const std::string& layout) {
+  if (state.size() != count)
+    throw py::value_error(who + ": expected a state " + layout + ", got " +
+                          detail::describe(state));
+}
+template <class M>
+M part(const py::tuple& state, std::size_t i, const std::string& who, const char* name) {
+  return detail::convert<M>(state[i], who + ": " + name);
+}
+
 // pickle's protocols 0 and 1 (and a direct obj.__reduce__()) go through copyreg._reduce_ex,
 // which pybind11 types cannot take: the process aborts ("instance allocation failed"). This
 // gives every class of module m (not its exceptions) the reduction protocol 2 makes,

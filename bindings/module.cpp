@@ -24,6 +24,16 @@ PYBIND11_MODULE(_core, m) {
       "count.";
   m.attr("__version__") = NEUROCORE_VERSION;
   py::register_exception<ConfigError>(m, "ConfigError", PyExc_ValueError);
+  // What a bare .cast<T>() still refuses (pybind11's "Unable to cast ...", a RuntimeError, now
+  // with both types named: PYBIND11_DETAILED_ERROR_MESSAGES) is a value of the wrong type given
+  // by the caller: TypeError, as the checked conversions raise. For every neurocore module.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const py::cast_error& e) {
+      PyErr_SetString(PyExc_TypeError, e.what());
+    }
+  });
 
   py::enum_<Status> status(
       m, "Status", py::arithmetic(),

@@ -265,3 +265,21 @@ def test_every_pickle_protocol_pickles_or_refuses_never_aborts():
     """)
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert proc.returncode == 0 and proc.stdout.strip() == "ok", proc.stderr[-2000:]
+
+
+# A pickle state reaches __setstate__ from any file: each part is converted as a field is and
+# named when bad, never pybind11's "Unable to cast ... to C++ type '?'" (issue 30).
+@pytest.mark.parametrize("cls, state, error, match", [
+    ("SinusoidReference", ([1.0], [1.0], [0.0]), ValueError,
+     r"SinusoidReference.__setstate__: expected a state \(amplitude, frequency, phase, offset\)"),
+    ("SinusoidReference", ([1.0], [1.0], "x", [0.0]), TypeError,
+     "SinusoidReference.__setstate__: phase: expected a vector"),
+    ("ConstantReference", (), ValueError, r"expected a state \(q,\)"),
+    ("ConstantReference", ([1j],), TypeError, "ConstantReference.__setstate__: q"),
+    ("SampledReference", ([0.0, 1.0], "q"), TypeError, "SampledReference.__setstate__: q"),
+    ("SampledReference", ([0.0, 1.0],), ValueError, r"expected a state \(t, q\)"),
+])
+def test_a_bad_reference_pickle_state_is_named(cls, state, error, match):
+    obj = getattr(_core, cls).__new__(getattr(_core, cls))  # as pickle makes it
+    with pytest.raises(error, match=match):
+        obj.__setstate__(state)
