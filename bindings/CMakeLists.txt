@@ -1,8 +1,5 @@
 find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
-# pybind11's cast errors name both types ("... of type <class 'int'> to C++ type
-# 'neurocore::MujocoArmConfig'", not "'?'"), in every module of this folder alike
-add_compile_definitions(PYBIND11_DETAILED_ERROR_MESSAGES)
 
 pybind11_add_module(_core
   module.cpp bind_arm.cpp bind_riccati.cpp bind_identifier.cpp bind_reference.cpp

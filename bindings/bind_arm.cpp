@@ -48,8 +48,15 @@ void bind_two_link_arm(py::module_& m) {
       "two joints, which simulate() steps directly (the fixed-size loop).")
       .def(py::init<const ArmParams&>(), py::arg_v("params", ArmParams{}, "ArmParams()"))
       .def_property_readonly(
-          "params", [](const TwoLinkPlant& a) { return a.arm().params(); },
-          "A copy of the parameters the arm was built with: changing it changes nothing.")
+          "params",
+          [](const TwoLinkPlant& a) {
+            return FieldValue<ArmParams>{read_only_copy(
+                a.arm().params(),
+                "build a new TwoLinkArm from a changed copy: p = copy.copy(arm.params); "
+                "p.m1 = ...; TwoLinkArm(p)")};
+          },
+          "A read-only copy of the parameters the arm was built with (a write raises "
+          "AttributeError: build a new arm from copy.copy(arm.params)).")
       .def("mass_matrix", on_arm(&TwoLinkArm::mass_matrix), py::arg("q"), "M(q), (2, 2).")
       .def("coriolis_matrix", on_arm(&TwoLinkArm::coriolis_matrix), py::arg("q"), py::arg("qd"),
            "V(q, q'), (2, 2), the paper's centripetal-Coriolis matrix.")

@@ -135,9 +135,15 @@ py::class_<AnyBaseline<C>, AnyController> bind_baseline(py::module_& m, const ch
            py::arg("model"))
       // a copy: a write to a built controller's config would skip its validation (issue 20)
       .def_property_readonly(
-          "config", [](const Any& c) { return c.config(); },
-          "A copy of the configuration the controller was built with: changing it changes "
-          "nothing.")
+          "config",
+          [name = std::string(name)](const Any& c) {
+            return FieldValue<Config>{read_only_copy(
+                c.config(), "build a new " + name +
+                                " from a changed copy: c = copy.copy(controller.config); ...; " +
+                                name + "(c, model)")};
+          },
+          "A read-only copy of the configuration the controller was built with (a write raises "
+          "AttributeError: build a new controller from copy.copy(controller.config)).")
       // the model is copied into the controller (clone()): later changes to the Python object
       // do not reach it
       .def_property_readonly("model", &Any::model, "A copy of the controller's nominal model.");

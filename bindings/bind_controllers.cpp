@@ -210,13 +210,26 @@ void bind_controllers(py::module_& m) {
   hybrid.def(py::init<const Hybrid&>(), py::arg_v("config", Hybrid(2), "HybridConfig()"));
   // copies: a write to a built controller's config would skip its validation (issue 20)
   pd.def_property_readonly(
-      "config", [](const AnyPD& c) { return c.config(); },
-      "A copy of the configuration the controller was built with: changing it changes nothing.");
+      "config",
+      [](const AnyPD& c) {
+        return FieldValue<PD>{read_only_copy(
+            c.config(),
+            "build a new PDController from a changed copy: c = copy.copy(controller.config); "
+            "c.kp = ...; PDController(c)")};
+      },
+      "A read-only copy of the configuration the controller was built with (a write raises "
+      "AttributeError: build a new controller from copy.copy(controller.config)).");
   hybrid
       .def_property_readonly(
-          "config", [](const AnyHybrid& c) { return c.config(); },
-          "A copy of the configuration the controller was built with: changing it changes "
-          "nothing.")
+          "config",
+          [](const AnyHybrid& c) {
+            return FieldValue<Hybrid>{
+                read_only_copy(c.config(),
+                               "build a new HybridController from a changed copy: c = "
+                               "copy.copy(controller.config); c.k = ...; HybridController(c)")};
+          },
+          "A read-only copy of the configuration the controller was built with (a write raises "
+          "AttributeError: build a new controller from copy.copy(controller.config)).")
       .def_property_readonly(
           "identifier", [](const AnyHybrid& c) { return c.identifier(); },
           py::return_value_policy::reference_internal)

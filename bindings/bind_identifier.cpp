@@ -143,11 +143,15 @@ void bind_identifier(py::module_& m) {
       .def_property_readonly(
           "config",
           [](const D& d) {
-            if (auto* two = d.two()) return to_dynamic<IdentifierConfigT>(two->config());
-            return C(d.any()->config());
+            const C config =
+                d.two() ? to_dynamic<IdentifierConfigT>(d.two()->config()) : C(d.any()->config());
+            return FieldValue<C>{read_only_copy(
+                config,
+                "build a new DnnIdentifier from a changed copy: c = copy.copy(identifier.config); "
+                "...; DnnIdentifier(c) (or a new controller from its changed config)")};
           },
-          "A copy of the configuration the identifier was built with: changing it changes "
-          "nothing.");
+          "A read-only copy of the configuration the identifier was built with (a write raises "
+          "AttributeError: build a new one from copy.copy(identifier.config)).");
 }
 
 }  // namespace neurocore::bind

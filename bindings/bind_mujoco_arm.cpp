@@ -141,11 +141,18 @@ PYBIND11_MODULE(_mujoco, m) {
                              "The joints' names in the model, in the order of q.")
       // a copy: the robot was compiled with it, and a write could not change that
       .def_property_readonly(
-          "config", [](const MujocoArm& a) { return a.config(); },
-          "A copy of the MujocoArmConfig the robot was built with: changing it changes nothing.")
+          "config",
+          [](const MujocoArm& a) {
+            return FieldValue<MujocoArmConfig>{
+                read_only_copy(a.config(),
+                               "build a new arm with the change: MujocoArm.from_file(path, "
+                               "config=copy.copy(arm.config), timestep=...)")};
+          },
+          "A read-only copy of the MujocoArmConfig the robot was built with (a write raises "
+          "AttributeError: build a new arm from copy.copy(arm.config)).")
       .def_property_readonly("warning_count", &MujocoArm::warning_count,
                              "MuJoCo's warnings on this robot so far: the compiler's, and each "
-                             "instability mj_step found (a step that returned plant_fault).")
+                             "instability mj_step found (a step that returned plant_fault) [count].")
       .def_property_readonly("last_warning", &MujocoArm::last_warning,
                              "The text of MuJoCo's last warning on this robot ('' if none).")
       .def("check_step", &MujocoArm::check_step, py::arg("dt"),

@@ -211,9 +211,15 @@ PYBIND11_MODULE(_robot, m) {
       .def_property_readonly("name", &RobotArm::name, "The URDF's robot name.")
       // a copy: resizing the live config's nu made friction() read past it (issue 20)
       .def_property_readonly(
-          "config", [](const RobotArm& a) { return a.config(); },
-          "A copy of the RobotArmConfig in use (nu and kappa of n_joints values): changing it "
-          "changes nothing.")
+          "config",
+          [](const RobotArm& a) {
+            return FieldValue<RobotArmConfig>{read_only_copy(
+                a.config(),
+                "build a new arm with the change: RobotArm.from_urdf(path, "
+                "config=copy.copy(arm.config), nu=...) (or robots.load(name, nu=...))")};
+          },
+          "A read-only copy of the RobotArmConfig in use (nu and kappa of n_joints values; a "
+          "write raises AttributeError: build a new arm from copy.copy(arm.config)).")
       .def_property_readonly(
           "position_limits",
           [](const RobotArm& a) {

@@ -29,6 +29,7 @@
 #include <string>
 #include <tuple>
 #include <type_traits>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -399,20 +400,85 @@ const M& member_of(const T& self, AnySize<T, M> field) {
 }
 }  // namespace detail
 
+// Read-only copies. A built object's config (pd.config, arm.params, ur5.config) is a copy of
+// what it was built with: a write to it would change nothing, and a user who wrote one would
+// believe the gain or the arm had changed. Such a copy is marked read-only: its setters raise
+// AttributeError saying how to change the object instead, and a config nested in it (its
+// safety, its identifier) is read-only too; copy.copy() of it is an ordinary, writable value.
+// The marks are kept by address while the copy lives (a weak reference drops its mark when it
+// dies, before the address can be reused), in each extension module for its own types.
+namespace detail {
+inline std::unordered_map<PyObject*, std::string>& read_only_marks() {
+  static std::unordered_map<PyObject*, std::string> marks;  // the GIL guards it
+  return marks;
+}
+inline const std::string* read_only_note(const py::handle& obj) {
+  const auto& marks = read_only_marks();
+  const auto it = marks.find(obj.ptr());
+  return it == marks.end() ? nullptr : &it->second;
+}
+}  // namespace detail
+
+// Marks obj (a bound value) read-only; how: what to do instead, e.g. "build a new PDController
+// from copy.copy(controller.config) with the change". Returns obj.
+inline py::object read_only(py::object obj, const std::string& how) {
+  PyObject* key = obj.ptr();
+  const bool marked = detail::read_only_marks().count(key) != 0;
+  detail::read_only_marks()[key] = how;
+  if (!marked)
+    py::weakref(obj, py::cpp_function([key](py::handle ref) {
+                  detail::read_only_marks().erase(key);
+                  ref.dec_ref();  // the weak reference itself, released below
+                }))
+        .release();
+  return obj;
+}
+
+// The copy of a built object's config that its property returns: read-only (above).
+template <class V>
+py::object read_only_copy(const V& value, const std::string& how) {
+  return read_only(py::cast(value), how);
+}
+
 // A read-write attribute whose setter converts the value itself (see the top of the file), with
 // the docstring field_docs.hpp has for type_name.name. first: T's first field, which joints_of()
-// may need; sized: whether a Dynamic field takes the joint count's size.
+// may need; sized: whether a Dynamic field takes the joint count's size. A nested value type is
+// returned as a view of the field (reference_internal), read-only when its owner is.
 template <class T, class M, class First>
 void def_field(py::class_<T>& cls, const std::string& type_name, const char* name, M T::*member,
                First T::*first, bool sized = true) {
   if constexpr (std::is_enum_v<M>) refuse_unknown_values<M>();
   const std::string field = type_name + "." + name;
-  cls.def_property(
-      name, [member](const T& self) -> const M& { return self.*member; },
-      [member, field, first, sized](T& self, const FieldValue<M>& value) {
-        self.*member = detail::convert<M>(value.object, field, sized ? joints_of(self, first) : -1);
-      },
-      py::return_value_policy::reference_internal, field_doc(type_name, name));
+  auto set = [member, field, first, sized](const py::object& self, const FieldValue<M>& value) {
+    if (const std::string* how = detail::read_only_note(self))
+      throw py::attribute_error(field + ": this " +
+                                py::type::handle_of(self).attr("__name__").cast<std::string>() +
+                                " is a read-only copy (writing it would change nothing): " + *how);
+    T& t = self.cast<T&>();
+    t.*member = detail::convert<M>(value.object, field, sized ? joints_of(t, first) : -1);
+  };
+  if constexpr (std::is_base_of_v<Eigen::MatrixBase<M>, M> || std::is_arithmetic_v<M> ||
+                std::is_enum_v<M> || !std::is_class_v<M>) {
+    // numbers and enums are returned by value, vectors and matrices as read-only views (const)
+    cls.def_property(
+        name, [member](const T& self) -> const M& { return self.*member; }, set,
+        py::return_value_policy::reference_internal, field_doc(type_name, name));
+  } else if constexpr (std::is_same_v<M, std::string> ||
+                       std::is_same_v<M, std::vector<std::string>>) {
+    cls.def_property(
+        name, [member](const T& self) -> M { return self.*member; }, set,
+        field_doc(type_name, name));
+  } else {
+    cls.def_property(
+        name,
+        [member](const py::object& self) {
+          py::object view = py::cast(&(self.cast<T&>().*member),
+                                     py::return_value_policy::reference_internal, self);
+          if (const std::string* how = detail::read_only_note(self)) read_only(view, *how);
+          return FieldValue<M>{view};
+        },
+        set, field_doc(type_name, name));
+  }
 }
 template <class T, class M, class First>
 void def_field(py::class_<T>& cls, const std::string& type_name, const char* name,

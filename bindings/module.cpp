@@ -24,9 +24,10 @@ PYBIND11_MODULE(_core, m) {
       "count.";
   m.attr("__version__") = NEUROCORE_VERSION;
   py::register_exception<ConfigError>(m, "ConfigError", PyExc_ValueError);
-  // What a bare .cast<T>() still refuses (pybind11's "Unable to cast ...", a RuntimeError, now
-  // with both types named: PYBIND11_DETAILED_ERROR_MESSAGES) is a value of the wrong type given
-  // by the caller: TypeError, as the checked conversions raise. For every neurocore module.
+  // What a bare .cast<T>() still refuses (pybind11's "Unable to cast ...", a RuntimeError) is a
+  // value of the wrong type given by the caller: TypeError, as the checked conversions raise,
+  // for every neurocore module. (PYBIND11_DETAILED_ERROR_MESSAGES would name the C++ type, but
+  // pybind11 3 then warns of its own deprecations on every import.)
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

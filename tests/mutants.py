@@ -97,7 +97,7 @@ MUTANTS = [
     Mutant("SimConfig.q0 size unchecked", "cpp/src/simulator.cpp",
            '  check::vector_size("SimConfig.q0", q0.size(), n);', ""),
     Mutant("stop flag ignored", "cpp/src/simulator.cpp",
-           "      if (stop->load(std::memory_order_relaxed)) {", "      if (false) {"),
+           "    if (stop && stop->load(std::memory_order_relaxed)) {", "    if (false) {"),
     # the bindings: the one checked conversion of Python values (bindings/fields.hpp)
     Mutant("bools accepted as numbers", "bindings/fields.hpp",
            "      is_bool(v) || is_masked(v) || (kind && (!real_kind(kind) || ndim > 0)))",

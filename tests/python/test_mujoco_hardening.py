@@ -60,12 +60,15 @@ def test_a_dt_the_arm_cannot_step_is_refused_naming_sim_dt():
     arm.check_step(1e-3)  # ten substeps: fine
 
 
-def test_the_config_is_a_copy_that_changes_nothing():
+def test_the_config_is_a_read_only_copy():
     arm = ncm.load("two_link")
     before = pickle.loads(pickle.dumps(arm))
     config = arm.config
-    config.timestep = 1e-6
-    config.locked_joints = ["joint2"]
+    # it was the live config: a write changed what pickle and to_toml wrote, and a pickled
+    # copy had another joint count
+    for name, value in (("timestep", 1e-300), ("locked_joints", ["joint2"])):
+        with pytest.raises(AttributeError, match=f"MujocoArmConfig.{name}: .*read-only copy"):
+            setattr(config, name, value)
     assert arm.config.timestep == 1e-4 and arm.config.locked_joints == []
     back = pickle.loads(pickle.dumps(arm))
     assert back == before and back.n_joints == 2 and back.timestep == 1e-4

@@ -194,7 +194,8 @@ def test_ctrl_c_stops_a_slow_plant_within_a_few_ticks():
     try:
         with pytest.raises(KeyboardInterrupt):
             _core.simulate(_core.SimConfig(3, duration=10.0), plant,
-                           _core.PDController(_core.PDConfig(3)), _core.ConstantReference([0.0] * 3))
+                           _core.PDController(_core.PDConfig(3)),
+                           _core.ConstantReference([0.0] * 3))
     finally:
         signal.signal(signal.SIGINT, previous)
     assert plant.calls >= 10 and plant.after_signal <= 40, plant.after_signal
