@@ -3,15 +3,20 @@
 
 Its contract: a run succeeds (exit code 0; ``reproduce --strict`` 1 when a paper claim fails),
 or it prints one line ``neurocore: error: ...`` to stderr and exits with 2 (no traceback), or
-Ctrl-C stops it with one line and exit code 130. Heavy modules (matplotlib, the studies) load
-only when a command needs them, so ``neurocore --help`` starts fast.
+Ctrl-C stops it with one line and exit code 130, and SIGTERM (``kill``, ``timeout``) likewise
+with exit code 143: either way its temporary files are removed and ``--out`` is left as it
+was. Heavy modules (matplotlib, the studies) load only when a command needs them, so
+``neurocore --help`` starts fast.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import inspect
+import signal
 import sys
+import threading
 from pathlib import Path
 from typing import List, Optional
 
@@ -87,7 +92,9 @@ def _simulate(args) -> int:
 
         from neurocore.plotting import LAYOUTS
 
-        with atomic_output(args.out, "simulate") as out:
+        # each scenario name is a writer of its own: a run replaces its own files (those of
+        # an earlier run of that name), never those of another scenario in the same --out
+        with atomic_output(args.out, f"simulate {stem}") as out:
             fig = Figure(figsize=LAYOUTS["overview"][2], layout="constrained")  # not pyplot's
             result.plot(fig=fig).savefig(out / f"{stem}.png", dpi=110)
             (out / f"{stem}.json").write_text(text + "\n")
@@ -121,8 +128,7 @@ def _study(args) -> int:
                 '--dask needs dask.distributed: pip install ".[studies]" from a clone of '
                 "neurocore"
             ) from None
-        client = (distributed.Client(distributed.LocalCluster(dashboard_address=None))
-                  if args.dask == "local" else distributed.Client(args.dask))
+        client = _dask_client(distributed, args.dask)
         executor = client.get_executor()
     else:  # None: sweep() makes a thread pool over every core
         executor = ThreadPoolExecutor(max_workers=args.workers) if args.workers else None
@@ -144,6 +150,27 @@ def _study(args) -> int:
         elif executor is not None:
             executor.shutdown()
     return 0
+
+
+#: [s] how long --dask waits for the scheduler at its address before saying it cannot connect
+DASK_CONNECT_TIMEOUT = 10.0
+
+
+def _dask_client(distributed, address: str):
+    """A Client of the cluster at ``address`` ("local": a LocalCluster here). Whatever the
+    address's failure, the error says that it cannot connect, naming the address: distributed
+    raises OSError for no scheduler there (after the timeout), ValueError for a malformed
+    address, OverflowError for a port beyond C's long, and MemoryError for a server there that
+    is no Dask scheduler (it reads a frame length from that server's bytes: an SSH or HTTP
+    server's greeting claims gigabytes)."""
+    if address == "local":
+        return distributed.Client(distributed.LocalCluster(dashboard_address=None))
+    try:
+        return distributed.Client(address, timeout=DASK_CONNECT_TIMEOUT)
+    except Exception as err:  # MemoryError and OverflowError included: see above
+        detail = " ".join(str(err).split()) or type(err).__name__
+        raise ValueError(f"--dask: cannot connect to a Dask scheduler at {address!r} "
+                         f"({detail[:200]})") from None
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -214,10 +241,40 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM arrived (``kill``, ``timeout``, a batch system's stop). A KeyboardInterrupt, so
+    that everything Ctrl-C stops and cleans up (a sweep's runs, the staging folder of
+    ``--out``) stops and cleans up the same way."""
+
+
+def _raise_terminated(signum, frame):
+    raise Terminated()
+
+
+@contextlib.contextmanager
+def _sigterm_as_interrupt():
+    """SIGTERM raises :class:`Terminated` for the block (the main thread only: Python's
+    handlers run there), the previous handler restored afterwards. A process that ignores
+    SIGTERM (SIG_IGN, as its parent asked) keeps ignoring it."""
+    if threading.current_thread() is not threading.main_thread() or \
+            signal.getsignal(signal.SIGTERM) is signal.SIG_IGN:
+        yield
+        return
+    previous = signal.signal(signal.SIGTERM, _raise_terminated)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
 def main(argv: Optional[List[str]] = None) -> int:
     try:
-        args = build_parser().parse_args(argv)
-        return args.run(args)
+        with _sigterm_as_interrupt():
+            args = build_parser().parse_args(argv)
+            return args.run(args)
+    except Terminated:  # SIGTERM: one line and the shell's code for it (128 + 15)
+        print("neurocore: terminated", file=sys.stderr)
+        return 128 + signal.SIGTERM
     except KeyboardInterrupt:  # Ctrl-C: one line and the shell's code for SIGINT
         print("neurocore: interrupted", file=sys.stderr)
         return 130

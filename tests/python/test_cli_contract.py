@@ -9,6 +9,8 @@ import signal
 import subprocess
 import sys
 import textwrap
+import threading
+import time
 from pathlib import Path
 
 import pytest
@@ -84,8 +86,26 @@ def test_a_second_run_keeps_the_users_files(tmp_path, capsys):
     assert code == 0, err
     assert (out / "notes.txt").read_text() == "mine"
     assert (out / "my_data" / "a.csv").read_text() == "1,2"
-    assert not (out / "pd.json").exists()  # the earlier run's own file: replaced
     assert (out / "sliding.json").exists()
+
+
+def test_runs_of_differently_named_scenarios_keep_each_others_files(tmp_path, capsys):
+    """Each scenario name is a writer: a run replaces the files of its own name only."""
+    out = tmp_path / "out"
+    for path, name in ((tmp_path / "a.toml", "first"), (tmp_path / "b.toml", "second")):
+        path.write_text(f'name = "{name}"\nsettle_time = 0.0\n[sim]\nduration = 0.05\n')
+        code, _, err = run(["simulate", "--config", str(path), "--out", str(out)], capsys)
+        assert code == 0, err
+    names = sorted(p.name for p in out.iterdir())
+    assert names == sorted([report.OUTPUT_MARKER, "first.json", "first.png", "second.json",
+                            "second.png"])
+    # a rerun of one replaces its own files and leaves the other's
+    before = (out / "second.json").stat().st_mtime_ns
+    code, _, err = run(["simulate", "--config", str(tmp_path / "a.toml"), "--out", str(out)],
+                       capsys)
+    assert code == 0, err
+    assert (out / "second.json").stat().st_mtime_ns == before
+    assert sorted(p.name for p in out.iterdir()) == names
 
 
 def test_a_run_refuses_to_replace_a_users_file_of_the_same_name(tmp_path, capsys):
@@ -260,6 +280,27 @@ def test_the_package_no_longer_calls_itself_a_two_link_manipulator():
 
 
 @pytest.mark.skipif(sys.platform == "win32", reason="POSIX signals")
+def test_sigterm_during_a_study_cleans_up_and_exits_143(tmp_path):
+    """`timeout` or `kill` during a study: the staging folder beside --out is removed, --out is
+    left as it was, one line, exit code 128 + 15 (as Ctrl-C gives 130)."""
+    out = tmp_path / "studies"
+    proc = subprocess.Popen([sys.executable, "-m", "neurocore", "study", "gains", "--large",
+                             "--workers", "2", "--out", str(out), "--quiet"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            cwd=tmp_path)
+    deadline = time.monotonic() + 60
+    while not any(p.name.startswith(".studies.new-") for p in tmp_path.iterdir()):
+        assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
+        time.sleep(0.05)
+    time.sleep(1.0)  # into the runs
+    proc.send_signal(signal.SIGTERM)
+    stdout, stderr = proc.communicate(timeout=60)
+    assert proc.returncode == 143, stderr
+    assert stderr.strip() == "neurocore: terminated"
+    assert sorted(p.name for p in tmp_path.iterdir()) == [], "staging left beside --out"
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="POSIX signals")
 def test_ctrl_c_is_one_line_and_exit_code_130(tmp_path):
     code = textwrap.dedent("""
         import os, signal, sys, threading
@@ -274,3 +315,44 @@ def test_ctrl_c_is_one_line_and_exit_code_130(tmp_path):
                           preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     assert proc.returncode == 130, proc.stderr
     assert proc.stderr.strip() == "neurocore: interrupted"
+
+
+@pytest.fixture
+def not_a_scheduler():
+    """A TCP server that greets like an SSH server: there is something at the address, but no
+    Dask scheduler (distributed reads a frame length from its bytes)."""
+    import socket
+
+    server = socket.socket()
+    server.bind(("127.0.0.1", 0))
+    server.listen()
+    server.settimeout(0.2)
+    stop = threading.Event()
+
+    def serve():
+        while not stop.is_set():
+            try:
+                conn, _ = server.accept()
+            except OSError:
+                continue
+            with conn:
+                conn.sendall(b"SSH-2.0-OpenSSH_9.2p1 Debian-2\r\n" + b"\xff" * 64)
+
+    thread = threading.Thread(target=serve, daemon=True)
+    thread.start()
+    yield f"tcp://127.0.0.1:{server.getsockname()[1]}"
+    stop.set()
+    thread.join()
+    server.close()
+
+
+def test_dask_at_an_address_without_a_scheduler_says_it_cannot_connect(
+        tmp_path, capsys, not_a_scheduler):
+    pytest.importorskip("distributed")
+    for address in (not_a_scheduler, "127.0.0.1:99999999999999999999", "inproc://x"):
+        code, _, err = run(["study", "gains", "--dask", address, "--out", str(tmp_path / "o"),
+                            "--quiet"], capsys)
+        line = one_error_line(err)
+        assert code == 2 and "cannot connect" in line and repr(address) in line, line
+        assert "memory" not in line
+    assert list(tmp_path.iterdir()) == []
