@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import copy
 import dataclasses
+import inspect
+import pickle
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -44,11 +46,51 @@ def default_settle_time(duration: float) -> float:
     return min(SETTLE_TIME, SETTLE_FRACTION * float(duration))
 
 
+def is_python_plant(arm) -> bool:
+    """``arm`` is an instance of a Plant subclass written in Python (its ``step`` a Python
+    function), not a compiled plant (TwoLinkArm, RobotArm, MujocoArm)."""
+    return isinstance(arm, _core.Plant) and inspect.isfunction(getattr(type(arm), "step", None))
+
+
+def copy_of_arm(arm):
+    """The copy of ``arm`` a run steps (a plant object is stepped by one run at a time: the C++
+    loop refuses one that another run is inside). A compiled plant copies itself (a workspace
+    of its own). A Python Plant is user code, which neurocore copies as copy.copy copies a
+    Python object: a new instance of its class (its ``__init__`` not called again) holding the
+    same attributes (a shallow copy: an array it changes in place is shared); a class that
+    defines ``__copy__`` gets that instead."""
+    if is_python_plant(arm) and not hasattr(type(arm), "__copy__"):
+        clone = type(arm).__new__(type(arm))
+        _core.Plant.__init__(clone, arm.n_joints)
+        clone.__dict__.update(arm.__dict__)
+        return clone
+    return copy.copy(arm)
+
+
+def check_picklable_arm(arm, where: str = "Scenario.arm") -> None:
+    """TypeError naming the arm and what to do, when ``arm`` is a Python Plant that does not
+    pickle: a process pool or Dask sends scenarios to other processes by pickle."""
+    if not is_python_plant(arm):
+        return
+    try:
+        pickle.dumps(arm)
+    except Exception as err:
+        name = type(arm).__qualname__
+        raise TypeError(
+            f"{where}: the Python Plant {name} cannot be pickled ({err}), so a scenario of it "
+            "cannot go to another process (a ProcessPoolExecutor, Dask): run it in this "
+            "process (neurocore.simulate, or a sweep on a thread pool: the default, or a "
+            f"ThreadPoolExecutor), or make {name} picklable (a module-level class with "
+            "__reduce__ returning how to rebuild it)"
+        ) from None
+
+
 def plant_of(arm):
     """The plant a run of ``arm`` steps: a TwoLinkArm of ArmParams, or a copy of a RobotArm (or
-    any other neurocore.Plant; each run steps a workspace of its own). The one place that looks
-    at the arm's type: every other part of a scenario is the same for any joint count."""
-    return _core.TwoLinkArm(arm) if isinstance(arm, _core.ArmParams) else copy.copy(arm)
+    any other compiled neurocore.Plant; each run steps a workspace of its own; a Python Plant
+    as :func:`copy_of_arm` says). The one place that looks at the arm's type: every other part
+    of a scenario is the same for any joint count."""
+    return _core.TwoLinkArm(arm) if isinstance(arm, _core.ArmParams) else copy_of_arm(arm)
 
 
 def nominal_model_of(arm, errors: Optional[_core.ModelErrors] = None):
@@ -127,7 +169,7 @@ class Scenario:
             self.settle_time = default_settle_time(self.sim.duration)
         self._check()
         for name in _CONFIG_FIELDS:  # C++ copies: nested configs are never shared
-            setattr(self, name, copy.copy(getattr(self, name)))
+            setattr(self, name, _copy_field(name, getattr(self, name)))
 
     @property
     def n_joints(self) -> int:
@@ -198,11 +240,17 @@ class Scenario:
         clone = object.__new__(type(self))
         clone.__dict__.update(self.__dict__)
         for name in _CONFIG_FIELDS:
-            setattr(clone, name, copy.copy(getattr(self, name)))
+            setattr(clone, name, _copy_field(name, getattr(self, name)))
         return clone
 
     def __deepcopy__(self, memo) -> "Scenario":
         return self.__copy__()  # the configs are values, the reference immutable
+
+    def __getstate__(self):
+        # a Python Plant does not pickle unless its class says how: say so, naming it, rather
+        # than pickle's "cannot pickle 'X' object" from inside a process pool or Dask
+        check_picklable_arm(self.arm)
+        return dict(self.__dict__)
 
     def __setstate__(self, state) -> None:
         self.__dict__.update(state)
@@ -403,6 +451,12 @@ class Scenario:
         if not ctype.model_based:
             return cls(self.controller)
         return cls(self.controller, _model_for(ctype, self.arm, self.model_errors))
+
+
+def _copy_field(name: str, value):
+    # a Python Plant is the user's object, held as it is (its copies are made per run, by
+    # plant_of): copies of a scenario of it then compare equal, as every other scenario's do
+    return value if name == "arm" and is_python_plant(value) else copy.copy(value)
 
 
 def _model_for(ctype: registry.ControllerType, arm, errors):

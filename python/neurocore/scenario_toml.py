@@ -101,7 +101,7 @@ REFERENCE_KINDS = {
 _CONFIG_TYPES = {"observer": "IdentifierConfig", "sim": "SimConfig", "model_errors": "ModelErrors"}
 #: the keys of an [arm] table that name a robot rather than a RobotArmConfig field
 ROBOT_KEYS = ("robot", "urdf", "mjcf")
-_BOUND_MODULES = ("neurocore._core", "neurocore._robot")
+_BOUND_MODULES = ("neurocore._core", "neurocore._robot", "neurocore._mujoco")
 
 
 def is_enum(value) -> bool:
@@ -243,6 +243,13 @@ def arm_to_dict(arm) -> Dict[str, Any]:
     model file (``mjcf``, MJCF or URDF) and its MujocoArmConfig's fields."""
     if isinstance(arm, _core.ArmParams):
         return config_to_dict(arm)
+    from neurocore.scenario import is_python_plant
+
+    if is_python_plant(arm):
+        raise ValueError(f"arm: a Python Plant ({type(arm).__qualname__}) is code, which a "
+                         "scenario file does not hold: such a scenario (and a result of it) "
+                         "cannot be written; SimResult.to_pandas() and to_xarray() keep its "
+                         "arrays")
     mujoco = _is_mujoco(arm)
     name = getattr(arm, "_robot_name", None)
     path = getattr(arm, "xml_path" if mujoco else "urdf_path", None)

@@ -24,7 +24,7 @@ import numpy as np
 
 from neurocore import _core
 from neurocore.results import SimResult, simulate
-from neurocore.scenario import Scenario
+from neurocore.scenario import Scenario, check_picklable_arm
 from neurocore.scenario_toml import is_value_type
 
 KEEP = ("metrics", "results")
@@ -154,8 +154,8 @@ def scenario_parameters(scenario: Scenario) -> Dict[str, object]:
         v = getattr(scenario, f.name)
         if f.name == "controller":
             values["controller"] = {"type": type(v).__name__, **_config_fields(v)}
-        elif f.name == "arm" and isinstance(v, _core.Plant):  # a RobotArm
-            values["arm"] = {"robot": v.name, **_config_fields(v.config)}
+        elif f.name == "arm" and isinstance(v, _core.Plant):  # any plant but ArmParams' arm
+            values["arm"] = arm_parameters(v)
         elif f.name in ("arm", "observer", "sim", "model_errors"):
             values[f.name] = _config_fields(v) if v is not None else None
         elif f.name == "reference":
@@ -163,6 +163,27 @@ def scenario_parameters(scenario: Scenario) -> Dict[str, object]:
         else:
             values[f.name] = v
     return flatten(values)
+
+
+def arm_parameters(arm) -> Dict[str, object]:
+    """The table columns of a plant given as a Scenario's arm, for every kind of plant: ``type``
+    (RobotArm, MujocoArm, a Python Plant's class name), ``robot`` (its name: a RobotArm's
+    ``name``, a named robot's, a model file's stem; else None) and the fields of its config
+    when it has one (a RobotArm's RobotArmConfig, a MujocoArm's MujocoArmConfig); a Python
+    Plant has only ``type``, ``robot`` None."""
+    from pathlib import Path
+
+    name = getattr(arm, "name", None)
+    if not isinstance(name, str):
+        name = getattr(arm, "_robot_name", None)
+    if not isinstance(name, str):
+        path = getattr(arm, "xml_path", None) or getattr(arm, "urdf_path", None)
+        name = Path(str(path)).stem if path else None
+    out: Dict[str, object] = {"type": type(arm).__name__, "robot": name}
+    config = getattr(arm, "config", None)
+    if is_value_type(config):
+        out.update(_config_fields(config))
+    return out
 
 
 def scenario_grid(base: Scenario, values: Mapping[str, Sequence[Any]]) -> List[Scenario]:
@@ -309,6 +330,10 @@ def sweep(
     for i, s in enumerate(scenarios):
         if not isinstance(s, Scenario):
             raise TypeError(f"scenarios[{i}] must be a Scenario, got {type(s).__name__}")
+    if executor is not None and _sends_by_pickle(executor):
+        # before anything runs: a Python Plant that does not pickle cannot go there
+        for i, s in enumerate(scenarios):
+            check_picklable_arm(s.arm, f"scenarios[{i}].arm")
     if batch_size is None:
         # threads share memory: one scenario per task balances best. Elsewhere each task costs
         # a round trip (pickling, scheduling); ~256 tasks keep that small and still spread
@@ -365,6 +390,12 @@ def _progress_bar(total: int):
     from tqdm.auto import tqdm  # on first use: tqdm.auto costs a tenth of a second to import
 
     return tqdm(total=total, desc="neurocore sweep", unit="run", file=sys.stderr)
+
+
+def _sends_by_pickle(pool) -> bool:
+    """The executor runs its tasks in other processes, sent by pickle: a ProcessPoolExecutor
+    or a Dask (distributed) executor."""
+    return _is_process_pool(pool) or type(pool).__module__.split(".")[0] == "distributed"
 
 
 def _is_process_pool(pool) -> bool:
