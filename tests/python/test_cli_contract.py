@@ -286,8 +286,7 @@ def test_sigterm_during_a_study_cleans_up_and_exits_143(tmp_path):
     out = tmp_path / "studies"
     proc = subprocess.Popen([sys.executable, "-m", "neurocore", "study", "gains", "--large",
                              "--workers", "2", "--out", str(out), "--quiet"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
-                            cwd=tmp_path)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.monotonic() + 60
     while not any(p.name.startswith(".studies.new-") for p in tmp_path.iterdir()):
         assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()
