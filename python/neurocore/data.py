@@ -19,7 +19,7 @@ from typing import Union
 
 import numpy as np
 
-from neurocore import scenario_toml
+from neurocore import _core, scenario_toml
 
 #: the per-sample arrays of a SimResult, in its field order
 ARRAYS = ("t", "q", "qd", "q_ref", "qd_ref", "tau", "u1", "u2", "xhat", "qbar", "W", "s",
@@ -82,7 +82,7 @@ def save(result, path: Union[str, Path]) -> Path:
     if path.suffix != ".npz":
         path = path.with_name(path.name + ".npz")
     arrays = {name: np.asarray(getattr(result, name)) for name in ARRAYS}
-    members = dict(format=np.array(FORMAT), scenario=np.array(result.scenario.to_toml()),
+    members = dict(format=np.array(FORMAT), scenario=np.array(result.scenario_toml),
                    **{k: np.asarray(v) for k, v in _scalars(result).items()}, **arrays)
     _write_atomically(path, lambda f: np.savez(f, **members))
     return path
@@ -128,14 +128,20 @@ def load_result(path: Union[str, Path]):
     """The SimResult that :meth:`SimResult.save` wrote: equal arrays, an equal scenario, equal
     ``metrics()``. Refuses (ValueError, naming the member) a file that is no such archive: not
     a zip, truncated, a member missing, an array whose shape, dtype or size does not fit the
-    header and the scenario (checked from each member's header before its data is read), a
-    value out of range (``ticks`` < 0, a non-finite time or torque). Never unpickles."""
+    header, the member's real size and the scenario (checked from each member's header before
+    its data is read, so a member claiming gigabytes is refused before anything is
+    allocated), a value out of range (``ticks`` < 0, a non-finite time or torque). Never
+    unpickles, and never opens a file the result names: a robot's scenario (its arm a URDF or
+    MJCF file, or a named robot) stays unbuilt until ``result.scenario`` is read
+    (:class:`neurocore.results.UnbuiltScenario`); its metrics, repr and plots do not need it."""
     with open(path, "rb") as file:  # ours to close: np.load leaks a path it fails to read
         if not zipfile.is_zipfile(file):
             raise ValueError(f"{path}: not a neurocore result file (not a zip archive)")
+        size = os.fstat(file.fileno()).st_size
         file.seek(0)
         try:
             with np.load(file, allow_pickle=False) as f:
+                f.archive_size = size  # what the members' claims are checked against
                 return _read(f, path)
         except (zipfile.BadZipFile, EOFError, KeyError, zlib.error, OSError, RecursionError,
                 TypeError, json.JSONDecodeError) as err:  # truncated, tampered
@@ -143,28 +149,17 @@ def load_result(path: Union[str, Path]):
                              f"({type(err).__name__}: {err})") from None
 
 
-def _member(f, name: str, path, kinds: str, shape=None):
+def _member(f, name: str, path, kinds: str, shape=None, max_rows=None, max_bytes=None):
     """The array ``name`` of the archive, after checking its header: its dtype kind is one of
-    ``kinds``, its shape equals ``shape`` (a tuple, None entries free) and its declared size
-    fits what is stored."""
+    ``kinds``, its shape equals ``shape`` (a tuple, None entries free), its first dimension is
+    at most ``max_rows`` and its data at most ``max_bytes`` when given, and its declared size
+    (shape x itemsize) is what the member really holds: nothing is allocated for a claim."""
     if name not in f.files:
         raise ValueError(f"{path}: missing {name}")
     info = f.zip.getinfo(f"{name}.npy")
-    if info.compress_type != zipfile.ZIP_STORED and \
-            info.file_size > MAX_EXPANSION * max(info.compress_size, 1):
-        raise ValueError(f"{path}: {name} declares {info.file_size} bytes in "
-                         f"{info.compress_size} (more than a result file holds)")
+    _check_member_size(f, info, name, path)
     with f.zip.open(info) as member:
-        try:
-            version = np.lib.format.read_magic(member)
-            read_header = (np.lib.format.read_array_header_1_0 if version == (1, 0)
-                           else np.lib.format.read_array_header_2_0)
-            got_shape, _, dtype = read_header(member)
-        except Exception as err:  # NumPy's parser of untrusted header text
-            # raises what its tokenizer and literal_eval raise (tokenize.TokenError on an
-            # unclosed bracket, ...), not only ValueError: every failure is the file's fault
-            raise ValueError(f"{path}: {name} has an unreadable .npy header "
-                             f"({type(err).__name__}: {err})") from None
+        got_shape, dtype = _read_header(member, name, path)
         header = member.tell()
     if dtype.kind not in kinds or dtype.hasobject:
         raise ValueError(f"{path}: {name} has dtype {dtype}, expected kind {kinds!r}")
@@ -172,17 +167,57 @@ def _member(f, name: str, path, kinds: str, shape=None):
             want is not None and got != want for got, want in zip(got_shape, shape))):
         raise ValueError(f"{path}: {name} has shape {got_shape}, expected "
                          f"{tuple('N' if w is None else w for w in shape)}")
-    nbytes = int(np.prod(got_shape, dtype=np.int64)) * dtype.itemsize
+    if max_rows is not None and got_shape and got_shape[0] > max_rows:
+        raise ValueError(f"{path}: {name} has {got_shape[0]} rows, more than the scenario logs "
+                         f"({max_rows})")
+    nbytes = math.prod(got_shape) * dtype.itemsize  # Python ints: no overflow to wrap around
+    if max_bytes is not None and nbytes > max_bytes:
+        raise ValueError(f"{path}: {name} declares {nbytes} bytes of data, more than "
+                         f"{max_bytes}")
     if header + nbytes != info.file_size:
         raise ValueError(f"{path}: {name} declares {nbytes} bytes of data, its member holds "
                          f"{info.file_size - header}")
     return f[name]
 
 
+def _check_member_size(f, info: zipfile.ZipInfo, name: str, path) -> None:
+    """The member's declared (uncompressed) size is what it holds, before anything reads it:
+    its stored bytes lie inside the archive; a stored (uncompressed) member, as neurocore
+    writes them, declares as many bytes as it stores; a compressed one expands at most
+    MAX_EXPANSION times and, decompressed chunk by chunk (nothing kept), gives exactly its
+    declared size. A zip's sizes are claims anyone can edit, and NumPy allocates what the
+    array's header claims before it reads a byte."""
+    archive = getattr(f, "archive_size", None)
+    if archive is not None and info.header_offset + info.compress_size > archive:
+        raise ValueError(f"{path}: {name} claims {info.compress_size} stored bytes at offset "
+                         f"{info.header_offset}, past the end of the {archive}-byte file")
+    if info.compress_type == zipfile.ZIP_STORED:
+        if info.file_size != info.compress_size:
+            raise ValueError(f"{path}: {name} is stored uncompressed but declares "
+                             f"{info.file_size} bytes in {info.compress_size}")
+        return
+    if info.file_size > MAX_EXPANSION * max(info.compress_size, 1):
+        raise ValueError(f"{path}: {name} declares {info.file_size} bytes in "
+                         f"{info.compress_size} (more than a result file holds)")
+    real = 0
+    with f.zip.open(info) as member:
+        while real <= info.file_size:
+            chunk = member.read1(1 << 20) if hasattr(member, "read1") else member.read(1 << 20)
+            if not chunk:
+                break
+            real += len(chunk)
+    if real != info.file_size:
+        raise ValueError(f"{path}: {name} declares {info.file_size} bytes, it holds {real}")
+
+
 def _text(f, name: str, path) -> str:
-    value = _member(f, name, path, "U", ())
-    if value.nbytes > 4 * MAX_TEXT_BYTES:
-        raise ValueError(f"{path}: {name} is longer than {MAX_TEXT_BYTES} characters")
+    try:
+        value = _member(f, name, path, "U", (), max_bytes=4 * MAX_TEXT_BYTES)
+    except ValueError as err:
+        if "more than" in str(err) and "bytes of data" in str(err):
+            raise ValueError(f"{path}: {name} is longer than {MAX_TEXT_BYTES} characters") \
+                from None
+        raise
     return str(value)
 
 
@@ -200,17 +235,15 @@ def _read(f, path):
                if n not in f.files]
     if missing:
         raise ValueError(f"{path}: missing {', '.join(missing)}")
-    scenario = scenario_toml.loads(_text(f, "scenario", path))
+    scenario = _scenario(f, path)
     n, sim = scenario.n_joints, scenario.sim
     ticks = int(_scalar(f, "ticks", path, "iu"))
     if not 0 <= ticks <= sim.steps:
         raise ValueError(f"{path}: ticks = {ticks}, expected 0 ... {sim.steps} (the scenario's "
                          "steps)")
-    t = _member(f, "t", path, "f", (None,))
+    # the rows are checked against the scenario's log from the header, before t is read
+    t = _member(f, "t", path, "f", (None,), max_rows=sim.log_samples)
     samples = len(t)
-    if samples > sim.log_samples:
-        raise ValueError(f"{path}: {samples} samples, more than the scenario logs "
-                         f"({sim.log_samples})")
     shapes = {"t": (samples,), "s": (samples,), "status": (samples,),
               "W": (samples, n, n)}
     kinds = {"status": "u"}
@@ -245,6 +278,83 @@ def _read(f, path):
         sign_changes=tuple(int(c) for c in sign_changes),
         wall_seconds=wall_seconds,
     )
+
+
+def _scenario(f, path):
+    """The result's scenario: a Scenario when its arm is the paper's (ArmParams: data only),
+    else an UnbuiltScenario (a robot's arm names a URDF or MJCF file, or a named robot: loading
+    a result never opens a file it names). Its sim, controller and reference tables are checked
+    here all the same, sized by the joint count of the file's arrays."""
+    from neurocore.results import UnbuiltScenario
+    from neurocore.scenario import default_settle_time
+
+    text = _text(f, "scenario", path)
+    data = scenario_toml.tomllib.loads(text)
+    arm = data.get("arm") if isinstance(data, dict) else None
+    if not (isinstance(arm, dict) and any(k in arm for k in (*scenario_toml.ROBOT_KEYS,
+                                                              "engine"))):
+        return scenario_toml.scenario_from_dict(data)
+    # n is the robot's, which only its model says: take it from q's header (each array is then
+    # checked against it), and check what the tables say against it
+    q_shape = _header_shape(f, "q", path)
+    if len(q_shape) != 2 or not 1 <= q_shape[1] <= 64:
+        raise ValueError(f"{path}: q has shape {q_shape}, expected (N, n) for n joints")
+    n = q_shape[1]
+    known = {"name", "settle_time", "controller", "arm", "reference", "observer", "sim",
+             "model_errors"}
+    unknown = sorted(set(data) - known)
+    if unknown:
+        raise ValueError(f"{path}: scenario: unknown key {unknown[0]!r}")
+    try:
+        sim = scenario_toml.config_from_dict(_core.SimConfig, data.get("sim", {}), "sim", n)
+        sim.validate()
+        controller = data.get("controller", {"type": "hybrid"})
+        scenario_toml._require_table(controller, "controller")
+        controller = dict(controller)
+        kind = controller.pop("type", "hybrid")
+        if kind not in scenario_toml.CONTROLLER_TYPES:
+            raise ValueError(f"controller.type must be one of "
+                             f"{', '.join(scenario_toml.CONTROLLER_TYPES)}, got {kind!r}")
+        config_name = scenario_toml.CONTROLLER_TYPES[kind]
+        scenario_toml.config_from_dict(getattr(_core, config_name), controller, "controller", n)
+        if "reference" in data:
+            scenario_toml.reference_from_dict(data["reference"], n=n)
+        name = data.get("name", "hybrid")
+        settle = data.get("settle_time", default_settle_time(sim.duration))
+        if not isinstance(name, str):
+            raise TypeError(f"name: expected a string, got {name!r}")
+        if isinstance(settle, bool) or not isinstance(settle, (int, float)) or \
+                not (math.isfinite(settle) and settle >= 0):
+            raise ValueError(f"settle_time must be finite and >= 0, got {settle!r}")
+    except (TypeError, ValueError) as err:
+        raise ValueError(f"{path}: scenario: {err}") from None
+    return UnbuiltScenario(text=text, name=name, controller_type=config_name,
+                           settle_time=float(settle), sim=sim, n_joints=n)
+
+
+def _header_shape(f, name: str, path) -> tuple:
+    """The shape the .npy header of member ``name`` declares (its data not read)."""
+    if name not in f.files:
+        raise ValueError(f"{path}: missing {name}")
+    info = f.zip.getinfo(f"{name}.npy")
+    _check_member_size(f, info, name, path)
+    with f.zip.open(info) as member:
+        return _read_header(member, name, path)[0]
+
+
+def _read_header(member, name: str, path):
+    """(shape, dtype) of the .npy header at the start of ``member``."""
+    try:
+        version = np.lib.format.read_magic(member)
+        read_header = (np.lib.format.read_array_header_1_0 if version == (1, 0)
+                       else np.lib.format.read_array_header_2_0)
+        shape, _, dtype = read_header(member)
+    except Exception as err:  # NumPy's parser of untrusted header text
+        # raises what its tokenizer and literal_eval raise (tokenize.TokenError on an
+        # unclosed bracket, ...), not only ValueError: every failure is the file's fault
+        raise ValueError(f"{path}: {name} has an unreadable .npy header "
+                         f"({type(err).__name__}: {err})") from None
+    return shape, dtype
 
 
 def _scalars(result) -> dict:

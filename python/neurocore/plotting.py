@@ -126,7 +126,7 @@ def all_joints(ax, t, actual, target, name: str, target_name: str, unit: str):
 
 def tracking_error(ax, r, label: Optional[str] = None):
     e = np.linalg.norm(r.tracking_error, axis=1)
-    ax.semilogy(r.t, np.maximum(e, 1e-12), lw=1.0, label=label or r.scenario.name)
+    ax.semilogy(r.t, np.maximum(e, 1e-12), lw=1.0, label=label or r.scenario_name)
     ax.set_xlabel("t [s]")
     ax.set_ylabel("‖q - q*‖ [rad]")
     ax.grid(alpha=0.3, which="both")
@@ -143,7 +143,7 @@ def _draw(r, kind: str, axes) -> None:
         weights(axes[5], r)
         identification(axes[6], r, 0)
         identification(axes[7], r, 1)
-        axes[0].figure.suptitle(f"neurocore: {r.scenario.name}")
+        axes[0].figure.suptitle(f"neurocore: {r.scenario_name}")
     elif kind == "overview":
         all_joints(axes[0], r.t, r.q, r.q_ref, "q", "q*", "rad")
         all_errors(axes[1], r)
@@ -151,7 +151,7 @@ def _draw(r, kind: str, axes) -> None:
         weights(axes[3], r)
         all_joints(axes[4], r.t, r.xhat, r.qbar, "x̂", "q̄", "rad/s")
         axes[5].remove()  # five panels on a 3 x 2 grid
-        axes[0].figure.suptitle(f"neurocore: {r.scenario.name} ({n} joints)")
+        axes[0].figure.suptitle(f"neurocore: {r.scenario_name} ({n} joints)")
     elif kind in ("tracking", "identification"):
         for j in range(n):
             (tracking if kind == "tracking" else identification)(axes[j], r, j)

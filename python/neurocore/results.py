@@ -25,6 +25,10 @@ class SimResult:
     no identifier ran.
     """
 
+    #: the Scenario of the run. A result read by :func:`neurocore.load_result` whose arm is a
+    #: robot (a RobotArm or MujocoArm: its file names a robot or a model file) builds it on
+    #: first access, not on loading: reading a result file never opens the files it names
+    #: (see :class:`UnbuiltScenario`)
     scenario: Scenario
     t: np.ndarray
     q: np.ndarray
@@ -48,6 +52,32 @@ class SimResult:
     #: per joint, sign changes of τ_i between consecutive ticks (zeros skipped), every tick
     sign_changes: Tuple[int, ...] = (0, 0)
     wall_seconds: float = 0.0
+
+    @property
+    def scenario_name(self) -> str:
+        """The scenario's name, without building an unbuilt scenario."""
+        return self._scenario_info().name
+
+    @property
+    def scenario_toml(self) -> str:
+        """The scenario as TOML text, without building an unbuilt scenario."""
+        held = self.__dict__["_scenario"]
+        return held.text if isinstance(held, UnbuiltScenario) else held.to_toml()
+
+    @property
+    def scenario_built(self) -> bool:
+        """False while the scenario of a loaded robot result is still unbuilt (its model file
+        not yet opened); True once :attr:`scenario` was read, and for every other result."""
+        return not isinstance(self.__dict__["_scenario"], UnbuiltScenario)
+
+    def _scenario_info(self):
+        """What metrics, repr and plots read of the scenario (name, controller_type,
+        settle_time, sim), from the scenario or, unbuilt, from its file's tables."""
+        held = self.__dict__["_scenario"]
+        if isinstance(held, UnbuiltScenario):
+            return held
+        return _ScenarioInfo(held.name, type(held.controller).__name__, held.settle_time,
+                             held.sim)
 
     @classmethod
     def from_log(cls, scenario: Scenario, log: _core.SimLog) -> "SimResult":
@@ -102,7 +132,8 @@ class SimResult:
         Raises ValueError when no sample lies at or after settle_time (saying so when the run
         diverged and stopped before it): the error metrics would be empty, and a silent None or
         NaN would pass unnoticed through sweeps and reports."""
-        settle = self.scenario.settle_time if settle_time is None else settle_time
+        info = self._scenario_info()
+        settle = info.settle_time if settle_time is None else settle_time
         after = self.t >= settle
         if not after.any():
             end = float(self.t[-1]) if len(self.t) else 0.0
@@ -135,7 +166,7 @@ class SimResult:
             out.update({f"{k}_identification_error{j}": None
                         for k in ("rms", "max") for j in ("", "_per_joint")})
         w_norm = np.linalg.norm(self.W.reshape(len(self.t), -1), axis=1)
-        duration = self.ticks * self.scenario.sim.dt
+        duration = self.ticks * info.sim.dt
         out.update({
             "peak_torque": float(np.max(np.abs(self.tau))),
             "torque_variation": float(self.torque_variation),
@@ -158,7 +189,8 @@ class SimResult:
             rms = f"{self.metrics()['rms_tracking_error']:.3g} rad"
         except ValueError:  # no sample after settle_time
             rms = "n/a"
-        return (f"SimResult({self.scenario.name!r}, {type(self.scenario.controller).__name__}, "
+        info = self._scenario_info()
+        return (f"SimResult({info.name!r}, {info.controller_type}, "
                 f"{n} samples over {span:g} s, {self.ticks} ticks, diverged={self.diverged}, "
                 f"rms_tracking_error={rms})")
 
@@ -193,6 +225,54 @@ class SimResult:
         from neurocore import plotting
 
         return plotting.plot_result(self, kind, fig=fig, ax=ax)
+
+
+@dataclass(frozen=True)
+class _ScenarioInfo:
+    name: str
+    controller_type: str
+    settle_time: float
+    sim: _core.SimConfig
+
+
+@dataclass(frozen=True, eq=False)
+class UnbuiltScenario:
+    """The scenario of a result file whose arm is a robot, not yet built: its TOML ``text``
+    (as the file holds it) and what the result's metrics, repr and plots need, read from the
+    file's tables without the arm (``name``, ``controller_type``, ``settle_time``, ``sim``,
+    ``n_joints``). ``build()`` builds the Scenario, opening the robot's model file (a path the
+    file names, relative to the working directory) or the named robot's; ``SimResult.scenario``
+    calls it on first access."""
+
+    text: str
+    name: str
+    controller_type: str
+    settle_time: float
+    sim: _core.SimConfig
+    n_joints: int
+
+    def build(self) -> Scenario:
+        from neurocore import scenario_toml
+
+        return scenario_toml.loads(self.text)
+
+
+def _get_scenario(self: SimResult) -> Scenario:
+    held = self.__dict__["_scenario"]
+    if isinstance(held, UnbuiltScenario):  # asked for: build it now, once
+        held = held.build()
+        self.__dict__["_scenario"] = held
+    return held
+
+
+def _set_scenario(self: SimResult, value) -> None:
+    self.__dict__["_scenario"] = value
+
+
+# after @dataclass: its __init__ assigns self.scenario, which goes through the setter
+SimResult.scenario = property(  # type: ignore[assignment]
+    _get_scenario, _set_scenario,
+    doc="The Scenario of the run; a loaded robot result builds it on first access.")
 
 
 def simulate(scenario: Scenario) -> SimResult:

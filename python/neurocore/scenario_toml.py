@@ -305,6 +305,11 @@ def arm_from_dict(data: Dict[str, Any], where: str = "arm", base: Optional[Path]
         path = Path(path_text)
         if not path.is_absolute() and base is not None:
             path = base / path
+        # a FIFO would block the reader forever, /dev/zero fill memory (a missing file is the
+        # loader's to report)
+        if path.exists() and not path.is_file():
+            raise ValueError(f"{path} is not a regular file (a device, FIFO or folder is not "
+                             "read)")
         if engine == "mujoco":
             return mujoco.MujocoArm.from_file(path, config=config)
         return robots.RobotArm.from_urdf(path, config=config)
