@@ -275,13 +275,14 @@ def design(arm, robot: Optional[str] = None, *, horizon: float = 10.0, dt: float
     A, Lambda, Qc = PAPER_A * np.eye(n), np.full(n, PAPER_LAMBDA), np.eye(n)
     Pc = _core.solve_lyapunov(A, Qc)
     d = mismatch(arm, q, qd, qdd, A, Lambda)
+    _check_model(arm, "inverse dynamics along the reference", d)
     d_sup = float(np.linalg.norm(d, axis=1).max())
     k = margin * float(np.linalg.eigvalsh(Pc).max()) * d_sup
 
-    m_inv_max = max(1.0 / np.linalg.eigvalsh(arm.mass_matrix(x)).min() for x in q)
+    m_inv_max = max(1.0 / _inertia_eigenvalues(arm, x).min() for x in q)
     delta_discrete = layer_limit(k, Pc, m_inv_max, dt)
 
-    m_heavy = float(np.linalg.eigvalsh(arm.mass_matrix(nominal)).max())
+    m_heavy = float(_inertia_eigenvalues(arm, nominal).max())
     omega_pd = min(pd_bandwidth, 1.0 / (dt * m_inv_max) / (2 * m_heavy))  # the kd cap
     config = getattr(arm, "config", None)
     return RobotDesign(
@@ -299,6 +300,56 @@ def design(arm, robot: Optional[str] = None, *, horizon: float = 10.0, dt: float
         m_heavy=m_heavy,
         pd_bandwidth=float(omega_pd), kp=float(omega_pd**2 * m_heavy),
         kd=float(2 * omega_pd * m_heavy))
+
+
+#: a config value beyond this magnitude is named as a suspect when the model overflows
+_ABSURD = 1e6
+
+
+def _suspects(arm) -> str:
+    """The fields of the arm's config with a non-finite or absurd (> 1e6) magnitude, as
+    ``Type.field = value``; the fields to look at when its model is not finite."""
+    config = getattr(arm, "config", None)
+    state = getattr(config, "__getstate__", lambda: {})()
+    found = []
+    for name, value in (state.items() if isinstance(state, dict) else ()):
+        try:
+            values = np.asarray(value, dtype=float)
+        except (TypeError, ValueError):
+            continue
+        if values.size and not np.all(np.abs(values[np.isfinite(values) | np.isnan(values)])
+                                      <= _ABSURD):
+            found.append(f"{type(config).__name__}.{name} = {np.asarray(value).tolist()}")
+    return "; ".join(found)
+
+
+def _check_model(arm, what: str, values, at=None) -> None:
+    """ValueError naming the arm's suspect fields when its model gives non-finite ``values``
+    (an absurd payload offset or mass overflows the inertias), instead of NumPy's LinAlgError
+    or NaN gains further on."""
+    if np.all(np.isfinite(values)):
+        return
+    suspects = _suspects(arm)
+    where = "" if at is None else f" at q = {np.asarray(at).tolist()}"
+    raise ValueError(
+        f"design: the {type(arm).__name__}'s {what}{where} is not finite: "
+        + (f"{suspects} is out of range (its model overflows)" if suspects else
+           "a parameter of its model is out of range")
+    )
+
+
+def _inertia_eigenvalues(arm, q) -> np.ndarray:
+    """The eigenvalues of M(q), checked: finite and positive (a mass matrix is positive
+    definite), else ValueError naming the arm's suspect fields."""
+    M = np.asarray(arm.mass_matrix(q), dtype=float)
+    _check_model(arm, "mass matrix", M, at=q)
+    eigenvalues = np.linalg.eigvalsh(M)
+    if not np.all(np.isfinite(eigenvalues)) or eigenvalues.min() <= 0:
+        suspects = _suspects(arm)
+        raise ValueError(f"design: the {type(arm).__name__}'s mass matrix at q = "
+                         f"{np.asarray(q).tolist()} is not positive definite"
+                         + (f": {suspects} is out of range" if suspects else ""))
+    return eigenvalues
 
 
 def scenario_design(arm, dt: float = 1e-4) -> RobotDesign:
