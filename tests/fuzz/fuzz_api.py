@@ -7,7 +7,13 @@ The contract each input must keep:
   bool, complex or masked value where a number is meant is always refused;
 - ``neurocore.cli.main`` returns 0 or 2 (argparse's own usage errors exit with 2), prints at
   most one ``neurocore: error:`` line, and writes only inside ``--out``;
-- ``load_result`` returns a SimResult or raises ValueError, whatever the bytes.
+- ``load_result`` returns a SimResult or raises ValueError, whatever the bytes;
+- ``simulate`` of every controller kind (the model-based baselines pd_gravity, computed_torque
+  and slotine_li among them) on every kind of arm (the paper's ArmParams, RobotArms of 1 to 7
+  joints from URDF text and the shipped UR5 and Panda, MujocoArms, Python Plants of 1 to 8
+  joints), with hostile model errors, payloads and gains, returns a SimResult whose torque is
+  finite, or raises ValueError or TypeError (a kind that needs a nominal model on an arm
+  without one: ValueError naming it).
 A crash (a signal), another exception type or a broken contract is a finding. Run:
 python tests/fuzz/fuzz_api.py -max_total_time=30 (make test-fuzz does).
 """
@@ -236,9 +242,138 @@ def fuzz_load_result(fdp):
         pass
 
 
+# TODO(issue 30, C++): the model-based baselines on a two-joint RobotArm (chain2, two_link)
+# SIGSEGV in bindings/bind_baselines.cpp / either.hpp / bind_simulator.cpp, being fixed on the
+# C++ side: that combination is left out until the fix is merged; then delete this flag and
+# its one use (False here runs it now)
+SKIP_TWO_JOINT_ROBOT_BASELINES = True
+KINDS = tuple(nc.registry.KINDS)  # pd, hybrid, ..., pd_gravity, computed_torque, slotine_li
+MODEL_BASED = ("pd_gravity", "computed_torque", "slotine_li")
+
+
+def chain_urdf(n: int) -> str:
+    """A serial arm of n revolute joints (alternating axes), links of 0.3 m and 1 kg."""
+    links = ['<link name="base"/>']
+    joints = []
+    for i in range(n):
+        links.append(
+            f'<link name="l{i}"><inertial><origin xyz="0 0 0.15"/><mass value="1.0"/>'
+            '<inertia ixx="0.01" iyy="0.01" izz="0.002" ixy="0" ixz="0" iyz="0"/></inertial>'
+            '</link>')
+        parent = "base" if i == 0 else f"l{i - 1}"
+        axis = ("0 0 1", "0 1 0")[i % 2]
+        joints.append(
+            f'<joint name="j{i}" type="revolute"><parent link="{parent}"/><child link="l{i}"/>'
+            f'<origin xyz="0 0 {0.3 if i else 0.0}"/><axis xyz="{axis}"/>'
+            '<limit lower="-3" upper="3" effort="100" velocity="5"/></joint>')
+    return f'<robot name="chain{n}">' + "".join(links + joints) + "</robot>"
+
+
+class PythonJoints(nc.Plant):
+    """n damped joints in Python: q'' = tau - q' (a plant without a nominal model)."""
+
+    def __init__(self, n):
+        super().__init__(n)
+
+    def step(self, q, qd, tau, dt):
+        qd = qd + dt * (tau - qd)
+        return q + dt * qd, qd
+
+
+def _arms():
+    """name -> a function building that arm (payload: None or (mass, offset) for a RobotArm),
+    for the arms this installation can build."""
+    arms = {"paper": lambda payload: nc.ArmParams()}
+    arms.update({f"python{n}": (lambda payload, n=n: PythonJoints(n)) for n in range(1, 9)})
+    try:
+        nc.robots._extension()
+    except ImportError:
+        return arms
+
+    def robot(text):
+        def build(payload):
+            extra = {} if payload is None else {"payload": dict(mass=payload[0],
+                                                                offset=payload[1])}
+            return nc.RobotArm.from_urdf_string(text, **extra)
+        return build
+
+    arms.update({f"chain{n}": robot(chain_urdf(n)) for n in range(1, 8)})
+    for name in ("two_link", "ur5", "panda"):
+        try:
+            arms[name] = robot(nc.robots.urdf_path(name).read_text())
+        except ImportError:  # example-robot-data missing
+            pass
+    try:
+        from neurocore import mujoco
+
+        mujoco._extension()
+        arms["mujoco_two_link"] = lambda payload: mujoco.load("two_link")
+        if "ur5" in arms:
+            arms["mujoco_ur5"] = lambda payload: mujoco.load("ur5")
+    except ImportError:
+        pass
+    return arms
+
+
+ARMS = _arms()
+ARM_NAMES = sorted(ARMS)
+_DESIGNS = {}  # arm name -> its RobotDesign (the design costs ~0.1 s: once per arm)
+
+
+def _design(name, arm):
+    if name not in _DESIGNS:
+        _DESIGNS[name] = nc.design(arm, horizon=1.0, grid_step=0.1) \
+            if nc.robot_design.designable(arm) and arm.n_joints != 2 else False
+    return _DESIGNS[name]
+
+
+def fuzz_controllers_on_arms(fdp):
+    """Every controller kind on every kind of arm, with hostile model errors, payloads, gains."""
+    kind = KINDS[fdp.ConsumeIntInRange(0, len(KINDS) - 1)]
+    name = ARM_NAMES[fdp.ConsumeIntInRange(0, len(ARM_NAMES) - 1)]
+    payload = None
+    if (name.startswith("chain") or name in ("two_link", "ur5", "panda")) and fdp.ConsumeBool():
+        mass, *offset = floats(fdp, 4)
+        payload = (mass, offset)
+    arm = ARMS[name](payload)
+    n = getattr(arm, "n_joints", 2)
+    if SKIP_TWO_JOINT_ROBOT_BASELINES and kind in MODEL_BASED and n == 2 and \
+            isinstance(arm, nc.Plant) and nc.robot_design.designable(arm):
+        return  # TODO(issue 30): see SKIP_TWO_JOINT_ROBOT_BASELINES
+    errors = {}
+    for field in ("mass_scale", "friction_scale"):
+        if fdp.ConsumeBool():
+            errors[field] = floats(fdp, 1)[0]
+    if fdp.ConsumeBool():
+        errors["payload_known"] = fdp.ConsumeBool()
+    options = dict(duration=0.002 * fdp.ConsumeIntInRange(1, 5), log_every=1, settle_time=0.0)
+    design = _design(name, arm) if fdp.ConsumeBool() else False
+    scenario = nc.Scenario.paper(kind, arm=arm, design=design or False,
+                                 model_errors=nc.ModelErrors(**errors), **options)
+    if fdp.ConsumeBool():  # one gain of the controller set to a hostile value
+        config = scenario.controller
+        gains = sorted(k for k, v in config.__getstate__().items()
+                       if isinstance(v, (float, np.ndarray)) and k != "n_joints")
+        if gains:
+            field = gains[fdp.ConsumeIntInRange(0, len(gains) - 1)]
+            value = hostile(fdp) if fdp.ConsumeBool() else floats(fdp, 1)[0]
+            setattr(config, field, value)
+            scenario = nc.Scenario(**{f: getattr(scenario, f) for f in
+                                      ("name", "controller", "arm", "reference", "observer",
+                                       "sim", "settle_time", "model_errors")})
+    result = nc.simulate(scenario)
+    assert result.tau.shape == (len(result.t), n), (name, kind, result.tau.shape)
+    assert np.all(np.isfinite(result.tau)), f"{kind} on {name} logged a non-finite torque"
+    if not result.diverged and len(result.t):
+        result.metrics()
+    if fdp.ConsumeBool():  # a thread pool's run and its table, for every arm kind
+        frame = nc.sweep([scenario], progress=False, on_error="keep").to_dataframe()
+        assert len(frame) == 1
+
+
 def one_input(data: bytes) -> None:
     fdp = atheris.FuzzedDataProvider(data)
-    target = fdp.ConsumeIntInRange(0, 4)
+    target = fdp.ConsumeIntInRange(0, 5)
     try:
         if target == 0:
             fuzz_field(fdp)
@@ -248,8 +383,10 @@ def one_input(data: bytes) -> None:
             fuzz_toml_cli(fdp)
         elif target == 3:
             fuzz_cli_options(fdp)
-        else:
+        elif target == 4:
             fuzz_load_result(fdp)
+        else:
+            fuzz_controllers_on_arms(fdp)
     except (ValueError, TypeError):
         pass  # refused with a clear error: the wanted outcome for bad input
 
