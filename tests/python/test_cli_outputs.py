@@ -21,9 +21,12 @@ def test_a_successful_run_leaves_only_its_own_files(tmp_path, capsys):
     assert {p.name for p in out.iterdir()} == {"pd.png", "pd.json", report.OUTPUT_MARKER}
     assert cli.main(["simulate", "--controller", "sliding", "--duration", "0.2",
                      "--settle-time", "0", "--out", str(out)]) == 0
-    # the earlier run's files are gone: the folder is this run's output
-    assert {p.name for p in out.iterdir()} == {"sliding.png", "sliding.json",
-                                               report.OUTPUT_MARKER}
+    # another scenario's run adds its files: the earlier run's (another name's) stay
+    assert {p.name for p in out.iterdir()} == {"pd.png", "pd.json", "sliding.png",
+                                               "sliding.json", report.OUTPUT_MARKER}
+    assert cli.main(SIM + ["--out", str(out)]) == 0  # a rerun replaces its own files only
+    assert {p.name for p in out.iterdir()} == {"pd.png", "pd.json", "sliding.png",
+                                               "sliding.json", report.OUTPUT_MARKER}
     assert leftovers(tmp_path) == []
 
 
