@@ -743,7 +743,7 @@ class DnnIdentifier:
     @property
     def config(self) -> IdentifierConfig:
         """
-        A copy of the configuration the identifier was built with: changing it changes nothing.
+        A read-only copy of the configuration the identifier was built with (a write raises AttributeError: build a new one from copy.copy(identifier.config)).
         """
     @property
     def dead_zone_threshold(self) -> float:
@@ -1470,7 +1470,7 @@ class PDController(Controller):
     @property
     def config(self) -> PDConfig:
         """
-        A copy of the configuration the controller was built with: changing it changes nothing.
+        A read-only copy of the configuration the controller was built with (a write raises AttributeError: build a new controller from copy.copy(controller.config)).
         """
 class HybridController(Controller):
     """
@@ -1490,7 +1490,7 @@ class HybridController(Controller):
     @property
     def config(self) -> HybridConfig:
         """
-        A copy of the configuration the controller was built with: changing it changes nothing.
+        A read-only copy of the configuration the controller was built with (a write raises AttributeError: build a new controller from copy.copy(controller.config)).
         """
     @property
     def identifier(self) -> DnnIdentifier:
@@ -1864,7 +1864,7 @@ class PDGravityController(Controller):
     @property
     def config(self) -> PDGravityConfig:
         """
-        A copy of the configuration the controller was built with: changing it changes nothing.
+        A read-only copy of the configuration the controller was built with (a write raises AttributeError: build a new controller from copy.copy(controller.config)).
         """
     @property
     def model(self) -> typing.Any:
@@ -1888,7 +1888,7 @@ class ComputedTorqueController(Controller):
     @property
     def config(self) -> ComputedTorqueConfig:
         """
-        A copy of the configuration the controller was built with: changing it changes nothing.
+        A read-only copy of the configuration the controller was built with (a write raises AttributeError: build a new controller from copy.copy(controller.config)).
         """
     @property
     def model(self) -> typing.Any:
@@ -1912,7 +1912,7 @@ class SlotineLiController(Controller):
     @property
     def config(self) -> SlotineLiConfig:
         """
-        A copy of the configuration the controller was built with: changing it changes nothing.
+        A read-only copy of the configuration the controller was built with (a write raises AttributeError: build a new controller from copy.copy(controller.config)).
         """
     @property
     def model(self) -> typing.Any:
@@ -2306,7 +2306,7 @@ class TwoLinkArm(Plant):
     @property
     def params(self) -> ArmParams:
         """
-        A copy of the parameters the arm was built with: changing it changes nothing.
+        A read-only copy of the parameters the arm was built with (a write raises AttributeError: build a new arm from copy.copy(arm.params)).
         """
 def cancel_runs() -> None:
     """

@@ -167,7 +167,7 @@ class RobotArm(neurocore._core.Plant):
     @property
     def config(self) -> RobotArmConfig:
         """
-        A copy of the RobotArmConfig in use (nu and kappa of n_joints values): changing it changes nothing.
+        A read-only copy of the RobotArmConfig in use (nu and kappa of n_joints values; a write raises AttributeError: build a new arm from copy.copy(arm.config)).
         """
     @property
     def effort_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
