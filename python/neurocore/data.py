@@ -2,7 +2,8 @@
 
 The file is a NumPy ``.npz`` archive without pickles (loading runs no code): every array of the
 result, the scalars its metrics need (``ticks``, ``diverged``, ``torque_variation``,
-``sign_changes``, ``flag_ticks`` as JSON text, ``wall_seconds``), the scenario that produced it
+``sign_changes``, ``flag_ticks`` and ``plant_warnings`` as JSON text, ``wall_seconds``), the
+scenario that produced it
 as TOML text (:mod:`neurocore.scenario_toml`) and a format version.
 """
 
@@ -221,6 +222,16 @@ def _text(f, name: str, path) -> str:
     return str(value)
 
 
+def _json(f, name: str, path):
+    """A member holding JSON text, parsed; ValueError naming it for anything else (deep nesting
+    included, which the parser meets as RecursionError)."""
+    text = _text(f, name, path)
+    try:
+        return json.loads(text)
+    except (ValueError, RecursionError) as err:
+        raise ValueError(f"{path}: {name} is unreadable JSON ({type(err).__name__})") from None
+
+
 def _scalar(f, name: str, path, kinds: str):
     return _member(f, name, path, kinds, ())[()]
 
@@ -254,7 +265,7 @@ def _read(f, path):
             raise ValueError(f"{path}: {name} holds NaN or inf (a run never logs them there)")
     if np.any(np.diff(arrays["t"]) <= 0):
         raise ValueError(f"{path}: t is not increasing")
-    flags = json.loads(_text(f, "flag_ticks", path))
+    flags = _json(f, "flag_ticks", path)
     if not isinstance(flags, dict) or not all(
             isinstance(v, int) and not isinstance(v, bool) and 0 <= v <= ticks
             for v in flags.values()):
@@ -268,6 +279,12 @@ def _read(f, path):
             raise ValueError(f"{path}: {name} = {value}, expected finite and >= 0")
     if np.any(sign_changes < 0) or np.any(sign_changes > ticks):
         raise ValueError(f"{path}: sign_changes must be counts in 0 ... {ticks}")
+    plant_warnings = ()  # a file written before results kept them has none
+    if "plant_warnings" in f.files:
+        warned = _json(f, "plant_warnings", path)
+        if not isinstance(warned, list) or not all(isinstance(w, str) for w in warned):
+            raise ValueError(f"{path}: plant_warnings must be a list of strings")
+        plant_warnings = tuple(warned)
     return SimResult(
         scenario=scenario,
         **arrays,
@@ -277,6 +294,7 @@ def _read(f, path):
         torque_variation=torque_variation,
         sign_changes=tuple(int(c) for c in sign_changes),
         wall_seconds=wall_seconds,
+        plant_warnings=plant_warnings,
     )
 
 
@@ -365,4 +383,5 @@ def _scalars(result) -> dict:
         "sign_changes": tuple(int(c) for c in result.sign_changes),
         "flag_ticks": json.dumps({str(k): int(v) for k, v in result.flag_ticks.items()}),
         "wall_seconds": float(result.wall_seconds),
+        "plant_warnings": json.dumps([str(w) for w in result.plant_warnings]),
     }

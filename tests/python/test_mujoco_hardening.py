@@ -165,3 +165,10 @@ def test_models_that_would_hang_or_lie_are_refused(extra, match):
            '<geom size="0.1" mass="1"/></body></worldbody></mujoco>')
     with pytest.raises(ValueError, match=match):
         ncm.MujocoArm.from_string(xml, timestep=0)
+
+
+def test_a_results_plant_warnings_survive_save_and_load(tmp_path):
+    with pytest.warns(RuntimeWarning, match="MuJoCo warned"):
+        result = nc.simulate(diverging_scenario(ncm.load("two_link")))
+    back = nc.load_result(result.save(tmp_path / "run.npz"))
+    assert back.plant_warnings == result.plant_warnings and "QACC" in back.plant_warnings[0]
