@@ -4,7 +4,12 @@ URDF robots), simulated in C++.
 The maths runs in the C++ core (``neurocore._core``); this package adds scenarios, results as
 NumPy arrays, plotting and a command line. One family of classes serves every joint count: a
 config takes it first (``HybridConfig(n_joints=6, k=20.0)``; the paper's 2 by default), and
-two joints run the fixed-size C++ core underneath (robots from URDF files: neurocore.robots).
+two joints run the fixed-size C++ core underneath.
+
+The optional plants load on first use, so ``import neurocore`` loads neither Pinocchio nor
+MuJoCo: ``nc.robots`` and ``nc.RobotArm`` (URDF robots through Pinocchio, the ``robots``
+extra), ``nc.mujoco`` and ``nc.MujocoArm`` (MJCF/URDF robots through MuJoCo, the ``mujoco``
+extra); without its extra, the first use raises an ImportError naming the ``pip install``.
 """
 
 from neurocore._core import (
@@ -65,19 +70,37 @@ from neurocore.status import Status, status_counts, status_names
 from neurocore.sweeps import SweepError, SweepItem, SweepResult, scenario_grid, sweep
 from neurocore.uncertainty import perturbed_arm
 
-_ROBOT_NAMES = ("RobotArm", "RobotArmConfig")
+#: the optional parts, loaded on first use (PEP 562): ``nc.robots`` and ``nc.mujoco`` are the
+#: modules neurocore.robots and neurocore.mujoco (light: neither loads Pinocchio or MuJoCo), and
+#: the classes below come from their extension modules, which link Pinocchio and MuJoCo; a
+#: missing extra raises the module's ImportError naming the exact ``pip install``
+_LAZY_MODULES = ("robots", "mujoco")
+_LAZY_CLASSES = {
+    "RobotArm": "robots",
+    "RobotArmConfig": "robots",
+    "MujocoArm": "mujoco",
+    "MujocoArmConfig": "mujoco",
+    "MujocoIntegrator": "mujoco",
+}
 
 
 def __getattr__(name):
-    # URDF robots (Pinocchio) are optional and load on first use: neurocore/robots.py
-    if name in _ROBOT_NAMES or name == "robots":
+    if name in _LAZY_MODULES or name in _LAZY_CLASSES:
         import importlib
 
-        robots = importlib.import_module("neurocore.robots")
-        return robots if name == "robots" else getattr(robots, name)
+        module = importlib.import_module(f"neurocore.{_LAZY_CLASSES.get(name, name)}")
+        return module if name in _LAZY_MODULES else getattr(module, name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
+def __dir__():
+    # completion lists the lazy names too, before their first use
+    return sorted(set(globals()) | set(_LAZY_MODULES) | set(_LAZY_CLASSES))
+
+
+# __all__ (what ``from neurocore import *`` binds) leaves out the lazy classes, which a star
+# import would load (and which need their extras), and ``mujoco``, which would shadow MuJoCo's
+# own ``mujoco`` package in the importer's namespace; ``robots`` is only a light module
 __all__ = [
     "ArmParams",
     "ArmState",
@@ -109,6 +132,7 @@ __all__ = [
     "ReferenceSample",
     "riccati_residual",
     "RobotDesign",
+    "robots",
     "SafetyConfig",
     "SampledReference",
     "Scenario",

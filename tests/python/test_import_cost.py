@@ -8,7 +8,9 @@ import sys
 import pytest
 
 HEAVY = ("matplotlib", "pandas", "tqdm", "scipy", "dask", "distributed", "xarray",
-         "neurocore.studies", "neurocore.plotting")
+         "neurocore.studies", "neurocore.plotting",
+         # the optional plants: their extension modules link Pinocchio and MuJoCo
+         "neurocore._robot", "neurocore._mujoco", "pinocchio", "mujoco")
 
 
 def loaded_after(code: str):
@@ -25,6 +27,16 @@ def heavy_in(modules):
 def test_import_neurocore_loads_no_heavy_module():
     modules = loaded_after("import neurocore")
     assert "neurocore._core" in modules
+    assert heavy_in(modules) == []
+
+
+def test_listing_the_lazy_names_loads_no_plant():
+    # dir(nc) lists RobotArm and MujocoArm, and nc.robots / nc.mujoco are the light modules:
+    # none of that loads Pinocchio or MuJoCo, only the first use of a class does
+    modules = loaded_after("import neurocore as nc\n"
+                           "assert {'MujocoArm', 'RobotArm', 'mujoco', 'robots'} <= set(dir(nc))\n"
+                           "nc.robots, nc.mujoco")
+    assert {"neurocore.robots", "neurocore.mujoco"} <= modules
     assert heavy_in(modules) == []
 
 
