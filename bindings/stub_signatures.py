@@ -76,13 +76,16 @@ def main(*paths: str) -> None:
 
 #: the stub files of the package, relative to python/: what `make stubs` writes and the tests
 #: compare (tests/python/test_stubs.py)
-STUB_FILES = ("neurocore/_core.pyi", "neurocore/_robot.pyi")
+STUB_FILES = ("neurocore/_core.pyi", "neurocore/_robot.pyi", "neurocore/_mujoco.pyi")
+
+#: the optional extension modules (RobotArm, MujocoArm) and their stub files
+OPTIONAL_MODULES = (("neurocore._robot", STUB_FILES[1]), ("neurocore._mujoco", STUB_FILES[2]))
 
 
 def generate(out: Path) -> list:
     """Runs pybind11-stubgen on the installed extension modules into ``out`` and gives the
     keyword constructors their signatures; returns the stub files written (relative to out;
-    _robot's only when neurocore was built with it)."""
+    _robot's and _mujoco's only when neurocore was built with them and they load here)."""
     import importlib
     import subprocess
 
@@ -93,12 +96,14 @@ def generate(out: Path) -> list:
     stubgen("neurocore._core")
     main(str(out / STUB_FILES[0]))
     written = [STUB_FILES[0]]
-    try:
-        importlib.import_module("neurocore._robot")
-    except ImportError:
-        return written
-    stubgen("neurocore._robot")
-    return written + [STUB_FILES[1]]
+    for module, stub in OPTIONAL_MODULES:
+        try:
+            importlib.import_module(module)
+        except ImportError:
+            continue
+        stubgen(module)
+        written.append(stub)
+    return written
 
 
 if __name__ == "__main__":

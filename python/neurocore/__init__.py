@@ -61,6 +61,8 @@ from neurocore._core import (
     solve_riccati,
 )
 
+from typing import TYPE_CHECKING
+
 from neurocore.data import load_result
 from neurocore.replicates import replicate_seeds, replicates
 from neurocore.robot_design import RobotDesign, design
@@ -69,6 +71,15 @@ from neurocore.scenario import Scenario
 from neurocore.status import Status, status_counts, status_names
 from neurocore.sweeps import SweepError, SweepItem, SweepResult, scenario_grid, sweep
 from neurocore.uncertainty import perturbed_arm
+
+if TYPE_CHECKING:  # what type checkers see (the stubs' classes); at run time: __getattr__
+    from neurocore import mujoco as mujoco
+    from neurocore import robots as robots
+    from neurocore._mujoco import MujocoArm as MujocoArm
+    from neurocore._mujoco import MujocoArmConfig as MujocoArmConfig
+    from neurocore._mujoco import MujocoIntegrator as MujocoIntegrator
+    from neurocore._robot import RobotArm as RobotArm
+    from neurocore._robot import RobotArmConfig as RobotArmConfig
 
 #: the optional parts, loaded on first use (PEP 562): ``nc.robots`` and ``nc.mujoco`` are the
 #: modules neurocore.robots and neurocore.mujoco (light: neither loads Pinocchio or MuJoCo), and

@@ -25,6 +25,12 @@ from __future__ import annotations
 import importlib
 import importlib.metadata
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # what type checkers see; at run time they load on first use (__getattr__)
+    from neurocore._mujoco import MujocoArm as MujocoArm
+    from neurocore._mujoco import MujocoArmConfig as MujocoArmConfig
+    from neurocore._mujoco import MujocoIntegrator as MujocoIntegrator
 
 __all__ = [
     "MujocoSupportUnavailable",
@@ -90,7 +96,7 @@ def contact_scene(table_height: float = -1.2) -> str:
     return xml[:at] + table + xml[at:]
 
 
-def load(name: str, *, config=None, **fields):
+def load(name: str, *, config=None, **fields) -> MujocoArm:
     """A ``MujocoArm`` of a named robot: ``"two_link"`` (the paper's arm, MJCF shipped with
     neurocore), or ``"ur5"`` / ``"panda"`` (example-robot-data's URDFs, as
     ``neurocore.robots.load`` uses them; the Panda's fingers locked). Keywords are

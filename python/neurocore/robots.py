@@ -19,6 +19,12 @@ from __future__ import annotations
 import importlib
 import importlib.metadata
 from pathlib import Path
+from typing import TYPE_CHECKING, Literal, overload
+
+if TYPE_CHECKING:  # what type checkers see; at run time they load on first use (__getattr__)
+    from neurocore._mujoco import MujocoArm
+    from neurocore._robot import RobotArm as RobotArm
+    from neurocore._robot import RobotArmConfig as RobotArmConfig
 
 __all__ = [
     "ROBOTS",
@@ -118,6 +124,16 @@ def urdf_path(name: str) -> Path:
             "(pip install --force-reinstall example-robot-data)"
         )
     return path
+
+
+@overload
+def load(name: str, *, friction=None, payload=None, locked_joints=None, config=None,
+         engine: Literal["pinocchio"] = "pinocchio", **engine_options) -> RobotArm: ...
+
+
+@overload
+def load(name: str, *, friction=None, payload=None, locked_joints=None, config=None,
+         engine: Literal["mujoco"], **engine_options) -> MujocoArm: ...
 
 
 def load(name: str, *, friction=None, payload=None, locked_joints=None, config=None,

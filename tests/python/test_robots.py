@@ -351,10 +351,25 @@ def test_type_stubs_cover_the_robot_extension():
 
 
 def test_robot_module_is_optional_in_the_source_tree():
-    # nothing of the package imports neurocore._robot at module level
+    # nothing of the package imports neurocore._robot or Pinocchio by an import statement,
+    # anywhere (they load through robots._extension), except for type checkers under
+    # `if TYPE_CHECKING:`, which never runs
+    import ast
+
+    def imported(node):
+        if isinstance(node, ast.If) and getattr(node.test, "id", None) == "TYPE_CHECKING":
+            return
+        if isinstance(node, ast.Import):
+            yield from (alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.level == 0:
+            yield node.module or ""
+        for child in ast.iter_child_nodes(node):
+            yield from imported(child)
+
     for path in (ROOT / "python" / "neurocore").glob("*.py"):
-        text = path.read_text()
-        assert "from neurocore._robot import" not in text and "import pinocchio" not in text, path
+        names = set(imported(ast.parse(path.read_text())))
+        assert "neurocore._robot" not in names, path
+        assert not [n for n in names if n.split(".")[0] == "pinocchio"], path
     assert importlib.util.find_spec("neurocore.robots") is not None
 
 
