@@ -15,9 +15,10 @@ OUT    ?= out
 # RobotArm (URDF robots through Pinocchio), optional: the build enables it when it finds these.
 # pin (Pinocchio's Python bindings) only cross-checks RobotArm in the tests.
 ROBOT_PACKAGES ?= "libpinocchio>=4.1,<5" cmeel-urdfdom-headers "example-robot-data>=4" pin
-# MujocoArm (MJCF/URDF robots through MuJoCo), optional: PyPI's mujoco ships the C library and
-# headers the build links (the `mujoco` extra of pyproject.toml).
-MUJOCO_PACKAGES ?= "mujoco>=4.2,<4.3"
+# MujocoArm (MJCF/URDF robots through MuJoCo), optional: PyPI's mujoco-core ships the C library
+# and headers the build links (the `mujoco` extra of pyproject.toml; not `mujoco`, which adds
+# the viewer's packages).
+MUJOCO_PACKAGES ?= "mujoco-core>=4.2,<4.3"
 
 .PHONY: demo test lint format test-cpp test-python test-fuzz test-sanitize docs bench benchmark \
   instructions soak \

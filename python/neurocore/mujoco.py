@@ -1,10 +1,10 @@
 """Robots simulated by MuJoCo: an optional part of neurocore.
 
 ``neurocore.mujoco.MujocoArm`` (with ``MujocoArmConfig`` and ``MujocoIntegrator``; its state is
-``neurocore.ArmState``) lives in the extension module ``neurocore._mujoco``, built only when the
-build finds MuJoCo (every pip build does: PyPI's ``mujoco`` ships its C library and headers) and
-linked to that library; nothing here imports it before first use, so ``import neurocore``
-works without it.
+``neurocore.ArmState``; also ``neurocore.MujocoArm``) lives in the extension module
+``neurocore._mujoco``, built only when the build finds MuJoCo (every pip build does: PyPI's
+``mujoco-core`` ships its C library and headers) and linked to that library; nothing here
+imports it before first use, so ``import neurocore`` works without it.
 
 A ``MujocoArm`` is a ``neurocore.Plant``: ``neurocore._core.simulate`` (and a Scenario)
 drives it like a ``RobotArm``. It is built from an MJCF or URDF model
@@ -17,7 +17,9 @@ limits and contact act as MuJoCo computes them; mesh geoms are dropped (the dyna
 inertias only).
 
 Install, from a clone: ``pip install ".[mujoco]"`` (every pip build compiles MujocoArm;
-the extra installs the MuJoCo library it runs against).
+the extra installs the MuJoCo library it runs against, mujoco-core), or
+``pip install ".[robots,mujoco]"`` for the UR5 and Panda (their URDFs come with the robots
+extra).
 """
 
 from __future__ import annotations

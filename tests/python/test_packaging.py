@@ -135,7 +135,10 @@ def test_every_pip_build_has_mujocoarm_against_the_mujoco_the_extra_installs():
     project = tomllib.loads((ROOT / "pyproject.toml").read_text())
     requires = project["build-system"]["requires"]
     runtime = project["project"]["optional-dependencies"]["mujoco"]
-    built = [r[len("mujoco-core"):] for r in requires if r.startswith("mujoco-core")]
-    assert built and [r[len("mujoco"):] for r in runtime if r.startswith("mujoco")] == built
+    built = [r for r in requires if r.startswith("mujoco-core")]
+    assert len(built) == 1 and runtime == built, (requires, runtime)
+    # not PyPI's `mujoco`, which adds MuJoCo's viewer (mujoco-studio, websockets, glfw,
+    # pyopengl) to mujoco-core's library: the plant runs on the library alone
+    assert not [r for r in runtime if r.split(">")[0].split("=")[0].strip() == "mujoco"]
     defines = project["tool"]["scikit-build"]["cmake"]["define"]
     assert defines["NEUROCORE_WITH_MUJOCO"] == "ON"
