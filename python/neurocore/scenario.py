@@ -7,7 +7,7 @@ import dataclasses
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Literal, Optional, Sequence, Union
+from typing import Any, Literal, Optional, Sequence, Union
 
 import numpy as np
 
@@ -84,6 +84,18 @@ def _design_for(design, arm, n: int, overrides: dict, start_needed: bool):
     if "controller" in overrides and "reference" in overrides and not start_needed:
         return None
     return robot_design.scenario_design(arm, dt=overrides.get("dt", _core.SimConfig(n).dt))
+
+
+class _PaperArm:
+    """Scenario.paper's default ``arm``: the Scenario field's own default (the paper's arm,
+    a fresh ``ArmParams()``); a sentinel, so that an explicit ``arm=None`` is refused by the
+    Scenario as before rather than taken for the default."""
+
+    def __repr__(self) -> str:
+        return "ArmParams()"
+
+
+_PAPER_ARM: Any = _PaperArm()
 
 
 @dataclass(repr=False)
@@ -216,6 +228,7 @@ class Scenario:
         kind: ControllerName = "hybrid",
         /,
         *,
+        arm: Union[_core.ArmParams, _core.Plant] = _PAPER_ARM,
         duration: Optional[float] = None,
         log_every: int = 10,
         q0: Optional[Sequence[float]] = None,
@@ -252,8 +265,11 @@ class Scenario:
         tenth tick (1 ms), which its figures need no more than. Other keywords replace
         Scenario fields.
 
-        ``arm=`` a :class:`neurocore.RobotArm` of n joints gives the same setup for that robot,
-        with the paper's defaults sized n, and:
+        ``arm`` is the plant: the paper's two-link arm by default (``ArmParams()``; an
+        ``ArmParams`` of other values runs the paper's setup on that arm). ``arm=`` a
+        :class:`neurocore.RobotArm` or :class:`neurocore.MujocoArm` (or any
+        :class:`neurocore.Plant`) of n joints gives the same setup for that robot, with the
+        paper's defaults sized n, and:
 
         - the controller's ``safety.torque_limit`` is the robot's ``effort_limits`` (the URDF's
           ``<limit effort>``; joints without a finite positive one stay unlimited);
@@ -301,6 +317,8 @@ class Scenario:
             raise TypeError(
                 f"Scenario.paper() got unexpected keyword(s): {', '.join(sorted(unknown))}"
             )
+        if arm is not _PAPER_ARM:  # given: a Scenario field like the other overrides
+            overrides["arm"] = arm
         arm = overrides.get("arm")
         n = getattr(arm, "n_joints", 2)  # no arm, ArmParams: the paper's two joints
         rule = _design_for(design, arm, n, overrides, q0 is None or qd0 is None)

@@ -198,3 +198,36 @@ def test_the_tracked_benchmark_summary_is_a_study_output():
             in arms]
     assert len(rows) == len(arms) * (len(benchmark.CONDITIONS) + len(benchmark.TORQUE_USE))
     assert text.count("With an exact model") == len(arms)
+
+
+def test_every_python_fence_is_one_the_snippet_tests_run():
+    # a ```py (or python3, pycon) fence would escape test_snippet_runs_and_prints_what_it_says
+    for page in PAGES:
+        fences = re.findall(r"^```(\w+)\s*$", page.read_text(), re.M)
+        assert not [f for f in fences if f.lower().startswith("py") and f != "python"], page
+
+
+#: pages whose snippets still use the private neurocore._core (not this page's change)
+PRIVATE_CORE_LEFT = {"docs/baselines.md"}
+
+
+def test_snippets_use_the_public_api_not_the_private_core():
+    for page in PAGES:
+        name = str(page.relative_to(ROOT))
+        for block in re.findall(r"```python\n(.*?)```", page.read_text(), re.S):
+            if name not in PRIVATE_CORE_LEFT:
+                assert "_core" not in block, name
+
+
+def test_the_mujoco_page_installs_what_its_snippets_need():
+    # its snippets load the UR5, whose URDF comes with the robots extra
+    page = (DOCS / "mujoco.md").read_text()
+    python = "".join(re.findall(r"```python\n(.*?)```", page, re.S))
+    assert 'robots.load("ur5", engine="mujoco")' in python
+    install = re.findall(r"```sh\n(.*?)```", page, re.S)[0].splitlines()[0]
+    assert install.startswith('pip install ".[robots,mujoco]"'), install
+    # the tick-by-tick section is a whole snippet: MuJoCo's loop and nc.simulate compared
+    loop = page.split("## Your own MuJoCo loop", 1)[1].split("\n## ", 1)[0]
+    (block,) = re.findall(r"```python\n(.*?)```", loop, re.S)
+    assert "import mujoco" in block and "mujoco.mj_step(model, data)" in block
+    assert "nc.simulate(scenario)" in block and "# 0 rad" in block

@@ -361,3 +361,21 @@ def scenario_module_kinds():
     from neurocore import scenario as scenario_module
 
     return scenario_module.PAPER_CONTROLLERS
+
+
+def test_paper_takes_arm_as_an_explicit_keyword():
+    # arm= was hidden in **overrides: help() and type checkers now see it, and it behaves as
+    # before (the paper's arm when left out, an explicit None refused by the Scenario)
+    import inspect
+
+    param = inspect.signature(nc.Scenario.paper).parameters["arm"]
+    assert param.kind is inspect.Parameter.KEYWORD_ONLY and repr(param.default) == "ArmParams()"
+    assert "arm" in nc.Scenario.paper.__doc__ and "MujocoArm" in nc.Scenario.paper.__doc__
+    assert nc.Scenario.paper("pd").arm == nc.ArmParams()
+    heavy = nc.ArmParams(m2=3.0)
+    scenario = nc.Scenario.paper("pd", arm=heavy)
+    assert scenario.arm == heavy and scenario.arm is not heavy and scenario.arm.m2 == 3.0
+    assert scenario == nc.Scenario.paper("pd", **{"arm": heavy})
+    with pytest.raises(TypeError, match="Scenario.arm must be an ArmParams or a RobotArm, got "
+                                        "NoneType"):
+        nc.Scenario.paper("pd", arm=None)
