@@ -77,11 +77,16 @@ def test_readme_is_a_short_product_page_whose_links_exist():
         assert phrase not in text.lower(), phrase
 
 
-def test_the_figure_the_readme_shows_is_one_make_demo_writes():
+def test_the_figure_the_readme_names_is_one_make_demo_writes_and_no_image_is_broken():
+    # out/ is not in the repository: the README names the figure and where it is written,
+    # and shows no image from there (it would be broken until make demo had run)
     from neurocore import reproduce_figures
 
-    figure = re.search(r"!\[[^\]]*\]\(out/([^)]+)\)", README.read_text()).group(1)
+    text = README.read_text()
+    assert not re.findall(r"!\[[^\]]*\]\(out/", text)
+    figure = re.search(r"`out/(fig6_[^`]+)`", text).group(1)
     assert f'"{figure}"' in Path(reproduce_figures.__file__).read_text()
+    assert "[gallery](docs/gallery.md)" in text
 
 
 def _tables(text: str):
@@ -174,15 +179,23 @@ def test_the_docs_claims_table_is_what_reproduce_measures():
 BENCHMARK = DOCS / "benchmark" / "summary.md"
 
 
-def test_the_readme_benchmark_block_is_the_benchmark_summary():
+def test_the_readme_benchmark_block_is_the_headline_of_the_benchmark_summary():
     # `neurocore study benchmark` writes benchmark_summary.md; docs/benchmark/summary.md is its
-    # tracked copy, and the README shows it whole between the markers
+    # tracked copy, and the README shows its generated headline between the markers
     from neurocore.studies import benchmark
 
     readme = README.read_text()
     shown = readme.split(benchmark.README_START, 1)[1].split("\n", 1)[1]
     shown = shown.split(benchmark.README_END, 1)[0]
-    assert shown == BENCHMARK.read_text()
+    assert shown == benchmark.readme_headline(BENCHMARK.read_text())
+    assert "(docs/benchmark/summary.md)" in shown and len(shown.splitlines()) <= 6
+    summary = BENCHMARK.read_text()
+    rows = _tables(summary)[0][2:]
+    wins = re.search(r"of (\d+) arm and condition rows: (.*)", shown)
+    assert int(wins.group(1)) == len(rows)
+    # the counts of the headline add up to the rows (each row has one bold cell)
+    assert sum(int(n) for n in re.findall(r" in (\d+)", wins.group(2))) == len(rows) == \
+        sum(row.count("**") // 2 for row in rows)
 
 
 def test_the_tracked_benchmark_summary_is_a_study_output():
@@ -231,3 +244,55 @@ def test_the_mujoco_page_installs_what_its_snippets_need():
     (block,) = re.findall(r"```python\n(.*?)```", loop, re.S)
     assert "import mujoco" in block and "mujoco.mj_step(model, data)" in block
     assert "nc.simulate(scenario)" in block and "# 0 rad" in block
+
+
+def test_readme_is_ordered_as_a_product_page():
+    text = README.read_text()
+    order = ["## Installing", "## Quick start: the paper's experiment (`pip install .`)",
+             '## Quick start: a UR5 from its URDF (`pip install ".[robots]"`)',
+             '## Quick start: a robot simulated by MuJoCo (`pip install ".[mujoco]"`)',
+             "## The command line", "## Does it beat what engineers use?", "## Citing"]
+    places = [text.index(heading) for heading in order]
+    assert places == sorted(places)
+    install = text.split("## Installing", 1)[1].split("\n## ", 1)[0]
+    assert "python3 -m venv" in install and "externally-managed-environment" in install
+    assert "pip install -v" in install and "10 minutes on a 2-core machine" in install
+    cli = text.split("## The command line", 1)[1].split("\n## ", 1)[0]
+    assert "neurocore reproduce" in cli and "neurocore simulate" in cli
+    assert "examples/python/" in cli
+
+
+def test_the_readme_test_extra_line_lists_the_test_extra():
+    try:
+        import tomllib
+    except ModuleNotFoundError:  # Python < 3.11
+        import tomli as tomllib
+
+    extra = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"][
+        "optional-dependencies"]["test"]
+    line = next(x for x in README.read_text().splitlines() if 'pip install ".[test]"' in x)
+    names = [re.split(r"[<>=\[]", r)[0] for r in extra]
+    shown = {"scipy": "SciPy", "hypothesis": "Hypothesis"}
+    for name in names:
+        assert shown.get(name, name) in line, (name, line)
+
+
+def test_the_citation_file_is_cff_1_2_and_cites_the_paper_by_title_only():
+    yaml = pytest.importorskip("yaml")
+    data = yaml.safe_load((ROOT / "CITATION.cff").read_text())
+    assert data["cff-version"] == "1.2.0" and data["type"] == "software"
+    assert data["authors"] == [{"name": "the neurocore developers"}]
+    assert {"message", "title", "authors"} <= set(data)
+    # nothing invented: no URL, DOI or repository, and the version is the package's
+    assert not {"url", "doi", "repository", "repository-code", "identifiers"} & set(data)
+    try:
+        import tomllib
+    except ModuleNotFoundError:  # Python < 3.11
+        import tomli as tomllib
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    assert data["version"] == project["version"] and data["license"] == project["license"]
+    title = "Neural Adaptive Control of Two-Link Manipulator with Sliding Mode Compensation"
+    assert title in " ".join(data["message"].split())
+    citing = README.read_text().split("## Citing", 1)[1]
+    assert title in " ".join(citing.split()) and "cannot be confirmed" in citing
+    assert "[CITATION.cff](CITATION.cff)" in citing

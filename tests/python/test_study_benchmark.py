@@ -348,12 +348,21 @@ def test_a_failed_run_is_a_row_of_nan_ranked_worst():
 def test_publish_copies_the_summary_and_refuses_a_readme_without_the_block(tmp_path):
     out = tmp_path / "out"
     out.mkdir()
-    (out / "benchmark_summary.md").write_text("- machine: x\n")
+    summary = ("- machine: x\n- load average: 1\n- time: 2 s\n\nRMS:\n\n"
+               "| arm | condition | PD | hybrid |\n|:--|:--|:--|:--|\n"
+               "| a | exact | **1** | 2 |\n| a | noise | 3 | **1** |\n| b | exact | 3 | **1** |\n\n"
+               "reading\n")
+    (out / "benchmark_summary.md").write_text(summary)
     docs, readme = tmp_path / "summary.md", tmp_path / "README.md"
     readme.write_text(f"a\n{bm.README_START} c -->\nold\n{bm.README_END}\nb\n")
     bm.publish(out, docs=docs, readme=readme)
-    assert docs.read_text() == "- machine: x\n"
-    assert readme.read_text() == f"a\n{bm.README_START} c -->\n- machine: x\n{bm.README_END}\nb\n"
+    assert docs.read_text() == summary  # docs: the whole summary; the README: its headline
+    headline = ("- machine: x\n- time: 2 s\n"
+                "- lowest RMS tracking error, of 3 arm and condition rows: hybrid in 2, PD in 1\n"
+                "\nThe whole table (every controller, arm and condition), the torque each uses "
+                "and the reading: [docs/benchmark/summary.md](docs/benchmark/summary.md).\n")
+    assert bm.readme_headline(summary) == headline
+    assert readme.read_text() == f"a\n{bm.README_START} c -->\n{headline}{bm.README_END}\nb\n"
     readme.write_text("no block\n")
     with pytest.raises(ValueError, match="has no <!-- benchmark:"):
         bm.publish(out, docs=docs, readme=readme)

@@ -756,10 +756,46 @@ def update_readme(summary: str, readme) -> bool:
     return True
 
 
+def readme_headline(summary: str, link: str = "docs/benchmark/summary.md") -> str:
+    """The README's benchmark block, a headline of ``summary`` (the text of
+    benchmark_summary.md): its machine and time lines, and how many of the arm and condition
+    rows of its RMS table each controller has the lowest error in (its bold cells), linking
+    the whole summary (table, torque use, reading) at ``link``."""
+    lines = summary.splitlines()
+    keep = [x for x in lines if x.startswith(("- machine:", "- time:"))]
+    table = next(t for t in _markdown_tables(lines))
+    header = [c.strip() for c in table[0].strip("|").split("|")]
+    wins: Dict[str, int] = {}
+    for row in table[2:]:
+        cells = [c.strip() for c in row.strip("|").split("|")]
+        for name, cell in zip(header[2:], cells[2:]):
+            if cell.startswith("**"):
+                wins[name] = wins.get(name, 0) + 1
+    ranked = sorted(wins.items(), key=lambda kv: (-kv[1], header.index(kv[0])))
+    best = ", ".join(f"{name} in {count}" for name, count in ranked)
+    return "\n".join(keep + [
+        f"- lowest RMS tracking error, of {len(table) - 2} arm and condition rows: {best}",
+        "",
+        f"The whole table (every controller, arm and condition), the torque each uses and the "
+        f"reading: [{link}]({link}).",
+        ""])
+
+
+def _markdown_tables(lines):
+    current: list = []
+    for line in lines + [""]:
+        if line.startswith("|"):
+            current.append(line)
+        elif current:
+            yield current
+            current = []
+
+
 def publish(out, docs="docs/benchmark/summary.md", readme="README.md") -> None:
-    """Copy the summary a run wrote in ``out`` to its tracked place (``docs``) and into the
-    README's benchmark block (``make benchmark`` calls this after the study)."""
+    """Copy the summary a run wrote in ``out`` to its tracked place (``docs``) and its
+    headline (:func:`readme_headline`) into the README's benchmark block (``make benchmark``
+    calls this after the study)."""
     summary = (Path(out) / "benchmark_summary.md").read_text()
     Path(docs).write_text(summary)
-    if not update_readme(summary, readme):
+    if not update_readme(readme_headline(summary), readme):
         raise ValueError(f"{readme} has no {README_START} ... {README_END} block")
