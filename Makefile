@@ -125,8 +125,8 @@ mutants: $(VENV)/.installed
 	$(VPY) tests/mutants.py --python $(abspath $(VPY))
 
 # Not part of `make test`: the benchmark study (every controller, three arms, five conditions;
-# several minutes on 2 cores), then its summary copied to docs/benchmark/summary.md and into
-# the README's block, which tests keep equal (commit both).
+# several minutes on 2 cores), then its summary copied to docs/benchmark/summary.md and its
+# headline into the README's block, which tests keep equal (commit both).
 benchmark: $(VENV)/.installed
 	$(VENV)/bin/neurocore study benchmark --out $(OUT)/studies/benchmark
 	$(VPY) -c 'import sys; from neurocore.studies import benchmark; benchmark.publish(sys.argv[1])' \
