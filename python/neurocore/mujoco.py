@@ -1,10 +1,10 @@
 """Robots simulated by MuJoCo: an optional part of neurocore.
 
 ``neurocore.mujoco.MujocoArm`` (with ``MujocoArmConfig`` and ``MujocoIntegrator``; its state is
-``neurocore.ArmState``) lives in the extension module ``neurocore._mujoco``, built only when the
-build finds MuJoCo (every pip build does: PyPI's ``mujoco`` ships its C library and headers) and
-linked to that library; nothing here imports it before first use, so ``import neurocore``
-works without it.
+``neurocore.ArmState``; also ``neurocore.MujocoArm``) lives in the extension module
+``neurocore._mujoco``, built only when the build finds MuJoCo (every pip build does: PyPI's
+``mujoco-core`` ships its C library and headers) and linked to that library; nothing here
+imports it before first use, so ``import neurocore`` works without it.
 
 A ``MujocoArm`` is a ``neurocore.Plant``: ``neurocore._core.simulate`` (and a Scenario)
 drives it like a ``RobotArm``. It is built from an MJCF or URDF model
@@ -17,7 +17,9 @@ limits and contact act as MuJoCo computes them; mesh geoms are dropped (the dyna
 inertias only).
 
 Install, from a clone: ``pip install ".[mujoco]"`` (every pip build compiles MujocoArm;
-the extra installs the MuJoCo library it runs against).
+the extra installs the MuJoCo library it runs against, mujoco-core), or
+``pip install ".[robots,mujoco]"`` for the UR5 and Panda (their URDFs come with the robots
+extra).
 """
 
 from __future__ import annotations
@@ -25,6 +27,12 @@ from __future__ import annotations
 import importlib
 import importlib.metadata
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # what type checkers see; at run time they load on first use (__getattr__)
+    from neurocore._mujoco import MujocoArm as MujocoArm
+    from neurocore._mujoco import MujocoArmConfig as MujocoArmConfig
+    from neurocore._mujoco import MujocoIntegrator as MujocoIntegrator
 
 __all__ = [
     "MujocoSupportUnavailable",
@@ -90,7 +98,7 @@ def contact_scene(table_height: float = -1.2) -> str:
     return xml[:at] + table + xml[at:]
 
 
-def load(name: str, *, config=None, **fields):
+def load(name: str, *, config=None, **fields) -> MujocoArm:
     """A ``MujocoArm`` of a named robot: ``"two_link"`` (the paper's arm, MJCF shipped with
     neurocore), or ``"ur5"`` / ``"panda"`` (example-robot-data's URDFs, as
     ``neurocore.robots.load`` uses them; the Panda's fingers locked). Keywords are
