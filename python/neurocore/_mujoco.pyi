@@ -196,7 +196,7 @@ class MujocoArm(neurocore._core.Plant):
     @property
     def config(self) -> MujocoArmConfig:
         """
-        A copy of the MujocoArmConfig the robot was built with: changing it changes nothing.
+        A read-only copy of the MujocoArmConfig the robot was built with (a write raises AttributeError: build a new arm from copy.copy(arm.config)).
         """
     @property
     def damping(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -236,7 +236,7 @@ class MujocoArm(neurocore._core.Plant):
     @property
     def warning_count(self) -> int:
         """
-        MuJoCo's warnings on this robot so far: the compiler's, and each instability mj_step found (a step that returned plant_fault).
+        MuJoCo's warnings on this robot so far: the compiler's, and each instability mj_step found (a step that returned plant_fault) [count].
         """
     @property
     def xml(self) -> str:

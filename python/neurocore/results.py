@@ -9,6 +9,7 @@ from typing import Dict, Optional, Tuple
 import numpy as np
 
 from neurocore import _core
+from neurocore.metrics import Metrics
 from neurocore.scenario import Scenario
 from neurocore.status import STATUS_FLAGS  # noqa: F401  (the flag names, in bit order)
 
@@ -114,7 +115,7 @@ class SimResult:
         """Δ = x̂ - q̄, (N, n)."""
         return self.xhat - self.qbar
 
-    def metrics(self, settle_time: Optional[float] = None) -> Dict[str, object]:
+    def metrics(self, settle_time: Optional[float] = None) -> Metrics:
         """Scalar summaries, defined in docs/theory.md section 8. With e = q - q* and
         Δ = x̂ - q̄ over the N logged samples with t >= settle_time (default: the scenario's):
 
@@ -183,7 +184,7 @@ class SimResult:
             "fault_ticks": {k: int(v) for k, v in self.flag_ticks.items()},
             "settle_time": float(settle),
         })
-        return out
+        return out  # type: ignore[return-value]  # its keys: tests/python/test_metrics_type.py
 
     def __repr__(self) -> str:
         # the arrays hold thousands of samples: a summary, not their contents
@@ -280,7 +281,38 @@ SimResult.scenario = property(  # type: ignore[assignment]
 
 
 def simulate(scenario: Scenario) -> SimResult:
-    """Run a scenario: the whole loop runs in C++ with the GIL released."""
+    """Run a scenario and return its result.
+
+    The whole loop runs in C++ with the GIL released (other Python threads run meanwhile;
+    Ctrl-C stops it within a few ticks): the controller, the plant and the reference are
+    built fresh from the scenario (:meth:`Scenario.build`), so a scenario can be run many
+    times and from several threads at once.
+
+    Parameters:
+        scenario: a :class:`neurocore.Scenario`, e.g. ``Scenario.paper("hybrid")`` (the paper's
+            run), ``Scenario.paper("pd", arm=robot)`` for a RobotArm or MujocoArm, or
+            ``Scenario.from_toml(path)``. Anything else is a TypeError.
+
+    Returns:
+        A :class:`neurocore.SimResult`: the logged arrays (``t``, ``q``, ``tau``, ``W``, ...,
+        one row every ``scenario.sim.log_every`` ticks), ``diverged``, the ticks per Status
+        flag, and :meth:`SimResult.metrics` over ``t >= scenario.settle_time``. A run that
+        diverges stops there and says so (``result.diverged``); it does not raise. MuJoCo's
+        warnings during the run are raised as a RuntimeWarning and kept in
+        ``result.plant_warnings``.
+
+    Raises:
+        TypeError: the argument is not a Scenario.
+        ValueError: the scenario cannot be run as it stands (e.g. a ``sim.dt`` its plant
+            cannot step).
+
+    Example::
+
+        import neurocore as nc
+
+        result = nc.simulate(nc.Scenario.paper("hybrid", duration=10.0))
+        print(result.metrics()["rms_tracking_error"])  # about 5e-3 rad, over t >= 5 s
+    """
     if not isinstance(scenario, Scenario):
         raise TypeError(f"simulate() takes a Scenario, got {type(scenario).__name__}")
     config, arm, controller, reference, observer = scenario.build()

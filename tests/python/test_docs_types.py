@@ -16,16 +16,9 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 PAGES = [ROOT / "README.md"] + sorted((ROOT / "docs").glob("*.md"))
 
-_METRICS = ("SimResult.metrics() is typed Dict[str, object] until results.py (not this "
-            "branch's) annotates it with neurocore.metrics.Metrics")
 #: snippet id -> why mypy refuses it today
 NOT_YET = {
-    "README.md[1]": _METRICS,
-    "docs/index.md[0]": _METRICS,
-    "docs/paper.md[0]": _METRICS,
-    "docs/python.md[0]": _METRICS,
-    "docs/robots.md[1]": _METRICS,
-    "docs/studies.md[0]": _METRICS + "; its sweep table's values are object too",
+    "docs/studies.md[0]": "its sweep table's values are typed object",
     "docs/python.md[1]": "status_counts() returns a _Flags the stubs do not give attributes",
     "docs/robots.md[2]": "Scenario.controller is a union of the config types: .k is HybridConfig's",
     "docs/baselines.md[0]": "the kind is a str variable, not the ControllerName literal, and "
