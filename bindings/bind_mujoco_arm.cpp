@@ -150,9 +150,10 @@ PYBIND11_MODULE(_mujoco, m) {
           },
           "A read-only copy of the MujocoArmConfig the robot was built with (a write raises "
           "AttributeError: build a new arm from copy.copy(arm.config)).")
-      .def_property_readonly("warning_count", &MujocoArm::warning_count,
-                             "MuJoCo's warnings on this robot so far: the compiler's, and each "
-                             "instability mj_step found (a step that returned plant_fault) [count].")
+      .def_property_readonly(
+          "warning_count", &MujocoArm::warning_count,
+          "MuJoCo's warnings on this robot so far: the compiler's, and each "
+          "instability mj_step found (a step that returned plant_fault) [count].")
       .def_property_readonly("last_warning", &MujocoArm::last_warning,
                              "The text of MuJoCo's last warning on this robot ('' if none).")
       .def("check_step", &MujocoArm::check_step, py::arg("dt"),

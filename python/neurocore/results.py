@@ -288,23 +288,18 @@ def simulate(scenario: Scenario) -> SimResult:
     built fresh from the scenario (:meth:`Scenario.build`), so a scenario can be run many
     times and from several threads at once.
 
-    Parameters:
-        scenario: a :class:`neurocore.Scenario`, e.g. ``Scenario.paper("hybrid")`` (the paper's
-            run), ``Scenario.paper("pd", arm=robot)`` for a RobotArm or MujocoArm, or
-            ``Scenario.from_toml(path)``. Anything else is a TypeError.
-
-    Returns:
-        A :class:`neurocore.SimResult`: the logged arrays (``t``, ``q``, ``tau``, ``W``, ...,
-        one row every ``scenario.sim.log_every`` ticks), ``diverged``, the ticks per Status
-        flag, and :meth:`SimResult.metrics` over ``t >= scenario.settle_time``. A run that
-        diverges stops there and says so (``result.diverged``); it does not raise. MuJoCo's
-        warnings during the run are raised as a RuntimeWarning and kept in
+    :param scenario: a :class:`neurocore.Scenario`, e.g. ``Scenario.paper("hybrid")`` (the
+        paper's run), ``Scenario.paper("pd", arm=robot)`` for a RobotArm or MujocoArm, or
+        ``Scenario.from_toml(path)``.
+    :returns: a :class:`neurocore.SimResult`: the logged arrays (``t``, ``q``, ``tau``, ``W``,
+        ..., one row every ``scenario.sim.log_every`` ticks), ``diverged``, the ticks per
+        Status flag, and :meth:`SimResult.metrics` over ``t >= scenario.settle_time``. A run
+        that diverges stops there and says so (``result.diverged``); it does not raise.
+        MuJoCo's warnings during the run are raised as a RuntimeWarning and kept in
         ``result.plant_warnings``.
-
-    Raises:
-        TypeError: the argument is not a Scenario.
-        ValueError: the scenario cannot be run as it stands (e.g. a ``sim.dt`` its plant
-            cannot step).
+    :raises TypeError: the argument is not a Scenario.
+    :raises ValueError: the scenario cannot be run as it stands (e.g. a ``sim.dt`` its plant
+        cannot step).
 
     Example::
 

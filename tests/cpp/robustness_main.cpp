@@ -370,8 +370,8 @@ Case<Dynamic> dynamic_case(Rng& rng, PlantKind kind) {
         MujocoIntegrator::implicitfast}[rng() % 4];
     config.joint_limits = chance(rng, 0.5);
     config.friction_loss = chance(rng, 0.5);
-    c.plant = std::make_unique<MujocoArm>(
-        MujocoArm::from_string(random_chain_urdf(rng, int(n)), config));
+    c.plant =
+        std::make_unique<MujocoArm>(MujocoArm::from_string(random_chain_urdf(rng, int(n)), config));
 #endif
   }
   if (kind == kRobot) {
@@ -397,7 +397,7 @@ Case<Dynamic> dynamic_case(Rng& rng, PlantKind kind) {
   c.reference = random_reference<Dynamic>(rng, n);
   c.dt = kDts[rng() % 4];
   c.ticks = c.plant_kind == kRobot || c.plant_kind == kMujoco ? 500 + int(rng() % 1001)
-                                                               : 1000 + int(rng() % 2001);
+                                                              : 1000 + int(rng() % 2001);
   c.p_fault = std::array<double, 4>{0.0, 1e-3, 1e-2, 0.1}[rng() % 4];
   c.method = chance(rng, 0.5) ? Integrator::rk4 : Integrator::semi_implicit_euler;
   c.x.q = uniform_n<Dynamic>(rng, n, -M_PI, M_PI);
