@@ -60,6 +60,16 @@ void RobotArmConfig::validate() const {
   check::enum_value("RobotArmConfig.friction_model", friction_model, {"sign", "smooth"});
   check::nonnegative("RobotArmConfig.payload_mass", payload_mass);
   check::finite("RobotArmConfig.payload_offset", payload_offset);
+  // finite is not enough: a payload 1e300 m out overflows its inertia m r² into inf, and the
+  // run diverged on its first tick without a word
+  if (payload_mass > RobotArm::kMaxPayloadMass)
+    check::fail("RobotArmConfig.payload_mass",
+                "at most " + check::format(RobotArm::kMaxPayloadMass) + " kg",
+                check::format(payload_mass));
+  if (payload_offset.norm() > RobotArm::kMaxPayloadOffset)
+    check::fail("RobotArmConfig.payload_offset",
+                "at most " + check::format(RobotArm::kMaxPayloadOffset) + " m from its frame",
+                check::format(Eigen::MatrixXd(payload_offset.transpose())));
   std::set<std::string> seen;
   for (const auto& name : locked_joints) {
     if (name.empty()) check::fail("RobotArmConfig.locked_joints", "joint names", "an empty name");

@@ -67,6 +67,10 @@ class RobotArm : public AccelerationPlantT<Dynamic> {
   // thousands of links would overflow the stack; no arm needs more than a few hundred.
   static constexpr std::int64_t kMaxUrdfBytes = std::int64_t{16} << 20;  // 16 MiB
   static constexpr std::int64_t kMaxUrdfLinks = 1000;
+  // A payload the arm holds: at most a thousand tonnes, at most a kilometre from its frame
+  // (beyond, m r² overflows long before any arm could hold it; RobotArmConfig::validate).
+  static constexpr double kMaxPayloadMass = 1e6;    // [kg]
+  static constexpr double kMaxPayloadOffset = 1e3;  // [m]
 
   RobotArm(const RobotArm& other);
   RobotArm(RobotArm&& other) noexcept;
