@@ -133,11 +133,15 @@ void bind_controllers(py::module_& m) {
             expect_size(q, c.joints(), "q");
             expect_size(qd, c.joints(), "qd");
             expect_sample(ref, c.joints());
-            if (auto* any = c.any()) return any->step(q, qd, ref, dt);
-            ReferenceSampleT<2> ref2;
-            copy(ref2, ref);
-            Output out(2);
-            copy(out, c.two()->step(q, qd, ref2, dt));
+            Output out(c.joints());
+            if (auto* any = c.any()) {
+              out = any->step(q, qd, ref, dt);
+            } else {
+              ReferenceSampleT<2> ref2;
+              copy(ref2, ref);
+              copy(out, c.two()->step(q, qd, ref2, dt));
+            }
+            c.raise_pending();
             return out;
           },
           py::arg("q"), py::arg("qd"), py::arg("ref"), py::arg("dt"),
@@ -164,6 +168,7 @@ void bind_controllers(py::module_& m) {
               c.two()->step_into(w.q, w.qd, w.ref, dt, w.out);
               copy(out, w.out);  // out is sized 2 already: no allocation
             }
+            c.raise_pending();
             return out.status;
           },
           py::arg("q"), py::arg("qd"), py::arg("ref"), py::arg("dt"), py::arg("out"),
@@ -183,8 +188,10 @@ void bind_controllers(py::module_& m) {
               throw py::type_error("tau must be a writeable contiguous float64 array, shape (" +
                                    std::to_string(n) + ",)");
             double* t = static_cast<double*>(tau.mutable_data());
-            if (auto* two = c.two()) return step_buffer_of<2>(*two, 2, inputs.data(), t);
-            return step_buffer_of<Dynamic>(*c.any(), n, inputs.data(), t);
+            const int status = c.two() ? step_buffer_of<2>(*c.two(), 2, inputs.data(), t)
+                                       : step_buffer_of<Dynamic>(*c.any(), n, inputs.data(), t);
+            c.raise_pending();
+            return status;
           },
           py::arg("inputs"), py::arg("tau"),
           "Fastest per-tick call: inputs (5n+1,) = [q (n values), qd, q*, q*', q*'', dt]; writes "

@@ -264,6 +264,7 @@ SimLog simulate_any(const SimConfigT<Dynamic>& config, const TwoLinkArm* arm,
     });
   }
   if (auto* python = dynamic_cast<PythonPlant*>(plant)) python->raise_error();
+  controller.raise_pending();  // a Python controller's law may have raised
   return log;
 }
 

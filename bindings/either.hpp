@@ -149,6 +149,9 @@ class AnyController {
   Eigen::Index joints() const noexcept { return two_ ? 2 : any_->joints(); }
   // the controller's own identifier, nullptr for a controller without one
   virtual const AnyIdentifier* identifier() const noexcept { return nullptr; }
+  // With the GIL, after a call that ticked the controller: raises what its law raised (a
+  // controller written in Python, bind_python_controller.cpp); the built-in ones raise nothing.
+  virtual void raise_pending() {}
 
  protected:
   ControllerT<2>* two_ = nullptr;

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'ArmState', 'ComputedTorqueConfig', 'ComputedTorqueController', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'IdentifierStructure', 'Integrator', 'ModelErrors', 'NominalModel', 'PDConfig', 'PDController', 'PDGravityConfig', 'PDGravityController', 'Plant', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'SlotineLiConfig', 'SlotineLiController', 'Status', 'SwitchingLaw', 'TwoJointNominalModel', 'TwoLinkArm', 'TwoLinkNominalModel', 'U1Regressor', 'cancel_runs', 'frequency_condition', 'is_fault', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
+__all__: list[str] = ['ArmParams', 'ArmState', 'ComputedTorqueConfig', 'ComputedTorqueController', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'IdentifierStructure', 'Integrator', 'ModelErrors', 'NominalModel', 'PDConfig', 'PDController', 'PDGravityConfig', 'PDGravityController', 'Plant', 'PythonController', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'SlotineLiConfig', 'SlotineLiController', 'Status', 'SwitchingLaw', 'TwoJointNominalModel', 'TwoLinkArm', 'TwoLinkNominalModel', 'U1Regressor', 'cancel_runs', 'frequency_condition', 'is_fault', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
 class ConfigError(ValueError):
     pass
 class Status:
@@ -1928,6 +1928,21 @@ class SlotineLiController(Controller):
     def theta_hat(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         theta_hat (p,), the adapted parameters (a copy).
+        """
+class PythonController(Controller):
+    """
+    A controller written in Python: tau = law(q, qd, ref, dt) every valid tick (q, qd (n,) arrays, ref a ReferenceSample, dt [s]; return n torques [N m]). Give law= a function, or subclass PythonController (call PythonController.__init__(self, n_joints, ...)) and define law(self, q, qd, ref, dt). simulate(), step(), step_into() and step_buffer() drive it like a built-in controller, through the same safety guard (SafetyConfig): its torque is limited, a non-finite one is replaced by the fault rule's (identifier_fault), bad measurements never reach it. An exception from law, or a result that is not n real numbers, stops calling it (the fault rule's torque until the run ends) and is raised again by the call that ran it. With the GIL, microseconds a tick: for trying a law, not for the real-time path.
+    """
+    def __init__(self, n_joints: typing.SupportsInt | typing.SupportsIndex = 2, *, safety: typing.Any = None, law: typing.Any = None) -> None:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
+    @property
+    def safety(self) -> SafetyConfig:
+        """
+        A read-only copy of the SafetyConfig the controller runs under.
         """
 class Disturbance:
     """

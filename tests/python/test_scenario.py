@@ -337,8 +337,11 @@ def test_registry_names_every_bound_controller():
     kind of Scenario.paper names one: found from the modules, not from a list kept here."""
     from neurocore import _core, registry
 
+    # PythonController runs a law of the user's, not a config: no registry entry (a Scenario
+    # cannot name one yet, issue 31)
     bound = {name for name, cls in vars(_core).items() if isinstance(cls, type)
-             and issubclass(cls, _core.Controller) and cls is not _core.Controller}
+             and issubclass(cls, _core.Controller)
+             and cls not in (_core.Controller, _core.PythonController)}
     assert bound == {t.controller for t in registry.CONTROLLER_TYPES.values()}
     # the model-based ones (built on a nominal model) are the view MODEL_BASED
     assert registry.MODEL_BASED == {k: t for k, t in registry.CONTROLLER_TYPES.items()

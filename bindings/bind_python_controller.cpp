@@ -1,0 +1,160 @@
+// A controller written in Python: neurocore.PythonController runs a law of the user's,
+// tau = law(q, qd, ref, dt), inside the C++ controller contract, so that every other part
+// (simulate, step, step_into, step_buffer) drives it like a built-in controller and its torque
+// goes through the same SafetyGuard: torque limits, a non-finite torque replaced (identifier_fault
+// on the tick, the fault rule's held or zero torque, the timeout's safe torque), bad inputs
+// refused before the law sees them (measurement_fault). For two joints it is the fixed-size
+// ControllerT<2>, which simulate's two-joint loop takes, else ControllerT<Dynamic>.
+//
+// The law is called with the GIL, once per valid tick: it costs microseconds and allocates (a
+// Python controller is for trying a law, not for the real-time path). What it raises, or a
+// result that is not n real numbers, ends its use: the tick's torque is the fault rule's, the
+// law is not called again, and the call that ran it (simulate, step, ...) raises the error.
+#include <limits>
+#include <memory>
+#include <string>
+#include <utility>
+
+#include "either.hpp"
+#include "fields.hpp"
+#include "in_use.hpp"
+#include "joints.hpp"
+#include "neurocore/controllers.hpp"
+
+namespace neurocore::bind {
+
+namespace {
+
+class AnyPythonController;
+
+template <int N>
+class PythonLawT final : public ControllerT<N> {
+ public:
+  using Vec = Vector<N>;
+  using Sample = ReferenceSampleT<N>;
+  using Output = ControlOutputT<N>;
+  // law: the function given (None: the owner's Python object's method `law`, a subclass's)
+  PythonLawT(const SafetyConfigT<N>& safety, const AnyPythonController* owner, py::object law)
+      : ControllerT<N>(ControllerT<N>::validated(safety)), owner_(owner), law_(std::move(law)) {}
+
+  // With the GIL, after a call that ran the law: raises what the law raised, once.
+  void raise_error() {
+    if (!error_) return;
+    const auto error = std::move(error_);
+    error->restore();
+    throw py::error_already_set();
+  }
+
+ protected:
+  void law_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
+                Output& out) noexcept override;
+
+ private:
+  const AnyPythonController* owner_;
+  py::object law_;
+  std::unique_ptr<py::error_already_set> error_;
+};
+
+// neurocore.PythonController: holds the fixed-size PythonLawT<2> for two joints, else the
+// Dynamic one.
+class AnyPythonController final : public AnyController {
+ public:
+  AnyPythonController(const SafetyConfigT<Dynamic>& safety, const py::object& law)
+      : safety_(safety) {
+    if (safety.joints() == 2) {
+      SafetyConfigT<2> fixed;
+      copy(fixed, safety);
+      own_two_ = std::make_unique<PythonLawT<2>>(fixed, this, law);
+      two_ = own_two_.get();
+    } else {
+      own_any_ = std::make_unique<PythonLawT<Dynamic>>(safety, this, law);
+      any_ = own_any_.get();
+    }
+  }
+  void raise_pending() override {
+    if (own_two_) own_two_->raise_error();
+    if (own_any_) own_any_->raise_error();
+  }
+  const SafetyConfigT<Dynamic>& safety() const noexcept { return safety_; }
+
+ private:
+  SafetyConfigT<Dynamic> safety_;
+  std::unique_ptr<PythonLawT<2>> own_two_;
+  std::unique_ptr<PythonLawT<Dynamic>> own_any_;
+};
+
+template <int N>
+void PythonLawT<N>::law_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
+                             Output& out) noexcept {
+  out.tau.setConstant(std::numeric_limits<double>::quiet_NaN());  // unless the law gives one
+  if (error_) return;  // its use is over: the guard holds the fault torque to the run's end
+  const Eigen::Index n = this->joints();
+  py::gil_scoped_acquire gil;
+  try {
+    // the function given, or the Python object's own law (how a trampoline finds it)
+    py::function law = law_.is_none() ? py::get_override(owner_, "law")
+                                      : py::reinterpret_borrow<py::function>(law_);
+    if (!law)
+      throw py::type_error(
+          "PythonController: give law=a function law(q, qd, ref, dt) -> tau, or subclass "
+          "PythonController and define law(self, q, qd, ref, dt)");
+    ReferenceSampleT<Dynamic> r(n);
+    r.q = ref.q, r.qd = ref.qd, r.qdd = ref.qdd;
+    const py::object tau = law(VectorX(q), VectorX(qd), r, dt);
+    out.tau = detail::convert<VectorX>(tau, "PythonController.law's returned tau", n);
+    return;
+  } catch (py::error_already_set& e) {
+    error_ = std::make_unique<py::error_already_set>(std::move(e));
+  } catch (const py::builtin_exception& e) {  // TypeError, ValueError, ... as they are
+    e.set_error();
+    error_ = std::make_unique<py::error_already_set>();
+  } catch (const std::exception& e) {
+    PyErr_SetString(PyExc_RuntimeError, e.what());
+    error_ = std::make_unique<py::error_already_set>();
+  }
+  out.tau.setConstant(std::numeric_limits<double>::quiet_NaN());
+}
+
+}  // namespace
+
+void bind_python_controller(py::module_& m) {
+  using Safety = SafetyConfigT<Dynamic>;
+  py::class_<AnyPythonController, AnyController>(
+      m, "PythonController",
+      "A controller written in Python: tau = law(q, qd, ref, dt) every valid tick (q, qd (n,) "
+      "arrays, ref a ReferenceSample, dt [s]; return n torques [N m]). Give law= a function, or "
+      "subclass PythonController (call PythonController.__init__(self, n_joints, ...)) and "
+      "define law(self, q, qd, ref, dt). simulate(), step(), step_into() and step_buffer() "
+      "drive it like a built-in controller, through the same safety guard (SafetyConfig): its "
+      "torque is limited, a non-finite one is replaced by the fault rule's (identifier_fault), "
+      "bad measurements never reach it. An exception from law, or a result that is not n real "
+      "numbers, stops calling it (the fault rule's torque until the run ends) and is raised "
+      "again by the call that ran it. With the GIL, microseconds a tick: for trying a law, not "
+      "for the real-time path.")
+      .def(py::init([](const FieldValue<std::int64_t>& n_joints, const py::object& safety,
+                       const py::object& law) {
+             const auto n = argument<std::int64_t>(n_joints, "PythonController.n_joints");
+             if (n < 1 || n > kMaxJoints)
+               throw py::value_error("PythonController.n_joints: expected 1 to " +
+                                     std::to_string(kMaxJoints) + ", got " + std::to_string(n));
+             Safety s = safety.is_none()
+                            ? Safety(n)
+                            : detail::convert<Safety>(safety, "PythonController.safety", n);
+             s.validate("PythonController");
+             if (!law.is_none() && !PyCallable_Check(law.ptr()))
+               throw py::type_error("PythonController.law: expected a callable, got " +
+                                    detail::describe(law));
+             return std::make_unique<AnyPythonController>(s, law);
+           }),
+           py::arg("n_joints") = 2, py::kw_only(), py::arg("safety") = py::none(),
+           py::arg("law") = py::none())
+      .def_property_readonly(
+          "safety",
+          [](const AnyPythonController& c) {
+            return FieldValue<Safety>{read_only_copy(
+                c.safety(), "build a new PythonController with safety=a changed copy")};
+          },
+          "A read-only copy of the SafetyConfig the controller runs under.");
+}
+
+}  // namespace neurocore::bind
