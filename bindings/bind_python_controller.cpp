@@ -60,7 +60,7 @@ class PythonLawT final : public ControllerT<N> {
 class AnyPythonController final : public AnyController {
  public:
   AnyPythonController(const SafetyConfigT<Dynamic>& safety, const py::object& law)
-      : safety_(safety) {
+      : safety_(safety), law_(law) {
     if (safety.joints() == 2) {
       SafetyConfigT<2> fixed;
       copy(fixed, safety);
@@ -76,9 +76,11 @@ class AnyPythonController final : public AnyController {
     if (own_any_) own_any_->raise_error();
   }
   const SafetyConfigT<Dynamic>& safety() const noexcept { return safety_; }
+  const py::object& law() const noexcept { return law_; }
 
  private:
   SafetyConfigT<Dynamic> safety_;
+  py::object law_;  // the function given (None: a subclass's method)
   std::unique_ptr<PythonLawT<2>> own_two_;
   std::unique_ptr<PythonLawT<Dynamic>> own_any_;
 };
@@ -154,7 +156,11 @@ void bind_python_controller(py::module_& m) {
             return FieldValue<Safety>{read_only_copy(
                 c.safety(), "build a new PythonController with safety=a changed copy")};
           },
-          "A read-only copy of the SafetyConfig the controller runs under.");
+          "A read-only copy of the SafetyConfig the controller runs under.")
+      // not named `law`: the name a subclass's method has, which the controller looks up
+      .def_property_readonly(
+          "function", [](const AnyPythonController& c) { return c.law(); },
+          "The function given as law=, or None when the law is a subclass's method.");
 }
 
 }  // namespace neurocore::bind

@@ -1940,6 +1940,11 @@ class PythonController(Controller):
     def __reduce_ex__(self, protocol: typing.Any) -> tuple:
         ...
     @property
+    def function(self) -> typing.Any:
+        """
+        The function given as law=, or None when the law is a subclass's method.
+        """
+    @property
     def safety(self) -> SafetyConfig:
         """
         A read-only copy of the SafetyConfig the controller runs under.

@@ -17,8 +17,10 @@ from neurocore import _core, registry, robot_design
 from neurocore.registry import ControllerName
 from neurocore.robot_design import RobotDesign
 
+#: a built-in controller's config, or a controller written in Python (held as it is)
 ControllerConfig = Union[_core.PDConfig, _core.HybridConfig, _core.PDGravityConfig,
-                         _core.ComputedTorqueConfig, _core.SlotineLiConfig]
+                         _core.ComputedTorqueConfig, _core.SlotineLiConfig,
+                         _core.PythonController]
 
 #: The controller kinds of :meth:`Scenario.paper` (neurocore.registry.KINDS); ControllerName is
 #: their type.
@@ -83,6 +85,37 @@ def check_picklable_arm(arm, where: str = "Scenario.arm") -> None:
             f"ThreadPoolExecutor), or make {name} picklable (a module-level class with "
             "__reduce__ returning how to rebuild it)"
         ) from None
+
+
+def is_python_controller(controller) -> bool:
+    """``controller`` is a :class:`neurocore.PythonController` (a law of the user's): a
+    scenario holds the object itself, where it holds a config of every built-in controller."""
+    return isinstance(controller, _core.PythonController)
+
+
+def copy_of_controller(controller):
+    """The fresh controller a run of a scenario ticks: a PythonController as the user built it
+    (its law, its safety, its attributes: a new instance of its class, ``__init__`` not called
+    again, a shallow copy of its attributes; a class defining ``__copy__`` gets that instead),
+    with the guard's state of a new one. One object is ticked by one run at a time."""
+    if hasattr(type(controller), "__copy__"):
+        return copy.copy(controller)
+    clone = type(controller).__new__(type(controller))
+    _core.PythonController.__init__(clone, controller.n_joints, safety=controller.safety,
+                                    law=controller.function)
+    clone.__dict__.update(getattr(controller, "__dict__", {}))
+    return clone
+
+
+def check_picklable_controller(controller, where: str = "Scenario.controller") -> None:
+    """TypeError naming the controller and what to do, when it is a PythonController: its law
+    is code in this process, which a process pool or Dask cannot be sent."""
+    if is_python_controller(controller):
+        raise TypeError(
+            f"{where}: a PythonController ({type(controller).__qualname__}) runs a law in this "
+            "process, which cannot be sent to another (a ProcessPoolExecutor, Dask): run it "
+            "here (neurocore.simulate, or a sweep on a thread pool: the default, or a "
+            "ThreadPoolExecutor)")
 
 
 def plant_of(arm):
@@ -205,9 +238,10 @@ class Scenario:
                 raise ValueError(f"Scenario.{what}: expected {n} joints (those of the arm), "
                                  f"got {value.n_joints}")
 
+        python_controller = is_python_controller(self.controller)
         check(self.controller,
-              tuple(getattr(_core, t.config) for t in registry.CONTROLLER_TYPES.values()),
-              "controller")
+              tuple(getattr(_core, t.config) for t in registry.CONTROLLER_TYPES.values()) +
+              (_core.PythonController,), "controller")
         check(self.reference, (_core.Reference,), "reference")
         if self.observer is not None:
             check(self.observer, (_core.IdentifierConfig,), "observer", "an", " or None")
@@ -227,9 +261,11 @@ class Scenario:
         self.sim.validate()
         getattr(self.arm, "validate", lambda: None)()  # ArmParams; a RobotArm was on loading
         self.model_errors.validate()
-        ctype = registry.type_of(self.controller)
-        if ctype.model_based:  # built here once: checks the arm and the config against the model
-            self._controller(ctype)
+        if python_controller:  # checked when it was built
+            pass
+        elif registry.type_of(self.controller).model_based:
+            # built here once: checks the arm and the config against the model
+            self._controller(registry.type_of(self.controller))
         else:
             self.controller.validate()
         if self.observer is not None:
@@ -240,7 +276,10 @@ class Scenario:
 
         observer = "None" if self.observer is None else compact_repr(self.observer)
         arm = compact_repr(self.arm) if hasattr(self.arm, "validate") else repr(self.arm)
-        return (f"Scenario(name={self.name!r}, controller={compact_repr(self.controller)}, "
+        controller = (f"{type(self.controller).__qualname__}(n_joints="
+                      f"{self.controller.n_joints})" if is_python_controller(self.controller)
+                      else compact_repr(self.controller))
+        return (f"Scenario(name={self.name!r}, controller={controller}, "
                 f"arm={arm}, reference={self.reference!r}, "
                 f"observer={observer}, sim={compact_repr(self.sim)}, "
                 f"settle_time={self.settle_time!r}, "
@@ -262,6 +301,7 @@ class Scenario:
         # a Python Plant does not pickle unless its class says how: say so, naming it, rather
         # than pickle's "cannot pickle 'X' object" from inside a process pool or Dask
         check_picklable_arm(self.arm)
+        check_picklable_controller(self.controller)
         return dict(self.__dict__)
 
     def __setstate__(self, state) -> None:
@@ -459,7 +499,8 @@ class Scenario:
         """Fresh C++ objects: (SimConfig, arm, controller, reference, observer or None), where
         arm is a TwoLinkArm, or for a RobotArm scenario a copy of the robot (each run steps a
         workspace of its own, so runs of one scenario may go at once)."""
-        controller = self._controller(registry.type_of(self.controller))
+        controller = copy_of_controller(self.controller) if is_python_controller(
+            self.controller) else self._controller(registry.type_of(self.controller))
         observer = _core.DnnIdentifier(self.observer) if self.observer is not None else None
         return (copy.copy(self.sim), plant_of(self.arm), controller, self.reference, observer)
 
@@ -474,7 +515,10 @@ class Scenario:
 def _copy_field(name: str, value):
     # a Python Plant is the user's object, held as it is (its copies are made per run, by
     # plant_of): copies of a scenario of it then compare equal, as every other scenario's do
-    return value if name == "arm" and is_python_plant(value) else copy.copy(value)
+    if (name == "arm" and is_python_plant(value)) or (
+            name == "controller" and is_python_controller(value)):
+        return value
+    return copy.copy(value)
 
 
 def _model_for(ctype: registry.ControllerType, arm, errors):

@@ -321,6 +321,11 @@ def scenario_to_dict(scenario) -> Dict[str, Any]:
     """Every field of a Scenario as plain data (the TOML tables); no observer, no key."""
     out: Dict[str, Any] = {"name": scenario.name, "settle_time": float(scenario.settle_time)}
     controller = scenario.controller
+    if isinstance(controller, _core.PythonController):
+        raise ValueError(f"controller: a PythonController ({type(controller).__qualname__}) is "
+                         "code, which a scenario file does not hold: such a scenario (and a "
+                         "result of it) cannot be written; SimResult.to_pandas() and "
+                         "to_xarray() keep its arrays")
     kind = next(k for k, name in CONTROLLER_TYPES.items() if type(controller).__name__ == name)
     out["controller"] = {"type": kind, **config_to_dict(controller)}
     out["arm"] = arm_to_dict(scenario.arm)

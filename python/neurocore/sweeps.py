@@ -24,7 +24,7 @@ import numpy as np
 
 from neurocore import _core
 from neurocore.results import SimResult, simulate
-from neurocore.scenario import Scenario, check_picklable_arm
+from neurocore.scenario import Scenario, check_picklable_arm, check_picklable_controller
 from neurocore.scenario_toml import is_value_type
 
 KEEP = ("metrics", "results")
@@ -152,7 +152,11 @@ def scenario_parameters(scenario: Scenario) -> Dict[str, object]:
     values: Dict[str, object] = {}
     for f in fields(scenario):
         v = getattr(scenario, f.name)
-        if f.name == "controller":
+        if f.name == "controller" and isinstance(v, _core.PythonController):
+            # a law of the user's: its class, and the safety it runs under
+            values["controller"] = {"type": type(v).__qualname__,
+                                    "safety": _config_fields(v.safety)}
+        elif f.name == "controller":
             values["controller"] = {"type": type(v).__name__, **_config_fields(v)}
         elif f.name == "arm" and isinstance(v, _core.Plant):  # any plant but ArmParams' arm
             values["arm"] = arm_parameters(v)
@@ -334,6 +338,7 @@ def sweep(
         # before anything runs: a Python Plant that does not pickle cannot go there
         for i, s in enumerate(scenarios):
             check_picklable_arm(s.arm, f"scenarios[{i}].arm")
+            check_picklable_controller(s.controller, f"scenarios[{i}].controller")
     if batch_size is None:
         # threads share memory: one scenario per task balances best. Elsewhere each task costs
         # a round trip (pickling, scheduling); ~256 tasks keep that small and still spread

@@ -159,3 +159,45 @@ def test_its_safety_is_a_read_only_copy():
     np.testing.assert_array_equal(controller.safety.torque_limit, [3.0, 3.0])
     with pytest.raises(AttributeError, match="read-only copy"):
         controller.safety.torque_limit = [1.0, 1.0]
+
+
+# --- in a Scenario -----------------------------------------------------------------------------
+
+
+def test_a_scenario_runs_a_python_controller_like_a_built_in_one():
+    scenario = nc.Scenario(name="python_pd", controller=PD(2), sim=nc.SimConfig(duration=0.5))
+    built_in = nc.Scenario(name="pd", controller=nc.PDConfig(), sim=nc.SimConfig(duration=0.5))
+    a, b = nc.simulate(scenario), nc.simulate(built_in)
+    np.testing.assert_array_equal(a.tau, b.tau)
+    assert nc.simulate(scenario).metrics() == a.metrics()  # each run a fresh controller
+    assert "PD(n_joints=2)" in repr(scenario)
+
+
+def test_a_sweep_on_threads_runs_it_and_its_table_names_its_class():
+    base = nc.Scenario(name="python_pd", controller=PD(2, kp=20.0),
+                       sim=nc.SimConfig(duration=0.2))
+    sweep = nc.sweep([base, base], progress=False, keep="results")
+    np.testing.assert_array_equal(sweep.results[0].tau, sweep.results[1].tau)
+    frame = sweep.to_dataframe()
+    assert list(frame["controller.type"]) == ["PD", "PD"]
+
+
+def test_a_process_pool_pickle_or_file_is_refused_saying_why(tmp_path):
+    import pickle
+    from concurrent.futures import ProcessPoolExecutor
+
+    scenario = nc.Scenario(controller=PD(2), sim=nc.SimConfig(duration=0.01))
+    with pytest.raises(TypeError, match="Scenario.controller: a PythonController \\(PD\\) runs "
+                                        "a law in this process"):
+        pickle.dumps(scenario)
+    with ProcessPoolExecutor(1) as pool, pytest.raises(TypeError, match="scenarios\\[0\\]"):
+        nc.sweep([scenario], executor=pool, progress=False)
+    with pytest.raises(ValueError, match="a PythonController \\(PD\\) is code"):
+        scenario.to_toml()
+    with pytest.raises(ValueError, match="a PythonController \\(PD\\) is code"):
+        nc.simulate(scenario).save(tmp_path / "run.npz")
+
+
+def test_a_scenario_refuses_a_python_controller_of_another_joint_count():
+    with pytest.raises(ValueError, match="Scenario.controller: expected 2 joints"):
+        nc.Scenario(controller=PD(3))
