@@ -2,7 +2,8 @@
 # (see ../cmake/NeurocorePinocchio.cmake). Its own library, so that neurocore::neurocore never
 # depends on Pinocchio, and one translation unit: Pinocchio's headers stay out of
 # robot_arm.hpp (pimpl), so only robot_arm.cpp compiles them.
-add_library(neurocore_robot STATIC src/robot_arm.cpp src/robot_nominal_model.cpp)
+add_library(neurocore_robot STATIC src/robot_arm.cpp src/robot_nominal_model.cpp
+  src/serial_aba.cpp)
 add_library(neurocore::robot ALIAS neurocore_robot)
 set_target_properties(neurocore_robot PROPERTIES EXPORT_NAME robot)
 target_link_libraries(neurocore_robot PUBLIC neurocore::neurocore

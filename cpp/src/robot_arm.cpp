@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/crba.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
@@ -28,9 +29,11 @@
 #include <set>
 #include <stdexcept>
 #include <utility>
+#include <variant>
 
 #include "check.hpp"
 #include "robot_model.hpp"
+#include "serial_aba.hpp"
 
 namespace neurocore {
 namespace {
@@ -57,6 +60,7 @@ void RobotArmConfig::validate() const {
   check::nonnegative("RobotArmConfig.kappa", kappa);
   check::positive("RobotArmConfig.friction_epsilon", friction_epsilon);
   check::enum_value("RobotArmConfig.friction_model", friction_model, {"sign", "smooth"});
+  check::enum_value("RobotArmConfig.dynamics", dynamics, {"automatic", "pinocchio"});
   check::nonnegative("RobotArmConfig.payload_mass", payload_mass);
   check::finite("RobotArmConfig.payload_offset", payload_offset);
   std::set<std::string> seen;
@@ -64,6 +68,79 @@ void RobotArmConfig::validate() const {
     if (name.empty()) check::fail("RobotArmConfig.locked_joints", "joint names", "an empty name");
     if (!seen.insert(name).second)
       check::fail("RobotArmConfig.locked_joints", "distinct joint names", "'" + name + "' twice");
+  }
+}
+
+// The model as a serial chain for detail::SerialAbaT: every joint's placement, axis, body
+// inertia (the payload and the bodies of locked and fixed joints already merged into it by
+// prepare() and Pinocchio's URDF parser) and armature, and the gravity. nullopt when it is no
+// serial chain of revolute and prismatic joints, with why in reason.
+std::optional<detail::SerialChain> serial_chain(const pinocchio::Model& model,
+                                                std::string& reason) {
+  detail::SerialChain chain;
+  for (pinocchio::JointIndex j = 1; j < static_cast<pinocchio::JointIndex>(model.njoints); ++j) {
+    const pinocchio::JointIndex parent = model.parents[j];
+    if (parent != j - 1) {
+      reason = "joint '" + model.names[j] + "' hangs from " +
+               (parent == 0 ? std::string("the base") : "joint '" + model.names[parent] + "'") +
+               ", not from the joint before it ('" + model.names[j - 1] +
+               "'): the model is a tree, not a serial chain";
+      return std::nullopt;
+    }
+    const pinocchio::JointModel& joint = model.joints[j];
+    const std::string type = joint.shortname();
+    detail::SerialJoint s;
+    s.prismatic = type.rfind("JointModelP", 0) == 0;
+    if (type == "JointModelRX" || type == "JointModelPX") {
+      s.axis = Eigen::Vector3d::UnitX();
+    } else if (type == "JointModelRY" || type == "JointModelPY") {
+      s.axis = Eigen::Vector3d::UnitY();
+    } else if (type == "JointModelRZ" || type == "JointModelPZ") {
+      s.axis = Eigen::Vector3d::UnitZ();
+    } else if (type == "JointModelRevoluteUnaligned") {
+      s.axis = boost::get<pinocchio::JointModelRevoluteUnaligned>(joint.toVariant()).axis;
+    } else if (type == "JointModelPrismaticUnaligned") {
+      s.axis = boost::get<pinocchio::JointModelPrismaticUnaligned>(joint.toVariant()).axis;
+    } else {
+      reason =
+          "joint '" + model.names[j] + "' is a " + type + ", not a revolute or prismatic joint";
+      return std::nullopt;
+    }
+    s.rotation = model.jointPlacements[j].rotation();
+    s.translation = model.jointPlacements[j].translation();
+    s.inertia = model.inertias[j].matrix();
+    s.armature = model.armature[joint.idx_v()];
+    chain.joints.push_back(s);
+  }
+  chain.gravity.head<3>() = model.gravity.linear();
+  chain.gravity.tail<3>() = model.gravity.angular();
+  reason =
+      "a serial chain of " + std::to_string(chain.joints.size()) + " revolute and prismatic joints";
+  return chain;
+}
+
+// The serial-chain dynamics, of the joint count when neurocore is compiled for it (2, 6, 7;
+// the loops then have fixed bounds), else Dynamic; monostate: pinocchio::aba.
+using SerialAba = std::variant<std::monostate, detail::SerialAbaT<2>, detail::SerialAbaT<6>,
+                               detail::SerialAbaT<7>, detail::SerialAbaT<Dynamic>>;
+
+SerialAba make_serial_aba(const pinocchio::Model& model, RobotDynamics dynamics,
+                          std::string& reason) {
+  if (dynamics == RobotDynamics::pinocchio) {
+    reason = "RobotArmConfig.dynamics is pinocchio";
+    return std::monostate{};
+  }
+  const std::optional<detail::SerialChain> chain = serial_chain(model, reason);
+  if (!chain) return std::monostate{};
+  switch (chain->joints.size()) {
+    case 2:
+      return SerialAba(std::in_place_index<1>, *chain);
+    case 6:
+      return SerialAba(std::in_place_index<2>, *chain);
+    case 7:
+      return SerialAba(std::in_place_index<3>, *chain);
+    default:
+      return SerialAba(std::in_place_index<4>, *chain);
   }
 }
 
@@ -77,13 +154,16 @@ struct RobotArm::Impl {
   std::vector<std::string> joint_names;
   int n = 0;
   VectorXd lower, upper, velocity, effort;
-  VectorXd tau_net;  // accel()'s workspace, sized at construction
+  VectorXd tau_net;             // accel()'s workspace, sized at construction
+  std::string dynamics_reason;  // before serial, whose construction writes it
+  SerialAba serial;             // this copy's own workspace too
 
   Impl(pinocchio::Model m, RobotArmConfig c)
       : model(std::make_shared<const pinocchio::Model>(std::move(m))),
         data(*model),
         config(std::move(c)),
-        n(model->nv) {
+        n(model->nv),
+        serial(make_serial_aba(*model, config.dynamics, dynamics_reason)) {
     for (pinocchio::JointIndex j = 1; j < static_cast<pinocchio::JointIndex>(model->njoints); ++j)
       joint_names.push_back(model->names[j]);
     lower = model->lowerPositionLimit;
@@ -103,15 +183,32 @@ struct RobotArm::Impl {
         upper(other.upper),
         velocity(other.velocity),
         effort(other.effort),
-        tau_net(other.tau_net) {}
+        tau_net(other.tau_net),
+        dynamics_reason(other.dynamics_reason),
+        serial(other.serial) {}
   Impl& operator=(const Impl&) = delete;
 
-  // q'' = M⁻¹ (τ − C q' − G − F) into out, by ABA; q, v, tau have n entries. The WORLD
-  // convention measured ~15 % faster than LOCAL on the UR5 (bench/bench_robot.cpp).
+  // q'' = M⁻¹ (τ − C q' − G − F) into out, by ABA; q, v, tau have n entries. Friction is
+  // neurocore's, subtracted from τ here, so that either ABA sees only rigid-body terms.
+  // pinocchio::aba's WORLD convention measured ~15 % faster than LOCAL on the UR5
+  // (bench/bench_robot.cpp); the serial one works in each joint's frame (serial_aba.hpp).
   [[gnu::always_inline]] inline void accel(const VectorXd& q, const VectorXd& v,
                                            const VectorXd& tau, VectorXd& out) noexcept {
     friction_into(config, v, tau_net);
     tau_net = tau - tau_net;
+    // get_if, not std::visit, which may throw bad_variant_access
+    switch (serial.index()) {
+      case 1:
+        return std::get_if<1>(&serial)->forward(q, v, tau_net, out);
+      case 2:
+        return std::get_if<2>(&serial)->forward(q, v, tau_net, out);
+      case 3:
+        return std::get_if<3>(&serial)->forward(q, v, tau_net, out);
+      case 4:
+        return std::get_if<4>(&serial)->forward(q, v, tau_net, out);
+      default:
+        break;
+    }
     pinocchio::aba(*model, data, CRef(q), CRef(v), CRef(tau_net), pinocchio::Convention::WORLD);
     out = data.ddq;
   }
@@ -441,6 +538,12 @@ const void* RobotArm::shared_model() const noexcept {
 }
 const RobotArmConfig& RobotArm::config() const noexcept {
   return impl_->config;
+}
+const char* RobotArm::dynamics() const noexcept {
+  return impl_->serial.index() == 0 ? "pinocchio" : "serial_aba";
+}
+const std::string& RobotArm::dynamics_reason() const noexcept {
+  return impl_->dynamics_reason;
 }
 const VectorXd& RobotArm::position_lower_limit() const noexcept {
   return impl_->lower;

@@ -3,6 +3,7 @@
 # package is found (PyPI's example-robot-data installs it in the same cmeel prefix as
 # libpinocchio), and skip otherwise.
 add_executable(neurocore_robot_tests ${CMAKE_CURRENT_LIST_DIR}/test_robot_arm.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_robot_arm_serial_aba.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_baselines_robot.cpp)
 target_link_libraries(neurocore_robot_tests PRIVATE neurocore::robot GTest::gtest
                       GTest::gtest_main)

@@ -11,6 +11,14 @@
 // them). The base is fixed. Not thread-safe: step() and the dynamics queries share one
 // preallocated Pinocchio workspace, so give each thread its own copy.
 //
+// Forward dynamics (step() and forward_dynamics()): when the model is a serial chain (each
+// joint's parent is the joint before it, as in the UR5 and the Panda with its fingers locked),
+// RobotArm's own articulated-body algorithm for such chains, several times faster than
+// pinocchio::aba and equal to it to rounding (tests/cpp/test_robot_arm_serial_aba.cpp); else
+// pinocchio::aba. RobotArmConfig::dynamics = pinocchio keeps pinocchio::aba, the reference;
+// dynamics() and dynamics_reason() say which one runs and why. The other dynamics queries
+// (inverse dynamics, M, G, C q') are Pinocchio's.
+//
 // Eigen objects cross into libpinocchio, so code using RobotArm must allocate as libpinocchio's
 // Eigen does: no flags that raise Eigen's alignment (-mavx, -march=native make
 // EIGEN_MAX_ALIGN_BYTES 32 against PyPI's 16) and no AddressSanitizer, under which Eigen uses its
@@ -32,6 +40,13 @@
 
 namespace neurocore {
 
+// Which forward dynamics RobotArm's step() and forward_dynamics() use.
+enum class RobotDynamics : std::uint8_t {
+  automatic,  // the serial-chain articulated-body algorithm when the model is a serial chain
+              // of revolute and prismatic joints, else pinocchio::aba (default)
+  pinocchio,  // pinocchio::aba always: the reference the serial path is tested against
+};
+
 struct RobotArmConfig {
   // Per-joint viscous ν_i [N m s/rad] and Coulomb κ_i [N m] friction, one value per unlocked
   // joint in joint_names() order; empty means zero for every joint.
@@ -46,6 +61,8 @@ struct RobotArmConfig {
   Eigen::Vector3d payload_offset = Eigen::Vector3d::Zero();
   // Joints held at their neutral position (0) and removed from q, e.g. a gripper's fingers.
   std::vector<std::string> locked_joints;
+  // The forward dynamics of step(): RobotArm::dynamics() says which one automatic chose.
+  RobotDynamics dynamics = RobotDynamics::automatic;
 
   // The checks that need no model (signs, finiteness); RobotArm also checks sizes and names.
   // Throws ConfigError naming the field and its value.
@@ -86,6 +103,11 @@ class RobotArm : public AccelerationPlantT<Dynamic> {
   // its own Pinocchio Data): copies return the same address. For tests and diagnostics.
   const void* shared_model() const noexcept;
   const RobotArmConfig& config() const noexcept;  // nu and kappa filled to n_joints() values
+  // The forward dynamics step() and forward_dynamics() run: "serial_aba" (the serial-chain
+  // articulated-body algorithm) or "pinocchio" (pinocchio::aba), and why, in a sentence
+  // ("config.dynamics is pinocchio", "joint 'b' hangs from joint 'base_joint', ...").
+  const char* dynamics() const noexcept;
+  const std::string& dynamics_reason() const noexcept;
 
   // From the URDF's <limit> tags (Pinocchio's defaults where a joint has none).
   const Eigen::VectorXd& position_lower_limit() const noexcept;  // [rad] or [m]

@@ -1,0 +1,87 @@
+// Forward dynamics of a serial chain of 1-DoF revolute and prismatic joints by the recursive
+// articulated-body algorithm (Featherstone, Rigid Body Dynamics Algorithms, table 7.1), written
+// out for that case alone: q'' = M(q)⁻¹ (τ − C(q, q') q' − G(q)).
+//
+// Why: RobotArm's RK4 step evaluates the dynamics four times, and pinocchio::aba, general over
+// Pinocchio's joint variant and kinematic trees, was ~90 % of a UR5 closed-loop tick
+// (docs/performance.md, "Serial-chain dynamics"). Here every joint is turned, at construction,
+// into a frame whose axis is z, so that the motion subspace is a unit column (U = IA·S is one
+// column of IA, D one entry), and the chain needs no parent table.
+//
+// The parameters are Pinocchio's (robot_arm.cpp extracts them from the built pinocchio::Model,
+// with the payload and the locked joints already merged into the bodies), in Pinocchio's spatial
+// order: linear part first, then angular. No Pinocchio header is needed here.
+//
+// Storage: N joints (a compile-time count, or Dynamic sized once at construction); forward()
+// is noexcept and allocates nothing. Not installed.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/StdVector>
+#include <array>
+#include <type_traits>
+#include <vector>
+
+#include "neurocore/types.hpp"
+
+namespace neurocore::detail {
+
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+
+// One joint and the body it carries, as Pinocchio describes them.
+struct SerialJoint {
+  bool prismatic = false;                                  // else revolute
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();         // in the joint's frame, non-zero
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // the joint frame at q = 0, in the
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();   // previous joint's (world: first)
+  Matrix6d inertia = Matrix6d::Zero();  // spatial inertia of the body, about the joint
+                                        // frame's origin and in that frame
+  double armature = 0;                  // added to the joint's diagonal, as Pinocchio does
+};
+
+struct SerialChain {
+  std::vector<SerialJoint> joints;      // from the base outwards
+  Vector6d gravity = Vector6d::Zero();  // pinocchio::Model::gravity, (linear, angular)
+};
+
+template <int N>
+class SerialAbaT {
+ public:
+  // chain.joints.size() must be N when N is fixed (the caller picks N from it).
+  explicit SerialAbaT(const SerialChain& chain);
+
+  int joints() const noexcept { return N == Dynamic ? static_cast<int>(links_.size()) : N; }
+
+  // q'' into qdd; q, qd, tau and qdd have joints() entries (the caller checks).
+  void forward(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& tau,
+               Eigen::VectorXd& qdd) noexcept;
+
+ private:
+  struct Link {
+    // constant, in the joint's canonical frame (its axis along z)
+    Eigen::Matrix3d E0;  // the frame at q = 0 in the previous joint's canonical frame
+    Eigen::Vector3d p0;  // its origin there
+    Matrix6d I;          // the body's spatial inertia
+    double armature;
+    bool prismatic;
+    // per call: the frame at q (E, p) and the ABA's quantities, all in this frame
+    Eigen::Matrix3d E;
+    Eigen::Vector3d p;
+    Vector6d v, c, pA, U, a;
+    Matrix6d IA;
+    double Dinv, u;
+  };
+  using Links =
+      std::conditional_t<N == Dynamic, std::vector<Link, Eigen::aligned_allocator<Link>>,
+                         std::array<Link, static_cast<std::size_t>(N == Dynamic ? 1 : N)>>;
+  Links links_;
+  Vector6d a0_;  // the base's acceleration, −gravity: gravity enters as a lifting acceleration
+};
+
+extern template class SerialAbaT<2>;
+extern template class SerialAbaT<6>;
+extern template class SerialAbaT<7>;
+extern template class SerialAbaT<Dynamic>;
+
+}  // namespace neurocore::detail
