@@ -108,7 +108,9 @@ std::optional<detail::SerialChain> serial_chain(const pinocchio::Model& model,
     }
     s.rotation = model.jointPlacements[j].rotation();
     s.translation = model.jointPlacements[j].translation();
-    s.inertia = model.inertias[j].matrix();
+    s.mass = model.inertias[j].mass();
+    s.com = model.inertias[j].lever();
+    s.inertia = model.inertias[j].inertia().matrix();
     s.armature = model.armature[joint.idx_v()];
     chain.joints.push_back(s);
   }

@@ -1,6 +1,6 @@
-// The serial-chain articulated-body algorithm of serial_aba.hpp. Spatial vectors are in
-// Pinocchio's order, (linear, angular); a link's frame at q is (E, p): its rotation and origin in
-// the previous link's frame, so that x_parent = E x + p.
+// The serial-chain articulated-body algorithm of serial_aba.hpp. Every spatial vector is in the
+// world frame about its origin, (linear, angular); a joint frame's pose is (R, o): x_world =
+// R x + o.
 #include "serial_aba.hpp"
 
 #include <Eigen/Geometry>  // cross()
@@ -16,12 +16,6 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-Matrix3d skew(const Vector3d& p) {
-  Matrix3d s;
-  s << 0, -p.z(), p.y(), p.z(), 0, -p.x(), -p.y(), p.x(), 0;
-  return s;
-}
-
 // A rotation whose third column is the unit vector a: the joint's canonical frame, where its
 // axis is z. Exact (entries 0 and ±1) for the coordinate axes, so that a z axis changes nothing.
 Matrix3d frame_with_z(const Vector3d& a) {
@@ -35,50 +29,23 @@ Matrix3d frame_with_z(const Vector3d& a) {
   return q;
 }
 
-// A motion (velocity or acceleration) of the parent's frame, seen in the child's frame.
-[[gnu::always_inline]] inline void motion_to_child(const Matrix3d& E, const Vector3d& p,
-                                                   const Vector6d& m, Vector6d& out) noexcept {
-  const Vector3d w = m.tail<3>();
-  const Vector3d v = m.head<3>() - p.cross(w);
-  out.head<3>().noalias() = E.transpose() * v;
-  out.tail<3>().noalias() = E.transpose() * w;
+// m1 × m2 for motions (Pinocchio's order): (ω1 × v2 + v1 × ω2, ω1 × ω2).
+[[gnu::always_inline]] inline Vector6d motion_cross(const Vector6d& m1,
+                                                    const Vector6d& m2) noexcept {
+  const Vector3d v1 = m1.head<3>(), w1 = m1.tail<3>(), v2 = m2.head<3>(), w2 = m2.tail<3>();
+  Vector6d out;
+  out.head<3>() = w1.cross(v2) + v1.cross(w2);
+  out.tail<3>() = w1.cross(w2);
+  return out;
 }
 
-// A force on the child's frame, added to the parent's, about the parent's origin.
-[[gnu::always_inline]] inline void add_force_to_parent(const Matrix3d& E, const Vector3d& p,
-                                                       const Vector6d& f, Vector6d& out) noexcept {
-  const Vector3d lin = E * f.head<3>();
-  out.head<3>() += lin;
-  out.tail<3>().noalias() += E * f.tail<3>();
-  out.tail<3>() += p.cross(lin);
-}
-
-// X^T Ia X, the child's articulated inertia seen from the parent, added to out. With Ia in
-// blocks [[A, B], [Bᵀ, C]] (force = Ia · motion, linear rows first), rotated to the parent's
-// orientation (A' = E A Eᵀ, ...) and moved to its origin (P = [p]×):
-//   A0 = A',  B0 = B' − A' P,  C0 = C' + P B' − B'ᵀ P − P A' P = C' + M + Mᵀ, M = P (B0 + A' P / 2)
-// (P A' P is symmetric, which gives the last form).
-[[gnu::always_inline]] inline void add_inertia_to_parent(const Matrix3d& E, const Vector3d& p,
-                                                         const Matrix6d& Ia,
-                                                         Matrix6d& out) noexcept {
-  Matrix3d tmp;
-  Matrix3d A, B, C;
-  tmp.noalias() = Ia.topLeftCorner<3, 3>() * E.transpose();
-  A.noalias() = E * tmp;
-  tmp.noalias() = Ia.topRightCorner<3, 3>() * E.transpose();
-  B.noalias() = E * tmp;
-  tmp.noalias() = Ia.bottomRightCorner<3, 3>() * E.transpose();
-  C.noalias() = E * tmp;
-  const Matrix3d P = skew(p);
-  Matrix3d AP;
-  AP.noalias() = A * P;
-  const Matrix3d B0 = B - AP;
-  Matrix3d M;
-  M.noalias() = P * (B0 + 0.5 * AP);
-  out.topLeftCorner<3, 3>() += A;
-  out.topRightCorner<3, 3>() += B0;
-  out.bottomLeftCorner<3, 3>() += B0.transpose();
-  out.bottomRightCorner<3, 3>() += C + M + M.transpose();
+// m ×* f for a motion and a force: (ω × f, ω × n + v × f).
+[[gnu::always_inline]] inline Vector6d force_cross(const Vector6d& m, const Vector6d& f) noexcept {
+  const Vector3d v = m.head<3>(), w = m.tail<3>(), fl = f.head<3>(), fa = f.tail<3>();
+  Vector6d out;
+  out.head<3>() = w.cross(fl);
+  out.tail<3>() = w.cross(fa) + v.cross(fl);
+  return out;
 }
 
 }  // namespace
@@ -92,8 +59,8 @@ SerialAbaT<N>::SerialAbaT(const SerialChain& chain) {
     throw std::invalid_argument("SerialAbaT<" + std::to_string(N) + ">: a chain of " +
                                 std::to_string(n) + " joints");
   }
-  // Each joint's frame is turned about its origin by Q (Q e_z = axis): its placement is then
-  // Q_prevᵀ R Q, and its body's inertia Bᵀ I B with B = diag(Q, Q).
+  // Each joint's frame is turned about its origin by Q (Q e_z = axis): its placement becomes
+  // Q_prevᵀ R Q and its body's centre of mass and inertia Qᵀ c and Qᵀ I Q.
   Matrix3d q_prev = Matrix3d::Identity();
   for (std::size_t i = 0; i < n; ++i) {
     const SerialJoint& j = chain.joints[i];
@@ -101,16 +68,15 @@ SerialAbaT<N>::SerialAbaT(const SerialChain& chain) {
     const Matrix3d q = frame_with_z(j.axis.normalized());
     l.E0 = q_prev.transpose() * j.rotation * q;
     l.p0 = q_prev.transpose() * j.translation;
-    Matrix6d b = Matrix6d::Zero();
-    b.topLeftCorner<3, 3>() = q;
-    b.bottomRightCorner<3, 3>() = q;
-    l.I = b.transpose() * j.inertia * b;
+    l.mass = j.mass;
+    l.com = q.transpose() * j.com;
+    l.inertia = q.transpose() * j.inertia * q;
     l.armature = j.armature;
     l.prismatic = j.prismatic;
-    l.E = l.E0;
-    l.p = l.p0;
-    for (Vector6d* v : {&l.v, &l.c, &l.pA, &l.U, &l.a}) v->setZero();
-    l.IA = l.I;
+    l.R = l.E0;
+    l.o = l.p0;
+    for (Vector6d* v : {&l.S, &l.v, &l.c, &l.pA, &l.U, &l.a}) v->setZero();
+    l.IA.setZero();
     l.Dinv = l.u = 0;
     q_prev = q;
   }
@@ -121,69 +87,88 @@ template <int N>
 void SerialAbaT<N>::forward(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                             const Eigen::VectorXd& tau, Eigen::VectorXd& qdd) noexcept {
   const int n = joints();
-  // 1. outwards: each frame at q, its velocity v, its bias acceleration c = v × S q', and the
-  // rigid-body inertia and bias force v ×* I v that the articulated ones start from
+  // 1. outwards: each joint frame at q, its motion subspace S (world axis s through o: (o × s,
+  // s) for a revolute joint, (s, 0) for a prismatic one), the velocity v, the bias acceleration
+  // c = v × S q', and the body's inertia and bias force v ×* I v the articulated ones start from
   for (int i = 0; i < n; ++i) {
     Link& l = links_[i];
-    if (l.prismatic) {
-      l.E = l.E0;
-      l.p = l.p0 + q[i] * l.E0.col(2);
-    } else {  // E0 Rz(q)
-      const SinCos sc = sin_cos(q[i]);
-      l.E.col(0) = sc.c * l.E0.col(0) + sc.s * l.E0.col(1);
-      l.E.col(1) = sc.c * l.E0.col(1) - sc.s * l.E0.col(0);
-      l.E.col(2) = l.E0.col(2);
-      l.p = l.p0;
-    }
-    if (i == 0)
-      l.v.setZero();
-    else
-      motion_to_child(l.E, l.p, links_[i - 1].v, l.v);
-    const double w = qd[i];
-    Vector6d& v = l.v;
-    // v × (w e_z angular) = (w v_lin × e_z, w v_ang × e_z); v × (w e_z linear) = (w v_ang × e_z, 0)
-    if (l.prismatic) {
-      l.c << w * v(4), -w * v(3), 0, 0, 0, 0;
-      v(2) += w;
+    Matrix3d M;  // the frame at q = 0 in the world
+    Vector3d o;
+    if (i == 0) {
+      M = l.E0;
+      o = l.p0;
     } else {
-      l.c << w * v(1), -w * v(0), 0, w * v(4), -w * v(3), 0;
-      v(5) += w;
+      const Link& prev = links_[i - 1];
+      M.noalias() = prev.R * l.E0;
+      o = prev.o;
+      o.noalias() += prev.R * l.p0;
     }
-    l.IA = l.I;
+    Matrix3d& R = l.R;
+    Vector6d& S = l.S;
+    if (l.prismatic) {
+      R = M;
+      o += q[i] * M.col(2);
+      S.head<3>() = M.col(2);
+      S.tail<3>().setZero();
+    } else {  // M Rz(q)
+      const SinCos sc = sin_cos(q[i]);
+      R.col(0) = sc.c * M.col(0) + sc.s * M.col(1);
+      R.col(1) = sc.c * M.col(1) - sc.s * M.col(0);
+      R.col(2) = M.col(2);
+      const Vector3d s = M.col(2);
+      S.head<3>() = o.cross(s);
+      S.tail<3>() = s;
+    }
+    l.o = o;
+    const Vector6d vj = qd[i] * S;  // the joint's own velocity
+    Vector6d& v = l.v;
+    if (i == 0)
+      v = vj;
+    else
+      v = links_[i - 1].v + vj;
+    l.c = motion_cross(v, vj);
+    // the body's spatial inertia about the world origin: with its centre of mass c and
+    // rotational inertia Ic there, [[m 1, −m [c]×], [m [c]×, Ic − m [c]×²]], [c]×² = c cᵀ − |c|² 1
+    const double m = l.mass;
+    const Vector3d com = o + R * l.com;
+    Matrix3d Ic;
+    Ic.noalias() = R * l.inertia * R.transpose();
+    Ic += m * (com.squaredNorm() * Matrix3d::Identity() - com * com.transpose());
+    Matrix6d& IA = l.IA;
+    const Vector3d mc = m * com;
+    IA.topLeftCorner<3, 3>() = m * Matrix3d::Identity();
+    IA.bottomLeftCorner<3, 3>() << 0, -mc.z(), mc.y(), mc.z(), 0, -mc.x(), -mc.y(), mc.x(), 0;
+    IA.topRightCorner<3, 3>() = IA.bottomLeftCorner<3, 3>().transpose();
+    IA.bottomRightCorner<3, 3>() = Ic;
     Vector6d h;
-    h.noalias() = l.I * v;  // the body's momentum
-    // v ×* h = (v_ang × h_lin, v_ang × h_ang + v_lin × h_lin)
-    const Vector3d va = v.tail<3>(), vl = v.head<3>(), hl = h.head<3>(), ha = h.tail<3>();
-    Vector6d& pA = l.pA;
-    pA.head<3>() = va.cross(hl);
-    pA.tail<3>() = va.cross(ha) + vl.cross(hl);
+    h.noalias() = IA * v;  // the body's momentum
+    l.pA = force_cross(v, h);
   }
-  // 2. inwards: articulated inertias and bias forces, each link's passed to its parent with its
-  // joint's freedom taken out (U = IA S, D = Sᵀ U + armature, u = τ − Sᵀ pA)
+  // 2. inwards: each link's articulated inertia and bias force, with its joint's freedom taken
+  // out, added to its parent's: Ia = IA − U D⁻¹ Uᵀ, pa = pA + Ia c + U D⁻¹ u
+  //                                    = pA + IA c + U D⁻¹ (u − Uᵀ c)
   for (int i = n - 1; i >= 0; --i) {
     Link& l = links_[i];
-    const int k = l.prismatic ? 2 : 5;
-    l.U = l.IA.col(k);
-    l.Dinv = 1.0 / (l.U(k) + l.armature);
-    l.u = tau[i] - l.pA(k);
+    l.U.noalias() = l.IA * l.S;
+    l.Dinv = 1.0 / (l.S.dot(l.U) + l.armature);
+    l.u = tau[i] - l.S.dot(l.pA);
     if (i > 0) {
       Link& parent = links_[i - 1];
-      Matrix6d Ia = l.IA;
-      Ia.noalias() -= (l.Dinv * l.U) * l.U.transpose();
-      Vector6d pa = l.pA;
-      pa.noalias() += Ia * l.c;
-      pa += (l.u * l.Dinv) * l.U;
-      add_inertia_to_parent(l.E, l.p, Ia, parent.IA);
-      add_force_to_parent(l.E, l.p, pa, parent.pA);
+      const Vector6d scaled = l.Dinv * l.U;
+      parent.IA += l.IA;
+      parent.IA.noalias() -= scaled * l.U.transpose();
+      parent.pA += l.pA;
+      parent.pA.noalias() += l.IA * l.c;
+      parent.pA += (l.u - l.U.dot(l.c)) * scaled;
     }
   }
-  // 3. outwards: accelerations from the base's (−gravity), q''_i = D⁻¹ (u − Uᵀ a')
+  // 3. outwards: accelerations from the base's (−gravity): a' = a_parent + c,
+  // q''_i = D⁻¹ (u − Uᵀ a'), a = a' + S q''_i
   for (int i = 0; i < n; ++i) {
     Link& l = links_[i];
-    motion_to_child(l.E, l.p, i == 0 ? a0_ : links_[i - 1].a, l.a);
-    l.a += l.c;
+    l.a = (i == 0 ? a0_ : links_[i - 1].a) + l.c;
     const double acc = (l.u - l.U.dot(l.a)) * l.Dinv;
-    l.a(l.prismatic ? 2 : 5) += acc;
+    l.a += acc * l.S;
     qdd[i] = acc;
   }
 }

@@ -3,14 +3,21 @@
 // out for that case alone: q'' = M(q)⁻¹ (τ − C(q, q') q' − G(q)).
 //
 // Why: RobotArm's RK4 step evaluates the dynamics four times, and pinocchio::aba, general over
-// Pinocchio's joint variant and kinematic trees, was ~90 % of a UR5 closed-loop tick
-// (docs/performance.md, "Serial-chain dynamics"). Here every joint is turned, at construction,
-// into a frame whose axis is z, so that the motion subspace is a unit column (U = IA·S is one
-// column of IA, D one entry), and the chain needs no parent table.
+// Pinocchio's joint variant and kinematic trees, was ~80 % of a UR5 closed-loop tick's
+// instructions (docs/performance.md, "Serial-chain dynamics"). Here the chain needs no parent
+// table and no joint variant: every joint's frame is turned, at construction, so that its axis
+// is z; a joint's frame at q is then its placement times a rotation about z (or a shift along
+// it), and its world axis is a column of its world rotation.
+//
+// Like pinocchio::aba's WORLD convention, every spatial quantity is expressed in the world
+// frame, about its origin: the articulated inertias pass from a link to its parent by a plain
+// sum (no 6x6 change of frame), at the price of each body's inertia turned into the world
+// frame once per call (a 3x3 rotation of its 10 parameters). Pinocchio's spatial order: linear
+// part first, then angular.
 //
 // The parameters are Pinocchio's (robot_arm.cpp extracts them from the built pinocchio::Model,
-// with the payload and the locked joints already merged into the bodies), in Pinocchio's spatial
-// order: linear part first, then angular. No Pinocchio header is needed here.
+// with the payload and the locked joints already merged into the bodies). No Pinocchio header
+// is needed here.
 //
 // Storage: N joints (a compile-time count, or Dynamic sized once at construction); forward()
 // is noexcept and allocates nothing. Not installed.
@@ -35,9 +42,12 @@ struct SerialJoint {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();         // in the joint's frame, non-zero
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // the joint frame at q = 0, in the
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();   // previous joint's (world: first)
-  Matrix6d inertia = Matrix6d::Zero();  // spatial inertia of the body, about the joint
-                                        // frame's origin and in that frame
-  double armature = 0;                  // added to the joint's diagonal, as Pinocchio does
+  // the body: mass [kg], centre of mass [m] and rotational inertia about it [kg m²], in the
+  // joint's frame (pinocchio::Inertia's mass(), lever(), inertia())
+  double mass = 0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+  double armature = 0;  // added to the joint's diagonal, as Pinocchio does
 };
 
 struct SerialChain {
@@ -62,13 +72,17 @@ class SerialAbaT {
     // constant, in the joint's canonical frame (its axis along z)
     Eigen::Matrix3d E0;  // the frame at q = 0 in the previous joint's canonical frame
     Eigen::Vector3d p0;  // its origin there
-    Matrix6d I;          // the body's spatial inertia
+    double mass;
+    Eigen::Vector3d com;  // the body's centre of mass, and its inertia about it
+    Eigen::Matrix3d inertia;
     double armature;
     bool prismatic;
-    // per call: the frame at q (E, p) and the ABA's quantities, all in this frame
-    Eigen::Matrix3d E;
-    Eigen::Vector3d p;
-    Vector6d v, c, pA, U, a;
+    // per call, in the world frame: the joint frame at q (R, o), its motion subspace S, and the
+    // ABA's velocity v, bias acceleration c, articulated inertia IA and bias force pA,
+    // U = IA S, D⁻¹ = (Sᵀ U + armature)⁻¹, u = τ − Sᵀ pA and the acceleration a
+    Eigen::Matrix3d R;
+    Eigen::Vector3d o;
+    Vector6d S, v, c, pA, U, a;
     Matrix6d IA;
     double Dinv, u;
   };
