@@ -47,12 +47,29 @@ std::string to_text(const py::handle& v, const std::string& name) {
   return v.cast<std::string>();
 }
 
+// dynamics=: a RobotDynamics or its name ("automatic", "pinocchio"), so that the reference
+// path is one word away.
+RobotDynamics to_dynamics(const py::handle& v, const std::string& name) {
+  if (PyUnicode_Check(v.ptr())) {
+    const std::string text = v.cast<std::string>();
+    const py::dict members = detail::bound_type<RobotDynamics>().attr("__members__");
+    if (!members.contains(text.c_str()))
+      throw py::value_error(name +
+                            ": expected 'automatic' or 'pinocchio' (or a RobotDynamics), "
+                            "got " +
+                            detail::describe(v));
+    return members[text.c_str()].cast<RobotDynamics>();
+  }
+  return detail::convert<RobotDynamics>(v, name);
+}
+
 // The keyword arguments of from_urdf over a base config: friction=dict(nu=, kappa=, model=,
-// epsilon=), payload=mass or dict(mass=, frame=, offset=), locked_joints=[names]. Every value
-// goes through the checked conversion of fields.hpp, so that a bad one is a TypeError or
-// ValueError naming it (not pybind11's RuntimeError "Unable to cast").
+// epsilon=), payload=mass or dict(mass=, frame=, offset=), locked_joints=[names], dynamics=.
+// Every value goes through the checked conversion of fields.hpp, so that a bad one is a
+// TypeError or ValueError naming it (not pybind11's RuntimeError "Unable to cast").
 RobotArmConfig merged_config(const py::object& config, const py::object& friction,
-                             const py::object& payload, const py::object& locked_joints) {
+                             const py::object& payload, const py::object& locked_joints,
+                             const py::object& dynamics) {
   const std::string where = "RobotArm.from_urdf: ";
   RobotArmConfig c = config.is_none() ? RobotArmConfig{}
                                       : detail::convert<RobotArmConfig>(config, where + "config");
@@ -97,6 +114,7 @@ RobotArmConfig merged_config(const py::object& config, const py::object& frictio
     }
   }
   if (!locked_joints.is_none()) c.locked_joints = to_names(locked_joints, where + "locked_joints");
+  if (!dynamics.is_none()) c.dynamics = to_dynamics(dynamics, where + "dynamics");
   return c;
 }
 
@@ -105,9 +123,11 @@ const char* kFromUrdfDoc =
     "dict(nu=[...], kappa=[...], model=FrictionModel, epsilon=float), per-joint viscous "
     "[N m s/rad] and Coulomb [N m] friction (default zero); payload = a mass [kg] at the child "
     "link of the last joint, or dict(mass=, frame=link or frame name, offset=(3,) [m] in that "
-    "frame); locked_joints = joint names held at 0 and removed (a gripper's fingers); config = "
-    "a RobotArmConfig the other keywords override. Meshes are never loaded. Raises ConfigError "
-    "(a ValueError) naming the bad field.";
+    "frame); locked_joints = joint names held at 0 and removed (a gripper's fingers); dynamics "
+    "= 'automatic' (default: the serial-chain articulated-body algorithm when the robot is a "
+    "serial chain, else Pinocchio's) or 'pinocchio' (pinocchio.aba always, the reference), or "
+    "a RobotDynamics; config = a RobotArmConfig the other keywords override. Meshes are never "
+    "loaded. Raises ConfigError (a ValueError) naming the bad field.";
 
 }  // namespace
 }  // namespace neurocore::bind
@@ -119,19 +139,28 @@ PYBIND11_MODULE(_robot, m) {
   py::module_::import("neurocore._core");  // also registers neurocore.Plant, RobotArm's base
   m.attr("pinocchio_version") = RobotArm::pinocchio_version();
 
+  py::enum_<RobotDynamics>(m, "RobotDynamics",
+                           "The forward dynamics of RobotArm.step and forward_dynamics.")
+      .value("automatic", RobotDynamics::automatic,
+             "the serial-chain articulated-body algorithm when the robot is a serial chain of "
+             "revolute and prismatic joints, else pinocchio.aba (default)")
+      .value("pinocchio", RobotDynamics::pinocchio, "pinocchio.aba always: the reference");
+
   value_type<RobotArmConfig>(
       m, "RobotArmConfig",
       "RobotArm options: nu, kappa (n,) per-joint viscous [N m s/rad] and Coulomb [N m] "
       "friction (empty: zero), friction_model, friction_epsilon [rad/s], payload_mass [kg] at "
       "payload_offset (3,) [m] in payload_frame (empty: the last joint's child link), "
-      "locked_joints (names). Sizes and names are checked when the robot is built.",
+      "locked_joints (names), dynamics (RobotDynamics). Sizes and names are checked when the "
+      "robot is built.",
       field("nu", &RobotArmConfig::nu), field("kappa", &RobotArmConfig::kappa),
       field("friction_model", &RobotArmConfig::friction_model),
       field("friction_epsilon", &RobotArmConfig::friction_epsilon),
       field("payload_mass", &RobotArmConfig::payload_mass),
       field("payload_frame", &RobotArmConfig::payload_frame),
       field("payload_offset", &RobotArmConfig::payload_offset),
-      field("locked_joints", &RobotArmConfig::locked_joints));
+      field("locked_joints", &RobotArmConfig::locked_joints),
+      field("dynamics", &RobotArmConfig::dynamics));
 
   // A robot remembers the URDF it was built from (its text, and its file when there was one):
   // equality, pickling and scenario files need it, and Pinocchio's model cannot give it back.
@@ -144,10 +173,10 @@ PYBIND11_MODULE(_robot, m) {
   };
   const auto from_file = [with_source](const py::object& path, const py::object& friction,
                                        const py::object& payload, const py::object& locked_joints,
-                                       const py::object& config) {
+                                       const py::object& dynamics, const py::object& config) {
     const std::string file = path_string(path);
-    RobotArm arm =
-        RobotArm::from_urdf_file(file, merged_config(config, friction, payload, locked_joints));
+    RobotArm arm = RobotArm::from_urdf_file(
+        file, merged_config(config, friction, payload, locked_joints, dynamics));
     std::ifstream in(file);  // it opened and parsed above
     std::stringstream xml;
     xml << in.rdbuf();
@@ -156,10 +185,10 @@ PYBIND11_MODULE(_robot, m) {
   };
   const auto from_string = [with_source](const std::string& xml, const py::object& friction,
                                          const py::object& payload, const py::object& locked_joints,
-                                         const py::object& config) {
-    return with_source(
-        RobotArm::from_urdf_string(xml, merged_config(config, friction, payload, locked_joints)),
-        xml, py::none());
+                                         const py::object& dynamics, const py::object& config) {
+    return with_source(RobotArm::from_urdf_string(
+                           xml, merged_config(config, friction, payload, locked_joints, dynamics)),
+                       xml, py::none());
   };
   // The workspace of a robot that a simulate() is running must not be touched meanwhile.
   const auto idle = [](const RobotArm& a) {
@@ -192,12 +221,12 @@ PYBIND11_MODULE(_robot, m) {
       "config are; they pickle as both.")
       .def_static("from_urdf", from_file, py::arg("path"), py::kw_only(),
                   py::arg("friction") = py::none(), py::arg("payload") = py::none(),
-                  py::arg("locked_joints") = py::none(), py::arg("config") = py::none(),
-                  kFromUrdfDoc)
+                  py::arg("locked_joints") = py::none(), py::arg("dynamics") = py::none(),
+                  py::arg("config") = py::none(), kFromUrdfDoc)
       .def_static("from_urdf_string", from_string, py::arg("urdf"), py::kw_only(),
                   py::arg("friction") = py::none(), py::arg("payload") = py::none(),
-                  py::arg("locked_joints") = py::none(), py::arg("config") = py::none(),
-                  "Like from_urdf, from the URDF's XML text.")
+                  py::arg("locked_joints") = py::none(), py::arg("dynamics") = py::none(),
+                  py::arg("config") = py::none(), "Like from_urdf, from the URDF's XML text.")
       .def_property_readonly(
           "urdf", [](const py::object& self) -> py::str { return self.attr("_urdf"); },
           "The URDF text the robot was built from.")
@@ -209,6 +238,14 @@ PYBIND11_MODULE(_robot, m) {
       .def_property_readonly("joint_names", &RobotArm::joint_names,
                              "The unlocked joints' URDF names, in the order of q.")
       .def_property_readonly("name", &RobotArm::name, "The URDF's robot name.")
+      .def_property_readonly(
+          "dynamics", [](const RobotArm& a) { return std::string(a.dynamics()); },
+          "The forward dynamics step and forward_dynamics run: 'serial_aba' (neurocore's "
+          "articulated-body algorithm for serial chains) or 'pinocchio' (pinocchio.aba); "
+          "config.dynamics chooses, dynamics_reason says why.")
+      .def_property_readonly("dynamics_reason", &RobotArm::dynamics_reason,
+                             "Why dynamics is what it is, in a sentence (a tree, say: which "
+                             "joint does not hang from the one before it).")
       // a copy: resizing the live config's nu made friction() read past it (issue 20)
       .def_property_readonly(
           "config", [](const RobotArm& a) { return a.config(); },

@@ -236,6 +236,10 @@ inline constexpr FieldDoc kFieldDocs[] = {
     {"RobotArmConfig", "payload_offset", "the payload's position in payload_frame, (3,) [m]"},
     {"RobotArmConfig", "locked_joints", "names of the joints held at 0 and removed from q "
                                         "(a gripper's fingers, say)"},
+    {"RobotArmConfig", "dynamics", "RobotDynamics of step and forward_dynamics: automatic "
+                                   "(neurocore's serial-chain articulated-body algorithm when "
+                                   "the robot is a serial chain, else Pinocchio's) or pinocchio "
+                                   "(pinocchio.aba always, the reference)"},
 
     // MujocoArmConfig (neurocore._mujoco)
     {"MujocoArmConfig", "timestep", "MuJoCo's opt.timestep h; step(dt) runs dt/h MuJoCo steps, "

@@ -65,7 +65,7 @@ from neurocore.status import Status, status_counts, status_names
 from neurocore.sweeps import SweepError, SweepItem, SweepResult, scenario_grid, sweep
 from neurocore.uncertainty import perturbed_arm
 
-_ROBOT_NAMES = ("RobotArm", "RobotArmConfig")
+_ROBOT_NAMES = ("RobotArm", "RobotArmConfig", "RobotDynamics")
 
 
 def __getattr__(name):

@@ -7,10 +7,61 @@ import neurocore._core
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['RobotArm', 'RobotArmConfig', 'RobotNominalModel', 'pinocchio_version']
+__all__: list[str] = ['RobotArm', 'RobotArmConfig', 'RobotDynamics', 'RobotNominalModel', 'pinocchio_version']
+class RobotDynamics:
+    """
+    The forward dynamics of RobotArm.step and forward_dynamics.
+    
+    Members:
+    
+      automatic : the serial-chain articulated-body algorithm when the robot is a serial chain of revolute and prismatic joints, else pinocchio.aba (default)
+    
+      pinocchio : pinocchio.aba always: the reference
+    """
+    __members__: typing.ClassVar[dict[str, RobotDynamics]]
+    automatic: typing.ClassVar[RobotDynamics]
+    pinocchio: typing.ClassVar[RobotDynamics]
+    @typing.overload
+    def __eq__(self, other: RobotDynamics) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: RobotDynamics) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class RobotArmConfig:
     """
-    RobotArm options: nu, kappa (n,) per-joint viscous [N m s/rad] and Coulomb [N m] friction (empty: zero), friction_model, friction_epsilon [rad/s], payload_mass [kg] at payload_offset (3,) [m] in payload_frame (empty: the last joint's child link), locked_joints (names). Sizes and names are checked when the robot is built.
+    RobotArm options: nu, kappa (n,) per-joint viscous [N m s/rad] and Coulomb [N m] friction (empty: zero), friction_model, friction_epsilon [rad/s], payload_mass [kg] at payload_offset (3,) [m] in payload_frame (empty: the last joint's child link), locked_joints (names), dynamics (RobotDynamics). Sizes and names are checked when the robot is built.
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> RobotArmConfig:
@@ -39,6 +90,14 @@ class RobotArmConfig:
         """
         Raises ValueError naming the first bad field.
         """
+    @property
+    def dynamics(self) -> RobotDynamics:
+        """
+        RobotDynamics of step and forward_dynamics: automatic (neurocore's serial-chain articulated-body algorithm when the robot is a serial chain, else Pinocchio's) or pinocchio (pinocchio.aba always, the reference)
+        """
+    @dynamics.setter
+    def dynamics(self, arg1: RobotDynamics) -> None:
+        ...
     @property
     def friction_epsilon(self) -> float:
         """
@@ -109,12 +168,12 @@ class RobotArm(neurocore._core.Plant):
     """
     __hash__: typing.ClassVar[None] = None
     @staticmethod
-    def from_urdf(path: typing.Any, *, friction: typing.Any = None, payload: typing.Any = None, locked_joints: typing.Any = None, config: typing.Any = None) -> RobotArm:
+    def from_urdf(path: typing.Any, *, friction: typing.Any = None, payload: typing.Any = None, locked_joints: typing.Any = None, dynamics: typing.Any = None, config: typing.Any = None) -> RobotArm:
         """
-        Builds the robot of a URDF file (path: str or os.PathLike). Keywords: friction = dict(nu=[...], kappa=[...], model=FrictionModel, epsilon=float), per-joint viscous [N m s/rad] and Coulomb [N m] friction (default zero); payload = a mass [kg] at the child link of the last joint, or dict(mass=, frame=link or frame name, offset=(3,) [m] in that frame); locked_joints = joint names held at 0 and removed (a gripper's fingers); config = a RobotArmConfig the other keywords override. Meshes are never loaded. Raises ConfigError (a ValueError) naming the bad field.
+        Builds the robot of a URDF file (path: str or os.PathLike). Keywords: friction = dict(nu=[...], kappa=[...], model=FrictionModel, epsilon=float), per-joint viscous [N m s/rad] and Coulomb [N m] friction (default zero); payload = a mass [kg] at the child link of the last joint, or dict(mass=, frame=link or frame name, offset=(3,) [m] in that frame); locked_joints = joint names held at 0 and removed (a gripper's fingers); dynamics = 'automatic' (default: the serial-chain articulated-body algorithm when the robot is a serial chain, else Pinocchio's) or 'pinocchio' (pinocchio.aba always, the reference), or a RobotDynamics; config = a RobotArmConfig the other keywords override. Meshes are never loaded. Raises ConfigError (a ValueError) naming the bad field.
         """
     @staticmethod
-    def from_urdf_string(urdf: str, *, friction: typing.Any = None, payload: typing.Any = None, locked_joints: typing.Any = None, config: typing.Any = None) -> RobotArm:
+    def from_urdf_string(urdf: str, *, friction: typing.Any = None, payload: typing.Any = None, locked_joints: typing.Any = None, dynamics: typing.Any = None, config: typing.Any = None) -> RobotArm:
         """
         Like from_urdf, from the URDF's XML text.
         """
@@ -168,6 +227,16 @@ class RobotArm(neurocore._core.Plant):
     def config(self) -> RobotArmConfig:
         """
         A copy of the RobotArmConfig in use (nu and kappa of n_joints values): changing it changes nothing.
+        """
+    @property
+    def dynamics(self) -> str:
+        """
+        The forward dynamics step and forward_dynamics run: 'serial_aba' (neurocore's articulated-body algorithm for serial chains) or 'pinocchio' (pinocchio.aba); config.dynamics chooses, dynamics_reason says why.
+        """
+    @property
+    def dynamics_reason(self) -> str:
+        """
+        Why dynamics is what it is, in a sentence (a tree, say: which joint does not hang from the one before it).
         """
     @property
     def effort_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:

@@ -1,6 +1,7 @@
 """Robots from URDF files, simulated by Pinocchio: an optional part of neurocore.
 
-``neurocore.RobotArm`` (with ``RobotArmConfig``; its state is ``neurocore.ArmState``) lives in
+``neurocore.RobotArm`` (with ``RobotArmConfig`` and ``RobotDynamics``; its state is
+``neurocore.ArmState``) lives in
 the extension module ``neurocore._robot``, which is built only when the build finds Pinocchio
 and which links PyPI's ``libpinocchio``; nothing here imports it, or Pinocchio, before first
 use, so ``import neurocore`` works without either. :func:`load` builds the named robots:
@@ -49,7 +50,7 @@ ROBOTS = {
     "panda": ("panda_description/urdf/panda.urdf", ("panda_finger_joint1", "panda_finger_joint2")),
 }
 
-_EXPORTED = ("RobotArm", "RobotArmConfig")
+_EXPORTED = ("RobotArm", "RobotArmConfig", "RobotDynamics")
 
 
 def _distribution(name: str):
@@ -121,11 +122,13 @@ def urdf_path(name: str) -> Path:
 
 
 def load(name: str, *, friction=None, payload=None, locked_joints=None, config=None,
-         engine: str = "pinocchio", **engine_options):
+         engine: str = "pinocchio", dynamics=None, **engine_options):
     """A ``RobotArm`` of a robot of :data:`ROBOTS`: ``"two_link"``, ``"ur5"`` (6 joints),
     ``"panda"`` (7 joints: fingers locked unless ``locked_joints`` or ``config`` lock others).
     The keywords are those of ``RobotArm.from_urdf``: ``friction=dict(nu=[...], kappa=[...])``
-    per joint, ``payload=mass`` or ``dict(mass=, frame=, offset=)``.
+    per joint, ``payload=mass`` or ``dict(mass=, frame=, offset=)``, ``dynamics="pinocchio"``
+    for ``pinocchio.aba`` instead of neurocore's serial-chain algorithm (the default on these
+    serial arms; ``robot.dynamics`` says which one runs).
 
     ``engine="mujoco"`` gives the same robot simulated by MuJoCo instead, a
     ``neurocore.mujoco.MujocoArm`` (see :func:`neurocore.mujoco.load`): ``config`` is then a
@@ -135,6 +138,9 @@ def load(name: str, *, friction=None, payload=None, locked_joints=None, config=N
         if friction is not None or payload is not None:
             raise TypeError("robots.load(engine='mujoco'): friction and payload are the "
                             "model's own in MuJoCo (joint damping, frictionloss, bodies)")
+        if dynamics is not None:
+            raise TypeError("robots.load(engine='mujoco'): dynamics= chooses RobotArm's "
+                            "forward dynamics; MuJoCo has its own")
         from neurocore import mujoco
 
         if locked_joints is not None:
@@ -149,7 +155,8 @@ def load(name: str, *, friction=None, payload=None, locked_joints=None, config=N
     if locked_joints is None and not getattr(config, "locked_joints", None):
         locked_joints = list(ROBOTS[name][1])
     robot = _extension().RobotArm.from_urdf(
-        path, friction=friction, payload=payload, locked_joints=locked_joints, config=config
+        path, friction=friction, payload=payload, locked_joints=locked_joints, dynamics=dynamics,
+        config=config
     )
     robot._robot_name = name  # a scenario file names it so: robot = "ur5" (scenario_toml)
     return robot

@@ -48,6 +48,7 @@ its ``RobotArmConfig``::
     robot = "ur5"              # or: urdf = "robots/my_arm.urdf"
     nu = [0.5, 0.5, 0.5, 0.1, 0.1, 0.1]
     payload_mass = 1.0
+    dynamics = "pinocchio"     # RobotDynamics: pinocchio.aba, not the serial-chain default
 
 A robot simulated by MuJoCo (``neurocore.mujoco.MujocoArm``, optional) says
 ``engine = "mujoco"`` and gives ``robot`` or ``mjcf`` (an MJCF or URDF file) and the fields of

@@ -668,6 +668,20 @@ def test_a_robot_scenario_round_trips_through_toml_by_name(ur5):
 
 
 @needs_data
+def test_a_robot_scenarios_dynamics_is_written_and_read_by_name():
+    robot = robots.load("ur5", dynamics="pinocchio")
+    s = nc.Scenario.paper("hybrid", arm=robot)
+    text = s.to_toml()
+    assert 'dynamics = "pinocchio"' in text
+    back = nc.Scenario.from_toml_string(text)
+    assert back == s and back.arm.dynamics == "pinocchio"
+    assert nc.Scenario.from_toml_string('[arm]\nrobot = "ur5"\n').arm.dynamics == "serial_aba"
+    with pytest.raises(ValueError, match=r"arm\.dynamics: 'fast' is no RobotDynamics "
+                                         r"\(automatic, pinocchio\)"):
+        nc.Scenario.from_toml_string('[arm]\nrobot = "ur5"\ndynamics = "fast"\n')
+
+
+@needs_data
 def test_a_robot_scenario_file_needs_only_its_arm(ur5):
     # the tables left out are Scenario.paper("hybrid", arm=robot)'s: the design rule's
     s = nc.Scenario.from_toml_string('[arm]\nrobot = "ur5"\n')

@@ -226,6 +226,84 @@ def test_named_robot_dynamics_are_consistent(name):
 
 
 @needs_data
+@pytest.mark.parametrize("name", ["ur5", "panda"])
+def test_the_pinocchio_path_agrees_with_the_default(name):
+    """dynamics="pinocchio" (pinocchio.aba, the reference) against the default, which on these
+    serial arms is neurocore's serial-chain ABA: forward dynamics and a stepped trajectory."""
+    n = robots.load(name).n_joints
+    friction = dict(nu=np.full(n, 0.3), kappa=np.full(n, 0.5), model=nc.FrictionModel.smooth)
+    keywords = dict(friction=friction, payload=dict(mass=2.0, offset=[0.01, 0.02, 0.05]))
+    fast = robots.load(name, **keywords)
+    reference = robots.load(name, dynamics="pinocchio", **keywords)
+    assert (fast.dynamics, reference.dynamics) == ("serial_aba", "pinocchio")
+    assert fast.config.dynamics == nc.RobotDynamics.automatic
+    assert reference.config.dynamics == nc.RobotDynamics.pinocchio
+    assert reference.dynamics_reason == "RobotArmConfig.dynamics is pinocchio"
+    assert fast.dynamics_reason == f"a serial chain of {n} revolute and prismatic joints"
+    rng = np.random.default_rng(3)
+    worst = 0.0
+    for _ in range(100):
+        q, qd, tau = rng.uniform(-4, 4, n), rng.uniform(-3, 3, n), rng.uniform(-60, 60, n)
+        a, b = fast.forward_dynamics(q, qd, tau), reference.forward_dynamics(q, qd, tau)
+        worst = max(worst, np.max(np.abs(a - b)) / max(1.0, np.max(np.abs(b))))
+    assert worst <= 1e-9
+    # 0.1 s of RK4 at 10 kHz under a smooth torque (gravity held, plus a wave)
+    x, y = (nc.ArmState(q=np.full(n, 0.2), qd=np.zeros(n)) for _ in range(2))
+    for k in range(1000):
+        tau = fast.gravity(x.q) + 2.0 * np.sin(1e-3 * k + np.arange(n))
+        assert fast.step(x, tau, 1e-4) == nc.Status.ok
+        assert reference.step(y, tau, 1e-4) == nc.Status.ok
+    assert np.max(np.abs(x.q - 0.2)) > 1e-3  # it moved
+    np.testing.assert_allclose(x.q, y.q, rtol=0, atol=1e-11)
+    np.testing.assert_allclose(x.qd, y.qd, rtol=0, atol=1e-10)
+
+
+@needs_data
+def test_dynamics_keyword_takes_the_enum_or_its_name_and_refuses_others():
+    path = robots.urdf_path("ur5")
+    by_enum = nc.RobotArm.from_urdf(path, dynamics=nc.RobotDynamics.pinocchio)
+    assert by_enum.dynamics == "pinocchio"
+    config = nc.RobotArmConfig(dynamics=nc.RobotDynamics.pinocchio)
+    assert nc.RobotArm.from_urdf(path, config=config).dynamics == "pinocchio"
+    # the keyword overrides the config, as the other keywords do
+    assert nc.RobotArm.from_urdf(path, config=config, dynamics="automatic").dynamics == \
+        "serial_aba"
+    with pytest.raises(ValueError, match=r"RobotArm.from_urdf: dynamics: expected 'automatic' "
+                                         r"or 'pinocchio'.*'fast'"):
+        nc.RobotArm.from_urdf(path, dynamics="fast")
+    with pytest.raises(TypeError, match=r"dynamics: expected RobotDynamics, got 1"):
+        nc.RobotArm.from_urdf(path, dynamics=1)
+    with pytest.raises(TypeError, match="dynamics="):
+        robots.load("ur5", engine="mujoco", dynamics="pinocchio")
+    # a pinocchio robot and a default one differ in config, so they are not equal; each
+    # pickles and copies with its path
+    default = robots.load("ur5")
+    assert by_enum != default
+    import pickle
+
+    assert pickle.loads(pickle.dumps(by_enum)).dynamics == "pinocchio"
+    assert copy.copy(by_enum).dynamics == "pinocchio"
+
+
+@needs_robots
+def test_a_tree_falls_back_to_pinocchio_and_says_why():
+    urdf = textwrap.dedent("""\
+        <robot name="fork"><link name="base"/>
+        <link name="a"><inertial><mass value="1"/>
+          <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+        <link name="b"><inertial><mass value="1"/>
+          <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+        <joint name="ja" type="revolute"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/>
+          <limit effort="1" velocity="1" lower="-1" upper="1"/></joint>
+        <joint name="jb" type="revolute"><parent link="base"/><child link="b"/><axis xyz="0 1 0"/>
+          <limit effort="1" velocity="1" lower="-1" upper="1"/></joint></robot>""")
+    tree = nc.RobotArm.from_urdf_string(urdf)
+    assert tree.dynamics == "pinocchio"
+    assert tree.dynamics_reason == ("joint 'jb' hangs from the base, not from the joint before it "
+                                    "('ja'): the model is a tree, not a serial chain")
+
+
+@needs_data
 def test_loading_needs_no_meshes(tmp_path):
     # the URDF alone, away from example-robot-data's mesh folders
     alone = tmp_path / "ur5.urdf"
