@@ -131,15 +131,23 @@ void SerialAbaT<N>::forward(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
     // rotational inertia Ic there, [[m 1, −m [c]×], [m [c]×, Ic − m [c]×²]], [c]×² = c cᵀ − |c|² 1
     const double m = l.mass;
     const Vector3d com = o + R * l.com;
-    Matrix3d Ic;
-    Ic.noalias() = R * l.inertia * R.transpose();
-    Ic += m * (com.squaredNorm() * Matrix3d::Identity() - com * com.transpose());
-    Matrix6d& IA = l.IA;
     const Vector3d mc = m * com;
+    Matrix3d RI;
+    RI.noalias() = R * l.inertia;
+    Matrix6d& IA = l.IA;
     IA.topLeftCorner<3, 3>() = m * Matrix3d::Identity();
     IA.bottomLeftCorner<3, 3>() << 0, -mc.z(), mc.y(), mc.z(), 0, -mc.x(), -mc.y(), mc.x(), 0;
     IA.topRightCorner<3, 3>() = IA.bottomLeftCorner<3, 3>().transpose();
-    IA.bottomRightCorner<3, 3>() = Ic;
+    // R Ic Rᵀ + m (|c|² 1 − c cᵀ), symmetric: six entries
+    const double cc = com.squaredNorm();
+    for (int r = 0; r < 3; ++r) {
+      for (int k = r; k < 3; ++k) {
+        const double e = RI(r, 0) * R(k, 0) + RI(r, 1) * R(k, 1) + RI(r, 2) * R(k, 2) +
+                         m * ((r == k ? cc : 0.0) - com[r] * com[k]);
+        IA(3 + r, 3 + k) = e;
+        IA(3 + k, 3 + r) = e;
+      }
+    }
     Vector6d h;
     h.noalias() = IA * v;  // the body's momentum
     l.pA = force_cross(v, h);
@@ -155,11 +163,10 @@ void SerialAbaT<N>::forward(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
     if (i > 0) {
       Link& parent = links_[i - 1];
       const Vector6d scaled = l.Dinv * l.U;
-      parent.IA += l.IA;
-      parent.IA.noalias() -= scaled * l.U.transpose();
-      parent.pA += l.pA;
+      // one pass over the 36 entries (lazyProduct: the outer product coefficient-wise)
+      parent.IA += l.IA - scaled.lazyProduct(l.U.transpose());
+      parent.pA += l.pA + (l.u - l.U.dot(l.c)) * scaled;
       parent.pA.noalias() += l.IA * l.c;
-      parent.pA += (l.u - l.U.dot(l.c)) * scaled;
     }
   }
   // 3. outwards: accelerations from the base's (−gravity): a' = a_parent + c,
