@@ -1,8 +1,10 @@
-// RobotArm::step (URDF robots through Pinocchio): the UR5 and Panda of example-robot-data and
-// the paper's two-link URDF, against TwoLinkArm::step for scale; with MuJoCo too, MujocoArm's
-// step on the same UR5 URDF (MuJoCo's RK4 and Euler, contact and limits off as RobotArm has
-// neither). Built only with Pinocchio (bench/robot.cmake); `make bench` runs it
-// (bench/run_all.py).
+// RobotArm::step (URDF robots, Pinocchio's model): the UR5 and Panda of example-robot-data and
+// the paper's two-link URDF, against TwoLinkArm::step for scale, on RobotArm's default forward
+// dynamics (its serial-chain ABA on these serial arms) and, in the same run so that the ratio
+// is read off one table, on pinocchio::aba (RobotDynamics::pinocchio, the *Pinocchio rows);
+// with MuJoCo too, MujocoArm's step on the same UR5 URDF (MuJoCo's RK4 and Euler, contact and
+// limits off as RobotArm has neither). Built only with Pinocchio (bench/robot.cmake); `make
+// bench` runs it (bench/run_all.py).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -22,9 +24,11 @@ namespace nc = neurocore;
 
 namespace {
 
-nc::RobotArm robot(const std::string& urdf, const std::vector<std::string>& locked = {}) {
+nc::RobotArm robot(const std::string& urdf, const std::vector<std::string>& locked = {},
+                   nc::RobotDynamics dynamics = nc::RobotDynamics::automatic) {
   nc::RobotArmConfig c;
   c.locked_joints = locked;
+  c.dynamics = dynamics;
   nc::RobotArm probe = nc::RobotArm::from_urdf_file(urdf, c);
   c.nu = Eigen::VectorXd::Constant(probe.n_joints(), 0.4);
   c.kappa = Eigen::VectorXd::Constant(probe.n_joints(), 0.8);
@@ -59,12 +63,20 @@ void BM_RobotUR5Rk4(benchmark::State& s) {
   if (!readable(kUr5)) return s.SkipWithError(("no UR5 URDF at " + kUr5).c_str());
   run(s, robot(kUr5), nc::Integrator::rk4);
 }
+void BM_RobotUR5Rk4Pinocchio(benchmark::State& s) {
+  if (!readable(kUr5)) return s.SkipWithError(("no UR5 URDF at " + kUr5).c_str());
+  run(s, robot(kUr5, {}, nc::RobotDynamics::pinocchio), nc::Integrator::rk4);
+}
 void BM_RobotUR5Euler(benchmark::State& s) {
   if (!readable(kUr5)) return s.SkipWithError(("no UR5 URDF at " + kUr5).c_str());
   run(s, robot(kUr5), nc::Integrator::semi_implicit_euler);
 }
+const std::vector<std::string> kPandaFingers = {"panda_finger_joint1", "panda_finger_joint2"};
 void BM_RobotPandaRk4(benchmark::State& s) {
-  run(s, robot(kPanda, {"panda_finger_joint1", "panda_finger_joint2"}), nc::Integrator::rk4);
+  run(s, robot(kPanda, kPandaFingers), nc::Integrator::rk4);
+}
+void BM_RobotPandaRk4Pinocchio(benchmark::State& s) {
+  run(s, robot(kPanda, kPandaFingers, nc::RobotDynamics::pinocchio), nc::Integrator::rk4);
 }
 void BM_RobotTwoLinkUrdfRk4(benchmark::State& s) {
   run(s, robot(NEUROCORE_TWO_LINK_URDF), nc::Integrator::rk4);
@@ -98,7 +110,8 @@ void BM_MujocoUR5Euler(benchmark::State& s) {
 }
 #endif
 
-// One closed-loop tick of simulate() on a URDF robot: RobotArm::step by RK4 through Pinocchio,
+// One closed-loop tick of simulate() on a URDF robot: RobotArm::step by RK4 (its serial ABA, or
+// pinocchio::aba for the *Pinocchio rows),
 // the hybrid controller for its n Dynamic joints with its identifier, the reference, the log
 // (every 10th tick), 1 s at 10 kHz; ns_per_tick is the loop's own time (SimLog::wall_seconds).
 void closed_loop(benchmark::State& state, nc::RobotArm arm) {
@@ -116,22 +129,34 @@ void BM_ClosedLoopUR5Rk4(benchmark::State& state) {
   if (!readable(kUr5)) return state.SkipWithError(("no UR5 URDF at " + kUr5).c_str());
   closed_loop(state, robot(kUr5));
 }
+void BM_ClosedLoopUR5Rk4Pinocchio(benchmark::State& state) {
+  if (!readable(kUr5)) return state.SkipWithError(("no UR5 URDF at " + kUr5).c_str());
+  closed_loop(state, robot(kUr5, {}, nc::RobotDynamics::pinocchio));
+}
 void BM_ClosedLoopPandaRk4(benchmark::State& state) {
   if (!readable(kPanda)) return state.SkipWithError(("no Panda URDF at " + kPanda).c_str());
-  closed_loop(state, robot(kPanda, {"panda_finger_joint1", "panda_finger_joint2"}));
+  closed_loop(state, robot(kPanda, kPandaFingers));
+}
+void BM_ClosedLoopPandaRk4Pinocchio(benchmark::State& state) {
+  if (!readable(kPanda)) return state.SkipWithError(("no Panda URDF at " + kPanda).c_str());
+  closed_loop(state, robot(kPanda, kPandaFingers, nc::RobotDynamics::pinocchio));
 }
 
 }  // namespace
 
 BENCHMARK(BM_ClosedLoopUR5Rk4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ClosedLoopUR5Rk4Pinocchio)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ClosedLoopPandaRk4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ClosedLoopPandaRk4Pinocchio)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RobotUR5Rk4);
+BENCHMARK(BM_RobotUR5Rk4Pinocchio);
 BENCHMARK(BM_RobotUR5Euler);
 #ifdef NEUROCORE_BENCH_MUJOCO
 BENCHMARK(BM_MujocoUR5Rk4);
 BENCHMARK(BM_MujocoUR5Euler);
 #endif
 BENCHMARK(BM_RobotPandaRk4);
+BENCHMARK(BM_RobotPandaRk4Pinocchio);
 BENCHMARK(BM_RobotTwoLinkUrdfRk4);
 BENCHMARK(BM_TwoLinkArmRk4);
 BENCHMARK_MAIN();

@@ -3,8 +3,9 @@
 
 `make bench` runs this from the repository root after building build/bench. It runs
   1. the Google Benchmark programs, repeated: bench/bench_core.cpp (the two-link arm, n = 6 and
-     7 at fixed size and Dynamic) and bench/bench_robot.cpp (the UR5 and the Panda through
-     Pinocchio), JSON into bench/results/
+     7 at fixed size and Dynamic) and bench/bench_robot.cpp (the UR5 and the Panda, on
+     RobotArm's serial-chain ABA and on pinocchio::aba in the same run), JSON into
+     bench/results/
   2. the per-call latency harness (bench/latency.cpp) over 10^6 closed-loop ticks
   3. the real-time example (examples/rt_hybrid.cpp) for a few seconds at 10 kHz
   4. bench/compare.py: the Python per-tick calls beside a bare pybind11 call of the same arity,
@@ -87,18 +88,24 @@ BENCHMARKS = {
     "BM_Lyapunov/6": ("solvers", "Lyapunov solve n = 6", None),
     "BM_Lyapunov/50": ("solvers", "Lyapunov solve n = 50", None),
     "BM_Lyapunov/100": ("solvers", "Lyapunov solve n = 100", None),
-    "BM_RobotUR5Rk4": ("robots", "UR5 step, RK4 (4 ABA evaluations)", None),
+    "BM_RobotUR5Rk4": ("robots", "UR5 step, RK4 (4 ABA evaluations, serial ABA)", None),
+    "BM_RobotUR5Rk4Pinocchio": ("robots", "UR5 step, RK4, pinocchio::aba", None),
     "BM_RobotUR5Euler": ("robots", "UR5 step, semi-implicit Euler (1 ABA evaluation)", None),
-    "BM_RobotPandaRk4": ("robots", "Panda step, RK4", None),
+    "BM_RobotPandaRk4": ("robots", "Panda step, RK4, serial ABA", None),
+    "BM_RobotPandaRk4Pinocchio": ("robots", "Panda step, RK4, pinocchio::aba", None),
     "BM_RobotTwoLinkUrdfRk4": ("robots", "the paper's arm from its URDF, RK4 step", None),
     "BM_TwoLinkArmRk4": ("robots", "TwoLinkArm RK4 step, for scale", None),
     "BM_MujocoUR5Rk4": ("robots", "UR5 step through MuJoCo (MujocoArm, mj_step), its RK4", None),
     "BM_MujocoUR5Euler": ("robots", "UR5 step through MuJoCo (MujocoArm, mj_step), its Euler",
                           None),
     "BM_ClosedLoopUR5Rk4": ("robots", "closed-loop tick on the UR5 (hybrid, 6 Dynamic joints, "
-                            "RK4)", "ns_per_tick"),
+                            "RK4, serial ABA)", "ns_per_tick"),
+    "BM_ClosedLoopUR5Rk4Pinocchio": ("robots", "closed-loop tick on the UR5, pinocchio::aba",
+                                     "ns_per_tick"),
     "BM_ClosedLoopPandaRk4": ("robots", "closed-loop tick on the Panda (hybrid, 7 Dynamic "
-                              "joints, RK4)", "ns_per_tick"),
+                              "joints, RK4, serial ABA)", "ns_per_tick"),
+    "BM_ClosedLoopPandaRk4Pinocchio": ("robots", "closed-loop tick on the Panda, "
+                                       "pinocchio::aba", "ns_per_tick"),
 }
 
 SECTIONS = {
@@ -200,7 +207,8 @@ def google_benchmark(exe: Path, out: Path, reps: int) -> tuple:
 
 
 def ratio_rows(rows: list) -> list:
-    """Dynamic against fixed size at n = 6 and 7 (the medians' ratio)."""
+    """Dynamic against fixed size at n = 6 and 7, and pinocchio::aba against the serial ABA on
+    the robots' closed-loop tick (the medians' ratios)."""
     medians = {r["key"]: r["median"] for r in rows}
     out = []
     for n in (6, 7):
@@ -210,6 +218,13 @@ def ratio_rows(rows: list) -> list:
             out.append(row(f"Dynamic/fixed {n}", "n joints",
                            f"control tick n = {n}: Dynamic / fixed size", [dyn / fixed], "x",
                            "ratio of the medians"))
+    for robot, name in (("UR5", "UR5"), ("Panda", "Panda")):
+        serial = medians.get(f"BM_ClosedLoop{robot}Rk4 ns_per_tick")
+        pin = medians.get(f"BM_ClosedLoop{robot}Rk4Pinocchio ns_per_tick")
+        if serial and pin:
+            out.append(row(f"pinocchio/serial {robot}", "robots",
+                           f"closed-loop tick on the {name}: pinocchio::aba / serial ABA",
+                           [pin / serial], "x", "ratio of the medians"))
     return out
 
 

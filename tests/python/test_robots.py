@@ -448,3 +448,16 @@ def test_docs_robot_example_runs(capsys):
     assert capsys.readouterr().out.split() == ["6", "7"]
     assert namespace["status"] == nc.Status.ok
     assert namespace["two_link"].n_joints == 2
+
+
+@needs_data
+def test_docs_dynamics_example_runs(capsys):
+    import re
+
+    page = (ROOT / "docs" / "robots.md").read_text()
+    block = next(b for b in re.findall(r"```python\n(.*?)```", page, flags=re.S)
+                 if 'dynamics="pinocchio"' in b)
+    exec(compile(block, "docs/robots.md", "exec"), {})  # noqa: S102
+    out = capsys.readouterr().out.splitlines()
+    assert out[0] == "serial_aba pinocchio"
+    assert out[1].startswith("joint 'panda_finger_joint2' hangs from joint 'panda_joint7'")

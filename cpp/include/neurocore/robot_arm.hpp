@@ -13,11 +13,11 @@
 //
 // Forward dynamics (step() and forward_dynamics()): when the model is a serial chain (each
 // joint's parent is the joint before it, as in the UR5 and the Panda with its fingers locked),
-// RobotArm's own articulated-body algorithm for such chains, several times faster than
-// pinocchio::aba and equal to it to rounding (tests/cpp/test_robot_arm_serial_aba.cpp); else
-// pinocchio::aba. RobotArmConfig::dynamics = pinocchio keeps pinocchio::aba, the reference;
-// dynamics() and dynamics_reason() say which one runs and why. The other dynamics queries
-// (inverse dynamics, M, G, C q') are Pinocchio's.
+// RobotArm's own articulated-body algorithm for such chains (cpp/src/serial_aba.hpp: about half
+// pinocchio::aba's instructions on the UR5, docs/performance.md) and equal to it to rounding
+// (tests/cpp/test_robot_arm_serial_aba.cpp); else pinocchio::aba. RobotArmConfig::dynamics =
+// pinocchio keeps pinocchio::aba, the reference; dynamics() and dynamics_reason() say which one
+// runs and why. The other dynamics queries (inverse dynamics, M, G, C q') are Pinocchio's.
 //
 // Eigen objects cross into libpinocchio, so code using RobotArm must allocate as libpinocchio's
 // Eigen does: no flags that raise Eigen's alignment (-mavx, -march=native make
