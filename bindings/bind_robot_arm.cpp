@@ -214,11 +214,12 @@ PYBIND11_MODULE(_robot, m) {
 
   py::class_<RobotArm, PlantT<Dynamic>>(
       m, "RobotArm", py::dynamic_attr(),
-      "A fixed-base robot from a URDF, M(q) q'' + C(q, q') q' + G(q) + F(q') = tau, simulated "
-      "by Pinocchio with neurocore's friction F: a neurocore.Plant, which "
-      "neurocore.simulate() drives. Not for use by two threads at once (it owns one "
-      "workspace); copy.copy gives another. Robots compare equal when their URDF text and "
-      "config are; they pickle as both.")
+      "A fixed-base robot from a URDF, M(q) q'' + C(q, q') q' + G(q) + F(q') = tau, with "
+      "Pinocchio's model and neurocore's friction F (forward dynamics: neurocore's serial-chain "
+      "articulated-body algorithm on a serial chain, else pinocchio.aba; see dynamics): a "
+      "neurocore.Plant, which neurocore.simulate() drives. Not for use by two threads at once "
+      "(it owns one workspace); copy.copy gives another. Robots compare equal when their URDF "
+      "text and config are; they pickle as both.")
       .def_static("from_urdf", from_file, py::arg("path"), py::kw_only(),
                   py::arg("friction") = py::none(), py::arg("payload") = py::none(),
                   py::arg("locked_joints") = py::none(), py::arg("dynamics") = py::none(),

@@ -164,7 +164,7 @@ class RobotArmConfig:
         ...
 class RobotArm(neurocore._core.Plant):
     """
-    A fixed-base robot from a URDF, M(q) q'' + C(q, q') q' + G(q) + F(q') = tau, simulated by Pinocchio with neurocore's friction F: a neurocore.Plant, which neurocore.simulate() drives. Not for use by two threads at once (it owns one workspace); copy.copy gives another. Robots compare equal when their URDF text and config are; they pickle as both.
+    A fixed-base robot from a URDF, M(q) q'' + C(q, q') q' + G(q) + F(q') = tau, with Pinocchio's model and neurocore's friction F (forward dynamics: neurocore's serial-chain articulated-body algorithm on a serial chain, else pinocchio.aba; see dynamics): a neurocore.Plant, which neurocore.simulate() drives. Not for use by two threads at once (it owns one workspace); copy.copy gives another. Robots compare equal when their URDF text and config are; they pickle as both.
     """
     __hash__: typing.ClassVar[None] = None
     @staticmethod
