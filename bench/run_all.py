@@ -48,7 +48,9 @@ TARGETS = {
     "BM_ControlTickN/7": 250.0,  # ns
     "Dynamic/fixed 6": 2.0,  # x: Dynamic at most twice the fixed size
     "Dynamic/fixed 7": 2.0,  # x
-    "BM_ClosedLoopUR5Rk4 ns_per_tick": 5000.0,  # ns: 10 kHz with half the period to spare
+    # ns: issue 27's targets for the serial-chain ABA (10 kHz with 70 % of the period to spare)
+    "BM_ClosedLoopUR5Rk4 ns_per_tick": 3000.0,
+    "BM_ClosedLoopPandaRk4 ns_per_tick": 3500.0,
     "latency control p99.9": 1000.0,  # ns
     "step_buffer / floor": 1.5,  # x: within 1.5 times a bare pybind11 call of its arity
     "import neurocore": 0.3,  # s
@@ -120,6 +122,7 @@ SECTIONS = {
 HEADLINE = [
     "BM_ControlTick", "BM_ClosedLoop ns_per_tick", "BM_ControlTickN/6", "BM_ControlTickN/7",
     "BM_ClosedLoopUR5Rk4 ns_per_tick", "BM_ClosedLoopPandaRk4 ns_per_tick",
+    "pinocchio/serial UR5", "pinocchio/serial Panda",
     "step_buffer", "step_buffer / floor", "import neurocore",
 ]
 
