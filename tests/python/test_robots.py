@@ -457,7 +457,8 @@ def test_docs_dynamics_example_runs(capsys):
     page = (ROOT / "docs" / "robots.md").read_text()
     block = next(b for b in re.findall(r"```python\n(.*?)```", page, flags=re.S)
                  if 'dynamics="pinocchio"' in b)
-    exec(compile(block, "docs/robots.md", "exec"), {})  # noqa: S102
-    out = capsys.readouterr().out.splitlines()
-    assert out[0] == "serial_aba pinocchio"
-    assert out[1].startswith("joint 'panda_finger_joint2' hangs from joint 'panda_joint7'")
+    namespace = {}
+    exec(compile(block, "docs/robots.md", "exec"), namespace)  # noqa: S102
+    assert capsys.readouterr().out.splitlines() == ["serial_aba pinocchio", "pinocchio"]
+    assert namespace["tree"].dynamics_reason.startswith(
+        "joint 'panda_finger_joint2' hangs from joint 'panda_joint7'")
