@@ -24,7 +24,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/StdVector>
 #include <array>
 #include <type_traits>
 #include <vector>
