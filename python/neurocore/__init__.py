@@ -81,6 +81,7 @@ if TYPE_CHECKING:  # what type checkers see (the stubs' classes); at run time: _
     from neurocore._mujoco import MujocoIntegrator as MujocoIntegrator
     from neurocore._robot import RobotArm as RobotArm
     from neurocore._robot import RobotArmConfig as RobotArmConfig
+    from neurocore._robot import RobotDynamics as RobotDynamics
 
 #: the optional parts, loaded on first use (PEP 562): ``nc.robots`` and ``nc.mujoco`` are the
 #: modules neurocore.robots and neurocore.mujoco (light: neither loads Pinocchio or MuJoCo), and
@@ -90,6 +91,7 @@ _LAZY_MODULES = ("robots", "mujoco")
 _LAZY_CLASSES = {
     "RobotArm": "robots",
     "RobotArmConfig": "robots",
+    "RobotDynamics": "robots",
     "MujocoArm": "mujoco",
     "MujocoArmConfig": "mujoco",
     "MujocoIntegrator": "mujoco",
