@@ -172,6 +172,10 @@ PYBIND11_MODULE(_mujoco, m) {
           "(n, 2) array of [lower, upper] joint ranges, ±inf where unlimited [rad or m].")
       .def_property_readonly("damping", &MujocoArm::damping,
                              "(n,) the model's joint damping b [N m s/rad].")
+      .def_property_readonly("effort_limits", &MujocoArm::effort_limit,
+                             "(n,) the joints' force limits from the model (a URDF's <limit "
+                             "effort>, an MJCF joint's actuatorfrcrange), inf where none "
+                             "[N m or N]; Scenario.paper makes them the torque limits.")
       .def_property_readonly("armature", &MujocoArm::armature,
                              "(n,) the model's joint armature [kg m²].")
       .def_property_readonly("home", &MujocoArm::home,

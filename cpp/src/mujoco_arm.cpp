@@ -3,6 +3,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cmath>
@@ -176,7 +177,7 @@ struct MujocoArm::Impl {
   DataPtr data;                          // this copy's workspace
   MujocoArmConfig config;
   std::vector<std::string> joint_names;
-  VectorXd lower, upper, damping, armature;
+  VectorXd lower, upper, damping, armature, effort;
   int n = 0;
   std::string xml;  // the model as MJCF, includes expanded (what a copy or a pickle rebuilds)
   // MuJoCo's warnings on this copy's steps: how many, and the last one's text
@@ -188,6 +189,7 @@ struct MujocoArm::Impl {
     const double inf = std::numeric_limits<double>::infinity();
     lower.setConstant(n, -inf);
     upper.setConstant(n, inf);
+    effort.setConstant(n, inf);
     damping = Eigen::Map<const VectorXd>(model->dof_damping, n);
     armature = Eigen::Map<const VectorXd>(model->dof_armature, n);
     for (int j = 0; j < model->njnt; ++j) {
@@ -197,6 +199,10 @@ struct MujocoArm::Impl {
         lower[model->jnt_dofadr[j]] = model->jnt_range[2 * j];
         upper[model->jnt_dofadr[j]] = model->jnt_range[2 * j + 1];
       }
+      // a range that does not hold 0 limits nothing a torque controller commands around it
+      const double lo = model->jnt_actfrcrange[2 * j], hi = model->jnt_actfrcrange[2 * j + 1];
+      if (model->jnt_actfrclimited[j] && lo <= 0 && hi >= 0 && std::min(-lo, hi) > 0)
+        effort[model->jnt_dofadr[j]] = std::min(-lo, hi);
     }
   }
   Impl(const Impl& other)
@@ -208,6 +214,7 @@ struct MujocoArm::Impl {
         upper(other.upper),
         damping(other.damping),
         armature(other.armature),
+        effort(other.effort),
         n(other.n),
         xml(other.xml) {}
 
@@ -483,6 +490,9 @@ const VectorXd& MujocoArm::damping() const noexcept {
 }
 const VectorXd& MujocoArm::armature() const noexcept {
   return impl_->armature;
+}
+const VectorXd& MujocoArm::effort_limit() const noexcept {
+  return impl_->effort;
 }
 VectorXd MujocoArm::home() const {
   return Eigen::Map<const VectorXd>(impl_->model->qpos0, impl_->n);

@@ -204,6 +204,11 @@ class MujocoArm(neurocore._core.Plant):
         (n,) the model's joint damping b [N m s/rad].
         """
     @property
+    def effort_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (n,) the joints' force limits from the model (a URDF's <limit effort>, an MJCF joint's actuatorfrcrange), inf where none [N m or N]; Scenario.paper makes them the torque limits.
+        """
+    @property
     def home(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (n,) the model's reference configuration qpos0 [rad or m].

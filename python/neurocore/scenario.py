@@ -215,6 +215,23 @@ class Scenario:
         self._check()
         for name in _CONFIG_FIELDS:  # C++ copies: nested configs are never shared
             setattr(self, name, _copy_field(name, getattr(self, name)))
+        self._keep_the_robots_limits()
+
+    def _keep_the_robots_limits(self) -> None:
+        """A robot's torque limits belong to the robot: a controller config given without any
+        (every ``safety.torque_limit`` infinite, the configs' default) gets the arm's
+        ``effort_limits`` where they are finite and positive, so that replacing the
+        controller of a robot's scenario (``dataclasses.replace(s, controller=cfg)``) does not
+        drop them. A config with a finite limit of its own keeps its own; a PythonController
+        runs under the SafetyConfig it was built with."""
+        limits = getattr(self.arm, "effort_limits", None)
+        safety = getattr(self.controller, "safety", None)
+        if limits is None or is_python_controller(self.controller) or safety is None:
+            return
+        limits = np.asarray(limits, dtype=float)
+        usable = np.isfinite(limits) & (limits > 0)
+        if usable.any() and np.all(np.isinf(safety.torque_limit)):
+            safety.torque_limit = np.where(usable, limits, np.inf)
 
     @property
     def n_joints(self) -> int:

@@ -3,6 +3,7 @@ UR5's hybrid run off the torque limit and tracking better than without the rule,
 here from the arm's inverse dynamics, every override taking precedence, the two-joint setup
 untouched, and the rule's guards. Tests that need a RobotArm skip without Pinocchio."""
 
+import copy
 import dataclasses
 import types
 
@@ -146,7 +147,9 @@ def test_reference_start_controller_k_and_delta_given_override_the_rule(ur5):
     np.testing.assert_allclose(s.reference.sample(0.5).q, d.reference([0.5])[0][0])
     cfg = nc.HybridConfig(6, k=20.0)
     s = nc.Scenario.paper("hybrid", arm=ur5, controller=cfg)
-    assert s.controller == cfg
+    with_limits = copy.copy(cfg)  # the given config, with the robot's torque limits
+    with_limits.safety.torque_limit = ur5.effort_limits
+    assert s.controller == with_limits
     np.testing.assert_allclose(s.sim.q0, d.start()[0])  # the start is still the rule's
     s = nc.Scenario.paper("hybrid", arm=ur5, k=7.0)
     assert (s.controller.k, s.controller.delta) == (7.0, d.delta)

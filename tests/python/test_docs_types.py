@@ -20,7 +20,7 @@ PAGES = [ROOT / "README.md"] + sorted((ROOT / "docs").glob("*.md"))
 NOT_YET = {
     "docs/studies.md[0]": "its sweep table's values are typed object",
     "docs/python.md[1]": "status_counts() returns a _Flags the stubs do not give attributes",
-    "docs/robots.md[2]": "Scenario.controller is a union of the config types: .k is HybridConfig's",
+    "docs/robots.md[3]": "Scenario.controller is a union of the config types: .k is HybridConfig's",
     "docs/baselines.md[0]": "the kind is a str variable, not the ControllerName literal, and "
                             "the keywords come as **dict[str, object]",
 }

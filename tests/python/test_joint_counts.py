@@ -712,7 +712,11 @@ def test_a_urdf_path_in_a_scenario_file_is_relative_to_the_file(tmp_path, two_li
         '[sim]\nduration = 0.5\n')
     s = nc.Scenario.from_toml(tmp_path / "run.toml")
     assert s.arm.urdf_path == str(urdf) and s.arm == two_link
-    assert s.controller == _core.PDConfig(2, kp=20.0) and s.sim.duration == 0.5
+    # the file's controller, with the robot's torque limits (a robot's limits are the robot's)
+    expected = _core.PDConfig(2, kp=20.0, safety=_core.SafetyConfig(
+        2, torque_limit=np.where(np.isfinite(two_link.effort_limits), two_link.effort_limits,
+                                 np.inf)))
+    assert s.controller == expected and s.sim.duration == 0.5
     assert nc.Scenario.from_toml_string(s.to_toml()) == s  # written with its absolute path
     (tmp_path / "bad.toml").write_text('[arm]\nurdf = "nowhere.urdf"\n')
     with pytest.raises(ValueError, match=r"^arm\.urdf: .*cannot open the URDF file"):

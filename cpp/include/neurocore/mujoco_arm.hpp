@@ -115,6 +115,12 @@ class MujocoArm : public PlantT<Dynamic> {
   // to M's diagonal) [kg m²], n_joints() values each.
   const Eigen::VectorXd& damping() const noexcept;
   const Eigen::VectorXd& armature() const noexcept;
+  // The model's joint force limits [N m] or [N], n_joints() values, +∞ where a joint has none:
+  // a URDF's <limit effort> (MuJoCo reads it into the joint's actuatorfrcrange) or an MJCF
+  // joint's actuatorfrcrange, the smaller magnitude of the range's two ends. MuJoCo does not
+  // clip the generalized force neurocore applies: the controller's torque_limit does, and
+  // Scenario.paper sets it from these, as it does from a RobotArm's.
+  const Eigen::VectorXd& effort_limit() const noexcept;
   // The model's reference configuration qpos0 (the state a fresh mjData starts in).
   Eigen::VectorXd home() const;
   // The model as self-contained MJCF (includes expanded, a URDF converted, meshes and locks not
