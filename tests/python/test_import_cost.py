@@ -10,7 +10,9 @@ import pytest
 HEAVY = ("matplotlib", "pandas", "tqdm", "scipy", "dask", "distributed", "xarray",
          "neurocore.studies", "neurocore.plotting",
          # the optional plants: their extension modules link Pinocchio and MuJoCo
-         "neurocore._robot", "neurocore._mujoco", "pinocchio", "mujoco")
+         "neurocore._robot", "neurocore._mujoco", "pinocchio", "mujoco",
+         # the Gymnasium environment (neurocore.gym, the gym extra): imported only when used
+         "neurocore.gym", "gymnasium")
 
 
 def loaded_after(code: str):
