@@ -96,3 +96,16 @@ def test_numpy_plant_loop(tmp_path):
                           out).group(1))
     assert rms < 0.02  # the paper's hybrid on its own arm: about 2e-3 rad after 5 s
     assert re.search(r"controller call: \d+\.\d+ us a tick", out)
+
+
+def test_gym_policy_eval_gets_the_benchmarks_numbers_back(tmp_path):
+    """The hybrid and PD + gravity as zero-residual policies: the environment's RMS error is
+    the benchmark's (SimResult.metrics of the same scenario), and the two differ."""
+    pytest.importorskip("gymnasium", reason="Gymnasium is not installed (the gym extra)")
+    out = run("gym_policy_eval.py", "--duration", 2.0, cwd=tmp_path)
+    rows = re.findall(r"^(hybrid \(model-based gain rule\)|PD \+ gravity)\s+(\S+)\s+(\S+)$", out,
+                      re.M)
+    assert [r[0] for r in rows] == ["hybrid (model-based gain rule)", "PD + gravity"], out
+    env_rms, bench_rms = (np.array([float(r[i]) for r in rows]) for i in (1, 2))
+    np.testing.assert_allclose(env_rms, bench_rms, rtol=1e-5)  # printed to 6 digits
+    assert np.all(bench_rms > 0) and abs(bench_rms[0] - bench_rms[1]) > 1e-4 * bench_rms.max()
