@@ -33,6 +33,8 @@ def test_snippet_runs_and_prints_what_it_says(block, capsys, tmp_path, monkeypat
         pytest.skip("needs RobotArm and example-robot-data: pip install \".[robots]\"")
     if "mujoco." in block and not HAVE_MUJOCO:
         pytest.skip("needs MujocoArm: pip install \".[mujoco]\"")
+    if "gymnasium" in block or "neurocore.gym" in block:
+        pytest.importorskip("gymnasium", reason="needs Gymnasium: pip install \".[gym]\"")
     monkeypatch.chdir(tmp_path)  # snippets save figures and scenario files
     exec(compile(block, "snippet", "exec"), {})  # noqa: S102
     printed = capsys.readouterr().out.splitlines()
