@@ -158,7 +158,7 @@ $(VENV)/.deps: pyproject.toml Makefile | system-deps
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install -q "scikit-build-core>=0.11" "pybind11>=2.12" "cmeel-eigen>=3.4,<3.5" \
 	  numpy matplotlib tomli-w pytest pytest-xdist scipy hypothesis tqdm pandas tabulate xarray "dask[distributed]" ruff \
-	  mypy "pybind11-stubgen==3.0.0" $(ROBOT_PACKAGES) $(MUJOCO_PACKAGES)
+	  mypy "pybind11-stubgen==3.0.0" "gymnasium>=1.0" $(ROBOT_PACKAGES) $(MUJOCO_PACKAGES)
 	touch $@
 
 # Rebuilt only when a source file changed; the CMake build tree makes it incremental. One tree,

@@ -20,6 +20,7 @@
 #include "in_use.hpp"
 #include "joints.hpp"
 #include "neurocore/controllers.hpp"
+#include "python_error.hpp"
 
 namespace neurocore::bind {
 
@@ -38,12 +39,7 @@ class PythonLawT final : public ControllerT<N> {
       : ControllerT<N>(ControllerT<N>::validated(safety)), owner_(owner), law_(std::move(law)) {}
 
   // With the GIL, after a call that ran the law: raises what the law raised, once.
-  void raise_error() {
-    if (!error_) return;
-    const auto error = std::move(error_);
-    error->restore();
-    throw py::error_already_set();
-  }
+  void raise_error() { error_.raise(); }
 
  protected:
   void law_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
@@ -52,7 +48,7 @@ class PythonLawT final : public ControllerT<N> {
  private:
   const AnyPythonController* owner_;
   py::object law_;
-  std::unique_ptr<py::error_already_set> error_;
+  PythonError error_;
 };
 
 // neurocore.PythonController: holds the fixed-size PythonLawT<2> for two joints, else the
@@ -89,10 +85,10 @@ template <int N>
 void PythonLawT<N>::law_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
                              Output& out) noexcept {
   out.tau.setConstant(std::numeric_limits<double>::quiet_NaN());  // unless the law gives one
-  if (error_) return;  // its use is over: the guard holds the fault torque to the run's end
+  if (error_.failed()) return;  // its use is over: the guard holds the fault torque to the end
   const Eigen::Index n = this->joints();
   py::gil_scoped_acquire gil;
-  try {
+  error_.capture([&] {
     // the function given, or the Python object's own law (how a trampoline finds it)
     py::function law = law_.is_none() ? py::get_override(owner_, "law")
                                       : py::reinterpret_borrow<py::function>(law_);
@@ -104,17 +100,7 @@ void PythonLawT<N>::law_into(const Vec& q, const Vec& qd, const Sample& ref, dou
     r.q = ref.q, r.qd = ref.qd, r.qdd = ref.qdd;
     const py::object tau = law(VectorX(q), VectorX(qd), r, dt);
     out.tau = detail::convert<VectorX>(tau, "PythonController.law's returned tau", n);
-    return;
-  } catch (py::error_already_set& e) {
-    error_ = std::make_unique<py::error_already_set>(std::move(e));
-  } catch (const py::builtin_exception& e) {  // TypeError, ValueError, ... as they are
-    e.set_error();
-    error_ = std::make_unique<py::error_already_set>();
-  } catch (const std::exception& e) {
-    PyErr_SetString(PyExc_RuntimeError, e.what());
-    error_ = std::make_unique<py::error_already_set>();
-  }
-  out.tau.setConstant(std::numeric_limits<double>::quiet_NaN());
+  });
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "joints.hpp"
 #include "neurocore/config_error.hpp"
 #include "neurocore/simulator.hpp"
+#include "python_error.hpp"
 
 namespace neurocore::bind {
 
@@ -144,9 +145,10 @@ class PythonPlant : public PlantT<Dynamic> {
   }
   Eigen::Index joints() const noexcept override { return n_; }
   Status step(ArmStateT<Dynamic>& x, const VectorX& tau, double dt, Integrator) noexcept override {
-    if (error_) return Status::plant_fault;  // the run is ending: no more calls
+    if (error_.failed()) return Status::plant_fault;  // the run is ending: no more calls
     py::gil_scoped_acquire gil;
-    try {
+    Status status = Status::plant_fault;
+    error_.capture([&] {
       const py::function step = py::get_override(static_cast<const PlantT<Dynamic>*>(this), "step");
       if (!step) throw py::type_error("a Python Plant must define step(q, qd, tau, dt)");
       const py::object next = step(x.q, x.qd, tau, dt);
@@ -157,32 +159,19 @@ class PythonPlant : public PlantT<Dynamic> {
       const py::sequence pair = py::reinterpret_borrow<py::sequence>(next);
       const auto q = detail::convert<VectorX>(pair[0], "Plant.step's returned q", n_);
       const auto qd = detail::convert<VectorX>(pair[1], "Plant.step's returned qd", n_);
-      if (!q.allFinite() || !qd.allFinite()) return Status::plant_fault;  // x kept, as ever
+      if (!q.allFinite() || !qd.allFinite()) return;  // a plant fault, x kept, as ever
       x.q = q;
       x.qd = qd;
-      return Status::ok;
-    } catch (py::error_already_set& e) {
-      error_ = std::make_unique<py::error_already_set>(std::move(e));
-    } catch (const py::builtin_exception& e) {  // TypeError, ValueError, ... as they are
-      e.set_error();
-      error_ = std::make_unique<py::error_already_set>();
-    } catch (const std::exception& e) {
-      PyErr_SetString(PyExc_RuntimeError, e.what());
-      error_ = std::make_unique<py::error_already_set>();
-    }
-    return Status::plant_fault;
+      status = Status::ok;
+    });
+    return status;
   }
   // After a run, with the GIL held: raises what step() raised, once.
-  void raise_error() {
-    if (!error_) return;
-    const auto error = std::move(error_);
-    error->restore();
-    throw py::error_already_set();
-  }
+  void raise_error() { error_.raise(); }
 
  private:
   Eigen::Index n_;
-  std::unique_ptr<py::error_already_set> error_;
+  PythonError error_;
 };
 
 const char* kSimulateDoc =
