@@ -4,7 +4,8 @@
 Its contract: a run succeeds (exit code 0; ``reproduce --strict`` 1 when a paper claim fails),
 or it prints one line ``neurocore: error: ...`` to stderr and exits with 2 (no traceback), or
 Ctrl-C stops it with one line and exit code 130, and SIGTERM (``kill``, ``timeout``) likewise
-with exit code 143: either way its temporary files are removed and ``--out`` is left as it
+with exit code 143; a closed pipe (``neurocore ... | head``) ends it quietly with exit code 141,
+the shell's for SIGPIPE: either way its temporary files are removed and ``--out`` is left as it
 was. Heavy modules (matplotlib, the studies) load only when a command needs them, so
 ``neurocore --help`` starts fast.
 """
@@ -14,13 +15,14 @@ from __future__ import annotations
 import argparse
 import contextlib
 import inspect
+import os
 import signal
 import sys
 import threading
 from pathlib import Path
 from typing import List, Optional
 
-from neurocore import _core
+from neurocore import _core, robots
 from neurocore import scenario as _scenario
 from neurocore.report import atomic_output, check_output_folder, json_text, safe_file_name
 
@@ -38,25 +40,21 @@ def _reproduce(args) -> int:
     return 0 if summary["all_claims_hold"] or not args.strict else 1
 
 
+#: the options of `simulate` that are no part of the scenario (allowed with --config)
+_NOT_SCENARIO = ("help", "out", "config", "run", "parser", "json")
+
+
 def _simulation_scenario(args):
-    """The scenario of `simulate`: the --config file's, or Scenario.paper() with the options."""
+    """The scenario of `simulate`: the --config file's, or Scenario.paper() with the options
+    (on the --robot, --urdf or --mjcf arm when one is given)."""
     from neurocore.scenario import Scenario
 
     if args.config is not None:
         given = [f"--{a.dest.replace('_', '-')}" for a in args.parser._actions
-                 if a.dest not in ("help", "out", "config", "run", "parser")
-                 and getattr(args, a.dest) != a.default]
+                 if a.dest not in _NOT_SCENARIO and getattr(args, a.dest) != a.default]
         if given:
             raise ValueError(f"--config sets the whole scenario: drop {', '.join(given)}")
-        config = Path(args.config)
-        if not config.exists():
-            raise ValueError(f"--config: no such file: {args.config}")
-        if not config.is_file():  # /dev/zero, a FIFO, a folder: never read
-            raise ValueError(f"--config: {args.config} is not a regular file")
-        try:
-            return Scenario.from_toml(args.config)
-        except RecursionError:
-            raise ValueError(f"--config: {args.config} nests its tables too deeply") from None
+        return _scenario_file(args.config)
     # options left out keep Scenario.paper()'s defaults
     given = {name: getattr(args, name) for name in ("duration", "k", "delta", "settle_time")
              if getattr(args, name) is not None}
@@ -66,11 +64,129 @@ def _simulation_scenario(args):
         errors["payload_known"] = False
     if errors:  # left out: the exact model, ModelErrors()
         given["model_errors"] = _core.ModelErrors(**errors)
+    arm = _simulation_arm(args)
+    if arm is not None:
+        # named after the arm too: runs of two robots into one --out keep each other's files
+        given["arm"], given["name"] = arm[0], f"{arm[1]}_{args.controller}"
     return Scenario.paper(args.controller, log_every=args.log_every,
                           learning=not args.no_learning, structure=args.structure, **given)
 
 
+#: model file suffixes, for the hint when one is given as --config
+_MODEL_SUFFIXES = {".urdf": "--urdf", ".xml": "--mjcf", ".mjcf": "--mjcf"}
+
+
+def _scenario_file(name: str):
+    """The Scenario of the --config file ``name``; an error names the file and says that a
+    scenario file is TOML (and for a robot model's file, which option takes it)."""
+    from neurocore.scenario import Scenario
+    from neurocore.scenario_toml import tomllib  # tomllib, or tomli before Python 3.11
+
+    config = Path(name)
+    if not config.exists():
+        raise ValueError(f"--config: no such file: {name}")
+    if not config.is_file():  # /dev/zero, a FIFO, a folder: never read
+        raise ValueError(f"--config: {name} is not a regular file")
+    try:
+        return Scenario.from_toml(name)
+    except RecursionError:
+        raise ValueError(f"--config: {name} nests its tables too deeply") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as err:
+        option = _MODEL_SUFFIXES.get(config.suffix.lower())
+        hint = "" if option is None else (
+            f"; for a robot model, simulate it with {option} {name}")
+        raise ValueError(f"--config: {name} is not TOML ({_one_line(err)}): a scenario file "
+                         f"is TOML (format: neurocore.scenario_toml){hint}") from None
+
+
+def _simulation_arm(args):
+    """(arm, its short name) of --robot, --urdf or --mjcf (with --engine), or None."""
+    given = [(option, value) for option, value in (("--robot", args.robot), ("--urdf", args.urdf),
+                                                   ("--mjcf", args.mjcf)) if value is not None]
+    engine = args.engine
+    if not given:
+        if engine is not None:
+            raise ValueError("--engine needs the arm it simulates: --robot, --urdf or --mjcf")
+        return None
+    if len(given) > 1:
+        raise ValueError(f"give one arm: {' or '.join(option for option, _ in given)}, "
+                         "not both")
+    option, value = given[0]
+    if option == "--mjcf":
+        if engine == "pinocchio":
+            raise ValueError("--mjcf is MuJoCo's model file: --engine mujoco (or --urdf for "
+                             "Pinocchio)")
+        engine = "mujoco"
+    engine = engine or "pinocchio"
+    label = value if option == "--robot" else Path(value).stem
+    if engine == "mujoco":
+        label += "_mujoco"
+    try:
+        if option == "--robot":
+            from neurocore import robots
+
+            return robots.load(value, **({"engine": engine} if engine == "mujoco" else {})), label
+        path = Path(value)
+        if not path.exists():
+            raise ValueError("no such file")
+        if not path.is_file():  # a FIFO would block the reader, /dev/zero fill memory
+            raise ValueError("not a regular file")
+        if engine == "mujoco":
+            from neurocore import mujoco
+
+            return mujoco.MujocoArm.from_file(path), label
+        from neurocore import robots
+
+        return robots.RobotArm.from_urdf(path), label
+    except ImportError as err:  # no Pinocchio or MuJoCo here: the message says what to install
+        raise ValueError(f"{option}: {_one_line(err)}") from None
+    except (ValueError, TypeError, OSError) as err:
+        raise ValueError(f"{option} {value}: {_one_line(err)}") from None
+
+
+def _arm_text(arm) -> str:
+    """The arm of a scenario in a few words, for the summary."""
+    from neurocore.scenario_toml import compact_repr
+
+    if isinstance(arm, _core.ArmParams):
+        if arm == _core.ArmParams():
+            return "the paper's two-link arm"
+        return f"a two-link arm, {compact_repr(arm)}"
+    mujoco = type(arm).__module__ == "neurocore._mujoco"
+    name = getattr(arm, "_robot_name", None)
+    source = getattr(arm, "xml_path" if mujoco else "urdf_path", None)
+    what = name if name is not None else (str(source) if source is not None
+                                          else type(arm).__name__)
+    engine = "MuJoCo" if mujoco else "Pinocchio" if hasattr(arm, "urdf_path") else "Python"
+    return f"{what} ({arm.n_joints} joints, {engine})"
+
+
+def _summary(scenario, result, metrics, seconds: float, files) -> str:
+    """What `simulate` prints by default: a few lines for a human (--json: every metric)."""
+    ticks = result.ticks
+    duration = ticks * scenario.sim.dt
+    limited = metrics["fault_ticks"].get("torque_limited", 0)
+    per_joint = ", ".join(f"{v:.3g}" for v in metrics["rms_tracking_error_per_joint"])
+    lines = [
+        f"scenario     {scenario.name} ({type(scenario.controller).__name__})",
+        f"arm          {_arm_text(scenario.arm)}",
+        f"duration     {duration:g} s simulated ({ticks} ticks of {scenario.sim.dt:g} s), "
+        f"{seconds:.3g} s wall",
+        f"RMS error    {metrics['rms_tracking_error']:.4g} rad (‖q* - q‖ after "
+        f"{metrics['settle_time']:g} s; per joint {per_joint})",
+        f"peak torque  {metrics['peak_torque']:.4g} N m (the largest |τ_i| of the run"
+        + (f"; clipped to the torque limit on {limited} ticks)" if limited else ")"),
+        f"diverged     {'yes' if metrics['diverged'] else 'no'}",
+        ("wrote        " + ", ".join(str(f) for f in files)) if files else
+        "wrote        nothing (--out DIR writes a plot and every metric as JSON; --json prints "
+        "them)",
+    ]
+    return "\n".join(lines)
+
+
 def _simulate(args) -> int:
+    import time
+
     from neurocore.results import simulate
 
     scenario = _simulation_scenario(args)
@@ -79,14 +195,16 @@ def _simulate(args) -> int:
     # the files are named after the scenario, which a --config file names: a safe file name,
     # so that '../x' or an absolute path cannot write outside --out
     stem = safe_file_name(scenario.name) if args.out is not None else None
+    start = time.perf_counter()
     try:
         result = simulate(scenario)
     except MemoryError:
         raise ValueError(f"not enough memory for the run's log ({scenario.sim.log_bytes} bytes "
                          "by sim.max_log_bytes): raise sim.log_every or shorten the run") from None
+    seconds = time.perf_counter() - start
     metrics = result.metrics()
     text = json_text(metrics)
-    print(text)
+    files = []
     if args.out:
         from matplotlib.figure import Figure
 
@@ -98,8 +216,14 @@ def _simulate(args) -> int:
             fig = Figure(figsize=LAYOUTS["overview"][2], layout="constrained")  # not pyplot's
             result.plot(fig=fig).savefig(out / f"{stem}.png", dpi=110)
             (out / f"{stem}.json").write_text(text + "\n")
-        out = Path(args.out)
-        print(f"wrote {out / (stem + '.png')} and {stem}.json", file=sys.stderr)
+        # as given (relative to the working directory when --out is)
+        files = [Path(args.out) / f"{stem}.png", Path(args.out) / f"{stem}.json"]
+    if args.json:  # stdout is the JSON alone; where the files went goes to stderr
+        print(text)
+        if files:
+            print(f"wrote {files[0]} and {files[1]}", file=sys.stderr)
+    else:
+        print(_summary(scenario, result, metrics, seconds, files))
     return 0
 
 
@@ -141,7 +265,7 @@ def _study(args) -> int:
                 for note in result.notes:
                     print(f"  {note}")
                 print(f"{name}: {result.seconds:.1f} s, wrote "
-                      + ", ".join(p.name for p in result.files))
+                      + ", ".join(str(_as_given(p, out, args.out)) for p in result.files))
         if not args.quiet:
             print(f"into {Path(args.out).resolve()}")
     finally:
@@ -150,6 +274,15 @@ def _study(args) -> int:
         elif executor is not None:
             executor.shutdown()
     return 0
+
+
+def _as_given(path: Path, staging: Path, out: str) -> Path:
+    """A file written into the staging folder, as its path under --out as the user gave it
+    (relative to the working directory when --out is)."""
+    try:
+        return Path(out) / Path(path).relative_to(staging)
+    except ValueError:  # written elsewhere: as the study gave it
+        return Path(path)
 
 
 #: [s] how long --dask waits for the scheduler at its address before saying it cannot connect
@@ -194,7 +327,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--strict", action="store_true", help="exit 1 if a paper claim fails")
     p.set_defaults(run=_reproduce)
 
-    p = sub.add_parser("simulate", help="run one paper scenario and print its metrics")
+    p = sub.add_parser(
+        "simulate", help="run one paper scenario and print a summary of it",
+        description="Run one scenario: the paper's setup for --controller (on the paper's "
+                    "two-link arm, or on --robot, --urdf or --mjcf), or a --config file. "
+                    "Prints a summary (--json: every metric at full precision); --out DIR "
+                    "writes a plot and the metrics as JSON.")
     p.add_argument("--controller", default=paper["kind"].default,
                    choices=_scenario.PAPER_CONTROLLERS)
     p.add_argument("--duration", type=float,
@@ -219,7 +357,17 @@ def build_parser() -> argparse.ArgumentParser:
                    help="tracking metrics are taken after this time [s] (default: "
                         f"{_scenario.SETTLE_FRACTION:g} of the run, at most "
                         f"{_scenario.SETTLE_TIME:g} s)")
+    p.add_argument("--robot", choices=tuple(robots.ROBOTS),
+                   help="run on this robot of neurocore.robots (two_link: the paper's arm "
+                        "from its URDF; ur5, panda need example-robot-data)")
+    p.add_argument("--urdf", metavar="PATH", help="run on the robot of this URDF file")
+    p.add_argument("--mjcf", metavar="PATH",
+                   help="run on the robot of this MJCF (or URDF) file, simulated by MuJoCo")
+    p.add_argument("--engine", choices=("pinocchio", "mujoco"),
+                   help="what simulates --robot or --urdf (default pinocchio; --mjcf: mujoco)")
     p.add_argument("--out", help="folder for a plot and the metrics as JSON")
+    p.add_argument("--json", action="store_true",
+                   help="print every metric as JSON (full precision) instead of the summary")
     p.add_argument("--config", metavar="SCENARIO.toml",
                    help="run this scenario file instead (every field: controller, arm, "
                         "reference, observer, sim with noise, disturbance and seed; format in "
@@ -271,7 +419,11 @@ def main(argv: Optional[List[str]] = None) -> int:
     try:
         with _sigterm_as_interrupt():
             args = build_parser().parse_args(argv)
-            return args.run(args)
+            code = args.run(args)
+            sys.stdout.flush()  # here, not at exit: a closed pipe is then ours to handle
+            return code
+    except BrokenPipeError:  # `neurocore ... | head`: the reader left, as it may
+        return _closed_pipe()
     except Terminated:  # SIGTERM: one line and the shell's code for it (128 + 15)
         print("neurocore: terminated", file=sys.stderr)
         return 128 + signal.SIGTERM
@@ -287,6 +439,22 @@ def main(argv: Optional[List[str]] = None) -> int:
     except MemoryError:
         print("neurocore: error: not enough memory for the run", file=sys.stderr)
         return 2
+
+
+#: the exit code on a closed pipe: the shell's for a process SIGPIPE ended (128 + 13)
+CLOSED_PIPE = 141
+
+
+def _closed_pipe() -> int:
+    """The reader of stdout (``| head``) is gone: no error line (stderr may be that pipe too)
+    and no traceback at exit, where Python would flush the stdout buffer into the closed pipe
+    again: stdout and stderr are pointed at os.devnull."""
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    for stream in (sys.stdout, sys.stderr):
+        with contextlib.suppress(OSError, ValueError, AttributeError):
+            os.dup2(devnull, stream.fileno())
+    os.close(devnull)
+    return CLOSED_PIPE
 
 
 def _one_line(err: BaseException) -> str:

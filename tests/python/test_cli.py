@@ -88,7 +88,7 @@ def test_simulate_config_runs_the_file_with_every_field(monkeypatch, tmp_path):
 def test_simulate_config_prints_and_writes_the_files_metrics(capsys, tmp_path):
     s = file_scenario()
     s.to_toml(tmp_path / "s.toml")
-    assert cli.main(["simulate", "--config", str(tmp_path / "s.toml"),
+    assert cli.main(["simulate", "--config", str(tmp_path / "s.toml"), "--json",
                      "--out", str(tmp_path / "out")]) == 0
     printed = json.loads(capsys.readouterr().out)
     assert printed == json.loads(json.dumps(results.simulate(s).metrics()))

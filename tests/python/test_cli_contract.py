@@ -219,7 +219,7 @@ def test_a_run_diverged_on_its_first_tick_says_so(tmp_path, capsys, monkeypatch)
 
 
 def test_short_runs_work_with_the_default_settle_time(capsys):
-    code, out, err = run(["simulate", "--duration", "2"], capsys)
+    code, out, err = run(["simulate", "--duration", "2", "--json"], capsys)
     assert code == 0, err
     assert json.loads(out)["settle_time"] == 1.0  # half of the run
     assert results.simulate(Scenario.paper(duration=1)).metrics()["settle_time"] == 0.5
@@ -237,7 +237,7 @@ def test_metrics_json_holds_no_nan_or_infinity(tmp_path, capsys, monkeypatch):
         return m
 
     monkeypatch.setattr(results.SimResult, "metrics", with_non_finite)
-    code, out, err = run(SIM + ["--out", str(tmp_path / "out")], capsys)
+    code, out, err = run(SIM + ["--json", "--out", str(tmp_path / "out")], capsys)
     assert code == 0, err
     for text in (out, (tmp_path / "out" / "pd.json").read_text()):
         assert "Infinity" not in text and "NaN" not in text
