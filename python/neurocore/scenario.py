@@ -8,7 +8,6 @@ import inspect
 import pickle
 import sys
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any, Literal, Optional, Sequence, Union
 
 import numpy as np
@@ -447,13 +446,15 @@ class Scenario:
 
     def to_toml(self, path=None) -> str:
         """Every field as TOML text, also written to ``path`` when given;
-        ``Scenario.from_toml_string(s.to_toml()) == s``."""
+        ``Scenario.from_toml_string(s.to_toml()) == s``. Written to ``path``, a robot's model
+        file (``[arm] urdf`` or ``mjcf``) is named relative to that file's folder, which is
+        where :meth:`from_toml` reads it from: the folder can move with its model (the text
+        alone names it by its absolute path)."""
         from neurocore import scenario_toml
 
-        text = scenario_toml.dumps(self)
-        if path is not None:
-            Path(path).write_text(text, encoding="utf-8")
-        return text
+        if path is None:
+            return scenario_toml.dumps(self)
+        return scenario_toml.save(self, path)
 
     def build(self):
         """Fresh C++ objects: (SimConfig, arm, controller, reference, observer or None), where

@@ -42,7 +42,10 @@ which names the field. No code runs on loading: TOML holds only data.
 A robot from a URDF (:class:`neurocore.RobotArm`, optional) is an ``[arm]`` table with
 ``robot`` (a name of :data:`neurocore.robots.ROBOTS`) or ``urdf`` (a path, relative to the
 file's folder when it is read from a file, else to the working directory) and the fields of
-its ``RobotArmConfig``::
+its ``RobotArmConfig``. A scenario written to a file (``Scenario.to_toml(path)``) names its
+model relative to that file's folder, so the folder can move with its model (absolute only
+where no relative path leads, another drive); the text alone (``to_toml()``) names it
+absolute::
 
     [arm]
     robot = "ur5"              # or: urdf = "robots/my_arm.urdf"
@@ -73,6 +76,7 @@ scenario cannot be written (ValueError naming ``arm``).
 from __future__ import annotations
 
 import dataclasses
+import os
 import re
 import sys
 from pathlib import Path
@@ -237,10 +241,26 @@ def _is_mujoco(arm) -> bool:
     return type(arm).__module__ == "neurocore._mujoco"
 
 
-def arm_to_dict(arm) -> Dict[str, Any]:
+def model_path_text(path, base: Optional[Path] = None) -> str:
+    """A model file's path as a scenario file names it: relative to ``base`` (the folder of
+    the scenario file it is written into, which is where :func:`load` reads it from), so that
+    the folder can move with its model; absolute without a ``base``, or when no relative path
+    leads there (another drive). Both are resolved first (symlinks, ``..``), as load resolves
+    the file's folder; a relative path is written with ``/``, which every system reads."""
+    path = Path(path).resolve()
+    if base is None:
+        return str(path)
+    try:
+        return Path(os.path.relpath(path, Path(base).resolve())).as_posix()
+    except ValueError:  # Windows: another drive, no relative path
+        return str(path)
+
+
+def arm_to_dict(arm, base: Optional[Path] = None) -> Dict[str, Any]:
     """The [arm] table: ArmParams' fields; for a RobotArm the robot's name or URDF file and its
     RobotArmConfig's fields; for a MujocoArm ``engine = "mujoco"``, the robot's name or its
-    model file (``mjcf``, MJCF or URDF) and its MujocoArmConfig's fields."""
+    model file (``mjcf``, MJCF or URDF) and its MujocoArmConfig's fields. A model file is
+    named relative to ``base`` when given (:func:`model_path_text`), else absolute."""
     if isinstance(arm, _core.ArmParams):
         return config_to_dict(arm)
     from neurocore.scenario import is_python_plant
@@ -257,7 +277,7 @@ def arm_to_dict(arm) -> Dict[str, Any]:
     if name is not None:
         out["robot"] = name
     elif path is not None:
-        out["mjcf" if mujoco else "urdf"] = str(path)
+        out["mjcf" if mujoco else "urdf"] = model_path_text(path, base)
     else:
         built = "a MujocoArm built from model text (from_string)" if mujoco else \
             "a RobotArm built from URDF text (from_urdf_string)"
@@ -317,13 +337,14 @@ def arm_from_dict(data: Dict[str, Any], where: str = "arm", base: Optional[Path]
         raise ValueError(f"{where}.{'robot' if robot is not None else file_key}: {err}") from None
 
 
-def scenario_to_dict(scenario) -> Dict[str, Any]:
-    """Every field of a Scenario as plain data (the TOML tables); no observer, no key."""
+def scenario_to_dict(scenario, base: Optional[Path] = None) -> Dict[str, Any]:
+    """Every field of a Scenario as plain data (the TOML tables); no observer, no key. ``base``:
+    the folder of the file it goes to, which a model file's path is written relative to."""
     out: Dict[str, Any] = {"name": scenario.name, "settle_time": float(scenario.settle_time)}
     controller = scenario.controller
     kind = next(k for k, name in CONTROLLER_TYPES.items() if type(controller).__name__ == name)
     out["controller"] = {"type": kind, **config_to_dict(controller)}
-    out["arm"] = arm_to_dict(scenario.arm)
+    out["arm"] = arm_to_dict(scenario.arm, base)
     out["reference"] = reference_to_dict(scenario.reference)
     if scenario.observer is not None:
         out["observer"] = config_to_dict(scenario.observer)
@@ -385,11 +406,12 @@ def _join(match: "re.Match[str]", limit: int = 1 << 30) -> str:
     return joined if len(joined) <= limit else match.group(0)
 
 
-def dumps(scenario) -> str:
-    """The scenario as TOML text."""
+def dumps(scenario, base: Optional[Path] = None) -> str:
+    """The scenario as TOML text; a model file (``arm.urdf``, ``arm.mjcf``) is named relative
+    to ``base`` when given (the folder the text is written into), else by its absolute path."""
     import tomli_w
 
-    text = _SCALARS.sub(_join, tomli_w.dumps(scenario_to_dict(scenario)))
+    text = _SCALARS.sub(_join, tomli_w.dumps(scenario_to_dict(scenario, base)))
     return _ROWS.sub(lambda m: _join(m, limit=90), text)
 
 
@@ -403,8 +425,12 @@ def load(path: Union[str, Path]):
         return scenario_from_dict(tomllib.load(f), base=Path(path).resolve().parent)
 
 
-def save(scenario, path: Union[str, Path]) -> None:
-    Path(path).write_text(dumps(scenario), encoding="utf-8")
+def save(scenario, path: Union[str, Path]) -> str:
+    """Write the scenario to ``path``, a model file named relative to the file's folder (the
+    folder can then move with its model); returns the text."""
+    text = dumps(scenario, base=Path(path).resolve().parent)
+    Path(path).write_text(text, encoding="utf-8")
+    return text
 
 
 def _require_table(data, where: str) -> None:

@@ -1,5 +1,7 @@
 """Scenarios to TOML and back: every field reachable, enums by name, bad keys refused by place."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -174,3 +176,67 @@ def test_scenario_repr_shows_only_what_differs_from_the_defaults():
                  "max_hold_ticks=7", "structure=IdentifierStructure.series_parallel",
                  "disturbance=Disturbance(constant=[0.1, 0.2]", "SampledReference(3 samples"):
         assert part in full, part
+
+
+# a scenario file names its model relative to its own folder: the folder can move
+
+def _robot_support():
+    from robot_support import HAVE_MUJOCO, HAVE_ROBOTS
+
+    return HAVE_ROBOTS, HAVE_MUJOCO
+
+
+def _arm_of(engine, path):
+    if engine == "mujoco":
+        from neurocore import mujoco
+
+        return mujoco.MujocoArm.from_file(path)
+    return nc.robots.RobotArm.from_urdf(path)
+
+
+@pytest.mark.parametrize("engine, key", [("pinocchio", "urdf"), ("mujoco", "mjcf")])
+@pytest.mark.parametrize("model_dir, written", [(".", "arm.urdf"),
+                                                ("../models", "../models/arm.urdf")])
+def test_a_saved_scenario_survives_a_move_of_its_folder(tmp_path, engine, key, model_dir,
+                                                        written):
+    import shutil
+
+    have_robots, have_mujoco = _robot_support()
+    if not (have_robots and (engine == "pinocchio" or have_mujoco)):
+        pytest.skip(f"no {engine} arm here")
+    project = tmp_path / "project"
+    (project / "scenarios").mkdir(parents=True)
+    model = (project / "scenarios" / model_dir / "arm.urdf").resolve()
+    model.parent.mkdir(parents=True, exist_ok=True)
+    model.write_text(nc.robots.urdf_path("two_link").read_text())
+    s = nc.Scenario.paper("hybrid", arm=_arm_of(engine, model), duration=0.2, settle_time=0.1)
+    text = s.to_toml(project / "scenarios" / "s.toml")
+    table = scenario_toml.tomllib.loads(text)["arm"]
+    assert table[key] == written  # relative to the file's folder, with /
+    assert scenario_toml.tomllib.loads(s.to_toml())["arm"][key] == str(model)  # text: absolute
+    before = nc.simulate(s).metrics()
+
+    moved = tmp_path / "elsewhere" / "moved"
+    moved.parent.mkdir()
+    shutil.move(str(project), str(moved))
+    assert not model.exists()
+    loaded = nc.Scenario.from_toml(moved / "scenarios" / "s.toml")
+    path = loaded.arm.xml_path if engine == "mujoco" else loaded.arm.urdf_path
+    assert Path(path).resolve() == (moved / "scenarios" / model_dir / "arm.urdf").resolve()
+    after = nc.simulate(loaded).metrics()
+    assert after == before and after["ticks"] == 2000  # the same run
+
+
+def test_a_model_path_through_a_symlinked_folder_is_relative_to_the_real_one(tmp_path):
+    """load() resolves the file's folder, so the relative path is taken between resolved
+    paths: through a symlink, '..' leads where the file is read from."""
+    real = tmp_path / "real" / "scenarios"
+    real.mkdir(parents=True)
+    (tmp_path / "link").symlink_to(tmp_path / "real")
+    model = tmp_path / "models" / "arm.urdf"
+    model.parent.mkdir()
+    model.write_text("<robot/>")
+    text = scenario_toml.model_path_text(model, tmp_path / "link" / "scenarios")
+    assert text == "../../models/arm.urdf"
+    assert ((tmp_path / "link" / "scenarios").resolve() / text).resolve() == model
+    assert scenario_toml.model_path_text(model) == str(model)  # no base: absolute
