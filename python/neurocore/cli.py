@@ -26,8 +26,91 @@ from neurocore import _core, robots
 from neurocore import scenario as _scenario
 from neurocore.report import atomic_output, check_output_folder, json_text, safe_file_name
 
+#: each study of neurocore.studies.STUDIES, for --help without importing them (seconds): a
+#: line for the list, what it runs, its default size and run time, what --large runs (None: no
+#: --large) and --quick (None: none). Times measured on a 2-core machine (the payload's --large
+#: scaled from its default by the simulated time; the benchmark's from its summary's CPU time)
+_STUDY_HELP = {
+    "noise": (
+        "parallel vs series-parallel identifier under measurement noise",
+        "Measurement noise: the parallel against the series-parallel identifier, in the PD "
+        "loop (the identifier observing: the paper's identification experiment) and inside "
+        "the hybrid controller, under Gaussian noise on q (and 10 times that on q'). Writes "
+        "each structure's identification bias per noise level (noise.md, noise.csv, "
+        "noise.png).",
+        "6 noise levels (0 to 0.1 rad) x 2 loops x 2 structures x 3 seeds, 20 s runs: about "
+        "5 s on 2 cores",
+        "8 levels (0 to 0.3 rad) x 10 seeds, about 20 s", None),
+    "payload": (
+        "PD, sliding only and hybrid on 1000 random payloads and frictions",
+        "Uncertainty: PD, the sliding-mode term alone and the hybrid controller on the same "
+        "random arms (payload 0 to 2 kg, friction x 0.5 to 2, masses x 0.9 to 1.1), runs "
+        "starting on the reference. Writes each controller's median and 5-95 % range of the "
+        "RMS tracking error and whether the hybrid beats PD on every arm (payload.md, "
+        "payload.csv, payload.png).",
+        "1000 arms x 3 controllers, 4 s runs: about 11 s on 2 cores",
+        "5000 arms, 10 s runs measured after 5 s: 12.5 times the simulated time, about "
+        "2.5 minutes", None),
+    "gains": (
+        "k x delta heat maps: where the hybrid loop is lost, where it chatters",
+        "The sliding gain k and the boundary layer δ of the hybrid controller: over a log grid "
+        "of k (0.3 to 1000) and δ (1e-4 to 3), where the loop loses the reference (diverged, "
+        "or RMS error above 0.1 rad) and where the layer is too thin for the control rate and "
+        "chatters (gains.md, gains.csv, heat maps).",
+        "a 16 x 16 grid of 20 s runs: about 5 s on 2 cores",
+        "a 32 x 32 grid, about 35 s", None),
+    "animate": (
+        "a GIF of the arm following the reference, PD and hybrid",
+        "The arm following the reference under PD and under the hybrid controller, side by "
+        "side, from the paper's initial state: a GIF (with pillow) or an MP4 (with ffmpeg).",
+        "8 s, a frame every 70 ms: about 3 s on 2 cores",
+        "20 s, a frame every 40 ms, about 14 s", None),
+    "robots": (
+        "PD, sliding only and hybrid on the UR5 and the Panda (needs Pinocchio)",
+        "PD, the sliding-mode term alone and the hybrid controller on the UR5 (6 joints) and "
+        "the Panda (7), gains by the documented design rule (no tuning per robot), effort "
+        "limits as torque limits (robots.md, robots.csv, figures). Needs neurocore built with "
+        "Pinocchio and example-robot-data: pip install \".[robots]\".",
+        "10 s runs at 10 kHz: about 6 s on 2 cores",
+        "30 s runs measured after 5 s, about 25 s", None),
+    "benchmark": (
+        "every controller, three arms, five conditions, the same tuning budget",
+        "Every controller (PD, PD + gravity, computed torque, Slotine-Li, the hybrid with its "
+        "model-based and with a model-free gain rule, sliding only) on the two-link arm, the "
+        "UR5 and the Panda under five conditions (exact model, masses +20 %, an unknown "
+        "payload, noise, a disturbance), each tuned on the same 3 x 3 grid on the exact model "
+        "and then frozen, with a reading generated from the numbers (benchmark.md, "
+        "benchmark_summary.md, CSVs, a figure per arm). Its two progress bars are the tuning "
+        "sweep (1/2) and the benchmark's runs (2/2). Without Pinocchio the robots are skipped "
+        "with a note.",
+        "189 tuning runs (10 s on the two-link arm, 4 s on the robots) and 105 runs (20 s, "
+        "10 s): about 150 s on 2 cores (its summary states the time it took); this is the "
+        "benchmark the README publishes (make benchmark)",
+        None,
+        "a quick run: every arm, controller and condition, but runs of 4 s (tuning runs of "
+        "2 s), about 30 s on 2 cores (51 s of CPU against the full run's 295 s); labelled a "
+        "quick run in everything it writes, and never published to the README"),
+    "all": (
+        "every study this installation can run",
+        "Every study this installation can run (those it cannot are skipped, saying why), "
+        "each into --out side by side.",
+        "about 3 minutes on 2 cores, the benchmark's 150 s included",
+        "every study's --large (the benchmark's full size: it has no --large), about 7 "
+        "minutes", None),
+}
 #: the names of the studies (neurocore.studies.STUDIES), for --help without importing them
-_STUDY_NAMES = ("noise", "payload", "gains", "animate", "robots", "benchmark")
+_STUDY_NAMES = tuple(name for name in _STUDY_HELP if name != "all")
+
+
+def _study_help(name: str, studies) -> tuple:
+    """(a line, what it runs, default size and time, --large or None, --quick or None) of a
+    study; a study added to neurocore.studies.STUDIES says what its function's docstring
+    says."""
+    if name in _STUDY_HELP:
+        return _STUDY_HELP[name]
+    function = studies.STUDIES[name][0]
+    doc = " ".join((inspect.getdoc(function) or f"the study {name}").split())
+    return doc.split(". ")[0], doc, "not stated", "its bigger configuration", None
 
 
 def _reproduce(args) -> int:
@@ -260,7 +343,8 @@ def _study(args) -> int:
         for name in names:  # each study is a writer of its own: they write side by side
             with atomic_output(args.out, f"study {name}") as out:
                 result = run_study(name, out, large=args.large, executor=executor,
-                                   progress=False if args.quiet else None)
+                                   progress=False if args.quiet else None,
+                                   **({"quick": True} if args.quick else {}))
             if not args.quiet:
                 for note in result.notes:
                     print(f"  {note}")
@@ -375,16 +459,32 @@ def build_parser() -> argparse.ArgumentParser:
 
     p.set_defaults(run=_simulate, parser=p)
 
-    p = sub.add_parser("study", help="noise, payload, gains, animate, robots or benchmark study: "
-                       "figures and tables")
-    p.add_argument("name", choices=(*study_names, "all"))
-    p.add_argument("--out", default="out/studies", help="output folder (default: out/studies)")
-    p.add_argument("--large", action="store_true", help="the bigger configuration (minutes)")
-    p.add_argument("--workers", type=int, help="threads (default: one per core; 1 = serial)")
-    p.add_argument("--dask", metavar="ADDRESS",
-                   help="run on a Dask cluster: a scheduler address, or 'local' for a "
-                        "LocalCluster on this machine")
-    p.add_argument("--quiet", action="store_true", help="print only errors")
+    p = sub.add_parser(
+        "study", help="a study (noise, payload, gains, animate, robots, benchmark or all): "
+                      "figures and tables",
+        description="Run a study: a sweep of runs that writes figures, a CSV of every run and "
+                    "a markdown summary. `neurocore study NAME --help` says what NAME runs, "
+                    "how long it takes and its options.")
+    names = p.add_subparsers(dest="name", required=True, metavar="NAME")
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--out", default="out/studies",
+                        help="output folder (default: out/studies)")
+    common.add_argument("--workers", type=int,
+                        help="threads (default: one per core; 1 = serial)")
+    common.add_argument("--dask", metavar="ADDRESS",
+                        help="run on a Dask cluster: a scheduler address, or 'local' for a "
+                             "LocalCluster on this machine")
+    common.add_argument("--quiet", action="store_true", help="print only errors")
+    for name in (*study_names, "all"):
+        short, what, default, large, quick = _study_help(name, studies)
+        q = names.add_parser(name, parents=[common], help=short.replace("%", "%%"),
+                             description=what, epilog=f"Run time: {default}.")
+        q.set_defaults(large=False, quick=False)
+        if large is not None:
+            q.add_argument("--large", action="store_true",
+                           help=f"the bigger configuration: {large}".replace("%", "%%"))
+        if quick is not None:
+            q.add_argument("--quick", action="store_true", help=quick.replace("%", "%%"))
     p.set_defaults(run=_study)
     return parser
 

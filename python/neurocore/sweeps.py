@@ -274,6 +274,7 @@ def sweep(
     batch_size: Optional[int] = None,
     measure: Optional[Measure] = None,
     on_error: str = "raise",
+    label: str = "neurocore sweep",
 ) -> SweepResult:
     """Run every scenario; results in input order, each with its scenario, seed and metrics.
 
@@ -285,7 +286,8 @@ def sweep(
     core, shut down afterwards (an executor passed in is left running). ``keep="results"``
     also returns each :class:`SimResult` (all its arrays: mind the memory on big sweeps).
     ``progress``: True/False forces the tqdm bar on/off; None shows it for sweeps of more
-    than 20 scenarios when stderr is a terminal. ``batch_size``: scenarios per task (default 1 on
+    than 20 scenarios when stderr is a terminal; ``label`` is the bar's name (a study names what
+    its sweep runs: ``"benchmark 1/2: tuning"``). ``batch_size``: scenarios per task (default 1 on
     a thread pool, else enough for about 256 tasks, to cut the per-task overhead of processes
     or a cluster).
     ``measure(result) -> dict``: extra metrics computed where the run ran, merged into each
@@ -326,6 +328,8 @@ def sweep(
         raise TypeError(f"measure must be callable, got {type(measure).__name__}")
     if progress is not None and not isinstance(progress, bool):
         raise TypeError(f"progress must be True, False or None, got {progress!r}")
+    if not isinstance(label, str):
+        raise TypeError(f"label must be a str, got {type(label).__name__}")
     scenarios = list(scenarios)
     for i, s in enumerate(scenarios):
         if not isinstance(s, Scenario):
@@ -347,7 +351,7 @@ def sweep(
     start = time.perf_counter()
     own = executor is None
     pool = ThreadPoolExecutor(max_workers=os.cpu_count() or 1) if own else executor
-    bar = _progress_bar(len(scenarios)) if progress and scenarios else None
+    bar = _progress_bar(len(scenarios), label) if progress and scenarios else None
     outputs: List[Optional[tuple]] = [None] * len(scenarios)
 
     def items() -> List[SweepItem]:  # what has finished, in input order
@@ -386,10 +390,10 @@ def sweep(
     return SweepResult(items(), time.perf_counter() - start, type(pool).__name__)
 
 
-def _progress_bar(total: int):
+def _progress_bar(total: int, label: str = "neurocore sweep"):
     from tqdm.auto import tqdm  # on first use: tqdm.auto costs a tenth of a second to import
 
-    return tqdm(total=total, desc="neurocore sweep", unit="run", file=sys.stderr)
+    return tqdm(total=total, desc=label, unit="run", file=sys.stderr)
 
 
 def _sends_by_pickle(pool) -> bool:

@@ -110,3 +110,75 @@ def test_simulate_config_reports_a_bad_file_without_a_traceback(capsys, tmp_path
     (tmp_path / "bad.toml").write_text("[controller]\nkk = 1\n")
     assert cli.main(["simulate", "--config", str(tmp_path / "bad.toml")]) == 2
     assert "unknown key 'controller.kk'" in capsys.readouterr().err
+
+
+# each study's own help
+
+def _help(argv, capsys):
+    with pytest.raises(SystemExit) as stop:
+        cli.main(argv)
+    assert stop.value.code == 0
+    return " ".join(capsys.readouterr().out.split())
+
+
+def test_every_study_has_its_own_help_with_what_it_runs_its_time_and_options(capsys):
+    assert tuple(cli._STUDY_HELP) == (*studies.STUDIES, "all")
+    generic = _help(["study", "--help"], capsys)
+    for name in (*studies.STUDIES, "all"):
+        text = _help(["study", name, "--help"], capsys)
+        short, what, default, large, quick = cli._STUDY_HELP[name]
+        assert text != generic and f"usage: neurocore study {name}" in text
+        assert " ".join(what.split()) in text and f"Run time: {default}." in text
+        assert "--out" in text and "--workers" in text and "--dask" in text
+        assert ("--large" in text) == (large is not None)
+        assert ("--quick" in text) == (quick is not None)
+        assert " ".join(short.split()) in generic  # the list names each study in a line
+    # the benchmark's default is its full size: no --large, a --quick instead
+    assert cli._STUDY_HELP["benchmark"][3] is None and cli._STUDY_HELP["benchmark"][4]
+
+
+def test_the_sizes_the_help_states_are_the_studies_own():
+    from neurocore.studies import benchmark, gains, noise, payload
+
+    def default(function, name):
+        return inspect.signature(function).parameters[name].default
+
+    h = cli._STUDY_HELP
+    large = {name: kwargs for name, (_, kwargs) in studies.STUDIES.items()}
+    assert f"{len(noise.NOISE_LEVELS)} noise levels" in h["noise"][2]
+    assert f"{default(noise.run_noise, 'seeds')} seeds" in h["noise"][2]
+    assert f"{len(large['noise']['levels'])} levels" in h["noise"][3]
+    assert f"{large['noise']['seeds']} seeds" in h["noise"][3]
+    assert f"{default(payload.run_payload, 'n_plants')} arms" in h["payload"][2]
+    assert f"{large['payload']['n_plants']} arms" in h["payload"][3]
+    assert f"{large['payload']['duration']:g} s runs" in h["payload"][3]
+    n = default(gains.run_gains, "n")
+    assert f"{n} x {n} grid" in h["gains"][2]
+    assert f"{large['gains']['n']} x {large['gains']['n']} grid" in h["gains"][3]
+    assert f"{large['animate']['duration']:g} s, a frame every " \
+           f"{large['animate']['frame_ms']} ms" in h["animate"][3]
+    assert f"{large['robots']['duration']:g} s runs" in h["robots"][3]
+    assert f"runs of {benchmark.QUICK['duration']:g} s (tuning runs of " \
+           f"{benchmark.QUICK['tune_duration']:g} s)" in h["benchmark"][4]
+    runs = len(benchmark.ARM_NAMES) * len(benchmark.LABELS)
+    assert f"{runs * len(benchmark.GRID) ** 2} tuning runs" in h["benchmark"][2]
+    assert f"and {runs * len(benchmark.CONDITIONS)} runs" in h["benchmark"][2]
+
+
+def test_quick_reaches_the_benchmark_and_only_it(monkeypatch, tmp_path, capsys):
+    seen = []
+
+    def fake(out, executor, progress, **kwargs):
+        seen.append(kwargs)
+        return studies.StudyResult("benchmark", [], [], {}, 0.0, [])
+
+    monkeypatch.setitem(studies.STUDIES, "benchmark", (fake, {}))
+    assert cli.main(["study", "benchmark", "--quick", "--out", str(tmp_path / "q"),
+                     "--quiet"]) == 0
+    assert cli.main(["study", "benchmark", "--out", str(tmp_path / "f"), "--quiet"]) == 0
+    assert seen == [{"quick": True}, {}]
+    for argv in (["study", "noise", "--quick"], ["study", "benchmark", "--large"]):
+        with pytest.raises(SystemExit) as stop:
+            cli.main(argv)
+        assert stop.value.code == 2
+        assert "unrecognized arguments" in capsys.readouterr().err

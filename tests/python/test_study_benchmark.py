@@ -366,3 +366,61 @@ def test_publish_copies_the_summary_and_refuses_a_readme_without_the_block(tmp_p
     readme.write_text("no block\n")
     with pytest.raises(ValueError, match="has no <!-- benchmark:"):
         bm.publish(out, docs=docs, readme=readme)
+
+
+# --- the quick run and the progress bars --------------------------------------------------------
+
+TINY = dict(arms=["two_link"], controllers=["pd", "hybrid_model"], conditions=["exact"])
+
+
+def test_the_two_progress_bars_name_what_each_sweep_runs(tmp_path, monkeypatch):
+    from neurocore import sweeps
+
+    labels = []
+
+    class Bar:
+        def update(self, n):
+            pass
+
+        def close(self):
+            pass
+
+    def bar(total, label="neurocore sweep"):
+        labels.append((label, total))
+        return Bar()
+
+    monkeypatch.setattr(sweeps, "_progress_bar", bar)
+    bm.run_benchmark(progress=True, **TINY, **SHORT)
+    # the tuning sweep: 2 controllers x 9 grid points; then 2 controllers x 1 condition
+    assert labels == [(bm.TUNING_LABEL, 18), (bm.RUNS_LABEL, 2)]
+    assert "tuning" in bm.TUNING_LABEL and "1/2" in bm.TUNING_LABEL
+    assert "conditions" in bm.RUNS_LABEL and "2/2" in bm.RUNS_LABEL
+
+
+def test_a_quick_run_is_shorter_says_so_everywhere_and_is_never_published(tmp_path, ran):
+    out = tmp_path / "quick"
+    r = bm.benchmark_study(out, quick=True, progress=False, **TINY)
+    assert {row["rms"] > 0 for row in r.rows} == {True}
+    tuning = r.summary["tuning"]
+    assert len(tuning) == 18 and len(r.rows) == 2
+    summary = (out / "benchmark_summary.md").read_text()
+    assert summary.startswith(bm.QUICK_MARK + ": runs of 4 s, tuning runs of 2 s")
+    assert "`neurocore study benchmark --quick`" in summary
+    assert "quick run" in (out / "benchmark.md").read_text()
+    assert any(n.startswith("quick run") for n in r.notes)  # the CLI prints the notes
+    # the runs are QUICK's: 4 s measured after 2 s (ticks of a 4 s run at dt 1e-4)
+    assert bm.QUICK == dict(duration=4.0, settle_time=2.0, tune_duration=2.0, tune_settle=1.0)
+    assert r.rows[0]["rms"] == pytest.approx(simulate(bm.scenario(
+        bm.arm_setup("two_link", duration=4.0), "pd", "exact", r.summary["gains"][("two_link",
+                                                                                  "pd")],
+        duration=4.0, settle_time=2.0)).metrics()["rms_tracking_error"], rel=1e-12)
+    docs, readme = tmp_path / "summary.md", tmp_path / "README.md"
+    docs.write_text("published")
+    readme.write_text(f"x\n{bm.README_START} b -->\nold\n{bm.README_END}\n")
+    before = readme.read_text()
+    with pytest.raises(ValueError, match="quick run"):
+        bm.publish(out, docs=docs, readme=readme)
+    assert docs.read_text() == "published" and readme.read_text() == before
+    # a full run carries no such line
+    full_out, _ = ran
+    assert bm.QUICK_MARK not in (full_out / "benchmark_summary.md").read_text()

@@ -1,5 +1,6 @@
 """Studies beyond the paper, each a sweep of C++ runs that writes PNG figures, a CSV of every
-run and a markdown summary: ``neurocore study NAME --out DIR [--large]``.
+run and a markdown summary: ``neurocore study NAME --out DIR [--large]`` (``neurocore study
+NAME --help`` says what it runs, how long it takes and its options).
 
 - ``noise``: parallel against series-parallel identifier under rising measurement noise
 - ``payload``: PD, sliding-only and hybrid over a Monte-Carlo range of payloads and frictions
@@ -16,7 +17,8 @@ Each study is a module with a ``run_NAME(...)`` that runs and returns the data
 (:class:`StudyData`), a ``write_NAME(data, out)`` that writes its figures and tables, and
 ``NAME_study(out, ...)`` doing both (:class:`StudyResult`). The default sizes run in well under
 two minutes on two cores, except the benchmark, whose summary states its time; ``large=True``
-runs more.
+runs more (the benchmark's default is its full size: ``quick=True`` runs a shorter one, never
+published).
 """
 
 from __future__ import annotations

@@ -65,7 +65,8 @@ def run_animate(*, controllers: Sequence[ControllerName] = ("pd", "hybrid"), dur
     controllers = list(controllers)
     scenarios = [Scenario.paper(c, duration=duration, log_every=100, settle_time=0.0)
                  for c in controllers]
-    results = sweep(scenarios, executor, keep="results", progress=progress).results
+    results = sweep(scenarios, executor, keep="results", progress=progress,
+                    label="animate: one run per controller").results
     final = {c: float(np.linalg.norm(r.tracking_error[-1])) for c, r in zip(controllers, results)}
     rows = [{"controller": c, "final_error": e} for c, e in final.items()]
     frames = len(frame_times(duration, frame_ms))

@@ -126,6 +126,17 @@ DURATION = {"two_link": 20.0, "ur5": 10.0, "panda": 10.0}  # [s]
 SETTLE = {"two_link": 5.0, "ur5": 2.0, "panda": 2.0}  # [s]
 TUNE_DURATION = {"two_link": 10.0, "ur5": 4.0, "panda": 4.0}  # [s]
 TUNE_SETTLE = {"two_link": 5.0, "ur5": 2.0, "panda": 2.0}  # [s]
+#: ``quick=True`` (``neurocore study benchmark --quick``): every arm, controller and condition,
+#: runs of 4 s measured after 2 s and tuning runs of 2 s measured after 1 s (overrides given
+#: explicitly win). A look at the table in a fraction of the time, not the benchmark: its
+#: output says so and :func:`publish` refuses it
+QUICK = dict(duration=4.0, settle_time=2.0, tune_duration=2.0, tune_settle=1.0)
+#: the line that marks a quick run's summary (publish() refuses a summary with it)
+QUICK_MARK = "- quick run (`--quick`)"
+
+#: the names of the benchmark's two progress bars: what each sweep runs
+TUNING_LABEL = "benchmark 1/2: tuning gains (3 x 3 grid, exact model)"
+RUNS_LABEL = "benchmark 2/2: controllers x conditions (gains frozen)"
 
 
 @dataclass(frozen=True, eq=False)
@@ -414,14 +425,21 @@ def unavailable_arms(arms: Sequence[str]) -> Dict[str, str]:
 def run_benchmark(*, arms: Sequence[str] = ARM_NAMES, controllers: Optional[Sequence[str]] = None,
                   conditions: Sequence[str] = CONDITIONS, duration: Optional[float] = None,
                   settle_time: Optional[float] = None, tune_duration: Optional[float] = None,
-                  tune_settle: Optional[float] = None, executor=None,
+                  tune_settle: Optional[float] = None, quick: bool = False, executor=None,
                   progress: Optional[bool] = None) -> StudyData:
     """Tune every controller on every arm (one sweep of the grids on the exact condition), then
     run every controller x condition x arm with the frozen gains (a second sweep).
     ``duration`` and the others override the per-arm defaults (:data:`DURATION`, ...) for
-    every arm. ``rows`` holds the benchmark's runs, ``summary["tuning"]`` the tuning runs and
+    every arm; ``quick=True`` sets those left out to :data:`QUICK`'s shorter runs (a quick
+    run, labelled so in everything it writes, never published). ``rows`` holds the
+    benchmark's runs, ``summary["tuning"]`` the tuning runs and
     ``summary["gains"]`` the frozen gains by (arm, controller)."""
     start, cpu = time.perf_counter(), time.process_time()
+    if quick:
+        duration, settle_time, tune_duration, tune_settle = (
+            QUICK[name] if value is None else value for name, value in (
+                ("duration", duration), ("settle_time", settle_time),
+                ("tune_duration", tune_duration), ("tune_settle", tune_settle)))
     arms = list(arms)
     if not arms or any(a not in ARM_NAMES for a in arms):
         raise ValueError(f"arms must name some of {', '.join(ARM_NAMES)}, got {arms!r}")
@@ -462,7 +480,8 @@ def run_benchmark(*, arms: Sequence[str] = ARM_NAMES, controllers: Optional[Sequ
                 scenarios.append(scenario(s, c, TUNING_CONDITION, g,
                                           duration=pick(TUNE_DURATION, tune_duration, a),
                                           settle_time=pick(TUNE_SETTLE, tune_settle, a)))
-    runs = sweep(scenarios, executor, progress=progress, measure=measure, on_error="keep")
+    runs = sweep(scenarios, executor, progress=progress, measure=measure, on_error="keep",
+                 label=TUNING_LABEL)
     tuning = [{"arm": a, "controller": c, "gains": g, "score": _score(it.metrics),
                "rms": it.metrics.get("rms_tracking_error", float("nan")),
                "diverged": bool(it.metrics.get("diverged", True))}
@@ -477,7 +496,8 @@ def run_benchmark(*, arms: Sequence[str] = ARM_NAMES, controllers: Optional[Sequ
                 scenarios.append(scenario(s, c, condition, gains[(a, c)],
                                           duration=pick(DURATION, duration, a),
                                           settle_time=pick(SETTLE, settle_time, a)))
-    runs = sweep(scenarios, executor, progress=progress, measure=measure, on_error="keep")
+    runs = sweep(scenarios, executor, progress=progress, measure=measure, on_error="keep",
+                 label=RUNS_LABEL)
     rows = [_row(a, c, condition, gains[(a, c)], it.metrics)
             for (a, c, condition), it in zip(keys, runs)]
     for it in runs.failures:
@@ -488,7 +508,7 @@ def run_benchmark(*, arms: Sequence[str] = ARM_NAMES, controllers: Optional[Sequ
                     settle_times={a: pick(SETTLE, settle_time, a) for a in arms},
                     tune_durations={a: pick(TUNE_DURATION, tune_duration, a) for a in arms},
                     seconds=seconds, cpu_seconds=cpu, machine=machine(), load=_load(),
-                    notes=notes)
+                    notes=notes, quick=bool(quick))
     return StudyData(rows, {"tuning": tuning, "gains": gains, "setups": setups}, settings)
 
 
@@ -615,12 +635,13 @@ def summary_block(data: StudyData) -> str:
     the RMS tracking error of every controller (columns) per arm and condition (rows), the
     torque use of each on the exact model, and the reading."""
     cfg = data.settings
-    lines = [f"- machine: {cfg['machine']}",
+    lines = [_quick_line(cfg)] if cfg.get("quick") else []
+    lines += [f"- machine: {cfg['machine']}",
              f"- load average (1, 5, 15 min) at the end: {cfg['load']}",
              f"- time: {cfg['seconds']:.0f} s wall, {cfg['cpu_seconds']:.0f} s of CPU, for the "
              f"whole study (tuning and benchmark, "
              f"{len(data.summary['tuning']) + len(data.rows)} runs), "
-             "`neurocore study benchmark`", ""]
+             f"`neurocore study benchmark{' --quick' if cfg.get('quick') else ''}`", ""]
     for note in cfg["notes"]:
         lines.append(f"- note: {note}")
     if cfg["notes"]:
@@ -647,6 +668,14 @@ def summary_block(data: StudyData) -> str:
     for paragraph in reading(data.rows, cfg["arms"], cfg["conditions"]):
         lines += ["", paragraph]
     return "\n".join(lines) + "\n"
+
+
+def _quick_line(cfg) -> str:
+    durations = sorted(set(cfg["durations"].values()))
+    tuning = sorted(set(cfg["tune_durations"].values()))
+    return (f"{QUICK_MARK}: runs of {', '.join(f'{d:g}' for d in durations)} s, tuning runs of "
+            f"{', '.join(f'{d:g}' for d in tuning)} s, shorter than the benchmark's; a quick "
+            "look, not the published benchmark (`make benchmark` runs that)")
 
 
 #: the torque-use rows of the summary: (row key, what it is)
@@ -679,7 +708,8 @@ def _figure(data: StudyData, arm: str):
         a.grid(alpha=0.3, axis="y", which="both")
     ax[1].axhline(1.0, color="k", ls="--", lw=1)
     plotting.legend(ax[0])
-    fig.suptitle(f"{arm}: {len(controllers)} controllers, gains tuned on the exact model "
+    quick = "quick run (--quick), " if cfg.get("quick") else ""
+    fig.suptitle(f"{quick}{arm}: {len(controllers)} controllers, gains tuned on the exact model "
                  f"(3 x 3 grid each) then frozen; {cfg['durations'][arm]:g} s runs, errors "
                  f"after {cfg['settle_times'][arm]:g} s")
     return fig
@@ -696,7 +726,7 @@ def write_benchmark(data: StudyData, out) -> Tuple[List, List[str]]:
     figures = list(files)
     files.append(report.write_csv(out / "benchmark.csv", data.rows))
     files.append(report.write_csv(out / "benchmark_tuning.csv", data.summary["tuning"]))
-    notes = list(cfg["notes"]) + [
+    notes = ([_quick_line(cfg)[2:]] if cfg.get("quick") else []) + list(cfg["notes"]) + [
         "Every controller gets the same tuning budget: the best RMS error of a 3 x 3 grid "
         "(factors 0.5, 1, 2) on its two main gains around a starting rule, on the exact "
         "model, frozen for every condition (rules: neurocore.studies.benchmark, "
@@ -730,13 +760,13 @@ def benchmark_study(out, *, arms: Sequence[str] = ARM_NAMES,
                     controllers: Optional[Sequence[str]] = None,
                     conditions: Sequence[str] = CONDITIONS, duration: Optional[float] = None,
                     settle_time: Optional[float] = None, tune_duration: Optional[float] = None,
-                    tune_settle: Optional[float] = None, executor=None,
+                    tune_settle: Optional[float] = None, quick: bool = False, executor=None,
                     progress: Optional[bool] = None) -> StudyResult:
     """:func:`run_benchmark`, then :func:`write_benchmark` into ``out``."""
     start = time.perf_counter()
     data = run_benchmark(arms=arms, controllers=controllers, conditions=conditions,
                          duration=duration, settle_time=settle_time,
-                         tune_duration=tune_duration, tune_settle=tune_settle,
+                         tune_duration=tune_duration, tune_settle=tune_settle, quick=quick,
                          executor=executor, progress=progress)
     files, notes = write_benchmark(data, out)
     return StudyResult("benchmark", files, data.rows, data.summary,
@@ -796,6 +826,9 @@ def publish(out, docs="docs/benchmark/summary.md", readme="README.md") -> None:
     headline (:func:`readme_headline`) into the README's benchmark block (``make benchmark``
     calls this after the study)."""
     summary = (Path(out) / "benchmark_summary.md").read_text()
+    if QUICK_MARK in summary:
+        raise ValueError(f"{out} holds a quick run (--quick): the published benchmark is the "
+                         "full one, `neurocore study benchmark` without --quick")
     Path(docs).write_text(summary)
     if not update_readme(readme_headline(summary), readme):
         raise ValueError(f"{readme} has no {README_START} ... {README_END} block")

@@ -57,7 +57,7 @@ def run_gains(*, k_values: Optional[Sequence[float]] = None,
     settle = min(5.0, duration / 2)
     scenarios = [Scenario.paper("hybrid", k=float(k), delta=float(d), duration=duration,
                                 log_every=100, settle_time=settle) for k in ks for d in ds]
-    runs = sweep(scenarios, executor, progress=progress)
+    runs = sweep(scenarios, executor, progress=progress, label="gains: k x δ grid")
     shape = (len(ks), len(ds))
     err = runs.metric("rms_tracking_error").reshape(shape)
     chatter = (runs.metric("torque_variation") / duration).reshape(shape)  # [N m / s]

@@ -64,7 +64,8 @@ def run_noise(*, levels: Sequence[float] = NOISE_LEVELS, seeds: int = 3,
                        noise_std_qd=(velocity_ratio * s, velocity_ratio * s), seed=seed,
                        name=f"{loop}/{structure}")
         for loop, structure, s, seed in keys]
-    runs = sweep(scenarios, executor, progress=progress, measure=identification_truth)
+    runs = sweep(scenarios, executor, progress=progress, measure=identification_truth,
+                 label="noise: loops x structures x noise levels x seeds")
     rows = [{"loop": loop, "structure": structure, "noise_std_q": s,
              "noise_std_qd": velocity_ratio * s, "seed": seed,
              "id_bias_1": it.metrics["id_bias_1"], "id_bias_2": it.metrics["id_bias_2"],

@@ -37,7 +37,8 @@ def run_payload(*, n_plants: int = 1000, payload=(0.0, 2.0), friction_scale=(0.5
     scenarios = [Scenario.paper(c, duration=duration, log_every=100, settle_time=settle_time,
                                 arm=arms[i], q0=tuple(r0.q), qd0=tuple(r0.qd), seed=i)
                  for i, c in keys]
-    runs = sweep(scenarios, executor, progress=progress)
+    runs = sweep(scenarios, executor, progress=progress,
+                 label="payload: controllers x random arms")
     rows = []
     for (plant, controller), it in zip(keys, runs):
         a = arms[plant]

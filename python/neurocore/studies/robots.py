@@ -358,7 +358,8 @@ def run_robots(*, robots: Sequence[str] = ROBOT_NAMES, duration: float = 10.0,
                                       controller=controller_config(d, kind, layer), arm=arm,
                                       reference=reference, sim=sim, settle_time=settle_time))
             keys.append((robot, label, kind, layer))
-    runs = sweep(scenarios, executor, progress=progress, measure=measure)
+    runs = sweep(scenarios, executor, progress=progress, measure=measure,
+                 label="robots: controllers x robots")
     rows, series = [], {robot: {} for robot in robots}
     for (robot, label, kind, layer), it in zip(keys, runs):
         d = designs[robot]
