@@ -173,3 +173,12 @@ def test_the_module_and_the_function_have_their_own_names():
     import neurocore.sweeps as imported  # the module, not the function of the same name
 
     assert imported is module and imported.SweepResult is nc.SweepResult
+
+
+def test_the_progress_bar_carries_the_label_given(capsys):
+    scenarios = [nc.Scenario.paper("pd", duration=0.05, seed=i, settle_time=0.0) for i in range(3)]
+    nc.sweep(scenarios, progress=True, label="gains: k x δ grid")
+    err = capsys.readouterr().err
+    assert "gains: k x δ grid: 100%" in err and "neurocore sweep" not in err
+    with pytest.raises(TypeError, match="label must be a str"):
+        nc.sweep(scenarios, label=3)
