@@ -245,7 +245,8 @@ def _arm_text(arm) -> str:
 
 
 def _summary(scenario, result, metrics, seconds: float, files) -> str:
-    """What `simulate` prints by default: a few lines for a human (--json: every metric)."""
+    """What `simulate` prints by default: a few lines for a human (--json: every metric), in
+    ASCII, which any console's encoding can print."""
     ticks = result.ticks
     duration = ticks * scenario.sim.dt
     limited = metrics["fault_ticks"].get("torque_limited", 0)
@@ -255,9 +256,9 @@ def _summary(scenario, result, metrics, seconds: float, files) -> str:
         f"arm          {_arm_text(scenario.arm)}",
         f"duration     {duration:g} s simulated ({ticks} ticks of {scenario.sim.dt:g} s), "
         f"{seconds:.3g} s wall",
-        f"RMS error    {metrics['rms_tracking_error']:.4g} rad (‖q* - q‖ after "
+        f"RMS error    {metrics['rms_tracking_error']:.4g} rad (|q* - q| after "
         f"{metrics['settle_time']:g} s; per joint {per_joint})",
-        f"peak torque  {metrics['peak_torque']:.4g} N m (the largest |τ_i| of the run"
+        f"peak torque  {metrics['peak_torque']:.4g} N m (the largest |tau_i| of the run"
         + (f"; clipped to the torque limit on {limited} ticks)" if limited else ")"),
         f"diverged     {'yes' if metrics['diverged'] else 'no'}",
         ("wrote        " + ", ".join(str(f) for f in files)) if files else

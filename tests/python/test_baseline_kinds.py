@@ -246,7 +246,7 @@ def test_the_cli_runs_a_baseline_kind_with_model_errors(monkeypatch, capsys, tmp
     ran = []
     real = results.simulate
     monkeypatch.setattr(results, "simulate", lambda s: ran.append(s) or real(s))
-    assert cli.main(argv + ["--out", str(tmp_path / "out")]) == 0
+    assert cli.main(argv + ["--json", "--out", str(tmp_path / "out")]) == 0
     assert ran == [asked]
     printed = json.loads(capsys.readouterr().out)
     assert printed == json.loads(json.dumps(real(asked).metrics()))

@@ -57,6 +57,7 @@ def test_the_default_output_is_a_short_summary_with_the_runs_numbers(tmp_path, c
     assert f["diverged"] == "no"
     # every path in full, relative to the working directory as --out was given
     assert f["wrote"] == "sim2/pd.png, sim2/pd.json"
+    assert out.isascii()  # any console's encoding prints it (cp1252 has no ‖ or τ)
     assert json.loads(Path("sim2/pd.json").read_text()) == json.loads(json.dumps(m))
 
 

@@ -179,10 +179,11 @@ def test_cli_reports_bad_input_without_a_traceback(capsys):
 
 def test_cli_simulate_prints_metrics(capsys, tmp_path):
     assert cli.main(["simulate", "--controller", "pd", "--duration", "1", "--settle-time", "0.5",
-                     "--out", str(tmp_path)]) == 0
+                     "--json", "--out", str(tmp_path)]) == 0
     metrics = json.loads(capsys.readouterr().out)
     assert metrics["rms_tracking_error"] > 0
-    assert (tmp_path / "pd.png").exists() and (tmp_path / "pd.json").exists()
+    assert json.loads((tmp_path / "pd.json").read_text()) == metrics
+    assert (tmp_path / "pd.png").exists()
 
 
 def test_writes_every_scenario_it_ran_as_toml(out):
