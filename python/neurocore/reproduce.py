@@ -15,6 +15,7 @@ from neurocore import _core, claims, reproduce_figures
 from neurocore.claims import Verdict
 from neurocore.report import fmt, json_text
 from neurocore.results import SimResult, simulate
+from neurocore.robot_design import u2_bound  # the sliding term's bound, re-exported here
 from neurocore.scenario import Scenario
 
 #: the horizons of the boundedness claims [s]: LONG, and LONG × 5 to confirm its trend (at
@@ -186,12 +187,6 @@ def verdicts(results: Dict[str, SimResult]) -> List[Tuple[Verdict, Optional[Verd
         if ablated is not None and ablated.claim != v.claim:
             raise AssertionError(f"{ablated.claim} is not the ablation of {v.claim}")
     return pairs
-
-
-def u2_bound(k: float, Pc) -> np.ndarray:
-    """The largest abs(u2_i) that u2 = -k Pc⁻¹ sw can give with every abs(sw_j) <= 1, per joint:
-    k Σ_j abs((Pc⁻¹)_ij) [N m]; k / Pc_ii for a diagonal Pc (the paper's Pc = I/4: 4k)."""
-    return k * np.abs(np.linalg.inv(np.asarray(Pc, dtype=float))).sum(axis=1)
 
 
 def saturation(r: SimResult) -> float:

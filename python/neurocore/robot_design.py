@@ -65,6 +65,14 @@ def designable(arm) -> bool:
     return all(hasattr(arm, name) for name in _NEEDS)
 
 
+def u2_bound(k: float, Pc) -> np.ndarray:
+    """The largest abs(u2_i) that u2 = -k Pc⁻¹ sw can give with every abs(sw_j) <= 1, per joint:
+    k Σ_j abs((Pc⁻¹)_ij) [N m]; k / Pc_ii for a diagonal Pc (the paper's Pc = I/4: 4k). Here,
+    below Scenario, so that the gain rule needs nothing of the paper's reproduction (which
+    re-exports it as neurocore.reproduce.u2_bound)."""
+    return k * np.abs(np.linalg.inv(np.asarray(Pc, dtype=float))).sum(axis=1)
+
+
 @dataclass(frozen=True, eq=False)
 class RobotDesign:
     """Everything :func:`design` chose for one robot, and the numbers it chose it from.
@@ -145,9 +153,7 @@ class RobotDesign:
 
     def sliding_capacity(self) -> np.ndarray:
         """The largest abs(u2_i) the sliding term can give per joint [N m]
-        (:func:`neurocore.reproduce.u2_bound`)."""
-        from neurocore.reproduce import u2_bound  # the reproduction's module: loaded on use
-
+        (:func:`u2_bound`)."""
         return u2_bound(self.k, self.Pc)
 
     def apply(self, config) -> None:
