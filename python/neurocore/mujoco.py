@@ -107,10 +107,10 @@ def load(name: str, *, config=None, **fields) -> MujocoArm:
     if name == "two_link":
         path = model_path()
     else:
-        from neurocore import robots
+        from neurocore import robot_data  # the robots' data, not RobotArm's module
 
-        path = robots.urdf_path(name)  # ValueError for an unknown name
-        locked = list(robots.ROBOTS[name][1])
+        path = robot_data.urdf_path(name)  # ValueError for an unknown name
+        locked = list(robot_data.ROBOTS[name][1])
         unlocked = config is None or not config.locked_joints
         if locked and "locked_joints" not in fields and unlocked:
             fields["locked_joints"] = locked

@@ -22,6 +22,8 @@ import importlib.metadata
 from pathlib import Path
 from typing import TYPE_CHECKING, Literal, overload
 
+from neurocore.robot_data import _INSTALL, ROBOTS, RobotDataUnavailable, _distribution, urdf_path
+
 if TYPE_CHECKING:  # what type checkers see; at run time they load on first use (__getattr__)
     from neurocore._mujoco import MujocoArm
     from neurocore._robot import RobotArm as RobotArm
@@ -35,32 +37,12 @@ __all__ = [
     "urdf_path",
 ]
 
-#: what to run, from a clone of neurocore, for RobotArm and the shipped robots
-_INSTALL = 'pip install ".[robots]" (from a clone of neurocore)'
-
-
 class RobotSupportUnavailable(ImportError):
     """neurocore's RobotArm cannot be used here: neurocore was built without Pinocchio, or
     libpinocchio is missing or is another version than the one it was built against."""
 
 
-class RobotDataUnavailable(ImportError):
-    """The URDF of a named robot is not installed (it comes with example-robot-data)."""
-
-
-#: name -> (URDF path inside example-robot-data's robots folder, or None for neurocore's own,
-#: joints locked by default)
-ROBOTS = {
-    "two_link": (None, ()),
-    "ur5": ("ur_description/urdf/ur5_robot.urdf", ()),
-    "panda": ("panda_description/urdf/panda.urdf", ("panda_finger_joint1", "panda_finger_joint2")),
-}
-
 _EXPORTED = ("RobotArm", "RobotArmConfig", "RobotDynamics")
-
-
-def _distribution(name: str):
-    return importlib.metadata.distribution(name)
 
 
 def _extension():
@@ -97,34 +79,6 @@ def __getattr__(name: str):
     if name in _EXPORTED:
         return getattr(_extension(), name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
-def _robots_dir() -> Path:
-    try:
-        dist = _distribution("example-robot-data")
-    except importlib.metadata.PackageNotFoundError as err:
-        raise RobotDataUnavailable(
-            "the UR5 and Panda URDFs come from example-robot-data, which is not installed: "
-            f"{_INSTALL}"
-        ) from err
-    return Path(dist.locate_file("cmeel.prefix/share/example-robot-data/robots"))
-
-
-def urdf_path(name: str) -> Path:
-    """The URDF file of a robot of :data:`ROBOTS`."""
-    if name not in ROBOTS:
-        raise ValueError(f"unknown robot {name!r}; known: {', '.join(sorted(ROBOTS))}")
-    relative = ROBOTS[name][0]
-    if relative is None:
-        return Path(__file__).resolve().with_name("data") / "two_link_arm.urdf"
-    path = _robots_dir() / relative
-    if not path.is_file():
-        raise RobotDataUnavailable(
-            f"{path} is missing from example-robot-data "
-            f"{_distribution('example-robot-data').version}: reinstall it "
-            "(pip install --force-reinstall example-robot-data)"
-        )
-    return path
 
 
 @overload

@@ -335,7 +335,9 @@ def test_named_robots_say_what_to_install_without_robot_data(monkeypatch):
     def missing(name):
         raise importlib.metadata.PackageNotFoundError(name)
 
-    monkeypatch.setattr(robots, "_distribution", missing)
+    from neurocore import robot_data
+
+    monkeypatch.setattr(robot_data, "_distribution", missing)
     with pytest.raises(robots.RobotDataUnavailable, match=r"pip install \"\.\[robots\]\""):
         robots.load("ur5")
 
