@@ -159,7 +159,7 @@ MUTANTS = [
     Mutant("MuJoCo warning counters kept across steps", "cpp/src/mujoco_arm.cpp",
            "  for (int i = 0; i < mjNWARNING; ++i) d->warning[i].number = 0;\n", ""),
     Mutant("MuJoCo substeps unbounded", "cpp/src/mujoco_arm.cpp",
-           "!(substeps >= 1 && substeps <= kMaxSubsteps)", "!(substeps >= 1)"),
+           "!(k >= 1 && k <= MujocoArm::kMaxSubsteps)", "!(k >= 1)"),
     Mutant("simulate does not ask the plant about dt", "cpp/src/simulator.cpp",
            "  plant.check_step(config.dt);\n", ""),
     Mutant("MuJoCo model numbers not checked finite", "cpp/src/mujoco_arm.cpp",

@@ -117,10 +117,26 @@ int integrator_of(MujocoIntegrator i, int model_default) {
   return model_default;
 }
 
-bool any_warning(const mjData* d) noexcept {
+// The first of MuJoCo's warnings counted in d, or -1 for none.
+int first_warning(const mjData* d) noexcept {
   for (int i = 0; i < mjNWARNING; ++i)
-    if (d->warning[i].number != 0) return true;
-  return false;
+    if (d->warning[i].number != 0) return i;
+  return -1;
+}
+
+// The mj_step calls a step of dt takes at timestep h, k = dt / h, or 0 when dt is not a whole
+// multiple k h with 1 <= k <= kMaxSubsteps. In double: a huge dt or a tiny h overflowed an int
+// (which ran no mj_step and reported ok); bounded: a step must not run for minutes.
+int substeps_of(double dt, double h) noexcept {
+  if (!(std::isfinite(dt) && dt > 0)) return 0;
+  const double k = std::round(dt / h);
+  if (!(k >= 1 && k <= MujocoArm::kMaxSubsteps) || std::abs(k * h - dt) > 1e-9 * dt) return 0;
+  return static_cast<int>(k);
+}
+
+void copy_text(std::array<char, MujocoArm::kWarningChars>& to, const char* text) noexcept {
+  std::strncpy(to.data(), text ? text : "", to.size() - 1);
+  to.back() = '\0';
 }
 
 // MuJoCo's warnings go to its user handler, this one, instead of stdout and MUJOCO_LOG.TXT in
@@ -135,8 +151,7 @@ std::array<char, MujocoArm::kWarningChars> warning_text{};
 
 void record_warning(const char* message) noexcept {
   if (!warning_text_busy.test_and_set(std::memory_order_acquire)) {
-    std::strncpy(warning_text.data(), message ? message : "", warning_text.size() - 1);
-    warning_text.back() = '\0';
+    copy_text(warning_text, message);
     warning_text_busy.clear(std::memory_order_release);
   }
   warning_messages.fetch_add(1, std::memory_order_acq_rel);
@@ -145,11 +160,6 @@ void record_warning(const char* message) noexcept {
 void install_warning_handler() {
   static std::once_flag once;
   std::call_once(once, [] { mju_user_warning = record_warning; });
-}
-
-void copy_text(std::array<char, MujocoArm::kWarningChars>& to, const char* text) noexcept {
-  std::strncpy(to.data(), text ? text : "", to.size() - 1);
-  to.back() = '\0';
 }
 
 }  // namespace
@@ -541,9 +551,7 @@ VectorXd MujocoArm::bias(const VectorXd& q, const VectorXd& qd) {
 
 void MujocoArm::check_step(double dt) const {
   const double h = impl_->model->opt.timestep;
-  const double substeps = std::round(dt / h);
-  if (!(std::isfinite(dt) && dt > 0) || substeps < 1 || substeps > kMaxSubsteps ||
-      std::abs(substeps * h - dt) > 1e-9 * dt)
+  if (substeps_of(dt, h) == 0)
     check::fail("SimConfig.dt",
                 "a whole multiple k h of the MujocoArm's timestep h = " + check::format(h) +
                     " s, with 1 <= k <= " + std::to_string(kMaxSubsteps) +
@@ -555,19 +563,14 @@ Status MujocoArm::step(State& x, const VectorXd& tau, double dt, Integrator) noe
   Impl& s = *impl_;
   const mjModel* m = s.model.get();
   mjData* d = s.data.get();
-  if (!(std::isfinite(dt) && dt > 0)) return Status::plant_fault;
+  const int substeps = substeps_of(dt, m->opt.timestep);
+  if (substeps == 0) return Status::plant_fault;
   if (x.q.size() != s.n || x.qd.size() != s.n || tau.size() != s.n) return Status::plant_fault;
   // Inputs that MuJoCo's own checks would refuse (NaN, or above mjMAXVAL) never reach it: it
   // would reset its state and warn. Only an acceleration above mjMAXVAL, found inside mj_step,
   // still gets there.
   if (!(x.q.allFinite() && x.qd.allFinite() && tau.allFinite())) return Status::plant_fault;
   if (x.q.cwiseAbs().maxCoeff() > mjMAXVAL || x.qd.cwiseAbs().maxCoeff() > mjMAXVAL)
-    return Status::plant_fault;
-  // in double, and bounded: a huge dt or a tiny timestep must neither overflow an int (which
-  // ran no mj_step and reported ok) nor run for minutes inside one tick
-  const double h = m->opt.timestep;
-  const double substeps = std::round(dt / h);
-  if (!(substeps >= 1 && substeps <= kMaxSubsteps) || std::abs(substeps * h - dt) > 1e-9 * dt)
     return Status::plant_fault;
 
   Eigen::Map<VectorXd>(d->qpos, s.n) = x.q;
@@ -577,22 +580,18 @@ Status MujocoArm::step(State& x, const VectorXd& tau, double dt, Integrator) noe
   // included, and count the warning again: counters left from an earlier fault would hide the
   // next one, so they start each step at zero and any count after a substep is a fault
   for (int i = 0; i < mjNWARNING; ++i) d->warning[i].number = 0;
-  bool warned = false;
-  for (int k = 0; k < static_cast<int>(substeps) && !warned; ++k) {
+  int warning = -1;
+  for (int k = 0; k < substeps && warning < 0; ++k) {
     mj_step(m, d);
-    warned = any_warning(d);
+    warning = first_warning(d);
   }
-  if (warned) {
+  if (warning >= 0) {
     ++s.warnings;
-    for (int i = 0; i < mjNWARNING; ++i)
-      if (d->warning[i].number != 0) {
-        copy_text(s.last_warning,
-                  mju_warningText(i, static_cast<std::size_t>(d->warning[i].lastinfo)));
-        break;
-      }
+    copy_text(s.last_warning,
+              mju_warningText(warning, static_cast<std::size_t>(d->warning[warning].lastinfo)));
   }
   const Eigen::Map<const VectorXd> q(d->qpos, s.n), qd(d->qvel, s.n);
-  if (warned || !(q.allFinite() && qd.allFinite())) return Status::plant_fault;
+  if (warning >= 0 || !(q.allFinite() && qd.allFinite())) return Status::plant_fault;
   x.q = q;
   x.qd = qd;
   return Status::ok;
