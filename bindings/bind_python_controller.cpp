@@ -121,10 +121,7 @@ void bind_python_controller(py::module_& m) {
       "for the real-time path.")
       .def(py::init([](const FieldValue<std::int64_t>& n_joints, const py::object& safety,
                        const py::object& law) {
-             const auto n = argument<std::int64_t>(n_joints, "PythonController.n_joints");
-             if (n < 1 || n > kMaxJoints)
-               throw py::value_error("PythonController.n_joints: expected 1 to " +
-                                     std::to_string(kMaxJoints) + ", got " + std::to_string(n));
+             const auto n = joint_count_argument(n_joints, "PythonController.n_joints");
              Safety s = safety.is_none()
                             ? Safety(n)
                             : detail::convert<Safety>(safety, "PythonController.safety", n);

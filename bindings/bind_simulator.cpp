@@ -138,11 +138,7 @@ void bind_log(py::module_& m) {
 // ends it too and is raised again by simulate().
 class PythonPlant : public PlantT<Dynamic> {
  public:
-  explicit PythonPlant(Eigen::Index n) : n_(n) {
-    if (n < 1 || n > kMaxJoints)
-      throw py::value_error("Plant.n_joints: expected 1 to " + std::to_string(kMaxJoints) +
-                            ", got " + std::to_string(n));
-  }
+  explicit PythonPlant(Eigen::Index n) : n_(n) {}  // n: joint_count_argument's
   Eigen::Index joints() const noexcept override { return n_; }
   Status step(ArmStateT<Dynamic>& x, const VectorX& tau, double dt, Integrator) noexcept override {
     if (error_.failed()) return Status::plant_fault;  // the run is ending: no more calls
@@ -299,7 +295,7 @@ void bind_simulator(py::module_& m) {
       "ends it and is raised again.")
       // the checked conversion: Plant(True) is a mistake, not a one-joint plant
       .def(py::init([](const FieldValue<std::int64_t>& n) {
-             return std::make_unique<PythonPlant>(argument<std::int64_t>(n, "Plant.n_joints"));
+             return std::make_unique<PythonPlant>(joint_count_argument(n, "Plant.n_joints"));
            }),
            py::arg("n_joints"))
       .def_property_readonly("n_joints",

@@ -320,6 +320,17 @@ M argument(const FieldValue<M>& value, const std::string& name, Eigen::Index n =
   return detail::convert<M>(value.object, name, n);
 }
 
+// The joint count of an object a user builds from Python (Plant(n), PythonController(n)): an
+// integer (True refused, as every argument converted here), 1 to kMaxJoints.
+inline Eigen::Index joint_count_argument(const FieldValue<std::int64_t>& value,
+                                         const std::string& name) {
+  const auto n = argument<std::int64_t>(value, name);
+  if (n < 1 || n > kMaxJoints)
+    throw py::value_error(name + ": expected 1 to " + std::to_string(kMaxJoints) + ", got " +
+                          std::to_string(n));
+  return static_cast<Eigen::Index>(n);
+}
+
 // A pickle state handed to __setstate__ (by pickle, or by anyone): a tuple of `count` parts
 // (ValueError naming the layout otherwise), each converted as a field is, so that a bad part
 // raises naming it ("SinusoidReference.__setstate__: phase: expected ...") instead of
@@ -457,8 +468,7 @@ void def_field(py::class_<T>& cls, const std::string& type_name, const char* nam
     T& t = self.cast<T&>();
     t.*member = detail::convert<M>(value.object, field, sized ? joints_of(t, first) : -1);
   };
-  if constexpr (std::is_base_of_v<Eigen::MatrixBase<M>, M> || std::is_arithmetic_v<M> ||
-                std::is_enum_v<M> || !std::is_class_v<M>) {
+  if constexpr (std::is_base_of_v<Eigen::MatrixBase<M>, M> || !std::is_class_v<M>) {
     // numbers and enums are returned by value, vectors and matrices as read-only views (const)
     cls.def_property(
         name, [member](const T& self) -> const M& { return self.*member; }, set,
