@@ -53,18 +53,26 @@ def is_python_plant(arm) -> bool:
     return isinstance(arm, _core.Plant) and inspect.isfunction(getattr(type(arm), "step", None))
 
 
+def _copy_of_user_object(obj, init_base):
+    """The copy a run uses of a user's Python subclass of a bound class (a Plant, a
+    PythonController), made as copy.copy copies a Python object: a new instance of its class
+    whose bound base ``init_base(clone)`` builds afresh (its ``__init__`` not called again),
+    holding the same attributes (a shallow copy: an array changed in place is shared); a class
+    that defines ``__copy__`` gets that instead."""
+    if hasattr(type(obj), "__copy__"):
+        return copy.copy(obj)
+    clone = type(obj).__new__(type(obj))
+    init_base(clone)
+    clone.__dict__.update(getattr(obj, "__dict__", {}))
+    return clone
+
+
 def copy_of_arm(arm):
     """The copy of ``arm`` a run steps (a plant object is stepped by one run at a time: the C++
     loop refuses one that another run is inside). A compiled plant copies itself (a workspace
-    of its own). A Python Plant is user code, which neurocore copies as copy.copy copies a
-    Python object: a new instance of its class (its ``__init__`` not called again) holding the
-    same attributes (a shallow copy: an array it changes in place is shared); a class that
-    defines ``__copy__`` gets that instead."""
-    if is_python_plant(arm) and not hasattr(type(arm), "__copy__"):
-        clone = type(arm).__new__(type(arm))
-        _core.Plant.__init__(clone, arm.n_joints)
-        clone.__dict__.update(arm.__dict__)
-        return clone
+    of its own); a Python Plant is user code, copied by :func:`_copy_of_user_object`."""
+    if is_python_plant(arm):
+        return _copy_of_user_object(arm, lambda clone: _core.Plant.__init__(clone, arm.n_joints))
     return copy.copy(arm)
 
 
@@ -94,16 +102,10 @@ def is_python_controller(controller) -> bool:
 
 def copy_of_controller(controller):
     """The fresh controller a run of a scenario ticks: a PythonController as the user built it
-    (its law, its safety, its attributes: a new instance of its class, ``__init__`` not called
-    again, a shallow copy of its attributes; a class defining ``__copy__`` gets that instead),
-    with the guard's state of a new one. One object is ticked by one run at a time."""
-    if hasattr(type(controller), "__copy__"):
-        return copy.copy(controller)
-    clone = type(controller).__new__(type(controller))
-    _core.PythonController.__init__(clone, controller.n_joints, safety=controller.safety,
-                                    law=controller.function)
-    clone.__dict__.update(getattr(controller, "__dict__", {}))
-    return clone
+    (its law, its safety, its attributes: :func:`_copy_of_user_object`), with the guard's state
+    of a new one. One object is ticked by one run at a time."""
+    return _copy_of_user_object(controller, lambda clone: _core.PythonController.__init__(
+        clone, controller.n_joints, safety=controller.safety, law=controller.function))
 
 
 def check_picklable_controller(controller, where: str = "Scenario.controller") -> None:
