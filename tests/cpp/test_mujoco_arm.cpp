@@ -30,6 +30,7 @@
 #include "neurocore/reference.hpp"
 #include "neurocore/simulator.hpp"
 #include "neurocore/two_link_arm.hpp"
+#include "robot_urdfs.hpp"
 #include "test_plants.hpp"
 #ifdef NEUROCORE_TEST_ROBOT_ARM
 #include "neurocore/robot_arm.hpp"
@@ -382,12 +383,7 @@ TEST(MujocoArmContact, ClosedLoopTicksAllocateNothing) {
 
 #ifdef NEUROCORE_TEST_ROBOT_ARM
 // An example-robot-data URDF, or "" when the package was not found at configure time.
-std::string robot_urdf(const std::string& relative) {
-  const std::string dir = NEUROCORE_EXAMPLE_ROBOT_DATA_DIR;
-  if (dir.empty()) return "";
-  const std::string path = dir + "/" + relative;
-  return std::ifstream(path) ? path : "";
-}
+using nc_test::robot_urdf;
 
 // The URDF through MuJoCo (contact and limits off: RobotArm has neither; MuJoCo reads the
 // URDF's <dynamics damping> as joint damping, so RobotArm gets the same as viscous ν; no
@@ -456,13 +452,13 @@ void expect_agrees_with_robot_arm(const std::string& urdf, const std::vector<std
 }
 
 TEST(MujocoArmAgreement, UR5MatchesRobotArm) {
-  const std::string urdf = robot_urdf("ur_description/urdf/ur5_robot.urdf");
+  const std::string urdf = robot_urdf(nc_test::kUr5);
   if (urdf.empty()) GTEST_SKIP() << "example-robot-data not found at configure time";
   expect_agrees_with_robot_arm(urdf, {}, "UR5");
 }
 
 TEST(MujocoArmAgreement, PandaMatchesRobotArm) {
-  const std::string urdf = robot_urdf("panda_description/urdf/panda.urdf");
+  const std::string urdf = robot_urdf(nc_test::kPanda);
   if (urdf.empty()) GTEST_SKIP() << "example-robot-data not found at configure time";
   expect_agrees_with_robot_arm(urdf, {"panda_finger_joint1", "panda_finger_joint2"}, "Panda");
 }

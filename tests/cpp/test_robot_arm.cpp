@@ -21,6 +21,7 @@
 #include "neurocore/robot_arm.hpp"
 #include "neurocore/simulator.hpp"
 #include "neurocore/two_link_arm.hpp"
+#include "robot_urdfs.hpp"
 #include "six_joint_urdf_arm.hpp"  // examples/
 #include "test_plants.hpp"
 
@@ -57,16 +58,9 @@ VectorXd dyn(const Vector2& v) {
   return VectorXd(v);
 }
 
-// An example-robot-data URDF, or "" when the package was not found at configure time.
-std::string robot_urdf(const std::string& relative) {
-  const std::string dir = NEUROCORE_EXAMPLE_ROBOT_DATA_DIR;
-  if (dir.empty()) return "";
-  const std::string path = dir + "/" + relative;
-  return std::ifstream(path) ? path : "";
-}
-
-const char* kUr5 = "ur_description/urdf/ur5_robot.urdf";
-const char* kPanda = "panda_description/urdf/panda.urdf";
+using nc_test::kPanda;
+using nc_test::kUr5;
+using nc_test::robot_urdf;
 
 // M, V q', G, F, forward and inverse dynamics of the URDF arm against TwoLinkArm at random
 // states.

@@ -17,6 +17,7 @@
 #include "alloc_counter.hpp"
 #include "neurocore/robot_arm.hpp"
 #include "neurocore/simulator.hpp"
+#include "robot_urdfs.hpp"
 
 namespace {
 
@@ -25,15 +26,9 @@ using Eigen::VectorXd;
 using nc_test::AllocCounts;
 using nc_test::CountAllocations;
 
-std::string robot_urdf(const std::string& relative) {
-  const std::string dir = NEUROCORE_EXAMPLE_ROBOT_DATA_DIR;
-  if (dir.empty()) return "";
-  const std::string path = dir + "/" + relative;
-  return std::ifstream(path) ? path : "";
-}
-
-const char* kUr5 = "ur_description/urdf/ur5_robot.urdf";
-const char* kPanda = "panda_description/urdf/panda.urdf";
+using nc_test::kPanda;
+using nc_test::kUr5;
+using nc_test::robot_urdf;
 const std::vector<std::string> kPandaFingers = {"panda_finger_joint1", "panda_finger_joint2"};
 
 std::string sci(double v) {  // for RecordProperty: std::to_string prints 1e-14 as 0.000000

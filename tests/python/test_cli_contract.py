@@ -15,22 +15,11 @@ from pathlib import Path
 
 import pytest
 
+from cli_support import one_error_line, run
 from neurocore import cli, report, results, studies
 from neurocore.scenario import Scenario
 
 SIM = ["simulate", "--controller", "pd", "--duration", "0.05", "--settle-time", "0"]
-
-
-def run(argv, capsys):
-    code = cli.main(argv)
-    captured = capsys.readouterr()
-    return code, captured.out, captured.err
-
-
-def one_error_line(err):
-    lines = err.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("neurocore: ") and "Traceback" not in err, err
-    return lines[0]
 
 
 def scenario_file(tmp_path, name=None, **sim):

@@ -11,23 +11,12 @@ from pathlib import Path
 import pytest
 from robot_support import HAVE_MUJOCO, needs_data, needs_robots
 
+from cli_support import one_error_line, run
 from neurocore import cli, results, robots, studies
 from neurocore.scenario import Scenario
 
 PD = ["simulate", "--controller", "pd", "--duration", "0.2", "--settle-time", "0.1"]
 needs_mujoco = pytest.mark.skipif(not HAVE_MUJOCO, reason="no MujocoArm here")
-
-
-def run(argv, capsys):
-    code = cli.main(argv)
-    captured = capsys.readouterr()
-    return code, captured.out, captured.err
-
-
-def one_error_line(err):
-    lines = err.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("neurocore: ") and "Traceback" not in err, err
-    return lines[0]
 
 
 def summary_fields(out):
