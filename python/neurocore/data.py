@@ -21,6 +21,7 @@ from typing import Union
 import numpy as np
 
 from neurocore import _core, scenario_toml
+from neurocore.scenario import Scenario, default_settle_time
 
 #: the per-sample arrays of a SimResult, in its field order
 ARRAYS = ("t", "q", "qd", "q_ref", "qd_ref", "tau", "u1", "u2", "xhat", "qbar", "W", "s",
@@ -304,14 +305,13 @@ def _scenario(f, path):
     a result never opens a file it names). Its sim, controller and reference tables are checked
     here all the same, sized by the joint count of the file's arrays."""
     from neurocore.results import UnbuiltScenario
-    from neurocore.scenario import default_settle_time
 
     text = _text(f, "scenario", path)
     data = scenario_toml.tomllib.loads(text)
     arm = data.get("arm") if isinstance(data, dict) else None
     if not (isinstance(arm, dict) and any(k in arm for k in (*scenario_toml.ROBOT_KEYS,
                                                               "engine"))):
-        return scenario_toml.scenario_from_dict(data)
+        return Scenario._from_tables(data)
     # n is the robot's, which only its model says: take it from q's header (each array is then
     # checked against it), and check what the tables say against it
     q_shape = _header_shape(f, "q", path)

@@ -14,18 +14,71 @@ Two levels:
   ``"computed_torque"``, ``"slotine_li"`` of docs/baselines.md): a controller type and what the
   kind changes from that type's defaults.
 
-Adding a controller is one entry in each (docs/adding.md).
+Each type owns what the rest of the package would otherwise ask of its name: how its config
+is built for the paper's setup (:meth:`ControllerType.paper_config`), how the gain design rule
+sets its gains (``design_gains``: :meth:`neurocore.robot_design.RobotDesign.apply`), whether it
+carries an identifier of its own, and whether it needs a nominal model. Scenario.paper,
+RobotDesign.apply, the studies, the TOML codec and the command line read these tables instead
+of naming types; adding a controller is one entry in each (docs/adding.md).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable, Dict, Literal, Optional
+from typing import Any, Callable, Dict, Literal, Optional
+
+import numpy as np
 
 from neurocore import _core
 
 __all__ = ["CONTROLLER_TYPES", "ControllerKind", "ControllerName", "ControllerType", "KINDS",
-           "MODEL_BASED", "kind_names", "type_of"]
+           "MODEL_BASED", "PaperSetup", "kind_config", "kind_names", "set_gains", "type_of"]
+
+
+@dataclass(frozen=True)
+class PaperSetup:
+    """What a controller type's config is built from in the paper's setup (Scenario.paper):
+    n joints, the torque limits (``safety``), the identifier of the run (its own for a type that
+    carries one, else the observer's), whether it learns, and, for a type that needs it, the
+    parameter count p of the arm's nominal model (a function: the model is built only when a
+    type asks)."""
+
+    n: int
+    safety: Any
+    identifier: Any
+    learning: bool = True
+    parameter_count: Callable[[], int] = lambda: 0
+
+
+def _design_pd(design, config) -> None:
+    config.kp, config.kd = design.kp, design.kd
+
+
+def _design_hybrid(design, config) -> None:
+    config.k, config.delta, config.Qc = design.k, design.delta, design.Qc
+    config.identifier.A = design.A
+    config.identifier.Lambda = design.Lambda
+
+
+def _design_pd_gravity(design, config) -> None:
+    set_gains(config, kp=design.kp, kd=design.kd)
+
+
+def _design_computed_torque(design, config) -> None:
+    set_gains(config, kp=design.computed_torque_kp, kd=design.computed_torque_kd)
+
+
+def _design_slotine_li(design, config) -> None:
+    set_gains(config, Lambda=design.slotine_li_Lambda, k=design.slotine_li_k)
+
+
+def _own_identifier(setup: PaperSetup) -> dict:
+    return dict(identifier=setup.identifier, learning=setup.learning)
+
+
+def _gamma_identity(setup: PaperSetup) -> dict:
+    p = setup.parameter_count()  # Γ is p x p, p the nominal model's parameter count
+    return dict(Gamma=np.eye(p))
 
 
 @dataclass(frozen=True)
@@ -41,6 +94,31 @@ class ControllerType:
     summary: str = ""
     #: built as ``controller(config, model)`` from a nominal model of the arm
     model_based: bool = False
+    #: the config holds an identifier of its own (``identifier``, ``learning``)
+    own_identifier: bool = False
+    #: sets the gain design's gains on a config of this type: ``design_gains(design, config)``
+    design_gains: Optional[Callable[[Any, Any], None]] = None
+    #: the fields beside ``safety`` its config takes in the paper's setup (PaperSetup -> dict)
+    paper_fields: Optional[Callable[[PaperSetup], dict]] = None
+
+    def config_class(self, module=_core):
+        """The config class in ``module`` (the one holding the arm's classes)."""
+        return getattr(module, self.config)
+
+    def controller_class(self, module=_core):
+        """The controller class in ``module``."""
+        return getattr(module, self.controller)
+
+    @property
+    def learns(self) -> bool:
+        """An identifier learns in the paper's setup of this type (its own or an observer)."""
+        return self.own_identifier or self.observes
+
+    def paper_config(self, setup: PaperSetup):
+        """This type's config for the paper's setup: the C++ defaults sized n, the setup's
+        safety and the fields ``paper_fields`` adds."""
+        extra = self.paper_fields(setup) if self.paper_fields is not None else {}
+        return self.config_class()(setup.n, safety=setup.safety, **extra)
 
 
 @dataclass(frozen=True)
@@ -57,19 +135,25 @@ class ControllerKind:
 CONTROLLER_TYPES: Dict[str, ControllerType] = {
     t.key: t for t in (
         ControllerType("pd", "PDConfig", "PDController", observes=True,
-                       summary="tau = -kp (q - q*) - kd (q' - q*'), eq. (36)"),
+                       summary="tau = -kp (q - q*) - kd (q' - q*'), eq. (36)",
+                       design_gains=_design_pd),
         ControllerType("hybrid", "HybridConfig", "HybridController",
                        summary="u1 + u2: direct linearization on the DNN identifier plus "
-                               "sliding mode, eqs. (26)-(35)"),
+                               "sliding mode, eqs. (26)-(35)",
+                       own_identifier=True, design_gains=_design_hybrid,
+                       paper_fields=_own_identifier),
         # the model-based baselines: controller(config, model), the model a NominalModel (a URDF
         # robot's RobotNominalModel) or TwoLinkNominalModel
         ControllerType("pd_gravity", "PDGravityConfig", "PDGravityController", model_based=True,
-                       summary="tau = -kp e - kd e' + g_hat(q)"),
+                       summary="tau = -kp e - kd e' + g_hat(q)",
+                       design_gains=_design_pd_gravity),
         ControllerType("computed_torque", "ComputedTorqueConfig", "ComputedTorqueController",
                        model_based=True,
-                       summary="tau = M_hat (q*'' - kd e' - kp e) + C_hat q' + g_hat + F_hat"),
+                       summary="tau = M_hat (q*'' - kd e' - kp e) + C_hat q' + g_hat + F_hat",
+                       design_gains=_design_computed_torque),
         ControllerType("slotine_li", "SlotineLiConfig", "SlotineLiController", model_based=True,
-                       summary="tau = Y theta_hat - k s, theta_hat' = -Gamma Y^T s"),
+                       summary="tau = Y theta_hat - k s, theta_hat' = -Gamma Y^T s",
+                       design_gains=_design_slotine_li, paper_fields=_gamma_identity),
     )
 }
 
@@ -125,3 +209,29 @@ def type_of(config) -> ControllerType:
     known = ", ".join(t.config for t in CONTROLLER_TYPES.values())
     raise TypeError(f"a controller config must be one of {known}, got {name}")
 
+
+
+def set_gains(config, **gains) -> None:
+    """Set gains on ``config`` by field name, a number broadcast to a field that is a vector
+    (PD + gravity's per-joint kp from one kp): ``set_gains(cfg, kp=100, kd=20)``. AttributeError
+    naming a field the config does not have."""
+    for name, value in gains.items():
+        if not hasattr(config, name):
+            raise AttributeError(f"{type(config).__name__} has no gain {name!r}")
+        current = getattr(config, name)
+        if np.ndim(current) > 0 and np.ndim(value) == 0:
+            value = np.full(np.shape(current), float(value))
+        setattr(config, name, value)
+
+
+def kind_config(kind: str, setup: PaperSetup, design=None):
+    """The config of ``kind`` (a key of KINDS) in the paper's setup: its type's
+    :meth:`ControllerType.paper_config`, the gain design's gains when ``design`` (a
+    RobotDesign) is given, then the kind's preset."""
+    entry = KINDS[kind]
+    config = CONTROLLER_TYPES[entry.type].paper_config(setup)
+    if design is not None:
+        design.apply(config)
+    if entry.preset is not None:
+        entry.preset(config)
+    return config

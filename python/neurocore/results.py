@@ -257,9 +257,7 @@ class UnbuiltScenario:
     n_joints: int
 
     def build(self) -> Scenario:
-        from neurocore import scenario_toml
-
-        return scenario_toml.loads(self.text)
+        return Scenario.from_toml_string(self.text)
 
 
 def _get_scenario(self: SimResult) -> Scenario:

@@ -40,7 +40,7 @@ from typing import Optional, Tuple
 
 import numpy as np
 
-from neurocore import _core
+from neurocore import _core, registry
 
 __all__ = ["RobotDesign", "SCENARIO_GRID_STEP", "design", "designable", "scenario_design",
            "layer_limit", "mismatch", "nominal_pose", "reference_amplitudes", "reference_samples",
@@ -158,28 +158,19 @@ class RobotDesign:
 
     def apply(self, config) -> None:
         """Set the rule's gains on ``config`` in place, whichever controller type it is
-        (PDConfig, HybridConfig, PDGravityConfig, ComputedTorqueConfig, SlotineLiConfig of
-        n_joints joints): its safety, identifier, Gamma and presets are left as they are."""
+        (any type of :data:`neurocore.registry.CONTROLLER_TYPES`, of n_joints joints: the
+        type's ``design_gains`` says which gains): its safety, identifier, Gamma and presets
+        are left as they are."""
         n = self.n_joints
         if config.n_joints != n:
             raise ValueError(f"the design is for {n} joints, the config has {config.n_joints}")
-        name = type(config).__name__
-        if name == "PDConfig":
-            config.kp, config.kd = self.kp, self.kd
-        elif name == "HybridConfig":
-            config.k, config.delta, config.Qc = self.k, self.delta, self.Qc
-            config.identifier.A = self.A
-            config.identifier.Lambda = self.Lambda
-        elif name == "PDGravityConfig":
-            config.kp, config.kd = np.full(n, self.kp), np.full(n, self.kd)
-        elif name == "ComputedTorqueConfig":
-            config.kp = np.full(n, self.computed_torque_kp)
-            config.kd = np.full(n, self.computed_torque_kd)
-        elif name == "SlotineLiConfig":
-            config.Lambda = np.full(n, self.slotine_li_Lambda)
-            config.k = np.full(n, self.slotine_li_k)
-        else:
-            raise TypeError(f"the design has no gains for a {name}")
+        try:
+            ctype = registry.type_of(config)
+        except TypeError:
+            ctype = None
+        if ctype is None or ctype.design_gains is None:
+            raise TypeError(f"the design has no gains for a {type(config).__name__}")
+        ctype.design_gains(self, config)
 
 
 def nominal_pose(arm) -> np.ndarray:

@@ -22,6 +22,7 @@ import importlib.metadata
 from pathlib import Path
 from typing import TYPE_CHECKING, Literal, overload
 
+from neurocore import engines
 from neurocore.robot_data import _INSTALL, ROBOTS, RobotDataUnavailable, _distribution, urdf_path
 
 if TYPE_CHECKING:  # what type checkers see; at run time they load on first use (__getattr__)
@@ -43,6 +44,7 @@ class RobotSupportUnavailable(ImportError):
 
 
 _EXPORTED = ("RobotArm", "RobotArmConfig", "RobotDynamics")
+
 
 
 def _extension():
@@ -104,20 +106,20 @@ def load(name: str, *, friction=None, payload=None, locked_joints=None, config=N
     ``neurocore.mujoco.MujocoArm`` (see :func:`neurocore.mujoco.load`): ``config`` is then a
     ``MujocoArmConfig`` and further keywords are its fields (``contact=``, ``timestep=``...);
     friction and payload are the model's own there."""
-    if engine == "mujoco":
+    if engine != "pinocchio":  # another engine of neurocore.engines loads it its way
+        if engine not in engines.file_engines():
+            raise ValueError(f"unknown engine {engine!r}; known: "
+                             f"{', '.join(engines.file_engines())}")
+        other = engines.file_engines()[engine]
         if friction is not None or payload is not None:
-            raise TypeError("robots.load(engine='mujoco'): friction and payload are the "
-                            "model's own in MuJoCo (joint damping, frictionloss, bodies)")
+            raise TypeError(f"robots.load(engine={engine!r}): friction and payload are the "
+                            f"model's own in {engine} (joint damping, frictionloss, bodies)")
         if dynamics is not None:
-            raise TypeError("robots.load(engine='mujoco'): dynamics= chooses RobotArm's "
-                            "forward dynamics; MuJoCo has its own")
-        from neurocore import mujoco
-
+            raise TypeError(f"robots.load(engine={engine!r}): dynamics= chooses RobotArm's "
+                            f"forward dynamics; {engine} has its own")
         if locked_joints is not None:
             engine_options["locked_joints"] = list(locked_joints)
-        return mujoco.load(name, config=config, **engine_options)
-    if engine != "pinocchio":
-        raise ValueError(f"unknown engine {engine!r}; known: pinocchio, mujoco")
+        return other.load(name, config=config, **engine_options)
     if engine_options:
         raise TypeError(f"robots.load: unexpected keywords {sorted(engine_options)}")
     path = urdf_path(name)

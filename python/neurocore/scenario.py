@@ -4,15 +4,17 @@ from __future__ import annotations
 
 import copy
 import dataclasses
-import inspect
-import pickle
-import sys
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Literal, Optional, Sequence, Union
 
 import numpy as np
 
-from neurocore import _core, registry, robot_design
+from neurocore import _core, registry, robot_design, scenario_toml
+from neurocore.config_data import compact_repr
+from neurocore.engines import (  # noqa: F401  (re-exported: their documented home)
+    check_picklable_arm, copy_of_arm, copy_of_user_object, engine_of, is_python_plant,
+    nominal_model_of, plant_of)
 from neurocore.registry import ControllerName
 from neurocore.robot_design import RobotDesign
 
@@ -47,53 +49,6 @@ def default_settle_time(duration: float) -> float:
     return min(SETTLE_TIME, SETTLE_FRACTION * float(duration))
 
 
-def is_python_plant(arm) -> bool:
-    """``arm`` is an instance of a Plant subclass written in Python (its ``step`` a Python
-    function), not a compiled plant (TwoLinkArm, RobotArm, MujocoArm)."""
-    return isinstance(arm, _core.Plant) and inspect.isfunction(getattr(type(arm), "step", None))
-
-
-def _copy_of_user_object(obj, init_base):
-    """The copy a run uses of a user's Python subclass of a bound class (a Plant, a
-    PythonController), made as copy.copy copies a Python object: a new instance of its class
-    whose bound base ``init_base(clone)`` builds afresh (its ``__init__`` not called again),
-    holding the same attributes (a shallow copy: an array changed in place is shared); a class
-    that defines ``__copy__`` gets that instead."""
-    if hasattr(type(obj), "__copy__"):
-        return copy.copy(obj)
-    clone = type(obj).__new__(type(obj))
-    init_base(clone)
-    clone.__dict__.update(getattr(obj, "__dict__", {}))
-    return clone
-
-
-def copy_of_arm(arm):
-    """The copy of ``arm`` a run steps (a plant object is stepped by one run at a time: the C++
-    loop refuses one that another run is inside). A compiled plant copies itself (a workspace
-    of its own); a Python Plant is user code, copied by :func:`_copy_of_user_object`."""
-    if is_python_plant(arm):
-        return _copy_of_user_object(arm, lambda clone: _core.Plant.__init__(clone, arm.n_joints))
-    return copy.copy(arm)
-
-
-def check_picklable_arm(arm, where: str = "Scenario.arm") -> None:
-    """TypeError naming the arm and what to do, when ``arm`` is a Python Plant that does not
-    pickle: a process pool or Dask sends scenarios to other processes by pickle."""
-    if not is_python_plant(arm):
-        return
-    try:
-        pickle.dumps(arm)
-    except Exception as err:
-        name = type(arm).__qualname__
-        raise TypeError(
-            f"{where}: the Python Plant {name} cannot be pickled ({err}), so a scenario of it "
-            "cannot go to another process (a ProcessPoolExecutor, Dask): run it in this "
-            "process (neurocore.simulate, or a sweep on a thread pool: the default, or a "
-            f"ThreadPoolExecutor), or make {name} picklable (a module-level class with "
-            "__reduce__ returning how to rebuild it)"
-        ) from None
-
-
 def is_python_controller(controller) -> bool:
     """``controller`` is a :class:`neurocore.PythonController` (a law of the user's): a
     scenario holds the object itself, where it holds a config of every built-in controller."""
@@ -102,9 +57,9 @@ def is_python_controller(controller) -> bool:
 
 def copy_of_controller(controller):
     """The fresh controller a run of a scenario ticks: a PythonController as the user built it
-    (its law, its safety, its attributes: :func:`_copy_of_user_object`), with the guard's state
+    (its law, its safety, its attributes: :func:`copy_of_user_object`), with the guard's state
     of a new one. One object is ticked by one run at a time."""
-    return _copy_of_user_object(controller, lambda clone: _core.PythonController.__init__(
+    return copy_of_user_object(controller, lambda clone: _core.PythonController.__init__(
         clone, controller.n_joints, safety=controller.safety, law=controller.function))
 
 
@@ -117,31 +72,6 @@ def check_picklable_controller(controller, where: str = "Scenario.controller") -
             "process, which cannot be sent to another (a ProcessPoolExecutor, Dask): run it "
             "here (neurocore.simulate, or a sweep on a thread pool: the default, or a "
             "ThreadPoolExecutor)")
-
-
-def plant_of(arm):
-    """The plant a run of ``arm`` steps: a TwoLinkArm of ArmParams, or a copy of a RobotArm (or
-    any other compiled neurocore.Plant; each run steps a workspace of its own; a Python Plant
-    as :func:`copy_of_arm` says). The one place that looks at the arm's type: every other part
-    of a scenario is the same for any joint count."""
-    return _core.TwoLinkArm(arm) if isinstance(arm, _core.ArmParams) else copy_of_arm(arm)
-
-
-def nominal_model_of(arm, errors: Optional[_core.ModelErrors] = None):
-    """What a model-based controller believes about ``arm`` (docs/baselines.md): the arm's own
-    model with ``errors`` (default: none) applied. ArmParams: a TwoLinkNominalModel (closed form,
-    p = 9); a RobotArm: its RobotNominalModel (Pinocchio, p = 12 n). Any other plant (a MujocoArm,
-    a Python Plant) has no nominal model here: ValueError naming its type. Beside plant_of, the
-    one other place that looks at the arm's type."""
-    errors = _core.ModelErrors() if errors is None else errors
-    if isinstance(arm, _core.ArmParams):
-        return _core.TwoLinkNominalModel.with_errors(arm, errors)
-    robot = sys.modules.get("neurocore._robot")  # loaded when there is a RobotArm, not loaded here
-    if robot is not None and isinstance(arm, robot.RobotArm):
-        return robot.RobotNominalModel.of(arm, errors)
-    raise ValueError(f"a {type(arm).__name__} has no nominal model: the model-based "
-                     "controllers run on the paper's arm (ArmParams) or a RobotArm (URDF, "
-                     "Pinocchio)")
 
 
 def _design_for(design, arm, n: int, overrides: dict, start_needed: bool):
@@ -160,6 +90,13 @@ def _design_for(design, arm, n: int, overrides: dict, start_needed: bool):
     if "controller" in overrides and "reference" in overrides and not start_needed:
         return None
     return robot_design.scenario_design(arm, dt=overrides.get("dt", _core.SimConfig(n).dt))
+
+
+def _usable_limits(limits) -> np.ndarray:
+    """A robot's effort limits as torque limits: the finite positive ones, inf elsewhere (a
+    joint without a usable limit stays unlimited)."""
+    limits = np.asarray(limits, dtype=float)
+    return np.where(np.isfinite(limits) & (limits > 0), limits, np.inf)
 
 
 class _PaperArm:
@@ -229,10 +166,9 @@ class Scenario:
         safety = getattr(self.controller, "safety", None)
         if limits is None or is_python_controller(self.controller) or safety is None:
             return
-        limits = np.asarray(limits, dtype=float)
-        usable = np.isfinite(limits) & (limits > 0)
-        if usable.any() and np.all(np.isinf(safety.torque_limit)):
-            safety.torque_limit = np.where(usable, limits, np.inf)
+        usable = _usable_limits(limits)
+        if np.isfinite(usable).any() and np.all(np.isinf(safety.torque_limit)):
+            safety.torque_limit = usable
 
     @property
     def n_joints(self) -> int:
@@ -290,8 +226,6 @@ class Scenario:
             self.observer.validate()
 
     def __repr__(self) -> str:
-        from neurocore.scenario_toml import compact_repr
-
         observer = "None" if self.observer is None else compact_repr(self.observer)
         arm = compact_repr(self.arm) if hasattr(self.arm, "validate") else repr(self.arm)
         controller = (f"{type(self.controller).__qualname__}(n_joints="
@@ -431,36 +365,27 @@ class Scenario:
         identifier = _core.IdentifierConfig(n, structure=structure_value)
         safety = _core.SafetyConfig(n)
         if hasattr(arm, "effort_limits"):  # a robot's URDF limits
-            limits = np.asarray(arm.effort_limits, dtype=float)
-            usable = np.isfinite(limits) & (limits > 0)
-            safety.torque_limit = np.where(usable, limits, np.inf)
+            safety.torque_limit = _usable_limits(arm.effort_limits)
         entry = registry.KINDS[kind]
         ctype = registry.CONTROLLER_TYPES[entry.type]
-        config_cls = getattr(_core, ctype.config)
-        fields_of = set(config_cls(n).__getstate__())
-        if (k is not None or delta is not None) and not {"k", "delta"} <= fields_of:
+        if (k is not None or delta is not None) and not {"k", "delta"} <= set(
+                ctype.config_class()(n).__getstate__()):
             raise ValueError(f"k and delta apply to the hybrid controllers, not to {kind!r}")
-        given_config = dict(safety=safety)
-        if "identifier" in fields_of:
-            given_config.update(identifier=identifier, learning=learning)
-        elif ctype.model_based and not learning:  # no identifier to freeze
+        if not learning and not ctype.learns:  # no identifier to freeze
             raise ValueError(f"learning applies to the kinds with an identifier, not to {kind!r} "
                              "(a Slotine-Li run stops adapting with Gamma = 0)")
-        elif not learning:
+        if not learning and not ctype.own_identifier:  # the observer's, frozen
             identifier.K_bar = np.zeros((n, n))
-        if "Gamma" in fields_of:  # p x p, p the arm's model's parameter count
-            p = _model_for(ctype, arm if arm is not None else _core.ArmParams(),
-                           _core.ModelErrors()).parameter_count
-            given_config["Gamma"] = np.eye(p)
-        config: ControllerConfig = config_cls(n, **given_config)
-        if rule is not None:
-            rule.apply(config)
+        setup = registry.PaperSetup(
+            n, safety, identifier, learning,
+            parameter_count=lambda: _model_for(ctype, arm if arm is not None else
+                                               _core.ArmParams(), _core.ModelErrors())
+            .parameter_count)
+        config: ControllerConfig = registry.kind_config(kind, setup, design=rule)
         if k is not None:
             config.k = k
         if delta is not None:
             config.delta = delta
-        if entry.preset is not None:
-            entry.preset(config)
         if not ctype.model_based:  # a model-based one is checked against its model by cls()
             config.validate()
         observer = identifier if ctype.observes else None
@@ -489,19 +414,32 @@ class Scenario:
     def from_toml(cls, path) -> "Scenario":
         """The scenario in a TOML file (format: :mod:`neurocore.scenario_toml`). Unknown keys are
         refused with their place (``unknown key 'controller.kk'``), enums go by name."""
-        from neurocore import scenario_toml
-
         if isinstance(path, str) and "\n" in path:
             raise ValueError("Scenario.from_toml() takes a path; for TOML text use "
                              "Scenario.from_toml_string()")
-        return scenario_toml.load(path)
+        return cls._from_tables(scenario_toml.read(path), base=Path(path).resolve().parent)
 
     @classmethod
     def from_toml_string(cls, text: str) -> "Scenario":
         """The scenario in TOML text (see :meth:`from_toml`)."""
-        from neurocore import scenario_toml
+        return cls._from_tables(scenario_toml.parse(text))
 
-        return scenario_toml.loads(text)
+    @classmethod
+    def _from_tables(cls, data, base=None) -> "Scenario":
+        """The scenario that the tables of a scenario file describe (``base``: the folder a
+        relative model file is in). For a robot, the ``[controller]``, ``[sim]`` and
+        ``[reference]`` tables left out are :meth:`paper`'s (given the file's reference and
+        ``sim.dt`` when it has them), which designs them for the robot."""
+        fields = scenario_toml.fields_from_dict(
+            data, {f.name for f in dataclasses.fields(cls)}, base)
+        missing = {"controller", "sim", "reference"} - set(fields)
+        if getattr(fields.get("arm"), "n_joints", None) is not None and missing:
+            given = {"reference": fields["reference"]} if "reference" in fields else {}
+            if "sim" in fields:
+                given["dt"] = fields["sim"].dt
+            paper = cls.paper("hybrid", arm=fields["arm"], **given)
+            fields.update({key: getattr(paper, key) for key in missing})
+        return cls(**fields)
 
     def to_toml(self, path=None) -> str:
         """Every field as TOML text, also written to ``path`` when given;
@@ -509,8 +447,6 @@ class Scenario:
         file (``[arm] urdf`` or ``mjcf``) is named relative to that file's folder, which is
         where :meth:`from_toml` reads it from: the folder can move with its model (the text
         alone names it by its absolute path)."""
-        from neurocore import scenario_toml
-
         if path is None:
             return scenario_toml.dumps(self)
         return scenario_toml.save(self, path)

@@ -76,7 +76,6 @@ scenario cannot be written (ValueError naming ``arm``).
 
 from __future__ import annotations
 
-import dataclasses
 import os
 import re
 import sys
@@ -85,7 +84,10 @@ from typing import Any, Dict, Optional, Union
 
 import numpy as np
 
-from neurocore import _core, registry
+from neurocore import _core, engines, registry
+from neurocore.config_data import (  # noqa: F401  (re-exported: this module's API before)
+    _build, _enum, _fields, _require_table, compact_repr, config_from_dict, config_to_dict,
+    is_enum, is_sized, is_value_type)
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -106,102 +108,6 @@ REFERENCE_KINDS = {
 _CONFIG_TYPES = {"observer": "IdentifierConfig", "sim": "SimConfig", "model_errors": "ModelErrors"}
 #: the keys of an [arm] table that name a robot rather than a RobotArmConfig field
 ROBOT_KEYS = ("robot", "urdf", "mjcf")
-_BOUND_MODULES = ("neurocore._core", "neurocore._robot", "neurocore._mujoco")
-
-
-def is_enum(value) -> bool:
-    """A pybind11 enum value (they have ``__members__`` and a ``name``)."""
-    return hasattr(type(value), "__members__") and hasattr(value, "name")
-
-
-def is_value_type(value) -> bool:
-    """A bound config type whose pickle state is a dict of its fields."""
-    return type(value).__module__ in _BOUND_MODULES and isinstance(
-        getattr(value, "__getstate__", lambda: None)(), dict)
-
-
-def is_sized(value) -> bool:
-    """A value of neurocore._core built with its joint count (HybridConfig(n_joints=6), ...)."""
-    return type(value).__module__ == "neurocore._core" and hasattr(type(value), "n_joints")
-
-
-def _fields(config) -> Dict[str, Any]:
-    """The fields of a bound config (its pickle state without the joint count)."""
-    state = config.__getstate__()
-    state.pop("n_joints", None)
-    return state
-
-
-def _blank(cls, n: Optional[int]):
-    """A default ``cls``: sized n when given (the types built with a joint count)."""
-    return cls(n) if n is not None else cls()
-
-
-def config_to_dict(config) -> Dict[str, Any]:
-    """A bound config's fields as plain data: lists for vectors and matrices, enum names,
-    nested configs as dicts (the joint count is left out: the arm gives it)."""
-    out: Dict[str, Any] = {}
-    for key, value in _fields(config).items():
-        if is_value_type(value):
-            out[key] = config_to_dict(value)
-        elif is_enum(value):
-            out[key] = value.name
-        elif isinstance(value, np.ndarray):
-            out[key] = value.tolist()
-        else:
-            out[key] = value
-    return out
-
-
-def _differences(config) -> list:
-    n = config.n_joints if is_sized(config) else None
-    defaults = _fields(_blank(type(config), n))
-    parts = []
-    for key, value in _fields(config).items():
-        if is_value_type(value):
-            inner = _differences(value)
-            if inner:
-                parts.append(f"{key}={type(value).__name__}({', '.join(inner)})")
-        elif isinstance(value, np.ndarray):
-            if not np.array_equal(value, defaults[key]):
-                parts.append(f"{key}={value.tolist()}")
-        elif value != defaults[key]:
-            parts.append(f"{key}={type(value).__name__}.{value.name}" if is_enum(value)
-                         else f"{key}={value!r}")
-    return parts
-
-
-def compact_repr(config) -> str:
-    """``Type(field=value, ...)`` with only the fields that differ from the type's defaults
-    (nested configs likewise): ``HybridConfig(k=20.0, safety=SafetyConfig(max_hold_ticks=7))``;
-    a config of other than the paper's two joints starts with its joint count,
-    ``HybridConfig(n_joints=6, k=20.0)``."""
-    parts = _differences(config)
-    if is_sized(config) and config.n_joints != 2:
-        parts.insert(0, f"n_joints={config.n_joints}")
-    return f"{type(config).__name__}({', '.join(parts)})"
-
-
-def config_from_dict(cls, data: Dict[str, Any], where: str, n: Optional[int] = None):
-    """A ``cls`` built from plain data (fields left out keep their defaults); ``n``: the joint
-    count of a type built with one. ``where`` is the place of ``data`` in the file, for the error
-    messages."""
-    _require_table(data, where)
-    defaults = _fields(_blank(cls, n))
-    kwargs: Dict[str, Any] = {}
-    for key, value in data.items():
-        place = f"{where}.{key}"
-        if key not in defaults:
-            raise ValueError(f"unknown key {place!r}")
-        default = defaults[key]
-        if is_value_type(default):
-            kwargs[key] = config_from_dict(type(default), value, place,
-                                           n if is_sized(default) else None)
-        elif is_enum(default):
-            kwargs[key] = _enum(type(default), value, place)
-        else:
-            kwargs[key] = value
-    return _build(cls, kwargs, where, n)
 
 
 def reference_to_dict(reference) -> Dict[str, Any]:
@@ -238,10 +144,6 @@ def reference_from_dict(data: Dict[str, Any], where: str = "reference", n: int =
     return _build(cls, data, where)
 
 
-def _is_mujoco(arm) -> bool:
-    return type(arm).__module__ == "neurocore._mujoco"
-
-
 def model_path_text(path, base: Optional[Path] = None) -> str:
     """A model file's path as a scenario file names it: relative to ``base`` (the folder of
     the scenario file it is written into, which is where :func:`load` reads it from), so that
@@ -258,53 +160,51 @@ def model_path_text(path, base: Optional[Path] = None) -> str:
 
 
 def arm_to_dict(arm, base: Optional[Path] = None) -> Dict[str, Any]:
-    """The [arm] table: ArmParams' fields; for a RobotArm the robot's name or URDF file and its
-    RobotArmConfig's fields; for a MujocoArm ``engine = "mujoco"``, the robot's name or its
-    model file (``mjcf``, MJCF or URDF) and its MujocoArmConfig's fields. A model file is
-    named relative to ``base`` when given (:func:`model_path_text`), else absolute."""
+    """The [arm] table: ArmParams' fields; for a robot of an engine that has a file form
+    (:data:`neurocore.engines.ENGINES`: RobotArm, MujocoArm) its ``engine`` (left out for
+    Pinocchio, the default), the robot's name or its model file (``urdf``, ``mjcf``) and its
+    config's fields. A model file is named relative to ``base`` when given
+    (:func:`model_path_text`), else absolute."""
     if isinstance(arm, _core.ArmParams):
         return config_to_dict(arm)
-    from neurocore.scenario import is_python_plant
-
-    if is_python_plant(arm):
-        raise ValueError(f"arm: a Python Plant ({type(arm).__qualname__}) is code, which a "
-                         "scenario file does not hold: such a scenario (and a result of it) "
-                         "cannot be written; SimResult.to_pandas() and to_xarray() keep its "
-                         "arrays")
-    mujoco = _is_mujoco(arm)
+    engine = engines.engine_of(arm)
+    if engine is None or engine.toml is None:
+        what = (f"a Python Plant ({type(arm).__qualname__}) is code" if engine is not None and
+                engine.key == "python" else f"a {type(arm).__name__} has no file form")
+        raise ValueError(f"arm: {what}, which a scenario file does not hold: such a scenario "
+                         "(and a result of it) cannot be written; SimResult.to_pandas() and "
+                         "to_xarray() keep its arrays")
     name = getattr(arm, "_robot_name", None)
-    path = getattr(arm, "xml_path" if mujoco else "urdf_path", None)
-    out: Dict[str, Any] = {"engine": "mujoco"} if mujoco else {}
+    path = getattr(arm, engine.path_attribute, None)
+    out: Dict[str, Any] = {} if engine.key == engines.DEFAULT_FILE_ENGINE else {
+        "engine": engine.toml}
     if name is not None:
         out["robot"] = name
     elif path is not None:
-        out["mjcf" if mujoco else "urdf"] = model_path_text(path, base)
+        out[engine.file_key] = model_path_text(path, base)
     else:
-        built = "a MujocoArm built from model text (from_string)" if mujoco else \
-            "a RobotArm built from URDF text (from_urdf_string)"
-        raise ValueError(f"arm: {built} has no file that a scenario file could name: build it "
-                         "from a file or with neurocore.robots.load(name)")
+        raise ValueError(f"arm: {engine.from_text} has no file that a scenario file could "
+                         "name: build it from a file or with neurocore.robots.load(name)")
     out.update(config_to_dict(arm.config))
     return out
 
 
 def arm_from_dict(data: Dict[str, Any], where: str = "arm", base: Optional[Path] = None):
-    """ArmParams; a RobotArm when the table has ``robot`` or ``urdf``; a MujocoArm when it says
-    ``engine = "mujoco"`` (with ``robot``, or ``mjcf``: an MJCF or URDF file). A relative path is
-    taken from ``base``, the scenario file's folder."""
+    """ArmParams; a robot when the table has ``robot`` or a model file key: a RobotArm
+    (``urdf``), or the arm of the engine it names (``engine = "mujoco"`` with ``robot``, or
+    ``mjcf``: an MJCF or URDF file). A relative path is taken from ``base``, the scenario
+    file's folder."""
     _require_table(data, where)
     if not any(key in data for key in ROBOT_KEYS + ("engine",)):
         return config_from_dict(_core.ArmParams, data, where)
-    from neurocore import robots
-
     data = dict(data)
-    engine = data.pop("engine", "pinocchio")
-    if engine not in ("pinocchio", "mujoco"):
-        raise ValueError(f"{where}.engine: expected 'pinocchio' or 'mujoco', got {engine!r}")
-    file_key = "mjcf" if engine == "mujoco" else "urdf"
-    other = "urdf" if engine == "mujoco" else "mjcf"
-    if other in data:
-        raise ValueError(f"{where}.{other}: not a key of engine = {engine!r} (use {file_key})")
+    engine = engines.file_engine(data.pop("engine", engines.DEFAULT_FILE_ENGINE),
+                                 f"{where}.engine")
+    file_key = engine.file_key
+    for other in ROBOT_KEYS:
+        if other not in ("robot", file_key) and other in data:
+            raise ValueError(f"{where}.{other}: not a key of engine = {engine.toml!r} (use "
+                             f"{file_key})")
     robot, path_text = data.pop("robot", None), data.pop(file_key, None)
     if robot is not None and path_text is not None:
         raise ValueError(f"{where}: give robot or {file_key}, not both")
@@ -313,16 +213,10 @@ def arm_from_dict(data: Dict[str, Any], where: str = "arm", base: Optional[Path]
     for key, value in (("robot", robot), (file_key, path_text)):
         if value is not None and not isinstance(value, str):
             raise TypeError(f"{where}.{key}: expected a string, got {value!r}")
-    if engine == "mujoco":
-        from neurocore import mujoco
-
-        config = config_from_dict(mujoco.MujocoArmConfig, data, where)
-    else:
-        config = config_from_dict(robots.RobotArmConfig, data, where)
+    config = config_from_dict(engine.config_class(), data, where)
     try:
         if robot is not None:
-            return robots.load(robot, config=config, **({"engine": engine}
-                                                        if engine == "mujoco" else {}))
+            return engine.load(robot, config=config)
         path = Path(path_text)
         if not path.is_absolute() and base is not None:
             path = base / path
@@ -331,9 +225,7 @@ def arm_from_dict(data: Dict[str, Any], where: str = "arm", base: Optional[Path]
         if path.exists() and not path.is_file():
             raise ValueError(f"{path} is not a regular file (a device, FIFO or folder is not "
                              "read)")
-        if engine == "mujoco":
-            return mujoco.MujocoArm.from_file(path, config=config)
-        return robots.RobotArm.from_urdf(path, config=config)
+        return engine.open(path, config=config)
     except ValueError as err:  # unknown robot, a model that does not load: say where
         raise ValueError(f"{where}.{'robot' if robot is not None else file_key}: {err}") from None
 
@@ -359,13 +251,12 @@ def scenario_to_dict(scenario, base: Optional[Path] = None) -> Dict[str, Any]:
     return out
 
 
-def scenario_from_dict(data: Dict[str, Any], base: Optional[Path] = None):
-    """The Scenario that :func:`scenario_to_dict` (or a TOML file) describes; ``base``: the
-    folder a relative ``arm.urdf`` is in."""
-    from neurocore.scenario import Scenario
-
+def fields_from_dict(data: Dict[str, Any], known, base: Optional[Path] = None
+                     ) -> Dict[str, Any]:
+    """The Scenario fields that :func:`scenario_to_dict` (or a TOML file) describes, the
+    tables left out left out (``Scenario.from_toml`` fills them); ``known``: the names of the
+    Scenario's fields; ``base``: the folder a relative model file is in."""
     _require_table(data, "the scenario")
-    known = {f.name for f in dataclasses.fields(Scenario)}
     for key in data:
         if key not in known:
             raise ValueError(f"unknown key {key!r} (a scenario has {', '.join(sorted(known))})")
@@ -389,14 +280,7 @@ def scenario_from_dict(data: Dict[str, Any], base: Optional[Path] = None):
                                            n if key != "model_errors" else None)
     if "reference" in data:
         fields["reference"] = reference_from_dict(data["reference"], n=2 if n is None else n)
-    missing = {"controller", "sim", "reference"} - set(fields)
-    if n is not None and missing:  # a robot: the tables left out are paper()'s, which designs
-        given = {"reference": fields["reference"]} if "reference" in fields else {}
-        if "sim" in fields:
-            given["dt"] = fields["sim"].dt
-        paper = Scenario.paper("hybrid", arm=fields["arm"], **given)
-        fields.update({key: getattr(paper, key) for key in missing})
-    return Scenario(**fields)
+    return fields
 
 
 # tomli-w puts every array element on a line of its own: vectors and matrix rows are joined
@@ -421,14 +305,15 @@ def dumps(scenario, base: Optional[Path] = None) -> str:
     return _ROWS.sub(lambda m: _join(m, limit=90), text)
 
 
-def loads(text: str):
-    """The Scenario in TOML text (``tomllib.TOMLDecodeError``, a ValueError, if not TOML)."""
-    return scenario_from_dict(tomllib.loads(text))
+def parse(text: str) -> Dict[str, Any]:
+    """The tables of TOML text (``tomllib.TOMLDecodeError``, a ValueError, if not TOML)."""
+    return tomllib.loads(text)
 
 
-def load(path: Union[str, Path]):
+def read(path: Union[str, Path]) -> Dict[str, Any]:
+    """The tables of a TOML file."""
     with open(path, "rb") as f:
-        return scenario_from_dict(tomllib.load(f), base=Path(path).resolve().parent)
+        return tomllib.load(f)
 
 
 def save(scenario, path: Union[str, Path]) -> str:
@@ -437,26 +322,3 @@ def save(scenario, path: Union[str, Path]) -> str:
     text = dumps(scenario, base=Path(path).resolve().parent)
     Path(path).write_text(text, encoding="utf-8")
     return text
-
-
-def _require_table(data, where: str) -> None:
-    if not isinstance(data, dict):
-        raise TypeError(f"{where}: expected a table, got {data!r}")
-
-
-def _enum(cls, value, where: str):
-    if not isinstance(value, str):
-        raise TypeError(f"{where}: expected the name of a {cls.__name__} "
-                        f"({', '.join(cls.__members__)}), got {value!r}")
-    try:
-        return cls.__members__[value]
-    except KeyError:
-        raise ValueError(f"{where}: {value!r} is no {cls.__name__} "
-                         f"({', '.join(cls.__members__)})") from None
-
-
-def _build(cls, kwargs: Dict[str, Any], where: str, n: Optional[int] = None):
-    try:
-        return cls(n, **kwargs) if n is not None else cls(**kwargs)
-    except (TypeError, ValueError) as err:  # the type names the field; add where it was
-        raise type(err)(f"{where}: {err}") from None

@@ -25,7 +25,7 @@ import numpy as np
 from neurocore import _core
 from neurocore.results import SimResult, simulate
 from neurocore.scenario import Scenario, check_picklable_arm, check_picklable_controller
-from neurocore.scenario_toml import is_value_type
+from neurocore.config_data import is_value_type
 
 KEEP = ("metrics", "results")
 ON_ERROR = ("raise", "keep")

@@ -18,7 +18,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from neurocore import _core, plotting, report
+from neurocore import _core, plotting, registry, report
 
 # the rule is public API in neurocore.robot_design; its names stay importable from here
 from neurocore.robot_design import (  # noqa: F401
@@ -118,15 +118,14 @@ def controller_config(d: RobotDesign, kind: str, layer: Optional[str] = None):
     ``layer`` "rule" (δ of the design) or "paper" (δ = 0.1) for the sliding-mode ones; torque
     limits from the effort limits for every kind."""
     n = d.n_joints
-    safety = _core.SafetyConfig(n, torque_limit=d.torque_limit)
-    if kind == "pd":
-        return _core.PDConfig(n, kp=d.kp, kd=d.kd, safety=safety)
-    if kind not in ("sliding", "hybrid") or layer not in ("rule", "paper"):
+    if kind not in ("pd", "sliding", "hybrid") or (kind != "pd" and layer not in ("rule",
+                                                                                   "paper")):
         raise ValueError(f"no such case: kind {kind!r}, layer {layer!r}")
-    config = _core.HybridConfig(n, k=d.k, delta=d.delta if layer == "rule" else d.delta_paper,
-                             Qc=d.Qc, neural_term=kind == "hybrid", safety=safety)
-    config.identifier.A = d.A
-    config.identifier.Lambda = d.Lambda
+    setup = registry.PaperSetup(n, _core.SafetyConfig(n, torque_limit=d.torque_limit),
+                                _core.IdentifierConfig(n))
+    config = registry.kind_config(kind, setup, design=d)
+    if layer == "paper":
+        config.delta = d.delta_paper
     config.validate()
     return config
 
