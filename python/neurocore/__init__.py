@@ -64,7 +64,7 @@ from neurocore._core import (
 
 from typing import TYPE_CHECKING
 
-from neurocore.data import load_result
+from neurocore.results import load_result
 from neurocore.replicates import replicate_seeds, replicates
 from neurocore.robot_design import RobotDesign, design
 from neurocore.results import SimResult, simulate

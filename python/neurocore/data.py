@@ -15,6 +15,7 @@ import math
 import os
 import zipfile
 import zlib
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Union
 
@@ -126,16 +127,9 @@ MAX_EXPANSION = 64
 MAX_TEXT_BYTES = 1 << 20
 
 
-def load_result(path: Union[str, Path]):
-    """The SimResult that :meth:`SimResult.save` wrote: equal arrays, an equal scenario, equal
-    ``metrics()``. Refuses (ValueError, naming the member) a file that is no such archive: not
-    a zip, truncated, a member missing, an array whose shape, dtype or size does not fit the
-    header, the member's real size and the scenario (checked from each member's header before
-    its data is read, so a member claiming gigabytes is refused before anything is
-    allocated), a value out of range (``ticks`` < 0, a non-finite time or torque). Never
-    unpickles, and never opens a file the result names: a robot's scenario (its arm a URDF or
-    MJCF file, or a named robot) stays unbuilt until ``result.scenario`` is read
-    (:class:`neurocore.results.UnbuiltScenario`); its metrics, repr and plots do not need it."""
+def read_result(path: Union[str, Path]) -> dict:
+    """The fields of the SimResult in the file :meth:`SimResult.save` wrote, checked as
+    :func:`neurocore.load_result` says (which builds the SimResult of them)."""
     with open(path, "rb") as file:  # ours to close: np.load leaks a path it fails to read
         if not zipfile.is_zipfile(file):
             raise ValueError(f"{path}: not a neurocore result file (not a zip archive)")
@@ -237,9 +231,7 @@ def _scalar(f, name: str, path, kinds: str):
     return _member(f, name, path, kinds, ())[()]
 
 
-def _read(f, path):
-    from neurocore.results import SimResult
-
+def _read(f, path) -> dict:
     if "format" not in f.files or _text(f, "format", path) != FORMAT:
         raise ValueError(f"{path}: not a neurocore result file (no format {FORMAT!r})")
     missing = [n for n in (*ARRAYS, "scenario", "flag_ticks", "ticks", "diverged",
@@ -286,7 +278,7 @@ def _read(f, path):
         if not isinstance(warned, list) or not all(isinstance(w, str) for w in warned):
             raise ValueError(f"{path}: plant_warnings must be a list of strings")
         plant_warnings = tuple(warned)
-    return SimResult(
+    return dict(
         scenario=scenario,
         **arrays,
         flag_ticks={str(k): int(v) for k, v in flags.items()},
@@ -304,8 +296,6 @@ def _scenario(f, path):
     else an UnbuiltScenario (a robot's arm names a URDF or MJCF file, or a named robot: loading
     a result never opens a file it names). Its sim, controller and reference tables are checked
     here all the same, sized by the joint count of the file's arrays."""
-    from neurocore.results import UnbuiltScenario
-
     text = _text(f, "scenario", path)
     data = scenario_toml.tomllib.loads(text)
     arm = data.get("arm") if isinstance(data, dict) else None
@@ -348,6 +338,26 @@ def _scenario(f, path):
         raise ValueError(f"{path}: scenario: {err}") from None
     return UnbuiltScenario(text=text, name=name, controller_type=config_name,
                            settle_time=float(settle), sim=sim, n_joints=n)
+
+
+@dataclass(frozen=True, eq=False)
+class UnbuiltScenario:
+    """The scenario of a result file whose arm is a robot, not yet built: its TOML ``text``
+    (as the file holds it) and what the result's metrics, repr and plots need, read from the
+    file's tables without the arm (``name``, ``controller_type``, ``settle_time``, ``sim``,
+    ``n_joints``). ``build()`` builds the Scenario, opening the robot's model file (a path the
+    file names, relative to the working directory) or the named robot's; ``SimResult.scenario``
+    calls it on first access."""
+
+    text: str
+    name: str
+    controller_type: str
+    settle_time: float
+    sim: _core.SimConfig
+    n_joints: int
+
+    def build(self) -> Scenario:
+        return Scenario.from_toml_string(self.text)
 
 
 def _header_shape(f, name: str, path) -> tuple:

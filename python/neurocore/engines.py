@@ -69,6 +69,7 @@ class PlantEngine:
     believes about the arm, None when there is none."""
 
     key: str
+    #: what it is, as a sentence names it
     summary: str
     module: str
     arm_class: str
@@ -127,21 +128,21 @@ def _python_plant(arm):
 
 ENGINES: Dict[str, PlantEngine] = {
     e.key: e for e in (
-        PlantEngine("paper", "the paper's two-link arm of ArmParams, closed form",
+        PlantEngine("paper", "the paper's arm (ArmParams)",
                     "neurocore._core", "ArmParams", plant=_core.TwoLinkArm,
                     nominal_model=_core.TwoLinkNominalModel.with_errors),
-        PlantEngine("pinocchio", "a URDF robot on Pinocchio",
+        PlantEngine("pinocchio", "a RobotArm (URDF, Pinocchio)",
                     "neurocore._robot", "RobotArm",
                     plant=copy.copy, nominal_model=_robot_model, facade="neurocore.robots",
                     toml="pinocchio", file_key="urdf", path_attribute="urdf_path",
                     config="RobotArmConfig", from_file="from_urdf",
                     from_text="a RobotArm built from URDF text (from_urdf_string)"),
-        PlantEngine("mujoco", "an MJCF or URDF model on MuJoCo",
+        PlantEngine("mujoco", "a MujocoArm (MJCF or URDF, MuJoCo)",
                     "neurocore._mujoco", "MujocoArm",
                     plant=copy.copy, facade="neurocore.mujoco", toml="mujoco",
                     file_key="mjcf", path_attribute="xml_path", config="MujocoArmConfig",
                     from_text="a MujocoArm built from model text (from_string)"),
-        PlantEngine("python", "a neurocore.Plant subclass written in Python",
+        PlantEngine("python", "a Python Plant (a neurocore.Plant subclass)",
                     "neurocore._core", "Plant", plant=_python_plant, recognise=is_python_plant),
     )
 }
@@ -194,7 +195,7 @@ def nominal_model_of(arm, errors: Optional[_core.ModelErrors] = None):
     engine = engine_of(arm)
     if engine is not None and engine.nominal_model is not None:
         return engine.nominal_model(arm, errors)
-    having = " or ".join(f"a {e.arm_class} ({e.summary})" for e in ENGINES.values()
+    having = " or ".join(e.summary for e in ENGINES.values()
                          if e.nominal_model is not None)
     raise ValueError(f"a {type(arm).__name__} has no nominal model: the model-based "
                      f"controllers run on {having}")

@@ -8,7 +8,8 @@ from typing import Dict, Optional, Tuple
 
 import numpy as np
 
-from neurocore import _core
+from neurocore import _core, data
+from neurocore.data import UnbuiltScenario  # noqa: F401  (its documented home)
 from neurocore.metrics import Metrics
 from neurocore.scenario import Scenario
 from neurocore.status import STATUS_FLAGS  # noqa: F401  (the flag names, in bit order)
@@ -202,22 +203,16 @@ class SimResult:
     def to_pandas(self):
         """A time-indexed pandas DataFrame, columns ``q_1 ... q_n, qd_1, ..., tau_n, W_1_1 ...
         W_n_n, s, status`` (see :func:`neurocore.data.to_pandas`)."""
-        from neurocore import data
-
         return data.to_pandas(self)
 
     def to_xarray(self):
         """An xarray Dataset over time, joint and row/col (see :func:`neurocore.data.to_xarray`);
         ImportError naming xarray when it is not installed."""
-        from neurocore import data
-
         return data.to_xarray(self)
 
     def save(self, path):
         """Write the arrays, the scalars of the metrics and the scenario to a pickle-free
         ``.npz`` file; :func:`neurocore.load_result` reads it back. Returns the path."""
-        from neurocore import data
-
         return data.save(self, path)
 
     def plot(self, kind: str = "overview", fig=None, ax=None):
@@ -238,26 +233,6 @@ class _ScenarioInfo:
     controller_type: str
     settle_time: float
     sim: _core.SimConfig
-
-
-@dataclass(frozen=True, eq=False)
-class UnbuiltScenario:
-    """The scenario of a result file whose arm is a robot, not yet built: its TOML ``text``
-    (as the file holds it) and what the result's metrics, repr and plots need, read from the
-    file's tables without the arm (``name``, ``controller_type``, ``settle_time``, ``sim``,
-    ``n_joints``). ``build()`` builds the Scenario, opening the robot's model file (a path the
-    file names, relative to the working directory) or the named robot's; ``SimResult.scenario``
-    calls it on first access."""
-
-    text: str
-    name: str
-    controller_type: str
-    settle_time: float
-    sim: _core.SimConfig
-    n_joints: int
-
-    def build(self) -> Scenario:
-        return Scenario.from_toml_string(self.text)
 
 
 def _get_scenario(self: SimResult) -> Scenario:
@@ -318,3 +293,16 @@ def simulate(scenario: Scenario) -> SimResult:
                                  f"{arm.last_warning}",)
         warnings.warn(result.plant_warnings[0], RuntimeWarning, stacklevel=2)
     return result
+
+
+def load_result(path) -> SimResult:
+    """The SimResult that :meth:`SimResult.save` wrote: equal arrays, an equal scenario, equal
+    ``metrics()``. Refuses (ValueError, naming the member) a file that is no such archive: not
+    a zip, truncated, a member missing, an array whose shape, dtype or size does not fit the
+    header, the member's real size and the scenario (checked from each member's header before
+    its data is read, so a member claiming gigabytes is refused before anything is
+    allocated), a value out of range (``ticks`` < 0, a non-finite time or torque). Never
+    unpickles, and never opens a file the result names: a robot's scenario (its arm a URDF or
+    MJCF file, or a named robot) stays unbuilt until ``result.scenario`` is read
+    (:class:`neurocore.results.UnbuiltScenario`); its metrics, repr and plots do not need it."""
+    return SimResult(**data.read_result(path))
