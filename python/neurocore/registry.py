@@ -30,9 +30,12 @@ from typing import Any, Callable, Dict, Literal, Optional
 import numpy as np
 
 from neurocore import _core
+from neurocore.engines import copy_of_user_object
 
 __all__ = ["CONTROLLER_TYPES", "ControllerKind", "ControllerName", "ControllerType", "KINDS",
-           "MODEL_BASED", "PaperSetup", "kind_config", "kind_names", "set_gains", "type_of"]
+           "MODEL_BASED", "PYTHON_CONTROLLER", "PaperSetup", "check_picklable_controller",
+           "controller_classes", "copy_of_controller", "is_python_controller", "kind_config",
+           "kind_names", "set_gains", "type_of"]
 
 
 @dataclass(frozen=True)
@@ -100,6 +103,9 @@ class ControllerType:
     design_gains: Optional[Callable[[Any, Any], None]] = None
     #: the fields beside ``safety`` its config takes in the paper's setup (PaperSetup -> dict)
     paper_fields: Optional[Callable[[PaperSetup], dict]] = None
+    #: a scenario holds the controller itself, not a config (a PythonController: a law in
+    #: this process, which no scenario file holds and no other process can be sent)
+    holds_object: bool = False
 
     def config_class(self, module=_core):
         """The config class in ``module`` (the one holding the arm's classes)."""
@@ -113,6 +119,15 @@ class ControllerType:
     def learns(self) -> bool:
         """An identifier learns in the paper's setup of this type (its own or an observer)."""
         return self.own_identifier or self.observes
+
+    def build(self, config, model: Callable[[], Any]):
+        """The fresh controller a run ticks: ``controller(config)``, or ``controller(config,
+        model())`` for a model-based type (``model`` builds the nominal model when asked); a
+        held object is copied (:func:`copy_of_controller`)."""
+        if self.holds_object:
+            return copy_of_controller(config)
+        cls = self.controller_class()
+        return cls(config, model()) if self.model_based else cls(config)
 
     def paper_config(self, setup: PaperSetup):
         """This type's config for the paper's setup: the C++ defaults sized n, the setup's
@@ -199,15 +214,57 @@ def kind_names() -> tuple:
     return tuple(KINDS)
 
 
+#: A controller written in Python (:class:`neurocore.PythonController`, or a subclass): the
+#: scenario holds the object. Not a type of scenario files (CONTROLLER_TYPES): its law is code.
+PYTHON_CONTROLLER = ControllerType(
+    "python", "PythonController", "PythonController", holds_object=True,
+    summary="a law written in Python: a function or a subclass's law(t, q, qd, ref)")
+
+
 def type_of(config) -> ControllerType:
     """The controller type whose config class ``config`` is an instance of (by class name, which
-    the fixed and the n-joint classes share); TypeError naming the known ones otherwise."""
+    the fixed and the n-joint classes share), or :data:`PYTHON_CONTROLLER` for a
+    PythonController; TypeError naming the known ones otherwise."""
+    if isinstance(config, _core.PythonController):
+        return PYTHON_CONTROLLER
     name = type(config).__name__
     for entry in CONTROLLER_TYPES.values():
         if entry.config == name:
             return entry
     known = ", ".join(t.config for t in CONTROLLER_TYPES.values())
     raise TypeError(f"a controller config must be one of {known}, got {name}")
+
+
+def controller_classes() -> tuple:
+    """What a Scenario's ``controller`` may be: every type's config class, and
+    PythonController."""
+    return tuple(t.config_class() for t in CONTROLLER_TYPES.values()) + (
+        _core.PythonController,)
+
+
+def is_python_controller(controller) -> bool:
+    """``controller`` is a :class:`neurocore.PythonController` (a law of the user's): a
+    scenario holds the object itself, where it holds a config of every built-in controller."""
+    return isinstance(controller, _core.PythonController)
+
+
+def copy_of_controller(controller):
+    """The fresh controller a run of a scenario ticks: a PythonController as the user built it
+    (its law, its safety, its attributes: :func:`neurocore.engines.copy_of_user_object`), with
+    the guard's state of a new one. One object is ticked by one run at a time."""
+    return copy_of_user_object(controller, lambda clone: _core.PythonController.__init__(
+        clone, controller.n_joints, safety=controller.safety, law=controller.function))
+
+
+def check_picklable_controller(controller, where: str = "Scenario.controller") -> None:
+    """TypeError naming the controller and what to do, when it is a PythonController: its law
+    is code in this process, which a process pool or Dask cannot be sent."""
+    if is_python_controller(controller):
+        raise TypeError(
+            f"{where}: a PythonController ({type(controller).__qualname__}) runs a law in this "
+            "process, which cannot be sent to another (a ProcessPoolExecutor, Dask): run it "
+            "here (neurocore.simulate, or a sweep on a thread pool: the default, or a "
+            "ThreadPoolExecutor)")
 
 
 

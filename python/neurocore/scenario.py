@@ -15,7 +15,8 @@ from neurocore.config_data import compact_repr
 from neurocore.engines import (  # noqa: F401  (re-exported: their documented home)
     check_picklable_arm, copy_of_arm, copy_of_user_object, engine_of, is_python_plant,
     nominal_model_of, plant_of)
-from neurocore.registry import ControllerName
+from neurocore.registry import (  # noqa: F401  (re-exported: their home before)
+    ControllerName, check_picklable_controller, copy_of_controller, is_python_controller)
 from neurocore.robot_design import RobotDesign
 
 #: a built-in controller's config, or a controller written in Python (held as it is)
@@ -47,31 +48,6 @@ def default_settle_time(duration: float) -> float:
     """A Scenario's settle time when none is given: min(5 s, duration / 2) (the paper's 5 s for
     every run of 10 s or more; half of a shorter run, so that its metrics have samples)."""
     return min(SETTLE_TIME, SETTLE_FRACTION * float(duration))
-
-
-def is_python_controller(controller) -> bool:
-    """``controller`` is a :class:`neurocore.PythonController` (a law of the user's): a
-    scenario holds the object itself, where it holds a config of every built-in controller."""
-    return isinstance(controller, _core.PythonController)
-
-
-def copy_of_controller(controller):
-    """The fresh controller a run of a scenario ticks: a PythonController as the user built it
-    (its law, its safety, its attributes: :func:`copy_of_user_object`), with the guard's state
-    of a new one. One object is ticked by one run at a time."""
-    return copy_of_user_object(controller, lambda clone: _core.PythonController.__init__(
-        clone, controller.n_joints, safety=controller.safety, law=controller.function))
-
-
-def check_picklable_controller(controller, where: str = "Scenario.controller") -> None:
-    """TypeError naming the controller and what to do, when it is a PythonController: its law
-    is code in this process, which a process pool or Dask cannot be sent."""
-    if is_python_controller(controller):
-        raise TypeError(
-            f"{where}: a PythonController ({type(controller).__qualname__}) runs a law in this "
-            "process, which cannot be sent to another (a ProcessPoolExecutor, Dask): run it "
-            "here (neurocore.simulate, or a sweep on a thread pool: the default, or a "
-            "ThreadPoolExecutor)")
 
 
 def _design_for(design, arm, n: int, overrides: dict, start_needed: bool):
@@ -164,7 +140,7 @@ class Scenario:
         runs under the SafetyConfig it was built with."""
         limits = getattr(self.arm, "effort_limits", None)
         safety = getattr(self.controller, "safety", None)
-        if limits is None or is_python_controller(self.controller) or safety is None:
+        if limits is None or safety is None or registry.type_of(self.controller).holds_object:
             return
         usable = _usable_limits(limits)
         if np.isfinite(usable).any() and np.all(np.isinf(safety.torque_limit)):
@@ -192,10 +168,8 @@ class Scenario:
                 raise ValueError(f"Scenario.{what}: expected {n} joints (those of the arm), "
                                  f"got {value.n_joints}")
 
-        python_controller = is_python_controller(self.controller)
-        check(self.controller,
-              tuple(getattr(_core, t.config) for t in registry.CONTROLLER_TYPES.values()) +
-              (_core.PythonController,), "controller")
+        check(self.controller, registry.controller_classes(), "controller")
+        ctype = registry.type_of(self.controller)
         check(self.reference, (_core.Reference,), "reference")
         if self.observer is not None:
             check(self.observer, (_core.IdentifierConfig,), "observer", "an", " or None")
@@ -215,11 +189,11 @@ class Scenario:
         self.sim.validate()
         getattr(self.arm, "validate", lambda: None)()  # ArmParams; a RobotArm was on loading
         self.model_errors.validate()
-        if python_controller:  # checked when it was built
+        if ctype.holds_object:  # checked when it was built
             pass
-        elif registry.type_of(self.controller).model_based:
+        elif ctype.model_based:
             # built here once: checks the arm and the config against the model
-            self._controller(registry.type_of(self.controller))
+            self._controller(ctype)
         else:
             self.controller.validate()
         if self.observer is not None:
@@ -229,7 +203,8 @@ class Scenario:
         observer = "None" if self.observer is None else compact_repr(self.observer)
         arm = compact_repr(self.arm) if hasattr(self.arm, "validate") else repr(self.arm)
         controller = (f"{type(self.controller).__qualname__}(n_joints="
-                      f"{self.controller.n_joints})" if is_python_controller(self.controller)
+                      f"{self.controller.n_joints})" if registry.type_of(
+                          self.controller).holds_object
                       else compact_repr(self.controller))
         return (f"Scenario(name={self.name!r}, controller={controller}, "
                 f"arm={arm}, reference={self.reference!r}, "
@@ -455,24 +430,21 @@ class Scenario:
         """Fresh C++ objects: (SimConfig, arm, controller, reference, observer or None), where
         arm is a TwoLinkArm, or for a RobotArm scenario a copy of the robot (each run steps a
         workspace of its own, so runs of one scenario may go at once)."""
-        controller = copy_of_controller(self.controller) if is_python_controller(
-            self.controller) else self._controller(registry.type_of(self.controller))
+        controller = self._controller(registry.type_of(self.controller))
         observer = _core.DnnIdentifier(self.observer) if self.observer is not None else None
         return (copy.copy(self.sim), plant_of(self.arm), controller, self.reference, observer)
 
     def _controller(self, ctype: registry.ControllerType):
         """The controller of the config, model-based ones on the arm's nominal model."""
-        cls = getattr(_core, ctype.controller)
-        if not ctype.model_based:
-            return cls(self.controller)
-        return cls(self.controller, _model_for(ctype, self.arm, self.model_errors))
+        return ctype.build(self.controller, lambda: _model_for(ctype, self.arm,
+                                                               self.model_errors))
 
 
 def _copy_field(name: str, value):
     # a Python Plant is the user's object, held as it is (its copies are made per run, by
     # plant_of): copies of a scenario of it then compare equal, as every other scenario's do
     if (name == "arm" and is_python_plant(value)) or (
-            name == "controller" and is_python_controller(value)):
+            name == "controller" and registry.type_of(value).holds_object):
         return value
     return copy.copy(value)
 

@@ -235,13 +235,13 @@ def scenario_to_dict(scenario, base: Optional[Path] = None) -> Dict[str, Any]:
     the folder of the file it goes to, which a model file's path is written relative to."""
     out: Dict[str, Any] = {"name": scenario.name, "settle_time": float(scenario.settle_time)}
     controller = scenario.controller
-    if isinstance(controller, _core.PythonController):
+    ctype = registry.type_of(controller)
+    if ctype.holds_object:
         raise ValueError(f"controller: a PythonController ({type(controller).__qualname__}) is "
                          "code, which a scenario file does not hold: such a scenario (and a "
                          "result of it) cannot be written; SimResult.to_pandas() and "
                          "to_xarray() keep its arrays")
-    kind = next(k for k, name in CONTROLLER_TYPES.items() if type(controller).__name__ == name)
-    out["controller"] = {"type": kind, **config_to_dict(controller)}
+    out["controller"] = {"type": ctype.key, **config_to_dict(controller)}
     out["arm"] = arm_to_dict(scenario.arm, base)
     out["reference"] = reference_to_dict(scenario.reference)
     if scenario.observer is not None:

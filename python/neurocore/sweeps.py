@@ -22,9 +22,11 @@ from typing import (Any, Callable, Dict, Iterable, Iterator, List, Mapping, Opti
 
 import numpy as np
 
-from neurocore import _core
+from neurocore import _core, registry
 from neurocore.results import SimResult, simulate
-from neurocore.scenario import Scenario, check_picklable_arm, check_picklable_controller
+from neurocore.engines import check_picklable_arm
+from neurocore.registry import check_picklable_controller
+from neurocore.scenario import Scenario
 from neurocore.config_data import is_value_type
 
 KEEP = ("metrics", "results")
@@ -152,7 +154,7 @@ def scenario_parameters(scenario: Scenario) -> Dict[str, object]:
     values: Dict[str, object] = {}
     for f in fields(scenario):
         v = getattr(scenario, f.name)
-        if f.name == "controller" and isinstance(v, _core.PythonController):
+        if f.name == "controller" and registry.type_of(v).holds_object:
             # a law of the user's: its class, and the safety it runs under
             values["controller"] = {"type": type(v).__qualname__,
                                     "safety": _config_fields(v.safety)}
