@@ -30,7 +30,7 @@ from typing import Any, Callable, Dict, Literal, Optional
 import numpy as np
 
 from neurocore import _core
-from neurocore.engines import copy_of_user_object
+from neurocore.engines import copy_of_user_object, nominal_model_of
 
 __all__ = ["CONTROLLER_TYPES", "ControllerKind", "ControllerName", "ControllerType", "KINDS",
            "MODEL_BASED", "PYTHON_CONTROLLER", "PaperSetup", "check_picklable_controller",
@@ -119,6 +119,15 @@ class ControllerType:
     def learns(self) -> bool:
         """An identifier learns in the paper's setup of this type (its own or an observer)."""
         return self.own_identifier or self.observes
+
+    def model_for(self, arm, errors):
+        """The nominal model of ``arm`` this type is built on
+        (:func:`neurocore.engines.nominal_model_of`), its error naming the type."""
+        try:
+            return nominal_model_of(arm, errors)
+        except ValueError as err:
+            raise ValueError(f"Scenario.controller: {self.key!r} is a model-based controller "
+                             f"and {err}") from None
 
     def build(self, config, model: Callable[[], Any]):
         """The fresh controller a run ticks: ``controller(config)``, or ``controller(config,
