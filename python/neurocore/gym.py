@@ -2,7 +2,9 @@
 
 Optional: ``import neurocore`` does not import this module or Gymnasium (the ``gym`` extra,
 ``pip install ".[gym]"``). Importing it registers ``neurocore/TwoLink-v0``, ``neurocore/UR5-v0``
-and ``neurocore/Panda-v0`` with Gymnasium (:func:`register_envs`), so::
+and ``neurocore/Panda-v0``, and their MuJoCo variants ``neurocore/TwoLinkMujoco-v0``,
+``neurocore/UR5Mujoco-v0`` and ``neurocore/PandaMujoco-v0`` (the same robots simulated by
+MuJoCo: the mujoco extra) with Gymnasium (:func:`register_envs`), so::
 
     import gymnasium
     env = gymnasium.make("neurocore.gym:neurocore/TwoLink-v0")   # imports neurocore.gym first
@@ -24,19 +26,24 @@ controller). The torque the plant receives is clipped to the torque limits eithe
 from __future__ import annotations
 
 import dataclasses
-import sys
 from typing import Any, Dict, Optional, Sequence, Union
 
 import gymnasium
 import numpy as np
 from gymnasium import spaces
 
-from neurocore import _core, registry
+from neurocore import _core, engines, registry
 from neurocore.scenario import Scenario
 
-#: the ids :func:`register_envs` registers, with the robot each one runs
-ENV_IDS = {"neurocore/TwoLink-v0": "two_link", "neurocore/UR5-v0": "ur5",
-           "neurocore/Panda-v0": "panda"}
+#: the ids :func:`register_envs` registers, with the robot each one runs and its engine
+#: (neurocore.engines: "pinocchio" is the paper's closed-form arm for two_link, a RobotArm for
+#: the others; "mujoco" the same robot simulated by MuJoCo, the mujoco extra)
+ENV_IDS = {"neurocore/TwoLink-v0": ("two_link", "pinocchio"),
+           "neurocore/UR5-v0": ("ur5", "pinocchio"),
+           "neurocore/Panda-v0": ("panda", "pinocchio"),
+           "neurocore/TwoLinkMujoco-v0": ("two_link", "mujoco"),
+           "neurocore/UR5Mujoco-v0": ("ur5", "mujoco"),
+           "neurocore/PandaMujoco-v0": ("panda", "mujoco")}
 #: the torque limit [N m] of the paper's two-link arm where its controller's is infinite: the
 #: effort limits of the shipped two-link URDF (data/two_link_arm.urdf), those the benchmark
 #: gives the two-link arm (neurocore.studies.benchmark.two_link_torque_limit)
@@ -67,15 +74,17 @@ def _check_plain(sim: _core.SimConfig) -> None:
                          "disturbance at zero)")
 
 
-def _arm_of(robot: str):
-    if robot == "two_link":
+def _arm_of(robot: str, engine: str = "pinocchio"):
+    if robot == "two_link" and engine == "pinocchio":
         return _core.ArmParams()  # the paper's arm, closed form: no Pinocchio
     from neurocore import robots
 
-    return robots.load(robot)  # the robots extra's clear ImportError without it
+    # the robots or mujoco extra's clear ImportError without it; ValueError for an unknown
+    # robot or engine
+    return robots.load(robot, **({} if engine == "pinocchio" else {"engine": engine}))
 
 
-def _torque_limits(scenario: Scenario, given) -> np.ndarray:
+def _torque_limits(scenario: Scenario, given, two_link: bool) -> np.ndarray:
     n = scenario.n_joints
     if given is not None:
         limits = _weights(given, n, "torque_limit")
@@ -86,7 +95,7 @@ def _torque_limits(scenario: Scenario, given) -> np.ndarray:
         effort = np.asarray(getattr(scenario.arm, "effort_limits", np.full(n, np.inf)), float)
         usable = np.isfinite(effort) & (effort > 0)
         limits = np.where(np.isfinite(limits), limits, np.where(usable, effort, np.inf))
-        if isinstance(scenario.arm, _core.ArmParams):
+        if two_link:  # the paper's arm, closed form or its shipped MJCF: the URDF's limits
             limits = np.where(np.isfinite(limits), limits, TWO_LINK_TORQUE_LIMIT)
     if not np.all(np.isfinite(limits)) or np.any(limits <= 0):
         raise ValueError(f"NeurocoreEnv: the torque limits must be finite and > 0 (the action "
@@ -120,7 +129,7 @@ class NeurocoreEnv(gymnasium.Env):
     metadata: Dict[str, Any] = {"render_modes": []}
 
     def __init__(self, scenario: Optional[Scenario] = None, *, robot: str = "two_link",
-                 base: Optional[str] = None, control_ticks: int = 10,
+                 engine: str = "pinocchio", base: Optional[str] = None, control_ticks: int = 10,
                  duration: Optional[float] = None,
                  torque_limit: Union[None, float, Sequence[float]] = None,
                  tracking_weight: Union[float, Sequence[float]] = 1.0,
@@ -133,10 +142,11 @@ class NeurocoreEnv(gymnasium.Env):
         if base is not None and base != "scenario" and base not in registry.KINDS:
             raise ValueError(f"base must be None, 'scenario' or one of "
                              f"{', '.join(registry.KINDS)}, got {base!r}")
+        built = scenario is None  # the env's own scenario of ``robot``
         if scenario is None:
             if base == "scenario":
                 raise ValueError("base='scenario' needs a scenario")
-            scenario = Scenario.paper(base or "hybrid", arm=_arm_of(robot))
+            scenario = Scenario.paper(base or "hybrid", arm=_arm_of(robot, engine))
         elif not isinstance(scenario, Scenario):
             raise TypeError(f"scenario must be a neurocore.Scenario, got {type(scenario).__name__}")
         elif base is not None and base != "scenario":  # the kind's paper config on this arm
@@ -149,7 +159,9 @@ class NeurocoreEnv(gymnasium.Env):
                 or control_ticks < 1:
             raise ValueError(f"control_ticks must be an integer >= 1, got {control_ticks!r}")
         n = scenario.n_joints
-        self.torque_limit = _torque_limits(scenario, torque_limit)
+        self.torque_limit = _torque_limits(
+            scenario, torque_limit, isinstance(scenario.arm, _core.ArmParams) or (
+                built and robot == "two_link"))
         safety = getattr(scenario.controller, "safety", None)
         if safety is not None:  # the base clips where the env does (a Python law keeps its own)
             controller = dataclasses.replace(scenario).controller  # a copy
@@ -180,9 +192,9 @@ class NeurocoreEnv(gymnasium.Env):
         self.observation_space = spaces.Box(-self.state_bound, self.state_bound, shape=(4 * n,),
                                             dtype=np.float64)
         self.render_mode = None
-        mujoco = sys.modules.get("neurocore._mujoco")
-        self._method = () if mujoco is not None and isinstance(
-            scenario.arm, mujoco.MujocoArm) else (scenario.sim.integrator,)
+        # MuJoCo integrates with its own integrator (MujocoArmConfig.integrator)
+        mujoco = engines.engine_of(scenario.arm) is engines.ENGINES["mujoco"]
+        self._method = () if mujoco else (scenario.sim.integrator,)
         self._plant = None
 
     # --- the loop ---------------------------------------------------------------------------
@@ -258,10 +270,10 @@ class NeurocoreEnv(gymnasium.Env):
 def register_envs() -> None:
     """Register :data:`ENV_IDS` with Gymnasium (done on importing this module; again is a
     no-op). Loads no robot: ``gymnasium.make`` builds one."""
-    for env_id, robot in ENV_IDS.items():
+    for env_id, (robot, engine) in ENV_IDS.items():
         if env_id not in gymnasium.registry:
             gymnasium.register(id=env_id, entry_point="neurocore.gym:NeurocoreEnv",
-                               kwargs={"robot": robot})
+                               kwargs={"robot": robot, "engine": engine})
 
 
 register_envs()

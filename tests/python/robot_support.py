@@ -28,3 +28,4 @@ needs_robots = pytest.mark.skipif(not HAVE_ROBOTS, reason=f"no RobotArm here: {W
 needs_data = pytest.mark.skipif(
     not (HAVE_ROBOTS and HAVE_DATA), reason=WHY_NOT or f"no robot data: {WHY_NO_DATA}"
 )
+needs_mujoco = pytest.mark.skipif(not HAVE_MUJOCO, reason=f"no MujocoArm here: {WHY_NO_MUJOCO}")

@@ -14,7 +14,7 @@ gymnasium = pytest.importorskip("gymnasium", reason="Gymnasium is not installed 
 import neurocore as nc  # noqa: E402
 from neurocore.gym import NeurocoreEnv  # noqa: E402
 from gymnasium.utils.env_checker import check_env  # noqa: E402
-from robot_support import needs_data  # noqa: E402
+from robot_support import needs_data, needs_mujoco  # noqa: E402
 
 
 def run(env, action, steps=None, seed=None):
@@ -44,6 +44,32 @@ def test_check_env_passes_for_the_robots(env_id, n):
     assert env.observation_space.shape == (4 * n,)
     # the robot's URDF effort limits bound the torque
     assert np.array_equal(env.unwrapped.torque_limit, env.unwrapped.scenario.arm.effort_limits)
+
+
+@needs_mujoco
+def test_check_env_passes_for_the_mujoco_variants_which_step_mujoco():
+    env = gymnasium.make("neurocore/TwoLinkMujoco-v0", duration=0.05)
+    check_env(env.unwrapped)
+    assert type(env.unwrapped.scenario.arm).__name__ == "MujocoArm"
+    assert env.observation_space.shape == (8,)
+    # its hybrid and the closed-form arm's start alike and part as the plants differ: a step
+    # of MuJoCo's arm is MuJoCo's (the shipped MJCF is the paper's arm, so they stay close)
+    closed = gymnasium.make("neurocore/TwoLink-v0", duration=0.05)
+    a, _ = env.reset(seed=0)
+    b, _ = closed.reset(seed=0)
+    np.testing.assert_array_equal(a, b)
+    a = env.step(np.zeros(2))[0]
+    b = closed.step(np.zeros(2))[0]
+    assert not np.array_equal(a, b) and np.allclose(a, b, atol=1e-3)
+
+
+@needs_data
+@needs_mujoco
+def test_the_ur5_mujoco_variant_runs_the_ur5_on_mujoco():
+    env = gymnasium.make("neurocore/UR5Mujoco-v0", duration=0.02)
+    check_env(env.unwrapped)
+    assert type(env.unwrapped.scenario.arm).__name__ == "MujocoArm"
+    assert env.unwrapped.n_joints == 6
 
 
 def test_a_zero_residual_is_the_base_controllers_closed_loop():
@@ -187,7 +213,8 @@ def test_registering_loads_no_robot_and_make_imports_the_module():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout
     ids, n, loaded = json.loads(out.splitlines()[-1])
-    assert ids == ["neurocore/Panda-v0", "neurocore/TwoLink-v0", "neurocore/UR5-v0"]
+    assert ids == ["neurocore/Panda-v0", "neurocore/PandaMujoco-v0", "neurocore/TwoLink-v0",
+                   "neurocore/TwoLinkMujoco-v0", "neurocore/UR5-v0", "neurocore/UR5Mujoco-v0"]
     assert n == 2 and loaded == []
 
 
