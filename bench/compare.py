@@ -100,6 +100,42 @@ def per_call_ns(number: int = 200_000, floor_dir: pathlib.Path | None = None) ->
             {name: best(call) for name, call in floors.items()})
 
 
+class _PythonPD(neurocore.PythonController):
+    """PD of eq. (36), the built-in PDController's defaults, written in Python: what a user's
+    own law costs a tick inside the C++ loop (the GIL, the call, four vectors converted)."""
+
+    def __init__(self) -> None:
+        super().__init__(2)
+        defaults = _core.PDConfig()
+        self.kp, self.kd = defaults.kp, defaults.kd
+
+    def law(self, q, qd, ref, dt):
+        return -self.kp * (q - ref.q) - self.kd * (qd - ref.qd)
+
+
+def controller_tick_ns(duration: float = 1.0, repeats: int = 3) -> dict:
+    """One PD controller tick inside neurocore.simulate's C++ loop, built-in (PDController) and
+    written in Python (a PythonController subclass, the same law), by the difference of two
+    closed-loop runs: {name: ns per tick} (best of ``repeats``), the run with the built-in PD's
+    whole closed-loop tick beside them."""
+    steps = round(duration / DT)
+
+    def wall(controller) -> float:
+        scenario = neurocore.Scenario(name="pd", controller=controller,
+                                      sim=_core.SimConfig(duration=duration, log_every=10))
+        best = float("inf")
+        for _ in range(repeats):
+            start = time.perf_counter()
+            neurocore.simulate(scenario)
+            best = min(best, time.perf_counter() - start)
+        return best
+
+    builtin, python = wall(_core.PDConfig()), wall(_PythonPD())
+    return {"closed-loop tick, built-in PD": builtin / steps * 1e9,
+            "closed-loop tick, Python PD (PythonController)": python / steps * 1e9,
+            "Python PD tick less the built-in's": (python - builtin) / steps * 1e9}
+
+
 def run_api(duration: float):
     """The per-step API as a Python user would drive it; rows hold the state before the tick."""
     steps = round(duration / DT)
@@ -199,6 +235,10 @@ def main(argv=None) -> int:
     print("one controller tick called from Python (best of 5 x 200000 calls):")
     for name, ns in calls.items():
         print(f"  {name:<32} {ns:7.0f} ns")
+    python_controller = controller_tick_ns()
+    print("a PD controller inside neurocore.simulate's loop, 1 s at 10 kHz (best of 3):")
+    for name, ns in python_controller.items():
+        print(f"  {name:<48} {ns:8.0f} ns")
     for name, ns in floors.items():
         print(f"  bare pybind11 method, {name:<11} {ns:7.0f} ns")
 
@@ -208,6 +248,7 @@ def main(argv=None) -> int:
         "slow_duration": args.slow_duration, "tolerance": TOL, "runs": rows,
         "cpp_loop_wall_s": cpp_loop_wall, "agree": not bad,
         "simulate_overhead_vs_cpp_loop": overhead, "per_call_ns": calls, "floor_ns": floors,
+        "python_controller_ns": python_controller,
         "environment": {"neurocore": neurocore.__version__, "python": platform.python_version(),
                         "numpy": np.__version__, "machine": platform.machine(),
                         "cpus": os.cpu_count()},

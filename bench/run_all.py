@@ -262,6 +262,9 @@ def python_rows(build: Path, results: Path) -> tuple:
     for name, ns in data["per_call_ns"].items():
         rows.append(row(name.split("(")[0], "python", f"`{name}`, one controller tick",
                         [ns], "ns", "bench/compare.py, best of 5"))
+    for name, ns in data.get("python_controller_ns", {}).items():
+        rows.append(row(name, "python", f"{name}, per tick of a 1 s run at 10 kHz", [ns], "ns",
+                        "bench/compare.py, best of 3"))
     floor = data.get("floor_ns", {})
     for name, ns in floor.items():
         rows.append(row(f"floor {name}", "python", f"bare pybind11 method, {name}", [ns], "ns",
