@@ -33,6 +33,7 @@ import numpy as np
 from gymnasium import spaces
 
 from neurocore import _core, engines, registry
+from neurocore.paper_setup import usable_limits
 from neurocore.scenario import Scenario
 
 #: the ids :func:`register_envs` registers, with the robot each one runs and its engine
@@ -92,9 +93,8 @@ def _torque_limits(scenario: Scenario, given, two_link: bool) -> np.ndarray:
         safety = getattr(scenario.controller, "safety", None)
         limits = (np.asarray(safety.torque_limit, dtype=float).copy() if safety is not None
                   else np.full(n, np.inf))
-        effort = np.asarray(getattr(scenario.arm, "effort_limits", np.full(n, np.inf)), float)
-        usable = np.isfinite(effort) & (effort > 0)
-        limits = np.where(np.isfinite(limits), limits, np.where(usable, effort, np.inf))
+        effort = usable_limits(getattr(scenario.arm, "effort_limits", np.full(n, np.inf)))
+        limits = np.where(np.isfinite(limits), limits, effort)
         if two_link:  # the paper's arm, closed form or its shipped MJCF: the URDF's limits
             limits = np.where(np.isfinite(limits), limits, TWO_LINK_TORQUE_LIMIT)
     if not np.all(np.isfinite(limits)) or np.any(limits <= 0):
