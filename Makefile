@@ -34,7 +34,7 @@ test: lint test-cpp test-python docs test-fuzz test-sanitize
 CXX_SOURCES = $(shell git ls-files 'cpp/*.hpp' 'cpp/*.cpp' 'bindings/*.hpp' 'bindings/*.cpp' \
   'tests/*.hpp' 'tests/*.cpp' 'examples/*.hpp' 'examples/*.cpp' 'bench/*.hpp' 'bench/*.cpp' 2>/dev/null)
 lint: $(VENV)/.deps | system-deps
-	$(VPY) -m ruff check python tests bench bindings
+	$(VPY) -m ruff check python tests bench bindings docs/tutorials
 	clang-format --dry-run --Werror $(CXX_SOURCES)
 
 format: | system-deps
@@ -50,7 +50,8 @@ test-python: $(VENV)/.installed
 	$(VPY) -m pytest -n $(JOBS)
 
 # The documentation as HTML in build/docs: the API reference (autodoc imports the installed
-# package and its compiled module) and the theory; any Sphinx warning fails the build.
+# package and its compiled module), the theory and the tutorial notebooks (myst-nb executes
+# them, a few seconds); any Sphinx warning fails the build.
 docs: $(VENV)/.installed $(VENV)/.docs-deps
 	$(VPY) -m sphinx -b html -W --keep-going -E -q docs build/docs
 
@@ -95,12 +96,12 @@ test-sanitize: build/asan/.configured
 	  -k "not reproduce and not studies and not sweep"
 
 # Left out of the sanitized run (they all run in test-python): the long pure-Python oracles
-# and claim runs, the command line, examples, README and packaging in subprocesses, and the
-# studies. They reach the bindings through the same calls the in-process tests make, and
+# and claim runs, the command line, examples, README, packaging and the tutorial notebooks
+# (in a Jupyter kernel) in subprocesses, and the studies. They reach the bindings through the same calls the in-process tests make, and
 # under ASan they would take most of the stage's time.
 SANITIZE_SKIP := test_against_numpy test_claims test_cli test_cli_contract test_cli_outputs \
   test_examples test_readme test_packaging test_import_cost test_interrupt_pool test_stubs \
-  test_mutants_apply test_study_robots test_study_benchmark test_studies
+  test_mutants_apply test_study_robots test_study_benchmark test_studies test_notebooks
 
 # -O1 -g1 (line tables, which the sanitizers' reports need), not -O2 -g: the sanitized build
 # compiles in half the time (the stage's longest part); -O1 is what ASan's documentation suggests
@@ -157,7 +158,7 @@ system-deps:
 $(VENV)/.deps: pyproject.toml Makefile | system-deps
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install -q "scikit-build-core>=0.11" "pybind11>=2.12" "cmeel-eigen>=3.4,<3.5" \
-	  numpy matplotlib tomli-w pytest pytest-xdist scipy hypothesis tqdm pandas tabulate xarray "dask[distributed]" ruff \
+	  numpy matplotlib tomli-w pytest pytest-xdist nbclient ipykernel scipy hypothesis tqdm pandas tabulate xarray "dask[distributed]" ruff \
 	  mypy "pybind11-stubgen==3.0.0" "gymnasium>=1.0" $(ROBOT_PACKAGES) $(MUJOCO_PACKAGES)
 	touch $@
 
