@@ -132,9 +132,14 @@ def check_first_hour(nb):
                                                model_errors=errors)).metrics()
     assert rms_of["pd_gravity"] == float(f"{pd_gravity['rms_tracking_error']:.3g}")
 
-    # 3. the PythonController: with ki = 0 the built-in pd_gravity's torques (to rounding,
-    # of torques of tens of N m); with the integral finite, under a fifth of pd_gravity's RMS
-    # error ("below a fifth") at the same peak torque
+    # 3. the PythonController. The gains: the rule's at omega = 10 rad/s (kp / kd = omega / 2),
+    # which the text's stability bound for ki = 5 kp uses
+    gains = re.search(r"kp = (\S+) N m/rad, kd = (\S+) N m s/rad",
+                      _stdout(_tagged(nb, "python-gains"))).groups()
+    assert float(gains[0]) / float(gains[1]) == pytest.approx(5.0, rel=1e-3)
+    # With ki = 0, the built-in pd_gravity's torques (to rounding, of torques of tens of N m);
+    # with the integral, finite and under a fifth of pd_gravity's RMS error ("below a fifth"),
+    # at the same peak torque
     difference = float(re.search(r"pd_gravity: (\S+) N m", _stdout(_tagged(nb, "python-check")))
                        .group(1))
     assert 0.0 <= difference < 1e-9
