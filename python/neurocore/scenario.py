@@ -281,11 +281,16 @@ class Scenario:
     @classmethod
     def from_toml(cls, path) -> "Scenario":
         """The scenario in a TOML file (format: :mod:`neurocore.scenario_toml`). Unknown keys are
-        refused with their place (``unknown key 'controller.kk'``), enums go by name."""
+        refused with the file and their place (``scenario.toml: unknown key
+        'controller.kk'``), enums go by name."""
         if isinstance(path, str) and "\n" in path:
             raise ValueError("Scenario.from_toml() takes a path; for TOML text use "
                              "Scenario.from_toml_string()")
-        return cls._from_tables(scenario_toml.read(path), base=Path(path).resolve().parent)
+        data = scenario_toml.read(path)  # not TOML: tomllib's error, which names the line
+        try:
+            return cls._from_tables(data, base=Path(path).resolve().parent)
+        except (TypeError, ValueError) as err:  # a bad table or value: name the file too
+            raise type(err)(f"{path}: {err}") from None
 
     @classmethod
     def from_toml_string(cls, text: str) -> "Scenario":

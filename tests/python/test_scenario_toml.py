@@ -240,3 +240,13 @@ def test_a_model_path_through_a_symlinked_folder_is_relative_to_the_real_one(tmp
     assert text == "../../models/arm.urdf"
     assert ((tmp_path / "link" / "scenarios").resolve() / text).resolve() == model
     assert scenario_toml.model_path_text(model) == str(model)  # no base: absolute
+
+
+def test_an_error_in_a_scenario_file_names_the_file_and_the_place(tmp_path):
+    path = tmp_path / "bad.toml"
+    path.write_text("[controller]\nkk = 1.0\n")
+    with pytest.raises(ValueError, match=r"bad\.toml: unknown key 'controller\.kk'"):
+        nc.Scenario.from_toml(path)
+    path.write_text("[sim]\ndt = 'fast'\n")
+    with pytest.raises(TypeError, match=r"bad\.toml: sim: .*dt"):
+        nc.Scenario.from_toml(path)
