@@ -16,20 +16,14 @@ void bind_arm(py::module_& m) {
   value_type<ArmParams>(
       m, "ArmParams",
       "Two-link arm parameters (theory §2), paper defaults. Masses [kg], lengths and radii "
-      "[m], g [m/s^2], nu (2,) viscous [N m s/rad], kappa (2,) Coulomb [N m].",
-      field("m1", &ArmParams::m1), field("m2", &ArmParams::m2), field("l1", &ArmParams::l1),
-      field("l2", &ArmParams::l2), field("r1", &ArmParams::r1), field("r2", &ArmParams::r2),
-      field("m_load", &ArmParams::m_load), field("g", &ArmParams::g), field("nu", &ArmParams::nu),
-      field("kappa", &ArmParams::kappa), field("friction_model", &ArmParams::friction_model),
-      field("friction_epsilon", &ArmParams::friction_epsilon));
+      "[m], g [m/s^2], nu (2,) viscous [N m s/rad], kappa (2,) Coulomb [N m].");
 
   // One state type for every plant of any joint count: ArmStateT<Dynamic>, which the two-link
   // arm's step copies into its fixed-size ArmState (the same arithmetic, the same bits).
   using State = ArmStateT<Dynamic>;
   value_type<State>(m, "ArmState",
                     "Arm state x = (q, q') of any plant: q (n,) [rad or m], qd (n,) [rad/s or "
-                    "m/s]; ArmState(q=q, qd=qd) takes n from q.",
-                    field("q", &State::q), field("qd", &State::qd));
+                    "m/s]; ArmState(q=q, qd=qd) takes n from q.");
 }
 
 namespace {

@@ -18,28 +18,28 @@ namespace neurocore::bind {
 
 namespace {
 
-// A baseline controller of either instantiation, built from a Dynamic config (kept as given)
-// and a nominal model of the matching one.
+// A baseline controller of either instantiation, built from a Dynamic config and a nominal
+// model of the matching one.
 template <template <int> class C>
 class AnyBaseline final : public AnyController {
  public:
   using Config = typename C<Dynamic>::Config;
-  AnyBaseline(const Config& config, const NominalModelT<2>& model) : config_(config) {
+  AnyBaseline(const Config& config, const NominalModelT<2>& model) {
     if (config.joints() != 2)  // a fixed two-joint model: the config must be for two joints
       throw ConfigError("model: a two-joint model, but the config has n_joints = " +
                         std::to_string(config.joints()));
     typename C<2>::Config fixed;
-    copy(fixed, config);
+    copy_fields(fixed, config);
     own_two_ = std::make_unique<C<2>>(fixed, model);
     two_ = own_two_.get();
   }
   // A Dynamic model of two joints (a two-link URDF robot's) gives the fixed-size controller
   // too, through TwoJointModel: simulate() runs every two-joint controller in the fixed-size
   // loop, which takes the controller's C<2> (it had none here once, and the run crashed).
-  AnyBaseline(const Config& config, const NominalModelT<Dynamic>& model) : config_(config) {
+  AnyBaseline(const Config& config, const NominalModelT<Dynamic>& model) {
     if (config.joints() == 2 && model.joints() == 2) {
       typename C<2>::Config fixed;
-      copy(fixed, config);
+      copy_fields(fixed, config);
       own_two_ = std::make_unique<C<2>>(fixed, TwoJointModel(model));
       two_ = own_two_.get();
       return;
@@ -47,7 +47,10 @@ class AnyBaseline final : public AnyController {
     own_any_ = std::make_unique<C<Dynamic>>(config, model);
     any_ = own_any_.get();
   }
-  const Config& config() const noexcept { return config_; }
+  // the config the controller runs with (either.hpp)
+  Config config() const {
+    return own_two_ ? dynamic_config<Config>(own_two_->config()) : own_any_->config();
+  }
   C<2>* two_of() const noexcept { return own_two_.get(); }
   C<Dynamic>* any_of() const noexcept { return own_any_.get(); }
   // a copy of the controller's model, of its derived type (pybind11 downcasts the clone)
@@ -60,7 +63,6 @@ class AnyBaseline final : public AnyController {
   }
 
  private:
-  Config config_;
   std::unique_ptr<C<2>> own_two_;
   std::unique_ptr<C<Dynamic>> own_any_;
 };
@@ -161,10 +163,7 @@ void bind_baselines(py::module_& m) {
       m, "ModelErrors",
       "How a nominal model differs from the true plant: mass_scale (links' masses and "
       "inertias scaled), payload_known (False: the tip payload is left out), friction_scale "
-      "(nu and kappa scaled; 0: friction unknown).",
-      field("mass_scale", &ModelErrors::mass_scale),
-      field("payload_known", &ModelErrors::payload_known),
-      field("friction_scale", &ModelErrors::friction_scale));
+      "(nu and kappa scaled; 0: friction unknown).");
 
   const char* model_doc =
       "What a model-based controller believes about the arm (theory §11): gravity, inverse "
@@ -192,17 +191,12 @@ void bind_baselines(py::module_& m) {
           "The model's ArmParams.");
 
   value_type<PDG>(m, "PDGravityConfig",
-                  "PD + gravity compensation (theory §11): kp, kd (n,), safety.",
-                  field("kp", &PDG::kp), field("kd", &PDG::kd), field("safety", &PDG::safety));
-  value_type<CT>(m, "ComputedTorqueConfig", "Computed torque (theory §11): kp, kd (n,), safety.",
-                 field("kp", &CT::kp), field("kd", &CT::kd), field("safety", &CT::safety));
+                  "PD + gravity compensation (theory §11): kp, kd (n,), safety.");
+  value_type<CT>(m, "ComputedTorqueConfig", "Computed torque (theory §11): kp, kd (n,), safety.");
   value_type<SL>(m, "SlotineLiConfig",
                  "Slotine-Li adaptive control (theory §11): Lambda, k (n,), the adaptation gain "
                  "Gamma (p, p), the optional box theta_min, theta_max (p,), safety. Checked "
-                 "against the model's p when the controller is built (validate(parameters)).",
-                 field("Lambda", &SL::Lambda), field("k", &SL::k),
-                 any_size_field("Gamma", &SL::Gamma), any_size_field("theta_min", &SL::theta_min),
-                 any_size_field("theta_max", &SL::theta_max), field("safety", &SL::safety))
+                 "against the model's p when the controller is built (validate(parameters)).")
       .def("validate", &SL::validate, py::arg("parameters"),
            "Raises ValueError naming the first bad field, for a model of p = parameters.");
 

@@ -101,28 +101,15 @@ void bind_controllers(py::module_& m) {
       "Torque limits torque_limit (n,) [N m] (inf = off), measurement_bound (abs(q), abs(q') "
       "above it count as faults), the fault torque policy, and the fault timeout: after "
       "max_hold_ticks consecutive fault ticks the controller commands safe_torque (n,) [N m] "
-      "and latches Status.fault_timeout until recovery_ticks consecutive valid ticks or reset().",
-      field("torque_limit", &Safety::torque_limit),
-      field("measurement_bound", &Safety::measurement_bound),
-      field("fault_torque", &Safety::fault_torque),
-      field("max_hold_ticks", &Safety::max_hold_ticks), field("safe_torque", &Safety::safe_torque),
-      field("recovery_ticks", &Safety::recovery_ticks));
+      "and latches Status.fault_timeout until recovery_ticks consecutive valid ticks or reset().");
   value_type<Output>(m, "ControlOutput",
-                     "One tick's output: tau, u1, u2, delta_star (n,) and status.",
-                     field("tau", &Output::tau), field("u1", &Output::u1), field("u2", &Output::u2),
-                     field("delta_star", &Output::delta_star), field("status", &Output::status));
-  value_type<PD>(m, "PDConfig", "PD baseline of eq. (36): kp, kd, safety.", field("kp", &PD::kp),
-                 field("kd", &PD::kd), field("safety", &PD::safety));
+                     "One tick's output: tau, u1, u2, delta_star (n,) and status.");
+  value_type<PD>(m, "PDConfig", "PD baseline of eq. (36): kp, kd, safety.");
   value_type<Hybrid>(
       m, "HybridConfig",
       "Hybrid neuro / sliding-mode controller (theory §4): identifier, k, delta, Qc (n, n), "
       "switching, learning (False: K_bar = 0), neural_term (False: sliding mode alone), "
-      "u1_regressor (the sigma of u1's W sigma: U1Regressor), safety.",
-      field("identifier", &Hybrid::identifier), field("k", &Hybrid::k),
-      field("delta", &Hybrid::delta), field("Qc", &Hybrid::Qc),
-      field("switching", &Hybrid::switching), field("learning", &Hybrid::learning),
-      field("neural_term", &Hybrid::neural_term), field("safety", &Hybrid::safety),
-      field("u1_regressor", &Hybrid::u1_regressor));
+      "u1_regressor (the sigma of u1's W sigma: U1Regressor), safety.");
 
   // the fixed-size controller for two joints, the Dynamic one otherwise (either.hpp)
   py::class_<Controller>(m, "Controller", "A per-tick controller of n joints.")
@@ -138,8 +125,8 @@ void bind_controllers(py::module_& m) {
               out = any->step(q, qd, ref, dt);
             } else {
               ReferenceSampleT<2> ref2;
-              copy(ref2, ref);
-              copy(out, c.two()->step(q, qd, ref2, dt));
+              copy_fields(ref2, ref);
+              copy_fields(out, c.two()->step(q, qd, ref2, dt));
             }
             c.raise_pending();
             return out;
@@ -164,9 +151,9 @@ void bind_controllers(py::module_& m) {
               Workspace<2> w;
               read_vector(q, n, "q", w.q);
               read_vector(qd, n, "qd", w.qd);
-              copy(w.ref, ref);
+              copy_fields(w.ref, ref);
               c.two()->step_into(w.q, w.qd, w.ref, dt, w.out);
-              copy(out, w.out);  // out is sized 2 already: no allocation
+              copy_fields(out, w.out);  // out is sized 2 already: no allocation
             }
             c.raise_pending();
             return out.status;

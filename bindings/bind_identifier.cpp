@@ -22,15 +22,7 @@ void bind_identifier(py::module_& m) {
   using MatOut = Eigen::MatrixXd;
   value_type<C>(m, "IdentifierConfig",
                 "Dynamic neural network identifier configuration (theory §3), paper defaults. "
-                "Vectors (n,), matrices (n, n). ``Lambda`` is the diagonal of Lambda in eq. (3).",
-                field("structure", &C::structure), field("A", &C::A), field("sigma_a", &C::sigma_a),
-                field("sigma_b", &C::sigma_b), field("sigma_c", &C::sigma_c),
-                field("Lambda", &C::Lambda), field("gain_source", &C::gain_source),
-                field("K_bar", &C::K_bar), field("K", &C::K), field("W_bar", &C::W_bar),
-                field("Lambda_f", &C::Lambda_f), field("D_sigma", &C::D_sigma), field("Q0", &C::Q0),
-                field("eta_bar", &C::eta_bar), field("xhat0", &C::xhat0), field("W0", &C::W0),
-                field("leakage", &C::leakage), field("w_max", &C::w_max),
-                field("xhat_bound", &C::xhat_bound), field("w_bound", &C::w_bound));
+                "Vectors (n,), matrices (n, n). ``Lambda`` is the diagonal of Lambda in eq. (3).");
 
   // the fixed-size identifier for two joints, the Dynamic one otherwise (either.hpp)
   py::class_<D> cls(m, "DnnIdentifier",

@@ -71,13 +71,7 @@ PYBIND11_MODULE(_mujoco, m) {
       m, "MujocoArmConfig",
       "MujocoArm options: timestep [s] (MuJoCo's; 0 keeps the model's), integrator, contact, "
       "joint_limits, friction_loss (False disables each in MuJoCo), locked_joints (names "
-      "removed before compiling, their bodies welded).",
-      field("timestep", &MujocoArmConfig::timestep),
-      field("integrator", &MujocoArmConfig::integrator),
-      field("contact", &MujocoArmConfig::contact),
-      field("joint_limits", &MujocoArmConfig::joint_limits),
-      field("friction_loss", &MujocoArmConfig::friction_loss),
-      field("locked_joints", &MujocoArmConfig::locked_joints));
+      "removed before compiling, their bodies welded).");
 
   // A robot remembers the file it was built from (None for text), for scenario files; its
   // model text is the C++ object's own (model_xml), read once by MuJoCo: equality and pickling

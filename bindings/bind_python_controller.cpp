@@ -59,7 +59,7 @@ class AnyPythonController final : public AnyController {
       : safety_(safety), law_(law) {
     if (safety.joints() == 2) {
       SafetyConfigT<2> fixed;
-      copy(fixed, safety);
+      copy_fields(fixed, safety);
       own_two_ = std::make_unique<PythonLawT<2>>(fixed, this, law);
       two_ = own_two_.get();
     } else {

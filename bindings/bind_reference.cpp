@@ -68,8 +68,7 @@ Sampled make_sampled(const Vec& t, const RowMat& q) {
 void bind_reference(py::module_& m) {
   using Sample = ReferenceSampleT<Dynamic>;
 
-  value_type<Sample>(m, "ReferenceSample", "q*, q*', q*'' at one time: q, qd, qdd, each (n,).",
-                     field("q", &Sample::q), field("qd", &Sample::qd), field("qdd", &Sample::qdd));
+  value_type<Sample>(m, "ReferenceSample", "q*, q*', q*'' at one time: q, qd, qdd, each (n,).");
 
   py::class_<AnyReference, std::shared_ptr<AnyReference>>(m, "Reference",
                                                           "A reference trajectory of n joints.")
@@ -89,10 +88,16 @@ void bind_reference(py::module_& m) {
       .def_static(
           "paper", [] { return Sinusoid(SinusoidReferenceT<2>::paper()); },
           "The paper's q* = (sin t, cos t), two joints.")
-      .def_property_readonly("amplitude", vec([](const auto& x) { return x.amplitude(); }))
-      .def_property_readonly("frequency", vec([](const auto& x) { return x.frequency(); }))
-      .def_property_readonly("phase", vec([](const auto& x) { return x.phase(); }))
-      .def_property_readonly("offset", vec([](const auto& x) { return x.offset(); }))
+      .def_property_readonly(
+          "amplitude", vec([](const auto& x) { return x.amplitude(); }),
+          "amplitude_i of q*_i = offset_i + amplitude_i sin(frequency_i t + phase_i), (n,) [rad]")
+      .def_property_readonly(
+          "frequency", vec([](const auto& x) { return x.frequency(); }),
+          "frequency_i: the angular frequency ω_i of sin(ω_i t + phase_i), ω = 2π f, (n,) [rad/s]")
+      .def_property_readonly("phase", vec([](const auto& x) { return x.phase(); }),
+                             "phase_i of sin(frequency_i t + phase_i), (n,) [rad]")
+      .def_property_readonly("offset", vec([](const auto& x) { return x.offset(); }),
+                             "offset_i: the centre of q*_i, (n,) [rad]")
       .def(py::pickle(
           [](const py::object& self) {
             return py::make_tuple(self.attr("amplitude"), self.attr("frequency"),
@@ -116,7 +121,6 @@ void bind_reference(py::module_& m) {
         return "SinusoidReference(amplitude=" + f("amplitude") + ", frequency=" + f("frequency") +
                ", phase=" + f("phase") + ", offset=" + f("offset") + ")";
       });
-  document_fields(sinusoid, "SinusoidReference");
   auto params = [](const Sinusoid& r) {
     return r.visit([](const auto& x) {
       return std::array<Vec, 4>{x.amplitude(), x.frequency(), x.phase(), x.offset()};
@@ -139,7 +143,7 @@ void bind_reference(py::module_& m) {
   py::class_<Constant, AnyReference, std::shared_ptr<Constant>> constant(m, "ConstantReference",
                                                                          "A set point q* (n,).");
   constant.def(py::init(&make_constant), py::arg("q"))
-      .def_property_readonly("value", value_of)
+      .def_property_readonly("value", value_of, "q*: the set point, (n,) [rad]")
       .def(py::pickle([value_of](const Constant& r) { return py::make_tuple(value_of(r)); },
                       [](const py::tuple& s) {
                         const char* who = "ConstantReference.__setstate__";
@@ -152,7 +156,6 @@ void bind_reference(py::module_& m) {
         for (Eigen::Index i = 0; i < v.size(); ++i) out += (i ? ", " : "") + std::to_string(v[i]);
         return out + "])";
       });
-  document_fields(constant, "ConstantReference");
   value_semantics(
       constant,
       [value_of](const Constant& a, const Constant& b) { return same(value_of(a), value_of(b)); },
@@ -176,8 +179,9 @@ void bind_reference(py::module_& m) {
           [times_of](const Sampled& r) {
             const std::vector<double> t = times_of(r);
             return Vec(Eigen::Map<const Vec>(t.data(), static_cast<Eigen::Index>(t.size())));
-          })
-      .def_property_readonly("values", values_of)
+          },
+          "the sample times t, strictly increasing, (N,) [s]")
+      .def_property_readonly("values", values_of, "q* at the sample times, (N, n) [rad]")
       .def(py::pickle(
           [](const py::object& self) {
             return py::make_tuple(py::object(self.attr("times")), py::object(self.attr("values")));
@@ -192,7 +196,6 @@ void bind_reference(py::module_& m) {
         return "SampledReference(" + std::to_string(t.size()) + " samples, t in [" +
                std::to_string(t.front()) + ", " + std::to_string(t.back()) + "])";
       });
-  document_fields(sampled, "SampledReference");
   value_semantics(
       sampled,
       [times_of, values_of](const Sampled& a, const Sampled& b) {

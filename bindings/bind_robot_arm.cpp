@@ -152,15 +152,7 @@ PYBIND11_MODULE(_robot, m) {
       "friction (empty: zero), friction_model, friction_epsilon [rad/s], payload_mass [kg] at "
       "payload_offset (3,) [m] in payload_frame (empty: the last joint's child link), "
       "locked_joints (names), dynamics (RobotDynamics). Sizes and names are checked when the "
-      "robot is built.",
-      field("nu", &RobotArmConfig::nu), field("kappa", &RobotArmConfig::kappa),
-      field("friction_model", &RobotArmConfig::friction_model),
-      field("friction_epsilon", &RobotArmConfig::friction_epsilon),
-      field("payload_mass", &RobotArmConfig::payload_mass),
-      field("payload_frame", &RobotArmConfig::payload_frame),
-      field("payload_offset", &RobotArmConfig::payload_offset),
-      field("locked_joints", &RobotArmConfig::locked_joints),
-      field("dynamics", &RobotArmConfig::dynamics));
+      "robot is built.");
 
   // A robot remembers the URDF it was built from (its text, and its file when there was one):
   // equality, pickling and scenario files need it, and Pinocchio's model cannot give it back.

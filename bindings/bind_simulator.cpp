@@ -260,22 +260,13 @@ void bind_simulator(py::module_& m) {
       m, "Disturbance",
       "External joint torque, the sum of: constant (n,), sine_amplitude (n,) at "
       "sine_frequency (n,) [rad/s], step (n,) from step_time [s], band-limited Gaussian "
-      "random_std (n,) with corner random_bandwidth [Hz]. All [N m]; zero is off.",
-      field("constant", &Dist::constant), field("sine_amplitude", &Dist::sine_amplitude),
-      field("sine_frequency", &Dist::sine_frequency), field("step", &Dist::step),
-      field("step_time", &Dist::step_time), field("random_std", &Dist::random_std),
-      field("random_bandwidth", &Dist::random_bandwidth));
+      "random_std (n,) with corner random_bandwidth [Hz]. All [N m]; zero is off.");
   value_type<Sim>(
       m, "SimConfig",
       "Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (n,), measurement "
       "noise_std_q / noise_std_qd (n,), disturbance, seed, max_log_bytes (the log is allocated "
       "up front; a run whose log needs more is refused, see log_bytes). q0 and qd0 default to "
-      "the paper's (0, 0) and (3.14, 0.6) for two joints, to zeros for any other count.",
-      field("dt", &Sim::dt), field("duration", &Sim::duration), field("log_every", &Sim::log_every),
-      field("integrator", &Sim::integrator), field("q0", &Sim::q0), field("qd0", &Sim::qd0),
-      field("noise_std_q", &Sim::noise_std_q), field("noise_std_qd", &Sim::noise_std_qd),
-      field("disturbance", &Sim::disturbance), field("seed", &Sim::seed),
-      field("max_log_bytes", &Sim::max_log_bytes))
+      "the paper's (0, 0) and (3.14, 0.6) for two joints, to zeros for any other count.")
       .def_property_readonly("steps", &Sim::steps,
                              "ticks the run takes, round(duration / dt) [ticks]")
       .def_property_readonly("log_bytes", &Sim::log_bytes,

@@ -12,6 +12,7 @@
 #include "neurocore/baseline_controllers.hpp"
 #include "neurocore/controllers.hpp"
 #include "neurocore/dnn_identifier.hpp"
+#include "neurocore/fields.hpp"
 #include "neurocore/nominal_model.hpp"
 #include "neurocore/reference.hpp"
 #include "neurocore/simulator.hpp"
@@ -19,88 +20,18 @@
 
 namespace neurocore::bind {
 
-// Field-by-field copies between instantiations of one config template (sizes agree: a Dynamic
-// value's fields always have its joint count, which the caller has checked is 2). A Dynamic
-// target already sized is written in place, without allocating.
-template <int M, int N>
-void copy(IdentifierConfigT<M>& to, const IdentifierConfigT<N>& from) {
-  to.structure = from.structure, to.A = from.A, to.sigma_a = from.sigma_a;
-  to.sigma_b = from.sigma_b, to.sigma_c = from.sigma_c, to.Lambda = from.Lambda;
-  to.gain_source = from.gain_source, to.K_bar = from.K_bar, to.K = from.K;
-  to.W_bar = from.W_bar, to.Lambda_f = from.Lambda_f, to.D_sigma = from.D_sigma, to.Q0 = from.Q0;
-  to.eta_bar = from.eta_bar, to.xhat0 = from.xhat0, to.W0 = from.W0, to.leakage = from.leakage;
-  to.w_max = from.w_max, to.xhat_bound = from.xhat_bound, to.w_bound = from.w_bound;
-}
-template <int M, int N>
-void copy(SafetyConfigT<M>& to, const SafetyConfigT<N>& from) {
-  to.torque_limit = from.torque_limit, to.measurement_bound = from.measurement_bound;
-  to.fault_torque = from.fault_torque, to.max_hold_ticks = from.max_hold_ticks;
-  to.safe_torque = from.safe_torque, to.recovery_ticks = from.recovery_ticks;
-}
-template <int M, int N>
-void copy(PDConfigT<M>& to, const PDConfigT<N>& from) {
-  to.kp = from.kp, to.kd = from.kd;
-  copy(to.safety, from.safety);
-}
-template <int M, int N>
-void copy(PDGravityConfigT<M>& to, const PDGravityConfigT<N>& from) {
-  to.kp = from.kp, to.kd = from.kd;
-  copy(to.safety, from.safety);
-}
-template <int M, int N>
-void copy(ComputedTorqueConfigT<M>& to, const ComputedTorqueConfigT<N>& from) {
-  to.kp = from.kp, to.kd = from.kd;
-  copy(to.safety, from.safety);
-}
-template <int M, int N>
-void copy(SlotineLiConfigT<M>& to, const SlotineLiConfigT<N>& from) {
-  to.Lambda = from.Lambda, to.k = from.k, to.Gamma = from.Gamma;
-  to.theta_min = from.theta_min, to.theta_max = from.theta_max;
-  copy(to.safety, from.safety);
-}
-template <int M, int N>
-void copy(HybridConfigT<M>& to, const HybridConfigT<N>& from) {
-  copy(to.identifier, from.identifier);
-  to.k = from.k, to.delta = from.delta, to.Qc = from.Qc, to.switching = from.switching;
-  to.learning = from.learning, to.neural_term = from.neural_term;
-  to.u1_regressor = from.u1_regressor;
-  copy(to.safety, from.safety);
-}
-template <int M, int N>
-void copy(DisturbanceT<M>& to, const DisturbanceT<N>& from) {
-  to.constant = from.constant, to.sine_amplitude = from.sine_amplitude;
-  to.sine_frequency = from.sine_frequency, to.step = from.step, to.step_time = from.step_time;
-  to.random_std = from.random_std, to.random_bandwidth = from.random_bandwidth;
-}
-template <int M, int N>
-void copy(SimConfigT<M>& to, const SimConfigT<N>& from) {
-  to.dt = from.dt, to.duration = from.duration, to.log_every = from.log_every;
-  to.integrator = from.integrator, to.q0 = from.q0, to.qd0 = from.qd0;
-  to.noise_std_q = from.noise_std_q, to.noise_std_qd = from.noise_std_qd;
-  copy(to.disturbance, from.disturbance);
-  to.seed = from.seed, to.max_log_bytes = from.max_log_bytes;
-}
-template <int M, int N>
-void copy(ReferenceSampleT<M>& to, const ReferenceSampleT<N>& from) noexcept {
-  to.q = from.q, to.qd = from.qd, to.qdd = from.qdd;
-}
-template <int M, int N>
-void copy(ControlOutputT<M>& to, const ControlOutputT<N>& from) noexcept {
-  to.tau = from.tau, to.u1 = from.u1, to.u2 = from.u2, to.delta_star = from.delta_star;
-  to.status = from.status;
-}
-
-// The fixed-size twin of a two-joint Dynamic value, and back.
+// The fixed-size twin of a two-joint Dynamic value, and back: copy_fields (neurocore/fields.hpp)
+// copies every field of the list the bindings are made from, nested configs included.
 template <template <int> class T>
 T<2> to_fixed(const T<Dynamic>& v) {
   T<2> out;
-  copy(out, v);
+  copy_fields(out, v);
   return out;
 }
 template <template <int> class T>
 T<Dynamic> to_dynamic(const T<2>& v) {
   T<Dynamic> out(2);
-  copy(out, v);
+  copy_fields(out, v);
   return out;
 }
 
@@ -158,17 +89,27 @@ class AnyController {
   ControllerT<Dynamic>* any_ = nullptr;
 };
 
-// Owns a C<2> or a C<Dynamic> built from a Dynamic config, which it keeps as given.
+// The config a two-joint controller runs with, as a Dynamic value: its fixed-size config copied
+// back, so that what Python reads is what was copied in (a field copy_fields missed would read
+// as its default).
+template <class Config, class Fixed>
+Config dynamic_config(const Fixed& fixed) {
+  Config out(2);
+  copy_fields(out, fixed);
+  return out;
+}
+
+// Owns a C<2> or a C<Dynamic> built from a Dynamic config.
 template <template <int> class C>
 class AnyControllerOf : public AnyController {
  public:
   using Config = typename C<Dynamic>::Config;
-  explicit AnyControllerOf(const Config& config) : config_(config) {
+  explicit AnyControllerOf(const Config& config) {
     config.validate();  // errors name the fields of the config as given
     if (config.joints() == 2) {
       using Fixed = typename C<2>::Config;
       Fixed fixed;
-      copy(fixed, config);
+      copy_fields(fixed, config);
       own_two_ = std::make_unique<C<2>>(fixed);
       two_ = own_two_.get();
     } else {
@@ -176,12 +117,14 @@ class AnyControllerOf : public AnyController {
       any_ = own_any_.get();
     }
   }
-  const Config& config() const noexcept { return config_; }
+  // the config the controller runs with
+  Config config() const {
+    return own_two_ ? dynamic_config<Config>(own_two_->config()) : own_any_->config();
+  }
   C<2>* two_of() const noexcept { return own_two_.get(); }
   C<Dynamic>* any_of() const noexcept { return own_any_.get(); }
 
  private:
-  Config config_;
   std::unique_ptr<C<2>> own_two_;
   std::unique_ptr<C<Dynamic>> own_any_;
 };
@@ -215,7 +158,7 @@ class AnyReference {
   ReferenceSampleT<Dynamic> sample(double t) const {
     if (!two_) return any_->sample(t);
     ReferenceSampleT<Dynamic> out(2);
-    copy(out, two_->sample(t));
+    copy_fields(out, two_->sample(t));
     return out;
   }
 

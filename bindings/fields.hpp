@@ -1,4 +1,5 @@
-// Binds a plain config struct from one list of fields: read-write attributes, a keyword
+// Binds a plain config struct from its one list of fields, T::fields() (neurocore/fields.hpp:
+// each field's name, member and docstring): read-write attributes, a keyword
 // constructor (unknown names raise TypeError; the struct's validate() runs when it has one),
 // value equality over every field, __repr__, copies and pickling, so that every value type
 // behaves the same in Python. Unpickling builds the value as the keyword constructor does,
@@ -33,7 +34,7 @@
 #include <utility>
 #include <vector>
 
-#include "field_docs.hpp"
+#include "neurocore/fields.hpp"
 #include "neurocore/plant.hpp"
 #include "neurocore/status.hpp"
 #include "neurocore/types.hpp"
@@ -393,24 +394,6 @@ Eigen::Index joints_of(const T& self, First T::*first) {
   }
 }
 
-// A field whose size is not the joint count (SlotineLiConfig.Gamma is p x p, p the model's
-// parameter count): its setter takes any size, which the owner's validation checks.
-template <class T, class M>
-struct AnySize {
-  M T::*member;
-};
-
-namespace detail {
-template <class T, class M>
-const M& member_of(const T& self, M T::*member) {
-  return self.*member;
-}
-template <class T, class M>
-const M& member_of(const T& self, AnySize<T, M> field) {
-  return self.*(field.member);
-}
-}  // namespace detail
-
 // Read-only copies. A built object's config (pd.config, arm.params, ur5.config) is a copy of
 // what it was built with: a write to it would change nothing, and a user who wrote one would
 // believe the gain or the arm had changed. Such a copy is marked read-only: its setters raise
@@ -451,14 +434,19 @@ py::object read_only_copy(const V& value, const std::string& how) {
   return read_only(py::cast(value), how);
 }
 
-// A read-write attribute whose setter converts the value itself (see the top of the file), with
-// the docstring field_docs.hpp has for type_name.name. first: T's first field, which joints_of()
-// may need; sized: whether a Dynamic field takes the joint count's size. A nested value type is
-// returned as a view of the field (reference_internal), read-only when its owner is.
+// A read-write attribute for one entry of T::fields() (neurocore/fields.hpp), with the entry's
+// docstring, whose setter converts the value itself (see the top of the file). first: T's first
+// field, which joints_of() may need; a Dynamic field takes the joint count's size unless the
+// entry is an any_size_field. A nested value type is returned as a view of the field
+// (reference_internal), read-only when its owner is.
 template <class T, class M, class First>
-void def_field(py::class_<T>& cls, const std::string& type_name, const char* name, M T::*member,
-               First T::*first, bool sized = true) {
+void def_field(py::class_<T>& cls, const std::string& type_name, const Field<T, M>& entry,
+               First T::*first) {
   if constexpr (std::is_enum_v<M>) refuse_unknown_values<M>();
+  const char* name = entry.name;
+  const char* doc = entry.doc;
+  M T::*member = entry.member;
+  const bool sized = entry.joint_sized;
   const std::string field = type_name + "." + name;
   auto set = [member, field, first, sized](const py::object& self, const FieldValue<M>& value) {
     if (const std::string* how = detail::read_only_note(self))
@@ -472,12 +460,11 @@ void def_field(py::class_<T>& cls, const std::string& type_name, const char* nam
     // numbers and enums are returned by value, vectors and matrices as read-only views (const)
     cls.def_property(
         name, [member](const T& self) -> const M& { return self.*member; }, set,
-        py::return_value_policy::reference_internal, field_doc(type_name, name));
+        py::return_value_policy::reference_internal, doc);
   } else if constexpr (std::is_same_v<M, std::string> ||
                        std::is_same_v<M, std::vector<std::string>>) {
     cls.def_property(
-        name, [member](const T& self) -> M { return self.*member; }, set,
-        field_doc(type_name, name));
+        name, [member](const T& self) -> M { return self.*member; }, set, doc);
   } else {
     cls.def_property(
         name,
@@ -487,13 +474,8 @@ void def_field(py::class_<T>& cls, const std::string& type_name, const char* nam
           if (const std::string* how = detail::read_only_note(self)) read_only(view, *how);
           return FieldValue<M>{view};
         },
-        set, field_doc(type_name, name));
+        set, doc);
   }
-}
-template <class T, class M, class First>
-void def_field(py::class_<T>& cls, const std::string& type_name, const char* name,
-               AnySize<T, M> field, First T::*first) {
-  def_field(cls, type_name, name, field.member, first, false);
 }
 
 // The value of n joints that the keyword constructor starts from: T(n), the paper's defaults
@@ -507,15 +489,19 @@ struct Defaults<ArmStateT<Dynamic>> {  // at rest at zero
   static ArmStateT<Dynamic> make(Eigen::Index n) { return {VectorX::Zero(n), VectorX::Zero(n)}; }
 };
 
-template <class T, class... Members>
-py::class_<T> value_type(py::module_& m, const char* name, const char* doc,
-                         std::pair<const char*, Members>... fields) {
+// Binds T, as the top of the file says, from its one list of fields, T::fields().
+template <class T>
+py::class_<T> value_type(py::module_& m, const char* name, const char* doc) {
+  static_assert(has_fields<T>::value, "a value type lists its fields: static fields()");
   py::class_<T> cls(m, name, doc);
   std::string type_name = name;
-  const auto first = std::get<0>(std::make_tuple(fields.second...));
-  (def_field(cls, type_name, fields.first, fields.second, first), ...);
-  auto names =
-      std::make_shared<std::vector<std::string>>(std::vector<std::string>{fields.first...});
+  constexpr auto fields = T::fields();
+  const auto first = std::get<0>(fields).member;
+  auto names = std::make_shared<std::vector<std::string>>();
+  for_each_field<T>([&](const auto& entry) {
+    def_field(cls, type_name, entry, first);
+    names->emplace_back(entry.name);
+  });
 
   // A validated value of n joints (ignored unless T is Dynamic) from field values; what the
   // keyword constructor and unpickling share.
@@ -631,10 +617,12 @@ py::class_<T> value_type(py::module_& m, const char* name, const char* doc,
         },
         "The joint count every vector (n,) and matrix (n, n) field has.");
 
-  auto equal = [fields...](const T& a, const T& b) {
-    return (detail::field_equal(detail::member_of(a, fields.second),
-                                detail::member_of(b, fields.second)) &&
-            ...);
+  auto equal = [](const T& a, const T& b) {
+    bool same = true;
+    for_each_field<T>([&](const auto& entry) {
+      same = same && detail::field_equal(a.*(entry.member), b.*(entry.member));
+    });
+    return same;
   };
   // is_operator: another type gives NotImplemented, so that Python falls back to False
   cls.def(
@@ -661,15 +649,6 @@ py::class_<T> value_type(py::module_& m, const char* name, const char* doc,
   if constexpr (has_validate<T>::value)
     cls.def("validate", &T::validate, "Raises ValueError naming the first bad field.");
   return cls;
-}
-
-template <class T, class M>
-std::pair<const char*, M T::*> field(const char* name, M T::*member) {
-  return {name, member};
-}
-template <class T, class M>
-std::pair<const char*, AnySize<T, M>> any_size_field(const char* name, M T::*member) {
-  return {name, AnySize<T, M>{member}};
 }
 
 }  // namespace neurocore::bind

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "neurocore/controllers.hpp"
+#include "neurocore/fields.hpp"
 #include "neurocore/nominal_model.hpp"
 
 namespace neurocore {
@@ -46,6 +47,15 @@ struct PDGravityConfigT : detail::JointCountCheck<N> {
   Vec kp;  // Kp, per joint (diagonal); PD's 10
   Vec kd;  // Kd, per joint (diagonal); PD's 5
   SafetyConfigT<N> safety;
+
+  // The fields as Python sees them, with their docs (neurocore/fields.hpp).
+  static constexpr auto fields() {
+    return std::make_tuple(field("kp", &PDGravityConfigT::kp,
+                                 "Kp of τ = -Kp e - Kd e' + ĝ(q), per joint, (n,) [N m/rad]"),
+                           field("kd", &PDGravityConfigT::kd,
+                                 "Kd of τ = -Kp e - Kd e' + ĝ(q), per joint, (n,) [N m s/rad]"),
+                           field("safety", &PDGravityConfigT::safety, kSafetyDoc));
+  }
 
   Eigen::Index joints() const noexcept { return safety.joints(); }
   void validate() const;
@@ -86,6 +96,16 @@ struct ComputedTorqueConfigT : detail::JointCountCheck<N> {
   Vec kp;  // Kp = ω², per joint
   Vec kd;  // Kd = 2ω, per joint
   SafetyConfigT<N> safety;
+
+  // The fields as Python sees them, with their docs (neurocore/fields.hpp).
+  static constexpr auto fields() {
+    return std::make_tuple(
+        field("kp", &ComputedTorqueConfigT::kp,
+              "Kp = ω² of e'' + Kd e' + Kp e = 0 (exact model), per joint, (n,) [1/s²]"),
+        field("kd", &ComputedTorqueConfigT::kd,
+              "Kd = 2ω of e'' + Kd e' + Kp e = 0, per joint, (n,) [1/s]"),
+        field("safety", &ComputedTorqueConfigT::safety, kSafetyDoc));
+  }
 
   Eigen::Index joints() const noexcept { return safety.joints(); }
   void validate() const;
@@ -134,6 +154,24 @@ struct SlotineLiConfigT : detail::JointCountCheck<N> {
   // inside.
   Eigen::VectorXd theta_min, theta_max;
   SafetyConfigT<N> safety;
+
+  // The fields as Python sees them, with their docs (neurocore/fields.hpp).
+  static constexpr auto fields() {
+    return std::make_tuple(
+        field("Lambda", &SlotineLiConfigT::Lambda,
+              "Λ of s = e' + Λ e and q'r = q*' - Λ e, per joint, (n,) [1/s]"),
+        field("k", &SlotineLiConfigT::k, "K of the feedback -K s, per joint, (n,) [N m s/rad]"),
+        any_size_field("Gamma", &SlotineLiConfigT::Gamma,
+                       "Γ of θ̂' = -Γ Yᵀ s: symmetric positive semidefinite, (p, p); 0 turns "
+                       "adaptation off [θ² per (N m rad/s s), per entry]"),
+        any_size_field("theta_min", &SlotineLiConfigT::theta_min,
+                       "lower bounds of the projection box of θ̂, (p,) or empty (no projection); "
+                       "-inf leaves one open [θ's units]"),
+        any_size_field("theta_max", &SlotineLiConfigT::theta_max,
+                       "upper bounds of the projection box of θ̂, (p,) or empty; the model's θ must "
+                       "lie in the box [θ's units]"),
+        field("safety", &SlotineLiConfigT::safety, kSafetyDoc));
+  }
 
   Eigen::Index joints() const noexcept { return safety.joints(); }
   // parameters: the model's parameter_count(), which fixes the sizes of Γ and the bounds

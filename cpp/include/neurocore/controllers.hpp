@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "neurocore/dnn_identifier.hpp"
+#include "neurocore/fields.hpp"
 #include "neurocore/reference.hpp"
 
 namespace neurocore {
@@ -19,6 +20,10 @@ enum class FaultTorque : std::uint8_t {
   hold_last,  // on a fault tick, repeat the last torque computed from valid data
   zero,       // on a fault tick, command zero torque
 };
+
+// The docstring of every controller config's safety field.
+inline constexpr const char* kSafetyDoc =
+    "SafetyConfig: torque limits and what a fault tick commands";
 
 // What every controller does with bad measurements and torque limits. For Dynamic construct
 // with the joint count, SafetyConfigT<Dynamic>(n).
@@ -40,6 +45,30 @@ struct SafetyConfigT : detail::JointCountCheck<N> {
   Vec safe_torque;  // [N m], finite, within torque_limit; 0
   // consecutive valid ticks that clear the latch; the last of them commands the normal torque
   std::int64_t recovery_ticks = 100;
+
+  // The fields as Python sees them, with their docs (neurocore/fields.hpp).
+  static constexpr auto fields() {
+    return std::make_tuple(
+        field("torque_limit", &SafetyConfigT::torque_limit,
+              "per-joint limit abs(τ_i) <= torque_limit_i: the torque is clipped "
+              "(Status.torque_limited); inf is off (the default), (n,) [N m]"),
+        field("measurement_bound", &SafetyConfigT::measurement_bound,
+              "a measured abs(q_i) or abs(q'_i), or a reference abs(q*_i), abs(q*'_i) or "
+              "abs(q*''_i), above this is treated like NaN (Status.measurement_fault) [rad, rad/s "
+              "or rad/s², as the quantity]"),
+        field("fault_torque", &SafetyConfigT::fault_torque,
+              "FaultTorque of a fault tick: hold_last repeats the last valid torque, zero commands "
+              "0"),
+        field("max_hold_ticks", &SafetyConfigT::max_hold_ticks,
+              "consecutive fault ticks after which the controller commands safe_torque and latches "
+              "Status.fault_timeout (100: 10 ms at 10 kHz) [ticks]"),
+        field("safe_torque", &SafetyConfigT::safe_torque,
+              "torque while the fault timeout is latched; finite and within torque_limit, (n,) [N "
+              "m]"),
+        field("recovery_ticks", &SafetyConfigT::recovery_ticks,
+              "consecutive valid ticks that clear the fault-timeout latch; the last of them "
+              "commands the normal torque [ticks]"));
+  }
 
   Eigen::Index joints() const noexcept { return N == Dynamic ? n_ : N; }
   // owner prefixes the field names in errors ("HybridConfig" gives HybridConfig.safety.*)
@@ -107,6 +136,24 @@ struct ControlOutputT : detail::JointCountCheck<N> {
   Vector<N> u2;          // sliding-mode term (hybrid)
   Vector<N> delta_star;  // Δ* = q̄ - x* (hybrid)
   Status status = Status::ok;
+
+  // The fields as Python sees them, with their docs (neurocore/fields.hpp).
+  static constexpr auto fields() {
+    return std::make_tuple(field("tau", &ControlOutputT::tau,
+                                 "τ: the torque to apply, u1 + u2 after the limits (or the fault "
+                                 "torque), always finite, (n,) [N m]"),
+                           field("u1", &ControlOutputT::u1,
+                                 "u1 of eq. (28): direct linearization φ - A x* - W σ (hybrid; 0 "
+                                 "for PD and on a fault tick), (n,) [N m]"),
+                           field("u2", &ControlOutputT::u2,
+                                 "u2 of eqs. (34)/(35): sliding-mode compensator -k Pc⁻¹ sat(Δ*/δ) "
+                                 "(hybrid; 0 for PD and on a fault tick), (n,) [N m]"),
+                           field("delta_star", &ControlOutputT::delta_star,
+                                 "Δ* = q̄ - x* = e' + Λ e: the sliding variable (hybrid; 0 for PD "
+                                 "and on a fault tick), (n,) [rad/s]"),
+                           field("status", &ControlOutputT::status,
+                                 "Status flags of the tick (flag bits; Status.ok is none)"));
+  }
 };
 
 // The interface every controller has, and the fault protocol every controller runs.
@@ -216,6 +263,15 @@ struct PDConfigT : detail::JointCountCheck<N> {
   double kd = 5.0;                                   // velocity gain of eq. (36)
   SafetyConfigT<N> safety;
 
+  // The fields as Python sees them, with their docs (neurocore/fields.hpp).
+  static constexpr auto fields() {
+    return std::make_tuple(
+        field("kp", &PDConfigT::kp,
+              "kp of eq. (36), τ = -kp (q - q*) - kd (q' - q*'): position gain [N m/rad]"),
+        field("kd", &PDConfigT::kd, "kd of eq. (36): velocity gain [N m s/rad]"),
+        field("safety", &PDConfigT::safety, kSafetyDoc));
+  }
+
   Eigen::Index joints() const noexcept { return safety.joints(); }
   void validate() const;
 };
@@ -267,6 +323,35 @@ struct HybridConfigT : detail::JointCountCheck<N> {
   bool neural_term = true;  // false: u1 = φ - A x*, the sliding-mode compensator alone
   U1Regressor u1_regressor = U1Regressor::identifier;  // σ of u1's W σ
   SafetyConfigT<N> safety;
+
+  // The fields as Python sees them, with their docs (neurocore/fields.hpp).
+  static constexpr auto fields() {
+    return std::make_tuple(
+        field("identifier", &HybridConfigT::identifier,
+              "IdentifierConfig of the DNN of eq. (5) the controller owns; its Λ and A are the "
+              "controller's too"),
+        field("k", &HybridConfigT::k,
+              "k in eqs. (34)/(35): sliding-mode gain, u2 = -k Pc⁻¹ sat(Δ*/δ) [N m]; Theorem 2 "
+              "needs k > λmax(Pc)·sup‖d‖"),
+        field("delta", &HybridConfigT::delta,
+              "δ in eq. (35): boundary-layer width of sat(Δ*/δ); once inside the layer abs(e_i) <= "
+              "δ/λ_i [rad/s]"),
+        field("Qc", &HybridConfigT::Qc,
+              "Qc in Aᵀ Pc + Pc A = -Qc, the Lyapunov equation that gives the Pc of u2, (n, n) "
+              "[1/s] (Pc dimensionless)"),
+        field("switching", &HybridConfigT::switching,
+              "SwitchingLaw of u2: boundary_layer, sat(Δ*/δ) of eq. (35), or sign, sgn(Δ*) of eq. "
+              "(34), which chatters"),
+        field("learning", &HybridConfigT::learning,
+              "flag: False freezes W at W(0) (K̄ = 0, no leakage)"),
+        field(
+            "neural_term", &HybridConfigT::neural_term,
+            "flag: False leaves W σ out of u1 (u1 = φ - A x*): the sliding-mode compensator alone"),
+        field("safety", &HybridConfigT::safety, kSafetyDoc),
+        field("u1_regressor", &HybridConfigT::u1_regressor,
+              "which σ u1 cancels: identifier = the identifier's own regressor (σ(q̄) "
+              "series-parallel, σ(x̂) parallel), xhat = σ(x̂) always, the printed law"));
+  }
 
   Eigen::Index joints() const noexcept { return identifier.joints(); }
   void validate() const;

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "neurocore/fields.hpp"
 #include "neurocore/status.hpp"
 #include "neurocore/types.hpp"
 
@@ -66,6 +67,62 @@ struct IdentifierConfigT : detail::JointCountCheck<N> {
   // Divergence guards: an update that would take |x̂_i| or ‖W‖_F past these is rejected.
   double xhat_bound = 1e6;
   double w_bound = 1e6;
+
+  // The fields as Python sees them, with their docs (neurocore/fields.hpp).
+  static constexpr auto fields() {
+    return std::make_tuple(
+        field("structure", &IdentifierConfigT::structure,
+              "IdentifierStructure: parallel, σ(x̂) in x̂' = A x̂ + W σ + u (the paper's), or "
+              "series_parallel, σ(q̄) (Remark 2)"),
+        field("A", &IdentifierConfigT::A,
+              "A in eq. (5): the network's stable (Hurwitz) linear part, (n, n) [1/s]"),
+        field("sigma_a", &IdentifierConfigT::sigma_a,
+              "a_i of σ_i(z) = a_i / (1 + exp(-b_i z_i)) - c_i, eq. (6): the sigmoid's range, (n,) "
+              "[dimensionless]"),
+        field("sigma_b", &IdentifierConfigT::sigma_b,
+              "b_i of eq. (6): the sigmoid's steepness, z being x̂ or q̄, (n,) [s/rad]"),
+        field("sigma_c", &IdentifierConfigT::sigma_c,
+              "c_i of eq. (6): the sigmoid's offset, (n,) [dimensionless]"),
+        field("Lambda", &IdentifierConfigT::Lambda,
+              "diagonal of Λ in eq. (3), q̄ = q' + Λ q: positive filter gains, (n,) [1/s]"),
+        field("gain_source", &IdentifierConfigT::gain_source,
+              "GainSource of K̄: direct, K_bar as given (Remark 3), or solved, K̄ = K P with P from "
+              "the Riccati (parallel) or Lyapunov (series-parallel) equation"),
+        field("K_bar", &IdentifierConfigT::K_bar,
+              "K̄ = K P of the learning law W' = -s K̄ Δ σᵀ, used as given when gain_source is "
+              "direct, (n, n) [1/s²]"),
+        field("K", &IdentifierConfigT::K,
+              "K in eq. (12): K̄ = K P when gain_source is solved, (n, n) [1/s²] (P dimensionless)"),
+        field("W_bar", &IdentifierConfigT::W_bar,
+              "W̄ of eq. (8), the bound on the ideal weights; R = W̄ + Λf⁻¹ in the Riccati equation, "
+              "(n, n) [1/s]"),
+        field("Lambda_f", &IdentifierConfigT::Lambda_f,
+              "Λf of A2, the modelling error's weight; R = W̄ + Λf⁻¹, (n, n) [s]"),
+        field("D_sigma", &IdentifierConfigT::D_sigma,
+              "Dσ of A1, the sigmoid's Lipschitz bound; Q = Q0 + Dσ, (n, n) [1/s]"),
+        field("Q0", &IdentifierConfigT::Q0,
+              "Q0 of A3: Q = Q0 + Dσ, and the dead zone: W learns only while ‖Δ‖ > sqrt(η̄ / "
+              "λmin(Q0)), (n, n) [1/s]"),
+        field("eta_bar", &IdentifierConfigT::eta_bar,
+              "η̄ of A2: the modelling-error bound; the dead zone is sqrt(η̄ / λmin(Q0)) in rad/s "
+              "[rad²/s³]"),
+        field("xhat0", &IdentifierConfigT::xhat0,
+              "x̂(0): the network's initial state, an estimate of q̄, (n,) [rad/s]"),
+        field("W0", &IdentifierConfigT::W0,
+              "W(0): the initial weights, (n, n) [rad/s²] (σ is dimensionless, and u = τ enters x̂' "
+              "with unit gain)"),
+        field(
+            "leakage", &IdentifierConfigT::leakage,
+            "σ_w of the σ-modification W' = -s K̄ Δ σᵀ - σ_w K̄ W (beyond the paper; 0 is off) [s]"),
+        field("w_max", &IdentifierConfigT::w_max,
+              "W_max: W is projected onto ‖W‖_F <= W_max (beyond the paper; inf is off) [rad/s²]"),
+        field("xhat_bound", &IdentifierConfigT::xhat_bound,
+              "divergence guard: an update that takes some abs(x̂_i) beyond it is rejected "
+              "(Status.identifier_fault) [rad/s]"),
+        field("w_bound", &IdentifierConfigT::w_bound,
+              "divergence guard: an update that takes ‖W‖_F beyond it is rejected "
+              "(Status.identifier_fault) [rad/s²]"));
+  }
 
   // N for fixed N (a compile-time bound for every per-tick loop), the constructor's n otherwise
   Eigen::Index joints() const noexcept { return N == Dynamic ? n_ : N; }

@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "neurocore/config_error.hpp"
+#include "neurocore/fields.hpp"
 #include "neurocore/plant.hpp"
 #include "neurocore/status.hpp"
 
@@ -66,6 +67,26 @@ struct MujocoArmConfig {
   bool friction_loss = true;  // false: mjDSBL_FRICTIONLOSS, the joints' dry friction dropped
   // Joints removed before compiling, e.g. a gripper's fingers (their bodies welded).
   std::vector<std::string> locked_joints;
+
+  // The fields as Python sees them, with their docs (neurocore/fields.hpp).
+  static constexpr auto fields() {
+    return std::make_tuple(
+        field("timestep", &MujocoArmConfig::timestep,
+              "MuJoCo's opt.timestep h; step(dt) runs dt/h MuJoCo steps, so dt must be a whole "
+              "multiple; 0 keeps the model's [s]"),
+        field("integrator", &MujocoArmConfig::integrator,
+              "MujocoIntegrator: rk4 (default), euler, implicit, implicitfast, or model (the "
+              "model's <option>)"),
+        field("contact", &MujocoArmConfig::contact,
+              "flag: False disables contact forces (mjDSBL_CONTACT)"),
+        field("joint_limits", &MujocoArmConfig::joint_limits,
+              "flag: False stops enforcing joint ranges (mjDSBL_LIMIT)"),
+        field("friction_loss", &MujocoArmConfig::friction_loss,
+              "flag: False drops the joints' dry friction (mjDSBL_FRICTIONLOSS)"),
+        field("locked_joints", &MujocoArmConfig::locked_joints,
+              "names of the joints removed before compiling, their bodies welded at the reference "
+              "pose"));
+  }
 
   // The checks that need no model (signs, finiteness, names); MujocoArm checks the names
   // against the model. Throws ConfigError naming the field and its value.

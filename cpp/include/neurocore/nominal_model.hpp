@@ -16,6 +16,7 @@
 
 #include <memory>
 
+#include "neurocore/fields.hpp"
 #include "neurocore/two_link_arm.hpp"
 #include "neurocore/types.hpp"
 
@@ -26,6 +27,18 @@ struct ModelErrors {
   double mass_scale = 1.0;      // the model's link masses and inertias = the truth's x this (> 0)
   bool payload_known = true;    // false: the model leaves out the truth's tip payload
   double friction_scale = 1.0;  // the model's ν and κ = the truth's x this (0: friction unknown)
+
+  // The fields as Python sees them, with their docs (neurocore/fields.hpp).
+  static constexpr auto fields() {
+    return std::make_tuple(
+        field("mass_scale", &ModelErrors::mass_scale,
+              "the model's link masses and inertias = the truth's times this, > 0 [dimensionless]"),
+        field("payload_known", &ModelErrors::payload_known,
+              "flag: False leaves the truth's tip payload out of the model"),
+        field(
+            "friction_scale", &ModelErrors::friction_scale,
+            "the model's ν and κ = the truth's times this; 0 is friction unknown [dimensionless]"));
+  }
 
   // Throws ConfigError naming the field and its value.
   void validate() const;

@@ -14,6 +14,7 @@
 
 #include <cstdint>
 
+#include "neurocore/fields.hpp"
 #include "neurocore/status.hpp"
 #include "neurocore/types.hpp"
 
@@ -32,6 +33,15 @@ template <int N>
 struct ArmStateT {
   Vector<N> q = Vector<N>::Zero(N == Dynamic ? 0 : N);   // [rad] (or [m] for a prismatic joint)
   Vector<N> qd = Vector<N>::Zero(N == Dynamic ? 0 : N);  // [rad/s] (or [m/s])
+
+  // The fields as Python sees them, with their docs (neurocore/fields.hpp).
+  static constexpr auto fields() {
+    return std::make_tuple(
+        field("q", &ArmStateT::q,
+              "q: joint positions, (n,) [rad] (or [m] for a prismatic joint); for the two-link arm "
+              "q1 from the horizontal, q2 relative to link 1; for a robot in joint_names() order"),
+        field("qd", &ArmStateT::qd, "q': joint velocities, (n,) [rad/s] (or [m/s])"));
+  }
 };
 using ArmState = ArmStateT<2>;
 

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "neurocore/fields.hpp"
 #include "neurocore/types.hpp"
 
 namespace neurocore {
@@ -19,6 +20,14 @@ struct ReferenceSampleT : detail::JointCountCheck<N> {
   Vector<N> q;    // q*
   Vector<N> qd;   // q*'
   Vector<N> qdd;  // q*''
+
+  // The fields as Python sees them, with their docs (neurocore/fields.hpp).
+  static constexpr auto fields() {
+    return std::make_tuple(
+        field("q", &ReferenceSampleT::q, "q*: the reference angles, (n,) [rad]"),
+        field("qd", &ReferenceSampleT::qd, "q*': the reference velocities, (n,) [rad/s]"),
+        field("qdd", &ReferenceSampleT::qdd, "q*'': the reference accelerations, (n,) [rad/s²]"));
+  }
 };
 
 // sample_into() is the per-tick call: noexcept, no allocation for any N, Dynamic included (it

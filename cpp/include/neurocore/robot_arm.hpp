@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "neurocore/config_error.hpp"
+#include "neurocore/fields.hpp"
 #include "neurocore/friction.hpp"
 #include "neurocore/integrator.hpp"
 #include "neurocore/plant.hpp"
@@ -63,6 +64,33 @@ struct RobotArmConfig {
   std::vector<std::string> locked_joints;
   // The forward dynamics of step(): RobotArm::dynamics() says which one automatic chose.
   RobotDynamics dynamics = RobotDynamics::automatic;
+
+  // The fields as Python sees them, with their docs (neurocore/fields.hpp).
+  static constexpr auto fields() {
+    return std::make_tuple(
+        field("nu", &RobotArmConfig::nu,
+              "ν_i: viscous friction per unlocked joint, in joint_names() order; empty is zero, "
+              "(n,) [N m s/rad]"),
+        field("kappa", &RobotArmConfig::kappa,
+              "κ_i: Coulomb friction per unlocked joint; empty is zero, (n,) [N m]"),
+        field("friction_model", &RobotArmConfig::friction_model,
+              "FrictionModel of the Coulomb term: sign, κ sgn(q'), or smooth, κ tanh(q'/ε)"),
+        field("friction_epsilon", &RobotArmConfig::friction_epsilon,
+              "ε of the smooth friction model κ tanh(q'/ε) [rad/s]"),
+        field("payload_mass", &RobotArmConfig::payload_mass,
+              "point payload at payload_offset in payload_frame; 0 is none [kg]"),
+        field("payload_frame", &RobotArmConfig::payload_frame,
+              "name of the URDF link or frame the payload is fixed to; empty: the child link of "
+              "the last joint"),
+        field("payload_offset", &RobotArmConfig::payload_offset,
+              "the payload's position in payload_frame, (3,) [m]"),
+        field("locked_joints", &RobotArmConfig::locked_joints,
+              "names of the joints held at 0 and removed from q (a gripper's fingers, say)"),
+        field("dynamics", &RobotArmConfig::dynamics,
+              "RobotDynamics of step and forward_dynamics: automatic (neurocore's serial-chain "
+              "articulated-body algorithm when the robot is a serial chain, else Pinocchio's) or "
+              "pinocchio (pinocchio.aba always, the reference)"));
+  }
 
   // The checks that need no model (signs, finiteness); RobotArm also checks sizes and names.
   // Throws ConfigError naming the field and its value.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "neurocore/controllers.hpp"
+#include "neurocore/fields.hpp"
 #include "neurocore/plant.hpp"
 #include "neurocore/two_link_arm.hpp"
 
@@ -33,6 +34,25 @@ struct DisturbanceT : detail::JointCountCheck<N> {
   double step_time = 0.0;          // [s]
   Vec random_std;                  // stationary standard deviation [N m]
   double random_bandwidth = 10.0;  // corner frequency [Hz]
+
+  // The fields as Python sees them, with their docs (neurocore/fields.hpp).
+  static constexpr auto fields() {
+    return std::make_tuple(
+        field("constant", &DisturbanceT::constant, "constant torque, (n,) [N m]"),
+        field("sine_amplitude", &DisturbanceT::sine_amplitude,
+              "amplitude of the sine torque sine_amplitude_i sin(sine_frequency_i t), (n,) [N m]"),
+        field("sine_frequency", &DisturbanceT::sine_frequency,
+              "angular frequency ω_i of the sine torque sin(ω_i t), in rad/s, not Hz (ω = 2π f), "
+              "(n,) [rad/s]"),
+        field("step", &DisturbanceT::step, "step torque, applied from step_time on, (n,) [N m]"),
+        field("step_time", &DisturbanceT::step_time, "time the step torque starts [s]"),
+        field("random_std", &DisturbanceT::random_std,
+              "stationary standard deviation of the band-limited Gaussian torque (first-order "
+              "filtered white noise), 0 is off, (n,) [N m]"),
+        field("random_bandwidth", &DisturbanceT::random_bandwidth,
+              "corner frequency f_c of the random torque's first-order filter, in Hz, not rad/s "
+              "(its correlation at a lag h is exp(-2π f_c h)) [Hz]"));
+  }
 
   Eigen::Index joints() const noexcept { return N == Dynamic ? n_ : N; }
   void validate() const;  // throws ConfigError naming the field (sizes first)
@@ -63,6 +83,33 @@ struct SimConfigT : detail::JointCountCheck<N> {
   // The log is allocated before the loop: a run whose log would need more is refused, with the
   // bytes it needs and the log_every that would fit. 4 GiB by default.
   std::int64_t max_log_bytes = std::int64_t{4} << 30;
+
+  // The fields as Python sees them, with their docs (neurocore/fields.hpp).
+  static constexpr auto fields() {
+    return std::make_tuple(
+        field("dt", &SimConfigT::dt,
+              "control and integration step, at most 1e-2 (1e-4: 10 kHz) [s]"),
+        field("duration", &SimConfigT::duration, "simulated time [s]"),
+        field("log_every", &SimConfigT::log_every, "record every log_every-th tick [ticks]"),
+        field("integrator", &SimConfigT::integrator,
+              "Integrator of the plant: rk4 (the default) or semi_implicit_euler; the torque is "
+              "held over the step"),
+        field("q0", &SimConfigT::q0, "q(0): initial joint angles, (n,) [rad]"),
+        field("qd0", &SimConfigT::qd0, "q'(0): initial joint velocities, (n,) [rad/s]"),
+        field("noise_std_q", &SimConfigT::noise_std_q,
+              "standard deviation of the Gaussian measurement noise on q, white at the control "
+              "rate, (n,) [rad]"),
+        field("noise_std_qd", &SimConfigT::noise_std_qd,
+              "standard deviation of the Gaussian measurement noise on q', (n,) [rad/s]"),
+        field("disturbance", &SimConfigT::disturbance,
+              "Disturbance: the external joint torque d(t) on the plant (the controller and "
+              "identifier do not see it)"),
+        field("seed", &SimConfigT::seed,
+              "seeds the measurement noise and the random disturbance (an integer, dimensionless)"),
+        field("max_log_bytes", &SimConfigT::max_log_bytes,
+              "cap on the log, which is allocated before the loop: a run whose log needs more is "
+              "refused (default 4 GiB) [bytes]"));
+  }
 
   static constexpr double kMaxDt = 1e-2;  // beyond this RK4 is unreliable on the stiff loop
   // One log sample of n joints: t and s, q, qd, q_ref, qd_ref, tau, u1, u2, xhat, qbar (n

@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include "neurocore/fields.hpp"
 #include "neurocore/friction.hpp"
 #include "neurocore/integrator.hpp"
 #include "neurocore/plant.hpp"
@@ -26,6 +27,29 @@ struct ArmParams {
   Vector2 kappa{0.8, 0.8};  // Coulomb friction κ_i [N m]
   FrictionModel friction_model = FrictionModel::sign;
   double friction_epsilon = 1e-3;  // ε of the smooth model [rad/s]
+
+  // The fields as Python sees them, with their docs (neurocore/fields.hpp).
+  static constexpr auto fields() {
+    return std::make_tuple(
+        field("m1", &ArmParams::m1, "m1: mass of link 1, a solid cylinder [kg]"),
+        field("m2", &ArmParams::m2, "m2: mass of link 2, a solid cylinder [kg]"),
+        field("l1", &ArmParams::l1, "l1: length of link 1 [m]"),
+        field("l2", &ArmParams::l2, "l2: length of link 2 [m]"),
+        field("r1", &ArmParams::r1,
+              "r1: radius of link 1 (its inertia about the joint is m1 (r1²/4 + l1²/3)) [m]"),
+        field("r2", &ArmParams::r2, "r2: radius of link 2 [m]"),
+        field("m_load", &ArmParams::m_load,
+              "m_L: point payload at the tip of link 2; 0 is none [kg]"),
+        field("g", &ArmParams::g, "g: gravitational acceleration in G(q) [m/s²]"),
+        field("nu", &ArmParams::nu,
+              "ν_i: viscous friction of F(q') = ν q' + κ sgn(q'), (2,) [N m s/rad]"),
+        field("kappa", &ArmParams::kappa, "κ_i: Coulomb friction of F(q'), (2,) [N m]"),
+        field("friction_model", &ArmParams::friction_model,
+              "FrictionModel of F's Coulomb term: sign, κ sgn(q') (the paper's), or smooth, κ "
+              "tanh(q'/ε)"),
+        field("friction_epsilon", &ArmParams::friction_epsilon,
+              "ε of the smooth friction model κ tanh(q'/ε) [rad/s]"));
+  }
 
   // Throws ConfigError naming the first bad field and its value.
   void validate() const;
