@@ -247,4 +247,7 @@ PYBIND11_MODULE(_mujoco, m) {
       .def("__repr__", [](const MujocoArm& a) {
         return "MujocoArm(n_joints=" + std::to_string(a.n_joints()) + ")";
       });
+
+  // pickle.dumps(config, protocol=0) must not abort the process
+  bind::reduce_as_protocol_2(m);
 }
