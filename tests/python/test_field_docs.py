@@ -1,5 +1,5 @@
 """Every field of every bound value type says what it is and in which unit (the docstrings come
-from one table, bindings/field_docs.hpp, by class and field name)."""
+from each config's one list of fields, its fields() in cpp/include/neurocore/*.hpp)."""
 
 import importlib
 import re
@@ -80,7 +80,7 @@ def test_every_field_has_a_docstring_with_its_unit(cls):
     for name, prop in props.items():
         doc = (prop.__doc__ or "").strip()
         where = f"{cls.__name__}.{name}"
-        assert doc, f"{where} has no docstring: add it to bindings/field_docs.hpp"
+        assert doc, f"{where} has no docstring: add it to its entry in the fields() of its header"
         assert "|" not in doc, f"{where}: write abs(x), not |x| (Sphinx)"
         value = default_of(cls, name)
         if isinstance(value, bool):
