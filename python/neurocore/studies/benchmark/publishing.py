@@ -1,0 +1,228 @@
+"""The benchmark's output: figures, tables, the summary (the README's block) and
+:func:`publish`, which copies a full run's summary to docs/ and the README."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from neurocore import plotting, report
+from neurocore.studies.benchmark.reading import _by, _err, _rank_key, reading
+from neurocore.studies.benchmark.running import run_benchmark
+from neurocore.studies.benchmark.setups import (
+    ARM_NAMES,
+    CONDITIONS,
+    LABELS,
+    QUICK_MARK,
+    TUNING_CONDITION,
+)
+from neurocore.studies.common import StudyData, StudyResult
+
+README_START, README_END = "<!-- benchmark:", "<!-- end benchmark -->"
+
+
+def summary_block(data: StudyData) -> str:
+    """The README's benchmark block (also docs/benchmark/summary.md): the machine and time,
+    the RMS tracking error of every controller (columns) per arm and condition (rows), the
+    torque use of each on the exact model, and the reading."""
+    cfg = data.settings
+    lines = [_quick_line(cfg)] if cfg.get("quick") else []
+    lines += [f"- machine: {cfg['machine']}",
+             f"- load average (1, 5, 15 min) at the end: {cfg['load']}",
+             f"- time: {cfg['seconds']:.0f} s wall, {cfg['cpu_seconds']:.0f} s of CPU, for the "
+             f"whole study (tuning and benchmark, "
+             f"{len(data.summary['tuning']) + len(data.rows)} runs), "
+             f"`neurocore study benchmark{' --quick' if cfg.get('quick') else ''}`", ""]
+    for note in cfg["notes"]:
+        lines.append(f"- note: {note}")
+    if cfg["notes"]:
+        lines.append("")
+    header = ["arm", "condition"] + [LABELS[c] for c in cfg["controllers"]]
+    table = []
+    for arm in cfg["arms"]:
+        for condition in cfg["conditions"]:
+            by = _by(data.rows, arm, condition)
+            best = min(by.values(), key=_rank_key)
+            table.append([arm, condition] + [
+                (f"**{_err(by[c])}**" if by[c] is best else _err(by[c])).replace(" rad", "")
+                for c in cfg["controllers"]])
+    lines += ["RMS tracking error ‖e‖ [rad] after the settle time (bold: the lowest):", ""]
+    lines += report.markdown_table(header, table)
+    use = []
+    for arm in cfg["arms"]:
+        by = _by(data.rows, arm, TUNING_CONDITION)
+        for key, what in TORQUE_USE:
+            use.append([arm, what] + [by[c][key] for c in cfg["controllers"]])
+    lines += ["", f"Torque use on the {TUNING_CONDITION} condition (every condition: "
+              "benchmark.md):", ""]
+    lines += report.markdown_table(["arm", "measure"] + header[2:], use)
+    for paragraph in reading(data.rows, cfg["arms"], cfg["conditions"]):
+        lines += ["", paragraph]
+    return "\n".join(lines) + "\n"
+
+
+def _quick_line(cfg) -> str:
+    durations = sorted(set(cfg["durations"].values()))
+    tuning = sorted(set(cfg["tune_durations"].values()))
+    return (f"{QUICK_MARK}: runs of {', '.join(f'{d:g}' for d in durations)} s, tuning runs of "
+            f"{', '.join(f'{d:g}' for d in tuning)} s, shorter than the benchmark's; a quick "
+            "look, not the published benchmark (`make benchmark` runs that)")
+
+
+#: the torque-use rows of the summary: (row key, what it is)
+TORQUE_USE = (("peak_torque_over_limit", "peak abs(τ_i) / limit"),
+              ("torque_variation_rate", "torque variation [N m/s]"),
+              ("switching_frequency", "switching, max over joints [Hz]"))
+
+
+def _figure(data: StudyData, arm: str):
+    cfg = data.settings
+    conditions, controllers = cfg["conditions"], cfg["controllers"]
+    fig, ax = plotting.new_figure(2, 2, size=(14, 9))
+    ax = ax.ravel()
+    panels = (("rms", "RMS ‖e‖ [rad]", "log"), ("peak_torque_over_limit",
+                                                 "peak abs(τ_i) / limit", "linear"),
+              ("torque_variation_rate", "torque variation [N m/s]", "log"),
+              ("switching_frequency", "sign changes of τ_i per second [Hz]", "symlog"))
+    width = 0.8 / len(controllers)
+    for a, (key, label, scale) in zip(ax, panels):
+        for j, c in enumerate(controllers):
+            values = [_by(data.rows, arm, cond)[c][key] for cond in conditions]
+            a.bar(np.arange(len(conditions)) + (j - (len(controllers) - 1) / 2) * width,
+                  values, width, label=LABELS[c], color=f"C{j}")
+        a.set_xticks(np.arange(len(conditions)), conditions)
+        a.set_ylabel(label)
+        if scale == "symlog":
+            a.set_yscale("symlog", linthresh=1.0)
+        else:
+            a.set_yscale(scale)
+        a.grid(alpha=0.3, axis="y", which="both")
+    ax[1].axhline(1.0, color="k", ls="--", lw=1)
+    plotting.legend(ax[0])
+    quick = "quick run (--quick), " if cfg.get("quick") else ""
+    fig.suptitle(f"{quick}{arm}: {len(controllers)} controllers, gains tuned on the exact model "
+                 f"(3 x 3 grid each) then frozen; {cfg['durations'][arm]:g} s runs, errors "
+                 f"after {cfg['settle_times'][arm]:g} s")
+    return fig
+
+
+def write_benchmark(data: StudyData, out) -> Tuple[List, List[str]]:
+    """benchmark_ARM.png per arm, benchmark.csv, benchmark_tuning.csv, benchmark.md (the full
+    table, the chosen gains, the reading) and benchmark_summary.md (the README block) into
+    ``out``; returns (files, notes)."""
+    out = report.prepare(out)
+    cfg = data.settings
+    files = [report.save_figure(_figure(data, arm), out / f"benchmark_{arm}.png")
+             for arm in cfg["arms"]]
+    figures = list(files)
+    files.append(report.write_csv(out / "benchmark.csv", data.rows))
+    files.append(report.write_csv(out / "benchmark_tuning.csv", data.summary["tuning"]))
+    notes = ([_quick_line(cfg)[2:]] if cfg.get("quick") else []) + list(cfg["notes"]) + [
+        "Every controller gets the same tuning budget: the best RMS error of a 3 x 3 grid "
+        "(factors 0.5, 1, 2) on its two main gains around a starting rule, on the exact "
+        "model, frozen for every condition (rules: neurocore.studies.benchmark, "
+        "docs/studies.md). Torque limits: the URDF effort limits, for every controller.",
+    ]
+    for arm in cfg["arms"]:
+        chosen = ", ".join(
+            f"{LABELS[c]} " + " ".join(f"{k} = {v:.3g}" for k, v in
+                                       data.summary["gains"][(arm, c)].items())
+            for c in cfg["controllers"])
+        notes.append(f"Frozen gains on {arm}: {chosen}.")
+    notes += reading(data.rows, cfg["arms"], cfg["conditions"])
+    notes.append(f"The whole study took {cfg['seconds']:.0f} s wall ({cfg['cpu_seconds']:.0f} s "
+                 f"of CPU) on {cfg['machine']}, load average {cfg['load']} at the end.")
+    header = ["arm", "condition", "controller", "RMS ‖e‖ [rad]", "RMS per joint [rad]",
+              "peak abs(τ) [N m]", "peak / limit", "torque variation [N m/s]",
+              "switching max [Hz]", "diverged"]
+    table = [[r["arm"], r["condition"], r["label"], r["rms"], r["rms_per_joint"],
+              r["peak_torque"], r["peak_torque_over_limit"], r["torque_variation_rate"],
+              r["switching_frequency"], r["diverged"]] for r in data.rows]
+    files.append(report.write_markdown(out / "benchmark.md",
+                                       "Study: a benchmark of every controller", notes, header,
+                                       table, figures))
+    summary = out / "benchmark_summary.md"
+    summary.write_text(summary_block(data))
+    files.append(summary)
+    return files, notes
+
+
+def benchmark_study(out, *, arms: Sequence[str] = ARM_NAMES,
+                    controllers: Optional[Sequence[str]] = None,
+                    conditions: Sequence[str] = CONDITIONS, duration: Optional[float] = None,
+                    settle_time: Optional[float] = None, tune_duration: Optional[float] = None,
+                    tune_settle: Optional[float] = None, quick: bool = False, executor=None,
+                    progress: Optional[bool] = None) -> StudyResult:
+    """:func:`run_benchmark`, then :func:`write_benchmark` into ``out``."""
+    start = time.perf_counter()
+    data = run_benchmark(arms=arms, controllers=controllers, conditions=conditions,
+                         duration=duration, settle_time=settle_time,
+                         tune_duration=tune_duration, tune_settle=tune_settle, quick=quick,
+                         executor=executor, progress=progress)
+    files, notes = write_benchmark(data, out)
+    return StudyResult("benchmark", files, data.rows, data.summary,
+                       time.perf_counter() - start, notes)
+
+
+def update_readme(summary: str, readme) -> bool:
+    """Put ``summary`` between the README's benchmark markers; False when it has none."""
+    readme = Path(readme)
+    text = readme.read_text()
+    if README_START not in text:
+        return False
+    before, rest = text.split(README_START, 1)
+    comment, rest = rest.split("\n", 1)
+    after = rest.split(README_END, 1)[1]
+    readme.write_text(f"{before}{README_START}{comment}\n{summary}{README_END}{after}")
+    return True
+
+
+def readme_headline(summary: str, link: str = "docs/benchmark/summary.md") -> str:
+    """The README's benchmark block, a headline of ``summary`` (the text of
+    benchmark_summary.md): its machine and time lines, and how many of the arm and condition
+    rows of its RMS table each controller has the lowest error in (its bold cells), linking
+    the whole summary (table, torque use, reading) at ``link``."""
+    lines = summary.splitlines()
+    keep = [x for x in lines if x.startswith(("- machine:", "- time:"))]
+    table = next(t for t in _markdown_tables(lines))
+    header = [c.strip() for c in table[0].strip("|").split("|")]
+    wins: Dict[str, int] = {}
+    for row in table[2:]:
+        cells = [c.strip() for c in row.strip("|").split("|")]
+        for name, cell in zip(header[2:], cells[2:]):
+            if cell.startswith("**"):
+                wins[name] = wins.get(name, 0) + 1
+    ranked = sorted(wins.items(), key=lambda kv: (-kv[1], header.index(kv[0])))
+    best = ", ".join(f"{name} in {count}" for name, count in ranked)
+    return "\n".join(keep + [
+        f"- lowest RMS tracking error, of {len(table) - 2} arm and condition rows: {best}",
+        "",
+        f"The whole table (every controller, arm and condition), the torque each uses and the "
+        f"reading: [{link}]({link}).",
+        ""])
+
+
+def _markdown_tables(lines):
+    current: list = []
+    for line in lines + [""]:
+        if line.startswith("|"):
+            current.append(line)
+        elif current:
+            yield current
+            current = []
+
+
+def publish(out, docs="docs/benchmark/summary.md", readme="README.md") -> None:
+    """Copy the summary a run wrote in ``out`` to its tracked place (``docs``) and its
+    headline (:func:`readme_headline`) into the README's benchmark block (``make benchmark``
+    calls this after the study)."""
+    summary = (Path(out) / "benchmark_summary.md").read_text()
+    if QUICK_MARK in summary:
+        raise ValueError(f"{out} holds a quick run (--quick): the published benchmark is the "
+                         "full one, `neurocore study benchmark` without --quick")
+    Path(docs).write_text(summary)
+    if not update_readme(readme_headline(summary), readme):
+        raise ValueError(f"{readme} has no {README_START} ... {README_END} block")
