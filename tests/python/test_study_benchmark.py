@@ -1,11 +1,15 @@
 """The benchmark study (neurocore.studies.benchmark): a table with every controller x condition
-x arm, gains frozen at the tuning condition's argmin, metrics equal to NumPy's on the logged
-arrays, a model-free rule that reads no model, and a reading that says what the numbers say,
-"loses" as readily as "wins". The runs are short, and on the two-link arm wherever the robots
-add nothing."""
+x arm, gains frozen at the tuning's eligible argmin, a tuning of the same log-spaced budget for
+every controller that extends a range whose edge holds the best point, a torque-use constraint,
+metrics equal to NumPy's on the logged arrays, medians and quartiles over draws of the arm, a
+model-free rule that reads no model, and a reading that says what the numbers say, "loses" and
+"ties" as readily as "wins". The runs are short, and on the two-link arm wherever the robots
+add nothing; the tuning's search is also checked on synthetic score surfaces."""
 
 import dataclasses
+import json
 import re
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -49,8 +53,16 @@ def test_the_table_has_every_controller_condition_and_arm(ran):
 def test_the_study_writes_its_files_and_the_summary_is_its_readme_block(ran):
     out, r = ran
     assert sorted(p.name for p in r.files) == sorted([
-        "benchmark_two_link.png", "benchmark.csv", "benchmark_tuning.csv", "benchmark.md",
+        "benchmark_two_link.png", "benchmark_tuning_two_link.png", "benchmark.csv",
+        "benchmark_draws.csv", "benchmark_tuning.csv", "benchmark_gains.json", "benchmark.md",
         "benchmark_summary.md"])
+    # the JSON holds what the tuning chose, the gains the runs used
+    chosen = json.loads((out / "benchmark_gains.json").read_text())
+    assert chosen["budget_per_controller"] == bm.BUDGET
+    for c in bm.LABELS:
+        assert chosen["arms"]["two_link"][c]["gains"] == pytest.approx(
+            r.summary["gains"][("two_link", c)], rel=1e-15)
+        assert chosen["arms"]["two_link"][c]["runs"] == bm.BUDGET
     summary = (out / "benchmark_summary.md").read_text()
     for reading in bm.reading(r.rows, ["two_link"]):
         assert reading in summary and reading in (out / "benchmark.md").read_text()
@@ -76,17 +88,30 @@ def test_update_readme_replaces_only_the_block_between_the_markers(tmp_path):
 
 # --- the tuning ---------------------------------------------------------------------------------
 
-def test_frozen_gains_are_the_tuning_conditions_argmin(ran):
+def test_frozen_gains_are_the_tuning_conditions_eligible_argmin(ran):
     _, r = ran
     tuning = r.summary["tuning"]
     for (arm, controller), gains in r.summary["gains"].items():
         points = [t for t in tuning if t["arm"] == arm and t["controller"] == controller]
-        assert len(points) == len(bm.GRID) ** 2
-        best = min(points, key=lambda t: t["score"])
+        assert len(points) == bm.BUDGET  # the same budget for every controller
+        eligible = [t for t in points if t["eligible"]]
+        best = min(eligible or points, key=lambda t: t["score"])
         assert gains == best["gains"]
-        # and every condition ran with these gains
-        assert all(row["gains"] == gains for row in r.rows
+        # and every condition and draw ran with these gains
+        assert all(row["gains"] == gains for row in r.summary["draw_rows"]
                    if row["arm"] == arm and row["controller"] == controller)
+    # Slotine-Li's third stage is Γ, nine values at one (Λ, K); the others tune two gains only
+    gammas = [t for t in tuning if t["controller"] == "slotine_li" and len(t["exponents"]) == 3]
+    assert sorted(t["exponents"][2] for t in gammas) == sorted(bm.GAMMA_EXPONENTS)
+    assert len({t["exponents"][:2] for t in gammas}) == 1
+    assert all(len(t["gains"]) == 2 for t in tuning if t["controller"] != "slotine_li")
+
+
+def test_tuning_runs_last_a_period_of_the_reference_after_their_settle_time(two_link):
+    for arm in bm.ARM_NAMES:
+        assert bm.TUNE_DURATION[arm] - bm.TUNE_SETTLE[arm] >= 2 * np.pi
+    f = np.asarray(two_link.reference.frequency, float)
+    assert 2 * np.pi / f.min() == pytest.approx(bm.REFERENCE_PERIOD)
 
 
 def test_tune_ranks_a_diverged_run_last_and_picks_the_lowest_error():
@@ -99,14 +124,120 @@ def test_tune_ranks_a_diverged_run_last_and_picks_the_lowest_error():
     assert bm._score({}) == float("inf")  # a failed run
 
 
-def test_the_grid_is_three_by_three_around_the_starting_rule(two_link):
+def _metrics(rms=0.01, clipped=0, ticks=1000, variation=1.0):
+    return {"rms_tracking_error": rms, "diverged": False, "ticks": ticks,
+            "fault_ticks": {"torque_limited": clipped}, "clipped_share": clipped / ticks,
+            "torque_variation_rate": variation}
+
+
+def test_the_torque_constraint_excludes_a_better_run_that_breaks_it():
+    limit = np.array([100.0, 50.0])
+    assert bm.eligible(_metrics(), limit)
+    # clipped on more than 1 % of the ticks, or a variation rate above 10 x the top limit /s
+    assert not bm.eligible(_metrics(clipped=11), limit)
+    assert bm.eligible(_metrics(clipped=10), limit)
+    assert not bm.eligible(_metrics(variation=1001.0), limit)
+    assert bm.eligible(_metrics(variation=1000.0), limit)
+    assert not bm.eligible({}, limit)  # a failed run
+
+    def row(k, m):
+        return {"arm": "a", "controller": "c", "gains": {"k": k}, "score": bm._score(m),
+                "eligible": bm.eligible(m, limit)}
+
+    rows = [row(1, _metrics(rms=0.001, variation=5e4)), row(2, _metrics(rms=0.01)),
+            row(3, _metrics(rms=0.0001, clipped=500)), row(4, _metrics(rms=0.02))]
+    assert bm.tune(rows) == {("a", "c"): {"k": 2}}
+    # none eligible: the lowest score, flagged by tuning_choices
+    assert bm.tune([rows[0], rows[2]]) == {("a", "c"): {"k": 3}}
+
+
+def test_the_grid_is_log_spaced_over_two_decades_with_the_same_budget_for_everyone(two_link):
+    assert bm.COARSE == pytest.approx(np.linspace(-1, 1, 7))
+    assert bm.BUDGET == 49 + 9 + 9
     for controller in bm.LABELS:
         a, b, va, vb = bm.start_gains(two_link, controller)
         points = bm.grid(two_link, controller)
-        assert len(points) == 9 and {(p[a] / va, p[b] / vb) for p in points} == {
-            (x, y) for x in bm.GRID for y in bm.GRID}
-        config = bm.controller_config(two_link, controller, points[4])
+        assert len(points) == 49
+        fa = np.log10(sorted({p[a] / va for p in points}))
+        fb = np.log10(sorted({p[b] / vb for p in points}))
+        for f in (fa, fb):  # log-spaced: equal steps of a third of a decade, 10^-1 .. 10^1
+            np.testing.assert_allclose(f, np.linspace(-1, 1, 7), atol=1e-12)
+        config = bm.controller_config(two_link, controller, bm.gains_at(two_link, controller,
+                                                                        (0.0, 0.0)))
         np.testing.assert_array_equal(config.safety.torque_limit, two_link.design.torque_limit)
+    gamma = bm.controller_config(two_link, "slotine_li", bm.gains_at(
+        two_link, "slotine_li", (0.0, 0.0, 1.0)))
+    np.testing.assert_allclose(gamma.Gamma, 10 * bm.SLOTINE_GAMMA * np.eye(
+        two_link.parameter_count))
+
+
+def test_next_stage_refines_inside_the_range_and_extends_on_its_edge():
+    explored = bm.coarse_exponents()
+    third = 1 / 3
+    points, steps = bm.next_exponents((0.0, 1.0), explored, (third, third))
+    xs, ys = sorted({p[0] for p in points}), sorted({p[1] for p in points})
+    np.testing.assert_allclose(xs, [-third / 2, 0, third / 2])  # inside: refine
+    np.testing.assert_allclose(ys, [1 + third, 1 + 2 * third, 2.0])  # upper edge: a decade on
+    assert steps == pytest.approx([third / 2, third]) and len(points) == 9
+    points, _ = bm.next_exponents((-1.0, -1.0), explored, (third, third))
+    np.testing.assert_allclose(sorted({p[0] for p in points}), [-2.0, -1 - 2 * third,
+                                                                -1 - third])
+    assert bm.on_edge((0.0, 1.0), explored) == [False, True]
+
+
+def _synthetic_tuning(monkeypatch, two_link, surface, controllers=("pd",)):
+    """run_tuning on ``two_link`` with every run's metrics from ``surface(exponents)``
+    instead of a simulation: (rms, clipped share)."""
+    from neurocore.studies.benchmark import running
+
+    def fake_sweep(scenarios, executor=None, **kwargs):
+        out = []
+        for s in scenarios:
+            c = s.name.split("/")[-1]
+            a, b, va, vb = bm.start_gains(two_link, c)
+            cfg = s.controller
+            ga = float(np.max(getattr(cfg, "kp" if a == "kp" else a)))
+            gb = float(np.max(getattr(cfg, "kd" if b == "kd" else b)))
+            rms, clipped = surface((np.log10(ga / va), np.log10(gb / vb)))
+            out.append(SimpleNamespace(metrics=_metrics(rms=rms, clipped=int(clipped * 1000))))
+        return out
+
+    monkeypatch.setattr(running, "sweep", fake_sweep)
+    rows, gains = running.run_tuning({"two_link": two_link}, list(controllers),
+                                     duration={"two_link": 1.0}, settle_time={"two_link": 0.5})
+    return rows, gains, running.tuning_choices(rows)
+
+
+def test_the_tuning_extends_a_range_towards_an_optimum_outside_it(monkeypatch, two_link):
+    # the optimum at 10^1.6 x kp (beyond stage 1's 10^1) and 10^-0.1 x kd: stage 2 extends kp
+    # by a decade, stage 3 refines around the new best; nothing is left on an edge
+    rows, gains, choices = _synthetic_tuning(
+        monkeypatch, two_link, lambda e: (1 + (e[0] - 1.6) ** 2 + (e[1] + 0.1) ** 2, 0.0))
+    chosen = choices[("two_link", "pd")]
+    assert len(rows) == bm.BUDGET and chosen["runs"] == bm.BUDGET
+    assert max(r["exponents"][0] for r in rows) == pytest.approx(2.0)
+    assert abs(chosen["exponents"][0] - 1.6) <= 1 / 12 + 1e-12
+    assert abs(chosen["exponents"][1] + 0.1) <= 1 / 12 + 1e-12
+    assert chosen["on_edge"] == []
+
+
+def test_the_tuning_flags_a_gain_whose_optimum_lies_beyond_two_extensions(monkeypatch,
+                                                                          two_link):
+    rows, _, choices = _synthetic_tuning(
+        monkeypatch, two_link, lambda e: (1 + (e[0] + 6) ** 2 + e[1] ** 2, 0.0))
+    chosen = choices[("two_link", "pd")]
+    # kp extended twice downwards (a decade each), still best on the edge: flagged
+    assert chosen["exponents"][0] == pytest.approx(-3.0)
+    assert chosen["on_edge"] == ["kp"]
+
+
+def test_the_tuning_picks_no_run_that_breaks_the_torque_constraint(monkeypatch, two_link):
+    # the lower the kd the better, but below 10^-0.5 x kd the torque is clipped on 5 % of ticks
+    rows, _, choices = _synthetic_tuning(
+        monkeypatch, two_link, lambda e: (1 + e[0] ** 2 + (e[1] + 3), 0.05 if e[1] < -0.5 else 0))
+    chosen = choices[("two_link", "pd")]
+    assert chosen["eligible"] and chosen["exponents"][1] >= -0.5
+    assert min(r["score"] for r in rows) < chosen["rms"]  # a better, ineligible run existed
 
 
 # --- the rules ----------------------------------------------------------------------------------
@@ -180,7 +311,7 @@ def test_the_heavier_robot_has_its_mass_matrix_and_gravity_scaled():
 
 
 def test_conditions_change_what_they_say(two_link):
-    gains = bm.grid(two_link, "pd")[4]
+    gains = bm.gains_at(two_link, "pd", (0.0, 0.0))
     run = {c: bm.scenario(two_link, "pd", c, gains, duration=2.0, settle_time=1.0)
            for c in bm.CONDITIONS}
     assert run["masses +20 %"].arm.m1 == pytest.approx(1.2 * nc.ArmParams().m1)
@@ -203,11 +334,13 @@ def test_the_baselines_believe_the_nominal_arm_under_every_condition(two_link, c
 
     nominal = nominal_model_of(nc.ArmParams()).parameters
     for controller in bm.MODEL_BASED:
-        s = bm.scenario(two_link, controller, condition, bm.grid(two_link, controller)[4],
+        s = bm.scenario(two_link, controller, condition,
+                        bm.gains_at(two_link, controller, (0.0, 0.0)),
                         duration=1.0, settle_time=0.5)
         np.testing.assert_allclose(nominal_model_of(s.arm, s.model_errors).parameters, nominal,
                                    rtol=1e-12)
-    free = bm.scenario(two_link, "hybrid_free", condition, bm.grid(two_link, "sliding")[4],
+    free = bm.scenario(two_link, "hybrid_free", condition,
+                       bm.gains_at(two_link, "sliding", (0.0, 0.0)),
                        duration=1.0, settle_time=0.5)
     assert free.model_errors == _core.ModelErrors()
 
@@ -217,8 +350,9 @@ def test_the_baselines_believe_the_nominal_arm_under_every_condition(two_link, c
 @pytest.mark.parametrize("controller, condition", [("sliding", "noise"), ("pd", "disturbance"),
                                                    ("hybrid_free", "exact")])
 def test_metrics_equal_numpy_on_the_logged_arrays(two_link, controller, condition):
-    s = bm.scenario(two_link, controller, condition, bm.grid(two_link, controller)[4],
-                    duration=1.0, settle_time=0.4, log_every=1)
+    s = bm.scenario(two_link, controller, condition,
+                    bm.gains_at(two_link, controller, (0.0, 0.0)), duration=1.0,
+                    settle_time=0.4, log_every=1)
     r = simulate(s)
     m = r.metrics()
     m.update(bm.measure(r))
@@ -261,9 +395,10 @@ def test_the_reading_says_the_hybrid_loses_to_pd_gravity_with_an_exact_model():
            "(model-free rule), 0.02 rad)." in text
     assert "Under model error it beats PD + gravity with payload (0.01 rad vs 0.05 rad)." in text
     assert "The model-free rule's hybrid is better than the model rule's" in text
-    assert ("Model error multiplies the error of PD + gravity (the best model-based controller "
-            "on the exact model) by payload: x 50; the hybrid (model rule)'s by payload: "
-            "x 2.5.") in text
+    # absolute errors, not ratios
+    assert ("Model error takes the error of PD + gravity (the best model-based controller "
+            "on the exact model) from 0.001 rad to 0.05 rad (payload); the hybrid (model "
+            "rule)'s from 0.004 rad to 0.01 rad (payload).") in text
 
 
 def test_the_reading_flips_when_the_numbers_do():
@@ -276,9 +411,72 @@ def test_the_reading_flips_when_the_numbers_do():
     assert "payload: the hybrid (model rule) (0.05 rad) loses to PD + gravity (0.01 rad), hybrid " \
            "(model-free rule) (0.02 rad)." in text
     assert "Under model error (masses, payload) it does not beat PD + gravity." in text
-    assert "The model-free rule's hybrid is no better than the model rule's" in text
-    assert "PD + gravity (the best model-based controller on the exact model) by payload: " \
-           "x 2.5; the hybrid (model rule)'s by payload: x 50." in text
+    assert "The model-free rule's hybrid is worse than the model rule's" in text
+    assert "PD + gravity (the best model-based controller on the exact model) from 0.004 rad " \
+           "to 0.01 rad (payload); the hybrid (model rule)'s from 0.001 rad to 0.05 rad " \
+           "(payload)." in text
+
+
+def test_the_reading_calls_a_tie_where_the_spreads_over_the_draws_overlap():
+    rows = _rows({"pd_gravity": (0.001, 0.05), "hybrid_model": (0.004, 0.01),
+                  "hybrid_free": (0.002, 0.02)})
+    for r in rows:  # five draws each: quartiles around the median
+        r.update(draws=5, rms_q25=0.8 * r["rms"], rms_q75=1.25 * r["rms"])
+    by = {(r["controller"], r["condition"]): r for r in rows}
+    by[("hybrid_free", "exact")].update(rms=0.0035, rms_q25=0.003, rms_q75=0.0045)
+    text = bm.reading(rows, ["arm"], ("exact", "payload"))[0]
+    # PD + gravity's [0.0008, 0.00125] lies below the hybrid's [0.0032, 0.005]: a loss; the
+    # model-free hybrid's [0.003, 0.0045] overlaps it: a tie, not a win or a loss
+    assert ("exact: the hybrid (model rule) (0.004 rad [0.0032, 0.005]) loses to PD + gravity "
+            "(0.001 rad [0.0008, 0.00125]) and ties with hybrid (model-free rule) (0.0035 rad "
+            "[0.003, 0.0045]) (spreads overlap).") in text
+    assert "The model-free rule's hybrid is level with the model rule's" in text
+    assert bm.beats(by[("pd_gravity", "exact")], by[("hybrid_model", "exact")])
+    assert not bm.beats(by[("hybrid_free", "exact")], by[("hybrid_model", "exact")])
+    assert not bm.beats(by[("hybrid_model", "exact")], by[("hybrid_free", "exact")])
+
+
+def test_aggregate_takes_medians_and_quartiles_over_the_draws():
+    def row(draw, rms, diverged=False):
+        return {"arm": "a", "condition": "exact", "controller": "pd", "label": "PD",
+                "gains": {"kp": 1.0}, "rms": rms, "rms_per_joint": [rms, 2 * rms],
+                "peak_torque": draw, "peak_torque_over_limit": 0.1 * draw,
+                "torque_variation_rate": 1.0, "switching_frequency": 0.0,
+                "clipped_share": 0.0, "diverged": diverged, "draw": draw}
+
+    rms = [0.5, 0.1, 0.3, 0.2, 0.4]
+    (agg,) = bm.aggregate([row(d, v) for d, v in enumerate(rms)])
+    assert agg["rms"] == 0.3 and (agg["rms_q25"], agg["rms_q75"]) == (0.2, 0.4)
+    assert agg["rms_per_joint"] == pytest.approx([0.3, 0.6]) and agg["peak_torque"] == 2.0
+    assert agg["draws"] == 5 and agg["diverged_draws"] == 0 and not agg["diverged"]
+    # diverged draws count as infinite: three of five diverged is a diverged median
+    rows = [row(d, v, diverged=d < 3) for d, v in enumerate(rms)]
+    (agg,) = bm.aggregate(rows)
+    assert agg["diverged"] and agg["diverged_draws"] == 3 and agg["rms_q25"] == 0.4
+
+
+def test_draws_perturb_the_arm_and_the_model_knows_the_drawn_arm(two_link):
+    from neurocore.scenario import nominal_model_of
+
+    assert bm.draw_factors(0) == {"mass": 1.0, "friction": 1.0, "payload": 1.0}
+    f = bm.draw_factors(1)
+    assert f != bm.draw_factors(0) and f == bm.draw_factors(1)  # seeded: reproducible
+    assert 0.9 <= f["mass"] <= 1.1 and 0.5 <= f["friction"] <= 2 and 0.5 <= f["payload"] <= 1.5
+    truths = bm.draw_truths("two_link", 1)
+    base = nc.ArmParams()
+    assert truths["exact"].m1 == pytest.approx(f["mass"] * base.m1)
+    np.testing.assert_allclose(truths["exact"].nu, f["friction"] * np.asarray(base.nu))
+    assert truths["masses +20 %"].m2 == pytest.approx(1.2 * f["mass"] * base.m2)
+    assert truths["payload"].m_load == pytest.approx(0.5 * f["payload"])
+    s = bm.scenario(two_link, "pd_gravity", "masses +20 %",
+                    bm.gains_at(two_link, "pd_gravity", (0.0, 0.0)), duration=1.0,
+                    settle_time=0.5, draw=1)
+    assert s.sim.seed == bm.SEED + 1 and s.arm.m1 == truths["masses +20 %"].m1
+    # the model-based controllers believe the drawn arm, not the heavier truth
+    np.testing.assert_allclose(nominal_model_of(s.arm, s.model_errors).parameters,
+                               nominal_model_of(truths["exact"]).parameters, rtol=1e-12)
+    with pytest.raises(ValueError, match="draw must be"):
+        bm.draw_factors(-1)
 
 
 def test_the_reading_counts_a_diverged_run_as_the_worst():
@@ -298,7 +496,8 @@ def test_the_reading_counts_a_diverged_run_as_the_worst():
     (dict(controllers=["lqr"]), "controllers must name"), (dict(controllers=[]), "controllers"),
     (dict(duration=float("nan")), "duration must be"),
     (dict(duration=2.0, settle_time=2.0), "settle_time must be in"),
-    (dict(tune_duration=1.0, tune_settle=1.0), "tune_settle must be in")])
+    (dict(tune_duration=1.0, tune_settle=1.0), "tune_settle must be in"),
+    (dict(draws=0), "draws must be"), (dict(draws=1.5), "draws must be")])
 def test_run_benchmark_refuses_bad_settings(kwargs, match):
     with pytest.raises(ValueError, match=match):
         bm.run_benchmark(**{"arms": ["two_link"], **kwargs})
@@ -350,7 +549,8 @@ def test_publish_copies_the_summary_and_refuses_a_readme_without_the_block(tmp_p
     out.mkdir()
     summary = ("- machine: x\n- load average: 1\n- time: 2 s\n\nRMS:\n\n"
                "| arm | condition | PD | hybrid |\n|:--|:--|:--|:--|\n"
-               "| a | exact | **1** | 2 |\n| a | noise | 3 | **1** |\n| b | exact | 3 | **1** |\n\n"
+               "| a | exact | **1** | ≈ 2 |\n| a | noise | 3 | **1** |\n"
+               "| b | exact | 3 | **1** |\n\n"
                "reading\n")
     (out / "benchmark_summary.md").write_text(summary)
     docs, readme = tmp_path / "summary.md", tmp_path / "README.md"
@@ -358,7 +558,8 @@ def test_publish_copies_the_summary_and_refuses_a_readme_without_the_block(tmp_p
     bm.publish(out, docs=docs, readme=readme)
     assert docs.read_text() == summary  # docs: the whole summary; the README: its headline
     headline = ("- machine: x\n- time: 2 s\n"
-                "- lowest RMS tracking error, of 3 arm and condition rows: hybrid in 2, PD in 1\n"
+                "- lowest median RMS tracking error, of 3 arm and condition rows: hybrid in 2, "
+                "PD in 1 (a tie, overlapping interquartile ranges, in 1 of them)\n"
                 "\nThe whole table (every controller, arm and condition), the torque each uses "
                 "and the reading: [docs/benchmark/summary.md](docs/benchmark/summary.md).\n")
     assert bm.readme_headline(summary) == headline
@@ -391,10 +592,13 @@ def test_the_two_progress_bars_name_what_each_sweep_runs(tmp_path, monkeypatch):
 
     monkeypatch.setattr(sweeps, "_progress_bar", bar)
     bm.run_benchmark(progress=True, **TINY, **SHORT)
-    # the tuning sweep: 2 controllers x 9 grid points; then 2 controllers x 1 condition
-    assert labels == [(bm.TUNING_LABEL, 18), (bm.RUNS_LABEL, 2)]
-    assert "tuning" in bm.TUNING_LABEL and "1/2" in bm.TUNING_LABEL
-    assert "conditions" in bm.RUNS_LABEL and "2/2" in bm.RUNS_LABEL
+    # the tuning: 2 controllers x 49 grid points, then twice 2 x 9; then 2 controllers x 1
+    # condition x DRAWS draws
+    assert labels == [(bm.TUNING_LABELS[0], 98), (bm.TUNING_LABELS[1], 18),
+                      (bm.TUNING_LABELS[2], 18), (bm.RUNS_LABEL, 2 * bm.DRAWS)]
+    for i, label in enumerate(bm.TUNING_LABELS):
+        assert "tuning" in label and f"{i + 1}/4" in label
+    assert "conditions" in bm.RUNS_LABEL and "4/4" in bm.RUNS_LABEL
 
 
 def test_a_quick_run_is_shorter_says_so_everywhere_and_is_never_published(tmp_path, ran):
@@ -402,18 +606,23 @@ def test_a_quick_run_is_shorter_says_so_everywhere_and_is_never_published(tmp_pa
     r = bm.benchmark_study(out, quick=True, progress=False, **TINY)
     assert {row["rms"] > 0 for row in r.rows} == {True}
     tuning = r.summary["tuning"]
-    assert len(tuning) == 18 and len(r.rows) == 2
+    assert len(tuning) == 2 * bm.BUDGET and len(r.rows) == 2
+    assert len(r.summary["draw_rows"]) == 2 * bm.QUICK["draws"]
     summary = (out / "benchmark_summary.md").read_text()
-    assert summary.startswith(bm.QUICK_MARK + ": runs of 4 s, tuning runs of 2 s")
+    assert summary.startswith(bm.QUICK_MARK + ": runs of 4 s, tuning runs of 1 s")
     assert "`neurocore study benchmark --quick`" in summary
     assert "quick run" in (out / "benchmark.md").read_text()
     assert any(n.startswith("quick run") for n in r.notes)  # the CLI prints the notes
     # the runs are QUICK's: 4 s measured after 2 s (ticks of a 4 s run at dt 1e-4)
-    assert bm.QUICK == dict(duration=4.0, settle_time=2.0, tune_duration=2.0, tune_settle=1.0)
-    assert r.rows[0]["rms"] == pytest.approx(simulate(bm.scenario(
-        bm.arm_setup("two_link", duration=4.0), "pd", "exact", r.summary["gains"][("two_link",
-                                                                                  "pd")],
-        duration=4.0, settle_time=2.0)).metrics()["rms_tracking_error"], rel=1e-12)
+    assert bm.QUICK == dict(duration=4.0, settle_time=2.0, tune_duration=1.0, tune_settle=0.5,
+                            draws=3)
+    setup, gains = bm.arm_setup("two_link", duration=4.0), r.summary["gains"][("two_link", "pd")]
+    rms = [simulate(bm.scenario(setup, "pd", "exact", gains, duration=4.0, settle_time=2.0,
+                                draw=d)).metrics()["rms_tracking_error"] for d in range(3)]
+    pd = next(row for row in r.rows if row["controller"] == "pd")
+    assert pd["rms_draws"] == pytest.approx(rms, rel=1e-12)
+    assert pd["rms"] == pytest.approx(np.median(rms), rel=1e-12)
+    assert (pd["rms_q25"], pd["rms_q75"]) == pytest.approx((min(rms), max(rms)), rel=1e-12)
     docs, readme = tmp_path / "summary.md", tmp_path / "README.md"
     docs.write_text("published")
     readme.write_text(f"x\n{bm.README_START} b -->\nold\n{bm.README_END}\n")

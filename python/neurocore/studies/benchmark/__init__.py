@@ -77,13 +77,17 @@ from neurocore.studies.benchmark.publishing import (
     update_readme,
     write_benchmark,
 )
-from neurocore.studies.benchmark.reading import reading
+from neurocore.studies.benchmark.reading import beats, reading
 from neurocore.studies.benchmark.running import (
     RUNS_LABEL,
     _row,  # noqa: F401 (the tests' numbers of a run)
+    aggregate,
+    clipped_share,
     measure,
     run_benchmark,
+    run_tuning,
     scenario,
+    tuning_choices,
     unavailable_arms,
 )
 from neurocore.studies.benchmark.setups import (
@@ -94,6 +98,10 @@ from neurocore.studies.benchmark.setups import (
     DISTURBANCE_FREQUENCY,
     DISTURBANCE_SINE,
     DISTURBANCE_STEP,
+    DRAW_FRICTION,
+    DRAW_MASS,
+    DRAW_PAYLOAD,
+    DRAWS,
     DT,
     DURATION,
     FREE_DELTA,
@@ -106,6 +114,7 @@ from neurocore.studies.benchmark.setups import (
     PAYLOAD,
     QUICK,
     QUICK_MARK,
+    REFERENCE_PERIOD,
     ROBOT_ARMS,
     SEED,
     SETTLE,
@@ -117,6 +126,8 @@ from neurocore.studies.benchmark.setups import (
     ArmSetup,
     arm_setup,
     controller_config,
+    draw_factors,
+    draw_truths,
     heavier_urdf,
     model_errors,
     model_free_gains,
@@ -125,16 +136,27 @@ from neurocore.studies.benchmark.setups import (
     two_link_torque_limit,
 )
 from neurocore.studies.benchmark.tuning import (  # noqa: F401 (_score: the tests')
-    GRID,
+    BUDGET,
+    COARSE,
+    GAMMA_EXPONENTS,
+    MAX_CLIPPED_SHARE,
+    MAX_VARIATION_OVER_LIMIT,
     TUNING_LABEL,
+    TUNING_LABELS,
     _score,
+    best_rows,
+    coarse_exponents,
+    eligible,
+    gains_at,
     grid,
+    next_exponents,
+    on_edge,
     tune,
 )
 
 __all__ = [
     "ARM_NAMES", "ArmSetup", "BANDWIDTH", "CONDITIONS", "CONTROLLERS", "DISTURBANCE_FREQUENCY",
-    "DISTURBANCE_SINE", "DISTURBANCE_STEP", "DT", "DURATION", "FREE_DELTA", "GRID", "LABELS",
+    "DISTURBANCE_SINE", "DISTURBANCE_STEP", "DT", "DURATION", "FREE_DELTA", "LABELS",
     "MASS_SCALE", "MODEL_BASED", "NOISE_STD_Q", "NOISE_STD_QD", "PAPER", "PAYLOAD", "QUICK",
     "QUICK_MARK", "README_END", "README_START", "ROBOT_ARMS", "RUNS_LABEL", "SEED", "SETTLE",
     "SLOTINE_GAMMA", "TORQUE_SHARE", "TORQUE_USE", "TUNE_DURATION", "TUNE_SETTLE",
@@ -142,5 +164,9 @@ __all__ = [
     "grid", "heavier_urdf", "machine", "measure", "model_errors", "model_free_gains", "publish",
     "reading", "readme_headline", "robots_study", "run_benchmark", "scenario", "start_gains",
     "summary_block", "tune", "two_link_design", "two_link_torque_limit", "unavailable_arms",
-    "update_readme", "write_benchmark",
+    "update_readme", "write_benchmark", "BUDGET", "COARSE", "GAMMA_EXPONENTS",
+    "MAX_CLIPPED_SHARE", "MAX_VARIATION_OVER_LIMIT", "REFERENCE_PERIOD", "TUNING_LABELS",
+    "best_rows", "clipped_share", "coarse_exponents", "eligible", "gains_at", "next_exponents",
+    "on_edge", "run_tuning", "tuning_choices", "beats", "aggregate", "DRAW_FRICTION",
+    "DRAW_MASS", "DRAW_PAYLOAD", "DRAWS", "draw_factors", "draw_truths",
 ]

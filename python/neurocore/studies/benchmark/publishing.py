@@ -10,7 +10,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 from neurocore import plotting, report
-from neurocore.studies.benchmark.reading import _by, _err, _rank_key, reading
+from neurocore.studies.benchmark.reading import _by, _rank_key, beats, reading
 from neurocore.studies.benchmark.running import run_benchmark
 from neurocore.studies.benchmark.setups import (
     ARM_NAMES,
@@ -19,6 +19,13 @@ from neurocore.studies.benchmark.setups import (
     QUICK_MARK,
     TUNING_CONDITION,
 )
+from neurocore.studies.benchmark.tuning import BUDGET
+from neurocore.studies.benchmark.tuning_output import (
+    choice_lines,
+    method_line,
+    write_choices,
+    write_tuning_figures,
+)
 from neurocore.studies.common import StudyData, StudyResult
 
 README_START, README_END = "<!-- benchmark:", "<!-- end benchmark -->"
@@ -26,8 +33,9 @@ README_START, README_END = "<!-- benchmark:", "<!-- end benchmark -->"
 
 def summary_block(data: StudyData) -> str:
     """The README's benchmark block (also docs/benchmark/summary.md): the machine and time,
-    the RMS tracking error of every controller (columns) per arm and condition (rows), the
-    torque use of each on the exact model, and the reading."""
+    how the gains were tuned and what each controller's tuning chose, the RMS tracking error
+    of every controller (columns) per arm and condition (rows), the torque use of each on the
+    exact model, and the reading."""
     cfg = data.settings
     lines = [_quick_line(cfg)] if cfg.get("quick") else []
     lines += [f"- machine: {cfg['machine']}",
@@ -35,7 +43,9 @@ def summary_block(data: StudyData) -> str:
              f"- time: {cfg['seconds']:.0f} s wall, {cfg['cpu_seconds']:.0f} s of CPU, for the "
              f"whole study (tuning and benchmark, "
              f"{len(data.summary['tuning']) + len(data.rows)} runs), "
-             f"`neurocore study benchmark{' --quick' if cfg.get('quick') else ''}`", ""]
+             f"`neurocore study benchmark{' --quick' if cfg.get('quick') else ''}`",
+             f"- {method_line()}"]
+    lines += [f"- {x}" for x in choice_lines(data)] + [""]
     for note in cfg["notes"]:
         lines.append(f"- note: {note}")
     if cfg["notes"]:
@@ -46,10 +56,11 @@ def summary_block(data: StudyData) -> str:
         for condition in cfg["conditions"]:
             by = _by(data.rows, arm, condition)
             best = min(by.values(), key=_rank_key)
-            table.append([arm, condition] + [
-                (f"**{_err(by[c])}**" if by[c] is best else _err(by[c])).replace(" rad", "")
-                for c in cfg["controllers"]])
-    lines += ["RMS tracking error ‖e‖ [rad] after the settle time (bold: the lowest):", ""]
+            table.append([arm, condition] + [_cell(by[c], best) for c in cfg["controllers"]])
+    draws = cfg.get("draws", 1)
+    lines += [f"RMS tracking error ‖e‖ [rad] after the settle time, the median over {draws} "
+              f"draw{'s' if draws > 1 else ''} of the arm (bold: the lowest; ≈: a tie with "
+              "it, their interquartile ranges overlap; the ranges: benchmark.md):", ""]
     lines += report.markdown_table(header, table)
     use = []
     for arm in cfg["arms"]:
@@ -64,6 +75,15 @@ def summary_block(data: StudyData) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _cell(r, best) -> str:
+    """A summary cell: the median error, bold for the row's lowest, ≈ before one that ties
+    with it."""
+    text = "diverged" if r["diverged"] or not np.isfinite(r["rms"]) else f"{r['rms']:.3g}"
+    if r is best:
+        return f"**{text}**"
+    return f"≈ {text}" if not beats(best, r) else text
+
+
 def _quick_line(cfg) -> str:
     durations = sorted(set(cfg["durations"].values()))
     tuning = sorted(set(cfg["tune_durations"].values()))
@@ -74,6 +94,7 @@ def _quick_line(cfg) -> str:
 
 #: the torque-use rows of the summary: (row key, what it is)
 TORQUE_USE = (("peak_torque_over_limit", "peak abs(τ_i) / limit"),
+              ("clipped_share", "share of ticks clipped"),
               ("torque_variation_rate", "torque variation [N m/s]"),
               ("switching_frequency", "switching, max over joints [Hz]"))
 
@@ -104,43 +125,42 @@ def _figure(data: StudyData, arm: str):
     plotting.legend(ax[0])
     quick = "quick run (--quick), " if cfg.get("quick") else ""
     fig.suptitle(f"{quick}{arm}: {len(controllers)} controllers, gains tuned on the exact model "
-                 f"(3 x 3 grid each) then frozen; {cfg['durations'][arm]:g} s runs, errors "
+                 f"({BUDGET} runs each) then frozen; {cfg['durations'][arm]:g} s runs, errors "
                  f"after {cfg['settle_times'][arm]:g} s")
     return fig
 
 
 def write_benchmark(data: StudyData, out) -> Tuple[List, List[str]]:
-    """benchmark_ARM.png per arm, benchmark.csv, benchmark_tuning.csv, benchmark.md (the full
+    """benchmark_ARM.png and benchmark_tuning_ARM.png per arm, benchmark.csv,
+    benchmark_tuning.csv, benchmark_gains.json (what the tuning chose), benchmark.md (the full
     table, the chosen gains, the reading) and benchmark_summary.md (the README block) into
     ``out``; returns (files, notes)."""
     out = report.prepare(out)
     cfg = data.settings
     files = [report.save_figure(_figure(data, arm), out / f"benchmark_{arm}.png")
              for arm in cfg["arms"]]
+    files += write_tuning_figures(data, out)
     figures = list(files)
     files.append(report.write_csv(out / "benchmark.csv", data.rows))
+    files.append(report.write_csv(out / "benchmark_draws.csv", data.summary["draw_rows"]))
     files.append(report.write_csv(out / "benchmark_tuning.csv", data.summary["tuning"]))
+    files.append(write_choices(data, out / "benchmark_gains.json"))
     notes = ([_quick_line(cfg)[2:]] if cfg.get("quick") else []) + list(cfg["notes"]) + [
-        "Every controller gets the same tuning budget: the best RMS error of a 3 x 3 grid "
-        "(factors 0.5, 1, 2) on its two main gains around a starting rule, on the exact "
-        "model, frozen for every condition (rules: neurocore.studies.benchmark, "
-        "docs/studies.md). Torque limits: the URDF effort limits, for every controller.",
-    ]
-    for arm in cfg["arms"]:
-        chosen = ", ".join(
-            f"{LABELS[c]} " + " ".join(f"{k} = {v:.3g}" for k, v in
-                                       data.summary["gains"][(arm, c)].items())
-            for c in cfg["controllers"])
-        notes.append(f"Frozen gains on {arm}: {chosen}.")
+        method_line()[0].upper() + method_line()[1:] + ". Frozen for every condition "
+        "(rules: neurocore.studies.benchmark, docs/studies.md). Torque limits: the URDF "
+        "effort limits, for every controller."]
+    notes += choice_lines(data)
     notes += reading(data.rows, cfg["arms"], cfg["conditions"])
     notes.append(f"The whole study took {cfg['seconds']:.0f} s wall ({cfg['cpu_seconds']:.0f} s "
                  f"of CPU) on {cfg['machine']}, load average {cfg['load']} at the end.")
-    header = ["arm", "condition", "controller", "RMS ‖e‖ [rad]", "RMS per joint [rad]",
-              "peak abs(τ) [N m]", "peak / limit", "torque variation [N m/s]",
-              "switching max [Hz]", "diverged"]
-    table = [[r["arm"], r["condition"], r["label"], r["rms"], r["rms_per_joint"],
-              r["peak_torque"], r["peak_torque_over_limit"], r["torque_variation_rate"],
-              r["switching_frequency"], r["diverged"]] for r in data.rows]
+    header = ["arm", "condition", "controller", "RMS ‖e‖ [rad]", "25 %", "75 %",
+              "RMS per joint [rad]", "peak abs(τ) [N m]", "peak / limit",
+              "torque variation [N m/s]", "switching max [Hz]", "ticks clipped",
+              "diverged draws"]
+    table = [[r["arm"], r["condition"], r["label"], r["rms"], r["rms_q25"], r["rms_q75"],
+              r["rms_per_joint"], r["peak_torque"], r["peak_torque_over_limit"],
+              r["torque_variation_rate"], r["switching_frequency"], r["clipped_share"],
+              f"{r['diverged_draws']} of {r['draws']}"] for r in data.rows]
     files.append(report.write_markdown(out / "benchmark.md",
                                        "Study: a benchmark of every controller", notes, header,
                                        table, figures))
@@ -197,8 +217,10 @@ def readme_headline(summary: str, link: str = "docs/benchmark/summary.md") -> st
                 wins[name] = wins.get(name, 0) + 1
     ranked = sorted(wins.items(), key=lambda kv: (-kv[1], header.index(kv[0])))
     best = ", ".join(f"{name} in {count}" for name, count in ranked)
+    ties = sum(1 for row in table[2:] if "≈" in row)
     return "\n".join(keep + [
-        f"- lowest RMS tracking error, of {len(table) - 2} arm and condition rows: {best}",
+        f"- lowest median RMS tracking error, of {len(table) - 2} arm and condition rows: "
+        f"{best} (a tie, overlapping interquartile ranges, in {ties} of them)",
         "",
         f"The whole table (every controller, arm and condition), the torque each uses and the "
         f"reading: [{link}]({link}).",

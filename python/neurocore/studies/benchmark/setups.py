@@ -7,6 +7,7 @@ from __future__ import annotations
 import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
+from functools import lru_cache
 from typing import Dict, Optional, Tuple
 
 import numpy as np
@@ -40,8 +41,9 @@ ROBOT_ARMS = ("ur5", "panda")
 
 #: the closed-loop bandwidth of the starting rules [rad/s]
 BANDWIDTH = 10.0
-#: Slotine-Li's adaptation gain Γ = SLOTINE_GAMMA I, fixed
-SLOTINE_GAMMA = 0.1
+#: Slotine-Li's adaptation gain Γ = SLOTINE_GAMMA I: its starting rule, the value of tuning
+#: stages 1 and 2 (stage 3 tunes it: neurocore.studies.benchmark.tuning)
+SLOTINE_GAMMA = 10.0
 #: the model-free rule: the share of each joint's torque limit the sliding term may take
 TORQUE_SHARE = 0.5
 #: the model-free rule's boundary layer: the paper's
@@ -52,17 +54,26 @@ PAYLOAD = {"two_link": 0.5, "ur5": 1.0, "panda": 1.0}  # [kg]
 NOISE_STD_Q, NOISE_STD_QD = 1e-3, 1e-2  # [rad], [rad/s]
 DISTURBANCE_SINE, DISTURBANCE_FREQUENCY, DISTURBANCE_STEP = 0.05, 3.0, 0.10  # share, rad/s
 SEED = 1
+#: every benchmark cell runs on DRAWS draws of the arm (draw 0 the nominal one, the others
+#: :func:`draw_factors`), each with its own noise seed SEED + draw
+DRAWS = 5
+DRAW_MASS, DRAW_FRICTION, DRAW_PAYLOAD = 0.1, 2.0, 0.5
 
 DT = 1e-4
 DURATION = {"two_link": 20.0, "ur5": 10.0, "panda": 10.0}  # [s]
 SETTLE = {"two_link": 5.0, "ur5": 2.0, "panda": 2.0}  # [s]
-TUNE_DURATION = {"two_link": 10.0, "ur5": 4.0, "panda": 4.0}  # [s]
-TUNE_SETTLE = {"two_link": 5.0, "ur5": 2.0, "panda": 2.0}  # [s]
+#: tuning runs: measured after TUNE_SETTLE over at least one period of the reference (2π s on
+#: every arm), TUNE_DURATION = TUNE_SETTLE + 2π rounded up to 0.5 s
+TUNE_SETTLE = {"two_link": 5.0, "ur5": 1.0, "panda": 1.0}  # [s]
+REFERENCE_PERIOD = 2 * np.pi  # [s]
+TUNE_DURATION = {a: float(np.ceil(2 * (s + REFERENCE_PERIOD)) / 2)
+                 for a, s in TUNE_SETTLE.items()}  # [s]: 11.5, 7.5, 7.5
 #: ``quick=True`` (``neurocore study benchmark --quick``): every arm, controller and condition,
-#: runs of 4 s measured after 2 s and tuning runs of 2 s measured after 1 s (overrides given
+#: runs of 4 s measured after 2 s on 3 draws of each arm and tuning runs of 1 s measured after
+#: 0.5 s, less than a period of the reference (overrides given
 #: explicitly win). A look at the table in a fraction of the time, not the benchmark: its
 #: output says so and :func:`publish` refuses it
-QUICK = dict(duration=4.0, settle_time=2.0, tune_duration=2.0, tune_settle=1.0)
+QUICK = dict(duration=4.0, settle_time=2.0, tune_duration=1.0, tune_settle=0.5, draws=3)
 #: the line that marks a quick run's summary (publish() refuses a summary with it)
 QUICK_MARK = "- quick run (`--quick`)"
 
@@ -130,8 +141,9 @@ def start_gains(setup: ArmSetup, controller: str) -> Tuple[str, str, float, floa
 
 
 def controller_config(setup: ArmSetup, controller: str, gains: Dict[str, float]):
-    """The n-joint config of ``controller`` with ``gains`` (its two main gains by name) and the
-    arm's torque limits."""
+    """The n-joint config of ``controller`` with ``gains`` (its two main gains by name, and
+    Slotine-Li's ``Gamma`` when given, else :data:`SLOTINE_GAMMA`) and the arm's torque
+    limits: the one place the benchmark builds a controller."""
     d, n = setup.design, setup.n_joints
     safety = _core.SafetyConfig(n, torque_limit=d.torque_limit)
     if controller == "pd":
@@ -145,7 +157,8 @@ def controller_config(setup: ArmSetup, controller: str, gains: Dict[str, float])
     if controller == "slotine_li":
         return _core.SlotineLiConfig(n, Lambda=np.full(n, gains["Lambda"]),
                                      k=np.full(n, gains["k"]),
-                                     Gamma=SLOTINE_GAMMA * np.eye(setup.parameter_count),
+                                     Gamma=gains.get("Gamma", SLOTINE_GAMMA)
+                                     * np.eye(setup.parameter_count),
                                      safety=safety)
     if controller not in ("hybrid_model", "hybrid_free", "sliding"):
         raise ValueError(f"controller must be one of {', '.join(LABELS)}, got {controller!r}")
@@ -243,6 +256,58 @@ def _robot_truths(name: str) -> Tuple[object, Dict[str, object]]:
     truths = {c: nominal for c in CONDITIONS}
     truths.update({"masses +20 %": heavy, "payload": loaded})
     return nominal, truths
+
+
+def draw_factors(draw: int) -> Dict[str, float]:
+    """The arm of benchmark draw ``draw``: factors on the nominal arm's link masses and
+    inertias (uniform in 1 ± DRAW_MASS), its friction (log-uniform in DRAW_FRICTION^±1) and the
+    payload condition's mass (uniform in 1 ± DRAW_PAYLOAD), drawn from the seed SEED + draw;
+    draw 0 is the nominal arm (every factor 1)."""
+    if draw < 0:
+        raise ValueError(f"draw must be >= 0, got {draw!r}")
+    if draw == 0:
+        return {"mass": 1.0, "friction": 1.0, "payload": 1.0}
+    rng = np.random.default_rng(SEED + draw)
+    return {"mass": float(rng.uniform(1 - DRAW_MASS, 1 + DRAW_MASS)),
+            "friction": float(DRAW_FRICTION ** rng.uniform(-1.0, 1.0)),
+            "payload": float(rng.uniform(1 - DRAW_PAYLOAD, 1 + DRAW_PAYLOAD))}
+
+
+@lru_cache(maxsize=None)
+def draw_truths(name: str, draw: int) -> Dict[str, object]:
+    """The truth of every condition on draw ``draw`` of the arm ``name``
+    (:func:`draw_factors`): the drawn arm is what the model-based controllers know
+    (``exact``); ``masses +20 %`` is 1.2 times its masses, ``payload`` carries the drawn
+    payload. Draw 0 is :func:`arm_setup`'s ``truths``."""
+    f = draw_factors(draw)
+    if name == "two_link":
+        base = _core.ArmParams()
+        arm = dict(nu=np.asarray(base.nu) * f["friction"],
+                   kappa=np.asarray(base.kappa) * f["friction"])
+        m1, m2 = base.m1 * f["mass"], base.m2 * f["mass"]
+        truths = {c: _core.ArmParams(m1=m1, m2=m2, **arm) for c in CONDITIONS}
+        truths["masses +20 %"] = _core.ArmParams(m1=m1 * MASS_SCALE, m2=m2 * MASS_SCALE, **arm)
+        truths["payload"] = _core.ArmParams(m1=m1, m2=m2, m_load=PAYLOAD[name] * f["payload"],
+                                            **arm)
+        return truths
+    if name not in ROBOT_ARMS:
+        raise ValueError(f"arm must be one of {', '.join(ARM_NAMES)}, got {name!r}")
+    if draw == 0:
+        return _robot_truths(name)[1]
+    from neurocore import robots
+
+    text = robots.urdf_path(name).read_text()
+    rule = robots_study.friction_rule(robots.load(name).effort_limits)
+    friction = {k: [v * f["friction"] for v in vs] for k, vs in rule.items()}
+    build = robots._extension().RobotArm.from_urdf_string
+    locked = list(robots.ROBOTS[name][1])
+    nominal = build(heavier_urdf(text, f["mass"]), friction=friction, locked_joints=locked)
+    truths = {c: nominal for c in CONDITIONS}
+    truths["masses +20 %"] = build(heavier_urdf(text, f["mass"] * MASS_SCALE),
+                                   friction=friction, locked_joints=locked)
+    truths["payload"] = build(heavier_urdf(text, f["mass"]), friction=friction,
+                              payload=PAYLOAD[name] * f["payload"], locked_joints=locked)
+    return truths
 
 
 def arm_setup(name: str, *, duration: Optional[float] = None) -> ArmSetup:

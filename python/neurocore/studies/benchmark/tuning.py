@@ -1,5 +1,16 @@
-"""The benchmark's tuning: every controller's grid around its starting rule and the pick of
-its frozen gains (the method: :mod:`neurocore.studies.benchmark`)."""
+"""The benchmark's tuning (issue 26): the same budget of runs for every controller, over
+log-spaced ranges of two decades per gain around its starting rule, with ranges that extend
+where the best point lies on their edge, and a torque-use constraint that is the same for every
+controller (the method: :mod:`neurocore.studies.benchmark`).
+
+Gains live here as their log10 factors on the starting rule (``exponents``): stage 1 is
+:data:`COARSE` on each of the two main gains (a 7 x 7 grid over 10^-1 .. 10^1); stages 2 and 3
+(:func:`next_exponents`) are 3 x 3 grids around the best eligible point so far, which refine
+a gain (half the previous spacing) where that point lies inside the explored range and extend
+it outwards (three more steps of the previous spacing, a decade from stage 1) where it lies on
+an edge. Slotine-Li's stage 3 is its adaptation gain Γ instead (:data:`GAMMA_EXPONENTS`, nine
+points at its stage-2 gains). Every controller thus runs :data:`BUDGET` tuning runs.
+"""
 
 from __future__ import annotations
 
@@ -7,19 +18,98 @@ from typing import Dict, List, Sequence, Tuple
 
 import numpy as np
 
-from neurocore.studies.benchmark.setups import ArmSetup, start_gains
+from neurocore.studies.benchmark.setups import SLOTINE_GAMMA, ArmSetup, start_gains
 
-#: factors on each of a controller's two main gains: a 3 x 3 grid around its starting rule
-GRID = (0.5, 1.0, 2.0)
-#: the name of the tuning sweep's progress bar
-TUNING_LABEL = "benchmark 1/2: tuning gains (3 x 3 grid, exact model)"
+#: stage 1: the log10 factors on each of the two main gains, a 7 x 7 grid over two decades
+COARSE = tuple(float(x) for x in np.linspace(-1.0, 1.0, 7))
+#: stages 2 and 3: a 3 x 3 grid each
+STAGE_POINTS = 3
+#: Slotine-Li's stage 3: the log10 factors on Γ = SLOTINE_GAMMA I, nine points over four decades
+GAMMA_EXPONENTS = tuple(float(x) for x in np.linspace(-2.0, 2.0, 9))
+#: tuning runs per controller and arm: the same for every controller
+BUDGET = len(COARSE) ** 2 + 2 * STAGE_POINTS ** 2
+assert BUDGET == len(COARSE) ** 2 + STAGE_POINTS ** 2 + len(GAMMA_EXPONENTS)
+#: the third stage is Γ for these controllers, a third 3 x 3 grid on their two gains for the rest
+THIRD_GAIN = {"slotine_li": "Gamma"}
+
+#: the torque-use constraint of every tuning run: a run is eligible when its torque was clipped
+#: on at most this share of its ticks ...
+MAX_CLIPPED_SHARE = 0.01
+#: ... and its torque's total variation per second over the arm's largest torque limit is at
+#: most this [1/s] (a smooth tracking torque stays below 1/s; chattering is far above)
+MAX_VARIATION_OVER_LIMIT = 10.0
+
+#: the names of the tuning sweeps' progress bars
+TUNING_LABELS = (
+    f"benchmark 1/4: tuning, stage 1 ({len(COARSE)} x {len(COARSE)} log grid, exact model)",
+    "benchmark 2/4: tuning, stage 2 (3 x 3: refine or extend)",
+    "benchmark 3/4: tuning, stage 3 (3 x 3, or Slotine-Li's Γ)")
+TUNING_LABEL = TUNING_LABELS[0]
+
+
+def gains_at(setup: ArmSetup, controller: str, exponents: Sequence[float]) -> Dict[str, float]:
+    """The gains of ``controller`` at log10 factors ``exponents`` on its starting rule: two
+    (its two main gains), or three (and the third gain of :data:`THIRD_GAIN`)."""
+    a, b, va, vb = start_gains(setup, controller)
+    gains = {a: va * 10.0 ** exponents[0], b: vb * 10.0 ** exponents[1]}
+    if len(exponents) > 2:
+        gains[THIRD_GAIN[controller]] = SLOTINE_GAMMA * 10.0 ** exponents[2]
+    return gains
+
+
+def coarse_exponents() -> List[Tuple[float, float]]:
+    """Stage 1: every pair of :data:`COARSE`."""
+    return [(x, y) for x in COARSE for y in COARSE]
 
 
 def grid(setup: ArmSetup, controller: str) -> List[Dict[str, float]]:
-    """The tuning grid of one controller: GRID's factors on each of its two main gains."""
-    a, b, va, vb = start_gains(setup, controller)
-    return [{a: fa * va, b: fb * vb} for fa in GRID for fb in GRID]
+    """Stage 1's grid of one controller: the gains of :func:`coarse_exponents`."""
+    return [gains_at(setup, controller, e) for e in coarse_exponents()]
 
+
+def next_exponents(best: Sequence[float], explored: Sequence[Sequence[float]],
+                   steps: Sequence[float]) -> Tuple[List[Tuple[float, ...]], List[float]]:
+    """The next 3 x 3 stage around ``best`` (its exponents), given every point explored so far
+    and the spacing of each gain's last stage: per gain, where ``best`` lies inside the
+    explored range, best + (−½, 0, ½) spacing (refine: the spacing halves); on the range's
+    upper (lower) edge, best + (1, 2, 3) (−(1, 2, 3)) spacings (extend: the spacing stays).
+    Returns the points and the new spacings."""
+    axes, new_steps = [], []
+    for i, (b, step) in enumerate(zip(best, steps)):
+        values = [p[i] for p in explored]
+        lo, hi = min(values), max(values)
+        if np.isclose(b, hi) and not np.isclose(lo, hi):
+            axes.append([b + k * step for k in (1, 2, 3)])
+            new_steps.append(step)
+        elif np.isclose(b, lo) and not np.isclose(lo, hi):
+            axes.append([b - k * step for k in (1, 2, 3)])
+            new_steps.append(step)
+        else:
+            axes.append([b - step / 2, b, b + step / 2])
+            new_steps.append(step / 2)
+    points = [tuple(p) for p in np.array(np.meshgrid(*axes, indexing="ij")).reshape(
+        len(axes), -1).T.tolist()]
+    return points, new_steps
+
+
+def on_edge(chosen: Sequence[float], explored: Sequence[Sequence[float]]) -> List[bool]:
+    """Per gain: whether ``chosen`` lies on the lower or upper edge of the explored range."""
+    out = []
+    for i, c in enumerate(chosen):
+        values = [p[i] for p in explored]
+        out.append(bool(np.isclose(c, min(values)) or np.isclose(c, max(values))))
+    return out
+
+
+def eligible(metrics: Dict[str, object], torque_limit) -> bool:
+    """The torque-use constraint: torque clipped on at most :data:`MAX_CLIPPED_SHARE` of the
+    ticks and a torque variation rate of at most :data:`MAX_VARIATION_OVER_LIMIT` times the
+    largest torque limit per second. A failed run is not eligible."""
+    if not metrics or "clipped_share" not in metrics:
+        return False
+    top = float(np.max(torque_limit))
+    return bool(metrics["clipped_share"] <= MAX_CLIPPED_SHARE
+                and metrics["torque_variation_rate"] / top <= MAX_VARIATION_OVER_LIMIT)
 
 
 def _score(metrics: Dict[str, object]) -> float:
@@ -30,13 +120,23 @@ def _score(metrics: Dict[str, object]) -> float:
     return float(rms)
 
 
-def tune(tuning_rows: Sequence[Dict[str, object]]) -> Dict[Tuple[str, str], Dict[str, float]]:
-    """(arm, controller) -> the gains of its tuning row with the lowest score (RMS error;
-    diverged runs last): the frozen gains of every condition."""
+def _key(row: Dict[str, object]) -> Tuple[bool, float]:
+    """Tuning rows rank eligible first (:func:`eligible`), then by score."""
+    return (not row.get("eligible", True), float(row["score"]))
+
+
+def best_rows(tuning_rows: Sequence[Dict[str, object]]) -> Dict[Tuple[str, str], Dict]:
+    """(arm, controller) -> its tuning row ranked first: the lowest score among the eligible
+    rows (diverged runs last), the lowest score overall when none is eligible."""
     best: Dict[Tuple[str, str], Dict[str, object]] = {}
     for row in tuning_rows:
         key = (row["arm"], row["controller"])
-        if key not in best or row["score"] < best[key]["score"]:
+        if key not in best or _key(row) < _key(best[key]):
             best[key] = row
-    return {key: dict(row["gains"]) for key, row in best.items()}
+    return best
 
+
+def tune(tuning_rows: Sequence[Dict[str, object]]) -> Dict[Tuple[str, str], Dict[str, float]]:
+    """(arm, controller) -> the gains of its best tuning row (:func:`best_rows`): the frozen
+    gains of every condition."""
+    return {key: dict(row["gains"]) for key, row in best_rows(tuning_rows).items()}
