@@ -78,24 +78,27 @@ _STUDY_HELP = {
         "Every controller (PD, PD + gravity, computed torque, Slotine-Li, the hybrid with its "
         "model-based and with a model-free gain rule, sliding only) on the two-link arm, the "
         "UR5 and the Panda under five conditions (exact model, masses +20 %, an unknown "
-        "payload, noise, a disturbance), each tuned on the same 3 x 3 grid on the exact model "
-        "and then frozen, with a reading generated from the numbers (benchmark.md, "
-        "benchmark_summary.md, CSVs, a figure per arm). Its two progress bars are the tuning "
-        "sweep (1/2) and the benchmark's runs (2/2). Without Pinocchio the robots are skipped "
-        "with a note.",
-        "189 tuning runs (10 s on the two-link arm, 4 s on the robots) and 105 runs (20 s, "
-        "10 s): about 150 s on 2 cores (its summary states the time it took); this is the "
-        "benchmark the README publishes (make benchmark)",
+        "payload, noise, a disturbance), each tuned with the same 67 runs on the exact model "
+        "(a 7 x 7 log grid over two decades on two gains, then two 3 x 3 stages that refine or "
+        "extend the range; Slotine-Li's third stage is its Γ) under a torque-use constraint and "
+        "then frozen, every cell run on 5 draws of the arm (median and quartiles), with a "
+        "reading generated from the numbers (benchmark.md, benchmark_summary.md, "
+        "benchmark_gains.json, CSVs, a figure per arm and a tuning figure per arm). Its four "
+        "progress bars are the three tuning stages (1/4 to 3/4) and the benchmark's runs "
+        "(4/4). Without Pinocchio the robots are skipped with a note.",
+        "1407 tuning runs (11.5 s on the two-link arm, 7.5 s on the robots) and 525 runs "
+        "(105 runs x 5 draws; 20 s, 10 s): about 10 minutes on 2 cores (its summary states "
+        "the time it took); this is the benchmark the README publishes (make benchmark)",
         None,
         "a quick run: every arm, controller and condition, but runs of 4 s (tuning runs of "
-        "2 s), about 30 s on 2 cores (51 s of CPU against the full run's 295 s); labelled a "
-        "quick run in everything it writes, and never published to the README"),
+        "1 s) on 3 draws, a minute or two on 2 cores; labelled a quick run in everything it "
+        "writes, and never published to the README"),
     "all": (
         "every study this installation can run",
         "Every study this installation can run (those it cannot are skipped, saying why), "
         "each into --out side by side.",
-        "about 3 minutes on 2 cores, the benchmark's 150 s included",
-        "every study's --large (the benchmark's full size: it has no --large), about 7 "
+        "about 12 minutes on 2 cores, the benchmark's 10 included",
+        "every study's --large (the benchmark's full size: it has no --large), about 16 "
         "minutes", None),
 }
 #: the names of the studies (neurocore.studies.STUDIES), for --help without importing them

@@ -161,8 +161,15 @@ def test_the_sizes_the_help_states_are_the_studies_own():
     assert f"runs of {benchmark.QUICK['duration']:g} s (tuning runs of " \
            f"{benchmark.QUICK['tune_duration']:g} s)" in h["benchmark"][4]
     runs = len(benchmark.ARM_NAMES) * len(benchmark.LABELS)
-    assert f"{runs * len(benchmark.GRID) ** 2} tuning runs" in h["benchmark"][2]
-    assert f"and {runs * len(benchmark.CONDITIONS)} runs" in h["benchmark"][2]
+    assert f"{runs * benchmark.BUDGET} tuning runs" in h["benchmark"][2]
+    assert f"the same {benchmark.BUDGET} runs" in h["benchmark"][1]
+    cells = runs * len(benchmark.CONDITIONS)
+    assert f"and {cells * benchmark.DRAWS} runs ({cells} runs x {benchmark.DRAWS} draws" \
+        in h["benchmark"][2]
+    assert f"on {benchmark.DRAWS} draws of the arm" in h["benchmark"][1]
+    assert f"on {benchmark.QUICK['draws']} draws" in h["benchmark"][4]
+    durations = sorted({f"{d:g} s" for d in benchmark.TUNE_DURATION.values()})
+    assert all(d in h["benchmark"][2] for d in durations)
 
 
 def test_quick_reaches_the_benchmark_and_only_it(monkeypatch, tmp_path, capsys):

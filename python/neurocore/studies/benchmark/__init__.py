@@ -1,5 +1,5 @@
 """A benchmark with a fair reading (issue 19): seven controllers on three arms under five
-conditions, every controller tuned with the same budget, and a plain reading of where the
+conditions, every controller tuned with the same budget (issue 26), and a plain reading of where the
 paper's hybrid controller wins and where it loses, generated from the numbers.
 
 **Controllers** (:data:`CONTROLLERS`): PD (eq. 36, no gravity term), PD + gravity, computed
@@ -26,19 +26,38 @@ the Panda's; for the two-link arm those of its shipped URDF, 100 N m per joint).
 - ``disturbance``: a torque of 5 % of each joint's limit as a sine at 3 rad/s, plus a step of
   10 % of the limit from half-way through the run.
 
-Every controller of an arm sees the same noise and disturbance realizations (one seed).
+**Draws** (:data:`DRAWS`, :func:`draw_factors`, :func:`draw_truths`): every cell (arm,
+condition, controller) runs on 5 draws of the arm: draw 0 the nominal arm, the others with its
+link masses and inertias times U(0.9, 1.1), its friction times 2^U(-1, 1) and the payload
+condition's mass times U(0.5, 1.5), each with its own noise seed SEED + draw; the drawn arm is
+what the model-based controllers know, the conditions put their error on top of it. Every
+controller of an arm sees the same draws. A row is the median over the draws with the RMS
+error's quartiles (:func:`aggregate`); the reading (:func:`reading`) calls one controller
+better than another only where their interquartile ranges separate (:func:`beats`), a tie
+otherwise, and gives absolute errors.
 
-**Fair tuning** (:func:`tune`): every controller gets the same budget, the best point of a 3 x 3
-grid (:data:`GRID`: factors 0.5, 1, 2 on each of its two main gains around a starting rule),
-scored by the RMS tracking error on the ``exact`` condition (a run that diverges scores worst),
-then frozen for every condition. The starting rules, with ω = 10 rad/s the closed-loop bandwidth
+**Fair tuning** (:mod:`neurocore.studies.benchmark.tuning`, :func:`run_tuning`): every
+controller gets the same :data:`BUDGET` = 67 runs on the ``exact`` condition of the nominal
+arm, each lasting at least one period of the reference (2π s) after its settle time
+(:data:`TUNE_DURATION`, :data:`TUNE_SETTLE`): a 7 x 7 grid of log-spaced factors
+10^-1 .. 10^1 (:data:`COARSE`) on its two main gains around a starting rule, then two 3 x 3
+stages around the best point so far (:func:`next_exponents`), each refining a gain (half the
+spacing) where that point lies inside the explored range and extending the range by a decade
+where it lies on an edge; Slotine-Li's third stage is its adaptation gain Γ instead (nine
+factors 10^-2 .. 10^2 on Γ = 10 I, :data:`GAMMA_EXPONENTS`). The score is the RMS tracking
+error after the settle time among the runs that meet the torque-use constraint
+(:func:`eligible`: torque clipped on at most 1 % of the ticks, a torque variation of at most
+10 times the largest torque limit per second); diverged runs rank last. The best point
+(:func:`tune`) is frozen for every condition and draw; a gain still on the edge of its
+explored range is flagged (:func:`tuning_choices`). The starting rules, with ω = 10 rad/s the
+closed-loop bandwidth
 and m = λmax(M(q_nom)) the heaviest inertia of the nominal model at the reference's centre (ω
 lowered, as the robots study does, where kd would exceed 1 / (dt sup λmax(M⁻¹))):
 
 - PD and PD + gravity: (kp, kd) = (ω² m, 2 ω m), critically damped at ω on the heaviest inertia;
 - computed torque: (kp, kd) = (ω², 2 ω), the exact-model error dynamics e'' + kd e' + kp e = 0;
 - Slotine-Li: (Λ, K) = (ω, ω m), so that s = e' + Λ e decays at K / m = ω and e follows s at Λ
-  = ω; the adaptation gain Γ = 0.1 I is fixed (not tuned);
+  = ω; the adaptation gain Γ = 10 I (:data:`SLOTINE_GAMMA`), tuned in stage 3;
 - hybrid, model-based rule: (k, δ) of the robots study's rule
   (:func:`neurocore.studies.robots.design`): k = 2 λmax(Pc) sup ‖d‖ (Theorem 2, d the torque
   the sliding term must supply along the reference, from the exact inverse dynamics) and
@@ -53,13 +72,13 @@ lowered, as the robots study does, where kd would exceed 1 / (dt sup λmax(M⁻�
 - sliding only: the model-free rule's (k, δ, Qc) (it has no model either).
 
 A, Λ and Qc of the hybrid family are the paper's (A = −2 I, Λ = I, Qc = I), except the
-model-free rule's Qc above. Tuning runs are shorter than the benchmark's (:data:`TUNE_DURATION`).
+model-free rule's Qc above.
 
 **Metrics** per run (:func:`measure`, after the settle time unless said): RMS tracking error
 per joint and its norm sqrt(mean ‖e‖²), peak abs(τ_i) (over the run) and its ratio to the limit,
 the torque's total variation per second Σ_t Σ_i abs(τ_i,k − τ_i,k−1) / T over every tick, and
 the switching frequency: sign changes of τ_i per second over every tick, the largest over the
-joints.
+joints, and the share of ticks whose torque the limits clipped (:func:`clipped_share`).
 """
 
 from __future__ import annotations

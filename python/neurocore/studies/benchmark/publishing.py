@@ -15,6 +15,9 @@ from neurocore.studies.benchmark.running import run_benchmark
 from neurocore.studies.benchmark.setups import (
     ARM_NAMES,
     CONDITIONS,
+    DRAW_FRICTION,
+    DRAW_MASS,
+    DRAW_PAYLOAD,
     LABELS,
     QUICK_MARK,
     TUNING_CONDITION,
@@ -44,7 +47,7 @@ def summary_block(data: StudyData) -> str:
              f"whole study (tuning and benchmark, "
              f"{len(data.summary['tuning']) + len(data.rows)} runs), "
              f"`neurocore study benchmark{' --quick' if cfg.get('quick') else ''}`",
-             f"- {method_line()}"]
+             f"- {method_line()}", f"- {draws_line(cfg.get('draws', 1))}"]
     lines += [f"- {x}" for x in choice_lines(data)] + [""]
     for note in cfg["notes"]:
         lines.append(f"- note: {note}")
@@ -67,12 +70,22 @@ def summary_block(data: StudyData) -> str:
         by = _by(data.rows, arm, TUNING_CONDITION)
         for key, what in TORQUE_USE:
             use.append([arm, what] + [by[c][key] for c in cfg["controllers"]])
-    lines += ["", f"Torque use on the {TUNING_CONDITION} condition (every condition: "
-              "benchmark.md):", ""]
+    lines += ["", f"Torque use on the {TUNING_CONDITION} condition, medians over the draws "
+              "(every condition: benchmark.md):", ""]
     lines += report.markdown_table(["arm", "measure"] + header[2:], use)
     for paragraph in reading(data.rows, cfg["arms"], cfg["conditions"]):
         lines += ["", paragraph]
     return "\n".join(lines) + "\n"
+
+
+def draws_line(draws: int) -> str:
+    """What the draws of the arm are, in one line."""
+    return (f"draws: every cell runs on {draws} draw{'s' if draws > 1 else ''} of the arm, "
+            f"draw 0 the nominal arm, the others with its link masses and inertias times "
+            f"U({1 - DRAW_MASS:g}, {1 + DRAW_MASS:g}), its friction times "
+            f"{DRAW_FRICTION:g}^U(-1, 1) and the payload times U({1 - DRAW_PAYLOAD:g}, "
+            f"{1 + DRAW_PAYLOAD:g}), each with its own noise seed (what the model-based "
+            "controllers know is the drawn arm; the gains are tuned on the nominal one)")
 
 
 def _cell(r, best) -> str:
@@ -149,7 +162,8 @@ def write_benchmark(data: StudyData, out) -> Tuple[List, List[str]]:
         method_line()[0].upper() + method_line()[1:] + ". Frozen for every condition "
         "(rules: neurocore.studies.benchmark, docs/studies.md). Torque limits: the URDF "
         "effort limits, for every controller."]
-    notes += choice_lines(data)
+    notes += choice_lines(data) + [draws_line(cfg.get("draws", 1))[0].upper()
+                                   + draws_line(cfg.get("draws", 1))[1:] + "."]
     notes += reading(data.rows, cfg["arms"], cfg["conditions"])
     notes.append(f"The whole study took {cfg['seconds']:.0f} s wall ({cfg['cpu_seconds']:.0f} s "
                  f"of CPU) on {cfg['machine']}, load average {cfg['load']} at the end.")
