@@ -139,6 +139,8 @@ def test_the_torque_constraint_excludes_a_better_run_that_breaks_it():
     assert not bm.eligible(_metrics(variation=1001.0), limit)
     assert bm.eligible(_metrics(variation=1000.0), limit)
     assert not bm.eligible({}, limit)  # a failed run
+    assert not bm.eligible(dict(_metrics(), diverged=True), limit)
+    assert not bm.eligible(_metrics(rms=float("nan")), limit)
 
     def row(k, m):
         return {"arm": "a", "controller": "c", "gains": {"k": k}, "score": bm._score(m),
@@ -147,8 +149,11 @@ def test_the_torque_constraint_excludes_a_better_run_that_breaks_it():
     rows = [row(1, _metrics(rms=0.001, variation=5e4)), row(2, _metrics(rms=0.01)),
             row(3, _metrics(rms=0.0001, clipped=500)), row(4, _metrics(rms=0.02))]
     assert bm.tune(rows) == {("a", "c"): {"k": 2}}
-    # none eligible: the lowest score, flagged by tuning_choices
+    # none eligible: the lowest score, flagged by tuning_choices; a diverged run is never
+    # preferred to a finite one that breaks the constraint
     assert bm.tune([rows[0], rows[2]]) == {("a", "c"): {"k": 3}}
+    gone = row(5, dict(_metrics(), diverged=True))
+    assert bm.tune([rows[0], gone]) == {("a", "c"): {"k": 1}}
 
 
 def test_the_grid_is_log_spaced_over_two_decades_with_the_same_budget_for_everyone(two_link):

@@ -104,8 +104,8 @@ def on_edge(chosen: Sequence[float], explored: Sequence[Sequence[float]]) -> Lis
 def eligible(metrics: Dict[str, object], torque_limit) -> bool:
     """The torque-use constraint: torque clipped on at most :data:`MAX_CLIPPED_SHARE` of the
     ticks and a torque variation rate of at most :data:`MAX_VARIATION_OVER_LIMIT` times the
-    largest torque limit per second. A failed run is not eligible."""
-    if not metrics or "clipped_share" not in metrics:
+    largest torque limit per second. A failed or diverged run is not eligible."""
+    if not metrics or "clipped_share" not in metrics or not np.isfinite(_score(metrics)):
         return False
     top = float(np.max(torque_limit))
     return bool(metrics["clipped_share"] <= MAX_CLIPPED_SHARE
