@@ -257,11 +257,11 @@ def run_benchmark(*, arms: Sequence[str] = ARM_NAMES, controllers: Optional[Sequ
     QUICK's for a quick run).
     ``duration`` and the others override the per-arm defaults (:data:`DURATION`, ...) for
     every arm; ``quick=True`` sets those left out to :data:`QUICK`'s shorter runs (a quick
-    run, labelled so in everything it writes, never published). ``rows`` holds the
-    benchmark's runs, ``summary["tuning"]`` the tuning runs and
-    ``summary["gains"]`` the frozen gains by (arm, controller). ``rows`` holds one row per
+    run, labelled so in everything it writes, never published). ``rows`` holds one row per
     arm, condition and controller: the median over the draws of each number and the RMS
-    error's quartiles (:func:`aggregate`); ``summary["draw_rows"]`` the runs, one per draw."""
+    error's quartiles (:func:`aggregate`); ``summary["draw_rows"]`` the runs, one per draw,
+    ``summary["tuning"]`` the tuning runs, ``summary["gains"]`` the frozen gains by (arm,
+    controller) and ``summary["choices"]`` what the tuning chose (:func:`tuning_choices`)."""
     start, cpu = time.perf_counter(), time.process_time()
     if quick:
         duration, settle_time, tune_duration, tune_settle = (
