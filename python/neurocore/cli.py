@@ -78,15 +78,15 @@ _STUDY_HELP = {
         "Every controller (PD, PD + gravity, computed torque, Slotine-Li, the hybrid with its "
         "model-based and with a model-free gain rule, sliding only) on the two-link arm, the "
         "UR5 and the Panda under five conditions (exact model, masses +20 %, an unknown "
-        "payload, noise, a disturbance), each tuned with the same 67 runs on the exact model "
-        "(a 7 x 7 log grid over two decades on two gains, then two 3 x 3 stages that refine or "
+        "payload, noise, a disturbance), each tuned with the same 43 runs on the exact model "
+        "(a 5 x 5 log grid over two decades on two gains, then two 3 x 3 stages that refine or "
         "extend the range; Slotine-Li's third stage is its Γ) under a torque-use constraint and "
         "then frozen, every cell run on 5 draws of the arm (median and quartiles), with a "
         "reading generated from the numbers (benchmark.md, benchmark_summary.md, "
         "benchmark_gains.json, CSVs, a figure per arm and a tuning figure per arm). Its four "
         "progress bars are the three tuning stages (1/4 to 3/4) and the benchmark's runs "
         "(4/4). Without Pinocchio the robots are skipped with a note.",
-        "1407 tuning runs (11.5 s on the two-link arm, 7.5 s on the robots) and 525 runs "
+        "903 tuning runs (11.5 s on the two-link arm, 7.5 s on the robots) and 525 runs "
         "(105 runs x 5 draws; 20 s, 10 s): about 10 minutes on 2 cores (its summary states "
         "the time it took); this is the benchmark the README publishes (make benchmark)",
         None,

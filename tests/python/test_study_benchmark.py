@@ -157,16 +157,16 @@ def test_the_torque_constraint_excludes_a_better_run_that_breaks_it():
 
 
 def test_the_grid_is_log_spaced_over_two_decades_with_the_same_budget_for_everyone(two_link):
-    assert bm.COARSE == pytest.approx(np.linspace(-1, 1, 7))
-    assert bm.BUDGET == 49 + 9 + 9
+    assert bm.COARSE == pytest.approx(np.linspace(-1, 1, 5))
+    assert bm.BUDGET == 25 + 9 + 9
     for controller in bm.LABELS:
         a, b, va, vb = bm.start_gains(two_link, controller)
         points = bm.grid(two_link, controller)
-        assert len(points) == 49
+        assert len(points) == 25
         fa = np.log10(sorted({p[a] / va for p in points}))
         fb = np.log10(sorted({p[b] / vb for p in points}))
-        for f in (fa, fb):  # log-spaced: equal steps of a third of a decade, 10^-1 .. 10^1
-            np.testing.assert_allclose(f, np.linspace(-1, 1, 7), atol=1e-12)
+        for f in (fa, fb):  # log-spaced: equal steps of half a decade, 10^-1 .. 10^1
+            np.testing.assert_allclose(f, [-1, -0.5, 0, 0.5, 1], atol=1e-12)
         config = bm.controller_config(two_link, controller, bm.gains_at(two_link, controller,
                                                                         (0.0, 0.0)))
         np.testing.assert_array_equal(config.safety.torque_limit, two_link.design.torque_limit)
@@ -178,15 +178,14 @@ def test_the_grid_is_log_spaced_over_two_decades_with_the_same_budget_for_everyo
 
 def test_next_stage_refines_inside_the_range_and_extends_on_its_edge():
     explored = bm.coarse_exponents()
-    third = 1 / 3
-    points, steps = bm.next_exponents((0.0, 1.0), explored, (third, third))
+    half = 0.5
+    points, steps = bm.next_exponents((0.0, 1.0), explored, (half, half))
     xs, ys = sorted({p[0] for p in points}), sorted({p[1] for p in points})
-    np.testing.assert_allclose(xs, [-third / 2, 0, third / 2])  # inside: refine
-    np.testing.assert_allclose(ys, [1 + third, 1 + 2 * third, 2.0])  # upper edge: a decade on
-    assert steps == pytest.approx([third / 2, third]) and len(points) == 9
-    points, _ = bm.next_exponents((-1.0, -1.0), explored, (third, third))
-    np.testing.assert_allclose(sorted({p[0] for p in points}), [-2.0, -1 - 2 * third,
-                                                                -1 - third])
+    np.testing.assert_allclose(xs, [-0.25, 0, 0.25])  # inside: refine
+    np.testing.assert_allclose(ys, [1.5, 2.0, 2.5])  # upper edge: 1.5 decades on
+    assert steps == pytest.approx([0.25, 0.5]) and len(points) == 9
+    points, _ = bm.next_exponents((-1.0, -1.0), explored, (half, half))
+    np.testing.assert_allclose(sorted({p[0] for p in points}), [-2.5, -2.0, -1.5])
     assert bm.on_edge((0.0, 1.0), explored) == [False, True]
 
 
@@ -215,14 +214,15 @@ def _synthetic_tuning(monkeypatch, two_link, surface, controllers=("pd",)):
 
 def test_the_tuning_extends_a_range_towards_an_optimum_outside_it(monkeypatch, two_link):
     # the optimum at 10^1.6 x kp (beyond stage 1's 10^1) and 10^-0.1 x kd: stage 2 extends kp
-    # by a decade, stage 3 refines around the new best; nothing is left on an edge
+    # by 1.5 decades, stage 3 refines around the new best; nothing is left on an edge
     rows, gains, choices = _synthetic_tuning(
         monkeypatch, two_link, lambda e: (1 + (e[0] - 1.6) ** 2 + (e[1] + 0.1) ** 2, 0.0))
     chosen = choices[("two_link", "pd")]
     assert len(rows) == bm.BUDGET and chosen["runs"] == bm.BUDGET
-    assert max(r["exponents"][0] for r in rows) == pytest.approx(2.0)
-    assert abs(chosen["exponents"][0] - 1.6) <= 1 / 12 + 1e-12
-    assert abs(chosen["exponents"][1] + 0.1) <= 1 / 12 + 1e-12
+    assert max(r["exponents"][0] for r in rows) == pytest.approx(2.5)
+    # within half the last spacing (a quarter decade) of the optimum
+    assert abs(chosen["exponents"][0] - 1.6) <= 0.125 + 1e-12
+    assert abs(chosen["exponents"][1] + 0.1) <= 0.125 + 1e-12
     assert chosen["on_edge"] == []
 
 
@@ -231,8 +231,8 @@ def test_the_tuning_flags_a_gain_whose_optimum_lies_beyond_two_extensions(monkey
     rows, _, choices = _synthetic_tuning(
         monkeypatch, two_link, lambda e: (1 + (e[0] + 6) ** 2 + e[1] ** 2, 0.0))
     chosen = choices[("two_link", "pd")]
-    # kp extended twice downwards (a decade each), still best on the edge: flagged
-    assert chosen["exponents"][0] == pytest.approx(-3.0)
+    # kp extended twice downwards (1.5 decades each), still best on the edge: flagged
+    assert chosen["exponents"][0] == pytest.approx(-4.0)
     assert chosen["on_edge"] == ["kp"]
 
 
@@ -597,9 +597,9 @@ def test_the_two_progress_bars_name_what_each_sweep_runs(tmp_path, monkeypatch):
 
     monkeypatch.setattr(sweeps, "_progress_bar", bar)
     bm.run_benchmark(progress=True, **TINY, **SHORT)
-    # the tuning: 2 controllers x 49 grid points, then twice 2 x 9; then 2 controllers x 1
+    # the tuning: 2 controllers x 25 grid points, then twice 2 x 9; then 2 controllers x 1
     # condition x DRAWS draws
-    assert labels == [(bm.TUNING_LABELS[0], 98), (bm.TUNING_LABELS[1], 18),
+    assert labels == [(bm.TUNING_LABELS[0], 50), (bm.TUNING_LABELS[1], 18),
                       (bm.TUNING_LABELS[2], 18), (bm.RUNS_LABEL, 2 * bm.DRAWS)]
     for i, label in enumerate(bm.TUNING_LABELS):
         assert "tuning" in label and f"{i + 1}/4" in label

@@ -37,22 +37,22 @@ better than another only where their interquartile ranges separate (:func:`beats
 otherwise, and gives absolute errors.
 
 **Fair tuning** (:mod:`neurocore.studies.benchmark.tuning`, :func:`run_tuning`): every
-controller gets the same :data:`BUDGET` = 67 runs on the ``exact`` condition of the nominal
+controller gets the same :data:`BUDGET` = 43 runs on the ``exact`` condition of the nominal
 arm, each lasting at least one period of the reference (2π s) after its settle time
-(:data:`TUNE_DURATION`, :data:`TUNE_SETTLE`): a 7 x 7 grid of log-spaced factors
-10^-1 .. 10^1 (:data:`COARSE`) on its two main gains around a starting rule, then two 3 x 3
-stages around the best point so far (:func:`next_exponents`), each refining a gain (half the
-spacing) where that point lies inside the explored range and extending the range by a decade
-where it lies on an edge; Slotine-Li's third stage is its adaptation gain Γ instead (nine
-factors 10^-2 .. 10^2 on Γ = 10 I, :data:`GAMMA_EXPONENTS`). The score is the RMS tracking
-error after the settle time among the runs that meet the torque-use constraint
-(:func:`eligible`: torque clipped on at most 1 % of the ticks, a torque variation of at most
-10 times the largest torque limit per second); diverged runs rank last. The best point
-(:func:`tune`) is frozen for every condition and draw; a gain still on the edge of its
-explored range is flagged (:func:`tuning_choices`). The starting rules, with ω = 10 rad/s the
-closed-loop bandwidth
-and m = λmax(M(q_nom)) the heaviest inertia of the nominal model at the reference's centre (ω
-lowered, as the robots study does, where kd would exceed 1 / (dt sup λmax(M⁻¹))):
+(:data:`TUNE_DURATION`, :data:`TUNE_SETTLE`): a 5 x 5 grid of log-spaced factors 10^-1 .. 10^1
+(:data:`COARSE`, half a decade apart) on its two main gains around a starting rule, then two 3
+x 3 stages around the best point so far (:func:`next_exponents`), each refining a gain (half
+the spacing) where that point lies inside the explored range and extending the range by 1.5
+decades where it lies on an edge; Slotine-Li's third stage is its adaptation gain Γ instead
+(nine factors 10^-2 .. 10^2 on Γ = 10 I, :data:`GAMMA_EXPONENTS`). The score is the RMS
+tracking error after the settle time among the runs that meet the torque-use constraint
+(:func:`eligible`: torque clipped on at most 1 % of the ticks, a torque variation of at most 10
+times the largest torque limit per second); diverged runs rank last. The best point
+(:func:`tune`) is frozen for every condition and draw; a gain still on the edge of its explored
+range is flagged (:func:`tuning_choices`). The starting rules, with ω = 10 rad/s the
+closed-loop bandwidth and m = λmax(M(q_nom)) the heaviest inertia of the nominal model at the
+reference's centre (ω lowered, as the robots study does, where kd would exceed 1 / (dt sup
+λmax(M⁻¹))):
 
 - PD and PD + gravity: (kp, kd) = (ω² m, 2 ω m), critically damped at ω on the heaviest inertia;
 - computed torque: (kp, kd) = (ω², 2 ω), the exact-model error dynamics e'' + kd e' + kp e = 0;

@@ -146,7 +146,7 @@ def _tuning_rows(setups, keys, runs) -> List[Dict[str, object]]:
 def run_tuning(setups: Dict[str, ArmSetup], controllers: Sequence[str], *, duration,
                settle_time, executor=None, progress=None):
     """The three tuning stages of every controller on every arm (each stage one sweep over
-    every arm and controller, on the tuning condition): stage 1 the 7 x 7 log grid, stages 2
+    every arm and controller, on the tuning condition): stage 1 the 5 x 5 log grid, stages 2
     and 3 the 3 x 3 grids of :func:`~neurocore.studies.benchmark.tuning.next_exponents` around
     the best eligible point so far (Slotine-Li's stage 3: Γ at its best (Λ, K)). ``duration``
     and ``settle_time`` map each arm to its tuning runs'. Returns (every tuning row, the

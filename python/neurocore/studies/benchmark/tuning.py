@@ -4,12 +4,13 @@ where the best point lies on their edge, and a torque-use constraint that is the
 controller (the method: :mod:`neurocore.studies.benchmark`).
 
 Gains live here as their log10 factors on the starting rule (``exponents``): stage 1 is
-:data:`COARSE` on each of the two main gains (a 7 x 7 grid over 10^-1 .. 10^1); stages 2 and 3
-(:func:`next_exponents`) are 3 x 3 grids around the best eligible point so far, which refine
-a gain (half the previous spacing) where that point lies inside the explored range and extend
-it outwards (three more steps of the previous spacing, a decade from stage 1) where it lies on
-an edge. Slotine-Li's stage 3 is its adaptation gain Γ instead (:data:`GAMMA_EXPONENTS`, nine
-points at its stage-2 gains). Every controller thus runs :data:`BUDGET` tuning runs.
+:data:`COARSE` on each of the two main gains (a 5 x 5 grid over 10^-1 .. 10^1, half a decade
+apart); stages 2 and 3 (:func:`next_exponents`) are 3 x 3 grids around the best eligible point
+so far, which refine a gain (half the previous spacing) where that point lies inside the
+explored range and extend it outwards (three more steps of the previous spacing, 1.5 decades
+from stage 1) where it lies on an edge. Slotine-Li's stage 3 is its adaptation gain Γ instead
+(:data:`GAMMA_EXPONENTS`, nine points at its stage-2 gains). Every controller thus runs
+:data:`BUDGET` tuning runs.
 """
 
 from __future__ import annotations
@@ -20,8 +21,9 @@ import numpy as np
 
 from neurocore.studies.benchmark.setups import SLOTINE_GAMMA, ArmSetup, start_gains
 
-#: stage 1: the log10 factors on each of the two main gains, a 7 x 7 grid over two decades
-COARSE = tuple(float(x) for x in np.linspace(-1.0, 1.0, 7))
+#: stage 1: the log10 factors on each of the two main gains, a 5 x 5 grid over two decades (a
+#: 7 x 7 one, 24 more runs per controller, took the full study past 15 minutes on 2 busy cores)
+COARSE = tuple(float(x) for x in np.linspace(-1.0, 1.0, 5))
 #: stages 2 and 3: a 3 x 3 grid each
 STAGE_POINTS = 3
 #: Slotine-Li's stage 3: the log10 factors on Γ = SLOTINE_GAMMA I, nine points over four decades

@@ -29,7 +29,7 @@ def method_line() -> str:
             "(log-spaced) on its two main gains around its starting rule, then two 3 x 3 "
             "grids around the best point so far, each refining a gain (half the spacing) or, "
             "where the best point lies on the edge of the range, extending it by three more "
-            "steps (a decade from stage 1); Slotine-Li's third stage is its adaptation gain Γ "
+            "steps (1.5 decades from stage 1); Slotine-Li's third stage is its adaptation gain Γ "
             f"instead ({len(GAMMA_EXPONENTS)} factors 10^-2 .. 10^2 on Γ = 10 I). Score: the "
             "RMS tracking error after the settle time, among the runs that meet the torque "
             f"constraint: torque clipped on at most {MAX_CLIPPED_SHARE:.0%} of the ticks and a "
