@@ -87,18 +87,20 @@ _STUDY_HELP = {
         "progress bars are the three tuning stages (1/4 to 3/4) and the benchmark's runs "
         "(4/4). Without Pinocchio the robots are skipped with a note.",
         "903 tuning runs (11.5 s on the two-link arm, 7.5 s on the robots) and 525 runs "
-        "(105 runs x 5 draws; 20 s, 10 s): about 10 minutes on 2 cores (its summary states "
-        "the time it took); this is the benchmark the README publishes (make benchmark)",
+        "(105 runs x 5 draws; 20 s, 10 s): about 13 minutes on 2 busy cores (761 s wall, "
+        "450 s of CPU; its summary states the time it took); this is the benchmark the README "
+        "publishes (make benchmark)",
         None,
         "a quick run: every arm, controller and condition, but runs of 4 s (tuning runs of "
-        "1 s) on 3 draws, a minute or two on 2 cores; labelled a quick run in everything it "
-        "writes, and never published to the README"),
+        "1 s) on 3 draws, about 3 minutes on 2 busy cores (166 s wall, 97 s of CPU against "
+        "the full run's 459); labelled a quick run in everything it writes, and never "
+        "published to the README"),
     "all": (
         "every study this installation can run",
         "Every study this installation can run (those it cannot are skipped, saying why), "
         "each into --out side by side.",
-        "about 12 minutes on 2 cores, the benchmark's 10 included",
-        "every study's --large (the benchmark's full size: it has no --large), about 16 "
+        "about 15 minutes on 2 cores, the benchmark's 13 included",
+        "every study's --large (the benchmark's full size: it has no --large), about 18 "
         "minutes", None),
 }
 #: the names of the studies (neurocore.studies.STUDIES), for --help without importing them

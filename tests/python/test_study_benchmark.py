@@ -564,7 +564,7 @@ def test_publish_copies_the_summary_and_refuses_a_readme_without_the_block(tmp_p
     assert docs.read_text() == summary  # docs: the whole summary; the README: its headline
     headline = ("- machine: x\n- time: 2 s\n"
                 "- lowest median RMS tracking error, of 3 arm and condition rows: hybrid in 2, "
-                "PD in 1 (a tie, overlapping interquartile ranges, in 1 of them)\n"
+                "PD in 1; ties (interquartile ranges that overlap the lowest's): 1 rows\n"
                 "\nThe whole table (every controller, arm and condition), the torque each uses "
                 "and the reading: [docs/benchmark/summary.md](docs/benchmark/summary.md).\n")
     assert bm.readme_headline(summary) == headline

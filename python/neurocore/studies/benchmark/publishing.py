@@ -234,7 +234,7 @@ def readme_headline(summary: str, link: str = "docs/benchmark/summary.md") -> st
     ties = sum(1 for row in table[2:] if "≈" in row)
     return "\n".join(keep + [
         f"- lowest median RMS tracking error, of {len(table) - 2} arm and condition rows: "
-        f"{best} (a tie, overlapping interquartile ranges, in {ties} of them)",
+        f"{best}; ties (interquartile ranges that overlap the lowest's): {ties} rows",
         "",
         f"The whole table (every controller, arm and condition), the torque each uses and the "
         f"reading: [{link}]({link}).",
