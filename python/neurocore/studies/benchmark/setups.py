@@ -12,7 +12,7 @@ from typing import Dict, Optional, Tuple
 
 import numpy as np
 
-from neurocore import _core
+from neurocore import _core, registry
 from neurocore.scenario import nominal_model_of
 from neurocore.studies import robots as robots_study
 from neurocore.studies.gains import layer_limit
@@ -140,34 +140,31 @@ def start_gains(setup: ArmSetup, controller: str) -> Tuple[str, str, float, floa
     raise ValueError(f"controller must be one of {', '.join(LABELS)}, got {controller!r}")
 
 
+#: the registry's kind (neurocore.registry.KINDS) each benchmark controller is
+KINDS = {"pd": "pd", "pd_gravity": "pd_gravity", "computed_torque": "computed_torque",
+         "slotine_li": "slotine_li", "hybrid_model": "hybrid", "hybrid_free": "hybrid",
+         "sliding": "sliding"}
+
+
 def controller_config(setup: ArmSetup, controller: str, gains: Dict[str, float]):
     """The n-joint config of ``controller`` with ``gains`` (its two main gains by name, and
     Slotine-Li's ``Gamma`` when given, else :data:`SLOTINE_GAMMA`) and the arm's torque
     limits: the one place the benchmark builds a controller."""
-    d, n = setup.design, setup.n_joints
-    safety = _core.SafetyConfig(n, torque_limit=d.torque_limit)
-    if controller == "pd":
-        return _core.PDConfig(n, kp=gains["kp"], kd=gains["kd"], safety=safety)
-    if controller == "pd_gravity":
-        return _core.PDGravityConfig(n, kp=np.full(n, gains["kp"]), kd=np.full(n, gains["kd"]),
-                                     safety=safety)
-    if controller == "computed_torque":
-        return _core.ComputedTorqueConfig(n, kp=np.full(n, gains["kp"]),
-                                          kd=np.full(n, gains["kd"]), safety=safety)
-    if controller == "slotine_li":
-        return _core.SlotineLiConfig(n, Lambda=np.full(n, gains["Lambda"]),
-                                     k=np.full(n, gains["k"]),
-                                     Gamma=gains.get("Gamma", SLOTINE_GAMMA)
-                                     * np.eye(setup.parameter_count),
-                                     safety=safety)
-    if controller not in ("hybrid_model", "hybrid_free", "sliding"):
+    if controller not in KINDS:
         raise ValueError(f"controller must be one of {', '.join(LABELS)}, got {controller!r}")
-    Qc = d.Qc if controller == "hybrid_model" else model_free_gains(d.torque_limit)["Qc"]
-    config = _core.HybridConfig(n, k=gains["k"], delta=gains["delta"], Qc=Qc,
-                                neural_term=controller != "sliding", safety=safety)
-    config.identifier.A = d.A
-    config.identifier.Lambda = d.Lambda
-    config.validate()
+    d, n = setup.design, setup.n_joints
+    paper = registry.PaperSetup(n, _core.SafetyConfig(n, torque_limit=d.torque_limit),
+                                _core.IdentifierConfig(n),
+                                parameter_count=lambda: setup.parameter_count)
+    config = registry.kind_config(KINDS[controller], paper, design=d)
+    gains = dict(gains)
+    if "Lambda" in gains:  # Slotine-Li: Γ = Gamma I, p x p
+        gains["Gamma"] = gains.get("Gamma", SLOTINE_GAMMA) * np.eye(setup.parameter_count)
+    if controller in ("hybrid_free", "sliding"):  # the model-free rule's Qc
+        gains["Qc"] = model_free_gains(d.torque_limit)["Qc"]
+    registry.set_gains(config, **gains)
+    if not registry.type_of(config).model_based:  # a model-based one: by its model, when built
+        config.validate()
     return config
 
 
