@@ -719,7 +719,8 @@ def test_a_urdf_path_in_a_scenario_file_is_relative_to_the_file(tmp_path, two_li
     assert s.controller == expected and s.sim.duration == 0.5
     assert nc.Scenario.from_toml_string(s.to_toml()) == s  # written with its absolute path
     (tmp_path / "bad.toml").write_text('[arm]\nurdf = "nowhere.urdf"\n')
-    with pytest.raises(ValueError, match=r"^arm\.urdf: .*cannot open the URDF file"):
+    # the file, then the place in it (arm.urdf), then what went wrong
+    with pytest.raises(ValueError, match=r"^\S*bad\.toml: arm\.urdf: .*cannot open the URDF file"):
         nc.Scenario.from_toml(tmp_path / "bad.toml")
 
 
