@@ -5,6 +5,7 @@
 // closed-form TwoLinkNominalModel holds the fixed-size C<2> (either.hpp), given any other model
 // (a URDF robot's RobotNominalModel, bound in neurocore._robot) the Dynamic C<Dynamic>.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "either.hpp"
@@ -93,16 +94,21 @@ py::class_<NominalModelT<N>> bind_model(py::module_& m, const char* name, const 
           py::arg("q"), "g(q) of the model, (n,) [N m].")
       .def(
           "inverse_dynamics",
-          [](Model& model, const Vec& q, const Vec& qd, const Vec& qdd) {
-            for (const auto& [v, name] :
-                 {std::pair<const Vec*, const char*>{&q, "q"}, {&qd, "qd"}, {&qdd, "qdd"}})
-              expect_size(*v, model.joints(), name);
+          [](Model& model, const Vec& q, const Vec& qd, const Vec& qdd,
+             const std::optional<Vec>& v) {
+            const Vec& at = v ? *v : qd;
+            for (const auto& [x, name] : {std::pair<const Vec*, const char*>{&q, "q"},
+                                          {&qd, "qd"},
+                                          {&qdd, "qdd"},
+                                          {&at, "v"}})
+              expect_size(*x, model.joints(), name);
             Vec tau = Vec::Zero(model.joints());
-            model.inverse_dynamics_into(q, qd, qdd, tau);
+            model.inverse_dynamics_into(q, qd, qdd, at, tau);
             return tau;
           },
-          py::arg("q"), py::arg("qd"), py::arg("qdd"),
-          "M(q) qdd + C(q, qd) qd + g(q) + F(qd) of the model, (n,) [N m].")
+          py::arg("q"), py::arg("qd"), py::arg("qdd"), py::arg("v") = py::none(),
+          "M(q) qdd + C(q, qd) qd + g(q) + F(v) of the model, (n,) [N m]; v = qd when not "
+          "given (the model's inverse dynamics). Computed torque passes v = q*'.")
       .def(
           "regressor",
           [](Model& model, const Vec& q, const Vec& qd, const Vec& qr_d, const Vec& qr_dd) {
@@ -117,8 +123,8 @@ py::class_<NominalModelT<N>> bind_model(py::module_& m, const char* name, const 
             return Eigen::MatrixXd(Y);
           },
           py::arg("q"), py::arg("qd"), py::arg("qr_d"), py::arg("qr_dd"),
-          "Y (n, p): Y theta = M(q) qr_dd + C(q, qd) qr_d + g(q) + F(qd) for every theta, C the "
-          "Christoffel Coriolis matrix.");
+          "Y (n, p): Y theta = M(q) qr_dd + C(q, qd) qr_d + g(q) + F(qr_d) for every theta, C "
+          "the Christoffel Coriolis matrix, the friction at the reference velocity qr_d.");
   return model;
 }
 

@@ -296,9 +296,9 @@ class TwoJointModel final : public NominalModelT<2> {
     g = out_;
   }
   void inverse_dynamics_into(const Vector2& q, const Vector2& qd, const Vector2& qdd,
-                             Vector2& tau) noexcept override {
-    q_ = q, qd_ = qd, a_ = qdd;
-    model_->inverse_dynamics_into(q_, qd_, a_, out_);
+                             const Vector2& v, Vector2& tau) noexcept override {
+    q_ = q, qd_ = qd, a_ = qdd, b_ = v;
+    model_->inverse_dynamics_into(q_, qd_, a_, b_, out_);
     tau = out_;
   }
   void regressor_into(const Vector2& q, const Vector2& qd, const Vector2& qr_d,

@@ -70,7 +70,9 @@ template <int N>
 void ComputedTorqueControllerT<N>::law_into(const Vec& q, const Vec& qd, const Sample& ref,
                                             double /*dt*/, Output& out) noexcept {
   a_ = ref.qdd - config_.kd.cwiseProduct(qd - ref.qd) - config_.kp.cwiseProduct(q - ref.q);
-  model_->inverse_dynamics_into(q, qd, a_, out.tau);  // M̂ a + Ĉ q' + ĝ + F̂
+  // M̂ a + Ĉ q' + ĝ + F̂(q*'): the friction at the desired velocity, not the measured one, which
+  // held over the tick makes a joint stick at a reversal (docs/theory.md section 11)
+  model_->inverse_dynamics_into(q, qd, a_, ref.qd, out.tau);
 }
 
 // --- Slotine-Li ------------------------------------------------------------------------------
@@ -140,7 +142,7 @@ void SlotineLiControllerT<N>::law_into(const Vec& q, const Vec& qd, const Sample
   qr_d_ = ref.qd - config_.Lambda.cwiseProduct(q - ref.q);      // q'r = q*' - Λ e
   qr_dd_ = ref.qdd - config_.Lambda.cwiseProduct(qd - ref.qd);  // q''r = q*'' - Λ e'
   s_ = qd - qr_d_;                                              // s = e' + Λ e
-  model_->regressor_into(q, qd, qr_d_, qr_dd_, Y_);
+  model_->regressor_into(q, qd, qr_d_, qr_dd_, Y_);             // its friction columns at q'r
   detail::mat_vec(Y_, theta_hat_, out.tau);
   ks_ = config_.k.cwiseProduct(s_);
   out.tau -= ks_;  // τ = Y θ̂ - K s

@@ -49,8 +49,11 @@ void TwoLinkNominalModel::gravity_into(const Vector2& q, Vector2& g) noexcept {
 }
 
 void TwoLinkNominalModel::inverse_dynamics_into(const Vector2& q, const Vector2& qd,
-                                                const Vector2& qdd, Vector2& tau) noexcept {
-  tau = arm_.inverse_dynamics(q, qd, qdd);
+                                                const Vector2& qdd, const Vector2& v,
+                                                Vector2& tau) noexcept {
+  // TwoLinkArm::inverse_dynamics with the friction at v
+  tau = arm_.mass_matrix(q) * qdd + arm_.coriolis_matrix(q, qd) * qd + arm_.gravity(q) +
+        arm_.friction(v);
 }
 
 void TwoLinkNominalModel::regressor_into(const Vector2& q, const Vector2& qd, const Vector2& qr_d,
@@ -71,9 +74,9 @@ void TwoLinkNominalModel::regressor_into(const Vector2& q, const Vector2& qd, co
   Y(0, 2) = qr_dd[1];
   Y(0, 3) = c1;
   Y(0, 4) = c12;
-  Y(0, 5) = qd[0];
+  Y(0, 5) = qr_d[0];  // friction at q'r
   Y(0, 6) = 0.0;
-  Y(0, 7) = sigma(qd[0]);
+  Y(0, 7) = sigma(qr_d[0]);
   Y(0, 8) = 0.0;
   Y(1, 0) = 0.0;
   Y(1, 1) = c2 * qr_dd[0] + c_row2;
@@ -81,9 +84,9 @@ void TwoLinkNominalModel::regressor_into(const Vector2& q, const Vector2& qd, co
   Y(1, 3) = 0.0;
   Y(1, 4) = c12;
   Y(1, 5) = 0.0;
-  Y(1, 6) = qd[1];
+  Y(1, 6) = qr_d[1];
   Y(1, 7) = 0.0;
-  Y(1, 8) = sigma(qd[1]);
+  Y(1, 8) = sigma(qr_d[1]);
 }
 
 }  // namespace neurocore

@@ -148,11 +148,12 @@ void RobotNominalModel::gravity_into(const VectorXd& q, VectorXd& g) noexcept {
 }
 
 void RobotNominalModel::inverse_dynamics_into(const VectorXd& q, const VectorXd& qd,
-                                              const VectorXd& qdd, VectorXd& tau) noexcept {
+                                              const VectorXd& qdd, const VectorXd& v,
+                                              VectorXd& tau) noexcept {
   Impl& s = *impl_;
   tau = pinocchio::rnea(*s.model, s.data, CRef(q), CRef(qd), CRef(qdd));
   for (Eigen::Index i = 0; i < s.n; ++i)
-    tau[i] += s.config.nu[i] * qd[i] + s.config.kappa[i] * s.sigma(qd[i]);
+    tau[i] += s.config.nu[i] * v[i] + s.config.kappa[i] * s.sigma(v[i]);
 }
 
 void RobotNominalModel::regressor_into(const VectorXd& q, const VectorXd& qd, const VectorXd& qr_d,
@@ -168,8 +169,8 @@ void RobotNominalModel::regressor_into(const VectorXd& q, const VectorXd& qd, co
   Yr += 0.5 * s.y0(q, s.zero, s.zero);  // the three g's of the bracket cancel
   Y.rightCols(2 * n).setZero();
   for (Eigen::Index i = 0; i < n; ++i) {
-    Y(i, rigid + i) = qd[i];
-    Y(i, rigid + n + i) = s.sigma(qd[i]);
+    Y(i, rigid + i) = qr_d[i];  // friction at q'r
+    Y(i, rigid + n + i) = s.sigma(qr_d[i]);
   }
 }
 

@@ -1562,13 +1562,13 @@ class NominalModel:
         """
         g(q) of the model, (n,) [N m].
         """
-    def inverse_dynamics(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qdd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def inverse_dynamics(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qdd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], v: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"] | None = None) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
-        M(q) qdd + C(q, qd) qd + g(q) + F(qd) of the model, (n,) [N m].
+        M(q) qdd + C(q, qd) qd + g(q) + F(v) of the model, (n,) [N m]; v = qd when not given (the model's inverse dynamics). Computed torque passes v = q*'.
         """
     def regressor(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qr_d: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qr_dd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
-        Y (n, p): Y theta = M(q) qr_dd + C(q, qd) qr_d + g(q) + F(qd) for every theta, C the Christoffel Coriolis matrix.
+        Y (n, p): Y theta = M(q) qr_dd + C(q, qd) qr_d + g(q) + F(qr_d) for every theta, C the Christoffel Coriolis matrix, the friction at the reference velocity qr_d.
         """
     @property
     def n_joints(self) -> int:
@@ -1595,13 +1595,13 @@ class TwoJointNominalModel:
         """
         g(q) of the model, (n,) [N m].
         """
-    def inverse_dynamics(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qdd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    def inverse_dynamics(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qdd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], v: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"] | None = None) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
         """
-        M(q) qdd + C(q, qd) qd + g(q) + F(qd) of the model, (n,) [N m].
+        M(q) qdd + C(q, qd) qd + g(q) + F(v) of the model, (n,) [N m]; v = qd when not given (the model's inverse dynamics). Computed torque passes v = q*'.
         """
     def regressor(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qr_d: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], qr_dd: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
-        Y (n, p): Y theta = M(q) qr_dd + C(q, qd) qr_d + g(q) + F(qd) for every theta, C the Christoffel Coriolis matrix.
+        Y (n, p): Y theta = M(q) qr_dd + C(q, qd) qr_d + g(q) + F(qr_d) for every theta, C the Christoffel Coriolis matrix, the friction at the reference velocity qr_d.
         """
     @property
     def n_joints(self) -> int:

@@ -46,17 +46,17 @@ class DecoupledNominal final : public NominalModelT<N> {
   Eigen::Index parameter_count() const noexcept override { return theta_.size(); }
   const Eigen::VectorXd& parameters() const noexcept override { return theta_; }
   void gravity_into(const Vec&, Vec& g) noexcept override { g.setZero(); }
-  void inverse_dynamics_into(const Vec&, const Vec& qd, const Vec& qdd,
+  void inverse_dynamics_into(const Vec&, const Vec&, const Vec& qdd, const Vec& v,
                              Vec& tau) noexcept override {
-    tau = m_.cwiseProduct(qdd) + nu_.cwiseProduct(qd);
+    tau = m_.cwiseProduct(qdd) + nu_.cwiseProduct(v);  // friction at v
   }
-  void regressor_into(const Vec&, const Vec& qd, const Vec&, const Vec& qr_dd,
+  void regressor_into(const Vec&, const Vec&, const Vec& qr_d, const Vec& qr_dd,
                       Regressor& Y) noexcept override {
     const Eigen::Index n = m_.size();
     Y.setZero();
     for (Eigen::Index i = 0; i < n; ++i) {
       Y(i, i) = qr_dd[i];
-      Y(i, n + i) = qd[i];
+      Y(i, n + i) = qr_d[i];  // friction at q'r
     }
   }
 
@@ -83,6 +83,7 @@ constexpr bool per_tick_noexcept() {
                                                                       ref<V>(),
                                                                       ref<V>()))&& noexcept(ref<NominalModelT<N>>()
                                                                                                 .inverse_dynamics_into(
+                                                                                                    ref<V>(),
                                                                                                     ref<V>(),
                                                                                                     ref<V>(),
                                                                                                     ref<V>(),
@@ -166,16 +167,22 @@ TEST(TwoLinkNominalModel, RegressorTimesThetaIsTheArmsInverseDynamics) {
       model.regressor_into(x.q, x.qd, x.qd, x.qr_dd, Y);
       const Vector2 tau = arm.inverse_dynamics(x.q, x.qd, x.qr_dd);
       EXPECT_LT((Y * model.parameters() - tau).cwiseAbs().maxCoeff(), 1e-12 * (1 + tau.norm()));
-      // any q'r, q''r: M q''r + C(q, q') q'r + g + F(q') from the theory's formulas
+      // any q'r, q''r: M q''r + C(q, q') q'r + g + F(q'r) from the theory's formulas (the
+      // friction at the reference velocity)
       model.regressor_into(x.q, x.qd, x.qr_d, x.qr_dd, Y);
       const Dynamics2 d = theory_dynamics(p, x.q, x.qd);
-      const Vector2 expected = d.M * x.qr_dd + d.V * x.qr_d + d.G + d.F;
+      const Vector2 expected =
+          d.M * x.qr_dd + d.V * x.qr_d + d.G + theory_dynamics(p, x.q, x.qr_d).F;
       EXPECT_LT((Y * model.parameters() - expected).cwiseAbs().maxCoeff(),
                 1e-12 * (1 + expected.norm()));
-      // and the model's own inverse dynamics
+      // and the model's own inverse dynamics (friction at v = q')
       Vector2 id;
-      model.inverse_dynamics_into(x.q, x.qd, x.qr_dd, id);
+      model.inverse_dynamics_into(x.q, x.qd, x.qr_dd, x.qd, id);
       EXPECT_LT((id - tau).cwiseAbs().maxCoeff(), 1e-12 * (1 + tau.norm()));
+      // friction at another velocity v (here q'r): M q'' + V q' + G + F(v)
+      model.inverse_dynamics_into(x.q, x.qd, x.qr_dd, x.qr_d, id);
+      const Vector2 at_v = d.M * x.qr_dd + d.V * x.qd + d.G + theory_dynamics(p, x.q, x.qr_d).F;
+      EXPECT_LT((id - at_v).cwiseAbs().maxCoeff(), 1e-12 * (1 + at_v.norm()));
     }
   }
 }
@@ -294,13 +301,14 @@ TEST(ComputedTorqueController, IsTheModelsInverseDynamicsOfTheCommandedAccelerat
     const Vector2 e = t.q - t.ref.q, ed = t.qd - t.ref.qd;
     const Vector2 a(t.ref.qdd[0] - 18 * ed[0] - 81 * e[0], t.ref.qdd[1] - 14 * ed[1] - 49 * e[1]);
     const Dynamics2 d = theory_dynamics(nominal, t.q, t.qd);
-    const Vector2 expected = d.M * a + d.V * t.qd + d.G + d.F;
+    // the friction compensated at the desired velocity q*', not the measured q'
+    const Vector2 expected = d.M * a + d.V * t.qd + d.G + theory_dynamics(nominal, t.q, t.ref.qd).F;
     EXPECT_EQ(out.status, Status::ok);
     EXPECT_LT((out.tau - expected).cwiseAbs().maxCoeff(), 1e-12 * (1 + expected.norm()));
   }
 }
 
-// M(θ) q''r + C(θ) q'r + g(θ) + F(θ) for the grouped parameters θ = (a, b, d, e, f, ν, κ) of
+// M(θ) q''r + C(θ) q'r + g(θ) + F(θ; q'r) for the grouped parameters θ = (a, b, d, e, f, ν, κ) of
 // nominal_model.hpp, from their definition there: the regressor's column j is this at θ = e_j.
 Vector2 grouped_dynamics(const Eigen::VectorXd& th, const RandomState& x) {
   const double a = th[0], b = th[1], d = th[2], e = th[3], f = th[4];
@@ -312,7 +320,8 @@ Vector2 grouped_dynamics(const Eigen::VectorXd& th, const RandomState& x) {
   C << -h * x.qd[1], -h * (x.qd[0] + x.qd[1]), h * x.qd[0], 0.0;
   const Vector2 g(e * c1 + f * c12, f * c12);
   const auto sign = [](double v) { return static_cast<double>((v > 0) - (v < 0)); };
-  const Vector2 F(th[5] * x.qd[0] + th[7] * sign(x.qd[0]), th[6] * x.qd[1] + th[8] * sign(x.qd[1]));
+  const Vector2 F(th[5] * x.qr_d[0] + th[7] * sign(x.qr_d[0]),
+                  th[6] * x.qr_d[1] + th[8] * sign(x.qr_d[1]));
   return M * x.qr_dd + C * x.qr_d + g + F;
 }
 
@@ -339,7 +348,8 @@ TEST(SlotineLiController, FirstTickIsYThetaMinusKsAndThetaMovesByMinusGammaYts) 
     x.qr_dd = t.ref.qdd - lambda.cwiseProduct(ed);
     const Vector2 s = ed + lambda.cwiseProduct(e);
     const Dynamics2 d = theory_dynamics(nominal, t.q, t.qd);
-    const Vector2 expected = d.M * x.qr_dd + d.V * x.qr_d + d.G + d.F - k.cwiseProduct(s);
+    const Vector2 expected = d.M * x.qr_dd + d.V * x.qr_d + d.G +
+                             theory_dynamics(nominal, t.q, x.qr_d).F - k.cwiseProduct(s);
     EXPECT_EQ(out.status, Status::ok);
     EXPECT_LT((out.tau - expected).cwiseAbs().maxCoeff(), 1e-12 * (1 + expected.norm()));
     EXPECT_LT((c.s() - s).cwiseAbs().maxCoeff(), 1e-15 * (1 + s.norm()));
@@ -729,6 +739,85 @@ void computed_torque_with_exact_model_tracks(Eigen::Index n) {
 TEST(ComputedTorqueController, ExactModelTracksSixJoints) {
   computed_torque_with_exact_model_tracks<6>(6);
   computed_torque_with_exact_model_tracks<Dynamic>(6);
+}
+
+// --- friction compensation at a velocity reversal ---------------------------------------------
+
+// The law computed torque had before: the model's inverse dynamics with the friction at the
+// measured velocity, F̂(q'), held over the tick (what TwoLinkNominalModel's inverse dynamics
+// gives with v = q').
+class MeasuredFrictionComputedTorque final : public Controller {
+ public:
+  MeasuredFrictionComputedTorque(const ComputedTorqueConfig& c, const TwoLinkNominalModel& m)
+      : Controller(c.safety), config_(c), model_(m) {}
+
+ protected:
+  void law_into(const Vector2& q, const Vector2& qd, const ReferenceSample& ref, double,
+                ControlOutput& out) noexcept override {
+    const Vector2 a =
+        ref.qdd - config_.kd.cwiseProduct(qd - ref.qd) - config_.kp.cwiseProduct(q - ref.q);
+    model_.inverse_dynamics_into(q, qd, a, qd, out.tau);
+  }
+
+ private:
+  ComputedTorqueConfig config_;
+  TwoLinkNominalModel model_;
+};
+
+// Ticks at which joint i sticks: |q'_i| below 1e-2 rad/s while the reference moves at more than
+// 0.1 rad/s; and the largest |e| over the run.
+struct Sticking {
+  std::int64_t stuck_ticks = 0;
+  double max_error = 0;
+};
+Sticking sticking(const SimLog& log) {
+  Sticking r;
+  for (std::int64_t k = 0; k < log.samples; ++k)
+    for (int j = 0; j < 2; ++j) {
+      const std::int64_t i = 2 * k + j;
+      r.stuck_ticks += std::abs(log.qd[i]) < 1e-2 && std::abs(log.qd_ref[i]) > 0.1;
+      r.max_error = std::max(r.max_error, std::abs(log.q[i] - log.q_ref[i]));
+    }
+  return r;
+}
+
+// A light two-link arm (0.3 kg links of 0.3 m: M22 ≈ 2.4e-3 kg m², a wrist's inertia) with
+// Coulomb friction κ sign(q'), κ = 1 N m, under computed torque on its exact model, started on
+// the paper's reference (q* = (sin t, cos t): every joint reverses every π s). Compensating
+// κ sign(q') on the measured velocity, held over the 0.1 ms tick, traps each reversal: q'
+// crosses zero within the tick, the plant's friction flips while the held compensation does not,
+// and the 2κ difference pushes q' back, so the joint stays at q' ≈ 0 while q*' grows, until the
+// PD terms M (Kp e + Kd e') outgrow 2κ (an error of order 2κ / (M Kp), here above a radian).
+// Compensating F̂(q*') (the law now) does not stick. (On the paper's heavier arm the same trap
+// costs less, a largest |e| of 8e-4 rad against 1.7e-5; issue 26 found it on the UR5's wrist.)
+TEST(ComputedTorqueController, FrictionAtTheDesiredVelocityDoesNotStickAtAReversal) {
+  ArmParams p;
+  p.m1 = p.m2 = 0.3;
+  p.l1 = p.l2 = 0.3;
+  p.r1 = p.r2 = 0.05;
+  p.nu = Vector2(0.05, 0.05);
+  p.kappa = Vector2(1.0, 1.0);
+  const TwoLinkNominalModel exact(p);
+  const TwoLinkArm arm(p);
+  const SinusoidReference ref = SinusoidReference::paper();
+  SimConfig sim;
+  sim.duration = 4.0;  // a reversal of each joint
+  sim.q0 = ref.sample(0).q;
+  sim.qd0 = ref.sample(0).qd;
+  const ComputedTorqueConfig cfg;
+  ComputedTorqueController now(cfg, exact);
+  MeasuredFrictionComputedTorque before(cfg, exact);
+  const Sticking a = sticking(simulate(sim, arm, now, ref));
+  const Sticking b = sticking(simulate(sim, arm, before, ref));
+  std::cout << "stuck ticks: F(q*') " << a.stuck_ticks << ", F(q') " << b.stuck_ticks
+            << "; max |e|: " << a.max_error << " against " << b.max_error << " rad\n";
+  // |q*'| passes 1e-2 -> 0.1 rad/s in about 0.09 s at each reversal: a joint that follows spends
+  // no tick with |q'| < 1e-2 while |q*'| > 0.1; the stuck one spends thousands (measured: 0
+  // against 21544, max |e| 2.2e-4 against 1.24 rad)
+  EXPECT_EQ(a.stuck_ticks, 0);
+  EXPECT_GT(b.stuck_ticks, 5000);
+  EXPECT_LT(a.max_error, 1e-3);
+  EXPECT_GT(b.max_error, 0.5);
 }
 
 // Slotine-Li on the paper's arm and reference, 20 s at 10 kHz, with a wrong nominal model (the

@@ -30,7 +30,8 @@ static_assert(noexcept(ref<RobotNominalModel>().regressor_into(
 static_assert(noexcept(ref<RobotNominalModel>().gravity_into(ref<const VectorXd>(),
                                                              ref<VectorXd>())));
 static_assert(noexcept(ref<RobotNominalModel>().inverse_dynamics_into(
-    ref<const VectorXd>(), ref<const VectorXd>(), ref<const VectorXd>(), ref<VectorXd>())));
+    ref<const VectorXd>(), ref<const VectorXd>(), ref<const VectorXd>(), ref<const VectorXd>(),
+    ref<VectorXd>())));
 
 const std::string kTwoLinkUrdf = NEUROCORE_TWO_LINK_URDF;
 
@@ -67,8 +68,9 @@ std::vector<State> random_states(Eigen::Index n, int count) {
   return states;
 }
 
-// Y θ = M q''r + C(q, q') q'r + g + F(q'), with C Pinocchio's computeCoriolisMatrix, to 1e-10
-// (relative to the torque's size), and the exact model's inverse dynamics equal to RobotArm's.
+// Y θ = M q''r + C(q, q') q'r + g + F(q'r), with C Pinocchio's computeCoriolisMatrix, to 1e-10
+// (relative to the torque's size), and the exact model's inverse dynamics equal to RobotArm's
+// (friction at v = q'), or RobotArm's rigid part plus F(v) at another v.
 void expect_polarized_regressor_is_exact(const std::string& urdf, const RobotArmConfig& config,
                                          const std::vector<std::string>& locked = {}) {
   RobotArmConfig c = config;
@@ -82,13 +84,16 @@ void expect_polarized_regressor_is_exact(const std::string& urdf, const RobotArm
     model.regressor_into(x.q, x.qd, x.qr_d, x.qr_dd, Y);
     const VectorXd expected = model.mass_matrix(x.q) * x.qr_dd +
                               model.coriolis_matrix(x.q, x.qd) * x.qr_d + arm.gravity(x.q) +
-                              arm.friction(x.qd);
+                              arm.friction(x.qr_d);
     const double scale = 1 + expected.cwiseAbs().maxCoeff();
     EXPECT_LT((Y * model.parameters() - expected).cwiseAbs().maxCoeff(), 1e-10 * scale);
     VectorXd tau(n);
-    model.inverse_dynamics_into(x.q, x.qd, x.qr_dd, tau);
+    model.inverse_dynamics_into(x.q, x.qd, x.qr_dd, x.qd, tau);
     const VectorXd truth = arm.inverse_dynamics(x.q, x.qd, x.qr_dd);
     EXPECT_LT((tau - truth).cwiseAbs().maxCoeff(), 1e-10 * (1 + truth.cwiseAbs().maxCoeff()));
+    model.inverse_dynamics_into(x.q, x.qd, x.qr_dd, x.qr_d, tau);
+    const VectorXd at_v = truth - arm.friction(x.qd) + arm.friction(x.qr_d);
+    EXPECT_LT((tau - at_v).cwiseAbs().maxCoeff(), 1e-10 * (1 + at_v.cwiseAbs().maxCoeff()));
     VectorXd g(n);
     model.gravity_into(x.q, g);
     EXPECT_LT((g - arm.gravity(x.q)).cwiseAbs().maxCoeff(), 1e-10 * scale);
@@ -145,7 +150,7 @@ TEST(RobotNominalModel, ErrorsAreApplied) {
     const VectorXd expected = 1.2 * bare_arm.gravity(x.q);  // links 20 % heavier, no payload
     EXPECT_LT((g - expected).cwiseAbs().maxCoeff(), 1e-10 * (1 + expected.norm()));
     // M scales too; friction halves
-    model.inverse_dynamics_into(x.q, x.qd, x.qr_dd, tau);
+    model.inverse_dynamics_into(x.q, x.qd, x.qr_dd, x.qd, tau);
     const VectorXd rigid = bare_arm.inverse_dynamics(x.q, x.qd, x.qr_dd) - bare_arm.friction(x.qd);
     const VectorXd want = 1.2 * rigid + 0.5 * bare_arm.friction(x.qd);
     EXPECT_LT((tau - want).cwiseAbs().maxCoeff(), 1e-10 * (1 + want.norm()));

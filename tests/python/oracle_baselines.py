@@ -15,8 +15,11 @@ parameters of ArmParams (as a dict, with_errors() applying ModelErrors to it):
   analytic dM/dq2 of that M, c_ijk = ½ (∂M_ij/∂q_k + ∂M_ik/∂q_j - ∂M_jk/∂q_i);
 - θ = (a, b, d, e, f, ν1, ν2, κ1, κ2) read off M and G at chosen angles (a = M11 at c2 = 0,
   b = M12(c2 = 1) - M12(c2 = 0), d = M22, f = G2 at c12 = 1, e = G1 - f at c1 = c12 = 1);
-- the regressor Y column by column: Y e_j is the dynamics M(θ) q''r + C(θ) q'r + g(θ) + F(θ)
-  of the parameter vector e_j, since they are linear in θ (no hand-written Y).
+- the regressor Y column by column: Y e_j is the dynamics M(θ) q''r + C(θ) q'r + g(θ) + F(θ; q'r)
+  of the parameter vector e_j, since they are linear in θ (no hand-written Y); the friction at
+  the reference velocity q'r, as Slotine-Li compensates it;
+- computed torque compensates the friction at the desired velocity, F̂(q*'), not the measured
+  q' (theory.md section 11: κ sign(q') held over a tick makes a joint stick at a reversal).
 
 Slotine-Li's adaptation: θ̂_{k+1} = Π(θ̂_k - dt Γ Y_kᵀ s_k), Π the clip to the box (if any),
 after τ_k = Y_k θ̂_k - K s_k; θ̂_0 = the model's θ.
@@ -113,15 +116,16 @@ def theta_of(p: dict) -> np.ndarray:
 
 
 def structured_dynamics(theta, q, qd, v, a) -> np.ndarray:
-    """M(θ) a + C(θ; q, q') v + g(θ; q) + F(θ; q'), (K, 2), with M = [a + 2b c2, d + b c2;
-    d + b c2, d], g = (e c1 + f c12, f c12), F = ν q' + κ sign(q') (theory.md section 11)."""
+    """M(θ) a + C(θ; q, q') v + g(θ; q) + F(θ; v), (K, 2), with M = [a + 2b c2, d + b c2;
+    d + b c2, d], g = (e c1 + f c12, f c12), F(v) = ν v + κ sign(v): the friction at v, the
+    reference velocity (theory.md section 11)."""
     A, b, d, e, f, nu1, nu2, k1, k2 = theta
     c1, c2, s2 = np.cos(q[:, 0]), np.cos(q[:, 1]), np.sin(q[:, 1])
     c12 = np.cos(q[:, 0] + q[:, 1])
     M = _sym(A + 2 * b * c2, d + b * c2, d + 0 * c2)
     C = _christoffel(_sym(-2 * b * s2, -b * s2, 0 * s2), qd)
     g = np.stack([e * c1 + f * c12, f * c12], -1)
-    F = np.array([nu1, nu2]) * qd + np.array([k1, k2]) * np.sign(qd)
+    F = np.array([nu1, nu2]) * v + np.array([k1, k2]) * np.sign(v)
     return np.einsum("zij,zj->zi", M, a) + np.einsum("zij,zj->zi", C, v) + g + F
 
 
@@ -136,10 +140,12 @@ def pd_gravity(p, kp, kd, q, qd, q_ref, qd_ref) -> np.ndarray:
 
 
 def computed_torque(p, kp, kd, q, qd, q_ref, qd_ref, qdd_ref) -> np.ndarray:
-    """τ = M̂ (q*'' - Kd e' - Kp e) + V̂ q' + Ĝ + F̂ (the paper's V: V q' = C q')."""
+    """τ = M̂ (q*'' - Kd e' - Kp e) + V̂ q' + Ĝ + F̂(q*') (the paper's V: V q' = C q'; the
+    friction at the desired velocity)."""
     a = qdd_ref - np.asarray(kd) * (qd - qd_ref) - np.asarray(kp) * (q - q_ref)
     return (np.einsum("zij,zj->zi", mass_matrix(p, q), a)
-            + np.einsum("zij,zj->zi", paper_V(p, q, qd), qd) + gravity(p, q) + friction(p, qd))
+            + np.einsum("zij,zj->zi", paper_V(p, q, qd), qd) + gravity(p, q)
+            + friction(p, qd_ref))
 
 
 def slotine_li(p, Lambda, k, Gamma, dt, q, qd, q_ref, qd_ref, qdd_ref,

@@ -36,10 +36,14 @@ def run(controller):
     log = _core.simulate(config, arm, controller, nc.SinusoidReference.paper())
     assert log.ticks == round(DURATION / DT) and not log.diverged
     q_ref, qd_ref, qdd_ref = ob.sinusoid_reference(np.asarray(log.t))
-    # the simulator's reference is the oracle's
+    # the simulator's reference is the oracle's, to rounding; the laws are evaluated on the
+    # samples the controller saw, since the sign of q*' = 0 is where rounding shows: computed
+    # torque's friction compensation F̂(q*') takes it, and at t = 0 the C++ phase form gives
+    # q*2' = 6e-17 where -sin(0) = -0
     np.testing.assert_allclose(log.q_ref, q_ref, rtol=0, atol=1e-12)
     np.testing.assert_allclose(log.qd_ref, qd_ref, rtol=0, atol=1e-12)
-    return log, (np.asarray(log.q), np.asarray(log.qd), q_ref, qd_ref, qdd_ref)
+    return log, (np.asarray(log.q), np.asarray(log.qd), np.asarray(log.q_ref),
+                 np.asarray(log.qd_ref), qdd_ref)
 
 
 def max_dev(a, b) -> float:
@@ -59,9 +63,11 @@ def test_the_oracles_model_is_the_cpp_nominal_model(model_params):
     rng = np.random.default_rng(19)
     q, qd, v, a = (rng.uniform(-3, 3, (50, 2)) for _ in range(4))
     theta = ob.theta_of(model_params)
-    printed = (np.einsum("zij,zj->zi", ob.mass_matrix(model_params, q), a)
-               + np.einsum("zij,zj->zi", ob.paper_V(model_params, q, qd), qd)
-               + ob.gravity(model_params, q) + ob.friction(model_params, qd))
+    rigid = (np.einsum("zij,zj->zi", ob.mass_matrix(model_params, q), a)
+             + np.einsum("zij,zj->zi", ob.paper_V(model_params, q, qd), qd)
+             + ob.gravity(model_params, q))
+    printed = rigid + ob.friction(model_params, qd)
+    at_v = rigid + ob.friction(model_params, v)  # the friction at another velocity v
     assert max_dev(ob.structured_dynamics(theta, q, qd, qd, a), printed) < 1e-12
     # the Christoffel C differs from the paper's V, but not in C q'; and Ṁ - 2C is skew
     C = ob.coriolis_matrix(model_params, q, qd)
@@ -76,10 +82,11 @@ def test_the_oracles_model_is_the_cpp_nominal_model(model_params):
     assert max_dev(np.einsum("zij,j->zi", Y, theta),
                    np.einsum("zij,zj->zi", ob.mass_matrix(model_params, q), a)
                    + np.einsum("zij,zj->zi", C, v) + ob.gravity(model_params, q)
-                   + ob.friction(model_params, qd)) < 1e-12
+                   + ob.friction(model_params, v)) < 1e-12  # friction at q'r = v
     for i in range(len(q)):
         assert max_dev(model.gravity(q[i]), ob.gravity(model_params, q[i:i + 1])[0]) < 1e-12
         assert max_dev(model.inverse_dynamics(q[i], qd[i], a[i]), printed[i]) < 1e-12
+        assert max_dev(model.inverse_dynamics(q[i], qd[i], a[i], v[i]), at_v[i]) < 1e-12
         assert max_dev(model.regressor(q[i], qd[i], v[i], a[i]), Y[i]) < 1e-12
 
 
@@ -102,6 +109,11 @@ def test_computed_torque_matches_the_oracle_over_5_s(model_params):
     assert max_dev(log.tau, tau) <= TOL
     # the inertial and Coriolis terms are in it: it is not PD + gravity with these gains
     assert max_dev(tau, ob.pd_gravity(model_params, kp, kd, q, qd, q_ref, qd_ref)) > 1
+    # and its friction is at q*': at the measured q' the torque differs by the held Coulomb
+    # term wherever the signs of q' and q*' differ (the run starts at q'(0) = (3.14, 0.6),
+    # q*'(0) = (1, 0): joint 2's signs differ at once)
+    measured = tau - ob.friction(model_params, qd_ref) + ob.friction(model_params, qd)
+    assert max_dev(log.tau, measured) > 0.3
 
 
 @pytest.mark.parametrize("box", [False, True], ids=["free", "projected"])

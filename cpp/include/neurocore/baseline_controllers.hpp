@@ -1,11 +1,14 @@
 // The controllers an engineer would compare the paper's hybrid against (docs/theory.md section
 // 10), for N joints, each through a NominalModelT<N> of its own (a clone of the one given):
 //   PDGravityControllerT       τ = -Kp e - Kd e' + ĝ(q)
-//   ComputedTorqueControllerT  τ = M̂(q)(q*'' - Kd e' - Kp e) + Ĉ(q, q') q' + ĝ(q) + F̂(q')
+//   ComputedTorqueControllerT  τ = M̂(q)(q*'' - Kd e' - Kp e) + Ĉ(q, q') q' + ĝ(q) + F̂(q*')
 //   SlotineLiControllerT       τ = Y(q, q', q'r, q''r) θ̂ - K s, θ̂' = -Γ Yᵀ s
-// with e = q - q*, e' = q' - q*'. Each implements only its law_into(): ControllerT<N>::step_into
-// runs the fault protocol around it (SafetyConfig / SafetyGuard), as for PD and the hybrid, so
-// a tick is noexcept, allocation-free for every N and reports through Status.
+// with e = q - q*, e' = q' - q*'. Friction is compensated at the desired velocity q*' (computed
+// torque) or the reference velocity q'r (Slotine-Li, whose Y carries F(q'r)), never at the
+// measured q': κ sign(q') held over a tick makes a joint stick at a velocity reversal. Each
+// implements only its law_into(): ControllerT<N>::step_into runs the fault protocol around it
+// (SafetyConfig / SafetyGuard), as for PD and the hybrid, so a tick is noexcept,
+// allocation-free for every N and reports through Status.
 #pragma once
 
 #include "neurocore/controllers.hpp"
@@ -92,9 +95,11 @@ struct ComputedTorqueConfigT : detail::JointCountCheck<N> {
 };
 
 // Computed torque (inverse-dynamics feedback linearization, PD on the error):
-// τ = M̂(q)(q*'' - Kd e' - Kp e) + Ĉ(q, q') q' + ĝ(q) + F̂(q'). Model dependence: all of it
-// (M̂, Ĉ, ĝ, F̂); with the exact model the error obeys e'' + Kd e' + Kp e = 0, with a wrong
-// one M̂⁻¹ times the model error drives it.
+// τ = M̂(q)(q*'' - Kd e' - Kp e) + Ĉ(q, q') q' + ĝ(q) + F̂(q*'). Model dependence: all of it
+// (M̂, Ĉ, ĝ, F̂); with the exact model the error obeys M (e'' + Kd e' + Kp e) = F(q*') - F(q'),
+// which is -ν e' (extra damping) except at velocity reversals, where the Coulomb part of the two
+// differs for as long as q' and q*' have opposite signs; with a wrong model M̂⁻¹ times the
+// model error drives it too.
 template <int N>
 class ComputedTorqueControllerT final : public ControllerT<N> {
  public:
@@ -143,8 +148,10 @@ struct SlotineLiConfigT : detail::JointCountCheck<N> {
 // Slotine & Li, "On the adaptive control of robot manipulators", IJRR 6(3), 1987:
 // q'r = q*' - Λ e, q''r = q*'' - Λ e', s = q' - q'r = e' + Λ e,
 // τ = Y(q, q', q'r, q''r) θ̂ - K s, θ̂' = -Γ Yᵀ s (explicit Euler over the tick, after τ),
-// θ̂(0) = the model's θ. Model dependence: the structure of the dynamics (the regressor Y, exact
-// for a rigid arm with the modelled friction) and θ̂(0); the parameter values are learnt, so
+// θ̂(0) = the model's θ, Y θ = M q''r + C(q, q') q'r + g + F(q'r): friction at the reference
+// velocity, which keeps V' = -sᵀ K s - sᵀ (F(q') - F(q'r)) ≤ -sᵀ K s for a monotone friction
+// (docs/theory.md section 11). Model dependence: the structure of the dynamics (the regressor Y,
+// exact for a rigid arm with the modelled friction) and θ̂(0); the parameter values are learnt, so
 // mass errors and an unknown payload are adapted away along the trajectory. θ̂ is frozen on
 // fault ticks, and a non-finite update is refused (identifier_fault, θ̂ kept).
 template <int N>

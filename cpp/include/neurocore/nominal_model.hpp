@@ -3,11 +3,15 @@
 // unknown tip payload, friction unknown or wrong), docs/theory.md section 11. It offers, for the
 // baselines of baseline_controllers.hpp:
 //   gravity             ĝ(q)
-//   inverse dynamics    M̂(q) a + Ĉ(q, q') v + ĝ(q) + F̂(q')     (here with v = q')
-//   the regressor       Y(q, q', q'r, q''r) with Y θ = M(q) q''r + C(q, q') q'r + g(q) + F(q')
+//   inverse dynamics    M̂(q) a + Ĉ(q, q') q' + ĝ(q) + F̂(v)     (v = q': the model's own)
+//   the regressor       Y(q, q', q'r, q''r) with Y θ = M(q) q''r + C(q, q') q'r + g(q) + F(q'r)
 // where C is the Christoffel-symbol Coriolis matrix (Ṁ - 2C skew-symmetric, which Slotine-Li
 // needs) and θ the model's parameters (linear in the masses, inertias and friction
-// coefficients). So inverse dynamics is Y(q, q', q', a) θ.
+// coefficients). So inverse dynamics at v = q' is Y(q, q', q', a) θ. The friction is evaluated
+// at a velocity the caller chooses (v, q'r) rather than at the measured q': a controller that
+// compensates Coulomb friction on the measured velocity, held over a tick, makes a joint stick
+// at a velocity reversal (docs/theory.md section 11), so the baselines compensate it at the
+// desired (computed torque) or the reference velocity (Slotine-Li).
 //
 // Per tick (noexcept, no allocation): callers pass vectors of joints() entries and a Y of
 // joints() x parameter_count(); the controllers check sizes before they call. Not thread-safe
@@ -44,10 +48,11 @@ class NominalModelT : detail::JointCountCheck<N> {
   virtual const Eigen::VectorXd& parameters() const noexcept = 0;  // θ of the model
 
   virtual void gravity_into(const Vec& q, Vec& g) noexcept = 0;  // ĝ(q)
-  // τ = M̂(q) qdd + Ĉ(q, qd) qd + ĝ(q) + F̂(qd)
-  virtual void inverse_dynamics_into(const Vec& q, const Vec& qd, const Vec& qdd,
+  // τ = M̂(q) qdd + Ĉ(q, qd) qd + ĝ(q) + F̂(v): the friction at v (v = qd: the model's inverse
+  // dynamics; computed torque passes q*')
+  virtual void inverse_dynamics_into(const Vec& q, const Vec& qd, const Vec& qdd, const Vec& v,
                                      Vec& tau) noexcept = 0;
-  // Y(q, qd, qr_d, qr_dd): Y θ = M(q) qr_dd + C(q, qd) qr_d + g(q) + F(qd) for every θ
+  // Y(q, qd, qr_d, qr_dd): Y θ = M(q) qr_dd + C(q, qd) qr_d + g(q) + F(qr_d) for every θ
   virtual void regressor_into(const Vec& q, const Vec& qd, const Vec& qr_d, const Vec& qr_dd,
                               Regressor& Y) noexcept = 0;
 
@@ -63,7 +68,7 @@ class NominalModelT : detail::JointCountCheck<N> {
 //   a = M11 - 2b cos q2 (constant part), b = (m2/2 + mL) l1 l2, d = M22,
 //   e = (m1/2 + m2 + mL) g l1, f = (m2/2 + mL) g l2,
 // M = [a + 2b c2, d + b c2; d + b c2, d], C = h [-q2', -(q1' + q2'); q1', 0],
-// g = (e c1 + f c12, f c12), F = ν q' + κ σ(q') (σ = sign, or tanh(q'/ε) for the smooth model).
+// g = (e c1 + f c12, f c12), F(v) = ν v + κ σ(v) (σ = sign, or tanh(v/ε) for the smooth model).
 class TwoLinkNominalModel final : public NominalModelT<2> {
  public:
   static constexpr Eigen::Index kParameters = 9;
@@ -83,7 +88,7 @@ class TwoLinkNominalModel final : public NominalModelT<2> {
 
   void gravity_into(const Vector2& q, Vector2& g) noexcept override;
   void inverse_dynamics_into(const Vector2& q, const Vector2& qd, const Vector2& qdd,
-                             Vector2& tau) noexcept override;
+                             const Vector2& v, Vector2& tau) noexcept override;
   void regressor_into(const Vector2& q, const Vector2& qd, const Vector2& qr_d,
                       const Vector2& qr_dd, Regressor& Y) noexcept override;
 

@@ -8,7 +8,8 @@
 // Y₀(q, v, a) Pinocchio's joint-torque regressor (Y₀ θ = M a + C(q, v) v + g) and C(q, q') q'r
 // = B(q', q'r) the symmetric bilinear form whose diagonal is C(q, v) v, by polarization
 //   Y = Y₀(q, 0, q''r) + ½ [Y₀(q, q' + q'r, 0) - Y₀(q, q', 0) - Y₀(q, q'r, 0) + Y₀(q, 0, 0)]
-// plus the friction columns diag(q') and diag(σ(q')); five regressor passes per tick.
+// plus the friction columns diag(q'r) and diag(σ(q'r)) (the friction at the reference
+// velocity, nominal_model.hpp); five regressor passes per tick.
 //
 // Optional component, in neurocore::robot with RobotArm (Pinocchio's headers stay out of this
 // one). Not thread-safe: the per-tick calls share one preallocated Pinocchio workspace, so each
@@ -46,7 +47,8 @@ class RobotNominalModel final : public NominalModelT<Dynamic> {
 
   void gravity_into(const Eigen::VectorXd& q, Eigen::VectorXd& g) noexcept override;
   void inverse_dynamics_into(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                             const Eigen::VectorXd& qdd, Eigen::VectorXd& tau) noexcept override;
+                             const Eigen::VectorXd& qdd, const Eigen::VectorXd& v,
+                             Eigen::VectorXd& tau) noexcept override;
   void regressor_into(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                       const Eigen::VectorXd& qr_d, const Eigen::VectorXd& qr_dd,
                       Regressor& Y) noexcept override;
