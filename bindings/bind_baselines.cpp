@@ -166,7 +166,8 @@ void bind_baselines(py::module_& m) {
   value_type<ModelErrors>(
       m, "ModelErrors",
       "How a nominal model differs from the true plant: mass_scale (links' masses and "
-      "inertias scaled), payload_known (False: the tip payload is left out), friction_scale "
+      "inertias scaled; a known payload is the truth's, not scaled), payload_known (False: the "
+      "tip payload is left out), friction_scale "
       "(nu and kappa scaled; 0: friction unknown).",
       field("mass_scale", &ModelErrors::mass_scale),
       field("payload_known", &ModelErrors::payload_known),

@@ -151,10 +151,12 @@ void SlotineLiControllerT<N>::law_into(const Vec& q, const Vec& qd, const Sample
 template <int N>
 void SlotineLiControllerT<N>::torque_applied(const Vec& /*tau*/, double dt,
                                              Status& status) noexcept {
-  // Runs on valid ticks only, after law_into() set Y_ and s_. θ̂ also stays frozen when the
-  // guard turned this tick into a fault (a non-finite torque, the fault timeout latched): the
-  // torque the law computed was not the one applied.
-  if (!adapting_ || is_fault(status)) return;
+  // Runs on valid ticks only, after law_into() set Y_ and s_. θ̂ stays frozen whenever the
+  // torque applied is not the one the law computed: when the guard turned this tick into a
+  // fault (a non-finite torque, the fault timeout latched) and when it clipped the torque
+  // (torque_limited, not a fault): the adaptation law assumes τ = Y θ̂ - K s was applied, and
+  // under saturation its Y and s would wind θ̂ up on a torque the arm never received.
+  if (!adapting_ || is_fault(status) || has(status, Status::torque_limited)) return;
   const Eigen::Index n = this->joints(), p = theta_hat_.size();
   // θ̂ += dt (-Γ Yᵀ s), in loops (no temporaries for the dynamic sizes)
   for (Eigen::Index j = 0; j < p; ++j) {

@@ -1497,7 +1497,7 @@ class HybridController(Controller):
         ...
 class ModelErrors:
     """
-    How a nominal model differs from the true plant: mass_scale (links' masses and inertias scaled), payload_known (False: the tip payload is left out), friction_scale (nu and kappa scaled; 0: friction unknown).
+    How a nominal model differs from the true plant: mass_scale (links' masses and inertias scaled; a known payload is the truth's, not scaled), payload_known (False: the tip payload is left out), friction_scale (nu and kappa scaled; 0: friction unknown).
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> ModelErrors:

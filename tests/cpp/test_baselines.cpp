@@ -427,6 +427,41 @@ TEST(SlotineLiController, ThetaIsFrozenWhileTheFaultTimeoutIsLatched) {
   EXPECT_NE(c.theta_hat(), model.parameters());  // recovered: adapting again
 }
 
+// Adaptive control under saturation: on a tick whose torque the guard clipped, the adaptation
+// law's premise (τ = Y θ̂ - K s was applied) fails, so θ̂ is held, as on fault ticks; on the next
+// unclipped tick it adapts again, by exactly the unclipped update.
+TEST(SlotineLiController, ThetaIsFrozenOnATorqueLimitedTick) {
+  const TwoLinkNominalModel model(loaded_arm(FrictionModel::sign));
+  SlotineLiConfig cfg;
+  cfg.Gamma = Eigen::MatrixXd::Identity(9, 9);
+  SlotineLiConfig limited_cfg = cfg;
+  limited_cfg.safety.torque_limit = Vector2(2.0, 2.0);  // below each hand tick's largest |τ_i|
+  const std::vector<Tick> ticks = hand_ticks();
+  SlotineLiController limited(limited_cfg, model), free(cfg, model);
+  for (const Tick& t : ticks) {
+    const ControlOutput out = limited.step(t.q, t.qd, t.ref, 1e-3);
+    ASSERT_TRUE(has(out.status, Status::torque_limited));
+    ASSERT_FALSE(is_fault(out.status));
+    EXPECT_EQ(limited.theta_hat(), model.parameters());  // held over every clipped tick
+    free.step(t.q, t.qd, t.ref, 1e-3);
+  }
+  // without the limit the same ticks adapt: the freeze did something
+  EXPECT_GT((free.theta_hat() - model.parameters()).cwiseAbs().maxCoeff(), 1e-6);
+  // a tick within the limit adapts again, by the update of a controller that never saturated:
+  // the arm upright (ĝ = 0), at rest on the reference but moving slowly (e = 0, e' = s = 0.01,
+  // q'r = 0: no friction), so τ = M̂ q''r - K s is small and Yᵀ s is not zero
+  Tick small;
+  small.q = small.ref.q = Vector2(M_PI / 2, 0.0);
+  small.qd = Vector2(0.01, 0.01);
+  small.ref.qd = small.ref.qdd = Vector2::Zero();
+  SlotineLiController fresh(cfg, model);
+  const ControlOutput a = limited.step(small.q, small.qd, small.ref, 1e-3);
+  const ControlOutput b = fresh.step(small.q, small.qd, small.ref, 1e-3);
+  ASSERT_FALSE(has(a.status, Status::torque_limited));
+  EXPECT_EQ(a.tau, b.tau);
+  EXPECT_EQ(limited.theta_hat(), fresh.theta_hat());
+}
+
 // --- the fault protocol ------------------------------------------------------------------------
 
 using Make2 = std::function<std::unique_ptr<Controller>(FaultTorque)>;

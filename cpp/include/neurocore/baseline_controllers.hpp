@@ -153,7 +153,8 @@ struct SlotineLiConfigT : detail::JointCountCheck<N> {
 // (docs/theory.md section 11). Model dependence: the structure of the dynamics (the regressor Y,
 // exact for a rigid arm with the modelled friction) and θ̂(0); the parameter values are learnt, so
 // mass errors and an unknown payload are adapted away along the trajectory. θ̂ is frozen on
-// fault ticks, and a non-finite update is refused (identifier_fault, θ̂ kept).
+// fault ticks and on torque-limited ticks (the applied torque is not the law's: adapting on it
+// winds θ̂ up under saturation), and a non-finite update is refused (identifier_fault, θ̂ kept).
 template <int N>
 class SlotineLiControllerT final : public ControllerT<N> {
  public:
@@ -172,6 +173,7 @@ class SlotineLiControllerT final : public ControllerT<N> {
   void law_into(const Vec& q, const Vec& qd, const Sample& ref, double dt,
                 Output& out) noexcept override;
   // θ̂' = -Γ Yᵀ s with this tick's Y and s, after the guard: frozen when it reported a fault
+  // or clipped the torque
   void torque_applied(const Vec& tau, double dt, Status& status) noexcept override;
   void reset_law() noexcept override;  // θ̂ = the model's θ
 

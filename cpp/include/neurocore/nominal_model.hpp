@@ -27,7 +27,9 @@ namespace neurocore {
 
 // How the nominal model differs from the true plant.
 struct ModelErrors {
-  double mass_scale = 1.0;      // the model's link masses and inertias = the truth's x this (> 0)
+  // the model's link masses and inertias = the truth's x this (> 0); a known payload is the
+  // truth's, not scaled
+  double mass_scale = 1.0;
   bool payload_known = true;    // false: the model leaves out the truth's tip payload
   double friction_scale = 1.0;  // the model's ν and κ = the truth's x this (0: friction unknown)
 

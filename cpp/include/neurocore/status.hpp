@@ -28,7 +28,9 @@ constexpr Status& operator|=(Status& a, Status b) noexcept {
 constexpr bool has(Status s, Status flag) noexcept {
   return (static_cast<std::uint8_t>(s) & static_cast<std::uint8_t>(flag)) != 0;
 }
-// Faults are the flags that mean "the output is a fallback"; torque_limited is not one.
+// Faults are the flags that mean "the output is a fallback"; torque_limited is not one (the
+// output is the law's torque, clipped), though an adaptive law stops adapting on it too
+// (SlotineLiControllerT: the torque applied is not the one it computed).
 constexpr bool is_fault(Status s) noexcept {
   return has(s, Status::measurement_fault) || has(s, Status::identifier_fault) ||
          has(s, Status::plant_fault) || has(s, Status::fault_timeout);
