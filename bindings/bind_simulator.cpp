@@ -269,13 +269,18 @@ void bind_simulator(py::module_& m) {
       m, "SimConfig",
       "Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (n,), measurement "
       "noise_std_q / noise_std_qd (n,), disturbance, seed, max_log_bytes (the log is allocated "
-      "up front; a run whose log needs more is refused, see log_bytes). q0 and qd0 default to "
-      "the paper's (0, 0) and (3.14, 0.6) for two joints, to zeros for any other count.",
+      "up front; a run whose log needs more is refused, see log_bytes); real actuators and "
+      "sensors, each off by default: control_every, actuator_time_constant, torque_rate_limit "
+      "(n,), encoder_resolution. q0 and qd0 default to the paper's (0, 0) and (3.14, 0.6) for "
+      "two joints, to zeros for any other count.",
       field("dt", &Sim::dt), field("duration", &Sim::duration), field("log_every", &Sim::log_every),
       field("integrator", &Sim::integrator), field("q0", &Sim::q0), field("qd0", &Sim::qd0),
       field("noise_std_q", &Sim::noise_std_q), field("noise_std_qd", &Sim::noise_std_qd),
       field("disturbance", &Sim::disturbance), field("seed", &Sim::seed),
-      field("max_log_bytes", &Sim::max_log_bytes))
+      field("max_log_bytes", &Sim::max_log_bytes), field("control_every", &Sim::control_every),
+      field("actuator_time_constant", &Sim::actuator_time_constant),
+      field("torque_rate_limit", &Sim::torque_rate_limit),
+      field("encoder_resolution", &Sim::encoder_resolution))
       .def_property_readonly("steps", &Sim::steps,
                              "ticks the run takes, round(duration / dt) [ticks]")
       .def_property_readonly("log_bytes", &Sim::log_bytes,

@@ -79,6 +79,10 @@ void copy(SimConfigT<M>& to, const SimConfigT<N>& from) {
   to.noise_std_q = from.noise_std_q, to.noise_std_qd = from.noise_std_qd;
   copy(to.disturbance, from.disturbance);
   to.seed = from.seed, to.max_log_bytes = from.max_log_bytes;
+  to.control_every = from.control_every;
+  to.actuator_time_constant = from.actuator_time_constant;
+  to.torque_rate_limit = from.torque_rate_limit;
+  to.encoder_resolution = from.encoder_resolution;
 }
 template <int M, int N>
 void copy(ReferenceSampleT<M>& to, const ReferenceSampleT<N>& from) noexcept {

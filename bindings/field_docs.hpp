@@ -206,6 +206,19 @@ inline constexpr FieldDoc kFieldDocs[] = {
                           "integer, dimensionless)"},
     {"SimConfig", "max_log_bytes", "cap on the log, which is allocated before the loop: a run "
                                    "whose log needs more is refused (default 4 GiB) [bytes]"},
+    {"SimConfig", "control_every", "the control period in plant steps: the controller (and the "
+                                   "observer) runs every control_every-th tick with dt = "
+                                   "control_every dt, its torque held between (1: every tick) "
+                                   "[ticks]"},
+    {"SimConfig", "actuator_time_constant", "T_a of the first-order torque lag tau_applied' = "
+                                            "(tau_cmd - tau_applied) / T_a, integrated exactly "
+                                            "over each plant step, from rest (0: off) [s]"},
+    {"SimConfig", "torque_rate_limit", "bound on abs(tau_applied') per joint, after the lag "
+                                       "(inf: off), (n,) [N m/s]"},
+    {"SimConfig", "encoder_resolution", "angle per encoder count: the controller sees q rounded "
+                                        "to a multiple of it and q' = the difference of two "
+                                        "readings / the control period (0 on the first), not "
+                                        "the true velocity (0: off) [rad]"},
     {"Disturbance", "constant", "constant torque, (n,) [N m]"},
     {"Disturbance", "sine_amplitude", "amplitude of the sine torque sine_amplitude_i "
                                       "sin(sine_frequency_i t), (n,) [N m]"},

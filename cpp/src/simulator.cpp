@@ -1,5 +1,6 @@
 #include "neurocore/simulator.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -47,6 +48,7 @@ SimConfigT<N>::SimConfigT(Eigen::Index n)
   if constexpr (N == 2) qd0 << 3.14, 0.6;  // the paper's initial state
   noise_std_q = Vec::Zero(n);
   noise_std_qd = Vec::Zero(n);
+  torque_rate_limit = Vec::Constant(n, std::numeric_limits<double>::infinity());
 }
 
 template <int N>
@@ -57,6 +59,7 @@ void SimConfigT<N>::validate() const {
   check::vector_size("SimConfig.qd0", qd0.size(), n);
   check::vector_size("SimConfig.noise_std_q", noise_std_q.size(), n);
   check::vector_size("SimConfig.noise_std_qd", noise_std_qd.size(), n);
+  check::vector_size("SimConfig.torque_rate_limit", torque_rate_limit.size(), n);
   check::same_joints("SimConfig.disturbance", disturbance.joints(), n, "those of SimConfig");
   check::enum_value("SimConfig.integrator", integrator, {"rk4", "semi_implicit_euler"});
   check::positive("SimConfig.dt", dt);
@@ -86,6 +89,16 @@ void SimConfigT<N>::validate() const {
   check::finite("SimConfig.qd0", qd0);
   check::nonnegative("SimConfig.noise_std_q", noise_std_q);
   check::nonnegative("SimConfig.noise_std_qd", noise_std_qd);
+  if (control_every < 1)
+    check::fail("SimConfig.control_every", "at least 1", std::to_string(control_every));
+  check::nonnegative("SimConfig.actuator_time_constant", actuator_time_constant);
+  check::positive_or_inf("SimConfig.torque_rate_limit", torque_rate_limit);
+  check::nonnegative("SimConfig.encoder_resolution", encoder_resolution);
+  if (encoder_resolution > 0 && noise_std_qd.maxCoeff() > 0)
+    check::fail("SimConfig.noise_std_qd",
+                "zero when encoder_resolution > 0 (the velocity is then the encoder's difference "
+                "quotient)",
+                check::format(noise_std_qd));
   disturbance.validate();
 }
 
@@ -110,6 +123,8 @@ std::int64_t SimConfigT<N>::log_bytes() const noexcept {
 }
 
 namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Per-tick random sources, owned by one run so that a seed reproduces it. Its vectors are
 // sized at construction; the per-tick calls write into the caller's.
@@ -234,10 +249,26 @@ SimLog run(const SimConfigT<N>& config, Plant& plant, ControllerT<N>& controller
   const DisturbanceT<N>& d = config.disturbance;
   const bool disturbed = !d.constant.isZero(0) || !d.sine_amplitude.isZero(0) ||
                          !d.step.isZero(0) || d.random_std.maxCoeff() > 0;
-  const Vec& q_in = noisy ? q_meas : x.q;  // what the controller measures
-  const Vec& qd_in = noisy ? qd_meas : x.qd;
-  const Vec& tau_in = disturbed ? tau_applied : out.tau;  // what the plant receives
+  // the actuator and the sensor (SimConfig's options; off, the loop is the one before them)
+  const int every = config.control_every;
+  const double control_dt = static_cast<double>(every) * config.dt;  // dt itself for every = 1
+  const bool lagging = config.actuator_time_constant > 0;
+  const bool rate_limited = config.torque_rate_limit.minCoeff() < kInf;
+  const bool actuated = lagging || rate_limited;
+  // the lag's exact step: τ(t + dt) = τ_cmd + (τ(t) - τ_cmd) e^(-dt/T_a), τ_cmd held over it
+  const double decay = lagging ? std::exp(-config.dt / config.actuator_time_constant) : 0.0;
+  const Vec max_step = config.torque_rate_limit * config.dt;  // |Δτ| per plant step (inf: off)
+  Vec actuator = Vec::Zero(n);                                // τ_applied, from rest
+  const double resolution = config.encoder_resolution;
+  const bool encoded = resolution > 0;
+  Vec q_count = Vec::Zero(n), qd_count = Vec::Zero(n), q_count_last = Vec::Zero(n);
+  const Vec& q_raw = noisy ? q_meas : x.q;      // what the encoder reads
+  const Vec& q_in = encoded ? q_count : q_raw;  // what the controller measures
+  const Vec& qd_in = encoded ? qd_count : noisy ? qd_meas : x.qd;
+  const Vec& tau_out = actuated ? actuator : out.tau;     // what the actuator delivers
+  const Vec& tau_in = disturbed ? tau_applied : tau_out;  // what the plant receives
   std::int64_t k = 0, until_record = 0;  // a countdown, not k % log_every: no division per tick
+  int until_control = 0;                 // the same for control_every
   for (; k < steps; ++k) {
     // every tick: one relaxed load, and a stop waits for one tick however slow the plant is
     if (stop && stop->load(std::memory_order_relaxed)) {
@@ -247,9 +278,20 @@ SimLog run(const SimConfigT<N>& config, Plant& plant, ControllerT<N>& controller
     const double t = static_cast<double>(k) * config.dt;
     const bool record = until_record == 0;
     until_record = record ? config.log_every - 1 : until_record - 1;
-    if (noisy) {
+    const bool control = until_control == 0;
+    until_control = control ? every - 1 : until_control - 1;
+    if (control && noisy) {
       noise.add_gauss_into(x.q, config.noise_std_q, q_meas);
       noise.add_gauss_into(x.qd, config.noise_std_qd, qd_meas);
+    }
+    if (control && encoded) {
+      for (Eigen::Index i = 0; i < n; ++i)
+        q_count[i] = resolution * std::round(q_raw[i] / resolution);
+      if (k == 0)
+        qd_count.setZero();  // no reading before the first
+      else
+        qd_count = (q_count - q_count_last) / control_dt;
+      q_count_last = q_count;
     }
     reference.sample_into(t, ref);
     if (record) {  // true state and identifier state at t_k, before this tick advances them
@@ -267,14 +309,23 @@ SimLog run(const SimConfigT<N>& config, Plant& plant, ControllerT<N>& controller
       }
     }
 
-    controller.step_into(q_in, qd_in, ref, config.dt, out);
-    if (observer) out.status |= observer->step(q_in, qd_in, out.tau, config.dt);
+    if (control) {  // between control ticks out (torque and status) is held
+      controller.step_into(q_in, qd_in, ref, control_dt, out);
+      if (observer) out.status |= observer->step(q_in, qd_in, out.tau, control_dt);
+    }
+    if (actuated) {  // the lag's exact step toward the held command, then the rate limit
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const double target =
+            lagging ? out.tau[i] + (actuator[i] - out.tau[i]) * decay : out.tau[i];
+        actuator[i] += std::clamp(target - actuator[i], -max_step[i], max_step[i]);
+      }
+    }
     if (disturbed) {
       noise.disturbance_into(t, d_t);
-      tau_applied = out.tau + d_t;
+      tau_applied = tau_out + d_t;
     }
     const Status plant_status = plant.step(x, tau_in, config.dt, config.integrator);
-    out.status |= plant_status;
+    const Status status = out.status | plant_status;
 
     if (k > 0) log.torque_variation += (out.tau - last_tau).cwiseAbs().sum();
     last_tau = out.tau;
@@ -284,7 +335,7 @@ SimLog run(const SimConfigT<N>& config, Plant& plant, ControllerT<N>& controller
       if (sign != 0) last_sign[i] = sign;
     }
     for (int b = 0; b < kStatusFlagCount; ++b)
-      log.flag_ticks[b] += has(out.status, static_cast<Status>(1u << b));
+      log.flag_ticks[b] += has(status, static_cast<Status>(1u << b));
     if (record) {
       log.t[row] = t;
       put(log.q_ref, row, ref.q);
@@ -297,7 +348,7 @@ SimLog run(const SimConfigT<N>& config, Plant& plant, ControllerT<N>& controller
       else
         put_nan(log.qbar, row, n);
       log.s[row] = logged && logged->learning_active() ? 1.0 : 0.0;
-      log.status[row] = static_cast<std::uint8_t>(out.status);
+      log.status[row] = static_cast<std::uint8_t>(status);
       ++row;
     }
     if (has(plant_status, Status::plant_fault)) {

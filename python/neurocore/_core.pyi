@@ -2043,7 +2043,7 @@ class Disturbance:
         ...
 class SimConfig:
     """
-    Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (n,), measurement noise_std_q / noise_std_qd (n,), disturbance, seed, max_log_bytes (the log is allocated up front; a run whose log needs more is refused, see log_bytes). q0 and qd0 default to the paper's (0, 0) and (3.14, 0.6) for two joints, to zeros for any other count.
+    Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (n,), measurement noise_std_q / noise_std_qd (n,), disturbance, seed, max_log_bytes (the log is allocated up front; a run whose log needs more is refused, see log_bytes); real actuators and sensors, each off by default: control_every, actuator_time_constant, torque_rate_limit (n,), encoder_resolution. q0 and qd0 default to the paper's (0, 0) and (3.14, 0.6) for two joints, to zeros for any other count.
     """
     __hash__: typing.ClassVar[None] = None
     def __copy__(self) -> SimConfig:
@@ -2054,7 +2054,7 @@ class SimConfig:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self, n_joints: typing.SupportsInt | typing.SupportsIndex = 2, *, dt: float = ..., duration: float = ..., log_every: int = ..., integrator: Integrator = ..., q0: numpy.typing.ArrayLike = ..., qd0: numpy.typing.ArrayLike = ..., noise_std_q: numpy.typing.ArrayLike = ..., noise_std_qd: numpy.typing.ArrayLike = ..., disturbance: Disturbance = ..., seed: int = ..., max_log_bytes: int = ...) -> None:
+    def __init__(self, n_joints: typing.SupportsInt | typing.SupportsIndex = 2, *, dt: float = ..., duration: float = ..., log_every: int = ..., integrator: Integrator = ..., q0: numpy.typing.ArrayLike = ..., qd0: numpy.typing.ArrayLike = ..., noise_std_q: numpy.typing.ArrayLike = ..., noise_std_qd: numpy.typing.ArrayLike = ..., disturbance: Disturbance = ..., seed: int = ..., max_log_bytes: int = ..., control_every: int = ..., actuator_time_constant: float = ..., torque_rate_limit: numpy.typing.ArrayLike = ..., encoder_resolution: float = ...) -> None:
         """
         Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
         """
@@ -2072,6 +2072,22 @@ class SimConfig:
         """
         Raises ValueError naming the first bad field.
         """
+    @property
+    def actuator_time_constant(self) -> float:
+        """
+        T_a of the first-order torque lag tau_applied' = (tau_cmd - tau_applied) / T_a, integrated exactly over each plant step, from rest (0: off) [s]
+        """
+    @actuator_time_constant.setter
+    def actuator_time_constant(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def control_every(self) -> int:
+        """
+        the control period in plant steps: the controller (and the observer) runs every control_every-th tick with dt = control_every dt, its torque held between (1: every tick) [ticks]
+        """
+    @control_every.setter
+    def control_every(self, arg1: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
     @property
     def disturbance(self) -> Disturbance:
         """
@@ -2095,6 +2111,14 @@ class SimConfig:
         """
     @duration.setter
     def duration(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def encoder_resolution(self) -> float:
+        """
+        angle per encoder count: the controller sees q rounded to a multiple of it and q' = the difference of two readings / the control period (0 on the first), not the true velocity (0: off) [rad]
+        """
+    @encoder_resolution.setter
+    def encoder_resolution(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def integrator(self) -> Integrator:
@@ -2180,6 +2204,14 @@ class SimConfig:
         """
         ticks the run takes, round(duration / dt) [ticks]
         """
+    @property
+    def torque_rate_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        bound on abs(tau_applied') per joint, after the lag (inf: off), (n,) [N m/s]
+        """
+    @torque_rate_limit.setter
+    def torque_rate_limit(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
 class SimLog:
     """
     Recorded samples of one run; arrays are read-only views, time-major, n = joints: vectors (samples, n), W (samples, n, n).

@@ -8,6 +8,7 @@ add_executable(neurocore_tests
   test_identifier.cpp
   test_joint_counts.cpp
   test_realtime_rules.cpp
+  test_actuators.cpp
   test_reference_simulator.cpp
   test_riccati.cpp
   test_safety.cpp

@@ -401,12 +401,24 @@ TEST(RealTimeRules, NJointTicksAllocateNothing) {
 
 // One run with every per-tick part switched on (measurement noise, every disturbance, an
 // observer, a log every third tick, a stop flag that is polled but never raised), the plant
-// wrapped so that the allocations of every tick after the first are counted.
+// wrapped so that the allocations of every tick after the first are counted; then the same run
+// with the actuator and sensor options on too (a control period of 4 ticks, the torque lag and
+// rate limit, the encoder, which takes the place of the velocity noise).
 template <int N>
 void expect_simulate_ticks_allocate_nothing(PlantT<N>& plant, ControllerT<N>& controller,
-                                            const ReferenceT<N>& reference) {
+                                            const ReferenceT<N>& reference, bool actuators = false);
+template <int N>
+void expect_simulate_ticks_allocate_nothing_both(PlantT<N>& plant, ControllerT<N>& controller,
+                                                 const ReferenceT<N>& reference) {
+  expect_simulate_ticks_allocate_nothing<N>(plant, controller, reference, false);
+  expect_simulate_ticks_allocate_nothing<N>(plant, controller, reference, true);
+}
+template <int N>
+void expect_simulate_ticks_allocate_nothing(PlantT<N>& plant, ControllerT<N>& controller,
+                                            const ReferenceT<N>& reference, bool actuators) {
   const Eigen::Index n = plant.joints();
-  SCOPED_TRACE("N = " + std::to_string(N) + ", n = " + std::to_string(n));
+  SCOPED_TRACE("N = " + std::to_string(N) + ", n = " + std::to_string(n) +
+               (actuators ? ", actuators on" : ""));
   SimConfigT<N> c(n);
   c.duration = 1.0;  // 10^4 ticks, the stop flag polled three times
   c.log_every = 3;
@@ -419,6 +431,13 @@ void expect_simulate_ticks_allocate_nothing(PlantT<N>& plant, ControllerT<N>& co
   c.disturbance.step.setConstant(0.3);
   c.disturbance.step_time = 0.5;
   c.disturbance.random_std.setConstant(0.1);
+  if (actuators) {
+    c.control_every = 4;
+    c.actuator_time_constant = 1 / (2 * M_PI * 200.0);
+    c.torque_rate_limit.setConstant(2e3);
+    c.encoder_resolution = 2 * M_PI / 4096;
+    c.noise_std_qd.setZero();  // the encoder's difference quotient is the velocity
+  }
   DnnIdentifierT<N> observer{IdentifierConfigT<N>(n)};
   const std::atomic<bool> stop{false};
   nc_test::CountingPlant<N> counted(plant, c.steps());
@@ -447,27 +466,27 @@ TEST(RealTimeRules, SimulateTicksAllocateNothing) {
   {
     TwoLinkArm arm;
     HybridController hybrid;
-    expect_simulate_ticks_allocate_nothing<2>(arm, hybrid, SinusoidReference::paper());
+    expect_simulate_ticks_allocate_nothing_both<2>(arm, hybrid, SinusoidReference::paper());
   }
   {
     nc_test::DecoupledJoints<6> plant = decoupled<6>(6);
     HybridControllerT<6> hybrid;
-    expect_simulate_ticks_allocate_nothing<6>(plant, hybrid, reference_of<6>(6));
+    expect_simulate_ticks_allocate_nothing_both<6>(plant, hybrid, reference_of<6>(6));
     PDControllerT<6> pd;
-    expect_simulate_ticks_allocate_nothing<6>(plant, pd, reference_of<6>(6));
+    expect_simulate_ticks_allocate_nothing_both<6>(plant, pd, reference_of<6>(6));
   }
   {
     nc_test::DecoupledJoints<7> plant = decoupled<7>(7);
     HybridControllerT<7> hybrid;
-    expect_simulate_ticks_allocate_nothing<7>(plant, hybrid, reference_of<7>(7));
+    expect_simulate_ticks_allocate_nothing_both<7>(plant, hybrid, reference_of<7>(7));
   }
   {
     nc_test::DecoupledJoints<Dynamic> plant = decoupled<Dynamic>(6);
     HybridControllerT<Dynamic> hybrid{HybridConfigT<Dynamic>(6)};
-    expect_simulate_ticks_allocate_nothing<Dynamic>(plant, hybrid, reference_of<Dynamic>(6));
+    expect_simulate_ticks_allocate_nothing_both<Dynamic>(plant, hybrid, reference_of<Dynamic>(6));
     nc_test::DynamicTwoLinkArm arm;
     PDControllerT<Dynamic> pd{PDConfigT<Dynamic>(2)};
-    expect_simulate_ticks_allocate_nothing<Dynamic>(arm, pd, reference_of<Dynamic>(2));
+    expect_simulate_ticks_allocate_nothing_both<Dynamic>(arm, pd, reference_of<Dynamic>(2));
   }
 }
 

@@ -30,7 +30,7 @@ BOOLS = fields_where(lambda v: isinstance(v, bool))
 
 
 def test_the_field_lists_cover_every_kind():
-    assert len(FLOATS) > 20 and len(ARRAYS) > 30 and len(INTS) == 5 and len(BOOLS) == 2
+    assert len(FLOATS) > 20 and len(ARRAYS) > 30 and len(INTS) == 6 and len(BOOLS) == 2
 
 
 # --- numbers -----------------------------------------------------------------------------------

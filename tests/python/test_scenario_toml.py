@@ -37,12 +37,22 @@ def everything_changed() -> nc.Scenario:
     sim = nc.SimConfig(dt=2e-4, duration=0.5, log_every=3,
                        integrator=nc.Integrator.semi_implicit_euler, q0=[0.1, 0.2],
                        qd0=[0.3, 0.4], noise_std_q=[1e-3, 2e-3], noise_std_qd=[3e-3, 4e-3],
-                       disturbance=disturbance, seed=2**63 + 5, max_log_bytes=2**30)
+                       disturbance=disturbance, seed=2**63 + 5, max_log_bytes=2**30,
+                       control_every=3, actuator_time_constant=1e-3,
+                       torque_rate_limit=[1e3, 2e3])  # encoder_resolution: see ENCODER
     reference = nc.SampledReference([0.0, 0.5, 1.0], [[0.0, 0.0], [0.5, 0.1], [0.0, 0.2]])
     return nc.Scenario(name="everything", controller=controller, arm=arm, reference=reference,
                        observer=observer, sim=sim, settle_time=0.1,
                        model_errors=nc.ModelErrors(mass_scale=1.3, payload_known=False,
                                                    friction_scale=0.0))
+
+
+# The one field everything_changed() cannot change: an encoder (its velocity the difference
+# quotient of its counts) refuses velocity noise, which everything_changed() has; this scenario
+# changes it instead, and the round trip below covers it.
+def encoder_scenario():
+    return nc.Scenario(sim=nc.SimConfig(encoder_resolution=2 * np.pi / 4096,
+                                        noise_std_q=[1e-4, 1e-4]))
 
 
 def leaves(data, prefix=""):
@@ -58,7 +68,10 @@ def test_the_everything_scenario_changes_every_field():
     changed = dict(leaves(scenario_toml.scenario_to_dict(s)))
     default = dict(leaves(scenario_toml.scenario_to_dict(nc.Scenario())))  # no observer
     # a hybrid controller is the default kind (a PD one has fewer fields)
-    assert [k for k, v in default.items() if changed.get(k) == v] == ["controller.type"]
+    assert [k for k, v in default.items() if changed.get(k) == v] == [
+        "controller.type", "sim.encoder_resolution"]
+    encoded = dict(leaves(scenario_toml.scenario_to_dict(encoder_scenario())))
+    assert encoded["sim.encoder_resolution"] != default["sim.encoder_resolution"]
     assert s.observer is not None and s.observer != nc.IdentifierConfig()
     # and every field of every config is in the file
     def count(config):
@@ -71,6 +84,7 @@ def test_the_everything_scenario_changes_every_field():
 
 @pytest.mark.parametrize("make", [
     lambda: everything_changed(),
+    lambda: encoder_scenario(),
     *[lambda kind=kind: nc.Scenario.paper(kind) for kind in nc.scenario.PAPER_CONTROLLERS],
     lambda: nc.Scenario.paper("hybrid", structure="series_parallel", learning=False),
     lambda: nc.Scenario(controller=nc.HybridConfig(

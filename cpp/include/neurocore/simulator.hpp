@@ -1,5 +1,7 @@
 // Closed-loop simulator: plant, controller and reference at a fixed step, torque held over the
 // step (zero-order hold), every log_every-th tick recorded into buffers sized before the loop.
+// Optionally (SimConfigT, all off by default) a slower control period, a lagging and
+// rate-limited actuator, and an encoder's quantized angle with a difference-quotient velocity.
 // For N joints over any PlantT<N> (TwoLinkArm, RobotArm, a user's plant); the names without T
 // are the paper's two joints (SimConfig = SimConfigT<2>).
 #pragma once
@@ -60,6 +62,19 @@ struct SimConfigT : detail::JointCountCheck<N> {
   Vec noise_std_qd;  // Gaussian measurement noise on q' [rad/s]; 0
   DisturbanceT<N> disturbance;
   std::uint64_t seed = 0;  // seeds the noise and the random disturbance
+  // Real actuators and sensors (docs/theory.md section 9.2), each off by default:
+  // the control period is control_every plant steps: the controller (and the observer) runs
+  // on every control_every-th tick with dt = control_every · dt, its torque held between
+  int control_every = 1;
+  // T_a of the first-order torque lag τ_applied' = (τ_cmd - τ_applied) / T_a, integrated
+  // exactly over each plant step [s]; 0: off (the plant receives the command)
+  double actuator_time_constant = 0.0;
+  // |τ_applied'| at most this, per joint [N m/s]; inf: off
+  Vec torque_rate_limit;
+  // the encoder's angle per count [rad]: the controller sees q rounded to a multiple of it and
+  // q' = the difference of two such readings / the control period (0 on the first control
+  // tick), not the true velocity; 0: off
+  double encoder_resolution = 0.0;
   // The log is allocated before the loop: a run whose log would need more is refused, with the
   // bytes it needs and the log_every that would fit. 4 GiB by default.
   std::int64_t max_log_bytes = std::int64_t{4} << 30;
@@ -86,8 +101,10 @@ using Disturbance = DisturbanceT<2>;
 using SimConfig = SimConfigT<2>;
 
 // Every recorded tick k: the true state at t_k, the reference, and what the controller did over
-// [t_k, t_k + dt]. Vectors of the n = joints joints are row-major: q[n i + j] is joint j of
-// sample i, W[n² i + n r + c] is W(r, c) of sample i.
+// [t_k, t_k + dt] (tau is its command, held between control ticks; the plant receives the
+// actuator's output, which equals it when the actuator options are off; status is the
+// controller's last tick's with this tick's plant status). Vectors of the n = joints joints are
+// row-major: q[n i + j] is joint j of sample i, W[n² i + n r + c] is W(r, c) of sample i.
 struct SimLog {
   std::int64_t joints = 2;
   std::int64_t samples = 0;
