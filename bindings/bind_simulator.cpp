@@ -265,8 +265,10 @@ void bind_simulator(py::module_& m) {
       m, "SimConfig",
       "Closed-loop run: dt [s], duration [s], log_every, integrator, q0, qd0 (n,), measurement "
       "noise_std_q / noise_std_qd (n,), disturbance, seed, max_log_bytes (the log is allocated "
-      "up front; a run whose log needs more is refused, see log_bytes). q0 and qd0 default to "
-      "the paper's (0, 0) and (3.14, 0.6) for two joints, to zeros for any other count.")
+      "up front; a run whose log needs more is refused, see log_bytes); real actuators and "
+      "sensors, each off by default: control_every, actuator_time_constant, torque_rate_limit "
+      "(n,), encoder_resolution. q0 and qd0 default to the paper's (0, 0) and (3.14, 0.6) for "
+      "two joints, to zeros for any other count.")
       .def_property_readonly("steps", &Sim::steps,
                              "ticks the run takes, round(duration / dt) [ticks]")
       .def_property_readonly("log_bytes", &Sim::log_bytes,
