@@ -14,8 +14,9 @@ from neurocore.robot_design import RobotDesign
 
 __all__ = ["SIM_FIELDS", "paper_fields", "usable_limits"]
 
-#: The fields of the C++ SimConfig (dt, duration, log_every, integrator, q0, qd0, noise_std_q,
-#: noise_std_qd, disturbance, seed, max_log_bytes), read from the binding, not typed here again.
+#: The fields of the C++ SimConfig (dt, duration, log_every, integrator, q0, qd0, the noise,
+#: the disturbance, the actuator and sensor options, ...), read from the binding, not listed
+#: here again.
 SIM_FIELDS = tuple(k for k in _core.SimConfig().__getstate__() if k != "n_joints")
 
 
