@@ -14,6 +14,7 @@ void bind_reference(py::module_& m);
 void bind_controllers(py::module_& m);
 void bind_simulator(py::module_& m);
 void bind_baselines(py::module_& m);
+void bind_pid_gravity(py::module_& m);  // after bind_baselines: its models
 void bind_python_controller(py::module_& m);  // after bind_controllers: its base is Controller
 }  // namespace neurocore::bind
 
@@ -91,6 +92,7 @@ PYBIND11_MODULE(_core, m) {
   bind::bind_reference(m);
   bind::bind_controllers(m);
   bind::bind_baselines(m);
+  bind::bind_pid_gravity(m);
   bind::bind_python_controller(m);
   bind::bind_simulator(m);
   bind::bind_two_link_arm(m);

@@ -7,6 +7,7 @@ add_library(neurocore STATIC
   src/dnn_identifier.cpp
   src/model_file.cpp
   src/nominal_model.cpp
+  src/pid_gravity.cpp
   src/reference.cpp
   src/riccati.cpp
   src/rt_loop.cpp

@@ -11,8 +11,8 @@ Two levels:
   ``model_errors``, :func:`neurocore.scenario.nominal_model_of`).
 - :data:`KINDS`: the named setups of :meth:`neurocore.Scenario.paper` (``"pd"``, ``"hybrid"``,
   ``"sliding"``, ``"sign"``, and the model-based baselines ``"pd_gravity"``,
-  ``"computed_torque"``, ``"slotine_li"`` of docs/baselines.md): a controller type and what the
-  kind changes from that type's defaults.
+  ``"pid_gravity"``, ``"computed_torque"``, ``"slotine_li"`` of docs/baselines.md): a
+  controller type and what the kind changes from that type's defaults.
 
 Each type owns what the rest of the package would otherwise ask of its name: how its config
 is built for the paper's setup (:meth:`ControllerType.paper_config`), how the gain design rule
@@ -65,6 +65,13 @@ def _design_hybrid(design, config) -> None:
 
 def _design_pd_gravity(design, config) -> None:
     set_gains(config, kp=design.kp, kd=design.kd)
+
+
+def _design_pid_gravity(design, config) -> None:
+    # PID by pole placement on the heaviest inertia m: m s³ + kd s² + kp s + ki = m (s + ω)³,
+    # a triple pole at ω = ω_pd (m e'' = -kp e - kd e' - ki ∫e, in x = ∫e)
+    w, m = design.pd_bandwidth, design.m_heavy
+    set_gains(config, kp=3 * w**2 * m, kd=3 * w * m, ki=w**3 * m)
 
 
 def _design_computed_torque(design, config) -> None:
@@ -171,6 +178,10 @@ CONTROLLER_TYPES: Dict[str, ControllerType] = {
         ControllerType("pd_gravity", "PDGravityConfig", "PDGravityController", model_based=True,
                        summary="tau = -kp e - kd e' + g_hat(q)",
                        design_gains=_design_pd_gravity),
+        ControllerType("pid_gravity", "PIDGravityConfig", "PIDGravityController",
+                       model_based=True,
+                       summary="tau = -kp e - ki int(e) - kd e' + g_hat(q), anti-windup",
+                       design_gains=_design_pid_gravity),
         ControllerType("computed_torque", "ComputedTorqueConfig", "ComputedTorqueController",
                        model_based=True,
                        summary="tau = M_hat (q*'' - kd e' - kp e) + C_hat q' + g_hat + F_hat",
@@ -197,8 +208,8 @@ def _sign(config) -> None:
 
 #: The names of :data:`KINDS`, as a type: mypy and editors catch a misspelt one before the run
 #: does (a test keeps it equal to the table).
-ControllerName = Literal["pd", "hybrid", "sliding", "sign", "pd_gravity", "computed_torque",
-                         "slotine_li"]
+ControllerName = Literal["pd", "hybrid", "sliding", "sign", "pd_gravity", "pid_gravity",
+                         "computed_torque", "slotine_li"]
 
 KINDS: Dict[str, ControllerKind] = {
     k.name: k for k in (
@@ -210,6 +221,8 @@ KINDS: Dict[str, ControllerKind] = {
         ControllerKind("sign", "hybrid", "the hybrid with the pure sign law of eq. (34)", _sign),
         ControllerKind("pd_gravity", "pd_gravity", "PD + gravity compensation from the nominal "
                        "model (docs/baselines.md)"),
+        ControllerKind("pid_gravity", "pid_gravity", "PID + gravity compensation from the "
+                       "nominal model, the integral with anti-windup (docs/baselines.md)"),
         ControllerKind("computed_torque", "computed_torque", "computed torque on the nominal "
                        "model (docs/baselines.md)"),
         ControllerKind("slotine_li", "slotine_li", "Slotine-Li adaptive control from the "

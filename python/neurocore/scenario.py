@@ -22,8 +22,8 @@ from neurocore.robot_design import RobotDesign
 
 #: a built-in controller's config, or a controller written in Python (held as it is)
 ControllerConfig = Union[_core.PDConfig, _core.HybridConfig, _core.PDGravityConfig,
-                         _core.ComputedTorqueConfig, _core.SlotineLiConfig,
-                         _core.PythonController]
+                         _core.PIDGravityConfig, _core.ComputedTorqueConfig,
+                         _core.SlotineLiConfig, _core.PythonController]
 
 #: The controller kinds of :meth:`Scenario.paper` (neurocore.registry.KINDS); ControllerName is
 #: their type.
@@ -225,7 +225,8 @@ class Scenario:
         ``"pd"``: the PD baseline of eq. (36) with the identifier observing on the side (the
         identification experiment, Figs. 2-5); ``"hybrid"``: u1 + u2 with the boundary layer
         (Figs. 6-8); ``"sliding"``: hybrid without the neural term; ``"sign"``: hybrid with the
-        pure sign law of eq. (34); ``"pd_gravity"``, ``"computed_torque"``, ``"slotine_li"``: the
+        pure sign law of eq. (34); ``"pd_gravity"``, ``"pid_gravity"``, ``"computed_torque"``,
+        ``"slotine_li"``: the
         model-based baselines of docs/baselines.md with their configs' defaults (a robot's gains
         by the rule below; Slotine-Li's Gamma the identity of the model's p x p: p = 9 for the
         two-link arm, 12 n for a robot),

@@ -4,6 +4,7 @@ include(GoogleTest)
 # One GoogleTest binary from one file per concept.
 add_executable(neurocore_tests
   test_baselines.cpp
+  test_pid_gravity.cpp
   test_controllers.cpp
   test_identifier.cpp
   test_joint_counts.cpp

@@ -17,7 +17,7 @@ from neurocore.scenario import nominal_model_of
 
 from robot_support import needs_data
 
-BASELINES = ("pd_gravity", "computed_torque", "slotine_li")
+BASELINES = ("pd_gravity", "pid_gravity", "computed_torque", "slotine_li")
 ERRORS = nc.ModelErrors(mass_scale=1.2, payload_known=False)
 ARRAYS = ("t", "q", "qd", "tau", "u1", "u2", "status")
 
@@ -44,6 +44,7 @@ def test_a_two_link_baseline_scenario_is_the_hand_built_run(kind):
     model = nc.TwoLinkNominalModel.with_errors(nc.ArmParams(m_load=0.5),
                                                nc.ModelErrors(mass_scale=1.2, payload_known=False))
     config = {"pd_gravity": nc.PDGravityConfig(),
+              "pid_gravity": nc.PIDGravityConfig(),
               "computed_torque": nc.ComputedTorqueConfig(),
               "slotine_li": nc.SlotineLiConfig(Gamma=np.eye(9))}[kind]
     assert s.controller == config  # paper()'s defaults: the config's, Gamma = I of p = 9
@@ -70,6 +71,7 @@ def test_a_ur5_baseline_scenario_is_the_hand_built_run(kind):
     safety = nc.SafetyConfig(6)
     safety.torque_limit = robot.effort_limits  # the UR5's URDF gives all six
     config = {"pd_gravity": nc.PDGravityConfig(6, safety=safety),
+              "pid_gravity": nc.PIDGravityConfig(6, safety=safety),
               "computed_torque": nc.ComputedTorqueConfig(6, safety=safety),
               "slotine_li": nc.SlotineLiConfig(6, Gamma=np.eye(72), safety=safety)}[kind]
     rule = robot_design.scenario_design(robot)  # a robot's gains and reference are the rule's

@@ -346,7 +346,8 @@ def test_registry_names_every_bound_controller():
     # the model-based ones (built on a nominal model) are the view MODEL_BASED
     assert registry.MODEL_BASED == {k: t for k, t in registry.CONTROLLER_TYPES.items()
                                     if t.model_based}
-    assert set(registry.MODEL_BASED) == {"pd_gravity", "computed_torque", "slotine_li"}
+    assert set(registry.MODEL_BASED) == {"pd_gravity", "pid_gravity", "computed_torque",
+                                         "slotine_li"}
     for t in registry.CONTROLLER_TYPES.values():
         assert t.config == t.controller.replace("Controller", "Config")
         for n in (2, 3):

@@ -8,6 +8,7 @@
 #include "neurocore/friction.hpp"
 #include "neurocore/integrator.hpp"
 #include "neurocore/nominal_model.hpp"
+#include "neurocore/pid_gravity.hpp"
 #include "neurocore/plant.hpp"
 #include "neurocore/reference.hpp"
 #include "neurocore/riccati.hpp"
