@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'ArmState', 'ComputedTorqueConfig', 'ComputedTorqueController', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'IdentifierStructure', 'Integrator', 'ModelErrors', 'NominalModel', 'PDConfig', 'PDController', 'PDGravityConfig', 'PDGravityController', 'Plant', 'PythonController', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'SlotineLiConfig', 'SlotineLiController', 'Status', 'SwitchingLaw', 'TwoJointNominalModel', 'TwoLinkArm', 'TwoLinkNominalModel', 'U1Regressor', 'cancel_runs', 'frequency_condition', 'is_fault', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
+__all__: list[str] = ['ArmParams', 'ArmState', 'ComputedTorqueConfig', 'ComputedTorqueController', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'IdentifierStructure', 'Integrator', 'ModelErrors', 'NominalModel', 'PDConfig', 'PDController', 'PDGravityConfig', 'PDGravityController', 'PIDGravityConfig', 'PIDGravityController', 'Plant', 'PythonController', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'SlotineLiConfig', 'SlotineLiController', 'Status', 'SwitchingLaw', 'TwoJointNominalModel', 'TwoLinkArm', 'TwoLinkNominalModel', 'U1Regressor', 'cancel_runs', 'frequency_condition', 'is_fault', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
 class ConfigError(ValueError):
     pass
 class Status:
@@ -1928,6 +1928,111 @@ class SlotineLiController(Controller):
     def theta_hat(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         theta_hat (p,), the adapted parameters (a copy).
+        """
+class PIDGravityConfig:
+    """
+    PID + gravity compensation (docs/baselines.md): kp, ki, kd, integral_limit (n,), safety.
+    """
+    __hash__: typing.ClassVar[None] = None
+    def __copy__(self) -> PIDGravityConfig:
+        ...
+    def __deepcopy__(self, memo: dict) -> PIDGravityConfig:
+        ...
+    def __eq__(self, arg0: PIDGravityConfig) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, n_joints: typing.SupportsInt | typing.SupportsIndex = 2, *, kp: numpy.typing.ArrayLike = ..., ki: numpy.typing.ArrayLike = ..., kd: numpy.typing.ArrayLike = ..., integral_limit: numpy.typing.ArrayLike = ..., safety: SafetyConfig = ...) -> None:
+        """
+        Construction with the joint count (the paper's 2 by default) and field values by keyword; the other fields keep the paper's defaults, sized n_joints.
+        """
+    def __ne__(self, arg0: PIDGravityConfig) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def validate(self) -> None:
+        """
+        Raises ValueError naming the first bad field.
+        """
+    @property
+    def integral_limit(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        anti-windup clamp abs(∫e_i dt) <= integral_limit_i, > 0; inf is off (the default), (n,) [rad s]
+        """
+    @integral_limit.setter
+    def integral_limit(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def kd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Kd of τ = -Kp e - Ki ∫e dt - Kd e' + ĝ(q), per joint, (n,) [N m s/rad]
+        """
+    @kd.setter
+    def kd(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def ki(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Ki of τ = -Kp e - Ki ∫e dt - Kd e' + ĝ(q), per joint, (n,) [N m/(rad s)]
+        """
+    @ki.setter
+    def ki(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def kp(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Kp of τ = -Kp e - Ki ∫e dt - Kd e' + ĝ(q), per joint, (n,) [N m/rad]
+        """
+    @kp.setter
+    def kp(self, arg1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
+        ...
+    @property
+    def n_joints(self) -> int:
+        """
+        The joint count every vector (n,) and matrix (n, n) field has.
+        """
+    @property
+    def safety(self) -> SafetyConfig:
+        """
+        SafetyConfig: torque limits and what a fault tick commands
+        """
+    @safety.setter
+    def safety(self, arg1: SafetyConfig) -> None:
+        ...
+class PIDGravityController(Controller):
+    """
+    tau = -kp e - ki I - kd e' + g_hat(q), I = integral of e = q - q* dt (explicit Euler after each tick), clamped to +-integral_limit and not integrated on a torque-limited or fault tick (anti-windup); reset() sets I = 0. Depends on the model's gravity only.
+    """
+    @typing.overload
+    def __init__(self, config: PIDGravityConfig, model: TwoJointNominalModel) -> None:
+        ...
+    @typing.overload
+    def __init__(self, config: PIDGravityConfig, model: NominalModel) -> None:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
+    @property
+    def config(self) -> PIDGravityConfig:
+        """
+        A read-only copy of the configuration the controller was built with (a write raises AttributeError: build a new controller from copy.copy(controller.config)).
+        """
+    @property
+    def integral(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        I (n,), the integral of e = q - q* the next tick's torque uses [rad s] (a copy).
+        """
+    @property
+    def model(self) -> typing.Any:
+        """
+        A copy of the controller's nominal model.
         """
 class PythonController(Controller):
     """
