@@ -14,7 +14,7 @@ void bind_reference(py::module_& m);
 void bind_controllers(py::module_& m);
 void bind_simulator(py::module_& m);
 void bind_baselines(py::module_& m);
-void bind_pid_gravity(py::module_& m);  // after bind_baselines: its models
+void bind_pid_gravity(py::module_& m);        // after bind_baselines: its models
 void bind_python_controller(py::module_& m);  // after bind_controllers: its base is Controller
 }  // namespace neurocore::bind
 
