@@ -69,7 +69,8 @@ def test_one_family_under_the_plain_names():
     assert not [name for name, v in vars(_core).items() if type(v) is type(nc)]  # no submodule
     assert sorted(CONFIGS) == ["ArmState", "ComputedTorqueConfig", "ControlOutput", "Disturbance",
                                "HybridConfig", "IdentifierConfig", "PDConfig", "PDGravityConfig",
-                               "ReferenceSample", "SafetyConfig", "SimConfig", "SlotineLiConfig"]
+                               "PIDGravityConfig", "ReferenceSample", "SafetyConfig", "SimConfig",
+                               "SlotineLiConfig"]
     for n in (2, 6):  # the objects of either joint count have the same interface
         for a in (_core.HybridController(_core.HybridConfig(n)),
                   _core.DnnIdentifier(_core.IdentifierConfig(n)),
