@@ -170,7 +170,7 @@ MUTANTS = [
     Mutant("Slotine-Li accepts a non-finite adaptation step", "cpp/src/baseline_controllers.cpp",
            "  if (!theta_next_.allFinite()) {", "  if (false) {"),
     # issue 30
-    Mutant("two-joint baselines on a URDF robot left Dynamic", "bindings/bind_baselines.cpp",
+    Mutant("two-joint baselines on a URDF robot left Dynamic", "bindings/model_based.hpp",
            "    if (config.joints() == 2 && model.joints() == 2) {", "    if (false) {"),
     Mutant("MuJoCo warning counters kept across steps", "cpp/src/mujoco_arm.cpp",
            "  for (int i = 0; i < mjNWARNING; ++i) d->warning[i].number = 0;\n", ""),

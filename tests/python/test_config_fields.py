@@ -88,15 +88,31 @@ def changed(name, default, n):
     return np.where(np.isinf(a), 1e3, a * 1.25 + 0.125)
 
 
-def perturbed(cls, n=2):
+#: fields that cannot all differ from their defaults at once, which the config refuses: a
+#: quantized encoder gives the velocity, so velocity noise must be zero beside it
+EXCLUSIVE = {"SimConfig": ("encoder_resolution", "noise_std_qd")}
+
+
+def perturbed(cls, n=2, leave=()):
+    """Every field of a ``cls`` changed, but those named in ``leave``."""
     value = blank(cls, n)
     defaults = fields(blank(cls, n))  # another value: arrays and nested configs read as views
     for name, default in defaults.items():
-        setattr(value, name, changed(name, default, n))
+        if name not in leave:
+            setattr(value, name, changed(name, default, n))
     for name, default in defaults.items():
         now = getattr(value, name)
-        assert not same(now, default), f"{cls.__name__}.{name} kept its default"
+        assert same(now, default) == (name in leave), f"{cls.__name__}.{name} kept its default"
     return value
+
+
+def perturbations(cls, n=2):
+    """``perturbed`` values that together change every field: one, or for a config with
+    EXCLUSIVE fields one leaving each of them at its default."""
+    pair = EXCLUSIVE.get(cls.__name__)
+    if pair is None:
+        return [perturbed(cls, n)]
+    return [perturbed(cls, n, leave=(name,)) for name in pair]
 
 
 def same(a, b):
@@ -131,8 +147,7 @@ def test_the_walk_finds_every_config():
 
 @pytest.mark.parametrize("cls", value_types())
 def test_every_field_survives_copies_and_pickles(cls):
-    for n in joint_counts(cls):
-        value = perturbed(cls, n)
+    for n, value in ((k, v) for k in joint_counts(cls) for v in perturbations(cls, k)):
         assert_same(copy.copy(value), value, f"copy.copy({cls.__name__})")
         assert_same(copy.deepcopy(value), value, f"copy.deepcopy({cls.__name__})")
         for protocol in range(pickle.HIGHEST_PROTOCOL + 1):
@@ -144,8 +159,7 @@ def test_every_field_survives_copies_and_pickles(cls):
 
 @pytest.mark.parametrize("cls", value_types())
 def test_every_field_survives_the_scenario_files(cls):
-    for n in joint_counts(cls):
-        value = perturbed(cls, n)
+    for n, value in ((k, v) for k in joint_counts(cls) for v in perturbations(cls, k)):
         data = config_to_dict(value)
         assert set(data) == set(fields(value))
         text = tomli_w.dumps({"table": data})
