@@ -41,7 +41,8 @@ class SinGravity final : public NominalModelT<N> {
   void gravity_into(const Vec& q, Vec& g) noexcept override {
     for (Eigen::Index i = 0; i < c_.size(); ++i) g[i] = c_[i] * std::sin(q[i]);
   }
-  void inverse_dynamics_into(const Vec& q, const Vec&, const Vec&, Vec& tau) noexcept override {
+  void inverse_dynamics_into(const Vec& q, const Vec&, const Vec&, const Vec&,
+                             Vec& tau) noexcept override {
     gravity_into(q, tau);
   }
   void regressor_into(const Vec& q, const Vec&, const Vec&, const Vec&,
