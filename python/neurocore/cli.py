@@ -88,8 +88,9 @@ _STUDY_HELP = {
         "progress bars are the three tuning stages (1/4 to 3/4) and the benchmark's runs "
         "(4/4). Without Pinocchio the robots are skipped with a note.",
         "903 tuning runs (11.5 s on the two-link arm, 7.5 s on the robots) and 525 runs "
-        "(105 runs x 5 draws; 20 s, 10 s): about 13 minutes on 2 busy cores (761 s wall, "
-        "450 s of CPU; its summary states the time it took); this is the benchmark the README "
+        "(105 runs x 5 draws; 20 s, 10 s): 7 to 13 minutes on 2 cores (386 s wall and 462 s of "
+        "CPU at a load average of 4.5, 761 s wall at 7 to 8; its summary states the time it "
+        "took); this is the benchmark the README "
         "publishes (make benchmark)",
         None,
         "a quick run: every arm, controller and condition, but runs of 4 s (tuning runs of "
