@@ -246,8 +246,9 @@ def test_type_stubs_give_config_constructors_their_fields():
                                                    else ["self"]), name
         checked += 1
         sized += has_joints
-    # ArmParams, ModelErrors; ArmState, the eight joint-count templates and the three baselines
-    assert checked >= 12 and sized == 12
+    # ArmParams, ModelErrors; ArmState, the eight joint-count templates and the four model-based
+    # baselines (PD + gravity, PID + gravity, computed torque, Slotine-Li)
+    assert checked >= 12 and sized == 13
 
 
 def test_mypy_catches_a_misspelt_config_field(tmp_path):
