@@ -667,35 +667,6 @@ TEST(Baselines, DynamicSizesAreChecked) {
 
 // --- the real-time rules: no allocation per tick ------------------------------------------------
 
-template <int N>
-void expect_no_allocation(ControllerT<N>& c, Eigen::Index n) {
-  using Vec = Vector<N>;
-  ControlOutputT<N> out(n);
-  ReferenceSampleT<N> r(n);
-  Vec q = Vec::Zero(n), qd = Vec::Zero(n);
-  Vec nan_q = q;
-  nan_q[0] = kNaN;
-  c.step_into(q, qd, r, 1e-3, out);  // warm up
-  std::int64_t allocations;
-  {
-    nc_test::CountAllocations count;
-    for (int k = 0; k < 1000; ++k) {
-      const double t = 1e-3 * k;
-      for (Eigen::Index i = 0; i < n; ++i) {
-        q[i] = std::sin(t + static_cast<double>(i));
-        qd[i] = std::cos(t + static_cast<double>(i));
-        r.q[i] = 0.9 * q[i];
-        r.qd[i] = 0.9 * qd[i];
-        r.qdd[i] = -0.9 * q[i];
-      }
-      c.step_into(k % 97 == 5 ? nan_q : q, qd, r, 1e-3, out);  // faults too
-    }
-    allocations = count.stop().total();
-  }
-  EXPECT_EQ(allocations, 0);
-  EXPECT_TRUE(out.tau.allFinite());
-}
-
 TEST(Baselines, NoAllocationPerTickTwoJointsAndDynamic) {
   const TwoLinkNominalModel two(loaded_arm(FrictionModel::smooth));
   SlotineLiConfig sl;
@@ -705,9 +676,9 @@ TEST(Baselines, NoAllocationPerTickTwoJointsAndDynamic) {
   PDGravityController pg(PDGravityConfig{}, two);
   ComputedTorqueController ct(ComputedTorqueConfig{}, two);
   SlotineLiController sli(sl, two);
-  expect_no_allocation<2>(pg, 2);
-  expect_no_allocation<2>(ct, 2);
-  expect_no_allocation<2>(sli, 2);
+  nc_test::expect_no_allocation<2>(pg, 2, 0.9);
+  nc_test::expect_no_allocation<2>(ct, 2, 0.9);
+  nc_test::expect_no_allocation<2>(sli, 2, 0.9);
   const Eigen::Index n = 7;
   const DecoupledNominal<Dynamic> dyn(Eigen::VectorXd::Constant(n, 2.0),
                                       Eigen::VectorXd::Constant(n, 1.0));
@@ -718,9 +689,9 @@ TEST(Baselines, NoAllocationPerTickTwoJointsAndDynamic) {
   PDGravityControllerT<Dynamic> pgd(PDGravityConfigT<Dynamic>(n), dyn);
   ComputedTorqueControllerT<Dynamic> ctd(ComputedTorqueConfigT<Dynamic>(n), dyn);
   SlotineLiControllerT<Dynamic> slid(sld, dyn);
-  expect_no_allocation<Dynamic>(pgd, n);
-  expect_no_allocation<Dynamic>(ctd, n);
-  expect_no_allocation<Dynamic>(slid, n);
+  nc_test::expect_no_allocation<Dynamic>(pgd, n, 0.9);
+  nc_test::expect_no_allocation<Dynamic>(ctd, n, 0.9);
+  nc_test::expect_no_allocation<Dynamic>(slid, n, 0.9);
 }
 
 // --- closed loop ------------------------------------------------------------------------------

@@ -187,45 +187,17 @@ TEST(PIDGravity, RefusesBadConfigNamingTheField) {
       "PIDGravity model");
 }
 
-template <int N>
-void expect_no_allocation(ControllerT<N>& c, Eigen::Index n) {
-  using Vec = Vector<N>;
-  ControlOutputT<N> out(n);
-  ReferenceSampleT<N> r(n);
-  Vec q = Vec::Zero(n), qd = Vec::Zero(n);
-  Vec nan_q = q;
-  nan_q[0] = kNaN;
-  c.step_into(q, qd, r, 1e-3, out);  // warm up
-  std::int64_t allocations;
-  {
-    nc_test::CountAllocations count;
-    for (int k = 0; k < 1000; ++k) {
-      const double t = 1e-3 * k;
-      for (Eigen::Index i = 0; i < n; ++i) {
-        q[i] = std::sin(t + static_cast<double>(i));
-        qd[i] = std::cos(t + static_cast<double>(i));
-        r.q[i] = 0.5 * q[i];
-        r.qd[i] = 0.5 * qd[i];
-      }
-      c.step_into(k % 97 == 5 ? nan_q : q, qd, r, 1e-3, out);  // faults and clipped ticks too
-    }
-    allocations = count.stop().total();
-  }
-  EXPECT_EQ(allocations, 0);
-  EXPECT_TRUE(out.tau.allFinite());
-}
-
 TEST(PIDGravity, NoAllocationPerTickTwoJointsAndDynamic) {
   PIDGravityConfig two;
   two.safety.torque_limit << 2.0, 2.0;
   two.integral_limit << 0.1, 0.1;
   PIDGravityController pid(two, TwoLinkNominalModel(ArmParams{}));
-  expect_no_allocation<2>(pid, 2);
+  nc_test::expect_no_allocation<2>(pid, 2, 0.5);
   const Eigen::Index n = 7;
   PIDGravityConfigT<Dynamic> dyn(n);
   dyn.safety.torque_limit = Eigen::VectorXd::Constant(n, 2.0);
   PIDGravityControllerT<Dynamic> pidd(dyn, SinGravity<Dynamic>(Eigen::VectorXd::Constant(n, 3.0)));
-  expect_no_allocation<Dynamic>(pidd, n);
+  nc_test::expect_no_allocation<Dynamic>(pidd, n, 0.5);
 }
 
 }  // namespace
