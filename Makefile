@@ -1,6 +1,8 @@
 # neurocore: every set-up step a fresh Debian machine needs, each safe to run twice.
 #   make demo   the paper's reproduction: figures, metrics.json and report.md in out/
-#   make test   every test: C++ (GoogleTest via ctest), Python (pytest), the docs build
+#   make test   every test: C++ (GoogleTest via ctest), Python (pytest), the docs build,
+#               the wheel installed into a fresh venv
+#   make wheel  a manylinux wheel in dist/
 #   make docs   the documentation (API reference, theory) as HTML in build/docs
 #   make bench  the benchmarks (never part of the tests' pass/fail)
 
@@ -22,13 +24,15 @@ MUJOCO_PACKAGES ?= "mujoco-core>=4.2,<4.3"
 
 .PHONY: demo test lint format test-cpp test-python test-fuzz test-sanitize docs bench benchmark \
   instructions soak \
-  mutants stubs \
+  mutants stubs wheel wheel-check \
   system-deps clean
 
 demo: $(VENV)/.installed
 	$(VENV)/bin/neurocore reproduce --out $(OUT)
 
-test: lint test-cpp test-python docs test-fuzz test-sanitize
+# wheel-check last: about 40 s (the wheel packs the already-built tree, pip installs the extras
+# from its cache); it shares build/cpp with test-cpp, so run `make test` without -j
+test: lint test-cpp test-python docs test-fuzz test-sanitize wheel-check
 
 # C++ formatting is checked, not applied: `make format` applies it
 CXX_SOURCES = $(shell git ls-files 'cpp/*.hpp' 'cpp/*.cpp' 'bindings/*.hpp' 'bindings/*.cpp' \
@@ -125,7 +129,7 @@ soak: $(VENV)/.installed
 mutants: $(VENV)/.installed
 	$(VPY) tests/mutants.py --python $(abspath $(VPY))
 
-# Not part of `make test`: the benchmark study (every controller, three arms, five conditions;
+# Not part of `make test`: the benchmark study (every controller, three arms, eight conditions;
 # several minutes on 2 cores), then its summary copied to docs/benchmark/summary.md and its
 # headline into the README's block, which tests keep equal (commit both).
 benchmark: $(VENV)/.installed
@@ -155,11 +159,13 @@ system-deps:
 	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$missing; \
 	fi
 
+# imageio: Gymnasium's MuJoCo environments import it (its `mujoco` extra, whose PyPI `mujoco`
+# the viewer's packages come with, is not installed); `make bench` times their Reacher-v5
 $(VENV)/.deps: pyproject.toml Makefile | system-deps
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install -q "scikit-build-core>=0.11" "pybind11>=2.12" "cmeel-eigen>=3.4,<3.5" \
 	  numpy matplotlib tomli-w pytest pytest-xdist nbclient ipykernel scipy hypothesis tqdm pandas tabulate xarray "dask[distributed]" ruff \
-	  mypy "pybind11-stubgen==3.0.0" "gymnasium>=1.0" $(ROBOT_PACKAGES) $(MUJOCO_PACKAGES)
+	  mypy "pybind11-stubgen==3.0.0" "gymnasium>=1.0" imageio $(ROBOT_PACKAGES) $(MUJOCO_PACKAGES)
 	touch $@
 
 # Rebuilt only when a source file changed; the CMake build tree makes it incremental. One tree,
@@ -170,6 +176,38 @@ $(VENV)/.deps: pyproject.toml Makefile | system-deps
 $(VENV)/.installed: $(VENV)/.deps $(SOURCES)
 	$(VPY) -m pip install -q --no-build-isolation --no-deps -C build-dir=build/cpp .
 	touch $@
+
+# A wheel in dist/ that installs in seconds, on this machine or another Linux of the same CPU
+# architecture and a glibc at least as new as its manylinux tag: pip packs it from the build tree
+# the venv's install uses (build/cpp, so after `make demo` or `make test` nothing recompiles),
+# and auditwheel repairs it into a manylinux wheel (it checks the symbols the extensions use
+# against the manylinux policies and names the oldest one they satisfy). --exclude keeps
+# Pinocchio's and MuJoCo's shared libraries (and Boost's and urdfdom's, which libpinocchio
+# brings) out of the wheel: the `robots` and `mujoco` extras install them from their own wheels
+# (libpinocchio, mujoco-core), where the extensions' RUNPATH finds them ($ORIGIN/../cmeel.prefix/lib,
+# $ORIGIN/../mujoco); grafted copies would add tens of MB and could differ from the copy that
+# `import pinocchio` or `import mujoco` loads into the same process.
+WHEEL_EXCLUDE := libpinocchio_*.so* libboost_*.so* liburdfdom_*.so* libconsole_bridge.so* \
+  libcoal*.so* libmujoco.so*
+wheel: $(VENV)/.installed $(VENV)/.wheel-deps
+	rm -rf build/wheel && mkdir -p build/wheel dist && rm -f dist/neurocore-*.whl
+	$(VPY) -m pip wheel -q --no-build-isolation --no-deps -C build-dir=build/cpp -w build/wheel .
+	PATH="$(abspath $(VENV))/bin:$$PATH" auditwheel repair -w dist $(foreach l,$(WHEEL_EXCLUDE),--exclude '$(l)') \
+	  build/wheel/neurocore-*.whl
+	@ls dist/neurocore-*.whl
+
+$(VENV)/.wheel-deps: $(VENV)/.deps
+	$(VPY) -m pip install -q auditwheel patchelf
+	touch $@
+
+# The wheel of `make wheel` installed as a user would, into a fresh virtual environment with
+# the robots and mujoco extras (their wheels come from the package index, or pip's cache), then
+# tests/wheel_check.py there: the extensions load from that environment (not this tree) and run
+# the paper's arm, a UR5 through Pinocchio and the two-link MJCF through MuJoCo.
+wheel-check: wheel
+	rm -rf build/wheel-venv && $(PYTHON) -m venv build/wheel-venv
+	build/wheel-venv/bin/pip install -q "$$(ls dist/neurocore-*.whl)[robots,mujoco]"
+	cd build && wheel-venv/bin/python ../tests/wheel_check.py
 
 CPP_TESTS_ON = cmake -S . -B build/cpp -DNEUROCORE_BUILD_TESTS=ON -DNEUROCORE_BUILD_EXAMPLES=ON >/dev/null
 

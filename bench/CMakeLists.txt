@@ -15,7 +15,11 @@ target_link_libraries(neurocore_latency PRIVATE neurocore::neurocore)
 find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG QUIET)
 if(pybind11_FOUND)
+  # built with _core's settings (no LTO, the glue's -O2, cmake/NeurocorePythonFlags.cmake),
+  # so that the floor is the same call as step_buffer's without neurocore's work
+  include(${PROJECT_SOURCE_DIR}/cmake/NeurocorePythonFlags.cmake)
   pybind11_add_module(_bench_floor python_floor.cpp)
+  neurocore_binding_flags(_bench_floor)
 else()
   message(STATUS "neurocore: pybind11 not found, no Python call floor benchmark")
 endif()

@@ -11,6 +11,8 @@
   4. bench/compare.py: the Python per-tick calls beside a bare pybind11 call of the same arity,
      and the paper's scenario run five ways
   5. `import neurocore` in a fresh interpreter
+  6. bench/gym_steps.py: steps per second of neurocore.gym's environment, single and
+     vectorized (N = 1, 16, 64 copies in one C++ call), beside Gymnasium's MuJoCo Reacher-v5
 and writes the summary, with the machine, its load, the compiler and the command, to
 bench/results/summary.md and docs/performance/summary.md (the tracked copy the docs include),
 and its headline table into the README. Every target is stated once, in TARGETS; "met" or
@@ -116,6 +118,7 @@ SECTIONS = {
     "robots": "URDF robots through Pinocchio (RobotArm) and MuJoCo (MujocoArm)",
     "solvers": "Riccati and Lyapunov solvers (configuration time)",
     "python": "From Python",
+    "gym": "Gymnasium environments: steps per second (bench/gym_steps.py; higher is faster)",
 }
 
 #: the rows of the headline table, the one the README shows
@@ -277,6 +280,23 @@ def python_rows(build: Path, results: Path) -> tuple:
     return rows, data, True
 
 
+def gym_rows(results: Path) -> tuple:
+    """bench/gym_steps.py's steps per second (none without Gymnasium), and the note on
+    Reacher-v5 when Gymnasium's MuJoCo environments are missing."""
+    out = results / "gym.json"
+    proc = run([sys.executable, ROOT / "bench" / "gym_steps.py", "--json", out], cwd=ROOT)
+    print(proc.stdout, proc.stderr, sep="\n")
+    if proc.returncode != 0 or not out.exists():
+        return [], "", False
+    data = json.loads(out.read_text())
+    rows = [row(f"gym {key}", "gym", r["label"], r["steps_per_s"], "steps/s",
+                f"bench/gym_steps.py, {len(r['steps_per_s'])} x {data['seconds']:g} s")
+            for key, r in data["rows"].items()]
+    note = (f"Reacher-v5 not measured: {data['reacher_missing']}" if data["reacher_missing"]
+            else "")
+    return rows, note, True
+
+
 def import_time(repeats: int = 7) -> dict:
     """`import neurocore` in a fresh interpreter, less the interpreter's own start-up [s]."""
 
@@ -333,7 +353,8 @@ def compare_table(data: dict) -> list:
     return lines
 
 
-def summary(env: dict, rows: list, lat: list, rt_text: str, compare: dict, args) -> str:
+def summary(env: dict, rows: list, lat: list, rt_text: str, compare: dict, args,
+            notes: dict | None = None) -> str:
     by_key = {r["key"]: r for r in rows}
     shared = max(env["load_start"], env["load_end"]) > SHARED_LOAD * env["machine"]["cores"]
     m = env["machine"]
@@ -361,6 +382,8 @@ def summary(env: dict, rows: list, lat: list, rt_text: str, compare: dict, args)
         part = [r for r in rows if r["section"] == section]
         if part:
             lines += ["", f"## {title}", ""] + table(part, full=True)
+        if (notes or {}).get(section):
+            lines += ["", notes[section]]
     if lat:
         timer = next((r for r in lat if r["name"] == "timer"), None)
         lines += ["", f"## Per-call latency over {args.ticks:,} closed-loop ticks [ns]", "",
@@ -436,12 +459,15 @@ def main() -> int:
     rows += py
     ok &= good
     rows.append(import_time())
+    gym, gym_note, good = gym_rows(results)
+    rows += gym
+    ok &= good
 
     env = {"machine": machine(), **build_info(build), "command": args.command,
            "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
            "load_start": load_start, "load_end": os.getloadavg()[0],
            "seconds": time.perf_counter() - start}
-    text = summary(env, rows, lat, rt_text, compare, args)
+    text = summary(env, rows, lat, rt_text, compare, args, notes={"gym": gym_note})
     (results / "summary.md").write_text(text)
     (results / "summary.json").write_text(json.dumps(
         {"environment": env, "rows": rows, "latency": lat}, indent=2))

@@ -9,6 +9,7 @@
 #include "fields.hpp"
 #include "in_use.hpp"
 #include "joints.hpp"
+#include "model_arm.hpp"
 #include "neurocore/mujoco_arm.hpp"
 
 namespace neurocore::bind {
@@ -16,10 +17,6 @@ namespace {
 
 using Eigen::VectorXd;
 using State = MujocoArm::State;
-
-std::string path_string(const py::object& path) {
-  return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
-}
 
 // config, then each keyword (a MujocoArmConfig field name) set on a copy of it, through the
 // field's own setter, so that a bad value's error names the field.
@@ -74,50 +71,31 @@ PYBIND11_MODULE(_mujoco, m) {
       "removed before compiling, their bodies welded).");
 
   // A robot remembers the file it was built from (None for text), for scenario files; its
-  // model text is the C++ object's own (model_xml), read once by MuJoCo: equality and pickling
-  // use that, not the file, which may have changed or be elsewhere by then.
-  const auto with_path = [](MujocoArm arm, const py::object& path) {
-    py::object self = py::cast(std::move(arm));
-    self.attr("_xml_path") = path;
-    return FieldValue<MujocoArm>{self};
+  // model text is the C++ object's own (model_xml), read once by MuJoCo (mj_parseXML opens the
+  // file itself, so that <include> and meshdir resolve against its folder): equality and
+  // pickling use that, not the file, which may have changed or be elsewhere by then.
+  const auto from_file = [](const py::object& path, const py::object& config,
+                            const py::kwargs& fields) {
+    const std::string file = arm::path_string(path);
+    return arm::with_attributes(MujocoArm::from_file(file, merged_config(config, fields)),
+                                {{"_xml_path", arm::absolute_path(file)}});
   };
-  const auto from_file = [with_path](const py::object& path, const py::object& config,
-                                     const py::kwargs& fields) {
-    const std::string file = path_string(path);
-    MujocoArm arm = MujocoArm::from_file(file, merged_config(config, fields));
-    return with_path(std::move(arm), py::module_::import("os").attr("path").attr("abspath")(file));
+  const auto from_string = [](const std::string& xml, const py::object& config,
+                              const py::kwargs& fields) {
+    return arm::with_attributes(MujocoArm::from_string(xml, merged_config(config, fields)),
+                                {{"_xml_path", py::none()}});
   };
-  const auto from_string = [with_path](const std::string& xml, const py::object& config,
-                                       const py::kwargs& fields) {
-    return with_path(MujocoArm::from_string(xml, merged_config(config, fields)), py::none());
-  };
-  const auto idle = [](const MujocoArm& a) {
-    ensure_not_in_use(static_cast<const PlantT<Dynamic>*>(&a), "this MujocoArm");
-  };
-  const auto copy = [idle](const py::object& self) {
-    const MujocoArm& arm = self.cast<const MujocoArm&>();
-    idle(arm);
-    py::object other = py::cast(MujocoArm(arm));
-    other.attr("__dict__").attr("update")(self.attr("__dict__"));
-    return FieldValue<MujocoArm>{other};
-  };
-  const auto same = [](const py::object& a, const py::object& b, bool equal) {
-    if (!py::isinstance(b, py::type::of(a)))
-      return FieldValue<bool>{py::reinterpret_borrow<py::object>(Py_NotImplemented)};
-    const MujocoArm &x = a.cast<const MujocoArm&>(), &y = b.cast<const MujocoArm&>();
-    const bool same =
-        x.model_xml() == y.model_xml() && py::cast(x.config()).equal(py::cast(y.config()));
-    return FieldValue<bool>{py::bool_(same == equal)};
-  };
+  const auto idle = [](const MujocoArm& a) { arm::ensure_idle(a, "this MujocoArm"); };
 
-  py::class_<MujocoArm, PlantT<Dynamic>>(
+  py::class_<MujocoArm, PlantT<Dynamic>> mujoco_arm(
       m, "MujocoArm", py::dynamic_attr(),
       "A robot simulated by MuJoCo from an MJCF or URDF model: a neurocore.Plant, which "
       "neurocore._core.simulate() drives. The torque enters as generalized forces "
       "(qfrc_applied); the model's damping, armature, friction loss, joint limits and contact "
       "act as MuJoCo computes them. The compiled model is shared between copies (copy.copy), "
       "each has its own mjData. Robots compare equal when their model text and config are; "
-      "they pickle as both.")
+      "they pickle as both.");
+  mujoco_arm
       .def_static("from_file", from_file, py::arg("path"), py::kw_only(),
                   py::arg("config") = py::none(), kFromFileDoc)
       .def_static("from_string", from_string, py::arg("xml"), py::kw_only(),
@@ -155,6 +133,13 @@ PYBIND11_MODULE(_mujoco, m) {
            "1 <= k <= 10000 (what simulate() checks before a run).")
       .def_property_readonly("timestep", &MujocoArm::timestep,
                              "MuJoCo's opt.timestep h in use; step(dt) needs dt = k h [s].")
+      .def_property_readonly(
+          "integrator", &MujocoArm::integrator,
+          "The Integrator this arm steps with, the SimConfig.integrator its runs take: rk4 for "
+          "MuJoCo's RK4, semi_implicit_euler for its euler, implicit and implicitfast.")
+      .def("check_integrator", &MujocoArm::check_integrator, py::arg("method"),
+           "Raises ValueError naming SimConfig.integrator unless method is this arm's "
+           "integrator (what simulate() checks before a run).")
       .def_property_readonly(
           "position_limits",
           [](const MujocoArm& a) {
@@ -198,30 +183,30 @@ PYBIND11_MODULE(_mujoco, m) {
           py::arg("q"), py::arg("qd"), "C(q, q') q' + G(q), (n,) (mjData.qfrc_bias).")
       .def(
           "step",
-          [idle](MujocoArm& a, State& state, const VectorXd& tau, double dt) {
+          [idle](MujocoArm& a, State& state, const VectorXd& tau, double dt,
+                 std::optional<Integrator> method) {
             idle(a);
             // sizes from Python are a caller's mistake, refused naming the argument; the C++
-            // per-tick step keeps reporting them as Status.plant_fault
+            // per-tick step keeps reporting them as Status.plant_fault; so is a method other
+            // than the arm's (ValueError from check_integrator)
             const auto n = a.n_joints();
             expect_size(state.q, n, "MujocoArm.step.state.q");  // ArmState keeps qd q's size
             expect_size(tau, n, "MujocoArm.step.tau");
-            return a.step(state, tau, dt);
+            if (method) a.check_integrator(*method);
+            return a.step(state, tau, dt, a.integrator());
           },
-          py::arg("state"), py::arg("tau"), py::arg("dt"),
+          py::arg("state"), py::arg("tau"), py::arg("dt"), py::arg("method") = py::none(),
           "Advances state (ArmState, in place) by dt [s], a whole multiple of timestep, "
-          "with tau (n,) held; returns Status. On a non-finite input or result, a MuJoCo "
-          "instability warning or a bad dt the state is kept and Status.plant_fault returned; "
-          "a state or tau of another size than n_joints raises ValueError naming it.")
-      .def("__copy__", copy)
-      .def(
-          "__deepcopy__", [copy](const py::object& self, const py::dict&) { return copy(self); },
-          py::arg("memo"))
-      .def(
-          "__eq__", [same](const py::object& a, const py::object& b) { return same(a, b, true); },
-          py::is_operator())
-      .def(
-          "__ne__", [same](const py::object& a, const py::object& b) { return same(a, b, false); },
-          py::is_operator())
+          "with tau (n,) held, by MuJoCo's integrator; returns Status. method: None or the "
+          "arm's integrator (another raises ValueError: MuJoCo's integrator is fixed when the "
+          "arm is built). On a non-finite input or result, a MuJoCo instability warning or a "
+          "bad dt the state is kept and Status.plant_fault returned; a state or tau of another "
+          "size than n_joints raises ValueError naming it.");
+  // equal robots: the same model text (model_xml) and config
+  arm::def_copy_and_equality(mujoco_arm, "this MujocoArm", [](const py::object& self) {
+    return py::object(py::bytes(self.cast<const MujocoArm&>().model_xml()));  // byte for byte
+  });
+  mujoco_arm
       // the state: the self-contained MJCF, the config and the Python attributes; what
       // unpickles is checked as any argument is (a bad state raises naming its part)
       .def(py::pickle(

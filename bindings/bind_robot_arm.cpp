@@ -6,12 +6,10 @@
 // that pybind11 knows those types here.
 #include <pybind11/numpy.h>
 
-#include <fstream>
-#include <sstream>
-
 #include "fields.hpp"
 #include "in_use.hpp"
 #include "joints.hpp"
+#include "model_arm.hpp"
 #include "neurocore/robot_arm.hpp"
 #include "neurocore/robot_nominal_model.hpp"
 
@@ -20,10 +18,7 @@ namespace {
 
 using Eigen::VectorXd;
 using PyVector = FieldValue<VectorXd>;  // converted by argument(), which names it
-
-std::string path_string(const py::object& path) {
-  return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
-}
+using arm::path_string;
 
 // A list of names (locked_joints): a str is refused, not read as its characters.
 std::vector<std::string> to_names(const py::handle& v, const std::string& name) {
@@ -156,62 +151,38 @@ PYBIND11_MODULE(_robot, m) {
 
   // A robot remembers the URDF it was built from (its text, and its file when there was one):
   // equality, pickling and scenario files need it, and Pinocchio's model cannot give it back.
-  // (FieldValue<RobotArm>: a Python object that the signatures and stubs call a RobotArm)
-  const auto with_source = [](RobotArm arm, const std::string& xml, const py::object& path) {
-    py::object self = py::cast(std::move(arm));
-    self.attr("_urdf") = xml;
-    self.attr("_urdf_path") = path;
-    return FieldValue<RobotArm>{self};
+  // The text is the arm's own (urdf_xml(): the file as read once and parsed), never the file
+  // read again, which may have changed since.
+  const auto with_source = [](RobotArm built, const py::object& path) {
+    py::str xml(built.urdf_xml());
+    return arm::with_attributes(std::move(built), {{"_urdf", xml}, {"_urdf_path", path}});
   };
   const auto from_file = [with_source](const py::object& path, const py::object& friction,
                                        const py::object& payload, const py::object& locked_joints,
                                        const py::object& dynamics, const py::object& config) {
     const std::string file = path_string(path);
-    RobotArm arm = RobotArm::from_urdf_file(
-        file, merged_config(config, friction, payload, locked_joints, dynamics));
-    std::ifstream in(file);  // it opened and parsed above
-    std::stringstream xml;
-    xml << in.rdbuf();
-    const py::object absolute = py::module_::import("os").attr("path").attr("abspath")(file);
-    return with_source(std::move(arm), xml.str(), absolute);
+    return with_source(RobotArm::from_urdf_file(
+                           file, merged_config(config, friction, payload, locked_joints, dynamics)),
+                       arm::absolute_path(file));
   };
   const auto from_string = [with_source](const std::string& xml, const py::object& friction,
                                          const py::object& payload, const py::object& locked_joints,
                                          const py::object& dynamics, const py::object& config) {
     return with_source(RobotArm::from_urdf_string(
                            xml, merged_config(config, friction, payload, locked_joints, dynamics)),
-                       xml, py::none());
+                       py::none());
   };
-  // The workspace of a robot that a simulate() is running must not be touched meanwhile.
-  const auto idle = [](const RobotArm& a) {
-    ensure_not_in_use(static_cast<const PlantT<Dynamic>*>(&a), "this RobotArm");
-  };
-  // A copy with the same source (the attributes are immutable strings); it copies the
-  // workspace, so not while a simulate() writes it.
-  const auto copy = [idle](const py::object& self) {
-    const RobotArm& arm = self.cast<const RobotArm&>();
-    idle(arm);
-    py::object other = py::cast(RobotArm(arm));
-    other.attr("__dict__").attr("update")(self.attr("__dict__"));
-    return FieldValue<RobotArm>{other};
-  };
-  // Equal robots: the same URDF text and config (NotImplemented for other types).
-  const auto same = [](const py::object& a, const py::object& b, bool equal) {
-    if (!py::isinstance(b, py::type::of(a)))
-      return FieldValue<bool>{py::reinterpret_borrow<py::object>(Py_NotImplemented)};
-    const bool same =
-        a.attr("_urdf").equal(b.attr("_urdf")) && a.attr("config").equal(b.attr("config"));
-    return FieldValue<bool>{py::bool_(same == equal)};
-  };
+  const auto idle = [](const RobotArm& a) { arm::ensure_idle(a, "this RobotArm"); };
 
-  py::class_<RobotArm, PlantT<Dynamic>>(
+  py::class_<RobotArm, PlantT<Dynamic>> robot(
       m, "RobotArm", py::dynamic_attr(),
       "A fixed-base robot from a URDF, M(q) q'' + C(q, q') q' + G(q) + F(q') = tau, with "
       "Pinocchio's model and neurocore's friction F (forward dynamics: neurocore's serial-chain "
       "articulated-body algorithm on a serial chain, else pinocchio.aba; see dynamics): a "
       "neurocore.Plant, which neurocore.simulate() drives. Not for use by two threads at once "
       "(it owns one workspace); copy.copy gives another. Robots compare equal when their URDF "
-      "text and config are; they pickle as both.")
+      "text and config are; they pickle as both.");
+  robot
       .def_static("from_urdf", from_file, py::arg("path"), py::kw_only(),
                   py::arg("friction") = py::none(), py::arg("payload") = py::none(),
                   py::arg("locked_joints") = py::none(), py::arg("dynamics") = py::none(),
@@ -331,17 +302,12 @@ PYBIND11_MODULE(_robot, m) {
           "Advances state (ArmState, in place) by dt [s] with tau (n,) held; returns Status. "
           "Raises ValueError naming the argument when tau or the state has another size than "
           "n_joints; on a non-finite result or a bad dt the state is kept and "
-          "Status.plant_fault returned.")
-      .def("__copy__", copy)
-      .def(
-          "__deepcopy__", [copy](const py::object& self, const py::dict&) { return copy(self); },
-          py::arg("memo"))
-      .def(
-          "__eq__", [same](const py::object& a, const py::object& b) { return same(a, b, true); },
-          py::is_operator())
-      .def(
-          "__ne__", [same](const py::object& a, const py::object& b) { return same(a, b, false); },
-          py::is_operator())
+          "Status.plant_fault returned.");
+  // equal robots: the same URDF text and config
+  arm::def_copy_and_equality(robot, "this RobotArm", [](const py::object& self) -> py::object {
+    return self.attr("_urdf");
+  });
+  robot
       .def(py::pickle(
           [](const py::object& self) -> py::tuple {
             return py::make_tuple(self.attr("_urdf"), self.attr("config"), self.attr("__dict__"));

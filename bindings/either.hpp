@@ -197,6 +197,7 @@ class TwoJointPlant final : public PlantT<2> {
   }
   Eigen::Index joints() const noexcept override { return 2; }
   void check_step(double dt) const override { plant_.check_step(dt); }
+  void check_integrator(Integrator method) const override { plant_.check_integrator(method); }
   Status step(ArmStateT<2>& x, const Vector2& tau, double dt, Integrator method) noexcept override {
     x_.q = x.q, x_.qd = x.qd, tau_ = tau;
     const Status status = plant_.step(x_, tau_, dt, method);

@@ -16,6 +16,7 @@ void bind_simulator(py::module_& m);
 void bind_baselines(py::module_& m);
 void bind_pid_gravity(py::module_& m);        // after bind_baselines: its models
 void bind_python_controller(py::module_& m);  // after bind_controllers: its base is Controller
+void bind_vector_env(py::module_& m);         // after bind_two_link_arm: the plants it steps
 }  // namespace neurocore::bind
 
 PYBIND11_MODULE(_core, m) {
@@ -96,5 +97,6 @@ PYBIND11_MODULE(_core, m) {
   bind::bind_python_controller(m);
   bind::bind_simulator(m);
   bind::bind_two_link_arm(m);
+  bind::bind_vector_env(m);
   bind::reduce_as_protocol_2(m);  // pickle.dumps(x, protocol=0) must not abort the process
 }

@@ -8,18 +8,9 @@
 #
 # Sets NEUROCORE_HAVE_MUJOCO (ON/OFF), the target mujoco::mujoco, NEUROCORE_MUJOCO_LIBRARY_DIR
 # (for the installed extension's RPATH) and says which in the configure log.
-set(NEUROCORE_WITH_MUJOCO AUTO CACHE STRING
-  "MujocoArm (MJCF/URDF robots through MuJoCo): AUTO (when found), ON (required), OFF")
-set_property(CACHE NEUROCORE_WITH_MUJOCO PROPERTY STRINGS AUTO ON OFF)
-string(TOUPPER "${NEUROCORE_WITH_MUJOCO}" _nc_mj_mode)
-if(_nc_mj_mode MATCHES "^(1|TRUE|YES|Y)$")
-  set(_nc_mj_mode ON)
-elseif(_nc_mj_mode MATCHES "^(0|FALSE|NO|N)$")
-  set(_nc_mj_mode OFF)
-endif()
-if(NOT _nc_mj_mode MATCHES "^(AUTO|ON|OFF)$")
-  message(FATAL_ERROR "NEUROCORE_WITH_MUJOCO must be AUTO, ON or OFF, got '${NEUROCORE_WITH_MUJOCO}'")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/NeurocoreTristate.cmake)
+neurocore_tristate_option(NEUROCORE_WITH_MUJOCO
+  "MujocoArm (MJCF/URDF robots through MuJoCo)" _nc_mj_mode)
 
 set(NEUROCORE_HAVE_MUJOCO OFF)
 set(NEUROCORE_MUJOCO_FROM_PYTHON OFF)

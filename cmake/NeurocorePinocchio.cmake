@@ -8,18 +8,9 @@
 # cmeel-urdfdom-headers, whose headers Pinocchio's URDF parser needs.
 #
 # Sets NEUROCORE_HAVE_PINOCCHIO (ON/OFF) and says which in the configure log.
-set(NEUROCORE_WITH_PINOCCHIO AUTO CACHE STRING
-  "RobotArm (URDF robots through Pinocchio): AUTO (when found), ON (required), OFF")
-set_property(CACHE NEUROCORE_WITH_PINOCCHIO PROPERTY STRINGS AUTO ON OFF)
-string(TOUPPER "${NEUROCORE_WITH_PINOCCHIO}" _nc_pin_mode)
-if(_nc_pin_mode MATCHES "^(1|TRUE|YES|Y)$")
-  set(_nc_pin_mode ON)
-elseif(_nc_pin_mode MATCHES "^(0|FALSE|NO|N)$")
-  set(_nc_pin_mode OFF)
-endif()
-if(NOT _nc_pin_mode MATCHES "^(AUTO|ON|OFF)$")
-  message(FATAL_ERROR "NEUROCORE_WITH_PINOCCHIO must be AUTO, ON or OFF, got '${NEUROCORE_WITH_PINOCCHIO}'")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/NeurocoreTristate.cmake)
+neurocore_tristate_option(NEUROCORE_WITH_PINOCCHIO
+  "RobotArm (URDF robots through Pinocchio)" _nc_pin_mode)
 
 # Not with the sanitizers: Eigen allocates its dynamic storage differently when compiled with
 # AddressSanitizer (its own aligned malloc, not malloc's), so an Eigen vector allocated inside

@@ -12,6 +12,7 @@ add_library(neurocore STATIC
   src/riccati.cpp
   src/rt_loop.cpp
   src/simulator.cpp
+  src/vector_env.cpp
   src/status.cpp
   src/two_link_arm.cpp
 )

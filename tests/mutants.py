@@ -182,6 +182,30 @@ MUTANTS = [
            "  check_model_finite(m.get(), source);\n", ""),
     Mutant("MuJoCo opens any path (FIFO, device)", "cpp/src/mujoco_arm.cpp",
            '  check::model_file("MujocoArm", "model file", path);\n', ""),
+    # issue 31: the environments' loop (VectorEnvT)
+    Mutant("an environment passes a NaN torque to the plant", "cpp/src/vector_env.cpp",
+           "        c.tau[j] = std::isfinite(c.tau[j]) ? std::clamp(c.tau[j], -limit_[j], "
+           "limit_[j]) : 0.0;",
+           "        c.tau[j] = std::clamp(c.tau[j], -limit_[j], limit_[j]);"),
+    Mutant("an environment ends on the state beyond the bound", "cpp/src/vector_env.cpp",
+           "        c.x.q = c.before.q;\n        c.x.qd = c.before.qd;\n", ""),
+    Mutant("an environment's reset keeps the last episode's noise", "cpp/src/vector_env.cpp",
+           "  c.noise.reseed(seed);\n", ""),
+    Mutant("an environment accepts a slower base controller", "cpp/src/vector_env.cpp",
+           "  if (sim_.control_every != 1)", "  if (false)"),
+    Mutant("an environment step that left the box on its first tick rewards 0 / 0",
+           "cpp/src/vector_env.cpp",
+           "ticks > 0 ? effort / static_cast<double>(ticks) : 0.0;",
+           "effort / static_cast<double>(ticks);"),
+    Mutant("a scenario file's Python factory runs without allow_code",
+           "python/neurocore/controller_factory.py", "    if not allow_code:\n", "    if False:\n"),
+    # issue 29
+    Mutant("simulate does not ask the plant about its integrator", "cpp/src/simulator.cpp",
+           "  plant.check_integrator(config.integrator);\n", ""),
+    Mutant("MuJoCo step ignores its method", "cpp/src/mujoco_arm.cpp",
+           "  if (method != s.method) return Status::plant_fault;\n", ""),
+    Mutant("URDF inertial values urdfdom cannot read pass as zero", "cpp/src/robot_arm.cpp",
+           "check_inertials_readable(*robot, what);", "(void)robot;"),
 ]
 
 

@@ -25,15 +25,17 @@ void check_model(const char* owner, const NominalModelT<N>& model, Eigen::Index 
 
 }  // namespace
 
-// --- PD + gravity compensation ---------------------------------------------------------------
+// --- the model-based PD configs (PD + gravity, computed torque) -------------------------------
 
-template <int N>
-void PDGravityConfigT<N>::validate() const {
-  check::joint_count("PDGravityConfig", joints());
-  check_gains("PDGravityConfig.kp", kp, joints());
-  check_gains("PDGravityConfig.kd", kd, joints());
-  safety.validate("PDGravityConfig");
+void detail::validate_pd_gains(const char* type, Eigen::Index n,
+                               const Eigen::Ref<const Eigen::VectorXd>& kp,
+                               const Eigen::Ref<const Eigen::VectorXd>& kd) {
+  check::joint_count(type, n);
+  check_gains(std::string(type) + ".kp", kp, n);
+  check_gains(std::string(type) + ".kd", kd, n);
 }
+
+// --- PD + gravity compensation ---------------------------------------------------------------
 
 template <int N>
 PDGravityControllerT<N>::PDGravityControllerT(const Config& config, const Model& model)
@@ -50,14 +52,6 @@ void PDGravityControllerT<N>::law_into(const Vec& q, const Vec& qd, const Sample
 }
 
 // --- computed torque -------------------------------------------------------------------------
-
-template <int N>
-void ComputedTorqueConfigT<N>::validate() const {
-  check::joint_count("ComputedTorqueConfig", joints());
-  check_gains("ComputedTorqueConfig.kp", kp, joints());
-  check_gains("ComputedTorqueConfig.kd", kd, joints());
-  safety.validate("ComputedTorqueConfig");
-}
 
 template <int N>
 ComputedTorqueControllerT<N>::ComputedTorqueControllerT(const Config& config, const Model& model)
@@ -175,8 +169,6 @@ void SlotineLiControllerT<N>::torque_applied(const Vec& /*tau*/, double dt,
   theta_hat_ = theta_next_;
 }
 
-#define NEUROCORE_BASELINES_DEFINE_(N) NEUROCORE_BASELINES_INSTANTIATIONS(N, )
-NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_BASELINES_DEFINE_)
-#undef NEUROCORE_BASELINES_DEFINE_
+NEUROCORE_DEFINE_TEMPLATES(NEUROCORE_BASELINES_TEMPLATES)
 
 }  // namespace neurocore

@@ -117,6 +117,30 @@ int integrator_of(MujocoIntegrator i, int model_default) {
   return model_default;
 }
 
+// The neurocore Integrator that MuJoCo's integrator `mj` is (MujocoArm::integrator()).
+Integrator method_of(int mj) noexcept {
+  return mj == mjINT_RK4 ? Integrator::rk4 : Integrator::semi_implicit_euler;
+}
+
+const char* method_name(Integrator method) noexcept {
+  return method == Integrator::rk4 ? "rk4" : "semi_implicit_euler";
+}
+
+const char* mujoco_integrator_name(int mj) noexcept {
+  switch (mj) {
+    case mjINT_EULER:
+      return "euler";
+    case mjINT_RK4:
+      return "rk4";
+    case mjINT_IMPLICIT:
+      return "implicit";
+    case mjINT_IMPLICITFAST:
+      return "implicitfast";
+    default:
+      return "unknown";
+  }
+}
+
 // The first of MuJoCo's warnings counted in d, or -1 for none.
 int first_warning(const mjData* d) noexcept {
   for (int i = 0; i < mjNWARNING; ++i)
@@ -189,13 +213,18 @@ struct MujocoArm::Impl {
   std::vector<std::string> joint_names;
   VectorXd lower, upper, damping, armature, effort;
   int n = 0;
+  Integrator method = Integrator::rk4;  // the one MuJoCo's integrator is
   std::string xml;  // the model as MJCF, includes expanded (what a copy or a pickle rebuilds)
   // MuJoCo's warnings on this copy's steps: how many, and the last one's text
   std::int64_t warnings = 0;
   std::array<char, kWarningChars> last_warning{};
 
   Impl(std::shared_ptr<const mjModel> m, MujocoArmConfig c)
-      : model(std::move(m)), data(make_data(*model)), config(std::move(c)), n(model->nv) {
+      : model(std::move(m)),
+        data(make_data(*model)),
+        config(std::move(c)),
+        n(model->nv),
+        method(method_of(model->opt.integrator)) {
     const double inf = std::numeric_limits<double>::infinity();
     lower.setConstant(n, -inf);
     upper.setConstant(n, inf);
@@ -226,6 +255,7 @@ struct MujocoArm::Impl {
         armature(other.armature),
         effort(other.effort),
         n(other.n),
+        method(other.method),
         xml(other.xml) {}
 
   static DataPtr make_data(const mjModel& m) {
@@ -489,6 +519,9 @@ const MujocoArmConfig& MujocoArm::config() const noexcept {
 double MujocoArm::timestep() const noexcept {
   return impl_->model->opt.timestep;
 }
+Integrator MujocoArm::integrator() const noexcept {
+  return impl_->method;
+}
 const VectorXd& MujocoArm::position_lower_limit() const noexcept {
   return impl_->lower;
 }
@@ -559,10 +592,30 @@ void MujocoArm::check_step(double dt) const {
                 check::format(dt));
 }
 
-Status MujocoArm::step(State& x, const VectorXd& tau, double dt, Integrator) noexcept {
+void MujocoArm::check_integrator(Integrator method) const {
+  if (method == impl_->method) return;
+  const int mj = impl_->model->opt.integrator;
+  const bool from_model = impl_->config.integrator == MujocoIntegrator::model;
+  check::fail("SimConfig.integrator",
+              std::string(method_name(impl_->method)) + " for this MujocoArm, which steps with " +
+                  "MuJoCo's " + mujoco_integrator_name(mj) + " integrator (" +
+                  (from_model ? "the model's <option integrator>, MujocoArmConfig.integrator = "
+                                "model"
+                              : "MujocoArmConfig.integrator") +
+                  "): set SimConfig.integrator = " + method_name(impl_->method) +
+                  ", or build the arm with MujocoArmConfig.integrator = " +
+                  (method == Integrator::rk4 ? "rk4" : "euler") + " to step with " +
+                  method_name(method),
+              method_name(method));
+}
+
+Status MujocoArm::step(State& x, const VectorXd& tau, double dt, Integrator method) noexcept {
   Impl& s = *impl_;
   const mjModel* m = s.model.get();
   mjData* d = s.data.get();
+  // MuJoCo's integrator is the model's, fixed: another method would be ignored, so it faults
+  // (simulate() refuses it before the run, check_integrator)
+  if (method != s.method) return Status::plant_fault;
   const int substeps = substeps_of(dt, m->opt.timestep);
   if (substeps == 0) return Status::plant_fault;
   if (x.q.size() != s.n || x.qd.size() != s.n || tau.size() != s.n) return Status::plant_fault;

@@ -54,8 +54,6 @@ void PIDGravityControllerT<N>::torque_applied(const Vec& /*tau*/, double dt,
       (integral_ + dt * e_).cwiseMax(-config_.integral_limit).cwiseMin(config_.integral_limit);
 }
 
-#define NEUROCORE_PID_GRAVITY_DEFINE_(N) NEUROCORE_PID_GRAVITY_INSTANTIATIONS(N, )
-NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_PID_GRAVITY_DEFINE_)
-#undef NEUROCORE_PID_GRAVITY_DEFINE_
+NEUROCORE_DEFINE_TEMPLATES(NEUROCORE_PID_GRAVITY_TEMPLATES)
 
 }  // namespace neurocore

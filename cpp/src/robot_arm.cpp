@@ -12,11 +12,13 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <boost/property_tree/detail/rapidxml.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <pinocchio/algorithm/aba.hpp>
 #include <pinocchio/algorithm/crba.hpp>
@@ -30,6 +32,7 @@
 #include <stdexcept>
 #include <utility>
 #include <variant>
+#include <vector>
 
 #include "check.hpp"
 #include "model_file.hpp"
@@ -162,7 +165,8 @@ SerialAba make_serial_aba(const pinocchio::Model& model, RobotDynamics dynamics,
 // a copy per run costs a Data, not a deep copy of the model.
 struct RobotArm::Impl {
   std::shared_ptr<const pinocchio::Model> model;
-  pinocchio::Data data;  // this copy's own
+  std::shared_ptr<const std::string> urdf;  // the text parsed, shared like the model
+  pinocchio::Data data;                     // this copy's own
   RobotArmConfig config;
   std::vector<std::string> joint_names;
   int n = 0;
@@ -188,6 +192,7 @@ struct RobotArm::Impl {
   // a copy shares the model and builds its own Data
   Impl(const Impl& other)
       : model(other.model),
+        urdf(other.urdf),
         data(*model),
         config(other.config),
         joint_names(other.joint_names),
@@ -263,9 +268,8 @@ pinocchio::Model prepare(const pinocchio::Model& full, RobotArmConfig& config) {
       throw ConfigError("RobotArm: joint '" + model.names[j] + "' (" + joint.shortname() +
                         ") has " + std::to_string(joint.nq()) + " position and " +
                         std::to_string(joint.nv()) +
-                        " velocity coordinates; only 1-DoF revolute and prismatic joints are "
-                        "supported (a continuous joint has 2): lock it with "
-                        "RobotArmConfig.locked_joints");
+                        " velocity coordinates; only 1-DoF revolute, continuous and prismatic "
+                        "joints are supported: lock it with RobotArmConfig.locked_joints");
   }
   const int n = model.nv;
   std::vector<std::string> names(model.names.begin() + 1, model.names.end());
@@ -338,7 +342,9 @@ std::int64_t count_elements(const std::string& xml, const std::string& tag) {
 
 // Refuses, before anything parses it, a URDF over the byte cap or with more links or joints
 // than RobotArm::kMaxUrdfLinks: urdfdom and Pinocchio walk the kinematic tree recursively, so
-// a chain of thousands of links would overflow the stack (a segfault, not an error).
+// a chain of thousands of links would overflow the stack (a segfault, not an error). Counted
+// in the text because the parse itself is what overflows (urdfdom alone, at 120 000 links of a
+// 13 MB chain, under the byte cap): the one check here that cannot wait for the parsed tree.
 void check_urdf_size(const std::string& xml, const std::string& what) {
   if (static_cast<std::int64_t>(xml.size()) > RobotArm::kMaxUrdfBytes)
     throw ConfigError("RobotArm: " + what + " has " + std::to_string(xml.size()) +
@@ -353,65 +359,85 @@ void check_urdf_size(const std::string& xml, const std::string& what) {
   }
 }
 
-// The rigid-body data Pinocchio would take as given: every link's mass finite and >= 0, its
-// rotational inertia finite and positive semidefinite (zero for a point mass or a massless
-// link), every moving joint's axis finite and non-zero. A negative-definite inertia otherwise
-// simulates with Status::ok and a mass matrix that is not positive definite.
-// The text of link `name` in xml, from its <link to its </link> ("" if not found, or <link/>).
-std::string link_text(const std::string& xml, const std::string& name) {
-  for (const char* quote : {"'", "\""}) {
-    const std::string key = "name=" + std::string(quote) + name + quote;
-    for (std::size_t at = xml.find(key); at != std::string::npos; at = xml.find(key, at + 1)) {
-      const std::size_t open = xml.rfind('<', at);
-      if (open == std::string::npos || xml.compare(open, 5, "<link") != 0) continue;
-      const std::size_t close = xml.find('>', at);
-      if (close == std::string::npos || xml[close - 1] == '/') return "";  // <link .../>
-      const std::size_t end = xml.find("</link", close);
-      return xml.substr(open, end == std::string::npos ? std::string::npos : end - open);
+// The values urdfdom could not read. urdfdom reads a link's <inertial> (its <origin>, <mass
+// value> and the six <inertia> attributes) with urdf::strToDouble and, at the first value that
+// is not a number ("nan", "inf", "1,5") or that is missing, stops: the link keeps an inertial
+// of zero mass and inertia, a massless link, and the parse goes on (it only logs). Its tree
+// cannot tell that from a link given zero mass, so these values are read from the parsed XML
+// document, element by element, as urdfdom reads them: the first <inertial> of each <link>,
+// the first <origin>, <mass> and <inertia> in it. Refused, naming the link and the value.
+namespace rapidxml = boost::property_tree::detail::rapidxml;
+using XmlNode = rapidxml::xml_node<char>;
+
+void check_inertials_readable(const XmlNode& robot, const std::string& what) {
+  const auto bad = [&](const std::string& thing, const std::string& requirement,
+                       const std::string& value) {
+    throw ConfigError("RobotArm: " + what + ": " + thing + " must be " + requirement + ", got " +
+                      value);
+  };
+  // attribute `name` of `node`, or null
+  const auto attribute = [](const XmlNode& node, const char* name) -> const char* {
+    const rapidxml::xml_attribute<char>* a = node.first_attribute(name);
+    return a ? a->value() : nullptr;
+  };
+  // a number as urdfdom reads it, and finite
+  const auto readable = [](const std::string& text) {
+    try {
+      return std::isfinite(::urdf::strToDouble(text.c_str()));
+    } catch (const std::exception&) {
+      return false;
+    }
+  };
+  for (const XmlNode* link = robot.first_node("link"); link; link = link->next_sibling("link")) {
+    const XmlNode* inertial = link->first_node("inertial");
+    if (!inertial) continue;
+    const char* name = attribute(*link, "name");
+    const std::string thing = "link '" + std::string(name ? name : "") + "' <inertial>";
+    if (const XmlNode* origin = inertial->first_node("origin")) {
+      for (const char* attr : {"xyz", "rpy"}) {
+        const char* value = attribute(*origin, attr);
+        if (!value) continue;  // urdfdom's default: 0 0 0
+        // urdfdom's Vector3::init: the words between single spaces, three of them
+        const std::string text = value;
+        int count = 0;
+        bool numbers = true;
+        for (std::size_t at = 0; at <= text.size();) {
+          const std::size_t end = std::min(text.find(' ', at), text.size());
+          if (end > at) {
+            ++count;
+            numbers = numbers && readable(text.substr(at, end - at));
+          }
+          at = end + 1;
+        }
+        if (!numbers || count != 3)
+          bad(thing + " <origin " + attr + ">", "three finite numbers", "'" + text + "'");
+      }
+    }
+    const XmlNode* mass = inertial->first_node("mass");
+    const char* value = mass ? attribute(*mass, "value") : nullptr;
+    if (!value || !readable(value))
+      bad(thing + " mass", "finite and >= 0", value ? value : "nothing");
+    const XmlNode* inertia = inertial->first_node("inertia");
+    if (!inertia) bad(thing + " <inertia>", "given", "nothing");
+    for (const char* attr : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"}) {
+      const char* v = attribute(*inertia, attr);
+      if (!v || !readable(v)) bad(thing + " inertia " + attr, "finite", v ? v : "nothing");
     }
   }
-  return "";
 }
 
-// The first value of attribute `attr` after `from` in text, as the number strtod reads ("nan"
-// and "inf" included); false when there is none.
-bool attribute_number(const std::string& text, const std::string& attr, std::size_t from,
-                      double& value, std::string& raw) {
-  const std::size_t at = text.find(" " + attr + "=", from);
-  if (at == std::string::npos || at + attr.size() + 2 >= text.size()) return false;
-  const char quote = text[at + attr.size() + 2];
-  const std::size_t begin = at + attr.size() + 3, end = text.find(quote, begin);
-  if (end == std::string::npos) return false;
-  raw = text.substr(begin, end - begin);
-  value = std::strtod(raw.c_str(), nullptr);
-  return true;
-}
-
-void check_urdf_physics(const ::urdf::ModelInterface& tree, const std::string& xml,
-                        const std::string& what) {
+// The rigid-body data Pinocchio would take as given, from urdfdom's tree: every link's mass
+// finite and >= 0, its rotational inertia finite and positive semidefinite (zero for a point
+// mass or a massless link), every moving joint's axis finite and non-zero. A negative-definite
+// inertia otherwise simulates with Status::ok and a mass matrix that is not positive definite.
+void check_urdf_physics(const ::urdf::ModelInterface& tree, const std::string& what) {
   const auto bad = [&](const std::string& thing, const std::string& requirement,
                        const std::string& value) {
     throw ConfigError("RobotArm: " + what + ": " + thing + " must be " + requirement + ", got " +
                       value);
   };
   for (const auto& [name, link] : tree.links_) {
-    if (!link) continue;
-    // urdfdom does not read "nan" or "inf" as numbers: it logs an error and leaves that link's
-    // mass and inertia at zero, a massless link. The text itself is checked for them.
-    const std::string text = link_text(xml, name);
-    const std::size_t inertial = text.find("<inertial");
-    if (inertial != std::string::npos) {
-      double v = 0;
-      std::string raw;
-      const std::size_t mass = text.find("<mass", inertial);
-      if (mass != std::string::npos && attribute_number(text, "value", mass, v, raw) &&
-          !std::isfinite(v))
-        bad("link '" + name + "' <inertial> mass", "finite and >= 0", raw);
-      for (const char* attr : {"ixx", "ixy", "ixz", "iyy", "iyz", "izz"})
-        if (attribute_number(text, attr, inertial, v, raw) && !std::isfinite(v))
-          bad("link '" + name + "' <inertial> inertia " + attr, "finite", raw);
-    }
-    if (!link->inertial) continue;
+    if (!link || !link->inertial) continue;
     const ::urdf::Inertial& in = *link->inertial;
     const std::string thing = "link '" + name + "' <inertial>";
     if (!(std::isfinite(in.mass) && in.mass >= 0))
@@ -438,6 +464,27 @@ void check_urdf_physics(const ::urdf::ModelInterface& tree, const std::string& x
   }
 }
 
+// A continuous joint (a revolute joint without position limits) as a revolute joint whose
+// limits are ±inf: Pinocchio builds the former as RevoluteUnbounded, two position coordinates
+// (cos θ, sin θ) for one velocity, and the latter as the same rotation about the same axis with
+// one angle θ (RX, RY, RZ or RevoluteUnaligned: same placement, body and frames), so that
+// q has one angle per joint as everywhere in neurocore and the dynamics are the same. Its
+// <limit effort velocity> stay; without a <limit>, both are inf, as Pinocchio leaves them.
+void unbound_continuous_joints(::urdf::ModelInterface& tree) {
+  const double inf = std::numeric_limits<double>::infinity();
+  for (auto& [name, joint] : tree.joints_) {
+    if (!joint || joint->type != ::urdf::Joint::CONTINUOUS) continue;
+    joint->type = ::urdf::Joint::REVOLUTE;
+    if (!joint->limits) {
+      joint->limits = std::make_shared<::urdf::JointLimits>();
+      joint->limits->effort = inf;
+      joint->limits->velocity = inf;
+    }
+    joint->limits->lower = -inf;
+    joint->limits->upper = inf;
+  }
+}
+
 }  // namespace
 
 RobotArm::RobotArm(std::unique_ptr<Impl> impl)
@@ -458,8 +505,9 @@ RobotArm::~RobotArm() = default;
 namespace {
 
 // The checked URDF text `xml` (what: where it came from, for the errors) as the model a
-// RobotArm simulates: size, parse and physics checks, locked joints removed, the payload added,
-// at most kMaxJoints movable joints. config is validated and its nu and kappa filled per joint.
+// RobotArm simulates: size, parse and physics checks, continuous joints as unbounded revolute
+// ones, locked joints removed, the payload added, at most kMaxJoints movable joints. config is
+// validated and its nu and kappa filled per joint.
 pinocchio::Model model_from_urdf(const std::string& xml, const std::string& what,
                                  RobotArmConfig& config) {
   check_urdf_size(xml, what);
@@ -467,7 +515,19 @@ pinocchio::Model model_from_urdf(const std::string& xml, const std::string& what
   if (!tree)
     throw ConfigError("RobotArm: cannot build a model from " + what +
                       ": not a valid URDF (urdfdom could not parse it)");
-  check_urdf_physics(*tree, xml, what);
+  // the XML document, parsed after urdfdom took it (tinyxml2 bounds its depth at 500, so that
+  // rapidxml's recursion is bounded too), in a copy the parser writes into
+  std::vector<char> text(xml.begin(), xml.end());
+  text.push_back('\0');
+  rapidxml::xml_document<char> document;
+  try {
+    document.parse<rapidxml::parse_default>(text.data());
+  } catch (const std::exception& e) {
+    throw ConfigError("RobotArm: cannot read " + what + " as XML: " + e.what());
+  }
+  if (const XmlNode* robot = document.first_node("robot")) check_inertials_readable(*robot, what);
+  check_urdf_physics(*tree, what);
+  unbound_continuous_joints(*tree);
   pinocchio::Model full;
   try {
     pinocchio::urdf::buildModel(tree, full);
@@ -512,7 +572,9 @@ RobotArm RobotArm::from_urdf(const std::string& xml, const std::string& what,
                              const RobotArmConfig& config) {
   RobotArmConfig c = config;
   pinocchio::Model model = model_from_urdf(xml, what, c);
-  return RobotArm(std::make_unique<Impl>(std::move(model), std::move(c)));
+  auto impl = std::make_unique<Impl>(std::move(model), std::move(c));
+  impl->urdf = std::make_shared<const std::string>(xml);
+  return RobotArm(std::move(impl));
 }
 
 const char* RobotArm::pinocchio_version() noexcept {
@@ -527,6 +589,9 @@ const std::vector<std::string>& RobotArm::joint_names() const noexcept {
 }
 const std::string& RobotArm::name() const noexcept {
   return impl_->model->name;
+}
+const std::string& RobotArm::urdf_xml() const noexcept {
+  return *impl_->urdf;
 }
 const void* RobotArm::shared_model() const noexcept {
   return impl_->model.get();

@@ -180,9 +180,6 @@ void SerialAbaT<N>::forward(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
   }
 }
 
-template class SerialAbaT<2>;
-template class SerialAbaT<6>;
-template class SerialAbaT<7>;
-template class SerialAbaT<Dynamic>;
+NEUROCORE_INSTANTIATE(template class, SerialAbaT)
 
 }  // namespace neurocore::detail

@@ -92,9 +92,6 @@ class SerialAbaT {
   Vector6d a0_;  // the base's acceleration, −gravity: gravity enters as a lifting acceleration
 };
 
-extern template class SerialAbaT<2>;
-extern template class SerialAbaT<6>;
-extern template class SerialAbaT<7>;
-extern template class SerialAbaT<Dynamic>;
+NEUROCORE_INSTANTIATE(extern template class, SerialAbaT)  // every joint count (types.hpp)
 
 }  // namespace neurocore::detail

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "check.hpp"
+#include "sim_noise.hpp"
 
 namespace neurocore {
 
@@ -126,55 +127,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Per-tick random sources, owned by one run so that a seed reproduces it. Its vectors are
-// sized at construction; the per-tick calls write into the caller's.
-template <int N>
-class Noise {
- public:
-  using Vec = Vector<N>;
-  explicit Noise(const SimConfigT<N>& c)
-      : c_(c), rng_(c.seed), random_(Vec::Zero(c.joints())), draw_(Vec::Zero(c.joints())) {
-    decay_ = std::exp(-2 * M_PI * c.disturbance.random_bandwidth * c.dt);
-    drive_ = std::sqrt(1 - decay_ * decay_);
-    // parts that are off cost nothing per tick (the sine alone would be a libm call per joint)
-    has_sine_ = c.disturbance.sine_amplitude.cwiseAbs().maxCoeff() > 0;
-    has_random_ = c.disturbance.random_std.maxCoeff() > 0;
-  }
-  // out = std ∘ (a standard normal draw per joint); joints of zero std draw nothing.
-  void gauss_into(const Vec& std, Vec& out) {
-    for (Eigen::Index i = 0; i < std.size(); ++i)
-      out[i] = std[i] > 0 ? std[i] * normal_(rng_) : 0.0;
-  }
-  // out = x + noise of std
-  void add_gauss_into(const Vec& x, const Vec& std, Vec& out) {
-    gauss_into(std, draw_);
-    out = x + draw_;
-  }
-  // out = d(t_k); advances the band-limited part (a first-order Gauss-Markov process, exact
-  // discretization, stationary standard deviation random_std).
-  void disturbance_into(double t, Vec& out) {
-    const DisturbanceT<N>& d = c_.disturbance;
-    out = d.constant;
-    if (has_sine_)
-      out += d.sine_amplitude.cwiseProduct((d.sine_frequency * t).array().sin().matrix());
-    if (t >= d.step_time) out += d.step;
-    if (has_random_) {
-      gauss_into(d.random_std, draw_);
-      random_ = decay_ * random_ + drive_ * draw_;
-      out += random_;
-    }
-  }
-
- private:
-  const SimConfigT<N>& c_;
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_;
-  double decay_, drive_;
-  bool has_sine_, has_random_;
-  Vec random_;
-  Vec draw_;  // one draw per joint, the workspace of the calls above
-};
-
 // Row `row` of an n-column buffer.
 template <class V>
 void put(std::vector<double>& buffer, std::int64_t row, const V& x) {
@@ -219,6 +171,7 @@ SimLog run(const SimConfigT<N>& config, Plant& plant, ControllerT<N>& controller
   config.validate();
   check_joints(config, plant.joints(), controller, reference, observer);
   plant.check_step(config.dt);
+  plant.check_integrator(config.integrator);
   const Eigen::Index n = config.joints();
   const std::int64_t steps = config.steps(), rows = config.log_samples();
   SimLog log;
@@ -234,7 +187,7 @@ SimLog run(const SimConfigT<N>& config, Plant& plant, ControllerT<N>& controller
   const DnnIdentifierT<N>* logged = owner ? &owner->identifier() : observer;
 
   // the loop's workspace: sized here, so that no tick allocates (for Dynamic too)
-  Noise<N> noise(config);
+  detail::Noise<N> noise(config);
   ArmStateT<N> x{config.q0, config.qd0};
   Vec q_meas = Vec::Zero(n), qd_meas = Vec::Zero(n);   // the measurement, when noisy
   Vec tau_applied = Vec::Zero(n), d_t = Vec::Zero(n);  // τ + d(t), when disturbed
@@ -386,8 +339,7 @@ SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& cont
   return run<2>(config, arm, controller, reference, observer, stop);
 }
 
-#define NEUROCORE_SIMULATOR_DEFINE_(N) NEUROCORE_SIMULATOR_INSTANTIATIONS(N, )
-NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_SIMULATOR_DEFINE_)
-#undef NEUROCORE_SIMULATOR_DEFINE_
+NEUROCORE_DEFINE_TEMPLATES(NEUROCORE_SIMULATOR_TEMPLATES)
+NEUROCORE_FOR_EACH_JOINT_COUNT_WITH(NEUROCORE_SIMULATE_, template, )
 
 }  // namespace neurocore

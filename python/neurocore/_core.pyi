@@ -2,10 +2,11 @@
 neurocore C++ core: two-link arm, DNN identifier, controllers, simulator, for any joint count.
 """
 from __future__ import annotations
+import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'ArmState', 'ComputedTorqueConfig', 'ComputedTorqueController', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'IdentifierStructure', 'Integrator', 'ModelErrors', 'NominalModel', 'PDConfig', 'PDController', 'PDGravityConfig', 'PDGravityController', 'PIDGravityConfig', 'PIDGravityController', 'Plant', 'PythonController', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'SlotineLiConfig', 'SlotineLiController', 'Status', 'SwitchingLaw', 'TwoJointNominalModel', 'TwoLinkArm', 'TwoLinkNominalModel', 'U1Regressor', 'cancel_runs', 'frequency_condition', 'is_fault', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
+__all__: list[str] = ['ArmParams', 'ArmState', 'ComputedTorqueConfig', 'ComputedTorqueController', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'IdentifierStructure', 'Integrator', 'ModelErrors', 'NominalModel', 'PDConfig', 'PDController', 'PDGravityConfig', 'PDGravityController', 'PIDGravityConfig', 'PIDGravityController', 'Plant', 'PythonController', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'SlotineLiConfig', 'SlotineLiController', 'Status', 'SwitchingLaw', 'TwoJointNominalModel', 'TwoLinkArm', 'TwoLinkNominalModel', 'U1Regressor', 'VectorEnv', 'cancel_runs', 'frequency_condition', 'is_fault', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
 class ConfigError(ValueError):
     pass
 class Status:
@@ -2464,6 +2465,40 @@ class TwoLinkArm(Plant):
     def params(self) -> ArmParams:
         """
         A read-only copy of the parameters the arm was built with (a write raises AttributeError: build a new arm from copy.copy(arm.params)).
+        """
+class VectorEnv:
+    """
+    Copies of one closed loop, each advanced by control_ticks plant ticks per step() call: what neurocore.gym's environments run on (use those: neurocore.gym.NeurocoreEnv, neurocore.gym.VectorEnv). Each copy steps plants[i] under references[i] with controllers[i] as its base (None: the action is the torque), the torque clipped to torque_limit, sim's noise and disturbance drawn as simulate() draws them from reset()'s seed. Every copy starts done: reset() it first.
+    """
+    def __init__(self, sim: SimConfig, plants: collections.abc.Sequence[typing.Any], references: collections.abc.Sequence[typing.Any], controllers: collections.abc.Sequence[typing.Any], control_ticks: typing.SupportsInt | typing.SupportsIndex, max_steps: typing.SupportsInt | typing.SupportsIndex, torque_limit: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], tracking_weight: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], velocity_weight: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], torque_weight: typing.SupportsFloat | typing.SupportsIndex, state_bound: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
+    def done(self, i: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        """
+        copy i's episode has ended (or not started)
+        """
+    def observation(self, i: typing.SupportsInt | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        copy i's observation now: (q, qd, q_ref, qd_ref), 4 n values
+        """
+    def reset(self, i: typing.SupportsInt | typing.SupportsIndex, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], qd0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], seed: typing.SupportsInt | typing.SupportsIndex) -> None:
+        """
+        start copy i at (q0, qd0), t = 0, its noise drawn from seed, its controller reset
+        """
+    def step(self, action: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], active: numpy.ndarray, obs: numpy.ndarray, reward: numpy.ndarray, terminated: numpy.ndarray, truncated: numpy.ndarray, status: numpy.ndarray, t: numpy.ndarray) -> None:
+        """
+        advance every active copy whose episode runs by one step under its row of action (size, n) in [-1, 1] (times torque_limit); writes each copy's entry of obs (size, 4 n), reward, terminated, truncated (bool), status (uint8) and t (size,), arrays the caller allocated once; a copy not advanced gets its observation, reward 0, no flags. One call, no Python per copy.
+        """
+    @property
+    def n_joints(self) -> int:
+        ...
+    @property
+    def size(self) -> int:
+        """
+        how many copies
         """
 def cancel_runs() -> None:
     """

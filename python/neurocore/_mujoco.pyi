@@ -184,6 +184,10 @@ class MujocoArm(neurocore._core.Plant):
         """
         C(q, q') q' + G(q), (n,) (mjData.qfrc_bias).
         """
+    def check_integrator(self, method: neurocore._core.Integrator) -> None:
+        """
+        Raises ValueError naming SimConfig.integrator unless method is this arm's integrator (what simulate() checks before a run).
+        """
     def check_step(self, dt: typing.SupportsFloat | typing.SupportsIndex) -> None:
         """
         Raises ValueError naming SimConfig.dt unless dt is a whole multiple k timestep, 1 <= k <= 10000 (what simulate() checks before a run).
@@ -196,9 +200,9 @@ class MujocoArm(neurocore._core.Plant):
         """
         M(q), (n, n), armature included (mj_fullM).
         """
-    def step(self, state: neurocore._core.ArmState, tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex) -> neurocore._core.Status:
+    def step(self, state: neurocore._core.ArmState, tau: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex, method: neurocore._core.Integrator | None = None) -> neurocore._core.Status:
         """
-        Advances state (ArmState, in place) by dt [s], a whole multiple of timestep, with tau (n,) held; returns Status. On a non-finite input or result, a MuJoCo instability warning or a bad dt the state is kept and Status.plant_fault returned; a state or tau of another size than n_joints raises ValueError naming it.
+        Advances state (ArmState, in place) by dt [s], a whole multiple of timestep, with tau (n,) held, by MuJoCo's integrator; returns Status. method: None or the arm's integrator (another raises ValueError: MuJoCo's integrator is fixed when the arm is built). On a non-finite input or result, a MuJoCo instability warning or a bad dt the state is kept and Status.plant_fault returned; a state or tau of another size than n_joints raises ValueError naming it.
         """
     @property
     def armature(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
@@ -224,6 +228,11 @@ class MujocoArm(neurocore._core.Plant):
     def home(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         """
         (n,) the model's reference configuration qpos0 [rad or m].
+        """
+    @property
+    def integrator(self) -> neurocore._core.Integrator:
+        """
+        The Integrator this arm steps with, the SimConfig.integrator its runs take: rk4 for MuJoCo's RK4, semi_implicit_euler for its euler, implicit and implicitfast.
         """
     @property
     def joint_names(self) -> list[str]:

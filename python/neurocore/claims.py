@@ -3,15 +3,17 @@ with its threshold stated once here: the report, the tests and the README all us
 verdict says what it measured and against what; it is "yes" only when the measurement shows the
 claim, "no" when it does not, and "not shown" when two measurements that should agree (the two
 horizons of a boundedness claim) do not. Every claim also has an ablation, a different run
-without the ingredient the claim is about, on which the same function must say "no"
-(neurocore.reproduce runs both; the tests check each flip).
+without the ingredient the claim is about, on which the same function must say "no"; a claim
+that already says "no" has a control instead, a run on which the same function must say "yes"
+(:class:`Checked` holds both; neurocore.reproduce_runs names the runs, the tests check each
+flip).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
-from typing import Dict, Sequence, Tuple
+from dataclasses import asdict, dataclass, replace
+from typing import Dict, NamedTuple, Sequence, Tuple
 
 import numpy as np
 
@@ -41,6 +43,13 @@ CLOSE_TRACKING = 5.0
 #: by the same amount every decade; a bounded signal by ever less. At 5 % a decade a signal
 #: takes 20 decades to double. Both boundedness claims (‖W‖_F and ‖Δ‖) use this.
 GROWTH_PER_DECADE = 0.05
+#: the identification error must also stay in range: the maximum of ‖Δ‖ over each period, on
+#: average over the fitted half, at most this many times that of ‖q̄‖, the state the network
+#: identifies. Since ‖Δ‖ = ‖x̂ - q̄‖ <= ‖x̂‖ + ‖q̄‖, a ratio above 2 means that in some period x̂
+#: went further from the origin than q̄ ever did there: a bounded error that large identifies
+#: nothing (x̂ = 0 would give a ratio of 1). A trend alone cannot see a network that does not
+#: learn: with W frozen, ‖Δ‖ is flat too, at 8-13 times ‖q̄‖.
+IDENTIFICATION_RANGE = 2.0
 #: the period of the paper's reference q* = (sin t, cos t) [s]: the windows of the trend
 PERIOD = 2 * math.pi
 #: the fewest whole periods the second half of a run must hold for a trend
@@ -73,6 +82,10 @@ class Verdict:
     note: str = ""  # what else the measurement says
     threshold: float = math.nan  # the number `needs` compares `value` with
     decided: bool = True  # False: the measurements disagree, so the claim is "not shown"
+    #: a second number the verdict rests on, NaN where there is none: the identification
+    #: error's level against ‖q̄‖'s (the largest over the runs), with its bound
+    level: float = math.nan
+    level_threshold: float = math.nan
 
     @property
     def outcome(self) -> str:
@@ -84,13 +97,40 @@ class Verdict:
         """The value with the digits that tell it from the threshold."""
         return distinct(self.value, self.threshold)
 
+    @property
+    def text(self) -> str:
+        """value_text, and the level with the digits that tell it from its bound where the
+        verdict has one: "0.000288, level 7.92"."""
+        if math.isnan(self.level):
+            return self.value_text
+        return f"{self.value_text}, level {distinct(self.level, self.level_threshold)}"
+
     def as_dict(self) -> Dict[str, object]:
         d = asdict(self)
-        d["value"] = None if not math.isfinite(self.value) else self.value
-        d["threshold"] = None if not math.isfinite(self.threshold) else self.threshold
+        for key in ("value", "threshold", "level", "level_threshold"):
+            d[key] = None if not math.isfinite(getattr(self, key)) else getattr(self, key)
         d["outcome"] = self.outcome
         d["value_text"] = self.value_text
+        d["text"] = self.text
         return d
+
+
+class Checked(NamedTuple):
+    """A claim's verdict with the same claim measured on another run: its ablation (a run
+    without the ingredient the claim is about), where it must come out "no", or, for a claim
+    that already comes out "no", its control (a run where the claim holds by construction),
+    where it must come out "yes". Either way the verdict is shown to answer the measurement,
+    not to say the same thing on every run."""
+
+    verdict: Verdict
+    ablation: Verdict
+    run: str  # what the ablation (or control) is, in words
+    expected: str = "no"  # the outcome the ablation must have: "no", or "yes" for a control
+
+    @property
+    def flips(self) -> bool:
+        """The ablation came out as it must, and differently from the verdict."""
+        return self.ablation.outcome == self.expected != self.verdict.outcome
 
 
 def _rms(r: SimResult) -> float:
@@ -200,34 +240,53 @@ def faults(r: SimResult) -> str:
 
 
 def _bounded(claim: str, what: str, runs: Sequence[Tuple[np.ndarray, np.ndarray]],
-             unit: str, faulted: Sequence[str] = ()) -> Verdict:
-    """runs: (t, x) on two (or more) horizons, shortest first; faulted: faults() of each run.
-    "yes" when x's growth per decade stays within GROWTH_PER_DECADE on every horizon, "no" when
-    it exceeds it on every one or a run faulted, and "not shown" when the horizons disagree.
-    The value is the largest growth of them."""
+             unit: str, faulted: Sequence[str] = (),
+             scales: Sequence[np.ndarray] = (), scale_name: str = "") -> Verdict:
+    """runs: (t, x) on two (or more) horizons, shortest first; faulted: faults() of each run;
+    scales: for a level check, the signal of each run (same t) whose per-period maximum x's
+    must stay within IDENTIFICATION_RANGE times, named scale_name. A horizon passes when x's
+    growth per decade stays within GROWTH_PER_DECADE (and its level in range): "yes" when every
+    horizon passes, "no" when none does or a run faulted, and "not shown" when they disagree.
+    The value is the largest growth of them, the level the largest ratio."""
+    if scales and len(scales) != len(runs):  # zip would drop a horizon's level check
+        raise ValueError(f"bounded: {len(scales)} scales for {len(runs)} runs")
     found = [growth(t, x) for t, x in runs]
     rising = [g["per_decade"] > GROWTH_PER_DECADE for g in found]
+    ratios = [g["level"] / growth(t, s)["level"] for g, (t, _), s in zip(found, runs, scales)]
+    wide = [r > IDENTIFICATION_RANGE for r in ratios] or [False] * len(found)
+    failed = [a or b for a, b in zip(rising, wide)]
     horizons = " and ".join(f"{g['horizon']:.0f} s" for g in found)
     value = max(g["per_decade"] for g in found)
     stopped = "; ".join(f"{g['horizon']:.0f} s: {f}" for g, f in zip(found, faulted) if f)
     if stopped:
         lead = f"the loop left its law (fault protocol: {stopped}). "
-    elif not any(rising):
+    elif not any(failed):
         lead = ""
-    elif all(rising):
-        lead = "still rising at every horizon. "
+    elif all(failed):
+        lead = ("still rising at every horizon. " if all(rising) else "") + (
+            f"out of range at every horizon: x̂ went further than {scale_name} did. "
+            if all(wide) else "")
+        lead = lead or "no horizon passes. "
     else:
         lead = "not shown: the horizons disagree. "
     per_run = "; ".join(
         f"{g['horizon']:.0f} s: {distinct(g['per_decade'], GROWTH_PER_DECADE)} a decade "
         f"(max {what} per period {g['level']:.4g}{unit} on average over {g['from']:.0f}-"
-        f"{g['to']:.0f} s)" for g in found)
-    return Verdict(claim, f"growth per decade of time of the max {what} per reference period "
-                          f"(2π s), fitted on ln t over the second half of {horizons} runs, as "
-                          "a fraction of its level: the larger", value,
-                   f"<= {GROWTH_PER_DECADE:g} on both", not any(rising) and not stopped,
+        f"{g['to']:.0f} s" + (f", {distinct(r, IDENTIFICATION_RANGE)} × {scale_name}'s"
+                              if r is not None else "") + ")"
+        for g, r in zip(found, ratios or [None] * len(found)))
+    measured = (f"growth per decade of time of the max {what} per reference period (2π s), "
+                f"fitted on ln t over the second half of {horizons} runs, as a fraction of its "
+                "level: the larger")
+    needs = f"<= {GROWTH_PER_DECADE:g} on both"
+    if ratios:
+        measured += (f"; level: that mean max as a multiple of {scale_name}'s, the larger")
+        needs += f", level <= {IDENTIFICATION_RANGE:g}"
+    return Verdict(claim, measured, value, needs, not any(failed) and not stopped,
                    lead + per_run, GROWTH_PER_DECADE,
-                   decided=bool(stopped) or all(rising) or not any(rising))
+                   decided=bool(stopped) or all(failed) or not any(failed),
+                   level=max(ratios) if ratios else math.nan,
+                   level_threshold=IDENTIFICATION_RANGE if ratios else math.nan)
 
 
 def weight_norm(W: np.ndarray) -> np.ndarray:
@@ -242,19 +301,21 @@ def weight_norms_at(t: np.ndarray, W: np.ndarray, times: Sequence[float]) -> Dic
 
 
 def weights_bounded(runs: Sequence[SimResult], label: str) -> Verdict:
-    """Theorem 1's bounded weights: ‖W‖_F must stop rising, on each of the runs (one loop on
-    two horizons, shortest first)."""
+    """Theorem 1's bounded weights: ‖W‖_F must stop rising, on each of the runs (the loop on
+    two horizons, from two starts, shortest first)."""
     v = _bounded(f"the weights stay bounded ({label})", "‖W‖_F",
                  [(r.t, weight_norm(r.W)) for r in runs], "", [faults(r) for r in runs])
     r = runs[-1]
     marks = weight_norms_at(r.t, r.W, [r.t[-1] * f for f in (0.02, 0.1, 0.2, 0.5, 1.0)])
     note = v.note + "; ‖W‖_F at " + ", ".join(f"{x:.0f} s: {y:.3g}" for x, y in marks.items())
-    return Verdict(v.claim, v.measured, v.value, v.needs, v.holds, note, v.threshold, v.decided)
+    return replace(v, note=note)
 
 
 def identification_error_bounded(runs: Sequence[SimResult], label: str) -> Verdict:
-    """Theorem 1's bounded identification error: ‖Δ‖ must stop rising, on each of the runs
-    (one loop on two horizons, shortest first)."""
+    """Theorem 1's bounded identification error: ‖Δ‖ must stop rising, and stay in the range
+    of ‖q̄‖ (IDENTIFICATION_RANGE), on each of the runs (the loop on two horizons, from two
+    starts, shortest first)."""
     return _bounded(f"the identification error stays bounded ({label})", "‖Δ‖",
                     [(r.t, np.linalg.norm(r.identification_error, axis=1)) for r in runs],
-                    " rad/s", [faults(r) for r in runs])
+                    " rad/s", [faults(r) for r in runs],
+                    [np.linalg.norm(r.qbar, axis=1) for r in runs], "‖q̄‖")

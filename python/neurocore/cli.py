@@ -75,33 +75,36 @@ _STUDY_HELP = {
         "10 s runs at 10 kHz: about 6 s on 2 cores",
         "30 s runs measured after 5 s, about 25 s", None),
     "benchmark": (
-        "every controller, three arms, five conditions, the same tuning budget",
-        "Every controller (PD, PD + gravity, computed torque, Slotine-Li, the hybrid with its "
-        "model-based and with a model-free gain rule, sliding only) on the two-link arm, the "
-        "UR5 and the Panda under five conditions (exact model, masses +20 %, an unknown "
-        "payload, noise, a disturbance), each tuned with the same 43 runs on the exact model "
-        "(a 5 x 5 log grid over two decades on two gains, then two 3 x 3 stages that refine or "
-        "extend the range; Slotine-Li's third stage is its Γ) under a torque-use constraint and "
-        "then frozen, every cell run on 5 draws of the arm (median and quartiles), with a "
-        "reading generated from the numbers (benchmark.md, benchmark_summary.md, "
-        "benchmark_gains.json, CSVs, a figure per arm and a tuning figure per arm). Its four "
-        "progress bars are the three tuning stages (1/4 to 3/4) and the benchmark's runs "
-        "(4/4). Without Pinocchio the robots are skipped with a note.",
-        "903 tuning runs (11.5 s on the two-link arm, 7.5 s on the robots) and 525 runs "
-        "(105 runs x 5 draws; 20 s, 10 s): 7 to 13 minutes on 2 cores (386 s wall and 462 s of "
-        "CPU at a load average of 4.5, 761 s wall at 7 to 8; its summary states the time it "
-        "took); this is the benchmark the README "
-        "publishes (make benchmark)",
+        "every controller, three arms, eight conditions, the same tuning budget",
+        "Every controller the registry gives a benchmark column (PD, PD + gravity, PID + "
+        "gravity, computed torque, Slotine-Li, the hybrid with its model-based and with a "
+        "model-free gain rule, sliding only), and yours with --controller, on the two-link "
+        "arm, the UR5 and the Panda under eight conditions (exact model, masses +20 %, an "
+        "unknown payload, friction x2, noise, a disturbance, all the model errors and the "
+        "noise combined, a real actuator: 1 kHz control, a 200 Hz torque lag, a 17-bit "
+        "encoder), each tuned with the same 43 runs on the exact model under measurement "
+        "noise (a 5 x 5 log grid on two gains, then two 3 x 3 stages that refine or extend "
+        "the range; Slotine-Li's third stage is its Γ) under a torque-use constraint and then "
+        "frozen, every cell run on 5 draws of the arm (median and quartiles; a run whose RMS "
+        "error passes 1 rad counts as diverged), with a reading generated from the numbers "
+        "(benchmark.md, benchmark_summary.md, benchmark_gains.json, CSVs, a figure per arm "
+        "and a tuning figure per arm). Its four progress bars are the three tuning stages "
+        "(1/4 to 3/4) and the benchmark's runs (4/4). Without Pinocchio the robots are "
+        "skipped with a note.",
+        "1032 tuning runs (11.5 s on the two-link arm, 7.5 s on the robots) and 960 runs "
+        "(192 runs x 5 draws; 20 s, 10 s): 645 s of CPU, 1533 s wall on 2 cores at a load "
+        "average of 11 (other work on the machine; the earlier 7-column run took 386 s wall "
+        "for 462 s of CPU at 4.5); its summary states the time it took; this is the benchmark "
+        "the README publishes (make benchmark)",
         None,
         "a quick run: every arm, controller and condition, but runs of 4 s (tuning runs of "
-        "1 s) on 3 draws, about 3 minutes on 2 busy cores (166 s wall, 97 s of CPU against "
-        "the full run's 459); labelled a quick run in everything it writes, and never "
-        "published to the README"),
+        "1 s) on 3 draws, 127 s of CPU (505 s wall on 2 cores at a load average of 12); "
+        "labelled a quick run in everything it writes, and never published to the README"),
     "all": (
         "every study this installation can run",
         "Every study this installation can run (those it cannot are skipped, saying why), "
         "each into --out side by side.",
-        "about 15 minutes on 2 cores, the benchmark's 13 included",
+        "the benchmark's time (645 s of CPU) and about two minutes more on 2 cores",
         "every study's --large (the benchmark's full size: it has no --large), about 18 "
         "minutes", None),
 }
@@ -165,7 +168,9 @@ def _study(args) -> int:
             with atomic_output(args.out, f"study {name}") as out:
                 result = run_study(name, out, large=args.large, executor=executor,
                                    progress=False if args.quiet else None,
-                                   **({"quick": True} if args.quick else {}))
+                                   **({"quick": True} if args.quick else {}),
+                                   **({"factories": args.controller}
+                                      if getattr(args, "controller", None) else {}))
             if not args.quiet:
                 for note in result.notes:
                     print(f"  {note}")
@@ -277,6 +282,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="run this scenario file instead (every field: controller, arm, "
                         "reference, observer, sim with noise, disturbance and seed; format in "
                         "neurocore.scenario_toml); the scenario options above are then refused")
+    p.add_argument("--allow-code", action="store_true",
+                   help="let the --config file's controller be Python code: type = \"python\" "
+                        "names a factory (package.module:function) that loading imports and "
+                        "calls, which runs its code (refused without this option)")
 
     p.set_defaults(run=_simulate, parser=p)
 
@@ -306,6 +315,14 @@ def build_parser() -> argparse.ArgumentParser:
                            help=f"the bigger configuration: {large}".replace("%", "%%"))
         if quick is not None:
             q.add_argument("--quick", action="store_true", help=quick.replace("%", "%%"))
+        if name == "benchmark":
+            q.add_argument(
+                "--controller", action="append", default=None, metavar="MODULE:FACTORY",
+                help="your controller as a column of the table: package.module:make, a "
+                     "function make(arm, gains by keyword) returning a "
+                     "neurocore.PythonController or a controller config; tuned like the "
+                     "others when make.gains declares two gains as {name: (start, lo, "
+                     "hi)}, untuned otherwise (docs/benchmark.md). Repeat for more")
     p.set_defaults(run=_study)
     return parser
 

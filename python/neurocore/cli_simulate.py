@@ -7,10 +7,10 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from neurocore import _core
+from neurocore import _core, engines
 from neurocore.report import atomic_output, check_output_folder, json_text, safe_file_name
 
-_NOT_SCENARIO = ("help", "out", "config", "run", "parser", "json")
+_NOT_SCENARIO = ("help", "out", "config", "allow_code", "run", "parser", "json")
 
 
 def _simulation_scenario(args):
@@ -23,7 +23,10 @@ def _simulation_scenario(args):
                  if a.dest not in _NOT_SCENARIO and getattr(args, a.dest) != a.default]
         if given:
             raise ValueError(f"--config sets the whole scenario: drop {', '.join(given)}")
-        return _scenario_file(args.config)
+        return _scenario_file(args.config, allow_code=args.allow_code)
+    if args.allow_code:
+        raise ValueError("--allow-code applies to a --config file (whose controller may be "
+                         "Python code): give --config, or drop --allow-code")
     # options left out keep Scenario.paper()'s defaults
     given = {name: getattr(args, name) for name in ("duration", "k", "delta", "settle_time")
              if getattr(args, name) is not None}
@@ -45,9 +48,10 @@ def _simulation_scenario(args):
 _MODEL_SUFFIXES = {".urdf": "--urdf", ".xml": "--mjcf", ".mjcf": "--mjcf"}
 
 
-def _scenario_file(name: str):
+def _scenario_file(name: str, allow_code: bool = False):
     """The Scenario of the --config file ``name``; an error names the file and says that a
-    scenario file is TOML (and for a robot model's file, which option takes it)."""
+    scenario file is TOML (and for a robot model's file, which option takes it).
+    ``allow_code``: --allow-code, a Python controller's factory may be imported and called."""
     from neurocore.scenario import Scenario
     from neurocore.scenario_toml import tomllib  # tomllib, or tomli before Python 3.11
 
@@ -57,7 +61,7 @@ def _scenario_file(name: str):
     if not config.is_file():  # /dev/zero, a FIFO, a folder: never read
         raise ValueError(f"--config: {name} is not a regular file")
     try:
-        return Scenario.from_toml(name)
+        return Scenario.from_toml(name, allow_code=allow_code)
     except RecursionError:
         raise ValueError(f"--config: {name} nests its tables too deeply") from None
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as err:
@@ -86,27 +90,19 @@ def _simulation_arm(args):
             raise ValueError("--mjcf is MuJoCo's model file: --engine mujoco (or --urdf for "
                              "Pinocchio)")
         engine = "mujoco"
-    engine = engine or "pinocchio"
+    plant_engine = engines.file_engine(engine or engines.DEFAULT_FILE_ENGINE, "--engine")
     label = value if option == "--robot" else Path(value).stem
-    if engine == "mujoco":
-        label += "_mujoco"
+    if plant_engine.key != engines.DEFAULT_FILE_ENGINE:
+        label += f"_{plant_engine.key}"
     try:
         if option == "--robot":
-            from neurocore import robots
-
-            return robots.load(value, **({"engine": engine} if engine == "mujoco" else {})), label
+            return plant_engine.load(value), label
         path = Path(value)
         if not path.exists():
             raise ValueError("no such file")
         if not path.is_file():  # a FIFO would block the reader, /dev/zero fill memory
             raise ValueError("not a regular file")
-        if engine == "mujoco":
-            from neurocore import mujoco
-
-            return mujoco.MujocoArm.from_file(path), label
-        from neurocore import robots
-
-        return robots.RobotArm.from_urdf(path), label
+        return plant_engine.open(path), label
     except ImportError as err:  # no Pinocchio or MuJoCo here: the message says what to install
         raise ValueError(f"{option}: {_one_line(err)}") from None
     except (ValueError, TypeError, OSError) as err:
@@ -121,13 +117,13 @@ def _arm_text(arm) -> str:
         if arm == _core.ArmParams():
             return "the paper's two-link arm"
         return f"a two-link arm, {compact_repr(arm)}"
-    mujoco = type(arm).__module__ == "neurocore._mujoco"
+    engine = engines.engine_of(arm)
     name = getattr(arm, "_robot_name", None)
-    source = getattr(arm, "xml_path" if mujoco else "urdf_path", None)
+    source = getattr(arm, engine.path_attribute, None) if engine and engine.path_attribute \
+        else None
     what = name if name is not None else (str(source) if source is not None
                                           else type(arm).__name__)
-    engine = "MuJoCo" if mujoco else "Pinocchio" if hasattr(arm, "urdf_path") else "Python"
-    return f"{what} ({arm.n_joints} joints, {engine})"
+    return f"{what} ({arm.n_joints} joints, {engine.title if engine else 'Python'})"
 
 
 def _summary(scenario, result, metrics, seconds: float, files) -> str:

@@ -21,7 +21,7 @@ from typing import Union
 
 import numpy as np
 
-from neurocore import _core, scenario_toml
+from neurocore import _core, controller_factory, registry, scenario_toml
 from neurocore.scenario import Scenario, default_settle_time
 
 #: the per-sample arrays of a SimResult, in its field order
@@ -299,8 +299,11 @@ def _scenario(f, path):
     text = _text(f, "scenario", path)
     data = scenario_toml.tomllib.loads(text)
     arm = data.get("arm") if isinstance(data, dict) else None
-    if not (isinstance(arm, dict) and any(k in arm for k in (*scenario_toml.ROBOT_KEYS,
-                                                              "engine"))):
+    table = data.get("controller") if isinstance(data, dict) else None
+    # a controller of type = "python" names code: building it would import and run it
+    code = isinstance(table, dict) and table.get("type") == registry.PYTHON_CONTROLLER.key
+    if not code and not (isinstance(arm, dict) and any(
+            k in arm for k in (*scenario_toml.ROBOT_KEYS, "engine"))):
         return Scenario._from_tables(data)
     # n is the robot's, which only its model says: take it from q's header (each array is then
     # checked against it), and check what the tables say against it
@@ -320,11 +323,17 @@ def _scenario(f, path):
         scenario_toml._require_table(controller, "controller")
         controller = dict(controller)
         kind = controller.pop("type", "hybrid")
-        if kind not in scenario_toml.CONTROLLER_TYPES:
+        if kind == registry.PYTHON_CONTROLLER.key:  # checked as data, not imported
+            config_name = registry.PYTHON_CONTROLLER.config
+            controller_factory.check_table(controller, "controller")
+        elif kind in scenario_toml.CONTROLLER_TYPES:
+            config_name = scenario_toml.CONTROLLER_TYPES[kind]
+            scenario_toml.config_from_dict(getattr(_core, config_name), controller,
+                                           "controller", n)
+        else:
             raise ValueError(f"controller.type must be one of "
-                             f"{', '.join(scenario_toml.CONTROLLER_TYPES)}, got {kind!r}")
-        config_name = scenario_toml.CONTROLLER_TYPES[kind]
-        scenario_toml.config_from_dict(getattr(_core, config_name), controller, "controller", n)
+                             f"{', '.join([*scenario_toml.CONTROLLER_TYPES, 'python'])}, got "
+                             f"{kind!r}")
         if "reference" in data:
             scenario_toml.reference_from_dict(data["reference"], n=n)
         name = data.get("name", "hybrid")
@@ -342,12 +351,13 @@ def _scenario(f, path):
 
 @dataclass(frozen=True, eq=False)
 class UnbuiltScenario:
-    """The scenario of a result file whose arm is a robot, not yet built: its TOML ``text``
-    (as the file holds it) and what the result's metrics, repr and plots need, read from the
-    file's tables without the arm (``name``, ``controller_type``, ``settle_time``, ``sim``,
-    ``n_joints``). ``build()`` builds the Scenario, opening the robot's model file (a path the
-    file names, relative to the working directory) or the named robot's; ``SimResult.scenario``
-    calls it on first access."""
+    """The scenario of a result file whose arm is a robot, or whose controller is Python code
+    (``type = "python"``), not yet built: its TOML ``text`` (as the file holds it) and what the
+    result's metrics, repr and plots need, read from the file's tables without the arm
+    (``name``, ``controller_type``, ``settle_time``, ``sim``, ``n_joints``). ``build()`` builds
+    the Scenario, opening the robot's model file (a path the file names, relative to the
+    working directory) or the named robot's; ``SimResult.scenario`` calls it on first access
+    (a controller's factory only with ``build(allow_code=True)``: else a ValueError)."""
 
     text: str
     name: str
@@ -356,8 +366,8 @@ class UnbuiltScenario:
     sim: _core.SimConfig
     n_joints: int
 
-    def build(self) -> Scenario:
-        return Scenario.from_toml_string(self.text)
+    def build(self, allow_code: bool = False) -> Scenario:
+        return Scenario.from_toml_string(self.text, allow_code=allow_code)
 
 
 def _header_shape(f, name: str, path) -> tuple:

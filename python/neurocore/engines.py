@@ -46,7 +46,9 @@ def copy_of_user_object(obj, init_base):
         return copy.copy(obj)
     clone = type(obj).__new__(type(obj))
     init_base(clone)
-    clone.__dict__.update(getattr(obj, "__dict__", {}))
+    attributes = getattr(obj, "__dict__", None)  # None: the bound class itself, which has none
+    if attributes:
+        clone.__dict__.update(attributes)
     return clone
 
 
@@ -84,6 +86,8 @@ class PlantEngine:
     from_text: str = ""
     #: the factory that builds one from a model file: ``arm_class.<from_file>(path, config=)``
     from_file: str = "from_file"
+    #: its name in a summary line ("6 joints, MuJoCo")
+    title: str = ""
     #: whether ``arm`` is one of its arms; default: an instance of ``arm_class`` (looked up
     #: only when ``module`` is loaded: an arm of a module never imported cannot exist)
     recognise: Optional[Callable[[Any], bool]] = None
@@ -136,14 +140,17 @@ ENGINES: Dict[str, PlantEngine] = {
                     plant=copy.copy, nominal_model=_robot_model, facade="neurocore.robots",
                     toml="pinocchio", file_key="urdf", path_attribute="urdf_path",
                     config="RobotArmConfig", from_file="from_urdf",
-                    from_text="a RobotArm built from URDF text (from_urdf_string)"),
+                    from_text="a RobotArm built from URDF text (from_urdf_string)",
+                    title="Pinocchio"),
         PlantEngine("mujoco", "a MujocoArm (MJCF or URDF, MuJoCo)",
                     "neurocore._mujoco", "MujocoArm",
                     plant=copy.copy, facade="neurocore.mujoco", toml="mujoco",
                     file_key="mjcf", path_attribute="xml_path", config="MujocoArmConfig",
-                    from_text="a MujocoArm built from model text (from_string)"),
+                    from_text="a MujocoArm built from model text (from_string)",
+                    title="MuJoCo"),
         PlantEngine("python", "a Python Plant (a neurocore.Plant subclass)",
-                    "neurocore._core", "Plant", plant=_python_plant, recognise=is_python_plant),
+                    "neurocore._core", "Plant", plant=_python_plant, recognise=is_python_plant,
+                    title="Python"),
     )
 }
 

@@ -1,4 +1,5 @@
-"""Gymnasium environments of neurocore's arms (issue 31; docs/gym.md): ``NeurocoreEnv``.
+"""Gymnasium environments of neurocore's arms (issue 31; docs/gym.md): ``NeurocoreEnv``, and
+``VectorEnv``, many of them stepped in C++ by one call.
 
 Optional: ``import neurocore`` does not import this module or Gymnasium (the ``gym`` extra,
 ``pip install ".[gym]"``). Importing it registers ``neurocore/TwoLink-v0``, ``neurocore/UR5-v0``
@@ -21,6 +22,14 @@ over those ticks: the joint torque itself (``base=None``), or a residual added t
 a built-in controller that still ticks at the plant's rate (``base="hybrid"``, ``"pd_gravity"``,
 any kind of :data:`neurocore.registry.KINDS`, or ``"scenario"`` for the scenario's own
 controller). The torque the plant receives is clipped to the torque limits either way.
+
+The benchmark's conditions are options (``condition="noise"``, ``"disturbance"``, ``"masses +20
+%"``, ``"payload"``, ``"friction x2"``, ``"combined"``: the benchmark's own run,
+:func:`benchmark_scenario`; not its ``"actuator"``, :data:`UNMODELLED_CONDITIONS`), and so are the
+measurement noise and the disturbance themselves (``noise_std_q``, ``noise_std_qd``,
+``disturbance``); an episode's noise is drawn from its reset seed. ``VectorEnv(num_envs, ...)``,
+or ``gymnasium.make_vec("neurocore/TwoLink-v0", num_envs=...)``, steps ``num_envs`` copies in
+one call into the C++ core, the episodes those of ``num_envs`` NeurocoreEnv of the same seeds.
 """
 
 from __future__ import annotations
@@ -31,99 +40,46 @@ from typing import Any, Dict, Optional, Sequence, Union
 import gymnasium
 import numpy as np
 from gymnasium import spaces
+from gymnasium.utils import seeding
+from gymnasium.vector.utils import batch_space
 
-from neurocore import _core, engines, registry
-from neurocore.paper_setup import usable_limits
+from neurocore import _core, registry
+from neurocore.gym_setup import (  # noqa: F401 (re-exported: the environments' public names)
+    ENV_IDS, STATE_BOUND, TWO_LINK_TORQUE_LIMIT, UNMODELLED_CONDITIONS, _arm_of, _torque_limits,
+    _weights, _with_conditions, benchmark_scenario, env_conditions)
 from neurocore.scenario import Scenario
-
-#: the ids :func:`register_envs` registers, with the robot each one runs and its engine
-#: (neurocore.engines: "pinocchio" is the paper's closed-form arm for two_link, a RobotArm for
-#: the others; "mujoco" the same robot simulated by MuJoCo, the mujoco extra)
-ENV_IDS = {"neurocore/TwoLink-v0": ("two_link", "pinocchio"),
-           "neurocore/UR5-v0": ("ur5", "pinocchio"),
-           "neurocore/Panda-v0": ("panda", "pinocchio"),
-           "neurocore/TwoLinkMujoco-v0": ("two_link", "mujoco"),
-           "neurocore/UR5Mujoco-v0": ("ur5", "mujoco"),
-           "neurocore/PandaMujoco-v0": ("panda", "mujoco")}
-#: the torque limit [N m] of the paper's two-link arm where its controller's is infinite: the
-#: effort limits of the shipped two-link URDF (data/two_link_arm.urdf), those the benchmark
-#: gives the two-link arm (neurocore.studies.benchmark.two_link_torque_limit)
-TWO_LINK_TORQUE_LIMIT = 100.0
-#: abs(q_i) or abs(q'_i) beyond this ends the episode as diverged (terminated); it is the
-#: SafetyConfig's default measurement_bound, what the controllers already take for absurd
-STATE_BOUND = 1e3
-
-
-def _weights(value, n: int, what: str) -> np.ndarray:
-    w = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
-    if not np.all(np.isfinite(w)) or np.any(w < 0):
-        raise ValueError(f"{what} must be finite and >= 0 (a number or {n} numbers), got {value!r}")
-    return w
-
-
-def _check_plain(sim: _core.SimConfig) -> None:
-    """The env models neither the measurement noise nor the disturbance of SimConfig (they are
-    drawn inside the C++ loop): refuse a scenario that has them rather than run another one."""
-    noisy = np.max(sim.noise_std_q) > 0 or np.max(sim.noise_std_qd) > 0
-    d = sim.disturbance
-    disturbed = (np.any(np.asarray(d.constant) != 0) or np.any(np.asarray(d.sine_amplitude) != 0)
-                 or np.any(np.asarray(d.step) != 0) or np.max(d.random_std) > 0)
-    if noisy or disturbed:
-        raise ValueError("NeurocoreEnv: the scenario's sim has measurement noise or a "
-                         "disturbance, which the environment does not model yet; give a "
-                         "scenario without them (SimConfig's noise_std_q, noise_std_qd and "
-                         "disturbance at zero)")
-
-
-def _arm_of(robot: str, engine: str = "pinocchio"):
-    if robot == "two_link" and engine == "pinocchio":
-        return _core.ArmParams()  # the paper's arm, closed form: no Pinocchio
-    from neurocore import robots
-
-    # the robots or mujoco extra's clear ImportError without it; ValueError for an unknown
-    # robot or engine
-    return robots.load(robot, **({} if engine == "pinocchio" else {"engine": engine}))
-
-
-def _torque_limits(scenario: Scenario, given, two_link: bool) -> np.ndarray:
-    n = scenario.n_joints
-    if given is not None:
-        limits = _weights(given, n, "torque_limit")
-    else:
-        safety = getattr(scenario.controller, "safety", None)
-        limits = (np.asarray(safety.torque_limit, dtype=float).copy() if safety is not None
-                  else np.full(n, np.inf))
-        effort = usable_limits(getattr(scenario.arm, "effort_limits", np.full(n, np.inf)))
-        limits = np.where(np.isfinite(limits), limits, effort)
-        if two_link:  # the paper's arm, closed form or its shipped MJCF: the URDF's limits
-            limits = np.where(np.isfinite(limits), limits, TWO_LINK_TORQUE_LIMIT)
-    if not np.all(np.isfinite(limits)) or np.any(limits <= 0):
-        raise ValueError(f"NeurocoreEnv: the torque limits must be finite and > 0 (the action "
-                         f"space is bounded by them), got {limits}; give torque_limit=")
-    return limits
-
 
 class NeurocoreEnv(gymnasium.Env):
     """A neurocore arm following its scenario's reference, as a Gymnasium environment.
 
     Built from ``scenario`` (a :class:`neurocore.Scenario`: its arm, reference, start, sim dt and
-    integrator, model errors and controller), or, when it is None, from
+    integrator, noise, disturbance, model errors and controller), or, when it is None, from
     ``Scenario.paper(base or "hybrid", arm=...)`` of ``robot`` (``"two_link"``: the paper's arm;
-    ``"ur5"``, ``"panda"``: the robots extra, with the robots' designed reference).
+    ``"ur5"``, ``"panda"``: the robots extra, with the robots' designed reference), or with
+    ``condition`` from the benchmark's run of ``robot`` under that condition
+    (:func:`benchmark_scenario`).
 
     - action: a (n,) in Box(-1, 1), the torque a_i τmax_i (τmax = ``env.torque_limit``) held
       for ``control_ticks`` plant ticks. ``base=None``: the joint torque; ``base`` a controller
       kind (or ``"scenario"``): a residual, the torque being base's + a τmax. Then clipped to
-      ±τmax.
+      ±τmax (a non-finite torque is held at 0), then the scenario's disturbance added.
     - observation: (q, q', q*, q*') at the step's end, a float64 Box of 4 n values within
-      ±``state_bound``.
-    - reward: -(Σ w_q e_i² + Σ w_qd e'_i²) at the step's end (e = q - q*) minus
-      w_tau Σ (τ_i / τmax_i)² averaged over the step's ticks.
+      ±``state_bound``: the measurement (with the scenario's noise, what the base controller
+      sees) and the reference.
+    - reward: -(Σ w_q e_i² + Σ w_qd e'_i²) at the step's end (e = q - q*, of the true state)
+      minus w_tau Σ (τ_i / τmax_i)² averaged over the step's ticks.
     - truncated when the episode reaches ``duration`` [s] (the scenario's sim.duration by
       default); terminated when the plant reports a fault (a non-finite result) or abs(q),
       abs(q') exceeds ``state_bound``: the observation is then the last finite state.
-    - ``reset(seed=...)``: the start is the scenario's q0, qd0, plus a Gaussian of std
-      ``start_noise`` [rad, rad/s] drawn from the env's seeded generator (0: no draw).
+    - ``reset(seed=...)``: the start is the scenario's q0, qd0 (or ``options["q0"]``,
+      ``options["qd0"]``), plus a Gaussian of std ``start_noise`` [rad, rad/s], and the seed of
+      the episode's measurement noise and random disturbance (or ``options["noise_seed"]``),
+      all drawn from the env's seeded generator: a seed reproduces the episode.
+
+    The loop is the C++ core's (:class:`neurocore._core.VectorEnv`, one copy; ``VectorEnv`` of
+    this module steps many in one call): each plant tick is simulate()'s, so a zero residual
+    over a base controller runs ``neurocore.simulate(env.scenario)`` tick for tick, noise and
+    disturbance included when the episode's noise seed is the scenario's ``sim.seed``.
     """
 
     metadata: Dict[str, Any] = {"render_modes": []}
@@ -136,9 +92,30 @@ class NeurocoreEnv(gymnasium.Env):
                  velocity_weight: Union[float, Sequence[float]] = 0.0,
                  torque_weight: float = 1e-3, start_noise: float = 0.0,
                  model_errors: Optional[_core.ModelErrors] = None,
+                 condition: Optional[str] = None,
+                 noise_std_q: Union[None, float, Sequence[float]] = None,
+                 noise_std_qd: Union[None, float, Sequence[float]] = None,
+                 disturbance: Optional[_core.Disturbance] = None,
                  state_bound: float = STATE_BOUND, render_mode: Optional[str] = None):
         if render_mode is not None:
             raise ValueError(f"NeurocoreEnv renders nothing, got render_mode={render_mode!r}")
+        if condition is not None:
+            # the benchmark's run: its scenario, its controller (by the benchmark's name) as base
+            if scenario is not None:
+                raise ValueError("condition builds the benchmark's scenario of robot: give "
+                                 "condition or scenario, not both")
+            if engine != "pinocchio":
+                raise ValueError(f"condition runs the benchmark's arms (engine='pinocchio'), "
+                                 f"got engine={engine!r}")
+            if condition in UNMODELLED_CONDITIONS:
+                raise ValueError(
+                    f"condition={condition!r} models a real actuator and encoder, which an "
+                    "environment does not (its control period is control_ticks; simulate() "
+                    "runs benchmark_scenario(robot, condition)): condition must be one of "
+                    f"{', '.join(map(repr, env_conditions()))}")
+            scenario = benchmark_scenario(robot, condition, "pd" if base is None else base,
+                                          duration=duration)
+            base = None if base is None else "scenario"
         if base is not None and base != "scenario" and base not in registry.KINDS:
             raise ValueError(f"base must be None, 'scenario' or one of "
                              f"{', '.join(registry.KINDS)}, got {base!r}")
@@ -154,17 +131,22 @@ class NeurocoreEnv(gymnasium.Env):
             scenario = dataclasses.replace(scenario, name=base, controller=kind.controller)
         if model_errors is not None:
             scenario = dataclasses.replace(scenario, model_errors=model_errors)
-        _check_plain(scenario.sim)
+        n = scenario.n_joints
+        if any(v is not None for v in (noise_std_q, noise_std_qd, disturbance)):
+            scenario = dataclasses.replace(scenario, sim=_with_conditions(
+                scenario.sim, n, noise_std_q, noise_std_qd, disturbance))
         if isinstance(control_ticks, bool) or not isinstance(control_ticks, (int, np.integer)) \
                 or control_ticks < 1:
             raise ValueError(f"control_ticks must be an integer >= 1, got {control_ticks!r}")
-        n = scenario.n_joints
         self.torque_limit = _torque_limits(
             scenario, torque_limit, isinstance(scenario.arm, _core.ArmParams) or (
                 built and robot == "two_link"))
-        safety = getattr(scenario.controller, "safety", None)
-        if safety is not None:  # the base clips where the env does (a Python law keeps its own)
+        if getattr(scenario.controller, "safety", None) is not None:
+            # the base clips where the env does (a Python law keeps its own); on a copy: the
+            # controller's safety is a reference into it, so setting the caller's would change
+            # the scenario passed in
             controller = dataclasses.replace(scenario).controller  # a copy
+            safety = controller.safety
             safety.torque_limit = self.torque_limit
             controller.safety = safety
             scenario = dataclasses.replace(scenario, controller=controller)
@@ -172,6 +154,7 @@ class NeurocoreEnv(gymnasium.Env):
         #: controller's closed loop, what a zero residual at control_ticks=1 reproduces
         self.scenario = scenario
         self.base = base
+        self.condition = condition
         self.n_joints = n
         self.dt = float(scenario.sim.dt)
         self.control_ticks = int(control_ticks)
@@ -192,79 +175,173 @@ class NeurocoreEnv(gymnasium.Env):
         self.observation_space = spaces.Box(-self.state_bound, self.state_bound, shape=(4 * n,),
                                             dtype=np.float64)
         self.render_mode = None
-        # MuJoCo integrates with its own integrator (MujocoArmConfig.integrator)
-        mujoco = engines.engine_of(scenario.arm) is engines.ENGINES["mujoco"]
-        self._method = () if mujoco else (scenario.sim.integrator,)
-        self._plant = None
+        # built here, so that a configuration the loop cannot run is refused here
+        self._core = self._loop(1)
 
     # --- the loop ---------------------------------------------------------------------------
 
+    def _loop(self, copies: int) -> "_Buffers":
+        """``copies`` copies of the env's closed loop in one C++ object (each its own plant,
+        base controller and reference, built from the scenario) with the arrays its step
+        writes, allocated once."""
+        plants, references, controllers = [], [], []
+        for _ in range(copies):
+            _, plant, controller, reference, _ = self.scenario.build()
+            plants.append(plant)
+            references.append(reference)
+            controllers.append(controller if self.base is not None else None)
+        core = _core.VectorEnv(self.scenario.sim, plants, references, controllers,
+                               control_ticks=self.control_ticks, max_steps=self.max_steps,
+                               torque_limit=self.torque_limit,
+                               tracking_weight=self.tracking_weight,
+                               velocity_weight=self.velocity_weight,
+                               torque_weight=self.torque_weight, state_bound=self.state_bound)
+        return _Buffers(core, copies, self.n_joints)
+
+    def _start(self, rng: np.random.Generator, options: Optional[dict]):
+        """An episode's start (q0, qd0) and noise seed, drawn from rng (reset's options win)."""
+        options = options or {}
+        n = self.n_joints
+        q0 = np.array(options.get("q0", self.scenario.sim.q0), dtype=float).reshape(-1)
+        qd0 = np.array(options.get("qd0", self.scenario.sim.qd0), dtype=float).reshape(-1)
+        if q0.shape != (n,) or qd0.shape != (n,) or not (np.all(np.isfinite(q0))
+                                                          and np.all(np.isfinite(qd0))):
+            raise ValueError(f"reset: q0 and qd0 must be {n} finite numbers each, got {q0}, {qd0}")
+        if self.start_noise > 0:
+            q0 = q0 + rng.normal(0.0, self.start_noise, n)
+            qd0 = qd0 + rng.normal(0.0, self.start_noise, n)
+        seed = int(rng.integers(0, 2**63))
+        if "noise_seed" in options:
+            seed = int(options["noise_seed"])
+            if not 0 <= seed < 2**64:
+                raise ValueError(f"noise_seed must be an integer in [0, 2**64), got {seed}")
+        return q0, qd0, seed
+
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
         super().reset(seed=seed)
-        _, self._plant, controller, self._reference, _ = self.scenario.build()
-        self._controller = controller if self.base is not None else None
-        q0 = np.array(self.scenario.sim.q0, dtype=float)
-        qd0 = np.array(self.scenario.sim.qd0, dtype=float)
-        if self.start_noise > 0:
-            q0 = q0 + self.np_random.normal(0.0, self.start_noise, self.n_joints)
-            qd0 = qd0 + self.np_random.normal(0.0, self.start_noise, self.n_joints)
-        self._state = _core.ArmState(q=q0, qd=qd0)
-        self._tick = 0
-        self._steps = 0
-        self._done = False
-        return self._observation(), {"t": 0.0}
+        self._core.reset(0, *self._start(self.np_random, options))
+        return self._core.core.observation(0), {"t": 0.0}
 
     def step(self, action):
-        if self._plant is None or self._done:
+        if self._core.core.done(0):
             raise RuntimeError("NeurocoreEnv.step: call reset() first (the episode ended)")
         action = np.asarray(action, dtype=float).reshape(-1)
         if action.shape != (self.n_joints,) or not np.all(np.isfinite(action)):
             raise ValueError(f"action must be {self.n_joints} finite numbers, got {action}")
-        limit = self.torque_limit
-        action = action * limit  # [-1, 1] -> [N m]
-        effort = 0.0
-        status = 0
-        diverged = False
-        for _ in range(self.control_ticks):
-            t = self._tick * self.dt
-            tau = action
-            if self._controller is not None:
-                ref = self._reference.sample(t)
-                out = self._controller.step(self._state.q, self._state.qd, ref, self.dt)
-                status |= int(out.status)
-                tau = out.tau + action
-            tau = np.clip(tau, -limit, limit)
-            before = (self._state.q.copy(), self._state.qd.copy())  # q is a view of x
-            plant_status = self._plant.step(self._state, tau, self.dt, *self._method)
-            status |= int(plant_status)
-            self._tick += 1
-            effort += float(np.sum((tau / limit) ** 2))
-            bound = self.state_bound
-            if _core.is_fault(plant_status) or not (np.all(np.abs(self._state.q) <= bound)
-                                                    and np.all(np.abs(self._state.qd) <= bound)):
-                # a fault, NaN or a state beyond the bound: the episode ends on the last state
-                # inside the observation space
-                self._state = _core.ArmState(q=before[0], qd=before[1])
-                diverged = True
-                break
-        ticks = self._tick - self._steps * self.control_ticks
-        self._steps += 1
-        obs = self._observation()
-        if np.any(np.abs(obs) > self.state_bound):  # the reference itself leaves the box
-            obs = np.clip(obs, -self.state_bound, self.state_bound)
-            diverged = True
-        e, ed = obs[:self.n_joints] - obs[2 * self.n_joints:3 * self.n_joints], \
-            obs[self.n_joints:2 * self.n_joints] - obs[3 * self.n_joints:]
-        reward = -(float(self.tracking_weight @ e ** 2) + float(self.velocity_weight @ ed ** 2)
-                   + self.torque_weight * effort / ticks)
-        truncated = not diverged and self._steps >= self.max_steps
-        self._done = diverged or truncated
-        return obs, reward, diverged, truncated, {"t": self._tick * self.dt, "status": status,
-                                                  "diverged": diverged}
+        b = self._core
+        b.action[0] = action
+        b.step(None)
+        diverged = bool(b.terminated[0])
+        return (b.obs[0].copy(), float(b.reward[0]), diverged, bool(b.truncated[0]),
+                {"t": float(b.t[0]), "status": int(b.status[0]), "diverged": diverged})
 
-    def _observation(self) -> np.ndarray:
-        ref = self._reference.sample(self._tick * self.dt)
-        return np.concatenate([self._state.q, self._state.qd, ref.q, ref.qd]).astype(np.float64)
+
+class _Buffers:
+    """A ``_core.VectorEnv`` and the arrays its step() reads and writes, allocated once."""
+
+    def __init__(self, core, copies: int, n: int):
+        self.core = core
+        self.action = np.zeros((copies, n))
+        self.active = np.ones(copies, dtype=bool)
+        self.obs = np.zeros((copies, 4 * n))
+        self.reward = np.zeros(copies)
+        self.terminated = np.zeros(copies, dtype=bool)
+        self.truncated = np.zeros(copies, dtype=bool)
+        self.status = np.zeros(copies, dtype=np.uint8)
+        self.t = np.zeros(copies)
+
+    def reset(self, i: int, q0, qd0, seed: int) -> None:
+        self.core.reset(i, q0, qd0, seed)
+
+    def step(self, active) -> None:
+        self.core.step(self.action, self.active if active is None else active, self.obs,
+                       self.reward, self.terminated, self.truncated, self.status, self.t)
+
+
+class VectorEnv(gymnasium.vector.VectorEnv):
+    """``num_envs`` copies of :class:`NeurocoreEnv` (built from the same keyword arguments)
+    stepped together in C++: one ``step(actions)`` is one call into the core for every copy,
+    each advancing by one control period, observations and rewards written into arrays
+    allocated once.
+
+    Its copies are those of ``gymnasium.vector.SyncVectorEnv`` over ``NeurocoreEnv``: the same
+    spaces (batched), the same episodes from the same seeds (``reset(seed=s)`` seeds copy i
+    with s + i, a list seeds each), the same autoreset, Gymnasium's default
+    ``AutoresetMode.NEXT_STEP``: the step after a copy's episode ended resets it (ignoring its
+    action) and returns its first observation, reward 0 and no flags. ``reset(options=...)``
+    takes NeurocoreEnv's options for every copy, and ``"reset_mask"`` (num_envs bools) to reset
+    only some. infos: ``t``, ``status`` and ``diverged``, arrays of num_envs (each with its
+    ``_``-prefixed mask, all True). Also made by
+    ``gymnasium.make_vec("neurocore/TwoLink-v0", num_envs=16)``.
+    """
+
+    metadata: Dict[str, Any] = {"render_modes": [],
+                                "autoreset_mode": gymnasium.vector.AutoresetMode.NEXT_STEP}
+
+    def __init__(self, num_envs: int = 1, **kwargs):
+        if isinstance(num_envs, bool) or not isinstance(num_envs, (int, np.integer)) \
+                or num_envs < 1:
+            raise ValueError(f"num_envs must be an integer >= 1, got {num_envs!r}")
+        kwargs.pop("max_episode_steps", None)  # make_vec's: the env's own duration decides
+        #: the single environment whose copies this steps (its settings; never stepped itself)
+        self.env = NeurocoreEnv(**kwargs)
+        self.num_envs = int(num_envs)
+        self.single_action_space = self.env.action_space
+        self.single_observation_space = self.env.observation_space
+        self.action_space = batch_space(self.single_action_space, self.num_envs)
+        self.observation_space = batch_space(self.single_observation_space, self.num_envs)
+        self.render_mode = None
+        self._loop = self.env._loop(self.num_envs)
+        self._rngs = [None] * self.num_envs
+        self._pending = np.zeros(self.num_envs, dtype=bool)  # autoreset at the next step
+        self._started = False
+
+    def reset(self, *, seed: Union[None, int, Sequence[Optional[int]]] = None,
+              options: Optional[dict] = None):
+        if seed is None or isinstance(seed, (int, np.integer)):
+            seeds = [None if seed is None else int(seed) + i for i in range(self.num_envs)]
+            super().reset(seed=None if seed is None else int(seed))
+        else:
+            seeds = list(seed)
+            if len(seeds) != self.num_envs:
+                raise ValueError(f"reset: give one seed per copy ({self.num_envs}), got "
+                                 f"{len(seeds)}")
+        options = dict(options or {})
+        mask = np.asarray(options.pop("reset_mask", np.ones(self.num_envs, dtype=bool)))
+        if mask.shape != (self.num_envs,) or mask.dtype != bool:
+            raise ValueError(f"reset_mask must be {self.num_envs} bools, got {mask!r}")
+        if not self._started and not mask.all():
+            raise ValueError("reset: the first reset resets every copy (reset_mask all True)")
+        for i in np.flatnonzero(mask):
+            if seeds[i] is not None or self._rngs[i] is None:
+                self._rngs[i], _ = seeding.np_random(seeds[i])
+            self._loop.reset(int(i), *self.env._start(self._rngs[i], options))
+        self._pending[mask] = False
+        self._started = True
+        self._loop.step(np.zeros(self.num_envs, dtype=bool))  # writes every observation
+        return self._loop.obs.copy(), self._infos()
+
+    def step(self, actions):
+        if not self._started:
+            raise RuntimeError("VectorEnv.step: call reset() first")
+        b, n = self._loop, self.env.n_joints
+        actions = np.asarray(actions, dtype=float)
+        if actions.shape != (self.num_envs, n) or not np.all(np.isfinite(actions)):
+            raise ValueError(f"actions must be ({self.num_envs}, {n}) finite numbers, got "
+                             f"shape {actions.shape}")
+        b.action[...] = actions
+        for i in np.flatnonzero(self._pending):  # the copies whose episode ended: autoreset
+            b.reset(int(i), *self.env._start(self._rngs[i], None))
+        np.logical_not(self._pending, out=b.active)
+        b.step(None)
+        np.logical_or(b.terminated, b.truncated, out=self._pending)
+        return (b.obs.copy(), b.reward.copy(), b.terminated.copy(), b.truncated.copy(),
+                self._infos())
+
+    def _infos(self) -> dict:
+        b, every = self._loop, np.ones(self.num_envs, dtype=bool)
+        return {"t": b.t.copy(), "_t": every, "status": b.status.copy(), "_status": every.copy(),
+                "diverged": b.terminated.copy(), "_diverged": every.copy()}
 
 
 def register_envs() -> None:
@@ -273,6 +350,7 @@ def register_envs() -> None:
     for env_id, (robot, engine) in ENV_IDS.items():
         if env_id not in gymnasium.registry:
             gymnasium.register(id=env_id, entry_point="neurocore.gym:NeurocoreEnv",
+                               vector_entry_point="neurocore.gym:VectorEnv",
                                kwargs={"robot": robot, "engine": engine})
 
 

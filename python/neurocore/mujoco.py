@@ -12,7 +12,9 @@ drives it like a ``RobotArm``. It is built from an MJCF or URDF model
 the controller's torque enters as generalized joint forces (``qfrc_applied``), the model's
 actuators switched off, and MuJoCo
 integrates at ``config.timestep`` (the simulation's dt, 1e-4 s by default) with its RK4 unless
-``config.integrator`` says otherwise. The model's damping, armature, friction loss, joint
+``config.integrator`` says otherwise (a run's ``SimConfig.integrator`` must be the arm's
+``integrator``: ``rk4``, or ``semi_implicit_euler`` for MuJoCo's euler, implicit and
+implicitfast; ``simulate`` refuses another). The model's damping, armature, friction loss, joint
 limits and contact act as MuJoCo computes them; mesh geoms are dropped (the dynamics need the
 inertias only).
 

@@ -14,6 +14,10 @@ Two levels:
   ``"pid_gravity"``, ``"computed_torque"``, ``"slotine_li"`` of docs/baselines.md): a
   controller type and what the kind changes from that type's defaults.
 
+A kind also carries its columns of ``neurocore study benchmark`` (``ControllerKind.benchmark``,
+:mod:`neurocore.benchmark_entries`: a label, the gains the tuning spans with their starting rules
+and ranges); the benchmark's table is :func:`benchmark_columns`.
+
 Each type owns what the rest of the package would otherwise ask of its name: how its config
 is built for the paper's setup (:meth:`ControllerType.paper_config`), how the gain design rule
 sets its gains (``design_gains``: :meth:`neurocore.robot_design.RobotDesign.apply`), whether it
@@ -25,17 +29,20 @@ of naming types; adding a controller is one entry in each (docs/adding.md).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Callable, Dict, Literal, Optional
+from typing import Any, Callable, Dict, Literal, Optional, Tuple
 
 import numpy as np
 
 from neurocore import _core
+from neurocore import benchmark_entries as columns
+from neurocore.benchmark_entries import BenchmarkColumn, BenchmarkGain
 from neurocore.engines import copy_of_user_object, nominal_model_of
 
-__all__ = ["CONTROLLER_TYPES", "ControllerKind", "ControllerName", "ControllerType", "KINDS",
-           "MODEL_BASED", "PYTHON_CONTROLLER", "PaperSetup", "check_picklable_controller",
-           "controller_classes", "copy_of_controller", "is_python_controller", "kind_config",
-           "kind_names", "set_gains", "type_of"]
+__all__ = ["BenchmarkColumn", "BenchmarkGain", "CONTROLLER_TYPES", "ControllerKind",
+           "ControllerName", "ControllerType", "KINDS", "MODEL_BASED", "PYTHON_CONTROLLER",
+           "PaperSetup", "benchmark_columns", "check_picklable_controller", "controller_classes",
+           "copy_of_controller", "is_python_controller", "kind_config", "kind_names",
+           "set_gains", "type_of"]
 
 
 @dataclass(frozen=True)
@@ -155,12 +162,14 @@ class ControllerType:
 @dataclass(frozen=True)
 class ControllerKind:
     """A named setup of Scenario.paper: the controller type ``type`` (a key of
-    CONTROLLER_TYPES) with ``preset`` applied to its default config (None: the defaults)."""
+    CONTROLLER_TYPES) with ``preset`` applied to its default config (None: the defaults), and
+    the columns it gives ``neurocore study benchmark`` (``benchmark``, none: not in it)."""
 
     name: str
     type: str
     summary: str
     preset: Optional[Callable[[object], None]] = None
+    benchmark: Tuple[BenchmarkColumn, ...] = ()
 
 
 CONTROLLER_TYPES: Dict[str, ControllerType] = {
@@ -214,21 +223,36 @@ ControllerName = Literal["pd", "hybrid", "sliding", "sign", "pd_gravity", "pid_g
 KINDS: Dict[str, ControllerKind] = {
     k.name: k for k in (
         ControllerKind("pd", "pd", "the PD baseline, the identifier observing on the side (the "
-                       "identification experiment, Figs. 2-5)"),
-        ControllerKind("hybrid", "hybrid", "u1 + u2 with the boundary layer (Figs. 6-8)"),
+                       "identification experiment, Figs. 2-5)", benchmark=columns.PD),
+        ControllerKind("hybrid", "hybrid", "u1 + u2 with the boundary layer (Figs. 6-8)",
+                       benchmark=columns.HYBRID),
         ControllerKind("sliding", "hybrid", "the hybrid without the neural term (sliding mode "
-                       "alone)", _sliding),
+                       "alone)", _sliding, benchmark=columns.SLIDING),
         ControllerKind("sign", "hybrid", "the hybrid with the pure sign law of eq. (34)", _sign),
         ControllerKind("pd_gravity", "pd_gravity", "PD + gravity compensation from the nominal "
-                       "model (docs/baselines.md)"),
+                       "model (docs/baselines.md)", benchmark=columns.PD_GRAVITY),
         ControllerKind("pid_gravity", "pid_gravity", "PID + gravity compensation from the "
-                       "nominal model, the integral with anti-windup (docs/baselines.md)"),
+                       "nominal model, the integral with anti-windup (docs/baselines.md)",
+                       benchmark=columns.PID_GRAVITY),
         ControllerKind("computed_torque", "computed_torque", "computed torque on the nominal "
-                       "model (docs/baselines.md)"),
+                       "model (docs/baselines.md)", benchmark=columns.COMPUTED_TORQUE),
         ControllerKind("slotine_li", "slotine_li", "Slotine-Li adaptive control from the "
-                       "nominal model, Gamma = I (docs/baselines.md)"),
+                       "nominal model, Gamma = I (docs/baselines.md)",
+                       benchmark=columns.SLOTINE_LI),
     )
 }
+
+
+def benchmark_columns() -> Dict[str, Tuple[str, BenchmarkColumn]]:
+    """Every column of ``neurocore study benchmark``: its name -> (the kind that carries it,
+    its entry), in table order (the kinds', then each kind's columns)."""
+    out: Dict[str, Tuple[str, BenchmarkColumn]] = {}
+    for kind in KINDS.values():
+        for column in kind.benchmark:
+            if column.name in out:
+                raise ValueError(f"two benchmark columns are named {column.name!r}")
+            out[column.name] = (kind.name, column)
+    return out
 
 
 def kind_names() -> tuple:
@@ -237,7 +261,8 @@ def kind_names() -> tuple:
 
 
 #: A controller written in Python (:class:`neurocore.PythonController`, or a subclass): the
-#: scenario holds the object. Not a type of scenario files (CONTROLLER_TYPES): its law is code.
+#: scenario holds the object. Not in CONTROLLER_TYPES (its law is code, no config): a scenario
+#: file names one by its factory (``type = "python"``, :mod:`neurocore.controller_factory`).
 PYTHON_CONTROLLER = ControllerType(
     "python", "PythonController", "PythonController", holds_object=True,
     summary="a law written in Python: a function or a subclass's law(t, q, qd, ref)")

@@ -1,193 +1,25 @@
 """The paper's experiments, run for real: one PNG per paper figure plus the long-horizon and
-ablation figures, metrics.json, and report.md with the claims' verdicts (neurocore.claims)."""
+ablation figures, metrics.json, and report.md with the claims' verdicts (neurocore.claims) and
+the findings. The runs, and which claim is judged on which, are :mod:`neurocore.reproduce_runs`
+(its names are re-exported here)."""
 
 from __future__ import annotations
 
-import dataclasses
 import platform
 import time
 from pathlib import Path
-from typing import Callable, Dict, List, Optional, Tuple
+from typing import Dict, List, Tuple
 
 import numpy as np
 
-from neurocore import _core, claims, reproduce_figures
-from neurocore.claims import Verdict
+from neurocore import _core, reproduce_figures
+from neurocore.claims import Checked
 from neurocore.report import fmt, json_text
+from neurocore.reproduce_runs import (  # noqa: F401  (re-exported: their home before)
+    ABLATION_LONG, ABLATION_LONGER, FROZEN, GAINS, K_VARIANTS, LEAKAGE, LONG, LONGER,
+    OTHER_START, SCENARIOS, WARM_STARTS, verdicts, warm_start)
 from neurocore.results import SimResult, simulate
 from neurocore.robot_design import u2_bound  # the sliding term's bound, re-exported here
-from neurocore.scenario import Scenario
-
-#: the horizons of the boundedness claims [s]: LONG, and LONG × 5 to confirm its trend (at
-#: log_every = 1000; the longer one is most of the reproduction's time)
-LONG = 600.0
-LONGER = 5 * LONG
-#: the horizons of the boundedness claims' ablations [s]: a growth the ablation should show
-#: needs no 600 s run to show it
-ABLATION_LONG = 120.0
-ABLATION_LONGER = 5 * ABLATION_LONG
-#: the joint speed of the run-away reference q* = (RAMP t, 1) of the boundedness ablations
-#: [rad/s]: q̄ = q' + Λ q grows without bound, which x̂ cannot follow with W frozen (x̂ is
-#: bounded for a bounded torque and W: docs/theory.md section 10)
-RAMP = 0.2
-#: the sliding-mode gains over which the identifier structures are compared
-GAINS = (5.0, 10.0, 20.0, 40.0, 80.0)
-#: the hybrid loops compared over GAINS: name (scenario hybrid_NAME_kK), identifier structure,
-#: HybridConfig.u1_regressor and a label. The series-parallel structure runs with both u1
-#: regressors: σ(q̄), its own (the default), and σ(x̂), the control law as printed.
-K_VARIANTS = (
-    ("parallel", "parallel", "identifier", "parallel"),
-    ("series_parallel", "series_parallel", "identifier", "series-parallel, u1 with σ(q̄)"),
-    ("series_parallel_u1_xhat", "series_parallel", "xhat", "series-parallel, u1 with σ(x̂)"),
-)
-
-
-def _with_leakage(scenario: Scenario, leakage: float) -> Scenario:
-    scenario.controller.identifier.leakage = leakage  # σ_w of the σ-modification
-    return scenario
-
-
-def _with_u1_regressor(scenario: Scenario, regressor: str) -> Scenario:
-    scenario.controller.u1_regressor = _core.U1Regressor.__members__[regressor]
-    return scenario
-
-
-def _with_learning_gain(scenario: Scenario, gain: float) -> Scenario:
-    scenario.controller.identifier.K_bar = gain * np.eye(2)  # K̄, the learning gain
-    return scenario
-
-
-def _long(kind: str, name: str, duration: float, **kw) -> Scenario:
-    return Scenario.paper(kind, duration=duration, log_every=1000, name=name, **kw)
-
-
-def _ramp(kind: str, name: str, duration: float, **kw) -> Scenario:
-    """The loop on the run-away reference q* = (RAMP t, 1) rad."""
-    ramp = _core.SampledReference([0.0, duration], [np.array([0.0, 1.0]),
-                                                    np.array([RAMP * duration, 1.0])])
-    return _long(kind, name, duration, reference=ramp, **kw)
-
-
-def _horizons(prefix: str, make: Callable[[str, float], Scenario],
-              horizons: Tuple[float, float] = (LONG, LONGER)) -> Dict[str, Callable[[], Scenario]]:
-    """PREFIX_600s and PREFIX_3000s (or the horizons given): one loop on both horizons."""
-    return {f"{prefix}_{h:g}s": (lambda h=h, n=f"{prefix}_{h:g}s": make(n, h)) for h in horizons}
-
-
-_ABLATION = (ABLATION_LONG, ABLATION_LONGER)
-
-#: Every scenario of the reproduction, by name (the paper's Section IV, the long runs of the
-#: boundedness claims, and each claim's ablation). hybrid and sign log every tick: their torque
-#: is plotted tick by tick.
-SCENARIOS: Dict[str, Callable[[], Scenario]] = {
-    "pd": lambda: Scenario.paper("pd"),
-    "hybrid": lambda: Scenario.paper("hybrid", log_every=1),
-    "hybrid_no_learning": lambda: Scenario.paper(
-        "hybrid", learning=False, name="hybrid_no_learning"
-    ),
-    "sliding": lambda: Scenario.paper("sliding"),
-    "sign": lambda: Scenario.paper("sign", log_every=1),
-    "hybrid_series_parallel": lambda: Scenario.paper(
-        "hybrid", structure="series_parallel", name="hybrid_series_parallel"
-    ),
-    # the ablations of the 20 s claims
-    "feedforward_only": lambda: Scenario.paper(
-        "sliding", learning=False, k=0.0, name="feedforward_only"
-    ),
-    "sliding_no_learning": lambda: Scenario.paper(
-        "sliding", learning=False, name="sliding_no_learning"
-    ),
-    "hybrid_slow_learning": lambda: _with_learning_gain(
-        Scenario.paper("hybrid", name="hybrid_slow_learning"), 0.1
-    ),
-    "hybrid_thin_layer": lambda: Scenario.paper("hybrid", delta=1e-3, name="hybrid_thin_layer"),
-    "hybrid_wide_layer": lambda: Scenario.paper("hybrid", delta=10.0, name="hybrid_wide_layer"),
-    **_horizons("pd", lambda n, h: _long("pd", n, h)),
-    **_horizons("hybrid", lambda n, h: _long("hybrid", n, h)),
-    **_horizons("hybrid_leakage", lambda n, h: _with_leakage(_long("hybrid", n, h), 0.01)),
-    # the ablations of the boundedness claims
-    **_horizons("pd_ramp_no_learning", lambda n, h: _ramp("pd", n, h, learning=False),
-                _ABLATION),
-    **_horizons("hybrid_ramp_no_learning", lambda n, h: _ramp("hybrid", n, h, learning=False),
-                _ABLATION),
-}
-for _k in GAINS:
-    for _variant, _structure, _regressor, _ in K_VARIANTS:
-        _name = f"hybrid_{_variant}_k{_k:g}"
-        SCENARIOS[_name] = (lambda k=_k, st=_structure, u1=_regressor, n=_name: _with_u1_regressor(
-            Scenario.paper("hybrid", k=k, structure=st, name=n), u1))
-
-#: Scenarios that start from the weights another one ended with: name -> that run's name. The
-#: "no training phase" claim compares a loop learning from W(0) = ones with the same loop
-#: started from what it learned.
-WARM_STARTS: Dict[str, str] = {
-    "hybrid_trained": "hybrid",
-    "hybrid_slow_learning_trained": "hybrid_slow_learning",
-}
-
-
-def warm_start(name: str, learned: SimResult) -> Scenario:
-    """Scenario ``name`` of WARM_STARTS: its source scenario, started from W at the end of
-    ``learned`` (the source's run)."""
-    scenario = SCENARIOS[WARM_STARTS[name]]()
-    scenario.name = name
-    scenario.controller.identifier.W0 = np.array(learned.W[-1])
-    return scenario
-
-
-def _two(r: Dict[str, SimResult], prefix: str, horizons=(LONG, LONGER)) -> List[SimResult]:
-    return [r[f"{prefix}_{h:g}s"] for h in horizons]
-
-
-def verdicts(results: Dict[str, SimResult]) -> List[Tuple[Verdict, Optional[Verdict], str]]:
-    """(verdict, the same claim on its ablation, what the ablation is) per claim; the ablation
-    is None (and its description "") for the printed law's weights, whose claim the σ-modification
-    claim's ablation already shows failing."""
-    r = results
-    pairs = [
-        (claims.hybrid_beats_pd(r["pd"], r["hybrid"]),
-         claims.hybrid_beats_pd(r["pd"], r["feedforward_only"]),
-         "no neural term, no learning, k = 0: the feedforward φ - A x* alone"),
-        (claims.learning_improves_tracking(r["hybrid"], r["hybrid_no_learning"]),
-         claims.learning_improves_tracking(r["sliding"], r["sliding_no_learning"]),
-         "learning on against off where W does not enter u (no neural term in u1)"),
-        (claims.no_training_phase(r["hybrid"], r["hybrid_trained"], r["pd"]),
-         claims.no_training_phase(r["hybrid_slow_learning"], r["hybrid_slow_learning_trained"],
-                                  r["pd"]),
-         "a slow learning gain, K̄ = 0.1 I instead of 10 I"),
-        (claims.boundary_layer_removes_chattering(r["hybrid"], r["sign"]),
-         claims.boundary_layer_removes_chattering(r["hybrid_thin_layer"], r["sign"]),
-         "a boundary layer 100 times thinner, δ = 0.001"),
-        (claims.layer_tracks_like_sign(r["hybrid"], r["sign"]),
-         claims.layer_tracks_like_sign(r["hybrid_wide_layer"], r["sign"]),
-         "a boundary layer 100 times wider, δ = 10"),
-    ]
-    span = f"{LONG:g} s and {LONGER:g} s"
-    ablation_span = f"{ABLATION_LONG:g} s and {ABLATION_LONGER:g} s"
-    pairs.append((claims.identification_error_bounded(_two(r, "pd"), "PD loop"),
-                  claims.identification_error_bounded(
-                      _two(r, "pd_ramp_no_learning", _ABLATION), "PD loop"),
-                  f"learning off, on the run-away reference q* = ({RAMP:g} t, 1), "
-                  f"{ablation_span}"))
-    pairs.append((claims.identification_error_bounded(_two(r, "hybrid"), "hybrid loop"),
-                  claims.identification_error_bounded(
-                      _two(r, "hybrid_ramp_no_learning", _ABLATION), "hybrid loop"),
-                  f"learning off, on the run-away reference q* = ({RAMP:g} t, 1), "
-                  f"{ablation_span}"))
-    for prefix, label in (("pd", "PD loop"), ("hybrid", "hybrid loop")):
-        pairs.append((claims.weights_bounded(_two(r, prefix), f"{label}, printed law"), None,
-                      ""))
-    leak = claims.weights_bounded(_two(r, "hybrid_leakage"),
-                                  "hybrid loop, σ-modification σ_w = 0.01")
-    printed = claims.weights_bounded(_two(r, "hybrid"), "hybrid loop, printed law")
-    pairs.append((dataclasses.replace(leak, claim="beyond the paper: " + leak.claim),
-                  dataclasses.replace(printed, claim="beyond the paper: " + leak.claim),
-                  f"the printed law, σ_w = 0 ({span})"))
-    for v, ablated, _ in pairs:
-        if ablated is not None and ablated.claim != v.claim:
-            raise AssertionError(f"{ablated.claim} is not the ablation of {v.claim}")
-    return pairs
-
 
 def saturation(r: SimResult) -> float:
     """Fraction of samples (t >= settle time) on which u2 sits at its bound k Pc⁻¹ on some
@@ -278,26 +110,29 @@ Over the logged samples t_k >= t_s (settle time, 5 s), with e = q - q* and Δ = 
   [rad/s²] (σ is dimensionless)."""
 
 
-Claims = List[Tuple[Verdict, Optional[Verdict], str]]
+Claims = List[Checked]
 
 
 def claims_table(found: Claims) -> List[str]:
     """The claims as report.md prints them: one row per claim with its verdict and the same
-    claim on its ablation."""
+    claim on its ablation (or control)."""
     lines = ["| claim | measured as | value | needs | holds | on its ablation | note |",
              "|---|---|---|---|---|---|---|"]
-    for v, ablated, what in found:
+    for c in found:
+        v, ablated = c.verdict, c.ablation
         cell = {"yes": "yes", "no": "**no**", "not shown": "**not shown**"}[v.outcome]
-        against = "" if ablated is None else f"{what}: {ablated.value_text}, {ablated.outcome}"
+        shown = ablated.outcome if c.flips else f"**{ablated.outcome}** (must be {c.expected})"
         lines.append(f"| {v.claim} | {v.measured} | {v.value_text} | {v.needs} | {cell} | "
-                     f"{against} | {v.note} |")
+                     f"{c.run}: {ablated.text}, {shown} | {v.note} |")
     return lines
 
 
-def claim_summary(v: Verdict, ablated: Optional[Verdict], what: str) -> Dict[str, object]:
-    """One claim in metrics.json: the verdict's fields, and its ablation's under "ablation"."""
-    d = v.as_dict()
-    d["ablation"] = None if ablated is None else {**ablated.as_dict(), "run": what}
+def claim_summary(c: Checked) -> Dict[str, object]:
+    """One claim in metrics.json: the verdict's fields, and its ablation's under "ablation"
+    (with "run", what it is, and "expected", the outcome it must have)."""
+    d = c.verdict.as_dict()
+    d["ablation"] = {**c.ablation.as_dict(), "run": c.run, "expected": c.expected,
+                     "flips": c.flips}
     return d
 
 
@@ -314,17 +149,22 @@ def report(metrics: Dict[str, dict], found: Claims, findings: Dict[str, object],
         "Each verdict can fail: \"no\" means the measurement does not show the claim, \"not "
         "shown\" that its two horizons disagree. Each claim is measured again on its "
         "ablation, a different run without the ingredient the claim is about, where it must "
-        "come out \"no\" (the printed law's weights, already \"no\", are the ablation of the "
-        "σ-modification's).",
+        "come out \"no\"; the printed law's weights, which already come out \"no\", are "
+        "measured on a control, a run with W frozen, where they must come out \"yes\". The "
+        "two horizons of a boundedness claim are two runs from two starts.",
         "",
     ]
     lines += claims_table(found)
-    verdicts_ = [v for v, *_ in found]
+    verdicts_ = [c.verdict for c in found]
     for outcome, text in (("no", "Not supported by the measurement"),
                           ("not shown", "Not shown (the horizons disagree)")):
         listed = [v.claim for v in verdicts_ if v.outcome == outcome]
         if listed:
             lines += ["", f"{text}: " + "; ".join(listed) + "."]
+    stuck = [c.verdict.claim for c in found if not c.flips]
+    if stuck:
+        lines += ["", "Not shown to be able to fail (the ablation came out as the claim did): "
+                  + "; ".join(stuck) + "."]
     b, u = findings["bias_arm"], findings["bias_unit_gain"]
     lines += [
         "", "## Findings", "",
@@ -406,8 +246,8 @@ def reproduce(out: Path, verbose: bool = True) -> Dict[str, object]:
     summary = {
         "version": _core.__version__,
         "scenarios": metrics,
-        "claims": [claim_summary(*c) for c in found],
-        "all_claims_hold": all(v.holds for v, *_ in found),
+        "claims": [claim_summary(c) for c in found],
+        "all_claims_hold": all(c.verdict.holds for c in found),
         "findings": findings,
     }
     (out / "metrics.json").write_text(json_text(summary) + "\n")  # NaN, inf: null
@@ -417,10 +257,10 @@ def reproduce(out: Path, verbose: bool = True) -> Dict[str, object]:
         r.scenario.to_toml(out / "scenarios" / f"{name}.toml")
     (out / "report.md").write_text(report(metrics, found, findings, written, seconds))
     if verbose:
-        for v, ablated, _ in found:
-            against = "" if ablated is None else f"; on its ablation {ablated.value_text}, " \
-                f"{ablated.outcome}"
-            print(f"  [{v.outcome}] {v.claim}: {v.value_text} (needs {v.needs}){against}")
+        for c in found:
+            v = c.verdict
+            print(f"  [{v.outcome}] {v.claim}: {v.text} (needs {v.needs}); on its ablation "
+                  f"{c.ablation.text}, {c.ablation.outcome} (must be {c.expected})")
         # not out's path: the command line gives a staging folder that is gone once it returns
         print(f"wrote {len(written)} figures, metrics.json and report.md")
     return summary

@@ -280,32 +280,37 @@ class Scenario:
             structure=structure, design=design, overrides=overrides))
 
     @classmethod
-    def from_toml(cls, path) -> "Scenario":
+    def from_toml(cls, path, allow_code: bool = False) -> "Scenario":
         """The scenario in a TOML file (format: :mod:`neurocore.scenario_toml`). Unknown keys are
         refused with the file and their place (``scenario.toml: unknown key
-        'controller.kk'``), enums go by name."""
+        'controller.kk'``), enums go by name. A file whose controller is ``type = "python"``
+        names a factory that loading imports and calls, which runs its code: refused unless
+        ``allow_code=True`` (:mod:`neurocore.controller_factory`)."""
         if isinstance(path, str) and "\n" in path:
             raise ValueError("Scenario.from_toml() takes a path; for TOML text use "
                              "Scenario.from_toml_string()")
         data = scenario_toml.read(path)  # not TOML: tomllib's error, which names the line
         try:
-            return cls._from_tables(data, base=Path(path).resolve().parent)
+            return cls._from_tables(data, base=Path(path).resolve().parent,
+                                    allow_code=allow_code)
         except (TypeError, ValueError) as err:  # a bad table or value: name the file too
-            raise type(err)(f"{path}: {err}") from None
+            # the cause kept: a factory's own traceback
+            raise type(err)(f"{path}: {err}") from err.__cause__
 
     @classmethod
-    def from_toml_string(cls, text: str) -> "Scenario":
+    def from_toml_string(cls, text: str, allow_code: bool = False) -> "Scenario":
         """The scenario in TOML text (see :meth:`from_toml`)."""
-        return cls._from_tables(scenario_toml.parse(text))
+        return cls._from_tables(scenario_toml.parse(text), allow_code=allow_code)
 
     @classmethod
-    def _from_tables(cls, data, base=None) -> "Scenario":
+    def _from_tables(cls, data, base=None, allow_code: bool = False) -> "Scenario":
         """The scenario that the tables of a scenario file describe (``base``: the folder a
-        relative model file is in). For a robot, the ``[controller]``, ``[sim]`` and
-        ``[reference]`` tables left out are :meth:`paper`'s (given the file's reference and
-        ``sim.dt`` when it has them), which designs them for the robot."""
+        relative model file is in; ``allow_code``: a factory may be called). For a robot, the
+        ``[controller]``, ``[sim]`` and ``[reference]`` tables left out are :meth:`paper`'s
+        (given the file's reference and ``sim.dt`` when it has them), which designs them for
+        the robot."""
         fields = scenario_toml.fields_from_dict(
-            data, {f.name for f in dataclasses.fields(cls)}, base)
+            data, {f.name for f in dataclasses.fields(cls)}, base, allow_code)
         missing = {"controller", "sim", "reference"} - set(fields)
         if getattr(fields.get("arm"), "n_joints", None) is not None and missing:
             given = {"reference": fields["reference"]} if "reference" in fields else {}

@@ -8,7 +8,8 @@ The format (one table per Scenario field; keys left out keep their defaults)::
     [controller]
     type = "hybrid"            # a key of registry.CONTROLLER_TYPES ("pd", "pd_gravity",
                                # "computed_torque", "slotine_li"); the other keys are the
-                               # fields of its config (HybridConfig, PDConfig, ...)
+                               # fields of its config (HybridConfig, PDConfig, ...); or
+                               # "python" with a factory (below)
     k = 20.0
     switching = "boundary_layer"
     [controller.identifier]    # IdentifierConfig; matrices are arrays of rows
@@ -37,7 +38,21 @@ The format (one table per Scenario field; keys left out keep their defaults)::
 
 A key that is no field is refused with its place (``unknown key 'controller.kk'``), an enum
 name that is no member likewise; a value of the wrong type is refused by the config type,
-which names the field. No code runs on loading: TOML holds only data.
+which names the field.
+
+A controller written in Python is named by its factory, like an entry point
+(:mod:`neurocore.controller_factory`)::
+
+    [controller]
+    type = "python"
+    factory = "my_package.controllers:make"   # called as make(**args), returns a
+    args = { kp = 100.0, kd = 20.0 }          # neurocore.PythonController
+
+Such a file is no longer data only: loading it imports that module and calls the factory,
+which runs their code. Loading therefore refuses it (ValueError naming the factory and the
+option) unless asked with ``allow_code=True`` (``Scenario.from_toml``,
+``Scenario.from_toml_string``; ``neurocore simulate --config FILE --allow-code``). Every other
+table is data: without a factory, no code runs on loading.
 
 A robot from a URDF (:class:`neurocore.RobotArm`, optional) is an ``[arm]`` table with
 ``robot`` (a name of :data:`neurocore.robots.ROBOTS`) or ``urdf`` (a path, relative to the
@@ -84,7 +99,7 @@ from typing import Any, Dict, Optional, Union
 
 import numpy as np
 
-from neurocore import _core, engines, registry
+from neurocore import _core, controller_factory, engines, registry
 from neurocore.config_data import (  # noqa: F401  (re-exported: this module's API before)
     _build, _enum, _fields, _require_table, compact_repr, config_from_dict, config_to_dict,
     is_enum, is_sized, is_value_type)
@@ -236,12 +251,10 @@ def scenario_to_dict(scenario, base: Optional[Path] = None) -> Dict[str, Any]:
     out: Dict[str, Any] = {"name": scenario.name, "settle_time": float(scenario.settle_time)}
     controller = scenario.controller
     ctype = registry.type_of(controller)
-    if ctype.holds_object:
-        raise ValueError(f"controller: a PythonController ({type(controller).__qualname__}) is "
-                         "code, which a scenario file does not hold: such a scenario (and a "
-                         "result of it) cannot be written; SimResult.to_pandas() and "
-                         "to_xarray() keep its arrays")
-    out["controller"] = {"type": ctype.key, **config_to_dict(controller)}
+    if ctype.holds_object:  # its factory's name, or refused: code built here has no file form
+        out["controller"] = controller_factory.to_table(controller)
+    else:
+        out["controller"] = {"type": ctype.key, **config_to_dict(controller)}
     out["arm"] = arm_to_dict(scenario.arm, base)
     out["reference"] = reference_to_dict(scenario.reference)
     if scenario.observer is not None:
@@ -251,11 +264,12 @@ def scenario_to_dict(scenario, base: Optional[Path] = None) -> Dict[str, Any]:
     return out
 
 
-def fields_from_dict(data: Dict[str, Any], known, base: Optional[Path] = None
-                     ) -> Dict[str, Any]:
+def fields_from_dict(data: Dict[str, Any], known, base: Optional[Path] = None,
+                     allow_code: bool = False) -> Dict[str, Any]:
     """The Scenario fields that :func:`scenario_to_dict` (or a TOML file) describes, the
     tables left out left out (``Scenario.from_toml`` fills them); ``known``: the names of the
-    Scenario's fields; ``base``: the folder a relative model file is in."""
+    Scenario's fields; ``base``: the folder a relative model file is in; ``allow_code``: a
+    ``type = "python"`` controller's factory may be imported and called (refused otherwise)."""
     _require_table(data, "the scenario")
     for key in data:
         if key not in known:
@@ -269,11 +283,15 @@ def fields_from_dict(data: Dict[str, Any], known, base: Optional[Path] = None
             else data["controller"]
         _require_table(table, "controller")
         kind = table.pop("type", "hybrid")
-        if kind not in CONTROLLER_TYPES:
-            raise ValueError(f"controller.type must be one of {', '.join(CONTROLLER_TYPES)}, "
-                             f"got {kind!r}")
-        fields["controller"] = config_from_dict(getattr(_core, CONTROLLER_TYPES[kind]), table,
-                                                "controller", n)
+        if kind == registry.PYTHON_CONTROLLER.key:
+            fields["controller"] = controller_factory.from_table(table, "controller",
+                                                                 allow_code)
+        elif kind not in CONTROLLER_TYPES:
+            raise ValueError(f"controller.type must be one of {', '.join(CONTROLLER_TYPES)} "
+                             f"or {registry.PYTHON_CONTROLLER.key}, got {kind!r}")
+        else:
+            fields["controller"] = config_from_dict(getattr(_core, CONTROLLER_TYPES[kind]),
+                                                    table, "controller", n)
     for key, name in _CONFIG_TYPES.items():
         if key in data:
             fields[key] = config_from_dict(getattr(_core, name), data[key], key,

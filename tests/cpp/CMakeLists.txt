@@ -14,7 +14,8 @@ add_executable(neurocore_tests
   test_riccati.cpp
   test_safety.cpp
   test_simulator.cpp
-  test_two_link_arm.cpp)
+  test_two_link_arm.cpp
+  test_vector_env.cpp)
 target_link_libraries(neurocore_tests PRIVATE neurocore::neurocore GTest::gtest GTest::gtest_main)
 # examples/decoupled_joints.hpp: the n-joint plant the tests share with the examples and bench
 target_include_directories(neurocore_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples)

@@ -18,5 +18,7 @@ inline std::string robot_urdf(const std::string& relative) {
 
 inline const char* const kUr5 = "ur_description/urdf/ur5_robot.urdf";
 inline const char* const kPanda = "panda_description/urdf/panda.urdf";
+// Kinova's Jaco 2 (j2s6s200): six arm joints, of which joints 1, 4 and 6 are continuous
+inline const char* const kKinova = "kinova_description/robots/kinova.urdf";
 
 }  // namespace nc_test

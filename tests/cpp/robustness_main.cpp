@@ -400,6 +400,10 @@ Case<Dynamic> dynamic_case(Rng& rng, PlantKind kind) {
                                                               : 1000 + int(rng() % 2001);
   c.p_fault = std::array<double, 4>{0.0, 1e-3, 1e-2, 0.1}[rng() % 4];
   c.method = chance(rng, 0.5) ? Integrator::rk4 : Integrator::semi_implicit_euler;
+#ifdef NEUROCORE_ROBUSTNESS_MUJOCO
+  // MuJoCo's integrator is the arm's, fixed when it is built: its steps name it
+  if (c.plant_kind == kMujoco) c.method = static_cast<MujocoArm&>(*c.plant).integrator();
+#endif
   c.x.q = uniform_n<Dynamic>(rng, n, -M_PI, M_PI);
   c.x.qd = uniform_n<Dynamic>(rng, n, -5.0, 5.0);
   return c;

@@ -7,9 +7,12 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <type_traits>
 
 #include "alloc_counter.hpp"
 #include "decoupled_joints.hpp"
@@ -24,6 +27,7 @@ T& ref() noexcept;
 namespace {
 
 using namespace neurocore;
+using nc_test::expect_config_error;
 using nc_test::kInf;
 using nc_test::kNaN;
 using unevaluated_baselines::ref;
@@ -221,16 +225,6 @@ TEST(TwoLinkNominalModel, ErrorsAreAppliedAsStated) {
   // θ of the wrong model: gravity loses the payload and the 20 %
   const TwoLinkNominalModel wrong = TwoLinkNominalModel::with_errors(truth, e);
   EXPECT_NEAR(wrong.parameters()[4], (2.3 / 2) * 9.81, 1e-12);  // f = (m2/2) g l2
-}
-
-void expect_config_error(const std::function<void()>& make, const std::string& field) {
-  try {
-    make();
-    ADD_FAILURE() << "no ConfigError for " << field;
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find(field), std::string::npos)
-        << "message '" << e.what() << "' does not name " << field;
-  }
 }
 
 TEST(TwoLinkNominalModel, RefusesBadErrors) {
@@ -632,6 +626,38 @@ TEST(Baselines, EveryConfigCheckNamesItsField) {
   sl.safety.recovery_ticks = 0;
   expect_config_error([&] { SlotineLiController(sl, model); },
                       "SlotineLiConfig.safety.recovery_ticks");
+}
+
+// PD + gravity's and computed torque's configs are one struct over two laws, and two types: the
+// bindings make one Python class per C++ type (PDGravityConfig, ComputedTorqueConfig).
+static_assert(
+    std::is_same_v<PDGravityConfigT<Dynamic>, ModelBasedPDConfigT<Dynamic, PDGravityLaw>>);
+static_assert(std::is_same_v<ComputedTorqueConfig, ModelBasedPDConfigT<2, ComputedTorqueLaw>>);
+static_assert(!std::is_same_v<PDGravityConfigT<2>, ComputedTorqueConfigT<2>>);
+
+template <int N>
+void expect_law_defaults_and_names() {
+  const Eigen::Index n = N == Dynamic ? 3 : N;
+  PDGravityConfigT<N> pg(n);
+  ComputedTorqueConfigT<N> ct(n);
+  EXPECT_EQ(pg.kp, Vector<N>::Constant(n, 10.0));  // PD's gains
+  EXPECT_EQ(pg.kd, Vector<N>::Constant(n, 5.0));
+  EXPECT_EQ(ct.kp, Vector<N>::Constant(n, 100.0));  // both poles at -10 rad/s
+  EXPECT_EQ(ct.kd, Vector<N>::Constant(n, 20.0));
+  EXPECT_NE(std::string(std::get<0>(PDGravityConfigT<N>::fields()).doc),
+            std::get<0>(ComputedTorqueConfigT<N>::fields()).doc);  // units of their own
+  pg.kd[0] = -1.0;
+  expect_config_error([&] { pg.validate(); }, "PDGravityConfig.kd");
+  ct.kp[n - 1] = std::numeric_limits<double>::quiet_NaN();
+  expect_config_error([&] { ct.validate(); }, "ComputedTorqueConfig.kp");
+  ct = ComputedTorqueConfigT<N>(n);
+  ct.safety.recovery_ticks = 0;
+  expect_config_error([&] { ct.validate(); }, "ComputedTorqueConfig.safety.recovery_ticks");
+}
+
+TEST(Baselines, TheModelBasedPDConfigsKeepTheirLawsDefaultsAndNames) {
+  expect_law_defaults_and_names<2>();
+  expect_law_defaults_and_names<Dynamic>();
 }
 
 TEST(Baselines, DynamicSizesAreChecked) {

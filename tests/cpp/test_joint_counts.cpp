@@ -11,6 +11,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -683,6 +684,32 @@ TEST(NJointClosedLoop, HybridTracksASinusoidOnSixDecoupledJoints) {
 }  // namespace
 
 // --- bounds: the joint-count cap, enum fields, and the same checks for every size -------------
+
+// The one list of joint counts (types.hpp) is the paper's 2, then 6, 7 and Dynamic, and every
+// header's list of templates (NEUROCORE_DECLARE_TEMPLATES) gives each its two-joint alias: a
+// count dropped from the list, or an alias from a header's list, fails to compile here.
+#define NEUROCORE_TEST_COUNT_(N) N,
+constexpr int kListedJointCounts[] = {NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_TEST_COUNT_)};
+#undef NEUROCORE_TEST_COUNT_
+static_assert(sizeof(kListedJointCounts) == 4 * sizeof(int) && kListedJointCounts[0] == 2 &&
+              kListedJointCounts[1] == 6 && kListedJointCounts[2] == 7 &&
+              kListedJointCounts[3] == Dynamic);
+static_assert(detail::is_instantiated_joint_count<7>() &&
+              !detail::is_instantiated_joint_count<3>());
+#define NEUROCORE_TEST_ALIAS_(KIND, TEMPLATE, ALIAS) +std::is_same_v<ALIAS, TEMPLATE<2>>
+constexpr int kTwoJointAliases = 0                          //
+    NEUROCORE_CONTROLLERS_TEMPLATES(NEUROCORE_TEST_ALIAS_)  //
+    NEUROCORE_IDENTIFIER_TEMPLATES(NEUROCORE_TEST_ALIAS_)   //
+    NEUROCORE_REFERENCE_TEMPLATES(NEUROCORE_TEST_ALIAS_)    //
+    NEUROCORE_SIMULATOR_TEMPLATES(NEUROCORE_TEST_ALIAS_)    //
+    NEUROCORE_BASELINES_TEMPLATES(NEUROCORE_TEST_ALIAS_)    //
+    NEUROCORE_PID_GRAVITY_TEMPLATES(NEUROCORE_TEST_ALIAS_)  //
+    NEUROCORE_PLANT_TEMPLATES(NEUROCORE_TEST_ALIAS_)        //
+    NEUROCORE_NOMINAL_MODEL_TEMPLATES(NEUROCORE_TEST_ALIAS_);
+#undef NEUROCORE_TEST_ALIAS_
+static_assert(kTwoJointAliases == 28, "the two-joint aliases of the headers' lists");
+static_assert(std::is_same_v<PDGravityController, PDGravityControllerT<2>> &&
+              std::is_same_v<SimConfig, SimConfigT<2>> && std::is_same_v<ArmState, ArmStateT<2>>);
 
 TEST(NJointBounds, EveryConstructorRefusesMoreThanKMaxJointsBeforeAllocating) {
   // 2^31 joints would ask for gigabytes per vector and terabytes per matrix: the refusal has to

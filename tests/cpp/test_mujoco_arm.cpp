@@ -178,13 +178,105 @@ TEST(MujocoArm, EulerIntegratorIsFirstOrderCloseToRk4) {
   MujocoArm euler = MujocoArm::from_file(kTwoLink, e);
   SimConfigT<Dynamic> c(2);
   c.duration = 2.0;
+  SimConfigT<Dynamic> ce = c;  // the run names the arm's integrator (check_integrator)
+  ce.integrator = Integrator::semi_implicit_euler;
   PDControllerT<Dynamic> p1{PDConfigT<Dynamic>(2)}, p2{PDConfigT<Dynamic>(2)};
   const auto ref = SinusoidReferenceT<Dynamic>::paper();
-  const SimLog a = run(c, rk4, p1, ref), b = run(c, euler, p2, ref);
+  const SimLog a = run(c, rk4, p1, ref), b = run(ce, euler, p2, ref);
   double worst = 0;
   for (std::size_t i = 0; i < a.q.size(); ++i) worst = std::max(worst, std::abs(a.q[i] - b.q[i]));
   EXPECT_GT(worst, 1e-7);  // a different integrator indeed
   EXPECT_LT(worst, 1e-2);
+}
+
+// SimConfig.integrator is honoured or refused, never ignored: an arm steps with the integrator
+// it was built with (MuJoCo's is a model option), integrator() says which neurocore method that
+// is, a run naming another is refused before it starts, and a step naming another faults.
+TEST(MujocoArm, AnIntegratorOtherThanTheArmsIsRefusedNotIgnored) {
+  const auto built = [](MujocoIntegrator i) {
+    MujocoArmConfig c = smooth_physics();
+    c.integrator = i;
+    return MujocoArm::from_file(kTwoLink, c);
+  };
+  EXPECT_EQ(built(MujocoIntegrator::rk4).integrator(), Integrator::rk4);
+  for (MujocoIntegrator i :
+       {MujocoIntegrator::euler, MujocoIntegrator::implicit, MujocoIntegrator::implicitfast})
+    EXPECT_EQ(built(i).integrator(), Integrator::semi_implicit_euler);
+  // `model`: the shipped MJCF names none, so MuJoCo's default, Euler
+  EXPECT_EQ(built(MujocoIntegrator::model).integrator(), Integrator::semi_implicit_euler);
+
+  const auto ref = SinusoidReferenceT<Dynamic>::paper();
+  for (auto [arm_integrator, sim] :
+       {std::pair{MujocoIntegrator::rk4, Integrator::semi_implicit_euler},
+        std::pair{MujocoIntegrator::euler, Integrator::rk4},
+        std::pair{MujocoIntegrator::implicit, Integrator::rk4}}) {
+    MujocoArm arm = built(arm_integrator);
+    SimConfigT<Dynamic> c(2);
+    c.duration = 0.01;
+    c.integrator = sim;
+    PDControllerT<Dynamic> pd{PDConfigT<Dynamic>(2)};
+    std::string e = "(no ConfigError)";
+    try {
+      run(c, arm, pd, ref);
+    } catch (const ConfigError& error) {
+      e = error.what();
+    }
+    EXPECT_EQ(e.rfind("SimConfig.integrator must be ", 0), 0u) << e;
+    EXPECT_NE(e.find("MujocoArm"), std::string::npos) << e;
+    EXPECT_NE(e.find(sim == Integrator::rk4 ? "got rk4" : "got semi_implicit_euler"),
+              std::string::npos)
+        << e;
+    // the arm's own runs
+    c.integrator = arm.integrator();
+    EXPECT_FALSE(run(c, arm, pd, ref).diverged);
+    // a step naming the other method faults and keeps the state
+    State x{VectorXd::Constant(2, 0.2), VectorXd::Constant(2, 0.1)};
+    const State x0 = x;
+    EXPECT_EQ(arm.step(x, VectorXd::Zero(2), 1e-4, sim), Status::plant_fault);
+    EXPECT_EQ(x.q, x0.q);
+    EXPECT_EQ(x.qd, x0.qd);
+    EXPECT_EQ(arm.step(x, VectorXd::Zero(2), 1e-4, arm.integrator()), Status::ok);
+  }
+}
+
+// Each integrator is correct to its order: the swing of the two-link arm under a held torque
+// for 0.4 s, against MuJoCo's RK4 at h = 1e-5 (its own error ~1e-20, far below), has an error
+// that halves with h for Euler (first order, 2^1) and falls 16-fold for RK4 (fourth order,
+// 2^4); measured ratios 2.000 and 16.1 at h = 4e-3, 2e-3, 1e-3 (errors 5e-3 and 6e-10 at 4e-3).
+TEST(MujocoArm, EachIntegratorIsCorrectToItsOrder) {
+  const auto swing = [](MujocoIntegrator i, double h) {
+    MujocoArmConfig c = smooth_physics();
+    c.integrator = i;
+    c.timestep = h;
+    MujocoArm arm = MujocoArm::from_file(kTwoLink, c);
+    State x{Eigen::Vector2d(0.3, -0.2), Eigen::Vector2d(1.0, 0.5)};
+    const VectorXd tau = Eigen::Vector2d(2.0, -1.0);
+    const long steps = std::lround(0.4 / h);
+    for (long k = 0; k < steps; ++k) EXPECT_EQ(arm.step(x, tau, h, arm.integrator()), Status::ok);
+    VectorXd out(4);
+    out << x.q, x.qd;
+    return out;
+  };
+  const VectorXd exact = swing(MujocoIntegrator::rk4, 1e-5);
+  for (auto [i, order] :
+       {std::pair{MujocoIntegrator::euler, 1}, std::pair{MujocoIntegrator::rk4, 4}}) {
+    std::vector<double> error;
+    for (double h : {4e-3, 2e-3, 1e-3})
+      error.push_back((swing(i, h) - exact).cwiseAbs().maxCoeff());
+    const double expected = std::pow(2.0, order);
+    for (int k = 0; k < 2; ++k) {
+      const double ratio = error[k] / error[k + 1];
+      EXPECT_GT(ratio, 0.95 * expected) << "order " << order << " at h = " << k;
+      EXPECT_LT(ratio, 1.05 * expected) << "order " << order << " at h = " << k;
+    }
+    std::cout << "order " << order << ": errors " << error[0] << ", " << error[1] << ", "
+              << error[2] << "\n";
+  }
+  // and the two differ by Euler's error, far more than rounding
+  EXPECT_GT((swing(MujocoIntegrator::euler, 1e-3) - swing(MujocoIntegrator::rk4, 1e-3))
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-4);
 }
 
 TEST(MujocoArm, StepsAllocateNothingAndCopiesShareTheModel) {
@@ -455,6 +547,40 @@ TEST(MujocoArmAgreement, UR5MatchesRobotArm) {
   const std::string urdf = robot_urdf(nc_test::kUr5);
   if (urdf.empty()) GTEST_SKIP() << "example-robot-data not found at configure time";
   expect_agrees_with_robot_arm(urdf, {}, "UR5");
+}
+
+// A real URDF with continuous arm joints: MuJoCo imports them as unlimited hinges, RobotArm as
+// revolute joints without limits, one angle each on both sides, and the dynamics agree.
+TEST(MujocoArmAgreement, KinovaWithContinuousJointsMatchesRobotArm) {
+  const std::string urdf = robot_urdf(nc_test::kKinova);
+  if (urdf.empty()) GTEST_SKIP() << "example-robot-data not found at configure time";
+  MujocoArm mj = MujocoArm::from_file(urdf, smooth_physics());
+  RobotArm pin = RobotArm::from_urdf_file(urdf);
+  ASSERT_EQ(mj.n_joints(), 6);
+  EXPECT_EQ(mj.position_lower_limit(), pin.position_lower_limit());
+  EXPECT_EQ(mj.position_upper_limit(), pin.position_upper_limit());
+  EXPECT_EQ(mj.effort_limit(), pin.effort_limit());
+  expect_agrees_with_robot_arm(urdf, {}, "Kinova");
+  // The hybrid loop above, ungained for this arm, is chaotic on it (RobotArm against itself
+  // ends 0.1 rad apart): the passive swing under gravity for 0.5 s, RK4 at 1e-4 s on both, is
+  // the sharper check. Both integrate the same ODE by the same method, so they differ by the
+  // dynamics' rounding grown by the swing's sensitivity, measured as RobotArm's own from
+  // 1e-12 rad/s apart; at most 10 times that (floor 1e-9 rad).
+  const auto swing = [](PlantT<Dynamic>& plant, double qd0) {
+    State x{VectorXd::LinSpaced(6, 0.2, 1.2), VectorXd::Constant(6, qd0)};
+    for (int k = 0; k < 5000; ++k)
+      EXPECT_EQ(plant.step(x, VectorXd::Zero(6), 1e-4, Integrator::rk4), Status::ok);
+    return x.q;
+  };
+  RobotArmConfig rc;
+  rc.nu = mj.damping();
+  RobotArm pin_damped = RobotArm::from_urdf_file(urdf, rc);
+  const VectorXd a = swing(mj, 0.0), b = swing(pin_damped, 0.0), b2 = swing(pin_damped, 1e-12);
+  const double drift = (b2 - b).cwiseAbs().maxCoeff(), diff = (a - b).cwiseAbs().maxCoeff();
+  std::cout << "Kinova passive swing 0.5 s: |q_mujoco - q_robot_arm| = " << diff
+            << " rad, RobotArm against itself from 1e-12 rad/s apart: " << drift << " rad\n";
+  EXPECT_GT((b - VectorXd::LinSpaced(6, 0.2, 1.2)).cwiseAbs().maxCoeff(), 1e-2);  // it swung
+  EXPECT_LE(diff, std::max(1e-9, 10 * drift));
 }
 
 TEST(MujocoArmAgreement, PandaMatchesRobotArm) {

@@ -20,6 +20,7 @@ T& ref() noexcept;
 namespace {
 
 using namespace neurocore;
+using nc_test::expect_config_error;
 using nc_test::kInf;
 using nc_test::kNaN;
 using unevaluated_pid::ref;
@@ -141,16 +142,6 @@ TEST(PIDGravity, ClippedAndFaultTicksDoNotIntegrate) {
   // after reset the torque is PD + gravity's again: no stored integral term
   out = pid.step(Vector2(0.05, 0.0), zero, s, 0.1);
   EXPECT_NEAR(out.tau[0], -10.0 * 0.05, 1e-15);
-}
-
-void expect_config_error(const std::function<void()>& make, const std::string& field) {
-  try {
-    make();
-    ADD_FAILURE() << "no ConfigError for " << field;
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find(field), std::string::npos)
-        << "message '" << e.what() << "' does not name " << field;
-  }
 }
 
 TEST(PIDGravity, RefusesBadConfigNamingTheField) {

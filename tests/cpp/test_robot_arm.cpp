@@ -320,17 +320,92 @@ TEST(RobotArm, BadConfigsNameTheFieldAndValue) {
 
   EXPECT_NE(config_error("/no/such/file.urdf", {}).find("cannot open"), std::string::npos);
   EXPECT_THROW(RobotArm::from_urdf_string("<robot name='x'><link name='a'/>", {}), ConfigError);
-  const char* continuous =
-      "<robot name='c'><link name='a'/><link name='b'><inertial><mass value='1'/>"
-      "<inertia ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'/></inertial></link>"
-      "<joint name='wheel' type='continuous'><parent link='a'/><child link='b'/>"
-      "<axis xyz='0 0 1'/></joint></robot>";
-  try {
-    RobotArm::from_urdf_string(continuous, {});
-    ADD_FAILURE() << "a continuous joint was accepted";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("'wheel'"), std::string::npos) << e.what();
+  // planar and floating joints have more than one coordinate: refused, naming the joint
+  for (const char* type : {"planar", "floating"}) {
+    const std::string xml =
+        std::string(
+            "<robot name='c'><link name='a'/><link name='b'><inertial><mass value='1'/>"
+            "<inertia ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'/></inertial></link>"
+            "<joint name='slider' type='") +
+        type + "'><parent link='a'/><child link='b'/><axis xyz='0 0 1'/></joint></robot>";
+    try {
+      RobotArm::from_urdf_string(xml, {});
+      ADD_FAILURE() << "a " << type << " joint was accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("joint 'slider'"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("lock it with RobotArmConfig.locked_joints"),
+                std::string::npos)
+          << e.what();
+    }
   }
+}
+
+// A chain of three links: `first` and `second` are the types of its first two joints (about z
+// and about an unaligned axis), the third is revolute about y with limits ±1. `limit` is the
+// first joint's <limit>, "" for none.
+std::string three_joints(const std::string& first, const std::string& second,
+                         const std::string& limit) {
+  const std::string body =
+      "<inertial><origin xyz='0.1 0.02 -0.2' rpy='0.1 0.2 0.3'/><mass value='1.5'/>"
+      "<inertia ixx='0.03' ixy='0.001' ixz='0' iyy='0.025' iyz='0.002' izz='0.012'/></inertial>";
+  return "<robot name='wrist'><link name='base'/><link name='l1'>" + body +
+         "</link><link name='l2'>" + body + "</link><link name='l3'>" + body +
+         "</link><joint name='j1' type='" + first +
+         "'><parent link='base'/><child link='l1'/><origin xyz='0 0 0.3'/><axis xyz='0 0 1'/>" +
+         limit + "</joint><joint name='j2' type='" + second +
+         "'><parent link='l1'/><child link='l2'/><origin xyz='0 0.1 0.4' rpy='0.3 0 0'/>"
+         "<axis xyz='0.6 0.8 0'/><limit lower='-2' upper='2' effort='7' velocity='3'/></joint>"
+         "<joint name='j3' type='revolute'><parent link='l2'/><child link='l3'/>"
+         "<origin xyz='0.2 0 0.1'/><axis xyz='0 1 0'/>"
+         "<limit lower='-1' upper='1' effort='5' velocity='4'/></joint></robot>";
+}
+
+// A continuous joint is a revolute joint without position limits: one angle per joint, ±inf
+// limits, the <limit>'s velocity and effort (inf without one), and the dynamics of the same
+// chain with revolute joints (the same rotation about the same axis, so the same operations:
+// equal to the last bit), on both forward-dynamics paths, at angles of several turns.
+TEST(RobotArm, ContinuousJointsAreRevoluteJointsWithoutPositionLimits) {
+  const double inf = std::numeric_limits<double>::infinity();
+  RobotArm arm = RobotArm::from_urdf_string(
+      three_joints("continuous", "continuous", "<limit effort='9' velocity='2'/>"));
+  ASSERT_EQ(arm.n_joints(), 3);
+  EXPECT_EQ(arm.joint_names(), (std::vector<std::string>{"j1", "j2", "j3"}));
+  EXPECT_EQ(arm.position_lower_limit(), Eigen::Vector3d(-inf, -inf, -1));
+  EXPECT_EQ(arm.position_upper_limit(), Eigen::Vector3d(inf, inf, 1));
+  EXPECT_EQ(arm.velocity_limit(), Eigen::Vector3d(2, 3, 4));
+  EXPECT_EQ(arm.effort_limit(), Eigen::Vector3d(9, 7, 5));
+  RobotArm no_limit = RobotArm::from_urdf_string(three_joints("continuous", "revolute", ""));
+  EXPECT_EQ(no_limit.velocity_limit()[0], inf);  // Pinocchio's default, as for its own
+  EXPECT_EQ(no_limit.effort_limit()[0], inf);
+  EXPECT_STREQ(arm.dynamics(), "serial_aba");
+
+  RobotArm revolute = RobotArm::from_urdf_string(three_joints(
+      "revolute", "revolute", "<limit lower='-3' upper='3' effort='9' velocity='2'/>"));
+  RobotArmConfig reference;
+  reference.dynamics = RobotDynamics::pinocchio;
+  RobotArm continuous_pinocchio = RobotArm::from_urdf_string(
+      three_joints("continuous", "continuous", "<limit effort='9' velocity='2'/>"), reference);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(-20, 20), speed(-5, 5), torque(-10, 10);
+  for (int k = 0; k < 100; ++k) {
+    const VectorXd q = Eigen::Vector3d(angle(rng), angle(rng), angle(rng)),
+                   qd = Eigen::Vector3d(speed(rng), speed(rng), speed(rng)),
+                   tau = Eigen::Vector3d(torque(rng), torque(rng), torque(rng));
+    const VectorXd qdd = arm.forward_dynamics(q, qd, tau);
+    EXPECT_EQ(qdd, revolute.forward_dynamics(q, qd, tau)) << "at q = " << q.transpose();
+    EXPECT_EQ(arm.mass_matrix(q), revolute.mass_matrix(q));
+    EXPECT_EQ(arm.inverse_dynamics(q, qd, qdd), revolute.inverse_dynamics(q, qd, qdd));
+    // the serial path against pinocchio::aba, to rounding (test_robot_arm_serial_aba.cpp's bound)
+    const VectorXd ref_qdd = continuous_pinocchio.forward_dynamics(q, qd, tau);
+    EXPECT_LE((qdd - ref_qdd).cwiseAbs().maxCoeff(),
+              1e-9 * std::max(1.0, ref_qdd.cwiseAbs().maxCoeff()));
+  }
+  // a continuous joint locked is held at 0 like any other
+  RobotArmConfig locked;
+  locked.locked_joints = {"j1"};
+  EXPECT_EQ(
+      RobotArm::from_urdf_string(three_joints("continuous", "revolute", ""), locked).joint_names(),
+      (std::vector<std::string>{"j2", "j3"}));
 }
 
 // 10^4 steps of each integrator, with a fault injected now and then, allocate nothing.
@@ -498,6 +573,25 @@ std::string chain_urdf(
   return u.str();
 }
 
+// The arm keeps the text it parsed (what the Python binding pickles and compares): the file as
+// read once at construction, whatever becomes of the file afterwards; copies share it.
+TEST(RobotArm, KeepsTheUrdfTextItWasBuiltFrom) {
+  std::ifstream in(kTwoLink);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string path = testing::TempDir() + "neurocore_kept.urdf";
+  std::ofstream(path) << text.str();
+  const RobotArm arm = RobotArm::from_urdf_file(path, paper_friction());
+  std::ofstream(path) << chain_urdf(4);  // the file changes after the build
+  EXPECT_EQ(arm.urdf_xml(), text.str());
+  const RobotArm copy(arm);  // NOLINT(performance-unnecessary-copy-initialization)
+  EXPECT_EQ(copy.urdf_xml().data(), arm.urdf_xml().data());
+  EXPECT_EQ(RobotArm::from_urdf_string(arm.urdf_xml(), arm.config()).n_joints(), 2);
+  EXPECT_EQ(RobotArm::from_urdf_file(path).n_joints(), 3);  // the new file is another robot
+  EXPECT_EQ(RobotArm::from_urdf_string(chain_urdf(4)).urdf_xml(), chain_urdf(4));
+  std::remove(path.c_str());
+}
+
 TEST(RobotArmUrdfBounds, AFileThatIsNotARegularFileIsRefusedBeforeReading) {
   for (const char* path : {"/dev/zero", "/dev/null", "/tmp"}) {
     const std::string e = config_error(path, {});
@@ -522,8 +616,9 @@ TEST(RobotArmUrdfBounds, TextsAndFilesOverTheByteCapAreRefused) {
   const std::string path = testing::TempDir() + "neurocore_big.urdf";
   std::ofstream(path) << big;
   EXPECT_NE(config_error(path, {}).find("is larger than 16777216 bytes"), std::string::npos);
-  // one byte less is read and parsed
-  big.erase(big.find("xx"), 1);
+  // one byte less is read and parsed (a byte of the comment: find("xx") took one of "ixx",
+  // whose link urdfdom then left massless without a word)
+  big.erase(big.find("<!--") + 4, 1);
   std::ofstream(path) << big;
   EXPECT_EQ(RobotArm::from_urdf_file(path).n_joints(), 2);
   std::remove(path.c_str());
@@ -562,6 +657,54 @@ TEST(RobotArmUrdfBounds, BadPhysicsIsRefusedNamingTheLinkOrJoint) {
          "joint 'j1' <axis> must be finite and non-zero");
   // a point mass (zero rotational inertia) is physical and accepted
   EXPECT_EQ(urdf_error(chain_urdf(3, "1", "ixx='0' ixy='0' ixz='0' iyy='0' iyz='0' izz='0'")), "");
+}
+
+// Every value of an <inertial> that urdfdom cannot read, which it would leave zero (a massless
+// link, silently), is refused naming the link and the value, read from the parsed XML document
+// as urdfdom reads it: however the element is written, and never from a comment.
+TEST(RobotArmUrdfBounds, InertialValuesUrdfdomCannotReadAreRefused) {
+  const auto expect = [](const std::string& xml, const std::string& what) {
+    const std::string e = urdf_error(xml);
+    EXPECT_NE(e.find(what), std::string::npos)
+        << "expected \"" << what << "\", got \"" << e << "\"";
+  };
+  const std::string ok = chain_urdf(3);
+  const auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string xml = ok;
+    const std::size_t at = xml.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return xml.replace(at, from.size(), to);
+  };
+  // not a number to urdfdom (the text search before took "abc" and "1 " for numbers)
+  expect(replaced("<mass value='1'/>", "<mass value='abc'/>"),
+         "link 'l1' <inertial> mass must be finite and >= 0, got abc");
+  expect(replaced("<mass value='1'/>", "<mass value='1 '/>"),
+         "link 'l1' <inertial> mass must be finite and >= 0, got 1 ");
+  expect(replaced("<mass value='1'/>", "<mass/>"),
+         "link 'l1' <inertial> mass must be finite and >= 0, got nothing");
+  expect(replaced("ixx='1' ", ""), "link 'l1' <inertial> inertia ixx must be finite, got nothing");
+  expect(replaced("iyz='0'", "iyz='0,5'"),
+         "link 'l1' <inertial> inertia iyz must be finite, got 0,5");
+  expect(replaced("<inertia ixx='1' ixy='0' ixz='0' iyy='1' iyz='0' izz='1'/>", ""),
+         "link 'l1' <inertial> <inertia> must be given, got nothing");
+  expect(replaced("<mass value='1'/>", "<origin xyz='0 nan 0'/><mass value='1'/>"),
+         "link 'l1' <inertial> <origin xyz> must be three finite numbers, got '0 nan 0'");
+  expect(replaced("<mass value='1'/>", "<origin rpy='0 0'/><mass value='1'/>"),
+         "link 'l1' <inertial> <origin rpy> must be three finite numbers, got '0 0'");
+  // the link written with spaces around '=' and double quotes: still found (the text search
+  // looked for name='l1' and let this NaN through as a massless link)
+  expect(replaced("<link name='l1'><inertial><mass value='1'/>",
+                  "<link name = \"l1\"><inertial><mass value = \"nan\"/>"),
+         "link 'l1' <inertial> mass must be finite and >= 0, got nan");
+  // a comment is not the link's mass (the text search read it and refused a good URDF)
+  const std::string commented =
+      replaced("<mass value='1'/>", "<!-- <mass value='nan'/> --><mass value='1'/>");
+  EXPECT_EQ(urdf_error(commented), "");
+  EXPECT_EQ(RobotArm::from_urdf_string(commented).n_joints(), 2);
+  // a good origin is read
+  EXPECT_EQ(urdf_error(replaced("<mass value='1'/>",
+                                "<origin xyz='0  0.1 -2e-1' rpy='0 0 1'/><mass value='1'/>")),
+            "");
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
@@ -109,6 +110,28 @@ TEST(SerialAba, PandaWithPayloadEqualsPinocchioAba) {
   EXPECT_STREQ(p.fast.dynamics(), "serial_aba");
   EXPECT_EQ(p.fast.dynamics_reason(), "a serial chain of 7 revolute and prismatic joints");
   const double worst = worst_relative_error(p.fast, p.reference, 500, 2, 80.0);
+  RecordProperty("worst_relative_error", sci(worst));
+  EXPECT_LE(worst, 1e-9);
+}
+
+// Kinova's Jaco 2, a real URDF with continuous arm joints (1, 4 and 6): one angle each, no
+// position limits, the serial path equal to pinocchio::aba as on the UR5.
+TEST(SerialAba, KinovaWithContinuousJointsEqualsPinocchioAba) {
+  const std::string urdf = robot_urdf(nc_test::kKinova);
+  if (urdf.empty()) GTEST_SKIP() << "example-robot-data not found at configure time";
+  RobotArmConfig c;
+  c.payload_mass = 0.5;
+  Pair p = both(urdf, c);
+  ASSERT_EQ(p.fast.n_joints(), 6);
+  EXPECT_STREQ(p.fast.dynamics(), "serial_aba");
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int j : {0, 3, 5}) {
+    EXPECT_EQ(p.fast.position_lower_limit()[j], -inf) << p.fast.joint_names()[j];
+    EXPECT_EQ(p.fast.position_upper_limit()[j], inf) << p.fast.joint_names()[j];
+  }
+  EXPECT_NEAR(p.fast.position_lower_limit()[1], 0.820304748437, 1e-12);  // a revolute one's
+  EXPECT_EQ(p.fast.effort_limit(), (VectorXd(6) << 40, 80, 40, 20, 20, 20).finished());
+  const double worst = worst_relative_error(p.fast, p.reference, 500, 3, 30.0);
   RecordProperty("worst_relative_error", sci(worst));
   EXPECT_LE(worst, 1e-9);
 }

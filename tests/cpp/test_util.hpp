@@ -5,7 +5,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
+#include <string>
 
 #include "alloc_counter.hpp"
 #include "neurocore/neurocore.hpp"
@@ -55,6 +57,17 @@ void expect_no_allocation(neurocore::ControllerT<N>& c, Eigen::Index n, double s
   }
   EXPECT_EQ(allocations, 0);
   EXPECT_TRUE(out.tau.allFinite());
+}
+
+// make() throws a ConfigError whose message names field (the configuration-time rule).
+inline void expect_config_error(const std::function<void()>& make, const std::string& field) {
+  try {
+    make();
+    ADD_FAILURE() << "no ConfigError for " << field;
+  } catch (const neurocore::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(field), std::string::npos)
+        << "message '" << e.what() << "' does not name " << field;
+  }
 }
 
 }  // namespace nc_test

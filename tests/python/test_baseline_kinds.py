@@ -4,6 +4,7 @@ hand, model_errors is a field that changes the run, sweeps set it, TOML, pickle,
 and the command line carry it, and what a baseline cannot run on is refused when the Scenario
 is built."""
 
+import copy
 import dataclasses
 import json
 import pickle
@@ -164,6 +165,38 @@ def test_a_baseline_scenario_survives_toml_pickle_and_result_files(kind, tmp_pat
     assert back.metrics() == result.metrics()
     fig = result.plot()  # the plots of a run without an identifier
     assert fig.axes
+
+
+# PD + gravity's and computed torque's configs are one C++ struct (ModelBasedPDConfigT of
+# baseline_controllers.hpp) over two laws: Python must keep two classes, each with its own
+# defaults, docs, name and registry entry, through every copy and file format.
+MODEL_BASED_PD = {"pd_gravity": (nc.PDGravityConfig, (10.0, 5.0), "[N m/rad]"),
+                  "computed_torque": (nc.ComputedTorqueConfig, (100.0, 20.0), "[1/s²]")}
+
+
+@pytest.mark.parametrize("kind", sorted(MODEL_BASED_PD))
+def test_the_model_based_pd_configs_stay_two_classes(kind, tmp_path):
+    cls, (kp, kd), kp_unit = MODEL_BASED_PD[kind]
+    (other,) = {c for c, _, _ in MODEL_BASED_PD.values()} - {cls}
+    assert cls is not other and not issubclass(cls, other) and cls.__name__ == \
+        registry.CONTROLLER_TYPES[kind].config
+    config = cls(3, kp=[1.0, 2.0, 3.0], kd=[0.5, 0.25, 0.125])
+    assert cls(3).kp.tolist() == [kp] * 3 and cls(3).kd.tolist() == [kd] * 3
+    assert kp_unit in cls.kp.__doc__
+    assert not isinstance(config, other) and registry.type_of(config).key == kind
+    # the same fields under the other class are another config
+    twin = other(3, kp=config.kp, kd=config.kd, safety=config.safety)
+    assert config != twin and not config == twin
+    copies = [copy.copy(config), copy.deepcopy(config)]
+    copies += [pickle.loads(pickle.dumps(config, protocol)) for protocol in range(6)]
+    for back in copies:
+        assert type(back) is cls and back == config and back != twin
+    assert repr(config).startswith(f"{cls.__name__}(")
+    with pytest.raises(ValueError, match=f"{cls.__name__}.kd"):
+        cls(3, kd=[1.0, -1.0, 1.0]).validate()
+    s = nc.Scenario.paper(kind, duration=0.05)
+    for back in (nc.Scenario.from_toml_string(s.to_toml()), pickle.loads(pickle.dumps(s))):
+        assert type(back.controller) is cls and back == s
 
 
 def test_the_model_errors_table_refuses_unknown_keys_and_bad_values():

@@ -6,7 +6,6 @@ neurocore/fields.hpp). The types and their fields are found by introspection, so
 or field is covered without a change here."""
 
 import copy
-import importlib
 import pickle
 import tomllib
 
@@ -16,18 +15,9 @@ import tomli_w
 
 from neurocore import _core, registry
 from neurocore.scenario_toml import config_from_dict, config_to_dict
+from test_field_docs import modules  # the extension modules built here
 
 N_PARAMETERS = 9  # the two-link nominal model's p (SlotineLiConfig's Gamma, theta bounds)
-
-
-def modules():
-    found = [_core]
-    for optional in ("_robot", "_mujoco"):
-        try:
-            found.append(importlib.import_module(f"neurocore.{optional}"))
-        except ImportError:
-            pass
-    return found
 
 
 def value_types():

@@ -99,13 +99,23 @@ def test_numpy_plant_loop(tmp_path):
 
 
 def test_gym_policy_eval_gets_the_benchmarks_numbers_back(tmp_path):
-    """The hybrid and PD + gravity as zero-residual policies: the environment's RMS error is
-    the benchmark's (SimResult.metrics of the same scenario), and the two differ."""
+    """The hybrid and PD + gravity as zero-residual policies under every benchmark condition an
+    environment runs (all but the real actuator, neurocore.gym.env_conditions): the
+    environment's RMS error is the benchmark's (SimResult.metrics of the same scenario), and
+    the policies and conditions differ."""
     pytest.importorskip("gymnasium", reason="Gymnasium is not installed (the gym extra)")
+    from neurocore.gym import env_conditions
+
+    conditions = env_conditions()
     out = run("gym_policy_eval.py", "--duration", 2.0, cwd=tmp_path)
-    rows = re.findall(r"^(hybrid \(model-based gain rule\)|PD \+ gravity)\s+(\S+)\s+(\S+)$", out,
-                      re.M)
-    assert [r[0] for r in rows] == ["hybrid (model-based gain rule)", "PD + gravity"], out
-    env_rms, bench_rms = (np.array([float(r[i]) for r in rows]) for i in (1, 2))
+    rows = re.findall(r"^(hybrid \(model-based gain rule\)|PD \+ gravity)\s+(.+?)\s+(\S+)\s+(\S+)$",
+                      out, re.M)
+    labels = ["hybrid (model-based gain rule)", "PD + gravity"]
+    assert [(r[0], r[1]) for r in rows] == [(p, c) for p in labels
+                                            for c in conditions], out
+    env_rms, bench_rms = (np.array([float(r[i]) for r in rows]) for i in (2, 3))
     np.testing.assert_allclose(env_rms, bench_rms, rtol=1e-5)  # printed to 6 digits
-    assert np.all(bench_rms > 0) and abs(bench_rms[0] - bench_rms[1]) > 1e-4 * bench_rms.max()
+    assert np.all(bench_rms > 0)
+    by_policy = bench_rms.reshape(2, len(conditions))
+    assert abs(by_policy[0, 0] - by_policy[1, 0]) > 1e-4 * bench_rms.max()
+    assert len(set(by_policy[1])) == len(conditions)  # each condition its own run

@@ -118,19 +118,17 @@ def test_a_1khz_control_period_holds_the_action_for_ten_ticks():
 
 def test_the_reward_falls_with_the_tracking_error():
     env = NeurocoreEnv(control_ticks=1, torque_weight=0.0)
-    env.reset()
     q_ref = env.scenario.reference.sample(env.dt)
     rewards = []
-    for offset in (0.0, 0.1, 0.2, 0.4):
-        env.reset()
-        env._state = nc.ArmState(q=np.asarray(q_ref.q) + offset, qd=q_ref.qd)
+    for offset in (0.0, 0.1, 0.2, 0.4):  # reset's options: the start state
+        obs, _ = env.reset(options={"q0": np.asarray(q_ref.q) + offset, "qd0": q_ref.qd})
+        np.testing.assert_array_equal(obs[:2], np.asarray(q_ref.q) + offset)
         _, reward, _, _, _ = env.step(np.zeros(2))
         rewards.append(reward)
     assert all(a > b for a, b in zip(rewards, rewards[1:]))
     # and it is -w e'e at the step's end: w = 2 doubles it
     env2 = NeurocoreEnv(control_ticks=1, torque_weight=0.0, tracking_weight=2.0)
-    env2.reset()
-    env2._state = nc.ArmState(q=np.asarray(q_ref.q) + 0.4, qd=q_ref.qd)
+    env2.reset(options={"q0": np.asarray(q_ref.q) + 0.4, "qd0": q_ref.qd})
     _, reward2, _, _, _ = env2.step(np.zeros(2))
     assert reward2 == pytest.approx(2 * rewards[-1], rel=1e-12)
 
@@ -197,9 +195,16 @@ def test_model_errors_and_bases_reach_the_run():
                               run(exact, np.zeros(2), steps=200))
     with pytest.raises(ValueError, match="base must be"):
         NeurocoreEnv(base="lqr")
-    noisy = nc.Scenario.paper("pd", duration=1.0, noise_std_q=[1e-3, 1e-3])
-    with pytest.raises(ValueError, match="noise"):
-        NeurocoreEnv(noisy)
+    # what the loop does not model is refused, naming the field: a slower base controller
+    # (the env's own control period is control_ticks), an actuator, an encoder
+    sim = nc.SimConfig(duration=1.0, control_every=2)
+    with pytest.raises(ValueError, match="SimConfig.control_every"):
+        NeurocoreEnv(nc.Scenario(name="pd", controller=nc.PDConfig(), sim=sim),
+                     torque_limit=10.0)
+    sim = nc.SimConfig(duration=1.0, encoder_resolution=1e-3)
+    with pytest.raises(ValueError, match="SimConfig.encoder_resolution"):
+        NeurocoreEnv(nc.Scenario(name="pd", controller=nc.PDConfig(), sim=sim),
+                     torque_limit=10.0)
 
 
 def test_registering_loads_no_robot_and_make_imports_the_module():
@@ -225,3 +230,15 @@ def test_a_scenario_of_a_robot_without_a_finite_limit_needs_one():
     assert np.array_equal(env.scenario.controller.safety.torque_limit, [5.0, 7.0])
     with pytest.raises(ValueError, match="torque_limit"):
         NeurocoreEnv(scenario, torque_limit=[5.0, np.inf])
+
+
+def test_the_env_leaves_the_scenario_it_was_given_unchanged():
+    # the env sets its torque limits on its own copy of the controller: the caller's scenario
+    # (its controller's safety is a reference into the config) keeps its own
+    for base in (None, "scenario"):
+        scenario = nc.Scenario.paper("pd", duration=0.1)
+        before = np.array(scenario.controller.safety.torque_limit)
+        env = NeurocoreEnv(scenario, base=base, torque_limit=[5.0, 7.0])
+        assert np.array_equal(env.scenario.controller.safety.torque_limit, [5.0, 7.0])
+        assert np.array_equal(scenario.controller.safety.torque_limit, before)
+        assert not np.array_equal(before, [5.0, 7.0])

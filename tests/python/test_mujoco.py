@@ -87,6 +87,35 @@ def test_step_faults_keep_the_state():
 
 
 @needs_mujoco
+def test_simulation_integrator_is_the_arms_or_refused():
+    """SimConfig.integrator is never ignored: a MujocoArm steps with MuJoCo's integrator, fixed
+    when it is built, and a run or a step naming another is refused (the two-joint run goes
+    through the fixed-size loop's plant wrapper, which asks the arm too)."""
+    rk4 = ncm.load("two_link")
+    euler = ncm.load("two_link", integrator=ncm.MujocoIntegrator.euler)
+    implicit = ncm.load("two_link", integrator=ncm.MujocoIntegrator.implicit)
+    assert rk4.integrator == nc.Integrator.rk4
+    assert euler.integrator == implicit.integrator == nc.Integrator.semi_implicit_euler
+    for arm, other in ((rk4, nc.Integrator.semi_implicit_euler), (euler, nc.Integrator.rk4)):
+        scenario = nc.Scenario.paper("pd", arm=arm, duration=0.01, integrator=other)
+        with pytest.raises(ValueError, match=r"SimConfig.integrator must be .* MujocoArm"):
+            nc.simulate(scenario)
+        with pytest.raises(ValueError, match="SimConfig.integrator"):
+            arm.check_integrator(other)
+        state = nc.ArmState(q=[0.2, 0.1], qd=[0.0, 0.0])
+        with pytest.raises(ValueError, match="SimConfig.integrator"):
+            arm.step(state, np.zeros(2), 1e-4, other)
+        np.testing.assert_array_equal(state.q, [0.2, 0.1])
+        assert arm.step(state, np.zeros(2), 1e-4, arm.integrator) == nc.Status.ok
+        ok = nc.Scenario.paper("pd", arm=arm, duration=0.01, integrator=arm.integrator)
+        assert not nc.simulate(ok).diverged
+    # the two methods give different runs (Euler departs from RK4 by its first-order error)
+    runs = [nc.simulate(nc.Scenario.paper("pd", arm=arm, duration=0.2, integrator=arm.integrator))
+            for arm in (rk4, euler)]
+    assert np.max(np.abs(runs[0].q - runs[1].q)) > 1e-6
+
+
+@needs_mujoco
 def test_copies_and_pickles_are_the_same_robot():
     arm = ncm.load("two_link", contact=False)
     for other in (copy.copy(arm), copy.deepcopy(arm), pickle.loads(pickle.dumps(arm))):

@@ -142,3 +142,47 @@ def test_every_pip_build_has_mujocoarm_against_the_mujoco_the_extra_installs():
     assert not [r for r in runtime if r.split(">")[0].split("=")[0].strip() == "mujoco"]
     defines = project["tool"]["scikit-build"]["cmake"]["define"]
     assert defines["NEUROCORE_WITH_MUJOCO"] == "ON"
+
+
+@pytest.mark.parametrize(
+    "value, mode",
+    [("auto", "AUTO"), ("ON", "ON"), ("yes", "ON"), ("OFF", "OFF"), ("0", "OFF"), ("maybe", None)],
+)
+def test_the_optional_components_read_auto_on_off_in_one_way(tmp_path, value, mode):
+    # NEUROCORE_WITH_PINOCCHIO and NEUROCORE_WITH_MUJOCO both go through this one function
+    # (cmake/NeurocoreTristate.cmake): CMake's boolean spellings map to ON or OFF, anything
+    # else fails the configure naming the option and the value
+    for name in ("NeurocorePinocchio.cmake", "NeurocoreMujoco.cmake"):
+        assert "neurocore_tristate_option(" in (ROOT / "cmake" / name).read_text()
+    src = tmp_path / "src"
+    src.mkdir()
+    (src / "CMakeLists.txt").write_text(
+        "cmake_minimum_required(VERSION 3.18)\nproject(t LANGUAGES NONE)\n"
+        f'include("{ROOT / "cmake" / "NeurocoreTristate.cmake"}")\n'
+        'neurocore_tristate_option(NC_TEST_OPTION "a test option" mode)\n'
+        'message(STATUS "mode=[${mode}]")\n')
+    proc = subprocess.run([CMAKE, "-S", str(src), "-B", str(tmp_path / "b"),
+                           f"-DNC_TEST_OPTION={value}"],
+                          env=_env(), capture_output=True, text=True, check=False, timeout=120)
+    if mode is None:
+        assert proc.returncode != 0
+        assert f"NC_TEST_OPTION must be AUTO, ON or OFF, got '{value}'" in proc.stderr
+    else:
+        assert proc.returncode == 0, proc.stderr
+        assert f"mode=[{mode}]" in proc.stdout
+
+
+def test_cibuildwheel_repairs_with_the_exclude_list_make_wheel_uses():
+    # make wheel (tested by make wheel-check) and cibuildwheel's repair both leave Pinocchio's
+    # and MuJoCo's libraries to their own wheels; one list, the same in both places
+    try:
+        import tomllib
+    except ModuleNotFoundError:  # Python < 3.11
+        import tomli as tomllib
+    makefile = (ROOT / "Makefile").read_text()
+    listed = re.search(r"^WHEEL_EXCLUDE := (.*?)(?<!\\)$", makefile, flags=re.M | re.S).group(1)
+    make_list = listed.replace("\\\n", " ").split()
+    command = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["cibuildwheel"][
+        "repair-wheel-command"]
+    assert re.findall(r"--exclude '([^']+)'", command) == make_list
+    assert {"libpinocchio_*.so*", "libmujoco.so*"} <= set(make_list)

@@ -171,7 +171,8 @@ def test_the_docs_claims_table_is_what_reproduce_measures():
         [c.strip() for c in line.strip("|").split("|")]
         for line in page.splitlines() if line.startswith("| "))}
     cell = {"yes": "yes", "no": "**no**", "not shown": "**not shown**"}
-    for v, _, _ in reproduce.verdicts(all_runs()):
+    for c in reproduce.verdicts(all_runs()):
+        v = c.verdict
         assert v.claim in rows, v.claim
         cells = rows[v.claim]
         assert cells[2] == v.value_text, (v.claim, cells[2])
@@ -258,7 +259,8 @@ def test_readme_is_ordered_as_a_product_page():
     assert places == sorted(places)
     install = text.split("## Installing", 1)[1].split("\n## ", 1)[0]
     assert "python3 -m venv" in install and "externally-managed-environment" in install
-    assert "pip install -v" in install and "10 minutes on a 2-core machine" in install
+    assert "pip install -v" in install and "6 minutes of CPU on a 2-core machine" in install
+    assert "make wheel" in install
     cli = text.split("## The command line", 1)[1].split("\n## ", 1)[0]
     assert "neurocore reproduce" in cli and "neurocore simulate" in cli
     assert "examples/python/" in cli

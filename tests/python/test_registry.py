@@ -184,3 +184,35 @@ def test_set_gains_broadcasts_a_number_to_a_per_joint_gain_and_names_a_missing_o
     np.testing.assert_array_equal(config.kd, [1.0, 2.0, 3.0])
     with pytest.raises(AttributeError, match="PDGravityConfig has no gain 'ki'"):
         registry.set_gains(config, ki=1.0)
+
+
+def test_a_kind_with_a_benchmark_entry_is_a_column_of_the_benchmark(monkeypatch):
+    """The benchmark's columns are the registry's: a kind registered with a benchmark entry
+    (its label, the gains it tunes with their starting rules and ranges) is a column, tuned
+    and run like every other, without the benchmark naming it."""
+    from neurocore.studies import benchmark as bm
+
+    gains = (registry.BenchmarkGain("kp", lambda arm: 50.0, -0.5, 0.5),
+             registry.BenchmarkGain("kd", lambda arm: 10.0))
+    monkeypatch.setitem(registry.KINDS, "pd_slow", registry.ControllerKind(
+        "pd_slow", "pd", "PD at fixed gains", benchmark=(
+            registry.BenchmarkColumn("pd_slow", "slow PD", gains),)))
+    assert bm.columns()["pd_slow"].label == "slow PD"
+    assert bm.start_gains(bm.arm_setup("two_link"), "pd_slow") == ("kp", "kd", 50.0, 10.0)
+    data = bm.run_benchmark(arms=["two_link"], controllers=["pd_slow"], conditions=["exact"],
+                            duration=2.0, settle_time=1.0, tune_duration=1.0, tune_settle=0.5,
+                            draws=1, progress=False)
+    (row,) = data.rows
+    assert (row["controller"], row["label"]) == ("pd_slow", "slow PD")
+    tuning = data.summary["tuning"]
+    assert len(tuning) == bm.BUDGET
+    # stage 1 spans its entry's range: kp over 10^-0.5 .. 10^0.5 of 50, kd over 10^±1 of 10
+    first = tuning[:len(bm.COARSE) ** 2]
+    np.testing.assert_allclose(sorted({t["gains"]["kp"] for t in first}),
+                               50.0 * 10.0 ** np.linspace(-0.5, 0.5, 5), rtol=1e-12)
+    np.testing.assert_allclose(sorted({t["gains"]["kd"] for t in first}),
+                               10.0 * 10.0 ** np.linspace(-1, 1, 5), rtol=1e-12)
+    assert np.max(data.summary["setups"]["two_link"].design.torque_limit) == 100.0
+    # a name no kind registers is refused, naming the columns there are
+    with pytest.raises(ValueError, match="pd_slow"):
+        bm.run_benchmark(arms=["two_link"], controllers=["lqr"])

@@ -51,11 +51,12 @@ def test_metrics_json_holds_every_scenario_and_the_claims(out):
     for key in ("claim", "measured", "value", "value_text", "needs", "note", "outcome",
                 "threshold", "ablation"):
         assert all(key in v for v in verdicts)
-    for v in verdicts:  # each claim that holds is measured on its ablation, where it fails
+    for v in verdicts:  # each claim is measured on its ablation (or control), where it flips
         assert v["holds"] == (v["outcome"] == "yes")
-        assert v["ablation"] is not None or not v["holds"]
-        if v["ablation"] is not None:
-            assert v["ablation"]["outcome"] == "no" and v["ablation"]["run"]
+        a = v["ablation"]
+        assert a["run"] and a["claim"] == v["claim"] and a["flips"] is True
+        assert a["outcome"] == a["expected"] == ("yes" if v["outcome"] == "no" else "no")
+        assert ("level" in v["needs"]) == (v["level"] is not None)
     hybrid = summary["scenarios"]["hybrid"]
     assert hybrid["rms_tracking_error"] < summary["scenarios"]["pd"]["rms_tracking_error"] / 100
     # both forms of the error: the norm is the root sum of squares of the per-joint RMS
@@ -196,3 +197,21 @@ def test_writes_every_scenario_it_ran_as_toml(out):
     for name, source in reproduce.WARM_STARTS.items():  # started from the weights it learned
         learned = reproduction_runs.run(source)
         assert Scenario.from_toml(files[name]) == reproduce.warm_start(name, learned)
+
+
+def test_a_check_that_does_not_flip_is_shown_as_such(out):
+    """An ablation that comes out as its claim did is bold in the table, with the outcome it
+    must have, and listed in the report as not shown to be able to fail."""
+    from neurocore.claims import Checked, Verdict
+
+    summary = json.loads((out / "metrics.json").read_text())
+    no = Verdict("a claim", "m", 1.0, ">= 2", False, threshold=2.0)
+    found = [Checked(no, no, "a control that is no control", expected="yes")]
+    table = "\n".join(reproduce.claims_table(found))
+    assert "a control that is no control: 1, **no** (must be yes)" in table
+    text = reproduce.report(summary["scenarios"], found, summary["findings"], [], 1.0)
+    assert "Not shown to be able to fail (the ablation came out as the claim did): a claim." \
+        in text
+    good = Checked(Verdict("b", "m", 3.0, ">= 2", True, threshold=2.0), no, "an ablation")
+    text = reproduce.report(summary["scenarios"], [good], summary["findings"], [], 1.0)
+    assert "Not shown to be able to fail" not in text

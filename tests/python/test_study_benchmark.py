@@ -67,6 +67,10 @@ def test_the_study_writes_its_files_and_the_summary_is_its_readme_block(ran):
     for reading in bm.reading(r.rows, ["two_link"]):
         assert reading in summary and reading in (out / "benchmark.md").read_text()
     assert summary.startswith("- machine: ") and "\n- time: " in summary
+    # the runs it states are every tuning run and every draw's run, not the table's rows
+    runs = len(r.summary["tuning"]) + len(r.summary["draw_rows"])
+    assert runs > len(r.summary["tuning"]) + len(r.rows)
+    assert f"(tuning and benchmark, {runs} runs)" in summary
     # one table line per arm and condition, and per torque measure; a column per controller
     lines = [x for x in summary.splitlines() if x.startswith("| two_link")]
     assert len(lines) == len(bm.CONDITIONS) + len(bm.TORQUE_USE)
@@ -136,8 +140,9 @@ def test_the_torque_constraint_excludes_a_better_run_that_breaks_it():
     # clipped on more than 1 % of the ticks, or a variation rate above 10 x the top limit /s
     assert not bm.eligible(_metrics(clipped=11), limit)
     assert bm.eligible(_metrics(clipped=10), limit)
-    assert not bm.eligible(_metrics(variation=1001.0), limit)
-    assert bm.eligible(_metrics(variation=1000.0), limit)
+    top = bm.MAX_VARIATION_OVER_LIMIT * 100.0
+    assert not bm.eligible(_metrics(variation=1.001 * top), limit)
+    assert bm.eligible(_metrics(variation=top), limit)
     assert not bm.eligible({}, limit)  # a failed run
     assert not bm.eligible(dict(_metrics(), diverged=True), limit)
     assert not bm.eligible(_metrics(rms=float("nan")), limit)
@@ -146,7 +151,7 @@ def test_the_torque_constraint_excludes_a_better_run_that_breaks_it():
         return {"arm": "a", "controller": "c", "gains": {"k": k}, "score": bm._score(m),
                 "eligible": bm.eligible(m, limit)}
 
-    rows = [row(1, _metrics(rms=0.001, variation=5e4)), row(2, _metrics(rms=0.01)),
+    rows = [row(1, _metrics(rms=0.001, variation=5 * top)), row(2, _metrics(rms=0.01)),
             row(3, _metrics(rms=0.0001, clipped=500)), row(4, _metrics(rms=0.02))]
     assert bm.tune(rows) == {("a", "c"): {"k": 2}}
     # none eligible: the lowest score, flagged by tuning_choices; a diverged run is never
@@ -165,8 +170,11 @@ def test_the_grid_is_log_spaced_over_two_decades_with_the_same_budget_for_everyo
         assert len(points) == 25
         fa = np.log10(sorted({p[a] / va for p in points}))
         fb = np.log10(sorted({p[b] / vb for p in points}))
-        for f in (fa, fb):  # log-spaced: equal steps of half a decade, 10^-1 .. 10^1
-            np.testing.assert_allclose(f, [-1, -0.5, 0, 0.5, 1], atol=1e-12)
+        # log-spaced: equal steps of half a decade, 10^-1 .. 10^1; computed torque's kp = ω²
+        # over four decades (ω over two: its own range)
+        wide = 2 if (controller, a) == ("computed_torque", "kp") else 1
+        np.testing.assert_allclose(fa, wide * np.array([-1, -0.5, 0, 0.5, 1]), atol=1e-12)
+        np.testing.assert_allclose(fb, [-1, -0.5, 0, 0.5, 1], atol=1e-12)
         config = bm.controller_config(two_link, controller, bm.gains_at(two_link, controller,
                                                                         (0.0, 0.0)))
         np.testing.assert_array_equal(config.safety.torque_limit, two_link.design.torque_limit)
@@ -203,7 +211,9 @@ def _synthetic_tuning(monkeypatch, two_link, surface, controllers=("pd",)):
             ga = float(np.max(getattr(cfg, "kp" if a == "kp" else a)))
             gb = float(np.max(getattr(cfg, "kd" if b == "kd" else b)))
             rms, clipped = surface((np.log10(ga / va), np.log10(gb / vb)))
-            out.append(SimpleNamespace(metrics=_metrics(rms=rms, clipped=int(clipped * 1000))))
+            # in mrad: an RMS error of 1 rad or more is lost (bm.LOST_RMS)
+            out.append(SimpleNamespace(metrics=_metrics(rms=1e-3 * rms,
+                                                        clipped=int(clipped * 1000))))
         return out
 
     monkeypatch.setattr(running, "sweep", fake_sweep)
@@ -323,7 +333,41 @@ def test_conditions_change_what_they_say(two_link):
     assert run["payload"].arm.m_load == 0.5 and run["exact"].arm == nc.ArmParams()
     np.testing.assert_array_equal(run["noise"].sim.noise_std_q, [1e-3, 1e-3])
     np.testing.assert_array_equal(run["exact"].sim.noise_std_q, [0, 0])
-    np.testing.assert_allclose(run["disturbance"].sim.disturbance.step, [10.0, 10.0])
+    # the disturbance: 20 % (step) and 10 % (sine) of each joint's peak reference torque, the
+    # exact inverse dynamics along q* = (sin t, cos t) over a period, not of its torque limit
+    plant = nc.TwoLinkArm(nc.ArmParams())
+    t = np.linspace(0, 2 * np.pi, 2001)
+    q, qd = np.stack([np.sin(t), np.cos(t)], 1), np.stack([np.cos(t), -np.sin(t)], 1)
+    tau = np.array([plant.inverse_dynamics(a, b, -a) for a, b in zip(q, qd)])
+    peak = np.abs(tau).max(axis=0)
+    np.testing.assert_allclose(two_link.reference_torque, peak, rtol=1e-3)
+    np.testing.assert_allclose(run["disturbance"].sim.disturbance.step,
+                               0.2 * two_link.reference_torque, rtol=1e-15)
+    np.testing.assert_allclose(run["disturbance"].sim.disturbance.sine_amplitude,
+                               0.1 * two_link.reference_torque, rtol=1e-15)
+    # friction x2: the truth's friction twice the nominal's, the model told half of it
+    np.testing.assert_allclose(run["friction x2"].arm.nu, 2 * np.asarray(nc.ArmParams().nu))
+    np.testing.assert_allclose(run["friction x2"].arm.kappa,
+                               2 * np.asarray(nc.ArmParams().kappa))
+    assert bm.model_errors("friction x2").friction_scale == pytest.approx(0.5)
+    # combined: the heavier arm, the payload, twice the friction and the noise at once
+    both = run["combined"]
+    assert both.arm.m1 == pytest.approx(1.2 * nc.ArmParams().m1) and both.arm.m_load == 0.5
+    np.testing.assert_allclose(both.arm.nu, 2 * np.asarray(nc.ArmParams().nu))
+    np.testing.assert_array_equal(both.sim.noise_std_qd, [1e-2, 1e-2])
+    e = bm.model_errors("combined")
+    assert (e.mass_scale, e.payload_known, e.friction_scale) == (pytest.approx(1 / 1.2), False,
+                                                                 pytest.approx(0.5))
+    # actuator: 1 kHz control over the 10 kHz plant, a 200 Hz torque lag, a 17-bit encoder;
+    # the ideal conditions have none of them
+    real = run["actuator"].sim
+    assert real.control_every == 10 and real.dt == 1e-4
+    assert real.actuator_time_constant == pytest.approx(1 / (2 * np.pi * 200))
+    assert real.encoder_resolution == pytest.approx(2 * np.pi / 2**17)
+    assert run["actuator"].arm == nc.ArmParams()
+    for c in ("exact", "noise", "combined"):
+        assert (run[c].sim.control_every, run[c].sim.actuator_time_constant,
+                run[c].sim.encoder_resolution) == (1, 0.0, 0.0)
     assert bm.model_errors("masses +20 %").mass_scale == pytest.approx(1 / 1.2)
     assert bm.model_errors("payload").payload_known is False
     assert bm.model_errors("exact") == _core.ModelErrors()
@@ -415,11 +459,40 @@ def test_the_reading_flips_when_the_numbers_do():
     assert "exact: the hybrid (model rule) tracks best" in text
     assert "payload: the hybrid (model rule) (0.05 rad) loses to PD + gravity (0.01 rad), hybrid " \
            "(model-free rule) (0.02 rad)." in text
-    assert "Under model error (masses, payload) it does not beat PD + gravity." in text
+    assert "Under model error (payload) it does not beat PD + gravity." in text
     assert "The model-free rule's hybrid is worse than the model rule's" in text
     assert "PD + gravity (the best model-based controller on the exact model) from 0.004 rad " \
            "to 0.01 rad (payload); the hybrid (model rule)'s from 0.001 rad to 0.05 rad " \
            "(payload)." in text
+
+
+_WHY_SCRIPT = """
+from neurocore.studies import benchmark as bm
+inf = float("inf")
+rows = [{"arm": "arm", "condition": cond, "controller": c, "label": bm.LABELS[c], "rms": v,
+         "diverged": v == inf}
+        for c, v in {"hybrid_model": 0.004, "pd_gravity": inf, "pid_gravity": inf,
+                     "computed_torque": inf, "slotine_li": inf}.items()
+        for cond in ("exact", "payload")]
+print(bm.reading(rows, ["arm"], ("exact", "payload"))[0])
+"""
+
+
+def test_the_reading_names_the_same_baseline_in_every_process():
+    # every model-based baseline diverged on the exact model: they rank alike, and the one the
+    # reading names is the first in table order, whatever the process's hash seed (seeds 0
+    # and 1 named computed torque and PID + gravity when the candidates were a set)
+    import os
+    import subprocess
+    import sys
+
+    texts = set()
+    for seed in ("0", "1"):
+        env = dict(os.environ, PYTHONHASHSEED=seed)
+        texts.add(subprocess.run([sys.executable, "-c", _WHY_SCRIPT], env=env, check=True,
+                                 capture_output=True, text=True).stdout)
+    assert len(texts) == 1
+    assert "Model error takes the error of PD + gravity (the best model-based" in texts.pop()
 
 
 def test_the_reading_calls_a_tie_where_the_spreads_over_the_draws_overlap():
@@ -500,9 +573,16 @@ def test_the_reading_counts_a_diverged_run_as_the_worst():
     (dict(conditions=["exact", "wind"]), "conditions must be"),
     (dict(controllers=["lqr"]), "controllers must name"), (dict(controllers=[]), "controllers"),
     (dict(duration=float("nan")), "duration must be"),
-    (dict(duration=2.0, settle_time=2.0), "settle_time must be in"),
-    (dict(tune_duration=1.0, tune_settle=1.0), "tune_settle must be in"),
-    (dict(draws=0), "draws must be"), (dict(draws=1.5), "draws must be")])
+    (dict(duration=2.0, settle_time=2.0),
+     r"settle_time must be in \[0, duration\) for two_link, got 2.0 with duration 2.0"),
+    (dict(tune_duration=1.0, tune_settle=1.0),
+     r"tune_settle must be in \[0, tune_duration\) for two_link, got 1.0 with tune_duration"),
+    # no time: the duration named, not the settle time it leaves no room for
+    (dict(duration=0.0), "duration must be finite and > 0, got 0.0"),
+    (dict(tune_duration=0.0), "tune_duration must be finite and > 0, got 0.0"),
+    (dict(settle_time=-1.0), "settle_time must be finite and >= 0, got -1.0"),
+    (dict(draws=0), "draws must be"), (dict(draws=1.5), "draws must be"),
+    (dict(draws=True), "draws must be")])
 def test_run_benchmark_refuses_bad_settings(kwargs, match):
     with pytest.raises(ValueError, match=match):
         bm.run_benchmark(**{"arms": ["two_link"], **kwargs})
@@ -638,3 +718,183 @@ def test_a_quick_run_is_shorter_says_so_everywhere_and_is_never_published(tmp_pa
     # a full run carries no such line
     full_out, _ = ran
     assert bm.QUICK_MARK not in (full_out / "benchmark_summary.md").read_text()
+
+
+# --- the lost bound, the new rules, the ideal actuator ----------------------------------------
+
+def test_a_run_whose_error_passes_the_bound_is_lost_everywhere():
+    ok, far = _metrics(rms=0.5 * bm.LOST_RMS), _metrics(rms=1.5 * bm.LOST_RMS)
+    assert bm.LOST_RMS == 1.0 and not bm.lost(ok) and bm.lost(far)
+    assert bm.lost(dict(ok, diverged=True))
+    # in the tuning: ranked with the diverged runs; in the table: "diverged", not a number
+    assert bm._score(far) == float("inf") and bm._score(ok) == 0.5
+    m = dict(far, rms_tracking_error_per_joint=[1.5, 0.0], peak_torque=1.0,
+             peak_torque_over_limit=0.1, torque_variation_rate=1.0, switching_frequency=[0.0])
+    rows = [dict(bm._row("a", "pd", "exact", {}, m), draw=d) for d in range(3)]
+    assert all(r["diverged"] for r in rows) and rows[0]["rms"] == 1.5
+    (agg,) = bm.aggregate(rows)
+    assert agg["diverged"] and agg["diverged_draws"] == 3
+    from neurocore.studies.benchmark.publishing import _cell
+
+    assert _cell(agg, agg) == "**diverged**"
+
+
+def test_computed_torque_has_its_own_bandwidth_and_pid_its_triple_pole(two_link):
+    # computed torque: kp = ω², kd = 2 ω at ω = BANDWIDTH, whatever the PD rules' kd cap
+    capped = dataclasses.replace(two_link, bandwidth=1.0)
+    assert bm.start_gains(capped, "computed_torque") == ("kp", "kd", 100.0, 20.0)
+    assert bm.start_gains(capped, "pd")[2] == pytest.approx(two_link.design.m_heavy)
+    # PID + gravity: the triple pole at ω, its ki = kp kd / (9 m) for any tuned pair
+    m = two_link.design.m_heavy
+    a, b, kp, kd = bm.start_gains(two_link, "pid_gravity")
+    assert (kp, kd) == pytest.approx((3 * 100 * m, 3 * 10 * m))
+    config = bm.controller_config(two_link, "pid_gravity", {"kp": 2 * kp, "kd": 5 * kd})
+    np.testing.assert_allclose(config.ki, 10 * kp * kd / (9 * m), rtol=1e-12)
+    np.testing.assert_allclose(config.kp, 2 * kp, rtol=1e-15)
+
+
+def _actuator_rows(real_pd):
+    rows = []
+    for c, (ideal, real) in {"computed_torque": (1e-5, 0.01), "pd": (0.001, real_pd),
+                             "hybrid_model": (0.004, 0.02)}.items():
+        for cond, v in (("exact", ideal), ("actuator", real)):
+            rows.append({"arm": "arm", "condition": cond, "controller": c,
+                         "label": bm.LABELS[c], "rms": v, "diverged": False})
+    return rows
+
+
+def test_the_reading_says_who_wins_only_on_an_ideal_actuator():
+    text = bm.reading(_actuator_rows(0.002), ["arm"], ("exact", "actuator"))[0]
+    assert ("On the ideal actuator computed torque (1e-05 rad) tracks best, but on a real one "
+            "(1000 Hz control, a 200 Hz torque lag, a 17-bit encoder) it loses to PD "
+            "(0.002 rad vs 0.01 rad): it wins only on an ideal actuator.") in text
+    # the numbers flip: the ideal actuator's best keeps its place
+    text = bm.reading(_actuator_rows(0.05), ["arm"], ("exact", "actuator"))[0]
+    assert "what tracks best on the ideal one still does: computed torque (0.01 rad)" in text
+    assert "only on an ideal actuator" not in text
+    rows = _actuator_rows(0.05)
+    rows[1].update(diverged=True)  # computed torque lost on the real actuator
+    text = bm.reading(rows, ["arm"], ("exact", "actuator"))[0]
+    assert "Lost on the real actuator only: computed torque." in text
+
+
+# --- the registry's columns and your controller -------------------------------------------------
+
+QUICK_ONE = dict(arms=["two_link"], conditions=["exact"], quick=True, draws=1,
+                 tune_duration=1.0, tune_settle=0.5, duration=2.0, settle_time=1.0)
+
+
+def test_the_columns_are_the_registrys():
+    from neurocore import registry
+
+    cols = bm.columns()
+    assert list(cols) == list(registry.benchmark_columns()) == list(bm.LABELS)
+    assert "pid_gravity" in cols and cols["pid_gravity"].label == "PID + gravity"
+    assert set(bm.MODEL_BASED) == {"pd_gravity", "pid_gravity", "computed_torque",
+                                   "slotine_li"}
+    assert [c for c in cols.values() if c.paper] == [cols[bm.PAPER]]
+    assert cols["slotine_li"].third.name == "Gamma"
+
+
+def test_a_factory_adds_a_column_tuned_like_the_builtin_one(tmp_path):
+    # benchmark_factory.make is PD in Python with PD's starting rule: the same tuning, the
+    # same gains, the same error as the built-in PD column; untuned: its own gains, marked
+    r = bm.benchmark_study(tmp_path, controllers=["pd"],
+                           factories=["benchmark_factory:make", "benchmark_factory:untuned"],
+                           progress=False, **QUICK_ONE)
+    by = {row["controller"]: row for row in r.rows}
+    mine, pd = by["benchmark_factory:make"], by["pd"]
+    assert mine["label"] == "PD in Python"
+    assert mine["gains"] == pytest.approx(pd["gains"], rel=1e-12)
+    assert mine["rms"] == pytest.approx(pd["rms"], rel=1e-9)
+    tuning = [t for t in r.summary["tuning"] if t["controller"] == "benchmark_factory:make"]
+    assert len(tuning) == bm.BUDGET
+    untuned = by["benchmark_factory:untuned"]
+    assert untuned["label"] == "benchmark_factory:untuned (untuned)" and untuned["gains"] == {}
+    assert not [t for t in r.summary["tuning"] if t["controller"].endswith("untuned")]
+    assert np.isfinite(untuned["rms"]) and untuned["rms"] != pd["rms"]
+    summary = (tmp_path / "benchmark_summary.md").read_text()
+    assert "| PD in Python " in summary and "| benchmark_factory:untuned (untuned) " in summary
+    assert "benchmark_factory:untuned (untuned): its factory's own gains" in summary
+    chosen = json.loads((tmp_path / "benchmark_gains.json").read_text())["arms"]["two_link"]
+    assert chosen["benchmark_factory:untuned"] == {"untuned": True}
+
+
+def test_a_factory_may_return_a_builtin_config_which_gets_the_model():
+    from neurocore.scenario import nominal_model_of
+
+    setup = bm.arm_setup("two_link")
+    col = bm.factories.column("benchmark_factory:builtin", {"two_link": setup})
+    assert [g.name for g in col.gains] == ["kp", "kd"]
+    assert (col.gains[0].lo, col.gains[0].hi) == pytest.approx((-1.0, 1.0))
+    s = bm.scenario(setup, col, "masses +20 %", {"kp": 300.0, "kd": 60.0}, duration=1.0,
+                    settle_time=0.5)
+    assert type(s.controller).__name__ == "PDGravityConfig"
+    assert s.model_errors.mass_scale == pytest.approx(1 / 1.2)
+    np.testing.assert_allclose(nominal_model_of(s.arm, s.model_errors).parameters,
+                               nominal_model_of(nc.ArmParams()).parameters, rtol=1e-12)
+
+
+def test_a_python_controller_goes_to_threads_when_the_executor_is_a_process_pool():
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(max_workers=1) as pool:
+        data = bm.run_benchmark(controllers=[], factories=["benchmark_factory:untuned"],
+                                executor=pool, progress=False, **QUICK_ONE)
+    (row,) = data.rows
+    assert np.isfinite(row["rms"])
+    assert any("PythonController cannot be sent to another process" in n
+               for n in data.settings["notes"])
+
+
+@pytest.mark.parametrize("path, match", [
+    ("benchmark_factory", "package.module:function"),
+    ("a:b:c", "package.module:function"),
+    ("no_such_module_xyz:make", "no module named 'no_such_module_xyz'"),
+    ("benchmark_factory:missing", "'benchmark_factory' has no attribute 'missing'"),
+    ("benchmark_factory:not_a_function", "'not_a_function' is a int, not a callable")])
+def test_a_bad_factory_path_is_refused_naming_what_is_missing(path, match):
+    with pytest.raises(ValueError, match=match):
+        bm.run_benchmark(factories=[path], **QUICK_ONE)
+
+
+def test_a_bad_factory_is_refused_before_it_runs(two_link):
+    import benchmark_factory as f
+
+    def make(arm, kp=1.0):
+        return f.make(arm, kp, 1.0)
+
+    setups = {"two_link": two_link}
+    for gains, match in (({"kp": (1.0, 0.1, 10.0)}, "two gains"),
+                         ({"kp": (1.0, 2.0, 10.0), "kd": (1.0, 0.1, 10.0)}, "0 < lo < start"),
+                         ({"kp": (1.0, 0.1, 10.0), "kd": "x"}, "must be \\(start, lo, hi\\)")):
+        make.gains = gains
+        with pytest.raises(ValueError, match=match):
+            bm.factories.column(make, setups)
+    col = bm.factories.column("benchmark_factory:wrong_limit", setups)
+    with pytest.raises(ValueError, match="safety.torque_limit = arm.torque_limit"):
+        bm.scenario(two_link, col, "exact", {}, duration=1.0, settle_time=0.5)
+    with pytest.raises(ValueError, match="must return a neurocore.PythonController"):
+        bm.scenario(two_link, bm.factories.column(lambda arm: 3, setups), "exact", {},
+                    duration=1.0, settle_time=0.5)
+
+
+def test_the_command_line_passes_controller_to_the_benchmark(monkeypatch, tmp_path, capsys):
+    from neurocore import cli, studies
+
+    seen = []
+
+    def fake(out, executor, progress, **kwargs):
+        seen.append(kwargs)
+        return studies.StudyResult("benchmark", [], [], {}, 0.0, [])
+
+    monkeypatch.setitem(studies.STUDIES, "benchmark", (fake, {}))
+    assert cli.main(["study", "benchmark", "--quick", "--controller", "a.b:make",
+                     "--controller", "c:d", "--out", str(tmp_path / "q"), "--quiet"]) == 0
+    assert seen == [{"quick": True, "factories": ["a.b:make", "c:d"]}]
+    monkeypatch.undo()
+    code = cli.main(["study", "benchmark", "--quick", "--controller", "no_such_module_xyz:f",
+                     "--out", str(tmp_path / "bad"), "--quiet"])
+    assert code == 2
+    assert "neurocore: error: --controller no_such_module_xyz:f: no module named" \
+        in capsys.readouterr().err

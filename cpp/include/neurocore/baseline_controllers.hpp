@@ -39,30 +39,54 @@ class Cloned {
   std::unique_ptr<T> p_;
 };
 
+// ModelBasedPDConfigT's checks of its gains, for the config named type: at least one joint, kp
+// and kd of n values each, finite and >= 0 (ConfigError naming "type.kp", ...).
+// (baseline_controllers.cpp)
+void validate_pd_gains(const char* type, Eigen::Index n,
+                       const Eigen::Ref<const Eigen::VectorXd>& kp,
+                       const Eigen::Ref<const Eigen::VectorXd>& kd);
 }  // namespace detail
 
-template <int N>
-struct PDGravityConfigT : detail::JointCountCheck<N> {
+// The config of a model-based PD law, kp and kd per joint and the safety: the one struct of PD +
+// gravity's and computed torque's configs, whose Law (PDGravityLaw, ComputedTorqueLaw) gives
+// what differs, the defaults, the gains' docstrings (their meaning and units) and the name in
+// errors. One template, two types: Python keeps PDGravityConfig and ComputedTorqueConfig as two
+// classes (pybind11 binds one Python class per C++ type, so one type could not be both).
+template <int N, class Law>
+struct ModelBasedPDConfigT : detail::JointCountCheck<N> {
   using Vec = Vector<N>;
-  PDGravityConfigT() : PDGravityConfigT(N == Dynamic ? 0 : N) {}
-  explicit PDGravityConfigT(Eigen::Index n)  // Dynamic: n joints; fixed N: n must be N
-      : kp(Vec::Constant(n, 10.0)), kd(Vec::Constant(n, 5.0)), safety(n) {}
-  Vec kp;  // Kp, per joint (diagonal); PD's 10
-  Vec kd;  // Kd, per joint (diagonal); PD's 5
+  ModelBasedPDConfigT() : ModelBasedPDConfigT(N == Dynamic ? 0 : N) {}
+  explicit ModelBasedPDConfigT(Eigen::Index n)  // Dynamic: n joints; fixed N: n must be N
+      : kp(Vec::Constant(n, Law::kp)), kd(Vec::Constant(n, Law::kd)), safety(n) {}
+  Vec kp;  // Kp, per joint (diagonal)
+  Vec kd;  // Kd, per joint (diagonal)
   SafetyConfigT<N> safety;
 
   // The fields as Python sees them, with their docs (neurocore/fields.hpp).
   static constexpr auto fields() {
-    return std::make_tuple(field("kp", &PDGravityConfigT::kp,
-                                 "Kp of τ = -Kp e - Kd e' + ĝ(q), per joint, (n,) [N m/rad]"),
-                           field("kd", &PDGravityConfigT::kd,
-                                 "Kd of τ = -Kp e - Kd e' + ĝ(q), per joint, (n,) [N m s/rad]"),
-                           field("safety", &PDGravityConfigT::safety, kSafetyDoc));
+    return std::make_tuple(field("kp", &ModelBasedPDConfigT::kp, Law::kp_doc),
+                           field("kd", &ModelBasedPDConfigT::kd, Law::kd_doc),
+                           field("safety", &ModelBasedPDConfigT::safety, kSafetyDoc));
   }
 
   Eigen::Index joints() const noexcept { return safety.joints(); }
-  void validate() const;
+  void validate() const {  // throws ConfigError naming the field
+    detail::validate_pd_gains(Law::name, joints(), kp, kd);
+    safety.validate(Law::name);
+  }
 };
+
+// PD + gravity: τ = -Kp e - Kd e' + ĝ(q), PD's gains by default.
+struct PDGravityLaw {
+  static constexpr const char* name = "PDGravityConfig";
+  static constexpr double kp = 10.0;  // PD's
+  static constexpr double kd = 5.0;   // PD's
+  static constexpr const char* kp_doc = "Kp of τ = -Kp e - Kd e' + ĝ(q), per joint, (n,) [N m/rad]";
+  static constexpr const char* kd_doc =
+      "Kd of τ = -Kp e - Kd e' + ĝ(q), per joint, (n,) [N m s/rad]";
+};
+template <int N>
+using PDGravityConfigT = ModelBasedPDConfigT<N, PDGravityLaw>;
 
 // PD + gravity compensation: τ = -Kp e - Kd e' + ĝ(q). Model dependence: the gravity ĝ only
 // (masses, centres of mass, payload); an error in it leaves a steady-state error of about
@@ -89,30 +113,18 @@ class PDGravityControllerT final : public ControllerT<N> {
   Vec g_;  // workspace
 };
 
-template <int N>
-struct ComputedTorqueConfigT : detail::JointCountCheck<N> {
-  using Vec = Vector<N>;
-  ComputedTorqueConfigT() : ComputedTorqueConfigT(N == Dynamic ? 0 : N) {}
-  explicit ComputedTorqueConfigT(Eigen::Index n)
-      : kp(Vec::Constant(n, 100.0)), kd(Vec::Constant(n, 20.0)), safety(n) {}
-  // e'' + Kd e' + Kp e = 0 with an exact model: the defaults put both poles at -10 rad/s
-  Vec kp;  // Kp = ω², per joint
-  Vec kd;  // Kd = 2ω, per joint
-  SafetyConfigT<N> safety;
-
-  // The fields as Python sees them, with their docs (neurocore/fields.hpp).
-  static constexpr auto fields() {
-    return std::make_tuple(
-        field("kp", &ComputedTorqueConfigT::kp,
-              "Kp = ω² of e'' + Kd e' + Kp e = 0 (exact model), per joint, (n,) [1/s²]"),
-        field("kd", &ComputedTorqueConfigT::kd,
-              "Kd = 2ω of e'' + Kd e' + Kp e = 0, per joint, (n,) [1/s]"),
-        field("safety", &ComputedTorqueConfigT::safety, kSafetyDoc));
-  }
-
-  Eigen::Index joints() const noexcept { return safety.joints(); }
-  void validate() const;
+// Computed torque: e'' + Kd e' + Kp e = 0 with an exact model; the defaults put both poles at
+// -10 rad/s.
+struct ComputedTorqueLaw {
+  static constexpr const char* name = "ComputedTorqueConfig";
+  static constexpr double kp = 100.0;  // Kp = ω²
+  static constexpr double kd = 20.0;   // Kd = 2ω
+  static constexpr const char* kp_doc =
+      "Kp = ω² of e'' + Kd e' + Kp e = 0 (exact model), per joint, (n,) [1/s²]";
+  static constexpr const char* kd_doc = "Kd = 2ω of e'' + Kd e' + Kp e = 0, per joint, (n,) [1/s]";
 };
+template <int N>
+using ComputedTorqueConfigT = ModelBasedPDConfigT<N, ComputedTorqueLaw>;
 
 // Computed torque (inverse-dynamics feedback linearization, PD on the error):
 // τ = M̂(q)(q*'' - Kd e' - Kp e) + Ĉ(q, q') q' + ĝ(q) + F̂(q*'). Model dependence: all of it
@@ -227,24 +239,16 @@ class SlotineLiControllerT final : public ControllerT<N> {
   Eigen::VectorXd yts_, theta_next_;
 };
 
-using PDGravityConfig = PDGravityConfigT<2>;
-using PDGravityController = PDGravityControllerT<2>;
-using ComputedTorqueConfig = ComputedTorqueConfigT<2>;
-using ComputedTorqueController = ComputedTorqueControllerT<2>;
-using SlotineLiConfig = SlotineLiConfigT<2>;
-using SlotineLiController = SlotineLiControllerT<2>;
-
-// The explicit instantiations, one per joint count of NEUROCORE_FOR_EACH_JOINT_COUNT:
-// declared extern here, defined in cpp/src/baseline_controllers.cpp (EXTERN empty).
-#define NEUROCORE_BASELINES_INSTANTIATIONS(N, EXTERN) \
-  EXTERN template struct PDGravityConfigT<N>;         \
-  EXTERN template class PDGravityControllerT<N>;      \
-  EXTERN template struct ComputedTorqueConfigT<N>;    \
-  EXTERN template class ComputedTorqueControllerT<N>; \
-  EXTERN template struct SlotineLiConfigT<N>;         \
-  EXTERN template class SlotineLiControllerT<N>;
-#define NEUROCORE_BASELINES_EXTERN_(N) NEUROCORE_BASELINES_INSTANTIATIONS(N, extern)
-NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_BASELINES_EXTERN_)
-#undef NEUROCORE_BASELINES_EXTERN_
+// The templates of this header (NEUROCORE_DECLARE_TEMPLATES, types.hpp): the two-joint aliases,
+// and the instantiations for every joint count, compiled in cpp/src/baseline_controllers.cpp
+// (the two model-based PD configs are inline: alias).
+#define NEUROCORE_BASELINES_TEMPLATES(X)                        \
+  X(alias, PDGravityConfigT, PDGravityConfig)                   \
+  X(class, PDGravityControllerT, PDGravityController)           \
+  X(alias, ComputedTorqueConfigT, ComputedTorqueConfig)         \
+  X(class, ComputedTorqueControllerT, ComputedTorqueController) \
+  X(struct, SlotineLiConfigT, SlotineLiConfig)                  \
+  X(class, SlotineLiControllerT, SlotineLiController)
+NEUROCORE_DECLARE_TEMPLATES(NEUROCORE_BASELINES_TEMPLATES)
 
 }  // namespace neurocore

@@ -391,28 +391,18 @@ class HybridControllerT final : public ControllerT<N>, public HasIdentifierT<N> 
   Vec x_star_, phi_, switching_, neural_;
 };
 
-using SafetyConfig = SafetyConfigT<2>;
-using SafetyGuard = SafetyGuardT<2>;
-using ControlOutput = ControlOutputT<2>;
-using Controller = ControllerT<2>;
-using HasIdentifier = HasIdentifierT<2>;
-using PDConfig = PDConfigT<2>;
-using PDController = PDControllerT<2>;
-using HybridConfig = HybridConfigT<2>;
-using HybridController = HybridControllerT<2>;
-
-// The explicit instantiations, one per joint count of NEUROCORE_FOR_EACH_JOINT_COUNT:
-// declared extern here, defined in cpp/src/controllers.cpp (EXTERN empty).
-#define NEUROCORE_CONTROLLERS_INSTANTIATIONS(N, EXTERN) \
-  EXTERN template struct SafetyConfigT<N>;              \
-  EXTERN template class SafetyGuardT<N>;                \
-  EXTERN template class ControllerT<N>;                 \
-  EXTERN template struct PDConfigT<N>;                  \
-  EXTERN template class PDControllerT<N>;               \
-  EXTERN template struct HybridConfigT<N>;              \
-  EXTERN template class HybridControllerT<N>;
-#define NEUROCORE_CONTROLLERS_EXTERN_(N) NEUROCORE_CONTROLLERS_INSTANTIATIONS(N, extern)
-NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_CONTROLLERS_EXTERN_)
-#undef NEUROCORE_CONTROLLERS_EXTERN_
+// The templates of this header (NEUROCORE_DECLARE_TEMPLATES, types.hpp): the two-joint aliases,
+// and the instantiations for every joint count, compiled in cpp/src/controllers.cpp.
+#define NEUROCORE_CONTROLLERS_TEMPLATES(X) \
+  X(struct, SafetyConfigT, SafetyConfig)   \
+  X(class, SafetyGuardT, SafetyGuard)      \
+  X(alias, ControlOutputT, ControlOutput)  \
+  X(class, ControllerT, Controller)        \
+  X(alias, HasIdentifierT, HasIdentifier)  \
+  X(struct, PDConfigT, PDConfig)           \
+  X(class, PDControllerT, PDController)    \
+  X(struct, HybridConfigT, HybridConfig)   \
+  X(class, HybridControllerT, HybridController)
+NEUROCORE_DECLARE_TEMPLATES(NEUROCORE_CONTROLLERS_TEMPLATES)
 
 }  // namespace neurocore

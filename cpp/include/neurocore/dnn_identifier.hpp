@@ -210,9 +210,6 @@ class DnnIdentifierT : detail::JointCountCheck<N> {
   Vec scratch_;
 };
 
-using IdentifierConfig = IdentifierConfigT<2>;
-using DnnIdentifier = DnnIdentifierT<2>;
-
 // Value forms are thin wrappers over the *_into ones, so both give the same bits.
 template <int N>
 Vector<N> DnnIdentifierT<N>::qbar_of(const Vec& q, const Vec& qd) const noexcept {
@@ -247,13 +244,11 @@ Vector<N> DnnIdentifierT<N>::neural_term_xhat() const noexcept {
   return out;
 }
 
-// The explicit instantiations, one per joint count of NEUROCORE_FOR_EACH_JOINT_COUNT:
-// declared extern here, defined in cpp/src/dnn_identifier.cpp (EXTERN empty).
-#define NEUROCORE_IDENTIFIER_INSTANTIATIONS(N, EXTERN) \
-  EXTERN template struct IdentifierConfigT<N>;         \
-  EXTERN template class DnnIdentifierT<N>;
-#define NEUROCORE_IDENTIFIER_EXTERN_(N) NEUROCORE_IDENTIFIER_INSTANTIATIONS(N, extern)
-NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_IDENTIFIER_EXTERN_)
-#undef NEUROCORE_IDENTIFIER_EXTERN_
+// The templates of this header (NEUROCORE_DECLARE_TEMPLATES, types.hpp): the two-joint aliases,
+// and the instantiations for every joint count, compiled in cpp/src/dnn_identifier.cpp.
+#define NEUROCORE_IDENTIFIER_TEMPLATES(X)        \
+  X(struct, IdentifierConfigT, IdentifierConfig) \
+  X(class, DnnIdentifierT, DnnIdentifier)
+NEUROCORE_DECLARE_TEMPLATES(NEUROCORE_IDENTIFIER_TEMPLATES)
 
 }  // namespace neurocore

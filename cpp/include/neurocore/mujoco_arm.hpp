@@ -15,8 +15,13 @@
 // Integration: MuJoCo's own, at opt.timestep h = MujocoArmConfig.timestep (the simulation's dt
 // by default) with MujocoArmConfig.integrator (RK4 by default, as the other plants). step(x, τ,
 // dt) runs dt / h mj_step calls, so dt must be a whole multiple of h, at most kMaxSubsteps of
-// them (check_step says so at configuration time). The `method` argument of step() is ignored:
-// MuJoCo's integrator is a model option, fixed at construction.
+// them (check_step says so at configuration time). MuJoCo's integrator is a model option, fixed
+// at construction (the compiled model is shared between copies), so step()'s `method` must name
+// it: integrator() is the neurocore Integrator it is, rk4 for MuJoCo's RK4 and
+// semi_implicit_euler for its euler, implicit and implicitfast (first-order semi-implicit Euler
+// steps, differing in how much of the velocity dependence they take implicitly). simulate()
+// refuses another SimConfig.integrator at configuration time (check_integrator), and step()
+// with another method returns plant_fault: the method is never silently ignored.
 //
 // Bounds: a model is refused (ConfigError) before it is compiled when it asks for more than
 // kMaxDataBytes of data memory, kMaxBodies bodies, kMaxElements other elements or kMaxSamples
@@ -129,6 +134,10 @@ class MujocoArm : public PlantT<Dynamic> {
   const std::vector<std::string>& joint_names() const noexcept;
   const MujocoArmConfig& config() const noexcept;
   double timestep() const noexcept;  // the model's opt.timestep h [s] in use
+  // The Integrator this arm steps with, the SimConfig.integrator a run of it takes: rk4 when
+  // MuJoCo's integrator (MujocoArmConfig.integrator, or the model's for `model`) is RK4,
+  // semi_implicit_euler when it is euler, implicit or implicitfast.
+  Integrator integrator() const noexcept;
   // The model's joint ranges (±∞ where a joint has none) [rad] or [m], n_joints() values each.
   const Eigen::VectorXd& position_lower_limit() const noexcept;
   const Eigen::VectorXd& position_upper_limit() const noexcept;
@@ -168,11 +177,15 @@ class MujocoArm : public PlantT<Dynamic> {
 
   // Advances x by dt with τ held: dt / h calls of mj_step, allocation-free. On a non-finite
   // input or result, a MuJoCo warning (its instability checks), dt not a whole multiple of h,
-  // or q, q' or τ not of n_joints() values, x is left as it was and plant_fault is returned.
+  // q, q' or τ not of n_joints() values, or a method other than integrator(), x is left as it
+  // was and plant_fault is returned.
   Status step(State& x, const Eigen::VectorXd& tau, double dt,
               Integrator method = Integrator::rk4) noexcept override;
   // ConfigError naming SimConfig.dt unless dt = k h with 1 <= k <= kMaxSubsteps.
   void check_step(double dt) const override;
+  // ConfigError naming SimConfig.integrator, the arm's integrator() and how to change it,
+  // unless method is integrator().
+  void check_integrator(Integrator method) const override;
 
  private:
   struct Impl;

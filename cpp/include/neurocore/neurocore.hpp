@@ -18,4 +18,5 @@
 #include "neurocore/simulator.hpp"
 #include "neurocore/status.hpp"
 #include "neurocore/two_link_arm.hpp"
+#include "neurocore/vector_env.hpp"
 #include "neurocore/version.hpp"

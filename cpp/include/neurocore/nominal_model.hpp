@@ -112,6 +112,8 @@ class TwoLinkNominalModel final : public NominalModelT<2> {
   Eigen::VectorXd theta_;
 };
 
-using NominalModel = NominalModelT<2>;
+// The two-joint alias (NEUROCORE_DECLARE_TEMPLATES, types.hpp).
+#define NEUROCORE_NOMINAL_MODEL_TEMPLATES(X) X(alias, NominalModelT, NominalModel)
+NEUROCORE_DECLARE_TEMPLATES(NEUROCORE_NOMINAL_MODEL_TEMPLATES)
 
 }  // namespace neurocore

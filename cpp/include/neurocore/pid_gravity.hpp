@@ -83,16 +83,11 @@ class PIDGravityControllerT final : public ControllerT<N> {
   Vec e_, g_;  // workspace: this tick's e, ĝ(q)
 };
 
-using PIDGravityConfig = PIDGravityConfigT<2>;
-using PIDGravityController = PIDGravityControllerT<2>;
-
-// The explicit instantiations, one per joint count of NEUROCORE_FOR_EACH_JOINT_COUNT:
-// declared extern here, defined in cpp/src/pid_gravity.cpp (EXTERN empty).
-#define NEUROCORE_PID_GRAVITY_INSTANTIATIONS(N, EXTERN) \
-  EXTERN template struct PIDGravityConfigT<N>;          \
-  EXTERN template class PIDGravityControllerT<N>;
-#define NEUROCORE_PID_GRAVITY_EXTERN_(N) NEUROCORE_PID_GRAVITY_INSTANTIATIONS(N, extern)
-NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_PID_GRAVITY_EXTERN_)
-#undef NEUROCORE_PID_GRAVITY_EXTERN_
+// The templates of this header (NEUROCORE_DECLARE_TEMPLATES, types.hpp): the two-joint aliases,
+// and the instantiations for every joint count, compiled in cpp/src/pid_gravity.cpp.
+#define NEUROCORE_PID_GRAVITY_TEMPLATES(X)       \
+  X(struct, PIDGravityConfigT, PIDGravityConfig) \
+  X(class, PIDGravityControllerT, PIDGravityController)
+NEUROCORE_DECLARE_TEMPLATES(NEUROCORE_PID_GRAVITY_TEMPLATES)
 
 }  // namespace neurocore

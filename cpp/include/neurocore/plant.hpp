@@ -43,7 +43,9 @@ struct ArmStateT {
         field("qd", &ArmStateT::qd, "q': joint velocities, (n,) [rad/s] (or [m/s])"));
   }
 };
-using ArmState = ArmStateT<2>;
+// The two-joint alias (NEUROCORE_DECLARE_TEMPLATES, types.hpp).
+#define NEUROCORE_PLANT_TEMPLATES(X) X(alias, ArmStateT, ArmState)
+NEUROCORE_DECLARE_TEMPLATES(NEUROCORE_PLANT_TEMPLATES)
 
 template <int N>
 class PlantT : detail::JointCountCheck<N> {
@@ -61,6 +63,10 @@ class PlantT : detail::JointCountCheck<N> {
   // its timestep only), so that the run is refused saying why instead of faulting at its
   // first tick. Every dt that SimConfig accepts by default.
   virtual void check_step(double /*dt*/) const {}
+  // Configuration time too: throws ConfigError naming SimConfig.integrator when this plant
+  // cannot step by `method` (a MujocoArm steps with the integrator it was built with), so that
+  // the run is refused instead of the method being ignored. Every method by default.
+  virtual void check_integrator(Integrator /*method*/) const {}
 
  protected:
   // a plant is used through references; copies belong to the concrete types

@@ -116,12 +116,6 @@ class SampledReferenceT final : public ReferenceT<N> {
   std::vector<Vec> m_;  // second derivatives at the knots
 };
 
-using ReferenceSample = ReferenceSampleT<2>;
-using Reference = ReferenceT<2>;
-using SinusoidReference = SinusoidReferenceT<2>;
-using ConstantReference = ConstantReferenceT<2>;
-using SampledReference = SampledReferenceT<2>;
-
 template <>
 SinusoidReferenceT<2> SinusoidReferenceT<2>::paper();
 template <>
@@ -131,14 +125,14 @@ SinusoidReferenceT<6> SinusoidReferenceT<6>::paper() = delete;
 template <>
 SinusoidReferenceT<7> SinusoidReferenceT<7>::paper() = delete;
 
-// The explicit instantiations, one per joint count of NEUROCORE_FOR_EACH_JOINT_COUNT:
-// declared extern here, defined in cpp/src/reference.cpp (EXTERN empty).
-#define NEUROCORE_REFERENCE_INSTANTIATIONS(N, EXTERN) \
-  EXTERN template class SinusoidReferenceT<N>;        \
-  EXTERN template class ConstantReferenceT<N>;        \
-  EXTERN template class SampledReferenceT<N>;
-#define NEUROCORE_REFERENCE_EXTERN_(N) NEUROCORE_REFERENCE_INSTANTIATIONS(N, extern)
-NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_REFERENCE_EXTERN_)
-#undef NEUROCORE_REFERENCE_EXTERN_
+// The templates of this header (NEUROCORE_DECLARE_TEMPLATES, types.hpp): the two-joint aliases,
+// and the instantiations for every joint count, compiled in cpp/src/reference.cpp.
+#define NEUROCORE_REFERENCE_TEMPLATES(X)          \
+  X(alias, ReferenceSampleT, ReferenceSample)     \
+  X(alias, ReferenceT, Reference)                 \
+  X(class, SinusoidReferenceT, SinusoidReference) \
+  X(class, ConstantReferenceT, ConstantReference) \
+  X(class, SampledReferenceT, SampledReference)
+NEUROCORE_DECLARE_TEMPLATES(NEUROCORE_REFERENCE_TEMPLATES)
 
 }  // namespace neurocore

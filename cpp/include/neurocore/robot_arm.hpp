@@ -6,10 +6,13 @@
 // library neurocore::robot (CMake package neurocore_robot). Pinocchio's headers stay out of this
 // one (pimpl), so code that uses RobotArm compiles without them.
 //
-// Joints: every unlocked joint must be 1-DoF revolute or prismatic (nq = nv), so q and q' have
-// n_joints() entries each; continuous and multi-DoF joints are refused at construction (lock
-// them). The base is fixed. Not thread-safe: step() and the dynamics queries share one
-// preallocated Pinocchio workspace, so give each thread its own copy.
+// Joints: every unlocked joint must be 1-DoF revolute, continuous or prismatic, so q and q' have
+// n_joints() entries each; planar and floating joints are refused at construction (lock them).
+// A continuous joint is a revolute joint without position limits (±inf): its q is the angle,
+// unwrapped (Pinocchio's RevoluteUnbounded keeps (cos q, sin q) instead; RobotArm builds the
+// same rotation with one angle, so the dynamics are equal). The base is fixed. Not thread-safe:
+// step() and the dynamics queries share one preallocated Pinocchio workspace, so give each
+// thread its own copy.
 //
 // Forward dynamics (step() and forward_dynamics()): when the model is a serial chain (each
 // joint's parent is the joint before it, as in the UR5 and the Panda with its fingers locked),
@@ -102,8 +105,10 @@ class RobotArm : public AccelerationPlantT<Dynamic> {
   // Throw ConfigError on a bad config or a URDF that cannot be parsed or used: a path that is
   // not a regular file, a text over kMaxUrdfBytes or with more than kMaxUrdfLinks links or
   // joints (refused before parsing), a link with a non-finite or negative mass or an inertia
-  // that is not finite and positive semidefinite, a moving joint with a zero axis, or more
-  // than kMaxJoints movable joints left after locking (each error names the link or joint).
+  // that is not finite and positive semidefinite, an <inertial> value urdfdom cannot read as a
+  // number (which it would leave zero, a massless link), a moving joint with a zero axis, a
+  // planar or floating joint, or more than kMaxJoints movable joints left after locking (each
+  // error names the link or joint).
   static RobotArm from_urdf_file(const std::string& path, const RobotArmConfig& config = {});
   static RobotArm from_urdf_string(const std::string& urdf_xml, const RobotArmConfig& config = {});
 
@@ -131,6 +136,10 @@ class RobotArm : public AccelerationPlantT<Dynamic> {
   Eigen::Index joints() const noexcept override { return n_joints(); }  // PlantT's name for it
   const std::vector<std::string>& joint_names() const noexcept;
   const std::string& name() const noexcept;  // the URDF's robot name
+  // The URDF text the arm was built from: from_urdf_file's file as read once, the bytes that
+  // were parsed (a file changed afterwards changes nothing here), shared by every copy.
+  // from_urdf_string(urdf_xml(), config()) builds the same robot.
+  const std::string& urdf_xml() const noexcept;
   // The Pinocchio model this arm simulates, immutable and shared by every copy (each copy has
   // its own Pinocchio Data): copies return the same address. For tests and diagnostics.
   const void* shared_model() const noexcept;
@@ -141,7 +150,8 @@ class RobotArm : public AccelerationPlantT<Dynamic> {
   const char* dynamics() const noexcept;
   const std::string& dynamics_reason() const noexcept;
 
-  // From the URDF's <limit> tags (Pinocchio's defaults where a joint has none).
+  // From the URDF's <limit> tags (Pinocchio's defaults where a joint has none; a continuous
+  // joint's position limits are ±inf, its velocity and effort limits its <limit>'s or inf).
   const Eigen::VectorXd& position_lower_limit() const noexcept;  // [rad] or [m]
   const Eigen::VectorXd& position_upper_limit() const noexcept;
   const Eigen::VectorXd& velocity_limit() const noexcept;  // [rad/s] or [m/s]

@@ -157,8 +157,13 @@ struct SimConfigT : detail::JointCountCheck<N> {
   Eigen::Index n_;
 };
 
-using Disturbance = DisturbanceT<2>;
-using SimConfig = SimConfigT<2>;
+// The templates of this header (NEUROCORE_DECLARE_TEMPLATES, types.hpp): the two-joint aliases,
+// and the instantiations for every joint count, compiled in cpp/src/simulator.cpp (simulate's
+// too, NEUROCORE_SIMULATE_ below).
+#define NEUROCORE_SIMULATOR_TEMPLATES(X) \
+  X(struct, DisturbanceT, Disturbance)   \
+  X(struct, SimConfigT, SimConfig)
+NEUROCORE_DECLARE_TEMPLATES(NEUROCORE_SIMULATOR_TEMPLATES)
 
 // Every recorded tick k: the true state at t_k, the reference, and what the controller did over
 // [t_k, t_k + dt] (tau is its command, held between control ticks; the plant receives the
@@ -213,16 +218,11 @@ SimLog simulate(const SimConfig& config, const TwoLinkArm& arm, Controller& cont
                 const Reference& reference, DnnIdentifier* observer = nullptr,
                 const std::atomic<bool>* stop = nullptr);
 
-// The explicit instantiations, one per joint count of NEUROCORE_FOR_EACH_JOINT_COUNT:
-// declared extern here, defined in cpp/src/simulator.cpp (EXTERN empty).
-#define NEUROCORE_SIMULATOR_INSTANTIATIONS(N, EXTERN)                                   \
-  EXTERN template struct DisturbanceT<N>;                                               \
-  EXTERN template struct SimConfigT<N>;                                                 \
-  EXTERN template SimLog simulate<N>(const SimConfigT<N>&, PlantT<N>&, ControllerT<N>&, \
-                                     const ReferenceT<N>&, DnnIdentifierT<N>*,          \
-                                     const std::atomic<bool>*);
-#define NEUROCORE_SIMULATOR_EXTERN_(N) NEUROCORE_SIMULATOR_INSTANTIATIONS(N, extern)
-NEUROCORE_FOR_EACH_JOINT_COUNT(NEUROCORE_SIMULATOR_EXTERN_)
-#undef NEUROCORE_SIMULATOR_EXTERN_
+// simulate<N> for every joint count: declared extern here (PREFIX extern template), defined in
+// cpp/src/simulator.cpp (PREFIX template).
+#define NEUROCORE_SIMULATE_(N, PREFIX, _)                                      \
+  PREFIX SimLog simulate<N>(const SimConfigT<N>&, PlantT<N>&, ControllerT<N>&, \
+                            const ReferenceT<N>&, DnnIdentifierT<N>*, const std::atomic<bool>*);
+NEUROCORE_FOR_EACH_JOINT_COUNT_WITH(NEUROCORE_SIMULATE_, extern template, )
 
 }  // namespace neurocore

@@ -9,9 +9,10 @@ NAME --help`` says what it runs, how long it takes and its options).
 - ``robots``: PD, sliding-only and hybrid on the UR5 (6 joints) and the Panda (7 joints), gains
   by documented rules (needs neurocore built with Pinocchio: see the README's section
   "Robots from URDF")
-- ``benchmark``: every controller (PD, PD + gravity, computed torque, Slotine-Li, the hybrid
-  with a model-based and with a model-free gain rule, sliding only) on the two-link arm, the
-  UR5 and the Panda under five conditions, tuned with the same budget, with a generated reading
+- ``benchmark``: every controller (PD, PD + gravity, PID + gravity, computed torque,
+  Slotine-Li, the hybrid with a model-based and with a model-free gain rule, sliding only:
+  the registry's columns) on the two-link arm, the UR5 and the Panda under eight conditions,
+  tuned with the same budget, with a generated reading
 
 Each study is a module with a ``run_NAME(...)`` that runs and returns the data
 (:class:`StudyData`), a ``write_NAME(data, out)`` that writes its figures and tables, and

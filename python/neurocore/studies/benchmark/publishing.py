@@ -18,12 +18,14 @@ from neurocore.studies.benchmark.setups import (
     DRAW_FRICTION,
     DRAW_MASS,
     DRAW_PAYLOAD,
-    LABELS,
+    EXACT,
+    LOST_RMS,
     QUICK_MARK,
-    TUNING_CONDITION,
+    condition_lines,
 )
 from neurocore.studies.benchmark.tuning import BUDGET
 from neurocore.studies.benchmark.tuning_output import (
+    _labels,
     choice_lines,
     method_line,
     write_choices,
@@ -45,15 +47,17 @@ def summary_block(data: StudyData) -> str:
              f"- load average (1, 5, 15 min) at the end: {cfg['load']}",
              f"- time: {cfg['seconds']:.0f} s wall, {cfg['cpu_seconds']:.0f} s of CPU, for the "
              f"whole study (tuning and benchmark, "
-             f"{len(data.summary['tuning']) + len(data.rows)} runs), "
+             f"{len(data.summary['tuning']) + len(data.summary['draw_rows'])} runs), "
              f"`neurocore study benchmark{' --quick' if cfg.get('quick') else ''}`",
              f"- {method_line()}", f"- {draws_line(cfg.get('draws', 1))}"]
+    lines += [f"- {x}" for x in condition_lines(cfg["conditions"])]
     lines += [f"- {x}" for x in choice_lines(data)] + [""]
     for note in cfg["notes"]:
         lines.append(f"- note: {note}")
     if cfg["notes"]:
         lines.append("")
-    header = ["arm", "condition"] + [LABELS[c] for c in cfg["controllers"]]
+    labels = _labels(cfg)
+    header = ["arm", "condition"] + [labels[c] for c in cfg["controllers"]]
     table = []
     for arm in cfg["arms"]:
         for condition in cfg["conditions"]:
@@ -63,14 +67,15 @@ def summary_block(data: StudyData) -> str:
     draws = cfg.get("draws", 1)
     lines += [f"RMS tracking error ‖e‖ [rad] after the settle time, the median over {draws} "
               f"draw{'s' if draws > 1 else ''} of the arm (bold: the lowest; ≈: a tie with "
-              "it, their interquartile ranges overlap; the ranges: benchmark.md):", ""]
+              "it, their interquartile ranges overlap; diverged: the run diverged or its RMS "
+              f"error passed {LOST_RMS:g} rad; the ranges: benchmark.md):", ""]
     lines += report.markdown_table(header, table)
     use = []
     for arm in cfg["arms"]:
-        by = _by(data.rows, arm, TUNING_CONDITION)
+        by = _by(data.rows, arm, EXACT)
         for key, what in TORQUE_USE:
             use.append([arm, what] + [by[c][key] for c in cfg["controllers"]])
-    lines += ["", f"Torque use on the {TUNING_CONDITION} condition, medians over the draws "
+    lines += ["", f"Torque use on the {EXACT} condition, medians over the draws "
               "(every condition: benchmark.md):", ""]
     lines += report.markdown_table(["arm", "measure"] + header[2:], use)
     for paragraph in reading(data.rows, cfg["arms"], cfg["conditions"]):
@@ -115,7 +120,8 @@ TORQUE_USE = (("peak_torque_over_limit", "peak abs(τ_i) / limit"),
 def _figure(data: StudyData, arm: str):
     cfg = data.settings
     conditions, controllers = cfg["conditions"], cfg["controllers"]
-    fig, ax = plotting.new_figure(2, 2, size=(14, 9))
+    labels = _labels(cfg)
+    fig, ax = plotting.new_figure(2, 2, size=(16, 9))
     ax = ax.ravel()
     panels = (("rms", "RMS ‖e‖ [rad]", "log"), ("peak_torque_over_limit",
                                                  "peak abs(τ_i) / limit", "linear"),
@@ -126,7 +132,7 @@ def _figure(data: StudyData, arm: str):
         for j, c in enumerate(controllers):
             values = [_by(data.rows, arm, cond)[c][key] for cond in conditions]
             a.bar(np.arange(len(conditions)) + (j - (len(controllers) - 1) / 2) * width,
-                  values, width, label=LABELS[c], color=f"C{j}")
+                  values, width, label=labels[c], color=f"C{j}")
         a.set_xticks(np.arange(len(conditions)), conditions)
         a.set_ylabel(label)
         if scale == "symlog":
@@ -138,6 +144,7 @@ def _figure(data: StudyData, arm: str):
     plotting.legend(ax[0])
     quick = "quick run (--quick), " if cfg.get("quick") else ""
     fig.suptitle(f"{quick}{arm}: {len(controllers)} controllers, gains tuned on the exact model "
+                 "under noise "
                  f"({BUDGET} runs each) then frozen; {cfg['durations'][arm]:g} s runs, errors "
                  f"after {cfg['settle_times'][arm]:g} s")
     return fig
@@ -188,14 +195,16 @@ def benchmark_study(out, *, arms: Sequence[str] = ARM_NAMES,
                     controllers: Optional[Sequence[str]] = None,
                     conditions: Sequence[str] = CONDITIONS, duration: Optional[float] = None,
                     settle_time: Optional[float] = None, tune_duration: Optional[float] = None,
-                    tune_settle: Optional[float] = None, quick: bool = False, executor=None,
+                    tune_settle: Optional[float] = None, quick: bool = False,
+                    draws: Optional[int] = None, factories: Sequence = (), executor=None,
                     progress: Optional[bool] = None) -> StudyResult:
     """:func:`run_benchmark`, then :func:`write_benchmark` into ``out``."""
     start = time.perf_counter()
     data = run_benchmark(arms=arms, controllers=controllers, conditions=conditions,
                          duration=duration, settle_time=settle_time,
                          tune_duration=tune_duration, tune_settle=tune_settle, quick=quick,
-                         executor=executor, progress=progress)
+                         draws=draws, factories=factories, executor=executor,
+                         progress=progress)
     files, notes = write_benchmark(data, out)
     return StudyResult("benchmark", files, data.rows, data.summary,
                        time.perf_counter() - start, notes)

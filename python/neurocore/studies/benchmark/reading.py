@@ -10,12 +10,58 @@ from typing import Dict, List, Sequence, Tuple
 import numpy as np
 
 from neurocore.studies.benchmark.setups import (
+    ACTUATOR_BANDWIDTH,
     CONDITIONS,
+    CONTROL_EVERY,
+    DT,
+    ENCODER_COUNTS,
+    EXACT,
     LABELS,
-    MODEL_BASED,
+    MODEL_ERROR_CONDITIONS,
     PAPER,
-    TUNING_CONDITION,
+    columns,
 )
+
+
+#: the numbers of a row that :func:`aggregate` takes the median of over the draws
+_MEDIANS = ("peak_torque", "peak_torque_over_limit", "torque_variation_rate",
+            "switching_frequency", "clipped_share")
+
+
+def _quantiles(values: Sequence[float]) -> Tuple[float, float, float]:
+    """(25 %, 50 %, 75 %) of ``values`` without interpolation (an infinite value, a
+    diverged draw, stays one)."""
+    q = np.percentile(np.asarray(values, float), [25, 50, 75], method="nearest")
+    return float(q[0]), float(q[1]), float(q[2])
+
+
+def aggregate(draw_rows: Sequence[Dict[str, object]]) -> List[Dict[str, object]]:
+    """One row per (arm, condition, controller) from its rows of every draw: ``rms`` the
+    median of the RMS errors (a diverged draw counts as infinite), ``rms_q25`` and
+    ``rms_q75`` their quartiles, ``rms_draws`` each draw's, ``diverged`` whether the median
+    diverged and ``diverged_draws`` how many did; the other numbers are medians."""
+    groups: Dict[Tuple[str, str, str], List[Dict[str, object]]] = {}
+    for r in draw_rows:
+        groups.setdefault((r["arm"], r["condition"], r["controller"]), []).append(r)
+    out = []
+    for group in groups.values():
+        first = group[0]
+        rms = [float("inf") if r["diverged"] or not np.isfinite(r["rms"]) else float(r["rms"])
+               for r in group]
+        q25, q50, q75 = _quantiles(rms)
+        row = {k: first[k] for k in ("arm", "condition", "controller", "label", "gains")}
+        row.update(rms=q50 if np.isfinite(q50) else float("nan"), rms_q25=q25, rms_q75=q75,
+                   rms_draws=[float(r["rms"]) for r in group],
+                   diverged=not np.isfinite(q50),
+                   diverged_draws=sum(bool(r["diverged"]) for r in group), draws=len(group))
+        joints = [r["rms_per_joint"] for r in group if len(r["rms_per_joint"])]
+        row["rms_per_joint"] = ([float(v) for v in np.median(np.array(joints), axis=0)]
+                                if joints else [])
+        for key in _MEDIANS:
+            values = [float(r[key]) for r in group if np.isfinite(r[key])]
+            row[key] = float(np.median(values)) if values else float("nan")
+        out.append(row)
+    return out
 
 
 def _by(rows, arm: str, condition: str) -> Dict[str, Dict]:
@@ -66,8 +112,10 @@ def reading(rows: Sequence[Dict], arms: Sequence[str], conditions: Sequence[str]
     exact model and under model error, and the model-free rule against the model-based one.
     Errors are medians over the draws, [25 %, 75 %] after them."""
     out = []
-    hybrid = "the " + LABELS.get(paper, paper)  # which hybrid: two gain rules are in the table
     for arm in arms:
+        # which hybrid: two gain rules are in the table
+        hybrid = "the " + next((r["label"] for r in rows if r["arm"] == arm
+                                and r["controller"] == paper), LABELS.get(paper, paper))
         words = [f"**{arm}**:"]
         for condition in conditions:
             by = _by(rows, arm, condition)
@@ -89,7 +137,7 @@ def reading(rows: Sequence[Dict], arms: Sequence[str], conditions: Sequence[str]
                 parts.append("ties with " + ", ".join(f"{r['label']} ({_err(r)})" for r in tie)
                              + " (spreads overlap)")
             words.append(f"{condition}: {hybrid} ({_err(hy)}) " + " and ".join(parts) + ".")
-        exact = _by(rows, arm, TUNING_CONDITION)
+        exact = _by(rows, arm, EXACT)
         if paper in exact and "pd_gravity" in exact:
             hy, pg = exact[paper], exact["pd_gravity"]
             if beats(pg, hy):
@@ -101,15 +149,16 @@ def reading(rows: Sequence[Dict], arms: Sequence[str], conditions: Sequence[str]
             else:
                 words.append("With an exact model " + _versus(
                     hy, pg, f"{hybrid} and PD + gravity tie") + ".")
-            errors = [c for c in ("masses +20 %", "payload") if c in conditions
+            errors = [c for c in MODEL_ERROR_CONDITIONS if c in conditions
                       and {paper, "pd_gravity"} <= set(_by(rows, arm, c))]
             wins = [c for c in errors
                     if beats(_by(rows, arm, c)[paper], _by(rows, arm, c)["pd_gravity"])]
             words.append(("Under model error it beats PD + gravity with " + " and with ".join(
                 f"{c} ({_err(_by(rows, arm, c)[paper])} vs "
                 f"{_err(_by(rows, arm, c)['pd_gravity'])})" for c in wins) + ".") if wins
-                else "Under model error (masses, payload) it does not beat PD + gravity.")
+                else f"Under model error ({', '.join(errors)}) it does not beat PD + gravity.")
         words += _why(rows, arm, conditions, paper)
+        words += _ideal(rows, arm, conditions)
         if {"hybrid_model", "hybrid_free"} <= set(exact):
             m, f = exact["hybrid_model"], exact["hybrid_free"]
             verdict = ("better than" if beats(f, m) else "worse than" if beats(m, f)
@@ -122,15 +171,17 @@ def reading(rows: Sequence[Dict], arms: Sequence[str], conditions: Sequence[str]
 
 def _why(rows, arm: str, conditions, paper: str) -> List[str]:
     """Why the ranking moves: the error of the model-based baseline that tracks best on the
-    exact model, on the exact model and under model error (masses, payload), in absolute
-    terms, against the hybrid's."""
-    exact = _by(rows, arm, TUNING_CONDITION)
-    based = [exact[c] for c in MODEL_BASED if c in exact]
-    errors = [c for c in ("masses +20 %", "payload") if c in conditions]
+    exact model, on the exact model and under each model error of MODEL_ERROR_CONDITIONS run
+    (masses, payload, friction, combined), in absolute terms, against the hybrid's."""
+    exact = _by(rows, arm, EXACT)
+    # in table order, not a set's: of two rows that rank alike (both diverged) the first is
+    # named, the same in every process (a set of strings iterates in the hash seed's order)
+    based = [exact[name] for name, c in columns().items() if c.model_based and name in exact]
+    errors = [c for c in MODEL_ERROR_CONDITIONS if c in conditions]
     if paper not in exact or not based or not errors:
         return []
     best = min(based, key=_rank_key)
-    hybrid = "the " + LABELS.get(paper, paper)
+    hybrid = "the " + exact[paper]["label"]
 
     def path(controller: str) -> str:
         parts = []
@@ -142,3 +193,40 @@ def _why(rows, arm: str, conditions, paper: str) -> List[str]:
     return [f"Model error takes the error of {best['label']} (the best model-based "
             f"controller on the exact model) {path(best['controller'])}; {hybrid}'s "
             f"{path(paper)}."]
+
+
+#: the real actuator of the ``actuator`` condition, in words
+ACTUATOR_WORDS = (f"{1 / (CONTROL_EVERY * DT):g} Hz control, a {ACTUATOR_BANDWIDTH:g} Hz torque "
+                  f"lag, a {ENCODER_COUNTS.bit_length() - 1}-bit encoder")
+
+
+def _ideal(rows, arm: str, conditions) -> List[str]:
+    """Whether what tracks best on the ideal actuator (the exact condition) still does on the
+    real one (the actuator condition): a controller that ties for best on the ideal actuator
+    and loses on the real one "wins only on an ideal actuator"; those the real one loses."""
+    if EXACT not in conditions or "actuator" not in conditions:
+        return []
+    ideal, real = _by(rows, arm, EXACT), _by(rows, arm, "actuator")
+    common = [c for c in ideal if c in real]
+    if not common:
+        return []
+    best_ideal = min((ideal[c] for c in common), key=_rank_key)
+    best_real = min((real[c] for c in common), key=_rank_key)
+    top = [c for c in common if not beats(best_ideal, ideal[c]) and not _gone(ideal[c])]
+    only = [c for c in top if beats(best_real, real[c])]
+    out = []
+    if only:
+        out.append("On the ideal actuator " + ", ".join(
+            f"{ideal[c]['label']} ({_err(ideal[c])})" for c in only)
+            + f" {'track' if len(only) > 1 else 'tracks'} best, but on a real one "
+            f"({ACTUATOR_WORDS}) {'they lose' if len(only) > 1 else 'it loses'} to "
+            f"{best_real['label']} ({_err(best_real)} vs "
+            + ", ".join(_err(real[c]) for c in only) + "): "
+            + ("they win" if len(only) > 1 else "it wins") + " only on an ideal actuator.")
+    else:
+        out.append(f"On a real actuator ({ACTUATOR_WORDS}) what tracks best on the ideal one "
+                   f"still does: {best_real['label']} ({_err(best_real)}).")
+    lost = [real[c]["label"] for c in common if _gone(real[c]) and not _gone(ideal[c])]
+    if lost:
+        out.append("Lost on the real actuator only: " + ", ".join(lost) + ".")
+    return out

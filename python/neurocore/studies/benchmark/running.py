@@ -4,23 +4,29 @@ of each run, and :func:`run_benchmark`, which tunes then runs everything."""
 from __future__ import annotations
 
 import time
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
-from neurocore import _core
+from neurocore import _core, registry
 from neurocore.scenario import Scenario
+from neurocore.studies.benchmark import factories as _factories
 from neurocore.studies import robots as robots_study
 from neurocore.studies.benchmark.machine import _load, machine
+from neurocore.studies.benchmark.reading import aggregate
 from neurocore.studies.benchmark.setups import (
+    ACTUATOR_BANDWIDTH,
     ARM_NAMES,
     CONDITIONS,
+    CONTROL_EVERY,
     DISTURBANCE_FREQUENCY,
     DISTURBANCE_SINE,
     DISTURBANCE_STEP,
+    DRAWS,
     DURATION,
-    LABELS,
-    MODEL_BASED,
+    ENCODER_COUNTS,
+    EXACT,
+    LOST_RMS,
     NOISE_STD_Q,
     NOISE_STD_QD,
     QUICK,
@@ -31,60 +37,106 @@ from neurocore.studies.benchmark.setups import (
     TUNE_SETTLE,
     TUNING_CONDITION,
     ArmSetup,
-    DRAWS,
-    arm_setup,
+    Column,
+    _column,
+    columns,
     controller_config,
-    draw_truths,
     model_errors,
 )
+from neurocore.studies.benchmark.arms import arm_setup, draw_truths
 from neurocore.studies.benchmark.tuning import (
-    COARSE,
-    GAMMA_EXPONENTS,
-    THIRD_GAIN,
     TUNING_LABELS,
     _score,
     best_rows,
     coarse_exponents,
     eligible,
+    first_steps,
     gains_at,
     next_exponents,
-    on_edge,
+    third_exponents,
     tune,
+    tuning_choices,
 )
 from neurocore.studies.common import StudyData
-from neurocore.sweeps import sweep
+from neurocore.sweeps import _sends_by_pickle, sweep
 
 #: the name of the second sweep's progress bar
 RUNS_LABEL = "benchmark 4/4: controllers x conditions (gains frozen)"
 
 
-def scenario(setup: ArmSetup, controller: str, condition: str, gains: Dict[str, float], *,
-             duration: float, settle_time: float, log_every: int = 10,
-             seed: Optional[int] = None, draw: int = 0) -> Scenario:
-    """One run of the benchmark: ``controller`` with ``gains`` on the truth of ``condition``
-    on draw ``draw`` of the arm (0: the nominal arm, :func:`draw_truths`), the arm's
-    reference from on it, the condition's noise (seed SEED + draw unless ``seed``) and
-    disturbance."""
-    seed = SEED + draw if seed is None else seed
+def _sim(setup: ArmSetup, condition: str, *, duration: float, log_every: int, seed: int):
+    """The SimConfig of a run of ``condition``: the noise of ``noise`` and ``combined``, the
+    disturbance of ``disturbance``, the real actuator and encoder of ``actuator``."""
     n, d = setup.n_joints, setup.design
     q0, qd0, _ = d.reference([0.0])
     sim = _core.SimConfig(n, dt=d.dt, duration=duration, log_every=log_every, q0=q0[0],
                           qd0=qd0[0], seed=seed)
-    if condition == "noise":
+    if condition in ("noise", "combined"):
         sim.noise_std_q = np.full(n, NOISE_STD_Q)
         sim.noise_std_qd = np.full(n, NOISE_STD_QD)
     if condition == "disturbance":
+        scale = np.asarray(setup.reference_torque, float)
         sim.disturbance = _core.Disturbance(
-            n, sine_amplitude=DISTURBANCE_SINE * d.torque_limit,
+            n, sine_amplitude=DISTURBANCE_SINE * scale,
             sine_frequency=np.full(n, DISTURBANCE_FREQUENCY),
-            step=DISTURBANCE_STEP * d.torque_limit, step_time=duration / 2)
-    extra = {"model_errors": model_errors(condition)} if controller in MODEL_BASED else {}
+            step=DISTURBANCE_STEP * scale, step_time=duration / 2)
+    if condition == "actuator":
+        sim.control_every = CONTROL_EVERY
+        sim.actuator_time_constant = 1.0 / (2 * np.pi * ACTUATOR_BANDWIDTH)
+        sim.encoder_resolution = 2 * np.pi / ENCODER_COUNTS
+    return sim
+
+
+def scenario(setup: ArmSetup, controller, condition: str, gains: Dict[str, float], *,
+             duration: float, settle_time: float, log_every: int = 10,
+             seed: Optional[int] = None, draw: int = 0) -> Scenario:
+    """One run of the benchmark: ``controller`` (a column's name or a Column) with ``gains``
+    on the truth of ``condition`` on draw ``draw`` of the arm (0: the nominal arm,
+    :func:`draw_truths`), the arm's reference from on it, the condition's noise (seed
+    SEED + draw unless ``seed``), disturbance and actuator."""
+    c = _column(controller)
+    seed = SEED + draw if seed is None else seed
+    sim = _sim(setup, condition, duration=duration, log_every=log_every, seed=seed)
     truth = setup.truths[condition] if draw == 0 else draw_truths(setup.name, draw)[condition]
-    return Scenario(name=f"{setup.name}/{condition}/{controller}"
+    errors = model_errors(condition)
+    if c.factory is not None:
+        built = _factories.build(c, setup, gains, _factories.model_of(truth, errors))
+        model_based = not registry.type_of(built).holds_object and \
+            _factories.is_model_based(built)
+    else:
+        built, model_based = controller_config(setup, c, gains), c.model_based
+    extra = {"model_errors": errors} if model_based else {}
+    return Scenario(name=f"{setup.name}/{condition}/{c.name}"
                     + (f"/draw {draw}" if draw else ""),
-                    controller=controller_config(setup, controller, gains),
-                    arm=truth, reference=setup.reference, sim=sim,
+                    controller=built, arm=truth, reference=setup.reference, sim=sim,
                     settle_time=settle_time, **extra)
+
+
+def _sweep(scenarios: List[Scenario], executor, notes: List[str], **kwargs):
+    """sweep() of ``scenarios``; where ``executor`` sends its runs to other processes (a
+    process pool, Dask), the runs of a PythonController (code of this process) go to a thread
+    pool here instead, and ``notes`` says so. Returns the items in input order and the
+    failures."""
+    python = [i for i, s in enumerate(scenarios)
+              if registry.type_of(s.controller).holds_object]
+    if executor is None or not python or not _sends_by_pickle(executor):
+        runs = sweep(scenarios, executor, **kwargs)
+        return list(runs), [it for it in runs if getattr(it, "failed", False)]
+    note = ("a PythonController cannot be sent to another process (a process pool, Dask): "
+            "its runs ran on a thread pool here")
+    if note not in notes:
+        notes.append(note)
+    others = [i for i in range(len(scenarios)) if i not in set(python)]
+    items: List[object] = [None] * len(scenarios)
+    failures: List[object] = []
+    for part, pool in ((others, executor), (python, None)):
+        if not part:
+            continue
+        runs = sweep([scenarios[i] for i in part], pool, **kwargs)
+        for i, it in zip(part, runs):
+            items[i] = it
+        failures += [it for it in runs if it.failed]
+    return items, failures
 
 
 def measure(result) -> Dict[str, object]:
@@ -106,26 +158,42 @@ def clipped_share(metrics: Dict[str, object]) -> float:
     return float(metrics["fault_ticks"]["torque_limited"]) / float(metrics["ticks"])
 
 
-def _row(arm: str, controller: str, condition: str, gains, m: Dict[str, object]) -> Dict:
+def _label(controller) -> str:
+    try:
+        return _column(controller).label
+    except ValueError:  # a name no column has (the tests' rows): the name
+        return str(controller)
+
+
+def lost(m: Dict[str, object]) -> bool:
+    """The run diverged (the loop stopped it) or lost the reference: its RMS tracking error
+    above :data:`LOST_RMS` (the table shows it "diverged", not as a number)."""
+    rms = m.get("rms_tracking_error")
+    return bool(m["diverged"]) or rms is None or not np.isfinite(rms) or rms > LOST_RMS
+
+
+def _row(arm: str, controller, condition: str, gains, m: Dict[str, object]) -> Dict:
+    name = controller.name if isinstance(controller, Column) else controller
+    label = controller.label if isinstance(controller, Column) else _label(controller)
     if not m:  # the run failed (on_error="keep"): its numbers are NaN
         nan = float("nan")
-        return {"arm": arm, "condition": condition, "controller": controller,
-                "label": LABELS[controller], "gains": dict(gains), "rms": nan,
+        return {"arm": arm, "condition": condition, "controller": name,
+                "label": label, "gains": dict(gains), "rms": nan,
                 "rms_per_joint": [], "peak_torque": nan, "peak_torque_over_limit": nan,
                 "torque_variation_rate": nan, "switching_frequency": nan,
                 "clipped_share": nan, "diverged": True}
-    return {"arm": arm, "condition": condition, "controller": controller,
-            "label": LABELS[controller], "gains": dict(gains),
+    return {"arm": arm, "condition": condition, "controller": name,
+            "label": label, "gains": dict(gains),
             "rms": float(m["rms_tracking_error"]),
             "rms_per_joint": [float(v) for v in m["rms_tracking_error_per_joint"]],
             "peak_torque": float(m["peak_torque"]),
             "peak_torque_over_limit": float(m["peak_torque_over_limit"]),
             "torque_variation_rate": float(m["torque_variation_rate"]),
             "switching_frequency": float(max(m["switching_frequency"])),
-            "clipped_share": clipped_share(m), "diverged": bool(m["diverged"])}
+            "clipped_share": clipped_share(m), "diverged": lost(m)}
 
 
-def _tuning_rows(setups, keys, runs) -> List[Dict[str, object]]:
+def _tuning_rows(setups, cols, keys, runs) -> List[Dict[str, object]]:
     rows = []
     for (a, c, e), it in zip(keys, runs):
         m = dict(it.metrics)
@@ -133,110 +201,54 @@ def _tuning_rows(setups, keys, runs) -> List[Dict[str, object]]:
             m["clipped_share"] = clipped_share(m)
         limit = setups[a].design.torque_limit
         rows.append({"arm": a, "controller": c, "exponents": tuple(e),
-                     "gains": gains_at(setups[a], c, e), "score": _score(m),
+                     "gains": gains_at(setups[a], cols[c], e), "score": _score(m),
                      "eligible": eligible(m, limit),
                      "rms": m.get("rms_tracking_error", float("nan")),
                      "clipped_share": m.get("clipped_share", float("nan")),
                      "torque_variation_over_limit": m.get("torque_variation_rate", float("nan"))
                      / float(np.max(limit)),
-                     "diverged": bool(m.get("diverged", True))})
+                     "diverged": lost(m) if m else True})
     return rows
 
 
-def run_tuning(setups: Dict[str, ArmSetup], controllers: Sequence[str], *, duration,
-               settle_time, executor=None, progress=None):
-    """The three tuning stages of every controller on every arm (each stage one sweep over
-    every arm and controller, on the tuning condition): stage 1 the 5 x 5 log grid, stages 2
+def run_tuning(setups: Dict[str, ArmSetup], controllers: Sequence, *, duration,
+               settle_time, executor=None, progress=None, notes: Optional[List[str]] = None):
+    """The three tuning stages of every controller (a column's name or a Column; one that
+    tunes no gains is left out) on every arm (each stage one sweep over every arm and
+    controller, on the tuning condition): stage 1 the 5 x 5 log grid, stages 2
     and 3 the 3 x 3 grids of :func:`~neurocore.studies.benchmark.tuning.next_exponents` around
-    the best eligible point so far (Slotine-Li's stage 3: Γ at its best (Λ, K)). ``duration``
-    and ``settle_time`` map each arm to its tuning runs'. Returns (every tuning row, the
-    frozen gains by (arm, controller))."""
+    the best eligible point so far (a column with a third gain, Slotine-Li's Γ: nine values of
+    it at its best pair). ``duration`` and ``settle_time`` map each arm to its tuning runs'.
+    Returns (every tuning row, the frozen gains by (arm, controller))."""
+    notes = [] if notes is None else notes
+    cols = {col.name: col for col in (_column(c) for c in controllers) if col.tuned}
     rows: List[Dict[str, object]] = []
-    steps = {(a, c): [COARSE[1] - COARSE[0]] * 2 for a in setups for c in controllers}
+    steps = {(a, c): first_steps(col) for a in setups for c, col in cols.items()}
     for stage, label in enumerate(TUNING_LABELS):
         keys = []
         if stage == 0:
-            keys = [(a, c, e) for a in setups for c in controllers for e in coarse_exponents()]
+            keys = [(a, c, e) for a in setups for c, col in cols.items()
+                    for e in coarse_exponents(col)]
         else:
             best = best_rows(rows)
             for a in setups:
-                for c in controllers:
+                for c, col in cols.items():
                     b = best[(a, c)]["exponents"]
-                    if stage == 2 and c in THIRD_GAIN:
-                        keys += [(a, c, (b[0], b[1], g)) for g in GAMMA_EXPONENTS]
+                    if stage == 2 and col.third is not None:
+                        keys += [(a, c, (b[0], b[1], g)) for g in third_exponents(col)]
                         continue
                     explored = [r["exponents"] for r in rows
                                 if (r["arm"], r["controller"]) == (a, c)]
                     points, steps[(a, c)] = next_exponents(b[:2], explored, steps[(a, c)])
                     keys += [(a, c, p) for p in points]
-        scenarios = [scenario(setups[a], c, TUNING_CONDITION, gains_at(setups[a], c, e),
+        scenarios = [scenario(setups[a], cols[c], TUNING_CONDITION,
+                              gains_at(setups[a], cols[c], e),
                               duration=duration[a], settle_time=settle_time[a])
                      for a, c, e in keys]
-        runs = sweep(scenarios, executor, progress=progress, measure=measure,
-                     on_error="keep", label=label)
-        rows += _tuning_rows(setups, keys, runs)
+        runs, _ = _sweep(scenarios, executor, notes, progress=progress, measure=measure,
+                         on_error="keep", label=label)
+        rows += _tuning_rows(setups, cols, keys, runs)
     return rows, tune(rows)
-
-
-def tuning_choices(rows: Sequence[Dict[str, object]]) -> Dict[Tuple[str, str], Dict]:
-    """(arm, controller) -> what its tuning chose: the gains, their exponents, the score, how
-    many runs it took, whether the point is eligible and which gains lie on the edge of their
-    explored range (a flag: the optimum may lie beyond)."""
-    out = {}
-    for key, best in best_rows(rows).items():
-        mine = [r for r in rows if (r["arm"], r["controller"]) == key]
-        e = best["exponents"]
-        edge = on_edge(e[:2], [r["exponents"][:2] for r in mine])
-        names = list(best["gains"])
-        if len(e) > 2:
-            edge.append(bool(np.isclose(e[2], min(GAMMA_EXPONENTS))
-                             or np.isclose(e[2], max(GAMMA_EXPONENTS))))
-        out[key] = {"gains": dict(best["gains"]), "exponents": list(e), "rms": best["rms"],
-                    "eligible": bool(best["eligible"]), "runs": len(mine),
-                    "on_edge": [n for n, flag in zip(names, edge) if flag],
-                    "eligible_runs": sum(bool(r["eligible"]) for r in mine)}
-    return out
-
-
-#: the numbers of a row that :func:`aggregate` takes the median of over the draws
-_MEDIANS = ("peak_torque", "peak_torque_over_limit", "torque_variation_rate",
-            "switching_frequency", "clipped_share")
-
-
-def _quantiles(values: Sequence[float]) -> Tuple[float, float, float]:
-    """(25 %, 50 %, 75 %) of ``values`` without interpolation (an infinite value, a
-    diverged draw, stays one)."""
-    q = np.percentile(np.asarray(values, float), [25, 50, 75], method="nearest")
-    return float(q[0]), float(q[1]), float(q[2])
-
-
-def aggregate(draw_rows: Sequence[Dict[str, object]]) -> List[Dict[str, object]]:
-    """One row per (arm, condition, controller) from its rows of every draw: ``rms`` the
-    median of the RMS errors (a diverged draw counts as infinite), ``rms_q25`` and
-    ``rms_q75`` their quartiles, ``rms_draws`` each draw's, ``diverged`` whether the median
-    diverged and ``diverged_draws`` how many did; the other numbers are medians."""
-    groups: Dict[Tuple[str, str, str], List[Dict[str, object]]] = {}
-    for r in draw_rows:
-        groups.setdefault((r["arm"], r["condition"], r["controller"]), []).append(r)
-    out = []
-    for group in groups.values():
-        first = group[0]
-        rms = [float("inf") if r["diverged"] or not np.isfinite(r["rms"]) else float(r["rms"])
-               for r in group]
-        q25, q50, q75 = _quantiles(rms)
-        row = {k: first[k] for k in ("arm", "condition", "controller", "label", "gains")}
-        row.update(rms=q50 if np.isfinite(q50) else float("nan"), rms_q25=q25, rms_q75=q75,
-                   rms_draws=[float(r["rms"]) for r in group],
-                   diverged=not np.isfinite(q50),
-                   diverged_draws=sum(bool(r["diverged"]) for r in group), draws=len(group))
-        joints = [r["rms_per_joint"] for r in group if len(r["rms_per_joint"])]
-        row["rms_per_joint"] = ([float(v) for v in np.median(np.array(joints), axis=0)]
-                                if joints else [])
-        for key in _MEDIANS:
-            values = [float(r[key]) for r in group if np.isfinite(r[key])]
-            row[key] = float(np.median(values)) if values else float("nan")
-        out.append(row)
-    return out
 
 
 def unavailable_arms(arms: Sequence[str]) -> Dict[str, str]:
@@ -249,12 +261,15 @@ def run_benchmark(*, arms: Sequence[str] = ARM_NAMES, controllers: Optional[Sequ
                   conditions: Sequence[str] = CONDITIONS, duration: Optional[float] = None,
                   settle_time: Optional[float] = None, tune_duration: Optional[float] = None,
                   tune_settle: Optional[float] = None, quick: bool = False,
-                  draws: Optional[int] = None, executor=None,
+                  draws: Optional[int] = None, factories: Sequence = (), executor=None,
                   progress: Optional[bool] = None) -> StudyData:
-    """Tune every controller on every arm (:func:`run_tuning`: three sweeps on the exact
+    """Tune every controller on every arm (:func:`run_tuning`: three sweeps on the tuning
     condition, the nominal arm), then run every controller x condition x arm x draw of the arm
     with the frozen gains (a fourth sweep; ``draws`` draws, default :data:`DRAWS`, or
-    QUICK's for a quick run).
+    QUICK's for a quick run). ``controllers``: the registry's columns to run (default every
+    one, :func:`~neurocore.studies.benchmark.setups.columns`); ``factories``: users'
+    controllers, each ``"package.module:make"`` or the function itself, a column each
+    (:mod:`neurocore.studies.benchmark.factories`), tuned when it declares its gains.
     ``duration`` and the others override the per-arm defaults (:data:`DURATION`, ...) for
     every arm; ``quick=True`` sets those left out to :data:`QUICK`'s shorter runs (a quick
     run, labelled so in everything it writes, never published). ``rows`` holds one row per
@@ -271,13 +286,16 @@ def run_benchmark(*, arms: Sequence[str] = ARM_NAMES, controllers: Optional[Sequ
     arms = list(arms)
     if not arms or any(a not in ARM_NAMES for a in arms):
         raise ValueError(f"arms must name some of {', '.join(ARM_NAMES)}, got {arms!r}")
-    if any(c not in CONDITIONS for c in conditions) or TUNING_CONDITION not in conditions:
+    if any(c not in CONDITIONS for c in conditions) or EXACT not in conditions:
         raise ValueError(f"conditions must be some of {', '.join(CONDITIONS)} including "
-                         f"{TUNING_CONDITION!r}, got {list(conditions)!r}")
-    notes = []
-    chosen = list(LABELS) if controllers is None else list(controllers)
-    if any(c not in LABELS for c in chosen) or not chosen:
-        raise ValueError(f"controllers must name some of {', '.join(LABELS)}, got {chosen!r}")
+                         f"{EXACT!r}, got {list(conditions)!r}")
+    notes: List[str] = []
+    known = columns()
+    chosen = list(known) if controllers is None else list(controllers)
+    if any(c not in known for c in chosen) or (not chosen and not factories):
+        raise ValueError(f"controllers must name some of {', '.join(known)}, got {chosen!r}")
+    for f in factories:  # the path's errors before anything runs
+        _factories.load(f)
     skipped = unavailable_arms(arms)
     for arm, reason in skipped.items():
         notes.append(f"{arm}: skipped, {reason}")
@@ -290,43 +308,62 @@ def run_benchmark(*, arms: Sequence[str] = ARM_NAMES, controllers: Optional[Sequ
         return table[arm] if override is None else float(override)
 
     draws = (QUICK["draws"] if quick else DRAWS) if draws is None else draws
-    if not (isinstance(draws, (int, np.integer)) and draws >= 1):
+    if isinstance(draws, bool) or not (isinstance(draws, (int, np.integer)) and draws >= 1):
         raise ValueError(f"draws must be an integer >= 1, got {draws!r}")
-    for name, value in (("duration", duration), ("settle_time", settle_time),
-                        ("tune_duration", tune_duration), ("tune_settle", tune_settle)):
-        if value is not None and not (np.isfinite(value) and value >= 0):
-            raise ValueError(f"{name} must be finite and >= 0, got {value!r}")
+    # a run of no time is the duration's fault, not the settle time's
+    for name, value, least in (("duration", duration, "> 0"), ("settle_time", settle_time, ">= 0"),
+                               ("tune_duration", tune_duration, "> 0"),
+                               ("tune_settle", tune_settle, ">= 0")):
+        if value is not None and not (np.isfinite(value) and (value > 0 if least == "> 0"
+                                                              else value >= 0)):
+            raise ValueError(f"{name} must be finite and {least}, got {value!r}")
     setups = {a: arm_setup(a, duration=pick(DURATION, duration, a)) for a in arms}
     for a in arms:
-        if not 0 <= pick(SETTLE, settle_time, a) < pick(DURATION, duration, a):
-            raise ValueError(f"settle_time must be in [0, duration) for {a}")
-        if not 0 <= pick(TUNE_SETTLE, tune_settle, a) < pick(TUNE_DURATION, tune_duration, a):
-            raise ValueError(f"tune_settle must be in [0, tune_duration) for {a}")
+        settle, horizon = pick(SETTLE, settle_time, a), pick(DURATION, duration, a)
+        if not 0 <= settle < horizon:
+            raise ValueError(f"settle_time must be in [0, duration) for {a}, got {settle!r} "
+                             f"with duration {horizon!r}")
+        settle, horizon = pick(TUNE_SETTLE, tune_settle, a), pick(TUNE_DURATION, tune_duration, a)
+        if not 0 <= settle < horizon:
+            raise ValueError(f"tune_settle must be in [0, tune_duration) for {a}, got "
+                             f"{settle!r} with tune_duration {horizon!r}")
+    cols = [known[c] for c in chosen] + [_factories.column(f, setups) for f in factories]
+    if len({c.name for c in cols}) != len(cols):
+        raise ValueError(f"two columns have the same name: {[c.name for c in cols]}")
+    for c in cols:
+        if not c.tuned:
+            notes.append(f"{c.label}: its factory declares no gains, so it ran untuned")
 
-    tuning, gains = run_tuning(setups, chosen, executor=executor, progress=progress,
+    tuning, gains = run_tuning(setups, cols, executor=executor, progress=progress, notes=notes,
                                duration={a: pick(TUNE_DURATION, tune_duration, a) for a in arms},
                                settle_time={a: pick(TUNE_SETTLE, tune_settle, a)
                                             for a in arms})
+    for a in arms:
+        for c in cols:
+            gains.setdefault((a, c.name), {})  # an untuned column: its factory's own
 
     keys, scenarios = [], []
     for a, s in setups.items():
         for draw in range(draws):
             for condition in conditions:
-                for c in chosen:
+                for c in cols:
                     keys.append((a, c, condition, draw))
-                    scenarios.append(scenario(s, c, condition, gains[(a, c)],
+                    scenarios.append(scenario(s, c, condition, gains[(a, c.name)],
                                               duration=pick(DURATION, duration, a),
                                               settle_time=pick(SETTLE, settle_time, a),
                                               draw=draw))
-    runs = sweep(scenarios, executor, progress=progress, measure=measure, on_error="keep",
-                 label=RUNS_LABEL)
-    draw_rows = [dict(_row(a, c, condition, gains[(a, c)], it.metrics), draw=draw)
+    runs, failures = _sweep(scenarios, executor, notes, progress=progress, measure=measure,
+                            on_error="keep", label=RUNS_LABEL)
+    draw_rows = [dict(_row(a, c, condition, gains[(a, c.name)], it.metrics), draw=draw)
                  for (a, c, condition, draw), it in zip(keys, runs)]
     rows = aggregate(draw_rows)
-    for it in runs.failures:
+    for it in failures:
         notes.append(f"{it.scenario.name} failed: {it.error}")
     seconds, cpu = time.perf_counter() - start, time.process_time() - cpu
-    settings = dict(arms=arms, controllers=chosen, conditions=list(conditions),
+    settings = dict(arms=arms, controllers=[c.name for c in cols],
+                    labels={c.name: c.label for c in cols},
+                    untuned=[c.name for c in cols if not c.tuned],
+                    conditions=list(conditions),
                     durations={a: pick(DURATION, duration, a) for a in arms},
                     settle_times={a: pick(SETTLE, settle_time, a) for a in arms},
                     tune_durations={a: pick(TUNE_DURATION, tune_duration, a) for a in arms},

@@ -15,14 +15,16 @@ from stage 1) where it lies on an edge. Slotine-Li's stage 3 is its adaptation g
 
 from __future__ import annotations
 
-from typing import Dict, List, Sequence, Tuple
+from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from neurocore.studies.benchmark.setups import SLOTINE_GAMMA, ArmSetup, start_gains
+from neurocore.studies.benchmark.setups import LOST_RMS, ArmSetup, Column, _column
 
 #: stage 1: the log10 factors on each of the two main gains, a 5 x 5 grid over two decades (a
-#: 7 x 7 one, 24 more runs per controller, took the full study past 15 minutes on 2 busy cores)
+#: 7 x 7 one, 24 more runs per controller, took the full study past 15 minutes on 2 busy cores);
+#: a gain whose registry entry spans another range (computed torque's kp: four decades) gets
+#: the same five points over it (:func:`axis`)
 COARSE = tuple(float(x) for x in np.linspace(-1.0, 1.0, 5))
 #: stages 2 and 3: a 3 x 3 grid each
 STAGE_POINTS = 3
@@ -32,41 +34,65 @@ GAMMA_EXPONENTS = tuple(float(x) for x in np.linspace(-2.0, 2.0, 9))
 BUDGET = len(COARSE) ** 2 + 2 * STAGE_POINTS ** 2
 assert BUDGET == len(COARSE) ** 2 + STAGE_POINTS ** 2 + len(GAMMA_EXPONENTS)
 #: the third stage is Γ for these controllers, a third 3 x 3 grid on their two gains for the rest
+#: (the registry's entries say which: neurocore.registry.BenchmarkColumn.third)
 THIRD_GAIN = {"slotine_li": "Gamma"}
 
 #: the torque-use constraint of every tuning run: a run is eligible when its torque was clipped
 #: on at most this share of its ticks ...
 MAX_CLIPPED_SHARE = 0.01
 #: ... and its torque's total variation per second over the arm's largest torque limit is at
-#: most this [1/s] (a smooth tracking torque stays below 1/s; chattering is far above)
-MAX_VARIATION_OVER_LIMIT = 10.0
+#: most this [1/s]. Measured under the tuning condition's measurement noise, where it bounds
+#: the noise a law passes to the torque, the same bound for every controller: 1000 /s is on
+#: average a tenth of the limit per tick at 10 kHz (10 /s, the bound of noise-free tuning,
+#: no law meets under noise); a law chattering at full amplitude at 1 kHz passes 10^4 /s
+MAX_VARIATION_OVER_LIMIT = 1000.0
 
 #: the names of the tuning sweeps' progress bars
 TUNING_LABELS = (
-    f"benchmark 1/4: tuning, stage 1 ({len(COARSE)} x {len(COARSE)} log grid, exact model)",
+    f"benchmark 1/4: tuning, stage 1 ({len(COARSE)} x {len(COARSE)} log grid, exact model "
+    "under noise)",
     "benchmark 2/4: tuning, stage 2 (3 x 3: refine or extend)",
     "benchmark 3/4: tuning, stage 3 (3 x 3, or Slotine-Li's Γ)")
 TUNING_LABEL = TUNING_LABELS[0]
 
 
-def gains_at(setup: ArmSetup, controller: str, exponents: Sequence[float]) -> Dict[str, float]:
-    """The gains of ``controller`` at log10 factors ``exponents`` on its starting rule: two
-    (its two main gains), or three (and the third gain of :data:`THIRD_GAIN`)."""
-    a, b, va, vb = start_gains(setup, controller)
-    gains = {a: va * 10.0 ** exponents[0], b: vb * 10.0 ** exponents[1]}
+def axis(gain) -> List[float]:
+    """Stage 1's log10 factors on ``gain`` (a BenchmarkGain): five points over its range."""
+    return [float(x) for x in np.linspace(gain.lo, gain.hi, len(COARSE))]
+
+
+def third_exponents(column: Column) -> List[float]:
+    """The last stage's log10 factors on a column's third gain: nine over its range."""
+    return [float(x) for x in np.linspace(column.third.lo, column.third.hi, STAGE_POINTS ** 2)]
+
+
+def gains_at(setup: ArmSetup, controller, exponents: Sequence[float]) -> Dict[str, float]:
+    """The gains of ``controller`` (a column's name or a Column) at log10 factors
+    ``exponents`` on its starting rule: two (its two main gains), or three (and its third
+    gain, :attr:`neurocore.registry.BenchmarkColumn.third`)."""
+    c = _column(controller)
+    gains = {g.name: float(g.start(setup)) * 10.0 ** e for g, e in zip(c.gains, exponents)}
     if len(exponents) > 2:
-        gains[THIRD_GAIN[controller]] = SLOTINE_GAMMA * 10.0 ** exponents[2]
+        gains[c.third.name] = float(c.third.start(setup)) * 10.0 ** exponents[2]
     return gains
 
 
-def coarse_exponents() -> List[Tuple[float, float]]:
-    """Stage 1: every pair of :data:`COARSE`."""
-    return [(x, y) for x in COARSE for y in COARSE]
+def coarse_exponents(controller: Optional[object] = None) -> List[Tuple[float, float]]:
+    """Stage 1: every pair of its two gains' axes (:data:`COARSE` without ``controller``)."""
+    if controller is None:
+        return [(x, y) for x in COARSE for y in COARSE]
+    a, b = (axis(g) for g in _column(controller).gains)
+    return [(x, y) for x in a for y in b]
 
 
-def grid(setup: ArmSetup, controller: str) -> List[Dict[str, float]]:
+def first_steps(controller) -> List[float]:
+    """The spacing of stage 1's axes, per gain."""
+    return [float(np.diff(axis(g))[0]) for g in _column(controller).gains]
+
+
+def grid(setup: ArmSetup, controller) -> List[Dict[str, float]]:
     """Stage 1's grid of one controller: the gains of :func:`coarse_exponents`."""
-    return [gains_at(setup, controller, e) for e in coarse_exponents()]
+    return [gains_at(setup, controller, e) for e in coarse_exponents(controller)]
 
 
 def next_exponents(best: Sequence[float], explored: Sequence[Sequence[float]],
@@ -115,9 +141,11 @@ def eligible(metrics: Dict[str, object], torque_limit) -> bool:
 
 
 def _score(metrics: Dict[str, object]) -> float:
-    """The tuning score: RMS tracking error, infinite for a run that diverged or failed."""
-    rms = metrics.get("rms_tracking_error")
-    if not metrics or metrics.get("diverged") or rms is None or not np.isfinite(rms):
+    """The tuning score: RMS tracking error, infinite for a run that diverged, failed or was
+    lost (an RMS error above :data:`LOST_RMS`)."""
+    rms = metrics.get("rms_tracking_error") if metrics else None
+    if not metrics or metrics.get("diverged") or rms is None or not np.isfinite(rms) \
+            or rms > LOST_RMS:
         return float("inf")
     return float(rms)
 
@@ -142,3 +170,22 @@ def tune(tuning_rows: Sequence[Dict[str, object]]) -> Dict[Tuple[str, str], Dict
     """(arm, controller) -> the gains of its best tuning row (:func:`best_rows`): the frozen
     gains of every condition."""
     return {key: dict(row["gains"]) for key, row in best_rows(tuning_rows).items()}
+
+
+def tuning_choices(rows: Sequence[Dict[str, object]]) -> Dict[Tuple[str, str], Dict]:
+    """(arm, controller) -> what its tuning chose: the gains, their exponents, the score, how
+    many runs it took, whether the point is eligible and which gains lie on the edge of their
+    explored range (a flag: the optimum may lie beyond)."""
+    out = {}
+    for key, best in best_rows(rows).items():
+        mine = [r for r in rows if (r["arm"], r["controller"]) == key]
+        e = best["exponents"]
+        edge = on_edge(e[:2], [r["exponents"][:2] for r in mine])
+        names = list(best["gains"])
+        if len(e) > 2:
+            edge += on_edge(e[2:], [r["exponents"][2:] for r in mine if len(r["exponents"]) > 2])
+        out[key] = {"gains": dict(best["gains"]), "exponents": list(e), "rms": best["rms"],
+                    "eligible": bool(best["eligible"]), "runs": len(mine),
+                    "on_edge": [n for n, flag in zip(names, edge) if flag],
+                    "eligible_runs": sum(bool(r["eligible"]) for r in mine)}
+    return out

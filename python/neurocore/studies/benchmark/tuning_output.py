@@ -10,7 +10,13 @@ from typing import Dict, List
 import numpy as np
 
 from neurocore import plotting, report
-from neurocore.studies.benchmark.setups import LABELS, TUNING_CONDITION
+from neurocore.studies.benchmark.setups import (
+    LABELS,
+    LOST_RMS,
+    NOISE_STD_Q,
+    NOISE_STD_QD,
+    TUNING_CONDITION,
+)
 from neurocore.studies.benchmark.tuning import (
     BUDGET,
     COARSE,
@@ -24,9 +30,12 @@ from neurocore.studies.common import StudyData
 def method_line() -> str:
     """How every controller is tuned, in one line."""
     return (f"tuning: the same {BUDGET} runs for every controller on the {TUNING_CONDITION} "
-            f"condition, each at least one period of the reference (2π s) after its settle "
+            f"condition (the exact model under the measurement noise, σ_q = {NOISE_STD_Q:g} "
+            f"rad, σ_q' = {NOISE_STD_QD:g} rad/s, which bounds the gains the way a sensor "
+            "does), each at least one period of the reference (2π s) after its settle "
             f"time: a {len(COARSE)} x {len(COARSE)} grid of factors 10^-1 .. 10^1 "
-            "(log-spaced) on its two main gains around its starting rule, then two 3 x 3 "
+            "(log-spaced; computed torque's kp 10^-2 .. 10^2, its ω over two decades) on its "
+            "two main gains around its starting rule, then two 3 x 3 "
             "grids around the best point so far, each refining a gain (half the spacing) or, "
             "where the best point lies on the edge of the range, extending it by three more "
             "steps (1.5 decades from stage 1); Slotine-Li's third stage is its adaptation gain Γ "
@@ -34,25 +43,35 @@ def method_line() -> str:
             "RMS tracking error after the settle time, among the runs that meet the torque "
             f"constraint: torque clipped on at most {MAX_CLIPPED_SHARE:.0%} of the ticks and a "
             f"torque variation of at most {MAX_VARIATION_OVER_LIMIT:g} times the largest torque "
-            "limit per second (diverged runs rank last)")
+            f"limit per second (diverged runs, and runs whose RMS error passes {LOST_RMS:g} rad, "
+            "rank last)")
 
 
 def _gains_text(choice: Dict) -> str:
     return " ".join(f"{k} = {v:.3g}" for k, v in choice["gains"].items())
 
 
+def _labels(cfg) -> Dict[str, str]:
+    return {c: cfg.get("labels", {}).get(c, LABELS.get(c, c)) for c in cfg["controllers"]}
+
+
 def choice_lines(data: StudyData) -> List[str]:
     """Per arm, the frozen gains of every controller, with a flag where a gain lies on the edge
-    of its explored range or no tuning run met the constraint."""
+    of its explored range or no tuning run met the constraint; a column whose factory declares
+    no gains is "untuned"."""
     cfg, choices = data.settings, data.summary["choices"]
+    labels = _labels(cfg)
     out = []
     for arm in cfg["arms"]:
         parts = []
         for c in cfg["controllers"]:
+            if (arm, c) not in choices:
+                parts.append(f"{labels[c]}: its factory's own gains")
+                continue
             ch = choices[(arm, c)]
             flags = ([f"on the edge: {', '.join(ch['on_edge'])}"] if ch["on_edge"] else []) + (
                 ["no run met the torque constraint"] if not ch["eligible"] else [])
-            parts.append(f"{LABELS[c]} {_gains_text(ch)}"
+            parts.append(f"{labels[c]} {_gains_text(ch)}"
                          + (f" (**{'; '.join(flags)}**)" if flags else ""))
         out.append(f"tuned gains, {arm}: " + ", ".join(parts))
     return out
@@ -66,7 +85,8 @@ def write_choices(data: StudyData, path: Path) -> Path:
     payload = {"budget_per_controller": BUDGET, "tuning_condition": TUNING_CONDITION,
                "max_clipped_share": MAX_CLIPPED_SHARE,
                "max_torque_variation_over_limit_per_second": MAX_VARIATION_OVER_LIMIT,
-               "arms": {arm: {c: choices[(arm, c)] for c in data.settings["controllers"]}
+               "arms": {arm: {c: choices.get((arm, c), {"untuned": True})
+                              for c in data.settings["controllers"]}
                         for arm in data.settings["arms"]}}
     path.write_text(json.dumps(payload, indent=2, default=float) + "\n")
     return path
@@ -77,8 +97,11 @@ def tuning_figure(data: StudyData, arm: str):
     gains (log axes), runs that break the torque constraint crossed, diverged runs grey, the
     chosen point starred; a last panel: Slotine-Li's score over Γ."""
     cfg, rows = data.settings, data.summary["tuning"]
-    controllers = cfg["controllers"]
-    fig, axes = plotting.new_figure(2, 4, size=(18, 8.5))
+    labels = _labels(cfg)
+    tuned = {r["controller"] for r in rows}
+    controllers = [c for c in cfg["controllers"] if c in tuned]
+    across = max(1, -(-(len(controllers) + 1) // 2))  # a panel each and Γ's, on two rows
+    fig, axes = plotting.new_figure(2, across, size=(4.4 * across, 8.5))
     axes = axes.ravel()
     finite = [r["rms"] for r in rows if r["arm"] == arm and np.isfinite(r["score"])]
     lo, hi = (np.log10(min(finite)), np.log10(max(finite))) if finite else (0.0, 1.0)
@@ -109,10 +132,10 @@ def tuning_figure(data: StudyData, arm: str):
         ax.set_yscale("log")
         ax.set_xlabel(names[0])
         ax.set_ylabel(names[1])
-        ax.set_title(LABELS[c], fontsize=10)
+        ax.set_title(labels[c], fontsize=10)
         ax.grid(alpha=0.3, which="both")
     gamma = [r for r in rows if r["arm"] == arm and r["controller"] == "slotine_li"
-             and "Gamma" in r["gains"]]
+             and len(r["exponents"]) == 3]
     ax = axes[len(controllers)] if len(controllers) < len(axes) else None
     if ax is not None and gamma:
         g = np.array([r["gains"]["Gamma"] for r in gamma])
