@@ -39,6 +39,7 @@ Vector2 two(const Vec& v) {
 using Sinusoid = AnyReferenceOf<SinusoidReferenceT>;
 using Constant = AnyReferenceOf<ConstantReferenceT>;
 using Sampled = AnyReferenceOf<SampledReferenceT>;
+using PointToPoint = AnyReferenceOf<PointToPointReferenceT>;
 
 // the fixed-size reference when every vector has two values, the Dynamic one otherwise (which
 // refuses sizes that disagree)
@@ -62,6 +63,12 @@ Sampled make_sampled(const Vec& t, const RowMat& q) {
   std::vector<VectorX> rows(static_cast<std::size_t>(q.rows()));
   for (Eigen::Index i = 0; i < q.rows(); ++i) rows[i] = q.row(i).transpose();
   return Sampled(SampledReferenceT<Dynamic>(std::move(times), std::move(rows)));
+}
+PointToPoint make_point_to_point(const Vec& start, const Vec& goal, double move_time,
+                                 double hold_time) {
+  if (start.size() == 2 && goal.size() == 2)
+    return PointToPoint(PointToPointReferenceT<2>(two(start), two(goal), move_time, hold_time));
+  return PointToPoint(PointToPointReferenceT<Dynamic>(start, goal, move_time, hold_time));
 }
 }  // namespace
 
@@ -208,6 +215,67 @@ void bind_reference(py::module_& m) {
         const RowMat q = values_of(r);
         return py::make_tuple(t.size(), t.front(), t.back(), floats(q.row(0).transpose()),
                               floats(q.row(q.rows() - 1).transpose()));
+      });
+  auto p2p = [](const PointToPoint& r) {
+    return r.visit([](const auto& x) {
+      return std::make_tuple(Vec(x.start()), Vec(x.goal()), x.move_time(), x.hold_time());
+    });
+  };
+  py::class_<PointToPoint, AnyReference, std::shared_ptr<PointToPoint>> point_to_point(
+      m, "PointToPointReference",
+      "A move from start to goal (each (n,)) in move_time [s] by the minimum-jerk profile "
+      "q* = start + (goal - start) s(t / move_time), s(τ) = 10 τ³ - 15 τ⁴ + 6 τ⁵ (at rest at "
+      "both ends), a hold of hold_time [s] at goal, the move back and a hold at start, repeated "
+      "every 2 (move_time + hold_time); start before t = 0.");
+  point_to_point
+      .def(py::init(&make_point_to_point), py::arg("start"), py::arg("goal"), py::arg("move_time"),
+           py::arg("hold_time") = 0.0)
+      .def_property_readonly(
+          "start", [p2p](const PointToPoint& r) { return std::get<0>(p2p(r)); },
+          "where every move begins and the back move ends, (n,) [rad]")
+      .def_property_readonly(
+          "goal", [p2p](const PointToPoint& r) { return std::get<1>(p2p(r)); },
+          "where the move goes, (n,) [rad]")
+      .def_property_readonly(
+          "move_time", [p2p](const PointToPoint& r) { return std::get<2>(p2p(r)); },
+          "the duration of one move [s]")
+      .def_property_readonly(
+          "hold_time", [p2p](const PointToPoint& r) { return std::get<3>(p2p(r)); },
+          "the rest at each end between moves [s]")
+      .def(py::pickle(
+          [p2p](const PointToPoint& r) {
+            const auto [start, goal, move, hold] = p2p(r);
+            return py::make_tuple(start, goal, move, hold);
+          },
+          [](const py::tuple& s) {
+            const char* who = "PointToPointReference.__setstate__";
+            expect_parts(s, 4, who, "(start, goal, move_time, hold_time)");
+            return make_point_to_point(part<Vec>(s, 0, who, "start"), part<Vec>(s, 1, who, "goal"),
+                                       part<double>(s, 2, who, "move_time"),
+                                       part<double>(s, 3, who, "hold_time"));
+          }))
+      .def("__repr__", [p2p](const PointToPoint& r) {
+        const auto [start, goal, move, hold] = p2p(r);
+        auto list = [](const Vec& v) {
+          std::string out = "[";
+          for (Eigen::Index i = 0; i < v.size(); ++i)
+            out += (i ? ", " : "") + py::repr(py::float_(v[i])).cast<std::string>();
+          return out + "]";
+        };
+        return "PointToPointReference(start=" + list(start) + ", goal=" + list(goal) +
+               ", move_time=" + py::repr(py::float_(move)).cast<std::string>() +
+               ", hold_time=" + py::repr(py::float_(hold)).cast<std::string>() + ")";
+      });
+  value_semantics(
+      point_to_point,
+      [p2p](const PointToPoint& a, const PointToPoint& b) {
+        const auto x = p2p(a), y = p2p(b);
+        return same(std::get<0>(x), std::get<0>(y)) && same(std::get<1>(x), std::get<1>(y)) &&
+               std::get<2>(x) == std::get<2>(y) && std::get<3>(x) == std::get<3>(y);
+      },
+      [p2p](const PointToPoint& r) {
+        const auto [start, goal, move, hold] = p2p(r);
+        return py::make_tuple(floats(start), floats(goal), move, hold);
       });
 }
 

@@ -228,6 +228,54 @@ ReferenceSampleT<N> SampledReferenceT<N>::sample(double t) const noexcept {
   return r;
 }
 
+template <int N>
+PointToPointReferenceT<N>::PointToPointReferenceT(const Vec& start, const Vec& goal,
+                                                  double move_time, double hold_time)
+    : start_(start), goal_(goal), move_time_(move_time), hold_time_(hold_time) {
+  at_least_one_joint("PointToPointReference.start", start.size());
+  check::vector_size("PointToPointReference.goal", goal.size(), start.size());
+  check::finite("PointToPointReference.start", start);
+  check::finite("PointToPointReference.goal", goal);
+  if (!(std::isfinite(move_time) && move_time > 0))
+    check::fail("PointToPointReference.move_time", "finite and > 0 [s]", check::format(move_time));
+  if (!(std::isfinite(hold_time) && hold_time >= 0))
+    check::fail("PointToPointReference.hold_time", "finite and >= 0 [s]", check::format(hold_time));
+  // the peak of q*'' is 10/√3 (goal - start) / move_time²; the period must be finite too
+  const double peak =
+      (goal - start).cwiseAbs().maxCoeff() * (10.0 / std::sqrt(3.0)) / (move_time * move_time);
+  if (!(std::isfinite(peak) && std::isfinite(2 * (move_time + hold_time)) &&
+        (start.cwiseAbs() + goal.cwiseAbs()).allFinite()))
+    check::fail("PointToPointReference.move_time", "long enough that q*'' stays finite",
+                check::format(move_time) + " for a move of " + check::format(Vec(goal - start)));
+}
+
+template <int N>
+void PointToPointReferenceT<N>::sample_into(double t, Sample& r) const noexcept {
+  if (!sized(r, joints())) return;
+  const double T = move_time_, H = hold_time_, period = 2 * (T + H);
+  // before the start, at ±inf and at NaN: at rest at start
+  double phase = std::isfinite(t) && t > 0 ? std::fmod(t, period) : 0.0;
+  const bool back = phase >= T + H;  // the second half: goal to start
+  if (back) phase -= T + H;
+  const Vec& from = back ? goal_ : start_;
+  const Vec& to = back ? start_ : goal_;
+  // s, s', s'' of the minimum-jerk profile at τ (τ = 1 through the hold)
+  const double tau = std::min(phase / T, 1.0), tau2 = tau * tau;
+  const double s = tau2 * tau * (10 + tau * (-15 + 6 * tau));
+  const double ds = 30 * tau2 * (1 + tau * (-2 + tau)) / T;
+  const double dds = 60 * tau * (1 + tau * (-3 + 2 * tau)) / (T * T);
+  r.q = from + s * (to - from);
+  r.qd = ds * (to - from);
+  r.qdd = dds * (to - from);
+}
+
+template <int N>
+ReferenceSampleT<N> PointToPointReferenceT<N>::sample(double t) const noexcept {
+  Sample r(joints());
+  PointToPointReferenceT::sample_into(t, r);
+  return r;
+}
+
 NEUROCORE_DEFINE_TEMPLATES(NEUROCORE_REFERENCE_TEMPLATES)
 
 }  // namespace neurocore

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArmParams', 'ArmState', 'ComputedTorqueConfig', 'ComputedTorqueController', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'IdentifierStructure', 'Integrator', 'ModelErrors', 'NominalModel', 'PDConfig', 'PDController', 'PDGravityConfig', 'PDGravityController', 'PIDGravityConfig', 'PIDGravityController', 'Plant', 'PythonController', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'SlotineLiConfig', 'SlotineLiController', 'Status', 'SwitchingLaw', 'TwoJointNominalModel', 'TwoLinkArm', 'TwoLinkNominalModel', 'U1Regressor', 'VectorEnv', 'cancel_runs', 'frequency_condition', 'is_fault', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
+__all__: list[str] = ['ArmParams', 'ArmState', 'ComputedTorqueConfig', 'ComputedTorqueController', 'ConfigError', 'ConstantReference', 'ControlOutput', 'Controller', 'Disturbance', 'DnnIdentifier', 'FaultTorque', 'FrequencyCondition', 'FrictionModel', 'GainSource', 'HybridConfig', 'HybridController', 'IdentifierConfig', 'IdentifierStructure', 'Integrator', 'ModelErrors', 'NominalModel', 'PDConfig', 'PDController', 'PDGravityConfig', 'PDGravityController', 'PIDGravityConfig', 'PIDGravityController', 'Plant', 'PointToPointReference', 'PythonController', 'Reference', 'ReferenceSample', 'SafetyConfig', 'SampledReference', 'SimConfig', 'SimLog', 'SinusoidReference', 'SlotineLiConfig', 'SlotineLiController', 'Status', 'SwitchingLaw', 'TwoJointNominalModel', 'TwoLinkArm', 'TwoLinkNominalModel', 'U1Regressor', 'VectorEnv', 'cancel_runs', 'frequency_condition', 'is_fault', 'riccati_residual', 'simulate', 'solve_lyapunov', 'solve_riccati']
 class ConfigError(ValueError):
     pass
 class Status:
@@ -953,6 +953,48 @@ class SampledReference(Reference):
     def values(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
         """
         q* at the sample times, (N, n) [rad]
+        """
+class PointToPointReference(Reference):
+    """
+    A move from start to goal (each (n,)) in move_time [s] by the minimum-jerk profile q* = start + (goal - start) s(t / move_time), s(τ) = 10 τ³ - 15 τ⁴ + 6 τ⁵ (at rest at both ends), a hold of hold_time [s] at goal, the move back and a hold at start, repeated every 2 (move_time + hold_time); start before t = 0.
+    """
+    def __eq__(self, arg0: PointToPointReference) -> bool:
+        ...
+    def __getstate__(self) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], float, float]:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __init__(self, start: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], goal: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], move_time: typing.SupportsFloat | typing.SupportsIndex, hold_time: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def __ne__(self, arg0: PointToPointReference) -> bool:
+        ...
+    def __reduce__(self) -> tuple:
+        ...
+    def __reduce_ex__(self, protocol: typing.Any) -> tuple:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
+    @property
+    def goal(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        where the move goes, (n,) [rad]
+        """
+    @property
+    def hold_time(self) -> float:
+        """
+        the rest at each end between moves [s]
+        """
+    @property
+    def move_time(self) -> float:
+        """
+        the duration of one move [s]
+        """
+    @property
+    def start(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        where every move begins and the back move ends, (n,) [rad]
         """
 class FaultTorque:
     """

@@ -21,7 +21,8 @@ The format (one table per Scenario field; keys left out keep their defaults)::
     m_load = 0.5
 
     [reference]                # kind = "sinusoid" (amplitude, frequency, phase, offset),
-    kind = "sampled"           # "constant" (q) or "sampled" (t, one time a row of q)
+    kind = "sampled"           # "constant" (q), "sampled" (t, one time a row of q) or
+                               # "point_to_point" (start, goal, move_time, hold_time)
     t = [0.0, 1.0, 2.0]
     q = [[0.0, 0.0], [0.5, 0.1], [0.0, 0.0]]
 
@@ -118,6 +119,9 @@ REFERENCE_KINDS = {
                                        "phase": "phase", "offset": "offset"}),
     "constant": ("ConstantReference", {"q": "value"}),
     "sampled": ("SampledReference", {"t": "times", "q": "values"}),
+    "point_to_point": ("PointToPointReference", {"start": "start", "goal": "goal",
+                                                 "move_time": "move_time",
+                                                 "hold_time": "hold_time"}),
 }
 #: the scenario tables that hold one config, and its type name
 _CONFIG_TYPES = {"observer": "IdentifierConfig", "sim": "SimConfig", "model_errors": "ModelErrors"}

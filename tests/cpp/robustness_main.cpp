@@ -248,7 +248,11 @@ std::unique_ptr<ReferenceT<N>> random_reference(Rng& rng, Eigen::Index n) {
     return std::make_unique<SinusoidReferenceT<N>>(
         uniform_n<N>(rng, n, 0.0, 2.0), uniform_n<N>(rng, n, 0.0, 5.0),
         uniform_n<N>(rng, n, -3.2, 3.2), uniform_n<N>(rng, n, -1.0, 1.0));
-  if (kind < 0.8) return std::make_unique<ConstantReferenceT<N>>(uniform_n<N>(rng, n, -2.0, 2.0));
+  if (kind < 0.7) return std::make_unique<ConstantReferenceT<N>>(uniform_n<N>(rng, n, -2.0, 2.0));
+  if (kind < 0.8)
+    return std::make_unique<PointToPointReferenceT<N>>(
+        uniform_n<N>(rng, n, -1.5, 1.5), uniform_n<N>(rng, n, -1.5, 1.5), uniform(rng, 0.2, 3.0),
+        uniform(rng, 0.0, 1.0));
   std::vector<double> t{0.0};
   std::vector<Vector<N>> q{uniform_n<N>(rng, n, -1.0, 1.0)};
   while (t.back() < 5.0) {

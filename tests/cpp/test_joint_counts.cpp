@@ -707,7 +707,7 @@ constexpr int kTwoJointAliases = 0                          //
     NEUROCORE_PLANT_TEMPLATES(NEUROCORE_TEST_ALIAS_)        //
     NEUROCORE_NOMINAL_MODEL_TEMPLATES(NEUROCORE_TEST_ALIAS_);
 #undef NEUROCORE_TEST_ALIAS_
-static_assert(kTwoJointAliases == 28, "the two-joint aliases of the headers' lists");
+static_assert(kTwoJointAliases == 29, "the two-joint aliases of the headers' lists");
 static_assert(std::is_same_v<PDGravityController, PDGravityControllerT<2>> &&
               std::is_same_v<SimConfig, SimConfigT<2>> && std::is_same_v<ArmState, ArmStateT<2>>);
 

@@ -85,6 +85,7 @@ static_assert(noexcept(ref<const Reference>().sample(0.0)));
 static_assert(noexcept(ref<const SinusoidReference>().sample(0.0)));
 static_assert(noexcept(ref<const ConstantReference>().sample(0.0)));
 static_assert(noexcept(ref<const SampledReference>().sample(0.0)));
+static_assert(noexcept(ref<const PointToPointReference>().sample(0.0)));
 
 // ... and for n joints: the per-tick calls of every instantiated joint count
 template <int N>
@@ -110,6 +111,7 @@ constexpr bool per_tick_calls_are_noexcept() {
   static_assert(noexcept(ref<const SinusoidReferenceT<N>>().sample_into(0.0, ref<Sample>())));
   static_assert(noexcept(ref<const ConstantReferenceT<N>>().sample_into(0.0, ref<Sample>())));
   static_assert(noexcept(ref<const SampledReferenceT<N>>().sample_into(0.0, ref<Sample>())));
+  static_assert(noexcept(ref<const PointToPointReferenceT<N>>().sample_into(0.0, ref<Sample>())));
   static_assert(noexcept(ref<SafetyGuardT<N>>().on_fault_into(ref<Status>(), ref<Vector<N>>())));
   static_assert(noexcept(ref<SafetyGuardT<N>>().on_valid_into(ref<Vector<N>>(), ref<Status>())));
   return true;
@@ -277,7 +279,8 @@ TEST(RealTimeRules, ReferenceSampleAllocatesNothing) {
   const SampledReference sampled(t, q);
   const SinusoidReference sinusoid = SinusoidReference::paper();
   const ConstantReference constant(Vector2(0.5, -0.5));
-  const Reference* refs[] = {&sampled, &sinusoid, &constant};
+  const PointToPointReference move(Vector2(0.5, -0.5), Vector2(-1.0, 1.0), 0.7, 0.2);
+  const Reference* refs[] = {&sampled, &sinusoid, &constant, &move};
   double checksum = 0;
   CountAllocations c;
   for (int k = 0; k < kTicks; ++k) {
@@ -339,7 +342,8 @@ void expect_n_joint_ticks_allocate_nothing(Eigen::Index n) {
   }
   const SampledReferenceT<N> sampled(t, knots);
   const ConstantReferenceT<N> constant(amp);
-  const ReferenceT<N>* refs[] = {&sinusoid, &sampled, &constant};
+  const PointToPointReferenceT<N> move(zero, amp, 0.7, 0.2);
+  const ReferenceT<N>* refs[] = {&sinusoid, &sampled, &constant, &move};
   ControllerT<N>* controllers[] = {&hybrid, &sliding, &printed, &pd};
   constexpr int kControllers = sizeof(controllers) / sizeof(controllers[0]);
 
@@ -353,7 +357,7 @@ void expect_n_joint_ticks_allocate_nothing(Eigen::Index n) {
   CountAllocations c;
   for (int k = 0; k < kNTicks; ++k) {
     const double time = 1e-4 * k;
-    refs[k % 3]->sample_into(time, ref);
+    refs[k % 4]->sample_into(time, ref);
     for (Eigen::Index i = 0; i < n; ++i) {
       q[i] = std::sin(time + 0.1 * static_cast<double>(i)) + 0.1;
       qd[i] = std::cos(time + 0.2 * static_cast<double>(i));

@@ -183,6 +183,80 @@ TEST(SampledReference, RejectsBadSamples) {
   expect_error({0.0, 1.0}, {z, Vector2(kInf, 0)}, "SampledReference.q[1]");
 }
 
+// --- point to point ---------------------------------------------------------------------------
+
+TEST(PointToPointReference, MinimumJerkMovesHoldsAndRepeats) {
+  const Vector2 a(0.2, -1.0), b(1.0, 0.5);
+  const double T = 1.5, H = 0.5;
+  const PointToPointReference r(a, b, T, H);
+  // the profile's own values: s(1/2) = 1/2, s'(1/2) = 15/8 per move time, s''(1/2) = 0
+  const ReferenceSample mid = r.sample(0.5 * T);
+  EXPECT_LT((mid.q - (a + b) / 2).norm(), 1e-15);
+  EXPECT_LT((mid.qd - 15.0 / 8.0 * (b - a) / T).norm(), 1e-14);
+  EXPECT_LT(mid.qdd.norm(), 1e-14);
+  // s''(τ) peaks at τ = 1/2 - √3/6 with 10/√3
+  const ReferenceSample peak = r.sample((0.5 - std::sqrt(3.0) / 6) * T);
+  EXPECT_LT((peak.qdd - 10 / std::sqrt(3.0) * (b - a) / (T * T)).norm(), 1e-12);
+  // at rest at goal through the hold, on the way back half-way through the second move, at
+  // rest at start after it, the same one period later, and at start before t = 0, at ±inf, NaN
+  for (double t : {T, T + 0.3 * H, T + H}) {
+    const ReferenceSample s = r.sample(t);
+    EXPECT_LT((s.q - b).norm(), 1e-15) << t;
+    EXPECT_LT(s.qd.norm() + s.qdd.norm(), 1e-12) << t;
+  }
+  EXPECT_LT((r.sample(T + H + 0.5 * T).q - (a + b) / 2).norm(), 1e-15);
+  EXPECT_LT((r.sample(T + H + 0.5 * T).qd + 15.0 / 8.0 * (b - a) / T).norm(), 1e-14);
+  for (double t : {2 * T + H + 0.1, 2 * (T + H), -3.0, kInf, -kInf, kNaN}) {
+    const ReferenceSample s = r.sample(t);
+    EXPECT_LT((s.q - a).norm(), 1e-12) << t;
+    EXPECT_LT(s.qd.norm() + s.qdd.norm(), 1e-9) << t;
+  }
+  const double period = 2 * (T + H);
+  for (double t = 0.0; t < period; t += 0.13)
+    EXPECT_LT((r.sample(t + 3 * period).q - r.sample(t).q).norm(), 1e-12) << t;
+}
+
+TEST(PointToPointReference, DerivativesMatchFiniteDifferencesAndAreContinuous) {
+  const Vector2 a(-0.4, 0.3), b(0.6, -0.9);
+  const PointToPointReference r(a, b, 2.0, 0.0);  // no hold: the moves meet at rest
+  const double h = 1e-5;
+  for (double t = 0.005; t < 8.0; t += 0.049) {
+    const ReferenceSample s = r.sample(t), p = r.sample(t + h), m = r.sample(t - h);
+    EXPECT_LT(((p.q - m.q) / (2 * h) - s.qd).norm(), 1e-8) << t;
+    EXPECT_LT(((p.qd - m.qd) / (2 * h) - s.qdd).norm(), 1e-7) << t;
+  }
+  // q*, q*' and q*'' continuous where a move meets the next (t = 2, 4): no step for the arm
+  for (double t : {2.0, 4.0}) {
+    const ReferenceSample p = r.sample(t + 1e-9), m = r.sample(t - 1e-9);
+    EXPECT_LT((p.q - m.q).norm() + (p.qd - m.qd).norm() + (p.qdd - m.qdd).norm(), 1e-7) << t;
+  }
+}
+
+TEST(PointToPointReference, RejectsBadParameters) {
+  auto expect_error = [](auto make, const char* words) {
+    try {
+      make();
+      ADD_FAILURE() << "accepted, expected: " << words;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  const Vector2 z = Vector2::Zero(), one = Vector2::Ones();
+  expect_error([&] { PointToPointReference(z, one, 0.0, 1.0); }, "move_time");
+  expect_error([&] { PointToPointReference(z, one, -1.0, 1.0); }, "move_time");
+  expect_error([&] { PointToPointReference(z, one, kNaN, 1.0); }, "move_time");
+  expect_error([&] { PointToPointReference(z, one, 1.0, -0.1); }, "hold_time");
+  expect_error([&] { PointToPointReference(z, one, 1.0, kInf); }, "hold_time");
+  expect_error([&] { PointToPointReference(Vector2(kNaN, 0), one, 1.0, 0.0); },
+               "PointToPointReference.start");
+  expect_error([&] { PointToPointReference(z, Vector2(0, kInf), 1.0, 0.0); },
+               "PointToPointReference.goal");
+  expect_error([&] { PointToPointReference(z, Vector2(1e300, 0), 1e-200, 0.0); }, "finite");
+  expect_error(
+      [&] { PointToPointReferenceT<Dynamic>(VectorX::Zero(3), VectorX::Ones(2), 1.0, 0.0); },
+      "PointToPointReference.goal");
+}
+
 // --- simulator -------------------------------------------------------------------------------
 
 TEST(Simulator, ValidatesSimConfig) {

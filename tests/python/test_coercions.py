@@ -278,6 +278,10 @@ def test_every_pickle_protocol_pickles_or_refuses_never_aborts():
     ("ConstantReference", ([1j],), TypeError, "ConstantReference.__setstate__: q"),
     ("SampledReference", ([0.0, 1.0], "q"), TypeError, "SampledReference.__setstate__: q"),
     ("SampledReference", ([0.0, 1.0],), ValueError, r"expected a state \(t, q\)"),
+    ("PointToPointReference", ([0.0], [1.0], 1.0), ValueError,
+     r"expected a state \(start, goal, move_time, hold_time\)"),
+    ("PointToPointReference", ([0.0], [1.0], "x", 0.0), TypeError,
+     "PointToPointReference.__setstate__: move_time"),
 ])
 def test_a_bad_reference_pickle_state_is_named(cls, state, error, match):
     obj = getattr(_core, cls).__new__(getattr(_core, cls))  # as pickle makes it

@@ -91,6 +91,7 @@ def test_the_everything_scenario_changes_every_field():
         identifier=nc.IdentifierConfig(structure=nc.IdentifierStructure.series_parallel),
         u1_regressor=nc.U1Regressor.xhat)),
     lambda: nc.Scenario(reference=nc.ConstantReference([0.5, -0.5])),
+    lambda: nc.Scenario(reference=nc.PointToPointReference([0.5, -0.5], [1.0, 0.25], 1.5, 0.5)),
     lambda: nc.Scenario(reference=nc.SinusoidReference([1, 2], [3, 4], [5, 6], [7, 8])),
 ])
 def test_round_trip_gives_an_equal_scenario(make, tmp_path):

@@ -185,6 +185,8 @@ def sinusoid(**changes):
 REFERENCES = {
     "sinusoid": sinusoid, "paper": _core.SinusoidReference.paper,
     "constant": lambda: _core.ConstantReference([0.25, -1.0 / 3.0]), "sampled": sampled,
+    "point to point": lambda: _core.PointToPointReference([0.1, -0.2], [1.0 / 3.0, 0.5], 1.5, 0.25),
+    "point to point, 6 joints": lambda: _core.PointToPointReference(np.zeros(6), np.ones(6), 0.5),
 }
 
 
@@ -215,6 +217,34 @@ def test_constant_and_sampled_references_compare_their_values():
     longer = _core.SampledReference([0.0, 0.5, 2.0, 3.0], np.zeros((4, 2)))
     assert longer != _core.SampledReference([0.0, 0.5, 2.0], np.zeros((3, 2)))
     assert len({sampled(), sampled(), _core.SinusoidReference.paper()}) == 2  # hashable values
+
+
+def test_point_to_point_references_compare_every_parameter():
+    def move(**changes):
+        p = dict(start=[0.0, 1.0], goal=[1.0, -1.0], move_time=2.0, hold_time=0.5)
+        p.update(changes)
+        return _core.PointToPointReference(**p)
+
+    assert move() == move() and hash(move()) == hash(move())
+    for change in (dict(start=[0.0, 1.5]), dict(goal=[1.0, -0.5]), dict(move_time=2.5),
+                   dict(hold_time=0.0)):
+        assert move(**change) != move(), change
+    assert repr(move()) == ("PointToPointReference(start=[0.0, 1.0], goal=[1.0, -1.0], "
+                            "move_time=2.0, hold_time=0.5)")
+    r = move()
+    assert (r.move_time, r.hold_time) == (2.0, 0.5) and r.n_joints == 2
+    np.testing.assert_array_equal(r.goal, [1.0, -1.0])
+    # half-way through the move: the midpoint at 15/8 of the mean speed, no acceleration
+    mid = r.sample(1.0)
+    np.testing.assert_allclose(mid.q, [0.5, 0.0], atol=1e-15)
+    np.testing.assert_allclose(mid.qd, 15 / 8 * np.array([1.0, -2.0]) / 2.0, atol=1e-14)
+    np.testing.assert_allclose(mid.qdd, 0.0, atol=1e-14)
+    with pytest.raises(ValueError, match="PointToPointReference.move_time"):
+        move(move_time=0.0)
+    with pytest.raises(ValueError, match="PointToPointReference.hold_time"):
+        move(hold_time=-1.0)
+    with pytest.raises(ValueError, match="PointToPointReference.goal"):
+        move(goal=[1.0, 2.0, 3.0])
 
 
 # --- scenarios ------------------------------------------------------------------------------

@@ -116,6 +116,33 @@ class SampledReferenceT final : public ReferenceT<N> {
   std::vector<Vec> m_;  // second derivatives at the knots
 };
 
+// A point-to-point move and back, repeated: from start to goal in move_time by the minimum-jerk
+// profile q* = start + (goal - start) s(τ), s(τ) = 10 τ³ - 15 τ⁴ + 6 τ⁵, τ = t / move_time (at
+// rest, with zero acceleration, at both ends), a hold at goal for hold_time, the move back, a hold
+// at start; the period is 2 (move_time + hold_time). Before t = 0 it holds start. Every joint
+// moves over the same times, so the arm arrives everywhere at once (a joint-space move, the
+// usual test beside a sinusoid).
+template <int N>
+class PointToPointReferenceT final : public ReferenceT<N> {
+ public:
+  using Vec = Vector<N>;
+  using Sample = ReferenceSampleT<N>;
+  // Dynamic: n = start.size() >= 1, goal of the same size; move_time > 0 [s], hold_time >= 0 [s]
+  PointToPointReferenceT(const Vec& start, const Vec& goal, double move_time, double hold_time);
+  void sample_into(double t, Sample& out) const noexcept override;
+  Sample sample(double t) const noexcept override;
+  Eigen::Index joints() const noexcept override { return start_.size(); }
+
+  const Vec& start() const noexcept { return start_; }
+  const Vec& goal() const noexcept { return goal_; }
+  double move_time() const noexcept { return move_time_; }  // [s]
+  double hold_time() const noexcept { return hold_time_; }  // [s]
+
+ private:
+  Vec start_, goal_;
+  double move_time_, hold_time_;
+};
+
 template <>
 SinusoidReferenceT<2> SinusoidReferenceT<2>::paper();
 template <>
@@ -132,7 +159,8 @@ SinusoidReferenceT<7> SinusoidReferenceT<7>::paper() = delete;
   X(alias, ReferenceT, Reference)                 \
   X(class, SinusoidReferenceT, SinusoidReference) \
   X(class, ConstantReferenceT, ConstantReference) \
-  X(class, SampledReferenceT, SampledReference)
+  X(class, SampledReferenceT, SampledReference)   \
+  X(class, PointToPointReferenceT, PointToPointReference)
 NEUROCORE_DECLARE_TEMPLATES(NEUROCORE_REFERENCE_TEMPLATES)
 
 }  // namespace neurocore
