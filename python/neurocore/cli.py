@@ -75,27 +75,27 @@ _STUDY_HELP = {
         "10 s runs at 10 kHz: about 6 s on 2 cores",
         "30 s runs measured after 5 s, about 25 s", None),
     "benchmark": (
-        "every controller, three arms, eight conditions, the same tuning budget",
+        "every controller, three arms, nine conditions, the same tuning budget",
         "Every controller the registry gives a benchmark column (PD, PD + gravity, PID + "
         "gravity, computed torque, Slotine-Li, the hybrid with its model-based and with a "
         "model-free gain rule, sliding only), and yours with --controller, on the two-link "
-        "arm, the UR5 and the Panda under eight conditions (exact model, masses +20 %, an "
+        "arm, the UR5 and the Panda under nine conditions (exact model, masses +20 %, an "
         "unknown payload, friction x2, noise, a disturbance, all the model errors and the "
         "noise combined, a real actuator: 1 kHz control, a 200 Hz torque lag, a 17-bit "
-        "encoder), each tuned with the same 43 runs on the exact model under measurement "
-        "noise (a 5 x 5 log grid on two gains, then two 3 x 3 stages that refine or extend "
-        "the range; Slotine-Li's third stage is its Γ) under a torque-use constraint and then "
-        "frozen, every cell run on 5 draws of the arm (median and quartiles; a run whose RMS "
+        "encoder, and point-to-point moves with holds as a second reference), each tuned "
+        "with the same 43 runs on the exact model under measurement noise (a 5 x 5 log grid "
+        "on two gains, then two 3 x 3 stages that refine or extend the range; Slotine-Li's "
+        "third stage is its Γ) under a torque-use constraint and then frozen, every cell run on "
+        "20 draws of the arm (median and quartiles; a run whose RMS "
         "error passes 1 rad counts as diverged), with a reading generated from the numbers "
         "(benchmark.md, benchmark_summary.md, benchmark_gains.json, CSVs, a figure per arm "
         "and a tuning figure per arm). Its four progress bars are the three tuning stages "
         "(1/4 to 3/4) and the benchmark's runs (4/4). Without Pinocchio the robots are "
         "skipped with a note.",
-        "1032 tuning runs (11.5 s on the two-link arm, 7.5 s on the robots) and 960 runs "
-        "(192 runs x 5 draws; 20 s, 10 s): 645 s of CPU, 1533 s wall on 2 cores at a load "
-        "average of 11 (other work on the machine; the earlier 7-column run took 386 s wall "
-        "for 462 s of CPU at 4.5); its summary states the time it took; this is the benchmark "
-        "the README publishes (make benchmark)",
+        "1032 tuning runs (11.5 s on the two-link arm, 7.5 s on the robots) and 4320 runs "
+        "(216 runs x 20 draws; 20 s, 10 s); its summary states the wall and CPU time it took "
+        "(the published run's: docs/benchmark/summary.md); this is the benchmark the README "
+        "publishes (make benchmark)",
         None,
         "a quick run: every arm, controller and condition, but runs of 4 s (tuning runs of "
         "1 s) on 3 draws, 127 s of CPU (505 s wall on 2 cores at a load average of 12); "

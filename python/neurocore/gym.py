@@ -24,9 +24,9 @@ any kind of :data:`neurocore.registry.KINDS`, or ``"scenario"`` for the scenario
 controller). The torque the plant receives is clipped to the torque limits either way.
 
 The benchmark's conditions are options (``condition="noise"``, ``"disturbance"``, ``"masses +20
-%"``, ``"payload"``, ``"friction x2"``, ``"combined"``: the benchmark's own run,
-:func:`benchmark_scenario`; not its ``"actuator"``, :data:`UNMODELLED_CONDITIONS`), and so are the
-measurement noise and the disturbance themselves (``noise_std_q``, ``noise_std_qd``,
+%"``, ``"payload"``, ``"friction x2"``, ``"combined"``, ``"point-to-point"``: the benchmark's own
+run, :func:`benchmark_scenario`; not its ``"actuator"``, :data:`UNMODELLED_CONDITIONS`), and so
+are the measurement noise and the disturbance themselves (``noise_std_q``, ``noise_std_qd``,
 ``disturbance``); an episode's noise is drawn from its reset seed. ``VectorEnv(num_envs, ...)``,
 or ``gymnasium.make_vec("neurocore/TwoLink-v0", num_envs=...)``, steps ``num_envs`` copies in
 one call into the C++ core, the episodes those of ``num_envs`` NeurocoreEnv of the same seeds.

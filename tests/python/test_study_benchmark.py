@@ -375,6 +375,108 @@ def test_conditions_change_what_they_say(two_link):
         bm.model_errors("wind")
 
 
+def test_point_to_point_moves_over_the_sinusoids_swing_from_rest(two_link):
+    gains = bm.gains_at(two_link, "pd", (0.0, 0.0))
+    s = bm.scenario(two_link, "pd", "point-to-point", gains, duration=2.0, settle_time=1.0)
+    other = bm.scenario(two_link, "pd", "exact", gains, duration=2.0, settle_time=1.0)
+    ref, sine = s.reference, two_link.reference
+    assert isinstance(ref, nc.PointToPointReference) and other.reference == sine
+    lo = np.asarray(sine.offset) - np.asarray(sine.amplitude)
+    hi = np.asarray(sine.offset) + np.asarray(sine.amplitude)
+    np.testing.assert_array_equal(ref.start, lo)
+    np.testing.assert_array_equal(ref.goal, hi)
+    assert (ref.move_time, ref.hold_time) == (bm.POINT_TO_POINT_MOVE, bm.POINT_TO_POINT_HOLD)
+    # the run starts at rest at the move's start; every other condition on the sinusoid
+    np.testing.assert_array_equal(s.sim.q0, lo)
+    np.testing.assert_array_equal(s.sim.qd0, [0.0, 0.0])
+    np.testing.assert_allclose(other.sim.q0, sine.sample(0.0).q, rtol=1e-15)
+    # the exact arm, model and sensor
+    assert s.arm == other.arm and s.sim.noise_std_q.tolist() == [0, 0]
+    # the run starts on it, and the same gains track it about as well as the sinusoid (the
+    # same swing at a similar peak speed: 1.19 a against a)
+    run, sine_run = simulate(s), simulate(other)
+    np.testing.assert_array_equal(run.q[0], run.q_ref[0])
+    np.testing.assert_allclose(run.q_ref[0], lo, atol=1e-12)
+    ratio = run.metrics()["rms_tracking_error"] / sine_run.metrics()["rms_tracking_error"]
+    assert 0.3 < ratio < 3, ratio
+
+
+def _sliding_config(setup, k):
+    return bm.controller_config(setup, "sliding", {"k": k, "delta": 0.1})
+
+
+def test_sliding_reach_compares_the_u2_bound_with_the_inverse_dynamics_less_u1(two_link):
+    from neurocore.robot_design import sliding_u1
+    from neurocore.scenario import nominal_model_of
+
+    config = _sliding_config(two_link, 10.0)
+    need, reach = bm.sliding_reach(two_link, config, "masses +20 %")
+    # reach: k Pc⁻¹'s row sums; for A and Qc diagonal, Aᵀ Pc + Pc A = -Qc gives
+    # Pc_ii = Qc_ii / (2 (-A_ii))
+    A, Qc = np.asarray(config.identifier.A), np.asarray(config.Qc)
+    assert np.count_nonzero(A - np.diag(np.diag(A))) == 0
+    assert np.count_nonzero(Qc - np.diag(np.diag(Qc))) == 0
+    np.testing.assert_allclose(reach, 10.0 * 2 * -np.diag(A) / np.diag(Qc), rtol=1e-12)
+    # need: an independent sampling of the heavier truth's inverse dynamics, less u1
+    t = np.linspace(0.0, 2 * np.pi, 1601)
+    q, qd, qdd = two_link.design.reference(t)
+    model = nominal_model_of(two_link.truths["masses +20 %"])
+    tau = np.array([model.inverse_dynamics(x, y, z) for x, y, z in zip(q, qd, qdd)])
+    u1 = sliding_u1(q, qd, qdd, np.asarray(config.identifier.A),
+                    np.asarray(config.identifier.Lambda))
+    np.testing.assert_allclose(need, np.abs(tau - u1).max(axis=0), rtol=2e-3)
+    # the heavier truth takes more than the exact one
+    assert np.all(need > bm.sliding_reach(two_link, config, "exact")[0])
+    # a controller with a neural term is not bounded by its gains
+    assert bm.sliding_reach(two_link, bm.controller_config(
+        two_link, "hybrid_free", {"k": 10.0, "delta": 0.1}), "exact") is None
+
+
+def test_the_summary_names_where_sliding_only_cannot_hold_the_arm(two_link):
+    cols = bm.columns()
+    cols = [cols["sliding"], cols["hybrid_free"], cols["pd"]]
+    need, _ = bm.sliding_reach(two_link, _sliding_config(two_link, 1.0), "exact")
+    # a k whose reach falls short on the exact arm, and one that covers every condition
+    gains = {("two_link", c.name): {"k": 1.0, "delta": 0.1} if c.name != "pd"
+             else {"kp": 1.0, "kd": 1.0} for c in cols}
+    short = [r for r in bm.sliding_checks({"two_link": two_link}, cols, gains, bm.CONDITIONS)
+             if r["check"] == "reach"]
+    assert short and {r["controller"] for r in short} == {"sliding"}
+    assert any(r["condition"] == "exact" and r["need"] == pytest.approx(need[r["joint"]])
+               for r in short)
+    assert all(r["need"] > r["reach"] for r in short)
+    line, = bm.sliding_check_lines({"sliding_checks": short})
+    assert line.startswith("sliding only cannot hold the arm") and "two_link joint" in line
+    big = bm.sliding_checks({"two_link": two_link}, cols[:1],
+                            {("two_link", "sliding"): {"k": 1e4, "delta": 1e4}}, bm.CONDITIONS)
+    assert big == [] and bm.sliding_check_lines({"sliding_checks": big}) == []
+
+
+def test_the_summary_names_a_boundary_layer_too_thin_for_the_control_rate(two_link):
+    from neurocore.studies.gains import layer_limit
+
+    cols = [bm.columns()["hybrid_free"]]
+    k = 50.0
+    config = bm.controller_config(two_link, "hybrid_free", {"k": k, "delta": 1.0})
+    Pc = np.asarray(_core.HybridController(config).Pc)
+    fast = layer_limit(k, Pc, two_link.design.m_inv_max, 1e-4)  # the 10 kHz ticks
+    slow = layer_limit(k, Pc, two_link.design.m_inv_max, 1e-3)  # the actuator's 1 kHz
+    assert slow == pytest.approx(10 * fast)
+    # δ between the two limits: too thin at 1 kHz only, so the actuator condition alone
+    delta = np.sqrt(fast * slow)
+    rows = bm.sliding_checks({"two_link": two_link}, cols,
+                             {("two_link", "hybrid_free"): {"k": k, "delta": delta}},
+                             bm.CONDITIONS)
+    assert [(r["condition"], r["check"]) for r in rows] == [("actuator", "layer")]
+    assert rows[0]["limit"] == pytest.approx(slow) and rows[0]["rate"] == pytest.approx(1000)
+    line, = bm.sliding_check_lines({"sliding_checks": rows})
+    assert "boundary layer is thinner" in line and "two_link under actuator" in line
+    # a layer thicker than both limits: nothing to say
+    assert bm.sliding_checks({"two_link": two_link}, cols,
+                             {("two_link", "hybrid_free"): {"k": k, "delta": 2 * slow}},
+                             bm.CONDITIONS) == []
+
+
 @pytest.mark.parametrize("condition", bm.CONDITIONS)
 def test_the_baselines_believe_the_nominal_arm_under_every_condition(two_link, condition):
     # the truth changes (heavier, a payload), the model-based controllers' model does not:

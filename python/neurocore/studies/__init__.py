@@ -11,7 +11,7 @@ NAME --help`` says what it runs, how long it takes and its options).
   "Robots from URDF")
 - ``benchmark``: every controller (PD, PD + gravity, PID + gravity, computed torque,
   Slotine-Li, the hybrid with a model-based and with a model-free gain rule, sliding only:
-  the registry's columns) on the two-link arm, the UR5 and the Panda under eight conditions,
+  the registry's columns) on the two-link arm, the UR5 and the Panda under nine conditions,
   tuned with the same budget, with a generated reading
 
 Each study is a module with a ``run_NAME(...)`` that runs and returns the data

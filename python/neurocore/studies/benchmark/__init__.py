@@ -1,5 +1,5 @@
 """A benchmark with a fair reading (issues 19, 26, 28, 31): every controller on three arms under
-eight conditions, every controller tuned with the same budget, and a plain reading of where the
+nine conditions, every controller tuned with the same budget, and a plain reading of where the
 paper's hybrid controller wins and where it loses, generated from the numbers. The method in
 full: docs/benchmark.md.
 
@@ -18,8 +18,10 @@ the reference, with the URDF effort limits as every controller's torque limits.
 **Conditions** (:data:`CONDITIONS`, :func:`truth_factors`, :func:`model_errors`): ``exact``,
 ``masses +20 %``, ``payload``, ``friction x2``, ``noise``, ``disturbance`` (sized from each
 joint's peak reference torque, :attr:`ArmSetup.reference_torque`), ``combined`` (the three
-model errors and the noise at once) and ``actuator`` (1 kHz control over the 10 kHz plant, a
-200 Hz torque lag, a 17-bit encoder with finite-difference velocities).
+model errors and the noise at once), ``actuator`` (1 kHz control over the 10 kHz plant, a
+200 Hz torque lag, a 17-bit encoder with finite-difference velocities) and ``point-to-point``
+(the exact arm on a second reference, :meth:`ArmSetup.reference_for`: minimum-jerk moves
+between the ends of each joint's swing, with holds).
 
 **Draws** (:data:`DRAWS`, :func:`draw_factors`, :func:`draw_truths`): every cell runs on draws
 of the arm (masses, friction, payload and noise seed drawn); a row is the median over them with
@@ -51,6 +53,7 @@ from neurocore.studies.benchmark.arms import (
     draw_truths,
     heavier_urdf,
     reference_torque,
+    sliding_reach,
     truth_factors,
     two_link_design,
     two_link_torque_limit,
@@ -63,6 +66,7 @@ from neurocore.studies.benchmark.publishing import (
     benchmark_study,
     publish,
     readme_headline,
+    sliding_check_lines,
     summary_block,
     update_readme,
     write_benchmark,
@@ -77,6 +81,7 @@ from neurocore.studies.benchmark.running import (
     run_benchmark,
     run_tuning,
     scenario,
+    sliding_checks,
     unavailable_arms,
 )
 from neurocore.studies.benchmark.setups import (
@@ -108,6 +113,9 @@ from neurocore.studies.benchmark.setups import (
     NOISE_STD_QD,
     PAPER,
     PAYLOAD,
+    POINT_TO_POINT,
+    POINT_TO_POINT_HOLD,
+    POINT_TO_POINT_MOVE,
     QUICK,
     QUICK_MARK,
     REFERENCE_PERIOD,
@@ -169,4 +177,6 @@ __all__ = [
     "CONTROL_EVERY", "ENCODER_COUNTS", "EXACT", "FRICTION_SCALE", "LOST_RMS",
     "MODEL_ERROR_CONDITIONS", "Column", "columns", "condition_lines", "factories", "lost",
     "truth_factors", "reference_torque", "STAGE_POINTS", "axis", "third_exponents",
+    "POINT_TO_POINT", "POINT_TO_POINT_HOLD", "POINT_TO_POINT_MOVE", "sliding_checks",
+    "sliding_check_lines", "sliding_reach",
 ]

@@ -187,6 +187,32 @@ def reference_torque(nominal, design, samples: int = 400) -> np.ndarray:
     return np.abs(tau).max(axis=0)
 
 
+def sliding_reach(setup: ArmSetup, config, condition: str,
+                  samples: int = 400) -> Optional[Tuple[np.ndarray, np.ndarray]]:
+    """Whether a controller without a neural term can hold the arm on the reference of
+    ``condition``: (need, reach) per joint [N m], ``need`` the sup over a period of
+    abs(τ*_i − u1_i) (τ* the inverse dynamics of the condition's truth, draw 0, along its
+    reference; u1 the controller's own, which does not depend on the measurement) and ``reach``
+    the most its u2 = −k Pc⁻¹ sat(·) can give, k Σ_j abs((Pc⁻¹)_ij). Where need > reach the
+    sliding term cannot supply what the reference takes: the arm leaves it. None for a config
+    with a neural term (its W σ adds to u1 + u2: no bound from the gains alone) or no Pc."""
+    if not isinstance(config, _core.HybridConfig) or config.neural_term:
+        return None
+    n = setup.n_joints
+    reference = setup.reference_for(condition)
+    period = (2 * (reference.move_time + reference.hold_time)
+              if isinstance(reference, _core.PointToPointReference) else REFERENCE_PERIOD)
+    controller = _core.HybridController(config)
+    model = nominal_model_of(setup.truths[condition])
+    need = np.zeros(n)
+    for t in np.linspace(0.0, period, samples):
+        s = reference.sample(float(t))
+        u1 = controller.step(s.q, s.qd, s, 1e-4).u1
+        need = np.maximum(need, np.abs(model.inverse_dynamics(s.q, s.qd, s.qdd) - u1))
+    reach = config.k * np.abs(np.linalg.inv(np.asarray(controller.Pc))).sum(axis=1)
+    return need, reach
+
+
 def arm_setup(name: str, *, duration: Optional[float] = None) -> ArmSetup:
     """The benchmark's setup of the arm ``name`` (one of :data:`ARM_NAMES`)."""
     if name not in ARM_NAMES:

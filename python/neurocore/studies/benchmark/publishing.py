@@ -51,7 +51,8 @@ def summary_block(data: StudyData) -> str:
              f"`neurocore study benchmark{' --quick' if cfg.get('quick') else ''}`",
              f"- {method_line()}", f"- {draws_line(cfg.get('draws', 1))}"]
     lines += [f"- {x}" for x in condition_lines(cfg["conditions"])]
-    lines += [f"- {x}" for x in choice_lines(data)] + [""]
+    lines += [f"- {x}" for x in choice_lines(data)]
+    lines += [f"- {x}" for x in sliding_check_lines(cfg)] + [""]
     for note in cfg["notes"]:
         lines.append(f"- note: {note}")
     if cfg["notes"]:
@@ -81,6 +82,28 @@ def summary_block(data: StudyData) -> str:
     for paragraph in reading(data.rows, cfg["arms"], cfg["conditions"]):
         lines += ["", paragraph]
     return "\n".join(lines) + "\n"
+
+
+def sliding_check_lines(cfg) -> List[str]:
+    """What the sliding terms' frozen gains cannot do (``cfg["sliding_checks"]``,
+    :func:`~neurocore.studies.benchmark.running.sliding_checks`): per column, one line where
+    its u2 cannot hold the arm, one where its boundary layer is too thin for the control rate;
+    none where nothing was found (or no such column ran)."""
+    reach: Dict[str, List[Dict]] = {}
+    layer: Dict[str, List[Dict]] = {}
+    for r in cfg.get("sliding_checks", []):
+        (reach if r["check"] == "reach" else layer).setdefault(r["label"], []).append(r)
+    out = [f"{label} cannot hold the arm on the reference where its u2's reach (k Σ_j "
+           "abs((Pc⁻¹)_ij) with the frozen k) is below what the reference takes from it "
+           "(the truth's inverse dynamics less u1): " + "; ".join(
+               f"{r['arm']} joint {r['joint'] + 1} under {r['condition']} ({r['reach']:.3g} "
+               f"vs {r['need']:.3g} N m)" for r in rows) for label, rows in reach.items()]
+    out += [f"{label}'s boundary layer is thinner than its discrete-time limit at the control "
+            "rate (δ_dt = k λmax(Pc⁻¹) sup λmax(M⁻¹) T_c / 2: below it the layer's gain is too "
+            "fast for the rate and u2 chatters): " + "; ".join(
+                f"{r['arm']} under {r['condition']} (δ = {r['delta']:.3g} vs {r['limit']:.3g} "
+                f"at {r['rate']:g} Hz)" for r in rows) for label, rows in layer.items()]
+    return out
 
 
 def draws_line(draws: int) -> str:
@@ -169,8 +192,8 @@ def write_benchmark(data: StudyData, out) -> Tuple[List, List[str]]:
         method_line()[0].upper() + method_line()[1:] + ". Frozen for every condition "
         "(rules: neurocore.studies.benchmark, docs/studies.md). Torque limits: the URDF "
         "effort limits, for every controller."]
-    notes += choice_lines(data) + [draws_line(cfg.get("draws", 1))[0].upper()
-                                   + draws_line(cfg.get("draws", 1))[1:] + "."]
+    draws = draws_line(cfg.get("draws", 1))
+    notes += choice_lines(data) + sliding_check_lines(cfg) + [draws[0].upper() + draws[1:] + "."]
     notes += reading(data.rows, cfg["arms"], cfg["conditions"])
     notes.append(f"The whole study took {cfg['seconds']:.0f} s wall ({cfg['cpu_seconds']:.0f} s "
                  f"of CPU) on {cfg['machine']}, load average {cfg['load']} at the end.")

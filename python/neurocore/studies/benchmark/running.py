@@ -29,6 +29,7 @@ from neurocore.studies.benchmark.setups import (
     LOST_RMS,
     NOISE_STD_Q,
     NOISE_STD_QD,
+    POINT_TO_POINT,
     QUICK,
     ROBOT_ARMS,
     SEED,
@@ -43,7 +44,7 @@ from neurocore.studies.benchmark.setups import (
     controller_config,
     model_errors,
 )
-from neurocore.studies.benchmark.arms import arm_setup, draw_truths
+from neurocore.studies.benchmark.arms import arm_setup, draw_truths, sliding_reach
 from neurocore.studies.benchmark.tuning import (
     TUNING_LABELS,
     _score,
@@ -58,6 +59,7 @@ from neurocore.studies.benchmark.tuning import (
     tuning_choices,
 )
 from neurocore.studies.common import StudyData
+from neurocore.studies.gains import layer_limit
 from neurocore.sweeps import _sends_by_pickle, sweep
 
 #: the name of the second sweep's progress bar
@@ -68,9 +70,14 @@ def _sim(setup: ArmSetup, condition: str, *, duration: float, log_every: int, se
     """The SimConfig of a run of ``condition``: the noise of ``noise`` and ``combined``, the
     disturbance of ``disturbance``, the real actuator and encoder of ``actuator``."""
     n, d = setup.n_joints, setup.design
-    q0, qd0, _ = d.reference([0.0])
-    sim = _core.SimConfig(n, dt=d.dt, duration=duration, log_every=log_every, q0=q0[0],
-                          qd0=qd0[0], seed=seed)
+    if condition == POINT_TO_POINT:  # on the move's start, at rest
+        start = setup.reference_for(condition).sample(0.0)
+        q0, qd0 = start.q, start.qd
+    else:
+        q, qd, _ = d.reference([0.0])
+        q0, qd0 = q[0], qd[0]
+    sim = _core.SimConfig(n, dt=d.dt, duration=duration, log_every=log_every, q0=q0,
+                          qd0=qd0, seed=seed)
     if condition in ("noise", "combined"):
         sim.noise_std_q = np.full(n, NOISE_STD_Q)
         sim.noise_std_qd = np.full(n, NOISE_STD_QD)
@@ -108,7 +115,8 @@ def scenario(setup: ArmSetup, controller, condition: str, gains: Dict[str, float
     extra = {"model_errors": errors} if model_based else {}
     return Scenario(name=f"{setup.name}/{condition}/{c.name}"
                     + (f"/draw {draw}" if draw else ""),
-                    controller=built, arm=truth, reference=setup.reference, sim=sim,
+                    controller=built, arm=truth, reference=setup.reference_for(condition),
+                    sim=sim,
                     settle_time=settle_time, **extra)
 
 
@@ -191,6 +199,45 @@ def _row(arm: str, controller, condition: str, gains, m: Dict[str, object]) -> D
             "torque_variation_rate": float(m["torque_variation_rate"]),
             "switching_frequency": float(max(m["switching_frequency"])),
             "clipped_share": clipped_share(m), "diverged": lost(m)}
+
+
+def sliding_checks(setups, cols, gains, conditions) -> List[Dict[str, object]]:
+    """What the frozen gains of the built-in columns with a sliding term cannot do, per arm and
+    condition, as rows (arm, controller, label, condition, check, ...):
+
+    - ``check="reach"``, a column without a neural term (sliding only) and a joint where u2
+      cannot supply what the reference takes
+      (:func:`~neurocore.studies.benchmark.arms.sliding_reach`): joint (0-based), need and
+      reach [N m];
+    - ``check="layer"``, any column with a sliding term whose boundary layer δ is below its
+      discrete-time limit at the condition's control period (the layer's gain k/δ too fast for
+      that rate: u2 chatters; :func:`neurocore.studies.gains.layer_limit` with the arm's
+      sup λmax(M⁻¹) along the reference): delta, limit and rate [Hz]."""
+    out = []
+    for a, setup in setups.items():
+        for c in cols:
+            if c.kind is None:
+                continue
+            config = controller_config(setup, c, gains[(a, c.name)])
+            if not isinstance(config, _core.HybridConfig):
+                continue
+            row = {"arm": a, "controller": c.name, "label": c.label}
+            Pc = np.asarray(_core.HybridController(config).Pc)
+            for condition in conditions:
+                control_dt = setup.design.dt * (CONTROL_EVERY if condition == "actuator" else 1)
+                limit = layer_limit(config.k, Pc, setup.design.m_inv_max, control_dt)
+                if config.delta < limit:
+                    out.append(dict(row, condition=condition, check="layer",
+                                    delta=float(config.delta), limit=limit,
+                                    rate=float(1 / control_dt)))
+                found = sliding_reach(setup, config, condition)
+                if found is None:
+                    continue
+                need, reach = found
+                out += [dict(row, condition=condition, check="reach", joint=int(j),
+                             need=float(need[j]), reach=float(reach[j]))
+                        for j in np.flatnonzero(need > reach)]
+    return out
 
 
 def _tuning_rows(setups, cols, keys, runs) -> List[Dict[str, object]]:
@@ -341,6 +388,7 @@ def run_benchmark(*, arms: Sequence[str] = ARM_NAMES, controllers: Optional[Sequ
     for a in arms:
         for c in cols:
             gains.setdefault((a, c.name), {})  # an untuned column: its factory's own
+    checks = sliding_checks(setups, cols, gains, conditions)
 
     keys, scenarios = [], []
     for a, s in setups.items():
@@ -369,6 +417,7 @@ def run_benchmark(*, arms: Sequence[str] = ARM_NAMES, controllers: Optional[Sequ
                     tune_durations={a: pick(TUNE_DURATION, tune_duration, a) for a in arms},
                     tune_settle_times={a: pick(TUNE_SETTLE, tune_settle, a) for a in arms},
                     draws=int(draws), seconds=seconds, cpu_seconds=cpu, machine=machine(),
+                    sliding_checks=checks,
                     load=_load(),
                     notes=notes, quick=bool(quick))
     return StudyData(rows, {"tuning": tuning, "gains": gains, "setups": setups,

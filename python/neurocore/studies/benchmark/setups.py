@@ -24,7 +24,14 @@ MODEL_BASED = tuple(name for name, _, family in CONTROLLERS if family == "model"
 PAPER = next(name for name, (_, c) in registry.benchmark_columns().items() if c.paper)
 
 CONDITIONS = ("exact", "masses +20 %", "payload", "friction x2", "noise", "disturbance",
-              "combined", "actuator")
+              "combined", "actuator", "point-to-point")
+#: the condition on the second reference: the exact arm, model and sensor, the point-to-point
+#: move of :meth:`ArmSetup.reference_for` instead of the sinusoid the gains are tuned on
+POINT_TO_POINT = "point-to-point"
+#: its move: from centre - amplitude to centre + amplitude of each joint's sinusoid (the same
+#: swing) by a minimum-jerk profile in POINT_TO_POINT_MOVE (half the sinusoid's period), a
+#: hold of POINT_TO_POINT_HOLD at each end, and back  [s]
+POINT_TO_POINT_MOVE, POINT_TO_POINT_HOLD = np.pi, 1.0
 #: the condition the gains are tuned on: the exact model under the measurement noise (a
 #: noise-free plant rewards gains no sensor allows: PD's kp reached 4.6e6 on the UR5)
 TUNING_CONDITION = "noise"
@@ -68,7 +75,7 @@ LOST_RMS = 1.0
 SEED = 1
 #: every benchmark cell runs on DRAWS draws of the arm (draw 0 the nominal one, the others
 #: :func:`draw_factors`), each with its own noise seed SEED + draw
-DRAWS = 5
+DRAWS = 20
 DRAW_MASS, DRAW_FRICTION, DRAW_PAYLOAD = 0.1, 2.0, 0.5
 
 DT = 1e-4
@@ -115,8 +122,18 @@ class ArmSetup:
 
     @property
     def reference(self):
+        """The sinusoid every condition but :data:`POINT_TO_POINT` follows (and the tuning)."""
         d = self.design
         return _core.SinusoidReference(d.amplitude, d.frequency, d.phase, d.nominal)
+
+    def reference_for(self, condition: str):
+        """The reference of a run of ``condition``: the point-to-point move for
+        :data:`POINT_TO_POINT`, the sinusoid otherwise."""
+        if condition != POINT_TO_POINT:
+            return self.reference
+        d = self.design
+        return _core.PointToPointReference(d.nominal - d.amplitude, d.nominal + d.amplitude,
+                                           POINT_TO_POINT_MOVE, POINT_TO_POINT_HOLD)
 
 
 # --- the rules --------------------------------------------------------------------------------
@@ -262,5 +279,9 @@ def condition_lines(conditions: Sequence[str] = CONDITIONS) -> List[str]:
                     f"{1 / DT:g} Hz plant, a first-order torque lag of {ACTUATOR_BANDWIDTH:g} "
                     f"Hz, a {ENCODER_COUNTS.bit_length() - 1}-bit encoder and velocities from "
                     "its finite differences",
+        POINT_TO_POINT: "the exact arm on a second reference: a minimum-jerk move over each "
+                        "joint's swing (centre ± amplitude) in "
+                        f"{POINT_TO_POINT_MOVE:.3g} s, a hold of {POINT_TO_POINT_HOLD:g} s, "
+                        "and back, from rest at its start",
     }
     return ["conditions: " + "; ".join(f"{c} ({what[c]})" for c in conditions)]
