@@ -467,10 +467,16 @@ def test_the_summary_names_a_boundary_layer_too_thin_for_the_control_rate(two_li
     rows = bm.sliding_checks({"two_link": two_link}, cols,
                              {("two_link", "hybrid_free"): {"k": k, "delta": delta}},
                              bm.CONDITIONS)
-    assert [(r["condition"], r["check"]) for r in rows] == [("actuator", "layer")]
+    assert [(r["conditions"], r["check"]) for r in rows] == [(["actuator"], "layer")]
     assert rows[0]["limit"] == pytest.approx(slow) and rows[0]["rate"] == pytest.approx(1000)
     line, = bm.sliding_check_lines({"sliding_checks": rows})
-    assert "boundary layer is thinner" in line and "two_link under actuator" in line
+    assert "boundary layer is thinner" in line and "two_link at 1000 Hz" in line
+    # below both: one row per rate, the 10 kHz one naming every condition at that rate
+    both = bm.sliding_checks({"two_link": two_link}, cols,
+                             {("two_link", "hybrid_free"): {"k": k, "delta": fast / 2}},
+                             bm.CONDITIONS)
+    assert sorted((r["rate"], len(r["conditions"])) for r in both) == [
+        (pytest.approx(1000), 1), (pytest.approx(10000), len(bm.CONDITIONS) - 1)]
     # a layer thicker than both limits: nothing to say
     assert bm.sliding_checks({"two_link": two_link}, cols,
                              {("two_link", "hybrid_free"): {"k": k, "delta": 2 * slow}},

@@ -101,8 +101,8 @@ def sliding_check_lines(cfg) -> List[str]:
     out += [f"{label}'s boundary layer is thinner than its discrete-time limit at the control "
             "rate (δ_dt = k λmax(Pc⁻¹) sup λmax(M⁻¹) T_c / 2: below it the layer's gain is too "
             "fast for the rate and u2 chatters): " + "; ".join(
-                f"{r['arm']} under {r['condition']} (δ = {r['delta']:.3g} vs {r['limit']:.3g} "
-                f"at {r['rate']:g} Hz)" for r in rows) for label, rows in layer.items()]
+                f"{r['arm']} at {r['rate']:g} Hz (δ = {r['delta']:.3g} vs {r['limit']:.3g}; "
+                f"{', '.join(r['conditions'])})" for r in rows) for label, rows in layer.items()]
     return out
 
 

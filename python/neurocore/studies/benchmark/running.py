@@ -210,9 +210,10 @@ def sliding_checks(setups, cols, gains, conditions) -> List[Dict[str, object]]:
       (:func:`~neurocore.studies.benchmark.arms.sliding_reach`): joint (0-based), need and
       reach [N m];
     - ``check="layer"``, any column with a sliding term whose boundary layer δ is below its
-      discrete-time limit at the condition's control period (the layer's gain k/δ too fast for
-      that rate: u2 chatters; :func:`neurocore.studies.gains.layer_limit` with the arm's
-      sup λmax(M⁻¹) along the reference): delta, limit and rate [Hz]."""
+      discrete-time limit at a control period (the layer's gain k/δ too fast for that rate: u2
+      chatters; :func:`neurocore.studies.gains.layer_limit` with the arm's sup λmax(M⁻¹) along
+      the reference, so one limit per rate): delta, limit, rate [Hz] and the conditions run
+      at that rate (the row's ``condition``: the first of them)."""
     out = []
     for a, setup in setups.items():
         for c in cols:
@@ -223,13 +224,17 @@ def sliding_checks(setups, cols, gains, conditions) -> List[Dict[str, object]]:
                 continue
             row = {"arm": a, "controller": c.name, "label": c.label}
             Pc = np.asarray(_core.HybridController(config).Pc)
+            by_rate: Dict[float, List[str]] = {}
             for condition in conditions:
-                control_dt = setup.design.dt * (CONTROL_EVERY if condition == "actuator" else 1)
+                every = CONTROL_EVERY if condition == "actuator" else 1
+                by_rate.setdefault(setup.design.dt * every, []).append(condition)
+            for control_dt, at in by_rate.items():
                 limit = layer_limit(config.k, Pc, setup.design.m_inv_max, control_dt)
                 if config.delta < limit:
-                    out.append(dict(row, condition=condition, check="layer",
+                    out.append(dict(row, condition=at[0], conditions=at, check="layer",
                                     delta=float(config.delta), limit=limit,
                                     rate=float(1 / control_dt)))
+            for condition in conditions:
                 found = sliding_reach(setup, config, condition)
                 if found is None:
                     continue
