@@ -30,7 +30,7 @@ struct RobotNominalModel::Impl {
   RobotArmConfig config;
   Eigen::Index n;
   VectorXd theta;
-  VectorXd zero, v_sum;  // per-tick workspace
+  VectorXd zero, v_sum, v_diff;  // per-tick workspace
 
   Impl(pinocchio::Model m, RobotArmConfig c)
       : model(std::make_shared<const pinocchio::Model>(std::move(m))),
@@ -45,6 +45,7 @@ struct RobotNominalModel::Impl {
     theta.segment(11 * n, n) = config.kappa;
     zero.setZero(n);
     v_sum.setZero(n);
+    v_diff.setZero(n);
   }
   // a copy shares the model and builds its own Data
   Impl(const Impl& other)
@@ -54,7 +55,8 @@ struct RobotNominalModel::Impl {
         n(other.n),
         theta(other.theta),
         zero(other.zero),
-        v_sum(other.v_sum) {}
+        v_sum(other.v_sum),
+        v_diff(other.v_diff) {}
   Impl& operator=(const Impl&) = delete;
 
   // σ(v) of the friction model: sign (sign(0) = 0) or tanh(v/ε), as RobotArm's friction
@@ -162,11 +164,14 @@ void RobotNominalModel::regressor_into(const VectorXd& q, const VectorXd& qd, co
   const Eigen::Index n = s.n, rigid = 10 * n;
   auto Yr = Y.leftCols(rigid);
   Yr = s.y0(q, s.zero, qr_dd);  // M q''r + g
+  // C(q, q') q'r = Γ(q', q'r), the Christoffel form, symmetric and bilinear in its two
+  // velocities; y0(q, v, 0) = Γ(v, v) + g, so ¼ [y0(q, q'+q'r, 0) - y0(q, q'-q'r, 0)] is
+  // Γ(q', q'r), the g's cancelling: three regressor calls a tick (the
+  // ½ [B(q'+q'r) - B(q') - B(q'r)] form took five, most of a Slotine-Li tick on a robot)
   s.v_sum = qd + qr_d;
-  Yr += 0.5 * s.y0(q, s.v_sum, s.zero);  // ½ [B(q'+q'r) - B(q') - B(q'r)] = B(q', q'r)
-  Yr -= 0.5 * s.y0(q, qd, s.zero);
-  Yr -= 0.5 * s.y0(q, qr_d, s.zero);
-  Yr += 0.5 * s.y0(q, s.zero, s.zero);  // the three g's of the bracket cancel
+  s.v_diff = qd - qr_d;
+  Yr += 0.25 * s.y0(q, s.v_sum, s.zero);
+  Yr -= 0.25 * s.y0(q, s.v_diff, s.zero);
   Y.rightCols(2 * n).setZero();
   for (Eigen::Index i = 0; i < n; ++i) {
     Y(i, rigid + i) = qr_d[i];  // friction at q'r

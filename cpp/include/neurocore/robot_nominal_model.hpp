@@ -7,9 +7,9 @@
 // frame), then the friction coefficients, so parameter_count() = 12 n. The regressor: with
 // Y₀(q, v, a) Pinocchio's joint-torque regressor (Y₀ θ = M a + C(q, v) v + g) and C(q, q') q'r
 // = B(q', q'r) the symmetric bilinear form whose diagonal is C(q, v) v, by polarization
-//   Y = Y₀(q, 0, q''r) + ½ [Y₀(q, q' + q'r, 0) - Y₀(q, q', 0) - Y₀(q, q'r, 0) + Y₀(q, 0, 0)]
+//   Y = Y₀(q, 0, q''r) + ¼ [Y₀(q, q' + q'r, 0) - Y₀(q, q' - q'r, 0)]
 // plus the friction columns diag(q'r) and diag(σ(q'r)) (the friction at the reference
-// velocity, nominal_model.hpp); five regressor passes per tick.
+// velocity, nominal_model.hpp); three regressor passes per tick.
 //
 // Optional component, in neurocore::robot with RobotArm (Pinocchio's headers stay out of this
 // one). Not thread-safe: the per-tick calls share one preallocated Pinocchio workspace, so each
