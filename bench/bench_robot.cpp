@@ -110,43 +110,63 @@ void BM_MujocoUR5Euler(benchmark::State& s) {
 }
 #endif
 
-// One closed-loop tick of simulate() on a URDF robot: RobotArm::step by RK4 (its serial ABA, or
-// pinocchio::aba for the *Pinocchio rows),
-// the hybrid controller for its n Dynamic joints with its identifier, the reference, the log
-// (every 10th tick), 1 s at 10 kHz; ns_per_tick is the loop's own time (SimLog::wall_seconds).
+// One closed-loop tick of simulate() on a URDF robot as neurocore.simulate() runs it:
+// RobotArm::step by RK4 (its serial ABA, or pinocchio::aba for the *Pinocchio rows) seen
+// through FixedSizePlant<N>, the fixed-size hybrid controller for the robot's N joints (6 for
+// the UR5, 7 for the Panda) with its identifier, the reference, the log (every 10th tick), 1 s
+// at 10 kHz; ns_per_tick is the loop's own time (SimLog::wall_seconds). The *Dynamic rows run
+// the same loop at Dynamic size (simulate<Dynamic> on the RobotArm itself, the Dynamic
+// controller and reference), which every 6- and 7-joint run took before issue 27.
+template <int N>
 void closed_loop(benchmark::State& state, nc::RobotArm arm) {
   const Eigen::Index n = arm.n_joints();
-  nc::HybridControllerT<nc::Dynamic> ctrl{nc::HybridConfigT<nc::Dynamic>(n)};
-  const nc::SinusoidReferenceT<nc::Dynamic> ref(Eigen::VectorXd::Constant(n, 0.3),
-                                                Eigen::VectorXd::LinSpaced(n, 0.5, 1.5),
-                                                Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n));
-  nc::SimConfigT<nc::Dynamic> c(n);
+  if (N != nc::Dynamic && n != N) return state.SkipWithError("the robot has another joint count");
+  using Vec = nc::Vector<N>;
+  nc::HybridControllerT<N> ctrl{nc::HybridConfigT<N>(n)};
+  const nc::SinusoidReferenceT<N> ref(Vec::Constant(n, 0.3), Vec::LinSpaced(n, 0.5, 1.5),
+                                      Vec::Zero(n), Vec::Zero(n));
+  nc::SimConfigT<N> c(n);
   c.duration = 1.0;
   c.log_every = 10;
-  time_closed_loop(state, c, arm, ctrl, ref);
+  if constexpr (N == nc::Dynamic) {
+    time_closed_loop(state, c, arm, ctrl, ref);
+  } else {
+    nc::FixedSizePlant<N> plant(arm);
+    time_closed_loop(state, c, plant, ctrl, ref);
+  }
 }
 void BM_ClosedLoopUR5Rk4(benchmark::State& state) {
   if (!readable(kUr5)) return state.SkipWithError(("no UR5 URDF at " + kUr5).c_str());
-  closed_loop(state, robot(kUr5));
+  closed_loop<6>(state, robot(kUr5));
+}
+void BM_ClosedLoopUR5Rk4Dynamic(benchmark::State& state) {
+  if (!readable(kUr5)) return state.SkipWithError(("no UR5 URDF at " + kUr5).c_str());
+  closed_loop<nc::Dynamic>(state, robot(kUr5));
 }
 void BM_ClosedLoopUR5Rk4Pinocchio(benchmark::State& state) {
   if (!readable(kUr5)) return state.SkipWithError(("no UR5 URDF at " + kUr5).c_str());
-  closed_loop(state, robot(kUr5, {}, nc::RobotDynamics::pinocchio));
+  closed_loop<6>(state, robot(kUr5, {}, nc::RobotDynamics::pinocchio));
 }
 void BM_ClosedLoopPandaRk4(benchmark::State& state) {
   if (!readable(kPanda)) return state.SkipWithError(("no Panda URDF at " + kPanda).c_str());
-  closed_loop(state, robot(kPanda, kPandaFingers));
+  closed_loop<7>(state, robot(kPanda, kPandaFingers));
+}
+void BM_ClosedLoopPandaRk4Dynamic(benchmark::State& state) {
+  if (!readable(kPanda)) return state.SkipWithError(("no Panda URDF at " + kPanda).c_str());
+  closed_loop<nc::Dynamic>(state, robot(kPanda, kPandaFingers));
 }
 void BM_ClosedLoopPandaRk4Pinocchio(benchmark::State& state) {
   if (!readable(kPanda)) return state.SkipWithError(("no Panda URDF at " + kPanda).c_str());
-  closed_loop(state, robot(kPanda, kPandaFingers, nc::RobotDynamics::pinocchio));
+  closed_loop<7>(state, robot(kPanda, kPandaFingers, nc::RobotDynamics::pinocchio));
 }
 
 }  // namespace
 
 BENCHMARK(BM_ClosedLoopUR5Rk4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ClosedLoopUR5Rk4Dynamic)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ClosedLoopUR5Rk4Pinocchio)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ClosedLoopPandaRk4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ClosedLoopPandaRk4Dynamic)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ClosedLoopPandaRk4Pinocchio)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RobotUR5Rk4);
 BENCHMARK(BM_RobotUR5Rk4Pinocchio);

@@ -102,12 +102,16 @@ BENCHMARKS = {
     "BM_MujocoUR5Rk4": ("robots", "UR5 step through MuJoCo (MujocoArm, mj_step), its RK4", None),
     "BM_MujocoUR5Euler": ("robots", "UR5 step through MuJoCo (MujocoArm, mj_step), its Euler",
                           None),
-    "BM_ClosedLoopUR5Rk4": ("robots", "closed-loop tick on the UR5 (hybrid, 6 Dynamic joints, "
-                            "RK4, serial ABA)", "ns_per_tick"),
+    "BM_ClosedLoopUR5Rk4": ("robots", "closed-loop tick on the UR5 (hybrid, 6 joints at fixed "
+                            "size, RK4, serial ABA)", "ns_per_tick"),
+    "BM_ClosedLoopUR5Rk4Dynamic": ("robots", "closed-loop tick on the UR5, the same loop at "
+                                   "Dynamic size", "ns_per_tick"),
     "BM_ClosedLoopUR5Rk4Pinocchio": ("robots", "closed-loop tick on the UR5, pinocchio::aba",
                                      "ns_per_tick"),
-    "BM_ClosedLoopPandaRk4": ("robots", "closed-loop tick on the Panda (hybrid, 7 Dynamic "
-                              "joints, RK4, serial ABA)", "ns_per_tick"),
+    "BM_ClosedLoopPandaRk4": ("robots", "closed-loop tick on the Panda (hybrid, 7 joints at "
+                              "fixed size, RK4, serial ABA)", "ns_per_tick"),
+    "BM_ClosedLoopPandaRk4Dynamic": ("robots", "closed-loop tick on the Panda, the same loop at "
+                                     "Dynamic size", "ns_per_tick"),
     "BM_ClosedLoopPandaRk4Pinocchio": ("robots", "closed-loop tick on the Panda, "
                                        "pinocchio::aba", "ns_per_tick"),
 }
@@ -213,8 +217,9 @@ def google_benchmark(exe: Path, out: Path, reps: int) -> tuple:
 
 
 def ratio_rows(rows: list) -> list:
-    """Dynamic against fixed size at n = 6 and 7, and pinocchio::aba against the serial ABA on
-    the robots' closed-loop tick (the medians' ratios)."""
+    """Dynamic against fixed size at n = 6 and 7 and on the robots' closed-loop tick, and
+    pinocchio::aba against the serial ABA on the robots' closed-loop tick (the medians'
+    ratios)."""
     medians = {r["key"]: r["median"] for r in rows}
     out = []
     for n in (6, 7):
@@ -227,10 +232,15 @@ def ratio_rows(rows: list) -> list:
     for robot, name in (("UR5", "UR5"), ("Panda", "Panda")):
         serial = medians.get(f"BM_ClosedLoop{robot}Rk4 ns_per_tick")
         pin = medians.get(f"BM_ClosedLoop{robot}Rk4Pinocchio ns_per_tick")
+        dyn = medians.get(f"BM_ClosedLoop{robot}Rk4Dynamic ns_per_tick")
         if serial and pin:
             out.append(row(f"pinocchio/serial {robot}", "robots",
                            f"closed-loop tick on the {name}: pinocchio::aba / serial ABA",
                            [pin / serial], "x", "ratio of the medians"))
+        if serial and dyn:
+            out.append(row(f"Dynamic/fixed {robot}", "robots",
+                           f"closed-loop tick on the {name}: Dynamic / fixed size",
+                           [dyn / serial], "x", "ratio of the medians"))
     return out
 
 

@@ -2,8 +2,9 @@
 // model with its stated errors, and PD + gravity, computed torque and Slotine-Li, each a
 // neurocore.Controller that simulate() drives like PD and the hybrid. One Python family: the
 // configs are the Dynamic ones (n_joints first); a controller given a two-joint config and the
-// closed-form TwoLinkNominalModel holds the fixed-size C<2> (either.hpp), given any other model
-// (a URDF robot's RobotNominalModel, bound in neurocore._robot) the Dynamic C<Dynamic>.
+// closed-form TwoLinkNominalModel holds the fixed-size C<2> (either.hpp), given a URDF robot's
+// RobotNominalModel (bound in neurocore._robot) the fixed-size C<N> for a fixed joint count
+// (2, 6, 7; through FixedSizeModel, model_based.hpp), the Dynamic C<Dynamic> for any other.
 #include <memory>
 #include <optional>
 #include <string>
@@ -148,15 +149,14 @@ void bind_baselines(py::module_& m) {
           "theta_hat",
           [](const SLC& c) {
             ensure_not_in_use(static_cast<const AnyController*>(&c), "this controller");
-            return c.two_of() ? Eigen::VectorXd(c.two_of()->theta_hat())
-                              : Eigen::VectorXd(c.any_of()->theta_hat());
+            return c.visit_of([](const auto& x) { return Eigen::VectorXd(x.theta_hat()); });
           },
           "theta_hat (p,), the adapted parameters (a copy).")
       .def_property_readonly(
           "s",
           [](const SLC& c) {
             ensure_not_in_use(static_cast<const AnyController*>(&c), "this controller");
-            return c.two_of() ? Eigen::VectorXd(c.two_of()->s()) : Eigen::VectorXd(c.any_of()->s());
+            return c.visit_of([](const auto& x) { return Eigen::VectorXd(x.s()); });
           },
           "s = e' + Lambda e of the last valid tick, (n,) [rad/s] (a copy).");
 }

@@ -111,7 +111,8 @@ void bind_controllers(py::module_& m) {
       "switching, learning (False: K_bar = 0), neural_term (False: sliding mode alone), "
       "u1_regressor (the sigma of u1's W sigma: U1Regressor), safety.");
 
-  // the fixed-size controller for two joints, the Dynamic one otherwise (either.hpp)
+  // the fixed-size controller for a fixed joint count (2, 6, 7), the Dynamic one otherwise
+  // (either.hpp)
   py::class_<Controller>(m, "Controller", "A per-tick controller of n joints.")
       .def(
           "step",
@@ -121,13 +122,16 @@ void bind_controllers(py::module_& m) {
             expect_size(qd, c.joints(), "qd");
             expect_sample(ref, c.joints());
             Output out(c.joints());
-            if (auto* any = c.any()) {
-              out = any->step(q, qd, ref, dt);
-            } else {
-              ReferenceSampleT<2> ref2;
-              copy_fields(ref2, ref);
-              copy_fields(out, c.two()->step(q, qd, ref2, dt));
-            }
+            c.visit([&](auto& x) {
+              constexpr int M = count_of<decltype(x)>;
+              if constexpr (M == Dynamic) {
+                out = x.step(q, qd, ref, dt);
+              } else {
+                ReferenceSampleT<M> fixed;
+                copy_fields(fixed, ref);
+                copy_fields(out, x.step(q, qd, fixed, dt));
+              }
+            });
             c.raise_pending();
             return out;
           },
@@ -141,20 +145,20 @@ void bind_controllers(py::module_& m) {
             const Eigen::Index n = c.joints();
             expect_sample(ref, n);
             expect_size(out.tau, n, "out.tau");
-            if (auto* any = c.any()) {
-              Workspace<Dynamic> local;
-              Workspace<Dynamic>& w = workspace(local, n);
+            c.visit([&](auto& x) {
+              constexpr int M = count_of<decltype(x)>;
+              Workspace<M> local;
+              Workspace<M>& w = workspace(local, n);
               read_vector(q, n, "q", w.q);
               read_vector(qd, n, "qd", w.qd);
-              any->step_into(w.q, w.qd, ref, dt, out);
-            } else {
-              Workspace<2> w;
-              read_vector(q, n, "q", w.q);
-              read_vector(qd, n, "qd", w.qd);
-              copy_fields(w.ref, ref);
-              c.two()->step_into(w.q, w.qd, w.ref, dt, w.out);
-              copy_fields(out, w.out);  // out is sized 2 already: no allocation
-            }
+              if constexpr (M == Dynamic) {
+                x.step_into(w.q, w.qd, ref, dt, out);
+              } else {
+                copy_fields(w.ref, ref);
+                x.step_into(w.q, w.qd, w.ref, dt, w.out);
+                copy_fields(out, w.out);  // out is sized M already: no allocation
+              }
+            });
             c.raise_pending();
             return out.status;
           },
@@ -175,8 +179,9 @@ void bind_controllers(py::module_& m) {
               throw py::type_error("tau must be a writeable contiguous float64 array, shape (" +
                                    std::to_string(n) + ",)");
             double* t = static_cast<double*>(tau.mutable_data());
-            const int status = c.two() ? step_buffer_of<2>(*c.two(), 2, inputs.data(), t)
-                                       : step_buffer_of<Dynamic>(*c.any(), n, inputs.data(), t);
+            const int status = c.visit([&](auto& x) {
+              return step_buffer_of<count_of<decltype(x)>>(x, n, inputs.data(), t);
+            });
             c.raise_pending();
             return status;
           },
@@ -187,10 +192,7 @@ void bind_controllers(py::module_& m) {
           "reset",
           [](Controller& c) {
             ensure_not_in_use(&c, "this controller");
-            if (auto* two = c.two())
-              two->reset();
-            else
-              c.any()->reset();
+            c.visit([](auto& x) { x.reset(); });
           },
           "Back to the initial state (identifier included); not while a simulate() runs it.")
       .def_property_readonly(

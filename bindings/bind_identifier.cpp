@@ -24,7 +24,8 @@ void bind_identifier(py::module_& m) {
                 "Dynamic neural network identifier configuration (theory §3), paper defaults. "
                 "Vectors (n,), matrices (n, n). ``Lambda`` is the diagonal of Lambda in eq. (3).");
 
-  // the fixed-size identifier for two joints, the Dynamic one otherwise (either.hpp)
+  // the fixed-size identifier for a fixed joint count (2, 6, 7), the Dynamic one otherwise
+  // (either.hpp)
   py::class_<D> cls(m, "DnnIdentifier",
                     "Parallel / series-parallel DNN identifier with dead-zone learning, of the "
                     "config's joint count n.");
@@ -36,8 +37,7 @@ void bind_identifier(py::module_& m) {
            expect_size(q, d.joints(), "q");
            expect_size(qd, d.joints(), "qd");
            expect_size(u, d.joints(), "u");
-           if (auto* two = d.two()) return two->step(q, qd, u, dt, learn);
-           return d.any()->step(q, qd, u, dt, learn);
+           return d.visit([&](auto& x) { return x.step(q, qd, u, dt, learn); });
          },
          py::arg("q"), py::arg("qd"), py::arg("u"), py::arg("dt"), py::arg("learn") = true,
          "One tick: measure(q, qd) then update(u, dt, learn). q [rad], qd [rad/s], applied "
@@ -48,8 +48,7 @@ void bind_identifier(py::module_& m) {
             ensure_not_in_use(&d, "this identifier");
             expect_size(q, d.joints(), "q");
             expect_size(qd, d.joints(), "qd");
-            if (auto* two = d.two()) return two->measure(q, qd);
-            return d.any()->measure(q, qd);
+            return d.visit([&](auto& x) { return x.measure(q, qd); });
           },
           py::arg("q"), py::arg("qd"),
           "Form qbar = qd + Lambda q (eq. 3) from the measurement (n,); returns Status.")
@@ -58,8 +57,7 @@ void bind_identifier(py::module_& m) {
           [](D& d, const Vec& u, double dt, bool learn) {
             ensure_not_in_use(&d, "this identifier");
             expect_size(u, d.joints(), "u");
-            if (auto* two = d.two()) return two->update(u, dt, learn);
-            return d.any()->update(u, dt, learn);
+            return d.visit([&](auto& x) { return x.update(u, dt, learn); });
           },
           py::arg("u"), py::arg("dt"), py::arg("learn") = true,
           "Advance xhat and W by dt [s] from the last measured qbar and applied u (n,) [N m]; "
@@ -77,8 +75,7 @@ void bind_identifier(py::module_& m) {
           [](const D& d, const Vec& q, const Vec& qd) {
             expect_size(q, d.joints(), "q");
             expect_size(qd, d.joints(), "qd");
-            if (auto* two = d.two()) return VecOut(two->qbar_of(q, qd));
-            return VecOut(d.any()->qbar_of(q, qd));
+            return d.visit([&](const auto& x) { return VecOut(x.qbar_of(q, qd)); });
           },
           py::arg("q"), py::arg("qd"),
           "qbar = qd + Lambda q (eq. 3) with this identifier's Lambda, without measuring.")
@@ -86,8 +83,7 @@ void bind_identifier(py::module_& m) {
           "sigma",
           [](const D& d, const Vec& z) {
             expect_size(z, d.joints(), "z");
-            if (auto* two = d.two()) return VecOut(two->sigma(z));
-            return VecOut(d.any()->sigma(z));
+            return d.visit([&](const auto& x) { return VecOut(x.sigma(z)); });
           },
           py::arg("z"), "sigma(z) of eq. (6), (n,).")
       .def(
@@ -135,8 +131,9 @@ void bind_identifier(py::module_& m) {
       .def_property_readonly(
           "config",
           [](const D& d) {
-            const C config =
-                d.two() ? to_dynamic<IdentifierConfigT>(d.two()->config()) : C(d.any()->config());
+            const C config = d.visit([](const auto& x) {
+              return to_dynamic<IdentifierConfigT, count_of<decltype(x)>>(x.config());
+            });
             return FieldValue<C>{read_only_copy(
                 config,
                 "build a new DnnIdentifier from a changed copy: c = copy.copy(identifier.config); "

@@ -1,7 +1,7 @@
 // PID + gravity compensation (pid_gravity.hpp, docs/baselines.md): a model-based controller
 // bound with the helpers of model_based.hpp, as bind_baselines.cpp binds PD + gravity: one
-// Python class for every joint count, the fixed-size PIDGravityControllerT<2> underneath for
-// two joints (either.hpp). The worked example of docs/adding.md.
+// Python class for every joint count, the fixed-size PIDGravityControllerT<N> underneath for
+// a fixed joint count (2, 6, 7; either.hpp). The worked example of docs/adding.md.
 #include "model_based.hpp"
 #include "neurocore/pid_gravity.hpp"
 
@@ -21,8 +21,7 @@ void bind_pid_gravity(py::module_& m) {
           "integral",
           [](const PIDG& c) {
             ensure_not_in_use(static_cast<const AnyController*>(&c), "this controller");
-            return c.two_of() ? Eigen::VectorXd(c.two_of()->integral())
-                              : Eigen::VectorXd(c.any_of()->integral());
+            return c.visit_of([](const auto& x) { return Eigen::VectorXd(x.integral()); });
           },
           "I (n,), the integral of e = q - q* the next tick's torque uses [rad s] (a copy).");
 }

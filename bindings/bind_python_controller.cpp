@@ -3,8 +3,8 @@
 // (simulate, step, step_into, step_buffer) drives it like a built-in controller and its torque
 // goes through the same SafetyGuard: torque limits, a non-finite torque replaced (identifier_fault
 // on the tick, the fault rule's held or zero torque, the timeout's safe torque), bad inputs
-// refused before the law sees them (measurement_fault). For two joints it is the fixed-size
-// ControllerT<2>, which simulate's two-joint loop takes, else ControllerT<Dynamic>.
+// refused before the law sees them (measurement_fault). For a fixed joint count (2, 6, 7) it is the
+// fixed-size ControllerT<N>, which simulate's fixed-size loop takes, else ControllerT<Dynamic>.
 //
 // The law is called with the GIL, once per valid tick: it costs microseconds and allocates (a
 // Python controller is for trying a law, not for the real-time path). What it raises, or a
@@ -24,7 +24,9 @@
 
 namespace neurocore::bind {
 
-namespace {
+// (a named namespace, not an anonymous one: AnyControllerHolding<PythonLawT>, a template of
+// either.hpp, holds them)
+namespace python_controller {
 
 class AnyPythonController;
 
@@ -51,25 +53,19 @@ class PythonLawT final : public ControllerT<N> {
   PythonError error_;
 };
 
-// neurocore.PythonController: holds the fixed-size PythonLawT<2> for two joints, else the
-// Dynamic one.
-class AnyPythonController final : public AnyController {
+// neurocore.PythonController: holds the fixed-size PythonLawT<N> for a fixed joint count (2, 6,
+// 7), else the Dynamic one (either.hpp).
+class AnyPythonController final : public AnyControllerHolding<PythonLawT> {
  public:
   AnyPythonController(const SafetyConfigT<Dynamic>& safety, const py::object& law)
       : safety_(safety), law_(law) {
-    if (safety.joints() == 2) {
-      SafetyConfigT<2> fixed;
-      copy_fields(fixed, safety);
-      own_two_ = std::make_unique<PythonLawT<2>>(fixed, this, law);
-      two_ = own_two_.get();
-    } else {
-      own_any_ = std::make_unique<PythonLawT<Dynamic>>(safety, this, law);
-      any_ = own_any_.get();
-    }
+    for_joint_count(safety.joints(), [&](auto count) {
+      constexpr int N = count;
+      own<N>(std::make_unique<PythonLawT<N>>(to_fixed<SafetyConfigT, N>(safety), this, law));
+    });
   }
   void raise_pending() override {
-    if (own_two_) own_two_->raise_error();
-    if (own_any_) own_any_->raise_error();
+    visit_of([](auto& c) { c.raise_error(); });
   }
   const SafetyConfigT<Dynamic>& safety() const noexcept { return safety_; }
   const py::object& law() const noexcept { return law_; }
@@ -77,8 +73,6 @@ class AnyPythonController final : public AnyController {
  private:
   SafetyConfigT<Dynamic> safety_;
   py::object law_;  // the function given (None: a subclass's method)
-  std::unique_ptr<PythonLawT<2>> own_two_;
-  std::unique_ptr<PythonLawT<Dynamic>> own_any_;
 };
 
 template <int N>
@@ -103,7 +97,9 @@ void PythonLawT<N>::law_into(const Vec& q, const Vec& qd, const Sample& ref, dou
   });
 }
 
-}  // namespace
+}  // namespace python_controller
+
+using python_controller::AnyPythonController;
 
 void bind_python_controller(py::module_& m) {
   using Safety = SafetyConfigT<Dynamic>;

@@ -31,37 +31,36 @@ void value_semantics(py::class_<R, Base, std::shared_ptr<R>>& cls, Equal equal, 
   cls.def("__hash__", [key](const R& r) { return py::hash(key(r)); });
 }
 
-// Vector v as the fixed-size Vector2 of a two-joint reference.
-Vector2 two(const Vec& v) {
-  return v;
-}
-
 using Sinusoid = AnyReferenceOf<SinusoidReferenceT>;
 using Constant = AnyReferenceOf<ConstantReferenceT>;
 using Sampled = AnyReferenceOf<SampledReferenceT>;
 
-// the fixed-size reference when every vector has two values, the Dynamic one otherwise (which
-// refuses sizes that disagree)
+// The fixed-size reference of a fixed joint count (2, 6, 7) when every vector has that many
+// values, the Dynamic one otherwise (which refuses sizes that disagree): for_joint_count.
 Sinusoid make_sinusoid(const Vec& amplitude, const Vec& frequency, const Vec& phase,
                        const Vec& offset) {
-  if (amplitude.size() == 2 && frequency.size() == 2 && phase.size() == 2 && offset.size() == 2)
-    return Sinusoid(SinusoidReferenceT<2>(two(amplitude), two(frequency), two(phase), two(offset)));
-  return Sinusoid(SinusoidReferenceT<Dynamic>(amplitude, frequency, phase, offset));
+  const Eigen::Index n = amplitude.size();
+  const bool agree = frequency.size() == n && phase.size() == n && offset.size() == n;
+  return for_joint_count(agree ? n : -1, [&](auto count) {
+    constexpr int N = count;
+    using V = Vector<N>;
+    return Sinusoid(SinusoidReferenceT<N>(V(amplitude), V(frequency), V(phase), V(offset)));
+  });
 }
 Constant make_constant(const Vec& q) {
-  if (q.size() == 2) return Constant(ConstantReferenceT<2>(two(q)));
-  return Constant(ConstantReferenceT<Dynamic>(q));
+  return for_joint_count(q.size(), [&](auto count) {
+    constexpr int N = count;
+    return Constant(ConstantReferenceT<N>(Vector<N>(q)));
+  });
 }
 Sampled make_sampled(const Vec& t, const RowMat& q) {
   std::vector<double> times(t.data(), t.data() + t.size());
-  if (q.cols() == 2) {
-    std::vector<Vector2> rows(static_cast<std::size_t>(q.rows()));
+  return for_joint_count(q.cols(), [&](auto count) {
+    constexpr int N = count;
+    std::vector<Vector<N>> rows(static_cast<std::size_t>(q.rows()));
     for (Eigen::Index i = 0; i < q.rows(); ++i) rows[i] = q.row(i).transpose();
-    return Sampled(SampledReferenceT<2>(std::move(times), std::move(rows)));
-  }
-  std::vector<VectorX> rows(static_cast<std::size_t>(q.rows()));
-  for (Eigen::Index i = 0; i < q.rows(); ++i) rows[i] = q.row(i).transpose();
-  return Sampled(SampledReferenceT<Dynamic>(std::move(times), std::move(rows)));
+    return Sampled(SampledReferenceT<N>(std::move(times), std::move(rows)));
+  });
 }
 }  // namespace
 

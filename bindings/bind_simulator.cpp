@@ -98,6 +98,9 @@ void bind_log(py::module_& m) {
       .def_readonly("diverged", &SimLog::diverged)
       .def_readonly("stopped", &SimLog::stopped, "the run was stopped (Ctrl-C) before its end")
       .def_readonly("wall_seconds", &SimLog::wall_seconds)
+      .def_readonly("fixed_size", &SimLog::fixed_size,
+                    "the run took the fixed-size C++ loop of its joint count (2, 6 and 7 joints), "
+                    "not the Dynamic one (any other count)")
       .def_readonly("torque_variation", &SimLog::torque_variation,
                     "sum over every tick and joint of abs(tau_k - tau_k-1) [N m]")
       .def_property_readonly(
@@ -193,10 +196,11 @@ struct Defaults<SimConfigT<Dynamic>> {
   }
 };
 
-// One closed-loop run of any joint count. Two joints take the fixed-size loop simulate<2>
-// (the paper's fast path: the two-link arm stepped directly, any other plant through
-// TwoJointPlant) with the fixed-size controller, reference and observer the Any* objects
-// hold for two joints; other counts take simulate<Dynamic>.
+// One closed-loop run of any joint count. A fixed joint count N (2, 6, 7: the list of
+// neurocore/types.hpp) takes the fixed-size loop simulate<N> with the fixed-size controller,
+// reference and observer the Any* objects hold for it, the plant seen through FixedSizePlant<N>
+// (the two-link arm, the paper's fast path, stepped directly); any other count takes
+// simulate<Dynamic>. SimLog.fixed_size says which loop ran.
 SimLog simulate_any(const SimConfigT<Dynamic>& config, const TwoLinkArm* arm,
                     PlantT<Dynamic>* plant, AnyController& controller,
                     const AnyReference& reference, AnyIdentifier* observer) {
@@ -222,32 +226,36 @@ SimLog simulate_any(const SimConfigT<Dynamic>& config, const TwoLinkArm* arm,
                      {own, "the controller's identifier"},
                      {observer, "the observer"},
                      {plant, "the plant"}};
-  // Every Any* object of two joints holds its fixed-size form, which the two-joint loop takes;
-  // one that did not would be dereferenced as null below: refuse it instead of crashing.
-  if (n == 2 && (!controller.two() || !reference.two() || (observer && !observer->two())))
-    throw std::logic_error(
-        "simulate: a two-joint object without its fixed-size form (a neurocore bug: please "
-        "report it with the controller, reference and observer types)");
-  SimLog log;
-  if (n == 2) {
-    const SimConfigT<2> fixed = to_fixed<SimConfigT>(config);
-    ControllerT<2>& c = *controller.two();
-    const ReferenceT<2>& r = *reference.two();
-    DnnIdentifierT<2>* o = observer ? observer->two() : nullptr;
-    if (arm) {
-      log = run_interruptible(
-          [&](const std::atomic<bool>* stop) { return simulate(fixed, *arm, c, r, o, stop); });
-    } else {
-      TwoJointPlant two(*plant);
-      log = run_interruptible(
-          [&](const std::atomic<bool>* stop) { return simulate<2>(fixed, two, c, r, o, stop); });
+  SimLog log = for_joint_count(n, [&](auto count) {
+    constexpr int N = count;
+    // Every Any* object of n joints holds the form for_joint_count(n) chooses, which this loop
+    // takes; one that did not would be dereferenced as null below: refuse it instead of
+    // crashing.
+    ControllerT<N>* c = controller.get<N>();
+    const ReferenceT<N>* r = reference.get<N>();
+    DnnIdentifierT<N>* o = observer ? observer->get<N>() : nullptr;
+    if (!c || !r || (observer && !o))
+      throw std::logic_error(
+          "simulate: a " + std::to_string(n) +
+          "-joint object without its instantiation for that count (a neurocore bug: please "
+          "report it with the controller, reference and observer types)");
+    const SimConfigT<N> fixed = to_fixed<SimConfigT, N>(config);
+    if constexpr (N == 2) {
+      if (arm)
+        return run_interruptible(
+            [&](const std::atomic<bool>* stop) { return simulate(fixed, *arm, *c, *r, o, stop); });
     }
-  } else {
-    log = run_interruptible([&](const std::atomic<bool>* stop) {
-      return simulate<Dynamic>(config, *plant, *controller.any(), *reference.any(),
-                               observer ? observer->any() : nullptr, stop);
-    });
-  }
+    if constexpr (N == Dynamic) {
+      return run_interruptible([&](const std::atomic<bool>* stop) {
+        return simulate<Dynamic>(fixed, *plant, *c, *r, o, stop);
+      });
+    } else {
+      FixedSizePlant<N> sized(*plant);  // its workspace sized here: the loop allocates nothing
+      return run_interruptible([&](const std::atomic<bool>* stop) {
+        return simulate<N>(fixed, sized, *c, *r, o, stop);
+      });
+    }
+  });
   if (auto* python = dynamic_cast<PythonPlant*>(plant)) python->raise_error();
   controller.raise_pending();  // a Python controller's law may have raised
   return log;

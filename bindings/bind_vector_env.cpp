@@ -1,8 +1,8 @@
 // neurocore._core.VectorEnv: several copies of a closed loop stepped by one call
-// (neurocore/vector_env.hpp), what neurocore.gym's NeurocoreEnv and VectorEnv run on. Two joints
-// take the fixed-size VectorEnvT<2> with the fixed-size controllers and references (the
-// two-link arm stepped itself, any other plant through TwoJointPlant), as simulate() does;
-// other counts VectorEnvT<Dynamic>.
+// (neurocore/vector_env.hpp), what neurocore.gym's NeurocoreEnv and VectorEnv run on. A fixed
+// joint count N (2, 6, 7) takes the fixed-size VectorEnvT<N> with the fixed-size controllers and
+// references (the two-link arm stepped itself, any other plant through FixedSizePlant<N>), as
+// simulate() does; other counts VectorEnvT<Dynamic>.
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -56,52 +56,53 @@ class BoundVectorEnv {
       controllers_.push_back(controllers[i].is_none() ? nullptr
                                                       : &controllers[i].cast<AnyController&>());
     }
-    if (n_ == 2) {
-      std::vector<EnvPartsT<2>> parts;
+    for_joint_count(n_, [&](auto count) {
+      constexpr int N = count;
+      std::vector<EnvPartsT<N>> parts;
       for (std::size_t i = 0; i < plants.size(); ++i) {
         auto& plant = plants[i].cast<PlantT<Dynamic>&>();
         auto& reference = references[i].cast<AnyReference&>();
-        EnvPartsT<2> p;
-        if (const auto* arm = dynamic_cast<const TwoLinkPlant*>(&plant)) {
-          // the arm itself (TwoLinkPlant owns it, non-const): its step is the const one
-          p.plant = const_cast<TwoLinkArm*>(&arm->arm());
-        } else if (plant.joints() == 2) {
-          adapters_.push_back(std::make_unique<TwoJointPlant>(plant));
-          p.plant = adapters_.back().get();
+        EnvPartsT<N> p;
+        if constexpr (N == Dynamic) {
+          p.plant = &plant;
+        } else {
+          const auto* arm = dynamic_cast<const TwoLinkPlant*>(&plant);
+          if constexpr (N == 2) {
+            // the arm itself (TwoLinkPlant owns it, non-const): its step is the const one
+            if (arm) p.plant = const_cast<TwoLinkArm*>(&arm->arm());
+          }
+          if (!arm && plant.joints() == N) {
+            auto adapter = std::make_shared<FixedSizePlant<N>>(plant);
+            p.plant = adapter.get();
+            adapters_.push_back(std::move(adapter));
+          }
         }
-        p.reference = reference.two();
-        p.controller = controllers_[i] ? controllers_[i]->two() : nullptr;
-        if (!p.plant || !p.reference || (controllers_[i] && !p.controller))
-          throw py::value_error("VectorEnv: copy " + std::to_string(i) +
-                                ": the plant, reference and controller must have 2 joints as "
-                                "SimConfig does");
+        p.reference = reference.get<N>();
+        p.controller = controllers_[i] ? controllers_[i]->get<N>() : nullptr;
+        if constexpr (N == Dynamic) {
+          if (!p.reference || (controllers_[i] && !p.controller))
+            throw py::value_error("VectorEnv: copy " + std::to_string(i) +
+                                  ": the reference and controller must have " + std::to_string(n_) +
+                                  " joints as SimConfig does");
+        } else {
+          if (!p.plant || !p.reference || (controllers_[i] && !p.controller))
+            throw py::value_error("VectorEnv: copy " + std::to_string(i) +
+                                  ": the plant, reference and controller must have " +
+                                  std::to_string(N) + " joints as SimConfig does");
+        }
         parts.push_back(p);
       }
-      two_ = std::make_unique<VectorEnvT<2>>(to_fixed<SimConfigT>(sim), env, parts);
-    } else {
-      std::vector<EnvPartsT<Dynamic>> parts;
-      for (std::size_t i = 0; i < plants.size(); ++i) {
-        auto& plant = plants[i].cast<PlantT<Dynamic>&>();
-        auto& reference = references[i].cast<AnyReference&>();
-        EnvPartsT<Dynamic> p;
-        p.plant = &plant;
-        p.reference = reference.any();
-        p.controller = controllers_[i] ? controllers_[i]->any() : nullptr;
-        if (!p.reference || (controllers_[i] && !p.controller))
-          throw py::value_error("VectorEnv: copy " + std::to_string(i) +
-                                ": the reference and controller must have " + std::to_string(n_) +
-                                " joints as SimConfig does");
-        parts.push_back(p);
-      }
-      any_ = std::make_unique<VectorEnvT<Dynamic>>(sim, env, parts);
-    }
+      env_ = std::make_unique<VectorEnvT<N>>(to_fixed<SimConfigT, N>(sim), env, parts);
+    });
   }
 
-  Eigen::Index size() const { return two_ ? two_->size() : any_->size(); }
+  Eigen::Index size() const {
+    return visit_one(env_, [](const auto& e) { return e.size(); });
+  }
   Eigen::Index joints() const { return n_; }
   bool done(Eigen::Index i) const {
     check_index(i);
-    return two_ ? two_->done(i) : any_->done(i);
+    return visit_one(env_, [i](const auto& e) { return e.done(i); });
   }
 
   void reset(Eigen::Index i, const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0,
@@ -110,18 +111,17 @@ class BoundVectorEnv {
     if (q0.size() != n_ || qd0.size() != n_ || !q0.allFinite() || !qd0.allFinite())
       throw py::value_error("VectorEnv.reset: q0 and qd0 must be " + std::to_string(n_) +
                             " finite values each");
-    const bool ok =
-        two_ ? two_->reset(i, Vector2(q0), Vector2(qd0), seed) : any_->reset(i, q0, qd0, seed);
+    const bool ok = visit_one(env_, [&](auto& e) {
+      using V = Vector<count_of<decltype(e)>>;
+      return e.reset(i, V(q0), V(qd0), seed);
+    });
     if (!ok) throw std::logic_error("VectorEnv.reset refused a checked start (a neurocore bug)");
   }
 
   py::array_t<double> observation(Eigen::Index i) {
     check_index(i);
     py::array_t<double> obs(4 * n_);
-    if (two_)
-      two_->observe(i, obs.mutable_data());
-    else
-      any_->observe(i, obs.mutable_data());
+    visit_one(env_, [&](auto& e) { e.observe(i, obs.mutable_data()); });
     return obs;
   }
 
@@ -139,10 +139,7 @@ class BoundVectorEnv {
                          out_buffer<bool>(truncated, {m}, "truncated"),
                          out_buffer<std::uint8_t>(status, {m}, "status"),
                          out_buffer<double>(t, {m}, "t")};
-    if (two_)
-      two_->step(action.data(), on, out);
-    else
-      any_->step(action.data(), on, out);
+    visit_one(env_, [&](auto& e) { e.step(action.data(), on, out); });
     for (AnyController* c : controllers_)  // a Python base controller's law may have raised
       if (c) c->raise_pending();
   }
@@ -157,9 +154,9 @@ class BoundVectorEnv {
   Eigen::Index n_ = 0;
   std::vector<py::object> keep_;  // the plants, references and controllers the copies step
   std::vector<AnyController*> controllers_;
-  std::vector<std::unique_ptr<TwoJointPlant>> adapters_;
-  std::unique_ptr<VectorEnvT<2>> two_;
-  std::unique_ptr<VectorEnvT<Dynamic>> any_;
+  // the FixedSizePlant<N> views of the plants of a fixed-size env (their type is N's)
+  std::vector<std::shared_ptr<void>> adapters_;
+  OneOwner<VectorEnvT> env_;
 };
 
 }  // namespace

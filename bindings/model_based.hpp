@@ -1,8 +1,8 @@
 // The binding of a model-based controller (built as C(config, model) on a NominalModelT):
-// AnyBaseline<C> holds the fixed-size C<2> or the Dynamic C<Dynamic>, bind_baseline<C> binds
-// its class with the two constructors, config and model. Used by bind_baselines.cpp for PD +
-// gravity, computed torque and Slotine-Li, and by every model-based controller's bind file
-// (bind_pid_gravity.cpp; docs/adding.md).
+// AnyBaseline<C> holds the fixed-size C<N> of a listed joint count or the Dynamic C<Dynamic>,
+// bind_baseline<C> binds its class with the two constructors, config and model. Used by
+// bind_baselines.cpp for PD + gravity, computed torque and Slotine-Li, and by every model-based
+// controller's bind file (bind_pid_gravity.cpp; docs/adding.md).
 #pragma once
 
 #include <memory>
@@ -17,10 +17,10 @@
 
 namespace neurocore::bind {
 
-// A baseline controller of either instantiation, built from a Dynamic config and a nominal
-// model of the matching one.
+// A model-based controller of any instantiation, built from a Dynamic config and a nominal
+// model: C<N> for the N for_joint_count chooses (either.hpp).
 template <template <int> class C>
-class AnyBaseline final : public AnyController {
+class AnyBaseline final : public AnyControllerHolding<C> {
  public:
   using Config = typename C<Dynamic>::Config;
   AnyBaseline(const Config& config, const NominalModelT<2>& model) {
@@ -29,41 +29,42 @@ class AnyBaseline final : public AnyController {
                         std::to_string(config.joints()));
     typename C<2>::Config fixed;
     copy_fields(fixed, config);
-    own_two_ = std::make_unique<C<2>>(fixed, model);
-    two_ = own_two_.get();
+    this->template own<2>(std::make_unique<C<2>>(fixed, model));
   }
-  // A Dynamic model of two joints (a two-link URDF robot's) gives the fixed-size controller
-  // too, through TwoJointModel: simulate() runs every two-joint controller in the fixed-size
-  // loop, which takes the controller's C<2> (it had none here once, and the run crashed).
+  // A Dynamic model of a fixed joint count (a two-link, 6- or 7-joint URDF robot's) gives the
+  // fixed-size controller too, through FixedSizeModel: simulate() runs every controller of a
+  // fixed count in the fixed-size loop, which takes the controller's C<N> (a two-joint one had
+  // none here once, and the run crashed). A config and model that disagree go to C<Dynamic>,
+  // whose constructor refuses them naming both counts.
   AnyBaseline(const Config& config, const NominalModelT<Dynamic>& model) {
-    if (config.joints() == 2 && model.joints() == 2) {
-      typename C<2>::Config fixed;
-      copy_fields(fixed, config);
-      own_two_ = std::make_unique<C<2>>(fixed, TwoJointModel(model));
-      two_ = own_two_.get();
-      return;
-    }
-    own_any_ = std::make_unique<C<Dynamic>>(config, model);
-    any_ = own_any_.get();
+    const Eigen::Index n = config.joints() == model.joints() ? config.joints() : -1;
+    for_joint_count(n, [&](auto count) {
+      constexpr int N = count;
+      if constexpr (N == Dynamic) {
+        this->template own<N>(std::make_unique<C<N>>(config, model));
+      } else {
+        typename C<N>::Config fixed;
+        copy_fields(fixed, config);
+        this->template own<N>(std::make_unique<C<N>>(fixed, FixedSizeModel<N>(model)));
+      }
+    });
   }
   // the config the controller runs with (either.hpp)
   Config config() const {
-    return own_two_ ? dynamic_config<Config>(own_two_->config()) : own_any_->config();
+    return this->visit_of([](const auto& c) { return dynamic_config<Config>(c.config()); });
   }
-  C<2>* two_of() const noexcept { return own_two_.get(); }
-  C<Dynamic>* any_of() const noexcept { return own_any_.get(); }
   // a copy of the controller's model, of its derived type (pybind11 downcasts the clone)
   py::object model() const {
     ensure_not_in_use(static_cast<const AnyController*>(this), "this controller");
-    if (own_any_) return py::cast(own_any_->model().clone());
-    if (const auto* wrapped = dynamic_cast<const TwoJointModel*>(&own_two_->model()))
-      return py::cast(wrapped->wrapped().clone());  // the model as given, of its own type
-    return py::cast(own_two_->model().clone());
+    return this->visit_of([](const auto& c) -> py::object {
+      constexpr int N = count_of<decltype(c)>;
+      if constexpr (N != Dynamic) {
+        if (const auto* wrapped = dynamic_cast<const FixedSizeModel<N>*>(&c.model()))
+          return py::cast(wrapped->wrapped().clone());  // the model as given, of its own type
+      }
+      return py::cast(c.model().clone());
+    });
   }
-
- private:
-  std::unique_ptr<C<2>> own_two_;
-  std::unique_ptr<C<Dynamic>> own_any_;
 };
 
 // The controller class: built from (config, model) for either kind of model.

@@ -176,6 +176,7 @@ SimLog run(const SimConfigT<N>& config, Plant& plant, ControllerT<N>& controller
   const std::int64_t steps = config.steps(), rows = config.log_samples();
   SimLog log;
   log.joints = n;
+  log.fixed_size = N != Dynamic;
   for (auto* v : {&log.t, &log.s}) v->assign(rows, 0.0);
   for (auto* v : per_joint_buffers(log)) v->assign(n * rows, 0.0);
   log.W.assign(n * n * rows, 0.0);

@@ -246,7 +246,6 @@ void VectorEnvT<N>::step(const double* action, const bool* active, const EnvStep
   }
 }
 
-template class VectorEnvT<2>;
-template class VectorEnvT<Dynamic>;
+NEUROCORE_INSTANTIATE(template class, VectorEnvT)
 
 }  // namespace neurocore

@@ -4,7 +4,7 @@ URDF robots), simulated in C++.
 The maths runs in the C++ core (``neurocore._core``); this package adds scenarios, results as
 NumPy arrays, plotting and a command line. One family of classes serves every joint count: a
 config takes it first (``HybridConfig(n_joints=6, k=20.0)``; the paper's 2 by default), and
-two joints run the fixed-size C++ core underneath.
+2, 6 and 7 joints run the fixed-size C++ core underneath (any other count the Dynamic one).
 
 The optional plants load on first use, so ``import neurocore`` loads neither Pinocchio nor
 MuJoCo: ``nc.robots`` and ``nc.RobotArm`` (URDF robots through Pinocchio, the ``robots``

@@ -2333,6 +2333,11 @@ class SimLog:
     def diverged(self) -> bool:
         ...
     @property
+    def fixed_size(self) -> bool:
+        """
+        the run took the fixed-size C++ loop of its joint count (2, 6 and 7 joints), not the Dynamic one (any other count)
+        """
+    @property
     def flag_ticks(self) -> dict:
         ...
     @property

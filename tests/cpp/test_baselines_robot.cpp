@@ -7,10 +7,14 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "alloc_counter.hpp"
 #include "neurocore/baseline_controllers.hpp"
+#include "neurocore/pid_gravity.hpp"
+#include "neurocore/robot_arm.hpp"
 #include "neurocore/robot_nominal_model.hpp"
+#include "neurocore/simulator.hpp"
 
 namespace unevaluated_robot_baselines {
 template <class T>
@@ -192,6 +196,105 @@ TEST(RobotNominalModel, BaselinesAllocateNothingPerTick) {
     EXPECT_EQ(allocations, 0);
     EXPECT_FALSE(is_fault(out.status));
   }
+}
+
+// What Python's simulate() runs for a model-based controller on a 6- or 7-joint URDF robot
+// (issue 27): the fixed-size C<N> on FixedSizeModel<N> of the robot's model, in simulate<N>
+// over FixedSizePlant<N> of the RobotArm. Against the Dynamic run (C<Dynamic> on the model
+// itself, simulate<Dynamic> over the robot), which every such run took before: the model, the
+// plant and the loop are the same code, and the controllers' fixed and Dynamic forms compute
+// the same bits (as NJointBits checks for the hybrid and PD), so the logs are equal to the bit
+// over 0.2 s at 10 kHz (2000 ticks, with noise and a disturbance). (A fixed-size and a Dynamic
+// Eigen product may associate differently; if one ever does here, the difference is rounding,
+// of the order of 1e-16 relative per tick.) The step of the view, the model's calls and the
+// loop allocate nothing.
+
+template <int N, template <int> class C>
+void expect_the_fixed_run_is_the_dynamic_run(RobotArm& robot, const RobotNominalModel& model,
+                                             const typename C<Dynamic>::Config& dynamic_config,
+                                             const char* name) {
+  SCOPED_TRACE(name);
+  typename C<N>::Config fixed_config;
+  copy_fields(fixed_config, dynamic_config);
+  C<Dynamic> dynamic(dynamic_config, model);
+  C<N> fixed(fixed_config, FixedSizeModel<N>(model));
+  SimConfigT<Dynamic> sd(N);
+  sd.duration = 0.2;
+  sd.q0 = VectorXd::LinSpaced(N, -0.4, 0.4);
+  sd.noise_std_q.setConstant(1e-4);
+  sd.disturbance.random_std.setConstant(0.5);
+  SimConfigT<N> sf;
+  copy_fields(sf, sd);
+  const SinusoidReferenceT<Dynamic> rd(VectorXd::Constant(N, 0.2), VectorXd::LinSpaced(N, 1, 3),
+                                       VectorXd::Zero(N), sd.q0);
+  const SinusoidReferenceT<N> rf(rd.amplitude(), rd.frequency(), rd.phase(), rd.offset());
+  RobotArm other = robot;  // a workspace of its own
+  FixedSizePlant<N> view(other);
+  const SimLog a = simulate(sd, robot, dynamic, rd);
+  const SimLog b = simulate(sf, view, fixed, rf);
+  EXPECT_FALSE(a.fixed_size);
+  EXPECT_TRUE(b.fixed_size);
+  ASSERT_EQ(a.ticks, b.ticks);
+  EXPECT_EQ(a.ticks, 2000);
+  EXPECT_FALSE(a.diverged || b.diverged);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.sign_changes, b.sign_changes);
+  EXPECT_EQ(a.q, b.q);
+  EXPECT_EQ(a.qd, b.qd);
+  EXPECT_EQ(a.tau, b.tau);
+  EXPECT_EQ(a.torque_variation, b.torque_variation);
+  EXPECT_GT(a.torque_variation, 0.0);
+  // a tick of the fixed-size controller on the view of the model allocates nothing
+  ControlOutputT<N> out;
+  ReferenceSampleT<N> r;
+  Vector<N> q = Vector<N>::Zero(), qd = Vector<N>::Zero();
+  fixed.step_into(q, qd, r, 1e-4, out);
+  std::int64_t allocations;
+  {
+    nc_test::CountAllocations count;
+    for (int k = 0; k < 300; ++k) {
+      q.setConstant(std::sin(1e-3 * k));
+      qd.setConstant(std::cos(1e-3 * k));
+      r.q = 0.5 * q;
+      fixed.step_into(q, qd, r, 1e-4, out);
+    }
+    allocations = count.stop().total();
+  }
+  EXPECT_EQ(allocations, 0);
+}
+
+template <int N>
+void expect_every_baseline_runs_fixed_as_dynamic(const std::string& urdf,
+                                                 const std::vector<std::string>& locked) {
+  SCOPED_TRACE(N);
+  RobotArmConfig c = with_friction_and_payload(N, 1.0);
+  c.locked_joints = locked;
+  RobotArm robot = RobotArm::from_urdf_file(urdf, c);
+  ModelErrors errors;
+  errors.mass_scale = 1.1;
+  const RobotNominalModel model = RobotNominalModel::from_urdf_file(urdf, c, errors);
+  ASSERT_EQ(model.joints(), N);
+  const Eigen::Index p = model.parameter_count();
+  SlotineLiConfigT<Dynamic> sl(N);
+  sl.Gamma = 1e-3 * MatrixXd::Identity(p, p);
+  expect_the_fixed_run_is_the_dynamic_run<N, PDGravityControllerT>(
+      robot, model, PDGravityConfigT<Dynamic>(N), "PD + gravity");
+  expect_the_fixed_run_is_the_dynamic_run<N, ComputedTorqueControllerT>(
+      robot, model, ComputedTorqueConfigT<Dynamic>(N), "computed torque");
+  expect_the_fixed_run_is_the_dynamic_run<N, SlotineLiControllerT>(robot, model, sl, "Slotine-Li");
+  expect_the_fixed_run_is_the_dynamic_run<N, PIDGravityControllerT>(
+      robot, model, PIDGravityConfigT<Dynamic>(N), "PID + gravity");
+  // the view refuses a model of another joint count
+  EXPECT_THROW(FixedSizeModel < N == 6 ? 7 : 6 > {model}, ConfigError);
+}
+
+TEST(RobotNominalModel, FixedSizeBaselinesOnUr5AndPandaRunTheDynamicRuns) {
+  const std::string ur5 = robot_urdf("ur_description/urdf/ur5_robot.urdf");
+  const std::string panda = robot_urdf("panda_description/urdf/panda.urdf");
+  if (ur5.empty() || panda.empty()) GTEST_SKIP() << "example-robot-data not found";
+  expect_every_baseline_runs_fixed_as_dynamic<6>(ur5, {});
+  expect_every_baseline_runs_fixed_as_dynamic<7>(panda,
+                                                 {"panda_finger_joint1", "panda_finger_joint2"});
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 
 #include "neurocore/neurocore.hpp"
 #include "test_plants.hpp"
+#include "test_util.hpp"
 
 namespace {
 
@@ -479,6 +480,186 @@ TEST(SimulatorSixJoints, DynamicEqualsFixed) {
   const SimLog y = simulate(d, dyn_plant, b, six_joint_reference<Dynamic>());
   expect_same_log(x, y, 1e-12);
   EXPECT_GT(x.torque_variation, 0.0);
+}
+
+// --- a Dynamic plant through FixedSizePlant<N> --------------------------------------------------
+
+// n decoupled joints of distinct masses and dampings, the Dynamic plant a RobotArm stands for.
+DecoupledJoints<Dynamic> decoupled(Eigen::Index n) {
+  return {VectorX::LinSpaced(n, 0.5, 2.0), VectorX::LinSpaced(n, 0.3, 0.9)};
+}
+
+// A run of n joints with noise, a disturbance and a stop to the arithmetic's shortcuts.
+SimConfigT<Dynamic> noisy_n_joint_run(Eigen::Index n) {
+  SimConfigT<Dynamic> c(n);
+  c.duration = 1.0;
+  c.log_every = 3;
+  c.seed = 5;
+  c.q0 = VectorX::LinSpaced(n, -0.3, 0.4);
+  c.qd0 = VectorX::LinSpaced(n, 1.0, -0.5);
+  c.noise_std_q.setConstant(1e-3);
+  c.noise_std_qd.setConstant(2e-3);
+  c.disturbance.sine_amplitude.setConstant(0.5);
+  c.disturbance.sine_frequency = VectorX::LinSpaced(n, 2.0, 5.0);
+  c.disturbance.random_std.setConstant(0.2);
+  return c;
+}
+
+template <int N>
+SinusoidReferenceT<N> n_joint_sinusoid(Eigen::Index n) {
+  return {Vector<N>::Constant(n, 0.4), Vector<N>::LinSpaced(n, 0.5, 2.0),
+          Vector<N>::LinSpaced(n, 0.0, 1.5), Vector<N>::LinSpaced(n, -0.1, 0.1)};
+}
+
+// What neurocore.simulate runs for a Dynamic plant (a RobotArm, a MujocoArm, a Python plant) of
+// a fixed joint count N: simulate<N> over FixedSizePlant<N> with the fixed-size controller and
+// observer. Its log is simulate<Dynamic>'s over the plant itself with the Dynamic controller,
+// bit for bit: the view steps the very same plant, and the controllers' fixed and Dynamic forms
+// are bit-identical (NJointBits.DynamicEqualsFixedBitForBitOverManyTicks). Only the loop taken
+// differs, which SimLog::fixed_size records.
+template <int N>
+void expect_the_fixed_view_is_the_dynamic_run() {
+  SCOPED_TRACE(N);
+  const SimConfigT<Dynamic> d = noisy_n_joint_run(N);
+  SimConfigT<N> c;
+  copy_fields(c, d);
+  HybridConfigT<Dynamic> hd(N);
+  HybridConfigT<N> hf;
+  copy_fields(hf, hd);
+  {
+    DecoupledJoints<Dynamic> plant = decoupled(N), plant2 = decoupled(N);
+    FixedSizePlant<N> view(plant2);
+    HybridControllerT<Dynamic> a(hd);
+    HybridControllerT<N> b(hf);
+    const SimLog dyn = simulate(d, plant, a, n_joint_sinusoid<Dynamic>(N));
+    const SimLog fixed = simulate(c, view, b, n_joint_sinusoid<N>(N));
+    expect_same_log(dyn, fixed, 0.0);
+    EXPECT_FALSE(dyn.fixed_size);
+    EXPECT_TRUE(fixed.fixed_size);
+    EXPECT_GT(fixed.torque_variation, 0.0);
+  }
+  {  // PD with an observer, semi-implicit Euler
+    SimConfigT<Dynamic> de = d;
+    de.integrator = Integrator::semi_implicit_euler;
+    SimConfigT<N> ce = c;
+    ce.integrator = Integrator::semi_implicit_euler;
+    DecoupledJoints<Dynamic> plant = decoupled(N), plant2 = decoupled(N);
+    FixedSizePlant<N> view(plant2);
+    PDControllerT<Dynamic> a{PDConfigT<Dynamic>(N)};
+    PDControllerT<N> b;
+    DnnIdentifierT<Dynamic> obs_a{IdentifierConfigT<Dynamic>(N)};
+    DnnIdentifierT<N> obs_b;
+    const SimLog dyn = simulate(de, plant, a, n_joint_sinusoid<Dynamic>(N), &obs_a);
+    const SimLog fixed = simulate(ce, view, b, n_joint_sinusoid<N>(N), &obs_b);
+    expect_same_log(dyn, fixed, 0.0);
+    EXPECT_TRUE(std::isfinite(fixed.W.back()));  // W came from the observer
+  }
+}
+
+TEST(SimulatorFixedSizePlant, SixAndSevenJointsRunTheDynamicRunsBits) {
+  expect_the_fixed_view_is_the_dynamic_run<6>();
+  expect_the_fixed_view_is_the_dynamic_run<7>();
+}
+
+// Two joints: a Dynamic two-joint plant seen through FixedSizePlant<2> runs the paper's loop to
+// the bit, as the bindings' two-joint runs of a two-link URDF or a Python plant do.
+TEST(SimulatorFixedSizePlant, TwoJointsRunThePapersBits) {
+  const SinusoidReference ref = SinusoidReference::paper();
+  for (const bool noisy : {false, true}) {
+    SCOPED_TRACE(noisy ? "noise and disturbance" : "clean");
+    const SimConfig c = noisy ? noisy_run() : hybrid_run();
+    HybridController a(noisy ? sign_law() : HybridConfig{}), b(noisy ? sign_law() : HybridConfig{});
+    DynamicTwoLinkArm arm;
+    FixedSizePlant<2> view(arm);
+    const SimLog direct = simulate(c, TwoLinkArm{}, a, ref);
+    const SimLog through = simulate(c, view, b, ref);
+    expect_same_log(direct, through, 0.0);
+    EXPECT_TRUE(direct.fixed_size && through.fixed_size);
+  }
+}
+
+// The view's step is the wrapped plant's step, whose faults keep the state; every tick of a
+// run through it allocates nothing (its workspace is sized at construction).
+template <int N>
+void expect_the_fixed_view_allocates_nothing_and_keeps_faults() {
+  SCOPED_TRACE(N);
+  DecoupledJoints<Dynamic> plant = decoupled(N);
+  FixedSizePlant<N> view(plant);
+  EXPECT_EQ(view.joints(), N);
+  EXPECT_EQ(&view.wrapped(), &plant);
+  ArmStateT<N> x;
+  x.q = Vector<N>::LinSpaced(N, -0.3, 0.4);
+  x.qd = Vector<N>::LinSpaced(N, 1.0, -0.5);
+  ArmStateT<Dynamic> y{x.q, x.qd};
+  const Vector<N> tau = Vector<N>::LinSpaced(N, -1.0, 2.0);
+  DecoupledJoints<Dynamic> same = decoupled(N);
+  ASSERT_EQ(view.step(x, tau, 1e-3, Integrator::rk4), Status::ok);
+  ASSERT_EQ(same.step(y, VectorX(tau), 1e-3, Integrator::rk4), Status::ok);
+  EXPECT_EQ(VectorX(x.q), y.q);  // the wrapped plant's step, bit for bit
+  EXPECT_EQ(VectorX(x.qd), y.qd);
+  const ArmStateT<N> before = x;
+  Vector<N> nan_tau = tau;
+  nan_tau[N - 1] = kNaN;
+  EXPECT_EQ(view.step(x, nan_tau, 1e-3, Integrator::rk4), Status::plant_fault);
+  EXPECT_EQ(x.q, before.q);
+  EXPECT_EQ(x.qd, before.qd);
+
+  SimConfigT<N> c;
+  copy_fields(c, noisy_n_joint_run(N));
+  HybridControllerT<N> hybrid;
+  nc_test::CountingPlant<N> counted(view, c.steps());
+  const SimLog log = simulate(c, counted, hybrid, n_joint_sinusoid<N>(N));
+  EXPECT_EQ(counted.calls(), c.steps());
+  EXPECT_FALSE(log.diverged);
+  EXPECT_EQ(counted.counts().total(), 0) << counted.counts().operator_new << " operator new, "
+                                         << counted.counts().c_alloc << " C allocs";
+}
+
+TEST(SimulatorFixedSizePlant, TicksAllocateNothingAndFaultsKeepTheState) {
+  expect_the_fixed_view_allocates_nothing_and_keeps_faults<2>();
+  expect_the_fixed_view_allocates_nothing_and_keeps_faults<6>();
+  expect_the_fixed_view_allocates_nothing_and_keeps_faults<7>();
+}
+
+// A plant that takes semi-implicit Euler steps only and steps of 1e-3 s or more, as a MujocoArm
+// takes its own integrator and whole timesteps only.
+class Picky final : public PlantT<Dynamic> {
+ public:
+  explicit Picky(PlantT<Dynamic>& inner) : inner_(inner) {}
+  Eigen::Index joints() const noexcept override { return inner_.joints(); }
+  Status step(ArmStateT<Dynamic>& x, const VectorX& tau, double dt,
+              Integrator method) noexcept override {
+    return inner_.step(x, tau, dt, method);
+  }
+  void check_step(double dt) const override {
+    if (dt < 1e-3) throw ConfigError("SimConfig.dt: Picky takes 1e-3 s or more");
+  }
+  void check_integrator(Integrator method) const override {
+    if (method != Integrator::semi_implicit_euler)
+      throw ConfigError("SimConfig.integrator: Picky steps by semi-implicit Euler");
+  }
+
+ private:
+  PlantT<Dynamic>& inner_;
+};
+
+TEST(SimulatorFixedSizePlant, AsksTheWrappedPlantAndRefusesAnotherJointCount) {
+  DecoupledJoints<Dynamic> inner = decoupled(6);
+  Picky picky(inner);
+  FixedSizePlant<6> view(picky);
+  SimConfigT<6> c;
+  c.duration = 0.01;
+  c.dt = 1e-3;
+  PDControllerT<6> pd;
+  const SinusoidReferenceT<6> ref = n_joint_sinusoid<6>(6);
+  nc_test::expect_config_error([&] { simulate(c, view, pd, ref); }, "SimConfig.integrator");
+  c.integrator = Integrator::semi_implicit_euler;
+  c.dt = 1e-4;
+  nc_test::expect_config_error([&] { simulate(c, view, pd, ref); }, "SimConfig.dt");
+  c.dt = 1e-3;
+  EXPECT_EQ(simulate(c, view, pd, ref).ticks, 10);
+  DecoupledJoints<Dynamic> five = decoupled(5);
+  nc_test::expect_config_error([&] { FixedSizePlant<6>{five}; }, "FixedSizePlant");
 }
 
 // A plant that faults from its `last`-th step on: the run stops early and trims its log.

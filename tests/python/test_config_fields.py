@@ -165,22 +165,27 @@ def controller_of(kind, config):
     return cls(config)
 
 
+@pytest.mark.parametrize("n", [2, 6, 7])
 @pytest.mark.parametrize("key", sorted(registry.CONTROLLER_TYPES))
-def test_every_field_survives_the_fixed_size_two_joint_controller(key):
-    """A two-joint controller runs a fixed-size copy of its config; its config property copies
-    that back: a field the copy dropped would read as its default."""
+def test_every_field_survives_the_fixed_size_controller(key, n):
+    """A controller of 2, 6 or 7 joints runs a fixed-size copy of its config; its config
+    property copies that back: a field the copy dropped would read as its default."""
     kind = registry.CONTROLLER_TYPES[key]
-    config = perturbed(getattr(_core, kind.config))
+    if kind.model_based and n != 2:
+        pytest.skip("a model-based controller of 6 or 7 joints needs a robot's model: "
+                    "test_fixed_sizes.py runs those")
+    config = perturbed(getattr(_core, kind.config), n)
     controller = controller_of(kind, config)
-    assert controller.n_joints == 2
+    assert controller.n_joints == n
     assert_same(controller.config, config, f"{kind.controller}.config")
     if hasattr(config, "identifier"):
         assert_same(controller.identifier.config, config.identifier,
                     f"{kind.controller}.identifier.config")
 
 
-def test_every_field_survives_the_fixed_size_identifier():
-    config = perturbed(_core.IdentifierConfig)
+@pytest.mark.parametrize("n", [2, 6, 7])
+def test_every_field_survives_the_fixed_size_identifier(n):
+    config = perturbed(_core.IdentifierConfig, n)
     assert_same(_core.DnnIdentifier(config).config, config, "DnnIdentifier.config")
 
 

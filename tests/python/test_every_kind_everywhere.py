@@ -15,6 +15,7 @@ from robot_support import HAVE_MUJOCO, HAVE_ROBOTS
 
 KINDS = registry.kind_names()
 COUNTS = (1, 2, 3, 6, 7)  # the Dynamic path, the fixed-size 2, 6 and 7, and between
+FIXED = (2, 6, 7)  # the fixed joint counts of NEUROCORE_FOR_EACH_JOINT_COUNT
 
 
 def chain_urdf(n: int) -> str:
@@ -83,6 +84,8 @@ def test_every_kind_runs_on_every_plant_or_is_refused_saying_why(kind, engine, n
         return
     scenario = nc.Scenario.paper(kind, arm=arm, duration=0.02)
     result = nc.simulate(scenario)
+    # issue 27: 2, 6 and 7 joints run the fixed-size loop with every kind's fixed-size form
+    assert _core.simulate(*scenario.build()).fixed_size == (n in FIXED)
     assert result.n_joints == n
     assert result.ticks == scenario.sim.steps and not result.diverged
     assert np.all(np.isfinite(result.tau)) and np.all(np.isfinite(result.q))

@@ -73,14 +73,14 @@ def lockstep(kwargs, num_envs=2, steps=9, seed=0):
 
 
 @needs_data
-def test_the_vector_env_of_a_robot_steps_its_dynamic_copies_as_single_envs():
+def test_the_vector_env_of_a_robot_steps_its_fixed_size_copies_as_single_envs():
     obs = lockstep(dict(robot="ur5", base="pd_gravity", duration=0.01, start_noise=0.01))
     assert obs.shape == (2, 24) and not np.array_equal(obs[0], obs[1])
 
 
 @needs_mujoco
 def test_the_vector_env_of_a_mujoco_arm_steps_its_copies_as_single_envs():
-    # two joints through MuJoCo: the fixed-size loop over the Dynamic plant (TwoJointPlant)
+    # two joints through MuJoCo: the fixed-size loop over the Dynamic plant (FixedSizePlant<2>)
     obs = lockstep(dict(robot="two_link", engine="mujoco", base="hybrid", duration=0.01,
                         start_noise=0.01))
     assert obs.shape == (2, 8) and not np.array_equal(obs[0], obs[1])

@@ -77,6 +77,61 @@ class NominalModelT : detail::JointCountCheck<N> {
   NominalModelT& operator=(const NominalModelT&) = default;
 };
 
+// A Dynamic nominal model of N joints (a URDF robot's RobotNominalModel) seen as a
+// NominalModelT<N>, so that a model-based controller of a fixed joint count can be the
+// fixed-size C<N> (what the Python bindings build for 2, 6 and 7 joints), whatever model it was
+// given: FixedSizePlant's counterpart (plant.hpp). It owns a clone of the model and a workspace
+// sized at construction: its per-tick calls allocate nothing, and give the wrapped model's
+// results to the bit. The model's joints() must be N (ConfigError otherwise).
+template <int N>
+class FixedSizeModel final : public NominalModelT<N> {
+  static_assert(N != Dynamic, "FixedSizeModel<N> is the fixed-size view of a Dynamic model");
+
+ public:
+  using Vec = Vector<N>;
+  using Regressor = typename NominalModelT<N>::Regressor;
+  explicit FixedSizeModel(const NominalModelT<Dynamic>& model)
+      : model_((static_cast<void>(detail::constructed_joints("FixedSizeModel", N, model.joints())),
+                model.clone())),
+        q_(VectorX::Zero(N)),
+        qd_(VectorX::Zero(N)),
+        a_(VectorX::Zero(N)),
+        b_(VectorX::Zero(N)),
+        out_(VectorX::Zero(N)),
+        Y_(Eigen::MatrixXd::Zero(N, model.parameter_count())) {}
+  FixedSizeModel(const FixedSizeModel& other) : FixedSizeModel(*other.model_) {}
+  std::unique_ptr<NominalModelT<N>> clone() const override {
+    return std::make_unique<FixedSizeModel>(*this);
+  }
+  const NominalModelT<Dynamic>& wrapped() const noexcept { return *model_; }
+
+  Eigen::Index joints() const noexcept override { return N; }
+  Eigen::Index parameter_count() const noexcept override { return model_->parameter_count(); }
+  const Eigen::VectorXd& parameters() const noexcept override { return model_->parameters(); }
+  void gravity_into(const Vec& q, Vec& g) noexcept override {
+    q_ = q;
+    model_->gravity_into(q_, out_);
+    g = out_;
+  }
+  void inverse_dynamics_into(const Vec& q, const Vec& qd, const Vec& qdd, const Vec& v,
+                             Vec& tau) noexcept override {
+    q_ = q, qd_ = qd, a_ = qdd, b_ = v;
+    model_->inverse_dynamics_into(q_, qd_, a_, b_, out_);
+    tau = out_;
+  }
+  void regressor_into(const Vec& q, const Vec& qd, const Vec& qr_d, const Vec& qr_dd,
+                      Regressor& Y) noexcept override {
+    q_ = q, qd_ = qd, a_ = qr_d, b_ = qr_dd;
+    model_->regressor_into(q_, qd_, a_, b_, Y_);
+    Y = Y_;  // the caller sized Y N x parameter_count(): no allocation
+  }
+
+ private:
+  std::unique_ptr<NominalModelT<Dynamic>> model_;
+  VectorX q_, qd_, a_, b_, out_;
+  Eigen::MatrixXd Y_;
+};
+
 // The paper's two-link arm (docs/theory.md section 2) in closed form, from its ArmParams. With
 // h = b sin q2, the dynamics are linear in the 9 parameters
 //   θ = (a, b, d, e, f, ν1, ν2, κ1, κ2)

@@ -75,4 +75,39 @@ class PlantT : detail::JointCountCheck<N> {
   PlantT& operator=(const PlantT&) = default;
 };
 
+// A Dynamic plant of N joints (a RobotArm, a MujocoArm, a plant written in Python) seen as a
+// PlantT<N>, so that a run of N joints takes the fixed-size loop simulate<N> with the fixed-size
+// controller, reference and observer (the Python bindings do this for every fixed count of
+// NEUROCORE_FOR_EACH_JOINT_COUNT). step() copies the state and torque into a workspace sized
+// at construction, steps the wrapped plant and copies the state back: it allocates nothing, and
+// the result is the wrapped plant's own, bit for bit. The wrapped plant must outlive this view;
+// its joints() must be N (checked at construction, ConfigError).
+template <int N>
+class FixedSizePlant final : public PlantT<N> {
+  static_assert(N != Dynamic, "FixedSizePlant<N> is the fixed-size view of a Dynamic plant");
+
+ public:
+  explicit FixedSizePlant(PlantT<Dynamic>& plant)
+      : plant_(plant),
+        x_{Vector<Dynamic>::Zero(detail::constructed_joints("FixedSizePlant", N, plant.joints())),
+           Vector<Dynamic>::Zero(N)},
+        tau_(Vector<Dynamic>::Zero(N)) {}
+  Eigen::Index joints() const noexcept override { return N; }
+  void check_step(double dt) const override { plant_.check_step(dt); }
+  void check_integrator(Integrator method) const override { plant_.check_integrator(method); }
+  Status step(ArmStateT<N>& x, const Vector<N>& tau, double dt,
+              Integrator method = Integrator::rk4) noexcept override {
+    x_.q = x.q, x_.qd = x.qd, tau_ = tau;  // sized N already: no allocation
+    const Status status = plant_.step(x_, tau_, dt, method);
+    x.q = x_.q, x.qd = x_.qd;  // unchanged on a fault: the plant kept x_
+    return status;
+  }
+  PlantT<Dynamic>& wrapped() const noexcept { return plant_; }
+
+ private:
+  PlantT<Dynamic>& plant_;
+  ArmStateT<Dynamic> x_;
+  Vector<Dynamic> tau_;
+};
+
 }  // namespace neurocore

@@ -186,6 +186,9 @@ struct SimLog {
   // every tick: the switching frequency is sign_changes / duration
   std::vector<std::int64_t> sign_changes = std::vector<std::int64_t>(2, 0);
   double wall_seconds = 0;  // time spent in the loop
+  // the run took a fixed-size loop, simulate<N> for N = joints (2, 6, 7: the counts of
+  // NEUROCORE_FOR_EACH_JOINT_COUNT), not simulate<Dynamic>
+  bool fixed_size = false;
 };
 
 namespace detail {

@@ -107,7 +107,7 @@ class VectorEnvT {
 
 using VectorEnv = VectorEnvT<2>;
 
-extern template class VectorEnvT<2>;
-extern template class VectorEnvT<Dynamic>;
+// compiled for every joint count (types.hpp), as the closed loop is
+NEUROCORE_INSTANTIATE(extern template class, VectorEnvT)
 
 }  // namespace neurocore
