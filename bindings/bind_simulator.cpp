@@ -99,8 +99,8 @@ void bind_log(py::module_& m) {
       .def_readonly("stopped", &SimLog::stopped, "the run was stopped (Ctrl-C) before its end")
       .def_readonly("wall_seconds", &SimLog::wall_seconds)
       .def_readonly("fixed_size", &SimLog::fixed_size,
-                    "the run took the fixed-size C++ loop of its joint count (2, 6 and 7 joints), "
-                    "not the Dynamic one (any other count)")
+                    "the run took the fixed-size C++ loop of its joint count (for 2, 6 and 7 "
+                    "joints), not the Dynamic one (any other count)")
       .def_readonly("torque_variation", &SimLog::torque_variation,
                     "sum over every tick and joint of abs(tau_k - tau_k-1) [N m]")
       .def_property_readonly(

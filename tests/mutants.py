@@ -171,7 +171,12 @@ MUTANTS = [
            "  if (!theta_next_.allFinite()) {", "  if (false) {"),
     # issue 30
     Mutant("two-joint baselines on a URDF robot left Dynamic", "bindings/model_based.hpp",
-           "    if (config.joints() == 2 && model.joints() == 2) {", "    if (false) {"),
+           "    const Eigen::Index n = config.joints() == model.joints() ? config.joints() : -1;",
+           "    const Eigen::Index n = -1;"),
+    # issue 27: the fixed counts of NEUROCORE_FOR_EACH_JOINT_COUNT, not 2 alone
+    Mutant("6- and 7-joint objects and runs left Dynamic", "bindings/either.hpp",
+           "    if (n == N) return f(std::integral_constant<int, N>{});",
+           "    if (n == N && N == 2) return f(std::integral_constant<int, N>{});"),
     Mutant("MuJoCo warning counters kept across steps", "cpp/src/mujoco_arm.cpp",
            "  for (int i = 0; i < mjNWARNING; ++i) d->warning[i].number = 0;\n", ""),
     Mutant("MuJoCo substeps unbounded", "cpp/src/mujoco_arm.cpp",

@@ -2335,7 +2335,7 @@ class SimLog:
     @property
     def fixed_size(self) -> bool:
         """
-        the run took the fixed-size C++ loop of its joint count (2, 6 and 7 joints), not the Dynamic one (any other count)
+        the run took the fixed-size C++ loop of its joint count (for 2, 6 and 7 joints), not the Dynamic one (any other count)
         """
     @property
     def flag_ticks(self) -> dict:
