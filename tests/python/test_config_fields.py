@@ -7,6 +7,7 @@ or field is covered without a change here."""
 
 import copy
 import pickle
+import sys
 import tomllib
 
 import numpy as np
@@ -15,6 +16,8 @@ import tomli_w
 
 from neurocore import _core, registry
 from neurocore.scenario_toml import config_from_dict, config_to_dict
+from robot_support import HAVE_ROBOTS, WHY_NOT
+from test_every_kind_everywhere import chain_urdf
 from test_field_docs import modules  # the extension modules built here
 
 N_PARAMETERS = 9  # the two-link nominal model's p (SlotineLiConfig's Gamma, theta bounds)
@@ -158,24 +161,30 @@ def test_every_field_survives_the_scenario_files(cls):
         assert_same(back, value, f"TOML of {cls.__name__}")
 
 
-def controller_of(kind, config):
-    cls = getattr(_core, kind.controller)
-    if kind.model_based:
-        return cls(config, _core.TwoLinkNominalModel(_core.ArmParams()))
-    return cls(config)
+def nominal_model(n):
+    """The model a model-based controller of n joints is built on: the two-link arm's
+    closed-form one for two, a chain robot's RobotNominalModel (Pinocchio) for 6 and 7."""
+    if n == 2:
+        return _core.TwoLinkNominalModel(_core.ArmParams())
+    if not HAVE_ROBOTS:
+        pytest.skip(f"a model-based controller of {n} joints needs a robot's model: {WHY_NOT}")
+    from neurocore import RobotArm
+    from neurocore._robot import RobotNominalModel
+    return RobotNominalModel.of(RobotArm.from_urdf_string(chain_urdf(n)), _core.ModelErrors())
 
 
 @pytest.mark.parametrize("n", [2, 6, 7])
 @pytest.mark.parametrize("key", sorted(registry.CONTROLLER_TYPES))
-def test_every_field_survives_the_fixed_size_controller(key, n):
+def test_every_field_survives_the_fixed_size_controller(key, n, monkeypatch):
     """A controller of 2, 6 or 7 joints runs a fixed-size copy of its config; its config
     property copies that back: a field the copy dropped would read as its default."""
     kind = registry.CONTROLLER_TYPES[key]
-    if kind.model_based and n != 2:
-        pytest.skip("a model-based controller of 6 or 7 joints needs a robot's model: "
-                    "test_fixed_sizes.py runs those")
+    cls = getattr(_core, kind.controller)
+    model = nominal_model(n) if kind.model_based else None
+    if model is not None:  # SlotineLiConfig's Gamma and theta bounds are of the model's p
+        monkeypatch.setattr(sys.modules[__name__], "N_PARAMETERS", model.parameter_count)
     config = perturbed(getattr(_core, kind.config), n)
-    controller = controller_of(kind, config)
+    controller = cls(config, model) if model is not None else cls(config)
     assert controller.n_joints == n
     assert_same(controller.config, config, f"{kind.controller}.config")
     if hasattr(config, "identifier"):
