@@ -2,6 +2,7 @@
 
 import inspect
 import json
+import re
 
 import pytest
 
@@ -118,7 +119,8 @@ def _help(argv, capsys):
     with pytest.raises(SystemExit) as stop:
         cli.main(argv)
     assert stop.value.code == 0
-    return " ".join(capsys.readouterr().out.split())
+    # argparse wraps at spaces and after hyphens ("torque-" / "use"): both read back as written
+    return re.sub(r"-\s+", "-", " ".join(capsys.readouterr().out.split()))
 
 
 def test_every_study_has_its_own_help_with_what_it_runs_its_time_and_options(capsys):
