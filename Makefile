@@ -5,6 +5,7 @@
 #   make wheel  a manylinux wheel in dist/
 #   make docs   the documentation (API reference, theory) as HTML in build/docs
 #   make bench  the benchmarks (never part of the tests' pass/fail)
+#   make bench-studies  the robots and benchmark studies' wall time against b59406b (20-40 min)
 
 PYTHON ?= python3
 VENV   := .venv
@@ -23,7 +24,7 @@ ROBOT_PACKAGES ?= "libpinocchio>=4.1,<5" cmeel-urdfdom-headers "example-robot-da
 MUJOCO_PACKAGES ?= "mujoco-core>=4.2,<4.3"
 
 .PHONY: demo test lint format test-cpp test-python test-fuzz test-sanitize docs bench benchmark \
-  instructions soak \
+  bench-studies instructions soak \
   mutants stubs wheel wheel-check \
   system-deps clean
 
@@ -148,6 +149,14 @@ bench: $(VENV)/.installed build/bench/.configured
 OLD ?= 8377d5f
 instructions: | system-deps
 	$(PYTHON) bench/instructions.py --old $(OLD) --jobs $(JOBS) --write
+
+# Not part of `make bench` (20 to 40 minutes on 2 cores): the robots study, the benchmark's runs
+# of STUDY_OLD (the same set on both trees) and the whole benchmark study, timed with this tree
+# and with STUDY_OLD (a commit, built in a worktree under build/study_speed, or a checkout with
+# its venv), interleaved; writes docs/performance/studies.md (bench/study_speed.py).
+STUDY_OLD ?= b59406b
+bench-studies: $(VENV)/.installed
+	NEUROCORE_BENCH_MAKE=1 $(VPY) bench/study_speed.py $(STUDY_OLD) --jobs $(JOBS) --write
 
 # Debian packages: installed only when missing.
 system-deps:

@@ -157,6 +157,38 @@ def test_every_verdict_of_the_summary_follows_from_its_numbers():
     assert verdicts >= 5
 
 
+STUDIES = DOCS / "performance" / "studies.md"
+
+
+def test_every_verdict_of_the_study_timing_follows_from_its_ratio():
+    # written by bench/study_speed.py (make bench-studies): a row with a target is "met"
+    # exactly when its old / new ratio reaches the target the script states once (TARGET), and
+    # the ratio is the two medians' (shown to one decimal)
+    spec = importlib.util.spec_from_file_location("study_speed", ROOT / "bench" / "study_speed.py")
+    study_speed = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(study_speed)
+    assert "```{include} performance/studies.md" in (DOCS / "performance.md").read_text()
+    text = STUDIES.read_text()
+    assert "load average" in text and "machine" in text and "b59406b" in text
+    table = _tables(text)[0]
+    header = [c.strip() for c in table[0].strip("|").split("|")]
+    assert header == ["what", "old", "new", "old / new", "target", "verdict"]
+    judged = 0
+    for line in table[2:]:
+        cells = dict(zip(header, (c.strip() for c in line.strip("|").split("|"))))
+        ratio = _number(cells["old / new"])
+        old, new = _number(cells["old"]), _number(cells["new"])
+        assert abs(old / new - ratio) <= 0.05 * ratio, line  # the shown medians' rounding
+        if not cells["target"]:
+            assert cells["verdict"] == "not judged", line
+            continue
+        assert _number(cells["target"].split("≥", 1)[1]) == study_speed.TARGET, line
+        if ratio != study_speed.TARGET:  # shown rounded: at the target, either is right
+            assert cells["verdict"] == ("met" if ratio > study_speed.TARGET else "**missed**")
+        judged += 1
+    assert judged == 2  # the robots study and the benchmark's like-for-like set
+
+
 def test_the_docs_claims_table_is_what_reproduce_measures():
     """Every verdict of `neurocore reproduce` stands in docs/paper.md as report.md prints it: a
     table row whose cells are the claim, what it measures, its value (with the digits that
