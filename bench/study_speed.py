@@ -329,8 +329,10 @@ def main(argv=None) -> int:
 
     add("robots", "wall", "robots study: `neurocore study robots`, wall time of the command", True)
     add("robots", "study", "robots study: its own time (runs, figures; no import)", False)
+    add("robots", "cpu", "robots study: CPU time of the command (the load moves it less)", False)
     add("workload", "wall_seconds", "benchmark, like for like: the same 105 runs "
         "(bench/study_workload.py), the sweep's wall time", True)
+    add("workload", "cpu_seconds", "benchmark, like for like: the sweep's CPU time", False)
     w_old, w_new = results[("workload", "old")][0], results[("workload", "new")][0]
     where = split_table(results) + [""] + loop_table(results)
     if args.benchmark_repeats:
