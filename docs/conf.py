@@ -24,9 +24,10 @@ extensions = [
     "myst_nb",  # MyST Markdown (myst-parser's parser) and Jupyter notebooks
 ]
 source_suffix = {".rst": "restructuredtext", ".md": "myst-nb", ".ipynb": "myst-nb"}
-# the benchmark summary `make bench` writes; performance.md includes it. The benchmark study's
-# summary likewise: studies.md includes it
-exclude_patterns = ["performance/summary.md", "benchmark/summary.md", "**/.ipynb_checkpoints"]
+# the benchmark summary `make bench` writes and the studies' timing `make bench-studies` writes;
+# performance.md includes them. The benchmark study's summary likewise: studies.md includes it
+exclude_patterns = ["performance/summary.md", "performance/studies.md", "benchmark/summary.md",
+                    "**/.ipynb_checkpoints"]
 
 # the maths: $...$, $$...$$ and amsmath environments; #-links to headings of theory.md
 myst_enable_extensions = ["dollarmath", "amsmath"]
