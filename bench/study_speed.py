@@ -24,7 +24,8 @@ child) over its wall time says how many cores it kept busy.
 
 OLD is a checkout with its venv built (``OLD/.venv/bin/neurocore``: ``make .venv/.installed``
 in it), or a commit, which the script checks out in a throwaway worktree under build/study_speed
-and installs there (``make .venv/.installed``, about 5 min; kept for the next run).
+and installs there (``make .venv/.installed``, about 5 min; kept for the next run: ``git
+worktree remove --force build/study_speed/SHA`` drops it).
 
 ``make bench-studies`` runs it against b59406b and writes docs/performance/studies.md
 (``--write``). Never part of ``make test``: it takes 20 to 40 minutes on 2 cores.
