@@ -93,7 +93,7 @@ _STUDY_HELP = {
         "(1/4 to 3/4) and the benchmark's runs (4/4). Without Pinocchio the robots are "
         "skipped with a note.",
         "1032 tuning runs (11.5 s on the two-link arm, 7.5 s on the robots) and 4320 runs "
-        "(216 runs x 20 draws; 20 s, 10 s); its summary states the wall and CPU time it took "
+        "(216 runs x 20 draws; 20 s, 8.5 s); its summary states the wall and CPU time it took "
         "(the published run's: docs/benchmark/summary.md); this is the benchmark the README "
         "publishes (make benchmark)",
         None,

@@ -114,6 +114,7 @@ def test_frozen_gains_are_the_tuning_conditions_eligible_argmin(ran):
 def test_tuning_runs_last_a_period_of_the_reference_after_their_settle_time(two_link):
     for arm in bm.ARM_NAMES:
         assert bm.TUNE_DURATION[arm] - bm.TUNE_SETTLE[arm] >= 2 * np.pi
+        assert bm.DURATION[arm] - bm.SETTLE[arm] >= 2 * np.pi  # and the benchmark's runs
     f = np.asarray(two_link.reference.frequency, float)
     assert 2 * np.pi / f.min() == pytest.approx(bm.REFERENCE_PERIOD)
 

@@ -12,7 +12,7 @@ The model-based ones are built on a nominal model (``Scenario.model_errors``).
 
 **Arms** (:mod:`neurocore.studies.benchmark.arms`): the paper's two-link arm (its sinusoid, 20 s
 runs, metrics after 5 s), the UR5 and the Panda (Pinocchio; the robots study's reference,
-friction rule and effort limits, 10 s runs, metrics after 2 s), at dt = 1e-4 s (RK4) from on
+friction rule and effort limits, 8.5 s runs, metrics after 2 s), at dt = 1e-4 s (RK4) from on
 the reference, with the URDF effort limits as every controller's torque limits.
 
 **Conditions** (:data:`CONDITIONS`, :func:`truth_factors`, :func:`model_errors`): ``exact``,

@@ -79,7 +79,9 @@ DRAWS = 20
 DRAW_MASS, DRAW_FRICTION, DRAW_PAYLOAD = 0.1, 2.0, 0.5
 
 DT = 1e-4
-DURATION = {"two_link": 20.0, "ur5": 10.0, "panda": 10.0}  # [s]
+#: the benchmark's runs [s]: on the robots 8.5 s, 6.5 s measured after the settle time, more
+#: than a period of the reference (2π s), which keeps the whole study under 15 min on 2 cores
+DURATION = {"two_link": 20.0, "ur5": 8.5, "panda": 8.5}  # [s]
 SETTLE = {"two_link": 5.0, "ur5": 2.0, "panda": 2.0}  # [s]
 #: tuning runs: measured after TUNE_SETTLE over at least one period of the reference (2π s on
 #: every arm), TUNE_DURATION = TUNE_SETTLE + 2π rounded up to 0.5 s
