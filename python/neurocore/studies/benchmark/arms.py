@@ -198,19 +198,16 @@ def sliding_reach(setup: ArmSetup, config, condition: str,
     with a neural term (its W σ adds to u1 + u2: no bound from the gains alone) or no Pc."""
     if not isinstance(config, _core.HybridConfig) or config.neural_term:
         return None
-    n = setup.n_joints
     reference = setup.reference_for(condition)
     period = (2 * (reference.move_time + reference.hold_time)
               if isinstance(reference, _core.PointToPointReference) else REFERENCE_PERIOD)
-    controller = _core.HybridController(config)
-    model = nominal_model_of(setup.truths[condition])
-    need = np.zeros(n)
-    for t in np.linspace(0.0, period, samples):
-        s = reference.sample(float(t))
-        u1 = controller.step(s.q, s.qd, s, 1e-4).u1
-        need = np.maximum(need, np.abs(model.inverse_dynamics(s.q, s.qd, s.qdd) - u1))
-    reach = config.k * np.abs(np.linalg.inv(np.asarray(controller.Pc))).sum(axis=1)
-    return need, reach
+    ticks = [reference.sample(float(t)) for t in np.linspace(0.0, period, samples)]
+    q, qd, qdd = (np.array([getattr(s, part) for s in ticks]) for part in ("q", "qd", "qdd"))
+    # the gain rule's own d = τ* − u1 (robot_design.mismatch), on the condition's truth
+    d = robots_study.mismatch(nominal_model_of(setup.truths[condition]), q, qd, qdd,
+                              np.asarray(config.identifier.A), np.asarray(config.identifier.Lambda))
+    Pc = np.asarray(_core.HybridController(config).Pc)
+    return np.abs(d).max(axis=0), config.k * np.abs(np.linalg.inv(Pc)).sum(axis=1)
 
 
 def arm_setup(name: str, *, duration: Optional[float] = None) -> ArmSetup:
